@@ -1,0 +1,26 @@
+#!/bin/sh
+# deps.sh — checks that Iris' Debian packages are installed and installs what is missing.
+# Run by `make test` and `make render`, so a fresh machine needs no other step.
+# As root it runs `apt-get update` once and installs; otherwise it names what is missing.
+PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox"
+
+missing=""
+for p in $PACKAGES; do
+    status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)
+    case "$status" in
+    *" installed") ;;
+    *) missing="$missing $p" ;;
+    esac
+done
+[ -z "$missing" ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+    echo "iris: missing Debian packages:$missing; run as root or: sudo apt-get install$missing" >&2
+    exit 1
+fi
+echo "iris: installing$missing" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq >&2 || { echo "iris: apt-get update failed" >&2; exit 1; }
+# shellcheck disable=SC2086
+apt-get install -y -qq --no-install-recommends $missing >&2 ||
+    { echo "iris: apt-get install$missing failed" >&2; exit 1; }

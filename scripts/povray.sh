@@ -1,0 +1,20 @@
+#!/bin/sh
+# povray.sh — runs POV-Ray the way every Iris script and test does.
+#
+# Debian's POV-Ray only reads and writes files in permitted folders (povray.conf), and the
+# project may live anywhere. Iris gives POV-Ray a private HOME under build/ holding a user
+# povray.conf that permits reading everywhere (user scenes may live anywhere on disk,
+# tables live in build/tables) and writing below the folder it is started in; the user's
+# own ~/.povray is neither read nor changed.
+# Usage: scripts/povray.sh [povray options]     (run from the folder that gets the output)
+set -e
+root=$(cd "$(dirname "$0")/.." && pwd)
+home="$root/build/povhome"
+conf="$home/.povray/3.7/povray.conf"
+if [ ! -f "$conf" ]; then
+    mkdir -p "$home/.povray/3.7"
+    tmp="$conf.$$"
+    printf '[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\nread* = /\nread+write* = .\n' >"$tmp"
+    mv "$tmp" "$conf"
+fi
+HOME="$home" exec povray "$@"

@@ -1,0 +1,33 @@
+/* buckets.h — the angular bins of the droplet table.
+ *
+ * Bins are laid on a uniform grid of "voxels" of width voxel_deg in scattering angle
+ * θ (0° = forward, 180° = straight back), the same grid the df3 maps use. Inside the
+ * bow region [IRIS_FINE_LO_DEG, IRIS_FINE_HI_DEG] every voxel is its own bin; outside,
+ * coarse_factor voxels are merged so that the forward and backward lobes stay quiet.
+ * Bins are indexed here in increasing θ; writers flip to increasing cos θ. */
+#ifndef IRIS_BUCKETS_H
+#define IRIS_BUCKETS_H
+
+#define IRIS_FINE_LO_DEG 125.0 /* the primary (≈138°) and secondary (≈129°) bows lie inside */
+#define IRIS_FINE_HI_DEG 145.0
+
+typedef struct {
+    double voxel_deg;   /* fine width, degrees */
+    int coarse_factor;  /* voxels per bin outside the bow region */
+    int nvox;           /* voxels over 0–180° */
+    int nbins;
+    int *vox_bin;       /* [nvox] bin holding each voxel */
+    int *bin_vox_lo;    /* [nbins] first voxel of a bin */
+    int *bin_vox_hi;    /* [nbins] one past its last voxel */
+} BucketLayout;
+
+/* Builds the layout; on bad parameters returns a static message and leaves *b empty. */
+const char *buckets_init(BucketLayout *b, double voxel_deg, int coarse_factor);
+void buckets_free(BucketLayout *b);
+
+double buckets_theta_lo_deg(const BucketLayout *b, int bin);
+double buckets_theta_hi_deg(const BucketLayout *b, int bin);
+/* Solid angle of a bin, sr: 2π (cos θ_lo − cos θ_hi). */
+double buckets_solid_angle(const BucketLayout *b, int bin);
+
+#endif

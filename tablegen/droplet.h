@@ -1,0 +1,56 @@
+/* droplet.h — geometric-optics scattering by one spherical water drop, for one wavelength.
+ *
+ * Parallel unpolarized light falls on a sphere. Rays are spread uniformly over the
+ * drop's cross-section (stratified in area, one jittered ray per stratum) and each is
+ * followed through every scattering order: external reflection, then k = 0, 1, 2, …
+ * internal reflections. The s and p polarized parts carry their own Fresnel weights
+ * along the whole path. The energy each path leaves with is binned by scattering angle.
+ * Orders above max_k are still traced (the "tail") until what is left inside the drop
+ * is below 1e-12 of the ray, and that last remainder is put where the next exit would go,
+ * so every ray hands out exactly its incident energy. */
+#ifndef IRIS_DROPLET_H
+#define IRIS_DROPLET_H
+
+#include <stdint.h>
+
+#include "buckets.h"
+
+/* Column 0 is external reflection, column 1 + k is k internal reflections (k ≤ max_k),
+ * the last column the tail of all higher orders. */
+#define DROPLET_COL_EXT 0
+#define DROPLET_COL_K(k) (1 + (k))
+
+typedef struct {
+    double lambda_nm;
+    double n;           /* water index at lambda_nm */
+    int max_k;          /* highest internal-reflection order with its own column */
+    int ncols;          /* max_k + 3 */
+    int nbins;
+    uint64_t rays;
+    uint64_t paths;     /* exit paths deposited (rays × orders, tail included) */
+    double *energy;     /* [ncols][nbins][2]: fraction of incident power, s then p */
+} DropletTable;
+
+typedef struct {
+    double lambda_nm;
+    int max_k;
+    uint64_t rays;
+    uint64_t seed;
+} DropletParams;
+
+/* Traces one band. Returns 0, or -1 when out of memory. */
+int droplet_trace(DropletTable *t, const BucketLayout *b, const DropletParams *p);
+void droplet_free(DropletTable *t);
+
+/* Fraction of incident power of polarization pol (0 = s, 1 = p, 2 = unpolarized mean)
+ * in column col and bin. */
+double droplet_energy(const DropletTable *t, int col, int bin, int pol);
+
+/* Phase function per steradian: energy over the bin's solid angle; col < 0 sums all
+ * columns. Integrates to 1 over the sphere for each polarization. */
+double droplet_phase(const DropletTable *t, const BucketLayout *b, int col, int bin, int pol);
+
+/* Bin where column col peaks (the bow of that order). */
+int droplet_peak_bin(const DropletTable *t, const BucketLayout *b, int col);
+
+#endif

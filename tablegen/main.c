@@ -1,0 +1,208 @@
+/* main.c — tablegen: options → bands → traced droplet tables (in parallel) → files. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "bands.h"
+#include "buckets.h"
+#include "droplet.h"
+#include "options.h"
+#include "outdir.h"
+#include "tables.h"
+
+typedef struct {
+    const BandSet *bands;
+    const BucketLayout *layout;
+    const TablegenOptions *opt;
+    DropletTable *tables;
+    pthread_mutex_t lock;
+    int next;   /* next band to trace */
+    int failed;
+} Work;
+
+static int bad_input(const char *msg)
+{
+    fprintf(stderr, "tablegen: %s\n", msg);
+    return 2;
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void *worker(void *arg)
+{
+    Work *w = arg;
+    for (;;) {
+        pthread_mutex_lock(&w->lock);
+        int k = w->next++;
+        pthread_mutex_unlock(&w->lock);
+        if (k >= w->bands->count)
+            return NULL;
+        DropletParams p = { w->bands->lambda_nm[k], w->opt->max_k, w->opt->rays, w->opt->seed };
+        if (droplet_trace(&w->tables[k], w->layout, &p) != 0) {
+            pthread_mutex_lock(&w->lock);
+            w->failed = 1;
+            pthread_mutex_unlock(&w->lock);
+        }
+    }
+}
+
+static int thread_count(const TablegenOptions *o, int bands)
+{
+    long n = o->threads ? o->threads : sysconf(_SC_NPROCESSORS_ONLN);
+    if (n < 1)
+        n = 1;
+    return (int)(n < bands ? n : bands);
+}
+
+/* Traces every band; each band is one job, so the result does not depend on threads. */
+static int trace_all(const BandSet *bands, const BucketLayout *layout,
+                     const TablegenOptions *o, DropletTable *tables)
+{
+    Work w = { bands, layout, o, tables, PTHREAD_MUTEX_INITIALIZER, 0, 0 };
+    int nt = thread_count(o, bands->count);
+    pthread_t th[256];
+    int started = 0;
+    for (; started < nt; started++)
+        if (pthread_create(&th[started], NULL, worker, &w) != 0)
+            break;
+    if (started == 0)
+        worker(&w);
+    for (int k = 0; k < started; k++)
+        pthread_join(th[k], NULL);
+    return w.failed ? -1 : 0;
+}
+
+static int check_cie_range(const TablegenOptions *o, const BandSet *bands)
+{
+    double lo, hi;
+    const char *why;
+    char msg[1024];
+    if (bands_cie_range(o->cie_path, &lo, &hi, &why) != 0) {
+        snprintf(msg, sizeof msg, "cannot read CIE table '%s': %s", o->cie_path,
+                 why ? why : strerror(errno));
+        return bad_input(msg);
+    }
+    double need_lo = bands->lo_nm[0], need_hi = bands->hi_nm[bands->count - 1];
+    if (need_lo < lo || need_hi > hi) {
+        snprintf(msg, sizeof msg,
+                 "bands span %g-%g nm but the CIE data '%s' covers only %g-%g nm", need_lo,
+                 need_hi, o->cie_path, lo, hi);
+        return bad_input(msg);
+    }
+    return 0;
+}
+
+/* Relative spread of the primary-peak bin over independent seeds, for the middle band. */
+static int estimate_noise(const BandSet *bands, const BucketLayout *layout,
+                          const TablegenOptions *o)
+{
+    int band = bands->count / 2;
+    int bin = -1;
+    double sum = 0.0, sum2 = 0.0;
+    for (int s = 0; s < o->noise_seeds; s++) {
+        DropletTable t;
+        DropletParams p = { bands->lambda_nm[band], o->max_k, o->rays, o->seed + (uint64_t)s };
+        if (droplet_trace(&t, layout, &p) != 0)
+            return bad_input("out of memory");
+        if (bin < 0)
+            bin = droplet_peak_bin(&t, layout, DROPLET_COL_K(1));
+        double v = droplet_phase(&t, layout, -1, bin, 2);
+        sum += v;
+        sum2 += v * v;
+        droplet_free(&t);
+    }
+    int m = o->noise_seeds;
+    double mean = sum / m;
+    double sd = sqrt(fmax(0.0, (sum2 - m * mean * mean) / (m - 1)));
+    printf("noise: lambda %g nm, primary peak bin at %.3f deg from antisolar, %d seeds x %llu rays: "
+           "mean %.6e /sr, relative std %.4f %%\n",
+           bands->lambda_nm[band], tables_bin_bow_deg(layout, bin), m,
+           (unsigned long long)o->rays, mean, 100.0 * sd / mean);
+    return 0;
+}
+
+static int write_tables(const TablegenOptions *o, const BandSet *bands,
+                        const BucketLayout *layout, DropletTable *tables)
+{
+    char err[1024];
+    OutDir d;
+    if (outdir_begin(&d, o->out_dir, err, sizeof err) != 0)
+        return bad_input(err);
+    BandSummary *summary = calloc((size_t)bands->count, sizeof *summary);
+    double t0 = now_s();
+    int rc = 0;
+    if (!summary || trace_all(bands, layout, o, tables) != 0) {
+        snprintf(err, sizeof err, "out of memory");
+        rc = 1;
+    }
+    double t1 = now_s();
+    TableSet set = { bands, layout, tables, summary, o->rays, o->seed, o->max_k };
+    if (rc == 0) {
+        tables_summarize(&set);
+        if (tables_write_all(&set, &d, err, sizeof err) != 0 ||
+            outdir_commit(&d, err, sizeof err) != 0)
+            rc = 1;
+    }
+    if (rc) {
+        fprintf(stderr, "tablegen: %s\n", err);
+        outdir_abort(&d);
+    } else if (!o->quiet) {
+        uint64_t paths = 0;
+        for (int k = 0; k < bands->count; k++)
+            paths += tables[k].paths;
+        printf("tablegen: %d bands x %llu rays, %llu paths in %.3f s, wrote %s\n",
+               bands->count, (unsigned long long)o->rays, (unsigned long long)paths, t1 - t0,
+               o->out_dir);
+    }
+    free(summary);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    TablegenOptions o;
+    char err[512];
+    switch (options_parse(&o, argc, argv, err, sizeof err)) {
+    case OPTIONS_HELP:
+        options_usage(stdout);
+        return 0;
+    case OPTIONS_VERSION:
+        printf("tablegen (Iris) %s, table format %d\n", IRIS_VERSION, IRIS_TABLE_FORMAT);
+        return 0;
+    case OPTIONS_BAD:
+        return bad_input(err);
+    }
+    BandSet bands;
+    BucketLayout layout;
+    const char *why = bands_init(&bands, o.lambda_min_nm, o.lambda_max_nm, o.step_nm);
+    if (why)
+        return bad_input(why);
+    if ((why = buckets_init(&layout, o.bucket_deg, o.coarse_factor)) != NULL) {
+        bands_free(&bands);
+        return bad_input(why);
+    }
+    int rc = check_cie_range(&o, &bands);
+    DropletTable *tables = calloc((size_t)bands.count, sizeof *tables);
+    if (!rc && !tables)
+        rc = bad_input("out of memory");
+    if (!rc)
+        rc = o.noise_seeds ? estimate_noise(&bands, &layout, &o)
+                           : write_tables(&o, &bands, &layout, tables);
+    for (int k = 0; tables && k < bands.count; k++)
+        droplet_free(&tables[k]);
+    free(tables);
+    buckets_free(&layout);
+    bands_free(&bands);
+    return rc;
+}

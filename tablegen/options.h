@@ -1,0 +1,33 @@
+/* options.h — tablegen's command line, parsed without side effects (no output, no files). */
+#ifndef IRIS_OPTIONS_H
+#define IRIS_OPTIONS_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+typedef struct {
+    double lambda_min_nm, lambda_max_nm, step_nm;
+    int single_band;        /* --band given: one band at band_nm */
+    double band_nm;
+    uint64_t rays;          /* ray paths per band (one ray per area stratum) */
+    uint64_t seed;
+    const char *out_dir;
+    int max_k;              /* highest internal-reflection order with its own column */
+    double bucket_deg;      /* bin width across the bows, degrees */
+    int coarse_factor;      /* voxels per bin outside the bows */
+    int threads;            /* 0: one per online core */
+    const char *cie_path;   /* CMF table whose wavelength range bounds the bands */
+    int noise_seeds;        /* > 0: estimate the table noise instead of writing files */
+    int quiet;
+} TablegenOptions;
+
+enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2 };
+
+void options_defaults(TablegenOptions *o);
+/* Fills *o from argv. Returns OPTIONS_RUN, OPTIONS_HELP, OPTIONS_VERSION or OPTIONS_BAD
+ * (with a one-line reason in err). */
+int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t errlen);
+void options_usage(FILE *f);
+
+#endif

@@ -1,0 +1,227 @@
+/* tables.c — turns traced bands into droplet.csv, bands.csv, df3 maps and POV-Ray includes. */
+#include "tables.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+#define DF3_MAX 4294967295.0 /* 32-bit voxels: POV-Ray reads them as value / (2^32 − 1) */
+
+double tables_bin_bow_deg(const BucketLayout *b, int bin)
+{
+    return 180.0 - 0.5 * (buckets_theta_lo_deg(b, bin) + buckets_theta_hi_deg(b, bin));
+}
+
+double tables_descartes_bow_deg(double n, int k)
+{
+    double cos_i = sqrt((n * n - 1.0) / (k * k + 2.0 * k));
+    double inc = acos(cos_i);
+    double ref = asin(sin(inc) / n);
+    double dev = fmod(2.0 * (inc - ref) + k * (PI - 2.0 * ref), 2.0 * PI);
+    double theta = dev > PI ? 2.0 * PI - dev : dev;
+    return 180.0 - theta * 180.0 / PI;
+}
+
+void tables_summarize(TableSet *s)
+{
+    for (int k = 0; k < s->bands->count; k++) {
+        const DropletTable *t = &s->tables[k];
+        BandSummary *m = &s->summary[k];
+        m->bow1_bin = droplet_peak_bin(t, s->layout, DROPLET_COL_K(1));
+        m->bow2_bin = droplet_peak_bin(t, s->layout, DROPLET_COL_K(2));
+        m->phase_max = 0.0;
+        for (int bin = 0; bin < t->nbins; bin++) {
+            double p = droplet_phase(t, s->layout, -1, bin, 2);
+            if (p > m->phase_max)
+                m->phase_max = p;
+        }
+    }
+}
+
+static void band_name(char *buf, size_t len, int k, const char *ext)
+{
+    snprintf(buf, len, "droplet_%03d.%s", k, ext);
+}
+
+static void write_csv(FILE *f, const TableSet *s)
+{
+    const BucketLayout *b = s->layout;
+    fputs("lambda_nm,n,cos_lo,cos_hi,phase,theta_lo_deg,theta_hi_deg,phase_s,phase_p,ext", f);
+    for (int k = 0; k <= s->max_k; k++)
+        fprintf(f, ",k%d", k);
+    fputs(",tail\n", f);
+    for (int band = 0; band < s->bands->count; band++) {
+        const DropletTable *t = &s->tables[band];
+        for (int bin = b->nbins - 1; bin >= 0; bin--) {
+            double th_lo = buckets_theta_lo_deg(b, bin), th_hi = buckets_theta_hi_deg(b, bin);
+            fprintf(f, "%.10g,%.10f,%.15g,%.15g,%.10e,%.10g,%.10g,%.10e,%.10e", t->lambda_nm,
+                    t->n, cos(th_hi * PI / 180.0), cos(th_lo * PI / 180.0),
+                    droplet_phase(t, b, -1, bin, 2), th_lo, th_hi,
+                    droplet_phase(t, b, -1, bin, 0), droplet_phase(t, b, -1, bin, 1));
+            for (int c = 0; c < t->ncols; c++)
+                fprintf(f, ",%.10e", droplet_phase(t, b, c, bin, 2));
+            fputc('\n', f);
+        }
+    }
+}
+
+static void write_bands_csv(FILE *f, const TableSet *s)
+{
+    fputs("index,lambda_nm,lo_nm,hi_nm,n,bow1_deg,bow2_deg,descartes1_deg,descartes2_deg,"
+          "phase_scale,include,df3\n", f);
+    for (int k = 0; k < s->bands->count; k++) {
+        const DropletTable *t = &s->tables[k];
+        const BandSummary *m = &s->summary[k];
+        char inc[64], df3[64];
+        band_name(inc, sizeof inc, k, "inc");
+        band_name(df3, sizeof df3, k, "df3");
+        fprintf(f, "%d,%.10g,%.10g,%.10g,%.10f,%.6f,%.6f,%.6f,%.6f,%.10e,%s,%s\n", k,
+                t->lambda_nm, s->bands->lo_nm[k], s->bands->hi_nm[k], t->n,
+                tables_bin_bow_deg(s->layout, m->bow1_bin),
+                tables_bin_bow_deg(s->layout, m->bow2_bin), tables_descartes_bow_deg(t->n, 1),
+                tables_descartes_bow_deg(t->n, 2), m->phase_max, inc, df3);
+    }
+}
+
+static void put_be(FILE *f, uint32_t v, int bytes)
+{
+    for (int k = bytes - 1; k >= 0; k--)
+        fputc((int)((v >> (8 * k)) & 0xFF), f);
+}
+
+/* nvox × 1 × 1 voxels; voxel v covers θ ∈ [v, v + 1) · voxel_deg and holds its bin's phase. */
+static void write_df3(FILE *f, const TableSet *s, int band)
+{
+    const BucketLayout *b = s->layout;
+    double scale = s->summary[band].phase_max;
+    put_be(f, (uint32_t)b->nvox, 2);
+    put_be(f, 1, 2);
+    put_be(f, 1, 2);
+    for (int v = 0; v < b->nvox; v++) {
+        double p = droplet_phase(&s->tables[band], b, -1, b->vox_bin[v], 2);
+        put_be(f, (uint32_t)llround(p / scale * DF3_MAX), 4);
+    }
+}
+
+static void guard_open(FILE *f, const char *name)
+{
+    fprintf(f, "#ifndef (%s_Inc_Temp)\n#declare %s_Inc_Temp = version;\n#version 3.7;\n\n",
+            name, name);
+}
+
+static void guard_close(FILE *f, const char *name)
+{
+    fprintf(f, "\n#version %s_Inc_Temp;\n#end\n", name);
+}
+
+static void write_band_inc(FILE *f, const TableSet *s, int band)
+{
+    const DropletTable *t = &s->tables[band];
+    const BandSummary *m = &s->summary[band];
+    const BucketLayout *b = s->layout;
+    char df3[64];
+    band_name(df3, sizeof df3, band, "df3");
+    fprintf(f, "// droplet_%03d.inc — Iris droplet phase function, band %d of %d.\n"
+               "// Written by tablegen %s; do not edit. Included through povinc/iris.inc.\n",
+            band, band + 1, s->bands->count, IRIS_VERSION);
+    guard_open(f, "Iris_Droplet");
+    fprintf(f, "#declare Iris_Droplet_Format = %d;\n", IRIS_TABLE_FORMAT);
+    fprintf(f, "#declare Iris_Band_Index = %d;\n", band);
+    fprintf(f, "#declare Iris_Lambda_nm = %.10g;\n", t->lambda_nm);
+    fprintf(f, "#declare Iris_Band_Lo_nm = %.10g;\n", s->bands->lo_nm[band]);
+    fprintf(f, "#declare Iris_Band_Hi_nm = %.10g;\n", s->bands->hi_nm[band]);
+    fprintf(f, "#declare Iris_Water_n = %.10f;\n", t->n);
+    fputs("// Phase function p(θ) in 1/sr, θ = scattering angle (0 forward, 180 back), on the\n"
+          "// df3's x axis: x = θ / 180 deg, voxel v holds θ in [v, v+1) * Deg_Per_Voxel.\n"
+          "// p = (df3 value in 0..1) * Iris_Phase_Scale; values are exact to Iris_Phase_Quantum.\n",
+          f);
+    fprintf(f, "#declare Iris_Phase_Df3 = \"%s\";\n", df3);
+    fprintf(f, "#declare Iris_Phase_Df3_Voxels = %d;\n", b->nvox);
+    fprintf(f, "#declare Iris_Phase_Deg_Per_Voxel = %.10g;\n", b->voxel_deg);
+    fprintf(f, "#declare Iris_Phase_Scale = %.10e;\n", m->phase_max);
+    fprintf(f, "#declare Iris_Phase_Quantum = %.10e;\n", m->phase_max / DF3_MAX);
+    fputs("// Bow radii found in the table: angle from the antisolar point, deg.\n", f);
+    fprintf(f, "#declare Iris_Bow1_Deg = %.6f;\n",
+            tables_bin_bow_deg(b, m->bow1_bin));
+    fprintf(f, "#declare Iris_Bow2_Deg = %.6f;\n",
+            tables_bin_bow_deg(b, m->bow2_bin));
+    guard_close(f, "Iris_Droplet");
+}
+
+static void write_array(FILE *f, const char *name, int n, const double *v)
+{
+    fprintf(f, "#declare %s = array[%d] {", name, n);
+    for (int k = 0; k < n; k++)
+        fprintf(f, "%s%.10g", k ? ", " : "", v[k]);
+    fputs("};\n", f);
+}
+
+static void write_names(FILE *f, const char *name, int n, const char *ext)
+{
+    fprintf(f, "#declare %s = array[%d] {", name, n);
+    for (int k = 0; k < n; k++)
+        fprintf(f, "%s\"droplet_%03d.%s\"", k ? ", " : "", k, ext);
+    fputs("};\n", f);
+}
+
+static void write_master_inc(FILE *f, const TableSet *s)
+{
+    int n = s->bands->count;
+    fprintf(f, "// iris_bands.inc — the wavelength bands of this Iris table set.\n"
+               "// Written by tablegen %s; do not edit. Scenes and scripts read the band list\n"
+               "// from here (band k: centre Iris_Band_Lambda[k], edges Lo/Hi, nm).\n",
+            IRIS_VERSION);
+    guard_open(f, "Iris_Bands");
+    fprintf(f, "#declare Iris_Table_Format = %d;\n", IRIS_TABLE_FORMAT);
+    fprintf(f, "#declare Iris_Tablegen_Version = \"%s\";\n", IRIS_VERSION);
+    fprintf(f, "#declare Iris_Band_Count = %d;\n", n);
+    fprintf(f, "#declare Iris_Band_Step_nm = %.10g;\n", s->bands->step_nm);
+    fprintf(f, "#declare Iris_Rays_Per_Band = %llu;\n", (unsigned long long)s->rays);
+    fprintf(f, "#declare Iris_Seed = %llu;\n", (unsigned long long)s->seed);
+    fprintf(f, "#declare Iris_Max_Internal_Reflections = %d;\n", s->max_k);
+    write_array(f, "Iris_Band_Lambda", n, s->bands->lambda_nm);
+    write_array(f, "Iris_Band_Lo", n, s->bands->lo_nm);
+    write_array(f, "Iris_Band_Hi", n, s->bands->hi_nm);
+    write_names(f, "Iris_Band_Include", n, "inc");
+    write_names(f, "Iris_Band_Df3", n, "df3");
+    guard_close(f, "Iris_Bands");
+}
+
+typedef void (*WriteFn)(FILE *f, const TableSet *s, int band);
+
+static int stage(OutDir *d, const char *name, WriteFn fn, const TableSet *s, int band,
+                 char *err, size_t errlen)
+{
+    FILE *f = outdir_open(d, name);
+    if (f)
+        fn(f, s, band);
+    if (!f || outdir_close(f) != 0) {
+        snprintf(err, errlen, "cannot write '%s' in '%s': %s", name, d->out, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static void csv_fn(FILE *f, const TableSet *s, int band) { (void)band; write_csv(f, s); }
+static void bands_fn(FILE *f, const TableSet *s, int band) { (void)band; write_bands_csv(f, s); }
+static void master_fn(FILE *f, const TableSet *s, int band) { (void)band; write_master_inc(f, s); }
+
+int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
+{
+    char name[64];
+    for (int k = 0; k < s->bands->count; k++) {
+        band_name(name, sizeof name, k, "df3");
+        if (stage(d, name, write_df3, s, k, err, errlen))
+            return -1;
+        band_name(name, sizeof name, k, "inc");
+        if (stage(d, name, write_band_inc, s, k, err, errlen))
+            return -1;
+    }
+    if (stage(d, "droplet.csv", csv_fn, s, 0, err, errlen) ||
+        stage(d, "bands.csv", bands_fn, s, 0, err, errlen) ||
+        stage(d, "iris_bands.inc", master_fn, s, 0, err, errlen)) /* last: the set's seal */
+        return -1;
+    return 0;
+}

@@ -1,0 +1,44 @@
+/* tables.h — a traced band set and the files it is written as.
+ *
+ * droplet.csv  every band, one row per bin in increasing cos θ (tests, plots)
+ * bands.csv    one row per band: edges, n, bows found, file names (compositor, figures)
+ * droplet_NNN.df3 / .inc   per band: phase function on the uniform voxel grid in θ,
+ *              and the POV-Ray declarations that turn df3 values back into 1/sr
+ * iris_bands.inc  the band list, so scenes and scripts never hard-code it */
+#ifndef IRIS_TABLES_H
+#define IRIS_TABLES_H
+
+#include <stdint.h>
+
+#include "bands.h"
+#include "buckets.h"
+#include "droplet.h"
+#include "outdir.h"
+
+#define IRIS_VERSION "0.1.0"
+#define IRIS_TABLE_FORMAT 1 /* bump when an include's declarations change meaning */
+
+typedef struct {
+    int bow1_bin, bow2_bin;   /* peaks of the k = 1 and k = 2 columns */
+    double phase_max;         /* largest total phase, 1/sr: the df3 scale */
+} BandSummary;
+
+typedef struct {
+    const BandSet *bands;
+    const BucketLayout *layout;
+    DropletTable *tables;     /* [bands->count] */
+    BandSummary *summary;     /* [bands->count] */
+    uint64_t rays, seed;
+    int max_k;
+} TableSet;
+
+/* Radius of a bin's centre from the antisolar point, degrees (180° − θ). */
+double tables_bin_bow_deg(const BucketLayout *b, int bin);
+/* Descartes' minimum-deviation bow radius for k internal reflections, degrees. */
+double tables_descartes_bow_deg(double n, int k);
+
+void tables_summarize(TableSet *s);
+/* Writes every file into the staging folder. Returns 0, or -1 with err set. */
+int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen);
+
+#endif

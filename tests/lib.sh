@@ -1,0 +1,22 @@
+# lib.sh — shared helpers for the shell tests: TAP lines that tests/run.sh counts.
+# Source it; call ok/not_ok/check; the calling script exits with tap_status.
+
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BIN=${BIN:-$ROOT/build/bin}
+TAP_N=0
+TAP_FAILED=0
+
+ok() { TAP_N=$((TAP_N + 1)); echo "ok $TAP_N - $*"; }
+not_ok() { TAP_N=$((TAP_N + 1)); TAP_FAILED=$((TAP_FAILED + 1)); echo "not ok $TAP_N - $*"; }
+# check DESCRIPTION COMMAND...: passes when the command exits 0.
+check() { d=$1; shift; if "$@"; then ok "$d"; else not_ok "$d"; fi; }
+tap_status() { [ "$TAP_FAILED" -eq 0 ]; }
+
+# A fresh scratch folder, removed when the test exits.
+scratch() {
+    TMP=$(mktemp -d "${TMPDIR:-/tmp}/iris-test.XXXXXX")
+    trap "[ -n \"\$KEEP\" ] || rm -rf \"\$TMP\"" EXIT
+}
+
+# Digest of every file below a folder (names and contents), to prove nothing changed.
+tree_digest() { (cd "$1" && find . -type f | LC_ALL=C sort | xargs -r sha256sum) | sha256sum; }

@@ -1,0 +1,30 @@
+/* tap.h — the smallest test protocol: one "ok N - what" / "not ok N - what" line per check.
+ * tests/run.sh counts these lines over every test program and prints the summary. */
+#ifndef IRIS_TAP_H
+#define IRIS_TAP_H
+
+#include <stdarg.h>
+#include <stdio.h>
+
+static int tap_count, tap_failed;
+
+static inline int tap_ok(int cond, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    printf("%s %d - ", cond ? "ok" : "not ok", ++tap_count);
+    vprintf(fmt, ap);
+    putchar('\n');
+    va_end(ap);
+    if (!cond)
+        tap_failed++;
+    return cond;
+}
+
+static inline int tap_done(void)
+{
+    fflush(stdout);
+    return tap_failed ? 1 : 0;
+}
+
+#endif
