@@ -8,11 +8,16 @@
 #   make clean      remove build/ and out/     make test SANITIZE=1   ASan + UBSan build
 
 CC      ?= gcc
+CXX     ?= g++
 CFLAGS  ?= -O2
 CFLAGS  += -std=c11 -Wall -Wextra -Werror -pthread
+CXXFLAGS ?= -O2
+CXXFLAGS += -std=c++17 -Wall -Wextra -Werror
 LDLIBS  += -lm -pthread
+OIIO_LIBS = $(shell pkg-config --libs OpenImageIO 2>/dev/null || echo -lOpenImageIO -lOpenImageIO_Util)
 ifeq ($(SANITIZE),1)
 CFLAGS  += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
+CXXFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -g -O1
 LDFLAGS += -fsanitize=address,undefined
 BUILD   ?= build/san
 endif
@@ -23,13 +28,24 @@ TABLES   = $(CURDIR)/$(BUILD)/tables
 DATA_DIR = $(CURDIR)/data
 export BIN TABLES
 
-TABLEGEN_SRC = water fresnel buckets droplet bands options outdir tables
+TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
 UNIT_TESTS   = $(BIN)/test_tablegen
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh
 
-.PHONY: all tables test bench clean deps
-all: $(BIN)/tablegen
+# make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), PACK (bands per
+# POV-Ray render, 1..3), EV (exposure, stops), ILLUMINANT (d65, e or a CSV file).
+SCENE   ?= scenes/rainbow.pov
+W       ?= 640
+H       ?= 480
+STEP    ?= 15
+PACK    ?= 3
+EV      ?= 0
+ILLUMINANT ?= d65
+RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-step$(STEP))
+
+.PHONY: all tables test bench clean deps render
+all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor
 
 deps:
 	@scripts/deps.sh
@@ -40,15 +56,42 @@ $(OBJ)/tablegen/%.o: tablegen/%.c tablegen/*.h | $(OBJ)/tablegen
 $(BIN)/tablegen: $(TABLEGEN_OBJ) $(OBJ)/tablegen/main.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
+$(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/outdir.o | $(BIN)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
 $(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-$(OBJ)/tablegen $(BIN):
+COMPOSITOR_SRC = composite bandset
+COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
+                 $(OBJ)/tablegen/cie.o $(OBJ)/tablegen/bands.o
+
+$(OBJ)/compositor/%.o: compositor/%.c compositor/*.h tablegen/*.h | $(OBJ)/compositor
+	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<
+
+$(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
+	$(CXX) $(CXXFLAGS) -c -o $@ $<
+
+$(BIN)/compositor: $(COMPOSITOR_OBJ) $(OBJ)/compositor/main.o | $(BIN)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(OIIO_LIBS) $(LDLIBS)
+
+$(OBJ)/tablegen $(OBJ)/compositor $(BIN):
 	mkdir -p $@
 
-tables: $(TABLES)/iris_bands.inc
+tables: $(TABLES)/iris_bands.inc $(TABLES)/rain_curtain.df3
 $(TABLES)/iris_bands.inc: $(BIN)/tablegen
 	$(BIN)/tablegen --out $(TABLES)
+$(TABLES)/rain_curtain.df3: $(BIN)/raingen
+	$(BIN)/raingen --out $(TABLES)
+
+$(CURDIR)/$(BUILD)/tables-step%/iris_bands.inc: $(BIN)/tablegen
+	$(BIN)/tablegen --step $* --out $(@D)
+$(CURDIR)/$(BUILD)/tables-step%/rain_curtain.df3: $(BIN)/raingen
+	$(BIN)/raingen --out $(@D)
+
+render: deps
+	@$(MAKE) --no-print-directory all $(RENDER_TABLES)/iris_bands.inc $(RENDER_TABLES)/rain_curtain.df3
+	@TABLES=$(RENDER_TABLES) PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) scripts/render.sh $(SCENE) $(W) $(H)
 
 test: deps
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS)

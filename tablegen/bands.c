@@ -43,34 +43,3 @@ void bands_free(BandSet *s)
     free(s->hi_nm);
     memset(s, 0, sizeof *s);
 }
-
-int bands_cie_range(const char *path, double *lo_nm, double *hi_nm, const char **why)
-{
-    FILE *f = fopen(path, "r");
-    *why = NULL;
-    if (!f)
-        return -1;
-    char line[512];
-    int rows = 0;
-    if (!fgets(line, sizeof line, f)) {
-        *why = "empty file";
-    }
-    while (!*why && fgets(line, sizeof line, f)) {
-        char *end;
-        double w = strtod(line, &end);
-        if (end == line || *end != ',' || !isfinite(w)) {
-            *why = "a row does not start with a wavelength";
-            break;
-        }
-        if (rows == 0)
-            *lo_nm = w;
-        else if (w <= *hi_nm)
-            *why = "wavelengths are not increasing";
-        *hi_nm = w;
-        rows++;
-    }
-    fclose(f);
-    if (!*why && rows < 2)
-        *why = "fewer than two rows";
-    return *why ? -1 : 0;
-}

@@ -20,8 +20,4 @@ typedef struct {
 const char *bands_init(BandSet *s, double lambda_min, double lambda_max, double step);
 void bands_free(BandSet *s);
 
-/* Reads the first and last wavelength (nm) of a CIE CSV table (header line, then
- * "wavelength,..." rows). Returns 0, or -1 with errno set / *why filled. */
-int bands_cie_range(const char *path, double *lo_nm, double *hi_nm, const char **why);
-
 #endif

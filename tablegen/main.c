@@ -11,6 +11,7 @@
 
 #include "bands.h"
 #include "buckets.h"
+#include "cie.h"
 #include "droplet.h"
 #include "options.h"
 #include "outdir.h"
@@ -83,24 +84,36 @@ static int trace_all(const BandSet *bands, const BucketLayout *layout,
     return w.failed ? -1 : 0;
 }
 
-static int check_cie_range(const TablegenOptions *o, const BandSet *bands)
+/* The band set's colour: CMF × illuminant weights, sRGB matrix, and the RGB → spectrum
+ * bases written to iris_spectra.inc. Returns 0 or exit status 2. */
+static int band_colour(const TablegenOptions *o, const BandSet *bands, Upsampling *up)
 {
-    double lo, hi;
-    const char *why;
+    CieTable cmf, illum;
     char msg[1024];
-    if (bands_cie_range(o->cie_path, &lo, &hi, &why) != 0) {
-        snprintf(msg, sizeof msg, "cannot read CIE table '%s': %s", o->cie_path,
-                 why ? why : strerror(errno));
+    if (cie_load(&cmf, o->cie_path, 3, msg, sizeof msg) != 0)
+        return bad_input(msg);
+    if (cie_load(&illum, o->illuminant_path, 1, msg, sizeof msg) != 0) {
+        cie_free(&cmf);
         return bad_input(msg);
     }
     double need_lo = bands->lo_nm[0], need_hi = bands->hi_nm[bands->count - 1];
-    if (need_lo < lo || need_hi > hi) {
+    int rc = 0;
+    double (*xyz)[3] = malloc(sizeof *xyz * (size_t)bands->count);
+    if (!xyz) {
+        rc = bad_input("out of memory");
+    } else if (cie_band_weights(&cmf, &illum, bands, xyz) != 0) {
         snprintf(msg, sizeof msg,
-                 "bands span %g-%g nm but the CIE data '%s' covers only %g-%g nm", need_lo,
-                 need_hi, o->cie_path, lo, hi);
-        return bad_input(msg);
+                 "bands span %g-%g nm but the CIE data '%s' covers only %g-%g nm and '%s' %g-%g nm",
+                 need_lo, need_hi, o->cie_path, cmf.lambda0_nm, cmf.lambda0_nm + cmf.n - 1,
+                 o->illuminant_path, illum.lambda0_nm, illum.lambda0_nm + illum.n - 1);
+        rc = bad_input(msg);
+    } else if (upsampling_init(up, xyz, bands->count) != 0) {
+        rc = bad_input("out of memory");
     }
-    return 0;
+    free(xyz);
+    cie_free(&cmf);
+    cie_free(&illum);
+    return rc;
 }
 
 /* Relative spread of the primary-peak bin over independent seeds, for the middle band. */
@@ -133,7 +146,7 @@ static int estimate_noise(const BandSet *bands, const BucketLayout *layout,
 }
 
 static int write_tables(const TablegenOptions *o, const BandSet *bands,
-                        const BucketLayout *layout, DropletTable *tables)
+                        const BucketLayout *layout, DropletTable *tables, const Upsampling *up)
 {
     char err[1024];
     OutDir d;
@@ -147,7 +160,7 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
         rc = 1;
     }
     double t1 = now_s();
-    TableSet set = { bands, layout, tables, summary, o->rays, o->seed, o->max_k };
+    TableSet set = { bands, layout, tables, summary, up, o->rays, o->seed, o->max_k };
     if (rc == 0) {
         tables_summarize(&set);
         if (tables_write_all(&set, &d, err, sizeof err) != 0 ||
@@ -192,16 +205,18 @@ int main(int argc, char **argv)
         bands_free(&bands);
         return bad_input(why);
     }
-    int rc = check_cie_range(&o, &bands);
+    Upsampling up = { 0 };
+    int rc = band_colour(&o, &bands, &up);
     DropletTable *tables = calloc((size_t)bands.count, sizeof *tables);
     if (!rc && !tables)
         rc = bad_input("out of memory");
     if (!rc)
         rc = o.noise_seeds ? estimate_noise(&bands, &layout, &o)
-                           : write_tables(&o, &bands, &layout, tables);
+                           : write_tables(&o, &bands, &layout, tables, &up);
     for (int k = 0; tables && k < bands.count; k++)
         droplet_free(&tables[k]);
     free(tables);
+    upsampling_free(&up);
     buckets_free(&layout);
     bands_free(&bands);
     return rc;

@@ -26,6 +26,7 @@ void options_defaults(TablegenOptions *o)
     o->bucket_deg = 0.05;
     o->coarse_factor = 10;
     o->cie_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
+    o->illuminant_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
 }
 
 void options_usage(FILE *f)
@@ -46,6 +47,7 @@ void options_usage(FILE *f)
           "  --coarse-factor C   bins elsewhere are C times wider (10)\n"
           "  --threads T         worker threads, 1..256 (one per core)\n"
           "  --cie FILE          CIE CMF table bounding the bands (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
+          "  --illuminant FILE   illuminant for the RGB -> spectrum bases (" IRIS_DATA_DIR "/cie_d65_1nm.csv)\n"
           "  --noise M           write nothing; estimate the primary-peak noise over M seeds\n"
           "  --quiet             no summary on stdout\n"
           "  --help, --version\n"
@@ -78,7 +80,7 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 }
 
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
-       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_NOISE, O_QUIET, O_HELP, O_VERSION };
+       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_QUIET, O_HELP, O_VERSION };
 
 static const struct option long_opts[] = {
     { "lambda-min", required_argument, NULL, O_LMIN },
@@ -93,6 +95,7 @@ static const struct option long_opts[] = {
     { "coarse-factor", required_argument, NULL, O_COARSE },
     { "threads", required_argument, NULL, O_THREADS },
     { "cie", required_argument, NULL, O_CIE },
+    { "illuminant", required_argument, NULL, O_ILLUM },
     { "noise", required_argument, NULL, O_NOISE },
     { "quiet", no_argument, NULL, O_QUIET },
     { "help", no_argument, NULL, O_HELP },
@@ -167,6 +170,9 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
         break;
     case O_CIE:
         o->cie_path = arg;
+        break;
+    case O_ILLUM:
+        o->illuminant_path = arg;
         break;
     case O_NOISE:
         if (!parse_whole(arg, 2, 1000, &v))

@@ -17,7 +17,8 @@ typedef struct {
     double bucket_deg;      /* bin width across the bows, degrees */
     int coarse_factor;      /* voxels per bin outside the bows */
     int threads;            /* 0: one per online core */
-    const char *cie_path;   /* CMF table whose wavelength range bounds the bands */
+    const char *cie_path;   /* CIE 1931 CMF table (bands must lie inside it) */
+    const char *illuminant_path; /* illuminant the RGB → spectrum bases are fitted under */
     int noise_seeds;        /* > 0: estimate the table noise instead of writing files */
     int quiet;
 } TablegenOptions;

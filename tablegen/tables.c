@@ -1,6 +1,9 @@
 /* tables.c — turns traced bands into droplet.csv, bands.csv, df3 maps and POV-Ray includes. */
 #include "tables.h"
 
+#include <stdlib.h>
+#include "cie.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -22,6 +25,43 @@ double tables_descartes_bow_deg(double n, int k)
     double dev = fmod(2.0 * (inc - ref) + k * (PI - 2.0 * ref), 2.0 * PI);
     double theta = dev > PI ? 2.0 * PI - dev : dev;
     return 180.0 - theta * 180.0 / PI;
+}
+
+int upsampling_init(Upsampling *u, const double (*xyz)[3], int nbands)
+{
+    double white[3] = { 0, 0, 0 }, m[3][3];
+    memset(u, 0, sizeof *u);
+    for (int k = 0; k < nbands; k++)
+        for (int c = 0; c < 3; c++)
+            white[c] += xyz[k][c];
+    cie_srgb_matrix(white, m);
+    double (*q)[3] = malloc(sizeof *q * (size_t)nbands);
+    int ok = q != NULL;
+    for (int b = 0; b < UPSAMPLE_BASES; b++)
+        ok = ok && (u->basis[b] = malloc(sizeof(double) * (size_t)nbands)) != NULL;
+    if (!ok) {
+        free(q);
+        upsampling_free(u);
+        return -1;
+    }
+    for (int k = 0; k < nbands; k++)
+        for (int r = 0; r < 3; r++)
+            q[k][r] = m[r][0] * xyz[k][0] + m[r][1] * xyz[k][1] + m[r][2] * xyz[k][2];
+    u->nbands = nbands;
+    for (int c = 0; c < 3; c++)
+        for (int k = 0; k < nbands; k++)
+            if (q[k][c] > q[u->preview[c]][c])
+                u->preview[c] = k;
+    upsample_bases((const double (*)[3])q, nbands, u->basis, u->residual);
+    free(q);
+    return 0;
+}
+
+void upsampling_free(Upsampling *u)
+{
+    for (int b = 0; b < UPSAMPLE_BASES; b++)
+        free(u->basis[b]);
+    memset(u, 0, sizeof *u);
 }
 
 void tables_summarize(TableSet *s)
@@ -142,6 +182,10 @@ static void write_band_inc(FILE *f, const TableSet *s, int band)
     fprintf(f, "#declare Iris_Phase_Deg_Per_Voxel = %.10g;\n", b->voxel_deg);
     fprintf(f, "#declare Iris_Phase_Scale = %.10e;\n", m->phase_max);
     fprintf(f, "#declare Iris_Phase_Quantum = %.10e;\n", m->phase_max / DF3_MAX);
+    fputs("// POV-Ray lights a white diffuse surface to radiance = light colour, so its light\n"
+          "// colour is irradiance / pi; in-scattered radiance sigma_s p E ds is then\n"
+          "// sigma_s (pi p) C ds for isotropic media. Scale for POV-Ray media density:\n", f);
+    fprintf(f, "#declare Iris_Phase_Scale_Pov = %.10e;\n", PI * m->phase_max);
     fputs("// Bow radii found in the table: angle from the antisolar point, deg.\n", f);
     fprintf(f, "#declare Iris_Bow1_Deg = %.6f;\n",
             tables_bin_bow_deg(b, m->bow1_bin));
@@ -184,9 +228,52 @@ static void write_master_inc(FILE *f, const TableSet *s)
     write_array(f, "Iris_Band_Lambda", n, s->bands->lambda_nm);
     write_array(f, "Iris_Band_Lo", n, s->bands->lo_nm);
     write_array(f, "Iris_Band_Hi", n, s->bands->hi_nm);
+    double *scale = malloc(sizeof(double) * (size_t)n), *bow1 = malloc(sizeof(double) * (size_t)n),
+           *bow2 = malloc(sizeof(double) * (size_t)n);
+    for (int k = 0; scale && bow1 && bow2 && k < n; k++) {
+        scale[k] = PI * s->summary[k].phase_max;
+        bow1[k] = tables_bin_bow_deg(s->layout, s->summary[k].bow1_bin);
+        bow2[k] = tables_bin_bow_deg(s->layout, s->summary[k].bow2_bin);
+    }
+    if (scale && bow1 && bow2) {
+        fputs("// Per band, as in droplet_NNN.inc: POV-Ray media scale and the bows found (deg).\n", f);
+        write_array(f, "Iris_Band_Phase_Scale_Pov", n, scale);
+        write_array(f, "Iris_Band_Bow1_Deg", n, bow1);
+        write_array(f, "Iris_Band_Bow2_Deg", n, bow2);
+    } else {
+        fputs("#error \"tablegen ran out of memory writing this file\"\n", f);
+    }
+    free(scale);
+    free(bow1);
+    free(bow2);
+    fprintf(f, "#declare Iris_Phase_Df3_Voxels = %d;\n", s->layout->nvox);
+    fprintf(f, "#declare Iris_Phase_Deg_Per_Voxel = %.10g;\n", s->layout->voxel_deg);
+    fprintf(f, "// Bands weighing most in sRGB R, G and B: a plain RGB render uses these three.\n");
+    fprintf(f, "#declare Iris_Preview_Band = array[3] {%d, %d, %d};\n", s->up->preview[0],
+            s->up->preview[1], s->up->preview[2]);
     write_names(f, "Iris_Band_Include", n, "inc");
     write_names(f, "Iris_Band_Df3", n, "df3");
     guard_close(f, "Iris_Bands");
+}
+
+static void write_spectra_inc(FILE *f, const TableSet *s, int band)
+{
+    (void)band;
+    const Upsampling *u = s->up;
+    fprintf(f, "// iris_spectra.inc — RGB -> reflectance spectrum bases per band (after Smits 1999).\n"
+               "// Written by tablegen %s; do not edit. Each basis is the smoothest spectrum in\n"
+               "// [0, 1] over these bands whose CIE 1931 / illuminant composite is its colour;\n"
+               "// povinc/iris.inc's Iris_Colour combines them. Largest composite error per basis:\n",
+            IRIS_VERSION);
+    for (int b = 0; b < UPSAMPLE_BASES; b++)
+        fprintf(f, "//   %-8s %.2e\n", upsample_names[b], u->residual[b]);
+    guard_open(f, "Iris_Spectra");
+    for (int b = 0; b < UPSAMPLE_BASES; b++) {
+        char name[64];
+        snprintf(name, sizeof name, "Iris_Basis_%s", upsample_names[b]);
+        write_array(f, name, u->nbands, u->basis[b]);
+    }
+    guard_close(f, "Iris_Spectra");
 }
 
 typedef void (*WriteFn)(FILE *f, const TableSet *s, int band);
@@ -221,6 +308,7 @@ int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
     }
     if (stage(d, "droplet.csv", csv_fn, s, 0, err, errlen) ||
         stage(d, "bands.csv", bands_fn, s, 0, err, errlen) ||
+        stage(d, "iris_spectra.inc", write_spectra_inc, s, 0, err, errlen) ||
         stage(d, "iris_bands.inc", master_fn, s, 0, err, errlen)) /* last: the set's seal */
         return -1;
     return 0;

@@ -4,7 +4,8 @@
  * bands.csv    one row per band: edges, n, bows found, file names (compositor, figures)
  * droplet_NNN.df3 / .inc   per band: phase function on the uniform voxel grid in θ,
  *              and the POV-Ray declarations that turn df3 values back into 1/sr
- * iris_bands.inc  the band list, so scenes and scripts never hard-code it */
+ * iris_bands.inc  the band list, so scenes and scripts never hard-code it
+ * iris_spectra.inc  RGB → spectrum bases per band for povinc's colour macro */
 #ifndef IRIS_TABLES_H
 #define IRIS_TABLES_H
 
@@ -14,6 +15,7 @@
 #include "buckets.h"
 #include "droplet.h"
 #include "outdir.h"
+#include "upsample.h"
 
 #define IRIS_VERSION "0.1.0"
 #define IRIS_TABLE_FORMAT 1 /* bump when an include's declarations change meaning */
@@ -23,11 +25,24 @@ typedef struct {
     double phase_max;         /* largest total phase, 1/sr: the df3 scale */
 } BandSummary;
 
+/* The band set's RGB → spectrum bases (see upsample.h). */
+typedef struct {
+    int nbands;
+    double *basis[UPSAMPLE_BASES];   /* [nbands] each */
+    double residual[UPSAMPLE_BASES];
+    int preview[3];   /* band weighing most in sRGB R, G, B: plain RGB renders use these */
+} Upsampling;
+
+/* xyz[k]: band k's normalized CIE weights (cie_band_weights). Returns 0 or -1 (memory). */
+int upsampling_init(Upsampling *u, const double (*xyz)[3], int nbands);
+void upsampling_free(Upsampling *u);
+
 typedef struct {
     const BandSet *bands;
     const BucketLayout *layout;
     DropletTable *tables;     /* [bands->count] */
     BandSummary *summary;     /* [bands->count] */
+    const Upsampling *up;
     uint64_t rays, seed;
     int max_k;
 } TableSet;

@@ -1,0 +1,25 @@
+/* composite.h — band radiances → CIE XYZ → linear sRGB, gamut mapping and encoding.
+ *
+ * Band k's pixel value v_k is radiance for a sun of 1 in every band. Its XYZ is
+ * Σ v_k · W_k, with W_k = ∫_band CMF · illuminant (cie_band_weights), so a reflector of 1
+ * in every band has Y = 1. XYZ → linear sRGB uses the sRGB primaries and the band set's
+ * D65 white, which therefore maps exactly to (1, 1, 1).
+ *
+ * Out-of-gamut colours (rainbows are spectral, far outside sRGB) are desaturated towards
+ * the grey of the same luminance Y until no channel is negative: hue and luminance stay,
+ * saturation goes. Exposure (2^EV) is applied after; PNG clips at 1, EXR does not. */
+#ifndef IRIS_COMPOSITE_H
+#define IRIS_COMPOSITE_H
+
+#include <stddef.h>
+
+void composite_add_band(double *xyz, size_t npix, const float *src, int stride, int channel,
+                        const double weight[3]);
+
+/* Linear sRGB after gamut mapping; Y of the colour is xyz[1]. */
+void composite_srgb(const double m[3][3], const double xyz[3], double rgb[3]);
+
+/* sRGB transfer function (IEC 61966-2-1) of a linear value clipped to [0, 1]. */
+double composite_srgb_encode(double linear);
+
+#endif

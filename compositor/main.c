@@ -1,0 +1,374 @@
+/* main.c — compositor: per-band POV-Ray images → sRGB PNG + linear EXR.
+ *
+ * usage: compositor --bands bands.csv [options] IMAGE[:CHANNEL]...
+ * One IMAGE argument per band, in band order; CHANNEL (default 0) picks the channel that
+ * holds the band, so a packed render carrying three bands is named three times. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../tablegen/cie.h"
+#include "bandset.h"
+#include "composite.h"
+#include "image_io.h"
+
+#ifndef IRIS_DATA_DIR
+#define IRIS_DATA_DIR "data"
+#endif
+#define EXIT_BAD 2
+#define EXIT_IO 1
+
+typedef struct {
+    const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr;
+    double exposure_ev;
+    int repair, xyz_out, quiet;
+    char **inputs;
+    int ninputs;
+} CompositorOptions;
+
+static void usage(FILE *f)
+{
+    fputs("usage: compositor --bands FILE [options] IMAGE[:CHANNEL]...\n"
+          "Weights one image per wavelength band by the CIE 1931 2-degree CMFs times the\n"
+          "illuminant, each integrated over the band, and writes sRGB PNG and linear EXR.\n"
+          "\n"
+          "  --bands FILE        tablegen's bands.csv (required); one IMAGE per band, in order\n"
+          "  --png FILE          sRGB 8-bit output\n"
+          "  --exr FILE          linear half-float output, bands/CMF/illuminant in attributes\n"
+          "  --illuminant I      d65 (default), e (equal energy) or a 1 nm CSV file\n"
+          "  --exposure EV       scale by 2^EV before writing (0)\n"
+          "  --xyz               write CIE XYZ instead of linear sRGB into the EXR\n"
+          "  --repair            replace NaN/infinite pixels by 0 (and say how many);\n"
+          "                      without it such images are refused\n"
+          "  --cmf FILE          CIE 1931 table (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
+          "  --d65 FILE          D65 table, also the sRGB white (" IRIS_DATA_DIR "/cie_d65_1nm.csv)\n"
+          "  --quiet, --help\n"
+          "Out-of-gamut colours are desaturated towards the grey of equal luminance.\n"
+          "Exit status: 0 done, 1 write failure, 2 bad input (nothing written).\n",
+          f);
+}
+
+static int bad(const char *fmt, const char *a, const char *b)
+{
+    fprintf(stderr, "compositor: ");
+    fprintf(stderr, fmt, a, b);
+    fputc('\n', stderr);
+    return EXIT_BAD;
+}
+
+static int parse(CompositorOptions *o, int argc, char **argv)
+{
+    static const struct option opts[] = {
+        { "bands", required_argument, NULL, 'b' }, { "png", required_argument, NULL, 'p' },
+        { "exr", required_argument, NULL, 'e' },   { "illuminant", required_argument, NULL, 'i' },
+        { "exposure", required_argument, NULL, 'x' }, { "xyz", no_argument, NULL, 'z' },
+        { "repair", no_argument, NULL, 'r' },      { "cmf", required_argument, NULL, 'c' },
+        { "d65", required_argument, NULL, 'd' },   { "quiet", no_argument, NULL, 'q' },
+        { "help", no_argument, NULL, 'h' },        { NULL, 0, NULL, 0 },
+    };
+    memset(o, 0, sizeof *o);
+    o->cmf_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
+    o->d65_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
+    o->illuminant = "d65";
+    opterr = 0;
+    int c;
+    char *end;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        switch (c) {
+        case 'b': o->bands_path = optarg; break;
+        case 'p': o->png = optarg; break;
+        case 'e': o->exr = optarg; break;
+        case 'i': o->illuminant = optarg; break;
+        case 'c': o->cmf_path = optarg; break;
+        case 'd': o->d65_path = optarg; break;
+        case 'z': o->xyz_out = 1; break;
+        case 'r': o->repair = 1; break;
+        case 'q': o->quiet = 1; break;
+        case 'h': usage(stdout); exit(0);
+        case 'x':
+            errno = 0;
+            o->exposure_ev = strtod(optarg, &end);
+            if (end == optarg || *end || errno || !isfinite(o->exposure_ev) || fabs(o->exposure_ev) > 40)
+                return bad("--exposure: '%s' is not a number of stops in -40..40%s", optarg, "");
+            break;
+        case ':': return bad("option '%s' needs a value%s", argv[optind - 1], "");
+        default: return bad("unknown option '%s' (see --help)%s", argv[optind - 1], "");
+        }
+    }
+    if (!o->bands_path)
+        return bad("--bands FILE is required (tablegen's bands.csv)%s%s", "", "");
+    if (!o->png && !o->exr)
+        return bad("nothing to write: give --png and/or --exr%s%s", "", "");
+    o->inputs = argv + optind;
+    o->ninputs = argc - optind;
+    return 0;
+}
+
+/* Splits "path:channel" (a trailing ":digits"); returns the channel or -1. */
+static int split_input(const char *arg, char *path, size_t len)
+{
+    const char *colon = strrchr(arg, ':');
+    int ch = 0;
+    size_t n = strlen(arg);
+    if (colon && colon[1] && strspn(colon + 1, "0123456789") == strlen(colon + 1)) {
+        ch = atoi(colon + 1);
+        n = (size_t)(colon - arg);
+    }
+    if (n >= len)
+        return -1;
+    memcpy(path, arg, n);
+    path[n] = '\0';
+    return ch;
+}
+
+typedef struct {
+    double (*xyz_w)[3]; /* per band, illuminant as chosen */
+    double m[3][3];     /* XYZ → linear sRGB */
+    char illum_name[256];
+} Colour;
+
+static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour *col)
+{
+    CieTable cmf, d65, illum;
+    char err[1024];
+    if (cie_load(&cmf, o->cmf_path, 3, err, sizeof err) != 0)
+        return bad("%s%s", err, "");
+    if (cie_load(&d65, o->d65_path, 1, err, sizeof err) != 0) {
+        cie_free(&cmf);
+        return bad("%s%s", err, "");
+    }
+    int rc = 0;
+    if (strcmp(o->illuminant, "d65") == 0 || strcmp(o->illuminant, "D65") == 0) {
+        rc = cie_load(&illum, o->d65_path, 1, err, sizeof err);
+        snprintf(col->illum_name, sizeof col->illum_name, "CIE D65 (%s)", o->d65_path);
+    } else if (strcmp(o->illuminant, "e") == 0 || strcmp(o->illuminant, "E") == 0) {
+        rc = cie_illuminant_e(&illum, &cmf);
+        snprintf(err, sizeof err, "out of memory");
+        snprintf(col->illum_name, sizeof col->illum_name, "CIE E (equal energy)");
+    } else {
+        rc = cie_load(&illum, o->illuminant, 1, err, sizeof err);
+        snprintf(col->illum_name, sizeof col->illum_name, "%s", o->illuminant);
+    }
+    if (rc != 0) {
+        cie_free(&cmf);
+        cie_free(&d65);
+        return bad("illuminant: %s%s", err, "");
+    }
+    double (*white)[3] = malloc(sizeof *white * (size_t)bands->count);
+    col->xyz_w = malloc(sizeof *col->xyz_w * (size_t)bands->count);
+    if (!white || !col->xyz_w)
+        rc = bad("out of memory%s%s", "", "");
+    else if (cie_band_weights(&cmf, &d65, bands, white) != 0 ||
+             cie_band_weights(&cmf, &illum, bands, col->xyz_w) != 0)
+        rc = bad("the bands in '%s' reach outside the CIE or illuminant tables%s", o->bands_path, "");
+    if (!rc) {
+        double w[3] = { 0, 0, 0 };
+        for (int k = 0; k < bands->count; k++)
+            for (int c = 0; c < 3; c++)
+                w[c] += white[k][c];
+        cie_srgb_matrix(w, col->m);
+    }
+    free(white);
+    cie_free(&cmf);
+    cie_free(&d65);
+    cie_free(&illum);
+    return rc;
+}
+
+/* Reads every band image and sums its XYZ. Returns 0 or an exit status. */
+static int accumulate(const CompositorOptions *o, const Colour *col, double **xyz_out,
+                      int *w_out, int *h_out)
+{
+    Image img = { 0 };
+    char loaded[4096] = "", path[4096], err[1024];
+    double *xyz = NULL;
+    int w = 0, h = 0, rc = 0;
+    for (int k = 0; k < o->ninputs && !rc; k++) {
+        int ch = split_input(o->inputs[k], path, sizeof path);
+        if (ch < 0) {
+            rc = bad("band image name too long: '%s'%s", o->inputs[k], "");
+            break;
+        }
+        if (strcmp(path, loaded) != 0) {
+            image_free(&img);
+            loaded[0] = '\0';
+            if (image_read(path, &img, err, sizeof err) != 0) {
+                rc = bad("band %s: %s", o->inputs[k], err);
+                break;
+            }
+            snprintf(loaded, sizeof loaded, "%s", path);
+            size_t n = (size_t)img.width * img.height * img.channels, nonfinite = 0;
+            for (size_t p = 0; p < n; p++)
+                if (!isfinite(img.pixels[p])) {
+                    nonfinite++;
+                    img.pixels[p] = 0.0f;
+                }
+            if (nonfinite && !o->repair) {
+                rc = bad("'%s' has NaN or infinite pixels (use --repair to replace them by 0)%s", path, "");
+                break;
+            }
+            if (nonfinite)
+                fprintf(stderr, "compositor: repaired %zu NaN/infinite values in '%s'\n", nonfinite, path);
+        }
+        if (k == 0) {
+            w = img.width;
+            h = img.height;
+            xyz = calloc((size_t)w * (size_t)h * 3, sizeof *xyz);
+            if (!xyz) {
+                rc = bad("out of memory%s%s", "", "");
+                break;
+            }
+        } else if (img.width != w || img.height != h) {
+            char a[64], b[64];
+            snprintf(a, sizeof a, "%dx%d", img.width, img.height);
+            snprintf(b, sizeof b, "%dx%d", w, h);
+            fprintf(stderr, "compositor: band image '%s' is %s but the first band is %s\n", path, a, b);
+            rc = EXIT_BAD;
+            break;
+        }
+        if (ch >= img.channels) {
+            fprintf(stderr, "compositor: '%s' has %d channels, no channel %d\n", path, img.channels, ch);
+            rc = EXIT_BAD;
+            break;
+        }
+        composite_add_band(xyz, (size_t)w * (size_t)h, img.pixels, img.channels, ch, col->xyz_w[k]);
+    }
+    image_free(&img);
+    if (rc) {
+        free(xyz);
+        return rc;
+    }
+    *xyz_out = xyz;
+    *w_out = w;
+    *h_out = h;
+    return 0;
+}
+
+/* Writes via a temporary name in the same folder (same extension, so OpenImageIO picks
+ * the format), renamed over the target only when complete. */
+static int write_atomic(const char *path, const Image *img, const ImageAttribute *a, int na,
+                        char *tmp, size_t tmplen)
+{
+    char err[1024];
+    const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
+    int dir = slash ? (int)(slash - path + 1) : 0;
+    snprintf(tmp, tmplen, "%.*s.%s.tmp%ld%s", dir, path, slash ? slash + 1 : path, (long)getpid(),
+             dot && (!slash || dot > slash) ? dot : "");
+    if (image_write(tmp, img, a, na, err, sizeof err) != 0) {
+        unlink(tmp);
+        fprintf(stderr, "compositor: %s\n", err);
+        return EXIT_IO;
+    }
+    return 0;
+}
+
+static void attr_list(char *buf, size_t len, const BandSet *b, const double *v, int stride, int n)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int k = 0; k < b->count && used + 32 < len; k++)
+        for (int c = 0; c < n; c++)
+            used += (size_t)snprintf(buf + used, len - used, "%s%.9g", used ? "," : "", v[k * stride + c]);
+}
+
+static int write_outputs(const CompositorOptions *o, const BandSet *bands, const Colour *col,
+                         const double *xyz, int w, int h)
+{
+    size_t npix = (size_t)w * (size_t)h;
+    Image lin = { w, h, 3, malloc(sizeof(float) * npix * 3) };
+    Image png = { w, h, 3, malloc(sizeof(float) * npix * 3) };
+    static char lam[65536], edges[65536], weights[200000], expo[64];
+    if (!lin.pixels || !png.pixels) {
+        free(lin.pixels);
+        free(png.pixels);
+        return bad("out of memory%s%s", "", "");
+    }
+    double gain = pow(2.0, o->exposure_ev);
+    for (size_t p = 0; p < npix; p++) {
+        double rgb[3];
+        composite_srgb(col->m, xyz + 3 * p, rgb);
+        for (int c = 0; c < 3; c++) {
+            lin.pixels[3 * p + c] = (float)(gain * (o->xyz_out ? xyz[3 * p + c] : rgb[c]));
+            png.pixels[3 * p + c] = (float)composite_srgb_encode(gain * rgb[c]);
+        }
+    }
+    attr_list(lam, sizeof lam, bands, bands->lambda_nm, 1, 1);
+    double *ed = malloc(sizeof(double) * 2 * (size_t)bands->count);
+    for (int k = 0; ed && k < bands->count; k++) {
+        ed[2 * k] = bands->lo_nm[k];
+        ed[2 * k + 1] = bands->hi_nm[k];
+    }
+    if (ed)
+        attr_list(edges, sizeof edges, bands, ed, 2, 2);
+    free(ed);
+    attr_list(weights, sizeof weights, bands, &col->xyz_w[0][0], 3, 3);
+    snprintf(expo, sizeof expo, "%g", o->exposure_ev);
+    ImageAttribute attrs[] = {
+        { "iris:bands_nm", lam },
+        { "iris:band_edges_nm", edges },
+        { "iris:cmf", "CIE 1931 2-degree standard observer, integrated over each band" },
+        { "iris:illuminant", col->illum_name },
+        { "iris:band_weights_xyz", weights },
+        { "iris:colour_space", o->xyz_out ? "CIE XYZ" : "linear sRGB (BT.709 primaries, D65 white)" },
+        { "iris:gamut_mapping", "desaturate towards equal-luminance grey" },
+        { "iris:exposure_ev", expo },
+    };
+    int na = (int)(sizeof attrs / sizeof attrs[0]);
+    char tmp_exr[4200] = "", tmp_png[4200] = "";
+    int rc = 0;
+    if (o->exr)
+        rc = write_atomic(o->exr, &lin, attrs, na, tmp_exr, sizeof tmp_exr);
+    if (!rc && o->png)
+        rc = write_atomic(o->png, &png, attrs + 2, 2, tmp_png, sizeof tmp_png);
+    if (!rc && ((o->exr && rename(tmp_exr, o->exr) != 0) || (o->png && rename(tmp_png, o->png) != 0))) {
+        fprintf(stderr, "compositor: cannot move the output into place: %s\n", strerror(errno));
+        rc = EXIT_IO;
+    }
+    if (rc) {
+        if (*tmp_exr)
+            unlink(tmp_exr);
+        if (*tmp_png)
+            unlink(tmp_png);
+    }
+    free(lin.pixels);
+    free(png.pixels);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    CompositorOptions o;
+    BandSet bands;
+    Colour col = { 0 };
+    char err[1024];
+    int rc = parse(&o, argc, argv);
+    if (rc)
+        return rc;
+    if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
+        return bad("%s%s", err, "");
+    if (o.ninputs != bands.count) {
+        fprintf(stderr, "compositor: %s lists %d bands but %d band images were given (%s)\n",
+                o.bands_path, bands.count, o.ninputs, o.ninputs < bands.count ? "missing bands" : "extra bands");
+        bands_free(&bands);
+        return EXIT_BAD;
+    }
+    double *xyz = NULL;
+    int w = 0, h = 0;
+    rc = load_colour(&o, &bands, &col);
+    if (!rc)
+        rc = accumulate(&o, &col, &xyz, &w, &h);
+    if (!rc)
+        rc = write_outputs(&o, &bands, &col, xyz, w, h);
+    if (!rc && !o.quiet)
+        printf("compositor: %d bands, %dx%d, illuminant %s -> %s%s%s\n", bands.count, w, h, col.illum_name,
+               o.png ? o.png : "", o.png && o.exr ? " " : "", o.exr ? o.exr : "");
+    free(xyz);
+    free(col.xyz_w);
+    bands_free(&bands);
+    return rc;
+}

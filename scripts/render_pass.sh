@@ -1,0 +1,39 @@
+#!/bin/bash
+# render_pass.sh — one POV-Ray pass of render.sh: bands FIRST..FIRST+COUNT-1 of NBANDS in
+# the R, G, B channels of pass_PASS.exr. Written under a temporary name and renamed when
+# POV-Ray succeeds, so an interrupted pass leaves no half image behind.
+# usage (from render.sh's generated makefile): render_pass.sh PASS FIRST COUNT NPASSES NBANDS
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+pass=$1 first=$2 count=$3 nbands=$5
+work=$IRIS_WORK
+out=$(printf 'pass_%03d.exr' "$pass")
+tmp=".$out.tmp$$.exr"
+log=$(printf 'pass_%03d.log' "$pass")
+cd "$work" || exit 1
+trap 'rm -f "$tmp"' EXIT
+trap 'rm -f "$tmp"; exit 130' INT TERM
+
+t0=$(date +%s.%N)
+if ! "$root/scripts/povray.sh" +I"$IRIS_SCENE" +O"$tmp" +FE +W"$IRIS_W" +H"$IRIS_H" \
+    +L"$(dirname "$IRIS_SCENE")" +L"$root/povinc" +L"$IRIS_TABLES" \
+    Declare=Iris_Pass="$first" Declare=Iris_Pass_Bands="$count" \
+    +A"$IRIS_AA" +AM2 +R2 +WT"$IRIS_THREADS" -D -V -GS -GR >"$log" 2>&1 || [ ! -s "$tmp" ]; then
+    echo "render: pass $pass (bands $((first + 1))-$((first + count)) of $nbands) failed:" >&2
+    grep -v '^ ' "$log" | grep -iE 'error|line [0-9]|warning' | head -5 >&2
+    exit 1
+fi
+mv "$tmp" "$out"
+touch "progress/done_$pass"
+t1=$(date +%s.%N)
+done_passes=$(find progress -name 'done_*' | wc -l)
+todo=$(cat progress/todo)
+start=$(cat progress/start)
+# A progress line per band of this pass: band k of N, wavelength, elapsed, ETA.
+for ((k = first; k < first + count; k++)); do
+    lambda=$(awk -F, -v k="$k" 'NR == k + 2 { print $2 }' "$IRIS_TABLES/bands.csv")
+    awk -v k=$((k + 1)) -v n="$nbands" -v l="$lambda" -v a="$start" -v b="$t1" -v p="$t0" \
+        -v d="$done_passes" -v t="$todo" 'BEGIN {
+            e = b - a; eta = d > 0 ? e / d * (t - d) : 0
+            printf "band %d of %d  %6.1f nm  pass %.1f s  elapsed %.1f s  ETA %.1f s\n", k, n, l, b - p, e, eta }'
+done
