@@ -30,8 +30,9 @@ export BIN TABLES
 
 TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
-UNIT_TESTS   = $(BIN)/test_tablegen
-SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh
+UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor
+TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck
+SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh
 
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), PACK (bands per
 # POV-Ray render, 1..3), EV (exposure, stops), ILLUMINANT (d65, e or a CSV file).
@@ -75,6 +76,11 @@ $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(
 $(BIN)/compositor: $(COMPOSITOR_OBJ) $(OBJ)/compositor/main.o | $(BIN)
 	$(CXX) $(LDFLAGS) -o $@ $^ $(OIIO_LIBS) $(LDLIBS)
 
+# Test tools that read images.
+$(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $(OBJ)/compositor/$*.o $<
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/$*.o $(COMPOSITOR_OBJ) $(OIIO_LIBS) $(LDLIBS)
+
 $(OBJ)/tablegen $(OBJ)/compositor $(BIN):
 	mkdir -p $@
 
@@ -94,7 +100,7 @@ render: deps
 	@TABLES=$(RENDER_TABLES) PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) scripts/render.sh $(SCENE) $(W) $(H)
 
 test: deps
-	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS)
+	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS)
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 
 bench: all

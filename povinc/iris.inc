@@ -125,7 +125,10 @@
   #declare Iris_Camera_Pos = Location;
   #declare Iris_Camera_Look_At = Look_At;
   #declare Iris_Camera_Angle = Angle;
-  #ifdef (Iris_Write_View) Iris__Write_View() #end
+  #ifdef (Iris_Write_View)
+    // Spectral passes render at once: the first pass alone writes the view.
+    #if (!Iris_Spectral) Iris__Write_View() #elseif (Iris_Pass = 0) Iris__Write_View() #end
+  #end
   camera {
     perspective
     location Location

@@ -17,9 +17,9 @@ Iris_Rain_Map(box { <-2200, 0, 400>, <2200, 900, 800> }, Eye, 0.0025, "rain_curt
 
 // The ridge that shades the right part of the curtain. It stands behind the camera,
 // out of view; only its shadow shows, in the rain.
-// A leaning cliff face: the shadow edge in the rain runs from about x = 300 m at the
-// curtain's foot to 240 m at the height of the bow.
-box { <0, -2000, -1300>, <6000, 2000, -1100> rotate 15 * z translate <450, 0, 0>
+// A leaning cliff face: the shadow edge in the rain runs from about x = 180 m at the
+// curtain's foot to 120 m at the height of the bow.
+box { <0, -2000, -1300>, <6000, 2000, -1100> rotate 15 * z translate <330, 0, 0>
   pigment { Iris_Colour(rgb 0.2) } finish { Iris_Matte } }
 
 // Meadow with a gentle swell, and the far hills.

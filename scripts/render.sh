@@ -8,8 +8,9 @@
 #
 # usage: scripts/render.sh SCENE.pov [W [H]]
 # environment: TABLES (build/tables), OUT (out), PACK (3; 1 = one band per render),
-#   JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65), AA (POV-Ray +A threshold; 0.3),
-#   BIN (build/bin)
+#   JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65), AA (POV-Ray +A threshold;
+#   0.3; 0 = off), DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin),
+#   BANDS (where band renders are kept; build/bands)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 die() { echo "render: $*" >&2; exit 2; }
@@ -25,12 +26,14 @@ JOBS=${JOBS:-$(nproc)}
 EV=${EV:-0}
 ILLUMINANT=${ILLUMINANT:-d65}
 AA=${AA:-0.3}
+DECLARES=${DECLARES:-}
 BIN=${BIN:-$root/build/bin}
 
 [ -f "$scene_arg" ] || die "scene '$scene_arg' does not exist"
 case "$W$H" in *[!0-9]*) die "width and height must be whole numbers of pixels, not '$W' x '$H'" ;; esac
 [ "$W" -ge 1 ] && [ "$W" -le 16384 ] && [ "$H" -ge 1 ] && [ "$H" -le 16384 ] ||
     die "width and height must be 1..16384 pixels"
+case "$AA" in *[!0-9.]* | "") die "AA must be a number (0 = off), not '$AA'" ;; esac
 case "$PACK" in 1 | 2 | 3) ;; *) die "PACK must be 1, 2 or 3 bands per render, not '$PACK'" ;; esac
 command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PATH): run make deps as root"
 [ -f "$TABLES/bands.csv" ] && [ -f "$TABLES/iris_bands.inc" ] || die "no tables in '$TABLES': run make tables"
@@ -40,8 +43,9 @@ scene=$(cd "$(dirname "$scene_arg")" && pwd)/$(basename "$scene_arg")
 name=$(basename "$scene" .pov)
 nbands=$(($(wc -l <"$TABLES/bands.csv") - 1))
 npasses=$(((nbands + PACK - 1) / PACK))
-tag=$(printf '%s' "$TABLES" | cksum | cut -d' ' -f1)
-work="$root/build/bands/$name/${W}x${H}-pack$PACK-aa$AA-t$tag"
+tag=$(printf '%s|%s' "$TABLES" "$DECLARES" | cksum | cut -d' ' -f1)
+BANDS=${BANDS:-$root/build/bands}
+work="$BANDS/$name/${W}x${H}-pack$PACK-aa$AA-t$tag"
 mkdir -p "$work" "$OUT"
 
 # The passes as a makefile: each pass depends on what can change its pixels.
@@ -73,7 +77,7 @@ date +%s.%N >"$work/progress/start"
 echo "$todo" >"$work/progress/todo"
 
 export IRIS_SCENE="$scene" IRIS_W="$W" IRIS_H="$H" IRIS_TABLES="$TABLES" IRIS_WORK="$work" \
-    IRIS_AA="$AA" IRIS_THREADS="$JOBS"
+    IRIS_AA="$AA" IRIS_THREADS="$JOBS" IRIS_DECLARES="$DECLARES"
 make -s -C "$work" -f passes.mk -j "$JOBS" all || die "a band render failed (logs in $work)"
 
 inputs=()

@@ -14,11 +14,12 @@ cd "$work" || exit 1
 trap 'rm -f "$tmp"' EXIT
 trap 'rm -f "$tmp"; exit 130' INT TERM
 
+aa=$([ "$IRIS_AA" = 0 ] && echo -A || echo "+A$IRIS_AA +AM2 +R2")
 t0=$(date +%s.%N)
 if ! "$root/scripts/povray.sh" +I"$IRIS_SCENE" +O"$tmp" +FE +W"$IRIS_W" +H"$IRIS_H" \
     +L"$(dirname "$IRIS_SCENE")" +L"$root/povinc" +L"$IRIS_TABLES" \
-    Declare=Iris_Pass="$first" Declare=Iris_Pass_Bands="$count" \
-    +A"$IRIS_AA" +AM2 +R2 +WT"$IRIS_THREADS" -D -V -GS -GR >"$log" 2>&1 || [ ! -s "$tmp" ]; then
+    Declare=Iris_Pass="$first" Declare=Iris_Pass_Bands="$count" $IRIS_DECLARES \
+    $aa +WT"$IRIS_THREADS" -D -V -GS -GR >"$log" 2>&1 || [ ! -s "$tmp" ]; then
     echo "render: pass $pass (bands $((first + 1))-$((first + count)) of $nbands) failed:" >&2
     grep -v '^ ' "$log" | grep -iE 'error|line [0-9]|warning' | head -5 >&2
     exit 1

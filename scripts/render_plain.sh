@@ -1,0 +1,22 @@
+#!/bin/bash
+# render_plain.sh — one ordinary RGB POV-Ray render of an Iris scene (no bands): the
+# reference for the colour round trip and the benchmark's baseline. iris.inc then uses,
+# for R, G and B, the three bands weighing most in sRGB.
+# usage: scripts/render_plain.sh SCENE.pov W H OUT.exr   (env: TABLES, AA, JOBS, DECLARES)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+[ $# -eq 4 ] || { echo "usage: scripts/render_plain.sh SCENE.pov W H OUT.exr" >&2; exit 2; }
+scene=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+out_dir=$(cd "$(dirname "$4")" && pwd)
+out=$(basename "$4")
+TABLES=${TABLES:-$root/build/tables}
+AA=${AA:-0.3}
+aa=$([ "$AA" = 0 ] && echo -A || echo "+A$AA +AM2 +R2")
+cd "$out_dir"
+tmp=".$out.tmp$$.exr"
+trap 'rm -f "$tmp"' EXIT
+# shellcheck disable=SC2086
+"$root/scripts/povray.sh" +I"$scene" +O"$tmp" +FE +W"$2" +H"$3" +L"$(dirname "$scene")" \
+    +L"$root/povinc" +L"$TABLES" $aa +WT"${JOBS:-$(nproc)}" ${DECLARES:-} -D -V -GS -GR >"$out.log" 2>&1 ||
+    { echo "render_plain: POV-Ray failed on $1 (log: $out_dir/$out.log)" >&2; exit 1; }
+mv "$tmp" "$out"

@@ -1,0 +1,168 @@
+/* bowcheck.c — measures the bows in rendered band images (test tool).
+ *
+ * usage: bowcheck VIEW BLUE[:CH] GREEN[:CH] RED[:CH]
+ * VIEW is iris_view.txt (written by Iris_Camera with Iris_Write_View); the three images
+ * are the shortest, middle and longest band of a rain-only render (Iris_Rain_Only).
+ * For every pixel it recomputes the camera ray as POV-Ray does, and so the angle alpha from
+ * the antisolar point and the azimuth around it (0 = up, + = right). It prints TAP lines
+ * for the physics a rainbow must show in the default scene's geometry: a lit sector
+ * left of the antisolar point (azimuth -50..-15 deg) and a sector in the ridge's shadow
+ * on the right (+30..+60 deg). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../compositor/image_io.h"
+#include "tap.h"
+
+#define PI 3.14159265358979323846
+#define BIN_DEG 0.25
+#define NBINS 400 /* alpha 0..100 deg */
+
+typedef struct { double x, y, z; } V3;
+static V3 v3(double x, double y, double z) { V3 v = { x, y, z }; return v; }
+static V3 add(V3 a, V3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
+static V3 sub(V3 a, V3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static V3 mul(V3 a, double s) { return v3(a.x * s, a.y * s, a.z * s); }
+static double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static V3 cross(V3 a, V3 b) { return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
+static V3 unit(V3 a) { return mul(a, 1.0 / sqrt(dot(a, a))); }
+
+typedef struct {
+    int w, h;
+    V3 loc, look, sun;
+    double angle;
+} View;
+
+static int read_view(const char *path, View *v)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    int n = fscanf(f, "width %d height %d location %lf %lf %lf look_at %lf %lf %lf angle %lf sun %lf %lf %lf",
+                   &v->w, &v->h, &v->loc.x, &v->loc.y, &v->loc.z, &v->look.x, &v->look.y, &v->look.z,
+                   &v->angle, &v->sun.x, &v->sun.y, &v->sun.z);
+    fclose(f);
+    return n == 12 ? 0 : -1;
+}
+
+typedef struct {
+    double sum[NBINS];
+    int count[NBINS];
+} Profile;
+
+static double mean(const Profile *p, int b) { return p->count[b] ? p->sum[b] / p->count[b] : 0.0; }
+
+/* Bin centre (deg) of the largest mean in [lo, hi) deg. */
+static double peak(const Profile *p, double lo, double hi, double *value)
+{
+    int best = -1;
+    for (int b = (int)(lo / BIN_DEG); b < (int)(hi / BIN_DEG); b++)
+        if (p->count[b] >= 3 && (best < 0 || mean(p, b) > mean(p, best)))
+            best = b;
+    *value = best < 0 ? 0.0 : mean(p, best);
+    return best < 0 ? -1.0 : (best + 0.5) * BIN_DEG;
+}
+
+static double average(const Profile *p, double lo, double hi)
+{
+    double s = 0;
+    int n = 0;
+    for (int b = (int)(lo / BIN_DEG); b < (int)(hi / BIN_DEG); b++) {
+        s += p->sum[b];
+        n += p->count[b];
+    }
+    return n ? s / n : 0.0;
+}
+
+static int load(const char *arg, Image *img, int *ch)
+{
+    char path[4096], err[1024];
+    snprintf(path, sizeof path, "%s", arg);
+    char *colon = strrchr(path, ':');
+    *ch = 0;
+    if (colon && colon[1] >= '0' && colon[1] <= '9') {
+        *ch = atoi(colon + 1);
+        *colon = '\0';
+    }
+    if (image_read(path, img, err, sizeof err) != 0) {
+        fprintf(stderr, "bowcheck: %s\n", err);
+        return -1;
+    }
+    return *ch < img->channels ? 0 : -1;
+}
+
+int main(int argc, char **argv)
+{
+    View v;
+    Image img[3];
+    int ch[3];
+    Profile lit[3], shade[3];
+    memset(lit, 0, sizeof lit);
+    memset(shade, 0, sizeof shade);
+    if (argc != 5 || read_view(argv[1], &v) != 0) {
+        fprintf(stderr, "usage: bowcheck VIEW BLUE[:CH] GREEN[:CH] RED[:CH]\n");
+        return 2;
+    }
+    for (int k = 0; k < 3; k++)
+        if (load(argv[2 + k], &img[k], &ch[k]) != 0 || img[k].width != v.w || img[k].height != v.h)
+            return 2;
+    /* POV-Ray's perspective camera with look_at and sky y. */
+    V3 right0 = v3((double)v.w / v.h, 0, 0);
+    double dlen = 0.5 * right0.x / tan(0.5 * v.angle * PI / 180.0);
+    V3 dir = mul(unit(sub(v.look, v.loc)), dlen);
+    V3 right = mul(unit(cross(v3(0, 1, 0), dir)), right0.x);
+    V3 up = unit(cross(dir, right));
+    V3 anti = mul(unit(v.sun), -1.0);
+    V3 e_up = unit(sub(v3(0, 1, 0), mul(anti, anti.y)));
+    V3 e_right = cross(e_up, anti); /* left-handed: up x forward = right */
+    for (int j = 0; j < v.h; j++)
+        for (int i = 0; i < v.w; i++) {
+            double u = (i + 0.5) / v.w - 0.5, t = 0.5 - (j + 0.5) / v.h;
+            V3 r = unit(add(dir, add(mul(right, u), mul(up, t))));
+            if (r.y < 0.01) /* ground: no rain seen there */
+                continue;
+            double alpha = acos(fmax(-1, fmin(1, dot(r, anti)))) * 180.0 / PI;
+            double az = atan2(dot(r, e_right), dot(r, e_up)) * 180.0 / PI;
+            int b = (int)(alpha / BIN_DEG);
+            if (b >= NBINS)
+                continue;
+            Profile *p = (az > -50 && az < -15) ? lit : (az > 30 && az < 60) ? shade : NULL;
+            if (!p)
+                continue;
+            for (int k = 0; k < 3; k++) {
+                size_t idx = ((size_t)j * v.w + i) * img[k].channels + ch[k];
+                p[k].sum[b] += img[k].pixels[idx];
+                p[k].count[b]++;
+            }
+        }
+    double pv, p1[3], p2[3], top = 0;
+    for (int k = 0; k < 3; k++) {
+        p1[k] = peak(&lit[k], 36, 46, &pv);
+        if (k == 1)
+            top = pv;
+        p2[k] = peak(&lit[k], 48, 57, &pv);
+    }
+    printf("# primary peaks (deg): blue %.2f green %.2f red %.2f; secondary: %.2f %.2f %.2f\n", p1[0], p1[1],
+           p1[2], p2[0], p2[1], p2[2]);
+    tap_ok(p1[2] > p1[0], "primary: red band peaks outside the violet one (%.2f > %.2f deg)", p1[2], p1[0]);
+    tap_ok(p1[1] >= 41 && p1[1] <= 43, "primary of the middle band at about 42 deg (%.2f)", p1[1]);
+    tap_ok(p2[2] < p2[0], "secondary reversed: red inside the violet one (%.2f < %.2f deg)", p2[2], p2[0]);
+    tap_ok(p2[1] >= 50 && p2[1] <= 52.5, "secondary of the middle band at about 51 deg (%.2f)", p2[1]);
+    double dark = average(&lit[1], 44, 49), inside = average(&lit[1], 33, 39);
+    tap_ok(dark < inside, "Alexander's dark band (44-49 deg) darker than inside the primary (33-39): %.4g < %.4g",
+           dark, inside);
+    double shade_max = 0.0;
+    int shade_px = 0;
+    for (int b = (int)(36 / BIN_DEG); b < (int)(57 / BIN_DEG); b++) {
+        shade_max = fmax(shade_max, mean(&shade[1], b));
+        shade_px += shade[1].count[b];
+    }
+    tap_ok(shade_px > 50 && top > 0 && shade_max < 0.02 * top,
+           "rain in the ridge's shadow shows no bow: max %.3g vs lit peak %.3g over %d pixels", shade_max, top,
+           shade_px);
+    for (int k = 0; k < 3; k++)
+        image_free(&img[k]);
+    return tap_done();
+}

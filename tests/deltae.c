@@ -1,0 +1,100 @@
+/* deltae.c — CIEDE2000 between two linear-sRGB images (test tool).
+ * usage: deltae A.exr B.exr  → prints "mean M max X" (ΔE00, D65 white, Y = 1 at white).
+ * Colour science written here from the CIE formulas, independent of the compositor. */
+#include <math.h>
+#include <stdio.h>
+
+#include "../compositor/image_io.h"
+
+#define PI 3.14159265358979323846
+
+static double lab_f(double t)
+{
+    return t > 216.0 / 24389.0 ? cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0;
+}
+
+/* Linear sRGB (IEC 61966-2-1 matrix) → CIELAB under D65. */
+static void lab(const float *rgb, double out[3])
+{
+    double r = rgb[0], g = rgb[1], b = rgb[2];
+    double x = 0.4124564 * r + 0.3575761 * g + 0.1804375 * b;
+    double y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
+    double z = 0.0193339 * r + 0.1191920 * g + 0.9503041 * b;
+    double fx = lab_f(x / 0.95047), fy = lab_f(y), fz = lab_f(z / 1.08883);
+    out[0] = 116 * fy - 16;
+    out[1] = 500 * (fx - fy);
+    out[2] = 200 * (fy - fz);
+}
+
+static double deg(double r) { return r * 180.0 / PI; }
+static double rad(double d) { return d * PI / 180.0; }
+
+/* Sharma, Wu, Dalal (2005) formulation of CIEDE2000. */
+static double de2000(const double l1[3], const double l2[3])
+{
+    double c1 = hypot(l1[1], l1[2]), c2 = hypot(l2[1], l2[2]), cm = 0.5 * (c1 + c2);
+    double g = 0.5 * (1 - sqrt(pow(cm, 7) / (pow(cm, 7) + pow(25.0, 7))));
+    double a1 = (1 + g) * l1[1], a2 = (1 + g) * l2[1];
+    double cp1 = hypot(a1, l1[2]), cp2 = hypot(a2, l2[2]);
+    double h1 = (a1 == 0 && l1[2] == 0) ? 0 : deg(atan2(l1[2], a1));
+    double h2 = (a2 == 0 && l2[2] == 0) ? 0 : deg(atan2(l2[2], a2));
+    if (h1 < 0) h1 += 360;
+    if (h2 < 0) h2 += 360;
+    double dl = l2[0] - l1[0], dc = cp2 - cp1, dh = 0;
+    if (cp1 * cp2 != 0) {
+        dh = h2 - h1;
+        if (dh > 180) dh -= 360;
+        else if (dh < -180) dh += 360;
+    }
+    double dH = 2 * sqrt(cp1 * cp2) * sin(rad(dh) / 2);
+    double lm = 0.5 * (l1[0] + l2[0]), cpm = 0.5 * (cp1 + cp2), hm = h1 + h2;
+    if (cp1 * cp2 != 0) {
+        if (fabs(h1 - h2) <= 180) hm = 0.5 * (h1 + h2);
+        else hm = (h1 + h2 < 360) ? 0.5 * (h1 + h2 + 360) : 0.5 * (h1 + h2 - 360);
+    }
+    double t = 1 - 0.17 * cos(rad(hm - 30)) + 0.24 * cos(rad(2 * hm)) + 0.32 * cos(rad(3 * hm + 6)) -
+               0.20 * cos(rad(4 * hm - 63));
+    double dtheta = 30 * exp(-pow((hm - 275) / 25, 2));
+    double rc = 2 * sqrt(pow(cpm, 7) / (pow(cpm, 7) + pow(25.0, 7)));
+    double sl = 1 + 0.015 * pow(lm - 50, 2) / sqrt(20 + pow(lm - 50, 2));
+    double sc = 1 + 0.045 * cpm, sh = 1 + 0.015 * cpm * t;
+    double rt = -sin(rad(2 * dtheta)) * rc;
+    return sqrt(pow(dl / sl, 2) + pow(dc / sc, 2) + pow(dH / sh, 2) + rt * (dc / sc) * (dH / sh));
+}
+
+int main(int argc, char **argv)
+{
+    Image a, b;
+    char err[1024];
+    if (argc == 2 && argv[1][0] == '-') { /* self-check on Sharma et al.'s published pair 1 */
+        double l1[3] = { 50.0, 2.6772, -79.7751 }, l2[3] = { 50.0, 0.0, -82.7485 };
+        printf("%.4f\n", de2000(l1, l2)); /* published: 2.0425 */
+        return 0;
+    }
+    if (argc != 3) {
+        fprintf(stderr, "usage: deltae A B\n");
+        return 2;
+    }
+    if (image_read(argv[1], &a, err, sizeof err) || image_read(argv[2], &b, err, sizeof err)) {
+        fprintf(stderr, "deltae: %s\n", err);
+        return 2;
+    }
+    if (a.width != b.width || a.height != b.height || a.channels < 3 || b.channels < 3) {
+        fprintf(stderr, "deltae: images differ in size or have fewer than 3 channels\n");
+        return 2;
+    }
+    double sum = 0, worst = 0;
+    size_t n = (size_t)a.width * a.height;
+    for (size_t p = 0; p < n; p++) {
+        double la[3], lb[3];
+        lab(a.pixels + p * a.channels, la);
+        lab(b.pixels + p * b.channels, lb);
+        double d = de2000(la, lb);
+        sum += d;
+        worst = fmax(worst, d);
+    }
+    printf("mean %.4f max %.4f pixels %zu\n", sum / n, worst, n);
+    image_free(&a);
+    image_free(&b);
+    return 0;
+}

@@ -1,0 +1,95 @@
+#!/bin/bash
+# render_pipeline.sh — POV-Ray integration tests of the whole pipeline at small sizes:
+# colour round trip, the physics in the image, packed = unpacked bands, make-style reuse of
+# unchanged bands, reference images (idiff), and the driver's refusals.
+. "$(dirname "$0")/lib.sh"
+scratch
+export TABLES=${TABLES:-$ROOT/build/tables} BIN BANDS="$TMP/bands" OUT="$TMP/out"
+render() { "$ROOT/scripts/render.sh" "$@" >"$TMP/render.log" 2>&1; }
+# within A B IDIFF-OPTIONS: idiff passes (exit 0) or only warns (exit 1) at these thresholds.
+within() { a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2>&1; [ $? -le 1 ]; }
+pass_of() { printf '%s/pass_%03d.exr:%d' "$1" $(($2 / 3)) $(($2 % 3)); }
+nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
+
+# Colour round trip: a rain-free scene, spectral vs plain RGB POV-Ray, no antialiasing so
+# both sample the same points. CIEDE2000 per pixel on the linear EXRs.
+if AA=0 render "$ROOT/scenes/meadow.pov" 96 72 && AA=0 "$ROOT/scripts/render_plain.sh" "$ROOT/scenes/meadow.pov" 96 72 "$TMP/plain.exr"; then
+    read -r _ mean _ max _ < <("$BIN/deltae" "$OUT/meadow.exr" "$TMP/plain.exr")
+    check "colour round trip: mean CIEDE2000 $mean < 1" awk -v m="$mean" 'BEGIN { exit !(m != "" && m < 1) }'
+    check "colour round trip: max CIEDE2000 $max < 3" awk -v m="$max" 'BEGIN { exit !(m != "" && m < 3) }'
+else
+    not_ok "colour round trip renders ($(tail -2 "$TMP/render.log"))"
+fi
+check "CIEDE2000 tool reproduces Sharma et al.'s pair 1 (2.0425)" test "$("$BIN/deltae" -)" = "2.0425"
+
+# Physics in the image: rain-only render of the default scene, bands 0, middle, last.
+if AA=0 DECLARES="Declare=Iris_Rain_Only=1 Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
+    w=$(ls -d "$BANDS"/rainbow/160x120-*)
+    "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" |
+        sed -e 's/^ok [0-9]* - /ok - /' -e 's/^not ok [0-9]* - /not ok - /' >"$TMP/bow.txt"
+    while read -r line; do
+        case "$line" in "ok - "*) ok "${line#ok - }" ;; "not ok - "*) not_ok "${line#not ok - }" ;; *) echo "$line" ;; esac
+    done <"$TMP/bow.txt"
+else
+    not_ok "rain-only render of rainbow.pov ($(tail -2 "$TMP/render.log"))"
+fi
+
+# Packed (3 bands per render) and unpacked bands agree. POV-Ray's adaptive media sampling
+# decides on the whole colour, so where it subdivides differently (shadow edges) a few
+# pixels differ. Two idiff runs per band: no pixel off by more than 0.006 (band values
+# reach ~0.7), and no more than 3 % of the pixels off by more than 1e-5.
+if AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60 && AA=0 PACK=1 render "$ROOT/scenes/rainbow.pov" 80 60; then
+    p3=$(ls -d "$BANDS"/rainbow/80x60-pack3-*) p1=$(ls -d "$BANDS"/rainbow/80x60-pack1-*)
+    bad=0
+    for ((k = 0; k < nb; k++)); do
+        oiiotool "$p3/$(printf 'pass_%03d.exr' $((k / 3)))" --ch $((k % 3)) -o "$TMP/a.exr" &&
+            oiiotool "$p1/$(printf 'pass_%03d.exr' $k)" --ch 0 -o "$TMP/b.exr" &&
+            within "$TMP/a.exr" "$TMP/b.exr" -fail 0.006 &&
+            within "$TMP/a.exr" "$TMP/b.exr" -fail 1e-5 -failpercent 3 || bad=$((bad + 1))
+    done
+    check "packed and unpacked renders agree in all $nb bands (idiff; $bad differ)" test $bad -eq 0
+else
+    not_ok "packed and unpacked renders ($(tail -2 "$TMP/render.log"))"
+fi
+
+# Only what changed is rendered again.
+AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
+check "nothing changed: no pass rendered again" grep -q ', 0 to render' "$TMP/render.log"
+rm "$p3/pass_002.exr"
+AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
+check "one pass removed: only it is rendered again" grep -q ', 1 to render' "$TMP/render.log"
+
+# Reference images (tests/ref, made by tests/update_refs.sh): the composite (linear EXR)
+# must be within 0.01 of the reference on all but 0.5 % of the pixels, and within 0.002
+# on all but 5 % (two idiff runs).
+for ref in "$ROOT"/tests/ref/*.exr; do
+    name=$(basename "$ref" .exr)
+    scene=${name%_*}
+    size=${name##*_}
+    if AA=0 render "$ROOT/scenes/$scene.pov" "${size%x*}" "${size#*x}"; then
+        if within "$ref" "$OUT/$scene.exr" -fail 0.01 -failpercent 0.5 &&
+            within "$ref" "$OUT/$scene.exr" -fail 0.002 -failpercent 5; then
+            ok "$scene at $size matches tests/ref/$name.exr (idiff)"
+        else
+            not_ok "$scene at $size matches tests/ref/$name.exr: $(idiff "$ref" "$OUT/$scene.exr" | grep -E 'Max error|over' | tr '\n' ' ')"
+        fi
+    else
+        not_ok "render $scene for its reference ($(tail -2 "$TMP/render.log"))"
+    fi
+done
+
+# The driver refuses bad input before rendering anything.
+refuse_render() {
+    what=$1; shift
+    if "$ROOT/scripts/render.sh" "$@" >"$TMP/stdout" 2>"$TMP/stderr"; then
+        not_ok "render.sh refuses $what (it succeeded)"
+    else
+        check "render.sh refuses $what: $(head -1 "$TMP/stderr")" grep -q '^render: ' "$TMP/stderr"
+    fi
+}
+refuse_render "a scene that does not exist" "$TMP/none.pov" 80 60
+refuse_render "a width that is not a number" "$ROOT/scenes/rainbow.pov" wide 60
+printf '#version 3.7;\n#include "iris.inc"\nsphere { 0 1 pigment { Iris_Colour(rgb 1) }\n' >"$TMP/broken.pov"
+refuse_render "a scene that does not parse" "$TMP/broken.pov" 40 30
+check "no image is written for a scene that does not parse" test ! -e "$OUT/broken.png" -a ! -e "$OUT/broken.exr"
+tap_status
