@@ -34,7 +34,7 @@
 //   Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)   same, density from a df3 over Shape's box
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
 // Settings (declare before including to change):
-//   Iris_Rain_Samples  media samples per ray through rain (4)
+//   Iris_Rain_Samples  media samples per ray through rain, fixed, the same in every band (6)
 //   Iris_Rain_Only     true: every Iris_Colour is black, leaving only light from the rain
 //
 // Physics: in-scattered radiance is sigma_s * p(theta, lambda) * sun, theta the angle
@@ -50,8 +50,13 @@
 #include "iris_bands.inc"
 #include "iris_spectra.inc"
 
-#ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 4; #end
+#ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 6; #end
 #ifndef (Iris_Rain_Only) #declare Iris_Rain_Only = false; #end
+// Media are sampled at fixed points, never adaptively: POV-Ray's adaptive media sampling
+// decides on the whole pixel colour, so renders carrying different bands would place
+// their samples differently and the bands would disagree (band-dependent noise shows as
+// colour noise). Fixed samples give every band the same integration points.
+#declare Iris__No_Media_AA = 1e9;
 #declare Iris_Sun_Distance = 1e7;
 
 // ---- which bands this render carries --------------------------------------------
@@ -204,7 +209,7 @@
       // In-scattering: one medium, three bands. "average" of three channel-coloured
       // densities (each weighted x3) gives density (p0, p1, p2) / S_Max per channel.
       media {
-        method 3 intervals 1 samples Iris_Rain_Samples
+        method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
         scattering { 1, rgb Sigma * S_Max extinction 0 }
         density {
           average
@@ -218,7 +223,7 @@
       }
       // Extinction, the same in every band (geometric optics).
       media {
-        method 3 intervals 1 samples Iris_Rain_Samples
+        method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
         absorption rgb Sigma
         density { function { Rain(x, y, z) } }
       }

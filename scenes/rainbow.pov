@@ -10,7 +10,7 @@ global_settings { assumed_gamma 1 max_trace_level 5 }
 
 #declare Eye = <0, 2, 0>;
 Iris_Sun(<0, 0.3, -1>, 1)                    // elevation 16.7 deg, straight behind the camera
-Iris_Camera(Eye, <0, 250, 1000>, 100)
+Iris_Camera(Eye, <0, 330, 1000>, 100)
 
 // Rain curtain 400-800 m away, soft-edged and streaky (raingen's rain_curtain.df3).
 Iris_Rain_Map(box { <-2200, 0, 400>, <2200, 900, 800> }, Eye, 0.0025, "rain_curtain.df3")
@@ -23,7 +23,10 @@ box { <0, -2000, -1300>, <6000, 2000, -1100> rotate 15 * z translate <330, 0, 0>
   pigment { Iris_Colour(rgb 0.2) } finish { Iris_Matte } }
 
 // Meadow with a gentle swell, and the far hills.
-plane { y, 0 pigment { Iris_Colour(rgb <0.16, 0.26, 0.08>) } finish { Iris_Matte } }
+plane { y, 0
+  pigment { bozo turbulence 0.6 scale <40, 1, 12>
+    color_map { [0 Iris_Colour(rgb <0.13, 0.22, 0.06>)] [1 Iris_Colour(rgb <0.22, 0.30, 0.09>)] } }
+  finish { Iris_Matte } }
 sphere { <-1400, -2600, 2600>, 2760 pigment { Iris_Colour(rgb <0.12, 0.2, 0.07>) } finish { Iris_Matte } }
 sphere { <1800, -3000, 3200>, 3150 pigment { Iris_Colour(rgb <0.1, 0.17, 0.07>) } finish { Iris_Matte } }
 

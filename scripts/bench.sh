@@ -23,3 +23,25 @@ for k in 1 2 3; do
 done
 awk -v t="$best" -v n="$(nproc)" 'BEGIN { printf "tablegen: default 21-band set in %.3f s wall, %d cores, best of 3 (target < 1 s)\n", t, n }'
 "$BIN/tablegen" --noise 16 | sed 's/^/tablegen: /'
+
+# make render at 640x480: all passes from scratch, against one plain RGB POV-Ray render of
+# the same scene (same media, one pass), and the compositor's share.
+root=$(cd "$(dirname "$0")/.." && pwd)
+scene=${SCENE:-$root/scenes/rainbow.pov}
+t0=$(date +%s.%N)
+BANDS="$tmp/bands" OUT="$tmp/out" "$root/scripts/render.sh" "$scene" 640 480 >"$tmp/render.log"
+t1=$(date +%s.%N)
+"$root/scripts/render_plain.sh" "$scene" 640 480 "$tmp/plain.exr"
+t2=$(date +%s.%N)
+work=$(ls -d "$tmp"/bands/*/640x480-*)
+nb=$(($(wc -l <"$root/build/tables/bands.csv") - 1))
+inputs=()
+for ((k = 0; k < nb; k++)); do inputs+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / 3)) $((k % 3)))"); done
+t3=$(date +%s.%N)
+"$BIN/compositor" --quiet --bands "$root/build/tables/bands.csv" --png "$tmp/c.png" --exr "$tmp/c.exr" "${inputs[@]}"
+t4=$(date +%s.%N)
+awk -v r="$(awk -v a="$t0" -v b="$t1" 'BEGIN{print b-a}')" -v p="$(awk -v a="$t1" -v b="$t2" 'BEGIN{print b-a}')" \
+    -v c="$(awk -v a="$t3" -v b="$t4" 'BEGIN{print b-a}')" -v n="$nb" 'BEGIN {
+    printf "render: 640x480 spectral render (%d bands, 3 per pass) %.2f s wall\n", n, r
+    printf "render: one plain RGB POV-Ray render of the same scene %.2f s; ratio %.2f (target <= 7.5)\n", p, r / p
+    printf "render: compositor %.3f s = %.2f %% of the spectral render (target < 1 %%)\n", c, 100 * c / r }'

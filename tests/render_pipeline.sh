@@ -34,18 +34,18 @@ else
     not_ok "rain-only render of rainbow.pov ($(tail -2 "$TMP/render.log"))"
 fi
 
-# Packed (3 bands per render) and unpacked bands agree. POV-Ray's adaptive media sampling
-# decides on the whole colour, so where it subdivides differently (shadow edges) a few
-# pixels differ. Two idiff runs per band: no pixel off by more than 0.006 (band values
-# reach ~0.7), and no more than 3 % of the pixels off by more than 1e-5.
+# Packed (3 bands per render) and unpacked bands agree: iris.inc samples media at fixed
+# points, so a band's value must not depend on the bands sharing its render: the only
+# differences allowed are float rounding (the band scales are divided by a different
+# maximum) flipping a half-float value by one step, which is 4.9e-4 just below 1. idiff
+# fails any pixel off by more than that.
 if AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60 && AA=0 PACK=1 render "$ROOT/scenes/rainbow.pov" 80 60; then
     p3=$(ls -d "$BANDS"/rainbow/80x60-pack3-*) p1=$(ls -d "$BANDS"/rainbow/80x60-pack1-*)
     bad=0
     for ((k = 0; k < nb; k++)); do
         oiiotool "$p3/$(printf 'pass_%03d.exr' $((k / 3)))" --ch $((k % 3)) -o "$TMP/a.exr" &&
             oiiotool "$p1/$(printf 'pass_%03d.exr' $k)" --ch 0 -o "$TMP/b.exr" &&
-            within "$TMP/a.exr" "$TMP/b.exr" -fail 0.006 &&
-            within "$TMP/a.exr" "$TMP/b.exr" -fail 1e-5 -failpercent 3 || bad=$((bad + 1))
+            within "$TMP/a.exr" "$TMP/b.exr" -fail 4.9e-4 || bad=$((bad + 1))
     done
     check "packed and unpacked renders agree in all $nb bands (idiff; $bad differ)" test $bad -eq 0
 else
