@@ -78,6 +78,16 @@ for ref in "$ROOT"/tests/ref/*.exr; do
     fi
 done
 
+# A scene anywhere on disk, with its own include beside it; the EXR names its colorimetry.
+mkdir -p "$TMP/elsewhere"
+printf '#declare My_Green = rgb <0.2, 0.5, 0.2>;\n' >"$TMP/elsewhere/mine.inc"
+sed 's/rgb <0.3, 0.7, 0.35>/My_Green/; s/#include "iris.inc"/#include "iris.inc"\n#include "mine.inc"/' \
+    "$ROOT/scenes/meadow.pov" >"$TMP/elsewhere/own.pov"
+check "a user's scene outside the project renders (own.pov in $TMP/elsewhere)" \
+    bash -c "AA=0 '$ROOT/scripts/render.sh' '$TMP/elsewhere/own.pov' 32 24 >/dev/null 2>&1 && test -s '$OUT/own.png'"
+check "the EXR carries bands, CMF and illuminant as attributes" \
+    bash -c "iinfo -v '$OUT/own.exr' | grep -q 'iris:bands_nm: \"400,415' && iinfo -v '$OUT/own.exr' | grep -q 'iris:illuminant: \"CIE D65' && iinfo -v '$OUT/own.exr' | grep -q 'iris:cmf'"
+
 # The driver refuses bad input before rendering anything.
 refuse_render() {
     what=$1; shift
