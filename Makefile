@@ -28,11 +28,11 @@ TABLES   = $(CURDIR)/$(BUILD)/tables
 DATA_DIR = $(CURDIR)/data
 export BIN TABLES
 
-TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables
+TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck
-SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh
+SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh
 
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), PACK (bands per
 # POV-Ray render, 1..3), EV (exposure, stops), ILLUMINANT (d65, e or a CSV file).
@@ -45,8 +45,8 @@ EV      ?= 0
 ILLUMINANT ?= d65
 RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-step$(STEP))
 
-.PHONY: all tables test bench clean deps render
-all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor
+.PHONY: all tables test bench clean deps render figures
+all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/radialcut
 
 deps:
 	@scripts/deps.sh
@@ -63,7 +63,7 @@ $(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/outdir.o | $(BIN)
 $(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-COMPOSITOR_SRC = composite bandset
+COMPOSITOR_SRC = composite bandset view
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
                  $(OBJ)/tablegen/cie.o $(OBJ)/tablegen/bands.o
 
@@ -75,6 +75,10 @@ $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(
 
 $(BIN)/compositor: $(COMPOSITOR_OBJ) $(OBJ)/compositor/main.o | $(BIN)
 	$(CXX) $(LDFLAGS) -o $@ $^ $(OIIO_LIBS) $(LDLIBS)
+
+$(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/radialcut.o $<
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OIIO_LIBS) $(LDLIBS)
 
 # Test tools that read images.
 $(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) | $(BIN)
@@ -98,6 +102,10 @@ $(CURDIR)/$(BUILD)/tables-step%/rain_curtain.df3: $(BIN)/raingen
 render: deps
 	@$(MAKE) --no-print-directory all $(RENDER_TABLES)/iris_bands.inc $(RENDER_TABLES)/rain_curtain.df3
 	@TABLES=$(RENDER_TABLES) PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) scripts/render.sh $(SCENE) $(W) $(H)
+
+figures: deps
+	@$(MAKE) --no-print-directory all tables
+	@scripts/figures.sh
 
 test: deps
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS)

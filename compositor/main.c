@@ -24,7 +24,7 @@
 #define EXIT_IO 1
 
 typedef struct {
-    const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr;
+    const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr, *weights, *gamut;
     double exposure_ev;
     int repair, xyz_out, quiet;
     char **inputs;
@@ -43,6 +43,9 @@ static void usage(FILE *f)
           "  --illuminant I      d65 (default), e (equal energy) or a 1 nm CSV file\n"
           "  --exposure EV       scale by 2^EV before writing (0)\n"
           "  --xyz               write CIE XYZ instead of linear sRGB into the EXR\n"
+          "  --weights FILE      write the per-band weights (CSV: XYZ, display sRGB); with no\n"
+          "                      --png/--exr no images are needed\n"
+          "  --gamut FILE        write the sRGB primaries and white as CIE xy (CSV)\n"
           "  --repair            replace NaN/infinite pixels by 0 (and say how many);\n"
           "                      without it such images are refused\n"
           "  --cmf FILE          CIE 1931 table (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
@@ -69,7 +72,8 @@ static int parse(CompositorOptions *o, int argc, char **argv)
         { "exposure", required_argument, NULL, 'x' }, { "xyz", no_argument, NULL, 'z' },
         { "repair", no_argument, NULL, 'r' },      { "cmf", required_argument, NULL, 'c' },
         { "d65", required_argument, NULL, 'd' },   { "quiet", no_argument, NULL, 'q' },
-        { "help", no_argument, NULL, 'h' },        { NULL, 0, NULL, 0 },
+        { "help", no_argument, NULL, 'h' },        { "weights", required_argument, NULL, 'w' },
+        { "gamut", required_argument, NULL, 'g' }, { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
     o->cmf_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
@@ -87,6 +91,8 @@ static int parse(CompositorOptions *o, int argc, char **argv)
         case 'c': o->cmf_path = optarg; break;
         case 'd': o->d65_path = optarg; break;
         case 'z': o->xyz_out = 1; break;
+        case 'w': o->weights = optarg; break;
+        case 'g': o->gamut = optarg; break;
         case 'r': o->repair = 1; break;
         case 'q': o->quiet = 1; break;
         case 'h': usage(stdout); exit(0);
@@ -102,8 +108,8 @@ static int parse(CompositorOptions *o, int argc, char **argv)
     }
     if (!o->bands_path)
         return bad("--bands FILE is required (tablegen's bands.csv)%s%s", "", "");
-    if (!o->png && !o->exr)
-        return bad("nothing to write: give --png and/or --exr%s%s", "", "");
+    if (!o->png && !o->exr && !o->weights && !o->gamut)
+        return bad("nothing to write: give --png, --exr, --weights or --gamut%s%s", "", "");
     o->inputs = argv + optind;
     o->ninputs = argc - optind;
     return 0;
@@ -129,6 +135,7 @@ static int split_input(const char *arg, char *path, size_t len)
 typedef struct {
     double (*xyz_w)[3]; /* per band, illuminant as chosen */
     double m[3][3];     /* XYZ → linear sRGB */
+    double white[3];    /* the band set's D65 white, XYZ */
     char illum_name[256];
 } Colour;
 
@@ -172,6 +179,7 @@ static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour 
             for (int c = 0; c < 3; c++)
                 w[c] += white[k][c];
         cie_srgb_matrix(w, col->m);
+        memcpy(col->white, w, sizeof w);
     }
     free(white);
     cie_free(&cmf);
@@ -340,6 +348,40 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     return rc;
 }
 
+/* Small CSVs for figures: what each band weighs, and the gamut the colours land in. */
+static int write_tables_out(const CompositorOptions *o, const BandSet *bands, const Colour *col)
+{
+    FILE *f;
+    if (o->weights) {
+        if (!(f = fopen(o->weights, "w")))
+            return bad("cannot write '%s'%s", o->weights, "");
+        fputs("index,lambda_nm,lo_nm,hi_nm,X,Y,Z,r,g,b\n", f);
+        for (int k = 0; k < bands->count; k++) {
+            double rgb[3];
+            composite_srgb(col->m, col->xyz_w[k], rgb);
+            double top = fmax(rgb[0], fmax(rgb[1], rgb[2]));
+            fprintf(f, "%d,%g,%g,%g,%.9g,%.9g,%.9g,%.6f,%.6f,%.6f\n", k, bands->lambda_nm[k], bands->lo_nm[k],
+                    bands->hi_nm[k], col->xyz_w[k][0], col->xyz_w[k][1], col->xyz_w[k][2],
+                    top > 0 ? composite_srgb_encode(rgb[0] / top) : 0, top > 0 ? composite_srgb_encode(rgb[1] / top) : 0,
+                    top > 0 ? composite_srgb_encode(rgb[2] / top) : 0);
+        }
+        if (fclose(f) != 0)
+            return bad("cannot write '%s'%s", o->weights, "");
+    }
+    if (o->gamut) {
+        if (!(f = fopen(o->gamut, "w")))
+            return bad("cannot write '%s'%s", o->gamut, "");
+        double s = col->white[0] + col->white[1] + col->white[2];
+        fprintf(f, "name,x,y\nR,%g,%g\nG,%g,%g\nB,%g,%g\nR,%g,%g\nwhite,%.6f,%.6f\n", cie_srgb_primaries[0][0],
+                cie_srgb_primaries[0][1], cie_srgb_primaries[1][0], cie_srgb_primaries[1][1],
+                cie_srgb_primaries[2][0], cie_srgb_primaries[2][1], cie_srgb_primaries[0][0],
+                cie_srgb_primaries[0][1], col->white[0] / s, col->white[1] / s);
+        if (fclose(f) != 0)
+            return bad("cannot write '%s'%s", o->gamut, "");
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     CompositorOptions o;
@@ -351,7 +393,7 @@ int main(int argc, char **argv)
         return rc;
     if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
         return bad("%s%s", err, "");
-    if (o.ninputs != bands.count) {
+    if ((o.png || o.exr || o.ninputs) && o.ninputs != bands.count) {
         fprintf(stderr, "compositor: %s lists %d bands but %d band images were given (%s)\n",
                 o.bands_path, bands.count, o.ninputs, o.ninputs < bands.count ? "missing bands" : "extra bands");
         bands_free(&bands);
@@ -361,10 +403,12 @@ int main(int argc, char **argv)
     int w = 0, h = 0;
     rc = load_colour(&o, &bands, &col);
     if (!rc)
+        rc = write_tables_out(&o, &bands, &col);
+    if (!rc && (o.png || o.exr))
         rc = accumulate(&o, &col, &xyz, &w, &h);
-    if (!rc)
+    if (!rc && (o.png || o.exr))
         rc = write_outputs(&o, &bands, &col, xyz, w, h);
-    if (!rc && !o.quiet)
+    if (!rc && !o.quiet && (o.png || o.exr))
         printf("compositor: %d bands, %dx%d, illuminant %s -> %s%s%s\n", bands.count, w, h, col.illum_name,
                o.png ? o.png : "", o.png && o.exr ? " " : "", o.exr ? o.exr : "");
     free(xyz);

@@ -156,9 +156,11 @@ static void invert3(const double a[3][3], double m[3][3])
         }
 }
 
+const double cie_srgb_primaries[3][2] = { { 0.64, 0.33 }, { 0.30, 0.60 }, { 0.15, 0.06 } };
+
 void cie_srgb_matrix(const double white_xyz[3], double m[3][3])
 {
-    static const double prim[3][2] = { { 0.64, 0.33 }, { 0.30, 0.60 }, { 0.15, 0.06 } };
+    const double (*prim)[2] = cie_srgb_primaries;
     double p[3][3], pinv[3][3], s[3], rgb_to_xyz[3][3];
     for (int c = 0; c < 3; c++) { /* columns: XYZ of each primary at Y = 1 */
         p[0][c] = prim[c][0] / prim[c][1];

@@ -37,4 +37,7 @@ int cie_band_weights(const CieTable *cmf, const CieTable *illum, const BandSet *
  * white maps exactly to (1, 1, 1). Iris passes the band set's own D65 white. */
 void cie_srgb_matrix(const double white_xyz[3], double m[3][3]);
 
+/* sRGB's (BT.709) primaries, CIE xy: R, G, B. */
+extern const double cie_srgb_primaries[3][2];
+
 #endif

@@ -15,7 +15,11 @@
 #include "droplet.h"
 #include "options.h"
 #include "outdir.h"
+#include "raypath.h"
 #include "tables.h"
+#include "water.h"
+
+#define PI 3.14159265358979323846
 
 typedef struct {
     const BandSet *bands;
@@ -145,6 +149,60 @@ static int estimate_noise(const BandSet *bands, const BucketLayout *layout,
     return 0;
 }
 
+/* Ray geometry for the figures: a fan of rays per order through the middle band's drop,
+ * and the angles of Descartes' primary ray. */
+static void write_ray_paths(FILE *f, double n, int rays)
+{
+    fputs("ray,b,order,point,x,y\n", f);
+    for (int k = -1; k <= 3; k++)
+        for (int r = 0; r < rays; r++) {
+            double b = (r + 0.5) / rays;
+            RayPath p;
+            if (raypath_trace(n, b, k, 1.6, 2.5, &p) != 0)
+                continue;
+            for (int q = 0; q < p.npoints; q++)
+                fprintf(f, "%d,%.6f,%d,%d,%.6f,%.6f\n", r, b, k, q, p.x[q], p.y[q]);
+        }
+}
+
+static void write_ray_angles(FILE *f, double lambda, double n)
+{
+    double cos_i = sqrt((n * n - 1.0) / 3.0); /* Descartes, k = 1 */
+    double inc = acos(cos_i), ref = asin(sin(inc) / n);
+    double dev = 2.0 * (inc - ref) + (PI - 2.0 * ref);
+    RayPath p;
+    raypath_trace(n, sin(inc), 1, 1.6, 1.6, &p);
+    fputs("lambda_nm,n,b,incidence_deg,refraction_deg,deviation_deg,bow_deg", f);
+    for (int q = 0; q < p.npoints; q++)
+        fprintf(f, ",x%d,y%d", q, q);
+    fprintf(f, "\n%g,%.8f,%.8f,%.6f,%.6f,%.6f,%.6f", lambda, n, sin(inc), inc * 180 / PI,
+            ref * 180 / PI, dev * 180 / PI, 180 - dev * 180 / PI);
+    for (int q = 0; q < p.npoints; q++)
+        fprintf(f, ",%.6f,%.6f", p.x[q], p.y[q]);
+    fputc('\n', f);
+}
+
+static int ray_paths(const TablegenOptions *o, const BandSet *bands)
+{
+    char err[1024];
+    OutDir d;
+    double lambda = bands->lambda_nm[bands->count / 2], n = water_index(lambda);
+    if (outdir_begin(&d, o->out_dir, err, sizeof err) != 0)
+        return bad_input(err);
+    FILE *f = outdir_open(&d, "ray_paths.csv");
+    if (f)
+        write_ray_paths(f, n, o->ray_paths);
+    int rc = !f || outdir_close(f) != 0;
+    if (!rc && (f = outdir_open(&d, "ray_angles.csv")) != NULL)
+        write_ray_angles(f, lambda, n);
+    rc = rc || !f || outdir_close(f) != 0 || outdir_commit(&d, err, sizeof err) != 0;
+    if (rc) {
+        fprintf(stderr, "tablegen: cannot write ray paths in '%s'\n", o->out_dir);
+        outdir_abort(&d);
+    }
+    return rc;
+}
+
 static int write_tables(const TablegenOptions *o, const BandSet *bands,
                         const BucketLayout *layout, DropletTable *tables, const Upsampling *up)
 {
@@ -211,7 +269,8 @@ int main(int argc, char **argv)
     if (!rc && !tables)
         rc = bad_input("out of memory");
     if (!rc)
-        rc = o.noise_seeds ? estimate_noise(&bands, &layout, &o)
+        rc = o.noise_seeds  ? estimate_noise(&bands, &layout, &o)
+             : o.ray_paths ? ray_paths(&o, &bands)
                            : write_tables(&o, &bands, &layout, tables, &up);
     for (int k = 0; tables && k < bands.count; k++)
         droplet_free(&tables[k]);

@@ -49,6 +49,8 @@ void options_usage(FILE *f)
           "  --cie FILE          CIE CMF table bounding the bands (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
           "  --illuminant FILE   illuminant for the RGB -> spectrum bases (" IRIS_DATA_DIR "/cie_d65_1nm.csv)\n"
           "  --noise M           write nothing; estimate the primary-peak noise over M seeds\n"
+          "  --ray-paths N       write nothing else; ray_paths.csv (N rays per order through\n"
+          "                      the middle band's drop) and ray_angles.csv, for figures\n"
           "  --quiet             no summary on stdout\n"
           "  --help, --version\n"
           "Exit status: 0 done, 1 write failure, 2 bad input.\n",
@@ -80,7 +82,7 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 }
 
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
-       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_QUIET, O_HELP, O_VERSION };
+       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_HELP, O_VERSION };
 
 static const struct option long_opts[] = {
     { "lambda-min", required_argument, NULL, O_LMIN },
@@ -97,6 +99,7 @@ static const struct option long_opts[] = {
     { "cie", required_argument, NULL, O_CIE },
     { "illuminant", required_argument, NULL, O_ILLUM },
     { "noise", required_argument, NULL, O_NOISE },
+    { "ray-paths", required_argument, NULL, O_PATHS },
     { "quiet", no_argument, NULL, O_QUIET },
     { "help", no_argument, NULL, O_HELP },
     { "version", no_argument, NULL, O_VERSION },
@@ -178,6 +181,11 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
         if (!parse_whole(arg, 2, 1000, &v))
             return fail(err, errlen, "--noise: '%s' is not a whole number of seeds in 2..1000", arg);
         o->noise_seeds = (int)v;
+        break;
+    case O_PATHS:
+        if (!parse_whole(arg, 1, 10000, &v))
+            return fail(err, errlen, "--ray-paths: '%s' is not a whole number of rays in 1..10000", arg);
+        o->ray_paths = (int)v;
         break;
     case O_QUIET:
         o->quiet = 1;

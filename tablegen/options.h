@@ -20,6 +20,7 @@ typedef struct {
     const char *cie_path;   /* CIE 1931 CMF table (bands must lie inside it) */
     const char *illuminant_path; /* illuminant the RGB → spectrum bases are fitted under */
     int noise_seeds;        /* > 0: estimate the table noise instead of writing files */
+    int ray_paths;          /* > 0: write ray_paths.csv / ray_angles.csv for figures instead */
     int quiet;
 } TablegenOptions;
 

@@ -14,38 +14,12 @@
 #include <string.h>
 
 #include "../compositor/image_io.h"
+#include "../compositor/view.h"
 #include "tap.h"
 
 #define PI 3.14159265358979323846
 #define BIN_DEG 0.25
 #define NBINS 400 /* alpha 0..100 deg */
-
-typedef struct { double x, y, z; } V3;
-static V3 v3(double x, double y, double z) { V3 v = { x, y, z }; return v; }
-static V3 add(V3 a, V3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
-static V3 sub(V3 a, V3 b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
-static V3 mul(V3 a, double s) { return v3(a.x * s, a.y * s, a.z * s); }
-static double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-static V3 cross(V3 a, V3 b) { return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
-static V3 unit(V3 a) { return mul(a, 1.0 / sqrt(dot(a, a))); }
-
-typedef struct {
-    int w, h;
-    V3 loc, look, sun;
-    double angle;
-} View;
-
-static int read_view(const char *path, View *v)
-{
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return -1;
-    int n = fscanf(f, "width %d height %d location %lf %lf %lf look_at %lf %lf %lf angle %lf sun %lf %lf %lf",
-                   &v->w, &v->h, &v->loc.x, &v->loc.y, &v->loc.z, &v->look.x, &v->look.y, &v->look.z,
-                   &v->angle, &v->sun.x, &v->sun.y, &v->sun.z);
-    fclose(f);
-    return n == 12 ? 0 : -1;
-}
 
 typedef struct {
     double sum[NBINS];
@@ -101,30 +75,19 @@ int main(int argc, char **argv)
     Profile lit[3], shade[3];
     memset(lit, 0, sizeof lit);
     memset(shade, 0, sizeof shade);
-    if (argc != 5 || read_view(argv[1], &v) != 0) {
+    if (argc != 5 || view_read(argv[1], &v) != 0) {
         fprintf(stderr, "usage: bowcheck VIEW BLUE[:CH] GREEN[:CH] RED[:CH]\n");
         return 2;
     }
     for (int k = 0; k < 3; k++)
-        if (load(argv[2 + k], &img[k], &ch[k]) != 0 || img[k].width != v.w || img[k].height != v.h)
+        if (load(argv[2 + k], &img[k], &ch[k]) != 0 || img[k].width != v.width || img[k].height != v.height)
             return 2;
-    /* POV-Ray's perspective camera with look_at and sky y. */
-    V3 right0 = v3((double)v.w / v.h, 0, 0);
-    double dlen = 0.5 * right0.x / tan(0.5 * v.angle * PI / 180.0);
-    V3 dir = mul(unit(sub(v.look, v.loc)), dlen);
-    V3 right = mul(unit(cross(v3(0, 1, 0), dir)), right0.x);
-    V3 up = unit(cross(dir, right));
-    V3 anti = mul(unit(v.sun), -1.0);
-    V3 e_up = unit(sub(v3(0, 1, 0), mul(anti, anti.y)));
-    V3 e_right = cross(e_up, anti); /* left-handed: up x forward = right */
-    for (int j = 0; j < v.h; j++)
-        for (int i = 0; i < v.w; i++) {
-            double u = (i + 0.5) / v.w - 0.5, t = 0.5 - (j + 0.5) / v.h;
-            V3 r = unit(add(dir, add(mul(right, u), mul(up, t))));
-            if (r.y < 0.01) /* ground: no rain seen there */
+    for (int j = 0; j < v.height; j++)
+        for (int i = 0; i < v.width; i++) {
+            double alpha, az, ray_y;
+            view_pixel(&v, i, j, &alpha, &az, &ray_y);
+            if (ray_y < 0.01) /* ground: no rain seen there */
                 continue;
-            double alpha = acos(fmax(-1, fmin(1, dot(r, anti)))) * 180.0 / PI;
-            double az = atan2(dot(r, e_right), dot(r, e_up)) * 180.0 / PI;
             int b = (int)(alpha / BIN_DEG);
             if (b >= NBINS)
                 continue;
@@ -132,7 +95,7 @@ int main(int argc, char **argv)
             if (!p)
                 continue;
             for (int k = 0; k < 3; k++) {
-                size_t idx = ((size_t)j * v.w + i) * img[k].channels + ch[k];
+                size_t idx = ((size_t)j * v.width + i) * img[k].channels + ch[k];
                 p[k].sum[b] += img[k].pixels[idx];
                 p[k].count[b]++;
             }

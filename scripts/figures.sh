@@ -1,0 +1,60 @@
+#!/bin/bash
+# figures.sh — make figures: every plot drawn from Iris' own outputs (tablegen's tables and
+# ray paths, the compositor's band weights, a render of the default scene).
+# usage: scripts/figures.sh   env: FIGURES (out/figures), SIZE (800,600 pixels per PNG),
+#   W, H (render of the default scene for figure 6; 320x240), TABLES, BIN
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+FIGURES=${FIGURES:-$root/out/figures}
+SIZE=${SIZE:-800,600}
+W=${W:-320}
+H=${H:-240}
+TABLES=${TABLES:-$root/build/tables}
+BIN=${BIN:-$root/build/bin}
+data="$FIGURES/data"
+mkdir -p "$data"
+
+# Data, all from Iris' own tools.
+"$BIN/tablegen" --ray-paths 48 --out "$data"
+"$BIN/compositor" --bands "$TABLES/bands.csv" --weights "$data/weights.csv" --gamut "$data/gamut.csv"
+nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
+mid=$((nb / 2))
+# Figure 3's curves: one gnuplot data block per band, coloured by the band's own sRGB.
+awk -F, 'FNR == 1 { next }
+    FILENAME ~ /weights/ { col[$2] = int($8 * 255) * 65536 + int($9 * 255) * 256 + int($10 * 255); next }
+    { if ($1 != last && last != "") printf "\n\n"; last = $1
+      c = 0.5 * ($3 + $4); t = 0.5 * ($6 + $7)
+      printf "%s %.8f %.5f %.6e %d\n", $1, c, 180 - t, $5, col[$1] }' \
+    "$data/weights.csv" "$TABLES/droplet.csv" >"$data/phase.dat"
+# The angles figure 3 marks: the middle band's bows as found in its table.
+awk -F, -v k="$mid" 'NR == k + 2 { printf "lambda_nm,bow1_deg,bow2_deg\n%s,%s,%s\n", $2, $6, $7 }' \
+    "$TABLES/bands.csv" >"$data/marks.csv"
+# Figure 2: one polyline per ray and order from the entry point on (linetype = order + 2),
+# and the incoming beam once (linetype 6).
+awk -F, 'NR > 1 && $4 > 0 { key = $3 " " $1; if (key != last && last != "") printf "\n"; last = key
+    print $5, $6, $3 + 2 }
+    NR > 1 && $3 == -1 && $4 <= 1 { beam[$1] = beam[$1] sprintf("%s %s 6\n", $5, $6) }
+    END { for (r in beam) printf "\n%s", beam[r] }' "$data/ray_paths.csv" >"$data/rays.dat"
+# Figure 6: a spectral render of the default scene, its XYZ, and a radial cut on the lit side.
+BANDS="$data/bands" OUT="$data" DECLARES="Declare=Iris_Write_View=1" TABLES="$TABLES" \
+    "$root/scripts/render.sh" "$root/scenes/rainbow.pov" "$W" "$H" >"$data/render.log"
+work=$(ls -d "$data"/bands/rainbow/"${W}x${H}"-*)
+inputs=()
+for ((k = 0; k < nb; k++)); do inputs+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / 3)) $((k % 3)))"); done
+"$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --xyz --exr "$data/xyz.exr" "${inputs[@]}"
+"$BIN/radialcut" "$work/iris_view.txt" "$data/xyz.exr" -30 30 60 0.25 >"$data/cut.csv"
+# The spectral locus, closed by the line of purples.
+awk -F, 'NR > 1 { s = $2 + $3 + $4; if (s > 0) { printf "%.6f,%.6f\n", $2 / s, $3 / s
+    if (!first) first = sprintf("%.6f,%.6f", $2 / s, $3 / s) } } END { print first }' "$root/data/cie1931_2deg_1nm.csv" \
+    >"$data/locus.dat"
+
+for gp in "$root"/figures/*.gp; do
+    name=$(basename "$gp" .gp)
+    for term in png svg; do
+        out="$FIGURES/$name.$term"
+        gnuplot -e "root='$root'; data='$data'; tables='$TABLES'; out='$out.tmp'; term='$term'; size='$SIZE'" "$gp" ||
+            { echo "figures: gnuplot failed on $name.gp" >&2; exit 1; }
+        mv "$out.tmp" "$out"
+    done
+done
+echo "figures: wrote $(ls "$FIGURES"/*.png | wc -l) PNG and $(ls "$FIGURES"/*.svg | wc -l) SVG figures in $FIGURES"

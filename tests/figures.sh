@@ -1,0 +1,46 @@
+#!/bin/bash
+# figures.sh — make figures' code path at low resolution: every figure exists as a PNG of
+# the requested size that is not blank, and as SVG; the numbers behind them are right.
+. "$(dirname "$0")/lib.sh"
+scratch
+export TABLES=${TABLES:-$ROOT/build/tables} BIN
+fig="$TMP/fig"
+if ! FIGURES="$fig" SIZE=320,240 W=64 H=48 "$ROOT/scripts/figures.sh" >"$TMP/log" 2>&1; then
+    not_ok "scripts/figures.sh runs ($(tail -3 "$TMP/log"))"
+    tap_status
+    exit
+fi
+ok "scripts/figures.sh runs at 320x240"
+for name in fig1_one_ray fig2_all_rays fig3_phase fig4_index_bows fig5_band_weights fig6_chromaticity; do
+    png="$fig/$name.png"
+    size=$(iinfo "$png" 2>/dev/null | sed -n 's/.*: *\([0-9]*\) *x *\([0-9]*\),.*/\1x\2/p')
+    # Not blank: the luminance varies somewhere (a plot on white has dark lines).
+    spread=$(oiiotool "$png" --printstats 2>/dev/null | sed -n 's/.*Stats StdDev: *\([0-9.]*\).*/\1/p')
+    check "$name.png is a 320x240 image ($size) that is not blank (std dev $spread)" \
+        awk -v s="$size" -v d="$spread" 'BEGIN { exit !(s == "320x240" && d + 0 > 0.01) }'
+    check "$name.svg is an SVG" grep -q '<svg' "$fig/$name.svg"
+done
+
+# The bows marked in figures 2 and 3 are the middle band's table peaks (argmax of the k1
+# and k2 columns of droplet.csv, recomputed here).
+nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
+lambda=$(awk -F, -v k=$((nb / 2)) 'NR == k + 2 { print $2 }' "$TABLES/bands.csv")
+peaks=$(awk -F, -v l="$lambda" 'NR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
+    $1 + 0 == l + 0 { r = 180 - 0.5 * ($6 + $7)
+        if ($col["k1"] > b1) { b1 = $col["k1"]; a1 = r }
+        if ($col["k2"] > b2) { b2 = $col["k2"]; a2 = r } }
+    END { printf "%.4f %.4f", a1, a2 }' "$TABLES/droplet.csv")
+marks=$(awk -F, 'NR == 2 { printf "%.4f %.4f", $2, $3 }' "$fig/data/marks.csv")
+check "marked bows ($marks deg) equal the table peaks at $lambda nm ($peaks)" test "$marks" = "$peaks"
+# Figure 1's ray is Descartes' primary ray: cos^2 i = (n^2 - 1) / 3, D = 180 - bow.
+check "figure 1's ray obeys Descartes' condition and its deviation is 180 deg minus its bow" \
+    awk -F, 'NR == 2 { pi = atan2(0, -1); c = cos($4 * pi / 180)
+        exit !(($2 * $2 - 1) / 3 - c * c < 1e-6 && c * c - ($2 * $2 - 1) / 3 < 1e-6 && ($6 + $7 - 180) ^ 2 < 1e-10) }' \
+    "$fig/data/ray_angles.csv"
+check "figure 5's weights give a white reflector Y = 1" \
+    awk -F, 'NR > 1 { y += $6 } END { exit !(y > 0.999999 && y < 1.000001) }' "$fig/data/weights.csv"
+check "figure 3 has one curve per band ($nb)" \
+    test "$(awk 'NF == 0 { blank++; if (blank == 2) n++ ; next } { blank = 0 } END { print n + 1 }' "$fig/data/phase.dat")" -eq "$nb"
+check "figure 6's cut has at least 10 chromaticities inside the xy diagram" \
+    awk -F, 'NR > 1 && $2 > 0 && $3 > 0 && $2 + $3 < 1 { n++ } END { exit !(n >= 10) }' "$fig/data/cut.csv"
+tap_status
