@@ -32,7 +32,8 @@ TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir t
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck
-SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh
+SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
+               tests/reliability.sh tests/sanitized.sh
 
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), PACK (bands per
 # POV-Ray render, 1..3), EV (exposure, stops), ILLUMINANT (d65, e or a CSV file).
@@ -45,7 +46,21 @@ EV      ?= 0
 ILLUMINANT ?= d65
 RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-step$(STEP))
 
-.PHONY: all tables test bench clean deps render figures
+.PHONY: all tables test bench clean deps render figures fuzz
+
+# libFuzzer targets (clang): every parser Iris owns. make fuzz runs each FUZZ_SECONDS.
+FUZZ_SECONDS ?= 60
+FUZZ     = $(CURDIR)/build/fuzz
+FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+FUZZ_TARGETS = options bandset cie view
+fuzz_options_SRC = tablegen/options.c
+fuzz_bandset_SRC = compositor/bandset.c tablegen/bands.c
+fuzz_cie_SRC     = tablegen/cie.c tablegen/bands.c
+fuzz_view_SRC    = compositor/view.c
+.SECONDEXPANSION:
+$(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) tablegen/*.h compositor/*.h
+	@mkdir -p $(@D)
+	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm
 all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/radialcut
 
 deps:
@@ -108,11 +123,16 @@ figures: deps
 	@scripts/figures.sh
 
 test: deps
-	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS)
+	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
+	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
+	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 
 bench: all
 	@scripts/bench.sh
+
+fuzz: deps $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
+	@FUZZ=$(FUZZ) FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh $(FUZZ_TARGETS)
 
 clean:
 	rm -rf build out

@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,6 +63,16 @@ static int bad(const char *fmt, const char *a, const char *b)
     fprintf(stderr, fmt, a, b);
     fputc('\n', stderr);
     return EXIT_BAD;
+}
+
+/* A write that failed (disk full, unwritable folder): exit 1, with errno's reason. */
+static int io_fail(const char *fmt, const char *path)
+{
+    const char *why = strerror(errno);
+    fprintf(stderr, "compositor: ");
+    fprintf(stderr, fmt, path, why);
+    fputc('\n', stderr);
+    return EXIT_IO;
 }
 
 static int parse(CompositorOptions *o, int argc, char **argv)
@@ -257,6 +268,29 @@ static int accumulate(const CompositorOptions *o, const Colour *col, double **xy
     return 0;
 }
 
+/* Temporary outputs an interrupt must not leave behind. */
+static char tmp_paths[2][4200];
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    for (int k = 0; k < 2; k++)
+        if (tmp_paths[k][0])
+            unlink(tmp_paths[k]);
+    _exit(130);
+}
+
+static void guard_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+}
+
 /* Writes via a temporary name in the same folder (same extension, so OpenImageIO picks
  * the format), renamed over the target only when complete. */
 static int write_atomic(const char *path, const Image *img, const ImageAttribute *a, int na,
@@ -327,12 +361,13 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         { "iris:exposure_ev", expo },
     };
     int na = (int)(sizeof attrs / sizeof attrs[0]);
-    char tmp_exr[4200] = "", tmp_png[4200] = "";
+    char *tmp_exr = tmp_paths[0], *tmp_png = tmp_paths[1];
     int rc = 0;
+    guard_signals();
     if (o->exr)
-        rc = write_atomic(o->exr, &lin, attrs, na, tmp_exr, sizeof tmp_exr);
+        rc = write_atomic(o->exr, &lin, attrs, na, tmp_exr, sizeof tmp_paths[0]);
     if (!rc && o->png)
-        rc = write_atomic(o->png, &png, attrs + 2, 2, tmp_png, sizeof tmp_png);
+        rc = write_atomic(o->png, &png, attrs + 2, 2, tmp_png, sizeof tmp_paths[1]);
     if (!rc && ((o->exr && rename(tmp_exr, o->exr) != 0) || (o->png && rename(tmp_png, o->png) != 0))) {
         fprintf(stderr, "compositor: cannot move the output into place: %s\n", strerror(errno));
         rc = EXIT_IO;
@@ -343,6 +378,7 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         if (*tmp_png)
             unlink(tmp_png);
     }
+    tmp_exr[0] = tmp_png[0] = '\0';
     free(lin.pixels);
     free(png.pixels);
     return rc;
@@ -354,7 +390,7 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
     FILE *f;
     if (o->weights) {
         if (!(f = fopen(o->weights, "w")))
-            return bad("cannot write '%s'%s", o->weights, "");
+            return io_fail("cannot write '%s': %s", o->weights);
         fputs("index,lambda_nm,lo_nm,hi_nm,X,Y,Z,r,g,b\n", f);
         for (int k = 0; k < bands->count; k++) {
             double rgb[3];
@@ -366,18 +402,18 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
                     top > 0 ? composite_srgb_encode(rgb[2] / top) : 0);
         }
         if (fclose(f) != 0)
-            return bad("cannot write '%s'%s", o->weights, "");
+            return io_fail("cannot write '%s': %s", o->weights);
     }
     if (o->gamut) {
         if (!(f = fopen(o->gamut, "w")))
-            return bad("cannot write '%s'%s", o->gamut, "");
+            return io_fail("cannot write '%s': %s", o->gamut);
         double s = col->white[0] + col->white[1] + col->white[2];
         fprintf(f, "name,x,y\nR,%g,%g\nG,%g,%g\nB,%g,%g\nR,%g,%g\nwhite,%.6f,%.6f\n", cie_srgb_primaries[0][0],
                 cie_srgb_primaries[0][1], cie_srgb_primaries[1][0], cie_srgb_primaries[1][1],
                 cie_srgb_primaries[2][0], cie_srgb_primaries[2][1], cie_srgb_primaries[0][0],
                 cie_srgb_primaries[0][1], col->white[0] / s, col->white[1] / s);
         if (fclose(f) != 0)
-            return bad("cannot write '%s'%s", o->gamut, "");
+            return io_fail("cannot write '%s': %s", o->gamut);
     }
     return 0;
 }

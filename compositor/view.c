@@ -1,4 +1,5 @@
 /* view.c — POV-Ray's perspective camera, recomputed from iris_view.txt. */
+#define _POSIX_C_SOURCE 200809L
 #include "view.h"
 
 #include <math.h>
@@ -22,16 +23,38 @@ static void scale_to(double a[3], double len)
         a[k] *= s;
 }
 
+static int view_scan(FILE *f, View *v);
+
 int view_read(const char *path, View *v)
 {
     FILE *f = fopen(path, "r");
-    if (!f)
-        return -1;
+    return f ? view_scan(f, v) : -1;
+}
+
+int view_parse(const char *text, size_t len, View *v)
+{
+    FILE *f = len ? fmemopen((void *)text, len, "r") : NULL;
+    return f ? view_scan(f, v) : -1;
+}
+
+/* Reads and closes f. */
+static int view_scan(FILE *f, View *v)
+{
     int n = fscanf(f, "width %d height %d location %lf %lf %lf look_at %lf %lf %lf angle %lf sun %lf %lf %lf",
                    &v->width, &v->height, &v->location[0], &v->location[1], &v->location[2], &v->look_at[0],
                    &v->look_at[1], &v->look_at[2], &v->angle_deg, &v->sun[0], &v->sun[1], &v->sun[2]);
     fclose(f);
-    if (n != 12 || v->width < 1 || v->height < 1)
+    if (n != 12 || v->width < 1 || v->height < 1 || v->width > 65536 || v->height > 65536 ||
+        !(v->angle_deg > 0 && v->angle_deg < 180))
+        return -1;
+    for (int k = 0; k < 3; k++)
+        if (!isfinite(v->location[k]) || !isfinite(v->look_at[k]) || !isfinite(v->sun[k]))
+            return -1;
+    double dd[3] = { v->look_at[0] - v->location[0], v->look_at[1] - v->location[1],
+                     v->look_at[2] - v->location[2] };
+    /* A camera looking straight up or down, or at itself, or a zero sun, has no frame. */
+    if (dot(dd, dd) < 1e-18 || dd[0] * dd[0] + dd[2] * dd[2] < 1e-12 * dot(dd, dd) ||
+        dot(v->sun, v->sun) < 1e-18 || fabs(v->sun[1]) * fabs(v->sun[1]) > (1 - 1e-12) * dot(v->sun, v->sun))
         return -1;
     /* right = x * aspect, up = y, angle fixes |direction|; look_at re-aims them (sky y). */
     double aspect = (double)v->width / v->height, sky[3] = { 0, 1, 0 };

@@ -4,6 +4,8 @@
 #ifndef IRIS_VIEW_H
 #define IRIS_VIEW_H
 
+#include <stddef.h>
+
 typedef struct {
     int width, height;
     double location[3], look_at[3], angle_deg, sun[3];
@@ -13,6 +15,8 @@ typedef struct {
 
 /* Returns 0, or -1 if the file is missing or malformed. */
 int view_read(const char *path, View *v);
+/* The same from text in memory (the fuzz target's entry). */
+int view_parse(const char *text, size_t len, View *v);
 /* Angle from the antisolar point and azimuth around it (0 = up, + = right), degrees,
  * and the ray's world elevation sine, for the centre of pixel (i, j). */
 void view_pixel(const View *v, double i, double j, double *alpha_deg, double *azimuth_deg,

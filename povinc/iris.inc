@@ -50,6 +50,17 @@
 #include "iris_bands.inc"
 #include "iris_spectra.inc"
 
+// The table format this file reads (tablegen's IRIS_TABLE_FORMAT): tables written by an
+// older or newer tablegen are refused rather than misread.
+#declare Iris__Table_Format = 1;
+#ifndef (Iris_Table_Format)
+  #error "iris.inc: iris_bands.inc has no Iris_Table_Format: tables from an old tablegen, run make tables"
+#end
+#if (Iris_Table_Format != Iris__Table_Format)
+  #error concat("iris.inc: tables are format ", str(Iris_Table_Format, 0, 0), " but this iris.inc reads format ",
+                str(Iris__Table_Format, 0, 0), ": run make tables")
+#end
+
 #ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 6; #end
 #ifndef (Iris_Rain_Only) #declare Iris_Rain_Only = false; #end
 // Media are sampled at fixed points, never adaptively: POV-Ray's adaptive media sampling

@@ -20,8 +20,12 @@ if ! "$root/scripts/povray.sh" +I"$IRIS_SCENE" +O"$tmp" +FE +W"$IRIS_W" +H"$IRIS
     +L"$(dirname "$IRIS_SCENE")" +L"$root/povinc" +L"$IRIS_TABLES" \
     Declare=Iris_Pass="$first" Declare=Iris_Pass_Bands="$count" $IRIS_DECLARES \
     $aa +WT"$IRIS_THREADS" -D -V -GS -GR >"$log" 2>&1 || [ ! -s "$tmp" ]; then
-    echo "render: pass $pass (bands $((first + 1))-$((first + count)) of $nbands) failed:" >&2
-    grep -v '^ ' "$log" | grep -iE 'error|line [0-9]|warning' | head -5 >&2
+    # One line for render.sh to report: POV-Ray's first error, with its file and line.
+    # POV-Ray wraps its messages at 80 columns: join continuation lines first.
+    why=$(awk '/^ / && NR > 1 { line = line $0; next } { if (line ~ /[Ee]rror/ && !done) { print line; done = 1 } line = $0 }
+        END { if (line ~ /[Ee]rror/ && !done) print line }' "$log" | sed 's/  */ /g')
+    echo "POV-Ray failed on $(basename "$IRIS_SCENE") (pass $pass, bands $((first + 1))-$((first + count)) of $nbands): ${why:-see $work/$log}" \
+        >"progress/failed_$pass"
     exit 1
 fi
 mv "$tmp" "$out"

@@ -1,4 +1,5 @@
 /* cie.c — CIE tables, band integrals and the sRGB matrix. */
+#define _POSIX_C_SOURCE 200809L
 #include "cie.h"
 
 #include <errno.h>
@@ -13,6 +14,8 @@ static int bad(char *err, size_t errlen, const char *path, const char *why, int 
     return -1;
 }
 
+static int parse_stream(CieTable *t, FILE *f, const char *path, int ncomp, char *err, size_t errlen);
+
 int cie_load(CieTable *t, const char *path, int ncomp, char *err, size_t errlen)
 {
     memset(t, 0, sizeof *t);
@@ -21,6 +24,23 @@ int cie_load(CieTable *t, const char *path, int ncomp, char *err, size_t errlen)
         snprintf(err, errlen, "cannot read '%s': %s", path, strerror(errno));
         return -1;
     }
+    return parse_stream(t, f, path, ncomp, err, errlen);
+}
+
+int cie_parse(CieTable *t, const char *text, size_t len, int ncomp, char *err, size_t errlen)
+{
+    memset(t, 0, sizeof *t);
+    FILE *f = len ? fmemopen((void *)text, len, "r") : NULL;
+    if (!f) {
+        snprintf(err, errlen, "empty table");
+        return -1;
+    }
+    return parse_stream(t, f, "(memory)", ncomp, err, errlen);
+}
+
+/* Reads and closes f. */
+static int parse_stream(CieTable *t, FILE *f, const char *path, int ncomp, char *err, size_t errlen)
+{
     char line[512];
     int cap = 0, lineno = 1, rc = 0;
     if (!fgets(line, sizeof line, f))

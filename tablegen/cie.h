@@ -19,6 +19,8 @@ typedef struct {
 /* Reads a "wavelength,c1[,c2,c3]" CSV with a header line and 1 nm spacing. Returns 0, or
  * -1 with a one-line reason in err. */
 int cie_load(CieTable *t, const char *path, int ncomp, char *err, size_t errlen);
+/* The same from text in memory (the fuzz target's entry). */
+int cie_parse(CieTable *t, const char *text, size_t len, int ncomp, char *err, size_t errlen);
 /* The equal-energy illuminant E (1 everywhere) over the range of another table. */
 int cie_illuminant_e(CieTable *t, const CieTable *like);
 void cie_free(CieTable *t);

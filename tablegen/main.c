@@ -189,6 +189,7 @@ static int ray_paths(const TablegenOptions *o, const BandSet *bands)
     double lambda = bands->lambda_nm[bands->count / 2], n = water_index(lambda);
     if (outdir_begin(&d, o->out_dir, err, sizeof err) != 0)
         return bad_input(err);
+    outdir_guard_signals(&d);
     FILE *f = outdir_open(&d, "ray_paths.csv");
     if (f)
         write_ray_paths(f, n, o->ray_paths);
@@ -210,6 +211,7 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
     OutDir d;
     if (outdir_begin(&d, o->out_dir, err, sizeof err) != 0)
         return bad_input(err);
+    outdir_guard_signals(&d);
     BandSummary *summary = calloc((size_t)bands->count, sizeof *summary);
     double t0 = now_s();
     int rc = 0;
@@ -278,5 +280,9 @@ int main(int argc, char **argv)
     upsampling_free(&up);
     buckets_free(&layout);
     bands_free(&bands);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "tablegen: cannot write to standard output: %s\n", strerror(errno));
+        return 1;
+    }
     return rc;
 }

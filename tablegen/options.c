@@ -198,7 +198,7 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
 {
     options_defaults(o);
     opterr = 0;
-    optind = 1;
+    optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
     int c;
     while ((c = getopt_long(argc, argv, ":", long_opts, NULL)) != -1) {
         if (c == O_HELP)

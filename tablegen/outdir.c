@@ -3,6 +3,7 @@
 #include "outdir.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -58,6 +59,41 @@ static int make_dirs(OutDir *d, const char *path)
         return -1;
     }
     return 0;
+}
+
+static OutDir *volatile guarded;
+
+/* Async-signal-safe: unlink, rmdir and _exit only; paths are rebuilt on the stack. */
+static void on_signal(int sig)
+{
+    OutDir *d = guarded;
+    (void)sig;
+    if (d && d->staging) {
+        char path[4096];
+        size_t n = strlen(d->staging);
+        for (int k = 0; k < d->count && n + strlen(d->names[k]) + 2 < sizeof path; k++) {
+            memcpy(path, d->staging, n);
+            path[n] = '/';
+            memcpy(path + n + 1, d->names[k], strlen(d->names[k]) + 1);
+            unlink(path);
+        }
+        rmdir(d->staging);
+        for (int k = d->nmade - 1; k >= 0; k--)
+            rmdir(d->made_dirs[k]);
+    }
+    _exit(130);
+}
+
+void outdir_guard_signals(OutDir *d)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    guarded = d;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
 }
 
 int outdir_begin(OutDir *d, const char *out, char *err, size_t errlen)
@@ -122,7 +158,15 @@ int outdir_close(FILE *f)
 
 int outdir_commit(OutDir *d, char *err, size_t errlen)
 {
-    for (int k = 0; k < d->count; k++) {
+    /* The renames run with signals held, so an interrupt cannot leave half a set. */
+    sigset_t hold, old;
+    sigemptyset(&hold);
+    sigaddset(&hold, SIGINT);
+    sigaddset(&hold, SIGTERM);
+    sigaddset(&hold, SIGHUP);
+    sigprocmask(SIG_BLOCK, &hold, &old);
+    int rc = 0;
+    for (int k = 0; k < d->count && rc == 0; k++) {
         char *from = join(d->staging, d->names[k]);
         char *to = join(d->out, d->names[k]);
         int ok = from && to && rename(from, to) == 0;
@@ -131,8 +175,12 @@ int outdir_commit(OutDir *d, char *err, size_t errlen)
         if (!ok) {
             snprintf(err, errlen, "cannot move '%s' into '%s': %s", d->names[k], d->out,
                      strerror(errno));
-            return -1;
+            rc = -1;
         }
+    }
+    if (rc) {
+        sigprocmask(SIG_SETMASK, &old, NULL);
+        return -1;
     }
     rmdir(d->staging);
     free(d->staging);
@@ -141,11 +189,14 @@ int outdir_commit(OutDir *d, char *err, size_t errlen)
     d->made_dirs = NULL;
     d->nmade = 0;
     outdir_abort(d);
+    sigprocmask(SIG_SETMASK, &old, NULL);
     return 0;
 }
 
 void outdir_abort(OutDir *d)
 {
+    if (guarded == d)
+        guarded = NULL;
     if (d->staging) {
         for (int k = 0; k < d->count; k++) {
             char *p = join(d->staging, d->names[k]);

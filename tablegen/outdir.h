@@ -27,5 +27,7 @@ int outdir_close(FILE *f);
 int outdir_commit(OutDir *d, char *err, size_t errlen);
 /* Removes everything staged. Safe after a failed begin or commit. */
 void outdir_abort(OutDir *d);
+/* While d is staging, SIGINT, SIGTERM and SIGHUP remove the staged files and exit 130. */
+void outdir_guard_signals(OutDir *d);
 
 #endif

@@ -116,6 +116,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "raingen: %s\n", err);
         return 2;
     }
+    outdir_guard_signals(&d);
     FILE *f = outdir_open(&d, "rain_curtain.df3");
     if (f) {
         int n = o.size;

@@ -1,0 +1,177 @@
+#!/bin/bash
+# reliability.sh — bad input across tablegen, the compositor and the render driver, each
+# with its exact behaviour: documented exit status, one line on stderr naming the tool
+# and the problem, nothing created or clobbered. Then interrupted renders, two renders at
+# once, valgrind on the C tools, and a short fuzz run of every parser.
+. "$(dirname "$0")/lib.sh"
+scratch
+export TABLES=${TABLES:-$ROOT/build/tables} BIN BANDS="$TMP/bands"
+TG="$BIN/tablegen" CO="$BIN/compositor" RD="$ROOT/scripts/render.sh"
+mkdir -p "$TMP/cwd" "$TMP/outc" "$TMP/imgs"
+"$TG" --rays 2000 --out "$TMP/good" --quiet
+good=$(tree_digest "$TMP/good")
+touch "$TMP/afile" "$TMP/empty.csv"
+printf 'wavelength,x,y,z\n500,zero,1,1\n' >"$TMP/garbage.csv"
+for k in $(seq 0 21); do oiiotool --pattern constant:color=0.5 8x4 1 -d half -o "$TMP/imgs/b$k.exr"; done
+oiiotool --pattern constant:color=0.5 9x4 1 -d half -o "$TMP/imgs/wide.exr"
+oiiotool --pattern constant:color=0.5 8x4 1 -d half -o "$TMP/imgs/ok.png"
+: >"$TMP/imgs/empty.exr"
+head -c 200 "$TMP/imgs/b0.exr" >"$TMP/imgs/cut.exr"
+printf 'P3\n' >"$TMP/imgs/text.exr"
+bands21() { for k in $(seq 0 20); do echo "$TMP/imgs/b$k.exr"; done; }
+with_band5() { bands21 | sed "6s|.*|$1|"; }
+cp -r "$TABLES" "$TMP/oldtables"
+sed -i 's/^#declare Iris_Table_Format = .*/#declare Iris_Table_Format = 0;/' "$TMP/oldtables/iris_bands.inc"
+mkdir -p "$TMP/nopov"
+for f in /usr/bin/* /bin/*; do
+    n=$(basename "$f")
+    [ "$n" = povray ] || [ -e "$TMP/nopov/$n" ] || ln -s "$f" "$TMP/nopov/$n"
+done
+
+# expect TOOL STATUS DESCRIPTION -- COMMAND...: exit STATUS, exactly one stderr line
+# starting "TOOL: ", no new outputs ($TMP/new, $TMP/outc/*), $TMP/good unchanged.
+expect() {
+    tool=$1 want=$2 what=$3
+    shift 4
+    rm -rf "$TMP/new" "$TMP/outc"/* "$TMP/outc"/.[!.]*
+    (cd "$TMP/cwd" && "$@") >"$TMP/stdout" 2>"$TMP/stderr"
+    rc=$?
+    lines=$(wc -l <"$TMP/stderr")
+    msg=$(head -c 300 "$TMP/stderr" | tr '\n' ' ')
+    if [ "$rc" -eq "$want" ] && [ "$lines" -eq 1 ] && grep -q "^$tool: " "$TMP/stderr" &&
+        [ ! -e "$TMP/new" ] && [ -z "$(ls -A "$TMP/outc")" ] && [ -z "$(ls -A "$TMP/cwd")" ] &&
+        [ "$(tree_digest "$TMP/good")" = "$good" ]; then
+        ok "$tool exits $want on $what: $msg"
+    else
+        not_ok "$tool on $what: exit $rc (want $want), $lines stderr lines: $msg"
+    fi
+}
+
+# tablegen: exit 2 for bad input, 1 when a write fails.
+n="--out $TMP/new"
+expect tablegen 2 "--lambda-min not a number" -- "$TG" --lambda-min abc $n
+expect tablegen 2 "--lambda-min negative" -- "$TG" --lambda-min -5 $n
+expect tablegen 2 "--lambda-max NaN" -- "$TG" --lambda-max nan $n
+expect tablegen 2 "--step zero" -- "$TG" --step 0 $n
+expect tablegen 2 "--step infinite (1e400)" -- "$TG" --step 1e400 $n
+expect tablegen 2 "--band zero" -- "$TG" --band 0 $n
+expect tablegen 2 "--rays zero" -- "$TG" --rays 0 $n
+expect tablegen 2 "--rays fractional" -- "$TG" --rays 2.5 $n
+expect tablegen 2 "--rays above 1e10" -- "$TG" --rays 1e11 $n
+expect tablegen 2 "--seed negative" -- "$TG" --seed -1 $n
+expect tablegen 2 "--seed with trailing junk" -- "$TG" --seed 12x $n
+expect tablegen 2 "--orders below 2" -- "$TG" --orders 1 $n
+expect tablegen 2 "--orders above 64" -- "$TG" --orders 65 $n
+expect tablegen 2 "--bucket-deg above 1" -- "$TG" --bucket-deg 2 $n
+expect tablegen 2 "--coarse-factor zero" -- "$TG" --coarse-factor 0 $n
+expect tablegen 2 "--threads zero" -- "$TG" --threads 0 $n
+expect tablegen 2 "--threads above 256" -- "$TG" --threads 300 $n
+expect tablegen 2 "--noise with one seed" -- "$TG" --noise 1 $n
+expect tablegen 2 "--ray-paths zero" -- "$TG" --ray-paths 0 $n
+expect tablegen 2 "lambda outside the CIE data" -- "$TG" --lambda-max 900 $n
+expect tablegen 2 "an option without its value" -- "$TG" --rays
+expect tablegen 2 "an unwritable --out (/proc)" -- "$TG" --rays 100 --out /proc/iris-tables
+expect tablegen 2 "--out below a file" -- "$TG" --rays 100 --out "$TMP/afile/sub"
+expect tablegen 2 "an empty CIE table" -- "$TG" --cie "$TMP/empty.csv" $n
+expect tablegen 2 "a CIE table with a non-number" -- "$TG" --cie "$TMP/garbage.csv" $n
+expect tablegen 1 "a full disk on stdout (/dev/full)" -- bash -c "'$TG' --noise 2 --rays 1000 >/dev/full"
+
+# compositor: exit 2 for bad input, 1 when a write fails.
+c="$CO --bands $TABLES/bands.csv --png $TMP/outc/x.png --exr $TMP/outc/x.exr"
+expect compositor 2 "--exposure out of range" -- $c --exposure 99 $(bands21)
+expect compositor 2 "--exposure not a number" -- $c --exposure bright $(bands21)
+expect compositor 2 "a missing band" -- $c $(bands21 | head -20)
+expect compositor 2 "an extra band" -- $c $(bands21) "$TMP/imgs/b21.exr"
+expect compositor 2 "an empty band image" -- $c $(with_band5 "$TMP/imgs/empty.exr")
+expect compositor 2 "a truncated band image" -- $c $(with_band5 "$TMP/imgs/cut.exr")
+expect compositor 2 "a band image in the wrong format" -- $c $(with_band5 "$TMP/imgs/text.exr")
+expect compositor 2 "a band image of the wrong size" -- $c $(with_band5 "$TMP/imgs/wide.exr")
+expect compositor 2 "a channel the band image lacks" -- $c $(with_band5 "$TMP/imgs/b5.exr:1")
+expect compositor 2 "a missing bands.csv" -- "$CO" --bands "$TMP/none.csv" --png "$TMP/outc/x.png" $(bands21)
+expect compositor 1 "a full disk (--weights /dev/full)" -- "$CO" --bands "$TABLES/bands.csv" --weights /dev/full
+expect compositor 1 "an unwritable output folder" -- "$CO" --bands "$TABLES/bands.csv" --png /proc/iris.png $(bands21)
+
+# render.sh: exit 2 for every refusal, before or after POV-Ray ran.
+r="env OUT=$TMP/new AA=0 $RD"
+printf '#version 3.7;\n#include "iris.inc"\nsphere { 0 1\n' >"$TMP/broken.pov"
+expect render 2 "a scene that does not exist" -- $r "$TMP/none.pov" 16 12
+expect render 2 "a scene that does not parse" -- $r "$TMP/broken.pov" 16 12
+expect render 2 "a zero width" -- $r "$ROOT/scenes/meadow.pov" 0 12
+expect render 2 "a height that is not a number" -- $r "$ROOT/scenes/meadow.pov" 16 tall
+expect render 2 "PACK=4" -- env PACK=4 $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "AA not a number" -- env AA=fine OUT="$TMP/new" "$RD" "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "POV-Ray not installed (PATH without povray)" -- env PATH="$TMP/nopov" $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "an unwritable output folder" -- env OUT=/proc/iris-out AA=0 "$RD" "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "tables from an older tablegen (format 0)" -- env TABLES="$TMP/oldtables" $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "a tables folder without tables" -- env TABLES="$TMP/afile" $r "$ROOT/scenes/meadow.pov" 16 12
+
+# Interrupted renders leave no half-written band or image, and the next run resumes.
+interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resume
+    sig=$1
+    out="$TMP/int-$sig" bands="$TMP/int-bands-$sig"
+    mkdir -p "$out"
+    # Job control on: the render gets its own process group and, as from a terminal,
+    # SIGINT is not ignored in it.
+    set -m
+    env OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 200 150 >"$TMP/int.log" 2>&1 &
+    pid=$!
+    set +m
+    for _ in $(seq 1 600); do
+        [ -n "$(find "$bands" -name 'pass_*.exr' 2>/dev/null)" ] && break
+        sleep 0.1
+    done
+    echo "# SIG$sig after: $(cd "$bands" 2>/dev/null && find . -name 'pass_*.exr' | tr '\n' ' ')"
+    if [ "$sig" = INT ]; then kill -INT -- -"$pid"; else kill -TERM "$pid"; fi
+    wait "$pid"
+    rc=$?
+    work=$(ls -d "$bands"/rainbow/*)
+    kept=$(find "$work" -name 'pass_*.exr' | wc -l)
+    junk=$(find "$work" "$out" -name '*.tmp*' | wc -l)
+    valid=0
+    for f in "$work"/pass_*.exr; do iinfo "$f" >/dev/null 2>&1 && valid=$((valid + 1)); done
+    check "SIG$sig stops the render (exit $rc): $kept passes kept, all whole ($valid), no temporary files ($junk), no output image" \
+        test "$rc" -ne 0 -a "$kept" -ge 1 -a "$kept" -lt 7 -a "$valid" -eq "$kept" -a "$junk" -eq 0 -a ! -e "$out/rainbow.png"
+    left=0
+    for p in $(pgrep -x povray); do
+        case "$(readlink "/proc/$p/cwd")" in "$work"*) left=$((left + 1)) ;; esac
+    done
+    check "no POV-Ray of that render is left running after SIG$sig ($left)" test "$left" -eq 0
+    OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 200 150 >"$TMP/int2.log" 2>&1
+    check "after SIG$sig the next render does only the $((7 - kept)) missing passes and finishes" \
+        bash -c "grep -q ', $((7 - kept)) to render' '$TMP/int2.log' && test -s '$out/rainbow.png'"
+}
+interrupt TERM
+interrupt INT
+
+# An interrupted tablegen leaves neither its staging folder nor the folder it made.
+"$TG" --rays 30000000 --out "$TMP/tg-int/tables" --quiet &
+tg=$!
+sleep 0.5
+kill -TERM "$tg"
+wait "$tg"
+rc=$?
+check "SIGTERM during tablegen (exit $rc): no output folder, no staging files left" \
+    test "$rc" -eq 130 -a ! -e "$TMP/tg-int"
+
+# Two renders of different scenes at once do not interfere.
+( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/scenes/rainbow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-a" ) &
+( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-b" ) &
+wait
+OUT="$TMP/one" BANDS="$TMP/one-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1
+check "two renders at once both finish" test "$(cat "$TMP/two-a")$(cat "$TMP/two-b")" = 00
+check "a render made beside another equals one made alone" idiff -q -fail 0 "$TMP/two/meadow.exr" "$TMP/one/meadow.exr"
+
+# Memory: valgrind memcheck on tablegen and the compositor.
+vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"
+check "valgrind: tablegen runs clean" bash -c "$vg '$TG' --rays 2000 --quiet --out '$TMP/vg' 2>'$TMP/vg1.log'"
+check "valgrind: compositor runs clean" bash -c "$vg '$CO' --quiet --bands '$TABLES/bands.csv' --png '$TMP/vg.png' --exr '$TMP/vg.exr' $(bands21 | tr '\n' ' ') 2>'$TMP/vg2.log'"
+
+# Fuzzing: a short bounded run of every target (make fuzz runs them longer).
+if [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
+    while read -r line; do
+        case "$line" in *"nothing found"*) ok "$line" ;; fuzz*) not_ok "$line" ;; esac
+    done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-5}" "$ROOT/scripts/fuzz.sh" options bandset cie view)
+else
+    not_ok "fuzz targets are built (make fuzz builds them)"
+fi
+tap_status
