@@ -52,13 +52,15 @@ RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-st
 FUZZ_SECONDS ?= 60
 FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-FUZZ_TARGETS = options bandset cie view
+FUZZ_TARGETS = options compositor_cli rain_options bandset cie view
 fuzz_options_SRC = tablegen/options.c
+fuzz_compositor_cli_SRC = compositor/cli.c
+fuzz_rain_options_SRC = tablegen/rain_options.c
 fuzz_bandset_SRC = compositor/bandset.c tablegen/bands.c
 fuzz_cie_SRC     = tablegen/cie.c tablegen/bands.c
 fuzz_view_SRC    = compositor/view.c
 .SECONDEXPANSION:
-$(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) tablegen/*.h compositor/*.h
+$(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h tablegen/*.h compositor/*.h
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm
 all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/radialcut
@@ -72,13 +74,13 @@ $(OBJ)/tablegen/%.o: tablegen/%.c tablegen/*.h | $(OBJ)/tablegen
 $(BIN)/tablegen: $(TABLEGEN_OBJ) $(OBJ)/tablegen/main.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-$(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/outdir.o | $(BIN)
+$(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/rain_options.o $(OBJ)/tablegen/outdir.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
 $(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-COMPOSITOR_SRC = composite bandset view
+COMPOSITOR_SRC = composite bandset view cli
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
                  $(OBJ)/tablegen/cie.o $(OBJ)/tablegen/bands.o
 

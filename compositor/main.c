@@ -5,7 +5,6 @@
  * holds the band, so a packed render carrying three bands is named three times. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -15,6 +14,7 @@
 
 #include "../tablegen/cie.h"
 #include "bandset.h"
+#include "cli.h"
 #include "composite.h"
 #include "image_io.h"
 
@@ -23,39 +23,6 @@
 #endif
 #define EXIT_BAD 2
 #define EXIT_IO 1
-
-typedef struct {
-    const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr, *weights, *gamut;
-    double exposure_ev;
-    int repair, xyz_out, quiet;
-    char **inputs;
-    int ninputs;
-} CompositorOptions;
-
-static void usage(FILE *f)
-{
-    fputs("usage: compositor --bands FILE [options] IMAGE[:CHANNEL]...\n"
-          "Weights one image per wavelength band by the CIE 1931 2-degree CMFs times the\n"
-          "illuminant, each integrated over the band, and writes sRGB PNG and linear EXR.\n"
-          "\n"
-          "  --bands FILE        tablegen's bands.csv (required); one IMAGE per band, in order\n"
-          "  --png FILE          sRGB 8-bit output\n"
-          "  --exr FILE          linear half-float output, bands/CMF/illuminant in attributes\n"
-          "  --illuminant I      d65 (default), e (equal energy) or a 1 nm CSV file\n"
-          "  --exposure EV       scale by 2^EV before writing (0)\n"
-          "  --xyz               write CIE XYZ instead of linear sRGB into the EXR\n"
-          "  --weights FILE      write the per-band weights (CSV: XYZ, display sRGB); with no\n"
-          "                      --png/--exr no images are needed\n"
-          "  --gamut FILE        write the sRGB primaries and white as CIE xy (CSV)\n"
-          "  --repair            replace NaN/infinite pixels by 0 (and say how many);\n"
-          "                      without it such images are refused\n"
-          "  --cmf FILE          CIE 1931 table (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
-          "  --d65 FILE          D65 table, also the sRGB white (" IRIS_DATA_DIR "/cie_d65_1nm.csv)\n"
-          "  --quiet, --help\n"
-          "Out-of-gamut colours are desaturated towards the grey of equal luminance.\n"
-          "Exit status: 0 done, 1 write failure, 2 bad input (nothing written).\n",
-          f);
-}
 
 static int bad(const char *fmt, const char *a, const char *b)
 {
@@ -73,57 +40,6 @@ static int io_fail(const char *fmt, const char *path)
     fprintf(stderr, fmt, path, why);
     fputc('\n', stderr);
     return EXIT_IO;
-}
-
-static int parse(CompositorOptions *o, int argc, char **argv)
-{
-    static const struct option opts[] = {
-        { "bands", required_argument, NULL, 'b' }, { "png", required_argument, NULL, 'p' },
-        { "exr", required_argument, NULL, 'e' },   { "illuminant", required_argument, NULL, 'i' },
-        { "exposure", required_argument, NULL, 'x' }, { "xyz", no_argument, NULL, 'z' },
-        { "repair", no_argument, NULL, 'r' },      { "cmf", required_argument, NULL, 'c' },
-        { "d65", required_argument, NULL, 'd' },   { "quiet", no_argument, NULL, 'q' },
-        { "help", no_argument, NULL, 'h' },        { "weights", required_argument, NULL, 'w' },
-        { "gamut", required_argument, NULL, 'g' }, { NULL, 0, NULL, 0 },
-    };
-    memset(o, 0, sizeof *o);
-    o->cmf_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
-    o->d65_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
-    o->illuminant = "d65";
-    opterr = 0;
-    int c;
-    char *end;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        switch (c) {
-        case 'b': o->bands_path = optarg; break;
-        case 'p': o->png = optarg; break;
-        case 'e': o->exr = optarg; break;
-        case 'i': o->illuminant = optarg; break;
-        case 'c': o->cmf_path = optarg; break;
-        case 'd': o->d65_path = optarg; break;
-        case 'z': o->xyz_out = 1; break;
-        case 'w': o->weights = optarg; break;
-        case 'g': o->gamut = optarg; break;
-        case 'r': o->repair = 1; break;
-        case 'q': o->quiet = 1; break;
-        case 'h': usage(stdout); exit(0);
-        case 'x':
-            errno = 0;
-            o->exposure_ev = strtod(optarg, &end);
-            if (end == optarg || *end || errno || !isfinite(o->exposure_ev) || fabs(o->exposure_ev) > 40)
-                return bad("--exposure: '%s' is not a number of stops in -40..40%s", optarg, "");
-            break;
-        case ':': return bad("option '%s' needs a value%s", argv[optind - 1], "");
-        default: return bad("unknown option '%s' (see --help)%s", argv[optind - 1], "");
-        }
-    }
-    if (!o->bands_path)
-        return bad("--bands FILE is required (tablegen's bands.csv)%s%s", "", "");
-    if (!o->png && !o->exr && !o->weights && !o->gamut)
-        return bad("nothing to write: give --png, --exr, --weights or --gamut%s%s", "", "");
-    o->inputs = argv + optind;
-    o->ninputs = argc - optind;
-    return 0;
 }
 
 /* Splits "path:channel" (a trailing ":digits"); returns the channel or -1. */
@@ -424,9 +340,15 @@ int main(int argc, char **argv)
     BandSet bands;
     Colour col = { 0 };
     char err[1024];
-    int rc = parse(&o, argc, argv);
-    if (rc)
-        return rc;
+    switch (cli_parse(&o, argc, argv, err, sizeof err)) {
+    case CLI_HELP:
+        cli_usage(stdout);
+        return 0;
+    case CLI_BAD:
+        fprintf(stderr, "compositor: %s\n", err);
+        return EXIT_BAD;
+    }
+    int rc;
     if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
         return bad("%s%s", err, "");
     if ((o.png || o.exr || o.ninputs) && o.ninputs != bands.count) {

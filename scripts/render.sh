@@ -41,6 +41,13 @@ command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PAT
 [ -f "$TABLES/bands.csv" ] && [ -f "$TABLES/iris_bands.inc" ] || die "no tables in '$TABLES': run make tables"
 [ -x "$BIN/compositor" ] || die "no compositor in '$BIN': run make"
 
+case "$JOBS" in "" | *[!0-9]*) die "JOBS must be a whole number of parallel renders, not '$JOBS'" ;; esac
+[ "$JOBS" -ge 1 ] && [ "$JOBS" -le 256 ] || die "JOBS must be 1..256"
+# The compositor checks its own options (EV, ILLUMINANT) now, not after an hour of rendering.
+if ! why=$("$BIN/compositor" --bands "$TABLES/bands.csv" --illuminant "$ILLUMINANT" --exposure "$EV" \
+    --weights /dev/null 2>&1); then
+    die "${why#compositor: }"
+fi
 scene=$(cd "$(dirname "$scene_arg")" && pwd)/$(basename "$scene_arg")
 name=$(basename "$scene" .pov)
 nbands=$(($(wc -l <"$TABLES/bands.csv") - 1))

@@ -12,14 +12,8 @@
 #include <string.h>
 
 #include "outdir.h"
+#include "rain_options.h"
 #include "rng.h"
-
-typedef struct {
-    const char *out;
-    int size;
-    uint64_t seed;
-    double edge; /* width of the soft edge, fraction of the cube */
-} RainOptions;
 
 static double smoothstep(double e0, double e1, double x)
 {
@@ -62,56 +56,19 @@ static double curtain(const RainOptions *o, double u, double v, double w)
     return sides * top * (0.35 + 0.65 * n);
 }
 
-static int parse(RainOptions *o, int argc, char **argv)
-{
-    o->out = "build/tables";
-    o->size = 64;
-    o->seed = 1;
-    o->edge = 0.2;
-    for (int k = 1; k < argc; k++) {
-        char *end = NULL;
-        if (k + 1 < argc && strcmp(argv[k], "--out") == 0) {
-            o->out = argv[++k];
-            continue;
-        }
-        if (k + 1 < argc && strcmp(argv[k], "--size") == 0) {
-            long v = strtol(argv[++k], &end, 10);
-            if (*end || v < 2 || v > 512)
-                return fprintf(stderr, "raingen: --size must be a whole number in 2..512\n"), 2;
-            o->size = (int)v;
-            continue;
-        }
-        if (k + 1 < argc && strcmp(argv[k], "--seed") == 0) {
-            o->seed = strtoull(argv[++k], &end, 10);
-            if (*end)
-                return fprintf(stderr, "raingen: --seed must be an unsigned integer\n"), 2;
-            continue;
-        }
-        if (k + 1 < argc && strcmp(argv[k], "--edge") == 0) {
-            o->edge = strtod(argv[++k], &end);
-            if (*end || !(o->edge > 0 && o->edge <= 0.5))
-                return fprintf(stderr, "raingen: --edge must be a number in (0, 0.5]\n"), 2;
-            continue;
-        }
-        if (strcmp(argv[k], "--help") == 0) {
-            puts("usage: raingen [--out DIR] [--size N] [--seed S] [--edge F]\n"
-                 "Writes DIR/rain_curtain.df3, a soft-edged, noisy rain curtain (16-bit df3).");
-            exit(0);
-        }
-        fprintf(stderr, "raingen: unknown or incomplete option '%s' (see --help)\n", argv[k]);
-        return 2;
-    }
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     RainOptions o;
     char err[1024];
     OutDir d;
-    int rc = parse(&o, argc, argv);
-    if (rc)
-        return rc;
+    switch (rain_options_parse(&o, argc, argv, err, sizeof err)) {
+    case RAIN_HELP:
+        rain_options_usage(stdout);
+        return 0;
+    case RAIN_BAD:
+        fprintf(stderr, "raingen: %s\n", err);
+        return 2;
+    }
     if (outdir_begin(&d, o.out, err, sizeof err) != 0) {
         fprintf(stderr, "raingen: %s\n", err);
         return 2;

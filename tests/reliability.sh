@@ -76,6 +76,15 @@ expect tablegen 2 "an empty CIE table" -- "$TG" --cie "$TMP/empty.csv" $n
 expect tablegen 2 "a CIE table with a non-number" -- "$TG" --cie "$TMP/garbage.csv" $n
 expect tablegen 1 "a full disk on stdout (/dev/full)" -- bash -c "'$TG' --noise 2 --rays 1000 >/dev/full"
 
+# raingen: exit 2 for bad input.
+RG="$BIN/raingen"
+expect raingen 2 "--size not a number" -- "$RG" --size big $n
+expect raingen 2 "--size above 512" -- "$RG" --size 1000 $n
+expect raingen 2 "--seed negative" -- "$RG" --seed -3 $n
+expect raingen 2 "--edge above 0.5" -- "$RG" --edge 0.9 $n
+expect raingen 2 "an unknown option" -- "$RG" --fog $n
+expect raingen 2 "an unwritable --out (/proc)" -- "$RG" --out /proc/iris-rain
+
 # compositor: exit 2 for bad input, 1 when a write fails.
 c="$CO --bands $TABLES/bands.csv --png $TMP/outc/x.png --exr $TMP/outc/x.exr"
 expect compositor 2 "--exposure out of range" -- $c --exposure 99 $(bands21)
@@ -99,6 +108,9 @@ expect render 2 "a scene that does not parse" -- $r "$TMP/broken.pov" 16 12
 expect render 2 "a zero width" -- $r "$ROOT/scenes/meadow.pov" 0 12
 expect render 2 "a height that is not a number" -- $r "$ROOT/scenes/meadow.pov" 16 tall
 expect render 2 "PACK=4" -- env PACK=4 $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "EV out of range (checked before rendering)" -- env EV=100 $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "an illuminant file that does not exist" -- env ILLUMINANT="$TMP/none.csv" $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "JOBS zero" -- env JOBS=0 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "AA not a number" -- env AA=fine OUT="$TMP/new" "$RD" "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "POV-Ray not installed (PATH without povray)" -- env PATH="$TMP/nopov" $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "an unwritable output folder" -- env OUT=/proc/iris-out AA=0 "$RD" "$ROOT/scenes/meadow.pov" 16 12
@@ -170,7 +182,8 @@ check "valgrind: compositor runs clean" bash -c "$vg '$CO' --quiet --bands '$TAB
 if [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
     while read -r line; do
         case "$line" in *"nothing found"*) ok "$line" ;; fuzz*) not_ok "$line" ;; esac
-    done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-5}" "$ROOT/scripts/fuzz.sh" options bandset cie view)
+    done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-4}" "$ROOT/scripts/fuzz.sh" \
+    options compositor_cli rain_options bandset cie view)
 else
     not_ok "fuzz targets are built (make fuzz builds them)"
 fi

@@ -1,0 +1,100 @@
+/* cli.c — getopt_long parsing and range checks for the compositor's options. */
+#include "cli.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef IRIS_DATA_DIR
+#define IRIS_DATA_DIR "data"
+#endif
+
+static int fail(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+    return CLI_BAD;
+}
+
+void cli_usage(FILE *f)
+{
+    fputs("usage: compositor --bands FILE [options] IMAGE[:CHANNEL]...\n"
+          "Weights one image per wavelength band by the CIE 1931 2-degree CMFs times the\n"
+          "illuminant, each integrated over the band, and writes sRGB PNG and linear EXR.\n"
+          "\n"
+          "  --bands FILE        tablegen's bands.csv (required); one IMAGE per band, in order\n"
+          "  --png FILE          sRGB 8-bit output\n"
+          "  --exr FILE          linear half-float output, bands/CMF/illuminant in attributes\n"
+          "  --illuminant I      d65 (default), e (equal energy) or a 1 nm CSV file\n"
+          "  --exposure EV       scale by 2^EV before writing (0)\n"
+          "  --xyz               write CIE XYZ instead of linear sRGB into the EXR\n"
+          "  --weights FILE      write the per-band weights (CSV: XYZ, display sRGB); with no\n"
+          "                      --png/--exr no images are needed\n"
+          "  --gamut FILE        write the sRGB primaries and white as CIE xy (CSV)\n"
+          "  --repair            replace NaN/infinite pixels by 0 (and say how many);\n"
+          "                      without it such images are refused\n"
+          "  --cmf FILE          CIE 1931 table (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
+          "  --d65 FILE          D65 table, also the sRGB white (" IRIS_DATA_DIR "/cie_d65_1nm.csv)\n"
+          "  --quiet, --help\n"
+          "Out-of-gamut colours are desaturated towards the grey of equal luminance.\n"
+          "Exit status: 0 done, 1 write failure, 2 bad input (nothing written).\n",
+          f);
+}
+
+int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t errlen)
+{
+    static const struct option opts[] = {
+        { "bands", required_argument, NULL, 'b' }, { "png", required_argument, NULL, 'p' },
+        { "exr", required_argument, NULL, 'e' },   { "illuminant", required_argument, NULL, 'i' },
+        { "exposure", required_argument, NULL, 'x' }, { "xyz", no_argument, NULL, 'z' },
+        { "repair", no_argument, NULL, 'r' },      { "cmf", required_argument, NULL, 'c' },
+        { "d65", required_argument, NULL, 'd' },   { "quiet", no_argument, NULL, 'q' },
+        { "help", no_argument, NULL, 'h' },        { "weights", required_argument, NULL, 'w' },
+        { "gamut", required_argument, NULL, 'g' }, { NULL, 0, NULL, 0 },
+    };
+    memset(o, 0, sizeof *o);
+    o->cmf_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
+    o->d65_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
+    o->illuminant = "d65";
+    opterr = 0;
+    optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
+    int c;
+    char *end;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        switch (c) {
+        case 'b': o->bands_path = optarg; break;
+        case 'p': o->png = optarg; break;
+        case 'e': o->exr = optarg; break;
+        case 'i': o->illuminant = optarg; break;
+        case 'c': o->cmf_path = optarg; break;
+        case 'd': o->d65_path = optarg; break;
+        case 'z': o->xyz_out = 1; break;
+        case 'w': o->weights = optarg; break;
+        case 'g': o->gamut = optarg; break;
+        case 'r': o->repair = 1; break;
+        case 'q': o->quiet = 1; break;
+        case 'h': return CLI_HELP;
+        case 'x':
+            errno = 0;
+            o->exposure_ev = strtod(optarg, &end);
+            if (end == optarg || *end || errno || !isfinite(o->exposure_ev) || fabs(o->exposure_ev) > 40)
+                return fail(err, errlen, "--exposure: '%s' is not a number of stops in -40..40", optarg);
+            break;
+        case ':': return fail(err, errlen, "option '%s' needs a value", argv[optind - 1]);
+        default: return fail(err, errlen, "unknown option '%s' (see --help)", argv[optind - 1]);
+        }
+    }
+    if (!o->bands_path)
+        return fail(err, errlen, "--bands FILE is required (tablegen's bands.csv)");
+    if (!o->png && !o->exr && !o->weights && !o->gamut)
+        return fail(err, errlen, "nothing to write: give --png, --exr, --weights or --gamut");
+    o->inputs = argv + optind;
+    o->ninputs = argc - optind;
+    return CLI_RUN;
+}
+

@@ -1,0 +1,23 @@
+/* cli.h — the compositor's command line, parsed without side effects (no output, no
+ * exit), so it can be tested and fuzzed. */
+#ifndef IRIS_CLI_H
+#define IRIS_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+typedef struct {
+    const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr, *weights, *gamut;
+    double exposure_ev;
+    int repair, xyz_out, quiet;
+    char **inputs;
+    int ninputs;
+} CompositorOptions;
+
+enum { CLI_RUN = 0, CLI_HELP = 1, CLI_BAD = 2 };
+
+/* Fills *o from argv; on CLI_BAD err holds a one-line reason. */
+int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t errlen);
+void cli_usage(FILE *f);
+
+#endif
