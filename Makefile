@@ -26,7 +26,8 @@ BIN      = $(CURDIR)/$(BUILD)/bin
 OBJ      = $(CURDIR)/$(BUILD)/obj
 TABLES   = $(CURDIR)/$(BUILD)/tables
 DATA_DIR = $(CURDIR)/data
-export BIN TABLES
+VALGRIND_BIN = $(CURDIR)/build/bin
+export BIN TABLES VALGRIND_BIN
 
 TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
@@ -128,6 +129,7 @@ test: deps
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
 	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor
+	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 
 bench: all

@@ -173,10 +173,12 @@ OUT="$TMP/one" BANDS="$TMP/one-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36
 check "two renders at once both finish" test "$(cat "$TMP/two-a")$(cat "$TMP/two-b")" = 00
 check "a render made beside another equals one made alone" idiff -q -fail 0 "$TMP/two/meadow.exr" "$TMP/one/meadow.exr"
 
-# Memory: valgrind memcheck on tablegen and the compositor.
+# Memory: valgrind memcheck on tablegen and the compositor (plain builds: valgrind and
+# ASan do not mix, so under SANITIZE=1 these come from build/bin).
+VB=${VALGRIND_BIN:-$BIN}
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"
-check "valgrind: tablegen runs clean" bash -c "$vg '$TG' --rays 2000 --quiet --out '$TMP/vg' 2>'$TMP/vg1.log'"
-check "valgrind: compositor runs clean" bash -c "$vg '$CO' --quiet --bands '$TABLES/bands.csv' --png '$TMP/vg.png' --exr '$TMP/vg.exr' $(bands21 | tr '\n' ' ') 2>'$TMP/vg2.log'"
+check "valgrind: tablegen runs clean" bash -c "$vg '$VB/tablegen' --rays 2000 --quiet --out '$TMP/vg' 2>'$TMP/vg1.log'"
+check "valgrind: compositor runs clean" bash -c "$vg '$VB/compositor' --quiet --bands '$TABLES/bands.csv' --png '$TMP/vg.png' --exr '$TMP/vg.exr' $(bands21 | tr '\n' ' ') 2>'$TMP/vg2.log'"
 
 # Fuzzing: a short bounded run of every target (make fuzz runs them longer).
 if [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
