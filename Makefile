@@ -29,9 +29,9 @@ DATA_DIR = $(CURDIR)/data
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN TABLES VALGRIND_BIN
 
-TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath
+TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
-UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor
+UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
                tests/reliability.sh tests/sanitized.sh
@@ -81,6 +81,9 @@ $(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/rain_options.o $(OBJ)/
 $(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
+$(BIN)/test_mie: tests/test_mie.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
+
 COMPOSITOR_SRC = composite bandset view cli
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
                  $(OBJ)/tablegen/cie.o $(OBJ)/tablegen/bands.o
@@ -128,7 +131,8 @@ figures: deps
 test: deps
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
-	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor
+	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \
+	    $(CURDIR)/build/san/bin/test_mie
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 

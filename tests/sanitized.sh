@@ -26,5 +26,6 @@ fi
 # sanitized test program. The CLI and compositor tests run the sanitized tools.
 "$SAN/bin/test_tablegen" "${TABLES:-$ROOT/build/tables}" 2>&1 | relabel | count
 BIN="$SAN/bin" TABLES="$TMP/tables" "$SAN/bin/test_compositor" 2>&1 | relabel | count
+"$SAN/bin/test_mie" 2>&1 | relabel | count
 BIN="$SAN/bin" bash "$ROOT/tests/tablegen_cli.sh" 2>&1 | relabel | count
 tap_status
