@@ -142,6 +142,15 @@ double droplet_phase(const DropletTable *t, const BucketLayout *b, int col, int 
     return e / buckets_solid_angle(b, bin);
 }
 
+DescartesRay droplet_descartes(double n, int k)
+{
+    DescartesRay d;
+    d.incidence = acos(sqrt((n * n - 1.0) / (k * k + 2.0 * k)));
+    d.refraction = asin(sin(d.incidence) / n);
+    d.deviation = 2.0 * (d.incidence - d.refraction) + k * (PI - 2.0 * d.refraction);
+    return d;
+}
+
 int droplet_peak_bin(const DropletTable *t, const BucketLayout *b, int col)
 {
     int best = 0;

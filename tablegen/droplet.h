@@ -50,6 +50,14 @@ double droplet_energy(const DropletTable *t, int col, int bin, int pol);
  * columns. Integrates to 1 over the sphere for each polarization. */
 double droplet_phase(const DropletTable *t, const BucketLayout *b, int col, int bin, int pol);
 
+/* Descartes' minimum-deviation ray for k internal reflections in water of index n:
+ * cos² i = (n² − 1) / (k² + 2k). Angles in radians; deviation = 2(i − r) + k(π − 2r),
+ * not folded into [0, π]. */
+typedef struct {
+    double incidence, refraction, deviation;
+} DescartesRay;
+DescartesRay droplet_descartes(double n, int k);
+
 /* Bin where column col peaks (the bow of that order). */
 int droplet_peak_bin(const DropletTable *t, const BucketLayout *b, int col);
 

@@ -167,9 +167,8 @@ static void write_ray_paths(FILE *f, double n, int rays)
 
 static void write_ray_angles(FILE *f, double lambda, double n)
 {
-    double cos_i = sqrt((n * n - 1.0) / 3.0); /* Descartes, k = 1 */
-    double inc = acos(cos_i), ref = asin(sin(inc) / n);
-    double dev = 2.0 * (inc - ref) + (PI - 2.0 * ref);
+    DescartesRay d = droplet_descartes(n, 1);
+    double inc = d.incidence, ref = d.refraction, dev = d.deviation;
     RayPath p;
     raypath_trace(n, sin(inc), 1, 1.6, 1.6, &p);
     fputs("lambda_nm,n,b,incidence_deg,refraction_deg,deviation_deg,bow_deg", f);

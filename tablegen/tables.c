@@ -19,10 +19,7 @@ double tables_bin_bow_deg(const BucketLayout *b, int bin)
 
 double tables_descartes_bow_deg(double n, int k)
 {
-    double cos_i = sqrt((n * n - 1.0) / (k * k + 2.0 * k));
-    double inc = acos(cos_i);
-    double ref = asin(sin(inc) / n);
-    double dev = fmod(2.0 * (inc - ref) + k * (PI - 2.0 * ref), 2.0 * PI);
+    double dev = fmod(droplet_descartes(n, k).deviation, 2.0 * PI);
     double theta = dev > PI ? 2.0 * PI - dev : dev;
     return 180.0 - theta * 180.0 / PI;
 }

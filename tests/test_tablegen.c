@@ -137,7 +137,7 @@ static void test_bows(const CsvTable *t, const Band *b, int nb)
     int k1 = csv_col(t, "k1"), k2 = csv_col(t, "k2"), nc = csv_col(t, "n");
     int tlo = csv_col(t, "theta_lo_deg"), thi = csv_col(t, "theta_hi_deg");
     int near1 = 1, near2 = 1, in1 = 1, in2 = 1, mono1 = 1, mono2 = 1, nindex = 1;
-    double worst1 = 0, worst2 = 0, prev1 = 0, prev2 = 0, r1 = 0, r2 = 0;
+    double worst1 = 0, worst2 = 0, prev1 = 0, prev2 = 0, r1 = 0, r2 = 0, first1 = 0, first2 = 0;
     for (int j = 0; j < nb; j++) {
         double lambda = csv_at(t, b[j].first, 0), n = csv_at(t, b[j].first, nc);
         if (fabs(n - huibers(lambda)) > 1e-9)
@@ -163,7 +163,10 @@ static void test_bows(const CsvTable *t, const Band *b, int nb)
         else
             printf("# %g nm: secondary at %.3f deg; Descartes for Huibers' n = %.5f is %.3f deg, "
                    "outside 50-54 deg\n", lambda, r2, n, dr2);
-        if (j > 0) {
+        if (j == 0) {
+            first1 = r1;
+            first2 = r2;
+        } else {
             mono1 &= r1 >= prev1;
             mono2 &= r2 <= prev2;
         }
@@ -178,8 +181,6 @@ static void test_bows(const CsvTable *t, const Band *b, int nb)
     tap_ok(near2, "secondary peak within one bin of Descartes in all bands (worst %.2f bins)", worst2);
     tap_ok(in1, "primary radius inside 40-43 deg in all bands");
     tap_ok(in2, "secondary radius inside 50-54 deg wherever Descartes is");
-    double first1 = 180 - 0.5 * (csv_at(t, peak_row(t, &b[0], k1), tlo) + csv_at(t, peak_row(t, &b[0], k1), thi));
-    double first2 = 180 - 0.5 * (csv_at(t, peak_row(t, &b[0], k2), tlo) + csv_at(t, peak_row(t, &b[0], k2), thi));
     tap_ok(mono1 && r1 > first1, "primary: red outside violet (%.3f > %.3f deg, monotone)", r1, first1);
     tap_ok(mono2 && r2 < first2, "secondary reversed: red inside violet (%.3f < %.3f deg, monotone)", r2,
            first2);
