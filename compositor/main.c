@@ -6,6 +6,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,11 +25,16 @@
 #define EXIT_BAD 2
 #define EXIT_IO 1
 
-static int bad(const char *fmt, const char *a, const char *b)
+/* Bad input: one line on stderr, exit status 2. */
+static int bad(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int bad(const char *fmt, ...)
 {
-    fprintf(stderr, "compositor: ");
-    fprintf(stderr, fmt, a, b);
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("compositor: ", stderr);
+    vfprintf(stderr, fmt, ap);
     fputc('\n', stderr);
+    va_end(ap);
     return EXIT_BAD;
 }
 
@@ -71,10 +77,10 @@ static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour 
     CieTable cmf, d65, illum;
     char err[1024];
     if (cie_load(&cmf, o->cmf_path, 3, err, sizeof err) != 0)
-        return bad("%s%s", err, "");
+        return bad("%s", err);
     if (cie_load(&d65, o->d65_path, 1, err, sizeof err) != 0) {
         cie_free(&cmf);
-        return bad("%s%s", err, "");
+        return bad("%s", err);
     }
     int rc = 0;
     if (strcmp(o->illuminant, "d65") == 0 || strcmp(o->illuminant, "D65") == 0) {
@@ -91,15 +97,15 @@ static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour 
     if (rc != 0) {
         cie_free(&cmf);
         cie_free(&d65);
-        return bad("illuminant: %s%s", err, "");
+        return bad("illuminant: %s", err);
     }
     double (*white)[3] = malloc(sizeof *white * (size_t)bands->count);
     col->xyz_w = malloc(sizeof *col->xyz_w * (size_t)bands->count);
     if (!white || !col->xyz_w)
-        rc = bad("out of memory%s%s", "", "");
+        rc = bad("out of memory");
     else if (cie_band_weights(&cmf, &d65, bands, white) != 0 ||
              cie_band_weights(&cmf, &illum, bands, col->xyz_w) != 0)
-        rc = bad("the bands in '%s' reach outside the CIE or illuminant tables%s", o->bands_path, "");
+        rc = bad("the bands in '%s' reach outside the CIE or illuminant tables", o->bands_path);
     if (!rc) {
         double w[3] = { 0, 0, 0 };
         for (int k = 0; k < bands->count; k++)
@@ -126,7 +132,7 @@ static int accumulate(const CompositorOptions *o, const Colour *col, double **xy
     for (int k = 0; k < o->ninputs && !rc; k++) {
         int ch = split_input(o->inputs[k], path, sizeof path);
         if (ch < 0) {
-            rc = bad("band image name too long: '%s'%s", o->inputs[k], "");
+            rc = bad("band image name too long: '%s'", o->inputs[k]);
             break;
         }
         if (strcmp(path, loaded) != 0) {
@@ -144,7 +150,7 @@ static int accumulate(const CompositorOptions *o, const Colour *col, double **xy
                     img.pixels[p] = 0.0f;
                 }
             if (nonfinite && !o->repair) {
-                rc = bad("'%s' has NaN or infinite pixels (use --repair to replace them by 0)%s", path, "");
+                rc = bad("'%s' has NaN or infinite pixels (use --repair to replace them by 0)", path);
                 break;
             }
             if (nonfinite)
@@ -155,20 +161,15 @@ static int accumulate(const CompositorOptions *o, const Colour *col, double **xy
             h = img.height;
             xyz = calloc((size_t)w * (size_t)h * 3, sizeof *xyz);
             if (!xyz) {
-                rc = bad("out of memory%s%s", "", "");
+                rc = bad("out of memory");
                 break;
             }
         } else if (img.width != w || img.height != h) {
-            char a[64], b[64];
-            snprintf(a, sizeof a, "%dx%d", img.width, img.height);
-            snprintf(b, sizeof b, "%dx%d", w, h);
-            fprintf(stderr, "compositor: band image '%s' is %s but the first band is %s\n", path, a, b);
-            rc = EXIT_BAD;
+            rc = bad("band image '%s' is %dx%d but the first band is %dx%d", path, img.width, img.height, w, h);
             break;
         }
         if (ch >= img.channels) {
-            fprintf(stderr, "compositor: '%s' has %d channels, no channel %d\n", path, img.channels, ch);
-            rc = EXIT_BAD;
+            rc = bad("'%s' has %d channels, no channel %d", path, img.channels, ch);
             break;
         }
         composite_add_band(xyz, (size_t)w * (size_t)h, img.pixels, img.channels, ch, col->xyz_w[k]);
@@ -244,7 +245,7 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     if (!lin.pixels || !png.pixels) {
         free(lin.pixels);
         free(png.pixels);
-        return bad("out of memory%s%s", "", "");
+        return bad("out of memory");
     }
     double gain = pow(2.0, o->exposure_ev);
     for (size_t p = 0; p < npix; p++) {
@@ -345,17 +346,16 @@ int main(int argc, char **argv)
         cli_usage(stdout);
         return 0;
     case CLI_BAD:
-        fprintf(stderr, "compositor: %s\n", err);
-        return EXIT_BAD;
+        return bad("%s", err);
     }
     int rc;
     if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
-        return bad("%s%s", err, "");
+        return bad("%s", err);
     if ((o.png || o.exr || o.ninputs) && o.ninputs != bands.count) {
-        fprintf(stderr, "compositor: %s lists %d bands but %d band images were given (%s)\n",
-                o.bands_path, bands.count, o.ninputs, o.ninputs < bands.count ? "missing bands" : "extra bands");
+        int rc = bad("%s lists %d bands but %d band images were given (%s)", o.bands_path, bands.count,
+                     o.ninputs, o.ninputs < bands.count ? "missing bands" : "extra bands");
         bands_free(&bands);
-        return EXIT_BAD;
+        return rc;
     }
     double *xyz = NULL;
     int w = 0, h = 0;
