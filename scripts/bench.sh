@@ -34,9 +34,8 @@ t1=$(date +%s.%N)
 "$root/scripts/render_plain.sh" "$scene" 640 480 "$tmp/plain.exr"
 t2=$(date +%s.%N)
 work=$(ls -d "$tmp"/bands/*/640x480-*)
-nb=$(($(wc -l <"$root/build/tables/bands.csv") - 1))
-inputs=()
-for ((k = 0; k < nb; k++)); do inputs+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / 3)) $((k % 3)))"); done
+mapfile -t inputs <"$work/bands.txt"
+nb=${#inputs[@]}
 t3=$(date +%s.%N)
 "$BIN/compositor" --quiet --bands "$root/build/tables/bands.csv" --png "$tmp/c.png" --exr "$tmp/c.exr" "${inputs[@]}"
 t4=$(date +%s.%N)

@@ -39,8 +39,7 @@ awk -F, 'NR > 1 && $4 > 0 { key = $3 " " $1; if (key != last && last != "") prin
 BANDS="$data/bands" OUT="$data" DECLARES="Declare=Iris_Write_View=1" TABLES="$TABLES" \
     "$root/scripts/render.sh" "$root/scenes/rainbow.pov" "$W" "$H" >"$data/render.log"
 work=$(ls -d "$data"/bands/rainbow/"${W}x${H}"-*)
-inputs=()
-for ((k = 0; k < nb; k++)); do inputs+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / 3)) $((k % 3)))"); done
+mapfile -t inputs <"$work/bands.txt"
 "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --xyz --exr "$data/xyz.exr" "${inputs[@]}"
 "$BIN/radialcut" "$work/iris_view.txt" "$data/xyz.exr" -30 30 60 0.25 >"$data/cut.csv"
 # The spectral locus, closed by the line of purples.

@@ -4,7 +4,8 @@
 # One POV-Ray render per pass of up to PACK bands (the R, G, B channels carry up to three
 # bands), run in parallel through make so that passes whose inputs (scene, povinc/,
 # tables) did not change are not rendered again. Then the compositor turns the band
-# images into OUT/<scene>.png (sRGB) and OUT/<scene>.exr (linear).
+# images into OUT/<scene>.png (sRGB) and OUT/<scene>.exr (linear). The band images are
+# listed, in band order, in <band folder>/bands.txt.
 #
 # usage: scripts/render.sh SCENE.pov [W [H]]
 # environment: TABLES (build/tables), OUT (out), PACK (3; 1 = one band per render),
@@ -123,10 +124,12 @@ if ! wait "$make_pid"; then
 fi
 make_pid=
 
-inputs=()
+# bands.txt: where each band lives, one "pass image:channel" per band in band order —
+# the compositor's arguments, and what the benchmark, figures and tests read back.
 for ((k = 0; k < nbands; k++)); do
-    inputs+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / PACK)) $((k % PACK)))")
-done
+    printf '%s/pass_%03d.exr:%d\n' "$work" $((k / PACK)) $((k % PACK))
+done >"$work/bands.txt"
+mapfile -t inputs <"$work/bands.txt"
 trap - INT TERM HUP
 mkdir -p "$OUT" 2>/dev/null || die "cannot create the output folder '$OUT'"
 "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --illuminant "$ILLUMINANT" --exposure "$EV" \

@@ -8,7 +8,8 @@ export TABLES=${TABLES:-$ROOT/build/tables} BIN BANDS="$TMP/bands" OUT="$TMP/out
 render() { "$ROOT/scripts/render.sh" "$@" >"$TMP/render.log" 2>&1; }
 # within A B IDIFF-OPTIONS: idiff passes (exit 0) or only warns (exit 1) at these thresholds.
 within() { a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2>&1; [ $? -le 1 ]; }
-pass_of() { printf '%s/pass_%03d.exr:%d' "$1" $(($2 / 3)) $(($2 % 3)); }
+# pass_of WORK K: "image:channel" of band K, from the render's own bands.txt.
+pass_of() { sed -n "$(($2 + 1))p" "$1/bands.txt"; }
 nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
 
 # Colour round trip: a rain-free scene, spectral vs plain RGB POV-Ray, no antialiasing so
@@ -43,8 +44,9 @@ if AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60 && AA=0 PACK=1 render "$R
     p3=$(ls -d "$BANDS"/rainbow/80x60-pack3-*) p1=$(ls -d "$BANDS"/rainbow/80x60-pack1-*)
     bad=0
     for ((k = 0; k < nb; k++)); do
-        oiiotool "$p3/$(printf 'pass_%03d.exr' $((k / 3)))" --ch $((k % 3)) -o "$TMP/a.exr" &&
-            oiiotool "$p1/$(printf 'pass_%03d.exr' $k)" --ch 0 -o "$TMP/b.exr" &&
+        a=$(pass_of "$p3" $k) b=$(pass_of "$p1" $k)
+        oiiotool "${a%:*}" --ch "${a##*:}" -o "$TMP/a.exr" &&
+            oiiotool "${b%:*}" --ch "${b##*:}" -o "$TMP/b.exr" &&
             within "$TMP/a.exr" "$TMP/b.exr" -fail 4.9e-4 || bad=$((bad + 1))
     done
     check "packed and unpacked renders agree in all $nb bands (idiff; $bad differ)" test $bad -eq 0
