@@ -10,13 +10,11 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *argv[66];
-    char *buf = split_args("compositor", data, size, argv, 66);
+    int argc;
+    char *buf = split_args("compositor", data, size, argv, 66, &argc);
     if (buf) {
         CompositorOptions o;
         char err[512];
-        int argc = 0;
-        while (argv[argc])
-            argc++;
         cli_parse(&o, argc, argv, err, sizeof err);
         free(buf);
     }

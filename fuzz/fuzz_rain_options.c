@@ -8,13 +8,11 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *argv[66];
-    char *buf = split_args("raingen", data, size, argv, 66);
+    int argc;
+    char *buf = split_args("raingen", data, size, argv, 66, &argc);
     if (buf) {
         RainOptions o;
         char err[512];
-        int argc = 0;
-        while (argv[argc])
-            argc++;
         rain_options_parse(&o, argc, argv, err, sizeof err);
         free(buf);
     }

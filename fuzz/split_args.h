@@ -1,6 +1,6 @@
 /* split_args.h — turns fuzz input into argv for the CLI targets: argv[0] = prog, then one
- * argument per NUL- or newline-separated piece (at most max - 2). Returns the buffer the
- * arguments live in (free it), or NULL. */
+ * argument per NUL- or newline-separated piece (at most max - 2), NULL-terminated, count
+ * in *argc. Returns the buffer the arguments live in (free it), or NULL. */
 #ifndef IRIS_SPLIT_ARGS_H
 #define IRIS_SPLIT_ARGS_H
 
@@ -8,7 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static inline char *split_args(const char *prog, const uint8_t *data, size_t size, char **argv, int max)
+static inline char *split_args(const char *prog, const uint8_t *data, size_t size, char **argv, int max,
+                               int *argc_out)
 {
     char *buf = malloc(size + 1);
     int argc = 1;
@@ -24,6 +25,7 @@ static inline char *split_args(const char *prog, const uint8_t *data, size_t siz
             start = k + 1;
         }
     argv[argc] = NULL;
+    *argc_out = argc;
     return buf;
 }
 
