@@ -98,3 +98,23 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
     return CLI_RUN;
 }
 
+
+int cli_band_arg(const char *arg, char *path, size_t len, int *channel)
+{
+    const char *colon = strrchr(arg, ':');
+    size_t n = strlen(arg);
+    *channel = 0;
+    if (colon && colon[1] && strspn(colon + 1, "0123456789") == strlen(colon + 1)) {
+        errno = 0;
+        long ch = strtol(colon + 1, NULL, 10);
+        if (errno || ch > CLI_MAX_CHANNEL)
+            return -1;
+        *channel = (int)ch;
+        n = (size_t)(colon - arg);
+    }
+    if (n >= len)
+        return -1;
+    memcpy(path, arg, n);
+    path[n] = '\0';
+    return 0;
+}

@@ -20,4 +20,9 @@ enum { CLI_RUN = 0, CLI_HELP = 1, CLI_BAD = 2 };
 int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t errlen);
 void cli_usage(FILE *f);
 
+/* Splits a band argument "PATH[:CHANNEL]" (a trailing ":digits"; channel 0 without it).
+ * Returns 0, or -1 if PATH does not fit in len or CHANNEL is above CLI_MAX_CHANNEL. */
+#define CLI_MAX_CHANNEL 1023
+int cli_band_arg(const char *arg, char *path, size_t len, int *channel);
+
 #endif

@@ -48,22 +48,6 @@ static int io_fail(const char *fmt, const char *path)
     return EXIT_IO;
 }
 
-/* Splits "path:channel" (a trailing ":digits"); returns the channel or -1. */
-static int split_input(const char *arg, char *path, size_t len)
-{
-    const char *colon = strrchr(arg, ':');
-    int ch = 0;
-    size_t n = strlen(arg);
-    if (colon && colon[1] && strspn(colon + 1, "0123456789") == strlen(colon + 1)) {
-        ch = atoi(colon + 1);
-        n = (size_t)(colon - arg);
-    }
-    if (n >= len)
-        return -1;
-    memcpy(path, arg, n);
-    path[n] = '\0';
-    return ch;
-}
 
 typedef struct {
     double (*xyz_w)[3]; /* per band, illuminant as chosen */
@@ -130,9 +114,10 @@ static int accumulate(const CompositorOptions *o, const Colour *col, double **xy
     double *xyz = NULL;
     int w = 0, h = 0, rc = 0;
     for (int k = 0; k < o->ninputs && !rc; k++) {
-        int ch = split_input(o->inputs[k], path, sizeof path);
-        if (ch < 0) {
-            rc = bad("band image name too long: '%s'", o->inputs[k]);
+        int ch;
+        if (cli_band_arg(o->inputs[k], path, sizeof path, &ch) != 0) {
+            rc = bad("band image argument '%.200s' is too long or names a channel above %d", o->inputs[k],
+                     CLI_MAX_CHANNEL);
             break;
         }
         if (strcmp(path, loaded) != 0) {

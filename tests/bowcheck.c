@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../compositor/cli.h"
 #include "../compositor/image_io.h"
 #include "../compositor/view.h"
 #include "tap.h"
@@ -53,14 +54,7 @@ static double average(const Profile *p, double lo, double hi)
 static int load(const char *arg, Image *img, int *ch)
 {
     char path[4096], err[1024];
-    snprintf(path, sizeof path, "%s", arg);
-    char *colon = strrchr(path, ':');
-    *ch = 0;
-    if (colon && colon[1] >= '0' && colon[1] <= '9') {
-        *ch = atoi(colon + 1);
-        *colon = '\0';
-    }
-    if (image_read(path, img, err, sizeof err) != 0) {
+    if (cli_band_arg(arg, path, sizeof path, ch) != 0 || image_read(path, img, err, sizeof err) != 0) {
         fprintf(stderr, "bowcheck: %s\n", err);
         return -1;
     }

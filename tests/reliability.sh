@@ -96,6 +96,7 @@ expect compositor 2 "a truncated band image" -- $c $(with_band5 "$TMP/imgs/cut.e
 expect compositor 2 "a band image in the wrong format" -- $c $(with_band5 "$TMP/imgs/text.exr")
 expect compositor 2 "a band image of the wrong size" -- $c $(with_band5 "$TMP/imgs/wide.exr")
 expect compositor 2 "a channel the band image lacks" -- $c $(with_band5 "$TMP/imgs/b5.exr:1")
+expect compositor 2 "a channel number that overflows an int" -- $c $(with_band5 "$TMP/imgs/b5.exr:99999999999")
 expect compositor 2 "a missing bands.csv" -- "$CO" --bands "$TMP/none.csv" --png "$TMP/outc/x.png" $(bands21)
 expect compositor 1 "a full disk (--weights /dev/full)" -- "$CO" --bands "$TABLES/bands.csv" --weights /dev/full
 expect compositor 1 "an unwritable output folder" -- "$CO" --bands "$TABLES/bands.csv" --png /proc/iris.png $(bands21)
