@@ -14,12 +14,11 @@ cd "$work" || exit 1
 trap 'rm -f "$tmp"' EXIT
 trap 'rm -f "$tmp"; exit 130' INT TERM
 
-aa=$([ "$IRIS_AA" = 0 ] && echo -A || echo "+A$IRIS_AA +AM2 +R2")
 t0=$(date +%s.%N)
-if ! "$root/scripts/povray.sh" +I"$IRIS_SCENE" +O"$tmp" +FE +W"$IRIS_W" +H"$IRIS_H" \
-    +L"$(dirname "$IRIS_SCENE")" +L"$root/povinc" +L"$IRIS_TABLES" \
-    Declare=Iris_Pass="$first" Declare=Iris_Pass_Bands="$count" $IRIS_DECLARES \
-    $aa +WT"$IRIS_THREADS" -D -V -GS -GR >"$log" 2>&1 || [ ! -s "$tmp" ]; then
+# shellcheck disable=SC2086
+if ! "$root/scripts/pov_scene.sh" "$IRIS_SCENE" "$tmp" "$IRIS_W" "$IRIS_H" "$IRIS_TABLES" "$IRIS_AA" \
+    "$IRIS_THREADS" Declare=Iris_Pass="$first" Declare=Iris_Pass_Bands="$count" $IRIS_DECLARES \
+    >"$log" 2>&1 || [ ! -s "$tmp" ]; then
     # One line for render.sh to report: POV-Ray's first error, with its file and line.
     # POV-Ray wraps its messages at 80 columns: join continuation lines first.
     why=$(awk '/^ / && NR > 1 { line = line $0; next } { if (line ~ /[Ee]rror/ && !done) { print line; done = 1 } line = $0 }

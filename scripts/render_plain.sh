@@ -11,12 +11,11 @@ out_dir=$(cd "$(dirname "$4")" && pwd)
 out=$(basename "$4")
 TABLES=${TABLES:-$root/build/tables}
 AA=${AA:-0.3}
-aa=$([ "$AA" = 0 ] && echo -A || echo "+A$AA +AM2 +R2")
 cd "$out_dir"
 tmp=".$out.tmp$$.exr"
 trap 'rm -f "$tmp"' EXIT
 # shellcheck disable=SC2086
-"$root/scripts/povray.sh" +I"$scene" +O"$tmp" +FE +W"$2" +H"$3" +L"$(dirname "$scene")" \
-    +L"$root/povinc" +L"$TABLES" $aa +WT"${JOBS:-$(nproc)}" ${DECLARES:-} -D -V -GS -GR >"$out.log" 2>&1 ||
+"$root/scripts/pov_scene.sh" "$scene" "$tmp" "$2" "$3" "$TABLES" "$AA" "${JOBS:-$(nproc)}" ${DECLARES:-} \
+    >"$out.log" 2>&1 ||
     { echo "render_plain: POV-Ray failed on $1 (log: $out_dir/$out.log)" >&2; exit 1; }
 mv "$tmp" "$out"
