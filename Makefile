@@ -29,9 +29,9 @@ DATA_DIR = $(CURDIR)/data
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN TABLES VALGRIND_BIN
 
-TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie
+TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie quad airy sizes wave
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
-UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie
+UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
                tests/reliability.sh tests/sanitized.sh
@@ -54,7 +54,7 @@ FUZZ_SECONDS ?= 60
 FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 FUZZ_TARGETS = options compositor_cli rain_options bandset cie view
-fuzz_options_SRC = tablegen/options.c
+fuzz_options_SRC = tablegen/options.c tablegen/sizes.c
 fuzz_compositor_cli_SRC = compositor/cli.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
 fuzz_bandset_SRC = compositor/bandset.c tablegen/bands.c
@@ -82,6 +82,9 @@ $(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
 $(BIN)/test_mie: tests/test_mie.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
+
+$(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
 COMPOSITOR_SRC = composite bandset view cli
@@ -132,7 +135,7 @@ test: deps
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
 	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \
-	    $(CURDIR)/build/san/bin/test_mie
+	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 

@@ -30,7 +30,8 @@
 //   Iris_Camera(Location, Look_At, Angle)   perspective camera; declares Iris_Camera_Pos
 //   Iris_Sun(Direction, Strength)           parallel sun light; Direction points to the sun
 //   Iris_Colour(C)                          an rgb colour as this pass's band reflectances
-//   Iris_Rain(Shape, Camera_Pos, Sigma)     fill Shape with rain of extinction Sigma (1/unit)
+//   Iris_Rain(Shape, Camera_Pos, Sigma)     fill Shape with rain: Sigma = the drops' geometric
+//                                           cross-section per unit volume (1/unit)
 //   Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)   same, density from a df3 over Shape's box
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
 // Settings (declare before including to change):
@@ -38,8 +39,10 @@
 //   Iris_Rain_Only     true: every Iris_Colour is black, leaving only light from the rain
 //
 // Physics: in-scattered radiance is sigma_s * p(theta, lambda) * sun, theta the angle
-// between the sunlight and the direction to the camera; sigma_s = Sigma (drops do not
-// absorb in geometric optics). Extinction Sigma * density is a separate absorption medium.
+// between the sunlight and the direction to the camera; sigma_s = Sigma * Qsca and the
+// extinction Sigma * Qext (a separate absorption medium), with tablegen's efficiencies
+// Iris_Band_Qsca/Qext: 1 in geometric optics, about 2 for wave-optics tables (Mie, Airy),
+// whose phase function then holds the forward diffraction peak as well.
 // Rain the sun cannot reach (shadow of terrain or cloud) gets no sunlight and so no bow:
 // POV-Ray traces shadow rays from every media sample.
 
@@ -52,7 +55,7 @@
 
 // The table format this file reads (tablegen's IRIS_TABLE_FORMAT): tables written by an
 // older or newer tablegen are refused rather than misread.
-#declare Iris__Table_Format = 1;
+#declare Iris__Table_Format = 2;
 #ifndef (Iris_Table_Format)
   #error "iris.inc: iris_bands.inc has no Iris_Table_Format: tables from an old tablegen, run make tables"
 #end
@@ -207,9 +210,9 @@
   #local P0 = Iris__Phase_Pattern(K0);
   #local P1 = Iris__Phase_Pattern(K1);
   #local P2 = Iris__Phase_Pattern(K2);
-  #local S0 = Iris_Band_Phase_Scale_Pov[K0];
-  #local S1 = Iris_Band_Phase_Scale_Pov[K1];
-  #local S2 = Iris_Band_Phase_Scale_Pov[K2];
+  #local S0 = Iris_Band_Phase_Scale_Pov[K0] * Iris_Band_Qsca[K0];
+  #local S1 = Iris_Band_Phase_Scale_Pov[K1] * Iris_Band_Qsca[K1];
+  #local S2 = Iris_Band_Phase_Scale_Pov[K2] * Iris_Band_Qsca[K2];
   #local S_Max = max(S0, max(S1, S2));
   #local Rain = function(x, y, z) { Fn(x, y, z) }
   object {
@@ -232,10 +235,10 @@
         }
         density { function { Rain(x, y, z) } }
       }
-      // Extinction, the same in every band (geometric optics).
+      // Extinction, per channel's band (the same in every band in geometric optics).
       media {
         method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
-        absorption rgb Sigma
+        absorption rgb Sigma * <Iris_Band_Qext[K0], Iris_Band_Qext[K1], Iris_Band_Qext[K2]>
         density { function { Rain(x, y, z) } }
       }
     }

@@ -16,21 +16,31 @@ static long whole(double x)
 
 const char *buckets_init(BucketLayout *b, double voxel_deg, int coarse_factor)
 {
+    return buckets_init_range(b, voxel_deg, coarse_factor, IRIS_FINE_LO_DEG, IRIS_FINE_HI_DEG);
+}
+
+const char *buckets_init_range(BucketLayout *b, double voxel_deg, int coarse_factor,
+                               double fine_lo_deg, double fine_hi_deg)
+{
     memset(b, 0, sizeof *b);
     if (!(voxel_deg > 0.0) || voxel_deg > 1.0)
         return "--bucket-deg must be in (0, 1] degrees";
     if (coarse_factor < 1 || coarse_factor > 100)
         return "--coarse-factor must be a whole number in 1..100";
     long nvox = whole(180.0 / voxel_deg);
-    long lo = whole(IRIS_FINE_LO_DEG / voxel_deg);
-    long hi = whole(IRIS_FINE_HI_DEG / voxel_deg);
+    long lo = whole(fine_lo_deg / voxel_deg);
+    long hi = whole(fine_hi_deg / voxel_deg);
     if (nvox < 0 || lo < 0 || hi < 0)
-        return "--bucket-deg must divide 125, 145 and 180 degrees into whole voxels";
+        return "--bucket-deg must divide 180 degrees and the fine range (125-145 deg; 115-165 deg "
+               "for wave models) into whole voxels";
     if (nvox > 65535)
         return "--bucket-deg too small: a df3 map holds at most 65535 voxels";
     if (lo % coarse_factor || (nvox - hi) % coarse_factor)
-        return "--coarse-factor must divide the voxels below 125 deg and above 145 deg evenly";
+        return "--coarse-factor must divide the voxels below and above the fine range (125-145 deg; "
+               "115-165 deg for wave models) evenly";
     b->voxel_deg = voxel_deg;
+    b->fine_lo_deg = fine_lo_deg;
+    b->fine_hi_deg = fine_hi_deg;
     b->coarse_factor = coarse_factor;
     b->nvox = (int)nvox;
     b->nbins = (int)(lo / coarse_factor + (hi - lo) + (nvox - hi) / coarse_factor);

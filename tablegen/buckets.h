@@ -10,9 +10,14 @@
 
 #define IRIS_FINE_LO_DEG 125.0 /* the primary (≈138°) and secondary (≈129°) bows lie inside */
 #define IRIS_FINE_HI_DEG 145.0
+/* Wave optics: small drops move the bows and spread supernumeraries well inside the
+ * primary and outside the secondary, so the fine region is wider. */
+#define IRIS_WAVE_FINE_LO_DEG 115.0
+#define IRIS_WAVE_FINE_HI_DEG 165.0
 
 typedef struct {
     double voxel_deg;   /* fine width, degrees */
+    double fine_lo_deg, fine_hi_deg;
     int coarse_factor;  /* voxels per bin outside the bow region */
     int nvox;           /* voxels over 0–180° */
     int nbins;
@@ -23,6 +28,9 @@ typedef struct {
 
 /* Builds the layout; on bad parameters returns a static message and leaves *b empty. */
 const char *buckets_init(BucketLayout *b, double voxel_deg, int coarse_factor);
+/* The same with the fine region [fine_lo_deg, fine_hi_deg]. */
+const char *buckets_init_range(BucketLayout *b, double voxel_deg, int coarse_factor,
+                               double fine_lo_deg, double fine_hi_deg);
 void buckets_free(BucketLayout *b);
 
 double buckets_theta_lo_deg(const BucketLayout *b, int bin);

@@ -102,6 +102,7 @@ int droplet_trace(DropletTable *t, const BucketLayout *b, const DropletParams *p
     t->ncols = p->max_k + 3;
     t->nbins = b->nbins;
     t->rays = p->rays;
+    t->qsca = t->qext = 1.0; /* every ray that hits is scattered; water does not absorb */
     size_t len = 2 * (size_t)t->ncols * (size_t)t->nbins;
     t->energy = calloc(len, sizeof *t->energy);
     if (!t->energy)

@@ -29,6 +29,11 @@ typedef struct {
     uint64_t rays;
     uint64_t paths;     /* exit paths deposited (rays × orders, tail included) */
     double *energy;     /* [ncols][nbins][2]: fraction of incident power, s then p */
+    /* Wave-optics tables (wave.h) have one column, the total, and max_k = -1. */
+    double qsca, qext;  /* efficiencies: cross-sections over the drops' mean geometric area */
+    double area_um2;    /* that mean area, µm² (0 for geometric optics: any size) */
+    double norm_error;  /* Mie: largest |quadrature C_sca / series C_sca − 1| of the drops */
+    int mie_drops, airy_drops; /* radii computed by each theory */
 } DropletTable;
 
 typedef struct {

@@ -18,6 +18,7 @@
 #include "raypath.h"
 #include "tables.h"
 #include "water.h"
+#include "wave.h"
 
 #define PI 3.14159265358979323846
 
@@ -25,6 +26,7 @@ typedef struct {
     const BandSet *bands;
     const BucketLayout *layout;
     const TablegenOptions *opt;
+    const SizesNodes *sizes;
     DropletTable *tables;
     pthread_mutex_t lock;
     int next;   /* next band to trace */
@@ -53,8 +55,12 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&w->lock);
         if (k >= w->bands->count)
             return NULL;
-        DropletParams p = { w->bands->lambda_nm[k], w->opt->max_k, w->opt->rays, w->opt->seed };
-        if (droplet_trace(&w->tables[k], w->layout, &p) != 0) {
+        const TablegenOptions *o = w->opt;
+        DropletParams p = { w->bands->lambda_nm[k], o->max_k, o->rays, o->seed };
+        WaveParams wp = { o->model, p.lambda_nm, w->sizes, o->mie_max_radius_um, o->nodes_per_ripple, p };
+        int rc = o->model == WAVE_GEOMETRIC ? droplet_trace(&w->tables[k], w->layout, &p)
+                                            : wave_table(&w->tables[k], w->layout, &wp);
+        if (rc != 0) {
             pthread_mutex_lock(&w->lock);
             w->failed = 1;
             pthread_mutex_unlock(&w->lock);
@@ -72,9 +78,9 @@ static int thread_count(const TablegenOptions *o, int bands)
 
 /* Traces every band; each band is one job, so the result does not depend on threads. */
 static int trace_all(const BandSet *bands, const BucketLayout *layout,
-                     const TablegenOptions *o, DropletTable *tables)
+                     const TablegenOptions *o, const SizesNodes *sizes, DropletTable *tables)
 {
-    Work w = { bands, layout, o, tables, PTHREAD_MUTEX_INITIALIZER, 0, 0 };
+    Work w = { bands, layout, o, sizes, tables, PTHREAD_MUTEX_INITIALIZER, 0, 0 };
     int nt = thread_count(o, bands->count);
     pthread_t th[256];
     int started = 0;
@@ -203,9 +209,41 @@ static int ray_paths(const TablegenOptions *o, const BandSet *bands)
     return rc;
 }
 
+static void report(const TablegenOptions *o, const BandSet *bands, const DropletTable *tables,
+                   const SizesNodes *sizes, double seconds)
+{
+    uint64_t paths = 0;
+    double norm = 0;
+    int mie = 0, airy = 0;
+    for (int k = 0; k < bands->count; k++) {
+        paths += tables[k].paths;
+        norm = fmax(norm, tables[k].norm_error);
+        mie += tables[k].mie_drops;
+        airy += tables[k].airy_drops;
+    }
+    if (o->model == WAVE_GEOMETRIC) {
+        printf("tablegen: %d bands x %llu rays, %llu paths in %.3f s, wrote %s\n",
+               bands->count, (unsigned long long)o->rays, (unsigned long long)paths, seconds,
+               o->out_dir);
+        return;
+    }
+    printf("tablegen: %s, %s drops %.4g..%.4g um (%d radii): %d bands in %.3f s (%.3f s per band), "
+           "%d Mie and %d Airy drop tables, %llu angles; Mie quadrature vs series C_sca within %.1e; "
+           "wrote %s\n",
+           wave_model_names[o->model], sizes_names[o->sizes.kind], sizes->lo_um, sizes->hi_um,
+           sizes->count, bands->count, seconds, seconds / bands->count, mie, airy,
+           (unsigned long long)paths, norm, o->out_dir);
+}
+
 static int write_tables(const TablegenOptions *o, const BandSet *bands,
                         const BucketLayout *layout, DropletTable *tables, const Upsampling *up)
 {
+    SizesNodes sizes = { 0 };
+    if (o->model != WAVE_GEOMETRIC) {
+        const char *why = sizes_nodes(&o->sizes, &sizes);
+        if (why)
+            return bad_input(why);
+    }
     char err[1024];
     OutDir d;
     if (outdir_begin(&d, o->out_dir, err, sizeof err) != 0)
@@ -214,12 +252,13 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
     BandSummary *summary = calloc((size_t)bands->count, sizeof *summary);
     double t0 = now_s();
     int rc = 0;
-    if (!summary || trace_all(bands, layout, o, tables) != 0) {
+    if (!summary || trace_all(bands, layout, o, &sizes, tables) != 0) {
         snprintf(err, sizeof err, "out of memory");
         rc = 1;
     }
     double t1 = now_s();
-    TableSet set = { bands, layout, tables, summary, up, o->rays, o->seed, o->max_k };
+    TableSet set = { bands, layout, tables, summary, up, o->rays, o->seed, o->max_k,
+                     o->model, &o->sizes, &sizes };
     if (rc == 0) {
         tables_summarize(&set);
         if (tables_write_all(&set, &d, err, sizeof err) != 0 ||
@@ -230,13 +269,9 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
         fprintf(stderr, "tablegen: %s\n", err);
         outdir_abort(&d);
     } else if (!o->quiet) {
-        uint64_t paths = 0;
-        for (int k = 0; k < bands->count; k++)
-            paths += tables[k].paths;
-        printf("tablegen: %d bands x %llu rays, %llu paths in %.3f s, wrote %s\n",
-               bands->count, (unsigned long long)o->rays, (unsigned long long)paths, t1 - t0,
-               o->out_dir);
+        report(o, bands, tables, &sizes, t1 - t0);
     }
+    sizes_free(&sizes);
     free(summary);
     return rc;
 }
@@ -260,12 +295,17 @@ int main(int argc, char **argv)
     const char *why = bands_init(&bands, o.lambda_min_nm, o.lambda_max_nm, o.step_nm);
     if (why)
         return bad_input(why);
-    if ((why = buckets_init(&layout, o.bucket_deg, o.coarse_factor)) != NULL) {
+    int wave = o.model != WAVE_GEOMETRIC;
+    if ((why = buckets_init_range(&layout, o.bucket_deg, o.coarse_factor,
+                                  wave ? IRIS_WAVE_FINE_LO_DEG : IRIS_FINE_LO_DEG,
+                                  wave ? IRIS_WAVE_FINE_HI_DEG : IRIS_FINE_HI_DEG)) != NULL) {
         bands_free(&bands);
         return bad_input(why);
     }
     Upsampling up = { 0 };
-    int rc = band_colour(&o, &bands, &up);
+    int rc = wave && (o.noise_seeds || o.ray_paths)
+                 ? bad_input("--noise and --ray-paths are for the geometric model (ray tracing)")
+                 : band_colour(&o, &bands, &up);
     DropletTable *tables = calloc((size_t)bands.count, sizeof *tables);
     if (!rc && !tables)
         rc = bad_input("out of memory");

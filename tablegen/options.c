@@ -27,6 +27,11 @@ void options_defaults(TablegenOptions *o)
     o->coarse_factor = 10;
     o->cie_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
     o->illuminant_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
+    o->model = WAVE_GEOMETRIC;
+    o->sizes.kind = SIZES_SINGLE;
+    o->sizes.nodes = 32;
+    o->mie_max_radius_um = 500.0;
+    o->nodes_per_ripple = 3.0;
 }
 
 void options_usage(FILE *f)
@@ -51,6 +56,21 @@ void options_usage(FILE *f)
           "  --noise M           write nothing; estimate the primary-peak noise over M seeds\n"
           "  --ray-paths N       write nothing else; ray_paths.csv (N rays per order through\n"
           "                      the middle band's drop) and ray_angles.csv, for figures\n"
+          "  --model M           geometric (default: ray optics, any drop size), mie (Lorenz-Mie,\n"
+          "                      exact for spheres) or airy (Airy's theory near the bows, ray\n"
+          "                      optics elsewhere, Fraunhofer diffraction; within 0.05 deg of Mie\n                      for r >= 0.25 mm, 0.15 deg at 0.1 mm)\n"
+          "  --radius UM         drop radius, um (mie, airy): the radius (single), effective\n"
+          "                      radius (gamma) or median radius (lognormal)\n"
+          "  --sizes D           single (default), gamma, lognormal or marshall-palmer\n"
+          "  --width W           gamma: effective variance (0.1); lognormal: sigma of ln r (0.3)\n"
+          "  --rain-rate R       marshall-palmer: rain rate, mm/h\n"
+          "  --radius-min UM, --radius-max UM   radii averaged over (from the distribution;\n"
+          "                      marshall-palmer: 50..2000)\n"
+          "  --radii N           radius quadrature points for distributions, 2..1000 (32)\n"
+          "  --mie-max-radius UM distributions, --model mie: larger drops use Airy + diffraction (500)\n"
+          "  --nodes-per-ripple Q  wave-optics angular quadrature density, 1..32 (3)\n"
+          "                      Wave models default to --bucket-deg 0.02 --coarse-factor 25 with\n"
+          "                      the fine region 115-165 deg.\n"
           "  --quiet             no summary on stdout\n"
           "  --help, --version\n"
           "Exit status: 0 done, 1 write failure, 2 bad input.\n",
@@ -82,7 +102,8 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 }
 
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
-       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_HELP, O_VERSION };
+       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_HELP, O_VERSION,
+       O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR };
 
 static const struct option long_opts[] = {
     { "lambda-min", required_argument, NULL, O_LMIN },
@@ -101,6 +122,16 @@ static const struct option long_opts[] = {
     { "noise", required_argument, NULL, O_NOISE },
     { "ray-paths", required_argument, NULL, O_PATHS },
     { "quiet", no_argument, NULL, O_QUIET },
+    { "model", required_argument, NULL, O_MODEL },
+    { "radius", required_argument, NULL, O_RADIUS },
+    { "sizes", required_argument, NULL, O_SIZES },
+    { "width", required_argument, NULL, O_WIDTH },
+    { "rain-rate", required_argument, NULL, O_RATE },
+    { "radius-min", required_argument, NULL, O_RMIN },
+    { "radius-max", required_argument, NULL, O_RMAX },
+    { "radii", required_argument, NULL, O_RADII },
+    { "mie-max-radius", required_argument, NULL, O_MIEMAX },
+    { "nodes-per-ripple", required_argument, NULL, O_NPR },
     { "help", no_argument, NULL, O_HELP },
     { "version", no_argument, NULL, O_VERSION },
     { NULL, 0, NULL, 0 },
@@ -115,6 +146,102 @@ static int parse_seed(const char *s, uint64_t *seed)
     unsigned long long v = strtoull(s, &end, 10);
     *seed = (uint64_t)v;
     return *end == '\0' && errno == 0;
+}
+
+/* Index of name in names[count], or -1. */
+static int lookup(const char *name, const char *const *names, int count)
+{
+    for (int k = 0; k < count; k++)
+        if (strcmp(name, names[k]) == 0)
+            return k;
+    return -1;
+}
+
+static int take_wave(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
+{
+    double v;
+    int k;
+    switch (c) {
+    case O_MODEL:
+        if ((k = lookup(arg, wave_model_names, 3)) < 0)
+            return fail(err, errlen, "--model: '%s' is not geometric, mie or airy", arg);
+        o->model = (WaveModel)k;
+        break;
+    case O_SIZES:
+        if ((k = lookup(arg, sizes_names, 4)) < 0)
+            return fail(err, errlen, "--sizes: '%s' is not single, gamma, lognormal or marshall-palmer", arg);
+        o->sizes.kind = (SizesKind)k;
+        break;
+    case O_RADIUS:
+        if (!parse_real(arg, &o->sizes.radius_um) || o->sizes.radius_um < 0.01 || o->sizes.radius_um > 5000)
+            return fail(err, errlen, "--radius: '%s' is not a drop radius in 0.01..5000 um", arg);
+        break;
+    case O_WIDTH:
+        if (!parse_real(arg, &o->sizes.width) || o->sizes.width <= 0 || o->sizes.width > 2)
+            return fail(err, errlen, "--width: '%s' is not a distribution width in (0, 2]", arg);
+        break;
+    case O_RATE:
+        if (!parse_real(arg, &o->sizes.rain_rate_mm_h) || o->sizes.rain_rate_mm_h < 0.01 ||
+            o->sizes.rain_rate_mm_h > 500)
+            return fail(err, errlen, "--rain-rate: '%s' is not a rain rate in 0.01..500 mm/h", arg);
+        break;
+    case O_RMIN:
+    case O_RMAX:
+        if (!parse_real(arg, &v) || v <= 0 || v > 1e4)
+            return fail(err, errlen, "--radius-%s: '%s' is not a radius in (0, 10000] um",
+                        c == O_RMIN ? "min" : "max", arg);
+        *(c == O_RMIN ? &o->sizes.r_min_um : &o->sizes.r_max_um) = v;
+        break;
+    case O_RADII:
+        if (!parse_whole(arg, 2, 1000, &v))
+            return fail(err, errlen, "--radii: '%s' is not a whole number in 2..1000", arg);
+        o->sizes.nodes = (int)v;
+        break;
+    case O_MIEMAX:
+        if (!parse_real(arg, &o->mie_max_radius_um) || o->mie_max_radius_um <= 0 || o->mie_max_radius_um > 5000)
+            return fail(err, errlen, "--mie-max-radius: '%s' is not a radius in (0, 5000] um", arg);
+        break;
+    case O_NPR:
+        if (!parse_real(arg, &o->nodes_per_ripple) || o->nodes_per_ripple < 1 || o->nodes_per_ripple > 32)
+            return fail(err, errlen, "--nodes-per-ripple: '%s' is not a number in 1..32", arg);
+        break;
+    }
+    return OPTIONS_RUN;
+}
+
+/* After all options: wave-model defaults and the checks that need several options. */
+static int finish_wave(TablegenOptions *o, int set_bucket, int set_coarse, int set_width,
+                       int set_radius, int set_sizes, char *err, size_t errlen)
+{
+    SizesSpec *s = &o->sizes;
+    if (o->model == WAVE_GEOMETRIC) {
+        if (set_radius || set_sizes || set_width || s->rain_rate_mm_h > 0 || s->r_min_um > 0 || s->r_max_um > 0)
+            return fail(err, errlen, "drop sizes (--radius, --sizes, ...) need --model mie or airy: "
+                        "geometric optics does not depend on the drop size");
+        return OPTIONS_RUN;
+    }
+    if (!set_bucket)
+        o->bucket_deg = 0.02;
+    if (!set_coarse)
+        o->coarse_factor = 25;
+    if (!set_width)
+        s->width = s->kind == SIZES_LOGNORMAL ? 0.3 : 0.1;
+    if (s->kind == SIZES_MARSHALL_PALMER) {
+        if (!(s->rain_rate_mm_h > 0))
+            return fail(err, errlen, "--sizes marshall-palmer needs --rain-rate (mm/h)");
+        if (s->r_min_um == 0)
+            s->r_min_um = 50;
+        if (s->r_max_um == 0)
+            s->r_max_um = 2000;
+    } else if (!set_radius) {
+        return fail(err, errlen, "--model %s needs the drop radius (--radius, um)", wave_model_names[o->model]);
+    }
+    SizesNodes n;
+    const char *why = sizes_nodes(s, &n);
+    sizes_free(&n);
+    if (why)
+        return fail(err, errlen, "%s", why);
+    return OPTIONS_RUN;
 }
 
 static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
@@ -190,6 +317,8 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
     case O_QUIET:
         o->quiet = 1;
         break;
+    default:
+        return take_wave(o, c, arg, err, errlen);
     }
     return OPTIONS_RUN;
 }
@@ -199,8 +328,13 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     options_defaults(o);
     opterr = 0;
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
-    int c;
+    int c, set_bucket = 0, set_coarse = 0, set_width = 0, set_radius = 0, set_sizes = 0;
     while ((c = getopt_long(argc, argv, ":", long_opts, NULL)) != -1) {
+        set_bucket |= c == O_BUCKET;
+        set_coarse |= c == O_COARSE;
+        set_width |= c == O_WIDTH;
+        set_radius |= c == O_RADIUS;
+        set_sizes |= c == O_SIZES;
         if (c == O_HELP)
             return OPTIONS_HELP;
         if (c == O_VERSION)
@@ -219,5 +353,5 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     if (o->lambda_min_nm > o->lambda_max_nm)
         return fail(err, errlen, "--lambda-min %g is greater than --lambda-max %g",
                     o->lambda_min_nm, o->lambda_max_nm);
-    return OPTIONS_RUN;
+    return finish_wave(o, set_bucket, set_coarse, set_width, set_radius, set_sizes, err, errlen);
 }

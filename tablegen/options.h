@@ -6,6 +6,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "sizes.h"
+#include "wave.h"
+
 typedef struct {
     double lambda_min_nm, lambda_max_nm, step_nm;
     int single_band;        /* --band given: one band at band_nm */
@@ -22,6 +25,10 @@ typedef struct {
     int noise_seeds;        /* > 0: estimate the table noise instead of writing files */
     int ray_paths;          /* > 0: write ray_paths.csv / ray_angles.csv for figures instead */
     int quiet;
+    WaveModel model;        /* geometric (default), mie or airy */
+    SizesSpec sizes;        /* drop sizes, wave models only */
+    double mie_max_radius_um; /* distributions: larger drops by Airy + diffraction */
+    double nodes_per_ripple;  /* wave-optics quadrature density */
 } TablegenOptions;
 
 enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2 };

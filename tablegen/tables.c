@@ -61,13 +61,34 @@ void upsampling_free(Upsampling *u)
     memset(u, 0, sizeof *u);
 }
 
+/* Brightest bin of the total phase between theta_lo and theta_hi (deg): a wave table has
+ * no order columns, so each bow is the brightest bin on its lit side of Descartes' ray
+ * (small drops move it up to ~10° inwards; the dark side gets 1.5° for rounding). */
+static int peak_between(const DropletTable *t, const BucketLayout *b, double lo, double hi)
+{
+    int best = -1;
+    for (int bin = 0; bin < t->nbins; bin++) {
+        double th = 0.5 * (buckets_theta_lo_deg(b, bin) + buckets_theta_hi_deg(b, bin));
+        if (th >= lo && th <= hi &&
+            (best < 0 || droplet_phase(t, b, -1, bin, 2) > droplet_phase(t, b, -1, best, 2)))
+            best = bin;
+    }
+    return best < 0 ? 0 : best;
+}
+
 void tables_summarize(TableSet *s)
 {
     for (int k = 0; k < s->bands->count; k++) {
         const DropletTable *t = &s->tables[k];
         BandSummary *m = &s->summary[k];
-        m->bow1_bin = droplet_peak_bin(t, s->layout, DROPLET_COL_K(1));
-        m->bow2_bin = droplet_peak_bin(t, s->layout, DROPLET_COL_K(2));
+        if (t->max_k >= 0) {
+            m->bow1_bin = droplet_peak_bin(t, s->layout, DROPLET_COL_K(1));
+            m->bow2_bin = droplet_peak_bin(t, s->layout, DROPLET_COL_K(2));
+        } else {
+            double d1 = 180.0 - tables_descartes_bow_deg(t->n, 1), d2 = 180.0 - tables_descartes_bow_deg(t->n, 2);
+            m->bow1_bin = peak_between(t, s->layout, d1 - 1.5, d1 + 12.0);
+            m->bow2_bin = peak_between(t, s->layout, d2 - 12.0, d2 + 1.5);
+        }
         m->phase_max = 0.0;
         for (int bin = 0; bin < t->nbins; bin++) {
             double p = droplet_phase(t, s->layout, -1, bin, 2);
@@ -82,13 +103,29 @@ static void band_name(char *buf, size_t len, int k, const char *ext)
     snprintf(buf, len, "droplet_%03d.%s", k, ext);
 }
 
+/* The drop sizes as recorded in every file: radius (µm, 0 = geometric optics, any size)
+ * and width as asked for. */
+static double set_radius(const TableSet *s)
+{
+    if (s->model == WAVE_GEOMETRIC)
+        return 0.0;
+    return s->sizes->kind == SIZES_MARSHALL_PALMER ? 0.0 : s->sizes->radius_um;
+}
+
+static const char *set_sizes(const TableSet *s)
+{
+    return s->model == WAVE_GEOMETRIC ? "any" : sizes_names[s->sizes->kind];
+}
+
 static void write_csv(FILE *f, const TableSet *s)
 {
     const BucketLayout *b = s->layout;
     fputs("lambda_nm,n,cos_lo,cos_hi,phase,theta_lo_deg,theta_hi_deg,phase_s,phase_p,ext", f);
     for (int k = 0; k <= s->max_k; k++)
         fprintf(f, ",k%d", k);
-    fputs(",tail\n", f);
+    /* Wave tables have no orders: those columns are nan. Strings last, for readers that
+     * stop at the first non-number. */
+    fputs(",tail,radius_um,model,sizes\n", f);
     for (int band = 0; band < s->bands->count; band++) {
         const DropletTable *t = &s->tables[band];
         for (int bin = b->nbins - 1; bin >= 0; bin--) {
@@ -97,9 +134,13 @@ static void write_csv(FILE *f, const TableSet *s)
                     t->n, cos(th_hi * PI / 180.0), cos(th_lo * PI / 180.0),
                     droplet_phase(t, b, -1, bin, 2), th_lo, th_hi,
                     droplet_phase(t, b, -1, bin, 0), droplet_phase(t, b, -1, bin, 1));
-            for (int c = 0; c < t->ncols; c++)
-                fprintf(f, ",%.10e", droplet_phase(t, b, c, bin, 2));
-            fputc('\n', f);
+            if (t->max_k >= 0)
+                for (int c = 0; c < t->ncols; c++)
+                    fprintf(f, ",%.10e", droplet_phase(t, b, c, bin, 2));
+            else
+                for (int c = 0; c < s->max_k + 3; c++)
+                    fputs(",nan", f);
+            fprintf(f, ",%.10g,%s,%s\n", set_radius(s), wave_model_names[s->model], set_sizes(s));
         }
     }
 }
@@ -107,18 +148,20 @@ static void write_csv(FILE *f, const TableSet *s)
 static void write_bands_csv(FILE *f, const TableSet *s)
 {
     fputs("index,lambda_nm,lo_nm,hi_nm,n,bow1_deg,bow2_deg,descartes1_deg,descartes2_deg,"
-          "phase_scale,include,df3\n", f);
+          "phase_scale,include,df3,qsca,qext,csca_um2,cext_um2,radius_um,model,sizes\n", f);
     for (int k = 0; k < s->bands->count; k++) {
         const DropletTable *t = &s->tables[k];
         const BandSummary *m = &s->summary[k];
         char inc[64], df3[64];
         band_name(inc, sizeof inc, k, "inc");
         band_name(df3, sizeof df3, k, "df3");
-        fprintf(f, "%d,%.10g,%.10g,%.10g,%.10f,%.6f,%.6f,%.6f,%.6f,%.10e,%s,%s\n", k,
+        fprintf(f, "%d,%.10g,%.10g,%.10g,%.10f,%.6f,%.6f,%.6f,%.6f,%.10e,%s,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%s,%s\n", k,
                 t->lambda_nm, s->bands->lo_nm[k], s->bands->hi_nm[k], t->n,
                 tables_bin_bow_deg(s->layout, m->bow1_bin),
                 tables_bin_bow_deg(s->layout, m->bow2_bin), tables_descartes_bow_deg(t->n, 1),
-                tables_descartes_bow_deg(t->n, 2), m->phase_max, inc, df3);
+                tables_descartes_bow_deg(t->n, 2), m->phase_max, inc, df3, t->qsca, t->qext,
+                t->qsca * t->area_um2, t->qext * t->area_um2, set_radius(s),
+                wave_model_names[s->model], set_sizes(s));
     }
 }
 
@@ -170,6 +213,12 @@ static void write_band_inc(FILE *f, const TableSet *s, int band)
     fprintf(f, "#declare Iris_Band_Lo_nm = %.10g;\n", s->bands->lo_nm[band]);
     fprintf(f, "#declare Iris_Band_Hi_nm = %.10g;\n", s->bands->hi_nm[band]);
     fprintf(f, "#declare Iris_Water_n = %.10f;\n", t->n);
+    fprintf(f, "#declare Iris_Model = \"%s\";\n", wave_model_names[s->model]);
+    fputs("// Efficiencies: cross-section over the drops' mean geometric area Iris_Drop_Area_um2\n"
+          "// (0 for geometric optics, which holds for any size); C = Q * area, um^2.\n", f);
+    fprintf(f, "#declare Iris_Qsca = %.10g;\n", t->qsca);
+    fprintf(f, "#declare Iris_Qext = %.10g;\n", t->qext);
+    fprintf(f, "#declare Iris_Drop_Area_um2 = %.10g;\n", t->area_um2);
     fputs("// Phase function p(θ) in 1/sr, θ = scattering angle (0 forward, 180 back), on the\n"
           "// df3's x axis: x = θ / 180 deg, voxel v holds θ in [v, v+1) * Deg_Per_Voxel.\n"
           "// p = (df3 value in 0..1) * Iris_Phase_Scale; values are exact to Iris_Phase_Quantum.\n",
@@ -207,6 +256,51 @@ static void write_names(FILE *f, const char *name, int n, const char *ext)
     fputs("};\n", f);
 }
 
+static void write_model(FILE *f, const TableSet *s)
+{
+    const SizesSpec *z = s->sizes;
+    fputs("// Scattering model and drop sizes. Radius (um): the single radius, the effective radius\n"
+          "// (gamma) or the median radius (lognormal); 0 for geometric optics (any size) and\n"
+          "// Marshall-Palmer (by rain rate). Radii averaged over: Lo..Hi.\n", f);
+    fprintf(f, "#declare Iris_Model = \"%s\";\n", wave_model_names[s->model]);
+    fprintf(f, "#declare Iris_Drop_Sizes = \"%s\";\n", set_sizes(s));
+    fprintf(f, "#declare Iris_Drop_Radius_um = %.10g;\n", set_radius(s));
+    int wave = s->model != WAVE_GEOMETRIC;
+    fprintf(f, "#declare Iris_Drop_Width = %.10g;\n", wave && z->kind != SIZES_SINGLE ? z->width : 0.0);
+    fprintf(f, "#declare Iris_Rain_Rate_mm_h = %.10g;\n",
+            wave && z->kind == SIZES_MARSHALL_PALMER ? z->rain_rate_mm_h : 0.0);
+    fprintf(f, "#declare Iris_Drop_Radius_Lo_um = %.10g;\n", wave ? s->radii->lo_um : 0.0);
+    fprintf(f, "#declare Iris_Drop_Radius_Hi_um = %.10g;\n", wave ? s->radii->hi_um : 0.0);
+    fprintf(f, "#declare Iris_Drop_Area_um2 = %.10g;\n", s->tables[0].area_um2);
+}
+
+/* Per band efficiencies and cross-sections, for the rain macro. */
+static void write_efficiencies(FILE *f, const TableSet *s)
+{
+    int n = s->bands->count;
+    double *v = malloc(sizeof(double) * 4 * (size_t)n);
+    if (!v) {
+        fputs("#error \"tablegen ran out of memory writing this file\"\n", f);
+        return;
+    }
+    for (int k = 0; k < n; k++) {
+        const DropletTable *t = &s->tables[k];
+        v[k] = t->qsca;
+        v[n + k] = t->qext;
+        v[2 * n + k] = t->qsca * t->area_um2;
+        v[3 * n + k] = t->qext * t->area_um2;
+    }
+    fputs("// Scattering and extinction efficiencies per band (1 in geometric optics), and the\n"
+          "// cross-sections per drop, um^2 (0 in geometric optics: any size). Iris_Rain's Sigma\n"
+          "// is the drops' geometric cross-section per unit volume; it scatters Sigma * Qsca and\n"
+          "// extinguishes Sigma * Qext.\n", f);
+    write_array(f, "Iris_Band_Qsca", n, v);
+    write_array(f, "Iris_Band_Qext", n, v + n);
+    write_array(f, "Iris_Band_Csca_um2", n, v + 2 * n);
+    write_array(f, "Iris_Band_Cext_um2", n, v + 3 * n);
+    free(v);
+}
+
 static void write_master_inc(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
@@ -222,6 +316,7 @@ static void write_master_inc(FILE *f, const TableSet *s)
     fprintf(f, "#declare Iris_Rays_Per_Band = %llu;\n", (unsigned long long)s->rays);
     fprintf(f, "#declare Iris_Seed = %llu;\n", (unsigned long long)s->seed);
     fprintf(f, "#declare Iris_Max_Internal_Reflections = %d;\n", s->max_k);
+    write_model(f, s);
     write_array(f, "Iris_Band_Lambda", n, s->bands->lambda_nm);
     write_array(f, "Iris_Band_Lo", n, s->bands->lo_nm);
     write_array(f, "Iris_Band_Hi", n, s->bands->hi_nm);
@@ -248,6 +343,7 @@ static void write_master_inc(FILE *f, const TableSet *s)
     fprintf(f, "// Bands weighing most in sRGB R, G and B: a plain RGB render uses these three.\n");
     fprintf(f, "#declare Iris_Preview_Band = array[3] {%d, %d, %d};\n", s->up->preview[0],
             s->up->preview[1], s->up->preview[2]);
+    write_efficiencies(f, s);
     write_names(f, "Iris_Band_Include", n, "inc");
     write_names(f, "Iris_Band_Df3", n, "df3");
     guard_close(f, "Iris_Bands");

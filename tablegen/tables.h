@@ -15,10 +15,12 @@
 #include "buckets.h"
 #include "droplet.h"
 #include "outdir.h"
+#include "sizes.h"
 #include "upsample.h"
+#include "wave.h"
 
-#define IRIS_VERSION "0.1.0"
-#define IRIS_TABLE_FORMAT 1 /* bump when an include's declarations change meaning */
+#define IRIS_VERSION "0.2.0"
+#define IRIS_TABLE_FORMAT 2 /* bump when an include's declarations change meaning */
 
 typedef struct {
     int bow1_bin, bow2_bin;   /* peaks of the k = 1 and k = 2 columns */
@@ -45,6 +47,9 @@ typedef struct {
     const Upsampling *up;
     uint64_t rays, seed;
     int max_k;
+    WaveModel model;
+    const SizesSpec *sizes;       /* the drop sizes asked for (wave models) */
+    const SizesNodes *radii;      /* and the radii they were averaged over */
 } TableSet;
 
 /* Radius of a bin's centre from the antisolar point, degrees (180° − θ). */

@@ -27,5 +27,12 @@ fi
 "$SAN/bin/test_tablegen" "${TABLES:-$ROOT/build/tables}" 2>&1 | relabel | count
 BIN="$SAN/bin" TABLES="$TMP/tables" "$SAN/bin/test_compositor" 2>&1 | relabel | count
 "$SAN/bin/test_mie" 2>&1 | relabel | count
+"$SAN/bin/test_wave" 2>&1 | relabel | count
+# A wave-optics table set through the whole writer (Mie over a gamma distribution).
+if "$SAN/bin/tablegen" --model mie --sizes gamma --radius 10 --radii 4 --step 60 --out "$TMP/mie" --quiet 2>"$TMP/mie.err"; then
+    ok "[asan+ubsan] tablegen writes a Mie table set"
+else
+    not_ok "[asan+ubsan] tablegen writes a Mie table set: $(head -5 "$TMP/mie.err")"
+fi
 BIN="$SAN/bin" bash "$ROOT/tests/tablegen_cli.sh" 2>&1 | relabel | count
 tap_status

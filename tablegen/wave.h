@@ -1,0 +1,59 @@
+/* wave.h — wave-optics droplet tables: Lorenz–Mie and Airy theory, over a drop-size
+ * distribution, on the same angular bins as the geometric tracer.
+ *
+ * A band's table holds, per bin and polarization, the share of the scattered power
+ * that goes into the bin, averaged over the drops with weights number × C_sca — the
+ * table of a unit volume of rain. Mie's share is the bin integral of |S1|² (s) or |S2|²
+ * (p) by Gauss–Legendre quadrature in θ, with enough nodes per bin to follow the finest
+ * ripple (period ≈ π/x rad); the forward diffraction peak is part of it (Q_sca → 2 for
+ * large drops). Airy's model is the geometric table with the primary and secondary
+ * replaced by Airy's theory near the bows (airy.h), plus Fraunhofer diffraction, so it
+ * too has Q_sca = 2.
+ *
+ * The Mie amplitudes are summed for a node θ ≥ 90° and its mirror π − θ at once (π_n
+ * and τ_n are even or odd in cos θ), over blocks of nodes, so the inner loop vectorizes. */
+#ifndef IRIS_WAVE_H
+#define IRIS_WAVE_H
+
+#include "buckets.h"
+#include "droplet.h"
+#include "mie.h"
+#include "sizes.h"
+
+typedef enum { WAVE_GEOMETRIC, WAVE_MIE, WAVE_AIRY } WaveModel;
+static const char *const wave_model_names[3] = { "geometric", "mie", "airy" };
+
+/* Nodes per bin: WAVE_NODES_PER_RIPPLE per ripple period (π/x) plus 2. */
+#define WAVE_NODES_PER_RIPPLE 1.0
+/* Airy's bows replace the geometric ones up to WAVE_AIRY_FULL_DEG from the rainbow ray
+ * and fade into them by WAVE_AIRY_FADE_DEG. */
+#define WAVE_AIRY_FULL_DEG 4.0
+#define WAVE_AIRY_FADE_DEG 8.0
+
+typedef struct {
+    WaveModel model;
+    double lambda_nm;
+    const SizesNodes *sizes;
+    double mie_max_radius_um;  /* distributions: larger drops use Airy + diffraction */
+    double nodes_per_ripple;   /* quadrature density (WAVE_NODES_PER_RIPPLE) */
+    DropletParams trace;       /* the geometric trace Airy's model starts from */
+} WaveParams;
+
+/* Per-bin scattering cross-sections of one drop, µm², s and p (unpolarized = mean). */
+typedef struct {
+    double *cs, *cp;   /* [nbins] */
+    double csca, cext; /* µm² */
+    double qsca_series; /* Mie: the series' Q_sca, to check the quadrature against */
+    long nodes;        /* angles evaluated */
+} WaveDrop;
+
+/* Mie bin integrals for one sphere of size parameter s->x at wavelength lambda_nm.
+ * d->cs, d->cp must hold layout->nbins. Returns 0 or -1 (memory). */
+int wave_mie_drop(const MieSphere *s, double lambda_nm, const BucketLayout *b,
+                  double nodes_per_ripple, WaveDrop *d);
+
+/* The band's table: t->energy holds one column, the total; qsca/qext/area are set.
+ * Returns 0 or -1 (memory). */
+int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p);
+
+#endif

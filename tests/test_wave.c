@@ -1,0 +1,469 @@
+/* test_wave.c — wave-optics tables: the Airy function, quadrature, Mie phase functions
+ * against published values, energy, the geometric limit, supernumeraries and fogbows.
+ * References: Bohren & Huffman (1983) appendix A (BHMIE sample output, m = 1.55,
+ * x = 2π·0.525/0.6328); Wiscombe (1979) NCAR/TN-140 old MIEV0 cases (m = 1.5); Airy
+ * function values as tabulated by Abramowitz & Stegun (1964) ch. 10 / DLMF §9, to the
+ * digits given. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../tablegen/airy.h"
+#include "../tablegen/buckets.h"
+#include "../tablegen/droplet.h"
+#include "../tablegen/mie.h"
+#include "../tablegen/quad.h"
+#include "../tablegen/sizes.h"
+#include "../tablegen/tables.h"
+#include "../tablegen/water.h"
+#include "../tablegen/wave.h"
+#include "tap.h"
+
+#define PI 3.14159265358979323846
+
+/* ---- Airy function and quadrature ---------------------------------------------------- */
+
+static void test_airy_function(void)
+{
+    static const double ref[][2] = {
+        { 0, 0.3550280538878172 }, { 1, 0.1352924163128814 }, { -1, 0.5355608832923521 },
+        { 2, 0.03492413042327438 }, { -2, 0.2274074282016856 }, { 5, 1.083444281360744e-4 },
+        { -5, 0.3507610090241143 }, { 6, 9.947694360252889e-6 }, { 10, 1.104753255289869e-10 },
+        { -7.5, 0.3217757163806479 }, { -8, -0.0527050503563862 }, { -8.5, -0.3302902376302089 },
+        { -10, 0.04024123848644319 }, { -20, -0.1764061270779847 },
+    };
+    double worst = 0;
+    for (size_t k = 0; k < sizeof ref / sizeof ref[0]; k++)
+        worst = fmax(worst, fabs(airy_ai(ref[k][0]) - ref[k][1]));
+    tap_ok(worst < 1e-9, "Ai(z) at 14 tabulated points, series and both asymptotic sides: worst error %.1e", worst);
+    static const double zeros[] = { -2.338107410459767, -4.087949444130971, -5.520559828095551,
+                                    -6.786708090071759, -7.944133587120853 };
+    worst = 0;
+    for (int k = 0; k < 5; k++)
+        worst = fmax(worst, fabs(airy_ai(zeros[k])));
+    tap_ok(worst < 1e-9, "Ai vanishes at its first five zeros: |Ai| <= %.1e", worst);
+    double m = airy_ai(-1.018792971647471);
+    tap_ok(fabs(m - 0.5356566560156999) < 1e-9 && airy_ai(-0.99) < m && airy_ai(-1.05) < m,
+           "Ai(-z) peaks at z = 1.0187930 with 0.535656656 (got %.10f)", m);
+}
+
+static void test_gauss_legendre(void)
+{
+    double t[QUAD_MAX_ORDER], w[QUAD_MAX_ORDER], worst = 0;
+    for (int n = 1; n <= QUAD_MAX_ORDER; n++) {
+        quad_gauss_legendre(n, t, w);
+        for (int deg = 0; deg <= 2 * n - 1; deg++) {
+            double s = 0;
+            for (int k = 0; k < n; k++)
+                s += w[k] * pow(t[k], deg);
+            worst = fmax(worst, fabs(s - (deg % 2 ? 0.0 : 2.0 / (deg + 1))));
+        }
+    }
+    tap_ok(worst < 1e-13, "Gauss-Legendre 1..%d points integrate x^0..x^(2n-1) exactly (worst %.1e)",
+           QUAD_MAX_ORDER, worst);
+    tap_ok(quad_gauss_legendre(0, t, w) != 0 && quad_gauss_legendre(QUAD_MAX_ORDER + 1, t, w) != 0,
+           "Gauss-Legendre orders outside 1..%d are refused", QUAD_MAX_ORDER);
+}
+
+/* ---- Mie phase function against published tables ------------------------------------ */
+
+static void test_bohren_huffman_phase(void)
+{
+    /* BHMIE sample output: S11 / S11(0) and POL = -S12 / S11 every 9 degrees. */
+    static const double s11[21] = {
+        0.100000e+01, 0.785390e+00, 0.356897e+00, 0.766119e-01, 0.355355e-01, 0.701845e-01,
+        0.574313e-01, 0.219660e-01, 0.125959e-01, 0.173750e-01, 0.124601e-01, 0.679093e-02,
+        0.954239e-02, 0.863419e-02, 0.227421e-02, 0.543998e-02, 0.160243e-01, 0.188852e-01,
+        0.195254e-01, 0.301676e-01, 0.383189e-01 };
+    static const double pol[21] = {
+        0.0, -0.459811e-02, -0.458541e-01, -0.364744e+00, -0.534997e+00, 0.959953e-02,
+        0.477927e-01, -0.440604e+00, -0.831996e+00, 0.341670e-01, 0.230462e+00, -0.713472e+00,
+        -0.756255e+00, -0.281215e+00, -0.239612e+00, -0.850804e+00, -0.706334e+00, -0.891081e+00,
+        -0.783319e+00, -0.196194e+00, 0.0 };
+    MieSphere s;
+    mie_sphere(&s, 1.55, 2 * PI * 0.525 / 0.6328);
+    double complex a, b;
+    mie_amplitudes(&s, 1.0, &a, &b);
+    double s11_0 = 0.5 * (creal(a * conj(a)) + creal(b * conj(b)));
+    int bad = 0;
+    double worst_s = 0, worst_p = 0;
+    for (int k = 0; k < 21; k++) {
+        mie_amplitudes(&s, cos(k * 9.0 * PI / 180.0), &a, &b);
+        double i1 = creal(a * conj(a)), i2 = creal(b * conj(b));
+        double v = 0.5 * (i1 + i2) / s11_0, p = (i1 - i2) / (i1 + i2);
+        double unit = pow(10.0, floor(log10(s11[k])) - 5); /* one unit in the 6th digit */
+        double punit = pol[k] == 0 ? 1e-6 : pow(10.0, floor(log10(fabs(pol[k]))) - 5);
+        worst_s = fmax(worst_s, fabs(v - s11[k]) / unit);
+        worst_p = fmax(worst_p, fabs(p - pol[k]) / punit);
+        bad += fabs(v - s11[k]) > unit || fabs(p - pol[k]) > punit;
+    }
+    tap_ok(bad == 0, "Bohren & Huffman m = 1.55, x = 5.213: S11 and polarization at 21 angles to the printed "
+           "6 digits (worst %.2f and %.2f units of the last digit)", worst_s, worst_p);
+    mie_free(&s);
+}
+
+static void test_backscatter_large_x(void)
+{
+    static const double ref[][2] = { { 1000, 2.576e6 }, { 5000, 2.378e8 } };
+    for (int k = 0; k < 2; k++) {
+        MieSphere s;
+        mie_sphere(&s, 1.5, ref[k][0]);
+        double complex a, b;
+        mie_amplitudes(&s, -1.0, &a, &b);
+        double v = creal(a * conj(a));
+        tap_ok(fabs(v - ref[k][1]) <= 0.001e6 * (k ? 100 : 1),
+               "Wiscombe m = 1.5, x = %g: |S1(180 deg)|^2 = %.4e (published %.3e)", ref[k][0], v, ref[k][1]);
+        mie_free(&s);
+    }
+}
+
+/* ---- tables ------------------------------------------------------------------------- */
+
+static BucketLayout wave_layout;
+
+static int make_table(DropletTable *t, WaveModel model, double lambda, const SizesSpec *spec, double npr)
+{
+    SizesNodes n;
+    const char *why = sizes_nodes(spec, &n);
+    if (why) {
+        tap_ok(0, "drop sizes: %s", why);
+        return -1;
+    }
+    WaveParams p = { model, lambda, &n, 500.0, npr, { lambda, 8, 400000, 1 } };
+    int rc = wave_table(t, &wave_layout, &p);
+    sizes_free(&n);
+    return rc;
+}
+
+static SizesSpec single(double r)
+{
+    SizesSpec s = { SIZES_SINGLE, r, 0, 0, 0, 0, 1 };
+    return s;
+}
+
+static SizesSpec narrow_gamma(double r)
+{
+    SizesSpec s = { SIZES_GAMMA, r, 0.0005, 0, 0, 0, 12 };
+    return s;
+}
+
+static double bin_mid(int bin)
+{
+    return 0.5 * (buckets_theta_lo_deg(&wave_layout, bin) + buckets_theta_hi_deg(&wave_layout, bin));
+}
+
+/* Mean phase (unpolarized) over scattering angles [lo, hi] deg, solid-angle weighted. */
+static double window_phase(const DropletTable *t, double lo, double hi)
+{
+    double e = 0, w = 0;
+    for (int bin = 0; bin < t->nbins; bin++)
+        if (bin_mid(bin) >= lo && bin_mid(bin) < hi) {
+            double sa = buckets_solid_angle(&wave_layout, bin);
+            e += droplet_phase(t, &wave_layout, -1, bin, 2) * sa;
+            w += sa;
+        }
+    return e / w;
+}
+
+/* Total energy of a table, unpolarized. */
+static double total_energy(const DropletTable *t)
+{
+    double e = 0;
+    for (int bin = 0; bin < t->nbins; bin++)
+        e += droplet_phase(t, &wave_layout, -1, bin, 2) * buckets_solid_angle(&wave_layout, bin);
+    return e;
+}
+
+static void test_energy(void)
+{
+    const double radii[] = { 1, 10, 100, 500 };
+    for (int k = 0; k < 4; k++) {
+        DropletTable t;
+        SizesSpec s = single(radii[k]);
+        if (make_table(&t, WAVE_MIE, 400, &s, 3.0) != 0)
+            continue;
+        tap_ok(fabs(total_energy(&t) - 1) < 1e-12 && t.norm_error < 1e-6,
+               "Mie r = %g um, 400 nm (x = %.0f): bins integrate the series' C_sca within %.1e; "
+               "the table's phase integrates to 1 within %.1e", radii[k], 2 * PI * radii[k] / 0.4,
+               t.norm_error, fabs(total_energy(&t) - 1));
+        droplet_free(&t);
+    }
+}
+
+/* Largest relative change of any bow-region bin when the quadrature density doubles. */
+static void test_quadrature_convergence(void)
+{
+    DropletTable a, b;
+    SizesSpec s = single(500);
+    if (make_table(&a, WAVE_MIE, 400, &s, 3.0) || make_table(&b, WAVE_MIE, 400, &s, 6.0))
+        return;
+    double worst = 0, sum = 0;
+    for (int bin = 0; bin < a.nbins; bin++) {
+        double pa = droplet_phase(&a, &wave_layout, -1, bin, 2), pb = droplet_phase(&b, &wave_layout, -1, bin, 2);
+        if (bin_mid(bin) > 115 && bin_mid(bin) < 165) {
+            worst = fmax(worst, fabs(pa - pb) / pb);
+            sum += fabs(pa - pb) / pb;
+        }
+    }
+    printf("# quadrature: r = 500 um, 400 nm: 3 vs 6 nodes per ripple, bow bins: worst %.2e, mean %.2e\n",
+           worst, sum / 2500);
+    tap_ok(worst < 1e-3, "Mie r = 500 um at 400 nm: doubling the angular quadrature changes no bow-region bin "
+           "by more than %.1e (worst %.2e)", 1e-3, worst);
+    droplet_free(&a);
+    droplet_free(&b);
+}
+
+/* Moving average of the unpolarized phase over 2h+1 fine bins; bins outside the fine
+ * region are not smoothed. */
+static double smooth_phase(const DropletTable *t, int bin, int h)
+{
+    double s = 0;
+    int n = 0;
+    for (int k = bin - h; k <= bin + h; k++)
+        if (k >= 0 && k < t->nbins) {
+            s += droplet_phase(t, &wave_layout, -1, k, 2);
+            n++;
+        }
+    return s / n;
+}
+
+/* Scattering angle (deg) of the brightest smoothed bin in [lo, hi]. */
+static double peak_in(const DropletTable *t, double lo, double hi, int h, double *value)
+{
+    int best = -1;
+    double bv = -1;
+    for (int bin = 0; bin < t->nbins; bin++) {
+        double m = bin_mid(bin);
+        if (m >= lo && m <= hi) {
+            double v = smooth_phase(t, bin, h);
+            if (v > bv) {
+                bv = v;
+                best = bin;
+            }
+        }
+    }
+    if (value)
+        *value = bv;
+    return bin_mid(best);
+}
+
+/* Airy's spacing between the primary and its first supernumerary, deg: the first two
+ * maxima of Ai²(−z) are at z = 1.01879 and 3.24820. */
+static double airy_spacing(double r_um, double lambda_nm)
+{
+    AiryBow w = airy_bow(water_index(lambda_nm), 1);
+    return (3.248197582179837 - 1.018792971647471) / airy_gamma(&w, 2 * PI * r_um / (lambda_nm * 1e-3)) * 180 / PI;
+}
+
+/* The primary and its first supernumerary (scattering angles, deg): the brightest
+ * smoothed bins in 136-150 deg and then 0.5 to 1.5 Airy spacings further inside. */
+static void primary_and_supernumerary(const DropletTable *t, double r_um, int h, double *bow, double *sup)
+{
+    double sa = airy_spacing(r_um, t->lambda_nm);
+    *bow = peak_in(t, 136, 150, h, NULL);
+    *sup = peak_in(t, *bow + 0.5 * sa, *bow + 1.5 * sa, h, NULL);
+}
+
+static void test_geometric_limit(void)
+{
+    DropletTable g, m[2];
+    DropletParams gp = { 550, 8, 4000000, 1 };
+    SizesSpec s0 = single(100), s1 = single(500);
+    if (droplet_trace(&g, &wave_layout, &gp) || make_table(&m[0], WAVE_MIE, 550, &s0, 3.0) ||
+        make_table(&m[1], WAVE_MIE, 550, &s1, 3.0))
+        return;
+    /* per geometric cross-section: Mie's Qsca p against geometric optics' 1 p */
+    static const double win[][2] = { { 15, 20 }, { 20, 30 }, { 30, 45 }, { 45, 60 }, { 60, 75 }, { 75, 90 },
+                                     { 90, 105 }, { 105, 120 }, { 150, 160 }, { 160, 170 }, { 170, 175 } };
+    double worst[2] = { 0, 0 };
+    for (int r = 0; r < 2; r++)
+        for (size_t k = 0; k < sizeof win / sizeof win[0]; k++) {
+            double pg = window_phase(&g, win[k][0], win[k][1]);
+            double pm = m[r].qsca * window_phase(&m[r], win[k][0], win[k][1]);
+            worst[r] = fmax(worst[r], fabs(pm / pg - 1));
+            printf("# geometric limit, r = %s um, %5.1f-%5.1f deg: Mie / geometric = %.4f\n",
+                   r ? "500" : "100", win[k][0], win[k][1], pm / pg);
+        }
+    /* Finite-size corrections near caustics fall like x^(-2/3) (Airy): 5^(2/3) = 2.92 from
+     * 100 to 500 um. */
+    tap_ok(worst[1] < 0.05 && worst[0] / worst[1] > pow(5.0, 2.0 / 3.0),
+           "Mie tends to geometric optics away from the forward peak and the bows: 5-15 deg windows over "
+           "15-120 and 150-175 deg differ by at most %.1f %% at r = 500 um, %.1f %% at 100 um (shrinking "
+           "%.1fx, Airy's x^(-2/3) scaling alone gives 2.9x)",
+           100 * worst[1], 100 * worst[0], worst[0] / worst[1]);
+    droplet_free(&g);
+    droplet_free(&m[0]);
+    droplet_free(&m[1]);
+}
+
+static void test_supernumeraries(void)
+{
+    const double radii[] = { 100, 200, 400 };
+    double spacing[3];
+    for (int k = 0; k < 3; k++) {
+        DropletTable t;
+        SizesSpec s = narrow_gamma(radii[k]);
+        double bow, sup;
+        if (make_table(&t, WAVE_MIE, 550, &s, 3.0))
+            return;
+        primary_and_supernumerary(&t, radii[k], 2, &bow, &sup);
+        spacing[k] = sup - bow;
+        printf("# supernumerary: r = %g um, 550 nm: primary %.2f deg, first supernumerary %.2f deg "
+               "(from the antisolar point), spacing %.3f deg\n", radii[k], 180 - bow, 180 - sup, spacing[k]);
+        droplet_free(&t);
+    }
+    /* Airy: spacing ∝ 1/γ ∝ r^(−2/3) */
+    double q1 = spacing[0] / spacing[1], q2 = spacing[1] / spacing[2], airy = pow(2.0, 2.0 / 3.0);
+    tap_ok(spacing[0] > spacing[1] && spacing[1] > spacing[2] && fabs(q1 / airy - 1) < 0.1 &&
+           fabs(q2 / airy - 1) < 0.1,
+           "supernumerary spacing shrinks with radius: %.3f, %.3f, %.3f deg at 100, 200, 400 um; "
+           "ratios %.3f and %.3f per doubling (Airy: 2^(2/3) = %.3f)",
+           spacing[0], spacing[1], spacing[2], q1, q2, airy);
+}
+
+/* Half-maximum points of Ai²(−z) around its main peak: z below and above 1.0188. */
+static void airy_half_max(double *z_lo, double *z_hi)
+{
+    double peak = airy_ai(-1.018792971647471);
+    double half = 0.5 * peak * peak, lo = -3, hi = 1.018792971647471;
+    for (int it = 0; it < 60; it++) {
+        double mid = 0.5 * (lo + hi), a = airy_ai(-mid);
+        if (a * a < half) lo = mid; else hi = mid;
+    }
+    *z_lo = lo;
+    lo = 1.018792971647471;
+    hi = 2.338107410459767;
+    for (int it = 0; it < 60; it++) {
+        double mid = 0.5 * (lo + hi), a = airy_ai(-mid);
+        if (a * a > half) lo = mid; else hi = mid;
+    }
+    *z_hi = lo;
+}
+
+/* Full width at half maximum of the smoothed primary, deg, and its peak angle. */
+static double primary_width(const DropletTable *t, int h, double *peak_deg)
+{
+    double v;
+    double bow = peak_in(t, 136, 155, h, &v);
+    int bin = 0;
+    while (bin_mid(bin) < bow)
+        bin++;
+    int lo = bin, hi = bin;
+    while (lo > 0 && smooth_phase(t, lo, h) > 0.5 * v)
+        lo--;
+    while (hi + 1 < t->nbins && smooth_phase(t, hi, h) > 0.5 * v)
+        hi++;
+    *peak_deg = 180 - bow;
+    return bin_mid(hi) - bin_mid(lo);
+}
+
+static void test_fogbow(void)
+{
+    DropletTable t;
+    SizesSpec s = { SIZES_GAMMA, 20, 0.01, 0, 0, 0, 32 };
+    if (make_table(&t, WAVE_MIE, 550, &s, 3.0))
+        return;
+    double peak, width = primary_width(&t, 2, &peak);
+    AiryBow w = airy_bow(water_index(550), 1);
+    double g = airy_gamma(&w, 2 * PI * 20 / 0.55), z_lo, z_hi;
+    airy_half_max(&z_lo, &z_hi);
+    double airy_peak = 180 - (w.theta_deg + 1.018792971647471 / g * 180 / PI);
+    double airy_width = (z_hi - z_lo) / g * 180 / PI;
+    printf("# fogbow: r_eff = 20 um (gamma, v = 0.01), 550 nm: Mie peak %.2f deg, FWHM %.2f deg; "
+           "Airy theory %.2f deg, FWHM %.2f deg; Descartes %.2f deg\n",
+           peak, width, airy_peak, airy_width, 180 - w.theta_deg);
+    tap_ok(fabs(peak - airy_peak) < 0.3 && fabs(width / airy_width - 1) < 0.15 &&
+           180 - w.theta_deg - peak > 1.5,
+           "fogbow of 20 um drops at 550 nm: Mie puts it at %.2f deg, %.2f deg inside Descartes' bow, %.2f deg wide "
+           "(FWHM); Airy's theory: %.2f deg, %.2f deg wide", peak, 180 - w.theta_deg - peak, width,
+           airy_peak, airy_width);
+    droplet_free(&t);
+}
+
+static void test_airy_against_mie(void)
+{
+    const double radii[] = { 20, 100, 250, 500 };
+    for (int k = 0; k < 4; k++) {
+        DropletTable a, m;
+        SizesSpec s = narrow_gamma(radii[k]);
+        if (make_table(&a, WAVE_AIRY, 550, &s, 3.0) || make_table(&m, WAVE_MIE, 550, &s, 3.0))
+            return;
+        double ba, sa, bm, sm, va, vm;
+        primary_and_supernumerary(&a, radii[k], 2, &ba, &sa);
+        primary_and_supernumerary(&m, radii[k], 2, &bm, &sm);
+        peak_in(&a, 136, 150, 2, &va);
+        peak_in(&m, 136, 150, 2, &vm);
+        printf("# Airy vs Mie, r = %g um: primary %.2f / %.2f deg, supernumerary %.2f / %.2f deg, "
+               "peak phase %.4f / %.4f\n", radii[k], 180 - ba, 180 - bm, 180 - sa, 180 - sm, va, vm);
+        /* Airy's domain: measured, the primary is 0.14 deg and 5 % off at 100 um */
+        if (radii[k] >= 250)
+            tap_ok(fabs(ba - bm) < 0.1 && fabs(sa - sm) < 0.1 && fabs(va / vm - 1) < 0.05,
+                   "Airy's theory matches Mie at r = %g um: primary %.2f vs %.2f deg, first supernumerary %.2f vs "
+                   "%.2f deg, peak %.1f %% apart", radii[k], 180 - ba, 180 - bm, 180 - sa, 180 - sm,
+                   100 * fabs(va / vm - 1));
+        droplet_free(&a);
+        droplet_free(&m);
+    }
+}
+
+static void test_sizes(void)
+{
+    SizesSpec g = { SIZES_GAMMA, 20, 0.1, 0, 0, 0, 64 };
+    SizesNodes n;
+    sizes_nodes(&g, &n);
+    double m2 = 0, m3 = 0, v = 0;
+    for (int k = 0; k < n.count; k++) {
+        double r = n.radius_um[k];
+        m2 += n.number[k] * r * r;
+        m3 += n.number[k] * r * r * r;
+    }
+    double reff = m3 / m2;
+    for (int k = 0; k < n.count; k++)
+        v += n.number[k] * n.radius_um[k] * n.radius_um[k] * pow(n.radius_um[k] - reff, 2);
+    v /= m2 * reff * reff;
+    tap_ok(fabs(reff / 20 - 1) < 0.005 && fabs(v / 0.1 - 1) < 0.02,
+           "gamma sizes: the quadrature's effective radius %.3f um (20) and variance %.4f (0.1)", reff, v);
+    sizes_free(&n);
+    SizesSpec l = { SIZES_LOGNORMAL, 50, 0.3, 0, 0, 0, 64 };
+    sizes_nodes(&l, &n);
+    double ml = 0;
+    for (int k = 0; k < n.count; k++)
+        ml += n.number[k] * log(n.radius_um[k]);
+    tap_ok(fabs(exp(ml) / 50 - 1) < 0.005, "log-normal sizes: geometric mean radius %.3f um (50)", exp(ml));
+    sizes_free(&n);
+    /* Marshall-Palmer: mean radius of an exponential truncated to [a, b], rate 2Λ per µm */
+    SizesSpec mp = { SIZES_MARSHALL_PALMER, 0, 0, 5, 50, 2000, 256 };
+    sizes_nodes(&mp, &n);
+    double mean = 0, lam = 2 * 4.1 * pow(5, -0.21) * 1e-3, a = 50, b = 2000;
+    for (int k = 0; k < n.count; k++)
+        mean += n.number[k] * n.radius_um[k];
+    double exact = (1 / lam) + (a * exp(-lam * a) - b * exp(-lam * b)) / (exp(-lam * a) - exp(-lam * b));
+    tap_ok(fabs(mean / exact - 1) < 0.002, "Marshall-Palmer sizes at 5 mm/h, 50-2000 um: mean radius %.2f um "
+           "(truncated exponential: %.2f)", mean, exact);
+    sizes_free(&n);
+    SizesSpec badg = { SIZES_GAMMA, 20, 0.5, 0, 0, 0, 32 };
+    tap_ok(sizes_nodes(&badg, &n) != NULL, "a gamma distribution with variance 0.5 (>= 1/3) is refused");
+}
+
+int main(void)
+{
+    if (buckets_init_range(&wave_layout, 0.02, 25, IRIS_WAVE_FINE_LO_DEG, IRIS_WAVE_FINE_HI_DEG)) {
+        puts("not ok 1 - wave layout");
+        return 1;
+    }
+    test_airy_function();
+    test_gauss_legendre();
+    test_bohren_huffman_phase();
+    test_backscatter_large_x();
+    test_energy();
+    test_quadrature_convergence();
+    test_geometric_limit();
+    test_supernumeraries();
+    test_fogbow();
+    test_airy_against_mie();
+    test_sizes();
+    buckets_free(&wave_layout);
+    return tap_done();
+}
