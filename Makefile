@@ -34,7 +34,7 @@ TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
-               tests/reliability.sh tests/sanitized.sh
+               tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh
 
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), PACK (bands per
 # POV-Ray render, 1..3), EV (exposure, stops), ILLUMINANT (d65, e or a CSV file).
@@ -45,6 +45,8 @@ STEP    ?= 15
 PACK    ?= 3
 EV      ?= 0
 ILLUMINANT ?= d65
+# SCENE may also name a scene in scenes/ without its folder and .pov (SCENE=fogbow).
+SCENE_FILE = $(if $(wildcard $(SCENE)),$(SCENE),$(if $(wildcard scenes/$(SCENE).pov),scenes/$(SCENE).pov,$(SCENE)))
 RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-step$(STEP))
 
 .PHONY: all tables test bench clean deps render figures fuzz
@@ -123,9 +125,12 @@ $(CURDIR)/$(BUILD)/tables-step%/iris_bands.inc: $(BIN)/tablegen
 $(CURDIR)/$(BUILD)/tables-step%/rain_curtain.df3: $(BIN)/raingen
 	$(BIN)/raingen --out $(@D)
 
+# A scene with a sidecar SCENE.tables (tablegen options, e.g. a Mie model) gets its own
+# table set from scripts/scene_tables.sh; any other scene the default tables.
 render: deps
 	@$(MAKE) --no-print-directory all $(RENDER_TABLES)/iris_bands.inc $(RENDER_TABLES)/rain_curtain.df3
-	@TABLES=$(RENDER_TABLES) PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) scripts/render.sh $(SCENE) $(W) $(H)
+	@own=$$(BIN=$(BIN) scripts/scene_tables.sh $(SCENE_FILE) $(STEP) $(CURDIR)/$(BUILD)) && \
+	  TABLES=$${own:-$(RENDER_TABLES)} PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) scripts/render.sh $(SCENE_FILE) $(W) $(H)
 
 figures: deps
 	@$(MAKE) --no-print-directory all tables

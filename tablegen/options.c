@@ -66,7 +66,9 @@ void options_usage(FILE *f)
           "  --rain-rate R       marshall-palmer: rain rate, mm/h\n"
           "  --radius-min UM, --radius-max UM   radii averaged over (from the distribution;\n"
           "                      marshall-palmer: 50..2000)\n"
-          "  --radii N           radius quadrature points for distributions, 2..1000 (32)\n"
+          "  --radii N           radius quadrature points for distributions, 2..1000 (32; for\n"
+          "                      drops up to x = 2000, enough that neighbouring radii differ by\n"
+          "                      at most 1.5 in size parameter, up to 400)\n"
           "  --mie-max-radius UM distributions, --model mie: larger drops use Airy + diffraction (500)\n"
           "  --nodes-per-ripple Q  wave-optics angular quadrature density, 1..32 (3)\n"
           "                      Wave models default to --bucket-deg 0.02 --coarse-factor 25 with\n"
@@ -211,7 +213,7 @@ static int take_wave(TablegenOptions *o, int c, const char *arg, char *err, size
 
 /* After all options: wave-model defaults and the checks that need several options. */
 static int finish_wave(TablegenOptions *o, int set_bucket, int set_coarse, int set_width,
-                       int set_radius, int set_sizes, char *err, size_t errlen)
+                       int set_radius, int set_sizes, int set_radii, char *err, size_t errlen)
 {
     SizesSpec *s = &o->sizes;
     if (o->model == WAVE_GEOMETRIC) {
@@ -238,9 +240,16 @@ static int finish_wave(TablegenOptions *o, int set_bucket, int set_coarse, int s
     }
     SizesNodes n;
     const char *why = sizes_nodes(s, &n);
+    double lo = n.lo_um, hi = n.hi_um;
     sizes_free(&n);
     if (why)
         return fail(err, errlen, "%s", why);
+    /* Each drop's phase function ripples with its size parameter x (period ~1.5); where
+     * that ripple is coarser than the bins (small x), only the radius quadrature averages
+     * it, so neighbouring radii must differ by less than a period. */
+    double k = 2.0 * 3.14159265358979323846 / (o->lambda_min_nm * 1e-3);
+    if (!set_radii && s->kind != SIZES_SINGLE && k * hi <= WAVE_RIPPLE_X_MAX)
+        s->nodes = (int)fmin(WAVE_RADII_MAX, fmax(s->nodes, ceil(k * (hi - lo) / WAVE_RIPPLE_DX)));
     return OPTIONS_RUN;
 }
 
@@ -328,13 +337,14 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     options_defaults(o);
     opterr = 0;
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
-    int c, set_bucket = 0, set_coarse = 0, set_width = 0, set_radius = 0, set_sizes = 0;
+    int c, set_bucket = 0, set_coarse = 0, set_width = 0, set_radius = 0, set_sizes = 0, set_radii = 0;
     while ((c = getopt_long(argc, argv, ":", long_opts, NULL)) != -1) {
         set_bucket |= c == O_BUCKET;
         set_coarse |= c == O_COARSE;
         set_width |= c == O_WIDTH;
         set_radius |= c == O_RADIUS;
         set_sizes |= c == O_SIZES;
+        set_radii |= c == O_RADII;
         if (c == O_HELP)
             return OPTIONS_HELP;
         if (c == O_VERSION)
@@ -353,5 +363,5 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     if (o->lambda_min_nm > o->lambda_max_nm)
         return fail(err, errlen, "--lambda-min %g is greater than --lambda-max %g",
                     o->lambda_min_nm, o->lambda_max_nm);
-    return finish_wave(o, set_bucket, set_coarse, set_width, set_radius, set_sizes, err, errlen);
+    return finish_wave(o, set_bucket, set_coarse, set_width, set_radius, set_sizes, set_radii, err, errlen);
 }

@@ -61,17 +61,34 @@ void upsampling_free(Upsampling *u)
     memset(u, 0, sizeof *u);
 }
 
-/* Brightest bin of the total phase between theta_lo and theta_hi (deg): a wave table has
+/* Brightest bin of the smoothed total phase between theta_lo and theta_hi (deg): a wave table has
  * no order columns, so each bow is the brightest bin on its lit side of Descartes' ray
  * (small drops move it up to ~10° inwards; the dark side gets 1.5° for rounding). */
+#define PEAK_SMOOTH 5 /* bins either side: a residual interference ripple must not win */
+
+static double smoothed(const DropletTable *t, const BucketLayout *b, int bin)
+{
+    double s = 0;
+    int n = 0;
+    for (int k = bin - PEAK_SMOOTH; k <= bin + PEAK_SMOOTH; k++)
+        if (k >= 0 && k < t->nbins) {
+            s += droplet_phase(t, b, -1, k, 2);
+            n++;
+        }
+    return s / n;
+}
+
 static int peak_between(const DropletTable *t, const BucketLayout *b, double lo, double hi)
 {
     int best = -1;
+    double best_p = 0;
     for (int bin = 0; bin < t->nbins; bin++) {
         double th = 0.5 * (buckets_theta_lo_deg(b, bin) + buckets_theta_hi_deg(b, bin));
-        if (th >= lo && th <= hi &&
-            (best < 0 || droplet_phase(t, b, -1, bin, 2) > droplet_phase(t, b, -1, best, 2)))
+        double p = th >= lo && th <= hi ? smoothed(t, b, bin) : -1;
+        if (p >= 0 && (best < 0 || p > best_p)) {
             best = bin;
+            best_p = p;
+        }
     }
     return best < 0 ? 0 : best;
 }

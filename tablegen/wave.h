@@ -27,6 +27,12 @@ static const char *const wave_model_names[3] = { "geometric", "mie", "airy" };
 #define WAVE_NODES_PER_RIPPLE 1.0
 /* Airy's bows replace the geometric ones up to WAVE_AIRY_FULL_DEG from the rainbow ray
  * and fade into them by WAVE_AIRY_FADE_DEG. */
+/* Default radius quadrature: size-parameter step at most WAVE_RIPPLE_DX where drops are
+ * below x = WAVE_RIPPLE_X_MAX (larger drops ripple finer than the bins), at most
+ * WAVE_RADII_MAX radii. */
+#define WAVE_RIPPLE_DX 1.5
+#define WAVE_RIPPLE_X_MAX 2000.0
+#define WAVE_RADII_MAX 400
 #define WAVE_AIRY_FULL_DEG 4.0
 #define WAVE_AIRY_FADE_DEG 8.0
 

@@ -7,7 +7,11 @@
  * the antisolar point and the azimuth around it (0 = up, + = right). It prints TAP lines
  * for the physics a rainbow must show in the default scene's geometry: a lit sector
  * left of the antisolar point (azimuth -50..-15 deg) and a sector in the ridge's shadow
- * on the right (+30..+60 deg). */
+ * on the right (+30..+60 deg).
+ *
+ * usage: bowcheck --profile VIEW IMAGE[:CH] AZ_LO AZ_HI
+ * prints the image's mean over azimuths AZ_LO..AZ_HI (deg) against alpha as CSV
+ * (alpha_deg,mean,pixels), for scenes of any geometry (tests/wave_scenes.sh). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -61,8 +65,46 @@ static int load(const char *arg, Image *img, int *ch)
     return *ch < img->channels ? 0 : -1;
 }
 
+/* Mean of image channel ch over the sector, per alpha bin. */
+static void sector(const View *v, const Image *img, int ch, double az_lo, double az_hi, Profile *p)
+{
+    for (int j = 0; j < v->height; j++)
+        for (int i = 0; i < v->width; i++) {
+            double alpha, az, ray_y;
+            view_pixel(v, i, j, &alpha, &az, &ray_y);
+            int b = (int)(alpha / BIN_DEG);
+            if (b >= NBINS || az < az_lo || az > az_hi)
+                continue;
+            p->sum[b] += img->pixels[((size_t)j * v->width + i) * img->channels + ch];
+            p->count[b]++;
+        }
+}
+
+static int profile(int argc, char **argv)
+{
+    View v;
+    Image img;
+    int ch;
+    Profile p;
+    memset(&p, 0, sizeof p);
+    if (argc != 6 || view_read(argv[2], &v) != 0 || load(argv[3], &img, &ch) != 0 ||
+        img.width != v.width || img.height != v.height) {
+        fprintf(stderr, "usage: bowcheck --profile VIEW IMAGE[:CH] AZ_LO AZ_HI\n");
+        return 2;
+    }
+    sector(&v, &img, ch, atof(argv[4]), atof(argv[5]), &p);
+    puts("alpha_deg,mean,pixels");
+    for (int b = 0; b < NBINS; b++)
+        if (p.count[b] >= 3)
+            printf("%.3f,%.6g,%d\n", (b + 0.5) * BIN_DEG, mean(&p, b), p.count[b]);
+    image_free(&img);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "--profile") == 0)
+        return profile(argc, argv);
     View v;
     Image img[3];
     int ch[3];

@@ -74,6 +74,20 @@ expect tablegen 2 "an unwritable --out (/proc)" -- "$TG" --rays 100 --out /proc/
 expect tablegen 2 "--out below a file" -- "$TG" --rays 100 --out "$TMP/afile/sub"
 expect tablegen 2 "an empty CIE table" -- "$TG" --cie "$TMP/empty.csv" $n
 expect tablegen 2 "a CIE table with a non-number" -- "$TG" --cie "$TMP/garbage.csv" $n
+expect tablegen 2 "an unknown --model" -- "$TG" --model wave $n
+expect tablegen 2 "--model mie without a radius" -- "$TG" --model mie $n
+expect tablegen 2 "a radius for the geometric model" -- "$TG" --radius 100 $n
+expect tablegen 2 "--radius zero" -- "$TG" --model mie --radius 0 $n
+expect tablegen 2 "--radius above 5 mm" -- "$TG" --model mie --radius 6000 $n
+expect tablegen 2 "an unknown --sizes" -- "$TG" --model mie --sizes normal --radius 10 $n
+expect tablegen 2 "a gamma variance of 1/3 or more" -- "$TG" --model mie --sizes gamma --radius 10 --width 0.4 $n
+expect tablegen 2 "Marshall-Palmer without a rain rate" -- "$TG" --model airy --sizes marshall-palmer $n
+expect tablegen 2 "a rain rate of zero" -- "$TG" --model airy --sizes marshall-palmer --rain-rate 0 $n
+expect tablegen 2 "--radius-min above --radius-max" -- "$TG" --model mie --sizes gamma --radius 10 --radius-min 20 --radius-max 5 $n
+expect tablegen 2 "a radius range without drops" -- "$TG" --model mie --sizes gamma --radius 10 --width 0.01 --radius-min 1000 --radius-max 2000 $n
+expect tablegen 2 "--radii one" -- "$TG" --model mie --sizes gamma --radius 10 --radii 1 $n
+expect tablegen 2 "--nodes-per-ripple below 1" -- "$TG" --model mie --radius 10 --nodes-per-ripple 0.5 $n
+expect tablegen 2 "--noise with a wave model" -- "$TG" --model mie --radius 10 --noise 4 $n
 expect tablegen 1 "a full disk on stdout (/dev/full)" -- bash -c "'$TG' --noise 2 --rays 1000 >/dev/full"
 
 # raingen: exit 2 for bad input.

@@ -1,0 +1,103 @@
+#!/bin/bash
+# wave_scenes.sh — the wave-optics scenes through the normal pipeline: each scene's own
+# table set from its sidecar (scripts/scene_tables.sh), a rain-only render, and the bow in
+# the image measured against the table it was rendered from (bowcheck --profile).
+. "$(dirname "$0")/lib.sh"
+scratch
+export BIN BANDS="$TMP/bands" OUT="$TMP/out"
+BUILD=${BUILD_DIR:-$ROOT/build}
+
+# Profiles are "alpha value" lines, alpha ascending, 0.25 deg apart.
+# table_profile TABLES BAND: the unpolarized phase of one band against alpha.
+table_profile() {
+    awk -F, -v lam="$(awk -F, -v k="$2" 'NR == k + 2 { print $2 }' "$1/bands.csv")" '
+        NR > 1 && $1 == lam { a = 180 - 0.5 * ($6 + $7); b = int(a / 0.25); s[b] += $5; n[b]++ }
+        END { for (b in s) printf "%.3f %.8g\n", (b + 0.5) * 0.25, s[b] / n[b] }' "$1/droplet.csv" | sort -n
+}
+image_profile() { "$BIN/bowcheck" --profile "$1" "$2" "$3" "$4" | awk -F, 'NR > 1 { print $1, $2 }'; }
+# bow_stats: "peak width first_spacing maxima_inside" of a profile on stdin, smoothed over
+# three bins. The width is the full width at half height above the darkest point within
+# 8 deg inside the peak; maxima inside count local maxima from 0.5 to 6 deg inside.
+bow_stats() {
+    awk -v lo="$1" -v hi="$2" '
+        { a[NR] = $1; v[NR] = $2 }
+        END {
+            for (i = 2; i < NR; i++) s[i] = (v[i - 1] + v[i] + v[i + 1]) / 3
+            for (i = 2; i < NR; i++) if (a[i] >= lo && a[i] <= hi && (p == 0 || s[i] > s[p])) p = i
+            base = s[p]
+            for (i = 2; i < NR; i++) if (a[i] >= a[p] - 8 && a[i] <= a[p] && s[i] < base) base = s[i]
+            half = (s[p] + base) / 2
+            for (l = p; l > 2 && s[l] > half; l--) ;
+            for (r = p; r < NR - 1 && s[r] > half; r++) ;
+            first = 0; count = 0
+            for (i = p - 1; i > 2; i--) {
+                if (a[i] < a[p] - 6) break
+                if (a[i] <= a[p] - 0.5 && s[i] > s[i - 1] && s[i] >= s[i + 1]) { count++; if (!first) first = a[p] - a[i] }
+            }
+            printf "%.2f %.2f %.2f %d\n", a[p], a[r] - a[l], first, count
+        }'
+}
+
+render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the view written
+    name=$1
+    if ! tables=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>"$TMP/$name.tables.log"); then
+        not_ok "$name: scene tables ($(tail -1 "$TMP/$name.tables.log"))"
+        return 1
+    fi
+    check "$name: its tables come from scenes/$name.tables ($(grep -h '^#declare Iris_Model\|^#declare Iris_Drop_Sizes\|^#declare Iris_Drop_Radius_um' "$tables/iris_bands.inc" | sed 's/#declare //; s/;//' | tr '\n' ' '))" \
+        grep -q '^#declare Iris_Model = "mie";' "$tables/iris_bands.inc"
+    if ! TABLES=$tables AA=0 DECLARES="Declare=Iris_Rain_Only=1 Declare=Iris_Write_View=1" \
+        "$ROOT/scripts/render.sh" "$ROOT/scenes/$name.pov" 160 120 >"$TMP/$name.log" 2>&1; then
+        not_ok "$name renders ($(tail -1 "$TMP/$name.log"))"
+        return 1
+    fi
+    work=$(ls -d "$BANDS/$name"/160x120-*)
+    nb=$(($(wc -l <"$tables/bands.csv") - 1))
+    mid=$((nb / 2))
+    pass() { sed -n "$(($1 + 1))p" "$work/bands.txt"; }
+}
+
+# ---- fogbow -------------------------------------------------------------------------
+if render_scene fogbow; then
+    read -r tp tw _ _ < <(table_profile "$tables" $mid | bow_stats 30 46)
+    read -r ip iw _ _ < <(image_profile "$work/iris_view.txt" "$(pass $mid)" -50 50 | bow_stats 30 46)
+    read -r p0 _ _ _ < <(image_profile "$work/iris_view.txt" "$(pass 0)" -50 50 | bow_stats 30 46)
+    read -r p1 _ _ _ < <(image_profile "$work/iris_view.txt" "$(pass $((nb - 1)))" -50 50 | bow_stats 30 46)
+    desc=$(awk -F, -v k=$mid 'NR == k + 2 { print $8 }' "$tables/bands.csv")
+    check "fogbow image: the middle band's bow at $ip deg, table $tp deg (within 1 deg), inside Descartes' $desc deg" \
+        awk -v a="$ip" -v b="$tp" -v d="$desc" 'BEGIN { exit !(a - b < 1 && b - a < 1 && a < d - 1) }'
+    check "fogbow image: broad, $iw deg wide at half height (table $tw deg; within 30 %, and over 2 deg)" \
+        awk -v a="$iw" -v b="$tw" 'BEGIN { exit !(a > 2 && a < 1.3 * b && a > 0.7 * b) }'
+    check "fogbow image: white, its width $iw deg exceeds twice the spread of the bands' bows ($p0 to $p1 deg)" \
+        awk -v w="$iw" -v a="$p0" -v b="$p1" 'BEGIN { d = b - a; if (d < 0) d = -d; exit !(w > 2 * d) }'
+fi
+
+# ---- supernumeraries ---------------------------------------------------------------------
+if render_scene supernumerary; then
+    read -r tp _ tf tn < <(table_profile "$tables" $mid | bow_stats 38 44)
+    read -r ip _ if in < <(image_profile "$work/iris_view.txt" "$(pass $mid)" -15 15 | bow_stats 38 44)
+    check "supernumerary image: primary at $ip deg, table $tp deg (within 0.5 deg)" \
+        awk -v a="$ip" -v b="$tp" 'BEGIN { exit !(a - b < 0.5 && b - a < 0.5) }'
+    check "supernumerary image: $in maxima within 6 deg inside the primary (table: $tn), at least 2" \
+        test "$in" -ge 2
+    check "supernumerary image: the first is $if deg inside the primary, table $tf deg (within 0.4 deg)" \
+        awk -v a="$if" -v b="$tf" 'BEGIN { exit !(a > 0 && a - b < 0.4 && b - a < 0.4) }'
+fi
+
+# ---- the sidecar's table set is cached, and remade when the options change -------------
+out=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2>&1 >/dev/null)
+check "scene tables unchanged: not made again (stderr: '${out}')" test -z "$out"
+mkdir -p "$TMP/own"
+cp "$ROOT/scenes/fogbow.pov" "$TMP/own/fog.pov"
+printf -- '--model mie --radius 10\n' >"$TMP/own/fog.tables"
+d1=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" 2>/dev/null)
+check "a user's sidecar (single 10 um drops) makes its own table set" grep -q '^#declare Iris_Drop_Radius_um = 10;' "$d1/iris_bands.inc"
+digest=$(tree_digest "$d1")
+printf -- '--model mie --radius -3\n' >"$TMP/own/fog.tables"
+if BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" >/dev/null 2>"$TMP/bad.err"; then
+    not_ok "a sidecar with a bad radius is refused (it succeeded)"
+else
+    check "a sidecar with a bad radius is refused: $(tail -1 "$TMP/bad.err")" grep -q "radius" "$TMP/bad.err"
+fi
+check "the failed run left the good table set as it was" test "$(tree_digest "$d1")" = "$digest"
+tap_status
