@@ -42,6 +42,28 @@ work=$(ls -d "$data"/bands/rainbow/"${W}x${H}"-*)
 mapfile -t inputs <"$work/bands.txt"
 "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --xyz --exr "$data/xyz.exr" "${inputs[@]}"
 "$BIN/radialcut" "$work/iris_view.txt" "$data/xyz.exr" -30 30 60 0.25 >"$data/cut.csv"
+# Figures 7 and 8: wave-optics tables at 550 nm by drop radius (narrow gamma distributions,
+# 4.5 % spread, so the curves show the bows and not one size's fine ripple), and Airy's
+# theory beside Mie. Columns: theta, angle from the antisolar point, p (1/sr), and
+# Qsca p, the scattering per unit of the drops' geometric cross-section, which compares
+# tables with and without the diffraction peak (Qsca 2 against 1).
+table_dat() {
+    awk -F, 'FNR == 1 { next } FILENAME ~ /bands/ { q = $13; next }
+        { t = 0.5 * ($6 + $7); printf "%.4f %.5f %.6e %.6e\n", t, 180 - t, $5, q * $5 }' \
+        "$1/bands.csv" "$1/droplet.csv" | sort -n
+}
+: >"$data/radii.txt"
+for r in 10 20 100 250 500; do
+    for model in mie airy; do
+        [ "$model" = airy ] && [ "$r" != 100 ] && [ "$r" != 500 ] && continue
+        "$BIN/tablegen" --band 550 --model $model --sizes gamma --radius $r --width 0.002 --radii 12 \
+            --out "$data/$model-$r" --quiet
+        table_dat "$data/$model-$r" >"$data/$model-$r.dat"
+    done
+    echo "$r" >>"$data/radii.txt"
+done
+"$BIN/tablegen" --band 550 --bucket-deg 0.02 --coarse-factor 25 --out "$data/geometric" --quiet
+table_dat "$data/geometric" >"$data/geometric.dat"
 # The spectral locus, closed by the line of purples.
 awk -F, 'NR > 1 { s = $2 + $3 + $4; if (s > 0) { printf "%.6f,%.6f\n", $2 / s, $3 / s
     if (!first) first = sprintf("%.6f,%.6f", $2 / s, $3 / s) } } END { print first }' "$root/data/cie1931_2deg_1nm.csv" \

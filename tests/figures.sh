@@ -7,11 +7,17 @@ export TABLES=${TABLES:-$ROOT/build/tables} BIN
 fig="$TMP/fig"
 if ! FIGURES="$fig" SIZE=320,240 W=64 H=48 "$ROOT/scripts/figures.sh" >"$TMP/log" 2>&1; then
     not_ok "scripts/figures.sh runs ($(tail -3 "$TMP/log"))"
-    tap_status
+    # Figure 7: the bow moves inwards as drops shrink (the brightest point within 34-44 deg).
+bow_of() { awk -v lo=34 -v hi=44 '$2 >= lo && $2 <= hi && $3 > m { m = $3; a = $2 } END { print a }' "$fig/data/$1.dat"; }
+b10=$(bow_of mie-10) b100=$(bow_of mie-100) b500=$(bow_of mie-500) bg=$(bow_of geometric)
+check "figure 7's primary moves in as drops shrink: $b10 (10 um) < $b100 (0.1 mm) < $b500 (0.5 mm) < $bg deg (geometric)" \
+    awk -v a="$b10" -v b="$b100" -v c="$b500" -v d="$bg" 'BEGIN { exit !(a < b && b < c && c < d) }'
+tap_status
     exit
 fi
 ok "scripts/figures.sh runs at 320x240"
-for name in fig1_one_ray fig2_all_rays fig3_phase fig4_index_bows fig5_band_weights fig6_chromaticity; do
+for name in fig1_one_ray fig2_all_rays fig3_phase fig4_index_bows fig5_band_weights fig6_chromaticity \
+    fig7_phase_by_radius fig8_airy_mie; do
     png="$fig/$name.png"
     size=$(iinfo "$png" 2>/dev/null | sed -n 's/.*: *\([0-9]*\) *x *\([0-9]*\),.*/\1x\2/p')
     # Not blank: the luminance varies somewhere (a plot on white has dark lines).
@@ -43,4 +49,9 @@ check "figure 3 has one curve per band ($nb)" \
     test "$(awk 'NF == 0 { blank++; if (blank == 2) n++ ; next } { blank = 0 } END { print n + 1 }' "$fig/data/phase.dat")" -eq "$nb"
 check "figure 6's cut has at least 10 chromaticities inside the xy diagram" \
     awk -F, 'NR > 1 && $2 > 0 && $3 > 0 && $2 + $3 < 1 { n++ } END { exit !(n >= 10) }' "$fig/data/cut.csv"
+# Figure 7: the bow moves inwards as drops shrink (the brightest point within 34-44 deg).
+bow_of() { awk -v lo=34 -v hi=44 '$2 >= lo && $2 <= hi && $3 > m { m = $3; a = $2 } END { print a }' "$fig/data/$1.dat"; }
+b10=$(bow_of mie-10) b100=$(bow_of mie-100) b500=$(bow_of mie-500) bg=$(bow_of geometric)
+check "figure 7's primary moves in as drops shrink: $b10 (10 um) < $b100 (0.1 mm) < $b500 (0.5 mm) < $bg deg (geometric)" \
+    awk -v a="$b10" -v b="$b100" -v c="$b500" -v d="$bg" 'BEGIN { exit !(a < b && b < c && c < d) }'
 tap_status
