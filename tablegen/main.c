@@ -227,12 +227,13 @@ static void report(const TablegenOptions *o, const BandSet *bands, const Droplet
                o->out_dir);
         return;
     }
-    printf("tablegen: %s, %s drops %.4g..%.4g um (%d radii): %d bands in %.3f s (%.3f s per band), "
-           "%d Mie and %d Airy drop tables, %llu angles; Mie quadrature vs series C_sca within %.1e; "
-           "wrote %s\n",
+    printf("tablegen: %s, %s drops %.4g..%.4g um (%d radii): %d bands in %.3f s (%.3f s per band); "
+           "%d Mie and %d Airy drop tables",
            wave_model_names[o->model], sizes_names[o->sizes.kind], sizes->lo_um, sizes->hi_um,
-           sizes->count, bands->count, seconds, seconds / bands->count, mie, airy,
-           (unsigned long long)paths, norm, o->out_dir);
+           sizes->count, bands->count, seconds, seconds / bands->count, mie, airy);
+    if (mie)
+        printf(", %llu Mie angles, quadrature C_sca within %.1e of the series", (unsigned long long)paths, norm);
+    printf("; wrote %s\n", o->out_dir);
 }
 
 static int write_tables(const TablegenOptions *o, const BandSet *bands,

@@ -68,7 +68,8 @@ for ref in "$ROOT"/tests/ref/*.exr; do
     name=$(basename "$ref" .exr)
     scene=${name%_*}
     size=${name##*_}
-    if AA=0 render "$ROOT/scenes/$scene.pov" "${size%x*}" "${size#*x}"; then
+    own=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/$scene.pov" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
+    if TABLES=${own:-$TABLES} AA=0 render "$ROOT/scenes/$scene.pov" "${size%x*}" "${size#*x}"; then
         if within "$ref" "$OUT/$scene.exr" -fail 0.01 -failpercent 0.5 &&
             within "$ref" "$OUT/$scene.exr" -fail 0.002 -failpercent 5; then
             ok "$scene at $size matches tests/ref/$name.exr (idiff)"

@@ -57,6 +57,24 @@ check "--band 550 gives the 550 nm band of the full set" \
     bash -c "diff <(grep '^550,' '$TMP/good/droplet.csv') <(tail -n +2 '$TMP/one/droplet.csv')"
 check "no staging folders are left behind" bash -c "! ls -a '$TMP/good' '$TMP/one' | grep -q tablegen-"
 
+# Wave-optics tables: deterministic too, recorded as such, and the geometric columns nan.
+wave="--model mie --sizes gamma --radius 15 --width 0.05 --radii 8 --step 60"
+"$TG" $wave --out "$TMP/mie1" --threads 1 --quiet
+"$TG" $wave --out "$TMP/mie2" --quiet
+check "Mie tables: the same options give byte-identical files on 1 and on all threads" diff -r "$TMP/mie1" "$TMP/mie2"
+check "Mie tables record model and sizes in iris_bands.inc, the band includes and both CSVs" bash -c "
+    grep -q '^#declare Iris_Model = \"mie\";' '$TMP/mie1/iris_bands.inc' &&
+    grep -q '^#declare Iris_Drop_Sizes = \"gamma\";' '$TMP/mie1/iris_bands.inc' &&
+    grep -q '^#declare Iris_Drop_Radius_um = 15;' '$TMP/mie1/iris_bands.inc' &&
+    grep -q '^#declare Iris_Model = \"mie\";' '$TMP/mie1/droplet_000.inc' &&
+    awk -F, 'NR > 1 && !(\$(NF - 2) == 15 && \$(NF - 1) == \"mie\" && \$NF == \"gamma\") { bad = 1 } END { exit bad }' '$TMP/mie1/droplet.csv' &&
+    awk -F, 'NR > 1 && !(\$(NF - 1) == \"mie\" && \$13 > 1.9 && \$13 < 2.2 && \$15 > 0) { bad = 1 } END { exit bad }' '$TMP/mie1/bands.csv'"
+check "Mie tables have no order columns: k1 is nan" \
+    awk -F, 'NR == 1 { for (c = 1; c <= NF; c++) if ($c == "k1") k = c; next } $k != "nan" { bad = 1 } END { exit bad || !k }' "$TMP/mie1/droplet.csv"
+check "geometric tables record model geometric, efficiencies 1" bash -c "
+    grep -q '^#declare Iris_Model = \"geometric\";' '$TMP/good/iris_bands.inc' &&
+    awk -F, 'NR > 1 && !(\$13 == 1 && \$14 == 1 && \$(NF - 1) == \"geometric\") { bad = 1 } END { exit bad }' '$TMP/good/bands.csv'"
+
 noise=$("$TG" --noise 8 | sed -n 's/.*relative std \([0-9.]*\) %.*/\1/p')
 check "default tables are quiet: primary-peak noise ${noise} % < 0.5 %" \
     awk -v n="$noise" 'BEGIN { exit !(n != "" && n < 0.5) }'
