@@ -291,13 +291,17 @@ static void diffraction_bins(const BucketLayout *b, double x, double per_ripple,
         e[bin] /= sum;
 }
 
-/* One drop by Airy's model: geometric table geo with its k = 1, 2 columns re-shaped near
- * the bows, renormalized to Q = 1, plus diffraction (Q = 1). */
+/* One drop by Airy's model: geometric table geo with its k = 1 … max_k columns re-shaped
+ * near their bows (the higher orders' caustics are as sharp as the primary's: the fifth
+ * sits in Alexander's band), renormalized to Q = 1, plus diffraction (Q = 1). */
 static void airy_drop(const DropletTable *geo, const BucketLayout *b, double r_um,
                       double per_ripple, double *diff, WaveDrop *d)
 {
     double x = 2.0 * PI * r_um / (geo->lambda_nm * 1e-3), area = PI * r_um * r_um;
-    AiryBow bows[2] = { airy_bow(geo->n, 1), airy_bow(geo->n, 2) };
+    AiryBow bows[WAVE_AIRY_MAX_K];
+    int nk = geo->max_k < WAVE_AIRY_MAX_K ? geo->max_k : WAVE_AIRY_MAX_K;
+    for (int k = 0; k < nk; k++)
+        bows[k] = airy_bow(geo->n, k + 1);
     diffraction_bins(b, x, per_ripple, diff);
     for (int pol = 0; pol < 2; pol++) {
         double *c = pol ? d->cp : d->cs, sum = 0.0;
@@ -306,7 +310,7 @@ static void airy_drop(const DropletTable *geo, const BucketLayout *b, double r_u
             double e = 0.0;
             for (int col = 0; col < geo->ncols; col++)
                 e += droplet_energy(geo, col, bin, pol);
-            for (int k = 0; k < 2; k++) {
+            for (int k = 0; k < nk; k++) {
                 double g = droplet_energy(geo, DROPLET_COL_K(k + 1), bin, pol);
                 e += airy_bin(&bows[k], g, lo, hi, x, pol) - g;
             }

@@ -6,9 +6,9 @@
  * table of a unit volume of rain. Mie's share is the bin integral of |S1|² (s) or |S2|²
  * (p) by Gauss–Legendre quadrature in θ, with enough nodes per bin to follow the finest
  * ripple (period ≈ π/x rad); the forward diffraction peak is part of it (Q_sca → 2 for
- * large drops). Airy's model is the geometric table with the primary and secondary
- * replaced by Airy's theory near the bows (airy.h), plus Fraunhofer diffraction, so it
- * too has Q_sca = 2.
+ * large drops). Airy's model is the geometric table with every order's bow (up to
+ * --orders) replaced by Airy's theory near its rainbow angle (airy.h), plus Fraunhofer
+ * diffraction, so it too has Q_sca = 2.
  *
  * The Mie amplitudes are summed for a node θ ≥ 90° and its mirror π − θ at once (π_n
  * and τ_n are even or odd in cos θ), over blocks of nodes, so the inner loop vectorizes. */
@@ -33,6 +33,7 @@ static const char *const wave_model_names[3] = { "geometric", "mie", "airy" };
 #define WAVE_RIPPLE_DX 1.5
 #define WAVE_RIPPLE_X_MAX 2000.0
 #define WAVE_RADII_MAX 400
+#define WAVE_AIRY_MAX_K 64  /* orders given Airy's bows: every tabulated one */
 #define WAVE_AIRY_FULL_DEG 4.0
 #define WAVE_AIRY_FADE_DEG 8.0
 

@@ -154,26 +154,33 @@ static double bin_mid(int bin)
     return 0.5 * (buckets_theta_lo_deg(&wave_layout, bin) + buckets_theta_hi_deg(&wave_layout, bin));
 }
 
-/* Mean phase (unpolarized) over scattering angles [lo, hi] deg, solid-angle weighted. */
-static double window_phase(const DropletTable *t, double lo, double hi)
+/* Energy of polarization pol scattered into [lo, hi] deg; *solid gets their solid angle. */
+static double window_energy(const DropletTable *t, double lo, double hi, int pol, double *solid)
 {
     double e = 0, w = 0;
     for (int bin = 0; bin < t->nbins; bin++)
         if (bin_mid(bin) >= lo && bin_mid(bin) < hi) {
             double sa = buckets_solid_angle(&wave_layout, bin);
-            e += droplet_phase(t, &wave_layout, -1, bin, 2) * sa;
+            e += droplet_phase(t, &wave_layout, -1, bin, pol) * sa;
             w += sa;
         }
+    if (solid)
+        *solid = w;
+    return e;
+}
+
+/* Mean phase (unpolarized) over scattering angles [lo, hi] deg, solid-angle weighted. */
+static double window_phase(const DropletTable *t, double lo, double hi)
+{
+    double w;
+    double e = window_energy(t, lo, hi, 2, &w);
     return e / w;
 }
 
 /* Total energy of a table, unpolarized. */
 static double total_energy(const DropletTable *t)
 {
-    double e = 0;
-    for (int bin = 0; bin < t->nbins; bin++)
-        e += droplet_phase(t, &wave_layout, -1, bin, 2) * buckets_solid_angle(&wave_layout, bin);
-    return e;
+    return window_energy(t, 0, 180, 2, NULL);
 }
 
 static void test_energy(void)
@@ -296,6 +303,31 @@ static void test_geometric_limit(void)
     droplet_free(&g);
     droplet_free(&m[0]);
     droplet_free(&m[1]);
+}
+
+/* Degree of polarization (s − p)/(s + p) of the light scattered into [lo, hi] deg. */
+static double polarization(const DropletTable *t, double lo, double hi)
+{
+    double es = window_energy(t, lo, hi, 0, NULL), ep = window_energy(t, lo, hi, 1, NULL);
+    return (es - ep) / (es + ep);
+}
+
+/* Both polarizations: the rainbow ray meets the back of the drop near Brewster's angle,
+ * so the bow is strongly s-polarized, in Mie as in geometric optics. */
+static void test_polarization(void)
+{
+    DropletTable g, m;
+    DropletParams gp = { 550, 8, 400000, 1 };
+    SizesSpec s = single(500);
+    if (droplet_trace(&g, &wave_layout, &gp) || make_table(&m, WAVE_MIE, 550, &s, 3.0))
+        return;
+    double pg = polarization(&g, 137.5, 139.5), pm = polarization(&m, 137.5, 139.5);
+    double total_s = window_energy(&m, 0, 180, 0, NULL), total_p = window_energy(&m, 0, 180, 1, NULL);
+    tap_ok(pg > 0.8 && fabs(pm - pg) < 0.03 && fabs(0.5 * (total_s + total_p) - 1) < 1e-12,
+           "polarization across the primary (40.5-42.5 deg), r = 500 um: Mie %.3f, geometric %.3f; "
+           "Mie's s and p tables average to 1 (s %.4f, p %.4f)", pm, pg, total_s, total_p);
+    droplet_free(&g);
+    droplet_free(&m);
 }
 
 static void test_supernumeraries(void)
@@ -460,6 +492,7 @@ int main(void)
     test_energy();
     test_quadrature_convergence();
     test_geometric_limit();
+    test_polarization();
     test_supernumeraries();
     test_fogbow();
     test_airy_against_mie();
