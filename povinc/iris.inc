@@ -25,6 +25,9 @@
 //   sky_sphere { pigment { Iris_Colour(rgb <0.35, 0.5, 0.8>) } }
 //
 // Then: make render SCENE=/path/to/your.pov   (or scripts/render.sh your.pov)
+// For real drop sizes (fog, supernumerary bows), put your.tables beside your.pov with the
+// tablegen options, e.g. "--model mie --sizes gamma --radius 20 --width 0.02": make render
+// builds that table set for it. The macros below read whichever set they are given.
 //
 // Macros (all lengths in scene units, angles in degrees):
 //   Iris_Camera(Location, Look_At, Angle)   perspective camera; declares Iris_Camera_Pos

@@ -193,6 +193,7 @@ check "a render made beside another equals one made alone" idiff -q -fail 0 "$TM
 VB=${VALGRIND_BIN:-$BIN}
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"
 check "valgrind: tablegen runs clean" bash -c "$vg '$VB/tablegen' --rays 2000 --quiet --out '$TMP/vg' 2>'$TMP/vg1.log'"
+check "valgrind: tablegen runs clean on Mie and Airy tables (a gamma distribution)" bash -c "$vg '$VB/tablegen' --model mie --sizes gamma --radius 5 --radii 3 --step 60 --quiet --out '$TMP/vgm' 2>'$TMP/vg3.log' && $vg '$VB/tablegen' --model airy --sizes gamma --radius 300 --radii 3 --rays 2000 --step 60 --quiet --out '$TMP/vga' 2>>'$TMP/vg3.log'"
 check "valgrind: compositor runs clean" bash -c "$vg '$VB/compositor' --quiet --bands '$TABLES/bands.csv' --png '$TMP/vg.png' --exr '$TMP/vg.exr' $(bands21 | tr '\n' ' ') 2>'$TMP/vg2.log'"
 
 # Fuzzing: a short bounded run of every target (make fuzz runs them longer).

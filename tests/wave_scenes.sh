@@ -72,6 +72,16 @@ if render_scene fogbow; then
         awk -v w="$iw" -v a="$p0" -v b="$p1" 'BEGIN { d = b - a; if (d < 0) d = -d; exit !(w > 2 * d) }'
 fi
 
+# POV-Ray reads the wave tables' 9000-voxel df3 maps back as written.
+if [ -n "${tables:-}" ]; then
+    bash "$ROOT/tests/pov_tables.sh" "$tables" 2>&1 | while read -r line; do
+        case "$line" in "ok "*) echo "ok - fogbow tables: ${line#ok * - }" ;; "not ok "*) echo "not ok - fogbow tables: ${line#not ok * - }" ;; esac
+    done >"$TMP/pov.txt"
+    while read -r line; do
+        case "$line" in "ok - "*) ok "${line#ok - }" ;; *) not_ok "${line#not ok - }" ;; esac
+    done <"$TMP/pov.txt"
+fi
+
 # ---- supernumeraries ---------------------------------------------------------------------
 if render_scene supernumerary; then
     read -r tp _ tf tn < <(table_profile "$tables" $mid | bow_stats 38 44)
