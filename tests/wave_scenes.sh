@@ -94,6 +94,10 @@ if render_scene supernumerary; then
         awk -v a="$if" -v b="$tf" 'BEGIN { exit !(a > 0 && a - b < 0.4 && b - a < 0.4) }'
 fi
 
+# make render SCENE=fogbow finds scenes/fogbow.pov and its sidecar (make -n: commands only).
+check "make render SCENE=fogbow renders scenes/fogbow.pov with its own table set" bash -c \
+    "make -s -n -C '$ROOT' render SCENE=fogbow W=8 H=6 2>/dev/null | tr '\\n' ' ' | grep -q 'scene_tables.sh scenes/fogbow.pov 15 .*render.sh scenes/fogbow.pov 8 6'"
+
 # ---- the sidecar's table set is cached, and remade when the options change -------------
 out=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2>&1 >/dev/null)
 check "scene tables unchanged: not made again (stderr: '${out}')" test -z "$out"
