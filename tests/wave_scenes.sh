@@ -94,6 +94,33 @@ if render_scene supernumerary; then
         awk -v a="$if" -v b="$tf" 'BEGIN { exit !(a > 0 && a - b < 0.4 && b - a < 0.4) }'
 fi
 
+# Radiometry through iris.inc: an optically thin slab of rain seen at 120.25 deg from the
+# sun (sun strength 1000, black surroundings) must shine pi p Qsca/Qext (1 - exp(-Sigma
+# Qext L)) — geometric tables (Q = 1) and Mie tables (Q = 2, half of it diffraction) alike.
+# A macro that ignored the efficiencies would be 50 % off with Mie.
+cat >"$TMP/slab.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+Iris_Sun(<0, 0.863836, -0.503774>, 1000)
+Iris_Camera(<0, 0, 0>, <0, 0, 1>, 0.2)
+Iris_Rain(box { <-50, -50, 10>, <50, 50, 11> }, <0, 0, 0>, 0.01)
+POV
+"$BIN/tablegen" --model mie --sizes gamma --radius 100 --width 0.01 --radii 48 --band 550 --out "$TMP/slab-mie" --quiet
+for t in "$ROOT/build/tables" "$TMP/slab-mie"; do
+    k=$(awk -F, 'NR > 1 && $2 == 550 { print $1 }' "$t/bands.csv")
+    (cd "$TMP" && "$ROOT/scripts/pov_scene.sh" "$TMP/slab.pov" slab.exr 8 8 "$t" 0 1 \
+        Declare=Iris_Pass="$k" Declare=Iris_Pass_Bands=1 2>/dev/null)
+    img=$(oiiotool "$TMP/slab.exr" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
+    read -r model ratio expect < <(awk -F, -v img="$img" 'FNR == 1 { next }
+        FILENAME ~ /bands/ { if ($2 == 550) { qs = $13; qe = $14; model = $(NF - 1) } next }
+        $1 == 550 { m = 0.5 * ($6 + $7); if (m >= 120.15 && m <= 120.35) { s += $5; n++ } }
+        END { e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-0.01 * qe)); printf "%s %.4f %.5g\n", model, img / e, e }' \
+        "$t/bands.csv" "$t/droplet.csv")
+    check "radiometry, $model tables: a thin rain slab at 120.25 deg shines $img, expected $expect (ratio $ratio, within 2 %)" \
+        awk -v r="$ratio" 'BEGIN { exit !(r > 0.98 && r < 1.02) }'
+done
+
 # make render SCENE=fogbow finds scenes/fogbow.pov and its sidecar (make -n: commands only).
 check "make render SCENE=fogbow renders scenes/fogbow.pov with its own table set" bash -c \
     "make -s -n -C '$ROOT' render SCENE=fogbow W=8 H=6 2>/dev/null | tr '\\n' ' ' | grep -q 'scene_tables.sh scenes/fogbow.pov 15 .*render.sh scenes/fogbow.pov 8 6'"
