@@ -29,7 +29,7 @@ DATA_DIR = $(CURDIR)/data
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN TABLES VALGRIND_BIN
 
-TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie quad airy sizes wave
+TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck

@@ -34,6 +34,7 @@ typedef struct {
     double area_um2;    /* that mean area, µm² (0 for geometric optics: any size) */
     double norm_error;  /* Mie: largest |quadrature C_sca / series C_sca − 1| of the drops */
     int mie_drops, airy_drops; /* radii computed by each theory */
+    double sun_error;   /* energy the solar-disc convolution lost or gained, rescaled away */
 } DropletTable;
 
 typedef struct {

@@ -16,6 +16,7 @@
 #include "options.h"
 #include "outdir.h"
 #include "raypath.h"
+#include "sun.h"
 #include "tables.h"
 #include "water.h"
 #include "wave.h"
@@ -60,6 +61,8 @@ static void *worker(void *arg)
         WaveParams wp = { o->model, p.lambda_nm, w->sizes, o->mie_max_radius_um, o->nodes_per_ripple, p };
         int rc = o->model == WAVE_GEOMETRIC ? droplet_trace(&w->tables[k], w->layout, &p)
                                             : wave_table(&w->tables[k], w->layout, &wp);
+        if (rc == 0 && (w->tables[k].sun_error = sun_disc_blur(&w->tables[k], w->layout, o->sun_deg)) < 0)
+            rc = -1;
         if (rc != 0) {
             pthread_mutex_lock(&w->lock);
             w->failed = 1;
@@ -259,7 +262,7 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
     }
     double t1 = now_s();
     TableSet set = { bands, layout, tables, summary, up, o->rays, o->seed, o->max_k,
-                     o->model, &o->sizes, &sizes };
+                     o->model, &o->sizes, &sizes, o->sun_deg };
     if (rc == 0) {
         tables_summarize(&set);
         if (tables_write_all(&set, &d, err, sizeof err) != 0 ||

@@ -73,6 +73,8 @@ void options_usage(FILE *f)
           "  --nodes-per-ripple Q  wave-optics angular quadrature density, 1..32 (3)\n"
           "                      Wave models default to --bucket-deg 0.02 --coarse-factor 25 with\n"
           "                      the fine region 115-165 deg.\n"
+          "  --sun-deg D         the sun's apparent diameter, deg: tables seen under its disc\n"
+          "                      (0 = a point sun, the default; the real sun is 0.53)\n"
           "  --quiet             no summary on stdout\n"
           "  --help, --version\n"
           "Exit status: 0 done, 1 write failure, 2 bad input.\n",
@@ -105,7 +107,7 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
        O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_HELP, O_VERSION,
-       O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR };
+       O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR, O_SUN };
 
 static const struct option long_opts[] = {
     { "lambda-min", required_argument, NULL, O_LMIN },
@@ -134,6 +136,7 @@ static const struct option long_opts[] = {
     { "radii", required_argument, NULL, O_RADII },
     { "mie-max-radius", required_argument, NULL, O_MIEMAX },
     { "nodes-per-ripple", required_argument, NULL, O_NPR },
+    { "sun-deg", required_argument, NULL, O_SUN },
     { "help", no_argument, NULL, O_HELP },
     { "version", no_argument, NULL, O_VERSION },
     { NULL, 0, NULL, 0 },
@@ -312,6 +315,10 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
         break;
     case O_ILLUM:
         o->illuminant_path = arg;
+        break;
+    case O_SUN:
+        if (!parse_real(arg, &o->sun_deg) || o->sun_deg < 0 || o->sun_deg > 5)
+            return fail(err, errlen, "--sun-deg: '%s' is not a solar diameter in 0..5 deg", arg);
         break;
     case O_NOISE:
         if (!parse_whole(arg, 2, 1000, &v))

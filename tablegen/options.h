@@ -29,6 +29,7 @@ typedef struct {
     SizesSpec sizes;        /* drop sizes, wave models only */
     double mie_max_radius_um; /* distributions: larger drops by Airy + diffraction */
     double nodes_per_ripple;  /* wave-optics quadrature density */
+    double sun_deg;         /* apparent diameter of the sun, deg (0: a point) */
 } TablegenOptions;
 
 enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2 };

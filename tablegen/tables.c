@@ -289,6 +289,8 @@ static void write_model(FILE *f, const TableSet *s)
     fprintf(f, "#declare Iris_Drop_Radius_Lo_um = %.10g;\n", wave ? s->radii->lo_um : 0.0);
     fprintf(f, "#declare Iris_Drop_Radius_Hi_um = %.10g;\n", wave ? s->radii->hi_um : 0.0);
     fprintf(f, "#declare Iris_Drop_Area_um2 = %.10g;\n", s->tables[0].area_um2);
+    fputs("// The sun's apparent diameter the tables are seen under, deg (0: a point sun).\n", f);
+    fprintf(f, "#declare Iris_Sun_Diameter_Deg = %.10g;\n", s->sun_deg);
 }
 
 /* Per band efficiencies and cross-sections, for the rain macro. */

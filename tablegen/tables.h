@@ -50,6 +50,7 @@ typedef struct {
     WaveModel model;
     const SizesSpec *sizes;       /* the drop sizes asked for (wave models) */
     const SizesNodes *radii;      /* and the radii they were averaged over */
+    double sun_deg;               /* the sun's apparent diameter the tables are seen under */
 } TableSet;
 
 /* Radius of a bin's centre from the antisolar point, degrees (180° − θ). */

@@ -87,6 +87,7 @@ expect tablegen 2 "--radius-min above --radius-max" -- "$TG" --model mie --sizes
 expect tablegen 2 "a radius range without drops" -- "$TG" --model mie --sizes gamma --radius 10 --width 0.01 --radius-min 1000 --radius-max 2000 $n
 expect tablegen 2 "--radii one" -- "$TG" --model mie --sizes gamma --radius 10 --radii 1 $n
 expect tablegen 2 "--nodes-per-ripple below 1" -- "$TG" --model mie --radius 10 --nodes-per-ripple 0.5 $n
+expect tablegen 2 "--sun-deg above 5" -- "$TG" --sun-deg 6 $n
 expect tablegen 2 "--noise with a wave model" -- "$TG" --model mie --radius 10 --noise 4 $n
 expect tablegen 1 "a full disk on stdout (/dev/full)" -- bash -c "'$TG' --noise 2 --rays 1000 >/dev/full"
 

@@ -71,6 +71,10 @@ check "Mie tables record model and sizes in iris_bands.inc, the band includes an
     awk -F, 'NR > 1 && !(\$(NF - 1) == \"mie\" && \$13 > 1.9 && \$13 < 2.2 && \$15 > 0) { bad = 1 } END { exit bad }' '$TMP/mie1/bands.csv'"
 check "Mie tables have no order columns: k1 is nan" \
     awk -F, 'NR == 1 { for (c = 1; c <= NF; c++) if ($c == "k1") k = c; next } $k != "nan" { bad = 1 } END { exit bad || !k }' "$TMP/mie1/droplet.csv"
+"$TG" $fast --band 550 --sun-deg 0.53 --out "$TMP/sun" --quiet
+check "--sun-deg 0.53 is recorded and moves the primary inwards (point sun $(cut -d, -f6 "$TMP/one/bands.csv" | tail -1), disc $(cut -d, -f6 "$TMP/sun/bands.csv" | tail -1) deg)" bash -c "
+    grep -q '^#declare Iris_Sun_Diameter_Deg = 0.53;' '$TMP/sun/iris_bands.inc' &&
+    awk -F, 'FNR == 2 { b[++n] = \$6 } END { exit !(b[2] < b[1] && b[2] > b[1] - 0.27) }' '$TMP/one/bands.csv' '$TMP/sun/bands.csv'"
 check "geometric tables record model geometric, efficiencies 1" bash -c "
     grep -q '^#declare Iris_Model = \"geometric\";' '$TMP/good/iris_bands.inc' &&
     awk -F, 'NR > 1 && !(\$13 == 1 && \$14 == 1 && \$(NF - 1) == \"geometric\") { bad = 1 } END { exit bad }' '$TMP/good/bands.csv'"

@@ -16,6 +16,7 @@
 #include "../tablegen/mie.h"
 #include "../tablegen/quad.h"
 #include "../tablegen/sizes.h"
+#include "../tablegen/sun.h"
 #include "../tablegen/tables.h"
 #include "../tablegen/water.h"
 #include "../tablegen/wave.h"
@@ -440,6 +441,42 @@ static void test_airy_against_mie(void)
     }
 }
 
+/* A point of light at 135 deg seen under a 0.53 deg sun: a semicircle profile of variance
+ * rho^2 / 4 (plus the voxel's own width^2 / 12), no wider than the disc. Its energy centre
+ * moves by variance x cot(theta) (deg, via pi/180): p is spread evenly in angle, and the
+ * solid angle grows like sin(theta). */
+static void test_solar_disc(void)
+{
+    DropletTable t;
+    memset(&t, 0, sizeof t);
+    t.ncols = 1;
+    t.max_k = -1;
+    t.nbins = wave_layout.nbins;
+    t.energy = calloc(2 * (size_t)t.nbins, sizeof *t.energy);
+    int src = 0;
+    while (buckets_theta_hi_deg(&wave_layout, src) <= 135.0)
+        src++;
+    t.energy[2 * src] = t.energy[2 * src + 1] = 1.0;
+    double err = sun_disc_blur(&t, &wave_layout, 0.53);
+    double m = 0, v = 0, e = 0, reach = 0;
+    for (int bin = 0; bin < t.nbins; bin++) {
+        double w = droplet_energy(&t, 0, bin, 2), d = bin_mid(bin) - bin_mid(src);
+        e += w;
+        m += w * d;
+        v += w * d * d;
+        if (w > 0)
+            reach = fmax(reach, fabs(d));
+    }
+    double rho = 0.265, want = rho * rho / 4 + 0.02 * 0.02 / 12;
+    double shift = want / tan(bin_mid(src) * PI / 180) * PI / 180;
+    tap_ok(fabs(e - 1) < 1e-12 && fabs(m - shift) < 1e-5 && fabs(v / want - 1) < 0.03 && reach <= rho + 0.02 &&
+           err < 1e-3,
+           "solar disc 0.53 deg: a point at 135 deg spreads into a semicircle, variance %.3e deg^2 (%.3e), "
+           "reach %.3f deg, centre moved %.2e deg (%.2e), energy kept (convolution error %.1e)",
+           v, want, reach, m, shift, err);
+    droplet_free(&t);
+}
+
 static void test_sizes(void)
 {
     SizesSpec g = { SIZES_GAMMA, 20, 0.1, 0, 0, 0, 64 };
@@ -496,6 +533,7 @@ int main(void)
     test_supernumeraries();
     test_fogbow();
     test_airy_against_mie();
+    test_solar_disc();
     test_sizes();
     buckets_free(&wave_layout);
     return tap_done();
