@@ -19,8 +19,11 @@ sidecar="${scene%.pov}.tables"
 [ -f "$sidecar" ] || exit 0
 name=$(basename "$scene" .pov)
 dir="$build/tables-$name-step$step"
-# shellcheck disable=SC2207 # options are whitespace-separated words by design
+# Options are whitespace-separated words; no glob expansion of them.
+set -f
+# shellcheck disable=SC2207
 args=($(grep -v '^[[:space:]]*#' "$sidecar"))
+set +f
 want="${args[*]} --step $step"
 if [ -f "$dir/iris_bands.inc" ] && [ -f "$dir/rain_curtain.df3" ] && [ "$(cat "$dir/.tablegen-args" 2>/dev/null)" = "$want" ] &&
     [ ! "$BIN/tablegen" -nt "$dir/iris_bands.inc" ]; then
