@@ -216,17 +216,21 @@ static void report(const TablegenOptions *o, const BandSet *bands, const Droplet
                    const SizesNodes *sizes, double seconds)
 {
     uint64_t paths = 0;
-    double norm = 0;
+    double norm = 0, sun = 0;
     int mie = 0, airy = 0;
     for (int k = 0; k < bands->count; k++) {
         paths += tables[k].paths;
         norm = fmax(norm, tables[k].norm_error);
+        sun = fmax(sun, tables[k].sun_error);
         mie += tables[k].mie_drops;
         airy += tables[k].airy_drops;
     }
+    char disc[96] = "";
+    if (o->sun_deg > 0)
+        snprintf(disc, sizeof disc, " under a %g deg sun (energy kept to %.0e)", o->sun_deg, sun);
     if (o->model == WAVE_GEOMETRIC) {
-        printf("tablegen: %d bands x %llu rays, %llu paths in %.3f s, wrote %s\n",
-               bands->count, (unsigned long long)o->rays, (unsigned long long)paths, seconds,
+        printf("tablegen: %d bands x %llu rays, %llu paths in %.3f s%s, wrote %s\n",
+               bands->count, (unsigned long long)o->rays, (unsigned long long)paths, seconds, disc,
                o->out_dir);
         return;
     }
@@ -236,7 +240,7 @@ static void report(const TablegenOptions *o, const BandSet *bands, const Droplet
            sizes->count, bands->count, seconds, seconds / bands->count, mie, airy);
     if (mie)
         printf(", %llu Mie angles, quadrature C_sca within %.1e of the series", (unsigned long long)paths, norm);
-    printf("; wrote %s\n", o->out_dir);
+    printf("%s; wrote %s\n", disc, o->out_dir);
 }
 
 static int write_tables(const TablegenOptions *o, const BandSet *bands,

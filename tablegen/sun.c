@@ -50,15 +50,19 @@ double sun_disc_blur(DropletTable *t, const BucketLayout *b, double diameter_deg
     for (int pol = 0; pol < 2; pol++) {
         double before = 0, after = 0;
         for (int col = 0; col < t->ncols; col++) {
-            for (int v = 0; v < n; v++) /* p per sr, constant over a bin's voxels */
-                pv[v] = droplet_energy(t, col, b->vox_bin[v], pol) / buckets_solid_angle(b, b->vox_bin[v]);
+            /* energy per voxel (p constant over a bin's voxels): spreading energy, not p,
+             * keeps it where the 1-D profile fails, next to 0° and 180°, where a bin's
+             * solid angle changes across the disc (the diffraction peak sits there) */
+            for (int v = 0; v < n; v++)
+                pv[v] = droplet_energy(t, col, b->vox_bin[v], pol) / buckets_solid_angle(b, b->vox_bin[v]) *
+                        voxel_solid_angle(b, v);
             for (int bin = 0; bin < t->nbins; bin++)
                 out[bin] = 0;
             for (int v = 0; v < n; v++) {
                 double q = 0;
                 for (int j = -k; j <= k; j++)
                     q += w[j + k] * pv[reflect(v + j, n)];
-                out[b->vox_bin[v]] += q * voxel_solid_angle(b, v);
+                out[b->vox_bin[v]] += q;
             }
             for (int bin = 0; bin < t->nbins; bin++) {
                 double *e = t->energy + 2 * ((size_t)col * (size_t)t->nbins + (size_t)bin) + pol;

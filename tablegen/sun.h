@@ -13,9 +13,11 @@
 #include "droplet.h"
 
 /* Convolves every column and polarization of t with the disc of diameter_deg, on the
- * layout's voxel grid, and rescales each polarization to its energy before. Returns the
- * largest relative energy change before that rescaling (the convolution's error), or
- * -1 when out of memory. diameter_deg 0 leaves t as it is. */
+ * layout's voxel grid: each voxel's energy is spread over its neighbours by the profile,
+ * which keeps the total (the convolution of p would, to first order in ρ cot θ, everywhere
+ * but next to 0° and 180°, where it would not). Rescales each polarization to its energy
+ * before and returns the largest relative change that removed (rounding), or -1 when out
+ * of memory. diameter_deg 0 leaves t as it is. */
 double sun_disc_blur(DropletTable *t, const BucketLayout *b, double diameter_deg);
 
 #endif

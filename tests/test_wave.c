@@ -442,9 +442,8 @@ static void test_airy_against_mie(void)
 }
 
 /* A point of light at 135 deg seen under a 0.53 deg sun: a semicircle profile of variance
- * rho^2 / 4 (plus the voxel's own width^2 / 12), no wider than the disc. Its energy centre
- * moves by variance x cot(theta) (deg, via pi/180): p is spread evenly in angle, and the
- * solid angle grows like sin(theta). */
+ * rho^2 / 4 (plus the voxel's own width^2 / 12), no wider than the disc, centred where the
+ * point was, its energy kept. */
 static void test_solar_disc(void)
 {
     DropletTable t;
@@ -468,13 +467,25 @@ static void test_solar_disc(void)
             reach = fmax(reach, fabs(d));
     }
     double rho = 0.265, want = rho * rho / 4 + 0.02 * 0.02 / 12;
-    double shift = want / tan(bin_mid(src) * PI / 180) * PI / 180;
-    tap_ok(fabs(e - 1) < 1e-12 && fabs(m - shift) < 1e-5 && fabs(v / want - 1) < 0.03 && reach <= rho + 0.02 &&
-           err < 1e-3,
+    tap_ok(fabs(e - 1) < 1e-12 && fabs(m) < 1e-9 && fabs(v / want - 1) < 0.03 && reach <= rho + 0.02 &&
+           err < 1e-12,
            "solar disc 0.53 deg: a point at 135 deg spreads into a semicircle, variance %.3e deg^2 (%.3e), "
-           "reach %.3f deg, centre moved %.2e deg (%.2e), energy kept (convolution error %.1e)",
-           v, want, reach, m, shift, err);
+           "reach %.3f deg, centre moved %.1e deg, energy kept to %.0e",
+           v, want, reach, m, err);
     droplet_free(&t);
+    /* The diffraction peak of a 0.3 mm drop, all in the first 0.5 deg bin: the disc spreads
+     * it without changing the energy anywhere else (a convolution of p would add 3 %). */
+    SizesSpec s = single(300);
+    DropletTable a, b;
+    if (make_table(&a, WAVE_AIRY, 550, &s, 3.0) || make_table(&b, WAVE_AIRY, 550, &s, 3.0))
+        return;
+    double e2 = sun_disc_blur(&b, &wave_layout, 0.53);
+    double far_a = window_energy(&a, 5, 175, 2, NULL), far_b = window_energy(&b, 5, 175, 2, NULL);
+    tap_ok(e2 < 1e-12 && fabs(far_b / far_a - 1) < 1e-4,
+           "solar disc over a forward diffraction peak: energy kept to %.0e, energy at 5-175 deg changed by %.1e",
+           e2, fabs(far_b / far_a - 1));
+    droplet_free(&a);
+    droplet_free(&b);
 }
 
 static void test_sizes(void)
