@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define PI 3.14159265358979323846
+
 #ifndef IRIS_DATA_DIR
 #define IRIS_DATA_DIR "data"
 #endif
@@ -250,7 +252,7 @@ static int finish_wave(TablegenOptions *o, int set_bucket, int set_coarse, int s
     /* Each drop's phase function ripples with its size parameter x (period ~1.5); where
      * that ripple is coarser than the bins (small x), only the radius quadrature averages
      * it, so neighbouring radii must differ by less than a period. */
-    double k = 2.0 * 3.14159265358979323846 / (o->lambda_min_nm * 1e-3);
+    double k = 2.0 * PI / (o->lambda_min_nm * 1e-3); /* 1/µm */
     if (!set_radii && s->kind != SIZES_SINGLE && k * hi <= WAVE_RIPPLE_X_MAX)
         s->nodes = (int)fmin(WAVE_RADII_MAX, fmax(s->nodes, ceil(k * (hi - lo) / WAVE_RIPPLE_DX)));
     return OPTIONS_RUN;

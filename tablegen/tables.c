@@ -122,14 +122,14 @@ static void band_name(char *buf, size_t len, int k, const char *ext)
 
 /* The drop sizes as recorded in every file: radius (µm, 0 = geometric optics, any size)
  * and width as asked for. */
-static double set_radius(const TableSet *s)
+static double recorded_radius(const TableSet *s)
 {
     if (s->model == WAVE_GEOMETRIC)
         return 0.0;
     return s->sizes->kind == SIZES_MARSHALL_PALMER ? 0.0 : s->sizes->radius_um;
 }
 
-static const char *set_sizes(const TableSet *s)
+static const char *recorded_sizes(const TableSet *s)
 {
     return s->model == WAVE_GEOMETRIC ? "any" : sizes_names[s->sizes->kind];
 }
@@ -157,7 +157,7 @@ static void write_csv(FILE *f, const TableSet *s)
             else
                 for (int c = 0; c < s->max_k + 3; c++)
                     fputs(",nan", f);
-            fprintf(f, ",%.10g,%s,%s\n", set_radius(s), wave_model_names[s->model], set_sizes(s));
+            fprintf(f, ",%.10g,%s,%s\n", recorded_radius(s), wave_model_names[s->model], recorded_sizes(s));
         }
     }
 }
@@ -177,8 +177,8 @@ static void write_bands_csv(FILE *f, const TableSet *s)
                 tables_bin_bow_deg(s->layout, m->bow1_bin),
                 tables_bin_bow_deg(s->layout, m->bow2_bin), tables_descartes_bow_deg(t->n, 1),
                 tables_descartes_bow_deg(t->n, 2), m->phase_max, inc, df3, t->qsca, t->qext,
-                t->qsca * t->area_um2, t->qext * t->area_um2, set_radius(s),
-                wave_model_names[s->model], set_sizes(s));
+                t->qsca * t->area_um2, t->qext * t->area_um2, recorded_radius(s),
+                wave_model_names[s->model], recorded_sizes(s));
     }
 }
 
@@ -280,8 +280,8 @@ static void write_model(FILE *f, const TableSet *s)
           "// (gamma) or the median radius (lognormal); 0 for geometric optics (any size) and\n"
           "// Marshall-Palmer (by rain rate). Radii averaged over: Lo..Hi.\n", f);
     fprintf(f, "#declare Iris_Model = \"%s\";\n", wave_model_names[s->model]);
-    fprintf(f, "#declare Iris_Drop_Sizes = \"%s\";\n", set_sizes(s));
-    fprintf(f, "#declare Iris_Drop_Radius_um = %.10g;\n", set_radius(s));
+    fprintf(f, "#declare Iris_Drop_Sizes = \"%s\";\n", recorded_sizes(s));
+    fprintf(f, "#declare Iris_Drop_Radius_um = %.10g;\n", recorded_radius(s));
     int wave = s->model != WAVE_GEOMETRIC;
     fprintf(f, "#declare Iris_Drop_Width = %.10g;\n", wave && z->kind != SIZES_SINGLE ? z->width : 0.0);
     fprintf(f, "#declare Iris_Rain_Rate_mm_h = %.10g;\n",

@@ -59,6 +59,14 @@ static int nodes_push(Nodes *n, double nu, double w, int back, int fwd)
     return 0;
 }
 
+/* A composite Gauss–Legendre rule of about `need` nodes: m equal pieces of q nodes each,
+ * q <= GL_MAX. */
+static void composite_rule(double need, int *m, int *q)
+{
+    *m = (int)ceil(need / GL_MAX);
+    *q = (int)ceil(need / *m);
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -92,7 +100,8 @@ static int nodes_build(Nodes *nd, const BucketLayout *b, double x, double per_ri
         int fwd = b->vox_bin[(int)floor(b->nvox - hi + 1e-9)];
         double width = (hi - lo) * rad;
         double need = per_ripple * x * width / PI + 2.0;
-        int m = (int)ceil(need / GL_MAX), q = (int)ceil(need / m);
+        int m, q;
+        composite_rule(need, &m, &q);
         quad_gauss_legendre(q, t, gw);
         double sub = width / m;
         for (int s = 0; s < m && rc == 0; s++)
@@ -206,7 +215,8 @@ typedef double (*Integrand)(const void *ctx, double v);
 static double integrate(Integrand f, const void *ctx, double lo, double hi, double need)
 {
     double t[GL_MAX], w[GL_MAX], sum = 0.0;
-    int m = (int)ceil(need / GL_MAX), q = (int)ceil(need / m);
+    int m, q;
+    composite_rule(need, &m, &q);
     quad_gauss_legendre(q, t, w);
     double sub = (hi - lo) / m;
     for (int s = 0; s < m; s++)
@@ -327,6 +337,12 @@ static void airy_drop(const DropletTable *geo, const BucketLayout *b, double r_u
 
 /* ---- the band: average over the drop sizes --------------------------------------------- */
 
+/* Whether the drop of radius r gets Mie's series; otherwise Airy + diffraction. */
+static int uses_mie(const WaveParams *p, double r_um)
+{
+    return p->model == WAVE_MIE && (p->sizes->count == 1 || r_um <= p->mie_max_radius_um);
+}
+
 int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
 {
     memset(t, 0, sizeof *t);
@@ -336,9 +352,9 @@ int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
     t->max_k = -1;
     t->nbins = b->nbins;
     const SizesNodes *sz = p->sizes;
-    int use_airy = p->model == WAVE_AIRY;
+    int use_airy = 0; /* Airy's drops start from the ray-traced table */
     for (int i = 0; i < sz->count && !use_airy; i++)
-        use_airy = sz->count > 1 && sz->radius_um[i] > p->mie_max_radius_um;
+        use_airy = !uses_mie(p, sz->radius_um[i]);
     DropletTable geo = { 0 };
     size_t nb = (size_t)b->nbins;
     double *sum = calloc(2 * nb, sizeof *sum), *cs = malloc(sizeof *cs * 3 * nb);
@@ -350,7 +366,7 @@ int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
     WaveDrop d = { cs, cs + nb, 0, 0, 0, 0 };
     for (int i = 0; i < sz->count && rc == 0; i++) {
         double r = sz->radius_um[i], x = 2.0 * PI * r / (p->lambda_nm * 1e-3);
-        if (p->model == WAVE_MIE && (sz->count == 1 || r <= p->mie_max_radius_um)) {
+        if (uses_mie(p, r)) {
             MieSphere s;
             rc = mie_sphere(&s, t->n, x);
             if (rc == 0)
