@@ -11,6 +11,18 @@ not_ok() { TAP_N=$((TAP_N + 1)); TAP_FAILED=$((TAP_FAILED + 1)); echo "not ok $T
 # check DESCRIPTION COMMAND...: passes when the command exits 0.
 check() { d=$1; shift; if "$@"; then ok "$d"; else not_ok "$d"; fi; }
 tap_status() { [ "$TAP_FAILED" -eq 0 ]; }
+# adopt PREFIX FILE: a sub-test's TAP lines (saved in FILE) become this script's own
+# checks, their descriptions prefixed; other lines pass through. It reads a file, not a
+# pipe, so the counters stay in this shell.
+adopt() {
+    while IFS= read -r line; do
+        case "$line" in
+        "ok "*) ok "$1${line#ok * - }" ;;
+        "not ok "*) not_ok "$1${line#not ok * - }" ;;
+        *) echo "$line" ;;
+        esac
+    done <"$2"
+}
 
 # A fresh scratch folder, removed when the test exits.
 scratch() {

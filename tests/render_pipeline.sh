@@ -26,11 +26,9 @@ check "CIEDE2000 tool reproduces Sharma et al.'s pair 1 (2.0425)" test "$("$BIN/
 # Physics in the image: rain-only render of the default scene, bands 0, middle, last.
 if AA=0 DECLARES="Declare=Iris_Rain_Only=1 Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
     w=$(ls -d "$BANDS"/rainbow/160x120-*)
-    "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" |
-        sed -e 's/^ok [0-9]* - /ok - /' -e 's/^not ok [0-9]* - /not ok - /' >"$TMP/bow.txt"
-    while read -r line; do
-        case "$line" in "ok - "*) ok "${line#ok - }" ;; "not ok - "*) not_ok "${line#not ok - }" ;; *) echo "$line" ;; esac
-    done <"$TMP/bow.txt"
+    "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
+        >"$TMP/bow.txt"
+    adopt "" "$TMP/bow.txt"
 else
     not_ok "rain-only render of rainbow.pov ($(tail -2 "$TMP/render.log"))"
 fi

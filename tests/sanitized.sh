@@ -11,11 +11,15 @@ if [ ! -x "$SAN/bin/tablegen" ]; then
     exit
 fi
 scratch
-relabel() { sed -e 's/^ok [0-9]* - /ok - [asan+ubsan] /' -e 's/^not ok [0-9]* - /not ok - [asan+ubsan] /'; }
-count() {
-    while read -r line; do
-        case "$line" in "ok - "*) ok "${line#ok - }" ;; "not ok - "*) not_ok "${line#not ok - }" ;; *) echo "$line" ;; esac
-    done
+# sanitized CMD...: runs a test program or script, its checks become ours, labelled; a
+# program stopped by a sanitizer before it reported a failure is a failure too.
+sanitized() {
+    "$@" >"$TMP/sub.txt" 2>&1
+    rc=$?
+    adopt "[asan+ubsan] " "$TMP/sub.txt"
+    if [ "$rc" -ne 0 ] && ! grep -q '^not ok ' "$TMP/sub.txt"; then
+        not_ok "[asan+ubsan] $* exited $rc"
+    fi
 }
 if "$SAN/bin/tablegen" --rays 50000 --out "$TMP/tables" --quiet 2>"$TMP/tg.err"; then
     ok "[asan+ubsan] tablegen writes a table set"
@@ -24,15 +28,15 @@ else
 fi
 # Physics checks need the default rays' noise; they run on the regular tables, with the
 # sanitized test program. The CLI and compositor tests run the sanitized tools.
-"$SAN/bin/test_tablegen" "${TABLES:-$ROOT/build/tables}" 2>&1 | relabel | count
-BIN="$SAN/bin" TABLES="$TMP/tables" "$SAN/bin/test_compositor" 2>&1 | relabel | count
-"$SAN/bin/test_mie" 2>&1 | relabel | count
-"$SAN/bin/test_wave" 2>&1 | relabel | count
+sanitized "$SAN/bin/test_tablegen" "${TABLES:-$ROOT/build/tables}"
+BIN="$SAN/bin" TABLES="$TMP/tables" sanitized "$SAN/bin/test_compositor"
+sanitized "$SAN/bin/test_mie"
+sanitized "$SAN/bin/test_wave"
 # A wave-optics table set through the whole writer (Mie over a gamma distribution).
 if "$SAN/bin/tablegen" --model mie --sizes gamma --radius 10 --radii 4 --step 60 --out "$TMP/mie" --quiet 2>"$TMP/mie.err"; then
     ok "[asan+ubsan] tablegen writes a Mie table set"
 else
     not_ok "[asan+ubsan] tablegen writes a Mie table set: $(head -5 "$TMP/mie.err")"
 fi
-BIN="$SAN/bin" bash "$ROOT/tests/tablegen_cli.sh" 2>&1 | relabel | count
+BIN="$SAN/bin" sanitized bash "$ROOT/tests/tablegen_cli.sh"
 tap_status

@@ -74,12 +74,8 @@ fi
 
 # POV-Ray reads the wave tables' 9000-voxel df3 maps back as written.
 if [ -n "${tables:-}" ]; then
-    bash "$ROOT/tests/pov_tables.sh" "$tables" 2>&1 | while read -r line; do
-        case "$line" in "ok "*) echo "ok - fogbow tables: ${line#ok * - }" ;; "not ok "*) echo "not ok - fogbow tables: ${line#not ok * - }" ;; esac
-    done >"$TMP/pov.txt"
-    while read -r line; do
-        case "$line" in "ok - "*) ok "${line#ok - }" ;; *) not_ok "${line#not ok - }" ;; esac
-    done <"$TMP/pov.txt"
+    bash "$ROOT/tests/pov_tables.sh" "$tables" >"$TMP/pov.txt" 2>&1
+    adopt "fogbow tables: " "$TMP/pov.txt"
 fi
 
 # ---- supernumeraries ---------------------------------------------------------------------
