@@ -32,7 +32,7 @@ export BIN TABLES VALGRIND_BIN
 TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave
-TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck
+TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh
 
@@ -59,7 +59,7 @@ FUZZ_TARGETS = options compositor_cli rain_options bandset cie view
 fuzz_options_SRC = tablegen/options.c tablegen/sizes.c
 fuzz_compositor_cli_SRC = compositor/cli.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
-fuzz_bandset_SRC = compositor/bandset.c tablegen/bands.c
+fuzz_bandset_SRC = compositor/bandset.c compositor/csv.c tablegen/bands.c
 fuzz_cie_SRC     = tablegen/cie.c tablegen/bands.c
 fuzz_view_SRC    = compositor/view.c
 .SECONDEXPANSION:
@@ -89,9 +89,9 @@ $(BIN)/test_mie: tests/test_mie.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 $(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-COMPOSITOR_SRC = composite bandset view cli
+COMPOSITOR_SRC = composite bandset csv compose phase rain view cli
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
-                 $(OBJ)/tablegen/cie.o $(OBJ)/tablegen/bands.o
+                 $(OBJ)/tablegen/cie.o $(OBJ)/tablegen/bands.o $(OBJ)/tablegen/upsample.o
 
 $(OBJ)/compositor/%.o: compositor/%.c compositor/*.h tablegen/*.h | $(OBJ)/compositor
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<

@@ -23,11 +23,23 @@ static int fail(char *err, size_t errlen, const char *fmt, ...)
 
 void cli_usage(FILE *f)
 {
-    fputs("usage: compositor --bands FILE [options] IMAGE[:CHANNEL]...\n"
-          "Weights one image per wavelength band by the CIE 1931 2-degree CMFs times the\n"
-          "illuminant, each integrated over the band, and writes sRGB PNG and linear EXR.\n"
+    fputs("usage: compositor --bands FILE [options] [IMAGE[:CHANNEL]...]\n"
+          "Adds the rain's light, one spectrum per pixel weighted by the CIE 1931 2-degree\n"
+          "CMFs times the illuminant (each integrated over its band), to a scene rendered in\n"
+          "RGB, and writes sRGB PNG and linear EXR.\n"
           "\n"
-          "  --bands FILE        tablegen's bands.csv (required); one IMAGE per band, in order\n"
+          "  --bands FILE        tablegen's bands.csv (required); one IMAGE per band, in order:\n"
+          "                      band k's light (times compose.csv's rain_gain, plus the base)\n"
+          "  --scene FILE        the scene pass (linear RGB), added as it is\n"
+          "  --base FILE         the scene sampled as the rain passes, subtracted from them\n"
+          "                      (default: --scene)\n"
+          "  --grey FILE         the grey rain pass instead of band images (needs --compose)\n"
+          "  --droplet FILE      droplet.csv for --grey (default: beside --bands)\n"
+          "  --compose FILE      tablegen's compose.csv: the passes' gains, the sun's spectrum\n"
+          "  --sun R,G,B         the sun's colour and strength (1,1,1)\n"
+          "  --supersample N     rain passes and base are N times the output size (1)\n"
+          "  --rain-only         leave the scene out: the rain's light alone\n"
+          "  --rain-out FILE     write each band's rain light (EXR, one channel per band)\n"
           "  --png FILE          sRGB 8-bit output\n"
           "  --exr FILE          linear half-float output, bands/CMF/illuminant in attributes\n"
           "  --illuminant I      d65 (default), e (equal energy) or a 1 nm CSV file\n"
@@ -55,12 +67,19 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "repair", no_argument, NULL, 'r' },      { "cmf", required_argument, NULL, 'c' },
         { "d65", required_argument, NULL, 'd' },   { "quiet", no_argument, NULL, 'q' },
         { "help", no_argument, NULL, 'h' },        { "weights", required_argument, NULL, 'w' },
-        { "gamut", required_argument, NULL, 'g' }, { NULL, 0, NULL, 0 },
+        { "gamut", required_argument, NULL, 'g' }, { "scene", required_argument, NULL, 'S' },
+        { "base", required_argument, NULL, 'B' },  { "grey", required_argument, NULL, 'G' },
+        { "droplet", required_argument, NULL, 'D' }, { "compose", required_argument, NULL, 'C' },
+        { "sun", required_argument, NULL, 's' },   { "supersample", required_argument, NULL, 'n' },
+        { "rain-only", no_argument, NULL, 'o' },   { "rain-out", required_argument, NULL, 'R' },
+        { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
     o->cmf_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
     o->d65_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
     o->illuminant = "d65";
+    o->sun[0] = o->sun[1] = o->sun[2] = 1.0;
+    o->supersample = 1;
     opterr = 0;
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
     int c;
@@ -79,6 +98,33 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'r': o->repair = 1; break;
         case 'q': o->quiet = 1; break;
         case 'h': return CLI_HELP;
+        case 'S': o->scene = optarg; break;
+        case 'B': o->base = optarg; break;
+        case 'G': o->grey = optarg; break;
+        case 'D': o->droplet = optarg; break;
+        case 'C': o->compose = optarg; break;
+        case 'R': o->rain_out = optarg; break;
+        case 'o': o->rain_only = 1; break;
+        case 's': {
+            char *p = optarg;
+            for (int i = 0; i < 3; i++) {
+                errno = 0;
+                o->sun[i] = strtod(p, &end);
+                if (end == p || errno || !isfinite(o->sun[i]) || o->sun[i] < 0 || o->sun[i] > 1e9 ||
+                    *end != (i < 2 ? ',' : '\0'))
+                    return fail(err, errlen, "--sun: '%s' is not three colour values R,G,B (0..1e9)", optarg);
+                p = end + 1;
+            }
+            break;
+        }
+        case 'n': {
+            errno = 0;
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end || errno || v < 1 || v > 8)
+                return fail(err, errlen, "--supersample: '%s' is not a whole number 1..8", optarg);
+            o->supersample = (int)v;
+            break;
+        }
         case 'x':
             errno = 0;
             o->exposure_ev = strtod(optarg, &end);
@@ -91,10 +137,20 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
     }
     if (!o->bands_path)
         return fail(err, errlen, "--bands FILE is required (tablegen's bands.csv)");
-    if (!o->png && !o->exr && !o->weights && !o->gamut)
-        return fail(err, errlen, "nothing to write: give --png, --exr, --weights or --gamut");
+    if (!o->png && !o->exr && !o->weights && !o->gamut && !o->rain_out)
+        return fail(err, errlen, "nothing to write: give --png, --exr, --rain-out, --weights or --gamut");
     o->inputs = argv + optind;
     o->ninputs = argc - optind;
+    if (o->grey && o->ninputs)
+        return fail(err, errlen, "--grey replaces the band images: give one or the other");
+    if (o->grey && !o->compose)
+        return fail(err, errlen, "--grey needs --compose (tablegen's compose.csv)");
+    if (!o->compose && !(o->sun[0] == o->sun[1] && o->sun[1] == o->sun[2]))
+        return fail(err, errlen, "a coloured --sun needs --compose (its spectrum comes from the bases there)");
+    if (o->supersample > 1 && !o->base)
+        return fail(err, errlen, "--supersample needs --base (the scene at the rain passes' size)");
+    if (o->rain_only && !o->grey && !o->ninputs)
+        return fail(err, errlen, "--rain-only needs rain: --grey or band images");
     return CLI_RUN;
 }
 

@@ -8,8 +8,9 @@
 
 typedef struct {
     const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr, *weights, *gamut;
-    double exposure_ev;
-    int repair, xyz_out, quiet;
+    const char *scene, *base, *grey, *droplet, *compose, *rain_out;
+    double exposure_ev, sun[3];
+    int repair, xyz_out, quiet, rain_only, supersample;
     char **inputs;
     int ninputs;
 } CompositorOptions;

@@ -16,6 +16,9 @@
 void composite_add_band(double *xyz, size_t npix, const float *src, int stride, int channel,
                         const double weight[3]);
 
+/* inv = m⁻¹ (linear sRGB → XYZ for the scene pass). Returns 0, or -1 if m is singular. */
+int composite_invert(const double m[3][3], double inv[3][3]);
+
 /* Linear sRGB after gamut mapping; Y of the colour is xyz[1]. */
 void composite_srgb(const double m[3][3], const double xyz[3], double rgb[3]);
 

@@ -16,8 +16,11 @@
 #include "../tablegen/cie.h"
 #include "bandset.h"
 #include "cli.h"
+#include "compose.h"
 #include "composite.h"
 #include "image_io.h"
+#include "phase.h"
+#include "rain.h"
 
 #ifndef IRIS_DATA_DIR
 #define IRIS_DATA_DIR "data"
@@ -105,14 +108,87 @@ static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour 
     return rc;
 }
 
-/* Reads every band image and sums its XYZ. Returns 0 or an exit status. */
-static int accumulate(const CompositorOptions *o, const Colour *col, double **xyz_out,
-                      int *w_out, int *h_out)
+/* Reads an image whose pixels must all be finite (or are repaired, with --repair). */
+static int read_checked(const CompositorOptions *o, const char *what, const char *path, Image *img)
 {
+    char err[1024];
+    if (image_read(path, img, err, sizeof err) != 0)
+        return bad("%s %s", what, err);
+    size_t n = (size_t)img->width * img->height * img->channels, nonfinite = 0;
+    for (size_t p = 0; p < n; p++)
+        if (!isfinite(img->pixels[p])) {
+            nonfinite++;
+            img->pixels[p] = 0.0f;
+        }
+    if (nonfinite && !o->repair) {
+        image_free(img);
+        return bad("'%s' has NaN or infinite pixels (use --repair to replace them by 0)", path);
+    }
+    if (nonfinite)
+        fprintf(stderr, "compositor: repaired %zu NaN/infinite values in '%s'\n", nonfinite, path);
+    if (img->channels < 1) {
+        image_free(img);
+        return bad("'%s' has no channels", path);
+    }
+    return 0;
+}
+
+static int check_size(const Image *img, const char *path, int w, int h, const char *what)
+{
+    if (img->width == w && img->height == h)
+        return 0;
+    return bad("'%s' is %dx%d but %s is %dx%d", path, img->width, img->height, what, w, h);
+}
+
+/* A file beside bands.csv (droplet.csv), unless the option named one. */
+static const char *beside_bands(const CompositorOptions *o, const char *given, const char *name, char *buf,
+                                size_t len)
+{
+    if (given)
+        return given;
+    const char *slash = strrchr(o->bands_path, '/');
+    int dir = slash ? (int)(slash - o->bands_path + 1) : 0;
+    snprintf(buf, len, "%.*s%s", dir, o->bands_path, name);
+    return buf;
+}
+
+typedef struct {
+    double *xyz;  /* [w · h · 3] */
+    float *rain;  /* [w · h · nbands] with --rain-out */
+    int w, h;
+} Result;
+
+/* The rain passes: band images or the grey pass, minus the base, onto the canvas. */
+static int add_rain(const CompositorOptions *o, const BandSet *bands, const Compose *cp, RainCanvas *c,
+                    const Image *base)
+{
+    char path[4096], loaded[4096] = "", err[1024];
+    int rc = 0, ws = c->w * c->ss, hs = c->h * c->ss;
     Image img = { 0 };
-    char loaded[4096] = "", path[4096], err[1024];
-    double *xyz = NULL;
-    int w = 0, h = 0, rc = 0;
+    if (o->grey) {
+        PhaseSet ps;
+        char buf[4200];
+        const char *dpath = beside_bands(o, o->droplet, "droplet.csv", buf, sizeof buf);
+        if (phase_load(dpath, bands, &ps, err, sizeof err) != 0)
+            return bad("%s", err);
+        if (!(rc = read_checked(o, "grey pass", o->grey, &img)) &&
+            !(rc = check_size(&img, o->grey, ws, hs, "the output times --supersample"))) {
+            RainStats st;
+            if (img.channels < 3)
+                rc = bad("grey pass '%s' has %d channels, not 3", o->grey, img.channels);
+            else if (rain_add_grey(c, &img, base, cp, &ps, &st) != 0)
+                rc = bad("out of memory");
+            else if (st.mixed_pixels > st.rain_pixels / 1000)
+                fprintf(stderr,
+                        "compositor: warning: %zu of %zu rain pixels see the rain at several angles (spread up "
+                        "to %.1f deg: mirrors, glass?); the phase function is averaged over that spread, "
+                        "MODE=bands renders them as POV-Ray sees them\n",
+                        st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
+        }
+        image_free(&img);
+        phase_free(&ps);
+        return rc;
+    }
     for (int k = 0; k < o->ninputs && !rc; k++) {
         int ch;
         if (cli_band_arg(o->inputs[k], path, sizeof path, &ch) != 0) {
@@ -123,60 +199,125 @@ static int accumulate(const CompositorOptions *o, const Colour *col, double **xy
         if (strcmp(path, loaded) != 0) {
             image_free(&img);
             loaded[0] = '\0';
-            if (image_read(path, &img, err, sizeof err) != 0) {
-                rc = bad("band %s: %s", o->inputs[k], err);
+            char what[64];
+            snprintf(what, sizeof what, "band %d:", k + 1);
+            if ((rc = read_checked(o, what, path, &img)) != 0)
                 break;
-            }
             snprintf(loaded, sizeof loaded, "%s", path);
-            size_t n = (size_t)img.width * img.height * img.channels, nonfinite = 0;
-            for (size_t p = 0; p < n; p++)
-                if (!isfinite(img.pixels[p])) {
-                    nonfinite++;
-                    img.pixels[p] = 0.0f;
-                }
-            if (nonfinite && !o->repair) {
-                rc = bad("'%s' has NaN or infinite pixels (use --repair to replace them by 0)", path);
-                break;
-            }
-            if (nonfinite)
-                fprintf(stderr, "compositor: repaired %zu NaN/infinite values in '%s'\n", nonfinite, path);
         }
-        if (k == 0) {
-            w = img.width;
-            h = img.height;
-            xyz = calloc((size_t)w * (size_t)h * 3, sizeof *xyz);
-            if (!xyz) {
-                rc = bad("out of memory");
-                break;
-            }
-        } else if (img.width != w || img.height != h) {
-            rc = bad("band image '%s' is %dx%d but the first band is %dx%d", path, img.width, img.height, w, h);
+        if (img.width != ws || img.height != hs) {
+            rc = bad("band image '%s' is %dx%d but the first band is %dx%d", path, img.width, img.height, ws, hs);
             break;
         }
-        if (ch >= img.channels) {
-            rc = bad("'%s' has %d channels, no channel %d", path, img.channels, ch);
+        if (ch >= img.channels || (base && ch >= base->channels)) {
+            rc = bad("'%s' has %d channels, no channel %d", ch >= img.channels ? path : o->base, ch >= img.channels
+                     ? img.channels : base->channels, ch);
             break;
         }
-        composite_add_band(xyz, (size_t)w * (size_t)h, img.pixels, img.channels, ch, col->xyz_w[k]);
+        rain_add_band(c, k, &img, ch, base, cp ? cp->rain_gain[k] : 1.0);
     }
     image_free(&img);
-    if (rc) {
-        free(xyz);
-        return rc;
+    (void)err;
+    return rc;
+}
+
+/* The size of the rain passes, from the grey pass or the first band image, without
+ * reading pixels twice: the first image is read here and kept only for its size. */
+static int rain_size(const CompositorOptions *o, int *w, int *h)
+{
+    char path[4096];
+    Image img = { 0 };
+    int ch;
+    const char *first = o->grey;
+    if (!first) {
+        if (cli_band_arg(o->inputs[0], path, sizeof path, &ch) != 0)
+            return bad("band image argument '%.200s' is too long or names a channel above %d", o->inputs[0],
+                       CLI_MAX_CHANNEL);
+        first = path;
     }
-    *xyz_out = xyz;
-    *w_out = w;
-    *h_out = h;
-    return 0;
+    int rc = read_checked(o, o->grey ? "grey pass" : "band 1:", first, &img);
+    if (!rc) {
+        *w = img.width;
+        *h = img.height;
+    }
+    image_free(&img);
+    return rc;
+}
+
+/* The scene pass (linear sRGB) and the rain's light, as CIE XYZ. Returns 0 or an exit status. */
+static int composite(const CompositorOptions *o, const BandSet *bands, const Colour *col, Result *r)
+{
+    Image scene = { 0 }, base = { 0 };
+    Compose cp = { 0 };
+    char err[1024];
+    int rc = 0, have_cp = 0, rain = o->grey || o->ninputs, ss = o->supersample;
+    double *sun = malloc(sizeof(double) * (size_t)bands->count);
+    memset(r, 0, sizeof *r);
+    if (!sun)
+        return bad("out of memory");
+    if (o->compose) {
+        if (compose_load(o->compose, bands, &cp, err, sizeof err) != 0)
+            rc = bad("%s", err);
+        have_cp = !rc;
+    }
+    for (int k = 0; !rc && k < bands->count; k++)
+        sun[k] = have_cp ? compose_sun(&cp, k, o->sun) : o->sun[0];
+    if (!rc && o->scene)
+        rc = read_checked(o, "scene pass", o->scene, &scene);
+    int ws = 0, hs = 0;
+    if (!rc && rain)
+        rc = rain_size(o, &ws, &hs);
+    if (!rc) {
+        r->w = o->scene ? scene.width : ws / ss;
+        r->h = o->scene ? scene.height : hs / ss;
+        if (rain && (ws != r->w * ss || hs != r->h * ss))
+            rc = bad("the rain passes are %dx%d, not %d times the output's %dx%d", ws, hs, ss, r->w, r->h);
+    }
+    const char *base_path = o->base ? o->base : (rain ? o->scene : NULL);
+    if (!rc && base_path && !(rc = read_checked(o, "base pass", base_path, &base)))
+        rc = check_size(&base, base_path, ws, hs, "the rain passes");
+    size_t npix = (size_t)r->w * (size_t)r->h;
+    if (!rc) {
+        r->xyz = calloc(npix * 3, sizeof *r->xyz);
+        r->rain = o->rain_out ? calloc(npix * (size_t)bands->count, sizeof *r->rain) : NULL;
+        if (!r->xyz || (o->rain_out && !r->rain))
+            rc = bad("out of memory");
+    }
+    if (!rc && rain) {
+        RainCanvas c = { r->w, r->h, ss, bands->count, (const double (*)[3])col->xyz_w, sun, r->xyz, r->rain };
+        rc = add_rain(o, bands, have_cp ? &cp : NULL, &c, base_path ? &base : NULL);
+    }
+    if (!rc && o->scene && !o->rain_only) {
+        double inv[3][3];
+        composite_invert(col->m, inv);
+        if (scene.channels < 3)
+            rc = bad("scene pass '%s' has %d channels, not 3", o->scene, scene.channels);
+        for (size_t p = 0; !rc && p < npix; p++) {
+            const float *v = scene.pixels + p * (size_t)scene.channels;
+            for (int i = 0; i < 3; i++)
+                r->xyz[3 * p + i] += inv[i][0] * v[0] + inv[i][1] * v[1] + inv[i][2] * v[2];
+        }
+    }
+    image_free(&scene);
+    image_free(&base);
+    if (have_cp)
+        compose_free(&cp);
+    free(sun);
+    if (rc) {
+        free(r->xyz);
+        free(r->rain);
+        memset(r, 0, sizeof *r);
+    }
+    return rc;
 }
 
 /* Temporary outputs an interrupt must not leave behind. */
-static char tmp_paths[2][4200];
+static char tmp_paths[3][4200];
 
 static void on_signal(int sig)
 {
     (void)sig;
-    for (int k = 0; k < 2; k++)
+    for (int k = 0; k < 3; k++)
         if (tmp_paths[k][0])
             unlink(tmp_paths[k]);
     _exit(130);
@@ -221,8 +362,10 @@ static void attr_list(char *buf, size_t len, const BandSet *b, const double *v, 
 }
 
 static int write_outputs(const CompositorOptions *o, const BandSet *bands, const Colour *col,
-                         const double *xyz, int w, int h)
+                         const Result *res)
 {
+    const double *xyz = res->xyz;
+    int w = res->w, h = res->h;
     size_t npix = (size_t)w * (size_t)h;
     Image lin = { w, h, 3, malloc(sizeof(float) * npix * 3) };
     Image png = { w, h, 3, malloc(sizeof(float) * npix * 3) };
@@ -263,24 +406,28 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         { "iris:exposure_ev", expo },
     };
     int na = (int)(sizeof attrs / sizeof attrs[0]);
-    char *tmp_exr = tmp_paths[0], *tmp_png = tmp_paths[1];
+    char *tmp_exr = tmp_paths[0], *tmp_png = tmp_paths[1], *tmp_rain = tmp_paths[2];
     int rc = 0;
     guard_signals();
     if (o->exr)
         rc = write_atomic(o->exr, &lin, attrs, na, tmp_exr, sizeof tmp_paths[0]);
     if (!rc && o->png)
         rc = write_atomic(o->png, &png, attrs + 2, 2, tmp_png, sizeof tmp_paths[1]);
-    if (!rc && ((o->exr && rename(tmp_exr, o->exr) != 0) || (o->png && rename(tmp_png, o->png) != 0))) {
+    if (!rc && o->rain_out) {
+        /* Per band radiance of the rain alone, linear, band k in channel k. */
+        Image rain = { w, h, bands->count, res->rain };
+        rc = write_atomic(o->rain_out, &rain, attrs, 2, tmp_rain, sizeof tmp_paths[2]);
+    }
+    if (!rc && ((o->exr && rename(tmp_exr, o->exr) != 0) || (o->png && rename(tmp_png, o->png) != 0) ||
+                (o->rain_out && rename(tmp_rain, o->rain_out) != 0))) {
         fprintf(stderr, "compositor: cannot move the output into place: %s\n", strerror(errno));
         rc = EXIT_IO;
     }
-    if (rc) {
-        if (*tmp_exr)
-            unlink(tmp_exr);
-        if (*tmp_png)
-            unlink(tmp_png);
-    }
-    tmp_exr[0] = tmp_png[0] = '\0';
+    if (rc)
+        for (int k = 0; k < 3; k++)
+            if (tmp_paths[k][0])
+                unlink(tmp_paths[k]);
+    tmp_exr[0] = tmp_png[0] = tmp_rain[0] = '\0';
     free(lin.pixels);
     free(png.pixels);
     return rc;
@@ -336,25 +483,26 @@ int main(int argc, char **argv)
     int rc;
     if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
         return bad("%s", err);
-    if ((o.png || o.exr || o.ninputs) && o.ninputs != bands.count) {
+    if ((o.ninputs || ((o.png || o.exr || o.rain_out) && !o.grey && !o.scene)) && o.ninputs != bands.count) {
         int rc = bad("%s lists %d bands but %d band images were given (%s)", o.bands_path, bands.count,
                      o.ninputs, o.ninputs < bands.count ? "missing bands" : "extra bands");
         bands_free(&bands);
         return rc;
     }
-    double *xyz = NULL;
-    int w = 0, h = 0;
+    Result res = { 0 };
+    int images = o.png || o.exr || o.rain_out;
     rc = load_colour(&o, &bands, &col);
     if (!rc)
         rc = write_tables_out(&o, &bands, &col);
-    if (!rc && (o.png || o.exr))
-        rc = accumulate(&o, &col, &xyz, &w, &h);
-    if (!rc && (o.png || o.exr))
-        rc = write_outputs(&o, &bands, &col, xyz, w, h);
-    if (!rc && !o.quiet && (o.png || o.exr))
-        printf("compositor: %d bands, %dx%d, illuminant %s -> %s%s%s\n", bands.count, w, h, col.illum_name,
+    if (!rc && images)
+        rc = composite(&o, &bands, &col, &res);
+    if (!rc && images)
+        rc = write_outputs(&o, &bands, &col, &res);
+    if (!rc && !o.quiet && images)
+        printf("compositor: %d bands, %dx%d, illuminant %s -> %s%s%s\n", bands.count, res.w, res.h, col.illum_name,
                o.png ? o.png : "", o.png && o.exr ? " " : "", o.exr ? o.exr : "");
-    free(xyz);
+    free(res.xyz);
+    free(res.rain);
     free(col.xyz_w);
     bands_free(&bands);
     return rc;

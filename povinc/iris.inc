@@ -1,28 +1,36 @@
 // Persistence of Vision Ray Tracer Include File
 // File: iris.inc
 // Vers: 3.7
-// Desc: Iris — physically based spectral rainbows: sun, rain media, spectral colours.
+// Desc: Iris — physically based spectral rainbows in any POV-Ray scene: sun, rain media.
 // Auth: the Iris project
 //
-// Iris renders a scene once per wavelength band (scripts/render.sh, `make render`).
-// Each render sees the bands it carries through Iris_Pass (first band) and
-// Iris_Pass_Bands (1..3) given on the command line as Declare=..., and stores band
-// Iris_Pass + c in colour channel c. Without Iris_Pass the scene renders as a plain RGB
-// preview: channels R, G, B then carry the bands weighing most in sRGB R, G, B.
-// Every number below about bands and droplets comes from tablegen's includes
-// (iris_bands.inc, iris_spectra.inc in build/tables/), never from this file.
+// The scene renders as written, in RGB, with every POV-Ray feature; only the light the
+// rain scatters is spectral. scripts/render.sh (make render) renders the scene file in
+// passes, each told what it is by Declare=Iris_Pass_Kind=K on the command line:
+//   0 scene   the scene as written; the rain only dims what lies behind it (extinction)
+//   1 grey    the scene, plus the rain's in-scattered light S of a grey sun of 1 encoded
+//             as S, S*u, S*u^2 (u: the scattering angle, see Iris_Alpha_Ref_Deg) times
+//             Iris_Grey_Gain: the compositor applies each band's phase function per pixel
+//   2 bands   the scene, plus the rain's light in bands Iris_Pass .. + Iris_Pass_Bands - 1
+//             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
+// The compositor takes each rain pass minus a scene pass sampled the same way, so only
+// the rain's light is left, and adds it, weighted by the CIE matching functions and the
+// sun's spectrum, to the scene pass. Without Iris_Pass_Kind (a plain povray run) the scene
+// renders as a preview: the rain's light in the three bands weighing most in sRGB.
+// Every number about bands, droplets and the passes' encoding comes from tablegen's
+// iris_bands.inc (in build/tables/), never from this file.
 //
-// Usage — paste into your scene and edit:
+// Usage — any scene; add the sun and the rain:
 //
 //   #version 3.7;
 //   global_settings { assumed_gamma 1 }
 //   #include "iris.inc"
 //   #declare Eye = <0, 2, 0>;
-//   Iris_Camera(Eye, <0, 60, 500>, 95)                 // location, look_at, horizontal angle (deg)
-//   Iris_Sun(<0.3, 0.3, -1>, 1)                         // direction TO the sun, strength
+//   camera { location Eye look_at <0, 60, 500> angle 95 }  // any camera, at Eye
+//   Iris_Sun(<0.3, 0.3, -1>, 1)                          // direction TO the sun, strength or colour
 //   Iris_Rain_Map(box { <-1500, 0, 300>, <1500, 600, 600> }, Eye, 0.001, "rain_curtain.df3")
-//   plane { y, 0 pigment { Iris_Colour(rgb <0.25, 0.35, 0.12>) } finish { Iris_Matte } }
-//   sky_sphere { pigment { Iris_Colour(rgb <0.35, 0.5, 0.8>) } }
+//   plane { y, 0 pigment { rgb <0.25, 0.35, 0.12> } }   // anything POV-Ray renders
+//   sky_sphere { pigment { rgb <0.35, 0.5, 0.8> } }
 //
 // Then: make render SCENE=/path/to/your.pov   (or scripts/render.sh your.pov)
 // For real drop sizes (fog, supernumerary bows), put your.tables beside your.pov with the
@@ -31,21 +39,24 @@
 //
 // Macros (all lengths in scene units, angles in degrees):
 //   Iris_Camera(Location, Look_At, Angle)   perspective camera; declares Iris_Camera_Pos
-//   Iris_Sun(Direction, Strength)           parallel sun light; Direction points to the sun
-//   Iris_Colour(C)                          an rgb colour as this pass's band reflectances
+//                                           (optional: any camera statement works)
+//   Iris_Sun(Direction, Strength)           the parallel sun; Direction points to the sun;
+//                                           Strength a number or a colour (rgb <1, 0.8, 0.55>)
+//   Iris_Colour(C)                          C itself (kept for older scenes)
 //   Iris_Rain(Shape, Camera_Pos, Sigma)     fill Shape with rain: Sigma = the drops' geometric
 //                                           cross-section per unit volume (1/unit)
 //   Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)   same, density from a df3 over Shape's box
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
+// Camera_Pos is where the camera is: the rain's scattering angle is measured from it.
 // Settings (declare before including to change):
-//   Iris_Rain_Samples  media samples per ray through rain, fixed, the same in every band (6)
-//   Iris_Rain_Only     true: every Iris_Colour is black, leaving only light from the rain
+//   Iris_Rain_Samples  media samples per ray through rain, fixed, the same in every pass (6)
 //
 // Physics: in-scattered radiance is sigma_s * p(theta, lambda) * sun, theta the angle
 // between the sunlight and the direction to the camera; sigma_s = Sigma * Qsca and the
-// extinction Sigma * Qext (a separate absorption medium), with tablegen's efficiencies
-// Iris_Band_Qsca/Qext: 1 in geometric optics, about 2 for wave-optics tables (Mie, Airy),
-// whose phase function then holds the forward diffraction peak as well.
+// extinction Sigma * Qext (a separate absorption medium), with tablegen's efficiencies:
+// 1 in geometric optics, about 2 for wave-optics tables (Mie, Airy), whose phase function
+// then holds the forward diffraction peak as well. The rain is lit by the Iris sun alone
+// (a light_group of its own), so other lights of the scene light the scene, not the rain.
 // Rain the sun cannot reach (shadow of terrain or cloud) gets no sunlight and so no bow:
 // POV-Ray traces shadow rays from every media sample.
 
@@ -54,11 +65,10 @@
 #version 3.7;
 
 #include "iris_bands.inc"
-#include "iris_spectra.inc"
 
 // The table format this file reads (tablegen's IRIS_TABLE_FORMAT): tables written by an
 // older or newer tablegen are refused rather than misread.
-#declare Iris__Table_Format = 2;
+#declare Iris__Table_Format = 3;
 #ifndef (Iris_Table_Format)
   #error "iris.inc: iris_bands.inc has no Iris_Table_Format: tables from an old tablegen, run make tables"
 #end
@@ -69,17 +79,29 @@
 
 #ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 6; #end
 #ifndef (Iris_Rain_Only) #declare Iris_Rain_Only = false; #end
-// Media are sampled at fixed points, never adaptively: POV-Ray's adaptive media sampling
-// decides on the whole pixel colour, so renders carrying different bands would place
-// their samples differently and the bands would disagree (band-dependent noise shows as
-// colour noise). Fixed samples give every band the same integration points.
+// Media are sampled at fixed points, never adaptively: a rain pass is recovered as its
+// difference from the scene pass, so both must put their samples at the same points
+// whatever light the rain adds. Fixed samples do that.
 #declare Iris__No_Media_AA = 1e9;
 #declare Iris_Sun_Distance = 1e7;
 
-// ---- which bands this render carries --------------------------------------------
+// ---- which pass this render is ------------------------------------------------------
+#declare Iris_Kind_Preview = -1;
+#declare Iris_Kind_Scene = 0;
+#declare Iris_Kind_Grey = 1;
+#declare Iris_Kind_Bands = 2;
+#ifndef (Iris_Pass_Kind)
+  #ifdef (Iris_Pass) #declare Iris_Pass_Kind = Iris_Kind_Bands;
+  #else #declare Iris_Pass_Kind = Iris_Kind_Preview;
+  #end
+#end
+#if (Iris_Pass_Kind != Iris_Kind_Preview & Iris_Pass_Kind != Iris_Kind_Scene &
+     Iris_Pass_Kind != Iris_Kind_Grey & Iris_Pass_Kind != Iris_Kind_Bands)
+  #error concat("iris.inc: Iris_Pass_Kind=", str(Iris_Pass_Kind, 0, -1), " is not 0 (scene), 1 (grey) or 2 (bands)")
+#end
 #declare Iris_Channel_Band = array[3];
-#ifdef (Iris_Pass)
-  #declare Iris_Spectral = true;
+#if (Iris_Pass_Kind = Iris_Kind_Bands)
+  #ifndef (Iris_Pass) #error "iris.inc: a bands pass (Iris_Pass_Kind=2) needs Declare=Iris_Pass=K" #end
   #ifndef (Iris_Pass_Bands) #declare Iris_Pass_Bands = 3; #end
   #if (Iris_Pass < 0 | Iris_Pass >= Iris_Band_Count | Iris_Pass != int(Iris_Pass))
     #error concat("iris.inc: Iris_Pass=", str(Iris_Pass, 0, -1), " is not a band index 0..",
@@ -93,48 +115,19 @@
     #declare Iris_Channel_Band[Iris_C] = min(Iris_Pass + min(Iris_C, Iris_Pass_Bands - 1), Iris_Band_Count - 1);
   #end
 #else
-  #declare Iris_Spectral = false;
   #for (Iris_C, 0, 2)
     #declare Iris_Channel_Band[Iris_C] = Iris_Preview_Band[Iris_C];
   #end
 #end
+// Iris_Write_Info: this pass records the sun (iris_scene.txt) and, with Iris_Camera,
+// the view (iris_view.txt) in its folder; render.sh asks one pass for it.
+#ifndef (Iris_Write_Info) #declare Iris_Write_Info = false; #end
 
-// ---- spectral colours (Smits 1999 decomposition over tablegen's bases) ---------------
-// Reflectance in band K of the colour (R, G, B).
-#macro Iris_Reflectance(R, G, B, K)
-  #if (R <= G & R <= B)
-    #if (G <= B) #local V = (G - R) * Iris_Basis_Cyan[K] + (B - G) * Iris_Basis_Blue[K];
-    #else        #local V = (B - R) * Iris_Basis_Cyan[K] + (G - B) * Iris_Basis_Green[K];
-    #end
-    #local V = V + R * Iris_Basis_White[K];
-  #elseif (G <= R & G <= B)
-    #if (R <= B) #local V = (R - G) * Iris_Basis_Magenta[K] + (B - R) * Iris_Basis_Blue[K];
-    #else        #local V = (B - G) * Iris_Basis_Magenta[K] + (R - B) * Iris_Basis_Red[K];
-    #end
-    #local V = V + G * Iris_Basis_White[K];
-  #else
-    #if (R <= G) #local V = (R - B) * Iris_Basis_Yellow[K] + (G - R) * Iris_Basis_Green[K];
-    #else        #local V = (G - B) * Iris_Basis_Yellow[K] + (R - G) * Iris_Basis_Red[K];
-    #end
-    #local V = V + B * Iris_Basis_White[K];
-  #end
-  V
-#end
-
-// C: any colour expression. Returns it unchanged in a plain RGB render; in a spectral
-// render the reflectance (or emission) of C in each channel's band. Filter/transmit kept.
+// C: any colour expression, returned as it is (scenes written for the spectral surface
+// passes of earlier Iris versions keep working). Iris_Rain_Only blacks them out.
 #macro Iris_Colour(C)
   #local Cc = color C;
-  #if (Iris_Rain_Only)
-    rgbft <0, 0, 0, Cc.filter, Cc.transmit>
-  #elseif (Iris_Spectral)
-    rgbft <Iris_Reflectance(Cc.red, Cc.green, Cc.blue, Iris_Channel_Band[0]),
-           Iris_Reflectance(Cc.red, Cc.green, Cc.blue, Iris_Channel_Band[1]),
-           Iris_Reflectance(Cc.red, Cc.green, Cc.blue, Iris_Channel_Band[2]),
-           Cc.filter, Cc.transmit>
-  #else
-    Cc
-  #end
+  #if (Iris_Rain_Only) rgbft <0, 0, 0, Cc.filter, Cc.transmit> #else Cc #end
 #end
 
 // A Lambertian finish whose radiance is reflectance * sun, as Iris' media assume.
@@ -147,10 +140,7 @@
   #declare Iris_Camera_Pos = Location;
   #declare Iris_Camera_Look_At = Look_At;
   #declare Iris_Camera_Angle = Angle;
-  #ifdef (Iris_Write_View)
-    // Spectral passes render at once: the first pass alone writes the view.
-    #if (!Iris_Spectral) Iris__Write_View() #elseif (Iris_Pass = 0) Iris__Write_View() #end
-  #end
+  #ifdef (Iris_Write_View) #if (Iris_Write_Info) Iris__Write_View() #end #end
   camera {
     perspective
     location Location
@@ -161,16 +151,29 @@
   }
 #end
 
-// Direction: towards the sun (any length). Strength: sun irradiance in POV-Ray units
-// (1 lights a white Iris_Matte surface facing the sun to 1).
+// Direction: towards the sun (any length). Strength: the sun's irradiance in POV-Ray units
+// (1 lights a white Iris_Matte surface facing the sun to 1), a number or a colour: the
+// surfaces see that RGB colour, the rain that colour's spectrum (the compositor upsamples
+// it with tablegen's bases, times the illuminant).
 #macro Iris_Sun(Direction, Strength)
+  #ifdef (Iris_Sun_Dir)
+    #error "iris.inc: Iris_Sun is called twice: Iris' rain is lit by one sun"
+  #end
   #declare Iris_Sun_Dir = vnormalize(Direction);
+  #declare Iris_Sun_Colour = rgb Strength;
   light_source {
     Iris_Sun_Dir * Iris_Sun_Distance
-    color rgb Strength
+    color Iris_Sun_Colour
     parallel
     point_at <0, 0, 0>
   }
+  #if (Iris_Write_Info)
+    #local Sc = Iris_Sun_Colour;
+    #fopen Iris__Info "iris_scene.txt" write
+    #write (Iris__Info, "sun ", str(Sc.red, 0, 9), " ", str(Sc.green, 0, 9), " ", str(Sc.blue, 0, 9), " ",
+            vstr(3, Iris_Sun_Dir, " ", 0, 12), "\n")
+    #fclose Iris__Info
+  #end
 #end
 
 #macro Iris__Write_View()
@@ -190,62 +193,106 @@
   function { pattern { density_file df3 Iris_Band_Df3[K] interpolate 1 } }
 #end
 
+// The in-scattering medium of a rain pass (or the preview): density Rain(x, y, z) times
+// the pass's angular encoding. Light arrives along -sun and leaves towards the camera:
+// cos theta = sun . (p - camera) / |p - camera|.
+#macro Iris__Scattering(Cx, Cy, Cz, Sigma, Rain)
+  #local Sx = Iris_Sun_Dir.x; #local Sy = Iris_Sun_Dir.y; #local Sz = Iris_Sun_Dir.z;
+  #local Cos_Theta = function(x, y, z) {
+    max(-1, min(1, (Sx * (x - Cx) + Sy * (y - Cy) + Sz * (z - Cz)) /
+      max(1e-9, sqrt((x - Cx) * (x - Cx) + (y - Cy) * (y - Cy) + (z - Cz) * (z - Cz)))))
+  }
+  media {
+    method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
+    #if (Iris_Pass_Kind = Iris_Kind_Grey)
+      // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref, alpha = 180 deg - theta
+      // (from the antisolar point): "average" of three entries weighted x3.
+      #local Ref = Iris_Alpha_Ref_Deg / 180;
+      #local W_Max = 1 - 1e-7; // a pattern value of 1 would wrap to 0
+      #local Alpha_W = function(x, y, z) { max(0, min(W_Max, 1 - acos(Cos_Theta(x, y, z)) / pi)) }
+      scattering { 1, rgb Sigma * Iris_Grey_Gain extinction 0 }
+      density {
+        average
+        density_map {
+          [1 function { 0 } color_map { [0 rgb <3, 0, 0>] [1 rgb <3, 0, 0>] }]
+          [1 function { Alpha_W(x, y, z) } color_map { [0 rgb <0, -3 * Ref, 0>] [1 rgb <0, 3 * (1 - Ref), 0>] }]
+          [1 function { pow(Alpha_W(x, y, z) - Ref, 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+        }
+      }
+    #else
+      // One band per channel: "average" of three channel-coloured densities (each
+      // weighted x3) gives density (p0, p1, p2) / S_Max per channel.
+      // df3 voxel v holds theta in [v, v+1) voxels; interpolate 1 puts voxel v's value at
+      // x = v / N, so theta (rad) maps to x = theta / (N * voxel) - 0.5 / N.
+      #local N = Iris_Phase_Df3_Voxels;
+      #local Per_Rad = 180 / (pi * N * Iris_Phase_Deg_Per_Voxel);
+      #local Half = 0.5 / N;
+      #local X_Max = (N - 1) / N;
+      #local Theta_X = function(x, y, z) { max(0, min(X_Max, acos(Cos_Theta(x, y, z)) * Per_Rad - Half)) }
+      #local K0 = Iris_Channel_Band[0]; #local K1 = Iris_Channel_Band[1]; #local K2 = Iris_Channel_Band[2];
+      #local P0 = Iris__Phase_Pattern(K0);
+      #local P1 = Iris__Phase_Pattern(K1);
+      #local P2 = Iris__Phase_Pattern(K2);
+      #local S0 = Iris_Band_Phase_Scale_Pov[K0] * Iris_Band_Qsca[K0];
+      #local S1 = Iris_Band_Phase_Scale_Pov[K1] * Iris_Band_Qsca[K1];
+      #local S2 = Iris_Band_Phase_Scale_Pov[K2] * Iris_Band_Qsca[K2];
+      #local S_Max = max(S0, max(S1, S2));
+      #if (Iris_Pass_Kind = Iris_Kind_Bands)
+        #local Gain = <Iris_Band_Rain_Gain[K0], Iris_Band_Rain_Gain[K1], Iris_Band_Rain_Gain[K2]>;
+      #else
+        #local Gain = <1, 1, 1>;
+      #end
+      scattering { 1, rgb Sigma * S_Max * Gain extinction 0 }
+      density {
+        average
+        density_map {
+          [1 function { P0(Theta_X(x, y, z), 0.5, 0.5) } color_map { [0 rgb 0] [1 rgb <3 * S0 / S_Max, 0, 0>] }]
+          [1 function { P1(Theta_X(x, y, z), 0.5, 0.5) } color_map { [0 rgb 0] [1 rgb <0, 3 * S1 / S_Max, 0>] }]
+          [1 function { P2(Theta_X(x, y, z), 0.5, 0.5) } color_map { [0 rgb 0] [1 rgb <0, 0, 3 * S2 / S_Max>] }]
+        }
+      }
+    #end
+    density { function { Rain(x, y, z) } }
+  }
+#end
+
 #macro Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
   #local Cv = Camera_Pos;
   #local Cx = Cv.x; #local Cy = Cv.y; #local Cz = Cv.z;
-  #local Sx = Iris_Sun_Dir.x; #local Sy = Iris_Sun_Dir.y; #local Sz = Iris_Sun_Dir.z;
-  // df3 voxel v holds theta in [v, v+1) voxels; interpolate 1 puts voxel v's value at
-  // x = v / N, so theta (rad) maps to x = theta / (N * voxel) - 0.5 / N.
-  #local N = Iris_Phase_Df3_Voxels;
-  #local Per_Rad = 180 / (pi * N * Iris_Phase_Deg_Per_Voxel);
-  #local Half = 0.5 / N;
-  #local X_Max = (N - 1) / N;
-  // cos theta = sun . (p - camera) / |p - camera|: light arrives along -sun and
-  // leaves towards the camera.
-  #local Theta_X = function(x, y, z) {
-    max(0, min(X_Max, acos(max(-1, min(1,
-      (Sx * (x - Cx) + Sy * (y - Cy) + Sz * (z - Cz)) /
-      max(1e-9, sqrt((x - Cx) * (x - Cx) + (y - Cy) * (y - Cy) + (z - Cz) * (z - Cz))))))
-      * Per_Rad - Half))
-  }
-  #local K0 = Iris_Channel_Band[0]; #local K1 = Iris_Channel_Band[1]; #local K2 = Iris_Channel_Band[2];
-  #local P0 = Iris__Phase_Pattern(K0);
-  #local P1 = Iris__Phase_Pattern(K1);
-  #local P2 = Iris__Phase_Pattern(K2);
-  #local S0 = Iris_Band_Phase_Scale_Pov[K0] * Iris_Band_Qsca[K0];
-  #local S1 = Iris_Band_Phase_Scale_Pov[K1] * Iris_Band_Qsca[K1];
-  #local S2 = Iris_Band_Phase_Scale_Pov[K2] * Iris_Band_Qsca[K2];
-  #local S_Max = max(S0, max(S1, S2));
   #local Rain = function(x, y, z) { Fn(x, y, z) }
-  object {
-    Shape
-    hollow
-    pigment { rgbt 1 }
-    interior {
-      // In-scattering: one medium, three bands. "average" of three channel-coloured
-      // densities (each weighted x3) gives density (p0, p1, p2) / S_Max per channel.
-      media {
-        method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
-        scattering { 1, rgb Sigma * S_Max extinction 0 }
-        density {
-          average
-          density_map {
-            [1 function { P0(Theta_X(x, y, z), 0.5, 0.5) } color_map { [0 rgb 0] [1 rgb <3 * S0 / S_Max, 0, 0>] }]
-            [1 function { P1(Theta_X(x, y, z), 0.5, 0.5) } color_map { [0 rgb 0] [1 rgb <0, 3 * S1 / S_Max, 0>] }]
-            [1 function { P2(Theta_X(x, y, z), 0.5, 0.5) } color_map { [0 rgb 0] [1 rgb <0, 0, 3 * S2 / S_Max>] }]
-          }
-        }
-        density { function { Rain(x, y, z) } }
-      }
-      // Extinction, per channel's band (the same in every band in geometric optics).
-      media {
-        method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
-        absorption rgb Sigma * <Iris_Band_Qext[K0], Iris_Band_Qext[K1], Iris_Band_Qext[K2]>
-        density { function { Rain(x, y, z) } }
-      }
-    }
+  // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed
+  // identically in the scene pass and in the rain passes it is subtracted from.
+  #local Extinction = media {
+    method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
+    absorption rgb Sigma * Iris_Qext_Mean
+    density { function { Rain(x, y, z) } }
   }
+  #if (Iris_Pass_Kind = Iris_Kind_Scene)
+    object { Shape hollow pigment { rgbt 1 } interior { media { Extinction } } }
+  #else
+    // The rain is lit by its own copy of the sun, grey in the rain passes (the compositor
+    // gives it the sun's spectrum) and the sun's colour in a preview; no other light of
+    // the scene reaches it. Objects outside the group still cast their shadows on it.
+    light_group {
+      light_source {
+        Iris_Sun_Dir * Iris_Sun_Distance
+        #if (Iris_Pass_Kind = Iris_Kind_Preview) color Iris_Sun_Colour #else color rgb 1 #end
+        parallel
+        point_at <0, 0, 0>
+      }
+      object {
+        Shape
+        hollow
+        pigment { rgbt 1 }
+        interior {
+          Iris__Scattering(Cx, Cy, Cz, Sigma, Rain)
+          media { Extinction }
+        }
+      }
+      global_lights off
+    }
+  #end
 #end
 
 #macro Iris_Rain(Shape, Camera_Pos, Sigma)

@@ -1,17 +1,28 @@
 #!/bin/bash
-# render.sh — renders a POV-Ray scene spectrally and composites it.
+# render.sh — renders any POV-Ray scene with Iris' spectral rain and composites it.
 #
-# One POV-Ray render per pass of up to PACK bands (the R, G, B channels carry up to three
-# bands), run in parallel through make so that passes whose inputs (scene, povinc/,
-# tables) did not change are not rendered again. Then the compositor turns the band
-# images into OUT/<scene>.png (sRGB) and OUT/<scene>.exr (linear). The band images are
-# listed, in band order, in <band folder>/bands.txt.
+# The scene renders as written, in RGB (the scene pass, with the rain's extinction), and
+# the rain's in-scattered light is rendered apart and made spectral:
+#   MODE=fast   (default) one grey rain pass: per pixel the rain's light S for a grey sun
+#               and the scattering angle it was seen at; the compositor applies each band's
+#               phase function from droplet.csv, averaged over the pixel's angles.
+#   MODE=bands  the reference: one POV-Ray pass per PACK bands, the rain's light in each
+#               band computed by POV-Ray through the df3 tables.
+# Each rain pass is the scene plus the rain's light times a gain; the compositor subtracts
+# a scene pass sampled the same way (the base: anti-aliasing off, SS x SS samples per
+# pixel), weights the bands by the CIE CMFs x illuminant x the sun's spectrum and adds
+# them to the scene pass in linear light: OUT/<scene>.png (sRGB) and .exr (linear). The
+# rain's light per band is kept in <band folder>/rain.exr, listed per band in bands.txt.
+# Passes run in parallel through make; a pass whose inputs (scene, povinc/, tables) did
+# not change is not rendered again.
 #
 # usage: scripts/render.sh SCENE.pov [W [H]]
-# environment: TABLES (build/tables), OUT (out), PACK (3; 1 = one band per render),
-#   JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65), AA (POV-Ray +A threshold;
-#   0.3; 0 = off), DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin),
-#   BANDS (where band renders are kept; build/bands)
+# environment: MODE (fast), TABLES (build/tables), OUT (out), PACK (3; bands per pass in
+#   MODE=bands), JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65; the sunlight's
+#   spectrum), AA (the scene pass's POV-Ray +A threshold; 0.3; 0 = off), SS (rain passes'
+#   samples per pixel along each axis, 1..8; 1), RAIN_ONLY (1: the rain's light alone),
+#   DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin), BANDS (where
+#   passes are kept; build/bands)
 # Exit status: 0 done, 2 bad input (one line on stderr), 130 interrupted (finished
 # passes are kept; the next run renders only the rest).
 set -euo pipefail
@@ -29,6 +40,9 @@ JOBS=${JOBS:-$(nproc)}
 EV=${EV:-0}
 ILLUMINANT=${ILLUMINANT:-d65}
 AA=${AA:-0.3}
+SS=${SS:-1}
+MODE=${MODE:-fast}
+RAIN_ONLY=${RAIN_ONLY:-0}
 DECLARES=${DECLARES:-}
 BIN=${BIN:-$root/build/bin}
 
@@ -38,24 +52,28 @@ case "$W$H" in *[!0-9]*) die "width and height must be whole numbers of pixels, 
     die "width and height must be 1..16384 pixels"
 case "$AA" in *[!0-9.]* | "") die "AA must be a number (0 = off), not '$AA'" ;; esac
 case "$PACK" in 1 | 2 | 3) ;; *) die "PACK must be 1, 2 or 3 bands per render, not '$PACK'" ;; esac
+case "$SS" in [1-8]) ;; *) die "SS must be 1..8 samples per pixel along each axis, not '$SS'" ;; esac
+case "$MODE" in fast | bands) ;; *) die "MODE must be fast or bands, not '$MODE'" ;; esac
+case "$RAIN_ONLY" in 0 | 1) ;; *) die "RAIN_ONLY must be 0 or 1, not '$RAIN_ONLY'" ;; esac
 command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PATH): run make deps as root"
-[ -f "$TABLES/bands.csv" ] && [ -f "$TABLES/iris_bands.inc" ] || die "no tables in '$TABLES': run make tables"
+[ -f "$TABLES/bands.csv" ] && [ -f "$TABLES/iris_bands.inc" ] && [ -f "$TABLES/compose.csv" ] ||
+    die "no tables in '$TABLES' (or tables from an older tablegen): run make tables"
 [ -x "$BIN/compositor" ] || die "no compositor in '$BIN': run make"
 
 case "$JOBS" in "" | *[!0-9]*) die "JOBS must be a whole number of parallel renders, not '$JOBS'" ;; esac
 [ "$JOBS" -ge 1 ] && [ "$JOBS" -le 256 ] || die "JOBS must be 1..256"
 # The compositor checks its own options (EV, ILLUMINANT) now, not after an hour of rendering.
-if ! why=$("$BIN/compositor" --bands "$TABLES/bands.csv" --illuminant "$ILLUMINANT" --exposure "$EV" \
-    --weights /dev/null 2>&1); then
+if ! why=$("$BIN/compositor" --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" \
+    --illuminant "$ILLUMINANT" --exposure "$EV" --weights /dev/null 2>&1); then
     die "${why#compositor: }"
 fi
 scene=$(cd "$(dirname "$scene_arg")" && pwd)/$(basename "$scene_arg")
 name=$(basename "$scene" .pov)
 nbands=$(($(wc -l <"$TABLES/bands.csv") - 1))
-npasses=$(((nbands + PACK - 1) / PACK))
 tag=$(printf '%s|%s' "$TABLES" "$DECLARES" | cksum | cut -d' ' -f1)
 BANDS=${BANDS:-$root/build/bands}
-work="$BANDS/$name/${W}x${H}-pack$PACK-aa$AA-t$tag"
+if [ "$MODE" = bands ]; then pack_tag="-pack$PACK"; else pack_tag=""; fi
+work="$BANDS/$name/${W}x${H}-$MODE$pack_tag-aa$AA-ss$SS-t$tag"
 mkdir -p "$work" 2>/dev/null || die "cannot create the band folder '$work'"
 # The output folder is made only when there is an image to put in it.
 probe=$OUT
@@ -64,41 +82,59 @@ while [ ! -e "$probe" ]; do probe=$(dirname "$probe"); done
     die "cannot write to the output folder '$OUT'"
 [ -r "$scene" ] || die "scene '$scene_arg' is not readable"
 
-# The passes as a makefile: each pass depends on what can change its pixels.
+# The passes: "image kind width height aa label declares" (kind as iris.inc's Iris_Pass_Kind).
+# The scene pass, as written, with the user's anti-aliasing; it also records the sun and
+# the view. Rain passes and their base sample every pixel the same way: no adaptive
+# anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
+ws=$((W * SS)) hs=$((H * SS))
+passes=("pass_scene.exr 0 $W $H $AA scene Declare=Iris_Write_Info=1")
+base=pass_scene.exr
+if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then
+    passes+=("pass_base.exr 0 $ws $hs 0 base")
+    base=pass_base.exr
+fi
+deps="$scene $root/povinc/iris.inc $TABLES/iris_bands.inc"
+band_deps=()
+if [ "$MODE" = fast ]; then
+    passes+=("pass_grey.exr 1 $ws $hs 0 grey")
+    band_deps+=("$TABLES/droplet.csv")
+else
+    for ((first = 0; first < nbands; first += PACK)); do
+        count=$((nbands - first < PACK ? nbands - first : PACK))
+        passes+=("$(printf 'pass_%03d.exr' $((first / PACK))) 2 $ws $hs 0 bands_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count")
+    done
+    band_deps+=("$TABLES"/droplet_*.df3)
+fi
+npasses=${#passes[@]}
 mk="$work/passes.mk"
 {
     echo "# generated by scripts/render.sh — one target per POV-Ray pass"
     echo "# A pass image appears only by rename once whole: make must not delete it when"
     echo "# interrupted."
     printf '.PRECIOUS:'
-    for ((p = 0; p < npasses; p++)); do printf ' pass_%03d.exr' $p; done
+    for p in "${passes[@]}"; do printf ' %s' "${p%% *}"; done
     echo
     echo "all:"
-    for ((p = 0; p < npasses; p++)); do
-        first=$((p * PACK))
-        count=$((nbands - first < PACK ? nbands - first : PACK))
-        deps="$scene $root/povinc/iris.inc $TABLES/iris_bands.inc $TABLES/iris_spectra.inc"
-        for ((k = first; k < first + count; k++)); do deps="$deps $(printf '%s/droplet_%03d.df3' "$TABLES" $k)"; done
-        f=$(printf 'pass_%03d.exr' $p)
+    for p in "${passes[@]}"; do
+        read -r f kind pw ph paa _ <<<"$p"
         echo "all: $f"
-        echo "$f: $deps"
-        echo "	@\"$root/scripts/render_pass.sh\" $p $first $count $npasses $nbands"
+        if [ "$kind" = 0 ]; then echo "$f: $deps"; else echo "$f: $deps ${band_deps[*]}"; fi
+        echo "	@\"$root/scripts/render_pass.sh\" $p"
     done
 } >"$mk.tmp"
 if cmp -s "$mk.tmp" "$mk"; then rm "$mk.tmp"; else mv "$mk.tmp" "$mk"; fi
 
 todo=0
-for ((p = 0; p < npasses; p++)); do
-    make -s -q -C "$work" -f passes.mk "$(printf 'pass_%03d.exr' $p)" 2>/dev/null || todo=$((todo + 1))
+for p in "${passes[@]}"; do
+    make -s -q -C "$work" -f passes.mk "${p%% *}" 2>/dev/null || todo=$((todo + 1))
 done
-echo "render: $name at ${W}x${H}: $nbands bands in $npasses passes of $PACK, $todo to render, $JOBS jobs"
+echo "render: $name at ${W}x${H}, MODE=$MODE: $nbands bands, $npasses POV-Ray passes, $todo to render, $JOBS jobs"
 rm -rf "$work/progress"
 mkdir -p "$work/progress"
 date +%s.%N >"$work/progress/start"
 echo "$todo" >"$work/progress/todo"
 
-export IRIS_SCENE="$scene" IRIS_W="$W" IRIS_H="$H" IRIS_TABLES="$TABLES" IRIS_WORK="$work" \
-    IRIS_AA="$AA" IRIS_THREADS="$JOBS" IRIS_DECLARES="$DECLARES"
+export IRIS_SCENE="$scene" IRIS_TABLES="$TABLES" IRIS_WORK="$work" IRIS_THREADS="$JOBS" IRIS_DECLARES="$DECLARES"
 # make runs in its own process group, so an interrupt can stop every POV-Ray it started;
 # each pass cleans up its own temporary image (render_pass.sh).
 interrupted() {
@@ -124,15 +160,28 @@ if ! wait "$make_pid"; then
 fi
 make_pid=
 
-# bands.txt: where each band lives, one "pass image:channel" per band in band order —
-# the compositor's arguments, and what the benchmark, figures and tests read back.
-for ((k = 0; k < nbands; k++)); do
-    printf '%s/pass_%03d.exr:%d\n' "$work" $((k / PACK)) $((k % PACK))
-done >"$work/bands.txt"
-mapfile -t inputs <"$work/bands.txt"
+# The sun the scene pass recorded (Iris_Sun): its colour lights the rain.
+sun=1,1,1
+if [ -f "$work/iris_scene.txt" ]; then
+    sun=$(awk '$1 == "sun" { printf "%s,%s,%s", $2, $3, $4; exit }' "$work/iris_scene.txt")
+fi
+rain_args=()
+if [ "$MODE" = fast ]; then
+    rain_args=(--grey "$work/pass_grey.exr" --droplet "$TABLES/droplet.csv")
+else
+    for ((k = 0; k < nbands; k++)); do
+        rain_args+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / PACK)) $((k % PACK)))")
+    done
+fi
+[ "$RAIN_ONLY" = 1 ] && rain_args+=(--rain-only)
 trap - INT TERM HUP
 mkdir -p "$OUT" 2>/dev/null || die "cannot create the output folder '$OUT'"
-"$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --illuminant "$ILLUMINANT" --exposure "$EV" \
-    --png "$OUT/$name.png" --exr "$OUT/$name.exr" "${inputs[@]}"
+"$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" --sun "${sun:-1,1,1}" \
+    --illuminant "$ILLUMINANT" --exposure "$EV" --scene "$work/pass_scene.exr" --base "$work/$base" \
+    --supersample "$SS" --rain-out "$work/rain.exr" --png "$OUT/$name.png" --exr "$OUT/$name.exr" "${rain_args[@]}"
+# bands.txt: each band's rain light, "image:channel" in band order — what the benchmark,
+# figures and tests read back.
+for ((k = 0; k < nbands; k++)); do printf '%s/rain.exr:%d\n' "$work" $k; done >"$work/bands.txt.tmp"
+mv "$work/bands.txt.tmp" "$work/bands.txt"
 t0=$(cat "$work/progress/start")
 awk -v a="$t0" -v b="$(date +%s.%N)" -v o="$OUT/$name" 'BEGIN { printf "render: wrote %s.png and %s.exr in %.1f s\n", o, o, b - a }'

@@ -24,6 +24,48 @@ double tables_descartes_bow_deg(double n, int k)
     return 180.0 - theta * 180.0 / PI;
 }
 
+/* How the rain passes store their light (povinc/iris.inc renders them, the compositor
+ * decodes them). POV-Ray writes half floats, which hold 11 bits and at most 65504; a rain
+ * pass is recovered as (pass − scene pass) / gain, so the gain lifts the rain well above
+ * the scene's own light while keeping the brightest rain radiance under RAIN_CEILING. */
+#define GREY_GAIN 1024.0
+#define RAIN_CEILING 8192.0
+#define RAIN_GAIN_MAX 1024.0
+
+double tables_rain_gain(const DropletTable *t, const BandSummary *m)
+{
+    /* In-scattered radiance for a sun of 1 is at most pi p_max Qsca / Qext (optically thick). */
+    double top = PI * m->phase_max * t->qsca / t->qext, g = RAIN_GAIN_MAX;
+    while (g > 1.0 && g * top > RAIN_CEILING)
+        g *= 0.5;
+    return g;
+}
+
+double tables_grey_gain(void) { return GREY_GAIN; }
+
+/* The grey pass stores S * (alpha - alpha_ref): its rounding error grows with the distance
+ * from alpha_ref, so alpha_ref sits between the two bows, where the phase function is
+ * steepest. Mean over bands of the two bows' midpoints, deg from the antisolar point. */
+double tables_alpha_ref_deg(const TableSet *s)
+{
+    double sum = 0.0;
+    for (int k = 0; k < s->bands->count; k++)
+        sum += 0.5 * (tables_bin_bow_deg(s->layout, s->summary[k].bow1_bin) +
+                      tables_bin_bow_deg(s->layout, s->summary[k].bow2_bin));
+    return sum / s->bands->count;
+}
+
+/* Extinction efficiency averaged over the bands: the scene pass is RGB, so the rain dims
+ * it by one extinction (the same in every band in geometric optics, within 1 % in wave
+ * optics). */
+static double qext_mean(const TableSet *s)
+{
+    double sum = 0.0;
+    for (int k = 0; k < s->bands->count; k++)
+        sum += s->tables[k].qext;
+    return sum / s->bands->count;
+}
+
 int upsampling_init(Upsampling *u, const double (*xyz)[3], int nbands)
 {
     double white[3] = { 0, 0, 0 }, m[3][3];
@@ -159,6 +201,26 @@ static void write_csv(FILE *f, const TableSet *s)
                     fputs(",nan", f);
             fprintf(f, ",%.10g,%s,%s\n", recorded_radius(s), wave_model_names[s->model], recorded_sizes(s));
         }
+    }
+}
+
+/* compose.csv: what the compositor needs per band beyond bands.csv — the rain passes'
+ * encoding and the RGB → spectrum bases that turn the sun's colour into a spectrum. */
+static void write_compose_csv(FILE *f, const TableSet *s)
+{
+    fputs("index,lambda_nm,rain_gain,grey_gain,alpha_ref_deg,qext_mean,grey_scale", f);
+    for (int b = 0; b < UPSAMPLE_BASES; b++)
+        fprintf(f, ",basis_%c%s", upsample_names[b][0] + ('a' - 'A'), upsample_names[b] + 1);
+    fputc('\n', f);
+    double ref = tables_alpha_ref_deg(s), q = qext_mean(s);
+    for (int k = 0; k < s->bands->count; k++) {
+        /* grey_scale turns p (1/sr) into radiance per unit S of the grey pass: POV-Ray lights
+         * a white diffuse surface to the light's colour, so its light is irradiance / pi. */
+        fprintf(f, "%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", k, s->tables[k].lambda_nm,
+                tables_rain_gain(&s->tables[k], &s->summary[k]), GREY_GAIN, ref, q, PI * s->tables[k].qsca);
+        for (int b = 0; b < UPSAMPLE_BASES; b++)
+            fprintf(f, ",%.10g", s->up->basis[b][k]);
+        fputc('\n', f);
     }
 }
 
@@ -320,6 +382,27 @@ static void write_efficiencies(FILE *f, const TableSet *s)
     free(v);
 }
 
+/* The rain passes' encoding (see tables_rain_gain), as compose.csv gives it the compositor. */
+static void write_pass_encoding(FILE *f, const TableSet *s)
+{
+    int n = s->bands->count;
+    double *g = malloc(sizeof(double) * (size_t)n);
+    if (!g) {
+        fputs("#error \"tablegen ran out of memory writing this file\"\n", f);
+        return;
+    }
+    for (int k = 0; k < n; k++)
+        g[k] = tables_rain_gain(&s->tables[k], &s->summary[k]);
+    fputs("// Rain passes: band k's in-scattered light is stored times Iris_Band_Rain_Gain[k]; the\n"
+          "// grey pass stores Iris_Grey_Gain * S, S * u and S * u^2, u = (alpha - Iris_Alpha_Ref_Deg)\n"
+          "// / 180 deg. The RGB scene pass dims by the band-mean extinction Iris_Qext_Mean.\n", f);
+    write_array(f, "Iris_Band_Rain_Gain", n, g);
+    fprintf(f, "#declare Iris_Grey_Gain = %.10g;\n", GREY_GAIN);
+    fprintf(f, "#declare Iris_Alpha_Ref_Deg = %.10g;\n", tables_alpha_ref_deg(s));
+    fprintf(f, "#declare Iris_Qext_Mean = %.10g;\n", qext_mean(s));
+    free(g);
+}
+
 static void write_master_inc(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
@@ -363,6 +446,7 @@ static void write_master_inc(FILE *f, const TableSet *s)
     fprintf(f, "#declare Iris_Preview_Band = array[3] {%d, %d, %d};\n", s->up->preview[0],
             s->up->preview[1], s->up->preview[2]);
     write_efficiencies(f, s);
+    write_pass_encoding(f, s);
     write_names(f, "Iris_Band_Include", n, "inc");
     write_names(f, "Iris_Band_Df3", n, "df3");
     guard_close(f, "Iris_Bands");
@@ -405,6 +489,7 @@ static int stage(OutDir *d, const char *name, WriteFn fn, const TableSet *s, int
 
 static void csv_fn(FILE *f, const TableSet *s, int band) { (void)band; write_csv(f, s); }
 static void bands_fn(FILE *f, const TableSet *s, int band) { (void)band; write_bands_csv(f, s); }
+static void compose_fn(FILE *f, const TableSet *s, int band) { (void)band; write_compose_csv(f, s); }
 static void master_fn(FILE *f, const TableSet *s, int band) { (void)band; write_master_inc(f, s); }
 
 int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
@@ -420,6 +505,7 @@ int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
     }
     if (stage(d, "droplet.csv", csv_fn, s, 0, err, errlen) ||
         stage(d, "bands.csv", bands_fn, s, 0, err, errlen) ||
+        stage(d, "compose.csv", compose_fn, s, 0, err, errlen) ||
         stage(d, "iris_spectra.inc", write_spectra_inc, s, 0, err, errlen) ||
         stage(d, "iris_bands.inc", master_fn, s, 0, err, errlen)) /* last: the set's seal */
         return -1;

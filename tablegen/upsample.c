@@ -66,3 +66,19 @@ void upsample_bases(const double (*srgb_weights)[3], int nbands, double **basis,
         }
     }
 }
+
+/* The smallest channel is the white part; of the other two the smaller makes the
+ * secondary (cyan, magenta, yellow) and the rest the primary (red, green, blue). */
+double upsample_colour(double *const basis[UPSAMPLE_BASES], int k, const double rgb[3])
+{
+    static const int secondary_without[3] = { UPSAMPLE_CYAN, UPSAMPLE_MAGENTA, UPSAMPLE_YELLOW };
+    static const int primary[3] = { UPSAMPLE_RED, UPSAMPLE_GREEN, UPSAMPLE_BLUE };
+    int lo = 0;
+    for (int c = 1; c < 3; c++)
+        if (rgb[c] < rgb[lo])
+            lo = c;
+    int a = (lo + 1) % 3, b = (lo + 2) % 3; /* the two larger channels */
+    int mid = rgb[a] <= rgb[b] ? a : b, top = mid == a ? b : a;
+    return rgb[lo] * basis[UPSAMPLE_WHITE][k] + (rgb[mid] - rgb[lo]) * basis[secondary_without[lo]][k] +
+           (rgb[top] - rgb[mid]) * basis[primary[top]][k];
+}

@@ -20,4 +20,9 @@ extern const double upsample_targets[UPSAMPLE_BASES][3];
 void upsample_bases(const double (*srgb_weights)[3], int nbands, double **basis,
                     double residual[UPSAMPLE_BASES]);
 
+/* Smits' decomposition of any colour (r, g, b ≥ 0, any scale) over the bases: its value
+ * in band k, white plus at most two of the others. A sun of colour rgb has this
+ * spectrum (times the illuminant); the compositor lights the rain with it. */
+double upsample_colour(double *const basis[UPSAMPLE_BASES], int k, const double rgb[3]);
+
 #endif

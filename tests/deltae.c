@@ -3,6 +3,7 @@
  * Colour science written here from the CIE formulas, independent of the compositor. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "../compositor/image_io.h"
 
@@ -24,6 +25,12 @@ static void lab(const float *rgb, double out[3])
     out[0] = 116 * fy - 16;
     out[1] = 500 * (fx - fy);
     out[2] = 200 * (fy - fz);
+}
+
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
 }
 
 static double deg(double r) { return r * 180.0 / PI; }
@@ -84,16 +91,29 @@ int main(int argc, char **argv)
         return 2;
     }
     double sum = 0, worst = 0;
-    size_t n = (size_t)a.width * a.height;
+    size_t n = (size_t)a.width * a.height, at = 0;
+    double *all = malloc(sizeof(double) * n);
+    if (!all) {
+        fprintf(stderr, "deltae: out of memory\n");
+        return 2;
+    }
     for (size_t p = 0; p < n; p++) {
         double la[3], lb[3];
         lab(a.pixels + p * a.channels, la);
         lab(b.pixels + p * b.channels, lb);
         double d = de2000(la, lb);
         sum += d;
-        worst = fmax(worst, d);
+        if (d > worst) {
+            worst = d;
+            at = p;
+        }
+        all[p] = d;
     }
-    printf("mean %.4f max %.4f pixels %zu\n", sum / n, worst, n);
+    qsort(all, n, sizeof *all, by_value);
+    /* "mean M max X pixels N p99 P at COLUMN ROW": the worst pixel's place last. */
+    printf("mean %.4f max %.4f pixels %zu p99 %.4f at %zu %zu\n", sum / n, worst, n, all[(n - 1) * 99 / 100],
+           at % (size_t)a.width, at / (size_t)a.width);
+    free(all);
     image_free(&a);
     image_free(&b);
     return 0;

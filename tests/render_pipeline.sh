@@ -1,7 +1,8 @@
 #!/bin/bash
 # render_pipeline.sh — POV-Ray integration tests of the whole pipeline at small sizes:
-# colour round trip, the physics in the image, packed = unpacked bands, make-style reuse of
-# unchanged bands, reference images (idiff), and the driver's refusals.
+# the scene pass equals a plain render, the physics in the image, the rain recovered from
+# a scene equals the rain rendered alone, packed = unpacked bands, make-style reuse of
+# unchanged passes, reference images (idiff), and the driver's refusals.
 . "$(dirname "$0")/lib.sh"
 scratch
 export TABLES=${TABLES:-$ROOT/build/tables} BIN BANDS="$TMP/bands" OUT="$TMP/out"
@@ -12,20 +13,21 @@ within() { a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2>&1; [ $? -le
 pass_of() { sed -n "$(($2 + 1))p" "$1/bands.txt"; }
 nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
 
-# Colour round trip: a rain-free scene, spectral vs plain RGB POV-Ray, no antialiasing so
-# both sample the same points. CIEDE2000 per pixel on the linear EXRs.
-if AA=0 render "$ROOT/scenes/meadow.pov" 96 72 && AA=0 "$ROOT/scripts/render_plain.sh" "$ROOT/scenes/meadow.pov" 96 72 "$TMP/plain.exr"; then
-    read -r _ mean _ max _ < <("$BIN/deltae" "$OUT/meadow.exr" "$TMP/plain.exr")
-    check "colour round trip: mean CIEDE2000 $mean < 1" awk -v m="$mean" 'BEGIN { exit !(m != "" && m < 1) }'
-    check "colour round trip: max CIEDE2000 $max < 3" awk -v m="$max" 'BEGIN { exit !(m != "" && m < 3) }'
+# Colour round trip: a rain-free scene through make render's pipeline against one plain
+# RGB POV-Ray render of the same file (both with anti-aliasing 0.3): the scene pass is the
+# scene as written, so they must agree. CIEDE2000 per pixel on the linear EXRs.
+if render "$ROOT/scenes/meadow.pov" 96 72 && "$ROOT/scripts/render_plain.sh" "$ROOT/scenes/meadow.pov" 96 72 "$TMP/plain.exr"; then
+    read -r _ mean _ max _ _ _ p99 _ < <("$BIN/deltae" "$OUT/meadow.exr" "$TMP/plain.exr")
+    check "colour round trip: mean CIEDE2000 $mean < 0.5" awk -v m="$mean" 'BEGIN { exit !(m != "" && m < 0.5) }'
+    check "colour round trip: 99th percentile CIEDE2000 $p99 < 2 (max $max)" awk -v m="$p99" 'BEGIN { exit !(m != "" && m < 2) }'
 else
     not_ok "colour round trip renders ($(tail -2 "$TMP/render.log"))"
 fi
 check "CIEDE2000 tool reproduces Sharma et al.'s pair 1 (2.0425)" test "$("$BIN/deltae" -)" = "2.0425"
 
-# Physics in the image: rain-only render of the default scene, bands 0, middle, last.
-if AA=0 DECLARES="Declare=Iris_Rain_Only=1 Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
-    w=$(ls -d "$BANDS"/rainbow/160x120-*)
+# Physics in the image: the rain's light (rain.exr) of the default scene, bands 0, middle, last.
+if AA=0 DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
+    w=$(ls -d "$BANDS"/rainbow/160x120-fast-*)
     "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
         >"$TMP/bow.txt"
     adopt "" "$TMP/bow.txt"
@@ -33,13 +35,36 @@ else
     not_ok "rain-only render of rainbow.pov ($(tail -2 "$TMP/render.log"))"
 fi
 
+# The rain's light recovered from the scene (band pass minus scene pass, MODE=bands) equals
+# the rain rendered alone, as the pipeline did before scenes rendered in RGB: the same
+# scene with every Iris_Colour black (Iris_Rain_Only), whose base is black. Per band,
+# within 1 % of that band's brightest rain; Alexander's dark band keeps its contrast.
+if AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120 &&
+    AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
+    rec=$(ls -d "$BANDS"/rainbow/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1" | cksum | cut -d' ' -f1)")
+    dir=$(ls -d "$BANDS"/rainbow/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Rain_Only=1" | cksum | cut -d' ' -f1)")
+    worst=$("$BIN/bandcmp" "$rec/rain.exr" "$dir/rain.exr" | awk '$1 == "worst" { print $3 }')
+    check "rain recovered from the scene = rain rendered alone: worst band off by $worst of its peak (< 1 %)" \
+        awk -v w="$worst" 'BEGIN { exit !(w != "" && w < 0.01) }'
+    "$BIN/bowcheck" "$rec/iris_view.txt" "$(pass_of "$rec" 0)" "$(pass_of "$rec" $((nb / 2)))" "$(pass_of "$rec" $((nb - 1)))" >"$TMP/bow_rec.txt"
+    cp "$rec/iris_view.txt" "$dir/iris_view.txt"
+    "$BIN/bowcheck" "$dir/iris_view.txt" "$(pass_of "$dir" 0)" "$(pass_of "$dir" $((nb / 2)))" "$(pass_of "$dir" $((nb - 1)))" >"$TMP/bow_dir.txt"
+    # contrast: dark band over inside the primary, from bowcheck's line "...(33-39): A < B"
+    contrast() { sed -n 's/.*dark band.*(33-39): \([0-9.e+-]*\) < \([0-9.e+-]*\).*/\1 \2/p' "$1" | awk '{ printf "%.4f", $1 / $2 }'; }
+    c_rec=$(contrast "$TMP/bow_rec.txt") c_dir=$(contrast "$TMP/bow_dir.txt")
+    check "Alexander's dark band: contrast $c_rec recovered, $c_dir rendered alone (within 1 %)" \
+        awk -v a="$c_rec" -v b="$c_dir" 'BEGIN { exit !(a != "" && b > 0 && a / b > 0.99 && a / b < 1.01) }'
+else
+    not_ok "MODE=bands renders of rainbow.pov, with and without its scene ($(tail -2 "$TMP/render.log"))"
+fi
+
 # Packed (3 bands per render) and unpacked bands agree: iris.inc samples media at fixed
 # points, so a band's value must not depend on the bands sharing its render: the only
 # differences allowed are float rounding (the band scales are divided by a different
 # maximum) flipping a half-float value by one step, which is 4.9e-4 just below 1. idiff
 # fails any pixel off by more than that.
-if AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60 && AA=0 PACK=1 render "$ROOT/scenes/rainbow.pov" 80 60; then
-    p3=$(ls -d "$BANDS"/rainbow/80x60-pack3-*) p1=$(ls -d "$BANDS"/rainbow/80x60-pack1-*)
+if AA=0 MODE=bands PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60 && AA=0 MODE=bands PACK=1 render "$ROOT/scenes/rainbow.pov" 80 60; then
+    p3=$(ls -d "$BANDS"/rainbow/80x60-bands-pack3-*) p1=$(ls -d "$BANDS"/rainbow/80x60-bands-pack1-*)
     bad=0
     for ((k = 0; k < nb; k++)); do
         a=$(pass_of "$p3" $k) b=$(pass_of "$p1" $k)
@@ -53,10 +78,10 @@ else
 fi
 
 # Only what changed is rendered again.
-AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
+AA=0 MODE=bands PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
 check "nothing changed: no pass rendered again" grep -q ', 0 to render' "$TMP/render.log"
 rm "$p3/pass_002.exr"
-AA=0 PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
+AA=0 MODE=bands PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
 check "one pass removed: only it is rendered again" grep -q ', 1 to render' "$TMP/render.log"
 
 # Reference images (tests/ref, made by tests/update_refs.sh): the composite (linear EXR)

@@ -1,0 +1,103 @@
+/* compose.c — compose.csv parser (see compose.h). */
+#include "compose.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csv.h"
+
+static int fail(char *err, size_t errlen, int line, const char *why)
+{
+    snprintf(err, errlen, "compose.csv line %d: %s", line, why);
+    return -1;
+}
+
+void compose_free(Compose *c)
+{
+    free(c->rain_gain);
+    free(c->grey_scale);
+    for (int b = 0; b < UPSAMPLE_BASES; b++)
+        free(c->basis[b]);
+    memset(c, 0, sizeof *c);
+}
+
+int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, size_t errlen)
+{
+    memset(c, 0, sizeof *c);
+    size_t len = strcspn(text, "\r\n");
+    enum { F_INDEX, F_LAMBDA, F_GAIN, F_GREY, F_REF, F_SCALE, F_BASIS };
+    int col[F_BASIS + UPSAMPLE_BASES];
+    static const char *const names[F_BASIS] = { "index", "lambda_nm", "rain_gain", "grey_gain", "alpha_ref_deg",
+                                                "grey_scale" };
+    for (int f = 0; f < F_BASIS + UPSAMPLE_BASES; f++) {
+        char name[32];
+        if (f >= F_BASIS) {
+            snprintf(name, sizeof name, "basis_%s", upsample_names[f - F_BASIS]);
+            name[6] = (char)(name[6] - 'A' + 'a');
+        }
+        if ((col[f] = csv_field_index(text, len, f < F_BASIS ? names[f] : name)) < 0)
+            return fail(err, errlen, 1, "header lacks a field compose.csv needs (tablegen writes it)");
+    }
+    c->count = bs->count;
+    c->rain_gain = malloc(sizeof(double) * (size_t)bs->count);
+    c->grey_scale = malloc(sizeof(double) * (size_t)bs->count);
+    int ok = c->rain_gain && c->grey_scale;
+    for (int b = 0; b < UPSAMPLE_BASES; b++)
+        ok = ok && (c->basis[b] = malloc(sizeof(double) * (size_t)bs->count)) != NULL;
+    if (!ok) {
+        compose_free(c);
+        return fail(err, errlen, 1, "out of memory");
+    }
+    const char *line = text + len;
+    int k = 0, lineno = 1;
+    for (; *line; line += len) {
+        line += strspn(line, "\r\n");
+        lineno++;
+        len = strcspn(line, "\r\n");
+        if (len == 0)
+            continue;
+        double v[F_BASIS + UPSAMPLE_BASES];
+        for (int f = 0; f < F_BASIS + UPSAMPLE_BASES; f++)
+            if (csv_field_value(line, len, col[f], &v[f]) != 0) {
+                compose_free(c);
+                return fail(err, errlen, lineno, "a field is missing or not a number");
+            }
+        if (k >= bs->count || v[F_INDEX] != k || fabs(v[F_LAMBDA] - bs->lambda_nm[k]) > 1e-6) {
+            compose_free(c);
+            return fail(err, errlen, lineno, "its bands are not those of bands.csv");
+        }
+        if (!(v[F_GAIN] >= 1) || !(v[F_GREY] >= 1) || !(v[F_REF] >= 0 && v[F_REF] <= 180) || !(v[F_SCALE] >= 0)) {
+            compose_free(c);
+            return fail(err, errlen, lineno, "a gain below 1, a reference angle outside 0..180 deg or a negative scale");
+        }
+        c->rain_gain[k] = v[F_GAIN];
+        c->grey_scale[k] = v[F_SCALE];
+        c->grey_gain = v[F_GREY];
+        c->alpha_ref_deg = v[F_REF];
+        for (int b = 0; b < UPSAMPLE_BASES; b++)
+            c->basis[b][k] = v[F_BASIS + b];
+        k++;
+    }
+    if (k != bs->count) {
+        compose_free(c);
+        return fail(err, errlen, lineno, "fewer bands than bands.csv");
+    }
+    return 0;
+}
+
+int compose_load(const char *path, const BandSet *b, Compose *c, char *err, size_t errlen)
+{
+    char *text = csv_read_text(path, "compose table", err, errlen);
+    if (!text)
+        return -1;
+    int rc = compose_parse(text, b, c, err, errlen);
+    free(text);
+    return rc;
+}
+
+double compose_sun(const Compose *c, int k, const double rgb[3])
+{
+    return upsample_colour(c->basis, k, rgb);
+}

@@ -1,0 +1,118 @@
+/* rain.c — decoding the rain passes into the rain's light per band (see rain.h). */
+#include "rain.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* A half float keeps 11 bits: a stored value v is exact to within |v| · 2^-11. */
+#define HALF_EPS (1.0 / 2048.0)
+/* A pixel mixes angles when its measured α variance exceeds its footprint's by this
+ * much (deg²) and by several times the variance's own rounding error. */
+#define MIXED_VAR_DEG2 0.25
+
+static void add(RainCanvas *c, size_t sub_x, size_t sub_y, int k, double light)
+{
+    size_t o = (sub_y / (size_t)c->ss) * (size_t)c->w + sub_x / (size_t)c->ss;
+    double l = light * c->sun[k] / ((double)c->ss * c->ss);
+    for (int i = 0; i < 3; i++)
+        c->xyz[3 * o + i] += l * c->xyz_w[k][i];
+    if (c->bands)
+        c->bands[o * (size_t)c->nbands + k] += (float)l;
+}
+
+void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image *base, double gain)
+{
+    for (size_t y = 0; y < (size_t)pass->height; y++)
+        for (size_t x = 0; x < (size_t)pass->width; x++) {
+            size_t i = y * (size_t)pass->width + x;
+            double v = pass->pixels[i * (size_t)pass->channels + (size_t)ch];
+            if (base)
+                v -= base->pixels[i * (size_t)base->channels + (size_t)ch];
+            add(c, x, y, k, v / gain);
+        }
+}
+
+typedef struct {
+    double s, alpha, var; /* S, mean α (deg), measured α variance (deg²) */
+    double var_noise;     /* the variance's rounding error, deg² */
+    int lit;
+} Sub;
+
+static void decode(const Image *g, const Image *b, const Compose *cp, Sub *out)
+{
+    size_t n = (size_t)g->width * (size_t)g->height;
+    double G = cp->grey_gain, ref = cp->alpha_ref_deg;
+    for (size_t i = 0; i < n; i++) {
+        const float *gp = g->pixels + i * (size_t)g->channels;
+        const float *bp = b ? b->pixels + i * (size_t)b->channels : NULL;
+        double v[3];
+        for (int c = 0; c < 3; c++)
+            v[c] = (gp[c] - (bp ? bp[c] : 0.0f)) / G;
+        Sub *s = &out[i];
+        /* Rain light below the rounding of what the pass stored is no rain at all. */
+        double floor = 4.0 * HALF_EPS * fabs(gp[0]) / G + 1e-12;
+        s->lit = v[0] > floor;
+        s->s = s->lit ? v[0] : 0.0;
+        if (!s->lit)
+            continue;
+        double u = v[1] / v[0], u2 = v[2] / v[0];
+        s->alpha = ref + 180.0 * u;
+        s->var = 180.0 * 180.0 * (u2 - u * u);
+        s->var_noise = 180.0 * 180.0 * 4.0 * HALF_EPS * (fabs(gp[2]) + (bp ? fabs(bp[2]) : 0.0) + fabs(gp[0]) * u * u) /
+                       (G * v[0]);
+    }
+}
+
+/* How α changes from sub-pixel i to its lit neighbours along one axis (deg per sub-pixel). */
+static double slope(const Sub *s, size_t i, size_t step, int has_prev, int has_next)
+{
+    int p = has_prev && s[i - step].lit, q = has_next && s[i + step].lit;
+    if (p && q)
+        return 0.5 * (s[i + step].alpha - s[i - step].alpha);
+    if (q)
+        return s[i + step].alpha - s[i].alpha;
+    if (p)
+        return s[i].alpha - s[i - step].alpha;
+    return 0.0;
+}
+
+int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Compose *cp,
+                  const PhaseSet *ps, RainStats *st)
+{
+    size_t w = (size_t)grey->width, h = (size_t)grey->height;
+    Sub *sub = calloc(w * h, sizeof *sub);
+    double *p = malloc(sizeof(double) * (size_t)c->nbands);
+    if (!sub || !p) {
+        free(sub);
+        free(p);
+        return -1;
+    }
+    decode(grey, base, cp, sub);
+    st->rain_pixels = st->mixed_pixels = 0;
+    st->max_spread_deg = 0.0;
+    for (size_t y = 0; y < h; y++)
+        for (size_t x = 0; x < w; x++) {
+            size_t i = y * w + x;
+            if (!sub[i].lit)
+                continue;
+            st->rain_pixels++;
+            double gx = slope(sub, i, 1, x > 0, x + 1 < w), gy = slope(sub, i, w, y > 0, y + 1 < h);
+            double foot = (gx * gx + gy * gy) / 12.0; /* a footprint's α variance */
+            double extra = sub[i].var - foot;
+            if (extra > MIXED_VAR_DEG2 && extra > 4.0 * sub[i].var_noise) {
+                /* Several angles in one pixel (rain seen directly and reflected, say): a box
+                 * as wide as the measured spread, instead of the footprint's. */
+                st->mixed_pixels++;
+                double spread = sqrt(12.0 * sub[i].var);
+                st->max_spread_deg = fmax(st->max_spread_deg, spread);
+                phase_mean(ps, sub[i].alpha, spread, 0.0, p);
+            } else {
+                phase_mean(ps, sub[i].alpha, gx, gy, p);
+            }
+            for (int k = 0; k < c->nbands; k++)
+                add(c, x, y, k, cp->grey_scale[k] * p[k] * sub[i].s);
+        }
+    free(sub);
+    free(p);
+    return 0;
+}
