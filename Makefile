@@ -32,12 +32,15 @@ export BIN TABLES VALGRIND_BIN
 TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave
-TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp
+TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
-               tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh
+               tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
+               tests/fast_path.sh
 
-# make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), PACK (bands per
-# POV-Ray render, 1..3), EV (exposure, stops), ILLUMINANT (d65, e or a CSV file).
+# make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), MODE (fast: one grey
+# rain pass; bands: one POV-Ray pass per PACK bands, the reference), PACK (1..3), EV
+# (exposure, stops), ILLUMINANT (d65, e or a CSV file), AA (the scene pass's anti-aliasing
+# threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1.
 SCENE   ?= scenes/rainbow.pov
 W       ?= 640
 H       ?= 480
@@ -45,6 +48,10 @@ STEP    ?= 15
 PACK    ?= 3
 EV      ?= 0
 ILLUMINANT ?= d65
+MODE    ?= fast
+AA      ?= 0.3
+SS      ?= 1
+RAIN_ONLY ?= 0
 # SCENE may also name a scene in scenes/ without its folder and .pov (SCENE=fogbow).
 SCENE_FILE = $(if $(wildcard $(SCENE)),$(SCENE),$(if $(wildcard scenes/$(SCENE).pov),scenes/$(SCENE).pov,$(SCENE)))
 RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-step$(STEP))
@@ -130,7 +137,8 @@ $(CURDIR)/$(BUILD)/tables-step%/rain_curtain.df3: $(BIN)/raingen
 render: deps
 	@$(MAKE) --no-print-directory all $(RENDER_TABLES)/iris_bands.inc $(RENDER_TABLES)/rain_curtain.df3
 	@own=$$(BIN=$(BIN) scripts/scene_tables.sh $(SCENE_FILE) $(STEP) $(CURDIR)/$(BUILD)) && \
-	  TABLES=$${own:-$(RENDER_TABLES)} PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) scripts/render.sh $(SCENE_FILE) $(W) $(H)
+	  TABLES=$${own:-$(RENDER_TABLES)} PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
+	  RAIN_ONLY=$(RAIN_ONLY) scripts/render.sh $(SCENE_FILE) $(W) $(H)
 
 figures: deps
 	@$(MAKE) --no-print-directory all tables

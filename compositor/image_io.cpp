@@ -65,8 +65,19 @@ extern "C" int image_write(const char *path, const Image *img, const ImageAttrib
     if (!out)
         return fail(err, errlen, std::string("cannot write '") + path + "': " + OIIO::geterror());
     ImageSpec spec(img->width, img->height, img->channels, is_exr(path) ? TypeDesc::HALF : TypeDesc::UINT8);
-    if (img->channels == 3)
+    if (img->channels == 3) {
         spec.channelnames = { "R", "G", "B" };
+    } else {
+        /* EXR stores channels sorted by name: zero-padded names keep them in order, and
+         * none of them is taken for alpha. */
+        spec.channelnames.clear();
+        spec.alpha_channel = -1;
+        for (int c = 0; c < img->channels; c++) {
+            char name[16];
+            std::snprintf(name, sizeof name, "band%03d", c);
+            spec.channelnames.push_back(name);
+        }
+    }
     for (int k = 0; k < nattrs; k++)
         spec.attribute(attrs[k].name, attrs[k].value);
     if (is_exr(path))

@@ -24,7 +24,8 @@ int image_read(const char *path, Image *img, char *err, size_t errlen);
 void image_free(Image *img);
 
 /* Writes img to path, format from the extension: ".exr" as half float, anything else as
- * 8 bits per channel (values are clamped to [0, 1] by the caller). Attributes are stored
+ * 8 bits per channel (values are clamped to [0, 1] by the caller); channels other than
+ * R, G, B are named band000, band001, … in order. Attributes are stored
  * as string metadata. Returns 0, or -1 with err set; a failed write may leave a partial
  * file at path, so callers write to a temporary name and rename. */
 int image_write(const char *path, const Image *img, const ImageAttribute *attrs, int nattrs,

@@ -58,8 +58,13 @@ static void decode(const Image *g, const Image *b, const Compose *cp, Sub *out)
         double u = v[1] / v[0], u2 = v[2] / v[0];
         s->alpha = ref + 180.0 * u;
         s->var = 180.0 * 180.0 * (u2 - u * u);
-        s->var_noise = 180.0 * 180.0 * 4.0 * HALF_EPS * (fabs(gp[2]) + (bp ? fabs(bp[2]) : 0.0) + fabs(gp[0]) * u * u) /
-                       (G * v[0]);
+        /* Each stored value is rounded to HALF_EPS of itself (the pass and the base): the
+         * error that carries into u, u² and so into the variance. */
+        double e[3];
+        for (int c = 0; c < 3; c++)
+            e[c] = HALF_EPS * (fabs(gp[c]) + (bp ? fabs(bp[c]) : 0.0)) / G;
+        double eu = (e[1] + fabs(u) * e[0]) / v[0], eu2 = (e[2] + u2 * e[0]) / v[0];
+        s->var_noise = 180.0 * 180.0 * (eu2 + 2.0 * fabs(u) * eu + eu * eu);
     }
 }
 
@@ -103,7 +108,7 @@ int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Com
                 /* Several angles in one pixel (rain seen directly and reflected, say): a box
                  * as wide as the measured spread, instead of the footprint's. */
                 st->mixed_pixels++;
-                double spread = sqrt(12.0 * sub[i].var);
+                double spread = fmin(sqrt(12.0 * sub[i].var), 180.0);
                 st->max_spread_deg = fmax(st->max_spread_deg, spread);
                 phase_mean(ps, sub[i].alpha, spread, 0.0, p);
             } else {

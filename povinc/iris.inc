@@ -160,7 +160,8 @@
     #error "iris.inc: Iris_Sun is called twice: Iris' rain is lit by one sun"
   #end
   #declare Iris_Sun_Dir = vnormalize(Direction);
-  #declare Iris_Sun_Colour = rgb Strength;
+  #local Cs = color Strength; // a number becomes grey; filter and transmit are dropped
+  #declare Iris_Sun_Colour = rgb <Cs.red, Cs.green, Cs.blue>;
   light_source {
     Iris_Sun_Dir * Iris_Sun_Distance
     color Iris_Sun_Colour

@@ -11,7 +11,12 @@
  *
  * usage: bowcheck --profile VIEW IMAGE[:CH] AZ_LO AZ_HI
  * prints the image's mean over azimuths AZ_LO..AZ_HI (deg) against alpha as CSV
- * (alpha_deg,mean,pixels), for scenes of any geometry (tests/wave_scenes.sh). */
+ * (alpha_deg,mean,pixels), for scenes of any geometry (tests/wave_scenes.sh).
+ *
+ * usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH]
+ * the same profile over all pixels, alpha read per pixel from an image (degrees / 180):
+ * a render of the scene whose sky encodes each ray's angle from the antisolar point, so
+ * any camera (fisheye, rolled) is measured without a camera model here. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -101,10 +106,39 @@ static int profile(int argc, char **argv)
     return 0;
 }
 
+static int alpha_profile(int argc, char **argv)
+{
+    Image a, img;
+    int ca, ch;
+    Profile p;
+    memset(&p, 0, sizeof p);
+    if (argc != 4 || load(argv[2], &a, &ca) != 0 || load(argv[3], &img, &ch) != 0 || a.width != img.width ||
+        a.height != img.height) {
+        fprintf(stderr, "usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH]\n");
+        return 2;
+    }
+    for (size_t i = 0; i < (size_t)a.width * a.height; i++) {
+        int b = (int)(180.0 * a.pixels[i * a.channels + ca] / BIN_DEG);
+        if (b < 0 || b >= NBINS)
+            continue;
+        p.sum[b] += img.pixels[i * img.channels + ch];
+        p.count[b]++;
+    }
+    puts("alpha_deg,mean,pixels");
+    for (int b = 0; b < NBINS; b++)
+        if (p.count[b] >= 3)
+            printf("%.3f,%.6g,%d\n", (b + 0.5) * BIN_DEG, mean(&p, b), p.count[b]);
+    image_free(&a);
+    image_free(&img);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1 && strcmp(argv[1], "--profile") == 0)
         return profile(argc, argv);
+    if (argc > 1 && strcmp(argv[1], "--alpha-profile") == 0)
+        return alpha_profile(argc, argv);
     View v;
     Image img[3];
     int ch[3];

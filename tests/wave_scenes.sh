@@ -46,7 +46,7 @@ render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the
     fi
     check "$name: its tables come from scenes/$name.tables ($(grep -h '^#declare Iris_Model\|^#declare Iris_Drop_Sizes\|^#declare Iris_Drop_Radius_um' "$tables/iris_bands.inc" | sed 's/#declare //; s/;//' | tr '\n' ' '))" \
         grep -q '^#declare Iris_Model = "mie";' "$tables/iris_bands.inc"
-    if ! TABLES=$tables AA=0 DECLARES="Declare=Iris_Rain_Only=1 Declare=Iris_Write_View=1" \
+    if ! TABLES=$tables AA=0 DECLARES="Declare=Iris_Write_View=1" \
         "$ROOT/scripts/render.sh" "$ROOT/scenes/$name.pov" 160 120 >"$TMP/$name.log" 2>&1; then
         not_ok "$name renders ($(tail -1 "$TMP/$name.log"))"
         return 1
@@ -105,16 +105,19 @@ POV
 "$BIN/tablegen" --model mie --sizes gamma --radius 100 --width 0.01 --radii 48 --band 550 --out "$TMP/slab-mie" --quiet
 for t in "$ROOT/build/tables" "$TMP/slab-mie"; do
     k=$(awk -F, 'NR > 1 && $2 == 550 { print $1 }' "$t/bands.csv")
-    (cd "$TMP" && "$ROOT/scripts/pov_scene.sh" "$TMP/slab.pov" slab.exr 8 8 "$t" 0 1 \
-        Declare=Iris_Pass="$k" Declare=Iris_Pass_Bands=1 2>/dev/null)
-    img=$(oiiotool "$TMP/slab.exr" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
-    read -r model ratio expect < <(awk -F, -v img="$img" 'FNR == 1 { next }
-        FILENAME ~ /bands/ { if ($2 == 550) { qs = $13; qe = $14; model = $(NF - 1) } next }
-        $1 == 550 { m = 0.5 * ($6 + $7); if (m >= 120.15 && m <= 120.35) { s += $5; n++ } }
-        END { e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-0.01 * qe)); printf "%s %.4f %.5g\n", model, img / e, e }' \
-        "$t/bands.csv" "$t/droplet.csv")
-    check "radiometry, $model tables: a thin rain slab at 120.25 deg shines $img, expected $expect (ratio $ratio, within 2 %)" \
-        awk -v r="$ratio" 'BEGIN { exit !(r > 0.98 && r < 1.02) }'
+    for mode in bands fast; do
+        TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" \
+            "$ROOT/scripts/render.sh" "$TMP/slab.pov" 8 8 >"$TMP/slab.log" 2>&1
+        work=$(ls -td "$TMP"/slab-bands/slab/8x8-$mode-* | head -1)
+        img=$(oiiotool "$work/rain.exr" --ch "$k" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
+        read -r model ratio expect < <(awk -F, -v img="$img" 'FNR == 1 { next }
+            FILENAME ~ /bands/ { if ($2 == 550) { qs = $13; qe = $14; model = $(NF - 1) } next }
+            $1 == 550 { m = 0.5 * ($6 + $7); if (m >= 120.15 && m <= 120.35) { s += $5; n++ } }
+            END { e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-0.01 * qe)); printf "%s %.4f %.5g\n", model, img / e, e }' \
+            "$t/bands.csv" "$t/droplet.csv")
+        check "radiometry, $model tables, MODE=$mode: a thin rain slab at 120.25 deg shines $img, expected $expect (ratio $ratio, within 2 %)" \
+            awk -v r="$ratio" 'BEGIN { exit !(r > 0.98 && r < 1.02) }'
+    done
 done
 
 # make render SCENE=fogbow finds scenes/fogbow.pov and its sidecar (make -n: commands only).
