@@ -31,7 +31,7 @@ export BIN TABLES VALGRIND_BIN
 
 TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
-UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave
+UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
@@ -148,7 +148,7 @@ test: deps
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
 	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \
-	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave
+	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 
