@@ -62,13 +62,15 @@ RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-st
 FUZZ_SECONDS ?= 60
 FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-FUZZ_TARGETS = options compositor_cli rain_options bandset cie view
+FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase
 fuzz_options_SRC = tablegen/options.c tablegen/sizes.c
 fuzz_compositor_cli_SRC = compositor/cli.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
 fuzz_bandset_SRC = compositor/bandset.c compositor/csv.c tablegen/bands.c
 fuzz_cie_SRC     = tablegen/cie.c tablegen/bands.c
 fuzz_view_SRC    = compositor/view.c
+fuzz_compose_SRC = compositor/compose.c compositor/csv.c tablegen/upsample.c
+fuzz_phase_SRC   = compositor/phase.c compositor/csv.c
 .SECONDEXPANSION:
 $(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h tablegen/*.h compositor/*.h
 	@mkdir -p $(@D)
@@ -112,6 +114,12 @@ $(BIN)/compositor: $(COMPOSITOR_OBJ) $(OBJ)/compositor/main.o | $(BIN)
 $(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/radialcut.o $<
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OIIO_LIBS) $(LDLIBS)
+
+# The compositor's own code without OpenImageIO, so valgrind can run it on any CPU.
+RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o compose.o csv.o rain.o bandset.o composite.o) \
+           $(addprefix $(OBJ)/tablegen/,upsample.o cie.o bands.o)
+$(BIN)/test_rain: tests/test_rain.c tests/*.h $(RAIN_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(RAIN_OBJ) $(LDLIBS)
 
 # Test tools that read images.
 $(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) | $(BIN)

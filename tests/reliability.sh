@@ -113,6 +113,25 @@ expect compositor 2 "a band image of the wrong size" -- $c $(with_band5 "$TMP/im
 expect compositor 2 "a channel the band image lacks" -- $c $(with_band5 "$TMP/imgs/b5.exr:1")
 expect compositor 2 "a channel number that overflows an int" -- $c $(with_band5 "$TMP/imgs/b5.exr:99999999999")
 expect compositor 2 "a missing bands.csv" -- "$CO" --bands "$TMP/none.csv" --png "$TMP/outc/x.png" $(bands21)
+# The fast path's inputs: a grey pass and a scene pass (8x4, 3 channels).
+oiiotool --pattern constant:color=0.5,0.1,0.02 8x4 3 -d half -o "$TMP/imgs/grey.exr"
+oiiotool --pattern constant:color=0.2,0.2,0.2 8x4 3 -d half -o "$TMP/imgs/scene.exr"
+oiiotool --pattern constant:color=0.2,0.2,0.2 16x8 3 -d half -o "$TMP/imgs/scene2.exr"
+f="$c --compose $TABLES/compose.csv --scene $TMP/imgs/scene.exr"
+expect compositor 2 "--grey without --compose" -- $c --scene "$TMP/imgs/scene.exr" --grey "$TMP/imgs/grey.exr"
+expect compositor 2 "--grey and band images together" -- $f --grey "$TMP/imgs/grey.exr" $(bands21)
+expect compositor 2 "--sun that is not three numbers" -- $f --sun 1,0.8 --grey "$TMP/imgs/grey.exr"
+expect compositor 2 "--sun negative" -- $f --sun 1,-1,1 --grey "$TMP/imgs/grey.exr"
+expect compositor 2 "a coloured --sun without --compose" -- $c --sun 1,0.8,0.5 $(bands21)
+expect compositor 2 "--supersample 9" -- $f --supersample 9 --base "$TMP/imgs/grey.exr" --grey "$TMP/imgs/grey.exr"
+expect compositor 2 "--supersample without --base" -- $f --supersample 2 --grey "$TMP/imgs/grey.exr"
+expect compositor 2 "a grey pass of another size than the scene" -- $c --compose "$TABLES/compose.csv" --scene "$TMP/imgs/scene2.exr" --grey "$TMP/imgs/grey.exr"
+expect compositor 2 "a grey pass with one channel" -- $f --grey "$TMP/imgs/b0.exr" --base "$TMP/imgs/b1.exr"
+expect compositor 2 "a missing droplet.csv" -- $f --grey "$TMP/imgs/grey.exr" --droplet "$TMP/none.csv"
+"$TG" --rays 2000 --step 30 --out "$TMP/step30" --quiet
+expect compositor 2 "a droplet.csv of other bands" -- $f --grey "$TMP/imgs/grey.exr" --droplet "$TMP/step30/droplet.csv"
+expect compositor 2 "a compose.csv that is not one" -- $c --compose "$TMP/garbage.csv" $(bands21)
+expect compositor 2 "--rain-only with no rain" -- $c --scene "$TMP/imgs/scene.exr" --rain-only
 expect compositor 1 "a full disk (--weights /dev/full)" -- "$CO" --bands "$TABLES/bands.csv" --weights /dev/full
 expect compositor 1 "an unwritable output folder" -- "$CO" --bands "$TABLES/bands.csv" --png /proc/iris.png $(bands21)
 
@@ -126,6 +145,9 @@ expect render 2 "a height that is not a number" -- $r "$ROOT/scenes/meadow.pov" 
 expect render 2 "PACK=4" -- env PACK=4 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "EV out of range (checked before rendering)" -- env EV=100 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "an illuminant file that does not exist" -- env ILLUMINANT="$TMP/none.csv" $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "MODE=slow" -- env MODE=slow $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "SS=9" -- env SS=9 $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "RAIN_ONLY=yes" -- env RAIN_ONLY=yes $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "JOBS zero" -- env JOBS=0 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "AA not a number" -- env AA=fine OUT="$TMP/new" "$RD" "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "POV-Ray not installed (PATH without povray)" -- env PATH="$TMP/nopov" $r "$ROOT/scenes/meadow.pov" 16 12
@@ -134,6 +156,8 @@ expect render 2 "tables from an older tablegen (format 0)" -- env TABLES="$TMP/o
 expect render 2 "a tables folder without tables" -- env TABLES="$TMP/afile" $r "$ROOT/scenes/meadow.pov" 16 12
 
 # Interrupted renders leave no half-written band or image, and the next run resumes.
+# MODE=bands: the scene pass, its base and 7 band passes.
+total=9
 interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resume
     sig=$1
     out="$TMP/int-$sig" bands="$TMP/int-bands-$sig"
@@ -141,7 +165,7 @@ interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resu
     # Job control on: the render gets its own process group and, as from a terminal,
     # SIGINT is not ignored in it.
     set -m
-    env OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 200 150 >"$TMP/int.log" 2>&1 &
+    env MODE=bands OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 200 150 >"$TMP/int.log" 2>&1 &
     pid=$!
     set +m
     for _ in $(seq 1 600); do
@@ -158,15 +182,15 @@ interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resu
     valid=0
     for f in "$work"/pass_*.exr; do iinfo "$f" >/dev/null 2>&1 && valid=$((valid + 1)); done
     check "SIG$sig stops the render (exit $rc): $kept passes kept, all whole ($valid), no temporary files ($junk), no output image" \
-        test "$rc" -ne 0 -a "$kept" -ge 1 -a "$kept" -lt 7 -a "$valid" -eq "$kept" -a "$junk" -eq 0 -a ! -e "$out/rainbow.png"
+        test "$rc" -ne 0 -a "$kept" -ge 1 -a "$kept" -lt "$total" -a "$valid" -eq "$kept" -a "$junk" -eq 0 -a ! -e "$out/rainbow.png"
     left=0
     for p in $(pgrep -x povray); do
         case "$(readlink "/proc/$p/cwd")" in "$work"*) left=$((left + 1)) ;; esac
     done
     check "no POV-Ray of that render is left running after SIG$sig ($left)" test "$left" -eq 0
-    OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 200 150 >"$TMP/int2.log" 2>&1
-    check "after SIG$sig the next render does only the $((7 - kept)) missing passes and finishes" \
-        bash -c "grep -q ', $((7 - kept)) to render' '$TMP/int2.log' && test -s '$out/rainbow.png'"
+    MODE=bands OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 200 150 >"$TMP/int2.log" 2>&1
+    check "after SIG$sig the next render does only the $((total - kept)) missing passes and finishes" \
+        bash -c "grep -q ', $((total - kept)) to render' '$TMP/int2.log' && test -s '$out/rainbow.png'"
 }
 interrupt TERM
 interrupt INT
@@ -195,14 +219,27 @@ VB=${VALGRIND_BIN:-$BIN}
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"
 check "valgrind: tablegen runs clean" bash -c "$vg '$VB/tablegen' --rays 2000 --quiet --out '$TMP/vg' 2>'$TMP/vg1.log'"
 check "valgrind: tablegen runs clean on Mie and Airy tables (a gamma distribution)" bash -c "$vg '$VB/tablegen' --model mie --sizes gamma --radius 5 --radii 3 --step 60 --quiet --out '$TMP/vgm' 2>'$TMP/vg3.log' && $vg '$VB/tablegen' --model airy --sizes gamma --radius 300 --radii 3 --rays 2000 --step 60 --quiet --out '$TMP/vga' 2>>'$TMP/vg3.log'"
-check "valgrind: compositor runs clean" bash -c "$vg '$VB/compositor' --quiet --bands '$TABLES/bands.csv' --png '$TMP/vg.png' --exr '$TMP/vg.exr' $(bands21 | tr '\n' ' ') 2>'$TMP/vg2.log'"
+# Any program linked with OpenImageIO may not start under valgrind 3.19: on CPUs with
+# AVX-512 (AMD EPYC here) a library it loads (libhwy, via libjxl) runs an instruction
+# valgrind cannot emulate in its start-up code, before main, and valgrind stops it with
+# SIGILL. That is told apart from a memory error (exit 99), and the compositor's own code
+# is also checked without OpenImageIO: test_rain links it alone.
+$vg "$VB/compositor" --quiet --bands "$TABLES/bands.csv" --png "$TMP/vg.png" --exr "$TMP/vg.exr" $(bands21) 2>"$TMP/vg2.log"
+rc=$?
+if [ $rc -eq 132 ] && grep -q 'Illegal opcode\|unhandled instruction' "$TMP/vg2.log" && grep -q '_dl_init\|call_init' "$TMP/vg2.log"; then
+    ok "valgrind: the compositor cannot start under valgrind on this CPU (SIGILL in a library's start-up, $(grep -o 'in /usr/lib[^)]*' "$TMP/vg2.log" | head -1 | sed 's|.*/||')): not a memory error"
+else
+    check "valgrind: compositor runs clean (exit $rc)" test $rc -eq 0
+fi
+check "valgrind: the compositor's own code runs clean (test_rain: phase, compose, grey decoding; no OpenImageIO)" \
+    bash -c "TABLES='$TABLES' $vg '$VB/test_rain' >'$TMP/vg4.txt' 2>'$TMP/vg4.log' && ! grep -q '^not ok' '$TMP/vg4.txt'"
 
 # Fuzzing: a short bounded run of every target (make fuzz runs them longer).
 if [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
     while read -r line; do
         case "$line" in *"nothing found"*) ok "$line" ;; fuzz*) not_ok "$line" ;; esac
     done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-4}" "$ROOT/scripts/fuzz.sh" \
-    options compositor_cli rain_options bandset cie view)
+    options compositor_cli rain_options bandset cie view compose phase)
 else
     not_ok "fuzz targets are built (make fuzz builds them)"
 fi

@@ -75,6 +75,7 @@ static void test_phase(const BandSet *b2)
     tap_ok(worst < 1e-3, "phase: pixel means over points, boxes and trapezoids, across 0 and 180 deg, match brute force (worst %.1e)", worst);
     phase_mean(&ps, 45, 0.5, 0, out);
     tap_ok(fabs(out[0] - synthetic_p(0, 4)) < 1e-12, "phase: a box inside one bin is that bin's p (%.6g)", out[0]);
+    phase_free(&ps);
     char bad[] = "lambda_nm,phase,theta_lo_deg,theta_hi_deg\n500,0.1,170,180\n500,0.1,150,160\n";
     tap_ok(phase_parse(bad, b2, &ps, err, sizeof err) != 0 && strstr(err, "line 3"),
            "phase: a gap between bins is refused, naming its line (%s)", err);
@@ -170,6 +171,7 @@ static void test_sun(void)
             id = fmax(id, fabs(s - (r == c)));
         }
     tap_ok(id < 1e-12, "composite: M times its inverse is the identity (worst %.1e)", id);
+    compose_free(&cp);
     char hdr[] = "index,lambda_nm,rain_gain\n0,400,1\n";
     tap_ok(compose_parse(hdr, &b, &cp, err, sizeof err) != 0 && strstr(err, "header"),
            "compose: a compose.csv without the bases is refused (%s)", err);
