@@ -38,6 +38,10 @@ void cli_usage(FILE *f)
           "  --compose FILE      tablegen's compose.csv: the passes' gains, the sun's spectrum\n"
           "  --sun R,G,B         the sun's colour and strength (1,1,1)\n"
           "  --supersample N     rain passes and base are N times the output size (1)\n"
+          "  --footprint F       grey pass: 'pixel' (default) averages p over the angles each\n"
+          "                      (sub-)pixel spans; 'point' takes p at its centre angle;\n"
+          "                      'df3' as POV-Ray's band passes read it, through the df3's\n"
+          "                      interpolation (for comparing the two modes)\n"
           "  --rain-only         leave the scene out: the rain's light alone\n"
           "  --rain-out FILE     write each band's rain light (EXR, one channel per band)\n"
           "  --png FILE          sRGB 8-bit output\n"
@@ -72,6 +76,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "droplet", required_argument, NULL, 'D' }, { "compose", required_argument, NULL, 'C' },
         { "sun", required_argument, NULL, 's' },   { "supersample", required_argument, NULL, 'n' },
         { "rain-only", no_argument, NULL, 'o' },   { "rain-out", required_argument, NULL, 'R' },
+        { "footprint", required_argument, NULL, 'f' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
@@ -105,6 +110,16 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'C': o->compose = optarg; break;
         case 'R': o->rain_out = optarg; break;
         case 'o': o->rain_only = 1; break;
+        case 'f':
+            if (strcmp(optarg, "pixel") == 0)
+                o->footprint = 0;
+            else if (strcmp(optarg, "point") == 0)
+                o->footprint = 1;
+            else if (strcmp(optarg, "df3") == 0)
+                o->footprint = 2;
+            else
+                return fail(err, errlen, "--footprint: '%s' is not pixel, point or df3", optarg);
+            break;
         case 's': {
             char *p = optarg;
             for (int i = 0; i < 3; i++) {

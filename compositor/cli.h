@@ -11,6 +11,7 @@ typedef struct {
     const char *scene, *base, *grey, *droplet, *compose, *rain_out;
     double exposure_ev, sun[3];
     int repair, xyz_out, quiet, rain_only, supersample;
+    int footprint; /* RAIN_PIXEL, RAIN_POINT or RAIN_DF3 (rain.h) */
     char **inputs;
     int ninputs;
 } CompositorOptions;

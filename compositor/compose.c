@@ -27,10 +27,10 @@ int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, si
 {
     memset(c, 0, sizeof *c);
     size_t len = strcspn(text, "\r\n");
-    enum { F_INDEX, F_LAMBDA, F_GAIN, F_GREY, F_REF, F_SCALE, F_BASIS };
+    enum { F_INDEX, F_LAMBDA, F_GAIN, F_GREY, F_REF, F_SCALE, F_VOXEL, F_BASIS };
     int col[F_BASIS + UPSAMPLE_BASES];
     static const char *const names[F_BASIS] = { "index", "lambda_nm", "rain_gain", "grey_gain", "alpha_ref_deg",
-                                                "grey_scale" };
+                                                "grey_scale", "voxel_deg" };
     for (int f = 0; f < F_BASIS + UPSAMPLE_BASES; f++) {
         char name[32];
         if (f >= F_BASIS) {
@@ -68,14 +68,16 @@ int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, si
             compose_free(c);
             return fail(err, errlen, lineno, "its bands are not those of bands.csv");
         }
-        if (!(v[F_GAIN] >= 1) || !(v[F_GREY] >= 1) || !(v[F_REF] >= 0 && v[F_REF] <= 180) || !(v[F_SCALE] >= 0)) {
+        if (!(v[F_GAIN] >= 1) || !(v[F_GREY] >= 1) || !(v[F_REF] >= 0 && v[F_REF] <= 180) || !(v[F_SCALE] >= 0) ||
+            !(v[F_VOXEL] > 0 && v[F_VOXEL] <= 180)) {
             compose_free(c);
-            return fail(err, errlen, lineno, "a gain below 1, a reference angle outside 0..180 deg or a negative scale");
+            return fail(err, errlen, lineno, "a gain below 1, a reference angle or voxel outside 0..180 deg, or a negative scale");
         }
         c->rain_gain[k] = v[F_GAIN];
         c->grey_scale[k] = v[F_SCALE];
         c->grey_gain = v[F_GREY];
         c->alpha_ref_deg = v[F_REF];
+        c->voxel_deg = v[F_VOXEL];
         for (int b = 0; b < UPSAMPLE_BASES; b++)
             c->basis[b][k] = v[F_BASIS + b];
         k++;

@@ -176,7 +176,7 @@ static int add_rain(const CompositorOptions *o, const BandSet *bands, const Comp
             RainStats st;
             if (img.channels < 3)
                 rc = bad("grey pass '%s' has %d channels, not 3", o->grey, img.channels);
-            else if (rain_add_grey(c, &img, base, cp, &ps, &st) != 0)
+            else if (rain_add_grey(c, &img, base, cp, &ps, o->footprint, &st) != 0)
                 rc = bad("out of memory");
             else if (st.mixed_pixels > st.rain_pixels / 1000)
                 fprintf(stderr,

@@ -82,7 +82,7 @@ static double slope(const Sub *s, size_t i, size_t step, int has_prev, int has_n
 }
 
 int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Compose *cp,
-                  const PhaseSet *ps, RainStats *st)
+                  const PhaseSet *ps, int footprint, RainStats *st)
 {
     size_t w = (size_t)grey->width, h = (size_t)grey->height;
     Sub *sub = calloc(w * h, sizeof *sub);
@@ -111,6 +111,10 @@ int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Com
                 double spread = fmin(sqrt(12.0 * sub[i].var), 180.0);
                 st->max_spread_deg = fmax(st->max_spread_deg, spread);
                 phase_mean(ps, sub[i].alpha, spread, 0.0, p);
+            } else if (footprint == RAIN_POINT) {
+                phase_mean(ps, sub[i].alpha, 0.0, 0.0, p);
+            } else if (footprint == RAIN_DF3) {
+                phase_mean(ps, sub[i].alpha, cp->voxel_deg, 0.0, p);
             } else {
                 phase_mean(ps, sub[i].alpha, gx, gy, p);
             }

@@ -36,8 +36,13 @@ typedef struct {
 /* Adds band k's light: (pass channel ch − base channel ch) / gain. */
 void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image *base, double gain);
 
+/* How the grey pass reads p for a sub-pixel: averaged over the angles it spans (the
+ * default), at its mean angle, or at its mean angle as POV-Ray's band passes read the
+ * df3, which interpolates linearly across one voxel (a box one voxel wide). */
+enum { RAIN_PIXEL = 0, RAIN_POINT = 1, RAIN_DF3 = 2 };
+
 /* Adds every band's light from the grey pass. Returns 0, or -1 (out of memory). */
 int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Compose *cp,
-                  const PhaseSet *ps, RainStats *st);
+                  const PhaseSet *ps, int footprint, RainStats *st);
 
 #endif

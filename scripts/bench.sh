@@ -6,6 +6,10 @@
 #   wave-optics tables     time per band at the default angular sampling (0.02 deg across
 #                          115-165 deg): Mie for single radii on one core (target < 1 s per
 #                          band at 0.5 mm), and distributions on all cores
+#   render                 make render's two modes against one plain POV-Ray render of
+#                          the same scene at 320x240 and 640x480 (MODE=fast target <= 0.5x,
+#                          MODE=bands <= 7.5x), where the time goes, the compositor's share
+#                          and memory, and the fast path with 61 bands
 set -e
 BIN=${BIN:-build/bin}
 tmp=$(mktemp -d)
@@ -44,23 +48,61 @@ wave "Airy r = 0.5 mm" 1 --model airy --radius 500
 wave "Mie fog, gamma 20 um, v 0.02" "$(nproc)" --model mie --sizes gamma --radius 20 --width 0.02
 wave "Mie Marshall-Palmer 5 mm/h" "$(nproc)" --model mie --sizes marshall-palmer --rain-rate 5
 
-# make render at 640x480: all passes from scratch, against one plain RGB POV-Ray render of
-# the same scene (same media, one pass), and the compositor's share.
+# make render against one plain RGB POV-Ray render of the same scene (the preview: same
+# media, three bands in one pass), all passes from scratch, at 320x240 and 640x480:
+# MODE=fast (scene pass, its base, one grey rain pass) and MODE=bands (the reference).
 root=$(cd "$(dirname "$0")/.." && pwd)
 scene=${SCENE:-$root/scenes/rainbow.pov}
-t0=$(date +%s.%N)
-BANDS="$tmp/bands" OUT="$tmp/out" "$root/scripts/render.sh" "$scene" 640 480 >"$tmp/render.log"
-t1=$(date +%s.%N)
-"$root/scripts/render_plain.sh" "$scene" 640 480 "$tmp/plain.exr"
-t2=$(date +%s.%N)
-work=$(ls -d "$tmp"/bands/*/640x480-*)
-mapfile -t inputs <"$work/bands.txt"
-nb=${#inputs[@]}
-t3=$(date +%s.%N)
-"$BIN/compositor" --quiet --bands "$root/build/tables/bands.csv" --png "$tmp/c.png" --exr "$tmp/c.exr" "${inputs[@]}"
-t4=$(date +%s.%N)
-awk -v r="$(awk -v a="$t0" -v b="$t1" 'BEGIN{print b-a}')" -v p="$(awk -v a="$t1" -v b="$t2" 'BEGIN{print b-a}')" \
-    -v c="$(awk -v a="$t3" -v b="$t4" 'BEGIN{print b-a}')" -v n="$nb" 'BEGIN {
-    printf "render: 640x480 spectral render (%d bands, 3 per pass) %.2f s wall\n", n, r
-    printf "render: one plain RGB POV-Ray render of the same scene %.2f s; ratio %.2f (target <= 7.5)\n", p, r / p
-    printf "render: compositor %.3f s = %.2f %% of the spectral render (target < 1 %%)\n", c, 100 * c / r }'
+TABLES=${TABLES:-$root/build/tables}
+now() { date +%s.%N; }
+since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
+pass_times() { # WORK: "name seconds" of each POV-Ray pass, from its log
+    for l in "$1"/pass_*.log; do
+        awk -v n="$(basename "$l" .log)" '/Total Scene Processing Times/ { f = 1 } f && /Total:/ { gsub(/[^0-9.]/, " ", $0); split($0, t, " "); s = t[1] * 3600 + t[2] * 60 + t[3]; printf "%s %.2f\n", n, s; exit }' "$l"
+    done
+}
+render_with() { # LABEL W H [ENV...]: one render from scratch; prints its wall time
+    label=$1 w=$2 h=$3
+    shift 3
+    rm -rf "$tmp/bands" "$tmp/out"
+    t0=$(now)
+    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/scripts/render.sh" "$scene" "$w" "$h" >"$tmp/render.log"
+    since "$t0"
+}
+for size in 320x240 640x480; do
+    w=${size%x*} h=${size#*x}
+    t0=$(now)
+    TABLES=$TABLES "$root/scripts/render_plain.sh" "$scene" "$w" "$h" "$tmp/plain.exr"
+    plain=$(since "$t0")
+    fast=$(render_with fast "$w" "$h" MODE=fast)
+    work=$(ls -d "$tmp"/bands/*/"$size"-fast-*)
+    where=$(pass_times "$work" | awk '{ printf "%s%s %.2f s", n++ ? ", " : "", $1, $2 }')
+    cp -r "$work" "$tmp/fast-$size"
+    bands=$(render_with bands "$w" "$h" MODE=bands)
+    awk -v s="$size" -v p="$plain" -v f="$fast" -v b="$bands" -v where="$where" 'BEGIN {
+        printf "render %s: one plain RGB POV-Ray render %.2f s\n", s, p
+        printf "render %s: MODE=fast  %.2f s wall = %.2f x plain (target <= 0.5); POV-Ray CPU per pass: %s\n", s, f, f / p, where
+        printf "render %s: MODE=bands %.2f s wall = %.2f x plain (target <= 7.5)\n", s, b, b / p }'
+done
+
+# The compositor on the 640x480 fast path: its time against the whole render, and its
+# memory against the images it holds (scene, base and grey pass, 3 floats a pixel each).
+work="$tmp/fast-640x480"
+comp() {
+    /usr/bin/time -f '%e %M' -o "$tmp/time" "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" \
+        --scene "$work/pass_scene.exr" --base "$work/pass_base.exr" --grey "$work/pass_grey.exr" \
+        --droplet "$TABLES/droplet.csv" --png "$tmp/c.png" --exr "$tmp/c.exr" "$@"
+    cat "$tmp/time"
+}
+read -r csec ckb < <(comp)
+read -r osec okb < <(/usr/bin/time -f '%e %M' "$BIN/compositor" --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" \
+    --weights /dev/null 2>&1 >/dev/null | tail -1)
+awk -v c="$csec" -v k="$ckb" -v r="$fast" -v os="$osec" -v ok="$okb" 'BEGIN {
+    img = 3 * 640 * 480 * 3 * 4 / 1048576
+    printf "compositor: fast path at 640x480 %.2f s = %.1f %% of the render; %.0f MiB resident for %.1f MiB of input images (%.2f x; target < 2)\n", c, 100 * c / r, k / 1024, img, k / 1024 / img
+    printf "compositor: its option check alone (render.sh runs it first) %.2f s, %.0f MiB resident = %.2f %% of the render\n", os, ok / 1024, 100 * os / r }'
+
+# How the fast path scales: pixels (above) and bands: STEP=5 (61 bands) against 15 (21).
+"$BIN/tablegen" --step 5 --quiet --out "$tmp/step5" && "$BIN/raingen" --out "$tmp/step5" >/dev/null
+f5=$(T="$tmp/step5" render_with fast 640 480 MODE=fast)
+awk -v a="$fast" -v b="$f5" 'BEGIN { printf "render 640x480: MODE=fast with 61 bands (STEP=5) %.2f s, with 21 bands %.2f s (x%.2f)\n", b, a, b / a }'

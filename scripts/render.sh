@@ -21,6 +21,8 @@
 #   MODE=bands), JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65; the sunlight's
 #   spectrum), AA (the scene pass's POV-Ray +A threshold; 0.3; 0 = off), SS (rain passes'
 #   samples per pixel along each axis, 1..8; 1), RAIN_ONLY (1: the rain's light alone),
+#   FOOTPRINT (fast path: pixel, the default, averages the phase function over the angles
+#   a pixel spans; point takes it at the pixel's centre angle; df3 as MODE=bands reads it),
 #   DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin), BANDS (where
 #   passes are kept; build/bands)
 # Exit status: 0 done, 2 bad input (one line on stderr), 130 interrupted (finished
@@ -55,6 +57,7 @@ case "$PACK" in 1 | 2 | 3) ;; *) die "PACK must be 1, 2 or 3 bands per render, n
 case "$SS" in [1-8]) ;; *) die "SS must be 1..8 samples per pixel along each axis, not '$SS'" ;; esac
 case "$MODE" in fast | bands) ;; *) die "MODE must be fast or bands, not '$MODE'" ;; esac
 case "$RAIN_ONLY" in 0 | 1) ;; *) die "RAIN_ONLY must be 0 or 1, not '$RAIN_ONLY'" ;; esac
+case "${FOOTPRINT:-pixel}" in pixel | point | df3) ;; *) die "FOOTPRINT must be pixel, point or df3, not '$FOOTPRINT'" ;; esac
 command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PATH): run make deps as root"
 [ -f "$TABLES/bands.csv" ] && [ -f "$TABLES/iris_bands.inc" ] && [ -f "$TABLES/compose.csv" ] ||
     die "no tables in '$TABLES' (or tables from an older tablegen): run make tables"
@@ -167,7 +170,7 @@ if [ -f "$work/iris_scene.txt" ]; then
 fi
 rain_args=()
 if [ "$MODE" = fast ]; then
-    rain_args=(--grey "$work/pass_grey.exr" --droplet "$TABLES/droplet.csv")
+    rain_args=(--grey "$work/pass_grey.exr" --droplet "$TABLES/droplet.csv" --footprint "${FOOTPRINT:-pixel}")
 else
     for ((k = 0; k < nbands; k++)); do
         rain_args+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / PACK)) $((k % PACK)))")

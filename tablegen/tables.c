@@ -205,10 +205,12 @@ static void write_csv(FILE *f, const TableSet *s)
 }
 
 /* compose.csv: what the compositor needs per band beyond bands.csv — the rain passes'
- * encoding and the RGB → spectrum bases that turn the sun's colour into a spectrum. */
+ * encoding, the df3 voxel (POV-Ray interpolates p linearly across one voxel, which the
+ * compositor can mimic to compare the fast path with band passes) and the RGB → spectrum
+ * bases that turn the sun's colour into a spectrum. */
 static void write_compose_csv(FILE *f, const TableSet *s)
 {
-    fputs("index,lambda_nm,rain_gain,grey_gain,alpha_ref_deg,qext_mean,grey_scale", f);
+    fputs("index,lambda_nm,rain_gain,grey_gain,alpha_ref_deg,qext_mean,grey_scale,voxel_deg", f);
     for (int b = 0; b < UPSAMPLE_BASES; b++)
         fprintf(f, ",basis_%c%s", upsample_names[b][0] + ('a' - 'A'), upsample_names[b] + 1);
     fputc('\n', f);
@@ -216,8 +218,9 @@ static void write_compose_csv(FILE *f, const TableSet *s)
     for (int k = 0; k < s->bands->count; k++) {
         /* grey_scale turns p (1/sr) into radiance per unit S of the grey pass: POV-Ray lights
          * a white diffuse surface to the light's colour, so its light is irradiance / pi. */
-        fprintf(f, "%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", k, s->tables[k].lambda_nm,
-                tables_rain_gain(&s->tables[k], &s->summary[k]), GREY_GAIN, ref, q, PI * s->tables[k].qsca);
+        fprintf(f, "%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", k, s->tables[k].lambda_nm,
+                tables_rain_gain(&s->tables[k], &s->summary[k]), GREY_GAIN, ref, q, PI * s->tables[k].qsca,
+                s->layout->voxel_deg);
         for (int b = 0; b < UPSAMPLE_BASES; b++)
             fprintf(f, ",%.10g", s->up->basis[b][k]);
         fputc('\n', f);

@@ -1,8 +1,9 @@
 #!/bin/bash
 # fast_path.sh — the default fast path (one grey rain pass, the phase function applied per
 # pixel by the compositor) against the reference MODE=bands (POV-Ray computes every band),
-# on the default, fogbow and supernumerary scenes; the bow's place under cameras the scene
-# states itself (a fisheye, a rolled camera); and the warning for pixels that mix angles.
+# on the default, fogbow and supernumerary scenes; its anti-aliasing of the bow against
+# supersampling; the bow's place under cameras the scene states itself (a fisheye, a
+# rolled camera); and the warning for pixels that mix angles.
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
@@ -17,55 +18,97 @@ profile_cmp() {
         ($1 in a) { d = a[$1] - $2; if (d < 0) d = -d; if (d > worst) worst = d; if ($2 > peak) peak = $2 }
         END { printf "%.5f", (peak > 0 ? worst / peak : 1) }' "$1" "$2"
 }
+# worst_band VIEW_ARGS A B NB: "band value" of the band whose profiles differ most, A
+# against B (rain.exr files); VIEW_ARGS picks bowcheck's profile: "--profile VIEW AZ AZ"
+# or "--alpha-profile ALPHA".
+worst_band() {
+    args=$1 a=$2 b=$3 nb=$4 worst=0 at=0
+    for ((k = 0; k < nb; k++)); do
+        # shellcheck disable=SC2086
+        if [ "${args%% *}" = --profile ]; then
+            set -- $args
+            "$BIN/bowcheck" --profile "$2" "$a:$k" "$3" "$4" >"$TMP/pa.csv"
+            "$BIN/bowcheck" --profile "$2" "$b:$k" "$3" "$4" >"$TMP/pb.csv"
+        else
+            set -- $args
+            "$BIN/bowcheck" --alpha-profile "$2" "$a:$k" >"$TMP/pa.csv"
+            "$BIN/bowcheck" --alpha-profile "$2" "$b:$k" >"$TMP/pb.csv"
+        fi
+        d=$(profile_cmp "$TMP/pa.csv" "$TMP/pb.csv")
+        if awk -v d="$d" -v w="$worst" 'BEGIN { exit !(d > w) }'; then worst=$d at=$k; fi
+    done
+    echo "$((at + 1)) $worst"
+}
+# images_check LABEL A.exr B.exr: the final images' CIEDE2000, mean < 0.5 and max < 2.
+images_check() {
+    read -r _ mean _ max _ _ _ p99 _ < <("$BIN/deltae" "$2" "$3")
+    check "$1: final images CIEDE2000 mean $mean < 0.5" awk -v m="$mean" 'BEGIN { exit !(m < 0.5) }'
+    check "$1: final images CIEDE2000 max $max < 2 (99th percentile $p99)" awk -v m="$max" 'BEGIN { exit !(m < 2) }'
+}
 
-# compare NAME TABLES SS W H AZ_LO AZ_HI STRICT: renders NAME in both modes at SS x SS
-# samples per pixel and compares every band's radial profile and the final images. With
-# STRICT=0 the largest pixel difference is printed, not checked: under a point sun the
-# geometric table's bow is a caustic, a step in p that MODE=bands point-samples (its own
-# error at SS=4 is larger than the fast path's, see the README), so only the percentiles
-# are checked there.
-compare() {
-    name=$1 t=$2 ss=$3 w=$4 h=$5 azlo=$6 azhi=$7 strict=${8:-1} label=$1${9:-}
+# 1. The fast path's physics against MODE=bands, sampled alike: FOOTPRINT=df3 takes the
+# phase function at each sample's angle through the df3's interpolation, as POV-Ray's band
+# passes do, so both modes integrate the same samples (SS x SS a pixel; the scene pass
+# with anti-aliasing 0.3). Every band's radial profile within 1 % of its peak, the final
+# images within CIEDE2000 0.5 / 2. Under the point sun the bow's outer edge is a step
+# within one 0.05 deg voxel, where the grey pass's angle (stored in half floats: 0.002 deg
+# at the primary) shifts single samples noticeably: there SS=2 averages four of them.
+compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
+    label=$1 name=$2 t=$3 ss=$6 slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
     for mode in fast bands; do
-        if ! TABLES=$t MODE=$mode SS=$ss DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" \
-            BANDS="$TMP/bands-$label" "$ROOT/scripts/render.sh" "$ROOT/scenes/$name.pov" "$w" "$h" >"$TMP/$name-$mode.log" 2>&1; then
+        if ! TABLES=$t MODE=$mode FOOTPRINT=df3 SS=$ss DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" \
+            BANDS="$TMP/bands-$slug" "$ROOT/scripts/render.sh" "$ROOT/scenes/$name.pov" 96 72 >"$TMP/$name-$mode.log" 2>&1; then
             not_ok "$label renders in MODE=$mode ($(tail -1 "$TMP/$name-$mode.log"))"
             return
         fi
     done
-    wf=$(ls -d "$TMP/bands-$label/$name/${w}x$h-fast-"*) wb=$(ls -d "$TMP/bands-$label/$name/${w}x$h-bands-"*)
-    nb=$(($(wc -l <"$t/bands.csv") - 1))
-    worst=0 at=0
-    for ((k = 0; k < nb; k++)); do
-        "$BIN/bowcheck" --profile "$wb/iris_view.txt" "$wf/rain.exr:$k" "$azlo" "$azhi" >"$TMP/pf.csv"
-        "$BIN/bowcheck" --profile "$wb/iris_view.txt" "$wb/rain.exr:$k" "$azlo" "$azhi" >"$TMP/pb.csv"
-        d=$(profile_cmp "$TMP/pf.csv" "$TMP/pb.csv")
-        if awk -v d="$d" -v w="$worst" 'BEGIN { exit !(d > w) }'; then worst=$d at=$k; fi
-    done
-    check "$label, fast vs MODE=bands (SS=$ss): every band's radial profile within 1 % of its peak (worst band $((at + 1)): $worst)" \
+    wf=$(ls -d "$TMP/bands-$slug/$name/96x72-fast-"*) wb=$(ls -d "$TMP/bands-$slug/$name/96x72-bands-"*)
+    read -r at worst < <(worst_band "--profile $wb/iris_view.txt $4 $5" "$wf/rain.exr" "$wb/rain.exr" \
+        $(($(wc -l <"$t/bands.csv") - 1)))
+    check "$label, fast vs MODE=bands: every band's radial profile within 1 % of its peak (worst: band $at, $worst)" \
         awk -v w="$worst" 'BEGIN { exit !(w < 0.01) }'
     read -r _ _ _ p99 < <("$BIN/bandcmp" "$wf/rain.exr" "$wb/rain.exr" | tail -1 | awk '{ print $1, $2, $3, $5 }')
     echo "# $label: per pixel, the worst band's 99th-percentile difference is $p99 of its peak"
-    read -r _ mean _ max _ _ _ p99 _ < <("$BIN/deltae" "$TMP/out-fast/$name.exr" "$TMP/out-bands/$name.exr")
-    check "$label, fast vs MODE=bands: final images CIEDE2000 mean $mean < 0.5" awk -v m="$mean" 'BEGIN { exit !(m < 0.5) }'
-    if [ "$strict" = 1 ]; then
-        check "$label, fast vs MODE=bands: final images CIEDE2000 max $max < 2 (99th percentile $p99)" \
-            awk -v m="$max" 'BEGIN { exit !(m < 2) }'
-    else
-        check "$label, fast vs MODE=bands: final images CIEDE2000 99th percentile $p99 < 2 (max $max, the reference's sampling of the caustic)" \
-            awk -v m="$p99" 'BEGIN { exit !(m < 2) }'
-    fi
+    images_check "$label, fast vs MODE=bands" "$TMP/out-fast/$name.exr" "$TMP/out-bands/$name.exr"
     check "$label: no warning of mixed angles in the fast path" bash -c "! grep -q 'several angles' '$TMP/$name-fast.log'"
 }
-
-compare rainbow "$TABLES" 4 96 72 -60 60 0 " (point sun)"
-# The same scene under the sun's 0.53 deg disc, the caustic a real sun gives: every check.
+compare "rainbow (point sun)" rainbow "$TABLES" -60 60 2
+# The same scene under the sun's 0.53 deg disc.
 "$BIN/tablegen" --sun-deg 0.53 --out "$TMP/disc" --quiet && "$BIN/raingen" --out "$TMP/disc" >/dev/null
-compare rainbow "$TMP/disc" 4 96 72 -60 60 1 " (0.53 deg sun)"
+compare "rainbow (0.53 deg sun)" rainbow "$TMP/disc" -60 60 1
 for name in fogbow supernumerary; do
     own=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>/dev/null)
-    compare "$name" "$own" 2 96 72 -50 50
+    compare "$name" "$name" "$own" -50 50 1
 done
+
+# 2. The bow anti-aliased: the default fast path (one sample a pixel, p averaged over the
+# angles the pixel spans, which it takes from how the angle changes to its neighbours)
+# against 8 x 8 samples a pixel, each averaged over its own much smaller span, through a
+# narrow rolled camera across the primary (cameras.pov, Cam=3: 16 deg over 64 pixels) into
+# rain that nothing hides, so only the bow needs anti-aliasing. Checked under the real
+# sun's disc; under a point sun (a step in p at the bow's edge) the figures are printed.
+S=$SCENES/cameras.pov
+AA=0 DECLARES="Declare=Cam=3 Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$S" 64 64 "$TMP/calib64.exr"
+aa_compare() { # LABEL TABLES STRICT
+    slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
+    if TABLES=$2 AA=0 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa1" "$ROOT/scripts/render.sh" "$S" 64 64 >"$TMP/aa.log" 2>&1 &&
+        TABLES=$2 AA=0 SS=8 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa8" "$ROOT/scripts/render.sh" "$S" 64 64 >>"$TMP/aa.log" 2>&1; then
+        w1=$(ls -d "$TMP/aa-$slug"/cameras/64x64-fast-aa0-ss1-*) w8=$(ls -d "$TMP/aa-$slug"/cameras/64x64-fast-aa0-ss8-*)
+        read -r at worst < <(worst_band "--alpha-profile $TMP/calib64.exr" "$w1/rain.exr" "$w8/rain.exr" \
+            $(($(wc -l <"$2/bands.csv") - 1)))
+        read -r _ mean _ max _ < <("$BIN/deltae" "$TMP/aa1/cameras.exr" "$TMP/aa8/cameras.exr")
+        what="anti-aliased bow, $1: 1 vs 64 samples a pixel, every band's radial profile within 1 % of its peak (worst: band $at, $worst; CIEDE2000 mean $mean, max $max)"
+        if [ "$3" = 1 ]; then
+            check "$what" awk -v w="$worst" -v m="$max" 'BEGIN { exit !(w < 0.01 && m < 2) }'
+        else
+            echo "# $what"
+        fi
+    else
+        not_ok "cameras.pov renders for the anti-aliasing check ($(tail -1 "$TMP/aa.log"))"
+    fi
+}
+aa_compare "0.53 deg sun" "$TMP/disc" 1
+aa_compare "point sun" "$TABLES" 0
 
 # The bow under the scene's own camera: a fisheye and a rolled perspective camera, no
 # Iris_Camera. Each pixel's angle from the antisolar point comes from a render of the same
@@ -89,9 +132,9 @@ table_profile() { # BAND: the table's phase in 0.25 deg bins of alpha
 nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
 for cam in 1 2; do
     label=$([ $cam = 1 ] && echo "fisheye" || echo "rolled perspective camera")
-    if AA=0 DECLARES="Declare=Cam=$cam" "$ROOT/scripts/render.sh" "$SCENES/cameras.pov" 240 240 >"$TMP/cam.log" 2>&1 &&
-        AA=0 DECLARES="Declare=Cam=$cam Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$SCENES/cameras.pov" 240 240 "$TMP/calib$cam.exr"; then
-        w=$(ls -td "$BANDS"/cameras/240x240-fast-* | head -1)
+    if AA=0 DECLARES="Declare=Cam=$cam" "$ROOT/scripts/render.sh" "$SCENES/cameras.pov" 160 160 >"$TMP/cam.log" 2>&1 &&
+        AA=0 DECLARES="Declare=Cam=$cam Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$SCENES/cameras.pov" 160 160 "$TMP/calib$cam.exr"; then
+        w=$(ls -td "$BANDS"/cameras/160x160-fast-* | head -1)
         for k in 0 $((nb / 2)) $((nb - 1)); do
             img=$("$BIN/bowcheck" --alpha-profile "$TMP/calib$cam.exr" "$w/rain.exr:$k" | awk -F, 'NR > 1 { print $1, $2 }' | edge)
             tab=$(table_profile $k | edge)

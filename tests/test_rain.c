@@ -89,7 +89,7 @@ static void test_phase(const BandSet *b2)
     enum { W = 8 };
     double gain = 1024, ref = 46, scale[2] = { 3.14159, 3.14159 };
     double rain_gain[2] = { 1, 1 }, *basis[UPSAMPLE_BASES] = { 0 };
-    Compose cp = { 2, rain_gain, scale, { 0 }, gain, ref };
+    Compose cp = { 2, rain_gain, scale, { 0 }, gain, ref, 0.05 };
     (void)basis;
     float gp[W * 3], bp[W * 3];
     for (int x = 0; x < W; x++) {
@@ -107,7 +107,7 @@ static void test_phase(const BandSet *b2)
     float bands_out[W * 2] = { 0 };
     RainCanvas cv = { W, 1, 1, 2, (const double (*)[3])xyz_w, sun, xyz, bands_out };
     RainStats st;
-    rain_add_grey(&cv, &grey, &base, &cp, &ps, &st);
+    rain_add_grey(&cv, &grey, &base, &cp, &ps, 0, &st);
     worst = 0;
     for (int x = 1; x < W - 1; x++) {
         if (x == 6)
