@@ -75,7 +75,7 @@ fuzz_phase_SRC   = compositor/phase.c compositor/csv.c
 $(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h tablegen/*.h compositor/*.h
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm
-all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/radialcut
+all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(BIN)/radialcut
 
 deps:
 	@scripts/deps.sh
@@ -108,8 +108,17 @@ $(OBJ)/compositor/%.o: compositor/%.c compositor/*.h tablegen/*.h | $(OBJ)/compo
 $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
 	$(CXX) $(CXXFLAGS) -c -o $@ $<
 
-$(BIN)/compositor: $(COMPOSITOR_OBJ) $(OBJ)/compositor/main.o | $(BIN)
-	$(CXX) $(LDFLAGS) -o $@ $^ $(OIIO_LIBS) $(LDLIBS)
+# The compositor opens OpenImageIO (the plugin iris_image_io.so beside it) only when it
+# reads or writes an image: linking it would cost 0.4 s and 130 MiB before main.
+COMPOSITOR_CORE = $(filter-out $(OBJ)/compositor/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/compositor/image_dl.o
+$(BIN)/compositor: $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(BIN)/iris_image_io.so | $(BIN)
+	$(CC) $(LDFLAGS) -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(LDLIBS) -ldl
+
+$(OBJ)/compositor/image_io.pic.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
+	$(CXX) $(CXXFLAGS) -fPIC -c -o $@ $<
+
+$(BIN)/iris_image_io.so: $(OBJ)/compositor/image_io.pic.o | $(BIN)
+	$(CXX) $(LDFLAGS) -shared -o $@ $< $(OIIO_LIBS)
 
 $(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/radialcut.o $<

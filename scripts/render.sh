@@ -90,12 +90,8 @@ while [ ! -e "$probe" ]; do probe=$(dirname "$probe"); done
 # the view. Rain passes and their base sample every pixel the same way: no adaptive
 # anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
 ws=$((W * SS)) hs=$((H * SS))
-passes=("pass_scene.exr 0 $W $H $AA scene Declare=Iris_Write_Info=1")
-base=pass_scene.exr
-if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then
-    passes+=("pass_base.exr 0 $ws $hs 0 base")
-    base=pass_base.exr
-fi
+# The rain passes come first: make starts passes in this order, and they are the long ones.
+passes=()
 deps="$scene $root/povinc/iris.inc $TABLES/iris_bands.inc"
 band_deps=()
 if [ "$MODE" = fast ]; then
@@ -107,6 +103,12 @@ else
         passes+=("$(printf 'pass_%03d.exr' $((first / PACK))) 2 $ws $hs 0 bands_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count")
     done
     band_deps+=("$TABLES"/droplet_*.df3)
+fi
+passes+=("pass_scene.exr 0 $W $H $AA scene Declare=Iris_Write_Info=1")
+base=pass_scene.exr
+if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then
+    passes+=("pass_base.exr 0 $ws $hs 0 base")
+    base=pass_base.exr
 fi
 npasses=${#passes[@]}
 mk="$work/passes.mk"

@@ -219,14 +219,17 @@ VB=${VALGRIND_BIN:-$BIN}
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"
 check "valgrind: tablegen runs clean" bash -c "$vg '$VB/tablegen' --rays 2000 --quiet --out '$TMP/vg' 2>'$TMP/vg1.log'"
 check "valgrind: tablegen runs clean on Mie and Airy tables (a gamma distribution)" bash -c "$vg '$VB/tablegen' --model mie --sizes gamma --radius 5 --radii 3 --step 60 --quiet --out '$TMP/vgm' 2>'$TMP/vg3.log' && $vg '$VB/tablegen' --model airy --sizes gamma --radius 300 --radii 3 --rays 2000 --step 60 --quiet --out '$TMP/vga' 2>>'$TMP/vg3.log'"
-# Any program linked with OpenImageIO may not start under valgrind 3.19: on CPUs with
-# AVX-512 (AMD EPYC here) a library it loads (libhwy, via libjxl) runs an instruction
-# valgrind cannot emulate in its start-up code, before main, and valgrind stops it with
-# SIGILL. That is told apart from a memory error (exit 99), and the compositor's own code
-# is also checked without OpenImageIO: test_rain links it alone.
+# OpenImageIO may not start under valgrind 3.19: on CPUs with AVX-512 (AMD EPYC here) a
+# library it loads (libhwy, via libjxl) runs an instruction valgrind cannot emulate in its
+# start-up code, and valgrind stops the process with SIGILL as the compositor opens its
+# image plugin (iris_image_io.so). That is told apart from a memory error (exit 99), and
+# the compositor's own code is also checked without OpenImageIO: its table-only run does
+# not open the plugin, and test_rain links the fast path's code alone.
+check "valgrind: the compositor's option check and band weights run clean (no image library opened)" \
+    bash -c "$vg '$VB/compositor' --bands '$TABLES/bands.csv' --compose '$TABLES/compose.csv' --sun 1,0.8,0.5 --weights '$TMP/vgw.csv' --gamut '$TMP/vgg.csv' 2>'$TMP/vg5.log'"
 $vg "$VB/compositor" --quiet --bands "$TABLES/bands.csv" --png "$TMP/vg.png" --exr "$TMP/vg.exr" $(bands21) 2>"$TMP/vg2.log"
 rc=$?
-if [ $rc -eq 132 ] && grep -q 'Illegal opcode\|unhandled instruction' "$TMP/vg2.log" && grep -q '_dl_init\|call_init' "$TMP/vg2.log"; then
+if [ $rc -eq 132 ] && grep -q 'Illegal opcode\|unhandled instruction' "$TMP/vg2.log" && grep -q '_dl_init\|call_init\|dl_open' "$TMP/vg2.log"; then
     ok "valgrind: the compositor cannot start under valgrind on this CPU (SIGILL in a library's start-up, $(grep -o 'in /usr/lib[^)]*' "$TMP/vg2.log" | head -1 | sed 's|.*/||')): not a memory error"
 else
     check "valgrind: compositor runs clean (exit $rc)" test $rc -eq 0

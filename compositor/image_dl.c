@@ -1,0 +1,75 @@
+/* image_dl.c — image_io.h for the compositor, with OpenImageIO loaded only when an image
+ * is first read or written.
+ *
+ * Linking OpenImageIO costs about 0.4 s and 130 MiB before main (the start-up code of the
+ * many libraries it pulls in), which the compositor's option check and its table-only
+ * runs (--weights, --gamut) do not need. The OpenImageIO side (image_io.cpp) is built as
+ * the plugin iris_image_io.so beside the compositor, and opened on demand. */
+#define _POSIX_C_SOURCE 200809L
+#include "image_io.h"
+
+#include <dlfcn.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+typedef int (*ReadFn)(const char *, Image *, char *, size_t);
+typedef int (*WriteFn)(const char *, const Image *, const ImageAttribute *, int, char *, size_t);
+
+static ReadFn read_fn;
+static WriteFn write_fn;
+
+/* The plugin beside this executable (IRIS_IMAGE_IO overrides its path). */
+static int load(char *err, size_t errlen)
+{
+    if (read_fn && write_fn)
+        return 0;
+    char path[PATH_MAX + 32];
+    const char *env = getenv("IRIS_IMAGE_IO");
+    if (env) {
+        snprintf(path, sizeof path, "%s", env);
+    } else {
+        ssize_t n = readlink("/proc/self/exe", path, PATH_MAX);
+        if (n <= 0) {
+            snprintf(err, errlen, "cannot find the compositor's own folder to load iris_image_io.so");
+            return -1;
+        }
+        path[n] = '\0';
+        char *slash = strrchr(path, '/');
+        snprintf(slash ? slash + 1 : path, sizeof path - (size_t)(slash ? slash + 1 - path : 0), "iris_image_io.so");
+    }
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        snprintf(err, errlen, "cannot load the image library: %s", dlerror());
+        return -1;
+    }
+    /* POSIX: a function pointer read back from dlsym's object pointer. */
+    void *r = dlsym(h, "image_read"), *w = dlsym(h, "image_write");
+    if (!r || !w) {
+        snprintf(err, errlen, "'%s' lacks image_read/image_write", path);
+        return -1;
+    }
+    memcpy(&read_fn, &r, sizeof read_fn);
+    memcpy(&write_fn, &w, sizeof write_fn);
+    return 0;
+}
+
+int image_read(const char *path, Image *img, char *err, size_t errlen)
+{
+    memset(img, 0, sizeof *img);
+    return load(err, errlen) ? -1 : read_fn(path, img, err, errlen);
+}
+
+void image_free(Image *img)
+{
+    free(img->pixels);
+    memset(img, 0, sizeof *img);
+}
+
+int image_write(const char *path, const Image *img, const ImageAttribute *attrs, int nattrs, char *err,
+                size_t errlen)
+{
+    return load(err, errlen) ? -1 : write_fn(path, img, attrs, nattrs, err, errlen);
+}
