@@ -56,10 +56,8 @@ scene=${SCENE:-$root/scenes/rainbow.pov}
 TABLES=${TABLES:-$root/build/tables}
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
-pass_times() { # WORK: "name seconds" of each POV-Ray pass, from its log
-    for l in "$1"/pass_*.log; do
-        awk -v n="$(basename "$l" .log)" '/Total Scene Processing Times/ { f = 1 } f && /Total:/ { gsub(/[^0-9.]/, " ", $0); split($0, t, " "); s = t[1] * 3600 + t[2] * 60 + t[3]; printf "%s %.2f\n", n, s; exit }' "$l"
-    done
+pass_times() { # the wall time of each POV-Ray pass, from render.sh's progress lines
+    awk '$1 == "pass" && $3 == "of" { printf "%s%s %s s", n++ ? ", " : "", $5, $6 }' "$tmp/render.log"
 }
 render_with() { # LABEL W H [ENV...]: one render from scratch; prints its wall time
     label=$1 w=$2 h=$3
@@ -76,12 +74,12 @@ for size in 320x240 640x480; do
     plain=$(since "$t0")
     fast=$(render_with fast "$w" "$h" MODE=fast)
     work=$(ls -d "$tmp"/bands/*/"$size"-fast-*)
-    where=$(pass_times "$work" | awk '{ printf "%s%s %.2f s", n++ ? ", " : "", $1, $2 }')
+    where=$(pass_times)
     cp -r "$work" "$tmp/fast-$size"
     bands=$(render_with bands "$w" "$h" MODE=bands)
     awk -v s="$size" -v p="$plain" -v f="$fast" -v b="$bands" -v where="$where" 'BEGIN {
         printf "render %s: one plain RGB POV-Ray render %.2f s\n", s, p
-        printf "render %s: MODE=fast  %.2f s wall = %.2f x plain (target <= 0.5); POV-Ray CPU per pass: %s\n", s, f, f / p, where
+        printf "render %s: MODE=fast  %.2f s wall = %.2f x plain (target <= 0.5); passes (wall, run two at a time): %s\n", s, f, f / p, where
         printf "render %s: MODE=bands %.2f s wall = %.2f x plain (target <= 7.5)\n", s, b, b / p }'
 done
 
