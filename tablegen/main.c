@@ -85,15 +85,18 @@ static int trace_all(const BandSet *bands, const BucketLayout *layout,
 {
     Work w = { bands, layout, o, sizes, tables, PTHREAD_MUTEX_INITIALIZER, 0, 0 };
     int nt = thread_count(o, bands->count);
-    pthread_t th[256];
+    /* One slot per thread: the core count has no upper bound (a fixed array overflowed
+     * past 256 cores). Without memory for it, this thread does all the work. */
+    pthread_t *th = malloc(sizeof *th * (size_t)nt);
     int started = 0;
-    for (; started < nt; started++)
+    for (; th && started < nt; started++)
         if (pthread_create(&th[started], NULL, worker, &w) != 0)
             break;
     if (started == 0)
         worker(&w);
     for (int k = 0; k < started; k++)
         pthread_join(th[k], NULL);
+    free(th);
     return w.failed ? -1 : 0;
 }
 
