@@ -158,33 +158,35 @@ typedef struct {
     int w, h;
 } Result;
 
-/* The rain passes: band images or the grey pass, minus the base, onto the canvas. */
+/* The rain passes: band images or the grey pass, minus the base, onto the canvas. first
+ * is the first rain image, already read (rain_first) at first_path; this takes it over. */
 static int add_rain(const CompositorOptions *o, const BandSet *bands, const Compose *cp, RainCanvas *c,
-                    const Image *base)
+                    const Image *base, Image *first, const char *first_path)
 {
-    char path[4096], loaded[4096] = "", err[1024];
+    char path[4096], loaded[4096], err[1024];
     int rc = 0, ws = c->w * c->ss, hs = c->h * c->ss;
-    Image img = { 0 };
+    Image img = *first;
+    memset(first, 0, sizeof *first);
+    snprintf(loaded, sizeof loaded, "%s", first_path);
     if (o->grey) {
         PhaseSet ps;
         char buf[4200];
         const char *dpath = beside_bands(o, o->droplet, "droplet.csv", buf, sizeof buf);
-        if (phase_load(dpath, bands, &ps, err, sizeof err) != 0)
+        if (phase_load(dpath, bands, &ps, err, sizeof err) != 0) {
+            image_free(&img);
             return bad("%s", err);
-        if (!(rc = read_checked(o, "grey pass", o->grey, &img)) &&
-            !(rc = check_size(&img, o->grey, ws, hs, "the output times --supersample"))) {
-            RainStats st;
-            if (img.channels < 3)
-                rc = bad("grey pass '%s' has %d channels, not 3", o->grey, img.channels);
-            else if (rain_add_grey(c, &img, base, cp, &ps, o->footprint, &st) != 0)
-                rc = bad("out of memory");
-            else if (st.mixed_pixels > st.rain_pixels / 1000)
-                fprintf(stderr,
-                        "compositor: warning: %zu of %zu rain pixels see the rain at several angles (spread up "
-                        "to %.1f deg: mirrors, glass?); the phase function is averaged over that spread, "
-                        "MODE=bands renders them as POV-Ray sees them\n",
-                        st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
         }
+        RainStats st;
+        if (img.channels < 3)
+            rc = bad("grey pass '%s' has %d channels, not 3", o->grey, img.channels);
+        else if (rain_add_grey(c, &img, base, cp, &ps, o->footprint, &st) != 0)
+            rc = bad("out of memory");
+        else if (st.mixed_pixels > st.rain_pixels / 1000)
+            fprintf(stderr,
+                    "compositor: warning: %zu of %zu rain pixels see the rain at several angles (spread up "
+                    "to %.1f deg: mirrors, glass?); the phase function is averaged over that spread, "
+                    "MODE=bands renders them as POV-Ray sees them\n",
+                    st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
         image_free(&img);
         phase_free(&ps);
         return rc;
@@ -217,39 +219,28 @@ static int add_rain(const CompositorOptions *o, const BandSet *bands, const Comp
         rain_add_band(c, k, &img, ch, base, cp ? cp->rain_gain[k] : 1.0);
     }
     image_free(&img);
-    (void)err;
     return rc;
 }
 
-/* The size of the rain passes, from the grey pass or the first band image, without
- * reading pixels twice: the first image is read here and kept only for its size. */
-static int rain_size(const CompositorOptions *o, int *w, int *h)
+/* The first rain image (the grey pass, or the first band's image), read once: it gives
+ * the rain passes' size, and add_rain goes on from it. */
+static int rain_first(const CompositorOptions *o, Image *img, char *path, size_t len)
 {
-    char path[4096];
-    Image img = { 0 };
     int ch;
-    const char *first = o->grey;
-    if (!first) {
-        if (cli_band_arg(o->inputs[0], path, sizeof path, &ch) != 0)
-            return bad("band image argument '%.200s' is too long or names a channel above %d", o->inputs[0],
-                       CLI_MAX_CHANNEL);
-        first = path;
-    }
-    int rc = read_checked(o, o->grey ? "grey pass" : "band 1:", first, &img);
-    if (!rc) {
-        *w = img.width;
-        *h = img.height;
-    }
-    image_free(&img);
-    return rc;
+    if (o->grey)
+        snprintf(path, len, "%s", o->grey);
+    else if (cli_band_arg(o->inputs[0], path, len, &ch) != 0)
+        return bad("band image argument '%.200s' is too long or names a channel above %d", o->inputs[0],
+                   CLI_MAX_CHANNEL);
+    return read_checked(o, o->grey ? "grey pass" : "band 1:", path, img);
 }
 
 /* The scene pass (linear sRGB) and the rain's light, as CIE XYZ. Returns 0 or an exit status. */
 static int composite(const CompositorOptions *o, const BandSet *bands, const Colour *col, Result *r)
 {
-    Image scene = { 0 }, base = { 0 };
+    Image scene = { 0 }, base = { 0 }, first = { 0 };
     Compose cp = { 0 };
-    char err[1024];
+    char err[1024], first_path[4096] = "";
     int rc = 0, have_cp = 0, rain = o->grey || o->ninputs, ss = o->supersample;
     double *sun = malloc(sizeof(double) * (size_t)bands->count);
     memset(r, 0, sizeof *r);
@@ -264,18 +255,22 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         sun[k] = have_cp ? compose_sun(&cp, k, o->sun) : o->sun[0];
     if (!rc && o->scene)
         rc = read_checked(o, "scene pass", o->scene, &scene);
-    int ws = 0, hs = 0;
     if (!rc && rain)
-        rc = rain_size(o, &ws, &hs);
+        rc = rain_first(o, &first, first_path, sizeof first_path);
+    int ws = first.width, hs = first.height;
     if (!rc) {
         r->w = o->scene ? scene.width : ws / ss;
         r->h = o->scene ? scene.height : hs / ss;
         if (rain && (ws != r->w * ss || hs != r->h * ss))
             rc = bad("the rain passes are %dx%d, not %d times the output's %dx%d", ws, hs, ss, r->w, r->h);
     }
+    /* Without --base the scene pass is the base: it is read once. */
     const char *base_path = o->base ? o->base : (rain ? o->scene : NULL);
-    if (!rc && base_path && !(rc = read_checked(o, "base pass", base_path, &base)))
+    const Image *basep = base_path == o->scene ? &scene : &base;
+    if (!rc && base_path && base_path != o->scene && !(rc = read_checked(o, "base pass", base_path, &base)))
         rc = check_size(&base, base_path, ws, hs, "the rain passes");
+    else if (!rc && base_path && base_path == o->scene)
+        rc = check_size(&scene, base_path, ws, hs, "the rain passes");
     size_t npix = (size_t)r->w * (size_t)r->h;
     if (!rc) {
         r->xyz = calloc(npix * 3, sizeof *r->xyz);
@@ -285,7 +280,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     }
     if (!rc && rain) {
         RainCanvas c = { r->w, r->h, ss, bands->count, (const double (*)[3])col->xyz_w, sun, r->xyz, r->rain };
-        rc = add_rain(o, bands, have_cp ? &cp : NULL, &c, base_path ? &base : NULL);
+        rc = add_rain(o, bands, have_cp ? &cp : NULL, &c, base_path ? basep : NULL, &first, first_path);
     }
     if (!rc && o->scene && !o->rain_only) {
         double inv[3][3];
@@ -300,6 +295,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     }
     image_free(&scene);
     image_free(&base);
+    image_free(&first);
     if (have_cp)
         compose_free(&cp);
     free(sun);

@@ -2,7 +2,8 @@
  * of two bands (500 and 600 nm). */
 #include <stdint.h>
 #include <stdlib.h>
-#include <string.h>
+
+#include "text.h"
 
 #include "../compositor/compose.h"
 
@@ -10,11 +11,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static double lam[2] = { 500, 600 }, lo[2] = { 450, 550 }, hi[2] = { 550, 650 };
     BandSet b = { 2, 100, lam, lo, hi };
-    char *text = malloc(size + 1), err[512];
+    char *text = fuzz_text(data, size), err[512];
     if (!text)
         return 0;
-    memcpy(text, data, size);
-    text[size] = '\0';
     Compose c;
     if (compose_parse(text, &b, &c, err, sizeof err) == 0) {
         double rgb[3] = { 1, 0.8, 0.5 };

@@ -2,7 +2,8 @@
  * means over what it parsed, for a fixed set of two bands (500 and 600 nm). */
 #include <stdint.h>
 #include <stdlib.h>
-#include <string.h>
+
+#include "text.h"
 
 #include "../compositor/phase.h"
 
@@ -10,11 +11,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static double lam[2] = { 500, 600 }, lo[2] = { 450, 550 }, hi[2] = { 550, 650 };
     BandSet b = { 2, 100, lam, lo, hi };
-    char *text = malloc(size + 1), err[512];
+    char *text = fuzz_text(data, size), err[512];
     if (!text)
         return 0;
-    memcpy(text, data, size);
-    text[size] = '\0';
     PhaseSet ps;
     if (phase_parse(text, &b, &ps, err, sizeof err) == 0) {
         double out[2];
