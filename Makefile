@@ -35,12 +35,13 @@ UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
-               tests/fast_path.sh
+               tests/fast_path.sh tests/render_cache.sh
 
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), MODE (fast: one grey
 # rain pass; bands: one POV-Ray pass per PACK bands, the reference), PACK (1..3), EV
 # (exposure, stops), ILLUMINANT (d65, e or a CSV file), AA (the scene pass's anti-aliasing
-# threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1.
+# threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1,
+# OUT (the output folder, out) and NAME (OUT/NAME.png; the scene's file name).
 SCENE   ?= scenes/rainbow.pov
 W       ?= 640
 H       ?= 480
@@ -52,9 +53,10 @@ MODE    ?= fast
 AA      ?= 0.3
 SS      ?= 1
 RAIN_ONLY ?= 0
-# SCENE may also name a scene in scenes/ without its folder and .pov (SCENE=fogbow).
-SCENE_FILE = $(if $(wildcard $(SCENE)),$(SCENE),$(if $(wildcard scenes/$(SCENE).pov),scenes/$(SCENE).pov,$(SCENE)))
 RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-step$(STEP))
+# SCENE (any path: spaces, quotes, non-ASCII letters; or a scene's name in scenes/, e.g.
+# SCENE=fogbow) reaches render.sh through the environment, unexpanded and unsplit.
+export IRIS_SCENE_ARG := $(value SCENE)
 
 .PHONY: all tables test bench clean deps render figures fuzz
 
@@ -150,12 +152,11 @@ $(CURDIR)/$(BUILD)/tables-step%/rain_curtain.df3: $(BIN)/raingen
 	$(BIN)/raingen --out $(@D)
 
 # A scene with a sidecar SCENE.tables (tablegen options, e.g. a Mie model) gets its own
-# table set from scripts/scene_tables.sh; any other scene the default tables.
+# table set (render.sh, through scripts/scene_tables.sh); any other scene the default tables.
 render: deps
 	@$(MAKE) --no-print-directory all $(RENDER_TABLES)/iris_bands.inc $(RENDER_TABLES)/rain_curtain.df3
-	@own=$$(BIN=$(BIN) scripts/scene_tables.sh $(SCENE_FILE) $(STEP) $(CURDIR)/$(BUILD)) && \
-	  TABLES=$${own:-$(RENDER_TABLES)} PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
-	  RAIN_ONLY=$(RAIN_ONLY) scripts/render.sh $(SCENE_FILE) $(W) $(H)
+	@TABLES= STEP=$(STEP) PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
+	  RAIN_ONLY=$(RAIN_ONLY) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
 
 figures: deps
 	@$(MAKE) --no-print-directory all tables

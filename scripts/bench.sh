@@ -10,6 +10,8 @@
 #                          the same scene at 320x240 and 640x480 (MODE=fast target <= 0.5x,
 #                          MODE=bands <= 7.5x), where the time goes, the compositor's share
 #                          and memory, and the fast path with 61 bands
+#   render cache           the cost of recording what POV-Ray reads (target < 2 %), and of
+#                          a render whose passes are all cached
 set -e
 BIN=${BIN:-build/bin}
 tmp=$(mktemp -d)
@@ -82,6 +84,26 @@ for size in 320x240 640x480; do
         printf "render %s: MODE=fast  %.2f s wall = %.2f x plain (target <= 0.5); passes (wall, run two at a time): %s\n", s, f, f / p, where
         printf "render %s: MODE=bands %.2f s wall = %.2f x plain (target <= 7.5)\n", s, b, b / p }'
 done
+
+# The render cache's cost: recording what POV-Ray reads (strace) against the same render
+# without it (a stand-in strace that fails makes render.sh render untraced), best of two
+# each, interleaved; and a render with every pass cached (the record checks + compositor).
+mkdir -p "$tmp/nostrace"
+printf '#!/bin/sh\nexit 1\n' >"$tmp/nostrace/strace"
+chmod +x "$tmp/nostrace/strace"
+traced=() untraced=()
+for _ in 1 2; do
+    traced+=("$(render_with traced 640 480 MODE=fast)")
+    untraced+=("$(render_with untraced 640 480 MODE=fast PATH="$tmp/nostrace:$PATH" 2>/dev/null)")
+done
+t0=$(now)
+BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/scripts/render.sh" "$scene" 640 480 >"$tmp/cached.log"
+cached=$(since "$t0")
+grep -q ', 0 to render' "$tmp/cached.log" || echo "bench: the cached render rendered passes again" >&2
+awk -v a="${traced[0]}" -v b="${traced[1]}" -v c="${untraced[0]}" -v d="${untraced[1]}" -v k="$cached" 'BEGIN {
+    t = a < b ? a : b; u = c < d ? c : d
+    printf "render cache: 640x480 MODE=fast %.2f s recording what POV-Ray reads, %.2f s without: overhead %+.2f %% (target < 2 %%); runs %.2f %.2f / %.2f %.2f s\n", t, u, 100 * (t - u) / u, a, b, c, d
+    printf "render cache: the same render with every pass cached %.2f s (record checks and compositor)\n", k }'
 
 # The compositor on the 640x480 fast path: its time against the whole render, and its
 # memory against the images it holds (scene, base and grey pass, 3 floats a pixel each).

@@ -2,7 +2,7 @@
 # deps.sh — checks that Iris' Debian packages are installed and installs what is missing.
 # Run by `make test` and `make render`, so a fresh machine needs no other step.
 # As root it runs `apt-get update` once and installs; otherwise it names what is missing.
-PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time"
+PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time strace"
 
 missing=""
 for p in $PACKAGES; do

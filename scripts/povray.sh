@@ -6,6 +6,9 @@
 # povray.conf that permits reading everywhere (user scenes may live anywhere on disk,
 # tables live in build/tables) and writing below the folder it is started in; the user's
 # own ~/.povray is neither read nor changed.
+# With IRIS_TRACE=FILE set, POV-Ray runs under strace, which writes to FILE every file it
+# opened or tried to open (scripts/passdeps.sh reads it); only those system calls stop
+# the process (seccomp filter), so rendering runs at full speed.
 # Usage: scripts/povray.sh [povray options]     (run from the folder that gets the output)
 set -e
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -16,5 +19,9 @@ if [ ! -f "$conf" ]; then
     tmp="$conf.$$"
     printf '[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\nread* = /\nread+write* = .\n' >"$tmp"
     mv "$tmp" "$conf"
+fi
+if [ -n "${IRIS_TRACE:-}" ]; then
+    HOME="$home" exec strace -f --seccomp-bpf -qq -xx -e trace=open,openat,creat -e signal=none \
+        -o "$IRIS_TRACE" povray "$@"
 fi
 HOME="$home" exec povray "$@"

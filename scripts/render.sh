@@ -13,11 +13,15 @@
 # pixel), weights the bands by the CIE CMFs x illuminant x the sun's spectrum and adds
 # them to the scene pass in linear light: OUT/<scene>.png (sRGB) and .exr (linear). The
 # rain's light per band is kept in <band folder>/rain.exr, listed per band in bands.txt.
-# Passes run in parallel through make; a pass whose inputs (scene, povinc/, tables) did
-# not change is not rendered again.
+# Passes run in parallel through make. Each pass keeps a record of every file POV-Ray read
+# for it and of its options (scripts/passdeps.sh): it renders again exactly when one of
+# those changed in content, and render.sh says which, one line per pass. Band folders are
+# keyed by the scene's full path and the options: build/bands/<name>-<path hash>/<options>.
 #
-# usage: scripts/render.sh SCENE.pov [W [H]]
-# environment: MODE (fast), TABLES (build/tables), OUT (out), PACK (3; bands per pass in
+# usage: scripts/render.sh SCENE.pov [W [H]]     SCENE may be any path, or a name in scenes/
+# environment: MODE (fast), TABLES (the scene's sidecar table set, else build/tables or
+#   build/tables-stepSTEP), STEP (15, nm), OUT (out), NAME (the output's name: OUT/NAME.png;
+#   the scene's file name without .pov), PACK (3; bands per pass in
 #   MODE=bands), JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65; the sunlight's
 #   spectrum), AA (the scene pass's POV-Ray +A threshold; 0.3; 0 = off), SS (rain passes'
 #   samples per pixel along each axis, 1..8; 1), RAIN_ONLY (1: the rain's light alone),
@@ -33,9 +37,11 @@ die() { echo "render: $*" >&2; exit 2; }
 
 [ $# -ge 1 ] || die "usage: scripts/render.sh SCENE.pov [W [H]]"
 scene_arg=$1
+# A name without folder and .pov is a scene of the project (SCENE=fogbow).
+[ -e "$scene_arg" ] || [ ! -f "$root/scenes/$scene_arg.pov" ] || scene_arg=$root/scenes/$scene_arg.pov
 W=${2:-640}
 H=${3:-480}
-TABLES=${TABLES:-$root/build/tables}
+STEP=${STEP:-15}
 OUT=${OUT:-$root/out}
 PACK=${PACK:-3}
 JOBS=${JOBS:-$(nproc)}
@@ -48,7 +54,13 @@ RAIN_ONLY=${RAIN_ONLY:-0}
 DECLARES=${DECLARES:-}
 BIN=${BIN:-$root/build/bin}
 
+case "$scene_arg" in *$'\n'*) die "the scene's path has a line break in it; rename the file or its folder" ;; esac
 [ -f "$scene_arg" ] || die "scene '$scene_arg' does not exist"
+scene=$(cd -P -- "$(dirname -- "$scene_arg")" && pwd)/$(basename -- "$scene_arg")
+[ -r "$scene" ] || die "scene '$scene_arg' is not readable"
+name=$(basename -- "$scene" .pov)
+NAME=${NAME:-$name}
+case "$NAME" in "" | */* | . | ..) die "NAME must be a file name for the output, without a folder, not '$NAME'" ;; esac
 case "$W$H" in *[!0-9]*) die "width and height must be whole numbers of pixels, not '$W' x '$H'" ;; esac
 [ "$W" -ge 1 ] && [ "$W" -le 16384 ] && [ "$H" -ge 1 ] && [ "$H" -le 16384 ] ||
     die "width and height must be 1..16384 pixels"
@@ -59,6 +71,13 @@ case "$MODE" in fast | bands) ;; *) die "MODE must be fast or bands, not '$MODE'
 case "$RAIN_ONLY" in 0 | 1) ;; *) die "RAIN_ONLY must be 0 or 1, not '$RAIN_ONLY'" ;; esac
 case "${FOOTPRINT:-pixel}" in pixel | point | df3) ;; *) die "FOOTPRINT must be pixel, point or df3, not '$FOOTPRINT'" ;; esac
 command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PATH): run make deps as root"
+[[ $STEP =~ ^[0-9]+([.][0-9]+)?$ ]] || die "STEP must be a band spacing in nm, not '$STEP'"
+if [ -z "${TABLES:-}" ]; then
+    if [ "$STEP" = 15 ]; then TABLES=$root/build/tables; else TABLES=$root/build/tables-step$STEP; fi
+    own=$(BIN=$BIN "$root/scripts/scene_tables.sh" "$scene" "$STEP" "$root/build") || exit 2
+    TABLES=${own:-$TABLES}
+fi
+[ -d "$TABLES" ] && TABLES=$(cd -- "$TABLES" && pwd)
 [ -f "$TABLES/bands.csv" ] && [ -f "$TABLES/iris_bands.inc" ] && [ -f "$TABLES/compose.csv" ] ||
     die "no tables in '$TABLES' (or tables from an older tablegen): run make tables"
 [ -x "$BIN/compositor" ] || die "no compositor in '$BIN': run make"
@@ -70,20 +89,19 @@ if ! why=$("$BIN/compositor" --bands "$TABLES/bands.csv" --compose "$TABLES/comp
     --illuminant "$ILLUMINANT" --exposure "$EV" --weights /dev/null 2>&1); then
     die "${why#compositor: }"
 fi
-scene=$(cd "$(dirname "$scene_arg")" && pwd)/$(basename "$scene_arg")
-name=$(basename "$scene" .pov)
 nbands=$(($(wc -l <"$TABLES/bands.csv") - 1))
 tag=$(printf '%s|%s' "$TABLES" "$DECLARES" | cksum | cut -d' ' -f1)
 BANDS=${BANDS:-$root/build/bands}
 if [ "$MODE" = bands ]; then pack_tag="-pack$PACK"; else pack_tag=""; fi
-work="$BANDS/$name/${W}x${H}-$MODE$pack_tag-aa$AA-ss$SS-t$tag"
+. "$root/scripts/scene_key.sh"
+work="$BANDS/$(scene_key "$scene")/${W}x${H}-$MODE$pack_tag-aa$AA-ss$SS-t$tag"
 mkdir -p "$work" 2>/dev/null || die "cannot create the band folder '$work'"
+"$root/scripts/pov_scene.sh" --links "$work/in" "$scene" "$TABLES" || die "cannot make the link folder '$work/in'"
 # The output folder is made only when there is an image to put in it.
 probe=$OUT
 while [ ! -e "$probe" ]; do probe=$(dirname "$probe"); done
 [ -d "$probe" ] && [ -w "$probe" ] && [ "$(cd "$probe" && pwd -P)" != /proc ] ||
     die "cannot write to the output folder '$OUT'"
-[ -r "$scene" ] || die "scene '$scene_arg' is not readable"
 
 # The passes: "image kind width height aa label declares" (kind as iris.inc's Iris_Pass_Kind).
 # The scene pass, as written, with the user's anti-aliasing; it also records the sun and
@@ -92,17 +110,13 @@ while [ ! -e "$probe" ]; do probe=$(dirname "$probe"); done
 ws=$((W * SS)) hs=$((H * SS))
 # The rain passes come first: make starts passes in this order, and they are the long ones.
 passes=()
-deps="$scene $root/povinc/iris.inc $TABLES/iris_bands.inc"
-band_deps=()
 if [ "$MODE" = fast ]; then
     passes+=("pass_grey.exr 1 $ws $hs 0 grey")
-    band_deps+=("$TABLES/droplet.csv")
 else
     for ((first = 0; first < nbands; first += PACK)); do
         count=$((nbands - first < PACK ? nbands - first : PACK))
         passes+=("$(printf 'pass_%03d.exr' $((first / PACK))) 2 $ws $hs 0 bands_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count")
     done
-    band_deps+=("$TABLES"/droplet_*.df3)
 fi
 passes+=("pass_scene.exr 0 $W $H $AA scene Declare=Iris_Write_Info=1")
 base=pass_scene.exr
@@ -111,35 +125,53 @@ if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then
     base=pass_base.exr
 fi
 npasses=${#passes[@]}
+
+# What each pass depends on beyond the files POV-Ray reads: POV-Ray itself, the way Iris
+# runs it, and the options; a pass's key (pass_NAME.key) is compared line by line.
+pov_bin=$(command -v povray)
+pov_id="povray $("$root/scripts/povray.sh" --version 2>&1 | grep -m1 '^POV-Ray') $(sha256sum <"$(readlink -f "$pov_bin")" | cut -c1-16)"
+iris_id="iris $(cat "$root/scripts/pov_scene.sh" "$root/scripts/povray.sh" | sha256sum | cut -c1-16)"
+# Recording what POV-Ray reads needs strace, and ptrace permitted (some containers forbid it).
+trace=1
+if ! strace -f --seccomp-bpf -qq -e trace=openat -o /dev/null true 2>/dev/null; then
+    trace=0
+    echo "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render" >&2
+fi
+stale=()
+reasons=()
+for p in "${passes[@]}"; do
+    read -r f kind pw ph paa label extra <<<"$p"
+    printf '%s\n' "$pov_id" "$iris_id" "scene $scene" "tables $TABLES" "size ${pw}x$ph" "antialiasing $paa" \
+        "options Declare=Iris_Pass_Kind=$kind ${extra:-} $DECLARES" >"$work/${f%.exr}.key.new"
+    why=$("$root/scripts/passdeps.sh" why "$work/${f%.exr}" "$(dirname -- "$scene")")
+    if [ "$trace" = 0 ]; then why=${why:-its record cannot be kept}; fi
+    if [ -n "$why" ]; then
+        stale+=("$p")
+        reasons+=("pass $label: $why")
+    else
+        rm -f "$work/${f%.exr}.key.new"
+    fi
+done
+todo=${#stale[@]}
 mk="$work/passes.mk"
 {
-    echo "# generated by scripts/render.sh — one target per POV-Ray pass"
-    echo "# A pass image appears only by rename once whole: make must not delete it when"
-    echo "# interrupted."
-    printf '.PRECIOUS:'
-    for p in "${passes[@]}"; do printf ' %s' "${p%% *}"; done
-    echo
+    echo "# generated by scripts/render.sh — one target per POV-Ray pass to render"
     echo "all:"
-    for p in "${passes[@]}"; do
-        read -r f kind pw ph paa _ <<<"$p"
-        echo "all: $f"
-        if [ "$kind" = 0 ]; then echo "$f: $deps"; else echo "$f: $deps ${band_deps[*]}"; fi
-        echo "	@\"$root/scripts/render_pass.sh\" $p"
+    for p in "${stale[@]}"; do
+        f=${p%% *}
+        printf '.PHONY: %s\nall: %s\n%s:\n\t@"$$IRIS_ROOT/scripts/render_pass.sh" %s\n' "$f" "$f" "$f" "$p"
     done
 } >"$mk.tmp"
-if cmp -s "$mk.tmp" "$mk"; then rm "$mk.tmp"; else mv "$mk.tmp" "$mk"; fi
+mv "$mk.tmp" "$mk"
 
-todo=0
-for p in "${passes[@]}"; do
-    make -s -q -C "$work" -f passes.mk "${p%% *}" 2>/dev/null || todo=$((todo + 1))
-done
 echo "render: $name at ${W}x${H}, MODE=$MODE: $nbands bands, $npasses POV-Ray passes, $todo to render, $JOBS jobs"
+[ "$todo" -eq 0 ] || printf '%s\n' "${reasons[@]}"
 rm -rf "$work/progress"
 mkdir -p "$work/progress"
 date +%s.%N >"$work/progress/start"
 echo "$todo" >"$work/progress/todo"
 
-export IRIS_SCENE="$scene" IRIS_TABLES="$TABLES" IRIS_WORK="$work" IRIS_THREADS="$JOBS" IRIS_DECLARES="$DECLARES"
+export IRIS_ROOT="$root" IRIS_SCENE="$scene" IRIS_WORK="$work" IRIS_THREADS="$JOBS" IRIS_DECLARES="$DECLARES" IRIS_TRACE="$trace"
 # make runs in its own process group, so an interrupt can stop every POV-Ray it started;
 # each pass cleans up its own temporary image (render_pass.sh).
 interrupted() {
@@ -151,7 +183,7 @@ interrupted() {
         kill -KILL -- -"$make_pid" 2>/dev/null || true
     fi
     wait 2>/dev/null
-    find "$work" -maxdepth 1 -name '.pass_*.tmp*' -delete 2>/dev/null
+    find "$work" -maxdepth 1 \( -name '.pass_*' -o -name 'pass_*.tmp' \) -delete 2>/dev/null
     echo "render: interrupted; $(find "$work/progress" -name 'done_*' | wc -l) passes finished are kept, run again to resume" >&2
     exit 130
 }
@@ -183,10 +215,10 @@ trap - INT TERM HUP
 mkdir -p "$OUT" 2>/dev/null || die "cannot create the output folder '$OUT'"
 "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" --sun "${sun:-1,1,1}" \
     --illuminant "$ILLUMINANT" --exposure "$EV" --scene "$work/pass_scene.exr" --base "$work/$base" \
-    --supersample "$SS" --rain-out "$work/rain.exr" --png "$OUT/$name.png" --exr "$OUT/$name.exr" "${rain_args[@]}"
+    --supersample "$SS" --rain-out "$work/rain.exr" --png "$OUT/$NAME.png" --exr "$OUT/$NAME.exr" "${rain_args[@]}"
 # bands.txt: each band's rain light, "image:channel" in band order — what the benchmark,
 # figures and tests read back.
 for ((k = 0; k < nbands; k++)); do printf '%s/rain.exr:%d\n' "$work" $k; done >"$work/bands.txt.tmp"
 mv "$work/bands.txt.tmp" "$work/bands.txt"
 t0=$(cat "$work/progress/start")
-awk -v a="$t0" -v b="$(date +%s.%N)" -v o="$OUT/$name" 'BEGIN { printf "render: wrote %s.png and %s.exr in %.1f s\n", o, o, b - a }'
+awk -v a="$t0" -v b="$(date +%s.%N)" -v o="$OUT/$NAME" 'BEGIN { printf "render: wrote %s.png and %s.exr in %.1f s\n", o, o, b - a }'

@@ -2,29 +2,50 @@
 # render_pass.sh — one POV-Ray pass of render.sh into OUT (pass_*.exr): the scene file with
 # Declare=Iris_Pass_Kind=KIND (0 scene, 1 grey rain, 2 bands; see povinc/iris.inc).
 # Written under a temporary name and renamed when POV-Ray succeeds, so an interrupted pass
-# leaves no half image behind.
+# leaves no half image behind. With IRIS_TRACE=1, POV-Ray runs under strace and the files
+# it read become the pass's record (scripts/passdeps.sh), with the key render.sh wrote
+# for it (pass_NAME.key.new: POV-Ray's version and the options) as pass_NAME.key.
 # usage (from render.sh's generated makefile): render_pass.sh OUT KIND W H AA LABEL [Declare=...]
+# environment: IRIS_WORK (the pass folder, with its link folder in/), IRIS_THREADS,
+#   IRIS_DECLARES, IRIS_TRACE, IRIS_SCENE (the scene's path, for messages)
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$1 kind=$2 w=$3 h=$4 aa=$5 label=$6
 shift 6
 work=$IRIS_WORK
+pass=${out%.exr}
 tmp=".$out.tmp$$.exr"
-log="${out%.exr}.log"
+trace=".$pass.trace$$"
+log="$pass.log"
 cd "$work" || exit 1
-trap 'rm -f "$tmp"' EXIT
-trap 'rm -f "$tmp"; exit 130' INT TERM
+trap 'rm -f "$tmp" "$trace"' EXIT
+trap 'rm -f "$tmp" "$trace"; exit 130' INT TERM
 
+# The image there is out of date (render.sh runs only such passes): gone before its new
+# record is written, so an interrupt between the two cannot pair them.
+rm -f "$out"
 t0=$(date +%s.%N)
+if [ "${IRIS_TRACE:-0}" = 1 ]; then export IRIS_TRACE="$work/$trace"; else unset IRIS_TRACE; fi
 # shellcheck disable=SC2086
-if ! "$root/scripts/pov_scene.sh" "$IRIS_SCENE" "$tmp" "$w" "$h" "$IRIS_TABLES" "$aa" "$IRIS_THREADS" \
+if ! "$root/scripts/pov_scene.sh" in "$tmp" "$w" "$h" "$aa" "$IRIS_THREADS" \
     Declare=Iris_Pass_Kind="$kind" "$@" $IRIS_DECLARES >"$log" 2>&1 || [ ! -s "$tmp" ]; then
-    # One line for render.sh to report: POV-Ray's first error, with its file and line.
-    # POV-Ray wraps its messages at 80 columns: join continuation lines first.
-    why=$(awk '/^ / && NR > 1 { line = line $0; next } { if (line ~ /[Ee]rror/ && !done) { print line; done = 1 } line = $0 }
-        END { if (line ~ /[Ee]rror/ && !done) print line }' "$log" | sed 's/  */ /g')
-    echo "POV-Ray failed on $(basename "$IRIS_SCENE") (pass $label): ${why:-see $work/$log}" >"progress/failed_$label"
+    # One line for render.sh to report: POV-Ray's first error, with its file and line
+    # (named as the user knows them, not through the link folder). POV-Ray wraps its
+    # messages at 80 columns: join continuation lines first.
+    why=$(IRIS_SCENE_DIR="$(dirname -- "$IRIS_SCENE")/" awk '
+        function repl(s, from, to,   i, r) {
+            for (r = ""; (i = index(s, from)) > 0; s = substr(s, i + length(from))) r = r substr(s, 1, i - 1) to
+            return r s }
+        function named(s) { return repl(repl(s, "in/scene.pov", ENVIRON["IRIS_SCENE"]), "in/dir/", ENVIRON["IRIS_SCENE_DIR"]) }
+        /^ / && NR > 1 { line = line $0; next }
+        { if (line ~ /[Ee]rror/ && !done) { print named(line); done = 1 } line = $0 }
+        END { if (line ~ /[Ee]rror/ && !done) print named(line) }' "$log" | sed 's/  */ /g')
+    echo "POV-Ray failed on $(basename -- "$IRIS_SCENE") (pass $label): ${why:-see $work/$log}" >"progress/failed_$label"
     exit 1
+fi
+# The image is renamed into place last: a pass counts as rendered only with its record.
+if [ -n "${IRIS_TRACE:-}" ]; then
+    "$root/scripts/passdeps.sh" record "$trace" "$pass" "$t0" && mv "$pass.key.new" "$pass.key" || exit 1
 fi
 mv "$tmp" "$out"
 touch "progress/done_$label"

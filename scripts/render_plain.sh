@@ -6,16 +6,17 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -eq 4 ] || { echo "usage: scripts/render_plain.sh SCENE.pov W H OUT.exr" >&2; exit 2; }
-scene=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-out_dir=$(cd "$(dirname "$4")" && pwd)
-out=$(basename "$4")
+scene=$(cd "$(dirname -- "$1")" && pwd)/$(basename -- "$1")
+out_dir=$(cd "$(dirname -- "$4")" && pwd)
+out=$(basename -- "$4")
 TABLES=${TABLES:-$root/build/tables}
 AA=${AA:-0.3}
 cd "$out_dir"
-tmp=".$out.tmp$$.exr"
-trap 'rm -f "$tmp"' EXIT
+tmp=".plain.tmp$$.exr" in=".plain.in$$"
+trap 'rm -rf "$tmp" "$in"' EXIT
+"$root/scripts/pov_scene.sh" --links "$in" "$scene" "$TABLES" || exit 1
 # shellcheck disable=SC2086
-"$root/scripts/pov_scene.sh" "$scene" "$tmp" "$2" "$3" "$TABLES" "$AA" "${JOBS:-$(nproc)}" ${DECLARES:-} \
+"$root/scripts/pov_scene.sh" "$in" "$tmp" "$2" "$3" "$AA" "${JOBS:-$(nproc)}" ${DECLARES:-} \
     >"$out.log" 2>&1 ||
     { echo "render_plain: POV-Ray failed on $1 (log: $out_dir/$out.log)" >&2; exit 1; }
 mv "$tmp" "$out"

@@ -4,9 +4,9 @@
 # A scene that needs other tables than the default (a wave-optics model, a drop size)
 # says so in a sidecar file beside it: SCENE.tables holds tablegen options (lines
 # starting with # are comments), e.g. scenes/fogbow.tables. Its tables are made in
-# BUILD/tables-NAME-stepSTEP, with the rain curtain, and made again whenever the options,
-# the step or tablegen change. Prints the folder. A scene without a sidecar uses the
-# default tables (make tables), and this prints nothing.
+# BUILD/tables-NAME-HASH-stepSTEP (HASH of the scene's full path, scene_key.sh), with the
+# rain curtain, and made again whenever the options, the step or tablegen change. Prints
+# the folder. A scene without a sidecar uses the default tables, and this prints nothing.
 # usage: scripts/scene_tables.sh SCENE.pov STEP BUILD_DIR
 # environment: BIN (build/bin)
 set -euo pipefail
@@ -17,8 +17,9 @@ scene=$1 step=$2 build=$3
 BIN=${BIN:-$root/build/bin}
 sidecar="${scene%.pov}.tables"
 [ -f "$sidecar" ] || exit 0
-name=$(basename "$scene" .pov)
-dir="$build/tables-$name-step$step"
+. "$root/scripts/scene_key.sh"
+dir="$build/tables-$(scene_key "$(cd -P -- "$(dirname -- "$scene")" && pwd)/$(basename -- "$scene")")-step$step"
+name=$(basename -- "$scene" .pov)
 # Options are whitespace-separated words; no glob expansion of them.
 set -f
 # shellcheck disable=SC2207

@@ -39,8 +39,8 @@ d_rain="Declare=Iris_Write_View=1 $plain" d_dry="Declare=Stock_No_Rain=1 $plain"
 if AA=0 DECLARES="$d_rain" "$ROOT/scripts/render.sh" "$scene" 160 120 >"$TMP/r2.log" 2>&1 &&
     AA=0 DECLARES="$d_rain" RAIN_ONLY=1 OUT="$TMP/rainonly" "$ROOT/scripts/render.sh" "$scene" 160 120 >"$TMP/r3.log" 2>&1 &&
     AA=0 DECLARES="$d_dry" OUT="$TMP/dry" "$ROOT/scripts/render.sh" "$scene" 160 120 >>"$TMP/r3.log" 2>&1; then
-    w=$(ls -d "$BANDS"/stock/160x120-fast-aa0-*-t"$(tag "$d_rain")")
-    wn=$(ls -d "$BANDS"/stock/160x120-fast-aa0-*-t"$(tag "$d_dry")")
+    w=$(ls -d "$BANDS"/stock-*/160x120-fast-aa0-*-t"$(tag "$d_rain")")
+    wn=$(ls -d "$BANDS"/stock-*/160x120-fast-aa0-*-t"$(tag "$d_dry")")
     nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
     "$BIN/bowcheck" "$w/iris_view.txt" "$w/rain.exr:0" "$w/rain.exr:$((nb / 2))" "$w/rain.exr:$((nb - 1))" >"$TMP/bow.txt"
     adopt "stock materials with rain: " "$TMP/bow.txt"
@@ -64,7 +64,7 @@ warm() { # DECLARE OUT: a rain-only render of warm_sun.pov
     DECLARES="Declare=Iris_Write_View=1 $1" RAIN_ONLY=1 OUT="$2" "$ROOT/scripts/render.sh" "$ROOT/tests/scenes/warm_sun.pov" 160 120
 }
 if warm "" "$TMP/warm" >"$TMP/w.log" 2>&1 && warm "Declare=White_Sun=1" "$TMP/white" >>"$TMP/w.log" 2>&1; then
-    w=$(ls -d "$BANDS"/warm_sun/160x120-fast-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1 " | cksum | cut -d' ' -f1)")
+    w=$(ls -d "$BANDS"/warm_sun-*/160x120-fast-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1 " | cksum | cut -d' ' -f1)")
     rgb_of() { # IMAGE: the mean of each channel over the rain 15-30 deg from the antisolar point
         for c in 0 1 2; do
             "$BIN/bowcheck" --profile "$w/iris_view.txt" "$1:$c" -60 60 |

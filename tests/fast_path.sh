@@ -62,7 +62,7 @@ compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
             return
         fi
     done
-    wf=$(ls -d "$TMP/bands-$slug/$name/96x72-fast-"*) wb=$(ls -d "$TMP/bands-$slug/$name/96x72-bands-"*)
+    wf=$(ls -d "$TMP/bands-$slug/$name"-*/96x72-fast-*) wb=$(ls -d "$TMP/bands-$slug/$name"-*/96x72-bands-*)
     read -r at worst < <(worst_band "--profile $wb/iris_view.txt $4 $5" "$wf/rain.exr" "$wb/rain.exr" \
         $(($(wc -l <"$t/bands.csv") - 1)))
     check "$label, fast vs MODE=bands: every band's radial profile within 1 % of its peak (worst: band $at, $worst)" \
@@ -93,7 +93,7 @@ aa_compare() { # LABEL TABLES STRICT
     slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
     if TABLES=$2 AA=0 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa1" "$ROOT/scripts/render.sh" "$S" 64 64 >"$TMP/aa.log" 2>&1 &&
         TABLES=$2 AA=0 SS=8 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa8" "$ROOT/scripts/render.sh" "$S" 64 64 >>"$TMP/aa.log" 2>&1; then
-        w1=$(ls -d "$TMP/aa-$slug"/cameras/64x64-fast-aa0-ss1-*) w8=$(ls -d "$TMP/aa-$slug"/cameras/64x64-fast-aa0-ss8-*)
+        w1=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss1-*) w8=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss8-*)
         read -r at worst < <(worst_band "--alpha-profile $TMP/calib64.exr" "$w1/rain.exr" "$w8/rain.exr" \
             $(($(wc -l <"$2/bands.csv") - 1)))
         read -r _ mean _ max _ < <("$BIN/deltae" "$TMP/aa1/cameras.exr" "$TMP/aa8/cameras.exr")
@@ -134,7 +134,7 @@ for cam in 1 2; do
     label=$([ $cam = 1 ] && echo "fisheye" || echo "rolled perspective camera")
     if AA=0 DECLARES="Declare=Cam=$cam" "$ROOT/scripts/render.sh" "$SCENES/cameras.pov" 160 160 >"$TMP/cam.log" 2>&1 &&
         AA=0 DECLARES="Declare=Cam=$cam Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$SCENES/cameras.pov" 160 160 "$TMP/calib$cam.exr"; then
-        w=$(ls -td "$BANDS"/cameras/160x160-fast-* | head -1)
+        w=$(ls -td "$BANDS"/cameras-*/160x160-fast-* | head -1)
         for k in 0 $((nb / 2)) $((nb - 1)); do
             img=$("$BIN/bowcheck" --alpha-profile "$TMP/calib$cam.exr" "$w/rain.exr:$k" | awk -F, 'NR > 1 { print $1, $2 }' | edge)
             tab=$(table_profile $k | edge)

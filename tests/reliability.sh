@@ -176,7 +176,7 @@ interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resu
     if [ "$sig" = INT ]; then kill -INT -- -"$pid"; else kill -TERM "$pid"; fi
     wait "$pid"
     rc=$?
-    work=$(ls -d "$bands"/rainbow/*)
+    work=$(ls -d "$bands"/rainbow-*/*)
     kept=$(find "$work" -name 'pass_*.exr' | wc -l)
     junk=$(find "$work" "$out" -name '*.tmp*' | wc -l)
     valid=0

@@ -27,7 +27,7 @@ check "CIEDE2000 tool reproduces Sharma et al.'s pair 1 (2.0425)" test "$("$BIN/
 
 # Physics in the image: the rain's light (rain.exr) of the default scene, bands 0, middle, last.
 if AA=0 DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
-    w=$(ls -d "$BANDS"/rainbow/160x120-fast-*)
+    w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
     "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
         >"$TMP/bow.txt"
     adopt "" "$TMP/bow.txt"
@@ -41,8 +41,8 @@ fi
 # within 1 % of that band's brightest rain; Alexander's dark band keeps its contrast.
 if AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120 &&
     AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
-    rec=$(ls -d "$BANDS"/rainbow/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1" | cksum | cut -d' ' -f1)")
-    dir=$(ls -d "$BANDS"/rainbow/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Rain_Only=1" | cksum | cut -d' ' -f1)")
+    rec=$(ls -d "$BANDS"/rainbow-*/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1" | cksum | cut -d' ' -f1)")
+    dir=$(ls -d "$BANDS"/rainbow-*/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Rain_Only=1" | cksum | cut -d' ' -f1)")
     worst=$("$BIN/bandcmp" "$rec/rain.exr" "$dir/rain.exr" | awk '$1 == "worst" { print $3 }')
     check "rain recovered from the scene = rain rendered alone: worst band off by $worst of its peak (< 1 %)" \
         awk -v w="$worst" 'BEGIN { exit !(w != "" && w < 0.01) }'
@@ -64,7 +64,7 @@ fi
 # maximum) flipping a half-float value by one step, which is 4.9e-4 just below 1. idiff
 # fails any pixel off by more than that.
 if AA=0 MODE=bands PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60 && AA=0 MODE=bands PACK=1 render "$ROOT/scenes/rainbow.pov" 80 60; then
-    p3=$(ls -d "$BANDS"/rainbow/80x60-bands-pack3-*) p1=$(ls -d "$BANDS"/rainbow/80x60-bands-pack1-*)
+    p3=$(ls -d "$BANDS"/rainbow-*/80x60-bands-pack3-*) p1=$(ls -d "$BANDS"/rainbow-*/80x60-bands-pack1-*)
     bad=0
     for ((k = 0; k < nb; k++)); do
         a=$(pass_of "$p3" $k) b=$(pass_of "$p1" $k)

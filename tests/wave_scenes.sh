@@ -51,7 +51,7 @@ render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the
         not_ok "$name renders ($(tail -1 "$TMP/$name.log"))"
         return 1
     fi
-    work=$(ls -d "$BANDS/$name"/160x120-*)
+    work=$(ls -d "$BANDS/$name"-*/160x120-*)
     nb=$(($(wc -l <"$tables/bands.csv") - 1))
     mid=$((nb / 2))
     pass() { sed -n "$(($1 + 1))p" "$work/bands.txt"; }
@@ -108,7 +108,7 @@ for t in "$ROOT/build/tables" "$TMP/slab-mie"; do
     for mode in bands fast; do
         TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" \
             "$ROOT/scripts/render.sh" "$TMP/slab.pov" 8 8 >"$TMP/slab.log" 2>&1
-        work=$(ls -td "$TMP"/slab-bands/slab/8x8-$mode-* | head -1)
+        work=$(ls -td "$TMP"/slab-bands/slab-*/8x8-$mode-* | head -1)
         img=$(oiiotool "$work/rain.exr" --ch "$k" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
         read -r model ratio expect < <(awk -F, -v img="$img" 'FNR == 1 { next }
             FILENAME ~ /bands/ { if ($2 == 550) { qs = $13; qe = $14; model = $(NF - 1) } next }
@@ -120,9 +120,10 @@ for t in "$ROOT/build/tables" "$TMP/slab-mie"; do
     done
 done
 
-# make render SCENE=fogbow finds scenes/fogbow.pov and its sidecar (make -n: commands only).
-check "make render SCENE=fogbow renders scenes/fogbow.pov with its own table set" bash -c \
-    "make -s -n -C '$ROOT' render SCENE=fogbow W=8 H=6 2>/dev/null | tr '\\n' ' ' | grep -q 'scene_tables.sh scenes/fogbow.pov 15 .*render.sh scenes/fogbow.pov 8 6'"
+# make render SCENE=fogbow finds scenes/fogbow.pov and renders it with its sidecar's tables.
+make -s -C "$ROOT" render SCENE=fogbow W=8 H=6 OUT="$TMP/mk" BANDS="$TMP/mkbands" >"$TMP/mk.log" 2>&1
+check "make render SCENE=fogbow renders scenes/fogbow.pov with its own table set" \
+    grep -q "^tables .*/tables-fogbow-[0-9a-f]*-step15\$" "$TMP"/mkbands/fogbow-*/8x6-*/pass_scene.key
 
 # ---- the sidecar's table set is cached, and remade when the options change -------------
 out=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2>&1 >/dev/null)

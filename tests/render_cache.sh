@@ -1,0 +1,147 @@
+#!/bin/bash
+# render_cache.sh — the render cache knows everything a scene reads (scripts/passdeps.sh):
+# an include two levels down (its name computed in a macro), an image map and a #read
+# data file each re-render every pass when edited and the image changes; touch alone
+# re-renders nothing and leaves every cached file as it was; an include appearing ahead
+# on the search path re-renders; a new W or DECLARES renders anew; two scenes of the same
+# name in two folders keep their own passes; scene paths with a space, a quote, $, ü and a
+# leading - render (through render.sh and make render), one with a line break is refused.
+. "$(dirname "$0")/lib.sh"
+scratch
+export BIN BANDS="$TMP/bands" OUT="$TMP/out" TABLES=${TABLES:-$ROOT/build/tables}
+export AA=0 # two passes per render (grey rain, scene): the cache's behaviour, cheaply
+
+# scene_in DIR GROUND: a small rain scene in DIR whose ground colour comes from
+# lib/colours.inc, included from lib/wrap.inc by a name a macro computes; an image map
+# and a #read data file beside it.
+scene_in() {
+    mkdir -p "$1/lib"
+    cat >"$1/scene.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#include "lib/wrap.inc"
+#declare Eye = <0, 1, 0>;
+Iris_Sun(<0, 0.5, -1>, 1)
+Iris_Camera(Eye, <0, 1.3, 1>, 90)
+Iris_Rain(box { <-400, 0, 30>, <400, 300, 60> }, Eye, 0.01)
+plane { y, 0 pigment { Ground } }
+#fopen Data "height.txt" read
+#read (Data, Height)
+#fclose Data
+box { <-1, 0, 3>, <1, Height, 3.2> pigment { image_map { png "card.png" } scale <2, Height, 1> translate -x } }
+sky_sphere { pigment { rgb <0.3, 0.4, 0.6> } }
+POV
+    printf '#macro Iris_Test_Use(Name) #include concat("lib/", Name, ".inc") #end\nIris_Test_Use("colours")\n' >"$1/lib/wrap.inc"
+    printf '#declare Ground = rgb %s;\n' "$2" >"$1/lib/colours.inc"
+    printf '1.5,\n' >"$1/height.txt"
+    oiiotool --pattern checker:width=4:height=4:color1=0.9,0.2,0.1:color2=0.1,0.3,0.8 16x16 3 -d uint8 -o "$1/card.png"
+}
+# render LOG SCENE [W]: render.sh at 32x24 (or W x 24)
+render() { log=$1; shift; "$ROOT/scripts/render.sh" "$1" "${2:-32}" 24 >"$TMP/$log.log" 2>&1; }
+to_render() { sed -n 's/.*passes, \([0-9]*\) to render.*/\1/p' "$TMP/$1.log"; }
+digest() { sha256sum <"$1" | cut -c1-16; }
+cached() { find "$BANDS" -name 'pass_*' -type f -print0 | LC_ALL=C sort -z | xargs -0 stat -c '%n %s %Y' | sha256sum; }
+
+S=$TMP/a/scene.pov
+scene_in "$TMP/a" "<0.2, 0.5, 0.1>"
+if render first "$S"; then
+    ok "a scene with includes, an image map and a #read file renders ($(to_render first) passes)"
+else
+    not_ok "a scene with includes, an image map and a #read file renders: $(tail -1 "$TMP/first.log")"
+fi
+img0=$(digest "$OUT/scene.png")
+
+# Nothing changed: nothing renders, and no cached file is touched.
+before=$(cached)
+render again "$S"
+check "nothing changed: 0 passes to render" test "$(to_render again)" = 0
+check "nothing changed: every cached pass file (image, record, key, log) as it was" test "$(cached)" = "$before"
+check "nothing changed: the same image" test "$(digest "$OUT/scene.png")" = "$img0"
+
+# touch alone changes no content.
+touch "$TMP/a/scene.pov" "$TMP/a/lib/"*.inc "$TMP/a/card.png" "$TMP/a/height.txt" "$TABLES/iris_bands.inc"
+render touched "$S"
+check "touch without a change: 0 passes to render" test "$(to_render touched)" = 0
+
+# edit FILE LOG DESCRIPTION: after the edit (already made) every pass renders again, each
+# naming FILE as the reason, and the image changes.
+edited() {
+    file=$1 log=$2 what=$3
+    prev=$(digest "$OUT/scene.png")
+    render "$log" "$S"
+    n=$(grep -c "^pass [a-z_0-9-]*: $file changed$" "$TMP/$log.log")
+    check "$what: every pass renders again ($(to_render "$log") of 2), each saying '$file changed' ($n)" \
+        test "$(to_render "$log")" = 2 -a "$n" = 2
+    check "$what: the image changes" test "$(digest "$OUT/scene.png")" != "$prev"
+}
+printf '#declare Ground = rgb <0.6, 0.2, 0.1>;\n' >"$TMP/a/lib/colours.inc"
+edited lib/colours.inc colours "an include two levels down edited"
+oiiotool --pattern checker:width=4:height=4:color1=0.1,0.9,0.1:color2=0.9,0.9,0.1 16x16 3 -d uint8 -o "$TMP/a/card.png"
+edited card.png imagemap "the image map edited"
+printf '0.7,\n' >"$TMP/a/height.txt"
+edited height.txt data "the #read data file edited"
+
+# An include found later on the search path is shadowed by one appearing ahead of it: the
+# scene's folder comes before povinc/, where iris.inc was found.
+cp "$ROOT/povinc/iris.inc" "$TMP/a/iris.inc"
+render shadow "$S"
+check "an include appearing ahead on the search path re-renders: $(grep -m1 '^pass' "$TMP/shadow.log")" \
+    grep -q '^pass grey: iris.inc now exists' "$TMP/shadow.log"
+rm "$TMP/a/iris.inc"
+render unshadow "$S"
+check "and its removal re-renders: $(grep -m1 '^pass' "$TMP/unshadow.log")" grep -q '^pass grey: iris.inc is gone' "$TMP/unshadow.log"
+
+# New options render anew.
+render width "$S" 40
+check "a new W renders every pass" test "$(to_render width)" = 2
+DECLARES="Declare=Iris_Test_Unused=1" render declares "$S"
+check "new DECLARES render every pass" test "$(to_render declares)" = 2
+render back "$S"
+check "back to the first options: cached (0 to render)" test "$(to_render back)" = 0
+img_a=$(digest "$OUT/scene.png")
+
+# Two scenes named alike in two folders keep their own passes; out/scene.png is the last.
+scene_in "$TMP/b" "<0.1, 0.1, 0.7>"
+touch -d '2020-01-01' "$TMP/b/scene.pov" # older than a's: time stamps must not decide
+render b "$TMP/b/scene.pov"
+img_b=$(digest "$OUT/scene.png")
+check "a same-name scene in another folder renders its own passes ($(to_render b) of 2)" test "$(to_render b)" = 2
+render a "$S"
+check "and the first one is still cached (0 to render), its image back" \
+    test "$(to_render a)" = 0 -a "$(digest "$OUT/scene.png")" = "$img_a" -a "$img_a" != "$img_b"
+check "NAME= names the output" bash -c "NAME=blue '$ROOT/scripts/render.sh' '$TMP/b/scene.pov' 32 24 >/dev/null 2>&1 && test \"\$(sha256sum <'$OUT/blue.png' | cut -c1-16)\" = $img_b"
+
+# Any path: each renders (POV-Ray reads it through the pass folder's links).
+for n in "my rainbow" "it's" 'cost$5' "grün" 'say "hi"'; do
+    d="$TMP/paths/$n dir"
+    scene_in "$d" "<0.5, 0.5, 0.5>"
+    mv "$d/scene.pov" "$d/$n.pov"
+    if render path "$d/$n.pov" && [ -s "$OUT/$n.png" ]; then
+        ok "a scene path '$d/$n.pov' renders: out/$n.png"
+    else
+        not_ok "a scene path '$d/$n.pov' renders: $(tail -1 "$TMP/path.log")"
+    fi
+done
+d="$TMP/paths/lead"
+scene_in "$d" "<0.5, 0.5, 0.5>"
+mv "$d/scene.pov" "$d/-lead.pov"
+check "a scene file name with a leading - renders (given relative, from its folder)" \
+    bash -c "cd '$d' && '$ROOT/scripts/render.sh' -lead.pov 32 24 >/dev/null 2>&1 && test -s '$OUT/-lead.png'"
+check "make render SCENE= takes a path with a space, a quote and \$" bash -c \
+    "cd '$ROOT' && make -s render SCENE=\"\$0\" W=32 H=24 AA=0 OUT='$TMP/viamake' >'$TMP/make.log' 2>&1 && test -s '$TMP/viamake/it'\\''s.png'" \
+    "$TMP/paths/it's dir/it's.pov"
+check "make render SCENE= takes a path with \$ (not expanded by make)" bash -c \
+    "cd '$ROOT' && make -s render SCENE=\"\$0\" W=32 H=24 AA=0 OUT='$TMP/viamake' >'$TMP/make.log' 2>&1 && test -s '$TMP/viamake/cost\$5.png'" \
+    "$TMP/paths/cost\$5 dir/cost\$5.pov"
+nl="$TMP/paths/line
+break.pov"
+cp "$S" "$nl"
+if "$ROOT/scripts/render.sh" "$nl" 32 24 >"$TMP/stdout" 2>"$TMP/stderr"; then
+    not_ok "a scene path with a line break is refused (it rendered)"
+else
+    rc=$?
+    check "a scene path with a line break is refused, exit $rc, one line: $(head -1 "$TMP/stderr")" \
+        test "$rc" = 2 -a "$(wc -l <"$TMP/stderr")" = 1
+fi
+tap_status
