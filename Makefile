@@ -1,6 +1,8 @@
 # Iris — physically based spectral rainbows for POV-Ray.
 #
 # Data flow: tablegen/ → build/tables/ (droplet tables, POV-Ray includes, df3 maps)
+#            (common/: what tablegen and the compositor share: CIE data, band sets,
+#            all-or-nothing output, interrupts, constants)
 #            → POV-Ray band renders → compositor → out/.
 #
 #   make            build the tools            make test    every test (installs deps)
@@ -29,8 +31,10 @@ DATA_DIR = $(CURDIR)/data
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN TABLES VALGRIND_BIN
 
-TABLEGEN_SRC = water fresnel buckets droplet bands cie upsample options outdir tables raypath mie quad airy sizes wave sun
-TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o)
+COMMON_SRC   = cie bands upsample outdir interrupt fail
+COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
+TABLEGEN_SRC = water fresnel buckets droplet options tables raypath mie quad airy sizes wave sun
+TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
@@ -53,7 +57,6 @@ MODE    ?= fast
 AA      ?= 0.3
 SS      ?= 1
 RAIN_ONLY ?= 0
-RENDER_TABLES = $(if $(filter 15,$(STEP)),$(TABLES),$(CURDIR)/$(BUILD)/tables-step$(STEP))
 # SCENE (any path: spaces, quotes, non-ASCII letters; or a scene's name in scenes/, e.g.
 # SCENE=fogbow) reaches render.sh through the environment, unexpanded and unsplit.
 export IRIS_SCENE_ARG := $(value SCENE)
@@ -65,16 +68,16 @@ FUZZ_SECONDS ?= 60
 FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase
-fuzz_options_SRC = tablegen/options.c tablegen/sizes.c
-fuzz_compositor_cli_SRC = compositor/cli.c
+fuzz_options_SRC = tablegen/options.c tablegen/sizes.c common/fail.c
+fuzz_compositor_cli_SRC = compositor/cli.c common/fail.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
-fuzz_bandset_SRC = compositor/bandset.c compositor/csv.c tablegen/bands.c
-fuzz_cie_SRC     = tablegen/cie.c tablegen/bands.c
-fuzz_view_SRC    = compositor/view.c
-fuzz_compose_SRC = compositor/compose.c compositor/csv.c tablegen/upsample.c
-fuzz_phase_SRC   = compositor/phase.c compositor/csv.c
+fuzz_bandset_SRC = compositor/bandset.c compositor/csv.c common/bands.c common/fail.c
+fuzz_cie_SRC     = common/cie.c common/bands.c common/fail.c
+fuzz_view_SRC    = tests/view.c
+fuzz_compose_SRC = compositor/compose.c compositor/csv.c common/upsample.c common/fail.c
+fuzz_phase_SRC   = compositor/phase.c compositor/csv.c common/fail.c
 .SECONDEXPANSION:
-$(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h tablegen/*.h compositor/*.h
+$(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h common/*.h tablegen/*.h compositor/*.h
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm
 all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(BIN)/radialcut
@@ -82,13 +85,16 @@ all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(
 deps:
 	@scripts/deps.sh
 
-$(OBJ)/tablegen/%.o: tablegen/%.c tablegen/*.h | $(OBJ)/tablegen
+$(OBJ)/common/%.o: common/%.c common/*.h | $(OBJ)/common
+	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<
+
+$(OBJ)/tablegen/%.o: tablegen/%.c tablegen/*.h common/*.h | $(OBJ)/tablegen
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<
 
 $(BIN)/tablegen: $(TABLEGEN_OBJ) $(OBJ)/tablegen/main.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-$(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/rain_options.o $(OBJ)/tablegen/outdir.o | $(BIN)
+$(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/rain_options.o $(OBJ)/common/outdir.o $(OBJ)/common/interrupt.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
 $(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
@@ -100,11 +106,11 @@ $(BIN)/test_mie: tests/test_mie.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 $(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-COMPOSITOR_SRC = composite bandset csv compose phase rain view cli
+COMPOSITOR_SRC = composite bandset csv compose phase rain cli
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
-                 $(OBJ)/tablegen/cie.o $(OBJ)/tablegen/bands.o $(OBJ)/tablegen/upsample.o
+                 $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o)
 
-$(OBJ)/compositor/%.o: compositor/%.c compositor/*.h tablegen/*.h | $(OBJ)/compositor
+$(OBJ)/compositor/%.o: compositor/%.c compositor/*.h common/*.h | $(OBJ)/compositor
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<
 
 $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
@@ -122,39 +128,36 @@ $(OBJ)/compositor/image_io.pic.o: compositor/image_io.cpp compositor/image_io.h 
 $(BIN)/iris_image_io.so: $(OBJ)/compositor/image_io.pic.o | $(BIN)
 	$(CXX) $(LDFLAGS) -shared -o $@ $< $(OIIO_LIBS)
 
-$(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) | $(BIN)
+$(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
 	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/radialcut.o $<
-	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OIIO_LIBS) $(LDLIBS)
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
 
 # The compositor's own code without OpenImageIO, so valgrind can run it on any CPU.
 RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o compose.o csv.o rain.o bandset.o composite.o) \
-           $(addprefix $(OBJ)/tablegen/,upsample.o cie.o bands.o)
+           $(addprefix $(OBJ)/common/,upsample.o cie.o bands.o fail.o)
 $(BIN)/test_rain: tests/test_rain.c tests/*.h $(RAIN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(RAIN_OBJ) $(LDLIBS)
 
-# Test tools that read images.
-$(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) | $(BIN)
-	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $(OBJ)/compositor/$*.o $<
-	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/$*.o $(COMPOSITOR_OBJ) $(OIIO_LIBS) $(LDLIBS)
+# Test tools that read images (and camera views: tests/view.c).
+$(OBJ)/tests/view.o: tests/view.c tests/view.h common/*.h | $(OBJ)/tests
+	$(CC) $(CFLAGS) -c -o $@ $<
 
-$(OBJ)/tablegen $(OBJ)/compositor $(BIN):
+$(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
+	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $(OBJ)/compositor/$*.o $<
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/$*.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
+
+$(OBJ)/common $(OBJ)/tablegen $(OBJ)/compositor $(OBJ)/tests $(BIN):
 	mkdir -p $@
 
-tables: $(TABLES)/iris_bands.inc $(TABLES)/rain_curtain.df3
-$(TABLES)/iris_bands.inc: $(BIN)/tablegen
-	$(BIN)/tablegen --out $(TABLES)
-$(TABLES)/rain_curtain.df3: $(BIN)/raingen
-	$(BIN)/raingen --out $(TABLES)
+# Whether a table set is out of date is decided in one place, by content: scripts/tables.sh
+# (tablegen's and raingen's binaries, data/, the options), for make tables and render.sh.
+tables: $(BIN)/tablegen $(BIN)/raingen
+	@BIN=$(BIN) scripts/tables.sh - 15 $(CURDIR)/$(BUILD) >/dev/null
 
-$(CURDIR)/$(BUILD)/tables-step%/iris_bands.inc: $(BIN)/tablegen
-	$(BIN)/tablegen --step $* --out $(@D)
-$(CURDIR)/$(BUILD)/tables-step%/rain_curtain.df3: $(BIN)/raingen
-	$(BIN)/raingen --out $(@D)
-
-# A scene with a sidecar SCENE.tables (tablegen options, e.g. a Mie model) gets its own
-# table set (render.sh, through scripts/scene_tables.sh); any other scene the default tables.
+# render.sh picks the scene's table set (its sidecar SCENE.tables, e.g. a Mie model, or
+# the default set for STEP) through scripts/tables.sh.
 render: deps
-	@$(MAKE) --no-print-directory all $(RENDER_TABLES)/iris_bands.inc $(RENDER_TABLES)/rain_curtain.df3
+	@$(MAKE) --no-print-directory all
 	@TABLES= STEP=$(STEP) PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
 	  RAIN_ONLY=$(RAIN_ONLY) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
 

@@ -31,7 +31,7 @@ int bandset_parse(const char *text, BandSet *s, char *err, size_t errlen)
     int ci = csv_field_index(line, len, "index"), cl = csv_field_index(line, len, "lambda_nm");
     int clo = csv_field_index(line, len, "lo_nm"), chi = csv_field_index(line, len, "hi_nm");
     if (ci != 0 || cl < 0 || clo < 0 || chi < 0)
-        return csv_fail(err, errlen, "bands.csv", 1, "header lacks index,lambda_nm,lo_nm,hi_nm");
+        return fail_at_line(err, errlen, "bands.csv", 1, "header lacks index,lambda_nm,lo_nm,hi_nm");
     int cap = 0, lineno = 1;
     for (line += len; *line; line += len) {
         line += strspn(line, "\r\n");
@@ -43,20 +43,20 @@ int bandset_parse(const char *text, BandSet *s, char *err, size_t errlen)
         if (csv_field_value(line, len, ci, &idx) || csv_field_value(line, len, cl, &lam) ||
             csv_field_value(line, len, clo, &lo) || csv_field_value(line, len, chi, &hi)) {
             bands_free(s);
-            return csv_fail(err, errlen, "bands.csv", lineno, "a band field is missing or not a number");
+            return fail_at_line(err, errlen, "bands.csv", lineno, "a band field is missing or not a number");
         }
         if (idx != s->count || !(lo < lam && lam < hi) || lo <= 0 ||
             (s->count && fabs(lo - s->hi_nm[s->count - 1]) > 1e-6)) {
             bands_free(s);
-            return csv_fail(err, errlen, "bands.csv", lineno, "bands are not numbered in order with adjoining edges");
+            return fail_at_line(err, errlen, "bands.csv", lineno, "bands are not numbered in order with adjoining edges");
         }
         if (s->count == BANDS_MAX) {
             bands_free(s);
-            return csv_fail(err, errlen, "bands.csv", lineno, "more than 1000 bands");
+            return fail_at_line(err, errlen, "bands.csv", lineno, "more than 1000 bands");
         }
         if (s->count == cap && grow(s, cap = cap ? 2 * cap : 32) != 0) {
             bands_free(s);
-            return csv_fail(err, errlen, "bands.csv", lineno, "out of memory");
+            return fail_at_line(err, errlen, "bands.csv", lineno, "out of memory");
         }
         s->lambda_nm[s->count] = lam;
         s->lo_nm[s->count] = lo;
@@ -64,7 +64,7 @@ int bandset_parse(const char *text, BandSet *s, char *err, size_t errlen)
         s->count++;
     }
     if (s->count == 0)
-        return csv_fail(err, errlen, "bands.csv", lineno, "no bands");
+        return fail_at_line(err, errlen, "bands.csv", lineno, "no bands");
     s->step_nm = s->hi_nm[0] - s->lo_nm[0];
     return 0;
 }

@@ -4,7 +4,7 @@
 
 #include <stddef.h>
 
-#include "../tablegen/bands.h"
+#include "../common/bands.h"
 
 /* Fills *s (free with bands_free). Returns 0, or -1 with a one-line reason in err. */
 int bandset_load(const char *path, BandSet *s, char *err, size_t errlen);

@@ -1,10 +1,10 @@
 /* cli.c — getopt_long parsing and range checks for the compositor's options. */
 #include "cli.h"
+#include "../common/fail.h"
 
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,14 +12,7 @@
 #define IRIS_DATA_DIR "data"
 #endif
 
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-    return CLI_BAD;
-}
+#define fail(err, errlen, ...) fail_with(CLI_BAD, err, errlen, __VA_ARGS__)
 
 void cli_usage(FILE *f)
 {
@@ -62,6 +55,68 @@ void cli_usage(FILE *f)
           f);
 }
 
+/* The options that carry a number or a name: parsed and range-checked. */
+static int take_value(CompositorOptions *o, int c, const char *arg, char *err, size_t errlen)
+{
+    char *end;
+    errno = 0;
+    switch (c) {
+    case 'f':
+        if (strcmp(arg, "pixel") == 0)
+            o->footprint = 0;
+        else if (strcmp(arg, "point") == 0)
+            o->footprint = 1;
+        else if (strcmp(arg, "df3") == 0)
+            o->footprint = 2;
+        else
+            return fail(err, errlen, "--footprint: '%s' is not pixel, point or df3", arg);
+        return CLI_RUN;
+    case 's': {
+        const char *p = arg;
+        for (int i = 0; i < 3; i++, p = end + 1) {
+            errno = 0;
+            o->sun[i] = strtod(p, &end);
+            if (end == p || errno || !isfinite(o->sun[i]) || o->sun[i] < 0 || o->sun[i] > 1e9 ||
+                *end != (i < 2 ? ',' : '\0'))
+                return fail(err, errlen, "--sun: '%s' is not three colour values R,G,B (0..1e9)", arg);
+        }
+        return CLI_RUN;
+    }
+    case 'n': {
+        long v = strtol(arg, &end, 10);
+        if (end == arg || *end || errno || v < 1 || v > 8)
+            return fail(err, errlen, "--supersample: '%s' is not a whole number 1..8", arg);
+        o->supersample = (int)v;
+        return CLI_RUN;
+    }
+    default: /* 'x' */
+        o->exposure_ev = strtod(arg, &end);
+        if (end == arg || *end || errno || !isfinite(o->exposure_ev) || fabs(o->exposure_ev) > 40)
+            return fail(err, errlen, "--exposure: '%s' is not a number of stops in -40..40", arg);
+        return CLI_RUN;
+    }
+}
+
+/* What the options ask for together must make sense. */
+static int check_combination(const CompositorOptions *o, char *err, size_t errlen)
+{
+    if (!o->bands_path)
+        return fail(err, errlen, "--bands FILE is required (tablegen's bands.csv)");
+    if (!o->png && !o->exr && !o->weights && !o->gamut && !o->rain_out)
+        return fail(err, errlen, "nothing to write: give --png, --exr, --rain-out, --weights or --gamut");
+    if (o->grey && o->ninputs)
+        return fail(err, errlen, "--grey replaces the band images: give one or the other");
+    if (o->grey && !o->compose)
+        return fail(err, errlen, "--grey needs --compose (tablegen's compose.csv)");
+    if (!o->compose && !(o->sun[0] == o->sun[1] && o->sun[1] == o->sun[2]))
+        return fail(err, errlen, "a coloured --sun needs --compose (its spectrum comes from the bases there)");
+    if (o->supersample > 1 && !o->base)
+        return fail(err, errlen, "--supersample needs --base (the scene at the rain passes' size)");
+    if (o->rain_only && !o->grey && !o->ninputs)
+        return fail(err, errlen, "--rain-only needs rain: --grey or band images");
+    return CLI_RUN;
+}
+
 int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t errlen)
 {
     static const struct option opts[] = {
@@ -88,7 +143,6 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
     opterr = 0;
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
     int c;
-    char *end;
     while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
         switch (c) {
         case 'b': o->bands_path = optarg; break;
@@ -110,65 +164,18 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'C': o->compose = optarg; break;
         case 'R': o->rain_out = optarg; break;
         case 'o': o->rain_only = 1; break;
-        case 'f':
-            if (strcmp(optarg, "pixel") == 0)
-                o->footprint = 0;
-            else if (strcmp(optarg, "point") == 0)
-                o->footprint = 1;
-            else if (strcmp(optarg, "df3") == 0)
-                o->footprint = 2;
-            else
-                return fail(err, errlen, "--footprint: '%s' is not pixel, point or df3", optarg);
-            break;
-        case 's': {
-            char *p = optarg;
-            for (int i = 0; i < 3; i++) {
-                errno = 0;
-                o->sun[i] = strtod(p, &end);
-                if (end == p || errno || !isfinite(o->sun[i]) || o->sun[i] < 0 || o->sun[i] > 1e9 ||
-                    *end != (i < 2 ? ',' : '\0'))
-                    return fail(err, errlen, "--sun: '%s' is not three colour values R,G,B (0..1e9)", optarg);
-                p = end + 1;
-            }
-            break;
-        }
-        case 'n': {
-            errno = 0;
-            long v = strtol(optarg, &end, 10);
-            if (end == optarg || *end || errno || v < 1 || v > 8)
-                return fail(err, errlen, "--supersample: '%s' is not a whole number 1..8", optarg);
-            o->supersample = (int)v;
-            break;
-        }
-        case 'x':
-            errno = 0;
-            o->exposure_ev = strtod(optarg, &end);
-            if (end == optarg || *end || errno || !isfinite(o->exposure_ev) || fabs(o->exposure_ev) > 40)
-                return fail(err, errlen, "--exposure: '%s' is not a number of stops in -40..40", optarg);
+        case 'f': case 's': case 'n': case 'x':
+            if (take_value(o, c, optarg, err, errlen) != CLI_RUN)
+                return CLI_BAD;
             break;
         case ':': return fail(err, errlen, "option '%s' needs a value", argv[optind - 1]);
         default: return fail(err, errlen, "unknown option '%s' (see --help)", argv[optind - 1]);
         }
     }
-    if (!o->bands_path)
-        return fail(err, errlen, "--bands FILE is required (tablegen's bands.csv)");
-    if (!o->png && !o->exr && !o->weights && !o->gamut && !o->rain_out)
-        return fail(err, errlen, "nothing to write: give --png, --exr, --rain-out, --weights or --gamut");
     o->inputs = argv + optind;
     o->ninputs = argc - optind;
-    if (o->grey && o->ninputs)
-        return fail(err, errlen, "--grey replaces the band images: give one or the other");
-    if (o->grey && !o->compose)
-        return fail(err, errlen, "--grey needs --compose (tablegen's compose.csv)");
-    if (!o->compose && !(o->sun[0] == o->sun[1] && o->sun[1] == o->sun[2]))
-        return fail(err, errlen, "a coloured --sun needs --compose (its spectrum comes from the bases there)");
-    if (o->supersample > 1 && !o->base)
-        return fail(err, errlen, "--supersample needs --base (the scene at the rain passes' size)");
-    if (o->rain_only && !o->grey && !o->ninputs)
-        return fail(err, errlen, "--rain-only needs rain: --grey or band images");
-    return CLI_RUN;
+    return check_combination(o, err, errlen);
 }
-
 
 int cli_band_arg(const char *arg, char *path, size_t len, int *channel)
 {

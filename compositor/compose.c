@@ -32,7 +32,7 @@ int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, si
             name[6] = (char)(name[6] - 'A' + 'a');
         }
         if ((col[f] = csv_field_index(text, len, f < F_BASIS ? names[f] : name)) < 0)
-            return csv_fail(err, errlen, "compose.csv", 1, "header lacks a field compose.csv needs (tablegen writes it)");
+            return fail_at_line(err, errlen, "compose.csv", 1, "header lacks a field compose.csv needs (tablegen writes it)");
     }
     c->count = bs->count;
     c->rain_gain = malloc(sizeof(double) * (size_t)bs->count);
@@ -42,7 +42,7 @@ int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, si
         ok = ok && (c->basis[b] = malloc(sizeof(double) * (size_t)bs->count)) != NULL;
     if (!ok) {
         compose_free(c);
-        return csv_fail(err, errlen, "compose.csv", 1, "out of memory");
+        return fail_at_line(err, errlen, "compose.csv", 1, "out of memory");
     }
     const char *line = text + len;
     int k = 0, lineno = 1;
@@ -56,16 +56,16 @@ int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, si
         for (int f = 0; f < F_BASIS + UPSAMPLE_BASES; f++)
             if (csv_field_value(line, len, col[f], &v[f]) != 0) {
                 compose_free(c);
-                return csv_fail(err, errlen, "compose.csv", lineno, "a field is missing or not a number");
+                return fail_at_line(err, errlen, "compose.csv", lineno, "a field is missing or not a number");
             }
         if (k >= bs->count || v[F_INDEX] != k || fabs(v[F_LAMBDA] - bs->lambda_nm[k]) > 1e-6) {
             compose_free(c);
-            return csv_fail(err, errlen, "compose.csv", lineno, "its bands are not those of bands.csv");
+            return fail_at_line(err, errlen, "compose.csv", lineno, "its bands are not those of bands.csv");
         }
         if (!(v[F_GAIN] >= 1) || !(v[F_GREY] >= 1) || !(v[F_REF] >= 0 && v[F_REF] <= 180) || !(v[F_SCALE] >= 0) ||
             !(v[F_VOXEL] > 0 && v[F_VOXEL] <= 180)) {
             compose_free(c);
-            return csv_fail(err, errlen, "compose.csv", lineno, "a gain below 1, a reference angle or voxel outside 0..180 deg, or a negative scale");
+            return fail_at_line(err, errlen, "compose.csv", lineno, "a gain below 1, a reference angle or voxel outside 0..180 deg, or a negative scale");
         }
         c->rain_gain[k] = v[F_GAIN];
         c->grey_scale[k] = v[F_SCALE];
@@ -78,7 +78,7 @@ int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, si
     }
     if (k != bs->count) {
         compose_free(c);
-        return csv_fail(err, errlen, "compose.csv", lineno, "fewer bands than bands.csv");
+        return fail_at_line(err, errlen, "compose.csv", lineno, "fewer bands than bands.csv");
     }
     return 0;
 }

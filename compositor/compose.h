@@ -10,7 +10,7 @@
 
 #include <stddef.h>
 
-#include "../tablegen/upsample.h"
+#include "../common/upsample.h"
 #include "bandset.h"
 
 typedef struct {

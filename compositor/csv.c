@@ -49,11 +49,6 @@ int csv_field_value(const char *l, size_t len, int idx, double *v)
     return (*stop == '\0' && errno == 0 && isfinite(*v)) ? 0 : -1;
 }
 
-int csv_fail(char *err, size_t errlen, const char *file, int line, const char *why)
-{
-    snprintf(err, errlen, "%s line %d: %s", file, line, why);
-    return -1;
-}
 
 char *csv_read_text(const char *path, const char *what, char *err, size_t errlen)
 {

@@ -7,13 +7,13 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "../tablegen/cie.h"
+#include "../common/cie.h"
+#include "../common/interrupt.h"
 #include "bandset.h"
 #include "cli.h"
 #include "compose.h"
@@ -310,24 +310,11 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
 /* Temporary outputs an interrupt must not leave behind. */
 static char tmp_paths[3][4200];
 
-static void on_signal(int sig)
+static void remove_tmp(void)
 {
-    (void)sig;
     for (int k = 0; k < 3; k++)
         if (tmp_paths[k][0])
             unlink(tmp_paths[k]);
-    _exit(130);
-}
-
-static void guard_signals(void)
-{
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
 }
 
 /* Writes via a temporary name in the same folder (same extension, so OpenImageIO picks
@@ -404,7 +391,7 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     int na = (int)(sizeof attrs / sizeof attrs[0]);
     char *tmp_exr = tmp_paths[0], *tmp_png = tmp_paths[1], *tmp_rain = tmp_paths[2];
     int rc = 0;
-    guard_signals();
+    interrupt_guard(remove_tmp);
     if (o->exr)
         rc = write_atomic(o->exr, &lin, attrs, na, tmp_exr, sizeof tmp_paths[0]);
     if (!rc && o->png)
@@ -420,9 +407,7 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         rc = EXIT_IO;
     }
     if (rc)
-        for (int k = 0; k < 3; k++)
-            if (tmp_paths[k][0])
-                unlink(tmp_paths[k]);
+        remove_tmp();
     tmp_exr[0] = tmp_png[0] = tmp_rain[0] = '\0';
     free(lin.pixels);
     free(png.pixels);

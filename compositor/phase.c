@@ -74,7 +74,7 @@ int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, siz
     int cl = csv_field_index(text, len, "lambda_nm"), cp = csv_field_index(text, len, "phase");
     int clo = csv_field_index(text, len, "theta_lo_deg"), chi = csv_field_index(text, len, "theta_hi_deg");
     if (cl < 0 || cp < 0 || clo < 0 || chi < 0)
-        return csv_fail(err, errlen, "droplet.csv", 1, "header lacks lambda_nm,phase,theta_lo_deg,theta_hi_deg");
+        return fail_at_line(err, errlen, "droplet.csv", 1, "header lacks lambda_nm,phase,theta_lo_deg,theta_hi_deg");
     ps->nbands = b->count;
     int k = 0, bin = 0, cap = 0, lineno = 1, rc = 0;
     const char *line = text + len;
@@ -87,16 +87,16 @@ int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, siz
         double lam, p, th_lo, th_hi;
         if (csv_field_value(line, len, cl, &lam) || csv_field_value(line, len, cp, &p) ||
             csv_field_value(line, len, clo, &th_lo) || csv_field_value(line, len, chi, &th_hi)) {
-            rc = csv_fail(err, errlen, "droplet.csv", lineno, "a field is missing or not a number");
+            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "a field is missing or not a number");
             break;
         }
         if (k < b->count && fabs(lam - b->lambda_nm[k]) > 1e-6 && bin > 0) {
             if (k == 0 && !(ps->p = realloc(ps->p, sizeof(double) * (size_t)ps->nbins * b->count))) {
-                rc = csv_fail(err, errlen, "droplet.csv", lineno, "out of memory");
+                rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
                 break;
             }
             if (k > 0 && bin != ps->nbins) {
-                rc = csv_fail(err, errlen, "droplet.csv", lineno, "a band has fewer bins than the first");
+                rc = fail_at_line(err, errlen, "droplet.csv", lineno, "a band has fewer bins than the first");
                 break;
             }
             k++;
@@ -104,28 +104,28 @@ int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, siz
         }
         double a_lo = 180.0 - th_hi, a_hi = 180.0 - th_lo;
         if (k >= b->count || fabs(lam - b->lambda_nm[k]) > 1e-6) {
-            rc = csv_fail(err, errlen, "droplet.csv", lineno, "its bands are not those of bands.csv, in order");
+            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "its bands are not those of bands.csv, in order");
             break;
         }
         if (!(p >= 0) || !(a_hi > a_lo) || (bin == 0 && fabs(a_lo) > 1e-9) ||
             (bin > 0 && k == 0 && fabs(a_lo - ps->edge[bin]) > 1e-9)) {
-            rc = csv_fail(err, errlen, "droplet.csv", lineno, "bins do not run from 180 to 0 deg without gaps, or p < 0");
+            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "bins do not run from 180 to 0 deg without gaps, or p < 0");
             break;
         }
         int r = add_row(ps, k, bin, a_lo, a_hi, p, &cap);
         if (r == -1)
-            rc = csv_fail(err, errlen, "droplet.csv", lineno, "out of memory");
+            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
         else if (r == -2)
-            rc = csv_fail(err, errlen, "droplet.csv", lineno, "bands have different bins (the compositor needs one layout)");
+            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "bands have different bins (the compositor needs one layout)");
         bin++;
     }
     if (!rc && (k != b->count - 1 || bin != ps->nbins || ps->nbins == 0 ||
                 fabs(ps->edge[ps->nbins] - 180.0) > 1e-9))
-        rc = csv_fail(err, errlen, "droplet.csv", lineno, "fewer bands or bins than bands.csv needs (0..180 deg in every band)");
+        rc = fail_at_line(err, errlen, "droplet.csv", lineno, "fewer bands or bins than bands.csv needs (0..180 deg in every band)");
     if (!rc && b->count == 1 && !(ps->p = realloc(ps->p, sizeof(double) * (size_t)ps->nbins)))
-        rc = csv_fail(err, errlen, "droplet.csv", lineno, "out of memory");
+        rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
     if (!rc && integrate(ps) != 0)
-        rc = csv_fail(err, errlen, "droplet.csv", lineno, "out of memory");
+        rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
     if (rc)
         phase_free(ps);
     return rc;

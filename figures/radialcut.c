@@ -8,7 +8,7 @@
 #include <stdlib.h>
 
 #include "../compositor/image_io.h"
-#include "../compositor/view.h"
+#include "../tests/view.h"
 
 int main(int argc, char **argv)
 {

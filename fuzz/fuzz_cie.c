@@ -2,7 +2,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "../tablegen/cie.h"
+#include "../common/cie.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

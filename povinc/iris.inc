@@ -39,7 +39,9 @@
 //
 // Macros (all lengths in scene units, angles in degrees):
 //   Iris_Camera(Location, Look_At, Angle)   perspective camera; declares Iris_Camera_Pos
-//                                           (optional: any camera statement works)
+//                                           (optional: any camera statement works). With
+//                                           Declare=Iris_Write_View=1 it records the view
+//                                           for the image tests: call Iris_Sun before it
 //   Iris_Sun(Direction, Strength)           the parallel sun; Direction points to the sun;
 //                                           Strength a number or a colour (rgb <1, 0.8, 0.55>)
 //   Iris_Colour(C)                          C itself (kept for older scenes)

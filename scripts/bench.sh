@@ -17,9 +17,10 @@ BIN=${BIN:-build/bin}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-line=$("$BIN/tablegen" --threads 1 --out "$tmp/one")
-paths=$(echo "$line" | sed -n 's/.*rays, \([0-9]*\) paths in \([0-9.]*\) s.*/\1/p')
-secs=$(echo "$line" | sed -n 's/.*paths in \([0-9.]*\) s.*/\1/p')
+# stat_of NAME: one value of tablegen --stats' "name=value" line on stdin.
+stat_of() { tr ' ' '\n' | sed -n "s/^$1=//p"; }
+line=$("$BIN/tablegen" --threads 1 --stats --out "$tmp/one")
+paths=$(stat_of paths <<<"$line") secs=$(stat_of seconds <<<"$line")
 awk -v p="$paths" -v s="$secs" 'BEGIN { printf "tablegen: %.3g ray paths/s/core (%d paths in %.3f s on 1 thread; target >= 5e7)\n", p / s, p, s }'
 
 best=
@@ -37,9 +38,9 @@ awk -v t="$best" -v n="$(nproc)" 'BEGIN { printf "tablegen: default 21-band set 
 wave() { # LABEL THREADS OPTIONS...
     label=$1 th=$2
     shift 2
-    "$BIN/tablegen" --threads "$th" "$@" --out "$tmp/wave" | awk -v l="$label" -v th="$th" '
-        { match($0, /: [0-9]+ bands in [0-9.]+ s/); split(substr($0, RSTART + 2, RLENGTH - 2), a, " ")
-          n = a[1]; s = a[4]; per = s / n
+    line=$("$BIN/tablegen" --threads "$th" --stats "$@" --out "$tmp/wave")
+    awk -v l="$label" -v th="$th" -v n="$(stat_of bands <<<"$line")" -v s="$(stat_of seconds <<<"$line")" '
+        BEGIN { per = s / n
           if (th == 1) printf "tablegen: %-34s %.3f s per band on one core (%d bands in %.2f s)\n", l, per, n, s
           else printf "tablegen: %-34s %.3f s per band wall on %d threads, %.3f s per band per core (%d bands in %.2f s)\n", l, per, th, per * th, n, s }'
 }
@@ -58,8 +59,9 @@ scene=${SCENE:-$root/scenes/rainbow.pov}
 TABLES=${TABLES:-$root/build/tables}
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
-pass_times() { # the wall time of each POV-Ray pass, from render.sh's progress lines
-    awk '$1 == "pass" && $3 == "of" { printf "%s%s %s s", n++ ? ", " : "", $5, $6 }' "$tmp/render.log"
+pass_times() { # WORK: the wall time of each POV-Ray pass (render_pass.sh's progress/done_LABEL)
+    for f in "$1"/progress/done_*; do printf '%s %s\n' "${f##*/done_}" "$(cat "$f")"; done |
+        awk '{ printf "%s%s %.1f s", n++ ? ", " : "", $1, $2 }'
 }
 render_with() { # LABEL W H [ENV...]: one render from scratch; prints its wall time
     label=$1 w=$2 h=$3
@@ -76,7 +78,7 @@ for size in 320x240 640x480; do
     plain=$(since "$t0")
     fast=$(render_with fast "$w" "$h" MODE=fast)
     work=$(ls -d "$tmp"/bands/*/"$size"-fast-*)
-    where=$(pass_times)
+    where=$(pass_times "$work")
     cp -r "$work" "$tmp/fast-$size"
     bands=$(render_with bands "$w" "$h" MODE=bands)
     awk -v s="$size" -v p="$plain" -v f="$fast" -v b="$bands" -v where="$where" 'BEGIN {

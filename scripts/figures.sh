@@ -5,6 +5,7 @@
 #   W, H (render of the default scene for figure 6; 320x240), TABLES, BIN
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/csv.sh"
 FIGURES=${FIGURES:-$root/out/figures}
 SIZE=${SIZE:-800,600}
 W=${W:-320}
@@ -17,7 +18,7 @@ mkdir -p "$data"
 # Data, all from Iris' own tools.
 "$BIN/tablegen" --ray-paths 48 --out "$data"
 "$BIN/compositor" --bands "$TABLES/bands.csv" --weights "$data/weights.csv" --gamut "$data/gamut.csv"
-nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
+nb=$(csv_rows "$TABLES/bands.csv")
 mid=$((nb / 2))
 # Figure 3's curves: one gnuplot data block per band, coloured by the band's own sRGB.
 awk -F, 'FNR == 1 { next }
@@ -27,8 +28,8 @@ awk -F, 'FNR == 1 { next }
       printf "%s %.8f %.5f %.6e %d\n", $1, c, 180 - t, $5, col[$1] }' \
     "$data/weights.csv" "$TABLES/droplet.csv" >"$data/phase.dat"
 # The angles figure 3 marks: the middle band's bows as found in its table.
-awk -F, -v k="$mid" 'NR == k + 2 { printf "lambda_nm,bow1_deg,bow2_deg\n%s,%s,%s\n", $2, $6, $7 }' \
-    "$TABLES/bands.csv" >"$data/marks.csv"
+{ echo "lambda_nm,bow1_deg,bow2_deg"; csv_select "$TABLES/bands.csv" lambda_nm bow1_deg bow2_deg | sed -n "$((mid + 1))p"; } \
+    >"$data/marks.csv"
 # Figure 2: one polyline per ray and order from the entry point on (linetype = order + 2),
 # and the incoming beam once (linetype 6).
 awk -F, 'NR > 1 && $4 > 0 { key = $3 " " $1; if (key != last && last != "") printf "\n"; last = key
@@ -48,9 +49,8 @@ mapfile -t inputs <"$work/bands.txt"
 # Qsca p, the scattering per unit of the drops' geometric cross-section, which compares
 # tables with and without the diffraction peak (Qsca 2 against 1).
 table_dat() {
-    awk -F, 'FNR == 1 { next } FILENAME ~ /bands/ { q = $13; next }
-        { t = 0.5 * ($6 + $7); printf "%.4f %.5f %.6e %.6e\n", t, 180 - t, $5, q * $5 }' \
-        "$1/bands.csv" "$1/droplet.csv" | sort -n
+    csv_select "$1/droplet.csv" theta_lo_deg theta_hi_deg phase | awk -F, -v q="$(csv_value "$1/bands.csv" 0 qsca)" '
+        { t = 0.5 * ($1 + $2); printf "%.4f %.5f %.6e %.6e\n", t, 180 - t, $3, q * $3 }' | sort -n
 }
 : >"$data/radii.txt"
 for r in 10 20 100 250 500; do

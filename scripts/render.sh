@@ -34,6 +34,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 die() { echo "render: $*" >&2; exit 2; }
+. "$root/scripts/csv.sh"
 
 [ $# -ge 1 ] || die "usage: scripts/render.sh SCENE.pov [W [H]]"
 scene_arg=$1
@@ -73,9 +74,7 @@ case "${FOOTPRINT:-pixel}" in pixel | point | df3) ;; *) die "FOOTPRINT must be 
 command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PATH): run make deps as root"
 [[ $STEP =~ ^[0-9]+([.][0-9]+)?$ ]] || die "STEP must be a band spacing in nm, not '$STEP'"
 if [ -z "${TABLES:-}" ]; then
-    if [ "$STEP" = 15 ]; then TABLES=$root/build/tables; else TABLES=$root/build/tables-step$STEP; fi
-    own=$(BIN=$BIN "$root/scripts/scene_tables.sh" "$scene" "$STEP" "$root/build") || exit 2
-    TABLES=${own:-$TABLES}
+    TABLES=$(BIN=$BIN "$root/scripts/tables.sh" "$scene" "$STEP" "$root/build") || exit 2
 fi
 [ -d "$TABLES" ] && TABLES=$(cd -- "$TABLES" && pwd)
 [ -f "$TABLES/bands.csv" ] && [ -f "$TABLES/iris_bands.inc" ] && [ -f "$TABLES/compose.csv" ] ||
@@ -89,7 +88,7 @@ if ! why=$("$BIN/compositor" --bands "$TABLES/bands.csv" --compose "$TABLES/comp
     --illuminant "$ILLUMINANT" --exposure "$EV" --weights /dev/null 2>&1); then
     die "${why#compositor: }"
 fi
-nbands=$(($(wc -l <"$TABLES/bands.csv") - 1))
+nbands=$(csv_rows "$TABLES/bands.csv")
 tag=$(printf '%s|%s' "$TABLES" "$DECLARES" | cksum | cut -d' ' -f1)
 BANDS=${BANDS:-$root/build/bands}
 if [ "$MODE" = bands ]; then pack_tag="-pack$PACK"; else pack_tag=""; fi
@@ -128,8 +127,8 @@ npasses=${#passes[@]}
 
 # What each pass depends on beyond the files POV-Ray reads: POV-Ray itself, the way Iris
 # runs it, and the options; a pass's key (pass_NAME.key) is compared line by line.
-pov_bin=$(command -v povray)
-pov_id="povray $("$root/scripts/povray.sh" --version 2>&1 | grep -m1 '^POV-Ray') $(sha256sum <"$(readlink -f "$pov_bin")" | cut -c1-16)"
+# POV-Ray's version is its binary's content (asking povray --version costs 0.25 s).
+pov_id="povray $(sha256sum <"$(readlink -f "$(command -v povray)")" | cut -c1-16)"
 iris_id="iris $(cat "$root/scripts/pov_scene.sh" "$root/scripts/povray.sh" | sha256sum | cut -c1-16)"
 # Recording what POV-Ray reads needs strace, and ptrace permitted (some containers forbid it).
 trace=1

@@ -48,8 +48,9 @@ if [ -n "${IRIS_TRACE:-}" ]; then
     "$root/scripts/passdeps.sh" record "$trace" "$pass" "$t0" && mv "$pass.key.new" "$pass.key" || exit 1
 fi
 mv "$tmp" "$out"
-touch "progress/done_$label"
 t1=$(date +%s.%N)
+# progress/done_LABEL holds the pass's wall time, s (make bench reads it).
+awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }' >"progress/done_$label"
 done_passes=$(find progress -name 'done_*' | wc -l)
 awk -v l="$label" -v a="$(cat progress/start)" -v b="$t1" -v p="$t0" -v d="$done_passes" -v t="$(cat progress/todo)" 'BEGIN {
     e = b - a; eta = d > 0 ? e / d * (t - d) : 0

@@ -6,7 +6,7 @@
 #include "droplet.h"
 #include "fresnel.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 #define AI0 0.355028053887817239   /* Ai(0) */
 #define AIP0 0.258819403792806798  /* −Ai'(0) */
 

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 /* n if x is (to rounding) the whole number n, else -1. */
 static long whole(double x)

@@ -9,7 +9,7 @@
 #include "rng.h"
 #include "water.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 #define TAIL_EPS 1e-12        /* power left inside the drop when a ray is let go */
 #define TAIL_MAX_ORDERS 100000 /* grazing rays reflect ~1e4 times before they fade */
 

@@ -9,19 +9,19 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "bands.h"
+#include "../common/bands.h"
 #include "buckets.h"
-#include "cie.h"
+#include "../common/cie.h"
 #include "droplet.h"
 #include "options.h"
-#include "outdir.h"
+#include "../common/outdir.h"
 #include "raypath.h"
 #include "sun.h"
 #include "tables.h"
 #include "water.h"
 #include "wave.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 typedef struct {
     const BandSet *bands;
@@ -227,6 +227,11 @@ static void report(const TablegenOptions *o, const BandSet *bands, const Droplet
         sun = fmax(sun, tables[k].sun_error);
         mie += tables[k].mie_drops;
         airy += tables[k].airy_drops;
+    }
+    if (o->stats) { /* for scripts: name=value, nothing to parse out of prose */
+        printf("bands=%d rays=%llu paths=%llu seconds=%.6f model=%s mie_drops=%d airy_drops=%d\n", bands->count,
+               (unsigned long long)o->rays, (unsigned long long)paths, seconds, wave_model_names[o->model], mie, airy);
+        return;
     }
     char disc[96] = "";
     if (o->sun_deg > 0)

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 int mie_terms(double x)
 {

@@ -1,15 +1,14 @@
 /* options.c — getopt_long parsing and range checks for every tablegen option. */
 #include "options.h"
+#include "../common/fail.h"
 
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
 
 #ifndef IRIS_DATA_DIR
 #define IRIS_DATA_DIR "data"
@@ -78,19 +77,14 @@ void options_usage(FILE *f)
           "  --sun-deg D         the sun's apparent diameter, deg: tables seen under its disc\n"
           "                      (0 = a point sun, the default; the real sun is 0.53)\n"
           "  --quiet             no summary on stdout\n"
+          "  --stats             the summary as one line of name=value pairs (bands, rays, paths,\n"
+          "                      seconds, model, mie_drops, airy_drops), for scripts\n"
           "  --help, --version\n"
           "Exit status: 0 done, 1 write failure, 2 bad input.\n",
           f);
 }
 
-static int fail(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-    return OPTIONS_BAD;
-}
+#define fail(err, errlen, ...) fail_with(OPTIONS_BAD, err, errlen, __VA_ARGS__)
 
 /* A finite number filling the whole argument. */
 static int parse_real(const char *s, double *v)
@@ -108,7 +102,7 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 }
 
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
-       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_HELP, O_VERSION,
+       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_STATS, O_HELP, O_VERSION,
        O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR, O_SUN };
 
 static const struct option long_opts[] = {
@@ -128,6 +122,7 @@ static const struct option long_opts[] = {
     { "noise", required_argument, NULL, O_NOISE },
     { "ray-paths", required_argument, NULL, O_PATHS },
     { "quiet", no_argument, NULL, O_QUIET },
+    { "stats", no_argument, NULL, O_STATS },
     { "model", required_argument, NULL, O_MODEL },
     { "radius", required_argument, NULL, O_RADIUS },
     { "sizes", required_argument, NULL, O_SIZES },
@@ -217,21 +212,25 @@ static int take_wave(TablegenOptions *o, int c, const char *arg, char *err, size
 }
 
 /* After all options: wave-model defaults and the checks that need several options. */
-static int finish_wave(TablegenOptions *o, int set_bucket, int set_coarse, int set_width,
-                       int set_radius, int set_sizes, int set_radii, char *err, size_t errlen)
+/* Which options the command line gave: their defaults depend on the model. */
+typedef struct {
+    int bucket, coarse, width, radius, sizes, radii;
+} Given;
+
+static int finish_wave(TablegenOptions *o, const Given *given, char *err, size_t errlen)
 {
     SizesSpec *s = &o->sizes;
     if (o->model == WAVE_GEOMETRIC) {
-        if (set_radius || set_sizes || set_width || s->rain_rate_mm_h > 0 || s->r_min_um > 0 || s->r_max_um > 0)
+        if (given->radius || given->sizes || given->width || s->rain_rate_mm_h > 0 || s->r_min_um > 0 || s->r_max_um > 0)
             return fail(err, errlen, "drop sizes (--radius, --sizes, ...) need --model mie or airy: "
                         "geometric optics does not depend on the drop size");
         return OPTIONS_RUN;
     }
-    if (!set_bucket)
+    if (!given->bucket)
         o->bucket_deg = 0.02;
-    if (!set_coarse)
+    if (!given->coarse)
         o->coarse_factor = 25;
-    if (!set_width)
+    if (!given->width)
         s->width = s->kind == SIZES_LOGNORMAL ? 0.3 : 0.1;
     if (s->kind == SIZES_MARSHALL_PALMER) {
         if (!(s->rain_rate_mm_h > 0))
@@ -240,21 +239,15 @@ static int finish_wave(TablegenOptions *o, int set_bucket, int set_coarse, int s
             s->r_min_um = 50;
         if (s->r_max_um == 0)
             s->r_max_um = 2000;
-    } else if (!set_radius) {
+    } else if (!given->radius) {
         return fail(err, errlen, "--model %s needs the drop radius (--radius, um)", wave_model_names[o->model]);
     }
-    SizesNodes n;
-    const char *why = sizes_nodes(s, &n);
-    double lo = n.lo_um, hi = n.hi_um;
-    sizes_free(&n);
+    int nodes;
+    const char *why = sizes_ripple_nodes(s, o->lambda_min_nm, &nodes);
     if (why)
         return fail(err, errlen, "%s", why);
-    /* Each drop's phase function ripples with its size parameter x (period ~1.5); where
-     * that ripple is coarser than the bins (small x), only the radius quadrature averages
-     * it, so neighbouring radii must differ by less than a period. */
-    double k = 2.0 * PI / (o->lambda_min_nm * 1e-3); /* 1/µm */
-    if (!set_radii && s->kind != SIZES_SINGLE && k * hi <= WAVE_RIPPLE_X_MAX)
-        s->nodes = (int)fmin(WAVE_RADII_MAX, fmax(s->nodes, ceil(k * (hi - lo) / WAVE_RIPPLE_DX)));
+    if (!given->radii)
+        s->nodes = nodes;
     return OPTIONS_RUN;
 }
 
@@ -335,6 +328,9 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
     case O_QUIET:
         o->quiet = 1;
         break;
+    case O_STATS:
+        o->stats = 1;
+        break;
     default:
         return take_wave(o, c, arg, err, errlen);
     }
@@ -346,14 +342,15 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     options_defaults(o);
     opterr = 0;
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
-    int c, set_bucket = 0, set_coarse = 0, set_width = 0, set_radius = 0, set_sizes = 0, set_radii = 0;
+    int c;
+    Given given = { 0 };
     while ((c = getopt_long(argc, argv, ":", long_opts, NULL)) != -1) {
-        set_bucket |= c == O_BUCKET;
-        set_coarse |= c == O_COARSE;
-        set_width |= c == O_WIDTH;
-        set_radius |= c == O_RADIUS;
-        set_sizes |= c == O_SIZES;
-        set_radii |= c == O_RADII;
+        given.bucket |= c == O_BUCKET;
+        given.coarse |= c == O_COARSE;
+        given.width |= c == O_WIDTH;
+        given.radius |= c == O_RADIUS;
+        given.sizes |= c == O_SIZES;
+        given.radii |= c == O_RADII;
         if (c == O_HELP)
             return OPTIONS_HELP;
         if (c == O_VERSION)
@@ -372,5 +369,5 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     if (o->lambda_min_nm > o->lambda_max_nm)
         return fail(err, errlen, "--lambda-min %g is greater than --lambda-max %g",
                     o->lambda_min_nm, o->lambda_max_nm);
-    return finish_wave(o, set_bucket, set_coarse, set_width, set_radius, set_sizes, set_radii, err, errlen);
+    return finish_wave(o, &given, err, errlen);
 }

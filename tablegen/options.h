@@ -25,6 +25,7 @@ typedef struct {
     int noise_seeds;        /* > 0: estimate the table noise instead of writing files */
     int ray_paths;          /* > 0: write ray_paths.csv / ray_angles.csv for figures instead */
     int quiet;
+    int stats;                /* summary as name=value pairs */
     WaveModel model;        /* geometric (default), mie or airy */
     SizesSpec sizes;        /* drop sizes, wave models only */
     double mie_max_radius_um; /* distributions: larger drops by Airy + diffraction */

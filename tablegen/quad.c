@@ -3,7 +3,7 @@
 
 #include <math.h>
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 int quad_gauss_legendre(int n, double *t, double *w)
 {

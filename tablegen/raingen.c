@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "outdir.h"
+#include "../common/outdir.h"
 #include "rain_options.h"
 #include "rng.h"
 

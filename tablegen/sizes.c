@@ -1,5 +1,6 @@
 /* sizes.c — number densities of the drop-size distributions and their radius nodes. */
 #include "sizes.h"
+#include "../common/maths.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -125,4 +126,19 @@ void sizes_free(SizesNodes *n)
     free(n->radius_um);
     free(n->number);
     memset(n, 0, sizeof *n);
+}
+
+const char *sizes_ripple_nodes(const SizesSpec *s, double lambda_min_nm, int *nodes)
+{
+    SizesNodes n;
+    const char *why = sizes_nodes(s, &n);
+    double lo = n.lo_um, hi = n.hi_um;
+    sizes_free(&n);
+    *nodes = s->nodes;
+    if (why)
+        return why;
+    double k = 2.0 * PI / (lambda_min_nm * 1e-3); /* 1/µm */
+    if (s->kind != SIZES_SINGLE && k * hi <= SIZES_RIPPLE_X_MAX)
+        *nodes = (int)fmin(SIZES_RADII_MAX, fmax(s->nodes, ceil(k * (hi - lo) / SIZES_RIPPLE_DX)));
+    return NULL;
 }

@@ -40,4 +40,17 @@ double sizes_density(const SizesSpec *s, double r_um);
 const char *sizes_nodes(const SizesSpec *s, SizesNodes *out);
 void sizes_free(SizesNodes *n);
 
+/* Default radius quadrature: each drop's phase function ripples with its size parameter
+ * x = 2πr/λ (period ~1.5); where that ripple is coarser than the bins (x below
+ * SIZES_RIPPLE_X_MAX), only the radius quadrature averages it, so neighbouring radii must
+ * differ in x by at most SIZES_RIPPLE_DX, with at most SIZES_RADII_MAX radii. */
+#define SIZES_RIPPLE_DX 1.5
+#define SIZES_RIPPLE_X_MAX 2000.0
+#define SIZES_RADII_MAX 400
+
+/* The radius nodes a distribution needs at the shortest wavelength lambda_min_nm: at
+ * least s->nodes, more where the ripple asks (single drops: s->nodes). Returns NULL, or
+ * a static message as sizes_nodes does. */
+const char *sizes_ripple_nodes(const SizesSpec *s, double lambda_min_nm, int *nodes);
+
 #endif

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 /* ∫ √(R² − u²) du from −R to u (u clipped to [−R, R]). */
 static double semicircle_area(double u, double r)

@@ -2,14 +2,14 @@
 #include "tables.h"
 
 #include <stdlib.h>
-#include "cie.h"
+#include "../common/cie.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 #define DF3_MAX 4294967295.0 /* 32-bit voxels: POV-Ray reads them as value / (2^32 − 1) */
 
 double tables_bin_bow_deg(const BucketLayout *b, int bin)

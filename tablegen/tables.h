@@ -12,12 +12,12 @@
 
 #include <stdint.h>
 
-#include "bands.h"
+#include "../common/bands.h"
 #include "buckets.h"
 #include "droplet.h"
-#include "outdir.h"
+#include "../common/outdir.h"
 #include "sizes.h"
-#include "upsample.h"
+#include "../common/upsample.h"
 #include "wave.h"
 
 #define IRIS_VERSION "0.2.0"

@@ -11,7 +11,7 @@
 #include "quad.h"
 #include "water.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 #define BLK 64          /* nodes summed together: the inner loop's length */
 #define GL_MAX 32       /* longest Gauss–Legendre rule used; wider segments are split */
 

@@ -23,16 +23,8 @@
 typedef enum { WAVE_GEOMETRIC, WAVE_MIE, WAVE_AIRY } WaveModel;
 static const char *const wave_model_names[3] = { "geometric", "mie", "airy" };
 
-/* Nodes per bin: WAVE_NODES_PER_RIPPLE per ripple period (π/x) plus 2. */
-#define WAVE_NODES_PER_RIPPLE 1.0
 /* Airy's bows replace the geometric ones up to WAVE_AIRY_FULL_DEG from the rainbow ray
  * and fade into them by WAVE_AIRY_FADE_DEG. */
-/* Default radius quadrature: size-parameter step at most WAVE_RIPPLE_DX where drops are
- * below x = WAVE_RIPPLE_X_MAX (larger drops ripple finer than the bins), at most
- * WAVE_RADII_MAX radii. */
-#define WAVE_RIPPLE_DX 1.5
-#define WAVE_RIPPLE_X_MAX 2000.0
-#define WAVE_RADII_MAX 400
 #define WAVE_AIRY_MAX_K 64  /* orders given Airy's bows: every tabulated one */
 #define WAVE_AIRY_FULL_DEG 4.0
 #define WAVE_AIRY_FADE_DEG 8.0
@@ -42,7 +34,7 @@ typedef struct {
     double lambda_nm;
     const SizesNodes *sizes;
     double mie_max_radius_um;  /* distributions: larger drops use Airy + diffraction */
-    double nodes_per_ripple;   /* quadrature density (WAVE_NODES_PER_RIPPLE) */
+    double nodes_per_ripple;   /* quadrature nodes per ripple period (π/x) of a bin */
     DropletParams trace;       /* the geometric trace Airy's model starts from */
 } WaveParams;
 

@@ -41,7 +41,7 @@ if AA=0 DECLARES="$d_rain" "$ROOT/scripts/render.sh" "$scene" 160 120 >"$TMP/r2.
     AA=0 DECLARES="$d_dry" OUT="$TMP/dry" "$ROOT/scripts/render.sh" "$scene" 160 120 >>"$TMP/r3.log" 2>&1; then
     w=$(ls -d "$BANDS"/stock-*/160x120-fast-aa0-*-t"$(tag "$d_rain")")
     wn=$(ls -d "$BANDS"/stock-*/160x120-fast-aa0-*-t"$(tag "$d_dry")")
-    nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
+    nb=$(csv_rows "$TABLES/bands.csv")
     "$BIN/bowcheck" "$w/iris_view.txt" "$w/rain.exr:0" "$w/rain.exr:$((nb / 2))" "$w/rain.exr:$((nb - 1))" >"$TMP/bow.txt"
     adopt "stock materials with rain: " "$TMP/bow.txt"
     read -r _ same _ leak _ rest < <("$BIN/rainsplit" "$wn/pass_scene.exr" "$w/pass_scene.exr" "$TMP/dry/stock.exr" \

@@ -24,10 +24,10 @@
 
 #include "../compositor/cli.h"
 #include "../compositor/image_io.h"
-#include "../compositor/view.h"
+#include "view.h"
 #include "tap.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 #define BIN_DEG 0.25
 #define NBINS 400 /* alpha 0..100 deg */
 

@@ -7,7 +7,7 @@
 
 #include "../compositor/image_io.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 static double lab_f(double t)
 {

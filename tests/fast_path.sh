@@ -64,7 +64,7 @@ compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
     done
     wf=$(ls -d "$TMP/bands-$slug/$name"-*/96x72-fast-*) wb=$(ls -d "$TMP/bands-$slug/$name"-*/96x72-bands-*)
     read -r at worst < <(worst_band "--profile $wb/iris_view.txt $4 $5" "$wf/rain.exr" "$wb/rain.exr" \
-        $(($(wc -l <"$t/bands.csv") - 1)))
+        $(csv_rows "$t/bands.csv"))
     check "$label, fast vs MODE=bands: every band's radial profile within 1 % of its peak (worst: band $at, $worst)" \
         awk -v w="$worst" 'BEGIN { exit !(w < 0.01) }'
     read -r _ _ _ p99 < <("$BIN/bandcmp" "$wf/rain.exr" "$wb/rain.exr" | tail -1 | awk '{ print $1, $2, $3, $5 }')
@@ -77,7 +77,7 @@ compare "rainbow (point sun)" rainbow "$TABLES" -60 60 2
 "$BIN/tablegen" --sun-deg 0.53 --out "$TMP/disc" --quiet && "$BIN/raingen" --out "$TMP/disc" >/dev/null
 compare "rainbow (0.53 deg sun)" rainbow "$TMP/disc" -60 60 1
 for name in fogbow supernumerary; do
-    own=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>/dev/null)
+    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>/dev/null)
     compare "$name" "$name" "$own" -50 50 1
 done
 
@@ -95,7 +95,7 @@ aa_compare() { # LABEL TABLES STRICT
         TABLES=$2 AA=0 SS=8 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa8" "$ROOT/scripts/render.sh" "$S" 64 64 >>"$TMP/aa.log" 2>&1; then
         w1=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss1-*) w8=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss8-*)
         read -r at worst < <(worst_band "--alpha-profile $TMP/calib64.exr" "$w1/rain.exr" "$w8/rain.exr" \
-            $(($(wc -l <"$2/bands.csv") - 1)))
+            $(csv_rows "$2/bands.csv"))
         read -r _ mean _ max _ < <("$BIN/deltae" "$TMP/aa1/cameras.exr" "$TMP/aa8/cameras.exr")
         what="anti-aliased bow, $1: 1 vs 64 samples a pixel, every band's radial profile within 1 % of its peak (worst: band $at, $worst; CIEDE2000 mean $mean, max $max)"
         if [ "$3" = 1 ]; then
@@ -125,11 +125,12 @@ edge() {
         }'
 }
 table_profile() { # BAND: the table's phase in 0.25 deg bins of alpha
-    awk -F, -v lam="$(awk -F, -v k="$1" 'NR == k + 2 { print $2 }' "$TABLES/bands.csv")" '
-        NR > 1 && $1 == lam { a = 180 - 0.5 * ($6 + $7); b = int(a / 0.25); s[b] += $5; n[b]++ }
-        END { for (b in s) printf "%.3f %.8g\n", (b + 0.5) * 0.25, s[b] / n[b] }' "$TABLES/droplet.csv" | sort -n
+    csv_select "$TABLES/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase |
+        awk -F, -v lam="$(csv_value "$TABLES/bands.csv" "$1" lambda_nm)" '
+        $1 == lam { a = 180 - 0.5 * ($2 + $3); b = int(a / 0.25); s[b] += $4; n[b]++ }
+        END { for (b in s) printf "%.3f %.8g\n", (b + 0.5) * 0.25, s[b] / n[b] }' | sort -n
 }
-nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
+nb=$(csv_rows "$TABLES/bands.csv")
 for cam in 1 2; do
     label=$([ $cam = 1 ] && echo "fisheye" || echo "rolled perspective camera")
     if AA=0 DECLARES="Declare=Cam=$cam" "$ROOT/scripts/render.sh" "$SCENES/cameras.pov" 160 160 >"$TMP/cam.log" 2>&1 &&

@@ -29,8 +29,8 @@ done
 
 # The bows marked in figures 2 and 3 are the middle band's table peaks (argmax of the k1
 # and k2 columns of droplet.csv, recomputed here).
-nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
-lambda=$(awk -F, -v k=$((nb / 2)) 'NR == k + 2 { print $2 }' "$TABLES/bands.csv")
+nb=$(csv_rows "$TABLES/bands.csv")
+lambda=$(csv_value "$TABLES/bands.csv" $((nb / 2)) lambda_nm)
 peaks=$(awk -F, -v l="$lambda" 'NR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
     $1 + 0 == l + 0 { r = 180 - 0.5 * ($6 + $7)
         if ($col["k1"] > b1) { b1 = $col["k1"]; a1 = r }

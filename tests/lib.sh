@@ -1,13 +1,31 @@
 # lib.sh — shared helpers for the shell tests: TAP lines that tests/run.sh counts.
 # Source it; call ok/not_ok/check; the calling script exits with tap_status.
 
+
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
+. "$ROOT/scripts/csv.sh"
+export -f csv_rows csv_select csv_value # for checks run in bash -c
 BIN=${BIN:-$ROOT/build/bin}
 TAP_N=0
 TAP_FAILED=0
 
 ok() { TAP_N=$((TAP_N + 1)); echo "ok $TAP_N - $*"; }
 not_ok() { TAP_N=$((TAP_N + 1)); TAP_FAILED=$((TAP_FAILED + 1)); echo "not ok $TAP_N - $*"; }
+# skip DESCRIPTION REASON: a check that cannot run on this machine, with why (TAP's
+# "# SKIP"; tests/run.sh counts it apart, neither passed nor failed).
+skip() { TAP_N=$((TAP_N + 1)); echo "ok $TAP_N - $1 # SKIP $2"; }
+# runtime_refuses LOG: the program never reached its own code because this machine cannot
+# run it under the tool (valgrind's SIGILL on an instruction it cannot emulate, in a
+# library's start-up; a sanitizer runtime that cannot set itself up). Prints the reason.
+runtime_refuses() {
+    if grep -q 'Illegal opcode\|unhandled instruction' "$1" && grep -q '_dl_init\|call_init\|dl_open' "$1"; then
+        echo "valgrind stops it with SIGILL in $(grep -o 'in /usr/lib[^)]*' "$1" | head -1 | sed 's|.*/||') start-up: an instruction this valgrind cannot emulate on this CPU, not a memory error"
+    elif grep -q 'Shadow memory range interleaves\|does not work under ptrace\|failed to allocate .* at address\|ASan runtime does not come first' "$1"; then
+        echo "the sanitizer runtime cannot start here: $(grep -m1 -i 'sanitizer\|shadow' "$1" | cut -c1-160)"
+    else
+        return 1
+    fi
+}
 # check DESCRIPTION COMMAND...: passes when the command exits 0.
 check() { d=$1; shift; if "$@"; then ok "$d"; else not_ok "$d"; fi; }
 tap_status() { [ "$TAP_FAILED" -eq 0 ]; }

@@ -4,7 +4,7 @@
 . "$(dirname "$0")/lib.sh"
 scratch
 TABLES=${1:-${TABLES:-$ROOT/build/tables}}
-count=$(awk -F, 'NR > 1' "$TABLES/bands.csv" | wc -l)
+count=$(csv_rows "$TABLES/bands.csv")
 
 # sample BAND: writes "theta,phase,quantum" lines sampled by POV-Ray for one band.
 sample() {

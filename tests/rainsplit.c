@@ -16,7 +16,7 @@
 #include <stdio.h>
 
 #include "../compositor/image_io.h"
-#include "../compositor/view.h"
+#include "view.h"
 
 #define NIMG 6
 

@@ -229,16 +229,20 @@ check "valgrind: the compositor's option check and band weights run clean (no im
     bash -c "$vg '$VB/compositor' --bands '$TABLES/bands.csv' --compose '$TABLES/compose.csv' --sun 1,0.8,0.5 --weights '$TMP/vgw.csv' --gamut '$TMP/vgg.csv' 2>'$TMP/vg5.log'"
 $vg "$VB/compositor" --quiet --bands "$TABLES/bands.csv" --png "$TMP/vg.png" --exr "$TMP/vg.exr" $(bands21) 2>"$TMP/vg2.log"
 rc=$?
-if [ $rc -eq 132 ] && grep -q 'Illegal opcode\|unhandled instruction' "$TMP/vg2.log" && grep -q '_dl_init\|call_init\|dl_open' "$TMP/vg2.log"; then
-    ok "valgrind: the compositor cannot start under valgrind on this CPU (SIGILL in a library's start-up, $(grep -o 'in /usr/lib[^)]*' "$TMP/vg2.log" | head -1 | sed 's|.*/||')): not a memory error"
+if [ $rc -eq 132 ] && why=$(runtime_refuses "$TMP/vg2.log"); then
+    skip "valgrind: the compositor with OpenImageIO runs clean" "$why"
 else
-    check "valgrind: compositor runs clean (exit $rc)" test $rc -eq 0
+    check "valgrind: the compositor with OpenImageIO runs clean (exit $rc)" test $rc -eq 0
 fi
 check "valgrind: the compositor's own code runs clean (test_rain: phase, compose, grey decoding; no OpenImageIO)" \
     bash -c "TABLES='$TABLES' $vg '$VB/test_rain' >'$TMP/vg4.txt' 2>'$TMP/vg4.log' && ! grep -q '^not ok' '$TMP/vg4.txt'"
 
 # Fuzzing: a short bounded run of every target (make fuzz runs them longer).
-if [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
+"$ROOT/build/fuzz/fuzz_view" -runs=0 >/dev/null 2>"$TMP/fuzzprobe.err"
+probe=$?
+if [ -x "$ROOT/build/fuzz/fuzz_view" ] && [ $probe -ne 0 ] && why=$(runtime_refuses "$TMP/fuzzprobe.err"); then
+    skip "fuzz: a short run of every parser" "$why"
+elif [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
     while read -r line; do
         case "$line" in *"nothing found"*) ok "$line" ;; fuzz*) not_ok "$line" ;; esac
     done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-4}" "$ROOT/scripts/fuzz.sh" \

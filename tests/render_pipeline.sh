@@ -11,7 +11,7 @@ render() { "$ROOT/scripts/render.sh" "$@" >"$TMP/render.log" 2>&1; }
 within() { a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2>&1; [ $? -le 1 ]; }
 # pass_of WORK K: "image:channel" of band K, from the render's own bands.txt.
 pass_of() { sed -n "$(($2 + 1))p" "$1/bands.txt"; }
-nb=$(($(wc -l <"$TABLES/bands.csv") - 1))
+nb=$(csv_rows "$TABLES/bands.csv")
 
 # Colour round trip: a rain-free scene through make render's pipeline against one plain
 # RGB POV-Ray render of the same file (both with anti-aliasing 0.3): the scene pass is the
@@ -91,7 +91,7 @@ for ref in "$ROOT"/tests/ref/*.exr; do
     name=$(basename "$ref" .exr)
     scene=${name%_*}
     size=${name##*_}
-    own=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/$scene.pov" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
+    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/$scene.pov" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
     if TABLES=${own:-$TABLES} AA=0 render "$ROOT/scenes/$scene.pov" "${size%x*}" "${size#*x}"; then
         if within "$ref" "$OUT/$scene.exr" -fail 0.01 -failpercent 0.5 &&
             within "$ref" "$OUT/$scene.exr" -fail 0.002 -failpercent 5; then

@@ -11,6 +11,15 @@ if [ ! -x "$SAN/bin/tablegen" ]; then
     exit
 fi
 scratch
+# A machine whose kernel or tracer the sanitizer runtime cannot work with (a shadow
+# memory clash, LeakSanitizer under ptrace) stops every sanitized program before main:
+# that is said once, as a skip; any report from Iris' own code still fails.
+"$SAN/bin/tablegen" --help >/dev/null 2>"$TMP/probe.err"
+if [ $? -ne 0 ] && why=$(runtime_refuses "$TMP/probe.err"); then
+    skip "[asan+ubsan] the C tests with ASan + UBSan" "$why"
+    tap_status
+    exit
+fi
 # sanitized CMD...: runs a test program or script, its checks become ours, labelled; a
 # program stopped by a sanitizer before it reported a failure is a failure too.
 sanitized() {

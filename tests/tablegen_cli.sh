@@ -67,17 +67,18 @@ check "Mie tables record model and sizes in iris_bands.inc, the band includes an
     grep -q '^#declare Iris_Drop_Sizes = \"gamma\";' '$TMP/mie1/iris_bands.inc' &&
     grep -q '^#declare Iris_Drop_Radius_um = 15;' '$TMP/mie1/iris_bands.inc' &&
     grep -q '^#declare Iris_Model = \"mie\";' '$TMP/mie1/droplet_000.inc' &&
-    awk -F, 'NR > 1 && !(\$(NF - 2) == 15 && \$(NF - 1) == \"mie\" && \$NF == \"gamma\") { bad = 1 } END { exit bad }' '$TMP/mie1/droplet.csv' &&
-    awk -F, 'NR > 1 && !(\$(NF - 1) == \"mie\" && \$13 > 1.9 && \$13 < 2.2 && \$15 > 0) { bad = 1 } END { exit bad }' '$TMP/mie1/bands.csv'"
+    ! csv_select '$TMP/mie1/droplet.csv' radius_um model sizes | grep -vqx '15,mie,gamma' &&
+    csv_select '$TMP/mie1/bands.csv' model qsca csca_um2 | awk -F, '!(\$1 == \"mie\" && \$2 > 1.9 && \$2 < 2.2 && \$3 > 0) { bad = 1 } END { exit bad }'"
 check "Mie tables have no order columns: k1 is nan" \
     awk -F, 'NR == 1 { for (c = 1; c <= NF; c++) if ($c == "k1") k = c; next } $k != "nan" { bad = 1 } END { exit bad || !k }' "$TMP/mie1/droplet.csv"
 "$TG" $fast --band 550 --sun-deg 0.53 --out "$TMP/sun" --quiet
-check "--sun-deg 0.53 is recorded and moves the primary inwards (point sun $(cut -d, -f6 "$TMP/one/bands.csv" | tail -1), disc $(cut -d, -f6 "$TMP/sun/bands.csv" | tail -1) deg)" bash -c "
+b_point=$(csv_value "$TMP/one/bands.csv" 0 bow1_deg) b_disc=$(csv_value "$TMP/sun/bands.csv" 0 bow1_deg)
+check "--sun-deg 0.53 is recorded and moves the primary inwards (point sun $b_point, disc $b_disc deg)" bash -c "
     grep -q '^#declare Iris_Sun_Diameter_Deg = 0.53;' '$TMP/sun/iris_bands.inc' &&
-    awk -F, 'FNR == 2 { b[++n] = \$6 } END { exit !(b[2] < b[1] && b[2] > b[1] - 0.27) }' '$TMP/one/bands.csv' '$TMP/sun/bands.csv'"
+    awk -v a='$b_point' -v b='$b_disc' 'BEGIN { exit !(b < a && b > a - 0.27) }'"
 check "geometric tables record model geometric, efficiencies 1" bash -c "
     grep -q '^#declare Iris_Model = \"geometric\";' '$TMP/good/iris_bands.inc' &&
-    awk -F, 'NR > 1 && !(\$13 == 1 && \$14 == 1 && \$(NF - 1) == \"geometric\") { bad = 1 } END { exit bad }' '$TMP/good/bands.csv'"
+    ! csv_select '$TMP/good/bands.csv' qsca qext model | grep -vqx '1,1,geometric'"
 
 noise=$("$TG" --noise 8 | sed -n 's/.*relative std \([0-9.]*\) %.*/\1/p')
 check "default tables are quiet: primary-peak noise ${noise} % < 0.5 %" \

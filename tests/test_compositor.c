@@ -12,7 +12,7 @@
 #include "../compositor/bandset.h"
 #include "../compositor/composite.h"
 #include "../compositor/image_io.h"
-#include "../tablegen/cie.h"
+#include "../common/cie.h"
 #include "tap.h"
 
 #define W 8

@@ -8,7 +8,7 @@
 #include "../tablegen/mie.h"
 #include "tap.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 typedef struct {
     const char *source;

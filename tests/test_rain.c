@@ -11,7 +11,7 @@
 #include "../compositor/composite.h"
 #include "../compositor/phase.h"
 #include "../compositor/rain.h"
-#include "../tablegen/cie.h"
+#include "../common/cie.h"
 #include "tap.h"
 
 #ifndef IRIS_DATA_DIR

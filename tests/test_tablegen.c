@@ -13,7 +13,7 @@
 #include "csvtable.h"
 #include "tap.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 #define DEG (PI / 180.0)
 
 static double huibers(double l)

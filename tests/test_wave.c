@@ -22,7 +22,7 @@
 #include "../tablegen/wave.h"
 #include "tap.h"
 
-#define PI 3.14159265358979323846
+#include "../common/maths.h"
 
 /* ---- Airy function and quadrature ---------------------------------------------------- */
 

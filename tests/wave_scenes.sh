@@ -1,6 +1,6 @@
 #!/bin/bash
 # wave_scenes.sh — the wave-optics scenes through the normal pipeline: each scene's own
-# table set from its sidecar (scripts/scene_tables.sh), a rain-only render, and the bow in
+# table set from its sidecar (scripts/tables.sh), a rain-only render, and the bow in
 # the image measured against the table it was rendered from (bowcheck --profile).
 . "$(dirname "$0")/lib.sh"
 scratch
@@ -10,9 +10,10 @@ BUILD=${BUILD_DIR:-$ROOT/build}
 # Profiles are "alpha value" lines, alpha ascending, 0.25 deg apart.
 # table_profile TABLES BAND: the unpolarized phase of one band against alpha.
 table_profile() {
-    awk -F, -v lam="$(awk -F, -v k="$2" 'NR == k + 2 { print $2 }' "$1/bands.csv")" '
-        NR > 1 && $1 == lam { a = 180 - 0.5 * ($6 + $7); b = int(a / 0.25); s[b] += $5; n[b]++ }
-        END { for (b in s) printf "%.3f %.8g\n", (b + 0.5) * 0.25, s[b] / n[b] }' "$1/droplet.csv" | sort -n
+    csv_select "$1/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase |
+        awk -F, -v lam="$(csv_value "$1/bands.csv" "$2" lambda_nm)" '
+        $1 == lam { a = 180 - 0.5 * ($2 + $3); b = int(a / 0.25); s[b] += $4; n[b]++ }
+        END { for (b in s) printf "%.3f %.8g\n", (b + 0.5) * 0.25, s[b] / n[b] }' | sort -n
 }
 image_profile() { "$BIN/bowcheck" --profile "$1" "$2" "$3" "$4" | awk -F, 'NR > 1 { print $1, $2 }'; }
 # bow_stats: "peak width first_spacing maxima_inside" of a profile on stdin, smoothed over
@@ -40,7 +41,7 @@ bow_stats() {
 
 render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the view written
     name=$1
-    if ! tables=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>"$TMP/$name.tables.log"); then
+    if ! tables=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>"$TMP/$name.tables.log"); then
         not_ok "$name: scene tables ($(tail -1 "$TMP/$name.tables.log"))"
         return 1
     fi
@@ -52,7 +53,7 @@ render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the
         return 1
     fi
     work=$(ls -d "$BANDS/$name"-*/160x120-*)
-    nb=$(($(wc -l <"$tables/bands.csv") - 1))
+    nb=$(csv_rows "$tables/bands.csv")
     mid=$((nb / 2))
     pass() { sed -n "$(($1 + 1))p" "$work/bands.txt"; }
 }
@@ -63,7 +64,7 @@ if render_scene fogbow; then
     read -r ip iw _ _ < <(image_profile "$work/iris_view.txt" "$(pass $mid)" -50 50 | bow_stats 30 46)
     read -r p0 _ _ _ < <(image_profile "$work/iris_view.txt" "$(pass 0)" -50 50 | bow_stats 30 46)
     read -r p1 _ _ _ < <(image_profile "$work/iris_view.txt" "$(pass $((nb - 1)))" -50 50 | bow_stats 30 46)
-    desc=$(awk -F, -v k=$mid 'NR == k + 2 { print $8 }' "$tables/bands.csv")
+    desc=$(csv_value "$tables/bands.csv" "$mid" descartes1_deg)
     check "fogbow image: the middle band's bow at $ip deg, table $tp deg (within 1 deg), inside Descartes' $desc deg" \
         awk -v a="$ip" -v b="$tp" -v d="$desc" 'BEGIN { exit !(a - b < 1 && b - a < 1 && a < d - 1) }'
     check "fogbow image: broad, $iw deg wide at half height (table $tw deg; within 30 %, and over 2 deg)" \
@@ -104,17 +105,17 @@ Iris_Rain(box { <-50, -50, 10>, <50, 50, 11> }, <0, 0, 0>, 0.01)
 POV
 "$BIN/tablegen" --model mie --sizes gamma --radius 100 --width 0.01 --radii 48 --band 550 --out "$TMP/slab-mie" --quiet
 for t in "$ROOT/build/tables" "$TMP/slab-mie"; do
-    k=$(awk -F, 'NR > 1 && $2 == 550 { print $1 }' "$t/bands.csv")
+    k=$(csv_select "$t/bands.csv" index lambda_nm | awk -F, '$2 == 550 { print $1 }')
     for mode in bands fast; do
         TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" \
             "$ROOT/scripts/render.sh" "$TMP/slab.pov" 8 8 >"$TMP/slab.log" 2>&1
         work=$(ls -td "$TMP"/slab-bands/slab-*/8x8-$mode-* | head -1)
         img=$(oiiotool "$work/rain.exr" --ch "$k" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
-        read -r model ratio expect < <(awk -F, -v img="$img" 'FNR == 1 { next }
-            FILENAME ~ /bands/ { if ($2 == 550) { qs = $13; qe = $14; model = $(NF - 1) } next }
-            $1 == 550 { m = 0.5 * ($6 + $7); if (m >= 120.15 && m <= 120.35) { s += $5; n++ } }
-            END { e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-0.01 * qe)); printf "%s %.4f %.5g\n", model, img / e, e }' \
-            "$t/bands.csv" "$t/droplet.csv")
+        read -r model ratio expect < <({ csv_select "$t/bands.csv" lambda_nm qsca qext model | sed 's/^/band,/'
+            csv_select "$t/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase; } | awk -F, -v img="$img" '
+            $1 == "band" { if ($2 == 550) { qs = $3; qe = $4; model = $5 } next }
+            $1 == 550 { m = 0.5 * ($2 + $3); if (m >= 120.15 && m <= 120.35) { s += $4; n++ } }
+            END { e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-0.01 * qe)); printf "%s %.4f %.5g\n", model, img / e, e }')
         check "radiometry, $model tables, MODE=$mode: a thin rain slab at 120.25 deg shines $img, expected $expect (ratio $ratio, within 2 %)" \
             awk -v r="$ratio" 'BEGIN { exit !(r > 0.98 && r < 1.02) }'
     done
@@ -126,16 +127,16 @@ check "make render SCENE=fogbow renders scenes/fogbow.pov with its own table set
     grep -q "^tables .*/tables-fogbow-[0-9a-f]*-step15\$" "$TMP"/mkbands/fogbow-*/8x6-*/pass_scene.key
 
 # ---- the sidecar's table set is cached, and remade when the options change -------------
-out=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2>&1 >/dev/null)
+out=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2>&1 >/dev/null)
 check "scene tables unchanged: not made again (stderr: '${out}')" test -z "$out"
 mkdir -p "$TMP/own"
 cp "$ROOT/scenes/fogbow.pov" "$TMP/own/fog.pov"
 printf -- '--model mie --radius 10\n' >"$TMP/own/fog.tables"
-d1=$(BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" 2>/dev/null)
+d1=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" 2>/dev/null)
 check "a user's sidecar (single 10 um drops) makes its own table set" grep -q '^#declare Iris_Drop_Radius_um = 10;' "$d1/iris_bands.inc"
 digest=$(tree_digest "$d1")
 printf -- '--model mie --radius -3\n' >"$TMP/own/fog.tables"
-if BIN=$BIN "$ROOT/scripts/scene_tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" >/dev/null 2>"$TMP/bad.err"; then
+if BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" >/dev/null 2>"$TMP/bad.err"; then
     not_ok "a sidecar with a bad radius is refused (it succeeded)"
 else
     check "a sidecar with a bad radius is refused: $(tail -1 "$TMP/bad.err")" grep -q "radius" "$TMP/bad.err"

@@ -1,6 +1,7 @@
 /* cie.c — CIE tables, band integrals and the sRGB matrix. */
 #define _POSIX_C_SOURCE 200809L
 #include "cie.h"
+#include "fail.h"
 
 #include <errno.h>
 #include <math.h>
@@ -8,11 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int bad(char *err, size_t errlen, const char *path, const char *why, int line)
-{
-    snprintf(err, errlen, "%s line %d: %s", path, line, why);
-    return -1;
-}
 
 static int parse_stream(CieTable *t, FILE *f, const char *path, int ncomp, char *err, size_t errlen);
 
@@ -44,26 +40,26 @@ static int parse_stream(CieTable *t, FILE *f, const char *path, int ncomp, char 
     char line[512];
     int cap = 0, lineno = 1, rc = 0;
     if (!fgets(line, sizeof line, f))
-        rc = bad(err, errlen, path, "empty file", lineno);
+        rc = fail_at_line(err, errlen, path, lineno, "empty file");
     while (!rc && fgets(line, sizeof line, f)) {
         lineno++;
         char *p = line, *end;
         double w = strtod(p, &end);
         if (end == p) {
-            rc = bad(err, errlen, path, "row does not start with a wavelength", lineno);
+            rc = fail_at_line(err, errlen, path, lineno, "row does not start with a wavelength");
             break;
         }
         if (t->n == 0)
             t->lambda0_nm = w;
         else if (fabs(w - (t->lambda0_nm + t->n)) > 1e-9) {
-            rc = bad(err, errlen, path, "wavelengths are not in 1 nm steps", lineno);
+            rc = fail_at_line(err, errlen, path, lineno, "wavelengths are not in 1 nm steps");
             break;
         }
         if (t->n == cap) {
             cap = cap ? 2 * cap : 512;
             double *v = realloc(t->v, sizeof(double) * (size_t)cap * (size_t)ncomp);
             if (!v) {
-                rc = bad(err, errlen, path, "out of memory", lineno);
+                rc = fail_at_line(err, errlen, path, lineno, "out of memory");
                 break;
             }
             t->v = v;
@@ -71,12 +67,12 @@ static int parse_stream(CieTable *t, FILE *f, const char *path, int ncomp, char 
         for (int c = 0; c < ncomp; c++) {
             p = end;
             if (*p != ',') {
-                rc = bad(err, errlen, path, "too few columns", lineno);
+                rc = fail_at_line(err, errlen, path, lineno, "too few columns");
                 break;
             }
             double x = strtod(p + 1, &end);
             if (end == p + 1 || !isfinite(x)) {
-                rc = bad(err, errlen, path, "a value is not a number", lineno);
+                rc = fail_at_line(err, errlen, path, lineno, "a value is not a number");
                 break;
             }
             t->v[(size_t)t->n * (size_t)ncomp + (size_t)c] = x;
@@ -86,7 +82,7 @@ static int parse_stream(CieTable *t, FILE *f, const char *path, int ncomp, char 
     fclose(f);
     t->ncomp = ncomp;
     if (!rc && t->n < 2)
-        rc = bad(err, errlen, path, "fewer than two rows", lineno);
+        rc = fail_at_line(err, errlen, path, lineno, "fewer than two rows");
     if (rc)
         cie_free(t);
     return rc;

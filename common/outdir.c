@@ -1,6 +1,7 @@
 /* outdir.c — staging folder, then rename: the only way tablegen puts files on disk. */
 #define _POSIX_C_SOURCE 200809L
 #include "outdir.h"
+#include "interrupt.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -63,11 +64,10 @@ static int make_dirs(OutDir *d, const char *path)
 
 static OutDir *volatile guarded;
 
-/* Async-signal-safe: unlink, rmdir and _exit only; paths are rebuilt on the stack. */
-static void on_signal(int sig)
+/* Async-signal-safe: unlink and rmdir only; paths are rebuilt on the stack. */
+static void remove_guarded(void)
 {
     OutDir *d = guarded;
-    (void)sig;
     if (d && d->staging) {
         char path[4096];
         size_t n = strlen(d->staging);
@@ -81,19 +81,12 @@ static void on_signal(int sig)
         for (int k = d->nmade - 1; k >= 0; k--)
             rmdir(d->made_dirs[k]);
     }
-    _exit(130);
 }
 
 void outdir_guard_signals(OutDir *d)
 {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
     guarded = d;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
+    interrupt_guard(remove_guarded);
 }
 
 int outdir_begin(OutDir *d, const char *out, char *err, size_t errlen)

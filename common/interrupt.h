@@ -1,0 +1,13 @@
+/* interrupt.h — one way for every Iris program to be interrupted cleanly: on SIGINT,
+ * SIGTERM or SIGHUP the program's cleanup removes what it had half written, and the
+ * program exits 130, as a shell does. */
+#ifndef IRIS_INTERRUPT_H
+#define IRIS_INTERRUPT_H
+
+/* The cleanup runs inside the signal handler: async-signal-safe calls only (unlink,
+ * rmdir), on data that is valid whenever the signal can arrive. */
+typedef void (*InterruptCleanup)(void);
+
+void interrupt_guard(InterruptCleanup cleanup);
+
+#endif
