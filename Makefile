@@ -45,13 +45,15 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.s
 # rain pass; bands: one POV-Ray pass per PACK bands, the reference), PACK (1..3), EV
 # (exposure, stops), ILLUMINANT (d65, e or a CSV file), AA (the scene pass's anti-aliasing
 # threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1,
-# OUT (the output folder, out) and NAME (OUT/NAME.png; the scene's file name).
+# OUT (the output folder, out), NAME (OUT/NAME.png; the scene's file name), TONEMAP (the
+# PNG's tone curve: clip or filmic).
 SCENE   ?= scenes/rainbow.pov
 W       ?= 640
 H       ?= 480
 STEP    ?= 15
 PACK    ?= 3
 EV      ?= 0
+TONEMAP ?= clip
 ILLUMINANT ?= d65
 MODE    ?= fast
 AA      ?= 0.3
@@ -158,7 +160,7 @@ tables: $(BIN)/tablegen $(BIN)/raingen
 # the default set for STEP) through scripts/tables.sh.
 render: deps
 	@$(MAKE) --no-print-directory all
-	@TABLES= STEP=$(STEP) PACK=$(PACK) EV=$(EV) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
+	@TABLES= STEP=$(STEP) PACK=$(PACK) EV=$(EV) TONEMAP=$(TONEMAP) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
 	  RAIN_ONLY=$(RAIN_ONLY) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
 
 figures: deps

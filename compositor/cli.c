@@ -1,5 +1,6 @@
 /* cli.c — getopt_long parsing and range checks for the compositor's options. */
 #include "cli.h"
+#include "composite.h"
 #include "../common/fail.h"
 
 #include <errno.h>
@@ -41,6 +42,9 @@ void cli_usage(FILE *f)
           "  --exr FILE          linear half-float output, bands/CMF/illuminant in attributes\n"
           "  --illuminant I      d65 (default), e (equal energy) or a 1 nm CSV file\n"
           "  --exposure EV       scale by 2^EV before writing (0)\n"
+          "  --tonemap CURVE     the PNG's tone curve: clip (each channel at 1; the default) or\n"
+          "                      filmic (highlights rolled off, the channels' ratios kept);\n"
+          "                      the EXR is linear either way\n"
           "  --xyz               write CIE XYZ instead of linear sRGB into the EXR\n"
           "  --weights FILE      write the per-band weights (CSV: XYZ, display sRGB); with no\n"
           "                      --png/--exr no images are needed\n"
@@ -70,6 +74,14 @@ static int take_value(CompositorOptions *o, int c, const char *arg, char *err, s
             o->footprint = 2;
         else
             return fail(err, errlen, "--footprint: '%s' is not pixel, point or df3", arg);
+        return CLI_RUN;
+    case 't':
+        if (strcmp(arg, "clip") == 0)
+            o->tonemap = COMPOSITE_CLIP;
+        else if (strcmp(arg, "filmic") == 0)
+            o->tonemap = COMPOSITE_FILMIC;
+        else
+            return fail(err, errlen, "--tonemap: '%s' is not clip or filmic", arg);
         return CLI_RUN;
     case 's': {
         const char *p = arg;
@@ -131,7 +143,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "droplet", required_argument, NULL, 'D' }, { "compose", required_argument, NULL, 'C' },
         { "sun", required_argument, NULL, 's' },   { "supersample", required_argument, NULL, 'n' },
         { "rain-only", no_argument, NULL, 'o' },   { "rain-out", required_argument, NULL, 'R' },
-        { "footprint", required_argument, NULL, 'f' },
+        { "footprint", required_argument, NULL, 'f' }, { "tonemap", required_argument, NULL, 't' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
@@ -164,7 +176,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'C': o->compose = optarg; break;
         case 'R': o->rain_out = optarg; break;
         case 'o': o->rain_only = 1; break;
-        case 'f': case 's': case 'n': case 'x':
+        case 'f': case 's': case 'n': case 'x': case 't':
             if (take_value(o, c, optarg, err, errlen) != CLI_RUN)
                 return CLI_BAD;
             break;

@@ -12,6 +12,7 @@ typedef struct {
     double exposure_ev, sun[3];
     int repair, xyz_out, quiet, rain_only, supersample;
     int footprint; /* RAIN_PIXEL, RAIN_POINT or RAIN_DF3 (rain.h) */
+    int tonemap;   /* COMPOSITE_CLIP or COMPOSITE_FILMIC (composite.h): the PNG's tone curve */
     char **inputs;
     int ninputs;
 } CompositorOptions;

@@ -43,6 +43,22 @@ double composite_srgb_encode(double v)
     return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
 }
 
+double composite_shoulder(double x)
+{
+    const double k = COMPOSITE_KNEE;
+    return x <= k ? x : k + (1.0 - k) * (x - k) / (x - k + 1.0 - k);
+}
+
+void composite_tone(int curve, double rgb[3])
+{
+    double top = fmax(rgb[0], fmax(rgb[1], rgb[2]));
+    if (curve != COMPOSITE_FILMIC || top <= COMPOSITE_KNEE)
+        return;
+    double f = composite_shoulder(top) / top;
+    for (int c = 0; c < 3; c++)
+        rgb[c] *= f;
+}
+
 int composite_invert(const double m[3][3], double inv[3][3])
 {
     double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -

@@ -25,4 +25,16 @@ void composite_srgb(const double m[3][3], const double xyz[3], double rgb[3]);
 /* sRGB transfer function (IEC 61966-2-1) of a linear value clipped to [0, 1]. */
 double composite_srgb_encode(double linear);
 
+/* Tone curves for the PNG; the EXR stays linear. COMPOSITE_CLIP leaves the colour as it
+ * is (the encoding clips each channel at 1, which turns a bright red towards yellow and
+ * white). COMPOSITE_FILMIC rolls highlights off: linear up to COMPOSITE_KNEE, above it a
+ * Reinhard shoulder k + (1 - k)(x - k)/(x - k + 1 - k), continuous in value and slope,
+ * approaching 1 — applied to the pixel's largest channel, the same factor to all three,
+ * so the channels' ratios (hue and saturation in linear sRGB, and CIELAB's hue angle) are
+ * kept and no channel reaches 1. */
+enum { COMPOSITE_CLIP, COMPOSITE_FILMIC };
+#define COMPOSITE_KNEE 0.6
+double composite_shoulder(double x);
+void composite_tone(int curve, double rgb[3]);
+
 #endif

@@ -362,9 +362,11 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     for (size_t p = 0; p < npix; p++) {
         double rgb[3];
         composite_srgb(col->m, xyz + 3 * p, rgb);
+        double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
+        composite_tone(o->tonemap, toned);
         for (int c = 0; c < 3; c++) {
             lin.pixels[3 * p + c] = (float)(gain * (o->xyz_out ? xyz[3 * p + c] : rgb[c]));
-            png.pixels[3 * p + c] = (float)composite_srgb_encode(gain * rgb[c]);
+            png.pixels[3 * p + c] = (float)composite_srgb_encode(toned[c]);
         }
     }
     attr_list(lam, sizeof lam, bands, bands->lambda_nm, 1, 1);

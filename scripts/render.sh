@@ -25,7 +25,8 @@
 #   MODE=bands), JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65; the sunlight's
 #   spectrum), AA (the scene pass's POV-Ray +A threshold; 0.3; 0 = off), SS (rain passes'
 #   samples per pixel along each axis, 1..8; 1), RAIN_ONLY (1: the rain's light alone),
-#   FOOTPRINT (fast path: pixel, the default, averages the phase function over the angles
+#   TONEMAP (the PNG's tone curve: clip, or filmic: highlights rolled off, hues kept; the
+#   EXR stays linear), FOOTPRINT (fast path: pixel, the default, averages the phase function over the angles
 #   a pixel spans; point takes it at the pixel's centre angle; df3 as MODE=bands reads it),
 #   DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin), BANDS (where
 #   passes are kept; build/bands)
@@ -47,6 +48,7 @@ OUT=${OUT:-$root/out}
 PACK=${PACK:-3}
 JOBS=${JOBS:-$(nproc)}
 EV=${EV:-0}
+TONEMAP=${TONEMAP:-clip}
 ILLUMINANT=${ILLUMINANT:-d65}
 AA=${AA:-0.3}
 SS=${SS:-1}
@@ -85,7 +87,7 @@ case "$JOBS" in "" | *[!0-9]*) die "JOBS must be a whole number of parallel rend
 [ "$JOBS" -ge 1 ] && [ "$JOBS" -le 256 ] || die "JOBS must be 1..256"
 # The compositor checks its own options (EV, ILLUMINANT) now, not after an hour of rendering.
 if ! why=$("$BIN/compositor" --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" \
-    --illuminant "$ILLUMINANT" --exposure "$EV" --weights /dev/null 2>&1); then
+    --illuminant "$ILLUMINANT" --exposure "$EV" --tonemap "$TONEMAP" --weights /dev/null 2>&1); then
     die "${why#compositor: }"
 fi
 nbands=$(csv_rows "$TABLES/bands.csv")
@@ -213,7 +215,7 @@ fi
 trap - INT TERM HUP
 mkdir -p "$OUT" 2>/dev/null || die "cannot create the output folder '$OUT'"
 "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" --sun "${sun:-1,1,1}" \
-    --illuminant "$ILLUMINANT" --exposure "$EV" --scene "$work/pass_scene.exr" --base "$work/$base" \
+    --illuminant "$ILLUMINANT" --exposure "$EV" --tonemap "$TONEMAP" --scene "$work/pass_scene.exr" --base "$work/$base" \
     --supersample "$SS" --rain-out "$work/rain.exr" --png "$OUT/$NAME.png" --exr "$OUT/$NAME.exr" "${rain_args[@]}"
 # bands.txt: each band's rain light, "image:channel" in band order — what the benchmark,
 # figures and tests read back.

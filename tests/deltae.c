@@ -1,9 +1,14 @@
 /* deltae.c — CIEDE2000 between two linear-sRGB images (test tool).
  * usage: deltae A.exr B.exr  → prints "mean M max X" (ΔE00, D65 white, Y = 1 at white).
+ *        deltae --hue LINEAR.exr ENCODED.png → how a tone curve kept hues: CIELAB hue
+ *        angle of each colourful pixel (chroma above 20 in LINEAR) against the same pixel
+ *        of the sRGB-encoded PNG decoded, and the share of PNG pixels with a clipped
+ *        channel: "hue mean M max X deg over N pixels; clipped C %".
  * Colour science written here from the CIE formulas, independent of the compositor. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../compositor/image_io.h"
 
@@ -69,10 +74,50 @@ static double de2000(const double l1[3], const double l2[3])
     return sqrt(pow(dl / sl, 2) + pow(dc / sc, 2) + pow(dH / sh, 2) + rt * (dc / sc) * (dH / sh));
 }
 
+static double srgb_decode(double v)
+{
+    return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+}
+
+static int hue_report(const Image *a, const Image *b)
+{
+    size_t n = (size_t)a->width * a->height, count = 0, clipped = 0;
+    double sum = 0, worst = 0;
+    for (size_t p = 0; p < n; p++) {
+        const float *e = b->pixels + p * b->channels;
+        float lin[3];
+        int clip = 0;
+        for (int c = 0; c < 3; c++) {
+            lin[c] = (float)srgb_decode(e[c]);
+            clip |= e[c] >= 254.5f / 255.0f;
+        }
+        clipped += clip;
+        double la[3], lb[3];
+        lab(a->pixels + p * a->channels, la);
+        lab(lin, lb);
+        if (hypot(la[1], la[2]) < 20 || hypot(lb[1], lb[2]) < 1)
+            continue;
+        double d = fabs(deg(atan2(la[2], la[1]) - atan2(lb[2], lb[1])));
+        if (d > 180)
+            d = 360 - d;
+        sum += d;
+        worst = fmax(worst, d);
+        count++;
+    }
+    printf("hue mean %.3f max %.3f deg over %zu pixels; clipped %.4f %%\n", count ? sum / count : 0, worst, count,
+           100.0 * clipped / n);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     Image a, b;
     char err[1024];
+    int hue = argc == 4 && strcmp(argv[1], "--hue") == 0;
+    if (hue) {
+        argv++;
+        argc--;
+    }
     if (argc == 2 && argv[1][0] == '-') { /* self-check on Sharma et al.'s published pair 1 */
         double l1[3] = { 50.0, 2.6772, -79.7751 }, l2[3] = { 50.0, 0.0, -82.7485 };
         printf("%.4f\n", de2000(l1, l2)); /* published: 2.0425 */
@@ -90,6 +135,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "deltae: images differ in size or have fewer than 3 channels\n");
         return 2;
     }
+    if (hue)
+        return hue_report(&a, &b);
     double sum = 0, worst = 0;
     size_t n = (size_t)a.width * a.height, at = 0;
     double *all = malloc(sizeof(double) * n);

@@ -35,6 +35,20 @@ else
     not_ok "rain-only render of rainbow.pov ($(tail -2 "$TMP/render.log"))"
 fi
 
+# Tone curves, on the same passes (only the compositor runs again) at EV=+3, where the
+# bow's brightest bands pass white: TONEMAP=clip clips channels (a bright red turns
+# yellow), filmic keeps each colourful pixel's CIELAB hue angle within 2 deg of the linear
+# EXR's and clips no channel on more than 0.1 % of the pixels (deltae --hue).
+for t in clip filmic; do
+    AA=0 EV=3 TONEMAP=$t OUT="$TMP/tone-$t" DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120
+    read -r _ _ mean _ max _ _ n _ _ clip _ < <("$BIN/deltae" --hue "$TMP/tone-$t/rainbow.exr" "$TMP/tone-$t/rainbow.png")
+    eval "h_$t=\$max c_$t=\$clip n_$t=\$n m_$t=\$mean"
+done
+check "TONEMAP=filmic at EV=+3: hues kept (mean $m_filmic, max $h_filmic deg over $n_filmic pixels), $c_filmic % clipped (< 0.1 %)" \
+    awk -v h="$h_filmic" -v c="$c_filmic" 'BEGIN { exit !(h != "" && h < 2 && c < 0.1) }'
+check "TONEMAP=clip at EV=+3 does shift them (max $h_clip deg, $c_clip % clipped): the check above can fail" \
+    awk -v h="$h_clip" -v c="$c_clip" 'BEGIN { exit !(h > 5 && c > 1) }'
+
 # The rain's light recovered from the scene (band pass minus scene pass, MODE=bands) equals
 # the rain rendered alone, as the pipeline did before scenes rendered in RGB: the same
 # scene with every Iris_Colour black (Iris_Rain_Only), whose base is black. Per band,

@@ -181,11 +181,36 @@ static void test_sun(void)
     bands_free(&b);
 }
 
+/* The filmic tone curve: value and slope continuous at the knee, rising, below 1, and
+ * the channels' ratios kept. */
+static void test_tone(void)
+{
+    const double k = COMPOSITE_KNEE, h = 1e-6;
+    double jump = fabs(composite_shoulder(k + h) - composite_shoulder(k - h));
+    double slope = (composite_shoulder(k + h) - composite_shoulder(k)) / h;
+    int rising = 1;
+    double prev = 0, top = 0;
+    for (double x = 0.01; x < 1e4; x *= 1.01) {
+        double f = composite_shoulder(x);
+        rising &= f > prev;
+        prev = f;
+        top = fmax(top, f);
+    }
+    tap_ok(jump < 1e-5 && fabs(slope - 1) < 1e-4, "tone: the shoulder joins the line at the knee (jump %.1e, slope %.6f)", jump, slope);
+    tap_ok(rising && top < 1, "tone: the shoulder rises everywhere and stays below 1 (largest %.6f up to 1e4)", top);
+    double rgb[3] = { 4.0, 1.0, 0.25 }, clip[3] = { 4.0, 1.0, 0.25 };
+    composite_tone(COMPOSITE_FILMIC, rgb);
+    composite_tone(COMPOSITE_CLIP, clip);
+    tap_ok(rgb[0] < 1 && fabs(rgb[1] / rgb[0] - 0.25) < 1e-12 && fabs(rgb[2] / rgb[0] - 0.0625) < 1e-12 && clip[0] == 4.0,
+           "tone: filmic scales a bright red below 1 keeping its ratios (%.4f %.4f %.4f); clip leaves it", rgb[0], rgb[1], rgb[2]);
+}
+
 int main(void)
 {
     double lam[2] = { 500, 600 }, lo[2] = { 450, 550 }, hi[2] = { 550, 650 };
     BandSet b2 = { 2, 100, lam, lo, hi };
     test_phase(&b2);
     test_sun();
+    test_tone();
     return tap_done();
 }
