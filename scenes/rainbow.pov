@@ -1,44 +1,66 @@
-// rainbow.pov — Iris' default scene: a low sun behind the camera, a rain curtain over a
-// meadow, primary and secondary bows with Alexander's dark band between them, and a
-// mountain behind the camera's right shoulder whose shadow keeps the sun off the right
-// part of the rain (no bow there).
-// Render: make render   (or make render SCENE=scenes/rainbow.pov W=640 H=480)
+// rainbow.pov — Iris' default scene: a rainbow day. A low sun behind the camera lights
+// rolling meadows; a storm cloud stands over them, and rain hangs from its base in
+// soft-edged shafts, slanted by the wind; the bows stand in the rain against the dark
+// cloud, brighter rain inside the primary, Alexander's dark band, and clear sky beyond
+// the storm. A cliff behind the camera's right shoulder keeps the sun off the right part
+// of the rain: no bow there.
+// Render: make render                 (640x480; W=1280 H=720 for docs/rainbow.png)
+// Tables: rainbow.tables beside it — Marshall-Palmer drops at 5 mm/h, the sun's disc.
 // Units: metres. +z is away from the sun, +y up.
+//
+// Brightness, in one scale: the sun of strength 4 lights a white surface facing it with 4.
+// It stands 16.7 deg high, so sunlit meadow of albedo 0.16-0.24 shows 0.19-0.28, with the
+// sky light; the storm cloud's base, lit only by the ground and the sky below it, a half to
+// a third of that (0.08-0.2); the clear sky several times brighter near the horizon.
 #version 3.7;
-global_settings { assumed_gamma 1 max_trace_level 5 }
+global_settings { assumed_gamma 1 max_trace_level 5 ambient_light 0 }
+#include "functions.inc"   // f_noise3d, for the hills
 #include "iris.inc"
 
 #declare Eye = <0, 2, 0>;
-Iris_Sun(<0, 0.3, -1>, 1)                    // elevation 16.7 deg, straight behind the camera
+Iris_Sun(<0, 0.3, -1>, 4)                    // elevation 16.7 deg, straight behind the camera
 Iris_Camera(Eye, <0, 330, 1000>, 100)
+// Sky light: the blue sky above and behind the camera, on everything (shadowless).
+light_source { <0, 1000, -300> color rgb <0.08, 0.10, 0.15> shadowless }
 
-// Rain curtain 400-800 m away, soft-edged and streaky (raingen's rain_curtain.df3).
-Iris_Rain_Map(box { <-2200, 0, 400>, <2200, 900, 800> }, Eye, 0.0025, "rain_curtain.df3")
+// Rain from the cloud base (950 m) down, 400-800 m away: raingen's curtain, streaks of
+// heavier rain with soft edges, thinning towards the curtain's ends, so the bows stand in
+// shafts hanging from the cloud.
+Iris_Rain_Map(box { <-2200, 0, 400>, <2200, 950, 800> }, Eye, 0.0025, "rain_curtain.df3")
 
-// The ridge that shades the right part of the curtain. It stands behind the camera,
-// out of view; only its shadow shows, in the rain.
-// A leaning cliff face: the shadow edge in the rain runs from about x = 180 m at the
-// curtain's foot to 120 m at the height of the bow.
+// The storm cloud: its dark base over the rain and far beyond, lit only by the sky and
+// the ground below it (an emission), a ragged front edge; no_shadow, so that the sun,
+// low behind the camera, still reaches the rain beneath its front.
+box { <-3800, 950, 380>, <2900, 2600, 14000>
+  pigment { bozo turbulence 0.8 scale <500, 200, 300>
+    color_map { [0.0 rgb <0.20, 0.21, 0.24>] [0.6 rgb <0.12, 0.13, 0.15>] [1.0 rgb <0.08, 0.085, 0.10>] } }
+  finish { emission 1 diffuse 0 ambient 0 }
+  no_shadow }
+
+// The cliff that shades the right part of the rain. It stands behind the camera, out of
+// view; only its shadow shows, in the rain: from about x = 180 m at the rain's foot to
+// 120 m at the height of the bow.
 box { <0, -2000, -1300>, <6000, 2000, -1100> rotate 15 * z translate <330, 0, 0>
-  pigment { Iris_Colour(rgb 0.2) } finish { Iris_Matte } }
+  pigment { rgb 0.2 } }
 
-// Meadow with a gentle swell, and the far hills.
-plane { y, 0
+// Meadows: a flat field in front, then rolling hills (a height field of two noise
+// octaves) from 120 m on, in front of the rain and under it.
+#declare Grass = texture {
   pigment { bozo turbulence 0.6 scale <40, 1, 12>
-    color_map { [0 Iris_Colour(rgb <0.13, 0.22, 0.06>)] [1 Iris_Colour(rgb <0.22, 0.30, 0.09>)] } }
-  finish { Iris_Matte } }
-sphere { <-1400, -2600, 2600>, 2760 pigment { Iris_Colour(rgb <0.12, 0.2, 0.07>) } finish { Iris_Matte } }
-sphere { <1800, -3000, 3200>, 3150 pigment { Iris_Colour(rgb <0.1, 0.17, 0.07>) } finish { Iris_Matte } }
+    color_map { [0 rgb <0.12, 0.20, 0.06>] [1 rgb <0.20, 0.28, 0.08>] } }
+  finish { diffuse 1 ambient 0 } }
+plane { y, 0 texture { Grass } }
+height_field {
+  // rising from the field at its near edge (z = 0 is the function's y = 1; a height field
+  // has no side walls)
+  function 400, 400 { (0.65 * f_noise3d(x * 7, 0, y * 5) + 0.35 * f_noise3d(x * 23, 0, y * 17)) * min(1, (1 - y) * 4) }
+  smooth
+  scale <9000, 110, 3000> translate <-4500, -8, 120>
+  texture { Grass }
+}
 
-// Grey rain-cloud sky darkening upwards: light from the sky is not sunlight, so it
-// is an emission, not a reflectance.
+// Clear sky beyond the storm: pale at the horizon, deeper blue above.
 sky_sphere {
-  pigment {
-    gradient y
-    color_map {
-      [0.0 Iris_Colour(rgb <0.22, 0.24, 0.28>)]
-      [0.5 Iris_Colour(rgb <0.12, 0.13, 0.16>)]
-      [1.0 Iris_Colour(rgb <0.07, 0.07, 0.09>)]
-    }
-  }
+  pigment { gradient y
+    color_map { [0.0 rgb <1.20, 1.40, 1.70>] [0.25 rgb <0.60, 0.90, 1.50>] [1.0 rgb <0.30, 0.50, 1.05>] } }
 }

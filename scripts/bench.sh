@@ -56,7 +56,9 @@ wave "Mie Marshall-Palmer 5 mm/h" "$(nproc)" --model mie --sizes marshall-palmer
 # MODE=fast (scene pass, its base, one grey rain pass) and MODE=bands (the reference).
 root=$(cd "$(dirname "$0")/.." && pwd)
 scene=${SCENE:-$root/scenes/rainbow.pov}
-TABLES=${TABLES:-$root/build/tables}
+# The scene's own table set (the default scene's sidecar: Marshall-Palmer rain, the sun's
+# disc), as make render uses it.
+TABLES=${TABLES:-$(BIN=$BIN "$root/scripts/tables.sh" "$scene" 15 "$root/build")}
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
 pass_times() { # WORK: the wall time of each POV-Ray pass (render_pass.sh's progress/done_LABEL)

@@ -25,7 +25,7 @@
 #   MODE=bands), JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65; the sunlight's
 #   spectrum), AA (the scene pass's POV-Ray +A threshold; 0.3; 0 = off), SS (rain passes'
 #   samples per pixel along each axis, 1..8; 1), RAIN_ONLY (1: the rain's light alone),
-#   TONEMAP (the PNG's tone curve: clip, or filmic: highlights rolled off, hues kept; the
+#   TONEMAP (the PNG's tone curve: filmic, the default: highlights rolled off, hues kept; or clip; the
 #   EXR stays linear), FOOTPRINT (fast path: pixel, the default, averages the phase function over the angles
 #   a pixel spans; point takes it at the pixel's centre angle; df3 as MODE=bands reads it),
 #   DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin), BANDS (where
@@ -48,7 +48,7 @@ OUT=${OUT:-$root/out}
 PACK=${PACK:-3}
 JOBS=${JOBS:-$(nproc)}
 EV=${EV:-0}
-TONEMAP=${TONEMAP:-clip}
+TONEMAP=${TONEMAP:-filmic}
 ILLUMINANT=${ILLUMINANT:-d65}
 AA=${AA:-0.3}
 SS=${SS:-1}

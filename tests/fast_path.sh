@@ -57,7 +57,7 @@ compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
     label=$1 name=$2 t=$3 ss=$6 slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
     for mode in fast bands; do
         if ! TABLES=$t MODE=$mode FOOTPRINT=df3 SS=$ss DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" \
-            BANDS="$TMP/bands-$slug" "$ROOT/scripts/render.sh" "$ROOT/scenes/$name.pov" 96 72 >"$TMP/$name-$mode.log" 2>&1; then
+            BANDS="$TMP/bands-$slug" "$ROOT/scripts/render.sh" "$(scene_path "$name")" 96 72 >"$TMP/$name-$mode.log" 2>&1; then
             not_ok "$label renders in MODE=$mode ($(tail -1 "$TMP/$name-$mode.log"))"
             return
         fi
@@ -77,7 +77,7 @@ compare "rainbow (point sun)" rainbow "$TABLES" -60 60 2
 "$BIN/tablegen" --sun-deg 0.53 --out "$TMP/disc" --quiet && "$BIN/raingen" --out "$TMP/disc" >/dev/null
 compare "rainbow (0.53 deg sun)" rainbow "$TMP/disc" -60 60 1
 for name in fogbow supernumerary; do
-    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>/dev/null)
+    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$(scene_path "$name")" 15 "$BUILD" 2>/dev/null)
     compare "$name" "$name" "$own" -50 50 1
 done
 
@@ -85,8 +85,8 @@ done
 # angles the pixel spans, which it takes from how the angle changes to its neighbours)
 # against 8 x 8 samples a pixel, each averaged over its own much smaller span, through a
 # narrow rolled camera across the primary (cameras.pov, Cam=3: 16 deg over 64 pixels) into
-# rain that nothing hides, so only the bow needs anti-aliasing. Checked under the real
-# sun's disc; under a point sun (a step in p at the bow's edge) the figures are printed.
+# rain that nothing hides, so only the bow needs anti-aliasing, under the real sun's disc
+# (under a point sun the bow's edge is a step in p, which no sampling converges on).
 S=$SCENES/cameras.pov
 AA=0 DECLARES="Declare=Cam=3 Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$S" 64 64 "$TMP/calib64.exr"
 aa_compare() { # LABEL TABLES STRICT
@@ -108,7 +108,6 @@ aa_compare() { # LABEL TABLES STRICT
     fi
 }
 aa_compare "0.53 deg sun" "$TMP/disc" 1
-aa_compare "point sun" "$TABLES" 0
 
 # The bow under the scene's own camera: a fisheye and a rolled perspective camera, no
 # Iris_Camera. Each pixel's angle from the antisolar point comes from a render of the same

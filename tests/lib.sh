@@ -42,6 +42,10 @@ adopt() {
     done <"$2"
 }
 
+# scene_path NAME: a scene of the tests (tests/scenes/, e.g. rainbow, the classic default
+# scene the image checks were written for) or else of the project (scenes/).
+scene_path() { if [ -f "$ROOT/tests/scenes/$1.pov" ]; then echo "$ROOT/tests/scenes/$1.pov"; else echo "$ROOT/scenes/$1.pov"; fi; }
+
 # A fresh scratch folder, removed when the test exits.
 scratch() {
     TMP=$(mktemp -d "${TMPDIR:-/tmp}/iris-test.XXXXXX")

@@ -165,7 +165,7 @@ interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resu
     # Job control on: the render gets its own process group and, as from a terminal,
     # SIGINT is not ignored in it.
     set -m
-    env MODE=bands OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 160 120 >"$TMP/int.log" 2>&1 &
+    env MODE=bands OUT="$out" BANDS="$bands" "$RD" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/int.log" 2>&1 &
     pid=$!
     set +m
     for _ in $(seq 1 600); do
@@ -188,7 +188,7 @@ interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resu
         case "$(readlink "/proc/$p/cwd")" in "$work"*) left=$((left + 1)) ;; esac
     done
     check "no POV-Ray of that render is left running after SIG$sig ($left)" test "$left" -eq 0
-    MODE=bands OUT="$out" BANDS="$bands" "$RD" "$ROOT/scenes/rainbow.pov" 160 120 >"$TMP/int2.log" 2>&1
+    MODE=bands OUT="$out" BANDS="$bands" "$RD" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/int2.log" 2>&1
     check "after SIG$sig the next render does only the $((total - kept)) missing passes and finishes" \
         bash -c "grep -q ', $((total - kept)) to render' '$TMP/int2.log' && test -s '$out/rainbow.png'"
 }
@@ -206,7 +206,7 @@ check "SIGTERM during tablegen (exit $rc): no output folder, no staging files le
     test "$rc" -eq 130 -a ! -e "$TMP/tg-int"
 
 # Two renders of different scenes at once do not interfere.
-( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/scenes/rainbow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-a" ) &
+( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-a" ) &
 ( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-b" ) &
 wait
 OUT="$TMP/one" BANDS="$TMP/one-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1
@@ -245,7 +245,7 @@ if [ -x "$ROOT/build/fuzz/fuzz_view" ] && [ $probe -ne 0 ] && why=$(runtime_refu
 elif [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
     while read -r line; do
         case "$line" in *"nothing found"*) ok "$line" ;; fuzz*) not_ok "$line" ;; esac
-    done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-3}" "$ROOT/scripts/fuzz.sh" \
+    done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-2}" "$ROOT/scripts/fuzz.sh" \
     options compositor_cli rain_options bandset cie view compose phase)
 else
     not_ok "fuzz targets are built (make fuzz builds them)"

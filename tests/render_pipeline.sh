@@ -26,7 +26,7 @@ fi
 check "CIEDE2000 tool reproduces Sharma et al.'s pair 1 (2.0425)" test "$("$BIN/deltae" -)" = "2.0425"
 
 # Physics in the image: the rain's light (rain.exr) of the default scene, bands 0, middle, last.
-if AA=0 DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
+if AA=0 DECLARES="Declare=Iris_Write_View=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120; then
     w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
     "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
         >"$TMP/bow.txt"
@@ -35,12 +35,28 @@ else
     not_ok "rain-only render of rainbow.pov ($(tail -2 "$TMP/render.log"))"
 fi
 
+# The default scene (scenes/rainbow.pov) with its own tables (its sidecar: Marshall-Palmer
+# rain under the sun's disc) passes the same bow checks, and with TONEMAP=filmic at EV=0
+# no channel of its PNG is clipped on more than 0.1 % of the pixels.
+if own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/rainbow.pov" 15 "$ROOT/build" 2>"$TMP/own.log") &&
+    TABLES=$own AA=0 TONEMAP=filmic OUT="$TMP/default" DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
+    w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*-t"$(printf '%s|%s' "$own" "Declare=Iris_Write_View=1" | cksum | cut -d' ' -f1)")
+    "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
+        >"$TMP/bow_default.txt"
+    adopt "default scene, $(csv_value "$own/bands.csv" 0 sizes) rain: " "$TMP/bow_default.txt"
+    read -r _ _ _ _ _ _ _ _ _ _ clip _ < <("$BIN/deltae" --hue "$TMP/default/rainbow.exr" "$TMP/default/rainbow.png")
+    check "default scene, TONEMAP=filmic: $clip % of the PNG's pixels have a clipped channel (< 0.1 %)" \
+        awk -v c="$clip" 'BEGIN { exit !(c != "" && c < 0.1) }'
+else
+    not_ok "the default scene renders with its own tables ($(tail -1 "$TMP/own.log") $(tail -1 "$TMP/render.log"))"
+fi
+
 # Tone curves, on the same passes (only the compositor runs again) at EV=+3, where the
 # bow's brightest bands pass white: TONEMAP=clip clips channels (a bright red turns
 # yellow), filmic keeps each colourful pixel's CIELAB hue angle within 2 deg of the linear
 # EXR's and clips no channel on more than 0.1 % of the pixels (deltae --hue).
 for t in clip filmic; do
-    AA=0 EV=3 TONEMAP=$t OUT="$TMP/tone-$t" DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120
+    AA=0 EV=3 TONEMAP=$t OUT="$TMP/tone-$t" DECLARES="Declare=Iris_Write_View=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120
     read -r _ _ mean _ max _ _ n _ _ clip _ < <("$BIN/deltae" --hue "$TMP/tone-$t/rainbow.exr" "$TMP/tone-$t/rainbow.png")
     eval "h_$t=\$max c_$t=\$clip n_$t=\$n m_$t=\$mean"
 done
@@ -53,8 +69,8 @@ check "TONEMAP=clip at EV=+3 does shift them (max $h_clip deg, $c_clip % clipped
 # the rain rendered alone, as the pipeline did before scenes rendered in RGB: the same
 # scene with every Iris_Colour black (Iris_Rain_Only), whose base is black. Per band,
 # within 1 % of that band's brightest rain; Alexander's dark band keeps its contrast.
-if AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120 &&
-    AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
+if AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120 &&
+    AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120; then
     rec=$(ls -d "$BANDS"/rainbow-*/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1" | cksum | cut -d' ' -f1)")
     dir=$(ls -d "$BANDS"/rainbow-*/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Rain_Only=1" | cksum | cut -d' ' -f1)")
     worst=$("$BIN/bandcmp" "$rec/rain.exr" "$dir/rain.exr" | awk '$1 == "worst" { print $3 }')
@@ -77,7 +93,7 @@ fi
 # differences allowed are float rounding (the band scales are divided by a different
 # maximum) flipping a half-float value by one step, which is 4.9e-4 just below 1. idiff
 # fails any pixel off by more than that.
-if AA=0 MODE=bands PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60 && AA=0 MODE=bands PACK=1 render "$ROOT/scenes/rainbow.pov" 80 60; then
+if AA=0 MODE=bands PACK=3 render "$ROOT/tests/scenes/rainbow.pov" 80 60 && AA=0 MODE=bands PACK=1 render "$ROOT/tests/scenes/rainbow.pov" 80 60; then
     p3=$(ls -d "$BANDS"/rainbow-*/80x60-bands-pack3-*) p1=$(ls -d "$BANDS"/rainbow-*/80x60-bands-pack1-*)
     bad=0
     for ((k = 0; k < nb; k++)); do
@@ -92,10 +108,10 @@ else
 fi
 
 # Only what changed is rendered again.
-AA=0 MODE=bands PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
+AA=0 MODE=bands PACK=3 render "$ROOT/tests/scenes/rainbow.pov" 80 60
 check "nothing changed: no pass rendered again" grep -q ', 0 to render' "$TMP/render.log"
 rm "$p3/pass_002.exr"
-AA=0 MODE=bands PACK=3 render "$ROOT/scenes/rainbow.pov" 80 60
+AA=0 MODE=bands PACK=3 render "$ROOT/tests/scenes/rainbow.pov" 80 60
 check "one pass removed: only it is rendered again" grep -q ', 1 to render' "$TMP/render.log"
 
 # Reference images (tests/ref, made by tests/update_refs.sh): the composite (linear EXR)
@@ -105,8 +121,8 @@ for ref in "$ROOT"/tests/ref/*.exr; do
     name=$(basename "$ref" .exr)
     scene=${name%_*}
     size=${name##*_}
-    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/$scene.pov" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
-    if TABLES=${own:-$TABLES} AA=0 render "$ROOT/scenes/$scene.pov" "${size%x*}" "${size#*x}"; then
+    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$(scene_path "$scene")" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
+    if TABLES=${own:-$TABLES} AA=0 render "$(scene_path "$scene")" "${size%x*}" "${size#*x}"; then
         if within "$ref" "$OUT/$scene.exr" -fail 0.01 -failpercent 0.5 &&
             within "$ref" "$OUT/$scene.exr" -fail 0.002 -failpercent 5; then
             ok "$scene at $size matches tests/ref/$name.exr (idiff)"
@@ -138,7 +154,7 @@ refuse_render() {
     fi
 }
 refuse_render "a scene that does not exist" "$TMP/none.pov" 80 60
-refuse_render "a width that is not a number" "$ROOT/scenes/rainbow.pov" wide 60
+refuse_render "a width that is not a number" "$ROOT/tests/scenes/rainbow.pov" wide 60
 printf '#version 3.7;\n#include "iris.inc"\nsphere { 0 1 pigment { Iris_Colour(rgb 1) }\n' >"$TMP/broken.pov"
 refuse_render "a scene that does not parse" "$TMP/broken.pov" 40 30
 check "no image is written for a scene that does not parse" test ! -e "$OUT/broken.png" -a ! -e "$OUT/broken.exr"

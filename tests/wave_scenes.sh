@@ -41,14 +41,14 @@ bow_stats() {
 
 render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the view written
     name=$1
-    if ! tables=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/$name.pov" 15 "$BUILD" 2>"$TMP/$name.tables.log"); then
+    if ! tables=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$(scene_path "$name")" 15 "$BUILD" 2>"$TMP/$name.tables.log"); then
         not_ok "$name: scene tables ($(tail -1 "$TMP/$name.tables.log"))"
         return 1
     fi
     check "$name: its tables come from scenes/$name.tables ($(grep -h '^#declare Iris_Model\|^#declare Iris_Drop_Sizes\|^#declare Iris_Drop_Radius_um' "$tables/iris_bands.inc" | sed 's/#declare //; s/;//' | tr '\n' ' '))" \
         grep -q '^#declare Iris_Model = "mie";' "$tables/iris_bands.inc"
     if ! TABLES=$tables AA=0 DECLARES="Declare=Iris_Write_View=1" \
-        "$ROOT/scripts/render.sh" "$ROOT/scenes/$name.pov" 160 120 >"$TMP/$name.log" 2>&1; then
+        "$ROOT/scripts/render.sh" "$(scene_path "$name")" 160 120 >"$TMP/$name.log" 2>&1; then
         not_ok "$name renders ($(tail -1 "$TMP/$name.log"))"
         return 1
     fi
