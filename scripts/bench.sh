@@ -96,9 +96,9 @@ mkdir -p "$tmp/nostrace"
 printf '#!/bin/sh\nexit 1\n' >"$tmp/nostrace/strace"
 chmod +x "$tmp/nostrace/strace"
 traced=() untraced=()
-for _ in 1 2; do
-    traced+=("$(render_with traced 640 480 MODE=fast)")
+for _ in 1 2; do # the traced render last: the cached render below reuses its passes
     untraced+=("$(render_with untraced 640 480 MODE=fast PATH="$tmp/nostrace:$PATH" 2>/dev/null)")
+    traced+=("$(render_with traced 640 480 MODE=fast)")
 done
 t0=$(now)
 BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/scripts/render.sh" "$scene" 640 480 >"$tmp/cached.log"

@@ -50,9 +50,13 @@ system_file() {
 record() {
     [ $# -eq 3 ] || die "usage: passdeps.sh record TRACE PASS START"
     local trace=$1 pass=$2 start=$3 how raw p link rest
-    local work
-    work=$(cd "$(dirname -- "$pass")" && pwd)
+    # It runs once per pass, on the render's critical path: few processes (about 5 ms each).
+    local work=$PWD
+    [[ $pass != */* ]] || work=$(cd "${pass%/*}" && pwd)
     declare -A target=() seen=() written=()
+    local names=(scene.pov dir povinc tables) targets=() k
+    readarray -t targets < <(readlink -m -- "${names[@]/#/$work/in/}") # one line each, even if missing
+    for k in "${!targets[@]}"; do target[${names[$k]}]=${targets[$k]}; done
     local reads=() absent=()
     while read -r how raw; do
         printf -v p '%b' "$raw"
@@ -81,15 +85,21 @@ record() {
     fi
     declare -A late=()
     for p in "${changed[@]}"; do late[$p]=1; done
-    {
-        for p in "${files[@]}"; do
-            if [ -n "${late[$p]:-}" ] || [ ! -f "$p" ]; then
-                printf '%064d  %s\0' 0 "$p"
-            else
-                sha256sum -z -- "$p"
-            fi
-        done
-    } >"$pass.deps.tmp"
+    # One sha256sum for all (each record is "hash  path\0"); a file changed or gone since
+    # the pass began gets a hash of zeros instead.
+    local hashed=() rec
+    if [ ${#files[@]} -gt 0 ]; then
+        readarray -d '' hashed < <(sha256sum -z -- "${files[@]}" 2>/dev/null)
+    fi
+    declare -A hash_of=()
+    for rec in "${hashed[@]}"; do hash_of[${rec:66}]=${rec:0:64}; done
+    for p in "${files[@]}"; do
+        if [ -n "${late[$p]:-}" ] || [ -z "${hash_of[$p]:-}" ]; then
+            printf '%064d  %s\0' 0 "$p"
+        else
+            printf '%s  %s\0' "${hash_of[$p]}" "$p"
+        fi
+    done >"$pass.deps.tmp"
     printf '%s\0' "${absent[@]}" >"$pass.absent.tmp"
     mv "$pass.deps.tmp" "$pass.deps"
     mv "$pass.absent.tmp" "$pass.absent"
