@@ -16,6 +16,9 @@ static void on_signal(int sig)
     _exit(130);
 }
 
+static const int interrupts[] = { SIGINT, SIGTERM, SIGHUP };
+#define N_INTERRUPTS (int)(sizeof interrupts / sizeof interrupts[0])
+
 void interrupt_guard(InterruptCleanup cleanup)
 {
     struct sigaction sa;
@@ -23,7 +26,20 @@ void interrupt_guard(InterruptCleanup cleanup)
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
     guarded = cleanup;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
+    for (int k = 0; k < N_INTERRUPTS; k++)
+        sigaction(interrupts[k], &sa, NULL);
+}
+
+void interrupt_hold(sigset_t *old)
+{
+    sigset_t hold;
+    sigemptyset(&hold);
+    for (int k = 0; k < N_INTERRUPTS; k++)
+        sigaddset(&hold, interrupts[k]);
+    sigprocmask(SIG_BLOCK, &hold, old);
+}
+
+void interrupt_release(const sigset_t *old)
+{
+    sigprocmask(SIG_SETMASK, old, NULL);
 }

@@ -4,7 +4,6 @@
 #include "interrupt.h"
 
 #include <errno.h>
-#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -152,12 +151,8 @@ int outdir_close(FILE *f)
 int outdir_commit(OutDir *d, char *err, size_t errlen)
 {
     /* The renames run with signals held, so an interrupt cannot leave half a set. */
-    sigset_t hold, old;
-    sigemptyset(&hold);
-    sigaddset(&hold, SIGINT);
-    sigaddset(&hold, SIGTERM);
-    sigaddset(&hold, SIGHUP);
-    sigprocmask(SIG_BLOCK, &hold, &old);
+    sigset_t old;
+    interrupt_hold(&old);
     int rc = 0;
     for (int k = 0; k < d->count && rc == 0; k++) {
         char *from = join(d->staging, d->names[k]);
@@ -172,7 +167,7 @@ int outdir_commit(OutDir *d, char *err, size_t errlen)
         }
     }
     if (rc) {
-        sigprocmask(SIG_SETMASK, &old, NULL);
+        interrupt_release(&old);
         return -1;
     }
     rmdir(d->staging);
@@ -182,7 +177,7 @@ int outdir_commit(OutDir *d, char *err, size_t errlen)
     d->made_dirs = NULL;
     d->nmade = 0;
     outdir_abort(d);
-    sigprocmask(SIG_SETMASK, &old, NULL);
+    interrupt_release(&old);
     return 0;
 }
 

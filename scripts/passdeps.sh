@@ -20,6 +20,8 @@
 # in the pass's key, PASS.key).
 set -euo pipefail
 die() { echo "passdeps: $*" >&2; exit 2; }
+# The hash recorded for a file that changed or went away while its pass rendered.
+printf -v unknown '%064d' 0
 
 # The opens in an strace -xx log, "read|absent|written \x2f\x74..." per line; a call that
 # another thread interrupted comes as "<unfinished ...>" and "<... openat resumed>".
@@ -62,7 +64,7 @@ record() {
         printf -v p '%b' "$raw"
         if [[ $p == in/* ]]; then # through a link of the pass folder: record its target
             rest=${p#in/} link=${rest%%/*}
-            [ -n "${target[$link]:-}" ] || target[$link]=$(readlink -- "$work/in/$link" || echo "$work/in/$link")
+            [ -n "${target[$link]:-}" ] || continue # not one of the links: in the pass folder
             p=${target[$link]}${rest#"$link"}
         elif [[ $p != /* ]] || [[ $p == "$work"/* ]]; then
             continue
@@ -95,7 +97,7 @@ record() {
     for rec in "${hashed[@]}"; do hash_of[${rec:66}]=${rec:0:64}; done
     for p in "${files[@]}"; do
         if [ -n "${late[$p]:-}" ] || [ -z "${hash_of[$p]:-}" ]; then
-            printf '%064d  %s\0' 0 "$p"
+            printf '%s  %s\0' "$unknown" "$p"
         else
             printf '%s  %s\0' "${hash_of[$p]}" "$p"
         fi
@@ -130,7 +132,7 @@ why() {
     for rec in "${recs[@]}"; do
         p=${rec:66}
         if [ ! -e "$p" ]; then echo "$(show "$p") is gone"; return; fi
-        if [ "${rec:0:64}" = "$(printf '%064d' 0)" ]; then echo "$(show "$p") changed while it rendered"; return; fi
+        if [ "${rec:0:64}" = "$unknown" ]; then echo "$(show "$p") changed while it rendered"; return; fi
         [ "$(sha256sum -z -- "$p" 2>/dev/null | tr -d '\0')" = "$rec" ] || { echo "$(show "$p") changed"; return; }
     done
     echo "its record of the files it read is damaged"

@@ -10,7 +10,15 @@
 # opened or tried to open (scripts/passdeps.sh reads it); only those system calls stop
 # the process (seccomp filter), so rendering runs at full speed.
 # Usage: scripts/povray.sh [povray options]     (run from the folder that gets the output)
+#        scripts/povray.sh --can-trace           exit 0 when strace can trace here (ptrace
+#                                                 permitted, seccomp filters supported)
 set -e
+# Only opens stop POV-Ray (a seccomp filter); paths in hex (-xx), so any name is read back.
+trace_opts="-f --seccomp-bpf -qq -xx -e trace=open,openat,creat -e signal=none"
+if [ "${1:-}" = --can-trace ]; then
+    # shellcheck disable=SC2086
+    exec strace $trace_opts -o /dev/null true 2>/dev/null
+fi
 root=$(cd "$(dirname "$0")/.." && pwd)
 home="$root/build/povhome"
 conf="$home/.povray/3.7/povray.conf"
@@ -21,7 +29,7 @@ if [ ! -f "$conf" ]; then
     mv "$tmp" "$conf"
 fi
 if [ -n "${IRIS_TRACE:-}" ]; then
-    HOME="$home" exec strace -f --seccomp-bpf -qq -xx -e trace=open,openat,creat -e signal=none \
-        -o "$IRIS_TRACE" povray "$@"
+    # shellcheck disable=SC2086
+    HOME="$home" exec strace $trace_opts -o "$IRIS_TRACE" povray "$@"
 fi
 HOME="$home" exec povray "$@"

@@ -25,9 +25,10 @@
 #   MODE=bands), JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65; the sunlight's
 #   spectrum), AA (the scene pass's POV-Ray +A threshold; 0.3; 0 = off), SS (rain passes'
 #   samples per pixel along each axis, 1..8; 1), RAIN_ONLY (1: the rain's light alone),
-#   TONEMAP (the PNG's tone curve: filmic, the default: highlights rolled off, hues kept; or clip; the
-#   EXR stays linear), FOOTPRINT (fast path: pixel, the default, averages the phase function over the angles
-#   a pixel spans; point takes it at the pixel's centre angle; df3 as MODE=bands reads it),
+#   TONEMAP (the PNG's tone curve: filmic, the default, rolls highlights off and keeps
+#   hues; clip; the EXR stays linear), FOOTPRINT (fast path: pixel, the default, averages
+#   the phase function over the angles a pixel spans; point takes it at the pixel's centre
+#   angle; df3 as MODE=bands reads it),
 #   DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin), BANDS (where
 #   passes are kept; build/bands)
 # Exit status: 0 done, 2 bad input (one line on stderr), 130 interrupted (finished
@@ -36,6 +37,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 die() { echo "render: $*" >&2; exit 2; }
 . "$root/scripts/csv.sh"
+. "$root/scripts/scene_key.sh"
 
 [ $# -ge 1 ] || die "usage: scripts/render.sh SCENE.pov [W [H]]"
 scene_arg=$1
@@ -59,7 +61,7 @@ BIN=${BIN:-$root/build/bin}
 
 case "$scene_arg" in *$'\n'*) die "the scene's path has a line break in it; rename the file or its folder" ;; esac
 [ -f "$scene_arg" ] || die "scene '$scene_arg' does not exist"
-scene=$(cd -P -- "$(dirname -- "$scene_arg")" && pwd)/$(basename -- "$scene_arg")
+scene=$(full_path "$scene_arg")
 [ -r "$scene" ] || die "scene '$scene_arg' is not readable"
 name=$(basename -- "$scene" .pov)
 NAME=${NAME:-$name}
@@ -94,7 +96,6 @@ nbands=$(csv_rows "$TABLES/bands.csv")
 tag=$(printf '%s|%s' "$TABLES" "$DECLARES" | cksum | cut -d' ' -f1)
 BANDS=${BANDS:-$root/build/bands}
 if [ "$MODE" = bands ]; then pack_tag="-pack$PACK"; else pack_tag=""; fi
-. "$root/scripts/scene_key.sh"
 work="$BANDS/$(scene_key "$scene")/${W}x${H}-$MODE$pack_tag-aa$AA-ss$SS-t$tag"
 mkdir -p "$work" 2>/dev/null || die "cannot create the band folder '$work'"
 "$root/scripts/pov_scene.sh" --links "$work/in" "$scene" "$TABLES" || die "cannot make the link folder '$work/in'"
@@ -134,7 +135,7 @@ pov_id="povray $(sha256sum <"$(readlink -f "$(command -v povray)")" | cut -c1-16
 iris_id="iris $(cat "$root/scripts/pov_scene.sh" "$root/scripts/povray.sh" | sha256sum | cut -c1-16)"
 # Recording what POV-Ray reads needs strace, and ptrace permitted (some containers forbid it).
 trace=1
-if ! strace -f --seccomp-bpf -qq -e trace=openat -o /dev/null true 2>/dev/null; then
+if ! "$root/scripts/povray.sh" --can-trace; then
     trace=0
     echo "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render" >&2
 fi

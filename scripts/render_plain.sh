@@ -6,7 +6,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -eq 4 ] || { echo "usage: scripts/render_plain.sh SCENE.pov W H OUT.exr" >&2; exit 2; }
-scene=$(cd "$(dirname -- "$1")" && pwd)/$(basename -- "$1")
+. "$root/scripts/scene_key.sh"
+scene=$(full_path "$1")
 out_dir=$(cd "$(dirname -- "$4")" && pwd)
 out=$(basename -- "$4")
 TABLES=${TABLES:-$root/build/tables}

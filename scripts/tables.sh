@@ -23,7 +23,7 @@ sidecar=
 [ "$scene" = - ] || sidecar="${scene%.pov}.tables"
 if [ -n "$sidecar" ] && [ -f "$sidecar" ]; then
     . "$root/scripts/scene_key.sh"
-    dir="$build/tables-$(scene_key "$(cd -P -- "$(dirname -- "$scene")" && pwd)/$(basename -- "$scene")")-step$step"
+    dir="$build/tables-$(scene_key "$scene")-step$step"
     # Options are whitespace-separated words; no glob expansion of them.
     set -f
     # shellcheck disable=SC2207
