@@ -191,34 +191,46 @@
 #end
 
 // ---- rain ----------------------------------------------------------------------------
+// Every media sample of the rain evaluates its densities twice over: once on the camera
+// ray and once more at each sample of the shadow ray it sends to the sun (POV-Ray
+// integrates all media of a container along shadow rays, scattering ones included). So
+// the densities are built from POV-Ray's own patterns where they can be, not from
+// function VM code: the angle from a spherical warp, the rain map from density_file.
+
+// Iris__Sun_Frame(Cx, Cy, Cz): a transform putting pattern space's +y along the sun and
+// its origin at the camera, so that a spherical warp's latitude value is 1 - theta / 180 deg
+// = alpha / 180 deg (theta: the angle between the sunlight and the direction to the camera).
+#macro Iris__Sun_Frame(Cx, Cy, Cz)
+  #local S = Iris_Sun_Dir;
+  #local U = vnormalize(vcross(S, (abs(S.y) < 0.9 ? y : x)));
+  #local V = vcross(U, S);
+  matrix <U.x, U.y, U.z, S.x, S.y, S.z, V.x, V.y, V.z, Cx, Cy, Cz>
+#end
+
 // Phase function of band K as a pattern function of the df3 x coordinate.
 #macro Iris__Phase_Pattern(K)
   function { pattern { density_file df3 Iris_Band_Df3[K] interpolate 1 } }
 #end
 
-// The in-scattering medium of a rain pass (or the preview): density Rain(x, y, z) times
-// the pass's angular encoding. Light arrives along -sun and leaves towards the camera:
-// cos theta = sun . (p - camera) / |p - camera|.
+// The in-scattering medium of a rain pass (or the preview): density Rain times the pass's
+// angular encoding. Light arrives along -sun and leaves towards the camera.
 #macro Iris__Scattering(Cx, Cy, Cz, Sigma, Rain)
-  #local Sx = Iris_Sun_Dir.x; #local Sy = Iris_Sun_Dir.y; #local Sz = Iris_Sun_Dir.z;
-  #local Cos_Theta = function(x, y, z) {
-    max(-1, min(1, (Sx * (x - Cx) + Sy * (y - Cy) + Sz * (z - Cz)) /
-      max(1e-9, sqrt((x - Cx) * (x - Cx) + (y - Cy) * (y - Cy) + (z - Cz) * (z - Cz)))))
-  }
+  // alpha / 180 deg, from 0 at the antisolar point to 1 at the sun (a value of 1 would
+  // wrap to 0: only the one ray straight at the sun's centre)
+  #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Sun_Frame(Cx, Cy, Cz) } }
   media {
     method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
     #if (Iris_Pass_Kind = Iris_Kind_Grey)
-      // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref, alpha = 180 deg - theta
-      // (from the antisolar point): "average" of three entries weighted x3.
+      // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref: "average" of three entries
+      // weighted x3; u itself is the warp's pattern value, mapped linearly.
       #local Ref = Iris_Alpha_Ref_Deg / 180;
-      #local W_Max = 1 - 1e-7; // a pattern value of 1 would wrap to 0
-      #local Alpha_W = function(x, y, z) { max(0, min(W_Max, 1 - acos(Cos_Theta(x, y, z)) / pi)) }
       scattering { 1, rgb Sigma * Iris_Grey_Gain extinction 0 }
       density {
         average
         density_map {
           [1 function { 0 } color_map { [0 rgb <3, 0, 0>] [1 rgb <3, 0, 0>] }]
-          [1 function { Alpha_W(x, y, z) } color_map { [0 rgb <0, -3 * Ref, 0>] [1 rgb <0, 3 * (1 - Ref), 0>] }]
+          [1 gradient y color_map { [0 rgb <0, -3 * Ref, 0>] [1 rgb <0, 3 * (1 - Ref), 0>] }
+             warp { spherical } Iris__Sun_Frame(Cx, Cy, Cz)]
           [1 function { pow(Alpha_W(x, y, z) - Ref, 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
         }
       }
@@ -226,12 +238,13 @@
       // One band per channel: "average" of three channel-coloured densities (each
       // weighted x3) gives density (p0, p1, p2) / S_Max per channel.
       // df3 voxel v holds theta in [v, v+1) voxels; interpolate 1 puts voxel v's value at
-      // x = v / N, so theta (rad) maps to x = theta / (N * voxel) - 0.5 / N.
+      // x = v / N, so theta (rad) maps to x = theta / (N * voxel) - 0.5 / N, clamped to the
+      // table (trilinear lookups wrap round at its last voxel).
       #local N = Iris_Phase_Df3_Voxels;
-      #local Per_Rad = 180 / (pi * N * Iris_Phase_Deg_Per_Voxel);
+      #local Per_W = 180 / (N * Iris_Phase_Deg_Per_Voxel);
       #local Half = 0.5 / N;
       #local X_Max = (N - 1) / N;
-      #local Theta_X = function(x, y, z) { max(0, min(X_Max, acos(Cos_Theta(x, y, z)) * Per_Rad - Half)) }
+      #local Theta_X = function(x, y, z) { max(0, min(X_Max, (1 - Alpha_W(x, y, z)) * Per_W - Half)) }
       #local K0 = Iris_Channel_Band[0]; #local K1 = Iris_Channel_Band[1]; #local K2 = Iris_Channel_Band[2];
       #local P0 = Iris__Phase_Pattern(K0);
       #local P1 = Iris__Phase_Pattern(K1);
@@ -255,21 +268,21 @@
         }
       }
     #end
-    density { function { Rain(x, y, z) } }
+    density { Rain }
   }
 #end
 
-#macro Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)
+// Rain: a density block (the drops' density in 0..1 over world space).
+#macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
   #local Cv = Camera_Pos;
   #local Cx = Cv.x; #local Cy = Cv.y; #local Cz = Cv.z;
-  #local Rain = function(x, y, z) { Fn(x, y, z) }
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed
   // identically in the scene pass and in the rain passes it is subtracted from.
   #local Extinction = media {
     method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
     absorption rgb Sigma * Iris_Qext_Mean
-    density { function { Rain(x, y, z) } }
+    density { Rain }
   }
   #if (Iris_Pass_Kind = Iris_Kind_Scene)
     object { Shape hollow pigment { rgbt 1 } interior { media { Extinction } } }
@@ -298,8 +311,14 @@
   #end
 #end
 
+// Fn: the density as a function of world x, y, z in 0..1.
+#macro Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)
+  #local Rain_Fn = function(x, y, z) { Fn(x, y, z) }
+  Iris__Rain(Shape, Camera_Pos, Sigma, density { function { Rain_Fn(x, y, z) } })
+#end
+
 #macro Iris_Rain(Shape, Camera_Pos, Sigma)
-  Iris_Rain_Fn(Shape, Camera_Pos, Sigma, function { 1 })
+  Iris__Rain(Shape, Camera_Pos, Sigma, density { rgb 1 })
 #end
 
 // Df3: a density file (e.g. "rain_curtain.df3" from raingen) stretched over Shape's
@@ -307,11 +326,8 @@
 #macro Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)
   #local Lo = min_extent(Shape);
   #local Size = max_extent(Shape) - Lo;
-  #local Lx = Lo.x; #local Ly = Lo.y; #local Lz = Lo.z;
-  #local Wx = Size.x; #local Wy = Size.y; #local Wz = Size.z;
-  #local Map = function { pattern { density_file df3 Df3 interpolate 1 } }
-  Iris_Rain_Fn(Shape, Camera_Pos, Sigma,
-    function(x, y, z) { Map((x - Lx) / Wx, (y - Ly) / Wy, (z - Lz) / Wz) })
+  Iris__Rain(Shape, Camera_Pos, Sigma,
+    density { density_file df3 Df3 interpolate 1 scale Size translate Lo })
 #end
 
 #version Iris_Inc_Temp;
