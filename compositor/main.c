@@ -158,39 +158,50 @@ typedef struct {
     int w, h;
 } Result;
 
-/* The rain passes: band images or the grey pass, minus the base, onto the canvas. first
- * is the first rain image, already read (rain_first) at first_path; this takes it over. */
-static int add_rain(const CompositorOptions *o, const BandSet *bands, const Compose *cp, RainCanvas *c,
-                    const Image *base, Image *first, const char *first_path)
+/* The grey pass, decoded against the base; the caller frees both images after it. */
+static int decode_grey(const CompositorOptions *o, const Compose *cp, const Image *grey, const Image *base,
+                       RainGrey *g)
 {
-    char path[4096], loaded[4096], err[1024];
+    if (grey->channels < 3)
+        return bad("grey pass '%s' has %d channels, not 3", o->grey, grey->channels);
+    if (rain_decode_grey(grey, base, cp, g) != 0)
+        return bad("out of memory");
+    return 0;
+}
+
+/* Every band's light from the decoded grey pass, onto the canvas. */
+static int add_grey(const CompositorOptions *o, const BandSet *bands, const Compose *cp, RainCanvas *c,
+                    const RainGrey *g)
+{
+    PhaseSet ps;
+    RainStats st;
+    char buf[4200], err[1024];
+    int rc = 0;
+    const char *dpath = beside_bands(o, o->droplet, "droplet.csv", buf, sizeof buf);
+    if (phase_load(dpath, bands, &ps, err, sizeof err) != 0)
+        return bad("%s", err);
+    if (rain_add_grey(c, g, cp, &ps, o->footprint, &st) != 0)
+        rc = bad("out of memory");
+    else if (st.mixed_pixels > st.rain_pixels / 1000)
+        fprintf(stderr,
+                "compositor: warning: %zu of %zu rain pixels see the rain at several angles (spread up "
+                "to %.1f deg: mirrors, glass?); the phase function is averaged over that spread, "
+                "MODE=bands renders them as POV-Ray sees them\n",
+                st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
+    phase_free(&ps);
+    return rc;
+}
+
+/* The band images, minus the base, onto the canvas. first is the first band's image,
+ * already read (rain_first) at first_path; this takes it over. */
+static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *c, const Image *base,
+                     Image *first, const char *first_path)
+{
+    char path[4096], loaded[4096];
     int rc = 0, ws = c->w * c->ss, hs = c->h * c->ss;
     Image img = *first;
     memset(first, 0, sizeof *first);
     snprintf(loaded, sizeof loaded, "%s", first_path);
-    if (o->grey) {
-        PhaseSet ps;
-        char buf[4200];
-        const char *dpath = beside_bands(o, o->droplet, "droplet.csv", buf, sizeof buf);
-        if (phase_load(dpath, bands, &ps, err, sizeof err) != 0) {
-            image_free(&img);
-            return bad("%s", err);
-        }
-        RainStats st;
-        if (img.channels < 3)
-            rc = bad("grey pass '%s' has %d channels, not 3", o->grey, img.channels);
-        else if (rain_add_grey(c, &img, base, cp, &ps, o->footprint, &st) != 0)
-            rc = bad("out of memory");
-        else if (st.mixed_pixels > st.rain_pixels / 1000)
-            fprintf(stderr,
-                    "compositor: warning: %zu of %zu rain pixels see the rain at several angles (spread up "
-                    "to %.1f deg: mirrors, glass?); the phase function is averaged over that spread, "
-                    "MODE=bands renders them as POV-Ray sees them\n",
-                    st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
-        image_free(&img);
-        phase_free(&ps);
-        return rc;
-    }
     for (int k = 0; k < o->ninputs && !rc; k++) {
         int ch;
         if (cli_band_arg(o->inputs[k], path, sizeof path, &ch) != 0) {
@@ -271,6 +282,14 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         rc = check_size(&base, base_path, ws, hs, "the rain passes");
     else if (!rc && base_path && base_path == o->scene)
         rc = check_size(&scene, base_path, ws, hs, "the rain passes");
+    /* The grey pass and its base are decoded, then freed, before the canvas is made: the
+     * compositor holds at most the three passes and the decoded samples at once. */
+    RainGrey grey = { 0 };
+    if (!rc && o->grey) {
+        rc = decode_grey(o, &cp, &first, base_path ? basep : NULL, &grey);
+        image_free(&first);
+        image_free(&base);
+    }
     size_t npix = (size_t)r->w * (size_t)r->h;
     if (!rc) {
         r->xyz = calloc(npix * 3, sizeof *r->xyz);
@@ -280,8 +299,10 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     }
     if (!rc && rain) {
         RainCanvas c = { r->w, r->h, ss, bands->count, (const double (*)[3])col->xyz_w, sun, r->xyz, r->rain };
-        rc = add_rain(o, bands, have_cp ? &cp : NULL, &c, base_path ? basep : NULL, &first, first_path);
+        rc = o->grey ? add_grey(o, bands, &cp, &c, &grey)
+                     : add_bands(o, have_cp ? &cp : NULL, &c, base_path ? basep : NULL, &first, first_path);
     }
+    rain_grey_free(&grey);
     if (!rc && o->scene && !o->rain_only) {
         double inv[3][3];
         composite_invert(col->m, inv);
@@ -350,25 +371,12 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     const double *xyz = res->xyz;
     int w = res->w, h = res->h;
     size_t npix = (size_t)w * (size_t)h;
-    Image lin = { w, h, 3, malloc(sizeof(float) * npix * 3) };
-    Image png = { w, h, 3, malloc(sizeof(float) * npix * 3) };
+    /* One buffer: the linear EXR's pixels, then, once that is written, the PNG's. */
+    Image out = { w, h, 3, malloc(sizeof(float) * npix * 3) };
     static char lam[65536], edges[65536], weights[200000], expo[64];
-    if (!lin.pixels || !png.pixels) {
-        free(lin.pixels);
-        free(png.pixels);
+    if (!out.pixels)
         return bad("out of memory");
-    }
     double gain = pow(2.0, o->exposure_ev);
-    for (size_t p = 0; p < npix; p++) {
-        double rgb[3];
-        composite_srgb(col->m, xyz + 3 * p, rgb);
-        double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
-        composite_tone(o->tonemap, toned);
-        for (int c = 0; c < 3; c++) {
-            lin.pixels[3 * p + c] = (float)(gain * (o->xyz_out ? xyz[3 * p + c] : rgb[c]));
-            png.pixels[3 * p + c] = (float)composite_srgb_encode(toned[c]);
-        }
-    }
     attr_list(lam, sizeof lam, bands, bands->lambda_nm, 1, 1);
     double *ed = malloc(sizeof(double) * 2 * (size_t)bands->count);
     for (int k = 0; ed && k < bands->count; k++) {
@@ -394,10 +402,26 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     char *tmp_exr = tmp_paths[0], *tmp_png = tmp_paths[1], *tmp_rain = tmp_paths[2];
     int rc = 0;
     interrupt_guard(remove_tmp);
-    if (o->exr)
-        rc = write_atomic(o->exr, &lin, attrs, na, tmp_exr, sizeof tmp_paths[0]);
-    if (!rc && o->png)
-        rc = write_atomic(o->png, &png, attrs + 2, 2, tmp_png, sizeof tmp_paths[1]);
+    if (o->exr) {
+        for (size_t p = 0; p < npix; p++) {
+            double rgb[3];
+            composite_srgb(col->m, xyz + 3 * p, rgb);
+            for (int c = 0; c < 3; c++)
+                out.pixels[3 * p + c] = (float)(gain * (o->xyz_out ? xyz[3 * p + c] : rgb[c]));
+        }
+        rc = write_atomic(o->exr, &out, attrs, na, tmp_exr, sizeof tmp_paths[0]);
+    }
+    if (!rc && o->png) {
+        for (size_t p = 0; p < npix; p++) {
+            double rgb[3];
+            composite_srgb(col->m, xyz + 3 * p, rgb);
+            double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
+            composite_tone(o->tonemap, toned);
+            for (int c = 0; c < 3; c++)
+                out.pixels[3 * p + c] = (float)composite_srgb_encode(toned[c]);
+        }
+        rc = write_atomic(o->png, &out, attrs + 2, 2, tmp_png, sizeof tmp_paths[1]);
+    }
     if (!rc && o->rain_out) {
         /* Per band radiance of the rain alone, linear, band k in channel k. */
         Image rain = { w, h, bands->count, res->rain };
@@ -411,8 +435,7 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     if (rc)
         remove_tmp();
     tmp_exr[0] = tmp_png[0] = tmp_rain[0] = '\0';
-    free(lin.pixels);
-    free(png.pixels);
+    free(out.pixels);
     return rc;
 }
 

@@ -32,46 +32,51 @@ void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image 
         }
 }
 
-typedef struct {
-    double s, alpha, var; /* S, mean α (deg), measured α variance (deg²) */
-    double var_noise;     /* the variance's rounding error, deg² */
-    int lit;
-} Sub;
-
-static void decode(const Image *g, const Image *b, const Compose *cp, Sub *out)
+int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey *out)
 {
     size_t n = (size_t)g->width * (size_t)g->height;
     double G = cp->grey_gain, ref = cp->alpha_ref_deg;
+    out->w = g->width;
+    out->h = g->height;
+    out->at = calloc(n ? n : 1, sizeof *out->at);
+    if (!out->at)
+        return -1;
     for (size_t i = 0; i < n; i++) {
         const float *gp = g->pixels + i * (size_t)g->channels;
         const float *bp = b ? b->pixels + i * (size_t)b->channels : NULL;
         double v[3];
         for (int c = 0; c < 3; c++)
             v[c] = (gp[c] - (bp ? bp[c] : 0.0f)) / G;
-        Sub *s = &out[i];
         /* Rain light below the rounding of what the pass stored is no rain at all. */
         double floor = 4.0 * HALF_EPS * fabs(gp[0]) / G + 1e-12;
-        s->lit = v[0] > floor;
-        s->s = s->lit ? v[0] : 0.0;
-        if (!s->lit)
+        if (!(v[0] > floor))
             continue;
+        RainSample *s = &out->at[i];
         double u = v[1] / v[0], u2 = v[2] / v[0];
-        s->alpha = ref + 180.0 * u;
-        s->var = 180.0 * 180.0 * (u2 - u * u);
+        s->s = (float)v[0];
+        s->alpha = (float)(ref + 180.0 * u);
+        s->var = (float)(180.0 * 180.0 * (u2 - u * u));
         /* Each stored value is rounded to HALF_EPS of itself (the pass and the base): the
          * error that carries into u, u² and so into the variance. */
         double e[3];
         for (int c = 0; c < 3; c++)
             e[c] = HALF_EPS * (fabs(gp[c]) + (bp ? fabs(bp[c]) : 0.0)) / G;
         double eu = (e[1] + fabs(u) * e[0]) / v[0], eu2 = (e[2] + u2 * e[0]) / v[0];
-        s->var_noise = 180.0 * 180.0 * (eu2 + 2.0 * fabs(u) * eu + eu * eu);
+        s->var_noise = (float)(180.0 * 180.0 * (eu2 + 2.0 * fabs(u) * eu + eu * eu));
     }
+    return 0;
+}
+
+void rain_grey_free(RainGrey *g)
+{
+    free(g->at);
+    g->at = NULL;
 }
 
 /* How α changes from sub-pixel i to its lit neighbours along one axis (deg per sub-pixel). */
-static double slope(const Sub *s, size_t i, size_t step, int has_prev, int has_next)
+static double slope(const RainSample *s, size_t i, size_t step, int has_prev, int has_next)
 {
-    int p = has_prev && s[i - step].lit, q = has_next && s[i + step].lit;
+    int p = has_prev && s[i - step].s > 0, q = has_next && s[i + step].s > 0;
     if (p && q)
         return 0.5 * (s[i + step].alpha - s[i - step].alpha);
     if (q)
@@ -81,24 +86,20 @@ static double slope(const Sub *s, size_t i, size_t step, int has_prev, int has_n
     return 0.0;
 }
 
-int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Compose *cp,
-                  const PhaseSet *ps, int footprint, RainStats *st)
+int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, int footprint,
+                  RainStats *st)
 {
-    size_t w = (size_t)grey->width, h = (size_t)grey->height;
-    Sub *sub = calloc(w * h, sizeof *sub);
+    size_t w = (size_t)g->w, h = (size_t)g->h;
+    const RainSample *sub = g->at;
     double *p = malloc(sizeof(double) * (size_t)c->nbands);
-    if (!sub || !p) {
-        free(sub);
-        free(p);
+    if (!p)
         return -1;
-    }
-    decode(grey, base, cp, sub);
     st->rain_pixels = st->mixed_pixels = 0;
     st->max_spread_deg = 0.0;
     for (size_t y = 0; y < h; y++)
         for (size_t x = 0; x < w; x++) {
             size_t i = y * w + x;
-            if (!sub[i].lit)
+            if (!(sub[i].s > 0))
                 continue;
             st->rain_pixels++;
             double gx = slope(sub, i, 1, x > 0, x + 1 < w), gy = slope(sub, i, w, y > 0, y + 1 < h);
@@ -121,7 +122,6 @@ int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Com
             for (int k = 0; k < c->nbands; k++)
                 add(c, x, y, k, cp->grey_scale[k] * p[k] * sub[i].s);
         }
-    free(sub);
     free(p);
     return 0;
 }

@@ -41,8 +41,24 @@ void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image 
  * df3, which interpolates linearly across one voxel (a box one voxel wide). */
 enum { RAIN_PIXEL = 0, RAIN_POINT = 1, RAIN_DF3 = 2 };
 
-/* Adds every band's light from the grey pass. Returns 0, or -1 (out of memory). */
-int rain_add_grey(RainCanvas *c, const Image *grey, const Image *base, const Compose *cp,
-                  const PhaseSet *ps, int footprint, RainStats *st);
+/* The grey pass decoded, one entry per sub-pixel: the images can be freed before the
+ * rain's light is made from it. s = 0 where the rain's light is below the rounding floor. */
+typedef struct {
+    float s, alpha, var; /* S, mean α (deg), measured α variance (deg²) */
+    float var_noise;     /* the variance's rounding error, deg² */
+} RainSample;
+
+typedef struct {
+    int w, h;
+    RainSample *at; /* [h][w] */
+} RainGrey;
+
+/* Decodes grey − base (base may be NULL). Returns 0, or -1 (out of memory). */
+int rain_decode_grey(const Image *grey, const Image *base, const Compose *cp, RainGrey *out);
+void rain_grey_free(RainGrey *g);
+
+/* Adds every band's light from the decoded grey pass. Returns 0, or -1 (out of memory). */
+int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, int footprint,
+                  RainStats *st);
 
 #endif

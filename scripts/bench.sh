@@ -112,18 +112,25 @@ awk -v a="${traced[0]}" -v b="${traced[1]}" -v c="${untraced[0]}" -v d="${untrac
 # The compositor on the 640x480 fast path: its time against the whole render, and its
 # memory against the images it holds (scene, base and grey pass, 3 floats a pixel each).
 work="$tmp/fast-640x480"
-comp() {
+comp() { # DIR [OPTIONS]: the compositor on DIR's passes; prints seconds and resident KiB
+    d=$1
+    shift
     /usr/bin/time -f '%e %M' -o "$tmp/time" "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" \
-        --scene "$work/pass_scene.exr" --base "$work/pass_base.exr" --grey "$work/pass_grey.exr" \
+        --scene "$d/pass_scene.exr" --base "$d/pass_base.exr" --grey "$d/pass_grey.exr" \
         --droplet "$TABLES/droplet.csv" --png "$tmp/c.png" --exr "$tmp/c.exr" "$@"
     cat "$tmp/time"
 }
-read -r csec ckb < <(comp)
+read -r csec ckb < <(comp "$work")
+# What OpenImageIO and its libraries take whatever the images: the same run on 8x6 copies.
+mkdir -p "$tmp/tiny"
+for p in scene base grey; do oiiotool "$work/pass_$p.exr" --resize 8x6 -o "$tmp/tiny/pass_$p.exr"; done
+read -r _ tkb < <(comp "$tmp/tiny" 2>/dev/null) # (its angle check warns on so few pixels)
 read -r osec okb < <(/usr/bin/time -f '%e %M' "$BIN/compositor" --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" \
     --weights /dev/null 2>&1 >/dev/null | tail -1)
-awk -v c="$csec" -v k="$ckb" -v r="$fast" -v os="$osec" -v ok="$okb" 'BEGIN {
+awk -v c="$csec" -v k="$ckb" -v t="$tkb" -v r="$fast" -v os="$osec" -v ok="$okb" 'BEGIN {
     img = 3 * 640 * 480 * 3 * 4 / 1048576
-    printf "compositor: fast path at 640x480 %.2f s = %.1f %% of the render; %.0f MiB resident for %.1f MiB of input images (%.2f x; target < 2)\n", c, 100 * c / r, k / 1024, img, k / 1024 / img
+    printf "compositor: fast path at 640x480 %.2f s = %.1f %% of the render; %.0f MiB resident for %.1f MiB of input images\n", c, 100 * c / r, k / 1024, img
+    printf "compositor: of that, %.0f MiB is OpenImageIO and its libraries (the same run on 8x6 passes) and %.1f MiB the images and the compositor'"'"'s own buffers: %.2f x the images (target < 2)\n", t / 1024, (k - t) / 1024, (k - t) / 1024 / img
     printf "compositor: its option check alone (render.sh runs it first) %.2f s, %.0f MiB resident = %.2f %% of the render\n", os, ok / 1024, 100 * os / r }'
 
 # How the fast path scales: pixels (above) and bands: STEP=5 (61 bands) against 15 (21).

@@ -107,7 +107,11 @@ static void test_phase(const BandSet *b2)
     float bands_out[W * 2] = { 0 };
     RainCanvas cv = { W, 1, 1, 2, (const double (*)[3])xyz_w, sun, xyz, bands_out };
     RainStats st;
-    rain_add_grey(&cv, &grey, &base, &cp, &ps, 0, &st);
+    RainGrey dec;
+    tap_ok(rain_decode_grey(&grey, &base, &cp, &dec) == 0 && dec.w == W && dec.h == 1,
+           "rain: the grey pass decodes to one sample per sub-pixel");
+    rain_add_grey(&cv, &dec, &cp, &ps, 0, &st);
+    rain_grey_free(&dec);
     worst = 0;
     for (int x = 1; x < W - 1; x++) {
         if (x == 6)
