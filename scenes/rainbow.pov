@@ -9,9 +9,17 @@
 // Units: metres. +z is away from the sun, +y up.
 //
 // Brightness, in one scale: the sun of strength 4 lights a white surface facing it with 4.
-// It stands 16.7 deg high, so sunlit meadow of albedo 0.16-0.24 shows 0.19-0.28, with the
-// sky light; the storm cloud's base, lit only by the ground and the sky below it, a half to
-// a third of that (0.08-0.2); the clear sky several times brighter near the horizon.
+// The ratios follow daylight illuminances (Wikipedia, "Orders of magnitude (illuminance)",
+// after Schlyter's and the IES tables: bright sun 110 klx, shade under the whole clear sky
+// 20 klx, a typical overcast day 10-25 klx, the darkest storm clouds at midday < 200 lx),
+// with luminance = reflectance x illuminance / pi for the ground and illuminance = pi x
+// luminance under an overcast of uniform luminance:
+//   sunlit meadow  the sun 16.7 deg high gives 4 sin 16.7 = 1.15 on level ground (about
+//                  30 klx), reflectance 0.12-0.28 in the grass: 0.15-0.3 with the sky light
+//   storm cloud    a dark shower base lets 1-5 klx through, between the darkest storm and
+//                  a typical overcast: 0.16-0.8 of the sunlit meadow; here 0.08-0.22
+//   clear sky      20 klx / pi, about 3x the sunlit meadow: 0.5 (zenith) to 1.4 (horizon)
+//   sky light      on the ground 0.1 against the sun's 1.15 (the sky is half storm)
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 5 ambient_light 0 }
 #include "functions.inc"   // f_noise3d, for the hills
@@ -28,14 +36,27 @@ light_source { <0, 1000, -300> color rgb <0.08, 0.10, 0.15> shadowless }
 // shafts hanging from the cloud.
 Iris_Rain_Map(box { <-2200, 0, 400>, <2200, 950, 800> }, Eye, 0.0025, "rain_curtain.df3")
 
-// The storm cloud: its dark base over the rain and far beyond, lit only by the sky and
-// the ground below it (an emission), a ragged front edge; no_shadow, so that the sun,
-// low behind the camera, still reaches the rain beneath its front.
-box { <-3800, 950, 380>, <2900, 2600, 14000>
-  pigment { bozo turbulence 0.8 scale <500, 200, 300>
-    color_map { [0.0 rgb <0.20, 0.21, 0.24>] [0.6 rgb <0.12, 0.13, 0.15>] [1.0 rgb <0.08, 0.085, 0.10>] } }
+// The storm cloud: its flat, dark base at 950 m over the rain and beyond, lit only by the
+// sky and the ground below it (an emission), darker in its core. Its outline is ragged:
+// two octaves of noise on the distance from its centre decide where the base gives way to
+// clear sky (transmit). no_shadow, so that the sun, low behind the camera, still reaches
+// the rain beneath its front edge.
+#declare Storm = function(x, z) {
+  pow(pow(abs(x + 300) / 2700, 4) + pow(abs(z - 5000) / 4650, 4), 0.25)
+  + 0.35 * (f_noise3d(x / 700, 0, z / 900) - 0.5) + 0.15 * (f_noise3d(x / 160, 0, z / 220) - 0.5)
+}
+#declare Cloud_Base = pigment { bozo turbulence 0.8 scale <500, 200, 300>
+  color_map { [0.0 rgb <0.22, 0.23, 0.26>] [0.6 rgb <0.13, 0.14, 0.16>] [1.0 rgb <0.08, 0.085, 0.10>] } }
+box { <-20000, 950, 380>, <20000, 960, 30000>
+  pigment { function { max(0, min(1, 1.15 - Storm(x, z))) }
+    pigment_map {
+      [0.00 rgbt <0.3, 0.32, 0.36, 1>]
+      [0.10 rgbt <0.3, 0.32, 0.36, 1>]
+      [0.20 rgbt <0.26, 0.27, 0.30, 0>]      // the thin, paler fringe
+      [0.45 Cloud_Base]
+      [1.00 Cloud_Base] } }
   finish { emission 1 diffuse 0 ambient 0 }
-  no_shadow }
+  hollow no_shadow }
 
 // The cliff that shades the right part of the rain. It stands behind the camera, out of
 // view; only its shadow shows, in the rain: from about x = 180 m at the rain's foot to
@@ -43,19 +64,21 @@ box { <-3800, 950, 380>, <2900, 2600, 14000>
 box { <0, -2000, -1300>, <6000, 2000, -1100> rotate 15 * z translate <330, 0, 0>
   pigment { rgb 0.2 } }
 
-// Meadows: a flat field in front, then rolling hills (a height field of two noise
-// octaves) from 120 m on, in front of the rain and under it.
+// Meadows: a flat field at the camera's feet, then rolling hills (a height field of two
+// noise octaves, valleys down to the field) from 40 m on, in front of the rain and under it.
 #declare Grass = texture {
   pigment { bozo turbulence 0.6 scale <40, 1, 12>
     color_map { [0 rgb <0.12, 0.20, 0.06>] [1 rgb <0.20, 0.28, 0.08>] } }
+  normal { bumps 0.3 scale <2, 1, 2> }   // tufts
   finish { diffuse 1 ambient 0 } }
 plane { y, 0 texture { Grass } }
 height_field {
-  // rising from the field at its near edge (z = 0 is the function's y = 1; a height field
-  // has no side walls)
-  function 400, 400 { (0.65 * f_noise3d(x * 7, 0, y * 5) + 0.35 * f_noise3d(x * 23, 0, y * 17)) * min(1, (1 - y) * 4) }
+  // the function's y = 1 is the near edge (z = 40 m): the hills grow from the field over
+  // the first 375 m (a height field has no side walls to hide an abrupt edge)
+  function 600, 400 {
+    max(0, 0.6 * f_noise3d(x * 13, 0, y * 9) + 0.4 * f_noise3d(x * 41, 0, y * 29) - 0.33) * min(1, (1 - y) * 8) }
   smooth
-  scale <9000, 110, 3000> translate <-4500, -8, 120>
+  scale <9000, 150, 3000> translate <-4500, -1, 40>
   texture { Grass }
 }
 
