@@ -31,13 +31,13 @@ DATA_DIR = $(CURDIR)/data
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN TABLES VALGRIND_BIN
 
-COMMON_SRC   = cie bands upsample outdir interrupt fail
+COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
-TABLEGEN_SRC = water fresnel buckets droplet options tables raypath mie quad airy sizes wave sun
+TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
-SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh \
+SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh
 
@@ -110,7 +110,7 @@ $(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 
 COMPOSITOR_SRC = composite bandset csv compose phase rain cli
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
-                 $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o)
+                 $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o)
 
 $(OBJ)/compositor/%.o: compositor/%.c compositor/*.h common/*.h | $(OBJ)/compositor
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<

@@ -23,12 +23,17 @@ void cli_usage(FILE *f)
           "RGB, and writes sRGB PNG and linear EXR.\n"
           "\n"
           "  --bands FILE        tablegen's bands.csv (required); one IMAGE per band, in order:\n"
-          "                      band k's light (times compose.csv's rain_gain, plus the base)\n"
+          "                      band k's light (times compose.csv's rain_gain, plus the base);\n"
+          "                      a second set of as many adds the water's light (Iris_Water)\n"
           "  --scene FILE        the scene pass (linear RGB), added as it is\n"
           "  --base FILE         the scene sampled as the rain passes, subtracted from them\n"
           "                      (default: --scene)\n"
           "  --grey FILE         the grey rain pass instead of band images (needs --compose)\n"
           "  --droplet FILE      droplet.csv for --grey (default: beside --bands)\n"
+          "  --grey-water FILE   the grey pass of the sunlight still water reflects onto the\n"
+          "                      rain (Iris_Water); needs --grey and --water-cos\n"
+          "  --water-cos C       cosine of the sun's incidence on the water (its height's sine):\n"
+          "                      the water's Fresnel reflectance per band scales --grey-water\n"
           "  --compose FILE      tablegen's compose.csv: the passes' gains, the sun's spectrum\n"
           "  --sun R,G,B         the sun's colour and strength (1,1,1)\n"
           "  --supersample N     rain passes and base are N times the output size (1)\n"
@@ -101,6 +106,11 @@ static int take_value(CompositorOptions *o, int c, const char *arg, char *err, s
         o->supersample = (int)v;
         return CLI_RUN;
     }
+    case 'W':
+        o->water_cos = strtod(arg, &end);
+        if (end == arg || *end || errno || !(o->water_cos > 0 && o->water_cos <= 1))
+            return fail(err, errlen, "--water-cos: '%s' is not a cosine in (0, 1]", arg);
+        return CLI_RUN;
     default: /* 'x' */
         o->exposure_ev = strtod(arg, &end);
         if (end == arg || *end || errno || !isfinite(o->exposure_ev) || fabs(o->exposure_ev) > 40)
@@ -124,6 +134,8 @@ static int check_combination(const CompositorOptions *o, char *err, size_t errle
         return fail(err, errlen, "a coloured --sun needs --compose (its spectrum comes from the bases there)");
     if (o->supersample > 1 && !o->base)
         return fail(err, errlen, "--supersample needs --base (the scene at the rain passes' size)");
+    if (o->grey_water && (!o->grey || o->water_cos < 0))
+        return fail(err, errlen, "--grey-water needs --grey and --water-cos");
     if (o->rain_only && !o->grey && !o->ninputs)
         return fail(err, errlen, "--rain-only needs rain: --grey or band images");
     return CLI_RUN;
@@ -144,6 +156,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "sun", required_argument, NULL, 's' },   { "supersample", required_argument, NULL, 'n' },
         { "rain-only", no_argument, NULL, 'o' },   { "rain-out", required_argument, NULL, 'R' },
         { "footprint", required_argument, NULL, 'f' }, { "tonemap", required_argument, NULL, 't' },
+        { "grey-water", required_argument, NULL, 'H' }, { "water-cos", required_argument, NULL, 'W' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
@@ -152,6 +165,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
     o->illuminant = "d65";
     o->sun[0] = o->sun[1] = o->sun[2] = 1.0;
     o->supersample = 1;
+    o->water_cos = -1;
     opterr = 0;
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
     int c;
@@ -172,11 +186,12 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'S': o->scene = optarg; break;
         case 'B': o->base = optarg; break;
         case 'G': o->grey = optarg; break;
+        case 'H': o->grey_water = optarg; break;
         case 'D': o->droplet = optarg; break;
         case 'C': o->compose = optarg; break;
         case 'R': o->rain_out = optarg; break;
         case 'o': o->rain_only = 1; break;
-        case 'f': case 's': case 'n': case 'x': case 't':
+        case 'f': case 's': case 'n': case 'x': case 't': case 'W':
             if (take_value(o, c, optarg, err, errlen) != CLI_RUN)
                 return CLI_BAD;
             break;

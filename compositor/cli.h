@@ -8,8 +8,9 @@
 
 typedef struct {
     const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr, *weights, *gamut;
-    const char *scene, *base, *grey, *droplet, *compose, *rain_out;
+    const char *scene, *base, *grey, *grey_water, *droplet, *compose, *rain_out;
     double exposure_ev, sun[3];
+    double water_cos; /* the sun's incidence on the water, cosine (--water-cos), or -1 */
     int repair, xyz_out, quiet, rain_only, supersample;
     int footprint; /* RAIN_PIXEL, RAIN_POINT or RAIN_DF3 (rain.h) */
     int tonemap;   /* COMPOSITE_CLIP or COMPOSITE_FILMIC (composite.h): the PNG's tone curve */

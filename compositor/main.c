@@ -21,6 +21,8 @@
 #include "image_io.h"
 #include "phase.h"
 #include "rain.h"
+#include "../common/fresnel.h"
+#include "../common/water.h"
 
 #ifndef IRIS_DATA_DIR
 #define IRIS_DATA_DIR "data"
@@ -159,11 +161,10 @@ typedef struct {
 } Result;
 
 /* The grey pass, decoded against the base; the caller frees both images after it. */
-static int decode_grey(const CompositorOptions *o, const Compose *cp, const Image *grey, const Image *base,
-                       RainGrey *g)
+static int decode_grey(const char *path, const Compose *cp, const Image *grey, const Image *base, RainGrey *g)
 {
     if (grey->channels < 3)
-        return bad("grey pass '%s' has %d channels, not 3", o->grey, grey->channels);
+        return bad("grey pass '%s' has %d channels, not 3", path, grey->channels);
     if (rain_decode_grey(grey, base, cp, g) != 0)
         return bad("out of memory");
     return 0;
@@ -227,7 +228,9 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
                      ? img.channels : base->channels, ch);
             break;
         }
-        rain_add_band(c, k, &img, ch, base, cp ? cp->rain_gain[k] : 1.0);
+        /* A second set (the water's light, Iris_Water) adds to the same bands. */
+        int band = k % c->nbands;
+        rain_add_band(c, band, &img, ch, base, cp ? cp->rain_gain[band] : 1.0);
     }
     image_free(&img);
     return rc;
@@ -284,12 +287,19 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         rc = check_size(&scene, base_path, ws, hs, "the rain passes");
     /* The grey pass and its base are decoded, then freed, before the canvas is made: the
      * compositor holds at most the three passes and the decoded samples at once. */
-    RainGrey grey = { 0 };
+    RainGrey grey = { 0 }, water = { 0 };
     if (!rc && o->grey) {
-        rc = decode_grey(o, &cp, &first, base_path ? basep : NULL, &grey);
+        rc = decode_grey(o->grey, &cp, &first, base_path ? basep : NULL, &grey);
         image_free(&first);
-        image_free(&base);
     }
+    if (!rc && o->grey_water) {
+        Image img = { 0 };
+        if (!(rc = read_checked(o, "grey pass of the water's light", o->grey_water, &img)) &&
+            !(rc = check_size(&img, o->grey_water, ws, hs, "the rain passes")))
+            rc = decode_grey(o->grey_water, &cp, &img, base_path ? basep : NULL, &water);
+        image_free(&img);
+    }
+    image_free(&base);
     size_t npix = (size_t)r->w * (size_t)r->h;
     if (!rc) {
         r->xyz = calloc(npix * 3, sizeof *r->xyz);
@@ -301,8 +311,17 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         RainCanvas c = { r->w, r->h, ss, bands->count, (const double (*)[3])col->xyz_w, sun, r->xyz, r->rain };
         rc = o->grey ? add_grey(o, bands, &cp, &c, &grey)
                      : add_bands(o, have_cp ? &cp : NULL, &c, base_path ? basep : NULL, &first, first_path);
+        if (!rc && o->grey_water) {
+            /* The same sun, times the water's unpolarized reflectance at its incidence. */
+            for (int k = 0; k < bands->count; k++) {
+                FresnelReflectance f = fresnel_dielectric(o->water_cos, water_index(bands->lambda_nm[k]));
+                sun[k] *= 0.5 * (f.rs + f.rp);
+            }
+            rc = add_grey(o, bands, &cp, &c, &water);
+        }
     }
     rain_grey_free(&grey);
+    rain_grey_free(&water);
     if (!rc && o->scene && !o->rain_only) {
         double inv[3][3];
         composite_invert(col->m, inv);
@@ -489,7 +508,8 @@ int main(int argc, char **argv)
     int rc;
     if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
         return bad("%s", err);
-    if ((o.ninputs || ((o.png || o.exr || o.rain_out) && !o.grey && !o.scene)) && o.ninputs != bands.count) {
+    if ((o.ninputs || ((o.png || o.exr || o.rain_out) && !o.grey && !o.scene)) && o.ninputs != bands.count &&
+        o.ninputs != 2 * bands.count) {
         int rc = bad("%s lists %d bands but %d band images were given (%s)", o.bands_path, bands.count,
                      o.ninputs, o.ninputs < bands.count ? "missing bands" : "extra bands");
         bands_free(&bands);

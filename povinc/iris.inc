@@ -70,7 +70,7 @@
 
 // The table format this file reads (tablegen's IRIS_TABLE_FORMAT): tables written by an
 // older or newer tablegen are refused rather than misread.
-#declare Iris__Table_Format = 3;
+#declare Iris__Table_Format = 4;
 #ifndef (Iris_Table_Format)
   #error "iris.inc: iris_bands.inc has no Iris_Table_Format: tables from an old tablegen, run make tables"
 #end
@@ -81,6 +81,14 @@
 
 #ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 6; #end
 #ifndef (Iris_Rain_Only) #declare Iris_Rain_Only = false; #end
+#ifndef (Iris_Reflection_Rainbow) #declare Iris_Reflection_Rainbow = true; #end
+// Iris_Light: which light lights the rain in this pass, 0 the sun, 1 the sunlight the
+// water reflects onto it (Iris_Water): a grey pass keeps one angle per pixel, and POV-Ray
+// lights overlapping media with one object's lights, so each light has passes of its own
+// (a preview shows the sun's light only).
+#ifndef (Iris_Light) #declare Iris_Light = 0; #end
+// Iris_Eye: pass it as a rain macro's Camera_Pos for "the camera's location" (Iris_Camera's).
+#declare Iris_Eye = <-1.5e30, 2.5e30, -3.5e30>;
 // Media are sampled at fixed points, never adaptively: a rain pass is recovered as its
 // difference from the scene pass, so both must put their samples at the same points
 // whatever light the rain adds. Fixed samples do that.
@@ -190,6 +198,47 @@
   #fclose Iris__View
 #end
 
+// ---- water ---------------------------------------------------------------------------
+// Iris_Water(Height, Region): still water, its surface at y = Height inside Region (any
+// object reaching above and below Height: a box, a cylinder, a prism for a lake's shore).
+// Call it after Iris_Sun and before the rain macros. The water mirrors the scene with
+// POV-Ray's Fresnel reflection (ior Iris_Water_Ior), and for the rain:
+//   - the rain seen in the water is lit for the eye mirrored in the water plane: the bow
+//     in the water stands at its true angle (a second copy of the rain, seen only in
+//     reflections, while the first is seen only directly);
+//   - the sunlight the water reflects lights the rain from below (the reflection rainbow,
+//     centred as far above the horizon as the antisolar point is below it), with the
+//     water's reflectance at the sun's incidence; where the rain's ray back towards the
+//     water meets the surface inside Region. Declare Iris_Reflection_Rainbow = false
+//     before including iris.inc to leave it out.
+// Not handled: curved or tilted mirrors, refraction through glass, several cameras; the
+// reflected sunlight is not shadowed on its way (a cliff's shadow on the water).
+#declare Iris__Water_Body = rgb <0.015, 0.025, 0.03>;
+#macro Iris_Water(Height, Region)
+  #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before Iris_Water" #end
+  #ifdef (Iris_Water_Height) #error "iris.inc: Iris_Water is called twice: Iris takes one water plane" #end
+  #ifdef (Iris__Rain_Called)
+    #error "iris.inc: call Iris_Water before the rain macros: the rain is lit for the water"
+  #end
+  #if (Iris_Sun_Dir.y <= 0) #error "iris.inc: Iris_Water needs the sun above the horizon" #end
+  #declare Iris_Water_Height = Height;
+  #declare Iris_Water_Region = object { Region };
+  intersection {
+    plane { y, Height }
+    object { Region }
+    texture {
+      pigment { Iris__Water_Body }
+      finish { ambient 0 emission 0 diffuse 1 specular 0 reflection { 0, 1 fresnel on } conserve_energy }
+    }
+    interior { ior Iris_Water_Ior }
+  }
+  #if (Iris_Write_Info)
+    #fopen Iris__Info "iris_scene.txt" append
+    #write (Iris__Info, "water ", str(Height, 0, 9), " ", str(Iris_Reflection_Rainbow, 0, 0), "\n")
+    #fclose Iris__Info
+  #end
+#end
+
 // ---- rain ----------------------------------------------------------------------------
 // Every media sample of the rain evaluates its densities twice over: once on the camera
 // ray and once more at each sample of the shadow ray it sends to the sun (POV-Ray
@@ -197,11 +246,12 @@
 // the densities are built from POV-Ray's own patterns where they can be, not from
 // function VM code: the angle from a spherical warp, the rain map from density_file.
 
-// Iris__Sun_Frame(Cx, Cy, Cz): a transform putting pattern space's +y along the sun and
-// its origin at the camera, so that a spherical warp's latitude value is 1 - theta / 180 deg
-// = alpha / 180 deg (theta: the angle between the sunlight and the direction to the camera).
-#macro Iris__Sun_Frame(Cx, Cy, Cz)
-  #local S = Iris_Sun_Dir;
+// Iris__Light_Frame(L, Cx, Cy, Cz): a transform putting pattern space's +y along L (towards
+// the light) and its origin at the camera, so that a spherical warp's latitude value is
+// 1 - theta / 180 deg = alpha / 180 deg (theta: the angle between the light and the
+// direction to the camera).
+#macro Iris__Light_Frame(L, Cx, Cy, Cz)
+  #local S = vnormalize(L);
   #local U = vnormalize(vcross(S, (abs(S.y) < 0.9 ? y : x)));
   #local V = vcross(U, S);
   matrix <U.x, U.y, U.z, S.x, S.y, S.z, V.x, V.y, V.z, Cx, Cy, Cz>
@@ -214,10 +264,10 @@
 
 // The in-scattering medium of a rain pass (or the preview): density Rain times the pass's
 // angular encoding. Light arrives along -sun and leaves towards the camera.
-#macro Iris__Scattering(Cx, Cy, Cz, Sigma, Rain)
+#macro Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Gains)
   // alpha / 180 deg, from 0 at the antisolar point to 1 at the sun (a value of 1 would
   // wrap to 0: only the one ray straight at the sun's centre)
-  #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Sun_Frame(Cx, Cy, Cz) } }
+  #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz) } }
   media {
     method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
     #if (Iris_Pass_Kind = Iris_Kind_Grey)
@@ -230,7 +280,7 @@
         density_map {
           [1 function { 0 } color_map { [0 rgb <3, 0, 0>] [1 rgb <3, 0, 0>] }]
           [1 gradient y color_map { [0 rgb <0, -3 * Ref, 0>] [1 rgb <0, 3 * (1 - Ref), 0>] }
-             warp { spherical } Iris__Sun_Frame(Cx, Cy, Cz)]
+             warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz)]
           [1 function { pow(Alpha_W(x, y, z) - Ref, 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
         }
       }
@@ -254,9 +304,9 @@
       #local S2 = Iris_Band_Phase_Scale_Pov[K2] * Iris_Band_Qsca[K2];
       #local S_Max = max(S0, max(S1, S2));
       #if (Iris_Pass_Kind = Iris_Kind_Bands)
-        #local Gain = <Iris_Band_Rain_Gain[K0], Iris_Band_Rain_Gain[K1], Iris_Band_Rain_Gain[K2]>;
+        #local Gain = <Iris_Band_Rain_Gain[K0], Iris_Band_Rain_Gain[K1], Iris_Band_Rain_Gain[K2]> * Gains;
       #else
-        #local Gain = <1, 1, 1>;
+        #local Gain = Gains;
       #end
       scattering { 1, rgb Sigma * S_Max * Gain extinction 0 }
       density {
@@ -269,14 +319,61 @@
       }
     #end
     density { Rain }
+    density { Mask }
   }
 #end
 
-// Rain: a density block (the drops' density in 0..1 over world space).
+// One copy of the rain, seen from one eye, with its extinction Ext and, when Lit, the
+// light of this pass scattered: L towards the light, Light_Pos where the parallel light
+// stands (its shadow rays test what lies between; POV-Ray lights no media with a
+// shadowless light), Colour, Gains (per channel; a bands pass' band gains multiply them),
+// Mask (a density: where that light reaches). Casts: whether it dims the scene's shadow
+// rays; Seen: 0 by every ray, 1 by camera rays only, 2 in reflections only. One container
+// holds all the media a ray meets there: POV-Ray lights a ray's media with the lights of
+// the object the ray leaves, so overlapping copies lit by different lights cannot work.
+#macro Iris__Rain_Copy(Shape, Eye, Lit, L, Light_Pos, Colour, Gains, Sigma, Rain, Mask, Ext, Casts, Seen)
+  #local Cx = Eye.x; #local Cy = Eye.y; #local Cz = Eye.z;
+  #local Copy = object {
+    Shape
+    hollow
+    pigment { rgbt 1 }
+    interior {
+      #if (Lit) Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Gains) #end
+      media { Ext }
+    }
+    #if (Seen = 1) no_reflection #end
+    #if (Seen = 2) no_image #end
+    #if (!Casts) no_shadow #end
+  }
+  #if (Lit)
+    // The rain is lit by its own light, no other light of the scene; objects outside the
+    // group still cast their shadows on it.
+    light_group {
+      light_source { Light_Pos color Colour parallel point_at Light_Pos - vnormalize(L) }
+      object { Copy }
+      global_lights off
+    }
+  #else
+    object { Copy }
+  #end
+#end
+
+// The water's unpolarized reflectance for sunlight in band K (tablegen's table, at the
+// sun's incidence on the level water).
+#macro Iris__Water_R(K)
+  #local I = degrees(acos(min(1, max(0, Iris_Sun_Dir.y)))) * Iris_Water_R_Steps / 90;
+  #local J = min(Iris_Water_R_Steps - 1, floor(I));
+  (Iris_Band_Water_R[K][J] + (I - J) * (Iris_Band_Water_R[K][J + 1] - Iris_Band_Water_R[K][J]))
+#end
+
+// Rain: a density block (the drops' density in 0..1 over world space). The rain is drawn
+// as copies, each lit by one light and seen from one eye: with Iris_Water, the rain seen
+// in the water is lit for the eye mirrored in it, and the sunlight the water reflects up
+// lights the rain too (the reflection rainbow), as two more copies.
 #macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
-  #local Cv = Camera_Pos;
-  #local Cx = Cv.x; #local Cy = Cv.y; #local Cz = Cv.z;
+  #declare Iris__Rain_Called = true;
+  #local E = Iris__Rain_Eye(Camera_Pos);
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed
   // identically in the scene pass and in the rain passes it is subtracted from.
   #local Extinction = media {
@@ -284,31 +381,76 @@
     absorption rgb Sigma * Iris_Qext_Mean
     density { Rain }
   }
-  #if (Iris_Pass_Kind = Iris_Kind_Scene)
-    object { Shape hollow pigment { rgbt 1 } interior { media { Extinction } } }
+  #local Lit = (Iris_Pass_Kind != Iris_Kind_Scene);
+  #ifdef (Iris_Water_Height) #local Water = true; #local H = Iris_Water_Height; #else #local Water = false; #end
+  #if (Iris_Light = 0)
+    // The sun.
+    #local L = Iris_Sun_Dir;
+    #local Pos = Iris_Sun_Dir * Iris_Sun_Distance;
+    #if (Iris_Pass_Kind = Iris_Kind_Preview) #local C = Iris_Sun_Colour; #else #local C = rgb 1; #end
+    #local G = <1, 1, 1>;
+    #local Mask = density { rgb 1 }
   #else
-    // The rain is lit by its own copy of the sun, grey in the rain passes (the compositor
-    // gives it the sun's spectrum) and the sun's colour in a preview; no other light of
-    // the scene reaches it. Objects outside the group still cast their shadows on it.
-    light_group {
-      light_source {
-        Iris_Sun_Dir * Iris_Sun_Distance
-        #if (Iris_Pass_Kind = Iris_Kind_Preview) color Iris_Sun_Colour #else color rgb 1 #end
-        parallel
-        point_at <0, 0, 0>
-      }
-      object {
-        Shape
-        hollow
-        pigment { rgbt 1 }
-        interior {
-          Iris__Scattering(Cx, Cy, Cz, Sigma, Rain)
-          media { Extinction }
-        }
-      }
-      global_lights off
-    }
+    // Sunlight reflected by the water, coming up from below: it reaches rain whose ray
+    // back along it meets the water surface inside the region, with the water's
+    // reflectance at the sun's incidence (in the bands passes' gains; the compositor gives
+    // it to the grey pass per band).
+    #if (!Water | !Iris_Reflection_Rainbow)
+      #error "iris.inc: Iris_Light=1 (the sunlight the water reflects) needs Iris_Water and Iris_Reflection_Rainbow"
+    #end
+    #local Sx = Iris_Sun_Dir.x; #local Sy = Iris_Sun_Dir.y; #local Sz = Iris_Sun_Dir.z;
+    #local L = <Sx, -Sy, Sz>;
+    #local Region = function { pattern { object { Iris_Water_Region } } }
+    #local Lit_From_Water = function(x, y, z) {
+      select(y - H, 0, 0, Region(x + Sx * (y - H) / Sy, H, z + Sz * (y - H) / Sy)) }
+    #local Mask = density { function { Lit_From_Water(x, y, z) } }
+    // The light's shadow rays must stop short of the water (else the lake bed and the
+    // ground under the water shadow it): its plane, across the light, is put where every
+    // ray from the rain's bounding box meets it before the water surface. So terrain
+    // between the water and the rain does not shadow this light either.
+    #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
+    #local Plane = 1e30;
+    #for (I, 0, 7)
+      #local P = <select(mod(I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(I, 2), 2) - 0.5, Lo.y, Hi.y),
+                  select(div(I, 4) - 0.5, Lo.z, Hi.z)>;
+      #local Plane = min(Plane, P.y * (1 / Sy - Sy) + Sx * P.x + Sz * P.z - H / Sy);
+    #end
+    #local Pos = (Plane - 1) * L;
+    #local C = rgb 1;
+    #if (Iris_Pass_Kind = Iris_Kind_Bands)
+      #local G = <Iris__Water_R(Iris_Channel_Band[0]), Iris__Water_R(Iris_Channel_Band[1]), Iris__Water_R(Iris_Channel_Band[2])>;
+    #else
+      #local G = <1, 1, 1>;
+    #end
   #end
+  #if (!Water)
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Extinction, true, 0)
+  #else
+    // The rain seen directly, and the rain seen in the water, lit for the mirrored eye.
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Extinction, true, 1)
+    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit, L, Pos, C, G, Sigma, Rain, Mask, Extinction, false, 2)
+  #end
+#end
+
+// The eye a rain macro was given: Iris_Eye means Iris_Camera's location; an eye away from
+// Iris_Camera's is warned of (the bows would be drawn for a viewer who is not there).
+#macro Iris__Rain_Eye(Camera_Pos)
+  #local Given = Camera_Pos;
+  #if (vlength(Given - Iris_Eye) = 0)
+    #ifndef (Iris_Camera_Pos)
+      #error "iris.inc: a rain macro was given Iris_Eye but Iris_Camera has not been called: call it first, or give the camera's location"
+    #end
+    #local Eye = Iris_Camera_Pos;
+  #else
+    #local Eye = Given;
+    #ifdef (Iris_Camera_Pos)
+      #if (vlength(Eye - Iris_Camera_Pos) > 1e-6 * (1 + vlength(Iris_Camera_Pos)))
+        #warning concat("iris.inc: the rain is lit for an eye at <", vstr(3, Eye, ", ", 0, 3), "> but Iris_Camera is at <",
+                        vstr(3, Iris_Camera_Pos, ", ", 0, 3), ">: the bows are drawn for a viewer who is not at the camera (pass Iris_Eye)")
+      #end
+    #end
+  #end
+  Eye
 #end
 
 // Fn: the density as a function of world x, y, z in 0..1.

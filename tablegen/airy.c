@@ -4,7 +4,7 @@
 #include <math.h>
 
 #include "droplet.h"
-#include "fresnel.h"
+#include "../common/fresnel.h"
 
 #include "../common/maths.h"
 #define AI0 0.355028053887817239   /* Ai(0) */

@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fresnel.h"
+#include "../common/fresnel.h"
 #include "rng.h"
-#include "water.h"
+#include "../common/water.h"
 
 #include "../common/maths.h"
 #define TAIL_EPS 1e-12        /* power left inside the drop when a ray is let go */

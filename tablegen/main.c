@@ -18,7 +18,7 @@
 #include "raypath.h"
 #include "sun.h"
 #include "tables.h"
-#include "water.h"
+#include "../common/water.h"
 #include "wave.h"
 
 #include "../common/maths.h"

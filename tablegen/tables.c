@@ -1,6 +1,9 @@
 /* tables.c — turns traced bands into droplet.csv, bands.csv, df3 maps and POV-Ray includes. */
 #include "tables.h"
 
+#include "../common/fresnel.h"
+#include "../common/water.h"
+
 #include <stdlib.h>
 #include "../common/cie.h"
 
@@ -9,7 +12,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/fresnel.h"
 #include "../common/maths.h"
+#include "../common/water.h"
 #define DF3_MAX 4294967295.0 /* 32-bit voxels: POV-Ray reads them as value / (2^32 − 1) */
 
 double tables_bin_bow_deg(const BucketLayout *b, int bin)
@@ -406,6 +411,31 @@ static void write_pass_encoding(FILE *f, const TableSet *s)
     free(g);
 }
 
+/* Still water, for iris.inc's Iris_Water: its index at 550 nm (POV-Ray's reflection
+ * takes one ior) and, per band, the unpolarized Fresnel reflectance of the water at the
+ * incidence angles 0, 1, ..., 90 deg: the strength of the sunlight it reflects onto the
+ * rain (the reflection rainbow). */
+#define WATER_R_STEPS 90
+static void write_water(FILE *f, const TableSet *s)
+{
+    int n = s->bands->count;
+    fputs("// Still water (Iris_Water): index at 550 nm; per band, unpolarized reflectance at\n"
+          "// incidence j * 90 / Iris_Water_R_Steps deg.\n", f);
+    fprintf(f, "#declare Iris_Water_Ior = %.10g;\n", water_index(550.0));
+    fprintf(f, "#declare Iris_Water_R_Steps = %d;\n", WATER_R_STEPS);
+    fprintf(f, "#declare Iris_Band_Water_R = array[%d][%d] {\n", n, WATER_R_STEPS + 1);
+    for (int k = 0; k < n; k++) {
+        double eta = water_index(s->bands->lambda_nm[k]);
+        fputs("  {", f);
+        for (int j = 0; j <= WATER_R_STEPS; j++) {
+            FresnelReflectance r = fresnel_dielectric(cos(j * (PI / 2) / WATER_R_STEPS), eta);
+            fprintf(f, "%s%.6g", j ? ", " : "", 0.5 * (r.rs + r.rp));
+        }
+        fprintf(f, "}%s\n", k + 1 < n ? "," : "");
+    }
+    fputs("};\n", f);
+}
+
 static void write_master_inc(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
@@ -450,6 +480,7 @@ static void write_master_inc(FILE *f, const TableSet *s)
             s->up->preview[1], s->up->preview[2]);
     write_efficiencies(f, s);
     write_pass_encoding(f, s);
+    write_water(f, s);
     write_names(f, "Iris_Band_Include", n, "inc");
     write_names(f, "Iris_Band_Df3", n, "df3");
     guard_close(f, "Iris_Bands");

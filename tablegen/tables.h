@@ -21,7 +21,7 @@
 #include "wave.h"
 
 #define IRIS_VERSION "0.2.0"
-#define IRIS_TABLE_FORMAT 3 /* bump when an include's declarations change meaning */
+#define IRIS_TABLE_FORMAT 4 /* bump when an include's declarations change meaning */
 
 typedef struct {
     int bow1_bin, bow2_bin;   /* peaks of the k = 1 and k = 2 columns */

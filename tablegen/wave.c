@@ -9,7 +9,7 @@
 
 #include "airy.h"
 #include "quad.h"
-#include "water.h"
+#include "../common/water.h"
 
 #include "../common/maths.h"
 #define BLK 64          /* nodes summed together: the inner loop's length */

@@ -106,21 +106,39 @@ static int profile(int argc, char **argv)
     return 0;
 }
 
+/* --alpha-profile ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]: IMAGE's mean per bin of the angle
+ * ALPHA holds (deg / 180); with AZ_CH, only pixels whose azimuth in that channel of ALPHA
+ * ((deg + 180) / 360) lies in LO..HI deg. */
 static int alpha_profile(int argc, char **argv)
 {
     Image a, img;
-    int ca, ch;
+    int ca, ch, caz = -1;
+    double lo = -180, hi = 180;
     Profile p;
     memset(&p, 0, sizeof p);
-    if (argc != 4 || load(argv[2], &a, &ca) != 0 || load(argv[3], &img, &ch) != 0 || a.width != img.width ||
-        a.height != img.height) {
-        fprintf(stderr, "usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH]\n");
+    if ((argc != 4 && argc != 7) || load(argv[2], &a, &ca) != 0 || load(argv[3], &img, &ch) != 0 ||
+        a.width != img.width || a.height != img.height) {
+        fprintf(stderr, "usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]\n");
         return 2;
+    }
+    if (argc == 7) {
+        caz = atoi(argv[4]);
+        lo = atof(argv[5]);
+        hi = atof(argv[6]);
+        if (caz < 0 || caz >= a.channels) {
+            fprintf(stderr, "bowcheck: '%s' has no channel %d\n", argv[2], caz);
+            return 2;
+        }
     }
     for (size_t i = 0; i < (size_t)a.width * a.height; i++) {
         int b = (int)(180.0 * a.pixels[i * a.channels + ca] / BIN_DEG);
         if (b < 0 || b >= NBINS)
             continue;
+        if (caz >= 0) {
+            double az = 360.0 * a.pixels[i * a.channels + caz] - 180.0;
+            if (az < lo || az > hi)
+                continue;
+        }
         p.sum[b] += img.pixels[i * img.channels + ch];
         p.count[b]++;
     }

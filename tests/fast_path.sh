@@ -113,22 +113,6 @@ aa_compare "0.53 deg sun" "$TMP/disc" 1
 # Iris_Camera. Each pixel's angle from the antisolar point comes from a render of the same
 # camera whose sky encodes that angle (cameras.pov, Calib=1). The bow's outer edge (half
 # height, going outwards from the primary's peak) must be where the table has it.
-# edge: the outer half-height crossing of the primary in a profile on stdin (a,v lines).
-edge() {
-    awk '{ a[NR] = $1; v[NR] = $2 }
-        END {
-            for (i = 1; i <= NR; i++) if (a[i] > 36 && a[i] < 46 && (p == 0 || v[i] > v[p])) p = i
-            half = 0.5 * v[p]
-            for (i = p; i < NR && v[i + 1] > half; i++) ;
-            printf "%.3f", a[i] + (a[i + 1] - a[i]) * (v[i] - half) / (v[i] - v[i + 1])
-        }'
-}
-table_profile() { # BAND: the table's phase in 0.25 deg bins of alpha
-    csv_select "$TABLES/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase |
-        awk -F, -v lam="$(csv_value "$TABLES/bands.csv" "$1" lambda_nm)" '
-        $1 == lam { a = 180 - 0.5 * ($2 + $3); b = int(a / 0.25); s[b] += $4; n[b]++ }
-        END { for (b in s) printf "%.3f %.8g\n", (b + 0.5) * 0.25, s[b] / n[b] }' | sort -n
-}
 nb=$(csv_rows "$TABLES/bands.csv")
 for cam in 1 2; do
     label=$([ $cam = 1 ] && echo "fisheye" || echo "rolled perspective camera")

@@ -54,3 +54,24 @@ scratch() {
 
 # Digest of every file below a folder (names and contents), to prove nothing changed.
 tree_digest() { (cd "$1" && find . -type f | LC_ALL=C sort | xargs -r sha256sum) | sha256sum; }
+
+# Reading the bow off a profile: "alpha value" lines on stdin, alpha in deg.
+# edge: the primary's outer half-height crossing, going outwards from its peak (36-46 deg).
+edge() {
+    awk '{ a[NR] = $1; v[NR] = $2 }
+        END {
+            for (i = 1; i <= NR; i++) if (a[i] > 36 && a[i] < 46 && (p == 0 || v[i] > v[p])) p = i
+            half = 0.5 * v[p]
+            for (i = p; i < NR && v[i + 1] > half; i++) ;
+            printf "%.3f", a[i] + (a[i + 1] - a[i]) * (v[i] - half) / (v[i] - v[i + 1])
+        }'
+}
+# bow_peak: "alpha value" of the primary's highest bin (36-46 deg).
+bow_peak() { awk '$1 > 36 && $1 < 46 && (n++ == 0 || $2 > v) { a = $1; v = $2 } END { printf "%.3f %.6g", a, v }'; }
+# table_profile BAND: the table's phase in 0.25 deg bins of alpha (TABLES' droplet.csv).
+table_profile() {
+    csv_select "$TABLES/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase |
+        awk -F, -v lam="$(csv_value "$TABLES/bands.csv" "$1" lambda_nm)" '
+        $1 == lam { a = 180 - 0.5 * ($2 + $3); b = int(a / 0.25); s[b] += $4; n[b]++ }
+        END { for (b in s) printf "%.3f %.8g\n", (b + 0.5) * 0.25, s[b] / n[b] }' | sort -n
+}
