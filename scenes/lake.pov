@@ -2,7 +2,8 @@
 // rain seen there is lit for the eye mirrored in the water), and the reflection rainbow
 // (sunlight the lake reflects up lights the rain from below: a second bow centred as far
 // above the horizon as the antisolar point is below it, crossing the first at the horizon).
-// Render: make render SCENE=lake   (Declare=Eye_Height=60 for the view from a high bank)
+// Render: make render SCENE=lake   (DECLARES=Declare=Eye_Height=60: from a high bank;
+//         DECLARES=Declare=Lake=0: the same scene with a meadow for the lake)
 // Units: metres. +z is away from the sun, +y up; the water at y = 0.
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 6 ambient_light 0 }
@@ -10,12 +11,13 @@ global_settings { assumed_gamma 1 max_trace_level 6 ambient_light 0 }
 #include "iris.inc"
 
 #ifndef (Eye_Height) #declare Eye_Height = 2; #end
+#ifndef (Lake) #declare Lake = 1; #end
 Iris_Sun(<0, 0.36, -1>, 4)                        // elevation 19.8 deg, behind the camera
 Iris_Camera(<0, Eye_Height, 0>, <0, Eye_Height + 80, 1000>, 110)
 light_source { <0, 1000, -300> color rgb <0.08, 0.10, 0.15> shadowless }   // the blue sky
 
 // The lake: from the shore at the camera's feet to 1.6 km out, 3 km wide.
-Iris_Water(0, box { <-1500, -5, 3>, <1500, 5, 1600> })
+#if (Lake) Iris_Water(0, box { <-1500, -5, 3>, <1500, 5, 1600> }) #end
 
 // Rain over the far shore, hanging from a cloud base at 900 m (Iris_Eye: the camera's eye).
 Iris_Rain_Map(box { <-2500, 0, 1600>, <2500, 900, 2000> }, Iris_Eye, 0.002, "rain_curtain.df3")

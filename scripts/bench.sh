@@ -137,3 +137,23 @@ awk -v c="$csec" -v k="$ckb" -v t="$tkb" -v r="$fast" -v os="$osec" -v ok="$okb"
 "$BIN/tablegen" --step 5 --quiet --out "$tmp/step5" && "$BIN/raingen" --out "$tmp/step5" >/dev/null
 f5=$(T="$tmp/step5" render_with fast 640 480 MODE=fast)
 awk -v a="$fast" -v b="$f5" 'BEGIN { printf "render 640x480: MODE=fast with 61 bands (STEP=5) %.2f s, with 21 bands %.2f s (x%.2f)\n", b, a, b / a }'
+
+# A rainbow over a lake (scenes/lake.pov, Iris_Water: the rain's mirrored copy and the
+# reflection rainbow's own grey pass) against the same scene with a meadow for the lake.
+lake=$root/scenes/lake.pov
+LT=$(BIN=$BIN "$root/scripts/tables.sh" "$lake" 15 "$root/build")
+lake_render() { # DECLARES [again]: one 640x480 fast render from scratch; prints its wall time
+    if [ -z "${2:-}" ]; then rm -rf "$tmp/bands"; else rm -f "$tmp"/bands/*/*/pass_*.exr; fi
+    rm -rf "$tmp/out"
+    t0=$(now)
+    BANDS="$tmp/bands" OUT="$tmp/out" TABLES="$LT" DECLARES="$1" MODE=fast "$root/scripts/render.sh" "$lake" 640 480 >"$tmp/lake.log"
+    since "$t0"
+}
+# With water, a scene's first render learns of it from its scene pass and renders the
+# reflection rainbow's pass after the others; later renders (here: the same, its images
+# removed) know it and render all passes in one go.
+dry=$(lake_render "Declare=Lake=0")
+wet1=$(lake_render "")
+wet=$(lake_render "" again)
+awk -v d="$dry" -v w="$wet" -v f="$wet1" 'BEGIN {
+    printf "lake 640x480: MODE=fast with Iris_Water %.2f s (%.2f s in its first render), the same scene with a meadow for the lake %.2f s: x%.2f\n", w, f, d, w / d }'

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "../tablegen/buckets.h"
-#include "../tablegen/water.h"
+#include "../common/water.h"
 #include "csvtable.h"
 #include "tap.h"
 

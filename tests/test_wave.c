@@ -18,7 +18,7 @@
 #include "../tablegen/sizes.h"
 #include "../tablegen/sun.h"
 #include "../tablegen/tables.h"
-#include "../tablegen/water.h"
+#include "../common/water.h"
 #include "../tablegen/wave.h"
 #include "tap.h"
 
