@@ -299,7 +299,8 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
             rc = decode_grey(o->grey_water, &cp, &img, base_path ? basep : NULL, &water);
         image_free(&img);
     }
-    image_free(&base);
+    if (o->grey)
+        image_free(&base); /* decoded: the band images below still need it */
     size_t npix = (size_t)r->w * (size_t)r->h;
     if (!rc) {
         r->xyz = calloc(npix * 3, sizeof *r->xyz);

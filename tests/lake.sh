@@ -85,6 +85,30 @@ else
     not_ok "the reflection rainbow's images ($(tail -1 "$TMP/render2.log"))"
 fi
 
+# The reference: MODE=bands (POV-Ray computes each band, with a second set of band passes
+# for the water's light) against the fast path, band by band, in the rain's profile
+# around the antisolar point (direct rays, Calib=3) and along the mirrored ray (the
+# water's pixels, Calib=1 on the water): within 1 % of the bow's peak.
+band_worst() { # ALPHA FAST BANDS: "band worst" over the bands, the largest profile difference / B's peak
+    for ((k = 0; k < nb; k++)); do
+        "$BIN/bowcheck" --alpha-profile "$1" "$2:$k" >"$TMP/pa.csv"
+        "$BIN/bowcheck" --alpha-profile "$1" "$3:$k" >"$TMP/pb.csv"
+        awk -F, -v k=$((k + 1)) 'FNR == 1 { f++; next } f == 1 { a[$1] = $2; next }
+            ($1 in a) && $1 > 20 && $1 < 60 { d = a[$1] - $2; if (d < 0) d = -d; if (d > w) w = d; if ($2 > p) p = $2 }
+            END { printf "%d %.5f\n", k, (p > 0 ? w / p : 1) }' "$TMP/pa.csv" "$TMP/pb.csv"
+    done | sort -k2 -g | tail -1
+}
+if [ -n "${w2:-}" ] && AA=0 MODE=bands DECLARES="Declare=Eye_Height=2" "$ROOT/scripts/render.sh" "$SCENE" $S $S >"$TMP/bands.log" 2>&1; then
+    wb=$(ls -d "$BANDS"/lake-*/${S}x$S-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Eye_Height=2" | cksum | cut -d' ' -f1)")
+    for c in "c3.exr|directly" "c1_2.exr|in the water"; do
+        read -r at worst < <(band_worst "$TMP/${c%|*}" "$w2/rain.exr" "$wb/rain.exr")
+        check "lake, fast vs MODE=bands, the rain seen ${c#*|}: every band's profile within 1 % of its peak (worst: band $at, $worst)" \
+            awk -v w="$worst" 'BEGIN { exit !(w < 0.01) }'
+    done
+else
+    not_ok "lake.pov renders in MODE=bands ($(tail -1 "$TMP/bands.log"))"
+fi
+
 # One eye: rain lit for an eye away from the camera's is warned of, naming both points;
 # Iris_Eye (the camera's) is not.
 if w=$(render_lake 2 Declare=Wrong_Eye=1); then
