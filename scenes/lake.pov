@@ -22,10 +22,18 @@ light_source { <0, 1000, -300> color rgb <0.08, 0.10, 0.15> shadowless }   // th
 // Rain over the far shore, hanging from a cloud base at 900 m (Iris_Eye: the camera's eye).
 Iris_Rain_Map(box { <-2500, 0, 1600>, <2500, 900, 2000> }, Iris_Eye, 0.002, "rain_curtain.df3")
 
-// The storm cloud over the rain and beyond, its base lit from below (see rainbow.pov).
-box { <-20000, 900, 1580>, <20000, 910, 30000>
-  pigment { bozo turbulence 0.8 scale <500, 200, 300>
-    color_map { [0.0 rgb <0.20, 0.21, 0.24>] [0.6 rgb <0.12, 0.13, 0.15>] [1.0 rgb <0.08, 0.085, 0.10>] } }
+// The storm cloud over the rain and beyond, its flat base lit from below (an emission),
+// its outline ragged with noise (as in rainbow.pov), clear sky over the lake.
+#declare Storm = function(x, z) {
+  pow(pow(abs(x) / 9000, 4) + pow(abs(z - 9500) / 8000, 4), 0.25)
+  + 0.35 * (f_noise3d(x / 700, 0, z / 900) - 0.5) + 0.15 * (f_noise3d(x / 160, 0, z / 220) - 0.5)
+}
+#declare Cloud_Base = pigment { bozo turbulence 0.8 scale <500, 200, 300>
+  color_map { [0.0 rgb <0.22, 0.23, 0.26>] [0.6 rgb <0.13, 0.14, 0.16>] [1.0 rgb <0.08, 0.085, 0.10>] } }
+box { <-20000, 900, 1000>, <20000, 910, 30000>
+  pigment { function { max(0, min(1, 1.15 - Storm(x, z))) }
+    pigment_map { [0.00 rgbt <0.3, 0.32, 0.36, 1>] [0.10 rgbt <0.3, 0.32, 0.36, 1>]
+                  [0.20 rgbt <0.26, 0.27, 0.30, 0>] [0.45 Cloud_Base] [1.00 Cloud_Base] } }
   finish { emission 1 diffuse 0 ambient 0 }
   hollow no_shadow }
 

@@ -86,9 +86,11 @@ else
 fi
 
 # The reference: MODE=bands (POV-Ray computes each band, with a second set of band passes
-# for the water's light) against the fast path, band by band, in the rain's profile
-# around the antisolar point (direct rays, Calib=3) and along the mirrored ray (the
-# water's pixels, Calib=1 on the water): within 1 % of the bow's peak.
+# for the water's light) against the fast path, sampled alike (FOOTPRINT=df3, SS=2, as
+# tests/fast_path.sh does), under the sun's 0.53 deg disc (a point sun's caustic is a step
+# finer than these fisheye pixels), band by band, in the rain's profile around
+# the antisolar point (direct rays, Calib=3) and along the mirrored ray (the water's
+# pixels, Calib=1 on the water): within 1 % of the bow's peak.
 band_worst() { # ALPHA FAST BANDS: "band worst" over the bands, the largest profile difference / B's peak
     for ((k = 0; k < nb; k++)); do
         "$BIN/bowcheck" --alpha-profile "$1" "$2:$k" >"$TMP/pa.csv"
@@ -98,15 +100,23 @@ band_worst() { # ALPHA FAST BANDS: "band worst" over the bands, the largest prof
             END { printf "%d %.5f\n", k, (p > 0 ? w / p : 1) }' "$TMP/pa.csv" "$TMP/pb.csv"
     done | sort -k2 -g | tail -1
 }
-if [ -n "${w2:-}" ] && AA=0 MODE=bands DECLARES="Declare=Eye_Height=2" "$ROOT/scripts/render.sh" "$SCENE" $S $S >"$TMP/bands.log" 2>&1; then
-    wb=$(ls -d "$BANDS"/lake-*/${S}x$S-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Eye_Height=2" | cksum | cut -d' ' -f1)")
-    for c in "c3.exr|directly" "c1_2.exr|in the water"; do
-        read -r at worst < <(band_worst "$TMP/${c%|*}" "$w2/rain.exr" "$wb/rain.exr")
+C=120 # pixels across, for this comparison (its rain passes twice that)
+ok_modes=1
+"$BIN/tablegen" --quiet --sun-deg 0.53 --out "$TMP/disc" || ok_modes=0
+for mode in fast bands; do
+    TABLES=$TMP/disc AA=0 SS=2 MODE=$mode FOOTPRINT=df3 DECLARES="Declare=Eye_Height=2" OUT="$TMP/out-$mode" \
+        "$ROOT/scripts/render.sh" "$SCENE" $C $C >"$TMP/$mode.log" 2>&1 || { ok_modes=0; not_ok "lake.pov renders in MODE=$mode ($(tail -1 "$TMP/$mode.log"))"; }
+done
+if [ $ok_modes = 1 ] && S=$C TABLES=$TMP/disc calib 2 3 "$TMP/m3.exr" && S=$C TABLES=$TMP/disc calib 2 1 "$TMP/m1.exr" &&
+    S=$C TABLES=$TMP/disc calib 2 4 "$TMP/m4.exr" &&
+    oiiotool "$TMP/m1.exr" "$TMP/m4.exr" --mul -o "$TMP/m1w.exr"; then
+    tagc=$(printf '%s|%s' "$TMP/disc" "Declare=Eye_Height=2" | cksum | cut -d' ' -f1)
+    wf=$(ls -d "$BANDS"/lake-*/${C}x$C-fast-*ss2-t$tagc) wb=$(ls -d "$BANDS"/lake-*/${C}x$C-bands-*ss2-t$tagc)
+    for c in "m3.exr|directly" "m1w.exr|in the water"; do
+        read -r at worst < <(band_worst "$TMP/${c%|*}" "$wf/rain.exr" "$wb/rain.exr")
         check "lake, fast vs MODE=bands, the rain seen ${c#*|}: every band's profile within 1 % of its peak (worst: band $at, $worst)" \
             awk -v w="$worst" 'BEGIN { exit !(w < 0.01) }'
     done
-else
-    not_ok "lake.pov renders in MODE=bands ($(tail -1 "$TMP/bands.log"))"
 fi
 
 # One eye: rain lit for an eye away from the camera's is warned of, naming both points;
