@@ -44,7 +44,7 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.s
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), MODE (fast: one grey
 # rain pass; bands: one POV-Ray pass per PACK bands, the reference), PACK (1..3), EV
 # (exposure, stops), ILLUMINANT (d65, e or a CSV file), AA (the scene pass's anti-aliasing
-# threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1,
+# threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1, RAIN_OUT=1,
 # OUT (the output folder, out), NAME (OUT/NAME.png; the scene's file name), TONEMAP (the
 # PNG's tone curve: clip or filmic).
 SCENE   ?= scenes/rainbow.pov
@@ -59,6 +59,7 @@ MODE    ?= fast
 AA      ?= 0.3
 SS      ?= 1
 RAIN_ONLY ?= 0
+RAIN_OUT ?= 0
 # SCENE (any path: spaces, quotes, non-ASCII letters; or a scene's name in scenes/, e.g.
 # SCENE=fogbow) reaches render.sh through the environment, unexpanded and unsplit.
 export IRIS_SCENE_ARG := $(value SCENE)
@@ -161,7 +162,7 @@ tables: $(BIN)/tablegen $(BIN)/raingen
 render: deps
 	@$(MAKE) --no-print-directory all
 	@TABLES= STEP=$(STEP) PACK=$(PACK) EV=$(EV) TONEMAP=$(TONEMAP) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
-	  RAIN_ONLY=$(RAIN_ONLY) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
+	  RAIN_ONLY=$(RAIN_ONLY) RAIN_OUT=$(RAIN_OUT) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
 
 figures: deps
 	@$(MAKE) --no-print-directory all tables

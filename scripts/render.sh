@@ -12,7 +12,8 @@
 # a scene pass sampled the same way (the base: anti-aliasing off, SS x SS samples per
 # pixel), weights the bands by the CIE CMFs x illuminant x the sun's spectrum and adds
 # them to the scene pass in linear light: OUT/<scene>.png (sRGB) and .exr (linear). The
-# rain's light per band is kept in <band folder>/rain.exr, listed per band in bands.txt.
+# rain's light per band is kept in <band folder>/rain.exr, listed per band in bands.txt,
+# with RAIN_OUT=1 (the tests and figures read it; a 61-band one costs 0.5 s at 640x480).
 # Passes run in parallel through make. Each pass keeps a record of every file POV-Ray read
 # for it and of its options (scripts/passdeps.sh): it renders again exactly when one of
 # those changed in content, and render.sh says which, one line per pass. Band folders are
@@ -25,6 +26,7 @@
 #   MODE=bands), JOBS (cores), EV (exposure, stops; 0), ILLUMINANT (d65; the sunlight's
 #   spectrum), AA (the scene pass's POV-Ray +A threshold; 0.3; 0 = off), SS (rain passes'
 #   samples per pixel along each axis, 1..8; 1), RAIN_ONLY (1: the rain's light alone),
+#   RAIN_OUT (1: also the rain's light per band, rain.exr in the band folder),
 #   TONEMAP (the PNG's tone curve: filmic, the default, rolls highlights off and keeps
 #   hues; clip; the EXR stays linear), FOOTPRINT (fast path: pixel, the default, averages
 #   the phase function over the angles a pixel spans; point takes it at the pixel's centre
@@ -56,6 +58,7 @@ AA=${AA:-0.3}
 SS=${SS:-1}
 MODE=${MODE:-fast}
 RAIN_ONLY=${RAIN_ONLY:-0}
+RAIN_OUT=${RAIN_OUT:-0}
 DECLARES=${DECLARES:-}
 BIN=${BIN:-$root/build/bin}
 
@@ -74,6 +77,7 @@ case "$PACK" in 1 | 2 | 3) ;; *) die "PACK must be 1, 2 or 3 bands per render, n
 case "$SS" in [1-8]) ;; *) die "SS must be 1..8 samples per pixel along each axis, not '$SS'" ;; esac
 case "$MODE" in fast | bands) ;; *) die "MODE must be fast or bands, not '$MODE'" ;; esac
 case "$RAIN_ONLY" in 0 | 1) ;; *) die "RAIN_ONLY must be 0 or 1, not '$RAIN_ONLY'" ;; esac
+case "$RAIN_OUT" in 0 | 1) ;; *) die "RAIN_OUT must be 0 or 1, not '$RAIN_OUT'" ;; esac
 case "${FOOTPRINT:-pixel}" in pixel | point | df3) ;; *) die "FOOTPRINT must be pixel, point or df3, not '$FOOTPRINT'" ;; esac
 command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PATH): run make deps as root"
 [[ $STEP =~ ^[0-9]+([.][0-9]+)?$ ]] || die "STEP must be a band spacing in nm, not '$STEP'"
@@ -255,14 +259,18 @@ else
     fi
 fi
 [ "$RAIN_ONLY" = 1 ] && rain_args+=(--rain-only)
+rain_out=()
+if [ "$RAIN_OUT" = 1 ]; then rain_out=(--rain-out "$work/rain.exr"); else rm -f "$work/rain.exr" "$work/bands.txt"; fi
 trap - INT TERM HUP
 mkdir -p "$OUT" 2>/dev/null || die "cannot create the output folder '$OUT'"
 "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" --sun "${sun:-1,1,1}" \
     --illuminant "$ILLUMINANT" --exposure "$EV" --tonemap "$TONEMAP" --scene "$work/pass_scene.exr" --base "$work/$base" \
-    --supersample "$SS" --rain-out "$work/rain.exr" --png "$OUT/$NAME.png" --exr "$OUT/$NAME.exr" "${rain_args[@]}"
-# bands.txt: each band's rain light, "image:channel" in band order — what the benchmark,
-# figures and tests read back.
-for ((k = 0; k < nbands; k++)); do printf '%s/rain.exr:%d\n' "$work" $k; done >"$work/bands.txt.tmp"
-mv "$work/bands.txt.tmp" "$work/bands.txt"
+    --supersample "$SS" --png "$OUT/$NAME.png" --exr "$OUT/$NAME.exr" "${rain_out[@]}" "${rain_args[@]}"
+# bands.txt: each band's rain light, "image:channel" in band order — what the figures and
+# tests read back.
+if [ "$RAIN_OUT" = 1 ]; then
+    for ((k = 0; k < nbands; k++)); do printf '%s/rain.exr:%d\n' "$work" $k; done >"$work/bands.txt.tmp"
+    mv "$work/bands.txt.tmp" "$work/bands.txt"
+fi
 t0=$(cat "$work/progress/start")
 awk -v a="$t0" -v b="$(date +%s.%N)" -v o="$OUT/$NAME" 'BEGIN { printf "render: wrote %s.png and %s.exr in %.1f s\n", o, o, b - a }'

@@ -6,6 +6,8 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 . "$ROOT/scripts/csv.sh"
 export -f csv_rows csv_select csv_value # for checks run in bash -c
 BIN=${BIN:-$ROOT/build/bin}
+# The tests read the rain's light per band back (render.sh's rain.exr and bands.txt).
+export RAIN_OUT=1
 TAP_N=0
 TAP_FAILED=0
 
