@@ -16,7 +16,13 @@
  * usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH]
  * the same profile over all pixels, alpha read per pixel from an image (degrees / 180):
  * a render of the scene whose sky encodes each ray's angle from the antisolar point, so
- * any camera (fisheye, rolled) is measured without a camera model here. */
+ * any camera (fisheye, rolled) is measured without a camera model here.
+ *
+ * usage: bowcheck --worst-band (--profile VIEW AZ_LO AZ_HI | --alpha-profile ALPHA[:CH])
+ *                 A.exr B.exr [LO HI]
+ * the profile above of every channel (band) of A and of B, in one run: prints "band worst",
+ * the band (from 1) whose profiles differ most and by how much, as a fraction of B's peak,
+ * over the bins both have (3 pixels or more), with alpha in LO..HI deg if given. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -151,8 +157,97 @@ static int alpha_profile(int argc, char **argv)
     return 0;
 }
 
+/* How each pixel is binned: by the view's camera within an azimuth sector, or by an alpha
+ * image. bin[i] is -1 for a pixel left out. */
+static int *bins_of(int argc, char **argv, int *next, int *w, int *h)
+{
+    if (argc > 5 && strcmp(argv[2], "--profile") == 0) {
+        View v;
+        if (view_read(argv[3], &v) != 0)
+            return NULL;
+        double lo = atof(argv[4]), hi = atof(argv[5]);
+        int *bin = malloc(sizeof(int) * (size_t)v.width * (size_t)v.height);
+        for (int j = 0; bin && j < v.height; j++)
+            for (int i = 0; i < v.width; i++) {
+                double alpha, az, ray_y;
+                view_pixel(&v, i, j, &alpha, &az, &ray_y);
+                int b = (int)(alpha / BIN_DEG);
+                bin[(size_t)j * v.width + i] = (b >= NBINS || az < lo || az > hi) ? -1 : b;
+            }
+        *w = v.width, *h = v.height, *next = 6;
+        return bin;
+    }
+    if (argc > 3 && strcmp(argv[2], "--alpha-profile") == 0) {
+        Image a;
+        int ca;
+        if (load(argv[3], &a, &ca) != 0)
+            return NULL;
+        int *bin = malloc(sizeof(int) * (size_t)a.width * (size_t)a.height);
+        for (size_t i = 0; bin && i < (size_t)a.width * a.height; i++) {
+            int b = (int)(180.0 * a.pixels[i * a.channels + ca] / BIN_DEG);
+            bin[i] = (b < 0 || b >= NBINS) ? -1 : b;
+        }
+        *w = a.width, *h = a.height, *next = 4;
+        image_free(&a);
+        return bin;
+    }
+    return NULL;
+}
+
+static void channel_profile(const Image *img, int ch, const int *bin, Profile *p)
+{
+    memset(p, 0, sizeof *p);
+    for (size_t i = 0; i < (size_t)img->width * img->height; i++)
+        if (bin[i] >= 0) {
+            p->sum[bin[i]] += img->pixels[i * img->channels + ch];
+            p->count[bin[i]]++;
+        }
+}
+
+static int worst_band(int argc, char **argv)
+{
+    int next = 0, w = 0, h = 0;
+    int *bin = bins_of(argc, argv, &next, &w, &h);
+    Image a, b;
+    char err[1024];
+    if (!bin || (argc != next + 2 && argc != next + 4) || image_read(argv[next], &a, err, sizeof err) != 0 ||
+        image_read(argv[next + 1], &b, err, sizeof err) != 0 || a.width != w || a.height != h ||
+        b.width != w || b.height != h || a.channels != b.channels) {
+        fprintf(stderr, "usage: bowcheck --worst-band (--profile VIEW AZ_LO AZ_HI | --alpha-profile ALPHA[:CH]) "
+                        "A.exr B.exr [LO HI] (same size and channels)\n");
+        free(bin);
+        return 2;
+    }
+    double lo = argc == next + 4 ? atof(argv[next + 2]) : 0, hi = argc == next + 4 ? atof(argv[next + 3]) : 180;
+    int at = 0;
+    double worst = 0;
+    for (int k = 0; k < a.channels; k++) {
+        Profile pa, pb;
+        channel_profile(&a, k, bin, &pa);
+        channel_profile(&b, k, bin, &pb);
+        double d = 0, top = 0;
+        for (int i = 0; i < NBINS; i++) {
+            double c = (i + 0.5) * BIN_DEG;
+            if (pa.count[i] < 3 || pb.count[i] < 3 || c <= lo || c >= hi)
+                continue;
+            d = fmax(d, fabs(mean(&pa, i) - mean(&pb, i)));
+            top = fmax(top, mean(&pb, i));
+        }
+        double r = top > 0 ? d / top : 1.0;
+        if (k == 0 || r > worst)
+            worst = r, at = k;
+    }
+    printf("%d %.5f\n", at + 1, worst);
+    free(bin);
+    image_free(&a);
+    image_free(&b);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "--worst-band") == 0)
+        return worst_band(argc, argv);
     if (argc > 1 && strcmp(argv[1], "--profile") == 0)
         return profile(argc, argv);
     if (argc > 1 && strcmp(argv[1], "--alpha-profile") == 0)

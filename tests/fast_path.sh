@@ -11,33 +11,12 @@ TABLES=${TABLES:-$ROOT/build/tables}
 BUILD=${BUILD_DIR:-$ROOT/build}
 SCENES="$ROOT/tests/scenes"
 
-# profile_cmp A B: the largest difference of two "alpha,mean,pixels" profiles, as a
-# fraction of B's peak.
-profile_cmp() {
-    awk -F, 'FNR == 1 { f++; next } f == 1 { a[$1] = $2; next }
-        ($1 in a) { d = a[$1] - $2; if (d < 0) d = -d; if (d > worst) worst = d; if ($2 > peak) peak = $2 }
-        END { printf "%.5f", (peak > 0 ? worst / peak : 1) }' "$1" "$2"
-}
-# worst_band VIEW_ARGS A B NB: "band value" of the band whose profiles differ most, A
-# against B (rain.exr files); VIEW_ARGS picks bowcheck's profile: "--profile VIEW AZ AZ"
-# or "--alpha-profile ALPHA".
+# worst_band VIEW_ARGS A B: "band value" of the band whose profiles differ most, A
+# against B (rain.exr files), as a fraction of B's peak; VIEW_ARGS picks bowcheck's
+# profile: "--profile VIEW AZ AZ" or "--alpha-profile ALPHA".
 worst_band() {
-    args=$1 a=$2 b=$3 nb=$4 worst=0 at=0
-    for ((k = 0; k < nb; k++)); do
-        # shellcheck disable=SC2086
-        if [ "${args%% *}" = --profile ]; then
-            set -- $args
-            "$BIN/bowcheck" --profile "$2" "$a:$k" "$3" "$4" >"$TMP/pa.csv"
-            "$BIN/bowcheck" --profile "$2" "$b:$k" "$3" "$4" >"$TMP/pb.csv"
-        else
-            set -- $args
-            "$BIN/bowcheck" --alpha-profile "$2" "$a:$k" >"$TMP/pa.csv"
-            "$BIN/bowcheck" --alpha-profile "$2" "$b:$k" >"$TMP/pb.csv"
-        fi
-        d=$(profile_cmp "$TMP/pa.csv" "$TMP/pb.csv")
-        if awk -v d="$d" -v w="$worst" 'BEGIN { exit !(d > w) }'; then worst=$d at=$k; fi
-    done
-    echo "$((at + 1)) $worst"
+    # shellcheck disable=SC2086
+    "$BIN/bowcheck" --worst-band $1 "$2" "$3"
 }
 # images_check LABEL A.exr B.exr: the final images' CIEDE2000, mean < 0.5 and max < 2.
 images_check() {
@@ -63,8 +42,7 @@ compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
         fi
     done
     wf=$(ls -d "$TMP/bands-$slug/$name"-*/96x72-fast-*) wb=$(ls -d "$TMP/bands-$slug/$name"-*/96x72-bands-*)
-    read -r at worst < <(worst_band "--profile $wb/iris_view.txt $4 $5" "$wf/rain.exr" "$wb/rain.exr" \
-        $(csv_rows "$t/bands.csv"))
+    read -r at worst < <(worst_band "--profile $wb/iris_view.txt $4 $5" "$wf/rain.exr" "$wb/rain.exr")
     check "$label, fast vs MODE=bands: every band's radial profile within 1 % of its peak (worst: band $at, $worst)" \
         awk -v w="$worst" 'BEGIN { exit !(w < 0.01) }'
     read -r _ _ _ p99 < <("$BIN/bandcmp" "$wf/rain.exr" "$wb/rain.exr" | tail -1 | awk '{ print $1, $2, $3, $5 }')
@@ -94,8 +72,7 @@ aa_compare() { # LABEL TABLES STRICT
     if TABLES=$2 AA=0 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa1" "$ROOT/scripts/render.sh" "$S" 64 64 >"$TMP/aa.log" 2>&1 &&
         TABLES=$2 AA=0 SS=8 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa8" "$ROOT/scripts/render.sh" "$S" 64 64 >>"$TMP/aa.log" 2>&1; then
         w1=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss1-*) w8=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss8-*)
-        read -r at worst < <(worst_band "--alpha-profile $TMP/calib64.exr" "$w1/rain.exr" "$w8/rain.exr" \
-            $(csv_rows "$2/bands.csv"))
+        read -r at worst < <(worst_band "--alpha-profile $TMP/calib64.exr" "$w1/rain.exr" "$w8/rain.exr")
         read -r _ mean _ max _ < <("$BIN/deltae" "$TMP/aa1/cameras.exr" "$TMP/aa8/cameras.exr")
         what="anti-aliased bow, $1: 1 vs 64 samples a pixel, every band's radial profile within 1 % of its peak (worst: band $at, $worst; CIEDE2000 mean $mean, max $max)"
         if [ "$3" = 1 ]; then

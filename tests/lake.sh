@@ -86,32 +86,26 @@ else
 fi
 
 # The reference: MODE=bands (POV-Ray computes each band, with a second set of band passes
-# for the water's light) against the fast path, sampled alike (FOOTPRINT=df3, SS=2, as
+# for the water's light) against the fast path, sampled alike (FOOTPRINT=df3, as
 # tests/fast_path.sh does), under the sun's 0.53 deg disc (a point sun's caustic is a step
 # finer than these fisheye pixels), band by band, in the rain's profile around
 # the antisolar point (direct rays, Calib=3) and along the mirrored ray (the water's
 # pixels, Calib=1 on the water): within 1 % of the bow's peak.
 band_worst() { # ALPHA FAST BANDS: "band worst" over the bands, the largest profile difference / B's peak
-    for ((k = 0; k < nb; k++)); do
-        "$BIN/bowcheck" --alpha-profile "$1" "$2:$k" >"$TMP/pa.csv"
-        "$BIN/bowcheck" --alpha-profile "$1" "$3:$k" >"$TMP/pb.csv"
-        awk -F, -v k=$((k + 1)) 'FNR == 1 { f++; next } f == 1 { a[$1] = $2; next }
-            ($1 in a) && $1 > 20 && $1 < 60 { d = a[$1] - $2; if (d < 0) d = -d; if (d > w) w = d; if ($2 > p) p = $2 }
-            END { printf "%d %.5f\n", k, (p > 0 ? w / p : 1) }' "$TMP/pa.csv" "$TMP/pb.csv"
-    done | sort -k2 -g | tail -1
+    "$BIN/bowcheck" --worst-band --alpha-profile "$1" "$2" "$3" 20 60
 }
-C=120 # pixels across, for this comparison (its rain passes twice that)
+C=120 # pixels across, for this comparison
 ok_modes=1
 "$BIN/tablegen" --quiet --sun-deg 0.53 --out "$TMP/disc" || ok_modes=0
 for mode in fast bands; do
-    TABLES=$TMP/disc AA=0 SS=2 MODE=$mode FOOTPRINT=df3 DECLARES="Declare=Eye_Height=2" OUT="$TMP/out-$mode" \
+    TABLES=$TMP/disc AA=0 MODE=$mode FOOTPRINT=df3 DECLARES="Declare=Eye_Height=2" OUT="$TMP/out-$mode" \
         "$ROOT/scripts/render.sh" "$SCENE" $C $C >"$TMP/$mode.log" 2>&1 || { ok_modes=0; not_ok "lake.pov renders in MODE=$mode ($(tail -1 "$TMP/$mode.log"))"; }
 done
 if [ $ok_modes = 1 ] && S=$C TABLES=$TMP/disc calib 2 3 "$TMP/m3.exr" && S=$C TABLES=$TMP/disc calib 2 1 "$TMP/m1.exr" &&
     S=$C TABLES=$TMP/disc calib 2 4 "$TMP/m4.exr" &&
     oiiotool "$TMP/m1.exr" "$TMP/m4.exr" --mul -o "$TMP/m1w.exr"; then
     tagc=$(printf '%s|%s' "$TMP/disc" "Declare=Eye_Height=2" | cksum | cut -d' ' -f1)
-    wf=$(ls -d "$BANDS"/lake-*/${C}x$C-fast-*ss2-t$tagc) wb=$(ls -d "$BANDS"/lake-*/${C}x$C-bands-*ss2-t$tagc)
+    wf=$(ls -d "$BANDS"/lake-*/${C}x$C-fast-*-t$tagc) wb=$(ls -d "$BANDS"/lake-*/${C}x$C-bands-*-t$tagc)
     for c in "m3.exr|directly" "m1w.exr|in the water"; do
         read -r at worst < <(band_worst "$TMP/${c%|*}" "$wf/rain.exr" "$wb/rain.exr")
         check "lake, fast vs MODE=bands, the rain seen ${c#*|}: every band's profile within 1 % of its peak (worst: band $at, $worst)" \
@@ -120,14 +114,16 @@ if [ $ok_modes = 1 ] && S=$C TABLES=$TMP/disc calib 2 3 "$TMP/m3.exr" && S=$C TA
 fi
 
 # One eye: rain lit for an eye away from the camera's is warned of, naming both points;
-# Iris_Eye (the camera's) is not.
-if w=$(render_lake 2 Declare=Wrong_Eye=1); then
+# Iris_Eye (the camera's) is not. POV-Ray says so while it parses: a plain render at a
+# stamp's size is enough.
+if AA=0 DECLARES="Declare=Eye_Height=2 Declare=Wrong_Eye=1" "$ROOT/scripts/render_plain.sh" "$SCENE" 16 16 "$TMP/eye.exr" >/dev/null 2>&1 &&
+    AA=0 DECLARES="Declare=Eye_Height=2" "$ROOT/scripts/render_plain.sh" "$SCENE" 16 16 "$TMP/eye0.exr" >/dev/null 2>&1; then
     # POV-Ray wraps its messages at 80 columns: joined first.
-    said=$(tr '\n' ' ' <"$w/pass_scene.log" | sed 's/  */ /g' | grep -o 'the rain is lit for an eye at <[^>]*> but Iris_Camera is at <[^>]*>' | head -1)
+    said=$(tr '\n' ' ' <"$TMP/eye.exr.log" | sed 's/  */ /g' | grep -o 'the rain is lit for an eye at <[^>]*> but Iris_Camera is at <[^>]*>' | head -1)
     check "an eye 10 m from the camera is warned of, naming both points: $said" \
         test "$said" = "the rain is lit for an eye at <10.000, 2.000, 0.000> but Iris_Camera is at <0.000, 2.000, 0.000>"
-    check "the rain lit for the camera's eye (Iris_Eye) is not warned of" bash -c "! grep -q 'the rain is lit for an eye' '$w2/pass_scene.log'"
+    check "the rain lit for the camera's eye (Iris_Eye) is not warned of" bash -c "! grep -q 'the rain is lit for an eye' '$TMP/eye0.exr.log'"
 else
-    not_ok "lake.pov renders with Wrong_Eye=1 ($(tail -1 "$TMP/render2.log"))"
+    not_ok "lake.pov renders with Wrong_Eye=1 ($(tail -1 "$TMP/eye.exr.log"))"
 fi
 tap_status
