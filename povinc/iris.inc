@@ -49,9 +49,14 @@
 //                                           cross-section per unit volume (1/unit)
 //   Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)   same, density from a df3 over Shape's box
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
+//   Iris_Water(Height, Region)              still water at y = Height inside Region: the bow
+//                                           seen in it, the reflection rainbow (call it
+//                                           after Iris_Sun, before the rain macros)
 // Camera_Pos is where the camera is: the rain's scattering angle is measured from it.
+// Iris_Eye as Camera_Pos means Iris_Camera's location; another point is warned of.
 // Settings (declare before including to change):
-//   Iris_Rain_Samples  media samples per ray through rain, fixed, the same in every pass (6)
+//   Iris_Rain_Samples       media samples per ray through rain, fixed, the same in every pass (6)
+//   Iris_Reflection_Rainbow the sunlight Iris_Water reflects lights the rain (true)
 //
 // Physics: in-scattered radiance is sigma_s * p(theta, lambda) * sun, theta the angle
 // between the sunlight and the direction to the camera; sigma_s = Sigma * Qsca and the
