@@ -12,6 +12,9 @@
 #                          and memory, and the fast path with 61 bands
 #   render cache           the cost of recording what POV-Ray reads (target < 2 %), and of
 #                          a render whose passes are all cached
+#   compositor             its share of the fast path and its memory above OpenImageIO's
+#   lake                   a rainbow over a lake (Iris_Water) against the same scene with a
+#                          meadow for the lake
 set -e
 BIN=${BIN:-build/bin}
 tmp=$(mktemp -d)
