@@ -245,9 +245,9 @@
 #end
 
 // ---- rain ----------------------------------------------------------------------------
-// Every media sample of the rain evaluates its densities twice over: once on the camera
-// ray and once more at each sample of the shadow ray it sends to the sun (POV-Ray
-// integrates all media of a container along shadow rays, scattering ones included). So
+// Every media sample of the rain evaluates its densities on the camera ray and again at
+// every sample of the shadow ray it sends to the sun (POV-Ray integrates all media of a
+// container along shadow rays, scattering ones included): ten times over. So
 // the densities are built from POV-Ray's own patterns where they can be, not from
 // function VM code: the angle from a spherical warp, the rain map from density_file.
 
