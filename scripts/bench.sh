@@ -68,12 +68,14 @@ pass_times() { # WORK: the wall time of each POV-Ray pass (render_pass.sh's prog
     for f in "$1"/progress/done_*; do printf '%s %s\n' "${f##*/done_}" "$(cat "$f")"; done |
         awk '{ printf "%s%s %.1f s", n++ ? ", " : "", $1, $2 }'
 }
-render_with() { # LABEL W H [ENV...]: one render from scratch; prints its wall time
+render_with() { # LABEL W H [ENV...]: one render from scratch (of $S, default the scene;
+    # AGAIN=1: its pass records kept, only its images removed); prints its wall time
     label=$1 w=$2 h=$3
     shift 3
-    rm -rf "$tmp/bands" "$tmp/out"
+    if [ -z "${AGAIN:-}" ]; then rm -rf "$tmp/bands"; else rm -f "$tmp"/bands/*/*/pass_*.exr; fi
+    rm -rf "$tmp/out"
     t0=$(now)
-    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/scripts/render.sh" "$scene" "$w" "$h" >"$tmp/render.log"
+    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/scripts/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log"
     since "$t0"
 }
 for size in 320x240 640x480; do
@@ -145,18 +147,11 @@ awk -v a="$fast" -v b="$f5" 'BEGIN { printf "render 640x480: MODE=fast with 61 b
 # reflection rainbow's own grey pass) against the same scene with a meadow for the lake.
 lake=$root/scenes/lake.pov
 LT=$(BIN=$BIN "$root/scripts/tables.sh" "$lake" 15 "$root/build")
-lake_render() { # DECLARES [again]: one 640x480 fast render from scratch; prints its wall time
-    if [ -z "${2:-}" ]; then rm -rf "$tmp/bands"; else rm -f "$tmp"/bands/*/*/pass_*.exr; fi
-    rm -rf "$tmp/out"
-    t0=$(now)
-    BANDS="$tmp/bands" OUT="$tmp/out" TABLES="$LT" DECLARES="$1" MODE=fast "$root/scripts/render.sh" "$lake" 640 480 >"$tmp/lake.log"
-    since "$t0"
-}
 # With water, a scene's first render learns of it from its scene pass and renders the
 # reflection rainbow's pass after the others; later renders (here: the same, its images
 # removed) know it and render all passes in one go.
-dry=$(lake_render "Declare=Lake=0")
-wet1=$(lake_render "")
-wet=$(lake_render "" again)
+dry=$(S=$lake T=$LT render_with lake 640 480 MODE=fast DECLARES=Declare=Lake=0)
+wet1=$(S=$lake T=$LT render_with lake 640 480 MODE=fast)
+wet=$(S=$lake T=$LT AGAIN=1 render_with lake 640 480 MODE=fast)
 awk -v d="$dry" -v w="$wet" -v f="$wet1" 'BEGIN {
     printf "lake 640x480: MODE=fast with Iris_Water %.2f s (%.2f s in its first render), the same scene with a meadow for the lake %.2f s: x%.2f\n", w, f, d, w / d }'

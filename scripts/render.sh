@@ -114,29 +114,38 @@ while [ ! -e "$probe" ]; do probe=$(dirname "$probe"); done
 # the view. Rain passes and their base sample every pixel the same way: no adaptive
 # anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
 ws=$((W * SS)) hs=$((H * SS))
-# The rain passes come first: make starts passes in this order, and they are the long ones.
+# rain_passes IMAGE_PREFIX LABEL [DECLARE]: the rain passes of one light, on stdout, one a
+# line: the grey pass, or PACK bands per pass (image PREFIX000.exr, ...).
+rain_passes() {
+    if [ "$MODE" = fast ]; then
+        echo "$1.exr 1 $ws $hs 0 $2 ${3:-}"
+        return
+    fi
+    for ((first = 0; first < nbands; first += PACK)); do
+        count=$((nbands - first < PACK ? nbands - first : PACK))
+        echo "$(printf '%s%03d.exr' "$1" $((first / PACK))) 2 $ws $hs 0 $2_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count ${3:-}"
+    done
+}
+# band_images IMAGE_PREFIX: the compositor's band arguments for those passes, in band order.
+band_images() {
+    for ((k = 0; k < nbands; k++)); do printf '%s/%s%03d.exr:%d\n' "$work" "$1" $((k / PACK)) $((k % PACK)); done
+}
 # With Iris_Water (the scene pass records it in iris_scene.txt) the rain has a second light,
 # the sunlight the water reflects onto it, with passes of its own (Iris_Light=1): a first
 # render of a scene finds that out from its scene pass and renders them after the others.
-water_passes=()
 if [ "$MODE" = fast ]; then
-    water_passes+=("pass_grey_water.exr 1 $ws $hs 0 grey_water Declare=Iris_Light=1")
+    readarray -t water_passes < <(rain_passes pass_grey_water grey_water Declare=Iris_Light=1)
 else
-    for ((first = 0; first < nbands; first += PACK)); do
-        count=$((nbands - first < PACK ? nbands - first : PACK))
-        water_passes+=("$(printf 'pass_w%03d.exr' $((first / PACK))) 2 $ws $hs 0 water_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count Declare=Iris_Light=1")
-    done
+    readarray -t water_passes < <(rain_passes pass_w water Declare=Iris_Light=1)
 fi
 has_water() { [ -f "$work/iris_scene.txt" ] && awk '$1 == "water" && $3 == 1 { w = 1 } END { exit !w }' "$work/iris_scene.txt"; }
+# The rain passes come first: make starts passes in this order, and they are the long ones.
 passes=()
 if has_water; then passes+=("${water_passes[@]}"); fi
 if [ "$MODE" = fast ]; then
-    passes+=("pass_grey.exr 1 $ws $hs 0 grey")
+    readarray -t -O ${#passes[@]} passes < <(rain_passes pass_grey grey)
 else
-    for ((first = 0; first < nbands; first += PACK)); do
-        count=$((nbands - first < PACK ? nbands - first : PACK))
-        passes+=("$(printf 'pass_%03d.exr' $((first / PACK))) 2 $ws $hs 0 bands_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count")
-    done
+    readarray -t -O ${#passes[@]} passes < <(rain_passes pass_ bands)
 fi
 passes+=("pass_scene.exr 0 $W $H $AA scene Declare=Iris_Write_Info=1")
 base=pass_scene.exr
@@ -242,21 +251,17 @@ if [ -f "$work/iris_scene.txt" ]; then
     sun=$(awk '$1 == "sun" { printf "%s,%s,%s", $2, $3, $4; exit }' "$work/iris_scene.txt")
 fi
 rain_args=()
+water=0
+if has_water; then water=1; fi
 if [ "$MODE" = fast ]; then
     rain_args=(--grey "$work/pass_grey.exr" --droplet "$TABLES/droplet.csv" --footprint "${FOOTPRINT:-pixel}")
-    if has_water; then
+    if [ $water = 1 ]; then
         # the sun's height above the water: its incidence sets the water's reflectance
         rain_args+=(--grey-water "$work/pass_grey_water.exr" --water-cos "$(awk '$1 == "sun" { print $6; exit }' "$work/iris_scene.txt")")
     fi
 else
-    for ((k = 0; k < nbands; k++)); do
-        rain_args+=("$(printf '%s/pass_%03d.exr:%d' "$work" $((k / PACK)) $((k % PACK)))")
-    done
-    if has_water; then
-        for ((k = 0; k < nbands; k++)); do
-            rain_args+=("$(printf '%s/pass_w%03d.exr:%d' "$work" $((k / PACK)) $((k % PACK)))")
-        done
-    fi
+    readarray -t rain_args < <(band_images pass_)
+    if [ $water = 1 ]; then readarray -t -O ${#rain_args[@]} rain_args < <(band_images pass_w); fi
 fi
 [ "$RAIN_ONLY" = 1 ] && rain_args+=(--rain-only)
 rain_out=()

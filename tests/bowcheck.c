@@ -76,124 +76,50 @@ static int load(const char *arg, Image *img, int *ch)
     return *ch < img->channels ? 0 : -1;
 }
 
-/* Mean of image channel ch over the sector, per alpha bin. */
-static void sector(const View *v, const Image *img, int ch, double az_lo, double az_hi, Profile *p)
-{
-    for (int j = 0; j < v->height; j++)
-        for (int i = 0; i < v->width; i++) {
-            double alpha, az, ray_y;
-            view_pixel(v, i, j, &alpha, &az, &ray_y);
-            int b = (int)(alpha / BIN_DEG);
-            if (b >= NBINS || az < az_lo || az > az_hi)
-                continue;
-            p->sum[b] += img->pixels[((size_t)j * v->width + i) * img->channels + ch];
-            p->count[b]++;
-        }
-}
-
-static int profile(int argc, char **argv)
+/* Each pixel's alpha bin (-1: left out), by the view's camera over azimuths lo..hi deg.
+ * NULL if the view cannot be read; *w, *h its size. */
+static int *view_bins(const char *path, double lo, double hi, int *w, int *h)
 {
     View v;
-    Image img;
-    int ch;
-    Profile p;
-    memset(&p, 0, sizeof p);
-    if (argc != 6 || view_read(argv[2], &v) != 0 || load(argv[3], &img, &ch) != 0 ||
-        img.width != v.width || img.height != v.height) {
-        fprintf(stderr, "usage: bowcheck --profile VIEW IMAGE[:CH] AZ_LO AZ_HI\n");
-        return 2;
-    }
-    sector(&v, &img, ch, atof(argv[4]), atof(argv[5]), &p);
-    puts("alpha_deg,mean,pixels");
-    for (int b = 0; b < NBINS; b++)
-        if (p.count[b] >= 3)
-            printf("%.3f,%.6g,%d\n", (b + 0.5) * BIN_DEG, mean(&p, b), p.count[b]);
-    image_free(&img);
-    return 0;
+    if (view_read(path, &v) != 0)
+        return NULL;
+    int *bin = malloc(sizeof(int) * (size_t)v.width * (size_t)v.height);
+    for (int j = 0; bin && j < v.height; j++)
+        for (int i = 0; i < v.width; i++) {
+            double alpha, az, ray_y;
+            view_pixel(&v, i, j, &alpha, &az, &ray_y);
+            int b = (int)(alpha / BIN_DEG);
+            bin[(size_t)j * v.width + i] = (b >= NBINS || az < lo || az > hi) ? -1 : b;
+        }
+    *w = v.width, *h = v.height;
+    return bin;
 }
 
-/* --alpha-profile ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]: IMAGE's mean per bin of the angle
- * ALPHA holds (deg / 180); with AZ_CH, only pixels whose azimuth in that channel of ALPHA
- * ((deg + 180) / 360) lies in LO..HI deg. */
-static int alpha_profile(int argc, char **argv)
+/* The same from an alpha image (deg / 180) ALPHA[:CH]; with caz >= 0, only pixels whose
+ * azimuth in that channel ((deg + 180) / 360) lies in lo..hi deg. */
+static int *alpha_bins(const char *arg, int caz, double lo, double hi, int *w, int *h)
 {
-    Image a, img;
-    int ca, ch, caz = -1;
-    double lo = -180, hi = 180;
-    Profile p;
-    memset(&p, 0, sizeof p);
-    if ((argc != 4 && argc != 7) || load(argv[2], &a, &ca) != 0 || load(argv[3], &img, &ch) != 0 ||
-        a.width != img.width || a.height != img.height) {
-        fprintf(stderr, "usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]\n");
-        return 2;
-    }
-    if (argc == 7) {
-        caz = atoi(argv[4]);
-        lo = atof(argv[5]);
-        hi = atof(argv[6]);
-        if (caz < 0 || caz >= a.channels) {
-            fprintf(stderr, "bowcheck: '%s' has no channel %d\n", argv[2], caz);
-            return 2;
-        }
-    }
-    for (size_t i = 0; i < (size_t)a.width * a.height; i++) {
-        int b = (int)(180.0 * a.pixels[i * a.channels + ca] / BIN_DEG);
-        if (b < 0 || b >= NBINS)
-            continue;
-        if (caz >= 0) {
-            double az = 360.0 * a.pixels[i * a.channels + caz] - 180.0;
-            if (az < lo || az > hi)
-                continue;
-        }
-        p.sum[b] += img.pixels[i * img.channels + ch];
-        p.count[b]++;
-    }
-    puts("alpha_deg,mean,pixels");
-    for (int b = 0; b < NBINS; b++)
-        if (p.count[b] >= 3)
-            printf("%.3f,%.6g,%d\n", (b + 0.5) * BIN_DEG, mean(&p, b), p.count[b]);
-    image_free(&a);
-    image_free(&img);
-    return 0;
-}
-
-/* How each pixel is binned: by the view's camera within an azimuth sector, or by an alpha
- * image. bin[i] is -1 for a pixel left out. */
-static int *bins_of(int argc, char **argv, int *next, int *w, int *h)
-{
-    if (argc > 5 && strcmp(argv[2], "--profile") == 0) {
-        View v;
-        if (view_read(argv[3], &v) != 0)
-            return NULL;
-        double lo = atof(argv[4]), hi = atof(argv[5]);
-        int *bin = malloc(sizeof(int) * (size_t)v.width * (size_t)v.height);
-        for (int j = 0; bin && j < v.height; j++)
-            for (int i = 0; i < v.width; i++) {
-                double alpha, az, ray_y;
-                view_pixel(&v, i, j, &alpha, &az, &ray_y);
-                int b = (int)(alpha / BIN_DEG);
-                bin[(size_t)j * v.width + i] = (b >= NBINS || az < lo || az > hi) ? -1 : b;
-            }
-        *w = v.width, *h = v.height, *next = 6;
-        return bin;
-    }
-    if (argc > 3 && strcmp(argv[2], "--alpha-profile") == 0) {
-        Image a;
-        int ca;
-        if (load(argv[3], &a, &ca) != 0)
-            return NULL;
-        int *bin = malloc(sizeof(int) * (size_t)a.width * (size_t)a.height);
-        for (size_t i = 0; bin && i < (size_t)a.width * a.height; i++) {
-            int b = (int)(180.0 * a.pixels[i * a.channels + ca] / BIN_DEG);
-            bin[i] = (b < 0 || b >= NBINS) ? -1 : b;
-        }
-        *w = a.width, *h = a.height, *next = 4;
+    Image a;
+    int ca;
+    if (load(arg, &a, &ca) != 0)
+        return NULL;
+    if (caz >= a.channels) {
+        fprintf(stderr, "bowcheck: '%s' has no channel %d\n", arg, caz);
         image_free(&a);
-        return bin;
+        return NULL;
     }
-    return NULL;
+    int *bin = malloc(sizeof(int) * (size_t)a.width * (size_t)a.height);
+    for (size_t i = 0; bin && i < (size_t)a.width * a.height; i++) {
+        int b = (int)(180.0 * a.pixels[i * a.channels + ca] / BIN_DEG);
+        double az = caz >= 0 ? 360.0 * a.pixels[i * a.channels + caz] - 180.0 : 0.0;
+        bin[i] = (b < 0 || b >= NBINS || (caz >= 0 && (az < lo || az > hi))) ? -1 : b;
+    }
+    *w = a.width, *h = a.height;
+    image_free(&a);
+    return bin;
 }
 
+/* Mean of image channel ch per alpha bin, over the pixels bin[] keeps. */
 static void channel_profile(const Image *img, int ch, const int *bin, Profile *p)
 {
     memset(p, 0, sizeof *p);
@@ -202,6 +128,65 @@ static void channel_profile(const Image *img, int ch, const int *bin, Profile *p
             p->sum[bin[i]] += img->pixels[i * img->channels + ch];
             p->count[bin[i]]++;
         }
+}
+
+/* Prints IMAGE[:CH]'s profile over the pixels bin[] keeps (a w x h image) as CSV. */
+static int print_profile(const int *bin, int w, int h, const char *arg)
+{
+    Image img;
+    int ch;
+    Profile p;
+    if (load(arg, &img, &ch) != 0 || img.width != w || img.height != h)
+        return 2;
+    channel_profile(&img, ch, bin, &p);
+    puts("alpha_deg,mean,pixels");
+    for (int b = 0; b < NBINS; b++)
+        if (p.count[b] >= 3)
+            printf("%.3f,%.6g,%d\n", (b + 0.5) * BIN_DEG, mean(&p, b), p.count[b]);
+    image_free(&img);
+    return 0;
+}
+
+static int profile(int argc, char **argv)
+{
+    int w = 0, h = 0, *bin = argc == 6 ? view_bins(argv[2], atof(argv[4]), atof(argv[5]), &w, &h) : NULL;
+    int rc = bin ? print_profile(bin, w, h, argv[3]) : 2;
+    if (rc)
+        fprintf(stderr, "usage: bowcheck --profile VIEW IMAGE[:CH] AZ_LO AZ_HI\n");
+    free(bin);
+    return rc;
+}
+
+/* --alpha-profile ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]: IMAGE's mean per bin of the angle
+ * ALPHA holds (deg / 180); with AZ_CH, only pixels whose azimuth in that channel of ALPHA
+ * ((deg + 180) / 360) lies in LO..HI deg. */
+static int alpha_profile(int argc, char **argv)
+{
+    int w = 0, h = 0, *bin = NULL;
+    if (argc == 4)
+        bin = alpha_bins(argv[2], -1, 0, 0, &w, &h);
+    else if (argc == 7 && atoi(argv[4]) >= 0)
+        bin = alpha_bins(argv[2], atoi(argv[4]), atof(argv[5]), atof(argv[6]), &w, &h);
+    int rc = bin ? print_profile(bin, w, h, argv[3]) : 2;
+    if (rc)
+        fprintf(stderr, "usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]\n");
+    free(bin);
+    return rc;
+}
+
+/* How --worst-band bins each pixel: by the view's camera within an azimuth sector, or by
+ * an alpha image; *next is the argument after that choice. */
+static int *bins_of(int argc, char **argv, int *next, int *w, int *h)
+{
+    if (argc > 5 && strcmp(argv[2], "--profile") == 0) {
+        *next = 6;
+        return view_bins(argv[3], atof(argv[4]), atof(argv[5]), w, h);
+    }
+    if (argc > 3 && strcmp(argv[2], "--alpha-profile") == 0) {
+        *next = 4;
+        return alpha_bins(argv[3], -1, 0, 0, w, h);
+    }
+    return NULL;
 }
 
 static int worst_band(int argc, char **argv)
