@@ -39,7 +39,7 @@ UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
-               tests/fast_path.sh tests/render_cache.sh
+               tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh
 
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), MODE (fast: one grey
 # rain pass; bands: one POV-Ray pass per PACK bands, the reference), PACK (1..3), EV
@@ -47,6 +47,9 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.s
 # threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1, RAIN_OUT=1,
 # OUT (the output folder, out), NAME (OUT/NAME.png; the scene's file name), TONEMAP (the
 # PNG's tone curve: clip or filmic).
+# Animations: FRAMES (A-B or N: POV-Ray's initial and final frame), CLOCK (C0-C1, 0-1),
+# SUBSET (A-B: only these frames), CYCLIC=1; FARM=slurm (render on a Slurm cluster, more
+# sbatch options in FARM_OPTS); make movie (or MOVIE=1) also encodes an MP4 at FPS (24).
 SCENE   ?= scenes/rainbow.pov
 W       ?= 640
 H       ?= 480
@@ -60,11 +63,18 @@ AA      ?= 0.3
 SS      ?= 1
 RAIN_ONLY ?= 0
 RAIN_OUT ?= 0
+FRAMES  ?=
+CLOCK   ?=
+SUBSET  ?=
+CYCLIC  ?= 0
+FARM    ?= local
+FPS     ?= 24
+MOVIE   ?= 0
 # SCENE (any path: spaces, quotes, non-ASCII letters; or a scene's name in scenes/, e.g.
 # SCENE=fogbow) reaches render.sh through the environment, unexpanded and unsplit.
 export IRIS_SCENE_ARG := $(value SCENE)
 
-.PHONY: all tables test bench clean deps render figures fuzz
+.PHONY: all tables test bench clean deps render movie figures fuzz
 
 # libFuzzer targets (clang): every parser Iris owns. make fuzz runs each FUZZ_SECONDS.
 FUZZ_SECONDS ?= 60
@@ -162,13 +172,20 @@ tables: $(BIN)/tablegen $(BIN)/raingen
 render: deps
 	@$(MAKE) --no-print-directory all
 	@TABLES= STEP=$(STEP) PACK=$(PACK) EV=$(EV) TONEMAP=$(TONEMAP) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
-	  RAIN_ONLY=$(RAIN_ONLY) RAIN_OUT=$(RAIN_OUT) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
+	  RAIN_ONLY=$(RAIN_ONLY) RAIN_OUT=$(RAIN_OUT) FRAMES=$(FRAMES) CLOCK=$(CLOCK) SUBSET=$(SUBSET) CYCLIC=$(CYCLIC) \
+	  FARM=$(FARM) FPS=$(FPS) MOVIE=$(MOVIE) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
+
+# make movie: make render of an animation (FRAMES=...), then its frames as an MP4 (ffmpeg).
+movie:
+	@scripts/deps.sh movie
+	@$(MAKE) --no-print-directory render MOVIE=1
 
 figures: deps
 	@$(MAKE) --no-print-directory all tables
 	@scripts/figures.sh
 
-test: deps
+test:
+	@scripts/deps.sh test
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
 	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \

@@ -40,6 +40,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 die() { echo "render: $*" >&2; exit 2; }
 . "$root/scripts/csv.sh"
 . "$root/scripts/scene_key.sh"
+. "$root/scripts/scene_info.sh"
+. "$root/scripts/animation.sh"
 
 [ $# -ge 1 ] || die "usage: scripts/render.sh SCENE.pov [W [H]]"
 scene_arg=$1
@@ -61,6 +63,9 @@ RAIN_ONLY=${RAIN_ONLY:-0}
 RAIN_OUT=${RAIN_OUT:-0}
 DECLARES=${DECLARES:-}
 BIN=${BIN:-$root/build/bin}
+FARM=${FARM:-}
+MOVIE=${MOVIE:-0}
+FPS=${FPS:-24}
 
 case "$scene_arg" in *$'\n'*) die "the scene's path has a line break in it; rename the file or its folder" ;; esac
 [ -f "$scene_arg" ] || die "scene '$scene_arg' does not exist"
@@ -79,6 +84,18 @@ case "$MODE" in fast | bands) ;; *) die "MODE must be fast or bands, not '$MODE'
 case "$RAIN_ONLY" in 0 | 1) ;; *) die "RAIN_ONLY must be 0 or 1, not '$RAIN_ONLY'" ;; esac
 case "$RAIN_OUT" in 0 | 1) ;; *) die "RAIN_OUT must be 0 or 1, not '$RAIN_OUT'" ;; esac
 case "${FOOTPRINT:-pixel}" in pixel | point | df3) ;; *) die "FOOTPRINT must be pixel, point or df3, not '$FOOTPRINT'" ;; esac
+case "$FARM" in "" | local) FARM="" ;; slurm) ;; *) die "FARM must be local or slurm, not '$FARM'" ;; esac
+case "$MOVIE" in 0 | 1) ;; *) die "MOVIE must be 0 or 1, not '$MOVIE'" ;; esac
+[[ $FPS =~ ^[0-9]+([.][0-9]+)?$ ]] && awk -v f="$FPS" 'BEGIN { exit !(f >= 1 && f <= 240) }' ||
+    die "FPS must be a frame rate of 1..240 frames per second, not '$FPS'"
+anim_parse
+[ "$MOVIE" = 0 ] || [ "$anim" = 1 ] || die "MOVIE=1 needs an animation: give FRAMES=A-B too"
+[ "$MOVIE" = 0 ] || command -v ffmpeg >/dev/null || die "MOVIE=1 needs ffmpeg (not on PATH): run make deps as root, or apt-get install ffmpeg"
+if [ "$FARM" = slurm ]; then
+    for c in sbatch squeue scancel scontrol; do
+        command -v $c >/dev/null || die "FARM=slurm needs Slurm's $c on PATH (Debian: slurm-client), on a machine that can submit jobs"
+    done
+fi
 command -v povray >/dev/null || die "POV-Ray is not installed (povray not on PATH): run make deps as root"
 [[ $STEP =~ ^[0-9]+([.][0-9]+)?$ ]] || die "STEP must be a band spacing in nm, not '$STEP'"
 if [ -z "${TABLES:-}" ]; then
@@ -109,12 +126,22 @@ while [ ! -e "$probe" ]; do probe=$(dirname "$probe"); done
 [ -d "$probe" ] && [ -w "$probe" ] && [ "$(cd "$probe" && pwd -P)" != /proc ] ||
     die "cannot write to the output folder '$OUT'"
 
-# The passes: "image kind width height aa label declares" (kind as iris.inc's Iris_Pass_Kind).
+# The frames: a still is one frame, rendered in the band folder itself; frame F of an
+# animation is rendered in frame_FFFF/ (its passes' labels start fFFFF-) with POV-Ray's
+# animation options for that frame alone, and written as OUT/NAME/NAME_FFFF.png and .exr.
+frames=(.)
+if [ "$anim" = 1 ]; then
+    frames=()
+    for ((f = anim_from; f <= anim_to; f++)); do frames+=("$(printf 'frame_%04d' "$f")"); done
+fi
+nframes=${#frames[@]}
+
+# The passes: "image kind width height aa label options" (kind as iris.inc's Iris_Pass_Kind).
 # The scene pass, as written, with the user's anti-aliasing; it also records the sun and
 # the view. Rain passes and their base sample every pixel the same way: no adaptive
 # anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
 ws=$((W * SS)) hs=$((H * SS))
-# rain_passes IMAGE_PREFIX LABEL [DECLARE]: the rain passes of one light, on stdout, one a
+# rain_passes IMAGE_PREFIX LABEL [OPTIONS]: the rain passes of one light, on stdout, one a
 # line: the grey pass, or PACK bands per pass (image PREFIX000.exr, ...).
 rain_passes() {
     if [ "$MODE" = fast ]; then
@@ -126,34 +153,28 @@ rain_passes() {
         echo "$(printf '%s%03d.exr' "$1" $((first / PACK))) 2 $ws $hs 0 $2_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count ${3:-}"
     done
 }
-# band_images IMAGE_PREFIX: the compositor's band arguments for those passes, in band order.
-band_images() {
-    for ((k = 0; k < nbands; k++)); do printf '%s/%s%03d.exr:%d\n' "$work" "$1" $((k / PACK)) $((k % PACK)); done
+# frame_passes DIR: frame DIR's passes, "FLAG PASS" a line. With Iris_Water (the scene
+# pass records it in iris_scene.txt) the rain has a second light, the sunlight the water
+# reflects onto it, with passes of its own (Iris_Light=1). Before a frame's scene pass has
+# ever run, that is not known: those passes get FLAG if-water, wait for the scene pass and
+# render only if it found water. The rain passes come first: make starts passes in this
+# order, and they are the long ones.
+frame_passes() {
+    local d=$1 fl="" opts="" water=""
+    if [ "$d" != . ]; then
+        fl=$(printf 'f%04d-' $((10#${d#frame_})))
+        opts=$(anim_frame_opts $((10#${d#frame_})))
+    fi
+    if has_water "$work/$d"; then water=-; elif [ ! -f "$work/$d/iris_scene.txt" ]; then water=if-water; fi
+    if [ -n "$water" ] && [ "$MODE" = fast ]; then
+        rain_passes pass_grey_water "${fl}grey_water" "Declare=Iris_Light=1 $opts" | sed "s/^/$water /"
+    elif [ -n "$water" ]; then
+        rain_passes pass_w "${fl}water" "Declare=Iris_Light=1 $opts" | sed "s/^/$water /"
+    fi
+    if [ "$MODE" = fast ]; then rain_passes pass_grey "${fl}grey" "$opts"; else rain_passes pass_ "${fl}bands" "$opts"; fi | sed 's/^/- /'
+    echo "- pass_scene.exr 0 $W $H $AA ${fl}scene Declare=Iris_Write_Info=1 $opts"
+    if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then echo "- pass_base.exr 0 $ws $hs 0 ${fl}base $opts"; fi
 }
-# With Iris_Water (the scene pass records it in iris_scene.txt) the rain has a second light,
-# the sunlight the water reflects onto it, with passes of its own (Iris_Light=1): a first
-# render of a scene finds that out from its scene pass and renders them after the others.
-if [ "$MODE" = fast ]; then
-    readarray -t water_passes < <(rain_passes pass_grey_water grey_water Declare=Iris_Light=1)
-else
-    readarray -t water_passes < <(rain_passes pass_w water Declare=Iris_Light=1)
-fi
-has_water() { [ -f "$work/iris_scene.txt" ] && awk '$1 == "water" && $3 == 1 { w = 1 } END { exit !w }' "$work/iris_scene.txt"; }
-# The rain passes come first: make starts passes in this order, and they are the long ones.
-passes=()
-if has_water; then passes+=("${water_passes[@]}"); fi
-if [ "$MODE" = fast ]; then
-    readarray -t -O ${#passes[@]} passes < <(rain_passes pass_grey grey)
-else
-    readarray -t -O ${#passes[@]} passes < <(rain_passes pass_ bands)
-fi
-passes+=("pass_scene.exr 0 $W $H $AA scene Declare=Iris_Write_Info=1")
-base=pass_scene.exr
-if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then
-    passes+=("pass_base.exr 0 $ws $hs 0 base")
-    base=pass_base.exr
-fi
-npasses=${#passes[@]}
 
 # What each pass depends on beyond the files POV-Ray reads: POV-Ray itself, the way Iris
 # runs it, and the options; a pass's key (pass_NAME.key) is compared line by line.
@@ -166,37 +187,102 @@ if ! "$root/scripts/povray.sh" --can-trace; then
     trace=0
     echo "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render" >&2
 fi
-# plan_passes PASS...: which of them need rendering (stale, with the reasons why), written
-# as the make file run_passes runs; each stale pass gets its key file (pass_NAME.key.new).
-plan_passes() {
-    stale=()
-    reasons=()
-    for p in "$@"; do
-        read -r f kind pw ph paa label extra <<<"$p"
+# plan_frame DIR: which of frame DIR's passes need rendering (stale, with the reasons why),
+# added to the plan ("pass DIR FLAG PASS" lines, then "frame DIR", its compositing); each
+# stale pass gets its key file (pass_NAME.key.new). The frame's settings for its
+# compositing (scripts/composite.sh) go to DIR/frame.conf.
+plan=()
+reasons=()
+npasses=0 maybe=0 # passes, and water passes that render if the scene pass finds water
+plan_frame() {
+    local d=$1 dir=$work/$1 lines flag f kind pw ph paa label extra why p
+    [ "$d" = . ] || { mkdir -p "$dir" && ln -sfn ../in "$dir/in"; } || die "cannot create the frame folder '$dir'"
+    readarray -t lines < <(frame_passes "$d")
+    for p in "${lines[@]}"; do
+        read -r flag f kind pw ph paa label extra <<<"$p"
+        if [ "$flag" = if-water ]; then maybe=$((maybe + 1)); else npasses=$((npasses + 1)); fi
         printf '%s\n' "$pov_id" "$iris_id" "scene $scene" "tables $TABLES" "size ${pw}x$ph" "antialiasing $paa" \
-            "options Declare=Iris_Pass_Kind=$kind ${extra:-} $DECLARES" >"$work/${f%.exr}.key.new"
-        why=$("$root/scripts/passdeps.sh" why "$work/${f%.exr}" "$(dirname -- "$scene")")
+            "options Declare=Iris_Pass_Kind=$kind ${extra:-} $DECLARES" >"$dir/${f%.exr}.key.new"
+        why=$("$root/scripts/passdeps.sh" why "$dir/${f%.exr}" "$(dirname -- "$scene")")
+        if [ "$kind" = 0 ] && [ "$f" = pass_scene.exr ] && [ ! -f "$dir/iris_scene.txt" ]; then
+            why=${why:-its record of the scene (iris_scene.txt) is missing}
+        fi
         if [ "$trace" = 0 ]; then why=${why:-its record cannot be kept}; fi
         if [ -n "$why" ]; then
-            stale+=("$p")
-            reasons+=("pass $label: $why")
+            plan+=("pass $d $flag ${p#* }")
+            [ "$flag" = if-water ] || reasons+=("pass $label: $why")
         else
-            rm -f "$work/${f%.exr}.key.new"
+            rm -f "$dir/${f%.exr}.key.new"
         fi
     done
-    mk="$work/passes.mk"
+    plan+=("frame $d")
+    local out=$OUT/$NAME
+    [ "$d" = . ] || out=$OUT/$NAME/$(printf '%s_%04d' "$NAME" $((10#${d#frame_})))
     {
-        echo "# generated by scripts/render.sh — one target per POV-Ray pass to render"
+        for v in BIN TABLES MODE PACK nbands SS RAIN_ONLY RAIN_OUT EV ILLUMINANT TONEMAP; do printf '%s=%q\n' "$v" "${!v}"; done
+        printf 'FOOTPRINT=%q\nout=%q\nframe=%q\n' "${FOOTPRINT:-pixel}" "$out" "${d#.}"
+        if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then echo "base=pass_base.exr"; else echo "base=pass_scene.exr"; fi
+    } >"$dir/frame.conf.tmp"
+    mv "$dir/frame.conf.tmp" "$dir/frame.conf"
+}
+for d in "${frames[@]}"; do plan_frame "$d"; done
+todo=0
+for p in "${plan[@]}"; do [[ $p != "pass "* ]] || [[ $p == "pass "*" if-water "* ]] || todo=$((todo + 1)); done
+also=""
+[ "$maybe" = 0 ] || also=" (and $maybe if the scene has water: its scene pass will say)"
+printf '%s\n' "${plan[@]}" >"$work/plan.txt.tmp"
+mv "$work/plan.txt.tmp" "$work/plan.txt"
+
+export IRIS_ROOT="$root" IRIS_SCENE="$scene" IRIS_TOP="$work" IRIS_THREADS="$JOBS" IRIS_DECLARES="$DECLARES" \
+    IRIS_TRACE="$trace" IRIS_PROGRESS="$work/progress" IRIS_FRAMES=$((anim ? nframes : 0))
+if [ "$anim" = 1 ]; then
+    echo "render: $name, frames $anim_from-$anim_to of $anim_first-$anim_last ($nframes) at ${W}x${H}, MODE=$MODE: $nbands bands, $npasses POV-Ray passes, $todo to render$also, $JOBS jobs${FARM:+, FARM=$FARM}"
+else
+    echo "render: $name at ${W}x${H}, MODE=$MODE: $nbands bands, $npasses POV-Ray passes, $todo to render$also, $JOBS jobs${FARM:+, FARM=$FARM}"
+fi
+# One line per stale pass; an animation's first render would list every pass of every frame.
+if [ ${#reasons[@]} -gt 0 ] && { [ "$anim" = 0 ] || [ ${#reasons[@]} -le 12 ]; }; then
+    printf '%s\n' "${reasons[@]}"
+elif [ ${#reasons[@]} -gt 0 ]; then
+    printf '%s\n' "${reasons[@]:0:6}" "... and $((${#reasons[@]} - 6)) more passes"
+fi
+rm -rf "$work/progress"
+mkdir -p "$work/progress"
+date +%s.%N >"$work/progress/start"
+echo "$todo" >"$work/progress/todo"
+
+# write_makefile: the plan as a make file, one target per stale pass and one per frame
+# (its compositing, after its passes); a pass waiting for water waits for its scene pass.
+# make -j would start every frame's passes before any frame's compositing: so the passes
+# of frame i wait for frame i - window's compositing, window frames kept busy enough to
+# fill JOBS (frames come out in order, as they are rendered).
+write_makefile() {
+    local mk="$work/passes.mk" p kind d flag rest ft t i=0 fts=() window
+    window=$((2 + (JOBS * nframes + todo - 1) / (todo > 0 ? todo : 1)))
+    {
+        echo "# generated by scripts/render.sh from plan.txt — POV-Ray passes, then each frame's compositing"
         echo "all:"
-        for p in "${stale[@]}"; do
-            f=${p%% *}
-            printf '.PHONY: %s\nall: %s\n%s:\n\t@"$$IRIS_ROOT/scripts/render_pass.sh" %s\n' "$f" "$f" "$f" "$p"
+        for p in "${plan[@]}"; do
+            read -r kind d flag rest <<<"$p"
+            if [ "$d" = . ]; then ft=frame; else ft=$d; fi
+            if [ "$kind" = frame ]; then
+                printf '.PHONY: %s\nall: %s\n%s:\n\t@"$$IRIS_ROOT/scripts/run_task.sh" frame %s\n' "$ft" "$ft" "$ft" "$d"
+                fts+=("$ft")
+                i=$((i + 1))
+                continue
+            fi
+            t=${rest%% *}
+            [ "$d" = . ] || t=$d/$t
+            printf '.PHONY: %s\n%s: %s\n' "$t" "$ft" "$t"
+            [ "$i" -lt "$window" ] || printf '%s: | %s\n' "$t" "${fts[i - window]}"
+            if [ "$flag" = if-water ]; then
+                if [ "$d" = . ]; then printf '%s: pass_scene.exr\n' "$t"; else printf '%s: %s/pass_scene.exr\n' "$t" "$d"; fi
+            fi
+            printf '%s:\n\t@"$$IRIS_ROOT/scripts/run_task.sh" pass %s %s %s\n' "$t" "$d" "$flag" "$rest"
         done
     } >"$mk.tmp"
     mv "$mk.tmp" "$mk"
 }
-
-export IRIS_ROOT="$root" IRIS_SCENE="$scene" IRIS_WORK="$work" IRIS_THREADS="$JOBS" IRIS_DECLARES="$DECLARES" IRIS_TRACE="$trace"
 # make runs in its own process group, so an interrupt can stop every POV-Ray it started;
 # each pass cleans up its own temporary image (render_pass.sh).
 interrupted() {
@@ -208,74 +294,39 @@ interrupted() {
         kill -KILL -- -"$make_pid" 2>/dev/null || true
     fi
     wait 2>/dev/null
-    find "$work" -maxdepth 1 \( -name '.pass_*' -o -name 'pass_*.tmp' \) -delete 2>/dev/null
+    find "$work" -maxdepth 2 \( -name '.pass_*' -o -name 'pass_*.tmp' \) -delete 2>/dev/null
     echo "render: interrupted; $(find "$work/progress" -name 'done_*' | wc -l) passes finished are kept, run again to resume" >&2
     exit 130
 }
-run_passes() { # the passes plan_passes wrote
+failure() { # the first failed task's message, or where to look
+    local why
+    why=$(awk 'NR == 1 { print; exit }' "$work"/progress/failed_* 2>/dev/null || true)
+    die "${why:-$1}"
+}
+if [ "$FARM" = slurm ]; then
+    "$root/scripts/farm_slurm.sh" "$work/plan.txt" || case $? in 130) exit 130 ;; *) failure "the farm's jobs failed (see $work/farm/logs)" ;; esac
+else
+    write_makefile
     trap interrupted INT TERM HUP
-    setsid make -s -C "$work" -f passes.mk -j "$JOBS" all 2>"$work/make.err" &
+    # make's own messages go to make.err; the tasks' warnings to the user (fd 3)
+    setsid make -s -C "$work" -f passes.mk -j "$JOBS" all 3>&2 2>"$work/make.err" &
     make_pid=$!
     if ! wait "$make_pid"; then
         make_pid=
-        why=$(awk 'NR == 1 { print; exit }' "$work"/progress/failed_* 2>/dev/null || true)
-        die "${why:-a band render failed (see $work/make.err)}"
+        failure "a render failed (see $work/make.err)"
     fi
     make_pid=
-}
-
-plan_passes "${passes[@]}"
-todo=${#stale[@]}
-echo "render: $name at ${W}x${H}, MODE=$MODE: $nbands bands, $npasses POV-Ray passes, $todo to render, $JOBS jobs"
-[ "$todo" -eq 0 ] || printf '%s\n' "${reasons[@]}"
-rm -rf "$work/progress"
-mkdir -p "$work/progress"
-date +%s.%N >"$work/progress/start"
-echo "$todo" >"$work/progress/todo"
-run_passes
-# The scene pass has now said whether the scene has water; its passes follow if that was
-# not known before.
-if has_water && [[ " ${passes[*]} " != *" ${water_passes[0]} "* ]]; then
-    passes+=("${water_passes[@]}")
-    npasses=${#passes[@]}
-    plan_passes "${water_passes[@]}"
-    echo "render: the scene has water: ${#water_passes[@]} more POV-Ray passes, for the sunlight it reflects onto the rain"
-    [ ${#stale[@]} -eq 0 ] || printf '%s\n' "${reasons[@]}"
-    echo $((todo + ${#stale[@]})) >"$work/progress/todo"
-    run_passes
+    trap - INT TERM HUP
 fi
 
-# The sun the scene pass recorded (Iris_Sun): its colour lights the rain.
-sun=1,1,1
-if [ -f "$work/iris_scene.txt" ]; then
-    sun=$(awk '$1 == "sun" { printf "%s,%s,%s", $2, $3, $4; exit }' "$work/iris_scene.txt")
-fi
-rain_args=()
-water=0
-if has_water; then water=1; fi
-if [ "$MODE" = fast ]; then
-    rain_args=(--grey "$work/pass_grey.exr" --droplet "$TABLES/droplet.csv" --footprint "${FOOTPRINT:-pixel}")
-    if [ $water = 1 ]; then
-        # the sun's height above the water: its incidence sets the water's reflectance
-        rain_args+=(--grey-water "$work/pass_grey_water.exr" --water-cos "$(awk '$1 == "sun" { print $6; exit }' "$work/iris_scene.txt")")
-    fi
-else
-    readarray -t rain_args < <(band_images pass_)
-    if [ $water = 1 ]; then readarray -t -O ${#rain_args[@]} rain_args < <(band_images pass_w); fi
-fi
-[ "$RAIN_ONLY" = 1 ] && rain_args+=(--rain-only)
-rain_out=()
-if [ "$RAIN_OUT" = 1 ]; then rain_out=(--rain-out "$work/rain.exr"); else rm -f "$work/rain.exr" "$work/bands.txt"; fi
-trap - INT TERM HUP
-mkdir -p "$OUT" 2>/dev/null || die "cannot create the output folder '$OUT'"
-"$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" --sun "${sun:-1,1,1}" \
-    --illuminant "$ILLUMINANT" --exposure "$EV" --tonemap "$TONEMAP" --scene "$work/pass_scene.exr" --base "$work/$base" \
-    --supersample "$SS" --png "$OUT/$NAME.png" --exr "$OUT/$NAME.exr" "${rain_out[@]}" "${rain_args[@]}"
-# bands.txt: each band's rain light, "image:channel" in band order — what the figures and
-# tests read back.
-if [ "$RAIN_OUT" = 1 ]; then
-    for ((k = 0; k < nbands; k++)); do printf '%s/rain.exr:%d\n' "$work" $k; done >"$work/bands.txt.tmp"
-    mv "$work/bands.txt.tmp" "$work/bands.txt"
-fi
 t0=$(cat "$work/progress/start")
-awk -v a="$t0" -v b="$(date +%s.%N)" -v o="$OUT/$NAME" 'BEGIN { printf "render: wrote %s.png and %s.exr in %.1f s\n", o, o, b - a }'
+secs=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+if [ "$anim" = 0 ]; then
+    echo "render: wrote $OUT/$NAME.png and $OUT/$NAME.exr in $secs s"
+    exit 0
+fi
+first=$(printf '%s_%04d' "$NAME" "$anim_from") last=$(printf '%04d' "$anim_to")
+echo "render: wrote $nframes frames, $OUT/$NAME/$first..$last.png and .exr, in $secs s"
+if [ "$MOVIE" = 1 ]; then
+    "$root/scripts/movie.sh" "$OUT/$NAME" "$NAME" "$anim_from" "$anim_to" "$FPS" || exit 2
+fi

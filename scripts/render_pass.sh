@@ -5,30 +5,45 @@
 # leaves no half image behind. With IRIS_TRACE=1, POV-Ray runs under strace and the files
 # it read become the pass's record (scripts/passdeps.sh), with the key render.sh wrote
 # for it (pass_NAME.key.new: POV-Ray's version and the options) as pass_NAME.key.
-# usage (from render.sh's generated makefile): render_pass.sh OUT KIND W H AA LABEL [Declare=...]
+# An animation's frame F renders with +SFF +EFF among the options: POV-Ray then numbers
+# its output file (the temporary name plus F), which is looked for under that name.
+# usage (through scripts/run_task.sh): render_pass.sh OUT KIND W H AA LABEL [Declare=...]
 # environment: IRIS_WORK (the pass folder, with its link folder in/), IRIS_THREADS,
-#   IRIS_DECLARES, IRIS_TRACE, IRIS_SCENE (the scene's path, for messages)
+#   IRIS_DECLARES, IRIS_TRACE, IRIS_SCENE (the scene's path, for messages), IRIS_PROGRESS
+#   (where progress and failures are kept; IRIS_WORK/progress), IRIS_FRAMES (frames in
+#   all, for the progress line of an animation)
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$1 kind=$2 w=$3 h=$4 aa=$5 label=$6
 shift 6
 work=$IRIS_WORK
 pass=${out%.exr}
-tmp=".$out.tmp$$.exr"
+tmp=".$pass.tmp$$-.exr"
 trace=".$pass.trace$$"
 log="$pass.log"
+progress=${IRIS_PROGRESS:-$work/progress}
 cd "$work" || exit 1
-trap 'rm -f "$tmp" "$trace"' EXIT
-trap 'rm -f "$tmp" "$trace"; exit 130' INT TERM
+cleanup() { rm -f "$trace" ".$pass.tmp$$-"*.exr; }
+trap cleanup EXIT
+trap 'cleanup; exit 130' INT TERM
+# A retried pass (a farm's second attempt) has no failure until it fails again.
+rm -f "$progress/failed_$label"
 
 # The image there is out of date (render.sh runs only such passes): gone before its new
 # record is written, so an interrupt between the two cannot pair them.
 rm -f "$out"
 t0=$(date +%s.%N)
 if [ "${IRIS_TRACE:-0}" = 1 ]; then export IRIS_TRACE="$work/$trace"; else unset IRIS_TRACE; fi
+# numbered_output: the image POV-Ray wrote, under the temporary name (renamed to it if
+# POV-Ray numbered it as an animation's frame).
+numbered_output() {
+    local f
+    for f in ".$pass.tmp$$-"[0-9]*.exr; do [ -s "$f" ] && mv -f -- "$f" "$tmp"; done
+    [ -s "$tmp" ]
+}
 # shellcheck disable=SC2086
 if ! "$root/scripts/pov_scene.sh" in "$tmp" "$w" "$h" "$aa" "$IRIS_THREADS" \
-    Declare=Iris_Pass_Kind="$kind" "$@" $IRIS_DECLARES >"$log" 2>&1 || [ ! -s "$tmp" ]; then
+    Declare=Iris_Pass_Kind="$kind" "$@" $IRIS_DECLARES >"$log" 2>&1 || ! numbered_output; then
     # One line for render.sh to report: POV-Ray's first error, with its file and line
     # (named as the user knows them, not through the link folder). POV-Ray wraps its
     # messages at 80 columns: join continuation lines first.
@@ -40,7 +55,7 @@ if ! "$root/scripts/pov_scene.sh" in "$tmp" "$w" "$h" "$aa" "$IRIS_THREADS" \
         /^ / && NR > 1 { line = line $0; next }
         { if (line ~ /[Ee]rror/ && !done) { print named(line); done = 1 } line = $0 }
         END { if (line ~ /[Ee]rror/ && !done) print named(line) }' "$log" | sed 's/  */ /g')
-    echo "POV-Ray failed on $(basename -- "$IRIS_SCENE") (pass $label): ${why:-see $work/$log}" >"progress/failed_$label"
+    echo "POV-Ray failed on $(basename -- "$IRIS_SCENE") (pass $label): ${why:-see $work/$log}" >"$progress/failed_$label"
     exit 1
 fi
 # The image is renamed into place last: a pass counts as rendered only with its record.
@@ -50,8 +65,12 @@ fi
 mv "$tmp" "$out"
 t1=$(date +%s.%N)
 # progress/done_LABEL holds the pass's wall time, s (make bench reads it).
-awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }' >"progress/done_$label"
-done_passes=$(find progress -name 'done_*' | wc -l)
-awk -v l="$label" -v a="$(cat progress/start)" -v b="$t1" -v p="$t0" -v d="$done_passes" -v t="$(cat progress/todo)" 'BEGIN {
+awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }' >"$progress/done_$label"
+done_passes=$(find "$progress" -name 'done_*' | wc -l)
+# passes to render: the plan's, and the water's passes of frames whose scene pass found water
+todo=$(($(cat "$progress/todo") + $(find "$progress" -name 'more_*' | wc -l)))
+frames_done=""
+[ "${IRIS_FRAMES:-0}" = 0 ] || frames_done="  frames done $(find "$progress" -name 'frame_*' | wc -l) of $IRIS_FRAMES"
+awk -v l="$label" -v a="$(cat "$progress/start")" -v b="$t1" -v p="$t0" -v d="$done_passes" -v t="$todo" -v f="$frames_done" 'BEGIN {
     e = b - a; eta = d > 0 ? e / d * (t - d) : 0
-    printf "pass %d of %d  %-12s %.1f s  elapsed %.1f s  ETA %.1f s\n", d, t, l, b - p, e, eta }'
+    printf "pass %d of %d  %-12s %.1f s  elapsed %.1f s  ETA %.1f s%s\n", d, t, l, b - p, e, eta, f }'
