@@ -4,7 +4,8 @@
 // cloud, brighter rain inside the primary, Alexander's dark band, and clear sky beyond
 // the storm. A cliff behind the camera's right shoulder keeps the sun off the right part
 // of the rain: no bow there.
-// Render: make render                 (640x480; W=1280 H=720 for docs/rainbow.png)
+// Render: make render                 (640x480; W=1920 H=1080 for docs/rainbow.png)
+//         make movie FRAMES=1-48 FPS=12 (the sun setting: out/rainbow/rainbow.mp4)
 // Tables: rainbow.tables beside it — Marshall-Palmer drops at 5 mm/h, the sun's disc.
 // Units: metres. +z is away from the sun, +y up.
 //
@@ -26,7 +27,9 @@ global_settings { assumed_gamma 1 max_trace_level 5 ambient_light 0 }
 #include "iris.inc"
 
 #declare Eye = <0, 2, 0>;
-Iris_Sun(<0, 0.3, -1>, 4)                    // elevation 16.7 deg, straight behind the camera
+// The sun: 16.7 deg high, straight behind the camera. In an animation (make movie
+// FRAMES=1-48) it sinks from 26 to 8 deg, and the bows rise out of the hills.
+#if (clock_on) Iris_Sun(vrotate(-z, <26 - 18 * clock, 0, 0>), 4) #else Iris_Sun(<0, 0.3, -1>, 4) #end
 Iris_Camera(Eye, <0, 330, 1000>, 100)
 // Sky light: the blue sky above and behind the camera, on everything (shadowless).
 light_source { <0, 1000, -300> color rgb <0.08, 0.10, 0.15> shadowless }

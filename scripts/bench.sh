@@ -15,6 +15,8 @@
 #   compositor             its share of the fast path and its memory above OpenImageIO's
 #   lake                   a rainbow over a lake (Iris_Water) against the same scene with a
 #                          meadow for the lake
+#   animation              frames per hour at 320x240 here, and on a one-node Slurm cluster
+#                          with 1 and 2 CPU slots
 set -e
 BIN=${BIN:-build/bin}
 tmp=$(mktemp -d)
@@ -155,3 +157,24 @@ wet1=$(S=$lake T=$LT render_with lake 640 480 MODE=fast)
 wet=$(S=$lake T=$LT AGAIN=1 render_with lake 640 480 MODE=fast)
 awk -v d="$dry" -v w="$wet" -v f="$wet1" 'BEGIN {
     printf "lake 640x480: MODE=fast with Iris_Water %.2f s (%.2f s in its first render), the same scene with a meadow for the lake %.2f s: x%.2f\n", w, f, d, w / d }'
+
+# Animations: frames per hour at 320x240, the default scene's sun setting over 6 frames,
+# every pass from scratch (the tables made already), locally and on a one-node Slurm
+# cluster started here (tests/slurm_cluster.sh) with 1 and then 2 CPU slots: one POV-Ray
+# thread per task, so 2 slots run two passes at once.
+anim=$(render_with anim 320 240 MODE=fast FRAMES=1-6)
+awk -v t="$anim" 'BEGIN { printf "animation 320x240: 6 frames in %.2f s here (2 passes at a time, 2 threads each): %.0f frames per hour\n", t, 6 * 3600 / t }'
+if [ "$(id -u)" = 0 ] && command -v slurmctld >/dev/null && command -v munged >/dev/null; then
+    for slots in 1 2; do
+        if eval "$("$root/tests/slurm_cluster.sh" start "$tmp/cluster$slots" $slots 2>"$tmp/cluster.err")"; then
+            farm[$slots]=$(render_with farm 320 240 MODE=fast FRAMES=1-6 FARM=slurm SLURM_CONF="$SLURM_CONF")
+            "$root/tests/slurm_cluster.sh" stop "$tmp/cluster$slots"
+        else
+            echo "bench: the Slurm cluster did not start: $(tail -1 "$tmp/cluster.err")" >&2
+        fi
+    done
+    awk -v a="${farm[1]:-0}" -v b="${farm[2]:-0}" 'BEGIN { if (a > 0 && b > 0)
+        printf "animation 320x240 on Slurm: 6 frames in %.2f s on 1 node slot (%.0f frames/hour), %.2f s on 2 (%.0f frames/hour): speed-up x%.2f\n", a, 6 * 3600 / a, b, 6 * 3600 / b, a / b }'
+else
+    echo "animation on Slurm: not measured (needs root, and slurm-wlm and munge: make test installs them)"
+fi

@@ -50,7 +50,7 @@ stamp() {
     stat -c '%n %s %y' -- "$BIN/compositor" "$TABLES"/*.csv "$dir"/pass_*.exr "$dir/iris_scene.txt" "${outputs[@]}" 2>&1
 }
 report() { # a finished frame, for the progress of an animation
-    touch "$progress/frame_$label"
+    touch "$progress/frame_${label#frame_}"
     [ -n "$frame" ] || return 0
     local done_frames
     done_frames=$(find "$progress" -name 'frame_*' | wc -l)

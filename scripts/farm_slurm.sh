@@ -60,34 +60,56 @@ trap 'trap - INT TERM HUP; cancel; echo "render: interrupted; the farm'"'"'s job
 after=""
 [ ! -s "$farm/passes.txt" ] || after=$(arrays iris-pass "$farm/passes.txt")
 if [ -s "$farm/water.txt" ]; then
-    ids=$(arrays iris-water "$farm/water.txt" ${after:+--dependency=afterok:$after})
+    ids=$(arrays iris-water "$farm/water.txt" ${after:+--dependency=afterok:$after --kill-on-invalid-dep=yes})
     after=${after:+$after:}$ids
 fi
 arrays iris-frame "$farm/frames.txt" ${after:+--dependency=afterok:$after} --kill-on-invalid-dep=yes >/dev/null
 echo "render: submitted to Slurm: jobs $(paste -sd, "$farm/jobs.txt") ($(wc -l <"$farm/passes.txt") + $(wc -l <"$farm/water.txt") passes, $(wc -l <"$farm/frames.txt") frames); logs in $farm/logs"
 
 # Waiting: squeue lists a job while it is pending, running or requeued; an ended one is
-# left out by the state filter.
-queued() { squeue -h -j "$(paste -sd, "$farm/jobs.txt")" -t PD,R,CG,CF,S,RQ,RF,RH,RS,SO -o %i 2>/dev/null | wc -l; }
+# left out by the state filter, and one Slurm has forgotten (MinJobAge) is an invalid id.
+# squeue failing otherwise (slurmctld unreachable) for a minute ends the wait.
+queued() { # sets n, the jobs not ended
+    local out
+    if out=$(squeue -h -j "$(paste -sd, "$farm/jobs.txt")" -t PD,R,CG,CF,S,RQ,RF,RH,RS,SO -o %i 2>&1); then
+        unreachable=0
+        n=$(grep -c . <<<"$out" || true)
+    elif [[ $out == *"Invalid job id"* ]]; then
+        n=0
+    else
+        unreachable=$((unreachable + 1))
+        [ "$unreachable" -lt 60 ] || { cancel; echo "render: squeue failed for a minute: $out" >&2; exit 2; }
+        n=1
+    fi
+}
+unreachable=0
 frames=$(wc -l <"$farm/frames.txt") t0=$(cat "$progress/start") last=""
 while :; do
-    n=$(queued)
+    queued
     done_passes=$(find "$progress" -name 'done_*' | wc -l)
     todo=$(($(cat "$progress/todo") + $(find "$progress" -name 'more_*' | wc -l)))
     done_frames=$(find "$progress" -name 'frame_*' | wc -l)
-    now="$done_passes $done_frames"
+    retried=$(find "$progress" -name 'retried_*' | wc -l)
+    now="$done_passes $done_frames $retried"
     if [ "$now" != "$last" ]; then
-        awk -v a="$t0" -v b="$(date +%s.%N)" -v d="$done_passes" -v t="$todo" -v f="$done_frames" -v F="$frames" 'BEGIN {
+        awk -v a="$t0" -v b="$(date +%s.%N)" -v d="$done_passes" -v t="$todo" -v f="$done_frames" -v F="$frames" -v r="$retried" 'BEGIN {
             e = b - a; eta = d > 0 ? e / d * (t - d) : 0
-            printf "farm: passes %d of %d, frames %d of %d  elapsed %.1f s  ETA %.1f s\n", d, t, f, F, e, eta }'
+            printf "farm: passes %d of %d, frames %d of %d  elapsed %.1f s  ETA %.1f s%s\n", d, t, f, F, e, eta,
+                (r > 0 ? sprintf("  (%d tasks failed once, requeued)", r) : "") }'
         last=$now
     fi
     [ "$n" -gt 0 ] || break
     sleep 1
 done
 trap - INT TERM HUP
-# Failures stay in progress/failed_* (a retried task that succeeded removed its own).
-if compgen -G "$progress/failed_*" >/dev/null; then exit 1; fi
+# Failures stay in progress/failed_* (a retried task that succeeded removed its own). A
+# shared filesystem may show a node's last files some seconds late (NFS attribute caches).
+for _ in $(seq 30); do
+    if compgen -G "$progress/failed_*" >/dev/null; then exit 1; fi
+    done_frames=$(find "$progress" -name 'frame_*' | wc -l)
+    [ "$done_frames" -lt "$frames" ] || break
+    sleep 1
+done
 [ "$done_frames" -ge "$frames" ] || {
     echo "the farm's jobs ended with $done_frames of $frames frames done and no task's message (see $farm/logs)" >"$progress/failed_farm"
     exit 1

@@ -304,7 +304,7 @@ failure() { # the first failed task's message, or where to look
     die "${why:-$1}"
 }
 if [ "$FARM" = slurm ]; then
-    "$root/scripts/farm_slurm.sh" "$work/plan.txt" || case $? in 130) exit 130 ;; *) failure "the farm's jobs failed (see $work/farm/logs)" ;; esac
+    "$root/scripts/farm_slurm.sh" "$work/plan.txt" || case $? in 130) exit 130 ;; 2) exit 2 ;; *) failure "the farm's jobs failed (see $work/farm/logs)" ;; esac
 else
     write_makefile
     trap interrupted INT TERM HUP

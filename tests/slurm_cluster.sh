@@ -12,36 +12,53 @@
 # proctrack, task/none, no job accounting), so it runs in a container; select/cons_tres
 # with CR_CPU so several 1-CPU jobs run side by side; SlurmdParameters=config_overrides
 # so CPUS may exceed the real count; ReturnToService=2 so the node comes back by itself;
-# MinJobAge=300 so "scontrol show job" keeps ended jobs for 5 minutes.
-# stop kills exactly the daemons named by the pid files in DIR (TERM, then KILL after
-# 10 s) and waits until they are gone; it succeeds if they are already stopped.
+# MinJobAge=300 so "scontrol show job" keeps ended jobs for 5 minutes; cred_expire=10 and
+# sched_interval=2 so a requeued job runs again after ~12 s, not ~3 minutes.
+# stop cancels the cluster's jobs, then kills exactly the daemons named by the pid files in
+# DIR (and any slurmstepd of this cluster left over): TERM, then KILL after 10 s; it waits
+# until they are gone, and succeeds if they are already stopped.
 set -u
 die() { echo "slurm_cluster.sh: $*" >&2; exit 1; }
 usage="usage: slurm_cluster.sh start DIR [CPUS] | stop DIR"
 [ $# -ge 2 ] || die "$usage"
 cmd=$1 dir=$2 cpus=${3:-2}
 case $dir in *[[:space:]]*) die "DIR must not contain white space: $dir" ;; esac
-pidfiles() { echo "$dir/slurmd.pid $dir/slurmctld.pid $dir/munge/munged.pid"; }
-alive() { [ -n "$1" ] && kill -0 "$1" 2>/dev/null; }
+alive() { [ -n "$1" ] && kill -0 "$1" 2>/dev/null && [[ $(ps -o stat= -p "$1") != Z* ]]; }
+gone() { local p; for p in "$@"; do alive "$p" && return 1; done; return 0; }
+# daemon NAME: the pid in DIR's pid file for NAME (slurmd, slurmctld, munged), if that
+# process still runs NAME.
+daemon() {
+    local f=$dir/$1.pid pid
+    [ "$1" = munged ] && f=$dir/munge/munged.pid
+    pid=$(cat "$f" 2>/dev/null) && alive "$pid" && [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = "$1" ] && echo "$pid"
+}
+our_daemons() { daemon slurmd; daemon slurmctld; daemon munged; }
 
 stop() {
-    local f pid pids=() t
-    for f in $(pidfiles); do
-        pid=$(cat "$f" 2>/dev/null) && alive "$pid" && kill -TERM "$pid" && pids+=("$pid")
-        rm -f "$f"
+    local f pids=() conf=$dir/slurm.conf
+    # Cancel this cluster's jobs first: slurmstepd then ends each job with its processes.
+    if [ -n "$(daemon slurmctld)" ]; then
+        SLURM_CONF=$conf timeout 20 scancel --partition=iris 2>/dev/null
+        for _ in $(seq 50); do
+            f=$(SLURM_CONF=$conf timeout 10 squeue -h 2>/dev/null) || break
+            [ -n "$f" ] || break
+            sleep 0.2
+        done
+    fi
+    # Left over (slurmctld was dead): this slurmd's slurmstepds and job processes, known
+    # by the SLURM_CONF they inherited (job processes also have a SLURM_JOB_ID).
+    for f in /proc/[0-9]*; do
+        grep -qzx "SLURM_CONF=$conf" "$f/environ" 2>/dev/null || continue
+        [ "$(cat "$f/comm" 2>/dev/null)" = slurmstepd ] || grep -qz '^SLURM_JOB_ID=' "$f/environ" &&
+            [ "${f#/proc/}" != $$ ] && pids+=("${f#/proc/}")
     done
-    for t in $(seq 100); do
-        for pid in "${pids[@]}"; do alive "$pid" && break; pid=; done
-        [ -z "${pid:-}" ] && return 0
-        sleep 0.1
-    done
-    for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null; done
-    for t in $(seq 50); do
-        for pid in "${pids[@]}"; do alive "$pid" && break; pid=; done
-        [ -z "${pid:-}" ] && return 0
-        sleep 0.1
-    done
-    die "could not stop pid(s) ${pids[*]}"
+    mapfile -t -O ${#pids[@]} pids < <(our_daemons)
+    [ ${#pids[@]} -gt 0 ] && kill -TERM "${pids[@]}" 2>/dev/null
+    for _ in $(seq 100); do gone "${pids[@]}" && break; sleep 0.1; done
+    gone "${pids[@]}" || kill -KILL "${pids[@]}" 2>/dev/null
+    for _ in $(seq 50); do gone "${pids[@]}" && break; sleep 0.1; done
+    gone "${pids[@]}" || die "could not stop pid(s) ${pids[*]}"
+    rm -f "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/munge/munged.pid"
 }
 
 # free_port: a random TCP port in 20000-59999 nobody listens on (and not $1).
@@ -70,13 +87,12 @@ start) ;;
 *) die "$usage" ;;
 esac
 [[ $cpus =~ ^[1-9][0-9]*$ ]] || die "CPUS must be a positive integer: $cpus"
-for b in munged mungekey slurmctld slurmd sinfo ss; do
-    command -v "$b" >/dev/null || PATH=$PATH:/usr/sbin:/sbin command -v "$b" >/dev/null || die "$b not found"
-done
+[ "$(id -u)" = 0 ] || die "start must run as root (the daemons and SlurmUser are root)"
 export PATH=$PATH:/usr/sbin:/sbin
+for b in munged slurmctld slurmd sinfo ss timeout; do command -v "$b" >/dev/null || die "$b not found"; done
 mkdir -p "$dir" || die "cannot create $dir"
 dir=$(cd "$dir" && pwd)
-for f in $(pidfiles); do alive "$(cat "$f" 2>/dev/null)" && die "a cluster is already running in $dir (stop it first)"; done
+[ -z "$(our_daemons)" ] || die "a cluster is already running in $dir (stop it first)"
 # Fresh state each time: no jobs, nodes or job ids left over from an earlier run.
 rm -rf "$dir/state" "$dir/spool" "$dir/munge" "$dir"/*.log "$dir/slurm.conf"
 mkdir -p "$dir/state" "$dir/spool" "$dir/munge" || die "cannot create directories in $dir"
@@ -93,7 +109,8 @@ munged --force --socket="$sock" --key-file="$dir/munge/munge.key" --pid-file="$d
 for _ in $(seq 50); do [ -S "$sock" ] && break; sleep 0.1; done
 [ -S "$sock" ] || fail_start "munged made no socket $sock"
 
-ctlport=$(free_port) && dport=$(free_port "$ctlport") || die "no free TCP port found above 20000"
+ctlport=$(free_port) || fail_start "no free TCP port found above 20000"
+dport=$(free_port "$ctlport") || fail_start "no free TCP port found above 20000"
 host=$(hostname -s)
 cat >"$dir/slurm.conf" <<EOF
 # Written by tests/slurm_cluster.sh: a private one-node cluster, all of it in $dir.
