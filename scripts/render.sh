@@ -14,7 +14,14 @@
 # them to the scene pass in linear light: OUT/<scene>.png (sRGB) and .exr (linear). The
 # rain's light per band is kept in <band folder>/rain.exr, listed per band in bands.txt,
 # with RAIN_OUT=1 (the tests and figures read it; a 61-band one costs 0.5 s at 640x480).
-# Passes run in parallel through make. Each pass keeps a record of every file POV-Ray read
+# An animation (FRAMES=..., or POV-Ray's own +KFI/+KFF in DECLARES; scripts/animation.sh)
+# renders each frame's passes in frame_FFFF/ of the band folder with POV-Ray's animation
+# options for that frame, and composites each frame (scripts/composite.sh) into
+# OUT/NAME/NAME_FFFF.png and .exr; MOVIE=1 encodes them (scripts/movie.sh).
+# The work is written as a plan (plan.txt: the stale passes, then each frame's
+# compositing), each line run by scripts/run_task.sh: here through make, the passes in
+# parallel; with FARM=slurm as Slurm job arrays (scripts/farm_slurm.sh).
+# Each pass keeps a record of every file POV-Ray read
 # for it and of its options (scripts/passdeps.sh): it renders again exactly when one of
 # those changed in content, and render.sh says which, one line per pass. Band folders are
 # keyed by the scene's full path and the options: build/bands/<name>-<path hash>/<options>.
@@ -32,7 +39,9 @@
 #   the phase function over the angles a pixel spans; point takes it at the pixel's centre
 #   angle; df3 as MODE=bands reads it),
 #   DECLARES (extra POV-Ray Declare=Name=value options), BIN (build/bin), BANDS (where
-#   passes are kept; build/bands)
+#   passes are kept; build/bands), FRAMES, CLOCK, SUBSET, CYCLIC (an animation, see
+#   scripts/animation.sh), MOVIE (1: also an MP4), FPS (24), FARM (local, or slurm: see
+#   scripts/farm_slurm.sh; FARM_OPTS)
 # Exit status: 0 done, 2 bad input (one line on stderr), 130 interrupted (finished
 # passes are kept; the next run renders only the rest).
 set -euo pipefail
