@@ -35,7 +35,8 @@ COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
-UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain
+UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
+               $(BIN)/test_glory
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
@@ -119,6 +120,9 @@ $(BIN)/test_mie: tests/test_mie.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 $(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
+$(BIN)/test_glory: tests/test_glory.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
+
 COMPOSITOR_SRC = composite bandset csv compose phase rain cli
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
                  $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o)
@@ -189,7 +193,8 @@ test:
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
 	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \
-	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain
+	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain \
+	    $(CURDIR)/build/san/bin/test_glory
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 

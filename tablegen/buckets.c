@@ -22,28 +22,82 @@ const char *buckets_init(BucketLayout *b, double voxel_deg, int coarse_factor)
 const char *buckets_init_range(BucketLayout *b, double voxel_deg, int coarse_factor,
                                double fine_lo_deg, double fine_hi_deg)
 {
+    const double fine[1][2] = { { fine_lo_deg, fine_hi_deg } };
+    return buckets_init_regions(b, voxel_deg, coarse_factor, fine, 1);
+}
+
+static int by_start(const void *a, const void *b)
+{
+    const double *x = a, *y = b;
+    return (x[0] > y[0]) - (x[0] < y[0]);
+}
+
+/* Whether voxel v lies in a fine region (given in voxels, sorted). */
+static int in_fine(const long (*fine)[2], int n, long v)
+{
+    for (int i = 0; i < n; i++)
+        if (v >= fine[i][0] && v < fine[i][1])
+            return 1;
+    return 0;
+}
+
+const char *buckets_init_regions(BucketLayout *b, double voxel_deg, int coarse_factor,
+                                 const double (*fine_deg)[2], int nfine)
+{
     memset(b, 0, sizeof *b);
     if (!(voxel_deg > 0.0) || voxel_deg > 1.0)
         return "--bucket-deg must be in (0, 1] degrees";
     if (coarse_factor < 1 || coarse_factor > 100)
         return "--coarse-factor must be a whole number in 1..100";
+    if (nfine < 1 || nfine > IRIS_FINE_MAX)
+        return "at most 8 fine regions (--fine)";
     long nvox = whole(180.0 / voxel_deg);
-    long lo = whole(fine_lo_deg / voxel_deg);
-    long hi = whole(fine_hi_deg / voxel_deg);
-    if (nvox < 0 || lo < 0 || hi < 0)
-        return "--bucket-deg must divide 180 degrees and the fine range (125-145 deg; 115-165 deg "
-               "for wave models) into whole voxels";
+    if (nvox < 0)
+        return "--bucket-deg must divide 180 degrees into whole voxels";
     if (nvox > 65535)
         return "--bucket-deg too small: a df3 map holds at most 65535 voxels";
-    if (lo % coarse_factor || (nvox - hi) % coarse_factor)
-        return "--coarse-factor must divide the voxels below and above the fine range (125-145 deg; "
-               "115-165 deg for wave models) evenly";
+    double sorted[IRIS_FINE_MAX][2];
+    memcpy(sorted, fine_deg, sizeof sorted[0] * (size_t)nfine);
+    qsort(sorted, (size_t)nfine, sizeof sorted[0], by_start);
+    long vox[IRIS_FINE_MAX][2];
+    int n = 0;
+    for (int i = 0; i < nfine; i++) {
+        long lo = whole(sorted[i][0] / voxel_deg), hi = whole(sorted[i][1] / voxel_deg);
+        if (lo < 0 || hi < 0)
+            return "--bucket-deg must divide every fine range (125-145 deg; 115-165 deg for wave models; "
+                   "--fine) into whole voxels";
+        if (!(lo < hi) || hi > nvox)
+            return "a fine range must lie in 0-180 deg, its start below its end";
+        if (n > 0 && lo <= vox[n - 1][1]) { /* overlapping or touching: one region */
+            if (hi > vox[n - 1][1])
+                vox[n - 1][1] = hi;
+            continue;
+        }
+        vox[n][0] = lo;
+        vox[n][1] = hi;
+        n++;
+    }
+    /* Every coarse stretch, between fine regions and the ends, in whole coarse bins. */
+    for (int i = 0; i <= n; i++) {
+        long from = i == 0 ? 0 : vox[i - 1][1], to = i == n ? nvox : vox[i][0];
+        if ((to - from) % coarse_factor)
+            return "--coarse-factor must divide the voxels between the fine ranges (125-145 deg; "
+                   "115-165 deg for wave models; --fine) and the ends evenly";
+    }
     b->voxel_deg = voxel_deg;
-    b->fine_lo_deg = fine_lo_deg;
-    b->fine_hi_deg = fine_hi_deg;
+    b->nfine = n;
+    for (int i = 0; i < n; i++) {
+        b->fine_deg[i][0] = vox[i][0] * voxel_deg;
+        b->fine_deg[i][1] = vox[i][1] * voxel_deg;
+    }
+    b->fine_lo_deg = fine_deg[0][0];
+    b->fine_hi_deg = fine_deg[0][1];
     b->coarse_factor = coarse_factor;
     b->nvox = (int)nvox;
-    b->nbins = (int)(lo / coarse_factor + (hi - lo) + (nvox - hi) / coarse_factor);
+    long fine_vox = 0;
+    for (int i = 0; i < n; i++)
+        fine_vox += vox[i][1] - vox[i][0];
+    b->nbins = (int)(fine_vox + (nvox - fine_vox) / coarse_factor);
     b->vox_bin = malloc(sizeof(int) * (size_t)nvox);
     b->bin_vox_lo = malloc(sizeof(int) * (size_t)b->nbins);
     b->bin_vox_hi = malloc(sizeof(int) * (size_t)b->nbins);
@@ -53,7 +107,7 @@ const char *buckets_init_range(BucketLayout *b, double voxel_deg, int coarse_fac
     }
     int bin = 0;
     for (int v = 0; v < nvox; bin++) {
-        int width = (v >= lo && v < hi) ? 1 : coarse_factor;
+        int width = in_fine((const long (*)[2])vox, n, v) ? 1 : coarse_factor;
         b->bin_vox_lo[bin] = v;
         for (int k = 0; k < width; k++)
             b->vox_bin[v++] = bin;

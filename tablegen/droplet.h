@@ -33,7 +33,8 @@ typedef struct {
     double qsca, qext;  /* efficiencies: cross-sections over the drops' mean geometric area */
     double area_um2;    /* that mean area, µm² (0 for geometric optics: any size) */
     double norm_error;  /* Mie: largest |quadrature C_sca / series C_sca − 1| of the drops */
-    int mie_drops, airy_drops; /* radii computed by each theory */
+    int mie_drops, airy_drops; /* radii computed by each theory (times the wavelengths) */
+    int lambda_samples;        /* wavelengths across the band averaged (wave models) */
     double sun_error;   /* energy the solar-disc convolution lost or gained, rescaled away */
 } DropletTable;
 

@@ -58,7 +58,8 @@ static void *worker(void *arg)
             return NULL;
         const TablegenOptions *o = w->opt;
         DropletParams p = { w->bands->lambda_nm[k], o->max_k, o->rays, o->seed };
-        WaveParams wp = { o->model, p.lambda_nm, w->sizes, o->mie_max_radius_um, o->nodes_per_ripple, p };
+        WaveParams wp = { o->model, p.lambda_nm, w->sizes, o->mie_max_radius_um, o->nodes_per_ripple, p,
+                          w->bands->lo_nm[k], w->bands->hi_nm[k], o->lambda_samples };
         int rc = o->model == WAVE_GEOMETRIC ? droplet_trace(&w->tables[k], w->layout, &p)
                                             : wave_table(&w->tables[k], w->layout, &wp);
         if (rc == 0 && (w->tables[k].sun_error = sun_disc_blur(&w->tables[k], w->layout, o->sun_deg)) < 0)
@@ -229,8 +230,9 @@ static void report(const TablegenOptions *o, const BandSet *bands, const Droplet
         airy += tables[k].airy_drops;
     }
     if (o->stats) { /* for scripts: name=value, nothing to parse out of prose */
-        printf("bands=%d rays=%llu paths=%llu seconds=%.6f model=%s mie_drops=%d airy_drops=%d\n", bands->count,
-               (unsigned long long)o->rays, (unsigned long long)paths, seconds, wave_model_names[o->model], mie, airy);
+        printf("bands=%d rays=%llu paths=%llu seconds=%.6f model=%s mie_drops=%d airy_drops=%d lambda_samples=%d\n",
+               bands->count, (unsigned long long)o->rays, (unsigned long long)paths, seconds,
+               wave_model_names[o->model], mie, airy, tables[0].lambda_samples);
         return;
     }
     char disc[96] = "";
@@ -242,10 +244,10 @@ static void report(const TablegenOptions *o, const BandSet *bands, const Droplet
                o->out_dir);
         return;
     }
-    printf("tablegen: %s, %s drops %.4g..%.4g um (%d radii): %d bands in %.3f s (%.3f s per band); "
-           "%d Mie and %d Airy drop tables",
+    printf("tablegen: %s, %s drops %.4g..%.4g um (%d radii), %d wavelengths per band: %d bands in %.3f s "
+           "(%.3f s per band); %d Mie and %d Airy drop tables",
            wave_model_names[o->model], sizes_names[o->sizes.kind], sizes->lo_um, sizes->hi_um,
-           sizes->count, bands->count, seconds, seconds / bands->count, mie, airy);
+           sizes->count, tables[0].lambda_samples, bands->count, seconds, seconds / bands->count, mie, airy);
     if (mie)
         printf(", %llu Mie angles, quadrature C_sca within %.1e of the series", (unsigned long long)paths, norm);
     printf("%s; wrote %s\n", disc, o->out_dir);
@@ -274,7 +276,8 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
     }
     double t1 = now_s();
     TableSet set = { bands, layout, tables, summary, up, o->rays, o->seed, o->max_k,
-                     o->model, &o->sizes, &sizes, o->sun_deg };
+                     o->model, &o->sizes, &sizes, o->sun_deg,
+                     o->fine_given ? 180.0 - 0.5 * (o->fine_deg[1][0] + o->fine_deg[1][1]) : -1.0 };
     if (rc == 0) {
         tables_summarize(&set);
         if (tables_write_all(&set, &d, err, sizeof err) != 0 ||
@@ -312,9 +315,8 @@ int main(int argc, char **argv)
     if (why)
         return bad_input(why);
     int wave = o.model != WAVE_GEOMETRIC;
-    if ((why = buckets_init_range(&layout, o.bucket_deg, o.coarse_factor,
-                                  wave ? IRIS_WAVE_FINE_LO_DEG : IRIS_FINE_LO_DEG,
-                                  wave ? IRIS_WAVE_FINE_HI_DEG : IRIS_FINE_HI_DEG)) != NULL) {
+    if ((why = buckets_init_regions(&layout, o.bucket_deg, o.coarse_factor, (const double (*)[2])o.fine_deg,
+                                    o.nfine)) != NULL) {
         bands_free(&bands);
         return bad_input(why);
     }

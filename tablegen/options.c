@@ -1,4 +1,5 @@
 /* options.c — getopt_long parsing and range checks for every tablegen option. */
+#define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include "options.h"
 #include "../common/fail.h"
 
@@ -33,6 +34,8 @@ void options_defaults(TablegenOptions *o)
     o->sizes.nodes = 32;
     o->mie_max_radius_um = 500.0;
     o->nodes_per_ripple = 3.0;
+    o->nfine = 1;
+    o->lambda_samples = 0;
 }
 
 void options_usage(FILE *f)
@@ -74,6 +77,17 @@ void options_usage(FILE *f)
           "  --nodes-per-ripple Q  wave-optics angular quadrature density, 1..32 (3)\n"
           "                      Wave models default to --bucket-deg 0.02 --coarse-factor 25 with\n"
           "                      the fine region 115-165 deg.\n"
+          "  --fine LO:HI,...    more fine bins (--bucket-deg wide), in deg of scattering angle\n"
+          "                      (0 forward, 180 back), e.g. 0:8,172:180 for a corona and a glory;\n"
+          "                      the grey pass then measures angles from the first range's middle.\n"
+          "                      Without it, Mie drops of 15 um or less get 0:F and 180-F:180,\n"
+          "                      F = 80 deg / radius_um within 5..20 deg\n"
+          "  --lambda-samples N  wave models: each band's table is the mean over N wavelengths\n"
+          "                      spread evenly across the band (flat weight), 1..256, or auto\n"
+          "                      (default): where there are fine bins at 0 or 180 deg and the\n"
+          "                      drops are 50 um or less, enough to follow Mie's ripple (40 per\n"
+          "                      unit of size parameter across the band for one drop size, 8 for\n"
+          "                      a distribution; at most 256), else 1\n"
           "  --sun-deg D         the sun's apparent diameter, deg: tables seen under its disc\n"
           "                      (0 = a point sun, the default; the real sun is 0.53)\n"
           "  --quiet             no summary on stdout\n"
@@ -103,7 +117,8 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
        O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_STATS, O_HELP, O_VERSION,
-       O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR, O_SUN };
+       O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR, O_SUN,
+       O_FINE, O_LSAMPLES };
 
 static const struct option long_opts[] = {
     { "lambda-min", required_argument, NULL, O_LMIN },
@@ -134,6 +149,8 @@ static const struct option long_opts[] = {
     { "mie-max-radius", required_argument, NULL, O_MIEMAX },
     { "nodes-per-ripple", required_argument, NULL, O_NPR },
     { "sun-deg", required_argument, NULL, O_SUN },
+    { "fine", required_argument, NULL, O_FINE },
+    { "lambda-samples", required_argument, NULL, O_LSAMPLES },
     { "help", no_argument, NULL, O_HELP },
     { "version", no_argument, NULL, O_VERSION },
     { NULL, 0, NULL, 0 },
@@ -209,6 +226,60 @@ static int take_wave(TablegenOptions *o, int c, const char *arg, char *err, size
         break;
     }
     return OPTIONS_RUN;
+}
+
+/* --fine LO:HI[,LO:HI...]: fine regions in deg of theta (0 forward, 180 back), after the
+ * bows' own (regions 1.. of o->fine_deg). */
+static int parse_fine(TablegenOptions *o, const char *arg, char *err, size_t errlen)
+{
+    char buf[256];
+    if (strlen(arg) >= sizeof buf)
+        return fail(err, errlen, "--fine: '%.40s...' is too long", arg);
+    strcpy(buf, arg);
+    o->nfine = 1;
+    for (char *save = NULL, *r = strtok_r(buf, ",", &save); r; r = strtok_r(NULL, ",", &save)) {
+        char *colon = strchr(r, ':');
+        double lo, hi;
+        if (!colon)
+            return fail(err, errlen, "--fine: '%s' is not LO:HI (degrees of scattering angle)", r);
+        *colon = '\0';
+        if (!parse_real(r, &lo) || !parse_real(colon + 1, &hi) || lo < 0 || hi > 180 || !(lo < hi))
+            return fail(err, errlen, "--fine: '%s:%s' is not a range LO:HI within 0..180 deg, LO below HI", r, colon + 1);
+        if (o->nfine == IRIS_FINE_MAX)
+            return fail(err, errlen, "--fine: at most %d ranges", IRIS_FINE_MAX - 1);
+        o->fine_deg[o->nfine][0] = lo;
+        o->fine_deg[o->nfine][1] = hi;
+        o->nfine++;
+    }
+    if (o->nfine == 1)
+        return fail(err, errlen, "--fine: '%s' gives no range", arg);
+    o->fine_given = 1;
+    return OPTIONS_RUN;
+}
+
+/* The bins' fine regions: the bows' (wider for wave models), then --fine's; without
+ * --fine, Mie drops of 15 um or less (cloud drops: coronas, glories) get fine
+ * bins out to 80 deg / r_um from 0 and 180 deg (5..20 deg, on the coarse grid), where
+ * their rings lie (the first corona minimum is near 0.6 lambda / r rad: 2.4 deg at
+ * 10 um in red). */
+static void options_layout(TablegenOptions *o)
+{
+    int wave = o->model != WAVE_GEOMETRIC;
+    o->fine_deg[0][0] = wave ? IRIS_WAVE_FINE_LO_DEG : IRIS_FINE_LO_DEG;
+    o->fine_deg[0][1] = wave ? IRIS_WAVE_FINE_HI_DEG : IRIS_FINE_HI_DEG;
+    if (o->fine_given)
+        return;
+    o->nfine = 1;
+    if (o->model != WAVE_MIE || o->sizes.kind == SIZES_MARSHALL_PALMER || o->sizes.radius_um > 15.0)
+        return;
+    double coarse = o->bucket_deg * o->coarse_factor;
+    double f = fmin(20.0, fmax(5.0, 80.0 / o->sizes.radius_um));
+    f = coarse * ceil(f / coarse - 1e-9);
+    o->fine_deg[1][0] = 0.0;
+    o->fine_deg[1][1] = f;
+    o->fine_deg[2][0] = 180.0 - f;
+    o->fine_deg[2][1] = 180.0;
+    o->nfine = 3;
 }
 
 /* After all options: wave-model defaults and the checks that need several options. */
@@ -311,6 +382,16 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
     case O_ILLUM:
         o->illuminant_path = arg;
         break;
+    case O_FINE:
+        return parse_fine(o, arg, err, errlen);
+    case O_LSAMPLES:
+        if (strcmp(arg, "auto") == 0)
+            o->lambda_samples = 0;
+        else if (parse_whole(arg, 1, 256, &v))
+            o->lambda_samples = (int)v;
+        else
+            return fail(err, errlen, "--lambda-samples: '%s' is not auto or a whole number in 1..256", arg);
+        break;
     case O_SUN:
         if (!parse_real(arg, &o->sun_deg) || o->sun_deg < 0 || o->sun_deg > 5)
             return fail(err, errlen, "--sun-deg: '%s' is not a solar diameter in 0..5 deg", arg);
@@ -369,5 +450,8 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     if (o->lambda_min_nm > o->lambda_max_nm)
         return fail(err, errlen, "--lambda-min %g is greater than --lambda-max %g",
                     o->lambda_min_nm, o->lambda_max_nm);
-    return finish_wave(o, &given, err, errlen);
+    if (finish_wave(o, &given, err, errlen) != OPTIONS_RUN)
+        return OPTIONS_BAD;
+    options_layout(o);
+    return OPTIONS_RUN;
 }

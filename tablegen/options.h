@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "buckets.h"
 #include "sizes.h"
 #include "wave.h"
 
@@ -31,6 +32,12 @@ typedef struct {
     double mie_max_radius_um; /* distributions: larger drops by Airy + diffraction */
     double nodes_per_ripple;  /* wave-optics quadrature density */
     double sun_deg;         /* apparent diameter of the sun, deg (0: a point) */
+    /* Fine regions of the bins: the bows' first, then --fine's or, for small Mie drops,
+     * the corona's near 0 deg and the glory's near 180 deg (options_layout). */
+    int nfine;
+    double fine_deg[IRIS_FINE_MAX][2];
+    int fine_given;         /* --fine: the grey pass measures alpha from its first region */
+    int lambda_samples;     /* wavelengths averaged per band, wave models; 0: from the ripple */
 } TablegenOptions;
 
 enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2 };

@@ -53,6 +53,10 @@ double tables_grey_gain(void) { return GREY_GAIN; }
  * steepest. Mean over bands of the two bows' midpoints, deg from the antisolar point. */
 double tables_alpha_ref_deg(const TableSet *s)
 {
+    /* Half floats keep angles best near the reference: a corona's or a glory's table
+     * measures them from its own fine region (--fine), a rainbow's from its bows. */
+    if (s->alpha_ref_deg >= 0.0)
+        return s->alpha_ref_deg;
     double sum = 0.0;
     for (int k = 0; k < s->bands->count; k++)
         sum += 0.5 * (tables_bin_bow_deg(s->layout, s->summary[k].bow1_bin) +

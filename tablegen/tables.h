@@ -52,6 +52,7 @@ typedef struct {
     const SizesSpec *sizes;       /* the drop sizes asked for (wave models) */
     const SizesNodes *radii;      /* and the radii they were averaged over */
     double sun_deg;               /* the sun's apparent diameter the tables are seen under */
+    double alpha_ref_deg;         /* the grey pass's reference angle (< 0: the bows' mean) */
 } TableSet;
 
 /* Radius of a bin's centre from the antisolar point, degrees (180° − θ). */

@@ -343,6 +343,25 @@ static int uses_mie(const WaveParams *p, double r_um)
     return p->model == WAVE_MIE && (p->sizes->count == 1 || r_um <= p->mie_max_radius_um);
 }
 
+int wave_lambda_samples(const WaveParams *p, const BucketLayout *b)
+{
+    if (p->lambda_samples > 0)
+        return p->lambda_samples;
+    int poles = 0;
+    for (int i = 0; i < b->nfine; i++)
+        poles |= b->fine_deg[i][0] <= 0.0 || b->fine_deg[i][1] >= 180.0;
+    const SizesNodes *sz = p->sizes;
+    double r_max = 0.0;
+    for (int i = 0; i < sz->count; i++)
+        if (uses_mie(p, sz->radius_um[i]))
+            r_max = fmax(r_max, sz->radius_um[i]);
+    if (!poles || p->model != WAVE_MIE || r_max <= 0.0 || r_max > 50.0 || !(p->band_hi_nm > p->band_lo_nm))
+        return 1;
+    double dx = 2.0 * PI * r_max * (1.0 / (p->band_lo_nm * 1e-3) - 1.0 / (p->band_hi_nm * 1e-3));
+    int n = (int)ceil(dx * (sz->count == 1 ? WAVE_SAMPLES_PER_X_SINGLE : WAVE_SAMPLES_PER_X_SIZES));
+    return n < 1 ? 1 : n > WAVE_SAMPLES_MAX ? WAVE_SAMPLES_MAX : n;
+}
+
 int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
 {
     memset(t, 0, sizeof *t);
@@ -364,13 +383,19 @@ int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
         rc = droplet_trace(&geo, b, &p->trace);
     double csca = 0, cext = 0, area = 0;
     WaveDrop d = { cs, cs + nb, 0, 0, 0, 0 };
-    for (int i = 0; i < sz->count && rc == 0; i++) {
-        double r = sz->radius_um[i], x = 2.0 * PI * r / (p->lambda_nm * 1e-3);
+    int nl = wave_lambda_samples(p, b);
+    t->lambda_samples = nl;
+    for (int j = 0; j < nl * sz->count && rc == 0; j++) {
+        int i = j % sz->count;
+        /* the wavelength sample's centre in the band (the band's centre when nl = 1) */
+        double lambda = nl == 1 ? p->lambda_nm
+                                : p->band_lo_nm + (p->band_hi_nm - p->band_lo_nm) * ((j / sz->count) + 0.5) / nl;
+        double r = sz->radius_um[i], x = 2.0 * PI * r / (lambda * 1e-3);
         if (uses_mie(p, r)) {
             MieSphere s;
-            rc = mie_sphere(&s, t->n, x);
+            rc = mie_sphere(&s, nl == 1 ? t->n : water_index(lambda), x);
             if (rc == 0)
-                rc = wave_mie_drop(&s, p->lambda_nm, b, p->nodes_per_ripple, &d);
+                rc = wave_mie_drop(&s, lambda, b, p->nodes_per_ripple, &d);
             if (rc == 0) {
                 double err = fabs(d.csca / (s.qsca * PI * r * r) - 1.0);
                 t->norm_error = fmax(t->norm_error, err);

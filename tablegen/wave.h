@@ -36,7 +36,24 @@ typedef struct {
     double mie_max_radius_um;  /* distributions: larger drops use Airy + diffraction */
     double nodes_per_ripple;   /* quadrature nodes per ripple period (π/x) of a bin */
     DropletParams trace;       /* the geometric trace Airy's model starts from */
+    double band_lo_nm, band_hi_nm; /* the band's edges */
+    int lambda_samples;        /* wavelengths across the band averaged; 0: wave_lambda_samples */
 } WaveParams;
+
+/* In-band wavelength sampling: Mie's ripple is a comb of resonances far narrower than its
+ * quasi-period in size parameter (0.82 for water; Chylek, JOSA 66, 285, 1976), and a
+ * glory's rings follow it. Measured on 10 um drops in the red band (tests/test_glory.c),
+ * the glory's first-ring contrast settles to 1 % with 40 wavelengths per unit of x across
+ * the band for one drop size, and with 8 for a gamma distribution (v = 0.01), whose
+ * radius quadrature samples the ripple too. */
+#define WAVE_SAMPLES_PER_X_SINGLE 40.0
+#define WAVE_SAMPLES_PER_X_SIZES 8.0
+#define WAVE_SAMPLES_MAX 256
+/* The wavelengths a band's table averages: p->lambda_samples if given; else, for Mie
+ * drops of 50 um or less in a layout with fine bins at 0 or 180 deg (coronas and glories),
+ * the rate above times the band's span in size parameter (at most WAVE_SAMPLES_MAX);
+ * else 1 (a bow of larger drops, or of a distribution, does not resolve the ripple). */
+int wave_lambda_samples(const WaveParams *p, const BucketLayout *b);
 
 /* Per-bin scattering cross-sections of one drop, µm², s and p (unpolarized = mean). */
 typedef struct {
@@ -51,7 +68,9 @@ typedef struct {
 int wave_mie_drop(const MieSphere *s, double lambda_nm, const BucketLayout *b,
                   double nodes_per_ripple, WaveDrop *d);
 
-/* The band's table: t->energy holds one column, the total; qsca/qext/area are set.
+/* The band's table: t->energy holds one column, the total; qsca/qext/area are set. With
+ * several wavelengths (wave_lambda_samples) it is their mean, each weighted alike: every
+ * wavelength's scattered power is summed over the drops, then over the wavelengths.
  * Returns 0 or -1 (memory). */
 int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p);
 

@@ -132,7 +132,7 @@ static int make_table(DropletTable *t, WaveModel model, double lambda, const Siz
         tap_ok(0, "drop sizes: %s", why);
         return -1;
     }
-    WaveParams p = { model, lambda, &n, 500.0, npr, { lambda, 8, 400000, 1 } };
+    WaveParams p = { model, lambda, &n, 500.0, npr, { lambda, 8, 400000, 1 }, lambda - 7.5, lambda + 7.5, 1 };
     int rc = wave_table(t, &wave_layout, &p);
     sizes_free(&n);
     return rc;
