@@ -55,6 +55,10 @@ wave "Mie r = 0.5 mm (target < 1 s)" 1 --model mie --radius 500
 wave "Airy r = 0.5 mm" 1 --model airy --radius 500
 wave "Mie fog, gamma 20 um, v 0.02" "$(nproc)" --model mie --sizes gamma --radius 20 --width 0.02
 wave "Mie Marshall-Palmer 5 mm/h" "$(nproc)" --model mie --sizes marshall-palmer --rain-rate 5
+# Glories and coronas: cloud drops with fine bins at 180 deg and in-band wavelength sampling
+# (scenes/glory.tables: 16 wavelengths per band), and tablegen's own choice on one band.
+wave "Mie glory, gamma 10 um, 16 wavelengths" "$(nproc)" --model mie --sizes gamma --radius 10 --width 0.01 --fine 168:180 --lambda-samples 16
+wave "the same, auto wavelengths, 655 nm" 1 --model mie --sizes gamma --radius 10 --width 0.01 --fine 168:180 --band 655
 
 # make render against one plain RGB POV-Ray render of the same scene (the preview: same
 # media, three bands in one pass), all passes from scratch, at 320x240 and 640x480:

@@ -89,6 +89,10 @@ expect tablegen 2 "--radii one" -- "$TG" --model mie --sizes gamma --radius 10 -
 expect tablegen 2 "--nodes-per-ripple below 1" -- "$TG" --model mie --radius 10 --nodes-per-ripple 0.5 $n
 expect tablegen 2 "--sun-deg above 5" -- "$TG" --sun-deg 6 $n
 expect tablegen 2 "--noise with a wave model" -- "$TG" --model mie --radius 10 --noise 4 $n
+expect tablegen 2 "--fine backwards" -- "$TG" --model mie --radius 10 --fine 10:5 $n
+expect tablegen 2 "--fine beyond 180 deg" -- "$TG" --model mie --radius 10 --fine 170:200 $n
+expect tablegen 2 "--fine not on the bins' grid" -- "$TG" --model mie --radius 10 --fine 0:8.01 $n
+expect tablegen 2 "--lambda-samples zero" -- "$TG" --model mie --radius 10 --lambda-samples 0 $n
 expect tablegen 1 "a full disk on stdout (/dev/full)" -- bash -c "'$TG' --noise 2 --rays 1000 >/dev/full"
 
 # raingen: exit 2 for bad input.
@@ -218,7 +222,7 @@ check "a render made beside another equals one made alone" idiff -q -fail 0 "$TM
 VB=${VALGRIND_BIN:-$BIN}
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"
 check "valgrind: tablegen runs clean" bash -c "$vg '$VB/tablegen' --rays 2000 --quiet --out '$TMP/vg' 2>'$TMP/vg1.log'"
-check "valgrind: tablegen runs clean on Mie and Airy tables (a gamma distribution)" bash -c "$vg '$VB/tablegen' --model mie --sizes gamma --radius 5 --radii 3 --step 60 --quiet --out '$TMP/vgm' 2>'$TMP/vg3.log' && $vg '$VB/tablegen' --model airy --sizes gamma --radius 300 --radii 3 --rays 2000 --step 60 --quiet --out '$TMP/vga' 2>>'$TMP/vg3.log'"
+check "valgrind: tablegen runs clean on Mie and Airy tables (a gamma distribution)" bash -c "$vg '$VB/tablegen' --model mie --sizes gamma --radius 5 --radii 3 --step 60 --lambda-samples 2 --quiet --out '$TMP/vgm' 2>'$TMP/vg3.log' && $vg '$VB/tablegen' --model airy --sizes gamma --radius 300 --radii 3 --rays 2000 --step 60 --quiet --out '$TMP/vga' 2>>'$TMP/vg3.log'"
 # OpenImageIO may not start under valgrind 3.19: on CPUs with AVX-512 (AMD EPYC here) a
 # library it loads (libhwy, via libjxl) runs an instruction valgrind cannot emulate in its
 # start-up code, and valgrind stops the process with SIGILL as the compositor opens its

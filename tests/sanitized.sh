@@ -43,7 +43,7 @@ sanitized "$SAN/bin/test_mie"
 sanitized "$SAN/bin/test_wave"
 sanitized "$SAN/bin/test_rain"
 # A wave-optics table set through the whole writer (Mie over a gamma distribution).
-if "$SAN/bin/tablegen" --model mie --sizes gamma --radius 10 --radii 4 --step 60 --out "$TMP/mie" --quiet 2>"$TMP/mie.err"; then
+if "$SAN/bin/tablegen" --model mie --sizes gamma --radius 10 --radii 4 --step 60 --lambda-samples 2 --out "$TMP/mie" --quiet 2>"$TMP/mie.err"; then
     ok "[asan+ubsan] tablegen writes a Mie table set"
 else
     not_ok "[asan+ubsan] tablegen writes a Mie table set: $(head -5 "$TMP/mie.err")"

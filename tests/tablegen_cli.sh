@@ -58,7 +58,7 @@ check "--band 550 gives the 550 nm band of the full set" \
 check "no staging folders are left behind" bash -c "! ls -a '$TMP/good' '$TMP/one' | grep -q tablegen-"
 
 # Wave-optics tables: deterministic too, recorded as such, and the geometric columns nan.
-wave="--model mie --sizes gamma --radius 15 --width 0.05 --radii 8 --step 60"
+wave="--model mie --sizes gamma --radius 15 --width 0.05 --radii 8 --step 60 --lambda-samples 2"
 "$TG" $wave --out "$TMP/mie1" --threads 1 --quiet
 "$TG" $wave --out "$TMP/mie2" --quiet
 check "Mie tables: the same options give byte-identical files on 1 and on all threads" diff -r "$TMP/mie1" "$TMP/mie2"

@@ -131,7 +131,7 @@ out=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2
 check "scene tables unchanged: not made again (stderr: '${out}')" test -z "$out"
 mkdir -p "$TMP/own"
 cp "$ROOT/scenes/fogbow.pov" "$TMP/own/fog.pov"
-printf -- '--model mie --radius 10\n' >"$TMP/own/fog.tables"
+printf -- '--model mie --radius 10 --lambda-samples 2\n' >"$TMP/own/fog.tables"
 d1=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" 2>/dev/null)
 check "a user's sidecar (single 10 um drops) makes its own table set" grep -q '^#declare Iris_Drop_Radius_um = 10;' "$d1/iris_bands.inc"
 digest=$(tree_digest "$d1")
