@@ -3,7 +3,7 @@
 // sunlight into a bright aureole and coloured rings, red outside blue, the first red ring
 // about 3 deg from the sun's centre. The sun's disc is drawn at its true size (0.53 deg)
 // and radiance, so it burns out: the exposure is set for the rings.
-// Render: make render SCENE=corona EV=-3   (its tables take a few minutes once)
+// Render: make render SCENE=corona EV=-4   (its tables take a few minutes once)
 // Units: metres, +y up.
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 5 ambient_light 0 }
@@ -13,7 +13,7 @@ global_settings { assumed_gamma 1 max_trace_level 5 ambient_light 0 }
 #declare Sun = vrotate(-z, <32, 0, 0>);         // 32 deg high
 #declare Sun_Strength = 3;
 Iris_Sun(Sun, Sun_Strength)
-Iris_Camera(Eye, Eye + 100 * vrotate(Sun, <3, 0, 0>), 34)
+Iris_Camera(Eye, Eye + 100 * Sun, 24)
 
 // The sun's disc, 0.53 deg across: its radiance is the sun's irradiance over its solid
 // angle (a white Iris_Matte card facing the sun shows Sun_Strength, so the irradiance is

@@ -2,7 +2,7 @@
 // fog, the sun low behind. The observer's shadow falls on the fog below and ahead,
 // and around its head, at the antisolar point, stand the glory's coloured rings: light
 // the cloud drops (10 um, scenes/glory.tables) send straight back, a wave effect of small
-// drops that ray optics does not know. Its first red ring is about 1.8 deg across from the
+// drops that ray optics does not know. Its first red ring lies about 1.8 deg from the
 // antisolar point; the fogbow, 38 deg out, lies outside this view.
 // Render: make render SCENE=glory   (its tables take a few minutes once)
 // Units: metres. +z is away from the sun, +y up.
