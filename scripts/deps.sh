@@ -4,13 +4,13 @@
 # As root it runs `apt-get update` once and installs; otherwise it names what is missing.
 # usage: deps.sh            what make render needs
 #        deps.sh movie      that and ffmpeg (make movie)
-#        deps.sh test       that, ffmpeg, and Slurm and munge for the one-node cluster
+#        deps.sh test       that, ffmpeg, and Slurm, munge, ss and ps for the one-node cluster
 #                           tests/farm.sh starts (one apt-get update for all)
 PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time strace"
 case "${1:-}" in
 "") ;;
 movie) PACKAGES="$PACKAGES ffmpeg" ;;
-test) PACKAGES="$PACKAGES ffmpeg slurm-wlm munge" ;;
+test) PACKAGES="$PACKAGES ffmpeg slurm-wlm munge iproute2 procps" ;;
 *) echo "deps.sh: unknown group '$1' (movie, test)" >&2; exit 2 ;;
 esac
 
