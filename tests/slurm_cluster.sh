@@ -12,8 +12,8 @@
 # proctrack, task/none, no job accounting), so it runs in a container; select/cons_tres
 # with CR_CPU so several 1-CPU jobs run side by side; SlurmdParameters=config_overrides
 # so CPUS may exceed the real count; ReturnToService=2 so the node comes back by itself;
-# MinJobAge=300 so "scontrol show job" keeps ended jobs for 5 minutes; cred_expire=10 and
-# sched_interval=2 so a requeued job runs again after ~12 s, not ~3 minutes.
+# MinJobAge=300 so "scontrol show job" keeps ended jobs for 5 minutes; cred_expire=5 and
+# sched_interval=1 so a requeued job runs again after ~7 s, not ~3 minutes.
 # stop cancels the cluster's jobs, then kills exactly the daemons named by the pid files in
 # DIR (and any slurmstepd of this cluster left over): TERM, then KILL after 10 s; it waits
 # until they are gone, and succeeds if they are already stopped.
@@ -123,7 +123,7 @@ SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
 # cred_expire: a requeued job waits cred_expire+1 s before it may run again (default 120).
-AuthInfo=socket=$sock,cred_expire=10
+AuthInfo=socket=$sock,cred_expire=5
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool
 SlurmctldPidFile=$dir/slurmctld.pid
@@ -141,8 +141,8 @@ MpiDefault=none
 MailProg=/bin/true
 SwitchType=switch/none
 SchedulerType=sched/backfill
-# A full scheduling pass every 2 s (default 60), so an eligible requeued job starts soon.
-SchedulerParameters=sched_interval=2
+# A full scheduling pass every second (default 60), so an eligible requeued job starts soon.
+SchedulerParameters=sched_interval=1
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
