@@ -7,6 +7,8 @@
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
+# The scene's own table set (its sidecar tests/scenes/glory.tables), not make test's default.
+export TABLES=
 SCENE="$ROOT/tests/scenes/glory.pov"
 W=200 H=150
 rings() { # "alpha value" lines: the first two local maxima beyond 0.6 deg, parabola-refined
