@@ -2,9 +2,9 @@
 # farm.sh — FARM=slurm for real: a one-node Slurm cluster started on this machine
 # (tests/slurm_cluster.sh: Debian's slurm-wlm and munge, a generated slurm.conf without
 # cgroups) renders a 3-frame animation (tests/scenes/anim_sun.pov) through job arrays; its
-# frames equal a local render's; a second render submits only what is missing; a task that
-# fails once is requeued and the render succeeds; a task that fails twice fails the render
-# with POV-Ray's message; every daemon it started is stopped.
+# frames equal a local render's; a second render submits only what is missing; tasks that
+# fail once are requeued and succeed; a task that fails twice fails the render with
+# POV-Ray's message; every daemon it started is stopped.
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN OUT="$TMP/out"
@@ -56,19 +56,18 @@ check "one pass deleted: a second render submits that pass alone ($(to_render "$
 check "and only frame 2 is composited again: the others are up to date" \
     bash -c "[ \$(grep -h 'is up to date' '$TMP'/farm/anim_sun-*/*/farm/logs/iris-frame_* | wc -l) = 2 ]"
 
-# 3. Every scene pass fails once (the scene leaves a mark and fails when it finds none):
-# Slurm runs each again and the render succeeds.
-if farm once.log DECLARES="Declare=Fail_Once=1"; then
-    requeued=$(cat "$TMP"/farm/anim_sun-*/*/progress/retried_* 2>/dev/null | grep -c ' pass_scene.exr ')
-    check "scene passes that fail once are requeued by Slurm ($requeued tasks) and the render succeeds" \
-        bash -c "[ $requeued = 3 ] && grep -q 'wrote 3 frames' '$TMP/once.log'"
-else
-    not_ok "a render whose scene passes fail once succeeds on the farm ($(tail -1 "$TMP/once.log"))"
-fi
-
-# 4. A pass that fails every time fails the render with its message, exit 2.
-farm fail.log DECLARES="Declare=Fail_Frame=2"
+# 3. Every frame's scene pass fails once (the scene leaves a mark and fails when it finds
+# none), and frame 2 fails every time: Slurm runs each failed task again, frames 1 and 3's
+# scene passes succeed the second time, and the render fails with frame 2's message.
+farm fail.log DECLARES="Declare=Fail_Once=1 Declare=Fail_Frame=2"
 rc=$?
+# its band folder: the one whose frames hold the scene's marks
+w=$(dirname "$(dirname "$(ls "$TMP"/farm/anim_sun-*/*/frame_0001/fail_once.txt 2>/dev/null | head -1)")")
+requeued=$(cat "$w"/progress/retried_* 2>/dev/null | grep -c ' pass_scene.exr ')
+retried_ok=0
+for f in 1 3; do [ -s "$w/frame_000$f/pass_scene.exr" ] && [ -f "$w/frame_000$f/fail_once.txt" ] && retried_ok=$((retried_ok + 1)); done
+check "scene passes that fail once are requeued by Slurm ($requeued of 3) and succeed the second time (frames 1 and 3: $retried_ok of 2)" \
+    test "$requeued" -eq 3 -a "$retried_ok" -eq 2
 check "a pass that fails twice fails the render (exit $rc) with POV-Ray's message: $(tail -1 "$TMP/fail.log")" \
     bash -c "[ $rc = 2 ] && tail -1 '$TMP/fail.log' | grep -q '^render: POV-Ray failed on anim_sun.pov (pass f0002-[a-z]*): .*line [0-9]*: .*frame set to fail'"
 check "no job of the failed render is left in the queue" test -z "$(squeue -h)"
