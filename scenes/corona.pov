@@ -23,7 +23,7 @@ Iris_Camera(Eye, Eye + 100 * Sun, 24)
 sphere { Eye + Sun_Distance * Sun, Sun_Distance * tan(Sun_Radius_Rad)
   pigment { rgb 1 } finish { ambient 0 diffuse 0 emission pi * Sun_Strength / (pi * Sun_Radius_Rad * Sun_Radius_Rad) }
   no_shadow hollow }
-// The altocumulus sheet, 3000-3250 m up: thin (optical depth about 0.6), in rolls and
+// The altocumulus sheet, 3000-3250 m up: thin (optical depth 0.2-0.6), in rolls and
 // thinner gaps, so the corona shows through it whole.
 #declare Rolls = function { pattern { bozo scale <900, 200, 300> turbulence 0.6 } }
 #declare Sheet = function(x, y, z) { 0.35 + 0.65 * Rolls(x, y, z) }
