@@ -13,6 +13,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 . "$root/scripts/scene_info.sh"
+. "$root/scripts/progress.sh"
 dir=$1
 . "$dir/frame.conf"
 progress=${IRIS_PROGRESS:-$dir/progress}
@@ -52,8 +53,7 @@ stamp() {
 report() { # a finished frame, for the progress of an animation
     touch "$progress/frame_${label#frame_}"
     [ -n "$frame" ] || return 0
-    local done_frames
-    done_frames=$(find "$progress" -name 'frame_*' | wc -l)
+    progress_count "$progress"
     echo "frame ${frame#frame_} $1 ($done_frames of ${IRIS_FRAMES:-?} frames done)"
 }
 if [ -n "$frame" ] && [ -f "$dir/composite.stamp" ] && stamp | cmp -s - "$dir/composite.stamp"; then

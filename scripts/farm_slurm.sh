@@ -24,6 +24,7 @@
 # refused the jobs, 130 interrupted (the jobs are cancelled; finished passes are kept).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/progress.sh"
 plan=$1
 farm=$IRIS_TOP/farm
 progress=$IRIS_PROGRESS
@@ -83,19 +84,15 @@ queued() { # sets n, the jobs not ended
     fi
 }
 unreachable=0
-frames=$(wc -l <"$farm/frames.txt") t0=$(cat "$progress/start") last=""
+frames=$(wc -l <"$farm/frames.txt") last=""
 while :; do
     queued
-    done_passes=$(find "$progress" -name 'done_*' | wc -l)
-    todo=$(($(cat "$progress/todo") + $(find "$progress" -name 'more_*' | wc -l)))
-    done_frames=$(find "$progress" -name 'frame_*' | wc -l)
-    retried=$(find "$progress" -name 'retried_*' | wc -l)
+    progress_count "$progress"
     now="$done_passes $done_frames $retried"
     if [ "$now" != "$last" ]; then
-        awk -v a="$t0" -v b="$(date +%s.%N)" -v d="$done_passes" -v t="$todo" -v f="$done_frames" -v F="$frames" -v r="$retried" 'BEGIN {
-            e = b - a; eta = d > 0 ? e / d * (t - d) : 0
-            printf "farm: passes %d of %d, frames %d of %d  elapsed %.1f s  ETA %.1f s%s\n", d, t, f, F, e, eta,
-                (r > 0 ? sprintf("  (%d tasks failed once, requeued)", r) : "") }'
+        again=""
+        [ "$retried" = 0 ] || again="  ($retried tasks failed once, requeued)"
+        echo "farm: passes $done_passes of $todo, frames $done_frames of $frames  $(progress_eta "$progress")$again"
         last=$now
     fi
     [ "$n" -gt 0 ] || break
@@ -106,7 +103,7 @@ trap - INT TERM HUP
 # shared filesystem may show a node's last files some seconds late (NFS attribute caches).
 for _ in $(seq 30); do
     if compgen -G "$progress/failed_*" >/dev/null; then exit 1; fi
-    done_frames=$(find "$progress" -name 'frame_*' | wc -l)
+    progress_count "$progress"
     [ "$done_frames" -lt "$frames" ] || break
     sleep 1
 done

@@ -150,6 +150,9 @@ nframes=${#frames[@]}
 # the view. Rain passes and their base sample every pixel the same way: no adaptive
 # anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
 ws=$((W * SS)) hs=$((H * SS))
+# The compositor's base: the scene pass itself when the rain passes sample it the same way.
+base=pass_scene.exr
+if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then base=pass_base.exr; fi
 # rain_passes IMAGE_PREFIX LABEL [OPTIONS]: the rain passes of one light, on stdout, one a
 # line: the grey pass, or PACK bands per pass (image PREFIX000.exr, ...).
 rain_passes() {
@@ -182,7 +185,7 @@ frame_passes() {
     fi
     if [ "$MODE" = fast ]; then rain_passes pass_grey "${fl}grey" "$opts"; else rain_passes pass_ "${fl}bands" "$opts"; fi | sed 's/^/- /'
     echo "- pass_scene.exr 0 $W $H $AA ${fl}scene Declare=Iris_Write_Info=1 $opts"
-    if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then echo "- pass_base.exr 0 $ws $hs 0 ${fl}base $opts"; fi
+    if [ "$base" = pass_base.exr ]; then echo "- pass_base.exr 0 $ws $hs 0 ${fl}base $opts"; fi
 }
 
 # What each pass depends on beyond the files POV-Ray reads: POV-Ray itself, the way Iris
@@ -229,14 +232,12 @@ plan_frame() {
     [ "$d" = . ] || out=$OUT/$NAME/$(printf '%s_%04d' "$NAME" $((10#${d#frame_})))
     {
         for v in BIN TABLES MODE PACK nbands SS RAIN_ONLY RAIN_OUT EV ILLUMINANT TONEMAP; do printf '%s=%q\n' "$v" "${!v}"; done
-        printf 'FOOTPRINT=%q\nout=%q\nframe=%q\n' "${FOOTPRINT:-pixel}" "$out" "${d#.}"
-        if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then echo "base=pass_base.exr"; else echo "base=pass_scene.exr"; fi
+        printf 'FOOTPRINT=%q\nout=%q\nframe=%q\nbase=%q\n' "${FOOTPRINT:-pixel}" "$out" "${d#.}" "$base"
     } >"$dir/frame.conf.tmp"
     mv "$dir/frame.conf.tmp" "$dir/frame.conf"
 }
 for d in "${frames[@]}"; do plan_frame "$d"; done
-todo=0
-for p in "${plan[@]}"; do [[ $p != "pass "* ]] || [[ $p == "pass "*" if-water "* ]] || todo=$((todo + 1)); done
+todo=${#reasons[@]} # every stale pass but those waiting for water has its reason
 also=""
 [ "$maybe" = 0 ] || also=" (and $maybe if the scene has water: its scene pass will say)"
 printf '%s\n' "${plan[@]}" >"$work/plan.txt.tmp"

@@ -14,6 +14,7 @@
 #   all, for the progress line of an animation)
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/progress.sh"
 out=$1 kind=$2 w=$3 h=$4 aa=$5 label=$6
 shift 6
 work=$IRIS_WORK
@@ -66,11 +67,8 @@ mv "$tmp" "$out"
 t1=$(date +%s.%N)
 # progress/done_LABEL holds the pass's wall time, s (make bench reads it).
 awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }' >"$progress/done_$label"
-done_passes=$(find "$progress" -name 'done_*' | wc -l)
-# passes to render: the plan's, and the water's passes of frames whose scene pass found water
-todo=$(($(cat "$progress/todo") + $(find "$progress" -name 'more_*' | wc -l)))
+progress_count "$progress"
 frames_done=""
-[ "${IRIS_FRAMES:-0}" = 0 ] || frames_done="  frames done $(find "$progress" -name 'frame_*' | wc -l) of $IRIS_FRAMES"
-awk -v l="$label" -v a="$(cat "$progress/start")" -v b="$t1" -v p="$t0" -v d="$done_passes" -v t="$todo" -v f="$frames_done" 'BEGIN {
-    e = b - a; eta = d > 0 ? e / d * (t - d) : 0
-    printf "pass %d of %d  %-12s %.1f s  elapsed %.1f s  ETA %.1f s%s\n", d, t, l, b - p, e, eta, f }'
+[ "${IRIS_FRAMES:-0}" = 0 ] || frames_done="  frames done $done_frames of $IRIS_FRAMES"
+printf 'pass %d of %d  %-12s %s s  %s%s\n' "$done_passes" "$todo" "$label" \
+    "$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')" "$(progress_eta "$progress")" "$frames_done"

@@ -15,7 +15,6 @@ nb=$(csv_rows "$TABLES/bands.csv")
 mid=$((nb / 2))
 W=240 H=180
 frame_dir() { ls -d "$BANDS"/anim_sun-*/${W}x$H-fast-*/frame_000"$1"; }
-to_render() { sed -n 's/.*, \([0-9]*\) to render.*/\1/p' "$1" | head -1; }
 
 # 1. Three frames, the sun at 10 + 10 x clock deg: clock 0, 0.5, 1 as POV-Ray sets it.
 if AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/anim.log" 2>&1; then

@@ -24,7 +24,6 @@ if ! env=$("$ROOT/tests/slurm_cluster.sh" start "$cluster" 2 2>"$TMP/cluster.err
 fi
 eval "$env"
 ok "a one-node Slurm cluster starts (munged, slurmctld, slurmd; $(sinfo -h -o '%D node, %c CPUs, %T'))"
-to_render() { sed -n 's/.*, \([0-9]*\) to render.*/\1/p' "$1" | head -1; }
 farm() { # LOG [VAR=value...]: a FARM=slurm render of the 3 frames at 160x120
     log=$1
     shift

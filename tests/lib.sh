@@ -44,6 +44,9 @@ adopt() {
     done <"$2"
 }
 
+# to_render LOG: how many POV-Ray passes a render's log says it had to render.
+to_render() { sed -n 's/.*, \([0-9]*\) to render.*/\1/p' "$1" | head -1; }
+
 # scene_path NAME: a scene of the tests (tests/scenes/, e.g. rainbow, the classic default
 # scene the image checks were written for) or else of the project (scenes/).
 scene_path() { if [ -f "$ROOT/tests/scenes/$1.pov" ]; then echo "$ROOT/tests/scenes/$1.pov"; else echo "$ROOT/scenes/$1.pov"; fi; }
