@@ -90,8 +90,6 @@ const char *buckets_init_regions(BucketLayout *b, double voxel_deg, int coarse_f
         b->fine_deg[i][0] = vox[i][0] * voxel_deg;
         b->fine_deg[i][1] = vox[i][1] * voxel_deg;
     }
-    b->fine_lo_deg = fine_deg[0][0];
-    b->fine_hi_deg = fine_deg[0][1];
     b->coarse_factor = coarse_factor;
     b->nvox = (int)nvox;
     long fine_vox = 0;

@@ -20,7 +20,6 @@
 
 typedef struct {
     double voxel_deg;   /* fine width, degrees */
-    double fine_lo_deg, fine_hi_deg; /* the first fine region (the bows') */
     int nfine;          /* fine regions, sorted, not overlapping */
     double fine_deg[IRIS_FINE_MAX][2];
     int coarse_factor;  /* voxels per bin outside the fine regions */

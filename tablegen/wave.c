@@ -391,7 +391,12 @@ int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
         double lambda = nl == 1 ? p->lambda_nm
                                 : p->band_lo_nm + (p->band_hi_nm - p->band_lo_nm) * ((j / sz->count) + 0.5) / nl;
         double r = sz->radius_um[i], x = 2.0 * PI * r / (lambda * 1e-3);
-        if (uses_mie(p, r)) {
+        int mie = uses_mie(p, r);
+        /* Airy's drops come from the band centre's trace: the same at every wavelength
+         * sample, so computed once and weighted for all of them. */
+        if (!mie && j >= sz->count)
+            continue;
+        if (mie) {
             MieSphere s;
             rc = mie_sphere(&s, nl == 1 ? t->n : water_index(lambda), x);
             if (rc == 0)
@@ -407,7 +412,7 @@ int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
             t->airy_drops++;
         }
         t->paths += (uint64_t)d.nodes;
-        double wn = sz->number[i];
+        double wn = sz->number[i] * (mie ? 1 : nl);
         for (size_t k = 0; k < nb && rc == 0; k++) {
             sum[2 * k] += wn * d.cs[k];
             sum[2 * k + 1] += wn * d.cp[k];
