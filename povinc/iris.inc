@@ -55,7 +55,14 @@
 // Camera_Pos is where the camera is: the rain's scattering angle is measured from it.
 // Iris_Eye as Camera_Pos means Iris_Camera's location; another point is warned of.
 // Settings (declare before including to change):
-//   Iris_Rain_Samples       media samples per ray through rain, fixed, the same in every pass (6)
+//   Iris_Rain_Samples       media samples per ray through rain, fixed, the same in every pass (6);
+//                           more for optically thick rain (one per extinction length or so)
+//   Iris_Sun_Samples        points at which the sunlight's way through the rain to each media
+//                           sample is sampled, for its transmittance (8; see "the sunlight's
+//                           way" below); 0: POV-Ray's own shadow rays through the rain (slow)
+//   Iris_Rain_Shadows       the rain shadows the scene's lights (true); with Iris_Sun_Samples
+//                           > 0 only where the rain is not lit: the scene pass (render.sh's
+//                           base pass sets it false, to match the rain passes)
 //   Iris_Reflection_Rainbow the sunlight Iris_Water reflects lights the rain (true)
 //
 // Physics: in-scattered radiance is sigma_s * p(theta, lambda) * sun, theta the angle
@@ -65,7 +72,11 @@
 // then holds the forward diffraction peak as well. The rain is lit by the Iris sun alone
 // (a light_group of its own), so other lights of the scene light the scene, not the rain.
 // Rain the sun cannot reach (shadow of terrain or cloud) gets no sunlight and so no bow:
-// POV-Ray traces shadow rays from every media sample.
+// POV-Ray traces shadow rays from every media sample. The rain dims the sunlight on its
+// way to each sample by exp(-Sigma * Qext * the rain along the way), sampled at
+// Iris_Sun_Samples points; the rain itself then casts no shadow wherever it is lit (the
+// preview and the rain passes), so a preview's ground under the rain lacks the rain's
+// shadow, which make render's scene pass has.
 
 #ifndef (Iris_Inc_Temp)
 #declare Iris_Inc_Temp = version;
@@ -85,6 +96,15 @@
 #end
 
 #ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 6; #end
+#ifndef (Iris_Sun_Samples) #declare Iris_Sun_Samples = 8; #end
+#ifndef (Iris_Rain_Shadows) #declare Iris_Rain_Shadows = true; #end
+// POV-Ray stops with "internal nesting limit" somewhere between 256 and 400 intervals.
+#if (Iris_Rain_Samples < 1 | Iris_Rain_Samples > 256 | Iris_Rain_Samples != int(Iris_Rain_Samples))
+  #error concat("iris.inc: Iris_Rain_Samples=", str(Iris_Rain_Samples, 0, -1), " is not a whole number 1..256")
+#end
+#if (Iris_Sun_Samples < 0 | Iris_Sun_Samples != int(Iris_Sun_Samples))
+  #error concat("iris.inc: Iris_Sun_Samples=", str(Iris_Sun_Samples, 0, -1), " is not a whole number >= 0")
+#end
 #ifndef (Iris_Rain_Only) #declare Iris_Rain_Only = false; #end
 #ifndef (Iris_Reflection_Rainbow) #declare Iris_Reflection_Rainbow = true; #end
 // Iris_Light: which light lights the rain in this pass, 0 the sun, 1 the sunlight the
@@ -96,8 +116,17 @@
 #declare Iris_Eye = <-1.5e30, 2.5e30, -3.5e30>;
 // Media are sampled at fixed points, never adaptively: a rain pass is recovered as its
 // difference from the scene pass, so both must put their samples at the same points
-// whatever light the rain adds. Fixed samples do that.
-#declare Iris__No_Media_AA = 1e9;
+// whatever light the rain adds. Fixed samples do that: POV-Ray's method 2, one sample at
+// the middle of each of Iris_Rain_Samples equal intervals of a ray's way through the
+// rain, each dimmed by the rain before it. Its default, method 3, puts 3 trapezoids of 6
+// samples' ends over the whole way: where the light a drop sends falls off along the ray
+// (the sunlight and the view both dimmed deeper in), the trapezoids overshoot, by 28 % on
+// the default scene's rain, 52 % on the fogbow's and 3.2x on the glory's fog sea, against
+// 200 samples; at 6 midpoints the same rains come out 1.6 % and 5.2 % low (the glory's
+// scene takes 24), for fewer density evaluations.
+#macro Iris__Media_Sampling()
+  method 2 intervals Iris_Rain_Samples samples 1 jitter 0
+#end
 #declare Iris_Sun_Distance = 1e7;
 
 // ---- which pass this render is ------------------------------------------------------
@@ -245,11 +274,10 @@
 #end
 
 // ---- rain ----------------------------------------------------------------------------
-// Every media sample of the rain evaluates its densities on the camera ray and again at
-// every sample of the shadow ray it sends to the sun (POV-Ray integrates all media of a
-// container along shadow rays, scattering ones included): ten times over. So
-// the densities are built from POV-Ray's own patterns where they can be, not from
-// function VM code: the angle from a spherical warp, the rain map from density_file.
+// Every media sample of the rain evaluates its densities, and the sunlight's way to it
+// (Iris__Sun_T) evaluates the rain's density at Iris_Sun_Samples more points. So the
+// densities are built from POV-Ray's own patterns where they can be, not from function
+// VM code: the angle from a spherical warp, the rain map from density_file.
 
 // Iris__Light_Frame(L, Cx, Cy, Cz): a transform putting pattern space's +y along L (towards
 // the light) and its origin at the camera, so that a spherical warp's latitude value is
@@ -269,12 +297,12 @@
 
 // The in-scattering medium of a rain pass (or the preview): density Rain times the pass's
 // angular encoding. Light arrives along -sun and leaves towards the camera.
-#macro Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Gains)
+#macro Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Sun, Gains)
   // alpha / 180 deg, from 0 at the antisolar point to 1 at the sun (a value of 1 would
   // wrap to 0: only the one ray straight at the sun's centre)
   #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz) } }
   media {
-    method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
+    Iris__Media_Sampling()
     #if (Iris_Pass_Kind = Iris_Kind_Grey)
       // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref: "average" of three entries
       // weighted x3; u itself is the warp's pattern value, mapped linearly.
@@ -325,6 +353,7 @@
     #end
     density { Rain }
     density { Mask }
+    density { Sun }
   }
 #end
 
@@ -332,18 +361,19 @@
 // light of this pass scattered: L towards the light, Light_Pos where the parallel light
 // stands (its shadow rays test what lies between; POV-Ray lights no media with a
 // shadowless light), Colour, Gains (per channel; a bands pass' band gains multiply them),
-// Mask (a density: where that light reaches). Casts: whether it dims the scene's shadow
-// rays; Seen: 0 by every ray, 1 by camera rays only, 2 in reflections only. One container
+// Mask (a density: where that light reaches), Sun (a density: the light's transmittance
+// through the rain). Casts: whether it dims the shadow rays of its own light and the
+// scene's; Seen: 0 by every ray, 1 by camera rays only, 2 in reflections only. One container
 // holds all the media a ray meets there: POV-Ray lights a ray's media with the lights of
 // the object the ray leaves, so overlapping copies lit by different lights cannot work.
-#macro Iris__Rain_Copy(Shape, Eye, Lit, L, Light_Pos, Colour, Gains, Sigma, Rain, Mask, Ext, Casts, Seen)
+#macro Iris__Rain_Copy(Shape, Eye, Lit, L, Light_Pos, Colour, Gains, Sigma, Rain, Mask, Sun, Ext, Casts, Seen)
   #local Cx = Eye.x; #local Cy = Eye.y; #local Cz = Eye.z;
   #local Copy = object {
     Shape
     hollow
     pigment { rgbt 1 }
     interior {
-      #if (Lit) Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Gains) #end
+      #if (Lit) Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Sun, Gains) #end
       media { Ext }
     }
     #if (Seen = 1) no_reflection #end
@@ -371,18 +401,54 @@
   (Iris_Band_Water_R[K][J] + (I - J) * (Iris_Band_Water_R[K][J + 1] - Iris_Band_Water_R[K][J]))
 #end
 
+// The sunlight's way through the rain. POV-Ray would dim the light reaching a media
+// sample by tracing a shadow ray through the rain and integrating every medium of its
+// container along it at Iris_Rain_Samples points, the scattering medium's density
+// included: three quarters of a rain pass (measured on the default scene), and its few
+// samples dim the sunlight there by 5 % too much. So the rain is no_shadow wherever it is
+// lit, other objects still shadow it, and each sample's density carries the transmittance
+// instead: exp(-K * the density's integral along L), by the midpoint rule at
+// Iris_Sun_Samples points from the sample to where the ray leaves the box Lo..Hi. At 8
+// points the default scene's rain light is within 0.06 % of 64 points' (median; 0.2 % at
+// the 99th percentile), and the transmittance within 2 % at any point of its curtain
+// (tests/sun_transmittance.sh); a hollow or curved rain's edges cost up to half a step's
+// depth each. Rain_F: the density in 0..1, zero outside the rain; L: unit vector towards
+// the light; K: extinction per unit length at density 1. Returns a function of x, y, z.
+#macro Iris__Sun_T(Lo, Hi, L, K, Rain_F)
+  #local N = Iris_Sun_Samples;
+  #local Lx = L.x; #local Ly = L.y; #local Lz = L.z;
+  // The box's face the ray leaves by, per axis, and 1 / L along it (no face where L is
+  // across that axis).
+  #local Ax = (Lx > 0 ? Hi.x : Lo.x); #local Ay = (Ly > 0 ? Hi.y : Lo.y); #local Az = (Lz > 0 ? Hi.z : Lo.z);
+  #local Ix = 0; #local Iy = 0; #local Iz = 0;
+  #if (Lx != 0) #local Ix = 1 / Lx; #end
+  #if (Ly != 0) #local Iy = 1 / Ly; #end
+  #if (Lz != 0) #local Iz = 1 / Lz; #end
+  #local Far = 1e30;
+  #local Exit = function(x, y, z) {
+    max(0, min(select(Ix, (Ax - x) * Ix, Far, (Ax - x) * Ix),
+           min(select(Iy, (Ay - y) * Iy, Far, (Ay - y) * Iy), select(Iz, (Az - z) * Iz, Far, (Az - z) * Iz)))) }
+  #local Along = function(x, y, z, D) {
+    exp(-K * D / N * (0
+      #for (I, 0, N - 1)
+        + Rain_F(x + (I + 0.5) / N * D * Lx, y + (I + 0.5) / N * D * Ly, z + (I + 0.5) / N * D * Lz)
+      #end
+    )) }
+  function { Along(x, y, z, Exit(x, y, z)) }
+#end
+
 // Rain: a density block (the drops' density in 0..1 over world space). The rain is drawn
 // as copies, each lit by one light and seen from one eye: with Iris_Water, the rain seen
 // in the water is lit for the eye mirrored in it, and the sunlight the water reflects up
 // lights the rain too (the reflection rainbow), as two more copies.
-#macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain)
+#macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain, Rain_F)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
   #declare Iris__Rain_Called = true;
   #local E = Iris__Rain_Eye(Camera_Pos);
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed
   // identically in the scene pass and in the rain passes it is subtracted from.
   #local Extinction = media {
-    method 3 intervals 1 samples Iris_Rain_Samples aa_level 1 aa_threshold Iris__No_Media_AA
+    Iris__Media_Sampling()
     absorption rgb Sigma * Iris_Qext_Mean
     density { Rain }
   }
@@ -428,12 +494,24 @@
       #local G = <1, 1, 1>;
     #end
   #end
+  // The light's way through the rain: to Shape's box, or to the water coming up from it.
+  #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
+  #if (Iris_Light = 1) #local Lo = <Lo.x, max(Lo.y, H), Lo.z>; #end
+  #if (Iris_Sun_Samples > 0)
+    #local In = function { pattern { object { Shape } } }
+    #local Sun_T = Iris__Sun_T(Lo, Hi, L, Sigma * Iris_Qext_Mean, function { In(x, y, z) * Rain_F(x, y, z) })
+    #local Sun = density { function { Sun_T(x, y, z) } }
+    #local Casts = (!Lit & Iris_Rain_Shadows);
+  #else
+    #local Sun = density { rgb 1 }
+    #local Casts = true;
+  #end
   #if (!Water)
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Extinction, true, 0)
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, 0)
   #else
     // The rain seen directly, and the rain seen in the water, lit for the mirrored eye.
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Extinction, true, 1)
-    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit, L, Pos, C, G, Sigma, Rain, Mask, Extinction, false, 2)
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, 1)
+    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, false, 2)
   #end
 #end
 
@@ -461,11 +539,11 @@
 // Fn: the density as a function of world x, y, z in 0..1.
 #macro Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)
   #local Rain_Fn = function(x, y, z) { Fn(x, y, z) }
-  Iris__Rain(Shape, Camera_Pos, Sigma, density { function { Rain_Fn(x, y, z) } })
+  Iris__Rain(Shape, Camera_Pos, Sigma, density { function { Rain_Fn(x, y, z) } }, Rain_Fn)
 #end
 
 #macro Iris_Rain(Shape, Camera_Pos, Sigma)
-  Iris__Rain(Shape, Camera_Pos, Sigma, density { rgb 1 })
+  Iris__Rain(Shape, Camera_Pos, Sigma, density { rgb 1 }, function { 1 })
 #end
 
 // Df3: a density file (e.g. "rain_curtain.df3" from raingen) stretched over Shape's
@@ -473,8 +551,9 @@
 #macro Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)
   #local Lo = min_extent(Shape);
   #local Size = max_extent(Shape) - Lo;
+  #local Rain_F = function { pattern { density_file df3 Df3 interpolate 1 scale Size translate Lo } }
   Iris__Rain(Shape, Camera_Pos, Sigma,
-    density { density_file df3 Df3 interpolate 1 scale Size translate Lo })
+    density { density_file df3 Df3 interpolate 1 scale Size translate Lo }, Rain_F)
 #end
 
 #version Iris_Inc_Temp;

@@ -8,6 +8,11 @@
 // Units: metres. +z is away from the sun, +y up.
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 5 ambient_light 0 }
+// The fog is optically thick: its light comes from the top few metres, where the sunlight
+// and the view both fade within about 11 m along a ray, so each ray takes 24 samples
+// through it (iris.inc's 6 would come out 97 % dark) and the fog box ends 25 m below
+// its top, deeper than any light comes from (0.3 % of it against a 150 m sea).
+#declare Iris_Rain_Samples = 24;
 #include "iris.inc"
 
 #declare Eye = <0, 17.9, 0>;                     // the observer's eyes, 10-18 m above the fog
@@ -43,7 +48,7 @@ box { <-300, -80, -40>, <300, 16.18, 0> texture { Rock } }
 // The fog sea: its top 0-8 m above y = 0, billowing, dense below.
 #declare Billows = function { pattern { bozo scale <120, 30, 120> turbulence 0.5 } }
 #declare Fog = function(x, y, z) { max(0, min(1, (8 * Billows(x, 0, z) - y) / 6 + 1)) }
-Iris_Rain_Fn(box { <-3000, -150, 5>, <3000, 8, 4000> }, Eye, 0.02, Fog)
+Iris_Rain_Fn(box { <-3000, -25, 5>, <3000, 8, 4000> }, Eye, 0.02, Fog)
 // Far mountains above the fog, and the sky.
 sphere { <-900, -2600, 6000>, 3000 pigment { Iris_Colour(rgb <0.09, 0.10, 0.12>) } finish { Iris_Matte } }
 sky_sphere { pigment { gradient y color_map { [0.0 Iris_Colour(rgb <0.32, 0.40, 0.55>)] [0.5 Iris_Colour(rgb <0.12, 0.20, 0.40>)] } } }

@@ -63,6 +63,10 @@ wave "the same, auto wavelengths, 655 nm" 1 --model mie --sizes gamma --radius 1
 # make render against one plain RGB POV-Ray render of the same scene (the preview: same
 # media, three bands in one pass), all passes from scratch, at 320x240 and 640x480:
 # MODE=fast (scene pass, its base, one grey rain pass) and MODE=bands (the reference).
+# Two plain renders: the preview as iris.inc renders it (the sunlight's transmittance
+# through the rain sampled, the rain no_shadow), and the same file lit as POV-Ray lights
+# media by itself (Iris_Sun_Samples=0: shadow rays through the rain from every media
+# sample), the plain render the fast path's target was first measured against.
 root=$(cd "$(dirname "$0")/.." && pwd)
 scene=${SCENE:-$root/scenes/rainbow.pov}
 # The scene's own table set (the default scene's sidecar: Marshall-Palmer rain, the sun's
@@ -89,15 +93,18 @@ for size in 320x240 640x480; do
     t0=$(now)
     TABLES=$TABLES "$root/scripts/render_plain.sh" "$scene" "$w" "$h" "$tmp/plain.exr"
     plain=$(since "$t0")
+    t0=$(now)
+    TABLES=$TABLES DECLARES=Declare=Iris_Sun_Samples=0 "$root/scripts/render_plain.sh" "$scene" "$w" "$h" "$tmp/plain0.exr"
+    plain0=$(since "$t0")
     fast=$(render_with fast "$w" "$h" MODE=fast)
     work=$(ls -d "$tmp"/bands/*/"$size"-fast-*)
     where=$(pass_times "$work")
     cp -r "$work" "$tmp/fast-$size"
     bands=$(render_with bands "$w" "$h" MODE=bands)
-    awk -v s="$size" -v p="$plain" -v f="$fast" -v b="$bands" -v where="$where" 'BEGIN {
-        printf "render %s: one plain RGB POV-Ray render %.2f s\n", s, p
-        printf "render %s: MODE=fast  %.2f s wall = %.2f x plain (target <= 0.5); passes (wall, run two at a time): %s\n", s, f, f / p, where
-        printf "render %s: MODE=bands %.2f s wall = %.2f x plain (target <= 7.5)\n", s, b, b / p }'
+    awk -v s="$size" -v p="$plain" -v q="$plain0" -v f="$fast" -v b="$bands" -v where="$where" 'BEGIN {
+        printf "render %s: one plain RGB POV-Ray render %.2f s (the preview); %.2f s with POV-Ray'"'"'s own shadow rays through the rain (Iris_Sun_Samples=0)\n", s, p, q
+        printf "render %s: MODE=fast  %.2f s wall = %.2f x the preview, %.2f x POV-Ray'"'"'s own (target <= 0.5); passes (wall, run two at a time): %s\n", s, f, f / p, f / q, where
+        printf "render %s: MODE=bands %.2f s wall = %.2f x the preview, %.2f x POV-Ray'"'"'s own (target <= 7.5)\n", s, b, b / p, b / q }'
 done
 
 # The render cache's cost: recording what POV-Ray reads (strace) against the same render

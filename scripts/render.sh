@@ -150,9 +150,10 @@ nframes=${#frames[@]}
 # the view. Rain passes and their base sample every pixel the same way: no adaptive
 # anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
 ws=$((W * SS)) hs=$((H * SS))
-# The compositor's base: the scene pass itself when the rain passes sample it the same way.
-base=pass_scene.exr
-if [ "$AA" != 0 ] || [ "$SS" != 1 ]; then base=pass_base.exr; fi
+# The compositor's base: the scene sampled as the rain passes are, and as they render it:
+# the rain lit there casts no shadow (iris.inc's sunlight through the rain), so the base's
+# rain casts none either (Iris_Rain_Shadows=0); the scene pass keeps the rain's shadows.
+base=pass_base.exr
 # rain_passes IMAGE_PREFIX LABEL [OPTIONS]: the rain passes of one light, on stdout, one a
 # line: the grey pass, or PACK bands per pass (image PREFIX000.exr, ...).
 rain_passes() {
@@ -185,7 +186,7 @@ frame_passes() {
     fi
     if [ "$MODE" = fast ]; then rain_passes pass_grey "${fl}grey" "$opts"; else rain_passes pass_ "${fl}bands" "$opts"; fi | sed 's/^/- /'
     echo "- pass_scene.exr 0 $W $H $AA ${fl}scene Declare=Iris_Write_Info=1 $opts"
-    if [ "$base" = pass_base.exr ]; then echo "- pass_base.exr 0 $ws $hs 0 ${fl}base $opts"; fi
+    echo "- pass_base.exr 0 $ws $hs 0 ${fl}base Declare=Iris_Rain_Shadows=0 $opts"
 }
 
 # What each pass depends on beyond the files POV-Ray reads: POV-Ray itself, the way Iris

@@ -9,7 +9,7 @@
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out" TABLES=${TABLES:-$ROOT/build/tables}
-export AA=0 # two passes per render (grey rain, scene): the cache's behaviour, cheaply
+export AA=0 # the cache's behaviour, cheaply: three passes a render (scene, base, grey)
 
 # scene_in DIR GROUND: a small rain scene in DIR whose ground colour comes from
 # lib/colours.inc, included from lib/wrap.inc by a name a macro computes; an image map
@@ -64,6 +64,8 @@ touch "$TMP/a/scene.pov" "$TMP/a/lib/"*.inc "$TMP/a/card.png" "$TMP/a/height.txt
 render touched "$S"
 check "touch without a change: 0 passes to render" test "$(to_render touched)" = 0
 
+# A render here has 3 passes: scene, base (the scene as the grey pass samples it) and grey.
+npass=3
 # edit FILE LOG DESCRIPTION: after the edit (already made) every pass renders again, each
 # naming FILE as the reason, and the image changes.
 edited() {
@@ -71,8 +73,8 @@ edited() {
     prev=$(digest "$OUT/scene.png")
     render "$log" "$S"
     n=$(grep -c "^pass [a-z_0-9-]*: $file changed$" "$TMP/$log.log")
-    check "$what: every pass renders again ($(to_render "$log") of 2), each saying '$file changed' ($n)" \
-        test "$(to_render "$log")" = 2 -a "$n" = 2
+    check "$what: every pass renders again ($(to_render "$log") of $npass), each saying '$file changed' ($n)" \
+        test "$(to_render "$log")" = $npass -a "$n" = $npass
     check "$what: the image changes" test "$(digest "$OUT/scene.png")" != "$prev"
 }
 printf '#declare Ground = rgb <0.6, 0.2, 0.1>;\n' >"$TMP/a/lib/colours.inc"
@@ -94,9 +96,9 @@ check "and its removal re-renders: $(grep -m1 '^pass' "$TMP/unshadow.log")" grep
 
 # New options render anew.
 render width "$S" 40
-check "a new W renders every pass" test "$(to_render width)" = 2
+check "a new W renders every pass" test "$(to_render width)" = $npass
 DECLARES="Declare=Iris_Test_Unused=1" render declares "$S"
-check "new DECLARES render every pass" test "$(to_render declares)" = 2
+check "new DECLARES render every pass" test "$(to_render declares)" = $npass
 render back "$S"
 check "back to the first options: cached (0 to render)" test "$(to_render back)" = 0
 img_a=$(digest "$OUT/scene.png")
@@ -106,7 +108,7 @@ scene_in "$TMP/b" "<0.1, 0.1, 0.7>"
 touch -d '2020-01-01' "$TMP/b/scene.pov" # older than a's: time stamps must not decide
 render b "$TMP/b/scene.pov"
 img_b=$(digest "$OUT/scene.png")
-check "a same-name scene in another folder renders its own passes ($(to_render b) of 2)" test "$(to_render b)" = 2
+check "a same-name scene in another folder renders its own passes ($(to_render b) of $npass)" test "$(to_render b)" = $npass
 render a "$S"
 check "and the first one is still cached (0 to render), its image back" \
     test "$(to_render a)" = 0 -a "$(digest "$OUT/scene.png")" = "$img_a" -a "$img_a" != "$img_b"

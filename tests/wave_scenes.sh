@@ -91,32 +91,42 @@ if render_scene supernumerary; then
         awk -v a="$if" -v b="$tf" 'BEGIN { exit !(a > 0 && a - b < 0.4 && b - a < 0.4) }'
 fi
 
-# Radiometry through iris.inc: an optically thin slab of rain seen at 120.25 deg from the
-# sun (sun strength 1000, black surroundings) must shine pi p Qsca/Qext (1 - exp(-Sigma
-# Qext L)) — geometric tables (Q = 1) and Mie tables (Q = 2, half of it diffraction) alike.
-# A macro that ignored the efficiencies would be 50 % off with Mie.
+# Radiometry through iris.inc: a slab of rain seen at 120.25 deg from the sun (sun
+# strength 1000, black surroundings) must shine pi p Qsca/Qext (1 - exp(-k tau)) / k, with
+# tau = Sigma Qext L across it and k = 1 + 1 / |sun.z|: the view and the sunlight both
+# dimmed by the rain before each drop (the sun is behind the camera, so the sunlight
+# enters by the near face). An optically thin slab with geometric tables (Q = 1) and Mie
+# tables (Q = 2, half of it diffraction) alike — a macro that ignored the efficiencies
+# would be 50 % off with Mie — and a thick one (tau = 1, k tau = 3), where the light
+# falls off 20-fold along the ray inside: POV-Ray's default media sampling (method 3,
+# with its shadow rays through the rain), as iris.inc used it before, came out 27 %
+# bright there; iris.inc's midpoints come out 1 % dark.
 cat >"$TMP/slab.pov" <<'POV'
 #version 3.7;
 global_settings { assumed_gamma 1 }
 #include "iris.inc"
 Iris_Sun(<0, 0.863836, -0.503774>, 1000)
 Iris_Camera(<0, 0, 0>, <0, 0, 1>, 0.2)
-Iris_Rain(box { <-50, -50, 10>, <50, 50, 11> }, <0, 0, 0>, 0.01)
+#ifndef (Thick) #declare Thick = 1; #end
+Iris_Rain(box { <-50, -50, 10>, <50, 50, 10 + Thick> }, <0, 0, 0>, (Thick > 1 ? 0.1 : 0.01))
 POV
 "$BIN/tablegen" --model mie --sizes gamma --radius 100 --width 0.01 --radii 48 --band 550 --out "$TMP/slab-mie" --quiet
-for t in "$ROOT/build/tables" "$TMP/slab-mie"; do
+for case in "$ROOT/build/tables 1" "$TMP/slab-mie 1" "$ROOT/build/tables 10"; do
+    read -r t thick <<<"$case"
     k=$(csv_select "$t/bands.csv" index lambda_nm | awk -F, '$2 == 550 { print $1 }')
     for mode in bands fast; do
-        TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" \
+        TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" DECLARES="Declare=Thick=$thick" \
             "$ROOT/scripts/render.sh" "$TMP/slab.pov" 8 8 >"$TMP/slab.log" 2>&1
         work=$(ls -td "$TMP"/slab-bands/slab-*/8x8-$mode-* | head -1)
         img=$(oiiotool "$work/rain.exr" --ch "$k" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
-        read -r model ratio expect < <({ csv_select "$t/bands.csv" lambda_nm qsca qext model | sed 's/^/band,/'
-            csv_select "$t/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase; } | awk -F, -v img="$img" '
+        read -r model ratio expect tau < <({ csv_select "$t/bands.csv" lambda_nm qsca qext model | sed 's/^/band,/'
+            csv_select "$t/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase; } | awk -F, -v img="$img" -v thick="$thick" '
             $1 == "band" { if ($2 == 550) { qs = $3; qe = $4; model = $5 } next }
             $1 == 550 { m = 0.5 * ($2 + $3); if (m >= 120.15 && m <= 120.35) { s += $4; n++ } }
-            END { e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-0.01 * qe)); printf "%s %.4f %.5g\n", model, img / e, e }')
-        check "radiometry, $model tables, MODE=$mode: a thin rain slab at 120.25 deg shines $img, expected $expect (ratio $ratio, within 2 %)" \
+            END { tau = (thick > 1 ? 1 : 0.01) * qe; kk = 1 + 1 / 0.503774
+                e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-kk * tau)) / kk
+                printf "%s %.4f %.5g %.3g\n", model, img / e, e, tau }')
+        check "radiometry, $model tables, MODE=$mode: a rain slab of optical depth $tau at 120.25 deg shines $img, expected $expect (ratio $ratio, within 2 %)" \
             awk -v r="$ratio" 'BEGIN { exit !(r > 0.98 && r < 1.02) }'
     done
 done
