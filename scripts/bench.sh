@@ -88,18 +88,29 @@ render_with() { # LABEL W H [ENV...]: one render from scratch (of $S, default th
     env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/scripts/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log"
     since "$t0"
 }
+plain_with() { # W H [DECLARES]: one plain render's wall time
+    t0=$(now)
+    TABLES=$TABLES DECLARES=${3:-} "$root/scripts/render_plain.sh" "$scene" "$1" "$2" "$tmp/plain.exr"
+    since "$t0"
+}
+min() { awk -v a="$1" -v b="$2" 'BEGIN { print (a < b ? a : b) }'; }
+# The plain renders and the fast path: the best of two runs each, interleaved (one run
+# varies by up to 30 % on this machine); MODE=bands once.
 for size in 320x240 640x480; do
     w=${size%x*} h=${size#*x}
-    t0=$(now)
-    TABLES=$TABLES "$root/scripts/render_plain.sh" "$scene" "$w" "$h" "$tmp/plain.exr"
-    plain=$(since "$t0")
-    t0=$(now)
-    TABLES=$TABLES DECLARES=Declare=Iris_Sun_Samples=0 "$root/scripts/render_plain.sh" "$scene" "$w" "$h" "$tmp/plain0.exr"
-    plain0=$(since "$t0")
-    fast=$(render_with fast "$w" "$h" MODE=fast)
-    work=$(ls -d "$tmp"/bands/*/"$size"-fast-*)
-    where=$(pass_times "$work")
-    cp -r "$work" "$tmp/fast-$size"
+    plain=1e9 plain0=1e9 fast=1e9
+    for _ in 1 2; do
+        plain=$(min "$plain" "$(plain_with "$w" "$h")")
+        plain0=$(min "$plain0" "$(plain_with "$w" "$h" Declare=Iris_Sun_Samples=0)")
+        t=$(render_with fast "$w" "$h" MODE=fast)
+        if awk -v t="$t" -v f="$fast" 'BEGIN { exit !(t < f) }'; then
+            fast=$t
+            work=$(ls -d "$tmp"/bands/*/"$size"-fast-*)
+            where=$(pass_times "$work")
+            rm -rf "$tmp/fast-$size"
+            cp -r "$work" "$tmp/fast-$size"
+        fi
+    done
     bands=$(render_with bands "$w" "$h" MODE=bands)
     awk -v s="$size" -v p="$plain" -v q="$plain0" -v f="$fast" -v b="$bands" -v where="$where" 'BEGIN {
         printf "render %s: one plain RGB POV-Ray render %.2f s (the preview); %.2f s with POV-Ray'"'"'s own shadow rays through the rain (Iris_Sun_Samples=0)\n", s, p, q
