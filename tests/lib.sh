@@ -6,6 +6,9 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 . "$ROOT/scripts/csv.sh"
 export -f csv_rows csv_select csv_value # for checks run in bash -c
 BIN=${BIN:-$ROOT/build/bin}
+# The tests' renders are small: POV-Ray's start and stop (about 0.7 s of waiting each run)
+# outweigh its work, so four passes at a time (render.sh's JOBS) overlap that waiting.
+export JOBS=${JOBS:-4}
 # The tests read the rain's light per band back (render.sh's rain.exr and bands.txt).
 export RAIN_OUT=1
 TAP_N=0

@@ -95,14 +95,24 @@ fi
 # fails any pixel off by more than that.
 if AA=0 MODE=bands PACK=3 render "$ROOT/tests/scenes/rainbow.pov" 80 60 && AA=0 MODE=bands PACK=1 render "$ROOT/tests/scenes/rainbow.pov" 80 60; then
     p3=$(ls -d "$BANDS"/rainbow-*/80x60-bands-pack3-*) p1=$(ls -d "$BANDS"/rainbow-*/80x60-bands-pack1-*)
-    bad=0
-    for ((k = 0; k < nb; k++)); do
-        a=$(pass_of "$p3" $k) b=$(pass_of "$p1" $k)
-        oiiotool "${a%:*}" --ch "${a##*:}" -o "$TMP/a.exr" &&
-            oiiotool "${b%:*}" --ch "${b##*:}" -o "$TMP/b.exr" &&
-            within "$TMP/a.exr" "$TMP/b.exr" -fail 4.9e-4 || bad=$((bad + 1))
-    done
-    check "packed and unpacked renders agree in all $nb bands (idiff; $bad differ)" test $bad -eq 0
+    # Each mode's bands gathered into one image, band k in channel k (one oiiotool run
+    # each: OpenImageIO takes half a second to start).
+    gather() { # WORK OUT
+        local args=() k c
+        for ((k = 0; k < nb; k++)); do
+            c=$(pass_of "$1" $k)
+            args+=("${c%:*}" --ch "b$k=${c##*:}")
+            [ $k -eq 0 ] || args+=(--chappend)
+        done
+        oiiotool "${args[@]}" -o "$2"
+    }
+    if gather "$p3" "$TMP/p3.exr" && gather "$p1" "$TMP/p1.exr"; then
+        n=$(oiiotool "$TMP/p3.exr" --printinfo 2>/dev/null | grep -o '[0-9]* channel' | cut -d' ' -f1)
+        agree() { [ "$n" = "$nb" ] && within "$TMP/p3.exr" "$TMP/p1.exr" -fail 4.9e-4; }
+        check "packed and unpacked renders agree in all $nb bands (idiff of $n-channel images, -fail 4.9e-4)" agree
+    else
+        not_ok "packed and unpacked bands gathered into one image each"
+    fi
 else
     not_ok "packed and unpacked renders ($(tail -2 "$TMP/render.log"))"
 fi
