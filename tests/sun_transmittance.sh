@@ -100,14 +100,15 @@ if sample 512; then
 else
     not_ok "POV-Ray evaluates Iris__Sun_T with 512 points ($(tail -3 "$TMP/pov.log"))"
 fi
-# Bad settings are refused with a message naming them.
+# Bad settings are refused with a message naming them (POV-Ray wraps its messages, at a
+# column that depends on the path before them: the lines are joined first).
 for bad in "Iris_Sun_Samples 2.5 Iris_Sun_Samples=2\\.50* is not a whole number" \
     "Iris_Rain_Samples 0 Iris_Rain_Samples=0\\.0* is not a whole number 1\\.\\.256" \
     "Iris_Rain_Samples 400 Iris_Rain_Samples=400\\.0* is not a whole number 1\\.\\.256"; do
     read -r name value message <<<"$bad"
     printf '#version 3.7;\n#declare %s = %s;\n#include "iris.inc"\n' "$name" "$value" >"$TMP/bad.pov"
     if (cd "$TMP" && ! "$ROOT/scripts/povray.sh" +L"$ROOT/povinc" +L"$TABLES" +Ibad.pov +W1 +H1 -D -F -GS -GR 2>bad.log) &&
-        grep -q "$message" "$TMP/bad.log"; then
+        tr '\n' ' ' <"$TMP/bad.log" | tr -s ' ' | grep -q "$message"; then
         ok "$name=$value is refused with a message naming it"
     else
         not_ok "$name=$value is refused with a message naming it ($(grep -i error "$TMP/bad.log" | head -1))"
