@@ -453,6 +453,7 @@
     density { Rain }
   }
   #local Lit = (Iris_Pass_Kind != Iris_Kind_Scene);
+  #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
   #ifdef (Iris_Water_Height) #local Water = true; #local H = Iris_Water_Height; #else #local Water = false; #end
   #if (Iris_Light = 0)
     // The sun.
@@ -479,7 +480,6 @@
     // ground under the water shadow it): its plane, across the light, is put where every
     // ray from the rain's bounding box meets it before the water surface. So terrain
     // between the water and the rain does not shadow this light either.
-    #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
     #local Plane = 1e30;
     #for (I, 0, 7)
       #local P = <select(mod(I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(I, 2), 2) - 0.5, Lo.y, Hi.y),
@@ -495,7 +495,6 @@
     #end
   #end
   // The light's way through the rain: to Shape's box, or to the water coming up from it.
-  #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
   #if (Iris_Light = 1) #local Lo = <Lo.x, max(Lo.y, H), Lo.z>; #end
   #if (Iris_Sun_Samples > 0)
     #local In = function { pattern { object { Shape } } }

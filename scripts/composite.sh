@@ -42,7 +42,7 @@ else
     rm -f "$dir/rain.exr" "$dir/bands.txt"
 fi
 cmd=("$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --compose "$TABLES/compose.csv" --sun "$(sun_colour "$dir")"
-    --illuminant "$ILLUMINANT" --exposure "$EV" --tonemap "$TONEMAP" --scene "$dir/pass_scene.exr" --base "$dir/$base"
+    --illuminant "$ILLUMINANT" --exposure "$EV" --tonemap "$TONEMAP" --scene "$dir/pass_scene.exr" --base "$dir/pass_base.exr"
     --supersample "$SS" --png "$out.png" --exr "$out.exr" "${rain_out[@]}" "${rain_args[@]}")
 
 # stamp: what this frame's outputs are made from, and the outputs themselves

@@ -150,10 +150,6 @@ nframes=${#frames[@]}
 # the view. Rain passes and their base sample every pixel the same way: no adaptive
 # anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
 ws=$((W * SS)) hs=$((H * SS))
-# The compositor's base: the scene sampled as the rain passes are, and as they render it:
-# the rain lit there casts no shadow (iris.inc's sunlight through the rain), so the base's
-# rain casts none either (Iris_Rain_Shadows=0); the scene pass keeps the rain's shadows.
-base=pass_base.exr
 # rain_passes IMAGE_PREFIX LABEL [OPTIONS]: the rain passes of one light, on stdout, one a
 # line: the grey pass, or PACK bands per pass (image PREFIX000.exr, ...).
 rain_passes() {
@@ -186,6 +182,9 @@ frame_passes() {
     fi
     if [ "$MODE" = fast ]; then rain_passes pass_grey "${fl}grey" "$opts"; else rain_passes pass_ "${fl}bands" "$opts"; fi | sed 's/^/- /'
     echo "- pass_scene.exr 0 $W $H $AA ${fl}scene Declare=Iris_Write_Info=1 $opts"
+    # The compositor's base: the scene sampled as the rain passes are, and as they render
+    # it: the rain lit there casts no shadow (iris.inc's sunlight through the rain), so the
+    # base's rain casts none either; the scene pass keeps the rain's shadows.
     echo "- pass_base.exr 0 $ws $hs 0 ${fl}base Declare=Iris_Rain_Shadows=0 $opts"
 }
 
@@ -233,7 +232,7 @@ plan_frame() {
     [ "$d" = . ] || out=$OUT/$NAME/$(printf '%s_%04d' "$NAME" $((10#${d#frame_})))
     {
         for v in BIN TABLES MODE PACK nbands SS RAIN_ONLY RAIN_OUT EV ILLUMINANT TONEMAP; do printf '%s=%q\n' "$v" "${!v}"; done
-        printf 'FOOTPRINT=%q\nout=%q\nframe=%q\nbase=%q\n' "${FOOTPRINT:-pixel}" "$out" "${d#.}" "$base"
+        printf 'FOOTPRINT=%q\nout=%q\nframe=%q\n' "${FOOTPRINT:-pixel}" "$out" "${d#.}"
     } >"$dir/frame.conf.tmp"
     mv "$dir/frame.conf.tmp" "$dir/frame.conf"
 }

@@ -107,23 +107,22 @@ global_settings { assumed_gamma 1 }
 #include "iris.inc"
 Iris_Sun(<0, 0.863836, -0.503774>, 1000)
 Iris_Camera(<0, 0, 0>, <0, 0, 1>, 0.2)
-#ifndef (Thick) #declare Thick = 1; #end
-Iris_Rain(box { <-50, -50, 10>, <50, 50, 10 + Thick> }, <0, 0, 0>, (Thick > 1 ? 0.1 : 0.01))
+Iris_Rain(box { <-50, -50, 10>, <50, 50, 10 + Thick> }, <0, 0, 0>, Slab_Sigma)
 POV
 "$BIN/tablegen" --model mie --sizes gamma --radius 100 --width 0.01 --radii 48 --band 550 --out "$TMP/slab-mie" --quiet
-for case in "$ROOT/build/tables 1" "$TMP/slab-mie 1" "$ROOT/build/tables 10"; do
-    read -r t thick <<<"$case"
+for case in "$ROOT/build/tables 1 0.01" "$TMP/slab-mie 1 0.01" "$ROOT/build/tables 10 0.1"; do
+    read -r t thick sigma <<<"$case"
     k=$(csv_select "$t/bands.csv" index lambda_nm | awk -F, '$2 == 550 { print $1 }')
     for mode in bands fast; do
-        TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" DECLARES="Declare=Thick=$thick" \
+        TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" DECLARES="Declare=Thick=$thick Declare=Slab_Sigma=$sigma" \
             "$ROOT/scripts/render.sh" "$TMP/slab.pov" 8 8 >"$TMP/slab.log" 2>&1
         work=$(ls -td "$TMP"/slab-bands/slab-*/8x8-$mode-* | head -1)
         img=$(oiiotool "$work/rain.exr" --ch "$k" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
         read -r model ratio expect tau < <({ csv_select "$t/bands.csv" lambda_nm qsca qext model | sed 's/^/band,/'
-            csv_select "$t/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase; } | awk -F, -v img="$img" -v thick="$thick" '
+            csv_select "$t/droplet.csv" lambda_nm theta_lo_deg theta_hi_deg phase; } | awk -F, -v img="$img" -v thick="$thick" -v sigma="$sigma" '
             $1 == "band" { if ($2 == 550) { qs = $3; qe = $4; model = $5 } next }
             $1 == 550 { m = 0.5 * ($2 + $3); if (m >= 120.15 && m <= 120.35) { s += $4; n++ } }
-            END { tau = (thick > 1 ? 1 : 0.01) * qe; kk = 1 + 1 / 0.503774
+            END { tau = sigma * thick * qe; kk = 1 + 1 / 0.503774
                 e = 1000 * 3.14159265 * (s / n) * qs / qe * (1 - exp(-kk * tau)) / kk
                 printf "%s %.4f %.5g %.3g\n", model, img / e, e, tau }')
         check "radiometry, $model tables, MODE=$mode: a rain slab of optical depth $tau at 120.25 deg shines $img, expected $expect (ratio $ratio, within 2 %)" \
