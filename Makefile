@@ -84,7 +84,7 @@ FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase
 fuzz_options_SRC = tablegen/options.c tablegen/sizes.c common/fail.c
-fuzz_compositor_cli_SRC = compositor/cli.c common/fail.c
+fuzz_compositor_cli_SRC = compositor/cli.c compositor/working.c common/fail.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
 fuzz_bandset_SRC = compositor/bandset.c compositor/csv.c common/bands.c common/fail.c
 fuzz_cie_SRC     = common/cie.c common/bands.c common/fail.c
@@ -124,7 +124,7 @@ $(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 $(BIN)/test_glory: tests/test_glory.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-COMPOSITOR_SRC = composite bandset csv compose phase rain cli
+COMPOSITOR_SRC = composite bandset csv compose phase rain cli working
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
                  $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o)
 
@@ -151,7 +151,7 @@ $(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
 
 # The compositor's own code without OpenImageIO, so valgrind can run it on any CPU.
-RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o compose.o csv.o rain.o bandset.o composite.o) \
+RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o compose.o csv.o rain.o bandset.o composite.o working.o) \
            $(addprefix $(OBJ)/common/,upsample.o cie.o bands.o fail.o)
 $(BIN)/test_rain: tests/test_rain.c tests/*.h $(RAIN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(RAIN_OBJ) $(LDLIBS)

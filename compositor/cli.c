@@ -1,6 +1,7 @@
 /* cli.c — getopt_long parsing and range checks for the compositor's options. */
 #include "cli.h"
 #include "composite.h"
+#include "working.h"
 #include "../common/fail.h"
 
 #include <errno.h>
@@ -37,6 +38,12 @@ void cli_usage(FILE *f)
           "  --compose FILE      tablegen's compose.csv: the passes' gains, the sun's spectrum\n"
           "  --sun R,G,B         the sun's colour and strength (1,1,1)\n"
           "  --supersample N     rain passes and base are N times the output size (1)\n"
+          "  --gamma G           the scene's working space (assumed_gamma): the rain passes and\n"
+          "                      their base are taken back through it (1; 0 or srgb: sRGB curve)\n"
+          "  --pass-encoding F,REF,SIGN  as iris.inc rendered the passes in that space: gains\n"
+          "                      times F, the grey pass's angle from REF deg with SIGN (1,-,1)\n"
+          "  --light-probe FILE  the rain lit by the sun as rendered (R) and as nothing outside\n"
+          "                      the rain's box shadows it (G): warns when the rain gets far less\n"
           "  --footprint F       grey pass: 'pixel' (default) averages p over the angles each\n"
           "                      (sub-)pixel spans; 'point' takes p at its centre angle;\n"
           "                      'df3' as POV-Ray's band passes read it, through the df3's\n"
@@ -106,6 +113,27 @@ static int take_value(CompositorOptions *o, int c, const char *arg, char *err, s
         o->supersample = (int)v;
         return CLI_RUN;
     }
+    case 'y':
+        o->working_gamma = strcmp(arg, "srgb") == 0 ? WORKING_SRGB : strtod(arg, &end);
+        if (strcmp(arg, "srgb") != 0 && (end == arg || *end || errno || !working_gamma_valid(o->working_gamma)))
+            return fail(err, errlen, "--gamma: '%s' is not a working gamma (a number > 0, or 0 or srgb for sRGB)", arg);
+        return CLI_RUN;
+    case 'E': {
+        double v[3];
+        const char *p = arg;
+        for (int i = 0; i < 3; i++, p = end + 1) {
+            errno = 0;
+            v[i] = strtod(p, &end);
+            if (end == p || errno || !isfinite(v[i]) || *end != (i < 2 ? ',' : '\0'))
+                return fail(err, errlen, "--pass-encoding: '%s' is not F,REF_DEG,SIGN", arg);
+        }
+        if (!(v[0] > 0 && v[0] <= 1) || !(v[1] >= 0 && v[1] <= 180) || (v[2] != 1 && v[2] != -1))
+            return fail(err, errlen, "--pass-encoding: '%s' needs F in (0, 1], REF_DEG in 0..180 and SIGN 1 or -1", arg);
+        o->gain_factor = v[0];
+        o->alpha_ref_deg = v[1];
+        o->alpha_sign = v[2];
+        return CLI_RUN;
+    }
     case 'W':
         o->water_cos = strtod(arg, &end);
         if (end == arg || *end || errno || !(o->water_cos > 0 && o->water_cos <= 1))
@@ -136,6 +164,8 @@ static int check_combination(const CompositorOptions *o, char *err, size_t errle
         return fail(err, errlen, "--supersample needs --base (the scene at the rain passes' size)");
     if (o->grey_water && (!o->grey || o->water_cos < 0))
         return fail(err, errlen, "--grey-water needs --grey and --water-cos");
+    if (o->working_gamma != 1.0 && (o->grey || o->ninputs) && !o->base)
+        return fail(err, errlen, "--gamma other than 1 needs --base (the scene pass is not taken back through it)");
     if (o->rain_only && !o->grey && !o->ninputs)
         return fail(err, errlen, "--rain-only needs rain: --grey or band images");
     return CLI_RUN;
@@ -157,6 +187,8 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "rain-only", no_argument, NULL, 'o' },   { "rain-out", required_argument, NULL, 'R' },
         { "footprint", required_argument, NULL, 'f' }, { "tonemap", required_argument, NULL, 't' },
         { "grey-water", required_argument, NULL, 'H' }, { "water-cos", required_argument, NULL, 'W' },
+        { "gamma", required_argument, NULL, 'y' }, { "pass-encoding", required_argument, NULL, 'E' },
+        { "light-probe", required_argument, NULL, 'L' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
@@ -166,6 +198,10 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
     o->sun[0] = o->sun[1] = o->sun[2] = 1.0;
     o->supersample = 1;
     o->water_cos = -1;
+    o->working_gamma = 1.0;
+    o->gain_factor = 1.0;
+    o->alpha_ref_deg = -1.0;
+    o->alpha_sign = 1.0;
     opterr = 0;
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
     int c;
@@ -191,7 +227,8 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'C': o->compose = optarg; break;
         case 'R': o->rain_out = optarg; break;
         case 'o': o->rain_only = 1; break;
-        case 'f': case 's': case 'n': case 'x': case 't': case 'W':
+        case 'L': o->light_probe = optarg; break;
+        case 'f': case 's': case 'n': case 'x': case 't': case 'W': case 'y': case 'E':
             if (take_value(o, c, optarg, err, errlen) != CLI_RUN)
                 return CLI_BAD;
             break;

@@ -11,6 +11,9 @@ typedef struct {
     const char *scene, *base, *grey, *grey_water, *droplet, *compose, *rain_out;
     double exposure_ev, sun[3];
     double water_cos; /* the sun's incidence on the water, cosine (--water-cos), or -1 */
+    double working_gamma; /* the scene's working space (--gamma): 1 linear, 0 sRGB, else a power */
+    double gain_factor, alpha_ref_deg, alpha_sign; /* --pass-encoding (alpha_ref_deg < 0: compose.csv's) */
+    const char *light_probe; /* --light-probe: the rain lit as rendered (R) and unshadowed (G) */
     int repair, xyz_out, quiet, rain_only, supersample;
     int footprint; /* RAIN_PIXEL, RAIN_POINT or RAIN_DF3 (rain.h) */
     int tonemap;   /* COMPOSITE_CLIP or COMPOSITE_FILMIC (composite.h): the PNG's tone curve */

@@ -21,6 +21,7 @@
 #include "image_io.h"
 #include "phase.h"
 #include "rain.h"
+#include "working.h"
 #include "../common/fresnel.h"
 #include "../common/water.h"
 
@@ -135,6 +136,15 @@ static int read_checked(const CompositorOptions *o, const char *what, const char
     return 0;
 }
 
+/* A rain pass or its base, taken back to the scene's working space (working.h). */
+static int read_pass(const CompositorOptions *o, const char *what, const char *path, Image *img)
+{
+    int rc = read_checked(o, what, path, img);
+    if (!rc)
+        working_image(img, o->working_gamma);
+    return rc;
+}
+
 static int check_size(const Image *img, const char *path, int w, int h, const char *what)
 {
     if (img->width == w && img->height == h)
@@ -183,6 +193,13 @@ static int add_grey(const CompositorOptions *o, const BandSet *bands, const Comp
         return bad("%s", err);
     if (rain_add_grey(c, g, cp, &ps, o->footprint, &st) != 0)
         rc = bad("out of memory");
+    else if (st.mixed_pixels > st.rain_pixels / 2)
+        /* Along most rays: not a mirror here and there but the rain's eye elsewhere. */
+        fprintf(stderr,
+                "compositor: warning: %zu of %zu rain pixels see the rain at angles that vary along "
+                "the ray (spread up to %.1f deg): the rain is lit for an eye that is not the "
+                "camera's; give the rain macro the camera's location as Camera_Pos (or Iris_Eye)\n",
+                st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
     else if (st.mixed_pixels > st.rain_pixels / 1000)
         fprintf(stderr,
                 "compositor: warning: %zu of %zu rain pixels see the rain at several angles (spread up "
@@ -215,7 +232,7 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
             loaded[0] = '\0';
             char what[64];
             snprintf(what, sizeof what, "band %d:", k + 1);
-            if ((rc = read_checked(o, what, path, &img)) != 0)
+            if ((rc = read_pass(o, what, path, &img)) != 0)
                 break;
             snprintf(loaded, sizeof loaded, "%s", path);
         }
@@ -246,7 +263,19 @@ static int rain_first(const CompositorOptions *o, Image *img, char *path, size_t
     else if (cli_band_arg(o->inputs[0], path, len, &ch) != 0)
         return bad("band image argument '%.200s' is too long or names a channel above %d", o->inputs[0],
                    CLI_MAX_CHANNEL);
-    return read_checked(o, o->grey ? "grey pass" : "band 1:", path, img);
+    return read_pass(o, o->grey ? "grey pass" : "band 1:", path, img);
+}
+
+/* How iris.inc encoded the passes in the scene's working space (--pass-encoding). */
+static void compose_encoding(Compose *cp, const CompositorOptions *o)
+{
+    cp->grey_gain *= o->gain_factor;
+    for (int k = 0; k < cp->count; k++)
+        cp->rain_gain[k] *= o->gain_factor;
+    if (o->alpha_ref_deg >= 0) {
+        cp->alpha_ref_deg = o->alpha_ref_deg;
+        cp->alpha_sign = o->alpha_sign;
+    }
 }
 
 /* The scene pass (linear sRGB) and the rain's light, as CIE XYZ. Returns 0 or an exit status. */
@@ -264,6 +293,8 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         if (compose_load(o->compose, bands, &cp, err, sizeof err) != 0)
             rc = bad("%s", err);
         have_cp = !rc;
+        if (have_cp)
+            compose_encoding(&cp, o);
     }
     for (int k = 0; !rc && k < bands->count; k++)
         sun[k] = have_cp ? compose_sun(&cp, k, o->sun) : o->sun[0];
@@ -281,7 +312,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     /* Without --base the scene pass is the base: it is read once. */
     const char *base_path = o->base ? o->base : (rain ? o->scene : NULL);
     const Image *basep = base_path == o->scene ? &scene : &base;
-    if (!rc && base_path && base_path != o->scene && !(rc = read_checked(o, "base pass", base_path, &base)))
+    if (!rc && base_path && base_path != o->scene && !(rc = read_pass(o, "base pass", base_path, &base)))
         rc = check_size(&base, base_path, ws, hs, "the rain passes");
     else if (!rc && base_path && base_path == o->scene)
         rc = check_size(&scene, base_path, ws, hs, "the rain passes");
@@ -294,7 +325,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     }
     if (!rc && o->grey_water) {
         Image img = { 0 };
-        if (!(rc = read_checked(o, "grey pass of the water's light", o->grey_water, &img)) &&
+        if (!(rc = read_pass(o, "grey pass of the water's light", o->grey_water, &img)) &&
             !(rc = check_size(&img, o->grey_water, ws, hs, "the rain passes")))
             rc = decode_grey(o->grey_water, &cp, &img, base_path ? basep : NULL, &water);
         image_free(&img);
@@ -493,6 +524,38 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
     return 0;
 }
 
+/* The light probe: how much of the sunlight the rain in view gets, against what it would
+ * get if nothing beyond the rain's box shadowed it. Says so when far less. */
+#define LIGHT_SHADOWED 0.5
+static int report_light(const CompositorOptions *o)
+{
+    Image img = { 0 };
+    int rc = read_pass(o, "light probe", o->light_probe, &img);
+    if (rc)
+        return rc;
+    if (img.channels < 2) {
+        image_free(&img);
+        return bad("light probe '%s' has %d channels, not 3", o->light_probe, img.channels);
+    }
+    double lit = 0, open = 0;
+    for (size_t i = 0; i < (size_t)img.width * img.height; i++) {
+        lit += img.pixels[i * (size_t)img.channels];
+        open += img.pixels[i * (size_t)img.channels + 1];
+    }
+    image_free(&img);
+    if (!(open > 0))
+        return 0; /* no rain in view */
+    double f = fmax(lit, 0.0) / open;
+    if (f < LIGHT_SHADOWED)
+        fprintf(stderr,
+                "compositor: warning: the rain in view gets %s%.0f %% of the sunlight it would get "
+                "unshadowed: something between the rain and the sun shadows it (a sky sphere or dome, "
+                "a cloud plane or cloud objects above, a room's walls); light it from the scene's own "
+                "sun with Iris_Scene_Sun(Location, Colour, Eye), or make those objects no_shadow\n",
+                f < 0.005 ? "no sunlight: " : "", 100.0 * f);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     CompositorOptions o;
@@ -521,6 +584,8 @@ int main(int argc, char **argv)
     rc = load_colour(&o, &bands, &col);
     if (!rc)
         rc = write_tables_out(&o, &bands, &col);
+    if (!rc && images && o.light_probe)
+        rc = report_light(&o);
     if (!rc && images)
         rc = composite(&o, &bands, &col, &res);
     if (!rc && images)

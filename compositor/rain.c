@@ -32,10 +32,44 @@ void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image 
         }
 }
 
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* How much the scene's own light differs between the grey pass and its base, relative to
+ * the base, beyond half-float rounding: 0 for passes POV-Ray renders alike; radiosity's
+ * samples and jittered patterns differ from run to run. The rain only adds light, so
+ * where the grey pass is darker than its base that is the scene's noise: its 99.5th
+ * percentile stands for the noise everywhere. */
+static double pass_noise(const Image *g, const Image *b)
+{
+    size_t n = (size_t)g->width * (size_t)g->height, m = 0;
+    double *r = malloc(sizeof(double) * (n ? n : 1));
+    if (!r)
+        return 0.0;
+    for (size_t i = 0; i < n; i++) {
+        const float *gp = g->pixels + i * (size_t)g->channels, *bp = b->pixels + i * (size_t)b->channels;
+        double d = (double)bp[0] - gp[0] - HALF_EPS * (fabs(gp[0]) + fabs(bp[0]));
+        if (gp[0] < bp[0])
+            r[m++] = d > 0 ? d / (fabs(bp[0]) + 1e-9) : 0.0;
+    }
+    double noise = 0.0;
+    if (m >= 100) { /* fewer: too few to tell noise from rounding */
+        qsort(r, m, sizeof *r, by_value);
+        noise = r[(size_t)(0.995 * (double)(m - 1))];
+    }
+    free(r);
+    return noise;
+}
+
 int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey *out)
 {
     size_t n = (size_t)g->width * (size_t)g->height;
     double G = cp->grey_gain, ref = cp->alpha_ref_deg;
+    double noise = b ? pass_noise(g, b) : 0.0;
+    out->noise = noise;
     out->w = g->width;
     out->h = g->height;
     out->at = calloc(n ? n : 1, sizeof *out->at);
@@ -48,11 +82,11 @@ int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey
         for (int c = 0; c < 3; c++)
             v[c] = (gp[c] - (bp ? bp[c] : 0.0f)) / G;
         /* Rain light below the rounding of what the pass stored is no rain at all. */
-        double floor = 4.0 * HALF_EPS * fabs(gp[0]) / G + 1e-12;
+        double floor = 4.0 * (HALF_EPS * fabs(gp[0]) + noise * (bp ? fabs(bp[0]) : 0.0)) / G + 1e-12;
         if (!(v[0] > floor))
             continue;
         RainSample *s = &out->at[i];
-        double u = v[1] / v[0], u2 = v[2] / v[0];
+        double u = cp->alpha_sign * v[1] / v[0], u2 = v[2] / v[0];
         s->s = (float)v[0];
         s->alpha = (float)(ref + 180.0 * u);
         s->var = (float)(180.0 * 180.0 * (u2 - u * u));
@@ -60,7 +94,7 @@ int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey
          * error that carries into u, u² and so into the variance. */
         double e[3];
         for (int c = 0; c < 3; c++)
-            e[c] = HALF_EPS * (fabs(gp[c]) + (bp ? fabs(bp[c]) : 0.0)) / G;
+            e[c] = (HALF_EPS * (fabs(gp[c]) + (bp ? fabs(bp[c]) : 0.0)) + noise * (bp ? fabs(bp[c]) : 0.0)) / G;
         double eu = (e[1] + fabs(u) * e[0]) / v[0], eu2 = (e[2] + u2 * e[0]) / v[0];
         s->var_noise = (float)(180.0 * 180.0 * (eu2 + 2.0 * fabs(u) * eu + eu * eu));
     }

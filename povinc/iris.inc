@@ -86,7 +86,7 @@
 
 // The table format this file reads (tablegen's IRIS_TABLE_FORMAT): tables written by an
 // older or newer tablegen are refused rather than misread.
-#declare Iris__Table_Format = 4;
+#declare Iris__Table_Format = 5;
 #ifndef (Iris_Table_Format)
   #error "iris.inc: iris_bands.inc has no Iris_Table_Format: tables from an old tablegen, run make tables"
 #end
@@ -129,19 +129,94 @@
 #end
 #declare Iris_Sun_Distance = 1e7;
 
+// ---- the scene's working colour space -------------------------------------------------
+// POV-Ray computes every colour of a scene linearly in its working space, set by
+// assumed_gamma, and writes an EXR through that space's curve: each pixel is
+// Decode(working value), pow(v, assumed_gamma) for a power law (POV-Ray clips negative
+// values there to 0), the sRGB curve for `assumed_gamma srgb` and for a scene of
+// #version 3.6 or older that gives none (POV-Ray then turns gamma correction off and its
+// EXR is the sRGB decoding of the working values). So the rain passes' encoded light
+// would come out bent (a bow 7 deg off at 1.3) or overflow half floats (at 2.2). Iris
+// keeps its numbers physical in every space instead:
+//   - the rain passes store their light as always, in working values; the compositor
+//     takes each pixel back through Encode before it subtracts and decodes (iris_scene.txt
+//     records the curve), with gains scaled by Encode(Iris_Pass_Ceiling) / ceiling so the
+//     decoded pixels stay below what a half float holds, and the grey pass's angle
+//     channel kept >= 0 (measured from 0 or 180 deg, whichever is nearer the reference);
+//   - Iris_Sun's Strength is linear, the irradiance the surfaces see in POV-Ray's output
+//     (its light_source gets Encode(Strength)); Iris_Scene_Sun's colour is the scene's own,
+//     which POV-Ray decodes, and the rain is lit by that decoded colour;
+//   - the scene pass dims what lies behind the rain by exp(-tau) in the output (the working
+//     extinction is tau / gamma; for the sRGB curve tau / 2.2, which it approximates).
+// POV-Ray converts each image it reads into the working space, and no SDL expression
+// tells that space: tablegen's gamma probe (a linear PGM of two known levels) is read
+// back through it. The probe must run after the scene's global_settings, so Iris_Sun and
+// Iris_Scene_Sun call it. Iris_Working_Gamma, declared before, overrides it (0 = sRGB).
+#macro Iris__Probe_Working_Space()
+  #ifndef (Iris_Working_Gamma)
+    #local Probe = function { pigment { image_map { pgm Iris_Gamma_Probe_File gamma 1.0 } } }
+    #local C0 = Probe(0.25, 0.5, 0); #local C1 = Probe(0.75, 0.5, 0);
+    #local W0 = C0.red; #local W1 = C1.red;
+    #local V0 = Iris_Gamma_Probe_Values[0]; #local V1 = Iris_Gamma_Probe_Values[1];
+    #local G0 = ln(V0) / ln(W0); #local G1 = ln(V1) / ln(W1);
+    #if (abs(W0 - V0) < 1e-4 & abs(W1 - V1) < 1e-4)
+      // No conversion: gamma 1, or gamma correction off (a pre-3.7 scene without
+      // assumed_gamma), which writes its EXR through the sRGB curve.
+      #declare Iris_Working_Gamma = (Iris_Inc_Temp < 3.7 ? 0 : 1);
+    #elseif (abs(G0 - G1) < 0.002 * G0)
+      // assumed_gamma as written (the probe's levels give it to about 1e-7)
+      #declare Iris_Working_Gamma = round(0.5 * (G0 + G1) * 1e5) / 1e5;
+    #elseif (abs(W0 - Iris__Srgb_Encode(V0)) < 1e-4 & abs(W1 - Iris__Srgb_Encode(V1)) < 1e-4)
+      #declare Iris_Working_Gamma = 0;
+    #else
+      #error concat("iris.inc: the scene's working colour space (assumed_gamma) is neither a power law nor sRGB (probe ",
+                    str(W0, 0, 6), ", ", str(W1, 0, 6), "): declare Iris_Working_Gamma (0 = sRGB) before including iris.inc")
+    #end
+  #end
+  #if (Iris_Working_Gamma < 0)
+    #error concat("iris.inc: Iris_Working_Gamma=", str(Iris_Working_Gamma, 0, -1), " must be 0 (sRGB) or a gamma > 0")
+  #end
+  #declare Iris__Linear = (abs(Iris_Working_Gamma - 1) < 1e-6);
+  // The extinction's exponent in working values, and the passes' gain factor.
+  #declare Iris__Ext_Gamma = (Iris_Working_Gamma = 0 ? 2.2 : Iris_Working_Gamma);
+  #declare Iris__Gain_Factor = min(1, Iris__Encode(Iris_Pass_Ceiling) / Iris_Pass_Ceiling);
+#end
+#macro Iris__Srgb_Encode(X) (X <= 0.0031308 ? 12.92 * X : 1.055 * pow(X, 1 / 2.4) - 0.055) #end
+#macro Iris__Srgb_Decode(X) (X < 0.04045 ? X / 12.92 : pow((X + 0.055) / 1.055, 2.4)) #end
+// Encode: a linear value as the working value POV-Ray writes back as it; Decode: back.
+#macro Iris__Encode(X)
+  #local Xc = max(0, X);
+  #if (Iris_Working_Gamma = 0) Iris__Srgb_Encode(Xc) #else pow(Xc, 1 / Iris_Working_Gamma) #end
+#end
+#macro Iris__Decode(X)
+  #local Xc = max(0, X);
+  #if (Iris_Working_Gamma = 0) Iris__Srgb_Decode(Xc) #else pow(Xc, Iris_Working_Gamma) #end
+#end
+#macro Iris__Encode_Colour(C)
+  #local Cc = color C;
+  rgb <Iris__Encode(Cc.red), Iris__Encode(Cc.green), Iris__Encode(Cc.blue)>
+#end
+#macro Iris__Decode_Colour(C)
+  #local Cc = color C;
+  rgb <Iris__Decode(Cc.red), Iris__Decode(Cc.green), Iris__Decode(Cc.blue)>
+#end
+
 // ---- which pass this render is ------------------------------------------------------
 #declare Iris_Kind_Preview = -1;
 #declare Iris_Kind_Scene = 0;
 #declare Iris_Kind_Grey = 1;
 #declare Iris_Kind_Bands = 2;
+#declare Iris_Kind_Base = 3;
+#declare Iris_Kind_Light = 4;
 #ifndef (Iris_Pass_Kind)
   #ifdef (Iris_Pass) #declare Iris_Pass_Kind = Iris_Kind_Bands;
   #else #declare Iris_Pass_Kind = Iris_Kind_Preview;
   #end
 #end
-#if (Iris_Pass_Kind != Iris_Kind_Preview & Iris_Pass_Kind != Iris_Kind_Scene &
-     Iris_Pass_Kind != Iris_Kind_Grey & Iris_Pass_Kind != Iris_Kind_Bands)
-  #error concat("iris.inc: Iris_Pass_Kind=", str(Iris_Pass_Kind, 0, -1), " is not 0 (scene), 1 (grey) or 2 (bands)")
+#if (Iris_Pass_Kind != Iris_Kind_Preview & Iris_Pass_Kind != Iris_Kind_Scene & Iris_Pass_Kind != Iris_Kind_Grey &
+     Iris_Pass_Kind != Iris_Kind_Bands & Iris_Pass_Kind != Iris_Kind_Base & Iris_Pass_Kind != Iris_Kind_Light)
+  #error concat("iris.inc: Iris_Pass_Kind=", str(Iris_Pass_Kind, 0, -1),
+                " is not 0 (scene), 1 (grey), 2 (bands), 3 (base) or 4 (light)")
 #end
 #declare Iris_Channel_Band = array[3];
 #if (Iris_Pass_Kind = Iris_Kind_Bands)
@@ -163,9 +238,10 @@
     #declare Iris_Channel_Band[Iris_C] = Iris_Preview_Band[Iris_C];
   #end
 #end
-// Iris_Write_Info: this pass records the sun (iris_scene.txt) and, with Iris_Camera,
-// the view (iris_view.txt) in its folder; render.sh asks one pass for it.
-#ifndef (Iris_Write_Info) #declare Iris_Write_Info = false; #end
+// Iris__Write_Info: this pass records the sun (iris_scene.txt) and, with Iris_Camera,
+// the view (iris_view.txt) in its folder; render.sh asks one pass for it
+// (Declare=Iris__Write_Info=1).
+#ifndef (Iris__Write_Info) #declare Iris__Write_Info = false; #end
 
 // C: any colour expression, returned as it is (scenes written for the spectral surface
 // passes of earlier Iris versions keep working). Iris_Rain_Only blacks them out.
@@ -184,7 +260,7 @@
   #declare Iris_Camera_Pos = Location;
   #declare Iris_Camera_Look_At = Look_At;
   #declare Iris_Camera_Angle = Angle;
-  #ifdef (Iris_Write_View) #if (Iris_Write_Info) Iris__Write_View() #end #end
+  #ifdef (Iris_Write_View) #if (Iris__Write_Info) Iris__Write_View() #end #end
   camera {
     perspective
     location Location
@@ -196,30 +272,68 @@
 #end
 
 // Direction: towards the sun (any length). Strength: the sun's irradiance in POV-Ray units
-// (1 lights a white Iris_Matte surface facing the sun to 1), a number or a colour: the
-// surfaces see that RGB colour, the rain that colour's spectrum (the compositor upsamples
-// it with tablegen's bases, times the illuminant).
+// (1 lights a white Iris_Matte surface facing the sun to 1 in POV-Ray's output, at any
+// assumed_gamma), a number or a colour: the surfaces see that RGB colour, the rain that
+// colour's spectrum (the compositor upsamples it with tablegen's bases, times the
+// illuminant). It lights the scene and the rain; a scene with a sun of its own uses
+// Iris_Scene_Sun instead.
 #macro Iris_Sun(Direction, Strength)
-  #ifdef (Iris_Sun_Dir)
-    #error "iris.inc: Iris_Sun is called twice: Iris' rain is lit by one sun"
-  #end
-  #declare Iris_Sun_Dir = vnormalize(Direction);
   #local Cs = color Strength; // a number becomes grey; filter and transmit are dropped
-  #declare Iris_Sun_Colour = rgb <Cs.red, Cs.green, Cs.blue>;
+  Iris__Set_Sun(vnormalize(Direction), rgb <Cs.red, Cs.green, Cs.blue>, vnormalize(Direction) * Iris_Sun_Distance)
   light_source {
     Iris_Sun_Dir * Iris_Sun_Distance
-    color Iris_Sun_Colour
+    Iris__Encode_Colour(Iris_Sun_Colour)
     parallel
     point_at <0, 0, 0>
   }
-  #if (Iris_Write_Info)
+#end
+
+// Iris_Scene_Sun(Location, Colour, Eye): the rain's sun is the scene's own light_source at
+// Location with Colour (copy both from it); Eye: where the camera is. It adds no light to
+// the scene: the rain alone is lit, by a parallel light from Location's direction as seen
+// from Eye, standing at Location, so that what lies beyond the scene's sun (the sky dome
+// it sits in, a cloud layer above it) shadows the rain no more than it shadows the scene.
+// Colour is taken as POV-Ray takes it in this scene (through its assumed_gamma), so the
+// rain is lit as the scene's surfaces are. Iris_Eye then means Eye in the rain macros.
+#macro Iris_Scene_Sun(Location, Colour, Eye)
+  #local Cs = color Colour;
+  #local Ce = rgb <Cs.red, Cs.green, Cs.blue>;
+  #if (vlength(Location - Eye) = 0) #error "iris.inc: Iris_Scene_Sun's Location is at its Eye: give the scene's light_source location and the camera's" #end
+  #declare Iris__Scene_Eye = Eye;
+  Iris__Probe_Working_Space()
+  Iris__Set_Sun(vnormalize(Location - Eye), Iris__Decode_Colour(Ce), Location)
+#end
+
+// The sun both macros set: direction Dir (unit), linear colour C, and where the rain's
+// light stands (Pos: its shadow test sees what lies between a drop and the plane through
+// Pos across the light).
+#macro Iris__Set_Sun(Dir, C, Pos)
+  #ifdef (Iris_Sun_Dir)
+    #error "iris.inc: Iris_Sun or Iris_Scene_Sun is called twice: Iris' rain is lit by one sun"
+  #end
+  Iris__Probe_Working_Space()
+  #declare Iris_Sun_Dir = Dir;
+  #declare Iris_Sun_Colour = C;
+  #declare Iris__Sun_Pos = Pos;
+  #if (Iris__Write_Info)
     #local Sc = Iris_Sun_Colour;
     #fopen Iris__Info "iris_scene.txt" write
     #write (Iris__Info, "sun ", str(Sc.red, 0, 9), " ", str(Sc.green, 0, 9), " ", str(Sc.blue, 0, 9), " ",
             vstr(3, Iris_Sun_Dir, " ", 0, 12), "\n")
+    // The working space POV-Ray writes the passes through (0: the sRGB curve), and the
+    // grey pass's encoding in it: the gains' factor, the angle's reference (deg) and sign.
+    #write (Iris__Info, "gamma ", str(Iris_Working_Gamma, 0, 9), "\n")
+    #write (Iris__Info, "encoding ", str(Iris__Gain_Factor, 0, 12), " ", str(Iris__Grey_Ref() * 180, 0, 9), " ",
+            str(Iris__Grey_Sign(), 0, 0), "\n")
     #fclose Iris__Info
   #end
 #end
+
+// The grey pass's angle channel stores S * Sign * (alpha / 180 deg - Ref): in a linear
+// space Ref is tablegen's reference and Sign 1; elsewhere POV-Ray would clip negative
+// values, so Ref is 0 or 1 (180 deg), whichever is nearer, and Sign keeps it >= 0.
+#macro Iris__Grey_Ref() (Iris__Linear ? Iris_Alpha_Ref_Deg / 180 : (Iris_Alpha_Ref_Deg < 90 ? 0 : 1)) #end
+#macro Iris__Grey_Sign() (Iris__Linear | Iris_Alpha_Ref_Deg < 90 ? 1 : -1) #end
 
 #macro Iris__Write_View()
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before Iris_Camera to write the view" #end
@@ -266,7 +380,7 @@
     }
     interior { ior Iris_Water_Ior }
   }
-  #if (Iris_Write_Info)
+  #if (Iris__Write_Info)
     #fopen Iris__Info "iris_scene.txt" append
     #write (Iris__Info, "water ", str(Height, 0, 9), " ", str(Iris_Reflection_Rainbow, 0, 0), "\n")
     #fclose Iris__Info
@@ -303,16 +417,21 @@
   #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz) } }
   media {
     Iris__Media_Sampling()
-    #if (Iris_Pass_Kind = Iris_Kind_Grey)
+    #if (Iris_Pass_Kind = Iris_Kind_Light)
+      // The light probe: isotropic, each light in a channel of its own (Iris__Rain_Copy).
+      scattering { 1, rgb Sigma extinction 0 }
+    #elseif (Iris_Pass_Kind = Iris_Kind_Grey)
       // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref: "average" of three entries
       // weighted x3; u itself is the warp's pattern value, mapped linearly.
-      #local Ref = Iris_Alpha_Ref_Deg / 180;
-      scattering { 1, rgb Sigma * Iris_Grey_Gain extinction 0 }
+      // In a working space other than linear: Ref 0 or 1 and Sign such that all is >= 0.
+      #local Ref = Iris__Grey_Ref();
+      #local Sg = Iris__Grey_Sign();
+      scattering { 1, rgb Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
       density {
         average
         density_map {
           [1 function { 0 } color_map { [0 rgb <3, 0, 0>] [1 rgb <3, 0, 0>] }]
-          [1 gradient y color_map { [0 rgb <0, -3 * Ref, 0>] [1 rgb <0, 3 * (1 - Ref), 0>] }
+          [1 gradient y color_map { [0 rgb <0, -3 * Sg * Ref, 0>] [1 rgb <0, 3 * Sg * (1 - Ref), 0>] }
              warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz)]
           [1 function { pow(Alpha_W(x, y, z) - Ref, 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
         }
@@ -337,7 +456,7 @@
       #local S2 = Iris_Band_Phase_Scale_Pov[K2] * Iris_Band_Qsca[K2];
       #local S_Max = max(S0, max(S1, S2));
       #if (Iris_Pass_Kind = Iris_Kind_Bands)
-        #local Gain = <Iris_Band_Rain_Gain[K0], Iris_Band_Rain_Gain[K1], Iris_Band_Rain_Gain[K2]> * Gains;
+        #local Gain = <Iris_Band_Rain_Gain[K0], Iris_Band_Rain_Gain[K1], Iris_Band_Rain_Gain[K2]> * Gains * Iris__Gain_Factor;
       #else
         #local Gain = Gains;
       #end
@@ -384,7 +503,25 @@
     // The rain is lit by its own light, no other light of the scene; objects outside the
     // group still cast their shadows on it.
     light_group {
-      light_source { Light_Pos color Colour parallel point_at Light_Pos - vnormalize(L) }
+      #if (Iris_Pass_Kind = Iris_Kind_Light)
+        // The light probe (render.sh's pass_light): red, the sunlight as every rain pass
+        // lights the rain; green, the same light standing just beyond the rain's box, which
+        // nothing outside that box can shadow. Their ratio says how much of the sunlight
+        // the scene's objects (a sky dome, a cloud layer, a room) take from the rain.
+        #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
+        #local Lu = vnormalize(L);
+        #local Far = -1e30;
+        #for (I, 0, 7)
+          #local P = <select(mod(I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(I, 2), 2) - 0.5, Lo.y, Hi.y),
+                      select(div(I, 4) - 0.5, Lo.z, Hi.z)>;
+          #local Far = max(Far, vdot(P, Lu));
+        #end
+        #local Near_Pos = (Far + 1 + 1e-3 * abs(Far)) * Lu;
+        light_source { Light_Pos color rgb <1, 0, 0> parallel point_at Light_Pos - Lu }
+        light_source { Near_Pos color rgb <0, 1, 0> parallel point_at Near_Pos - Lu }
+      #else
+        light_source { Light_Pos color Colour parallel point_at Light_Pos - vnormalize(L) }
+      #end
       object { Copy }
       global_lights off
     }
@@ -447,18 +584,21 @@
   #local E = Iris__Rain_Eye(Camera_Pos);
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed
   // identically in the scene pass and in the rain passes it is subtracted from.
+  // What POV-Ray shows (the scene pass, a preview) is dimmed by exp(-tau) in its output:
+  // tau / gamma in working values. The passes the compositor decodes keep tau itself.
+  #local Shown = (Iris_Pass_Kind = Iris_Kind_Scene | Iris_Pass_Kind = Iris_Kind_Preview);
   #local Extinction = media {
     Iris__Media_Sampling()
-    absorption rgb Sigma * Iris_Qext_Mean
+    absorption rgb Sigma * Iris_Qext_Mean / (Shown ? Iris__Ext_Gamma : 1)
     density { Rain }
   }
-  #local Lit = (Iris_Pass_Kind != Iris_Kind_Scene);
+  #local Lit = (Iris_Pass_Kind != Iris_Kind_Scene & Iris_Pass_Kind != Iris_Kind_Base);
   #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
   #ifdef (Iris_Water_Height) #local Water = true; #local H = Iris_Water_Height; #else #local Water = false; #end
   #if (Iris_Light = 0)
     // The sun.
     #local L = Iris_Sun_Dir;
-    #local Pos = Iris_Sun_Dir * Iris_Sun_Distance;
+    #local Pos = Iris__Sun_Pos;
     #if (Iris_Pass_Kind = Iris_Kind_Preview) #local C = Iris_Sun_Colour; #else #local C = rgb 1; #end
     #local G = <1, 1, 1>;
     #local Mask = density { rgb 1 }
@@ -500,7 +640,7 @@
     #local In = function { pattern { object { Shape } } }
     #local Sun_T = Iris__Sun_T(Lo, Hi, L, Sigma * Iris_Qext_Mean, function { In(x, y, z) * Rain_F(x, y, z) })
     #local Sun = density { function { Sun_T(x, y, z) } }
-    #local Casts = (!Lit & Iris_Rain_Shadows);
+    #local Casts = (Iris_Pass_Kind = Iris_Kind_Scene & Iris_Rain_Shadows);
   #else
     #local Sun = density { rgb 1 }
     #local Casts = true;
@@ -519,10 +659,14 @@
 #macro Iris__Rain_Eye(Camera_Pos)
   #local Given = Camera_Pos;
   #if (vlength(Given - Iris_Eye) = 0)
-    #ifndef (Iris_Camera_Pos)
-      #error "iris.inc: a rain macro was given Iris_Eye but Iris_Camera has not been called: call it first, or give the camera's location"
+    #ifdef (Iris_Camera_Pos)
+      #local Eye = Iris_Camera_Pos;
+    #else
+      #ifndef (Iris__Scene_Eye)
+        #error "iris.inc: a rain macro was given Iris_Eye but neither Iris_Camera nor Iris_Scene_Sun has been called: call one first, or give the camera's location"
+      #end
+      #local Eye = Iris__Scene_Eye;
     #end
-    #local Eye = Iris_Camera_Pos;
   #else
     #local Eye = Given;
     #ifdef (Iris_Camera_Pos)

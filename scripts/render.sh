@@ -181,11 +181,15 @@ frame_passes() {
         rain_passes pass_w "${fl}water" "Declare=Iris_Light=1 $opts" | sed "s/^/$water /"
     fi
     if [ "$MODE" = fast ]; then rain_passes pass_grey "${fl}grey" "$opts"; else rain_passes pass_ "${fl}bands" "$opts"; fi | sed 's/^/- /'
-    echo "- pass_scene.exr 0 $W $H $AA ${fl}scene Declare=Iris_Write_Info=1 $opts"
+    echo "- pass_scene.exr 0 $W $H $AA ${fl}scene Declare=Iris__Write_Info=1 $opts"
     # The compositor's base: the scene sampled as the rain passes are, and as they render
-    # it: the rain lit there casts no shadow (iris.inc's sunlight through the rain), so the
-    # base's rain casts none either; the scene pass keeps the rain's shadows.
-    echo "- pass_base.exr 0 $ws $hs 0 ${fl}base Declare=Iris_Rain_Shadows=0 $opts"
+    # it (iris.inc's kind 3): the rain lit there casts no shadow (iris.inc's sunlight
+    # through the rain), so the base's rain casts none either, and it dims by its physical
+    # extinction in any working space; the scene pass keeps the rain's shadows.
+    echo "- pass_base.exr 3 $ws $hs 0 ${fl}base $opts"
+    # The light probe (iris.inc's kind 4), a quarter of the size: how much sunlight the
+    # rain in view gets against what it would get if nothing beyond its box shadowed it.
+    echo "- pass_light.exr 4 $(((W + 3) / 4)) $(((H + 3) / 4)) 0 ${fl}light $opts"
 }
 
 # What each pass depends on beyond the files POV-Ray reads: POV-Ray itself, the way Iris

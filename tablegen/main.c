@@ -102,7 +102,7 @@ static int trace_all(const BandSet *bands, const BucketLayout *layout,
 }
 
 /* The band set's colour: CMF × illuminant weights, sRGB matrix, and the RGB → spectrum
- * bases written to iris_spectra.inc. Returns 0 or exit status 2. */
+ * bases (compose.csv). Returns 0 or exit status 2. */
 static int band_colour(const TablegenOptions *o, const BandSet *bands, Upsampling *up)
 {
     CieTable cmf, illum;

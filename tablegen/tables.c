@@ -46,8 +46,6 @@ double tables_rain_gain(const DropletTable *t, const BandSummary *m)
     return g;
 }
 
-double tables_grey_gain(void) { return GREY_GAIN; }
-
 /* The grey pass stores S * (alpha - alpha_ref): its rounding error grows with the distance
  * from alpha_ref, so alpha_ref sits between the two bows, where the phase function is
  * steepest. Mean over bands of the two bows' midpoints, deg from the antisolar point. */
@@ -368,14 +366,12 @@ static void write_model(FILE *f, const TableSet *s)
 }
 
 /* Per band efficiencies and cross-sections, for the rain macro. */
-static void write_efficiencies(FILE *f, const TableSet *s)
+static int write_efficiencies(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
     double *v = malloc(sizeof(double) * 4 * (size_t)n);
-    if (!v) {
-        fputs("#error \"tablegen ran out of memory writing this file\"\n", f);
-        return;
-    }
+    if (!v)
+        return -1;
     for (int k = 0; k < n; k++) {
         const DropletTable *t = &s->tables[k];
         v[k] = t->qsca;
@@ -392,17 +388,16 @@ static void write_efficiencies(FILE *f, const TableSet *s)
     write_array(f, "Iris_Band_Csca_um2", n, v + 2 * n);
     write_array(f, "Iris_Band_Cext_um2", n, v + 3 * n);
     free(v);
+    return 0;
 }
 
 /* The rain passes' encoding (see tables_rain_gain), as compose.csv gives it the compositor. */
-static void write_pass_encoding(FILE *f, const TableSet *s)
+static int write_pass_encoding(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
     double *g = malloc(sizeof(double) * (size_t)n);
-    if (!g) {
-        fputs("#error \"tablegen ran out of memory writing this file\"\n", f);
-        return;
-    }
+    if (!g)
+        return -1;
     for (int k = 0; k < n; k++)
         g[k] = tables_rain_gain(&s->tables[k], &s->summary[k]);
     fputs("// Rain passes: band k's in-scattered light is stored times Iris_Band_Rain_Gain[k]; the\n"
@@ -412,7 +407,12 @@ static void write_pass_encoding(FILE *f, const TableSet *s)
     fprintf(f, "#declare Iris_Grey_Gain = %.10g;\n", GREY_GAIN);
     fprintf(f, "#declare Iris_Alpha_Ref_Deg = %.10g;\n", tables_alpha_ref_deg(s));
     fprintf(f, "#declare Iris_Qext_Mean = %.10g;\n", qext_mean(s));
+    fputs("// The brightest value a rain pass may store (a half float holds up to 65504): with a\n"
+          "// scene's assumed_gamma other than 1 POV-Ray writes its working values through that\n"
+          "// gamma, so iris.inc scales the gains by Encode(ceiling) / ceiling.\n", f);
+    fprintf(f, "#declare Iris_Pass_Ceiling = %.10g;\n", RAIN_CEILING);
     free(g);
+    return 0;
 }
 
 /* Still water, for iris.inc's Iris_Water: its index at 550 nm (POV-Ray's reflection
@@ -440,7 +440,27 @@ static void write_water(FILE *f, const TableSet *s)
     fputs("};\n", f);
 }
 
-static void write_master_inc(FILE *f, const TableSet *s)
+/* The gamma probe: POV-Ray computes in the scene's working colour space (assumed_gamma)
+ * and converts to it every image it reads. A 16-bit greyscale PGM of two known linear
+ * values (declared with gamma 1.0 in iris.inc) comes back as Encode(value): iris.inc
+ * learns the working curve from it, which no SDL expression can tell. */
+#define IRIS_GAMMA_PROBE "iris_gamma.pgm"
+static const int gamma_probe_levels[2] = { 32768, 3277 };
+
+static void write_gamma_probe(FILE *f)
+{
+    fprintf(f, "P2\n2 1\n65535\n%d %d\n", gamma_probe_levels[0], gamma_probe_levels[1]);
+}
+
+static void write_gamma_probe_names(FILE *f)
+{
+    fputs("// The gamma probe (a 2x1 linear PGM): its two pixels' values as written.\n", f);
+    fprintf(f, "#declare Iris_Gamma_Probe_File = \"%s\";\n", IRIS_GAMMA_PROBE);
+    fprintf(f, "#declare Iris_Gamma_Probe_Values = array[2] {%d / 65535, %d / 65535};\n", gamma_probe_levels[0],
+            gamma_probe_levels[1]);
+}
+
+static int write_master_inc(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
     fprintf(f, "// iris_bands.inc — the wavelength bands of this Iris table set.\n"
@@ -461,90 +481,79 @@ static void write_master_inc(FILE *f, const TableSet *s)
     write_array(f, "Iris_Band_Hi", n, s->bands->hi_nm);
     double *scale = malloc(sizeof(double) * (size_t)n), *bow1 = malloc(sizeof(double) * (size_t)n),
            *bow2 = malloc(sizeof(double) * (size_t)n);
-    for (int k = 0; scale && bow1 && bow2 && k < n; k++) {
+    int rc = scale && bow1 && bow2 ? 0 : -1;
+    for (int k = 0; !rc && k < n; k++) {
         scale[k] = PI * s->summary[k].phase_max;
         bow1[k] = tables_bin_bow_deg(s->layout, s->summary[k].bow1_bin);
         bow2[k] = tables_bin_bow_deg(s->layout, s->summary[k].bow2_bin);
     }
-    if (scale && bow1 && bow2) {
+    if (!rc) {
         fputs("// Per band, as in droplet_NNN.inc: POV-Ray media scale and the bows found (deg).\n", f);
         write_array(f, "Iris_Band_Phase_Scale_Pov", n, scale);
         write_array(f, "Iris_Band_Bow1_Deg", n, bow1);
         write_array(f, "Iris_Band_Bow2_Deg", n, bow2);
-    } else {
-        fputs("#error \"tablegen ran out of memory writing this file\"\n", f);
     }
     free(scale);
     free(bow1);
     free(bow2);
+    if (rc)
+        return rc;
     fprintf(f, "#declare Iris_Phase_Df3_Voxels = %d;\n", s->layout->nvox);
     fprintf(f, "#declare Iris_Phase_Deg_Per_Voxel = %.10g;\n", s->layout->voxel_deg);
     fprintf(f, "// Bands weighing most in sRGB R, G and B: a plain RGB render uses these three.\n");
     fprintf(f, "#declare Iris_Preview_Band = array[3] {%d, %d, %d};\n", s->up->preview[0],
             s->up->preview[1], s->up->preview[2]);
-    write_efficiencies(f, s);
-    write_pass_encoding(f, s);
+    if (write_efficiencies(f, s) || write_pass_encoding(f, s))
+        return -1;
     write_water(f, s);
+    write_gamma_probe_names(f);
     write_names(f, "Iris_Band_Include", n, "inc");
     write_names(f, "Iris_Band_Df3", n, "df3");
     guard_close(f, "Iris_Bands");
+    return 0;
 }
 
-static void write_spectra_inc(FILE *f, const TableSet *s, int band)
-{
-    (void)band;
-    const Upsampling *u = s->up;
-    fprintf(f, "// iris_spectra.inc — RGB -> reflectance spectrum bases per band (after Smits 1999).\n"
-               "// Written by tablegen %s; do not edit. Each basis is the smoothest spectrum in\n"
-               "// [0, 1] over these bands whose CIE 1931 / illuminant composite is its colour;\n"
-               "// povinc/iris.inc's Iris_Colour combines them. Largest composite error per basis:\n",
-            IRIS_VERSION);
-    for (int b = 0; b < UPSAMPLE_BASES; b++)
-        fprintf(f, "//   %-8s %.2e\n", upsample_names[b], u->residual[b]);
-    guard_open(f, "Iris_Spectra");
-    for (int b = 0; b < UPSAMPLE_BASES; b++) {
-        char name[64];
-        snprintf(name, sizeof name, "Iris_Basis_%s", upsample_names[b]);
-        write_array(f, name, u->nbands, u->basis[b]);
-    }
-    guard_close(f, "Iris_Spectra");
-}
-
-typedef void (*WriteFn)(FILE *f, const TableSet *s, int band);
+typedef int (*WriteFn)(FILE *f, const TableSet *s, int band);
 
 static int stage(OutDir *d, const char *name, WriteFn fn, const TableSet *s, int band,
                  char *err, size_t errlen)
 {
     FILE *f = outdir_open(d, name);
-    if (f)
-        fn(f, s, band);
+    int made = f ? fn(f, s, band) : 0;
     if (!f || outdir_close(f) != 0) {
         snprintf(err, errlen, "cannot write '%s' in '%s': %s", name, d->out, strerror(errno));
+        return -1;
+    }
+    if (made != 0) {
+        snprintf(err, errlen, "out of memory writing '%s'", name);
         return -1;
     }
     return 0;
 }
 
-static void csv_fn(FILE *f, const TableSet *s, int band) { (void)band; write_csv(f, s); }
-static void bands_fn(FILE *f, const TableSet *s, int band) { (void)band; write_bands_csv(f, s); }
-static void compose_fn(FILE *f, const TableSet *s, int band) { (void)band; write_compose_csv(f, s); }
-static void master_fn(FILE *f, const TableSet *s, int band) { (void)band; write_master_inc(f, s); }
+static int csv_fn(FILE *f, const TableSet *s, int band) { (void)band; write_csv(f, s); return 0; }
+static int bands_fn(FILE *f, const TableSet *s, int band) { (void)band; write_bands_csv(f, s); return 0; }
+static int compose_fn(FILE *f, const TableSet *s, int band) { (void)band; write_compose_csv(f, s); return 0; }
+static int master_fn(FILE *f, const TableSet *s, int band) { (void)band; return write_master_inc(f, s); }
+static int df3_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band); return 0; }
+static int band_inc_fn(FILE *f, const TableSet *s, int band) { write_band_inc(f, s, band); return 0; }
+static int probe_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe(f); return 0; }
 
 int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
 {
     char name[64];
     for (int k = 0; k < s->bands->count; k++) {
         band_name(name, sizeof name, k, "df3");
-        if (stage(d, name, write_df3, s, k, err, errlen))
+        if (stage(d, name, df3_fn, s, k, err, errlen))
             return -1;
         band_name(name, sizeof name, k, "inc");
-        if (stage(d, name, write_band_inc, s, k, err, errlen))
+        if (stage(d, name, band_inc_fn, s, k, err, errlen))
             return -1;
     }
     if (stage(d, "droplet.csv", csv_fn, s, 0, err, errlen) ||
         stage(d, "bands.csv", bands_fn, s, 0, err, errlen) ||
         stage(d, "compose.csv", compose_fn, s, 0, err, errlen) ||
-        stage(d, "iris_spectra.inc", write_spectra_inc, s, 0, err, errlen) ||
+        stage(d, IRIS_GAMMA_PROBE, probe_fn, s, 0, err, errlen) ||
         stage(d, "iris_bands.inc", master_fn, s, 0, err, errlen)) /* last: the set's seal */
         return -1;
     return 0;

@@ -6,7 +6,7 @@
  *              and the POV-Ray declarations that turn df3 values back into 1/sr
  * iris_bands.inc  the band list, so scenes and scripts never hard-code it
  * compose.csv  per band: the rain passes' gains and the RGB → spectrum bases (compositor)
- * iris_spectra.inc  the same bases as POV-Ray arrays */
+ */
 #ifndef IRIS_TABLES_H
 #define IRIS_TABLES_H
 
@@ -21,7 +21,7 @@
 #include "wave.h"
 
 #define IRIS_VERSION "0.2.0"
-#define IRIS_TABLE_FORMAT 4 /* bump when an include's declarations change meaning */
+#define IRIS_TABLE_FORMAT 5 /* bump when an include's declarations change meaning */
 
 typedef struct {
     int bow1_bin, bow2_bin;   /* peaks of the k = 1 and k = 2 columns */
@@ -64,7 +64,6 @@ void tables_summarize(TableSet *s);
 /* The rain passes' encoding: band k's gain, the grey pass's gain, and the reference angle
  * (deg from the antisolar point) the grey pass measures alpha from. */
 double tables_rain_gain(const DropletTable *t, const BandSummary *m);
-double tables_grey_gain(void);
 double tables_alpha_ref_deg(const TableSet *s);
 /* Writes every file into the staging folder. Returns 0, or -1 with err set. */
 int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen);

@@ -16,7 +16,7 @@ Iris_Sun(Sun, 1)
 camera { perspective location Eye look_at Eye + vrotate(z, <-27, 0, 0>) angle 40 right x * image_width / image_height up y }
 #ifdef (Fail_Frame) #if (frame_number = Fail_Frame) #error "anim_sun.pov: frame set to fail" #end #end
 #ifdef (Fail_Once)
-  #if (Iris_Write_Info & !file_exists("fail_once.txt"))
+  #if (Iris__Write_Info & !file_exists("fail_once.txt"))
     #fopen Mark "fail_once.txt" write #fclose Mark
     #error "anim_sun.pov: the first attempt fails"
   #end
