@@ -19,8 +19,8 @@ typedef struct {
     double *grey_scale;              /* [count]: radiance = grey_scale · p (1/sr) · S */
     double *basis[UPSAMPLE_BASES];   /* [count] each */
     double grey_gain, alpha_ref_deg;
-    double alpha_sign; /* the grey pass stores S · sign · u (1 unless --pass-encoding says) */
     double voxel_deg; /* the df3 voxel POV-Ray's band passes interpolate p across */
+    double alpha_sign; /* the grey pass stores S · sign · u (1 unless --pass-encoding says) */
 } Compose;
 
 /* Reads compose.csv for the band set b. Returns 0, or -1 with a one-line reason. */

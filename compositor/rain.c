@@ -120,6 +120,11 @@ static double slope(const RainSample *s, size_t i, size_t step, int has_prev, in
     return 0.0;
 }
 
+static int lit_neighbour(const RainSample *s, size_t i, size_t step, int has_prev, int has_next)
+{
+    return (has_prev && s[i - step].s > 0) || (has_next && s[i + step].s > 0);
+}
+
 int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, int footprint,
                   RainStats *st)
 {
@@ -139,7 +144,10 @@ int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const Pha
             double gx = slope(sub, i, 1, x > 0, x + 1 < w), gy = slope(sub, i, w, y > 0, y + 1 < h);
             double foot = (gx * gx + gy * gy) / 12.0; /* a footprint's α variance */
             double extra = sub[i].var - foot;
-            if (extra > MIXED_VAR_DEG2 && extra > 4.0 * sub[i].var_noise) {
+            /* A sub-pixel with no lit neighbour along an axis (the rain's edge, a fisheye's
+             * rim) has no measured footprint there: it is not taken for a mixed one. */
+            int known = lit_neighbour(sub, i, 1, x > 0, x + 1 < w) && lit_neighbour(sub, i, w, y > 0, y + 1 < h);
+            if (known && extra > MIXED_VAR_DEG2 && extra > 4.0 * sub[i].var_noise) {
                 /* Several angles in one pixel (rain seen directly and reflected, say): a box
                  * as wide as the measured spread, instead of the footprint's. */
                 st->mixed_pixels++;

@@ -64,6 +64,9 @@
 //                           > 0 only where the rain is not lit: the scene pass (render.sh's
 //                           base pass sets it false, to match the rain passes)
 //   Iris_Reflection_Rainbow the sunlight Iris_Water reflects lights the rain (true)
+//   Iris_Rain_Reflected     the rain is seen in the scene's mirrors too (true); false: only
+//                           directly (no_reflection), where its angle is exact (mirrors
+//                           other than Iris_Water see it at the direct ray's angle)
 //
 // Physics: in-scattered radiance is sigma_s * p(theta, lambda) * sun, theta the angle
 // between the sunlight and the direction to the camera; sigma_s = Sigma * Qsca and the
@@ -98,6 +101,7 @@
 #ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 6; #end
 #ifndef (Iris_Sun_Samples) #declare Iris_Sun_Samples = 8; #end
 #ifndef (Iris_Rain_Shadows) #declare Iris_Rain_Shadows = true; #end
+#ifndef (Iris_Rain_Reflected) #declare Iris_Rain_Reflected = true; #end
 // POV-Ray stops with "internal nesting limit" somewhere between 256 and 400 intervals.
 #if (Iris_Rain_Samples < 1 | Iris_Rain_Samples > 256 | Iris_Rain_Samples != int(Iris_Rain_Samples))
   #error concat("iris.inc: Iris_Rain_Samples=", str(Iris_Rain_Samples, 0, -1), " is not a whole number 1..256")
@@ -165,7 +169,7 @@
       #declare Iris_Working_Gamma = (Iris_Inc_Temp < 3.7 ? 0 : 1);
     #elseif (abs(G0 - G1) < 0.002 * G0)
       // assumed_gamma as written (the probe's levels give it to about 1e-7)
-      #declare Iris_Working_Gamma = round(0.5 * (G0 + G1) * 1e5) / 1e5;
+      #declare Iris_Working_Gamma = floor(0.5 * (G0 + G1) * 1e5 + 0.5) / 1e5;
     #elseif (abs(W0 - Iris__Srgb_Encode(V0)) < 1e-4 & abs(W1 - Iris__Srgb_Encode(V1)) < 1e-4)
       #declare Iris_Working_Gamma = 0;
     #else
@@ -646,7 +650,7 @@
     #local Casts = true;
   #end
   #if (!Water)
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, 0)
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, (Iris_Rain_Reflected ? 0 : 1))
   #else
     // The rain seen directly, and the rain seen in the water, lit for the mirrored eye.
     Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, 1)

@@ -5,12 +5,13 @@
 # usage: deps.sh            what make render needs
 #        deps.sh movie      that and ffmpeg (make movie)
 #        deps.sh test       that, ffmpeg, and Slurm, munge, ss and ps for the one-node cluster
-#                           tests/farm.sh starts (one apt-get update for all)
+#                           tests/farm.sh starts, and POV-Ray's sample scenes (povray-examples,
+#                           tests/sample_scenes.sh); one apt-get update for all
 PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time strace"
 case "${1:-}" in
 "") ;;
 movie) PACKAGES="$PACKAGES ffmpeg" ;;
-test) PACKAGES="$PACKAGES ffmpeg slurm-wlm munge iproute2 procps" ;;
+test) PACKAGES="$PACKAGES ffmpeg slurm-wlm munge iproute2 procps povray-examples" ;;
 *) echo "deps.sh: unknown group '$1' (movie, test)" >&2; exit 2 ;;
 esac
 

@@ -1,5 +1,7 @@
 /* deltae.c — CIEDE2000 between two linear-sRGB images (test tool).
  * usage: deltae A.exr B.exr  → prints "mean M max X" (ΔE00, D65 white, Y = 1 at white).
+ *        deltae --mask MASK.exr A B  → the same over the pixels where MASK's first channel
+ *        is below 0.5 only (e.g. those the rain does not reach)
  *        deltae --hue LINEAR.exr ENCODED.png → how a tone curve kept hues: CIELAB hue
  *        angle of each colourful pixel (chroma above 20 in LINEAR) against the same pixel
  *        of the sRGB-encoded PNG decoded, and the share of PNG pixels with a clipped
@@ -111,8 +113,16 @@ static int hue_report(const Image *a, const Image *b)
 
 int main(int argc, char **argv)
 {
-    Image a, b;
+    Image a, b, mask = { 0 };
     char err[1024];
+    if (argc == 5 && strcmp(argv[1], "--mask") == 0) {
+        if (image_read(argv[2], &mask, err, sizeof err)) {
+            fprintf(stderr, "deltae: %s\n", err);
+            return 2;
+        }
+        argv += 2;
+        argc -= 2;
+    }
     int hue = argc == 4 && strcmp(argv[1], "--hue") == 0;
     if (hue) {
         argv++;
@@ -137,6 +147,10 @@ int main(int argc, char **argv)
     }
     if (hue)
         return hue_report(&a, &b);
+    if (mask.pixels && (mask.width != a.width || mask.height != a.height)) {
+        fprintf(stderr, "deltae: the mask differs in size from the images\n");
+        return 2;
+    }
     double sum = 0, worst = 0;
     size_t n = (size_t)a.width * a.height, at = 0;
     double *all = malloc(sizeof(double) * n);
@@ -144,8 +158,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "deltae: out of memory\n");
         return 2;
     }
+    size_t used = 0;
     for (size_t p = 0; p < n; p++) {
         double la[3], lb[3];
+        if (mask.pixels && !(mask.pixels[p * (size_t)mask.channels] < 0.5f))
+            continue;
         lab(a.pixels + p * a.channels, la);
         lab(b.pixels + p * b.channels, lb);
         double d = de2000(la, lb);
@@ -154,8 +171,13 @@ int main(int argc, char **argv)
             worst = d;
             at = p;
         }
-        all[p] = d;
+        all[used++] = d;
     }
+    if (!used) {
+        fprintf(stderr, "deltae: the mask leaves no pixel to compare\n");
+        return 2;
+    }
+    n = used;
     qsort(all, n, sizeof *all, by_value);
     /* "mean M max X pixels N p99 P at COLUMN ROW": the worst pixel's place last. */
     printf("mean %.4f max %.4f pixels %zu p99 %.4f at %zu %zu\n", sum / n, worst, n, all[(n - 1) * 99 / 100],
@@ -163,5 +185,6 @@ int main(int argc, char **argv)
     free(all);
     image_free(&a);
     image_free(&b);
+    image_free(&mask);
     return 0;
 }

@@ -89,7 +89,7 @@ static void test_phase(const BandSet *b2)
     enum { W = 8 };
     double gain = 1024, ref = 46, scale[2] = { 3.14159, 3.14159 };
     double rain_gain[2] = { 1, 1 }, *basis[UPSAMPLE_BASES] = { 0 };
-    Compose cp = { 2, rain_gain, scale, { 0 }, gain, ref, 0.05 };
+    Compose cp = { 2, rain_gain, scale, { 0 }, gain, ref, 0.05, 1 };
     (void)basis;
     float gp[W * 3], bp[W * 3];
     for (int x = 0; x < W; x++) {

@@ -1,0 +1,134 @@
+#!/bin/bash
+# sample_scenes.sh — a rainbow in POV-Ray's own sample scenes (Debian's povray-examples),
+# each as it ships: a wrapper beside a copy of its folder includes the unedited original
+# and appends iris.inc, the rain's sun and a rain shell around the eye over the left half
+# of the view. Chosen for variety: old gammas (1.2, 1.3, 2.2, and a #version 3.6 scene
+# with none), a sky sphere, a room with radiosity and an area light, isosurfaces, a
+# height field, a fisheye and a panoramic camera.
+#   - Without rain (the original through make render): no Iris warning.
+#   - The rain lit by the scene's own sun (Iris_Scene_Sun, its light_source's location and
+#     colour): the render succeeds, says nothing of a shadowed sun, and the pixels the rain
+#     does not reach equal a plain POV-Ray render of the original (CIEDE2000 mean < 0.5).
+#   - The rain lit by a sun placed so that the antisolar point lies 42 deg below the view
+#     (the primary crosses the view's centre): the primary's outer edge in band 11 lies
+#     within 0.25 deg of the table's, each pixel's angle from a calibration render of
+#     POV-Ray itself (a tiny sphere round the eye coding it, for any camera).
+. "$(dirname "$0")/lib.sh"
+scratch
+export BIN BANDS="$TMP/bands" OUT="$TMP/out"
+TABLES=${TABLES:-$ROOT/build/tables}
+EX=/usr/share/doc/povray/examples
+nb=$(csv_rows "$TABLES/bands.csv")
+k=$((nb > 10 ? 10 : nb / 2)) # band 11: 550 nm with the default 15 nm step
+tab=$(table_profile $k | edge)
+
+# name|file|camera location|look_at|the scene's sun: location|its colour|scene size[|W H]
+scenes=(
+    "isocacti|advanced/isocacti.pov|<5, 10, -10>|<0, 0, 0>|<-20, 30, -30> * 3|White * 1.5|15"
+    "biscuit|advanced/biscuit.pov|<20, 40, 28>|<0, 2, 0>|<-140, 200, 300>|rgb <1, 1, 0.95> * 1.5|50"
+    "sunsethf|advanced/sunsethf.pov|<0, 80, -300>|<0, 30, 200>|<-150, 250, -400>|MediumGoldenrod|500|192 144"
+    "woodbox|advanced/woodbox.pov|<-5, 10, -15>|<0, 0, 0>|<-50, 25, -50>|White|18"
+    "cornell|radiosity/cornell.pov|<27.8, 27.3, -80>|<27.8, 27.3, 0>|<27.8, 54.88, 27.95>|LightColor * 7|80"
+    "ash|incdemo/woods/ash.pov|<0, 10, -20>|<0, 1.5, 0>|<50, 30, -20>|White|20"
+    "fisheye|camera/fisheye.pov|<1, 4, 3>|<0, 1, 2>|<-5, 10, 10>|White * 2|8|240 240"
+    "panoramic|camera/panoramic.pov|<8, 10, 5>|<0, 10, 0>|<100, 120, 130>|White * 2|12"
+)
+[ -d "$EX" ] || { skip "POV-Ray's sample scenes" "$EX is missing (Debian's povray-examples)"; tap_status; exit; }
+
+# wrapper NAME FILE EYE LOOK SUN COLOUR SIZE: the wrapper file, written beside the copy.
+wrapper() {
+    cat <<EOF
+// Rain appended to POV-Ray's $2, included unedited.
+#include "$(basename "$2")"
+#ifndef (No_Rain)
+#include "iris.inc"
+#declare S_Eye = $3;
+#declare S_View = vnormalize($4 - S_Eye);
+#declare S_Across = vnormalize(vcross(y, S_View));
+#declare S_Up = vcross(S_View, S_Across);
+#declare S_Size = $7;
+#ifdef (Bow_Sun)
+  // The antisolar point 42 deg below the view: the primary crosses its centre.
+  #declare S_Anti = vnormalize(cos(radians(42)) * S_View - sin(radians(42)) * S_Up);
+  Iris_Scene_Sun(S_Eye - 2 * S_Size * S_Anti, rgb 1, S_Eye)
+#else
+  Iris_Scene_Sun($5, $6, S_Eye)
+#end
+// Rain from 0.3 to 0.7 of the scene's size around the eye, on the view's left.
+#declare S_Rain = intersection {
+  difference { sphere { S_Eye, 0.7 * S_Size } sphere { S_Eye, 0.3 * S_Size } }
+  plane { S_Across, 0 translate S_Eye }
+}
+#ifndef (Calib)
+  Iris_Rain(S_Rain, Iris_Eye, 0.6 / S_Size)
+#elseif (Calib = 1)
+  // Every ray's angle from the antisolar point / 180 deg, on a sphere round the eye,
+  // encoded so that POV-Ray writes it linearly whatever the scene's assumed_gamma.
+  #declare Ax = -Iris_Sun_Dir.x; #declare Ay = -Iris_Sun_Dir.y; #declare Az = -Iris_Sun_Dir.z;
+  #declare Ex = S_Eye.x; #declare Ey = S_Eye.y; #declare Ez = S_Eye.z;
+  #declare Alpha = function(x, y, z) { acos(max(-1, min(1, ((x - Ex) * Ax + (y - Ey) * Ay + (z - Ez) * Az) /
+                     max(1e-30, sqrt((x - Ex) * (x - Ex) + (y - Ey) * (y - Ey) + (z - Ez) * (z - Ez)))))) / pi }
+  #declare Gm = Iris_Working_Gamma;
+  sphere { S_Eye, 1e-3 * S_Size hollow no_shadow
+    pigment { function { select(Gm, 0, select(Alpha(x, y, z) - 0.0031308, 12.92 * Alpha(x, y, z),
+                12.92 * Alpha(x, y, z), 1.055 * pow(Alpha(x, y, z), 1 / 2.4) - 0.055), pow(Alpha(x, y, z), 1 / max(Gm, 1e-6))) }
+              color_map { [0 rgb 0] [1 rgb 1] } }
+    finish { ambient 0 diffuse 0 emission 1 } }
+#else
+  // The rain's shape itself, white (Calib=2) or black (3): where they differ, the rain.
+  object { S_Rain no_shadow pigment { rgb (Calib = 2 ? 1 : 0) } finish { ambient 0 diffuse 0 emission 1 } }
+#end
+#end
+EOF
+}
+plain() { # NAME DECLARES OUT: a plain POV-Ray render of the wrapper
+    AA=0 DECLARES="$2" "$ROOT/scripts/render_plain.sh" "$TMP/$1/rain_$1.pov" $W $H "$3" >/dev/null 2>&1
+}
+render() { # NAME DECLARES OUT_NAME: make render's pipeline on the wrapper; its log in TMP
+    AA=0 DECLARES="$2" NAME=$3 "$ROOT/scripts/render.sh" "$TMP/$1/rain_$1.pov" $W $H >"$TMP/$3.log" 2>&1
+}
+pass_dir() { ls -d "$BANDS"/rain_"$1"-*/${W}x$H-fast-*-t"$(printf '%s|%s' "$TABLES" "$2" | cksum | cut -d' ' -f1)"; }
+within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && d < t && d > -t) }'; }
+
+for entry in "${scenes[@]}"; do
+    IFS='|' read -r name file eye look sun colour size wh <<<"$entry"
+    read -r W H <<<"${wh:-96 72}" # finer where the bow's pixels are few (a 360 deg fisheye, a height field cutting the rain)
+    cp -r "$EX/$(dirname "$file")" "$TMP/$name"
+    wrapper "$name" "$file" "$eye" "$look" "$sun" "$colour" "$size" >"$TMP/$name/rain_$name.pov"
+
+    # Without rain: no Iris warning.
+    if render "$name" "Declare=No_Rain=1" "${name}_dry"; then
+        check "$name without rain: no Iris warning ($(grep -c 'warning' "$TMP/${name}_dry.log") lines)" \
+            bash -c "! grep -q 'compositor: warning\|iris.inc' '$TMP/${name}_dry.log'"
+    else
+        not_ok "$name without rain renders ($(tail -1 "$TMP/${name}_dry.log"))"
+    fi
+
+    # The scene's own sun: no shadow warning, and the image outside the rain is POV-Ray's.
+    # The rain's shadow on the scene, real as it is, is left out here (Iris_Rain_Shadows=0).
+    if render "$name" "Declare=Iris_Rain_Shadows=0" "${name}_own" && plain "$name" "Declare=No_Rain=1" "$TMP/${name}_plain.exr" &&
+        plain "$name" "Declare=Calib=2" "$TMP/${name}_c2.exr" && plain "$name" "Declare=Calib=3" "$TMP/${name}_c3.exr" &&
+        oiiotool "$TMP/${name}_c2.exr" "$TMP/${name}_c3.exr" --absdiff -o "$TMP/${name}_mask.exr" 2>/dev/null; then
+        check "$name with the scene's own sun: no warning of a shadowed sun" \
+            bash -c "! grep -q 'sunlight it would get' '$TMP/${name}_own.log'"
+        read -r _ mean _ max _ px _ < <("$BIN/deltae" --mask "$TMP/${name}_mask.exr" "$OUT/${name}_own.exr" "$TMP/${name}_plain.exr")
+        check "$name with the scene's own sun: outside the rain ($px pixels) as POV-Ray renders the original, CIEDE2000 mean $mean < 0.5 (max $max)" \
+            awk -v m="$mean" -v n="$px" 'BEGIN { exit !(m != "" && m < 0.5 && n > 200) }'
+    else
+        not_ok "$name renders with rain under its own sun ($(tail -1 "$TMP/${name}_own.log"))"
+    fi
+
+    # The bow's place, from a sun that puts it in view, the rain seen directly (a mirror
+    # would show it at the direct ray's angle: Iris_Rain_Reflected=0).
+    if render "$name" "Declare=Bow_Sun=1 Declare=Iris_Rain_Reflected=0" "${name}_bow" &&
+        plain "$name" "Declare=Bow_Sun=1 Declare=Calib=1" "$TMP/${name}_c1.exr"; then
+        w=$(pass_dir "$name" "Declare=Bow_Sun=1 Declare=Iris_Rain_Reflected=0")
+        check "$name: no Iris warning with the rain seen directly" bash -c "! grep -q 'compositor: warning\|iris.inc' '$TMP/${name}_bow.log'"
+        img=$("$BIN/bowcheck" --alpha-profile "$TMP/${name}_c1.exr" "$w/rain.exr:$k" | awk -F, 'NR > 1 { print $1, $2 }' | edge)
+        check "$name: band $((k + 1))'s primary ends at $img deg from the antisolar point, the table's at $tab deg (within 0.25 deg)" \
+            within "$img" "$tab" 0.25
+    else
+        not_ok "$name renders with the bow in view ($(tail -1 "$TMP/${name}_bow.log"))"
+    fi
+done
+tap_status
