@@ -120,9 +120,11 @@ static double slope(const RainSample *s, size_t i, size_t step, int has_prev, in
     return 0.0;
 }
 
-static int lit_neighbour(const RainSample *s, size_t i, size_t step, int has_prev, int has_next)
+/* Whether the footprint along one axis is measured: a lit neighbour there, or no
+ * neighbour at all (an image one sub-pixel across, which spans nothing along it). */
+static int footprint_known(const RainSample *s, size_t i, size_t step, int has_prev, int has_next)
 {
-    return (has_prev && s[i - step].s > 0) || (has_next && s[i + step].s > 0);
+    return (!has_prev && !has_next) || (has_prev && s[i - step].s > 0) || (has_next && s[i + step].s > 0);
 }
 
 int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, int footprint,
@@ -144,9 +146,9 @@ int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const Pha
             double gx = slope(sub, i, 1, x > 0, x + 1 < w), gy = slope(sub, i, w, y > 0, y + 1 < h);
             double foot = (gx * gx + gy * gy) / 12.0; /* a footprint's α variance */
             double extra = sub[i].var - foot;
-            /* A sub-pixel with no lit neighbour along an axis (the rain's edge, a fisheye's
-             * rim) has no measured footprint there: it is not taken for a mixed one. */
-            int known = lit_neighbour(sub, i, 1, x > 0, x + 1 < w) && lit_neighbour(sub, i, w, y > 0, y + 1 < h);
+            /* A sub-pixel whose neighbours along an axis are all unlit (the rain's edge, a
+             * fisheye's rim) has no measured footprint there: it is not taken for a mixed one. */
+            int known = footprint_known(sub, i, 1, x > 0, x + 1 < w) && footprint_known(sub, i, w, y > 0, y + 1 < h);
             if (known && extra > MIXED_VAR_DEG2 && extra > 4.0 * sub[i].var_noise) {
                 /* Several angles in one pixel (rain seen directly and reflected, say): a box
                  * as wide as the measured spread, instead of the footprint's. */
