@@ -71,6 +71,20 @@ void cli_usage(FILE *f)
           f);
 }
 
+/* Three numbers "A,B,C" into v; 0, or -1 when arg is not that. */
+static int three_numbers(const char *arg, double v[3])
+{
+    char *end;
+    const char *p = arg;
+    for (int i = 0; i < 3; i++, p = end + 1) {
+        errno = 0;
+        v[i] = strtod(p, &end);
+        if (end == p || errno || !isfinite(v[i]) || *end != (i < 2 ? ',' : '\0'))
+            return -1;
+    }
+    return 0;
+}
+
 /* The options that carry a number or a name: parsed and range-checked. */
 static int take_value(CompositorOptions *o, int c, const char *arg, char *err, size_t errlen)
 {
@@ -95,17 +109,11 @@ static int take_value(CompositorOptions *o, int c, const char *arg, char *err, s
         else
             return fail(err, errlen, "--tonemap: '%s' is not clip or filmic", arg);
         return CLI_RUN;
-    case 's': {
-        const char *p = arg;
-        for (int i = 0; i < 3; i++, p = end + 1) {
-            errno = 0;
-            o->sun[i] = strtod(p, &end);
-            if (end == p || errno || !isfinite(o->sun[i]) || o->sun[i] < 0 || o->sun[i] > 1e9 ||
-                *end != (i < 2 ? ',' : '\0'))
-                return fail(err, errlen, "--sun: '%s' is not three colour values R,G,B (0..1e9)", arg);
-        }
+    case 's':
+        if (three_numbers(arg, o->sun) != 0 || !(o->sun[0] >= 0 && o->sun[0] <= 1e9) ||
+            !(o->sun[1] >= 0 && o->sun[1] <= 1e9) || !(o->sun[2] >= 0 && o->sun[2] <= 1e9))
+            return fail(err, errlen, "--sun: '%s' is not three colour values R,G,B (0..1e9)", arg);
         return CLI_RUN;
-    }
     case 'n': {
         long v = strtol(arg, &end, 10);
         if (end == arg || *end || errno || v < 1 || v > 8)
@@ -120,13 +128,8 @@ static int take_value(CompositorOptions *o, int c, const char *arg, char *err, s
         return CLI_RUN;
     case 'E': {
         double v[3];
-        const char *p = arg;
-        for (int i = 0; i < 3; i++, p = end + 1) {
-            errno = 0;
-            v[i] = strtod(p, &end);
-            if (end == p || errno || !isfinite(v[i]) || *end != (i < 2 ? ',' : '\0'))
-                return fail(err, errlen, "--pass-encoding: '%s' is not F,REF_DEG,SIGN", arg);
-        }
+        if (three_numbers(arg, v) != 0)
+            return fail(err, errlen, "--pass-encoding: '%s' is not F,REF_DEG,SIGN", arg);
         if (!(v[0] > 0 && v[0] <= 1) || !(v[1] >= 0 && v[1] <= 180) || (v[2] != 1 && v[2] != -1))
             return fail(err, errlen, "--pass-encoding: '%s' needs F in (0, 1], REF_DEG in 0..180 and SIGN 1 or -1", arg);
         o->gain_factor = v[0];

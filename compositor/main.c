@@ -193,19 +193,17 @@ static int add_grey(const CompositorOptions *o, const BandSet *bands, const Comp
         return bad("%s", err);
     if (rain_add_grey(c, g, cp, &ps, o->footprint, &st) != 0)
         rc = bad("out of memory");
-    else if (st.mixed_pixels > st.rain_pixels / 2)
+    else if (st.mixed_pixels > st.rain_pixels / 1000) {
         /* Along most rays: not a mirror here and there but the rain's eye elsewhere. */
-        fprintf(stderr,
-                "compositor: warning: %zu of %zu rain pixels see the rain at angles that vary along "
-                "the ray (spread up to %.1f deg): the rain is lit for an eye that is not the "
-                "camera's; give the rain macro the camera's location as Camera_Pos (or Iris_Eye)\n",
-                st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
-    else if (st.mixed_pixels > st.rain_pixels / 1000)
-        fprintf(stderr,
-                "compositor: warning: %zu of %zu rain pixels see the rain at several angles (spread up "
-                "to %.1f deg: mirrors, glass?); the phase function is averaged over that spread, "
-                "MODE=bands renders them as POV-Ray sees them\n",
-                st.mixed_pixels, st.rain_pixels, st.max_spread_deg);
+        int eye = st.mixed_pixels > st.rain_pixels / 2;
+        fprintf(stderr, "compositor: warning: %zu of %zu rain pixels see the rain at %s up to %.1f deg%s\n",
+                st.mixed_pixels, st.rain_pixels,
+                eye ? "angles that vary along the ray (spread" : "several angles (spread", st.max_spread_deg,
+                eye ? "): the rain is lit for an eye that is not the camera's; give the rain macro the "
+                      "camera's location as Camera_Pos (or Iris_Eye)"
+                    : ": mirrors, glass?); the phase function is averaged over that spread, MODE=bands "
+                      "renders them as POV-Ray sees them");
+    }
     phase_free(&ps);
     return rc;
 }

@@ -283,6 +283,7 @@
 // Iris_Scene_Sun instead.
 #macro Iris_Sun(Direction, Strength)
   #local Cs = color Strength; // a number becomes grey; filter and transmit are dropped
+  Iris__Probe_Working_Space()
   Iris__Set_Sun(vnormalize(Direction), rgb <Cs.red, Cs.green, Cs.blue>, vnormalize(Direction) * Iris_Sun_Distance)
   light_source {
     Iris_Sun_Dir * Iris_Sun_Distance
@@ -308,14 +309,13 @@
   Iris__Set_Sun(vnormalize(Location - Eye), Iris__Decode_Colour(Ce), Location)
 #end
 
-// The sun both macros set: direction Dir (unit), linear colour C, and where the rain's
-// light stands (Pos: its shadow test sees what lies between a drop and the plane through
-// Pos across the light).
+// The sun both macros set, after probing the working space: direction Dir (unit), linear
+// colour C, and where the rain's light stands (Pos: its shadow test sees what lies
+// between a drop and the plane through Pos across the light).
 #macro Iris__Set_Sun(Dir, C, Pos)
   #ifdef (Iris_Sun_Dir)
     #error "iris.inc: Iris_Sun or Iris_Scene_Sun is called twice: Iris' rain is lit by one sun"
   #end
-  Iris__Probe_Working_Space()
   #declare Iris_Sun_Dir = Dir;
   #declare Iris_Sun_Colour = C;
   #declare Iris__Sun_Pos = Pos;
@@ -480,6 +480,11 @@
   }
 #end
 
+// Corner I (0..7) of the box Lo..Hi.
+#macro Iris__Box_Corner(Lo, Hi, I)
+  <select(mod(I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(I, 2), 2) - 0.5, Lo.y, Hi.y), select(div(I, 4) - 0.5, Lo.z, Hi.z)>
+#end
+
 // One copy of the rain, seen from one eye, with its extinction Ext and, when Lit, the
 // light of this pass scattered: L towards the light, Light_Pos where the parallel light
 // stands (its shadow rays test what lies between; POV-Ray lights no media with a
@@ -515,11 +520,7 @@
         #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
         #local Lu = vnormalize(L);
         #local Far = -1e30;
-        #for (I, 0, 7)
-          #local P = <select(mod(I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(I, 2), 2) - 0.5, Lo.y, Hi.y),
-                      select(div(I, 4) - 0.5, Lo.z, Hi.z)>;
-          #local Far = max(Far, vdot(P, Lu));
-        #end
+        #for (I, 0, 7) #local Far = max(Far, vdot(Iris__Box_Corner(Lo, Hi, I), Lu)); #end
         #local Near_Pos = (Far + 1 + 1e-3 * abs(Far)) * Lu;
         light_source { Light_Pos color rgb <1, 0, 0> parallel point_at Light_Pos - Lu }
         light_source { Near_Pos color rgb <0, 1, 0> parallel point_at Near_Pos - Lu }
@@ -626,8 +627,7 @@
     // between the water and the rain does not shadow this light either.
     #local Plane = 1e30;
     #for (I, 0, 7)
-      #local P = <select(mod(I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(I, 2), 2) - 0.5, Lo.y, Hi.y),
-                  select(div(I, 4) - 0.5, Lo.z, Hi.z)>;
+      #local P = Iris__Box_Corner(Lo, Hi, I);
       #local Plane = min(Plane, P.y * (1 / Sy - Sy) + Sx * P.x + Sz * P.z - H / Sy);
     #end
     #local Pos = (Plane - 1) * L;

@@ -35,7 +35,7 @@ fi
 [ "$RAIN_ONLY" = 0 ] || rain_args+=(--rain-only)
 # The scene's working space (assumed_gamma) and how the rain passes were encoded in it.
 rain_args+=(--gamma "$(scene_gamma "$dir")" --light-probe "$dir/pass_light.exr")
-enc=$(scene_encoding "$dir" || true)
+enc=$(scene_encoding "$dir")
 [ -z "$enc" ] || rain_args+=(--pass-encoding "$enc")
 rain_out=()
 outputs=("$out.png" "$out.exr")

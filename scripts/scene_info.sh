@@ -3,20 +3,20 @@
 #   has_water DIR    exit 0 when the scene has Iris_Water with its reflection rainbow
 #   sun_colour DIR   the sun's colour as R,G,B (1,1,1 when none was recorded)
 #   sun_height DIR   the y of the direction to the sun (the cosine of its zenith angle)
-has_water() { [ -f "$1/iris_scene.txt" ] && awk '$1 == "water" && $3 == 1 { w = 1 } END { exit !w }' "$1/iris_scene.txt"; }
-sun_colour() {
-    local c=""
-    [ -f "$1/iris_scene.txt" ] && c=$(awk '$1 == "sun" { printf "%s,%s,%s", $2, $3, $4; exit }' "$1/iris_scene.txt")
-    echo "${c:-1,1,1}"
-}
-sun_height() { awk '$1 == "sun" { print $6; exit }' "$1/iris_scene.txt"; }
 #   scene_gamma DIR      the working space POV-Ray wrote the passes through (assumed_gamma;
 #                        0 the sRGB curve), 1 when none was recorded (a scene without Iris_Sun)
 #   scene_encoding DIR   the rain passes' encoding in it, F,REF_DEG,SIGN (the compositor's
 #                        --pass-encoding), empty when none was recorded
-scene_gamma() {
-    local g=""
-    [ -f "$1/iris_scene.txt" ] && g=$(awk '$1 == "gamma" { print $2; exit }' "$1/iris_scene.txt")
-    echo "${g:-1}"
+# scene_line DIR KEY FIELDS DEFAULT: fields FIELDS (e.g. "2 3 4") of the first line KEY,
+# joined by commas, or DEFAULT when there is none.
+scene_line() {
+    local v=""
+    [ -f "$1/iris_scene.txt" ] && v=$(awk -v key="$2" -v fields="$3" '$1 == key {
+        n = split(fields, f, " "); for (i = 1; i <= n; i++) printf "%s%s", (i > 1 ? "," : ""), $f[i]; exit }' "$1/iris_scene.txt")
+    echo "${v:-$4}"
 }
-scene_encoding() { [ -f "$1/iris_scene.txt" ] && awk '$1 == "encoding" { printf "%s,%s,%s", $2, $3, $4; exit }' "$1/iris_scene.txt"; }
+has_water() { [ -f "$1/iris_scene.txt" ] && awk '$1 == "water" && $3 == 1 { w = 1 } END { exit !w }' "$1/iris_scene.txt"; }
+sun_colour() { scene_line "$1" sun "2 3 4" 1,1,1; }
+sun_height() { scene_line "$1" sun 6 ""; }
+scene_gamma() { scene_line "$1" gamma 2 1; }
+scene_encoding() { scene_line "$1" encoding "2 3 4" ""; }
