@@ -51,7 +51,6 @@ typedef struct {
 typedef struct {
     int w, h;
     RainSample *at; /* [h][w] */
-    double noise;   /* the scene's light's noise between grey pass and base, relative */
 } RainGrey;
 
 /* Decodes grey − base (base may be NULL). Returns 0, or -1 (out of memory). */
