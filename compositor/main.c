@@ -527,20 +527,22 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
 #define LIGHT_SHADOWED 0.5
 static int report_light(const CompositorOptions *o)
 {
-    Image img = { 0 };
+    Image img = { 0 }, base = { 0 };
     int rc = read_pass(o, "light probe", o->light_probe, &img);
-    if (rc)
-        return rc;
-    if (img.channels < 2) {
-        image_free(&img);
-        return bad("light probe '%s' has %d channels, not 3", o->light_probe, img.channels);
-    }
+    if (!rc && !(rc = read_pass(o, "light probe's base", o->light_base, &base)))
+        rc = check_size(&base, o->light_base, img.width, img.height, "the light probe");
+    if (!rc && (img.channels < 2 || base.channels < 2))
+        rc = bad("light probe '%s' or its base has fewer than 2 channels", o->light_probe);
     double lit = 0, open = 0;
-    for (size_t i = 0; i < (size_t)img.width * img.height; i++) {
-        lit += img.pixels[i * (size_t)img.channels];
-        open += img.pixels[i * (size_t)img.channels + 1];
+    for (size_t i = 0; !rc && i < (size_t)img.width * img.height; i++) {
+        const float *p = img.pixels + i * (size_t)img.channels, *b = base.pixels + i * (size_t)base.channels;
+        lit += p[0] - b[0];
+        open += p[1] - b[1];
     }
     image_free(&img);
+    image_free(&base);
+    if (rc)
+        return rc;
     if (!(open > 0))
         return 0; /* no rain in view */
     double f = fmax(lit, 0.0) / open;

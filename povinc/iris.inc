@@ -422,8 +422,9 @@
   media {
     Iris__Media_Sampling()
     #if (Iris_Pass_Kind = Iris_Kind_Light)
-      // The light probe: isotropic, each light in a channel of its own (Iris__Rain_Copy).
-      scattering { 1, rgb Sigma extinction 0 }
+      // The light probe: isotropic, each light in a channel of its own (Iris__Rain_Copy),
+      // lifted above the scene's light by the grey pass's gain (its base is subtracted).
+      scattering { 1, rgb Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
     #elseif (Iris_Pass_Kind = Iris_Kind_Grey)
       // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref: "average" of three entries
       // weighted x3; u itself is the warp's pattern value, mapped linearly.

@@ -34,7 +34,7 @@ else
 fi
 [ "$RAIN_ONLY" = 0 ] || rain_args+=(--rain-only)
 # The scene's working space (assumed_gamma) and how the rain passes were encoded in it.
-rain_args+=(--gamma "$(scene_gamma "$dir")" --light-probe "$dir/pass_light.exr")
+rain_args+=(--gamma "$(scene_gamma "$dir")" --light-probe "$dir/pass_light.exr" --light-base "$dir/pass_light_base.exr")
 enc=$(scene_encoding "$dir")
 [ -z "$enc" ] || rain_args+=(--pass-encoding "$enc")
 rain_out=()

@@ -187,9 +187,11 @@ frame_passes() {
     # through the rain), so the base's rain casts none either, and it dims by its physical
     # extinction in any working space; the scene pass keeps the rain's shadows.
     echo "- pass_base.exr 3 $ws $hs 0 ${fl}base $opts"
-    # The light probe (iris.inc's kind 4), a quarter of the size: how much sunlight the
-    # rain in view gets against what it would get if nothing beyond its box shadowed it.
+    # The light probe (iris.inc's kind 4), a quarter of the size, and its own base: how
+    # much sunlight the rain in view gets against what it would get if nothing beyond its
+    # box shadowed it.
     echo "- pass_light.exr 4 $(((W + 3) / 4)) $(((H + 3) / 4)) 0 ${fl}light $opts"
+    echo "- pass_light_base.exr 3 $(((W + 3) / 4)) $(((H + 3) / 4)) 0 ${fl}light_base $opts"
 }
 
 # What each pass depends on beyond the files POV-Ray reads: POV-Ray itself, the way Iris

@@ -3,14 +3,16 @@
 # each as it ships: a wrapper beside a copy of its folder includes the unedited original
 # and appends iris.inc, the rain's sun and a rain shell around the eye over the left half
 # of the view. Chosen for variety: old gammas (1.2, 1.3, 2.2, and a #version 3.6 scene
-# with none), a sky sphere, a room with radiosity and an area light, isosurfaces, a
-# height field, a panoramic camera. (POV-Ray's camera/fisheye.pov, a 360 deg fisheye, is
+# with none), a sky sphere, a sky object (mtmand), a room with radiosity and an area
+# light, isosurfaces, height fields, crand's per-pixel noise, a panoramic camera. (POV-Ray's camera/fisheye.pov, a 360 deg fisheye, is
 # not among them yet: at 240x240 its primary's edge comes out 0.27 deg from the table's and
 # it is warned of as mixing angles at the rim; see the README.)
 #   - Without rain (the original through make render): no Iris warning.
 #   - The rain lit by the scene's own sun (Iris_Scene_Sun, its light_source's location and
 #     colour): the render succeeds, says nothing of a shadowed sun, and the pixels the rain
 #     does not reach equal a plain POV-Ray render of the original (CIEDE2000 mean < 0.5).
+#   - Iris_Sun far beyond a sky object or a room (mtmand, cornell): the shadowed rain is
+#     warned of.
 #   - The rain lit by a sun placed so that the antisolar point lies 42 deg below the view
 #     (the primary crosses the view's centre): the primary's outer edge in band 11 lies
 #     within 0.25 deg of the table's, each pixel's angle from a calibration render of
@@ -33,7 +35,11 @@ scenes=(
     "cornell|radiosity/cornell.pov|<27.8, 27.3, -80>|<27.8, 27.3, 0>|<27.8, 54.88, 27.95>|LightColor * 7|80"
     "ash|incdemo/woods/ash.pov|<0, 10, -20>|<0, 1.5, 0>|<50, 30, -20>|White|20"
     "panoramic|camera/panoramic.pov|<8, 10, 5>|<0, 10, 0>|<100, 120, 130>|White * 2|12"
+    "mtmand|advanced/mtmand.pov|<-150, 300, -650>|<-40, 150, 0>|<-400, 300, -60>|MainLight|300|160 120"
 )
+# Scenes whose sun stands inside a sky object (mtmand's sphere of radius 1200) or a room
+# (the Cornell box): Iris_Sun, 1e7 away, lights no rain there.
+domes="cornell mtmand"
 [ -d "$EX" ] || { skip "POV-Ray's sample scenes" "$EX is missing (Debian's povray-examples)"; tap_status; exit; }
 
 # wrapper NAME FILE EYE LOOK SUN COLOUR SIZE: the wrapper file, written beside the copy.
@@ -42,6 +48,7 @@ wrapper() {
 // Rain appended to POV-Ray's $2, included unedited.
 #include "$(basename "$2")"
 #ifndef (No_Rain)
+#ifndef (Far_Sun) #declare Far_Sun = 0; #end
 #include "iris.inc"
 #declare S_Eye = $3;
 #declare S_View = vnormalize($4 - S_Eye);
@@ -51,7 +58,11 @@ wrapper() {
 #ifdef (Bow_Sun)
   // The antisolar point 42 deg below the view: the primary crosses its centre.
   #declare S_Anti = vnormalize(cos(radians(42)) * S_View - sin(radians(42)) * S_Up);
-  Iris_Scene_Sun(S_Eye - 2 * S_Size * S_Anti, rgb 1, S_Eye)
+  Iris_Scene_Sun(S_Eye - S_Size * S_Anti, rgb 1, S_Eye)
+#elseif (Far_Sun)
+  // Iris' own sun, 1e7 away in the scene's sun's direction: what a sky object or a room
+  // holding the scene's sun stands between.
+  Iris_Sun($5 - S_Eye, 1)
 #else
   Iris_Scene_Sun($5, $6, S_Eye)
 #end
@@ -61,7 +72,7 @@ wrapper() {
   plane { S_Across, 0 translate S_Eye }
 }
 #ifndef (Calib)
-  Iris_Rain(S_Rain, Iris_Eye, 0.6 / S_Size)
+  Iris_Rain(S_Rain, (Far_Sun ? S_Eye : Iris_Eye), 0.6 / S_Size)  // Iris_Sun gives no eye
 #elseif (Calib = 1)
   // Every ray's angle from the antisolar point / 180 deg, on a sphere round the eye,
   // encoded so that POV-Ray writes it linearly whatever the scene's assumed_gamma.
@@ -118,6 +129,17 @@ for entry in "${scenes[@]}"; do
     else
         not_ok "$name renders with rain under its own sun ($(tail -1 "$TMP/${name}_own.log"))"
     fi
+
+    # Iris' own sun, far beyond a sky object or a room's walls the scene's sun stands in:
+    # the render says the rain is shadowed.
+    case " $domes " in *" $name "*)
+        if render "$name" "Declare=Far_Sun=1" "${name}_far"; then
+            check "$name with Iris_Sun 1e7 away: the shadowed rain is warned of (it $(grep -o 'gets [^(]*unshadowed' "$TMP/${name}_far.log" | head -1))" \
+                grep -q 'compositor: warning: the rain in view gets .* of the sunlight it would get unshadowed' "$TMP/${name}_far.log"
+        else
+            not_ok "$name renders with Iris_Sun far away ($(tail -1 "$TMP/${name}_far.log"))"
+        fi ;;
+    esac
 
     # The bow's place, from a sun that puts it in view, the rain seen directly (a mirror
     # would show it at the direct ray's angle: Iris_Rain_Reflected=0).
