@@ -551,7 +551,8 @@ static int report_light(const CompositorOptions *o)
                 "compositor: warning: the rain in view gets %s%.0f %% of the sunlight it would get "
                 "unshadowed: something between the rain and the sun shadows it (a sky sphere or dome, "
                 "a cloud plane or cloud objects above, a room's walls); light it from the scene's own "
-                "sun with Iris_Scene_Sun(Location, Colour, Eye), or make those objects no_shadow\n",
+                "sun with Iris_Scene_Sun(Location, Colour, Eye), a Location inside what encloses the scene, "
+                "or make those objects no_shadow\n",
                 f < 0.005 ? "no sunlight: " : "", 100.0 * f);
     return 0;
 }
