@@ -41,7 +41,10 @@ TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
-               tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh
+               tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh
+# make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
+CHECK_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/any_scene.sh tests/animation.sh tests/glory_render.sh \
+               tests/sun_transmittance.sh tests/gamma.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/figures.sh
 
 # make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), MODE (fast: one grey
 # rain pass; bands: one POV-Ray pass per PACK bands, the reference), PACK (1..3), EV
@@ -76,7 +79,7 @@ MOVIE   ?= 0
 # SCENE=fogbow) reaches render.sh through the environment, unexpanded and unsplit.
 export IRIS_SCENE_ARG := $(value SCENE)
 
-.PHONY: all tables test bench clean deps render movie figures fuzz
+.PHONY: all tables test check bench clean deps render movie figures fuzz
 
 # libFuzzer targets (clang): every parser Iris owns. make fuzz runs each FUZZ_SECONDS.
 FUZZ_SECONDS ?= 60
@@ -124,7 +127,7 @@ $(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 $(BIN)/test_glory: tests/test_glory.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-COMPOSITOR_SRC = composite bandset csv compose phase rain cli working
+COMPOSITOR_SRC = composite bandset csv compose phase rain cli working bowview
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
                  $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o)
 
@@ -198,6 +201,11 @@ test:
 	    $(CURDIR)/build/san/bin/test_glory
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
+
+check:
+	@scripts/deps.sh test
+	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS)
+	@tests/run.sh $(UNIT_TESTS) $(CHECK_TESTS)
 
 bench: all
 	@scripts/bench.sh

@@ -43,7 +43,9 @@ void cli_usage(FILE *f)
           "  --pass-encoding F,REF,SIGN  as iris.inc rendered the passes in that space: gains\n"
           "                      times F, the grey pass's angle from REF deg with SIGN (1,-,1)\n"
           "  --light-probe FILE  the rain lit by the sun as rendered (R) and as nothing outside\n"
-          "                      the rain's box shadows it (G): warns when the rain gets far less\n"
+          "                      the rain's box shadows it (G): warns when the rain gets far less;\n"
+          "                      with the grey pass, says where the bows fall (B: their azimuth)\n"
+          "  --bows FILE         that report as name=value lines, for scripts\n"
           "  --light-base FILE   the scene sampled as --light-probe, subtracted from it (required)\n"
           "  --footprint F       grey pass: 'pixel' (default) averages p over the angles each\n"
           "                      (sub-)pixel spans; 'point' takes p at its centre angle;\n"
@@ -172,6 +174,8 @@ static int check_combination(const CompositorOptions *o, char *err, size_t errle
         return fail(err, errlen, "--gamma other than 1 needs --base (the scene pass is not taken back through it)");
     if (!o->light_probe != !o->light_base)
         return fail(err, errlen, "--light-probe and --light-base go together (the probe minus the scene at its size)");
+    if (o->bows && !(o->light_probe && o->grey))
+        return fail(err, errlen, "--bows needs --light-probe and --grey (the azimuth and the angle of the rain's pixels)");
     if (o->rain_only && !o->grey && !o->ninputs)
         return fail(err, errlen, "--rain-only needs rain: --grey or band images");
     return CLI_RUN;
@@ -195,6 +199,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "grey-water", required_argument, NULL, 'H' }, { "water-cos", required_argument, NULL, 'W' },
         { "gamma", required_argument, NULL, 'y' }, { "pass-encoding", required_argument, NULL, 'E' },
         { "light-probe", required_argument, NULL, 'L' }, { "light-base", required_argument, NULL, 'K' },
+        { "bows", required_argument, NULL, 'V' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
@@ -235,6 +240,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'o': o->rain_only = 1; break;
         case 'L': o->light_probe = optarg; break;
         case 'K': o->light_base = optarg; break;
+        case 'V': o->bows = optarg; break;
         case 'f': case 's': case 'n': case 'x': case 't': case 'W': case 'y': case 'E':
             if (take_value(o, c, optarg, err, errlen) != CLI_RUN)
                 return CLI_BAD;

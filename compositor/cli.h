@@ -14,7 +14,9 @@ typedef struct {
     double working_gamma; /* the scene's working space (--gamma): 1 linear, 0 sRGB, else a power */
     double gain_factor, alpha_ref_deg, alpha_sign; /* --pass-encoding (alpha_ref_deg < 0: compose.csv's) */
     const char *light_probe, *light_base; /* --light-probe: the rain lit as rendered (R) and
-                                           * unshadowed (G); --light-base: the scene at its size */
+                                           * unshadowed (G), and the azimuth round the antisolar
+                                           * point (B / G); --light-base: the scene at its size */
+    const char *bows; /* --bows FILE: where the bows fall (bowview.h), as name=value lines */
     int repair, xyz_out, quiet, rain_only, supersample;
     int footprint; /* RAIN_PIXEL, RAIN_POINT or RAIN_DF3 (rain.h) */
     int tonemap;   /* COMPOSITE_CLIP or COMPOSITE_FILMIC (composite.h): the PNG's tone curve */

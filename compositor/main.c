@@ -15,6 +15,7 @@
 #include "../common/cie.h"
 #include "../common/interrupt.h"
 #include "bandset.h"
+#include "bowview.h"
 #include "cli.h"
 #include "compose.h"
 #include "composite.h"
@@ -180,9 +181,26 @@ static int decode_grey(const char *path, const Compose *cp, const Image *grey, c
     return 0;
 }
 
-/* Every band's light from the decoded grey pass, onto the canvas. */
+/* Where the bows fall (bowview.h): on stderr for the author, and to --bows. The bows'
+ * angles are the phase function's peaks in the middle band. */
+static int report_bows(const CompositorOptions *o, const PhaseSet *ps, const RainGrey *g, const BowAzimuth *az,
+                       const RainCanvas *c)
+{
+    BowView v;
+    int k = ps->nbands / 2;
+    double primary = bowview_peak_deg(ps, k, 30, 46.5), secondary = bowview_peak_deg(ps, k, 46.5, 60);
+    if (bowview_measure(g, az, c->ss, primary, secondary, &v) != 0)
+        return 0; /* no rain in view */
+    bowview_print(&v, c->w, c->h, stderr);
+    if (o->bows && bowview_write(&v, c->w, c->h, o->bows) != 0)
+        return io_fail("cannot write '%s': %s", o->bows);
+    return 0;
+}
+
+/* Every band's light from the decoded grey pass, onto the canvas; with az (the sun's grey
+ * pass), where the bows fall. */
 static int add_grey(const CompositorOptions *o, const BandSet *bands, const Compose *cp, RainCanvas *c,
-                    const RainGrey *g)
+                    const RainGrey *g, const BowAzimuth *az)
 {
     PhaseSet ps;
     RainStats st;
@@ -204,6 +222,8 @@ static int add_grey(const CompositorOptions *o, const BandSet *bands, const Comp
                     : ": mirrors, glass?); the phase function is averaged over that spread, MODE=bands "
                       "renders them as POV-Ray sees them");
     }
+    if (!rc && az)
+        rc = report_bows(o, &ps, g, az, c);
     phase_free(&ps);
     return rc;
 }
@@ -276,8 +296,10 @@ static void compose_encoding(Compose *cp, const CompositorOptions *o)
     }
 }
 
-/* The scene pass (linear sRGB) and the rain's light, as CIE XYZ. Returns 0 or an exit status. */
-static int composite(const CompositorOptions *o, const BandSet *bands, const Colour *col, Result *r)
+/* The scene pass (linear sRGB) and the rain's light, as CIE XYZ; az: the light probe's
+ * azimuth, or NULL. Returns 0 or an exit status. */
+static int composite(const CompositorOptions *o, const BandSet *bands, const Colour *col, const BowAzimuth *az,
+                     Result *r)
 {
     Image scene = { 0 }, base = { 0 }, first = { 0 };
     Compose cp = { 0 };
@@ -339,7 +361,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     }
     if (!rc && rain) {
         RainCanvas c = { r->w, r->h, ss, bands->count, (const double (*)[3])col->xyz_w, sun, r->xyz, r->rain };
-        rc = o->grey ? add_grey(o, bands, &cp, &c, &grey)
+        rc = o->grey ? add_grey(o, bands, &cp, &c, &grey, az)
                      : add_bands(o, have_cp ? &cp : NULL, &c, base_path ? basep : NULL, &first, first_path);
         if (!rc && o->grey_water) {
             /* The same sun, times the water's unpolarized reflectance at its incidence. */
@@ -347,7 +369,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
                 FresnelReflectance f = fresnel_dielectric(o->water_cos, water_index(bands->lambda_nm[k]));
                 sun[k] *= 0.5 * (f.rs + f.rp);
             }
-            rc = add_grey(o, bands, &cp, &c, &water);
+            rc = add_grey(o, bands, &cp, &c, &water, NULL);
         }
     }
     rain_grey_free(&grey);
@@ -525,7 +547,27 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
 /* The light probe: how much of the sunlight the rain in view gets, against what it would
  * get if nothing beyond the rain's box shadowed it. Says so when far less. */
 #define LIGHT_SHADOWED 0.5
-static int report_light(const CompositorOptions *o)
+/* The probe's azimuth round the antisolar point (B / G, the rain's light alone), where the
+ * rain's unshadowed light stands above the passes' rounding (half floats: 11 bits). */
+static int probe_azimuth(const Image *img, const Image *base, BowAzimuth *az)
+{
+    size_t n = (size_t)img->width * img->height;
+    double top = 0;
+    az->w = img->width;
+    az->h = img->height;
+    if (!(az->psi_deg = malloc(sizeof(float) * (n ? n : 1))))
+        return bad("out of memory");
+    for (size_t i = 0; i < n; i++)
+        top = fmax(top, img->pixels[i * img->channels + 1]);
+    for (size_t i = 0; i < n; i++) {
+        const float *p = img->pixels + i * (size_t)img->channels, *b = base->pixels + i * (size_t)base->channels;
+        double g = p[1] - b[1], floor = 4e-3 * fabs(p[1]) + 1e-6 * top;
+        az->psi_deg[i] = g > floor ? (float)fmin(360.0, fmax(0.0, 360.0 * (p[2] - b[2]) / g)) : NAN;
+    }
+    return 0;
+}
+
+static int report_light(const CompositorOptions *o, BowAzimuth *az)
 {
     Image img = { 0 }, base = { 0 };
     int rc = read_pass(o, "light probe", o->light_probe, &img);
@@ -533,6 +575,8 @@ static int report_light(const CompositorOptions *o)
         rc = check_size(&base, o->light_base, img.width, img.height, "the light probe");
     if (!rc && (img.channels < 2 || base.channels < 2))
         rc = bad("light probe '%s' or its base has fewer than 2 channels", o->light_probe);
+    if (!rc && o->grey && img.channels >= 3 && base.channels >= 3)
+        rc = probe_azimuth(&img, &base, az);
     double lit = 0, open = 0;
     for (size_t i = 0; !rc && i < (size_t)img.width * img.height; i++) {
         const float *p = img.pixels + i * (size_t)img.channels, *b = base.pixels + i * (size_t)base.channels;
@@ -585,10 +629,12 @@ int main(int argc, char **argv)
     rc = load_colour(&o, &bands, &col);
     if (!rc)
         rc = write_tables_out(&o, &bands, &col);
+    BowAzimuth az = { 0 };
     if (!rc && images && o.light_probe)
-        rc = report_light(&o);
+        rc = report_light(&o, &az);
     if (!rc && images)
-        rc = composite(&o, &bands, &col, &res);
+        rc = composite(&o, &bands, &col, az.psi_deg ? &az : NULL, &res);
+    free(az.psi_deg);
     if (!rc && images)
         rc = write_outputs(&o, &bands, &col, &res);
     if (!rc && !o.quiet && images)

@@ -424,7 +424,14 @@
     #if (Iris_Pass_Kind = Iris_Kind_Light)
       // The light probe: isotropic, each light in a channel of its own (Iris__Rain_Copy),
       // lifted above the scene's light by the grey pass's gain (its base is subtracted).
+      // Blue: the green light times the azimuth around the antisolar point / 360 deg
+      // (0 right, 90 the bows' top, for a viewer facing away from the sun), from which
+      // the compositor tells how much of each bow is in view and where the point lies.
       scattering { 1, rgb Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
+      density {
+        gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <1, 1, 1>] }
+        warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz)
+      }
     #elseif (Iris_Pass_Kind = Iris_Kind_Grey)
       // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref: "average" of three entries
       // weighted x3; u itself is the warp's pattern value, mapped linearly.
@@ -508,6 +515,10 @@
     #if (Seen = 1) no_reflection #end
     #if (Seen = 2) no_image #end
     #if (!Casts) no_shadow #end
+    // Radiosity's rays pass through the rain: the scene's indirect light is the same in
+    // every pass (so their differences are the rain's light alone), and the rain's media
+    // are not sampled by the many rays of each radiosity sample.
+    no_radiosity
   }
   #if (Lit)
     // The rain is lit by its own light, no other light of the scene; objects outside the
@@ -524,7 +535,7 @@
         #for (I, 0, 7) #local Far = max(Far, vdot(Iris__Box_Corner(Lo, Hi, I), Lu)); #end
         #local Near_Pos = (Far + 1 + 1e-3 * abs(Far)) * Lu;
         light_source { Light_Pos color rgb <1, 0, 0> parallel point_at Light_Pos - Lu }
-        light_source { Near_Pos color rgb <0, 1, 0> parallel point_at Near_Pos - Lu }
+        light_source { Near_Pos color rgb <0, 1, 1> parallel point_at Near_Pos - Lu }
       #else
         light_source { Light_Pos color Colour parallel point_at Light_Pos - vnormalize(L) }
       #end
@@ -586,6 +597,11 @@
 // lights the rain too (the reflection rainbow), as two more copies.
 #macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain, Rain_F)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
+  #ifdef (Iris__Radiosity_Cache) #ifndef (Iris__Rain_Called)
+    // A pass after the scene pass, its radiosity cache loaded (render_pass.sh): no
+    // pretrace of its own, cached samples reused (the scene's radiosity block came first).
+    global_settings { radiosity { pretrace_start 1 pretrace_end 1 always_sample off } }
+  #end #end
   #declare Iris__Rain_Called = true;
   #local E = Iris__Rain_Eye(Camera_Pos);
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed

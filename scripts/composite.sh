@@ -35,6 +35,8 @@ fi
 [ "$RAIN_ONLY" = 0 ] || rain_args+=(--rain-only)
 # The scene's working space (assumed_gamma) and how the rain passes were encoded in it.
 rain_args+=(--gamma "$(scene_gamma "$dir")" --light-probe "$dir/pass_light.exr" --light-base "$dir/pass_light_base.exr")
+# Where the bows fall (the fast path's grey pass gives the angles): bows.txt, for scripts.
+[ "$MODE" != fast ] || rain_args+=(--bows "$dir/bows.txt")
 enc=$(scene_encoding "$dir")
 [ -z "$enc" ] || rain_args+=(--pass-encoding "$enc")
 rain_out=()

@@ -291,7 +291,10 @@ write_makefile() {
             [ "$d" = . ] || t=$d/$t
             printf '.PHONY: %s\n%s: %s\n' "$t" "$ft" "$t"
             [ "$i" -lt "$window" ] || printf '%s: | %s\n' "$t" "${fts[i - window]}"
-            if [ "$flag" = if-water ]; then
+            # The frame's other passes wait for its scene pass when it may leave radiosity's
+            # cache for them to load (render_pass.sh: unless its last run left an empty
+            # one, no radiosity), and to learn whether the scene has water (if-water).
+            if [ "${t##*/}" != pass_scene.exr ] && { [ "$flag" = if-water ] || [ ! -f "$work/$d/pass_scene.rca" ] || [ -s "$work/$d/pass_scene.rca" ]; }; then
                 if [ "$d" = . ]; then printf '%s: pass_scene.exr\n' "$t"; else printf '%s: %s/pass_scene.exr\n' "$t" "$d"; fi
             fi
             printf '%s:\n\t@"$$IRIS_ROOT/scripts/run_task.sh" pass %s %s %s\n' "$t" "$d" "$flag" "$rest"
@@ -314,8 +317,35 @@ interrupted() {
     echo "render: interrupted; $(find "$work/progress" -name 'done_*' | wc -l) passes finished are kept, run again to resume" >&2
     exit 130
 }
+# pov_warnings: POV-Ray's warnings in the render's pass logs (a cached pass's too: its image
+# is in the render), each once, after the passes that raised it; told apart by file, line
+# and words, not numbers (an isosurface's max_gradient warning comes once for each copy).
+pov_warnings() {
+    local d lines p flag f label
+    for d in "${frames[@]}"; do
+        readarray -t lines < <(frame_passes "$d")
+        for p in "${lines[@]}"; do
+            read -r flag f _ _ _ _ label _ <<<"$p"
+            [ ! -f "$work/$d/${f%.exr}.log" ] || printf '%s\t%s\n' "$label" "$work/$d/${f%.exr}.log"
+        done
+    done | while IFS=$'\t' read -r label log; do
+        IRIS_SCENE=$scene awk -f "$root/scripts/pov_log.awk" "$log" | awk -F'\t' -v l="$label" '$1 == "warning" { print l "\t" $2 }'
+    done | awk -F'\t' '
+        { loc = ""; msg = $2
+          if (match(msg, /^[^:]* line [0-9]+: /)) { loc = substr(msg, 1, RLENGTH); msg = substr(msg, RLENGTH + 1) }
+          gsub(/[0-9]+(\.[0-9]+)?/, "#", msg)
+          key = loc msg
+          if (!(key in text)) { order[++n] = key; text[key] = $2 }
+          p = $1; sub(/^f[0-9]+-/, "", p)
+          if (!((key, p) in times)) passes[key] = passes[key] (passes[key] == "" ? "" : ", ") p
+          if (++times[key, p] > most[key]) most[key] = times[key, p] }
+        END { for (i = 1; i <= n; i++) { k = order[i]
+            printf "render: POV-Ray warns (pass%s %s%s): %s\n", (index(passes[k], ",") ? "es" : ""), passes[k],
+                (most[k] > 1 ? sprintf("; %d times in a pass, the first shown", most[k]) : ""), text[k] } }' >&2
+}
 failure() { # the first failed task's message, or where to look
     local why
+    pov_warnings
     why=$(awk 'NR == 1 { print; exit }' "$work"/progress/failed_* 2>/dev/null || true)
     die "${why:-$1}"
 }
@@ -335,6 +365,7 @@ else
     trap - INT TERM HUP
 fi
 
+pov_warnings
 t0=$(cat "$work/progress/start")
 secs=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
 if [ "$anim" = 0 ]; then

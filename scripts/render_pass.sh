@@ -24,7 +24,7 @@ trace=".$pass.trace$$"
 log="$pass.log"
 progress=${IRIS_PROGRESS:-$work/progress}
 cd "$work" || exit 1
-cleanup() { rm -f "$trace" ".$pass.tmp$$-"*.exr; }
+cleanup() { rm -f "$trace" ".$pass.tmp$$-"*.exr ".$pass.rca.tmp$$"; }
 trap cleanup EXIT
 trap 'cleanup; exit 130' INT TERM
 # A retried pass (a farm's second attempt) has no failure until it fails again.
@@ -33,6 +33,17 @@ rm -f "$progress/failed_$label"
 # The image there is out of date (render.sh runs only such passes): gone before its new
 # record is written, so an interrupt between the two cannot pair them.
 rm -f "$out"
+# Radiosity is computed once, by the scene pass, as the scene asks: its cache
+# (pass_scene.rca; empty without radiosity) is loaded by the frame's other passes, which
+# then gather almost no samples of their own (iris.inc's Iris__Radiosity_Cache) and see
+# the same indirect light, so their differences are the rain's light alone.
+radiosity=()
+if [ "$out" = pass_scene.exr ]; then
+    rm -f pass_scene.rca
+    radiosity=(+RFO +RF".$pass.rca.tmp$$")
+elif [ -s pass_scene.rca ]; then
+    radiosity=(+RFI +RFpass_scene.rca Declare=Iris__Radiosity_Cache=1)
+fi
 t0=$(date +%s.%N)
 if [ "${IRIS_TRACE:-0}" = 1 ]; then export IRIS_TRACE="$work/$trace"; else unset IRIS_TRACE; fi
 # numbered_output: the image POV-Ray wrote, under the temporary name (renamed to it if
@@ -44,18 +55,10 @@ numbered_output() {
 }
 # shellcheck disable=SC2086
 if ! "$root/scripts/pov_scene.sh" in "$tmp" "$w" "$h" "$aa" "$IRIS_THREADS" \
-    Declare=Iris_Pass_Kind="$kind" "$@" $IRIS_DECLARES >"$log" 2>&1 || ! numbered_output; then
+    Declare=Iris_Pass_Kind="$kind" "${radiosity[@]}" "$@" $IRIS_DECLARES >"$log" 2>&1 || ! numbered_output; then
     # One line for render.sh to report: POV-Ray's first error, with its file and line
-    # (named as the user knows them, not through the link folder). POV-Ray wraps its
-    # messages at 80 columns: join continuation lines first.
-    why=$(IRIS_SCENE_DIR="$(dirname -- "$IRIS_SCENE")/" awk '
-        function repl(s, from, to,   i, r) {
-            for (r = ""; (i = index(s, from)) > 0; s = substr(s, i + length(from))) r = r substr(s, 1, i - 1) to
-            return r s }
-        function named(s) { return repl(repl(s, "in/scene.pov", ENVIRON["IRIS_SCENE"]), "in/dir/", ENVIRON["IRIS_SCENE_DIR"]) }
-        /^ / && NR > 1 { line = line $0; next }
-        { if (line ~ /[Ee]rror/ && !done) { print named(line); done = 1 } line = $0 }
-        END { if (line ~ /[Ee]rror/ && !done) print named(line) }' "$log" | sed 's/  */ /g')
+    # (named as the user knows them, not through the link folder).
+    why=$(awk -f "$root/scripts/pov_log.awk" "$log" | awk -F'\t' '$1 == "error" { print $2; exit }')
     echo "POV-Ray failed on $(basename -- "$IRIS_SCENE") (pass $label): ${why:-see $work/$log}" >"$progress/failed_$label"
     exit 1
 fi
@@ -63,6 +66,7 @@ fi
 if [ -n "${IRIS_TRACE:-}" ]; then
     "$root/scripts/passdeps.sh" record "$trace" "$pass" "$t0" && mv "$pass.key.new" "$pass.key" || exit 1
 fi
+[ ! -f ".$pass.rca.tmp$$" ] || mv -f ".$pass.rca.tmp$$" "$pass.rca"
 mv "$tmp" "$out"
 t1=$(date +%s.%N)
 # progress/done_LABEL holds the pass's wall time, s (make bench reads it).

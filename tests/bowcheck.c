@@ -22,7 +22,14 @@
  *                 A.exr B.exr [LO HI]
  * the profile above of every channel (band) of A and of B, in one run: prints "band worst",
  * the band (from 1) whose profiles differ most and by how much, as a fraction of B's peak,
- * over the bins both have (3 pixels or more), with alpha in LO..HI deg if given. */
+ * over the bins both have (3 pixels or more), with alpha in LO..HI deg if given.
+ *
+ * usage: bowcheck --bows VIEW RAIN[:CH] PRIMARY_DEG SECONDARY_DEG
+ * where the camera model puts the bows, for the compositor's report (bowview.c) to be
+ * checked against: prints "X Y P S", the antisolar point in pixels from the image's top
+ * left corner (pixel centres at .5), and the shares of the circles at PRIMARY_DEG and
+ * SECONDARY_DEG in view, in 5 deg bins of azimuth: a bin counts where the circle crosses a
+ * pixel with rain light in RAIN (above 1e-4 of its largest). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -229,8 +236,51 @@ static int worst_band(int argc, char **argv)
     return 0;
 }
 
+/* The share of 5 deg azimuth bins in which the circle at alpha_deg meets rain in img. */
+static double circle_in_view(const View *v, const Image *img, int ch, double lit, double alpha_deg)
+{
+    int hit = 0;
+    for (int b = 0; b < 72; b++) {
+        int seen = 0;
+        for (double psi = 5.0 * b + 0.125; psi < 5.0 * (b + 1) && !seen; psi += 0.25) {
+            double i, j; /* bowview's azimuth: counter-clockwise from the right; view's: clockwise from up */
+            if (view_find(v, alpha_deg, 90.0 - psi, &i, &j) != 0)
+                continue;
+            int x = (int)floor(i + 0.5), y = (int)floor(j + 0.5);
+            if (x >= 0 && y >= 0 && x < img->width && y < img->height &&
+                img->pixels[((size_t)y * img->width + x) * img->channels + ch] > lit)
+                seen = 1;
+        }
+        hit += seen;
+    }
+    return hit / 72.0;
+}
+
+static int bows(int argc, char **argv)
+{
+    View v;
+    Image img;
+    int ch;
+    if (argc != 6 || view_read(argv[2], &v) != 0 || load(argv[3], &img, &ch) != 0 || img.width != v.width ||
+        img.height != v.height) {
+        fprintf(stderr, "usage: bowcheck --bows VIEW RAIN[:CH] PRIMARY_DEG SECONDARY_DEG\n");
+        return 2;
+    }
+    double top = 0, x, y;
+    for (size_t p = 0; p < (size_t)img.width * img.height; p++)
+        top = fmax(top, img.pixels[p * img.channels + ch]);
+    if (view_find(&v, 0, 0, &x, &y) != 0)
+        x = y = NAN;
+    printf("%.3f %.3f %.4f %.4f\n", x + 0.5, y + 0.5, circle_in_view(&v, &img, ch, 1e-4 * top, atof(argv[4])),
+           circle_in_view(&v, &img, ch, 1e-4 * top, atof(argv[5])));
+    image_free(&img);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc > 1 && strcmp(argv[1], "--bows") == 0)
+        return bows(argc, argv);
     if (argc > 1 && strcmp(argv[1], "--worst-band") == 0)
         return worst_band(argc, argv);
     if (argc > 1 && strcmp(argv[1], "--profile") == 0)

@@ -1,0 +1,334 @@
+/* bowview.c — where the bows fall in the image (see bowview.h). */
+#include "bowview.h"
+
+#include "../common/maths.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (PI / 180.0)
+#define FIT_MIN_POINTS 12
+#define FIT_MAX_RMS_PX 2.0 /* above this the camera is taken for not a perspective one */
+
+double bowview_peak_deg(const PhaseSet *ps, int k, double lo, double hi)
+{
+    double best = -1, at = 0.5 * (lo + hi);
+    for (int i = 0; i < ps->nbins; i++) {
+        double mid = 0.5 * (ps->edge[i] + ps->edge[i + 1]);
+        double p = ps->p[(size_t)k * ps->nbins + i];
+        if (mid >= lo && mid <= hi && p > best) {
+            best = p;
+            at = mid;
+        }
+    }
+    return at;
+}
+
+/* The arcs of a circle's bins that are in view: runs of set bins, widest first. */
+static void circle_arcs(const unsigned char *bin, BowCircle *c)
+{
+    int n = 0, start = -1;
+    for (int i = 0; i < BOWVIEW_BINS; i++)
+        n += bin[i];
+    c->in_view = (double)n / BOWVIEW_BINS;
+    c->narcs = 0;
+    if (n == 0)
+        return;
+    if (n == BOWVIEW_BINS) {
+        c->narcs = 1;
+        c->arc_from[0] = 0;
+        c->arc_to[0] = 360;
+        return;
+    }
+    for (int i = 0; i < BOWVIEW_BINS; i++) /* a run starts after an unset bin */
+        if (!bin[i] && bin[(i + 1) % BOWVIEW_BINS]) {
+            start = (i + 1) % BOWVIEW_BINS;
+            break;
+        }
+    int from[BOWVIEW_BINS], len[BOWVIEW_BINS], runs = 0;
+    for (int j = 0; j < BOWVIEW_BINS; j++) {
+        int i = (start + j) % BOWVIEW_BINS;
+        if (!bin[i])
+            continue;
+        if (j == 0 || !bin[(i + BOWVIEW_BINS - 1) % BOWVIEW_BINS]) {
+            from[runs] = i;
+            len[runs++] = 0;
+        }
+        len[runs - 1]++;
+    }
+    for (int a = 0; a < BOWVIEW_ARCS && a < runs; a++) {
+        int w = a;
+        for (int r = a + 1; r < runs; r++)
+            if (len[r] > len[w])
+                w = r;
+        int f = from[w], l = len[w];
+        from[w] = from[a];
+        len[w] = len[a];
+        from[a] = f;
+        len[a] = l;
+        c->arc_from[a] = f * 360 / BOWVIEW_BINS;
+        c->arc_to[a] = ((f + l) * 360 / BOWVIEW_BINS) % 360;
+        c->narcs++;
+    }
+}
+
+/* Symmetric 9x9 eigenproblem by cyclic Jacobi rotations: the eigenvector of the smallest
+ * eigenvalue into v. */
+static void smallest_eigenvector(double a[9][9], double v[9])
+{
+    double e[9][9] = { { 0 } };
+    for (int i = 0; i < 9; i++)
+        e[i][i] = 1;
+    for (int sweep = 0; sweep < 60; sweep++) {
+        double off = 0;
+        for (int p = 0; p < 9; p++)
+            for (int q = p + 1; q < 9; q++)
+                off += a[p][q] * a[p][q];
+        if (off < 1e-30)
+            break;
+        for (int p = 0; p < 9; p++)
+            for (int q = p + 1; q < 9; q++) {
+                if (fabs(a[p][q]) < 1e-300)
+                    continue;
+                double th = 0.5 * (a[q][q] - a[p][p]) / a[p][q];
+                double t = (th >= 0 ? 1 : -1) / (fabs(th) + sqrt(th * th + 1));
+                double c = 1 / sqrt(t * t + 1), s = t * c;
+                for (int k = 0; k < 9; k++) { /* columns p, q */
+                    double kp = a[k][p], kq = a[k][q];
+                    a[k][p] = c * kp - s * kq;
+                    a[k][q] = s * kp + c * kq;
+                }
+                for (int k = 0; k < 9; k++) { /* rows p, q */
+                    double pk = a[p][k], qk = a[q][k];
+                    a[p][k] = c * pk - s * qk;
+                    a[q][k] = s * pk + c * qk;
+                }
+                for (int k = 0; k < 9; k++) {
+                    double kp = e[k][p], kq = e[k][q];
+                    e[k][p] = c * kp - s * kq;
+                    e[k][q] = s * kp + c * kq;
+                }
+            }
+    }
+    int m = 0;
+    for (int i = 1; i < 9; i++)
+        if (a[i][i] < a[m][m])
+            m = i;
+    for (int k = 0; k < 9; k++)
+        v[k] = e[k][m];
+}
+
+typedef struct {
+    double u, v, d[3]; /* image position (-1..1 each way) and direction (U, V, antisolar) */
+    int use;
+} FitPoint;
+
+static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+/* The projective map from direction to image, fitted to the points in use (DLT). */
+static void fit_homography(const FitPoint *pt, int n, double h[9])
+{
+    double a[9][9] = { { 0 } };
+    for (int i = 0; i < n; i++) {
+        if (!pt[i].use)
+            continue;
+        const double *d = pt[i].d;
+        double r1[9] = { -d[0], -d[1], -d[2], 0, 0, 0, pt[i].u * d[0], pt[i].u * d[1], pt[i].u * d[2] };
+        double r2[9] = { 0, 0, 0, -d[0], -d[1], -d[2], pt[i].v * d[0], pt[i].v * d[1], pt[i].v * d[2] };
+        for (int p = 0; p < 9; p++)
+            for (int q = 0; q < 9; q++)
+                a[p][q] += r1[p] * r1[q] + r2[p] * r2[q];
+    }
+    smallest_eigenvector(a, h);
+}
+
+/* Squared error of point i in output pixels. */
+static double fit_err2(const double h[9], const FitPoint *p, int w, int hh)
+{
+    double z = dot3(h + 6, p->d);
+    double du = (dot3(h, p->d) / z - p->u) * 0.5 * w, dv = (dot3(h + 3, p->d) / z - p->v) * 0.5 * hh;
+    return du * du + dv * dv;
+}
+
+/* The perspective fit, once more without the points far off it (rain seen in mirrors). */
+static void fit_point(FitPoint *pt, int n, int w, int hh, BowView *v)
+{
+    double h[9], rms = 0;
+    int used = 0;
+    for (int round = 0; round < 2; round++) {
+        fit_homography(pt, n, h);
+        double sum = 0;
+        used = 0;
+        for (int i = 0; i < n; i++)
+            if (pt[i].use) {
+                sum += fit_err2(h, &pt[i], w, hh);
+                used++;
+            }
+        rms = used ? sqrt(sum / used) : INFINITY;
+        if (round == 0)
+            for (int i = 0; i < n; i++)
+                pt[i].use = pt[i].use && fit_err2(h, &pt[i], w, hh) <= fmax(16 * rms * rms, 1.0);
+    }
+    v->fit_rms_px = rms;
+    v->fitted = used >= FIT_MIN_POINTS && isfinite(rms) && rms <= FIT_MAX_RMS_PX && h[8] != 0;
+    if (!v->fitted)
+        return;
+    v->x_px = (h[2] / h[8] + 1) * 0.5 * w;
+    v->y_px = (h[5] / h[8] + 1) * 0.5 * hh;
+    double zs = 0; /* the side of the camera the rain's directions are on */
+    for (int i = 0; i < n; i++)
+        if (pt[i].use)
+            zs += dot3(h + 6, pt[i].d);
+    v->behind = (zs > 0) != (h[8] > 0);
+}
+
+/* ψ at a grey sub-pixel's centre: the probe (a quarter of the size) interpolated
+ * bilinearly round the circle (ψ wraps at 360), over the neighbours that saw rain. */
+static float psi_at(const BowAzimuth *az, const RainGrey *g, int x, int y)
+{
+    double fx = (x + 0.5) * az->w / g->w - 0.5, fy = (y + 0.5) * az->h / g->h - 0.5;
+    int x0 = (int)floor(fx), y0 = (int)floor(fy);
+    double c = 0, s = 0, wsum = 0;
+    for (int j = 0; j < 2; j++)
+        for (int i = 0; i < 2; i++) {
+            int px = x0 + i, py = y0 + j;
+            if (px < 0 || py < 0 || px >= az->w || py >= az->h)
+                continue;
+            float psi = az->psi_deg[(size_t)py * az->w + px];
+            double w = (i ? fx - x0 : 1 - (fx - x0)) * (j ? fy - y0 : 1 - (fy - y0));
+            if (!isfinite(psi) || w <= 0)
+                continue;
+            c += w * cos(psi * DEG);
+            s += w * sin(psi * DEG);
+            wsum += w;
+        }
+    if (wsum <= 0 || (c == 0 && s == 0))
+        return NAN;
+    double a = atan2(s, c) / DEG;
+    return (float)(a < 0 ? a + 360 : a);
+}
+
+/* A sub-pixel's footprint in α: how much α changes to its neighbours with rain. */
+static double footprint_deg(const RainGrey *g, int x, int y)
+{
+    const RainSample *s = &g->at[(size_t)y * g->w + x];
+    double f = 0;
+    if (x + 1 < g->w && s[1].s > 0)
+        f = fmax(f, fabs(s[1].alpha - s->alpha));
+    if (y + 1 < g->h && s[g->w].s > 0)
+        f = fmax(f, fabs(s[g->w].alpha - s->alpha));
+    return f;
+}
+
+int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
+                    BowView *v)
+{
+    unsigned char pbin[BOWVIEW_BINS] = { 0 }, sbin[BOWVIEW_BINS] = { 0 };
+    memset(v, 0, sizeof *v);
+    v->primary.deg = primary_deg;
+    v->secondary.deg = secondary_deg;
+    v->nearest_deg = INFINITY;
+    int w = g->w / ss, h = g->h / ss;
+    for (int y = 0; y < g->h; y++)
+        for (int x = 0; x < g->w; x++) {
+            const RainSample *s = &g->at[(size_t)y * g->w + x];
+            if (!(s->s > 0))
+                continue;
+            float psi = psi_at(az, g, x, y);
+            if (!isfinite(psi))
+                continue;
+            v->rain++;
+            if (s->alpha < v->nearest_deg) {
+                v->nearest_deg = s->alpha;
+                v->nearest_x = (x + 0.5) / ss;
+                v->nearest_y = (y + 0.5) / ss;
+            }
+            double tol = fmax(0.5, footprint_deg(g, x, y));
+            int bin = (int)(fmod(psi + 360.0, 360.0) / (360.0 / BOWVIEW_BINS)) % BOWVIEW_BINS;
+            if (fabs(s->alpha - primary_deg) <= tol)
+                pbin[bin] = 1;
+            if (fabs(s->alpha - secondary_deg) <= tol)
+                sbin[bin] = 1;
+        }
+    circle_arcs(pbin, &v->primary);
+    circle_arcs(sbin, &v->secondary);
+    if (v->rain == 0)
+        return -1;
+    /* The fit: one point per probe pixel with rain, α from the grey sub-pixel at its centre. */
+    FitPoint *pt = malloc(sizeof *pt * (size_t)az->w * az->h);
+    int n = 0;
+    for (int py = 0; pt && py < az->h; py++)
+        for (int px = 0; px < az->w; px++) {
+            float psi = az->psi_deg[(size_t)py * az->w + px];
+            int gx = (int)((px + 0.5) * g->w / az->w), gy = (int)((py + 0.5) * g->h / az->h);
+            const RainSample *s = &g->at[(size_t)gy * g->w + gx];
+            if (!isfinite(psi) || !(s->s > 0))
+                continue;
+            double a = s->alpha * DEG, p = psi * DEG;
+            pt[n] = (FitPoint){ 2 * (px + 0.5) / az->w - 1, 2 * (py + 0.5) / az->h - 1,
+                                { sin(a) * cos(p), sin(a) * sin(p), cos(a) }, 1 };
+            n++;
+        }
+    if (pt && n >= FIT_MIN_POINTS)
+        fit_point(pt, n, w, h, v);
+    free(pt);
+    return 0;
+}
+
+static void circle_text(const char *name, const BowCircle *c, FILE *f)
+{
+    fprintf(f, "%s (%.1f deg) %.0f %% of its circle in view", name, c->deg, 100 * c->in_view);
+    for (int a = 0; a < c->narcs; a++)
+        fprintf(f, "%s%d-%d", a ? ", " : " (azimuth ", c->arc_from[a], c->arc_to[a]);
+    if (c->narcs)
+        fprintf(f, " deg)");
+}
+
+void bowview_print(const BowView *v, int w, int h, FILE *f)
+{
+    fprintf(f, "compositor: bows: ");
+    if (v->fitted) {
+        const char *where = v->behind ? "behind the camera"
+                            : v->x_px >= 0 && v->x_px <= w && v->y_px >= 0 && v->y_px <= h ? "in the view"
+                            : v->y_px > h ? "below the view" : v->y_px < 0 ? "above the view"
+                            : v->x_px < 0 ? "left of the view" : "right of the view";
+        fprintf(f, "the antisolar point is at pixel (%.0f, %.0f), %s", v->x_px, v->y_px, where);
+    } else {
+        fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
+                   "not a perspective camera, %.1f px off)", v->nearest_deg, v->nearest_x, v->nearest_y,
+                v->fit_rms_px);
+    }
+    fprintf(f, "; ");
+    circle_text("primary", &v->primary, f);
+    fprintf(f, ", ");
+    circle_text("secondary", &v->secondary, f);
+    fprintf(f, " (azimuth counter-clockwise from the right, 90 the top, facing away from the sun)\n");
+}
+
+int bowview_write(const BowView *v, int w, int h, const char *path)
+{
+    char tmp[4200];
+    if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
+        return -1;
+    FILE *f = fopen(tmp, "w"); /* renamed into place whole: never half a report */
+    if (!f)
+        return -1;
+    fprintf(f, "width=%d\nheight=%d\nrain_subpixels=%d\nfitted=%d\n", w, h, v->rain, v->fitted);
+    if (v->fitted)
+        fprintf(f, "antisolar_x=%.3f\nantisolar_y=%.3f\nantisolar_behind=%d\n", v->x_px, v->y_px, v->behind);
+    fprintf(f, "fit_rms_px=%.4f\nnearest_deg=%.4f\nnearest_x=%.2f\nnearest_y=%.2f\n", v->fit_rms_px,
+            v->nearest_deg, v->nearest_x, v->nearest_y);
+    const BowCircle *c[2] = { &v->primary, &v->secondary };
+    const char *name[2] = { "primary", "secondary" };
+    for (int i = 0; i < 2; i++) {
+        fprintf(f, "%s_deg=%.3f\n%s_in_view=%.4f\n", name[i], c[i]->deg, name[i], c[i]->in_view);
+        for (int a = 0; a < c[i]->narcs; a++)
+            fprintf(f, "%s_arc%d=%d-%d\n", name[i], a + 1, c[i]->arc_from[a], c[i]->arc_to[a]);
+    }
+    if (ferror(f) | (fclose(f) != 0) || rename(tmp, path) != 0) {
+        remove(tmp);
+        return -1;
+    }
+    return 0;
+}

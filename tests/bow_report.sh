@@ -1,0 +1,51 @@
+#!/bin/bash
+# bow_report.sh — each render says where the bows fall (compositor/bowview.c, from the grey
+# pass's angles and the light probe's azimuths), checked against the camera model of
+# tests/view.c (bowcheck --bows): in the classic scene the antisolar point within 0.5
+# pixel of where the camera puts it, and the primary's and secondary's shares of their
+# circles in view within 0.03 of the circles' crossings with the rain's pixels; a camera
+# that is not a perspective one (a fisheye) gets no made-up point, only the rain pixel
+# nearest to it, and its bows' shares still.
+. "$(dirname "$0")/lib.sh"
+scratch
+export BIN BANDS="$TMP/bands" OUT="$TMP/out"
+TABLES=${TABLES:-$ROOT/build/tables}
+val() { awk -F= -v k="$1" '$1 == k { print $2 }' "$2"; }
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d <= t && d >= -t) }'; }
+if AA=0 DECLARES=Declare=Iris_Write_View=1 "$ROOT/scripts/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
+    w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
+    b=$w/bows.txt
+    check "the render says where the bows fall" grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/r.log"
+    read -r x y p s < <("$BIN/bowcheck" --bows "$w/iris_view.txt" "$w/rain.exr:10" "$(val primary_deg "$b")" "$(val secondary_deg "$b")")
+    check "the antisolar point at ($(val antisolar_x "$b"), $(val antisolar_y "$b")), the camera's at ($x, $y), within 0.5 px (fit error $(val fit_rms_px "$b") px)" \
+        bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.5 && near '$(val antisolar_y "$b")' '$y' 0.5"
+    check "the primary ($(val primary_deg "$b") deg): $(val primary_in_view "$b") of its circle in view, the camera model's $p (within 0.03)" \
+        near "$(val primary_in_view "$b")" "$p" 0.03
+    check "the secondary ($(val secondary_deg "$b") deg): $(val secondary_in_view "$b") of its circle in view, the camera model's $s (within 0.03)" \
+        near "$(val secondary_in_view "$b")" "$s" 0.03
+    check "the bows are partly in view (shares between 0.1 and 0.9)" \
+        awk -v p="$p" -v s="$s" 'BEGIN { exit !(p > 0.1 && p < 0.9 && s > 0.1 && s < 0.9) }'
+else
+    not_ok "the classic scene renders ($(tail -1 "$TMP/r.log"))"
+fi
+# A 180 deg fisheye looking at the antisolar point: the rain all round it.
+cat >"$TMP/fisheye.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#declare Eye = <0, 0, 0>;
+camera { fisheye location Eye look_at <0, 0, 1> angle 180 }
+Iris_Sun(<0, 0, -1>, 1)
+Iris_Rain(difference { sphere { Eye, 100 } sphere { Eye, 50 } }, Eye, 0.002)
+POV
+if AA=0 "$ROOT/scripts/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/f.log" 2>&1; then
+    b=$(ls -d "$BANDS"/fisheye-*/96x96-fast-*)/bows.txt
+    check "a fisheye: no antisolar point made up (fitted=$(val fitted "$b"), fit error $(val fit_rms_px "$b") px)" test "$(val fitted "$b")" = 0
+    check "a fisheye: the rain pixel nearest the antisolar point sees it $(val nearest_deg "$b") deg away (< 2), at ($(val nearest_x "$b"), $(val nearest_y "$b")), the image's centre" \
+        bash -c "$(declare -f near); near '$(val nearest_deg "$b")' 1 1 && near '$(val nearest_x "$b")' 48 2 && near '$(val nearest_y "$b")' 48 2"
+    check "a fisheye: the whole primary in view ($(val primary_in_view "$b"))" near "$(val primary_in_view "$b")" 1 0.001
+    check "a fisheye: the report says it" grep -q '^compositor: bows: the antisolar point is [0-9.]* deg from the rain pixel .* (not located: not a perspective camera' "$TMP/f.log"
+else
+    not_ok "a fisheye renders ($(tail -1 "$TMP/f.log"))"
+fi
+tap_status
