@@ -13,6 +13,11 @@
 //             Iris_Grey_Gain: the compositor applies each band's phase function per pixel
 //   2 bands   the scene, plus the rain's light in bands Iris_Pass .. + Iris_Pass_Bands - 1
 //             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
+//   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
+//   4 light   the light probe: the rain lit as rendered (red) and from just beyond its box
+//             (green), and the azimuth round the antisolar point (blue / green)
+// With Declare=Iris__Radiosity_Cache=1 (render.sh, when the scene pass left radiosity's
+// cache for the pass to load) the pass does no radiosity pretrace of its own.
 // The compositor takes each rain pass minus a scene pass sampled the same way, so only
 // the rain's light is left, and adds it, weighted by the CIE matching functions and the
 // sun's spectrum, to the scene pass. Without Iris_Pass_Kind (a plain povray run) the scene
@@ -49,6 +54,8 @@
 //                                           cross-section per unit volume (1/unit)
 //   Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)   same, density from a df3 over Shape's box
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
+//   Iris_Bow_Shell(Eye, Near, Far)          a shape for the rain: a shell round Eye, Near to
+//                                           Far away, where the bows are (call Iris_Sun first)
 //   Iris_Water(Height, Region)              still water at y = Height inside Region: the bow
 //                                           seen in it, the reflection rainbow (call it
 //                                           after Iris_Sun, before the rain macros)
@@ -718,6 +725,30 @@
   #local Rain_F = function { pattern { density_file df3 Df3 interpolate 1 scale Size translate Lo } }
   Iris__Rain(Shape, Camera_Pos, Sigma,
     density { density_file df3 Df3 interpolate 1 scale Size translate Lo }, Rain_F)
+#end
+
+// The part of a spherical shell round Eye, Near to Far away, in which the bows are seen:
+// from 4 deg inside the primary to 4 deg outside the secondary of every band (the
+// tables' Iris_Band_Bow1_Deg and _Bow2_Deg), round the antisolar point of the sun set
+// before it. Rain there shows both bows whole, with Alexander's dark band, and nothing
+// elsewhere: Iris_Rain(Iris_Bow_Shell(Eye, 300, 600), Eye, 0.002).
+#macro Iris_Bow_Shell(Eye, Near, Far)
+  #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun (or Iris_Scene_Sun) before Iris_Bow_Shell" #end
+  #if (Near < 0 | Far <= Near) #error "iris.inc: Iris_Bow_Shell needs 0 <= Near < Far" #end
+  #local A = -vnormalize(Iris_Sun_Dir);
+  #local Lo = 180; #local Hi = 0;
+  #for (K, 0, Iris_Band_Count - 1)
+    #local Lo = min(Lo, Iris_Band_Bow1_Deg[K]);
+    #local Hi = max(Hi, Iris_Band_Bow2_Deg[K]);
+  #end
+  #local Lo = max(1, Lo - 4); #local Hi = min(89, Hi + 4);
+  #local H = 1.01 * Far;
+  intersection {
+    sphere { Eye, Far }
+    #if (Near > 0) sphere { Eye, Near inverse } #end
+    cone { Eye, 0, Eye + H * A, H * tan(radians(Hi)) }
+    cone { Eye, 0, Eye + H * A, H * tan(radians(Lo)) inverse }
+  }
 #end
 
 #version Iris_Inc_Temp;

@@ -15,6 +15,8 @@
 #   compositor             its share of the fast path and its memory above OpenImageIO's
 #   lake                   a rainbow over a lake (Iris_Water) against the same scene with a
 #                          meadow for the lake
+#   radiosity              POV-Ray's Cornell box with rain against its plain render
+#                          (target <= 1.5x)
 #   animation              frames per hour at 320x240 here, and on a one-node Slurm cluster
 #                          with 1 and 2 CPU slots
 set -e
@@ -179,6 +181,36 @@ wet1=$(S=$lake T=$LT render_with lake 640 480 MODE=fast)
 wet=$(S=$lake T=$LT AGAIN=1 render_with lake 640 480 MODE=fast)
 awk -v d="$dry" -v w="$wet" -v f="$wet1" 'BEGIN {
     printf "lake 640x480: MODE=fast with Iris_Water %.2f s (%.2f s in its first render), the same scene with a meadow for the lake %.2f s: x%.2f\n", w, f, d, w / d }'
+
+# A radiosity scene with rain against its plain render: POV-Ray's Cornell box
+# (povray-examples), rain lit by its own lamp (tests/sample_wrapper.sh, as
+# tests/sample_scenes.sh renders it), at 320x240 and 640x480, best of two each; before
+# radiosity was computed once a render (the scene pass's cache), 75 s against 8 s.
+ex=/usr/share/doc/povray/examples/radiosity
+if [ -f "$ex/cornell.pov" ]; then
+    . "$root/tests/sample_wrapper.sh"
+    cp -r "$ex" "$tmp/cornell"
+    wrapper cornell radiosity/cornell.pov "<27.8, 27.3, -80>" "<27.8, 27.3, 0>" "<27.8, 54.88, 27.95>" "LightColor * 7" 80 \
+        >"$tmp/cornell/rain_cornell.pov"
+    CT=$(BIN=$BIN "$root/scripts/tables.sh" "$tmp/cornell/rain_cornell.pov" 15 "$root/build")
+    for size in 320x240 640x480; do
+        w=${size%x*} h=${size#*x} plain=1e9 rain=1e9
+        for _ in 1 2; do
+            t0=$(now)
+            TABLES=$TABLES DECLARES=Declare=No_Rain=1 "$root/scripts/render_plain.sh" "$tmp/cornell/rain_cornell.pov" "$w" "$h" "$tmp/plain.exr"
+            plain=$(min "$plain" "$(since "$t0")")
+            t=$(S=$tmp/cornell/rain_cornell.pov T=$CT render_with cornell "$w" "$h" MODE=fast)
+            if awk -v t="$t" -v r="$rain" 'BEGIN { exit !(t < r) }'; then
+                rain=$t
+                where=$(pass_times "$(ls -d "$tmp"/bands/*/"$size"-fast-*)")
+            fi
+        done
+        awk -v s="$size" -v p="$plain" -v r="$rain" -v where="$where" 'BEGIN {
+            printf "radiosity %s: the Cornell box with rain %.2f s, its plain render %.2f s: x%.2f (target <= 1.5); passes: %s\n", s, r, p, r / p, where }'
+    done
+else
+    echo "radiosity: not measured ($ex/cornell.pov is missing: Debian's povray-examples, make test installs it)"
+fi
 
 # Animations: frames per hour at 320x240, the default scene's sun setting over 6 frames,
 # every pass from scratch (the tables made already), locally and on a one-node Slurm

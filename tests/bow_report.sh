@@ -5,7 +5,8 @@
 # pixel of where the camera puts it, and the primary's and secondary's shares of their
 # circles in view within 0.03 of the circles' crossings with the rain's pixels; a camera
 # that is not a perspective one (a fisheye) gets no made-up point, only the rain pixel
-# nearest to it, and its bows' shares still.
+# nearest to it, and its bows' shares still; Iris_Bow_Shell puts rain where the bows are,
+# both whole in that view, and none nearer the antisolar point.
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
@@ -47,5 +48,17 @@ if AA=0 "$ROOT/scripts/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/f.log" 2>&1; t
     check "a fisheye: the report says it" grep -q '^compositor: bows: the antisolar point is [0-9.]* deg from the rain pixel .* (not located: not a perspective camera' "$TMP/f.log"
 else
     not_ok "a fisheye renders ($(tail -1 "$TMP/f.log"))"
+fi
+# Iris_Bow_Shell: the rain only where the bows are, both whole under the same fisheye.
+sed -i 's/^Iris_Rain(.*/Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.002)/' "$TMP/fisheye.pov"
+if AA=0 "$ROOT/scripts/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/s.log" 2>&1; then
+    b=$(ls -td "$BANDS"/fisheye-*/96x96-fast-* | head -1)/bows.txt
+    lo=$(awk '/Iris_Band_Bow1_Deg/ { gsub(/.*\{|\}.*/, ""); n = split($0, a, ","); m = a[1]; for (i = 2; i <= n; i++) if (a[i] + 0 < m + 0) m = a[i]; print m }' "$TABLES/iris_bands.inc")
+    check "Iris_Bow_Shell: no rain nearer the antisolar point than 4 deg inside the primary ($(val nearest_deg "$b") deg, primary $lo deg at the shortest band)" \
+        awk -v n="$(val nearest_deg "$b")" -v lo="$lo" 'BEGIN { exit !(n != "" && n > lo - 4 - 1.5 && n < lo - 4 + 1.5) }'
+    check "Iris_Bow_Shell: both bows whole in view ($(val primary_in_view "$b"), $(val secondary_in_view "$b"))" \
+        bash -c "$(declare -f near); near '$(val primary_in_view "$b")' 1 0.001 && near '$(val secondary_in_view "$b")' 1 0.001"
+else
+    not_ok "a fisheye with Iris_Bow_Shell renders ($(tail -1 "$TMP/s.log"))"
 fi
 tap_status

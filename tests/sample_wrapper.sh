@@ -1,0 +1,58 @@
+#!/bin/bash
+# sample_wrapper.sh — rain appended to one of POV-Ray's sample scenes, the original
+# included unedited: the wrapper tests/sample_scenes.sh renders and make bench times (the
+# Cornell box). Source it; then: wrapper NAME FILE EYE LOOK SUN COLOUR SIZE > rain_NAME.pov
+# beside a copy of the sample's folder. Declares: No_Rain (the original alone), Far_Sun
+# (Iris_Sun 1e7 away), Bow_Sun (a sun putting the primary across the view), Calib=1..3
+# (calibration renders: each ray's angle, the rain's mask).
+# wrapper NAME FILE EYE LOOK SUN COLOUR SIZE: the wrapper file, written beside the copy.
+wrapper() {
+    cat <<EOF
+// Rain appended to POV-Ray's $2, included unedited.
+#include "$(basename "$2")"
+#ifndef (No_Rain)
+#ifndef (Far_Sun) #declare Far_Sun = 0; #end
+#include "iris.inc"
+#declare S_Eye = $3;
+#declare S_View = vnormalize($4 - S_Eye);
+#declare S_Across = vnormalize(vcross(y, S_View));
+#declare S_Up = vcross(S_View, S_Across);
+#declare S_Size = $7;
+#ifdef (Bow_Sun)
+  // The antisolar point 42 deg below the view: the primary crosses its centre.
+  #declare S_Anti = vnormalize(cos(radians(42)) * S_View - sin(radians(42)) * S_Up);
+  Iris_Scene_Sun(S_Eye - S_Size * S_Anti, rgb 1, S_Eye)
+#elseif (Far_Sun)
+  // Iris' own sun, 1e7 away in the scene's sun's direction: what a sky object or a room
+  // holding the scene's sun stands between.
+  Iris_Sun($5 - S_Eye, 1)
+#else
+  Iris_Scene_Sun($5, $6, S_Eye)
+#end
+// Rain from 0.3 to 0.7 of the scene's size around the eye, on the view's left.
+#declare S_Rain = intersection {
+  difference { sphere { S_Eye, 0.7 * S_Size } sphere { S_Eye, 0.3 * S_Size } }
+  plane { S_Across, 0 translate S_Eye }
+}
+#ifndef (Calib)
+  Iris_Rain(S_Rain, (Far_Sun ? S_Eye : Iris_Eye), 0.6 / S_Size)  // Iris_Sun gives no eye
+#elseif (Calib = 1)
+  // Every ray's angle from the antisolar point / 180 deg, on a sphere round the eye,
+  // encoded so that POV-Ray writes it linearly whatever the scene's assumed_gamma.
+  #declare Ax = -Iris_Sun_Dir.x; #declare Ay = -Iris_Sun_Dir.y; #declare Az = -Iris_Sun_Dir.z;
+  #declare Ex = S_Eye.x; #declare Ey = S_Eye.y; #declare Ez = S_Eye.z;
+  #declare Alpha = function(x, y, z) { acos(max(-1, min(1, ((x - Ex) * Ax + (y - Ey) * Ay + (z - Ez) * Az) /
+                     max(1e-30, sqrt((x - Ex) * (x - Ex) + (y - Ey) * (y - Ey) + (z - Ez) * (z - Ez)))))) / pi }
+  #declare Gm = Iris_Working_Gamma;
+  sphere { S_Eye, 1e-3 * S_Size hollow no_shadow
+    pigment { function { select(Gm, 0, select(Alpha(x, y, z) - 0.0031308, 12.92 * Alpha(x, y, z),
+                12.92 * Alpha(x, y, z), 1.055 * pow(Alpha(x, y, z), 1 / 2.4) - 0.055), pow(Alpha(x, y, z), 1 / max(Gm, 1e-6))) }
+              color_map { [0 rgb 0] [1 rgb 1] } }
+    finish { ambient 0 diffuse 0 emission 1 } }
+#else
+  // The rain's shape itself, white (Calib=2) or black (3): where they differ, the rain.
+  object { S_Rain no_shadow pigment { rgb (Calib = 2 ? 1 : 0) } finish { ambient 0 diffuse 0 emission 1 } }
+#end
+#end
+EOF
+}
