@@ -151,25 +151,38 @@ static double fit_err2(const double h[9], const FitPoint *p, int w, int hh)
     return du * du + dv * dv;
 }
 
-/* The perspective fit, once more without the points far off it (rain seen in mirrors). */
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The perspective fit, refitted twice without the points far off it (rain seen in mirrors
+ * or through glass): beyond 3 times the median error, or 1 px. */
 static void fit_point(FitPoint *pt, int n, int w, int hh, BowView *v)
 {
-    double h[9], rms = 0;
+    double h[9], rms = 0, *e2 = malloc(sizeof(double) * (size_t)n);
     int used = 0;
-    for (int round = 0; round < 2; round++) {
+    for (int round = 0; e2 && round < 3; round++) {
         fit_homography(pt, n, h);
         double sum = 0;
         used = 0;
         for (int i = 0; i < n; i++)
             if (pt[i].use) {
-                sum += fit_err2(h, &pt[i], w, hh);
-                used++;
+                e2[used++] = fit_err2(h, &pt[i], w, hh);
+                sum += e2[used - 1];
             }
         rms = used ? sqrt(sum / used) : INFINITY;
-        if (round == 0)
-            for (int i = 0; i < n; i++)
-                pt[i].use = pt[i].use && fit_err2(h, &pt[i], w, hh) <= fmax(16 * rms * rms, 1.0);
+        if (round == 2 || used == 0)
+            break;
+        qsort(e2, (size_t)used, sizeof *e2, cmp_double);
+        double keep = fmax(9 * e2[used / 2], 1.0);
+        for (int i = 0; i < n; i++)
+            pt[i].use = pt[i].use && fit_err2(h, &pt[i], w, hh) <= keep;
     }
+    free(e2);
+    if (!e2)
+        used = 0;
     v->fit_rms_px = rms;
     v->fitted = used >= FIT_MIN_POINTS && isfinite(rms) && rms <= FIT_MAX_RMS_PX && h[8] != 0;
     if (!v->fitted)
@@ -289,15 +302,18 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
 {
     fprintf(f, "compositor: bows: ");
     if (v->fitted) {
-        const char *where = v->behind ? "behind the camera"
-                            : v->x_px >= 0 && v->x_px <= w && v->y_px >= 0 && v->y_px <= h ? "in the view"
+        const char *where = v->x_px >= 0 && v->x_px <= w && v->y_px >= 0 && v->y_px <= h ? "in the view"
                             : v->y_px > h ? "below the view" : v->y_px < 0 ? "above the view"
                             : v->x_px < 0 ? "left of the view" : "right of the view";
-        fprintf(f, "the antisolar point is at pixel (%.0f, %.0f), %s", v->x_px, v->y_px, where);
+        if (v->behind)
+            fprintf(f, "the antisolar point is behind the camera (it looks towards the sun's side)");
+        else
+            fprintf(f, "the antisolar point is at pixel (%.0f, %.0f), %s", v->x_px, v->y_px, where);
     } else {
         fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
-                   "not a perspective camera, %.1f px off)", v->nearest_deg, v->nearest_x, v->nearest_y,
-                v->fit_rms_px);
+                   "the rain's angles fit no perspective camera, %.1f px off: another kind of camera, the rain's "
+                   "eye not the camera's, or most rain seen through glass or in mirrors)",
+                v->nearest_deg, v->nearest_x, v->nearest_y, v->fit_rms_px);
     }
     fprintf(f, "; ");
     circle_text("primary", &v->primary, f);

@@ -296,62 +296,144 @@ static void compose_encoding(Compose *cp, const CompositorOptions *o)
     }
 }
 
-/* The scene pass (linear sRGB) and the rain's light, as CIE XYZ; az: the light probe's
- * azimuth, or NULL. Returns 0 or an exit status. */
-static int composite(const CompositorOptions *o, const BandSet *bands, const Colour *col, const BowAzimuth *az,
-                     Result *r)
+/* What composite() reads and decodes, held between its steps. */
+typedef struct {
+    Image scene, base, first;      /* the scene pass, the base, the first rain image */
+    char first_path[4096];
+    const char *base_path;         /* the base: --base, or the scene pass without it */
+    const Image *basep;
+    RainGrey grey, water;          /* the grey passes, decoded */
+    Compose cp;
+    int have_cp, rain, ss, ws, hs; /* rain passes given; their size */
+    double *sun;                   /* per band: the sun's spectrum */
+} Passes;
+
+/* compose.csv (its gains as the passes were encoded) and the sun's spectrum per band. */
+static int passes_compose(const CompositorOptions *o, const BandSet *bands, Passes *P)
 {
-    Image scene = { 0 }, base = { 0 }, first = { 0 };
-    Compose cp = { 0 };
-    char err[1024], first_path[4096] = "";
-    int rc = 0, have_cp = 0, rain = o->grey || o->ninputs, ss = o->supersample;
-    double *sun = malloc(sizeof(double) * (size_t)bands->count);
-    memset(r, 0, sizeof *r);
-    if (!sun)
+    char err[1024];
+    if (!(P->sun = malloc(sizeof(double) * (size_t)bands->count)))
         return bad("out of memory");
     if (o->compose) {
-        if (compose_load(o->compose, bands, &cp, err, sizeof err) != 0)
-            rc = bad("%s", err);
-        have_cp = !rc;
-        if (have_cp)
-            compose_encoding(&cp, o);
+        if (compose_load(o->compose, bands, &P->cp, err, sizeof err) != 0)
+            return bad("%s", err);
+        P->have_cp = 1;
+        compose_encoding(&P->cp, o);
     }
-    for (int k = 0; !rc && k < bands->count; k++)
-        sun[k] = have_cp ? compose_sun(&cp, k, o->sun) : o->sun[0];
-    if (!rc && o->scene)
-        rc = read_checked(o, "scene pass", o->scene, &scene);
-    if (!rc && rain)
-        rc = rain_first(o, &first, first_path, sizeof first_path);
-    int ws = first.width, hs = first.height;
+    for (int k = 0; k < bands->count; k++)
+        P->sun[k] = P->have_cp ? compose_sun(&P->cp, k, o->sun) : o->sun[0];
+    return 0;
+}
+
+/* The scene pass, the first rain image and the base, their sizes checked; r's size. */
+static int passes_read(const CompositorOptions *o, Passes *P, Result *r)
+{
+    int rc = 0;
+    if (o->scene)
+        rc = read_checked(o, "scene pass", o->scene, &P->scene);
+    if (!rc && P->rain)
+        rc = rain_first(o, &P->first, P->first_path, sizeof P->first_path);
+    P->ws = P->first.width;
+    P->hs = P->first.height;
     if (!rc) {
-        r->w = o->scene ? scene.width : ws / ss;
-        r->h = o->scene ? scene.height : hs / ss;
-        if (rain && (ws != r->w * ss || hs != r->h * ss))
-            rc = bad("the rain passes are %dx%d, not %d times the output's %dx%d", ws, hs, ss, r->w, r->h);
+        r->w = o->scene ? P->scene.width : P->ws / P->ss;
+        r->h = o->scene ? P->scene.height : P->hs / P->ss;
+        if (P->rain && (P->ws != r->w * P->ss || P->hs != r->h * P->ss))
+            rc = bad("the rain passes are %dx%d, not %d times the output's %dx%d", P->ws, P->hs, P->ss, r->w, r->h);
     }
     /* Without --base the scene pass is the base: it is read once. */
-    const char *base_path = o->base ? o->base : (rain ? o->scene : NULL);
-    const Image *basep = base_path == o->scene ? &scene : &base;
-    if (!rc && base_path && base_path != o->scene && !(rc = read_pass(o, "base pass", base_path, &base)))
-        rc = check_size(&base, base_path, ws, hs, "the rain passes");
-    else if (!rc && base_path && base_path == o->scene)
-        rc = check_size(&scene, base_path, ws, hs, "the rain passes");
-    /* The grey pass and its base are decoded, then freed, before the canvas is made: the
-     * compositor holds at most the three passes and the decoded samples at once. */
-    RainGrey grey = { 0 }, water = { 0 };
-    if (!rc && o->grey) {
-        rc = decode_grey(o->grey, &cp, &first, base_path ? basep : NULL, &grey);
-        image_free(&first);
+    P->base_path = o->base ? o->base : (P->rain ? o->scene : NULL);
+    P->basep = P->base_path == o->scene ? &P->scene : &P->base;
+    if (!rc && P->base_path && P->base_path != o->scene && !(rc = read_pass(o, "base pass", P->base_path, &P->base)))
+        rc = check_size(&P->base, P->base_path, P->ws, P->hs, "the rain passes");
+    else if (!rc && P->base_path && P->base_path == o->scene)
+        rc = check_size(&P->scene, P->base_path, P->ws, P->hs, "the rain passes");
+    return rc;
+}
+
+/* The grey passes decoded against the base, then freed with it, before the canvas is made:
+ * the compositor holds at most the three passes and the decoded samples at once. */
+static int passes_decode(const CompositorOptions *o, Passes *P)
+{
+    int rc = 0;
+    const Image *base = P->base_path ? P->basep : NULL;
+    if (o->grey) {
+        rc = decode_grey(o->grey, &P->cp, &P->first, base, &P->grey);
+        image_free(&P->first);
     }
     if (!rc && o->grey_water) {
         Image img = { 0 };
         if (!(rc = read_pass(o, "grey pass of the water's light", o->grey_water, &img)) &&
-            !(rc = check_size(&img, o->grey_water, ws, hs, "the rain passes")))
-            rc = decode_grey(o->grey_water, &cp, &img, base_path ? basep : NULL, &water);
+            !(rc = check_size(&img, o->grey_water, P->ws, P->hs, "the rain passes")))
+            rc = decode_grey(o->grey_water, &P->cp, &img, base, &P->water);
         image_free(&img);
     }
     if (o->grey)
-        image_free(&base); /* decoded: the band images below still need it */
+        image_free(&P->base); /* decoded: the band images below still need it */
+    return rc;
+}
+
+/* The rain's light onto r: the grey passes (the sun's, and the water's light), or the
+ * band images minus the base; az: the light probe's azimuth, or NULL. */
+static int passes_add_rain(const CompositorOptions *o, const BandSet *bands, const Colour *col,
+                           const BowAzimuth *az, Passes *P, Result *r)
+{
+    RainCanvas c = { r->w, r->h, P->ss, bands->count, (const double (*)[3])col->xyz_w, P->sun, r->xyz, r->rain };
+    if (!o->grey)
+        return add_bands(o, P->have_cp ? &P->cp : NULL, &c, P->base_path ? P->basep : NULL, &P->first,
+                         P->first_path);
+    int rc = add_grey(o, bands, &P->cp, &c, &P->grey, az);
+    if (!rc && o->grey_water) {
+        /* The same sun, times the water's unpolarized reflectance at its incidence. */
+        for (int k = 0; k < bands->count; k++) {
+            FresnelReflectance f = fresnel_dielectric(o->water_cos, water_index(bands->lambda_nm[k]));
+            P->sun[k] *= 0.5 * (f.rs + f.rp);
+        }
+        rc = add_grey(o, bands, &P->cp, &c, &P->water, NULL);
+    }
+    return rc;
+}
+
+/* The scene pass (linear sRGB) onto r, as CIE XYZ. */
+static int passes_add_scene(const CompositorOptions *o, const Colour *col, const Passes *P, Result *r)
+{
+    double inv[3][3];
+    const Image *sc = &P->scene;
+    if (sc->channels < 3)
+        return bad("scene pass '%s' has %d channels, not 3", o->scene, sc->channels);
+    composite_invert(col->m, inv);
+    for (size_t p = 0; p < (size_t)r->w * (size_t)r->h; p++) {
+        const float *v = sc->pixels + p * (size_t)sc->channels;
+        for (int i = 0; i < 3; i++)
+            r->xyz[3 * p + i] += inv[i][0] * v[0] + inv[i][1] * v[1] + inv[i][2] * v[2];
+    }
+    return 0;
+}
+
+static void passes_free(Passes *P)
+{
+    image_free(&P->scene);
+    image_free(&P->base);
+    image_free(&P->first);
+    rain_grey_free(&P->grey);
+    rain_grey_free(&P->water);
+    if (P->have_cp)
+        compose_free(&P->cp);
+    free(P->sun);
+}
+
+/* The scene pass and the rain's light, as CIE XYZ: read, decoded, weighted per band and
+ * added; az: the light probe's azimuth, or NULL. Returns 0 or an exit status. */
+static int composite(const CompositorOptions *o, const BandSet *bands, const Colour *col, const BowAzimuth *az,
+                     Result *r)
+{
+    Passes P = { .rain = o->grey || o->ninputs, .ss = o->supersample };
+    memset(r, 0, sizeof *r);
+    int rc = passes_compose(o, bands, &P);
+    if (!rc)
+        rc = passes_read(o, &P, r);
+    if (!rc)
+        rc = passes_decode(o, &P);
     size_t npix = (size_t)r->w * (size_t)r->h;
     if (!rc) {
         r->xyz = calloc(npix * 3, sizeof *r->xyz);
@@ -359,38 +441,13 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         if (!r->xyz || (o->rain_out && !r->rain))
             rc = bad("out of memory");
     }
-    if (!rc && rain) {
-        RainCanvas c = { r->w, r->h, ss, bands->count, (const double (*)[3])col->xyz_w, sun, r->xyz, r->rain };
-        rc = o->grey ? add_grey(o, bands, &cp, &c, &grey, az)
-                     : add_bands(o, have_cp ? &cp : NULL, &c, base_path ? basep : NULL, &first, first_path);
-        if (!rc && o->grey_water) {
-            /* The same sun, times the water's unpolarized reflectance at its incidence. */
-            for (int k = 0; k < bands->count; k++) {
-                FresnelReflectance f = fresnel_dielectric(o->water_cos, water_index(bands->lambda_nm[k]));
-                sun[k] *= 0.5 * (f.rs + f.rp);
-            }
-            rc = add_grey(o, bands, &cp, &c, &water, NULL);
-        }
-    }
-    rain_grey_free(&grey);
-    rain_grey_free(&water);
-    if (!rc && o->scene && !o->rain_only) {
-        double inv[3][3];
-        composite_invert(col->m, inv);
-        if (scene.channels < 3)
-            rc = bad("scene pass '%s' has %d channels, not 3", o->scene, scene.channels);
-        for (size_t p = 0; !rc && p < npix; p++) {
-            const float *v = scene.pixels + p * (size_t)scene.channels;
-            for (int i = 0; i < 3; i++)
-                r->xyz[3 * p + i] += inv[i][0] * v[0] + inv[i][1] * v[1] + inv[i][2] * v[2];
-        }
-    }
-    image_free(&scene);
-    image_free(&base);
-    image_free(&first);
-    if (have_cp)
-        compose_free(&cp);
-    free(sun);
+    if (!rc && P.rain)
+        rc = passes_add_rain(o, bands, col, az, &P, r);
+    rain_grey_free(&P.grey);
+    rain_grey_free(&P.water);
+    if (!rc && o->scene && !o->rain_only)
+        rc = passes_add_scene(o, col, &P, r);
+    passes_free(&P);
     if (rc) {
         free(r->xyz);
         free(r->rain);

@@ -6,12 +6,12 @@
 //
 // The scene renders as written, in RGB, with every POV-Ray feature; only the light the
 // rain scatters is spectral. scripts/render.sh (make render) renders the scene file in
-// passes, each told what it is by Declare=Iris_Pass_Kind=K on the command line:
+// passes, each told what it is by Declare=Iris__Pass_Kind=K on the command line:
 //   0 scene   the scene as written; the rain only dims what lies behind it (extinction)
 //   1 grey    the scene, plus the rain's in-scattered light S of a grey sun of 1 encoded
 //             as S, S*u, S*u^2 (u: the scattering angle, see Iris_Alpha_Ref_Deg) times
 //             Iris_Grey_Gain: the compositor applies each band's phase function per pixel
-//   2 bands   the scene, plus the rain's light in bands Iris_Pass .. + Iris_Pass_Bands - 1
+//   2 bands   the scene, plus the rain's light in bands Iris__Pass .. + Iris__Pass_Bands - 1
 //             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
 //   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
 //   4 light   the light probe: the rain lit as rendered (red) and from just beyond its box
@@ -20,7 +20,7 @@
 // cache for the pass to load) the pass does no radiosity pretrace of its own.
 // The compositor takes each rain pass minus a scene pass sampled the same way, so only
 // the rain's light is left, and adds it, weighted by the CIE matching functions and the
-// sun's spectrum, to the scene pass. Without Iris_Pass_Kind (a plain povray run) the scene
+// sun's spectrum, to the scene pass. Without Iris__Pass_Kind (a plain povray run) the scene
 // renders as a preview: the rain's light in the three bands weighing most in sRGB.
 // Every number about bands, droplets and the passes' encoding comes from tablegen's
 // iris_bands.inc (in build/tables/), never from this file.
@@ -118,11 +118,11 @@
 #end
 #ifndef (Iris_Rain_Only) #declare Iris_Rain_Only = false; #end
 #ifndef (Iris_Reflection_Rainbow) #declare Iris_Reflection_Rainbow = true; #end
-// Iris_Light: which light lights the rain in this pass, 0 the sun, 1 the sunlight the
+// Iris__Light: which light lights the rain in this pass, 0 the sun, 1 the sunlight the
 // water reflects onto it (Iris_Water): a grey pass keeps one angle per pixel, and POV-Ray
 // lights overlapping media with one object's lights, so each light has passes of its own
 // (a preview shows the sun's light only).
-#ifndef (Iris_Light) #declare Iris_Light = 0; #end
+#ifndef (Iris__Light) #declare Iris__Light = 0; #end
 // Iris_Eye: pass it as a rain macro's Camera_Pos for "the camera's location" (Iris_Camera's).
 #declare Iris_Eye = <-1.5e30, 2.5e30, -3.5e30>;
 // Media are sampled at fixed points, never adaptively: a rain pass is recovered as its
@@ -213,36 +213,36 @@
 #end
 
 // ---- which pass this render is ------------------------------------------------------
-#declare Iris_Kind_Preview = -1;
-#declare Iris_Kind_Scene = 0;
-#declare Iris_Kind_Grey = 1;
-#declare Iris_Kind_Bands = 2;
-#declare Iris_Kind_Base = 3;
-#declare Iris_Kind_Light = 4;
-#ifndef (Iris_Pass_Kind)
-  #ifdef (Iris_Pass) #declare Iris_Pass_Kind = Iris_Kind_Bands;
-  #else #declare Iris_Pass_Kind = Iris_Kind_Preview;
+#declare Iris__Kind_Preview = -1;
+#declare Iris__Kind_Scene = 0;
+#declare Iris__Kind_Grey = 1;
+#declare Iris__Kind_Bands = 2;
+#declare Iris__Kind_Base = 3;
+#declare Iris__Kind_Light = 4;
+#ifndef (Iris__Pass_Kind)
+  #ifdef (Iris__Pass) #declare Iris__Pass_Kind = Iris__Kind_Bands;
+  #else #declare Iris__Pass_Kind = Iris__Kind_Preview;
   #end
 #end
-#if (Iris_Pass_Kind != Iris_Kind_Preview & Iris_Pass_Kind != Iris_Kind_Scene & Iris_Pass_Kind != Iris_Kind_Grey &
-     Iris_Pass_Kind != Iris_Kind_Bands & Iris_Pass_Kind != Iris_Kind_Base & Iris_Pass_Kind != Iris_Kind_Light)
-  #error concat("iris.inc: Iris_Pass_Kind=", str(Iris_Pass_Kind, 0, -1),
+#if (Iris__Pass_Kind != Iris__Kind_Preview & Iris__Pass_Kind != Iris__Kind_Scene & Iris__Pass_Kind != Iris__Kind_Grey &
+     Iris__Pass_Kind != Iris__Kind_Bands & Iris__Pass_Kind != Iris__Kind_Base & Iris__Pass_Kind != Iris__Kind_Light)
+  #error concat("iris.inc: Iris__Pass_Kind=", str(Iris__Pass_Kind, 0, -1),
                 " is not 0 (scene), 1 (grey), 2 (bands), 3 (base) or 4 (light)")
 #end
 #declare Iris_Channel_Band = array[3];
-#if (Iris_Pass_Kind = Iris_Kind_Bands)
-  #ifndef (Iris_Pass) #error "iris.inc: a bands pass (Iris_Pass_Kind=2) needs Declare=Iris_Pass=K" #end
-  #ifndef (Iris_Pass_Bands) #declare Iris_Pass_Bands = 3; #end
-  #if (Iris_Pass < 0 | Iris_Pass >= Iris_Band_Count | Iris_Pass != int(Iris_Pass))
-    #error concat("iris.inc: Iris_Pass=", str(Iris_Pass, 0, -1), " is not a band index 0..",
+#if (Iris__Pass_Kind = Iris__Kind_Bands)
+  #ifndef (Iris__Pass) #error "iris.inc: a bands pass (Iris__Pass_Kind=2) needs Declare=Iris__Pass=K" #end
+  #ifndef (Iris__Pass_Bands) #declare Iris__Pass_Bands = 3; #end
+  #if (Iris__Pass < 0 | Iris__Pass >= Iris_Band_Count | Iris__Pass != int(Iris__Pass))
+    #error concat("iris.inc: Iris__Pass=", str(Iris__Pass, 0, -1), " is not a band index 0..",
                   str(Iris_Band_Count - 1, 0, 0))
   #end
-  #if (Iris_Pass_Bands < 1 | Iris_Pass_Bands > 3)
-    #error "iris.inc: Iris_Pass_Bands must be 1, 2 or 3"
+  #if (Iris__Pass_Bands < 1 | Iris__Pass_Bands > 3)
+    #error "iris.inc: Iris__Pass_Bands must be 1, 2 or 3"
   #end
   #for (Iris_C, 0, 2)
     // Channels past the pass's last band repeat it; the compositor ignores them.
-    #declare Iris_Channel_Band[Iris_C] = min(Iris_Pass + min(Iris_C, Iris_Pass_Bands - 1), Iris_Band_Count - 1);
+    #declare Iris_Channel_Band[Iris_C] = min(Iris__Pass + min(Iris_C, Iris__Pass_Bands - 1), Iris_Band_Count - 1);
   #end
 #else
   #for (Iris_C, 0, 2)
@@ -428,7 +428,7 @@
   #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz) } }
   media {
     Iris__Media_Sampling()
-    #if (Iris_Pass_Kind = Iris_Kind_Light)
+    #if (Iris__Pass_Kind = Iris__Kind_Light)
       // The light probe: isotropic, each light in a channel of its own (Iris__Rain_Copy),
       // lifted above the scene's light by the grey pass's gain (its base is subtracted).
       // Blue: the green light times the azimuth around the antisolar point / 360 deg
@@ -439,7 +439,7 @@
         gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <1, 1, 1>] }
         warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz)
       }
-    #elseif (Iris_Pass_Kind = Iris_Kind_Grey)
+    #elseif (Iris__Pass_Kind = Iris__Kind_Grey)
       // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref: "average" of three entries
       // weighted x3; u itself is the warp's pattern value, mapped linearly.
       // In a working space other than linear: Ref 0 or 1 and Sign such that all is >= 0.
@@ -474,7 +474,7 @@
       #local S1 = Iris_Band_Phase_Scale_Pov[K1] * Iris_Band_Qsca[K1];
       #local S2 = Iris_Band_Phase_Scale_Pov[K2] * Iris_Band_Qsca[K2];
       #local S_Max = max(S0, max(S1, S2));
-      #if (Iris_Pass_Kind = Iris_Kind_Bands)
+      #if (Iris__Pass_Kind = Iris__Kind_Bands)
         #local Gain = <Iris_Band_Rain_Gain[K0], Iris_Band_Rain_Gain[K1], Iris_Band_Rain_Gain[K2]> * Gains * Iris__Gain_Factor;
       #else
         #local Gain = Gains;
@@ -531,7 +531,7 @@
     // The rain is lit by its own light, no other light of the scene; objects outside the
     // group still cast their shadows on it.
     light_group {
-      #if (Iris_Pass_Kind = Iris_Kind_Light)
+      #if (Iris__Pass_Kind = Iris__Kind_Light)
         // The light probe (render.sh's pass_light): red, the sunlight as every rain pass
         // lights the rain; green, the same light standing just beyond the rain's box, which
         // nothing outside that box can shadow. Their ratio says how much of the sunlight
@@ -615,20 +615,20 @@
   // identically in the scene pass and in the rain passes it is subtracted from.
   // What POV-Ray shows (the scene pass, a preview) is dimmed by exp(-tau) in its output:
   // tau / gamma in working values. The passes the compositor decodes keep tau itself.
-  #local Shown = (Iris_Pass_Kind = Iris_Kind_Scene | Iris_Pass_Kind = Iris_Kind_Preview);
+  #local Shown = (Iris__Pass_Kind = Iris__Kind_Scene | Iris__Pass_Kind = Iris__Kind_Preview);
   #local Extinction = media {
     Iris__Media_Sampling()
     absorption rgb Sigma * Iris_Qext_Mean / (Shown ? Iris__Ext_Gamma : 1)
     density { Rain }
   }
-  #local Lit = (Iris_Pass_Kind != Iris_Kind_Scene & Iris_Pass_Kind != Iris_Kind_Base);
+  #local Lit = (Iris__Pass_Kind != Iris__Kind_Scene & Iris__Pass_Kind != Iris__Kind_Base);
   #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
   #ifdef (Iris_Water_Height) #local Water = true; #local H = Iris_Water_Height; #else #local Water = false; #end
-  #if (Iris_Light = 0)
+  #if (Iris__Light = 0)
     // The sun.
     #local L = Iris_Sun_Dir;
     #local Pos = Iris__Sun_Pos;
-    #if (Iris_Pass_Kind = Iris_Kind_Preview) #local C = Iris_Sun_Colour; #else #local C = rgb 1; #end
+    #if (Iris__Pass_Kind = Iris__Kind_Preview) #local C = Iris_Sun_Colour; #else #local C = rgb 1; #end
     #local G = <1, 1, 1>;
     #local Mask = density { rgb 1 }
   #else
@@ -637,7 +637,7 @@
     // reflectance at the sun's incidence (in the bands passes' gains; the compositor gives
     // it to the grey pass per band).
     #if (!Water | !Iris_Reflection_Rainbow)
-      #error "iris.inc: Iris_Light=1 (the sunlight the water reflects) needs Iris_Water and Iris_Reflection_Rainbow"
+      #error "iris.inc: Iris__Light=1 (the sunlight the water reflects) needs Iris_Water and Iris_Reflection_Rainbow"
     #end
     #local Sx = Iris_Sun_Dir.x; #local Sy = Iris_Sun_Dir.y; #local Sz = Iris_Sun_Dir.z;
     #local L = <Sx, -Sy, Sz>;
@@ -656,19 +656,19 @@
     #end
     #local Pos = (Plane - 1) * L;
     #local C = rgb 1;
-    #if (Iris_Pass_Kind = Iris_Kind_Bands)
+    #if (Iris__Pass_Kind = Iris__Kind_Bands)
       #local G = <Iris__Water_R(Iris_Channel_Band[0]), Iris__Water_R(Iris_Channel_Band[1]), Iris__Water_R(Iris_Channel_Band[2])>;
     #else
       #local G = <1, 1, 1>;
     #end
   #end
   // The light's way through the rain: to Shape's box, or to the water coming up from it.
-  #if (Iris_Light = 1) #local Lo = <Lo.x, max(Lo.y, H), Lo.z>; #end
+  #if (Iris__Light = 1) #local Lo = <Lo.x, max(Lo.y, H), Lo.z>; #end
   #if (Iris_Sun_Samples > 0)
     #local In = function { pattern { object { Shape } } }
     #local Sun_T = Iris__Sun_T(Lo, Hi, L, Sigma * Iris_Qext_Mean, function { In(x, y, z) * Rain_F(x, y, z) })
     #local Sun = density { function { Sun_T(x, y, z) } }
-    #local Casts = (Iris_Pass_Kind = Iris_Kind_Scene & Iris_Rain_Shadows);
+    #local Casts = (Iris__Pass_Kind = Iris__Kind_Scene & Iris_Rain_Shadows);
   #else
     #local Sun = density { rgb 1 }
     #local Casts = true;
@@ -676,9 +676,11 @@
   #if (!Water)
     Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, (Iris_Rain_Reflected ? 0 : 1))
   #else
-    // The rain seen directly, and the rain seen in the water, lit for the mirrored eye.
+    // The rain seen directly, and the rain seen in the water, lit for the mirrored eye
+    // (not in the light probe: its azimuths are the direct view's, for the bows' report).
+    #local Lit_Mirrored = (Lit & Iris__Pass_Kind != Iris__Kind_Light);
     Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, 1)
-    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, false, 2)
+    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit_Mirrored, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, false, 2)
   #end
 #end
 

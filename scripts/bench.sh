@@ -87,7 +87,7 @@ render_with() { # LABEL W H [ENV...]: one render from scratch (of $S, default th
     if [ -z "${AGAIN:-}" ]; then rm -rf "$tmp/bands"; else rm -f "$tmp"/bands/*/*/pass_*.exr; fi
     rm -rf "$tmp/out"
     t0=$(now)
-    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/scripts/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log"
+    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/scripts/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log" 2>&1
     since "$t0"
 }
 plain_with() { # W H [DECLARES]: one plain render's wall time

@@ -145,7 +145,7 @@ if [ "$anim" = 1 ]; then
 fi
 nframes=${#frames[@]}
 
-# The passes: "image kind width height aa label options" (kind as iris.inc's Iris_Pass_Kind).
+# The passes: "image kind width height aa label options" (kind as iris.inc's Iris__Pass_Kind).
 # The scene pass, as written, with the user's anti-aliasing; it also records the sun and
 # the view. Rain passes and their base sample every pixel the same way: no adaptive
 # anti-aliasing (it decides from colour, and the rain changes the colour), SS x SS pixels.
@@ -159,12 +159,12 @@ rain_passes() {
     fi
     for ((first = 0; first < nbands; first += PACK)); do
         count=$((nbands - first < PACK ? nbands - first : PACK))
-        echo "$(printf '%s%03d.exr' "$1" $((first / PACK))) 2 $ws $hs 0 $2_$((first + 1))-$((first + count)) Declare=Iris_Pass=$first Declare=Iris_Pass_Bands=$count ${3:-}"
+        echo "$(printf '%s%03d.exr' "$1" $((first / PACK))) 2 $ws $hs 0 $2_$((first + 1))-$((first + count)) Declare=Iris__Pass=$first Declare=Iris__Pass_Bands=$count ${3:-}"
     done
 }
 # frame_passes DIR: frame DIR's passes, "FLAG PASS" a line. With Iris_Water (the scene
 # pass records it in iris_scene.txt) the rain has a second light, the sunlight the water
-# reflects onto it, with passes of its own (Iris_Light=1). Before a frame's scene pass has
+# reflects onto it, with passes of its own (Iris__Light=1). Before a frame's scene pass has
 # ever run, that is not known: those passes get FLAG if-water, wait for the scene pass and
 # render only if it found water. The rain passes come first: make starts passes in this
 # order, and they are the long ones.
@@ -176,9 +176,9 @@ frame_passes() {
     fi
     if has_water "$work/$d"; then water=-; elif [ ! -f "$work/$d/iris_scene.txt" ]; then water=if-water; fi
     if [ -n "$water" ] && [ "$MODE" = fast ]; then
-        rain_passes pass_grey_water "${fl}grey_water" "Declare=Iris_Light=1 $opts" | sed "s/^/$water /"
+        rain_passes pass_grey_water "${fl}grey_water" "Declare=Iris__Light=1 $opts" | sed "s/^/$water /"
     elif [ -n "$water" ]; then
-        rain_passes pass_w "${fl}water" "Declare=Iris_Light=1 $opts" | sed "s/^/$water /"
+        rain_passes pass_w "${fl}water" "Declare=Iris__Light=1 $opts" | sed "s/^/$water /"
     fi
     if [ "$MODE" = fast ]; then rain_passes pass_grey "${fl}grey" "$opts"; else rain_passes pass_ "${fl}bands" "$opts"; fi | sed 's/^/- /'
     echo "- pass_scene.exr 0 $W $H $AA ${fl}scene Declare=Iris__Write_Info=1 $opts"
@@ -220,7 +220,7 @@ plan_frame() {
         read -r flag f kind pw ph paa label extra <<<"$p"
         if [ "$flag" = if-water ]; then maybe=$((maybe + 1)); else npasses=$((npasses + 1)); fi
         printf '%s\n' "$pov_id" "$iris_id" "scene $scene" "tables $TABLES" "size ${pw}x$ph" "antialiasing $paa" \
-            "options Declare=Iris_Pass_Kind=$kind ${extra:-} $DECLARES" >"$dir/${f%.exr}.key.new"
+            "options Declare=Iris__Pass_Kind=$kind ${extra:-} $DECLARES" >"$dir/${f%.exr}.key.new"
         why=$("$root/scripts/passdeps.sh" why "$dir/${f%.exr}" "$(dirname -- "$scene")")
         if [ "$kind" = 0 ] && [ "$f" = pass_scene.exr ] && [ ! -f "$dir/iris_scene.txt" ]; then
             why=${why:-its record of the scene (iris_scene.txt) is missing}

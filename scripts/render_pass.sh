@@ -1,6 +1,6 @@
 #!/bin/bash
 # render_pass.sh — one POV-Ray pass of render.sh into OUT (pass_*.exr): the scene file with
-# Declare=Iris_Pass_Kind=KIND (0 scene, 1 grey rain, 2 bands; see povinc/iris.inc).
+# Declare=Iris__Pass_Kind=KIND (0 scene, 1 grey rain, 2 bands; see povinc/iris.inc).
 # Written under a temporary name and renamed when POV-Ray succeeds, so an interrupted pass
 # leaves no half image behind. With IRIS_TRACE=1, POV-Ray runs under strace and the files
 # it read become the pass's record (scripts/passdeps.sh), with the key render.sh wrote
@@ -55,7 +55,7 @@ numbered_output() {
 }
 # shellcheck disable=SC2086
 if ! "$root/scripts/pov_scene.sh" in "$tmp" "$w" "$h" "$aa" "$IRIS_THREADS" \
-    Declare=Iris_Pass_Kind="$kind" "${radiosity[@]}" "$@" $IRIS_DECLARES >"$log" 2>&1 || ! numbered_output; then
+    Declare=Iris__Pass_Kind="$kind" "${radiosity[@]}" "$@" $IRIS_DECLARES >"$log" 2>&1 || ! numbered_output; then
     # One line for render.sh to report: POV-Ray's first error, with its file and line
     # (named as the user knows them, not through the link folder).
     why=$(awk -f "$root/scripts/pov_log.awk" "$log" | awk -F'\t' '$1 == "error" { print $2; exit }')

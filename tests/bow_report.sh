@@ -45,7 +45,7 @@ if AA=0 "$ROOT/scripts/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/f.log" 2>&1; t
     check "a fisheye: the rain pixel nearest the antisolar point sees it $(val nearest_deg "$b") deg away (< 2), at ($(val nearest_x "$b"), $(val nearest_y "$b")), the image's centre" \
         bash -c "$(declare -f near); near '$(val nearest_deg "$b")' 1 1 && near '$(val nearest_x "$b")' 48 2 && near '$(val nearest_y "$b")' 48 2"
     check "a fisheye: the whole primary in view ($(val primary_in_view "$b"))" near "$(val primary_in_view "$b")" 1 0.001
-    check "a fisheye: the report says it" grep -q '^compositor: bows: the antisolar point is [0-9.]* deg from the rain pixel .* (not located: not a perspective camera' "$TMP/f.log"
+    check "a fisheye: the report says it" grep -q '^compositor: bows: the antisolar point is [0-9.]* deg from the rain pixel .* (not located: the rain.s angles fit no perspective camera' "$TMP/f.log"
 else
     not_ok "a fisheye renders ($(tail -1 "$TMP/f.log"))"
 fi

@@ -4,9 +4,11 @@
 # and appends iris.inc, the rain's sun and a rain shell around the eye over the left half
 # of the view. Chosen for variety: old gammas (1.2, 1.3, 2.2, and a #version 3.6 scene
 # with none), a sky sphere, a sky object (mtmand), a room with radiosity and an area
-# light, isosurfaces, height fields, crand's per-pixel noise, a panoramic camera. (POV-Ray's camera/fisheye.pov, a 360 deg fisheye, is
-# not among them yet: at 240x240 its primary's edge comes out 0.27 deg from the table's and
-# it is warned of as mixing angles at the rim; see the README.)
+# light, isosurfaces, height fields, crand's per-pixel noise, a panoramic camera, a 360 deg
+# fisheye (at 480x480: its pixels span 0.75 deg), media clouds (mediasky). In the fisheye
+# and mediasky the rain stays above the scene's reflecting floor and water: a surface
+# inside the rain reflects it even with Iris_Rain_Reflected=0 (a reflected ray carries the
+# media it starts in), at the direct ray's angle, which the render warns of as mixing.
 #   - Without rain (the original through make render): no Iris warning.
 #   - The rain lit by the scene's own sun (Iris_Scene_Sun, its light_source's location and
 #     colour): the render succeeds, says nothing of a shadowed sun, and the pixels the rain
@@ -26,7 +28,11 @@ nb=$(csv_rows "$TABLES/bands.csv")
 k=$((nb > 10 ? 10 : nb / 2)) # band 11: 550 nm with the default 15 nm step
 tab=$(table_profile $k | edge)
 
-# name|file|camera location|look_at|the scene's sun: location|its colour|scene size[|W H]
+# name|file|camera location|look_at|the scene's sun: location|its colour|scene size[|W H[|rain above]]
+# mediasky's sun stands 1e6 away beyond its clouds, media in transparent shells; POV-Ray
+# dims the light that reaches media through other media (the rain is media, the ground is
+# not), so its light is given below the clouds, 500 along its direction, as the README
+# says for a sun beyond what encloses the scene; its rain only above its water.
 scenes=(
     "isocacti|advanced/isocacti.pov|<5, 10, -10>|<0, 0, 0>|<-20, 30, -30> * 3|White * 1.5|15"
     "biscuit|advanced/biscuit.pov|<20, 40, 28>|<0, 2, 0>|<-140, 200, 300>|rgb <1, 1, 0.95> * 1.5|50"
@@ -34,12 +40,15 @@ scenes=(
     "woodbox|advanced/woodbox.pov|<-5, 10, -15>|<0, 0, 0>|<-50, 25, -50>|White|18"
     "cornell|radiosity/cornell.pov|<27.8, 27.3, -80>|<27.8, 27.3, 0>|<27.8, 54.88, 27.95>|LightColor * 7|80"
     "ash|incdemo/woods/ash.pov|<0, 10, -20>|<0, 1.5, 0>|<50, 30, -20>|White|20"
-    "panoramic|camera/panoramic.pov|<8, 10, 5>|<0, 10, 0>|<100, 120, 130>|White * 2|12"
+    "panoramic|camera/panoramic.pov|<8, 10, 5>|<0, 10, 0>|<100, 120, 130>|White * 2|12|192 144"
     "mtmand|advanced/mtmand.pov|<-150, 300, -650>|<-40, 150, 0>|<-400, 300, -60>|MainLight|300|160 120"
+    "mediasky|advanced/mediasky.pov|<-5, 1, -25>|<0, 7.5, 0>|vnormalize(vrotate(z, <-12, 8, 0>)) * 500|White * 2|30||0.2"
+    "fisheye|camera/fisheye.pov|<1, 4, 3>|<0, 1, 2>|<-5, 10, 10>|White * 2|12|480 480|0.05"
 )
-# Scenes whose sun stands inside a sky object (mtmand's sphere of radius 1200) or a room
-# (the Cornell box): Iris_Sun, 1e7 away, lights no rain there.
-domes="cornell mtmand"
+# Scenes whose sun stands inside a sky object (mtmand's sphere of radius 1200), a room
+# (the Cornell box) or below clouds (mediasky's, media that POV-Ray dims the light to
+# other media by): Iris_Sun, 1e7 away, lights no rain there, or far less.
+domes="cornell mtmand mediasky"
 [ -d "$EX" ] || { skip "POV-Ray's sample scenes" "$EX is missing (Debian's povray-examples)"; tap_status; exit; }
 
 . "$ROOT/tests/sample_wrapper.sh"
@@ -53,10 +62,10 @@ pass_dir() { ls -d "$BANDS"/rain_"$1"-*/${W}x$H-fast-*-t"$(printf '%s|%s' "$TABL
 within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && d < t && d > -t) }'; }
 
 for entry in "${scenes[@]}"; do
-    IFS='|' read -r name file eye look sun colour size wh <<<"$entry"
-    read -r W H <<<"${wh:-96 72}" # finer where the bow's pixels are few (a 360 deg fisheye, a height field cutting the rain)
+    IFS='|' read -r name file eye look sun colour size wh above <<<"$entry"
+    read -r W H <<<"${wh:-96 72}" # finer where the bow's pixels are few (wide cameras, a height field cutting the rain)
     cp -r "$EX/$(dirname "$file")" "$TMP/$name"
-    wrapper "$name" "$file" "$eye" "$look" "$sun" "$colour" "$size" >"$TMP/$name/rain_$name.pov"
+    wrapper "$name" "$file" "$eye" "$look" "$sun" "$colour" "$size" "$above" >"$TMP/$name/rain_$name.pov"
 
     # Without rain: no Iris warning.
     if render "$name" "Declare=No_Rain=1" "${name}_dry"; then

@@ -1,12 +1,14 @@
 #!/bin/bash
 # sample_wrapper.sh — rain appended to one of POV-Ray's sample scenes, the original
 # included unedited: the wrapper tests/sample_scenes.sh renders and make bench times (the
-# Cornell box). Source it; then: wrapper NAME FILE EYE LOOK SUN COLOUR SIZE > rain_NAME.pov
-# beside a copy of the sample's folder. Declares: No_Rain (the original alone), Far_Sun
+# Cornell box). Source it; then: wrapper NAME FILE EYE LOOK SUN COLOUR SIZE [ABOVE] > rain_NAME.pov
+# beside a copy of the sample's folder (ABOVE, optional: the rain only above that height). Declares: No_Rain (the original alone), Far_Sun
 # (Iris_Sun 1e7 away), Bow_Sun (a sun putting the primary across the view), Calib=1..3
 # (calibration renders: each ray's angle, the rain's mask).
-# wrapper NAME FILE EYE LOOK SUN COLOUR SIZE: the wrapper file, written beside the copy.
+# wrapper NAME FILE EYE LOOK SUN COLOUR SIZE [ABOVE]: the wrapper file, written beside the copy.
 wrapper() {
+    local above=""
+    [ -z "${8:-}" ] || above="  plane { -y, -($8) }  // above the scene's water, not seen through it"$'\n'
     cat <<EOF
 // Rain appended to POV-Ray's $2, included unedited.
 #include "$(basename "$2")"
@@ -33,7 +35,7 @@ wrapper() {
 #declare S_Rain = intersection {
   difference { sphere { S_Eye, 0.7 * S_Size } sphere { S_Eye, 0.3 * S_Size } }
   plane { S_Across, 0 translate S_Eye }
-}
+$above}
 #ifndef (Calib)
   Iris_Rain(S_Rain, (Far_Sun ? S_Eye : Iris_Eye), 0.6 / S_Size)  // Iris_Sun gives no eye
 #elseif (Calib = 1)
