@@ -154,7 +154,7 @@ $(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
 
 # The compositor's own code without OpenImageIO, so valgrind can run it on any CPU.
-RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o compose.o csv.o rain.o bandset.o composite.o working.o) \
+RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o compose.o csv.o rain.o bandset.o composite.o working.o bowview.o) \
            $(addprefix $(OBJ)/common/,upsample.o cie.o bands.o fail.o)
 $(BIN)/test_rain: tests/test_rain.c tests/*.h $(RAIN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(RAIN_OBJ) $(LDLIBS)

@@ -9,7 +9,7 @@
 
 #define DEG (PI / 180.0)
 #define FIT_MIN_POINTS 12
-#define FIT_MAX_RMS_PX 2.0 /* above this the camera is taken for not a perspective one */
+#define FIT_MAX_RMS_PX 1.0 /* above this the camera is taken for not a perspective one */
 
 double bowview_peak_deg(const PhaseSet *ps, int k, double lo, double hi)
 {
@@ -268,18 +268,19 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
     circle_arcs(sbin, &v->secondary);
     if (v->rain == 0)
         return -1;
-    /* The fit: one point per probe pixel with rain, α from the grey sub-pixel at its centre. */
+    /* The fit: one point per probe pixel with rain, at the grey sub-pixel under its centre
+     * (its α, and ψ interpolated there). */
     FitPoint *pt = malloc(sizeof *pt * (size_t)az->w * az->h);
     int n = 0;
     for (int py = 0; pt && py < az->h; py++)
         for (int px = 0; px < az->w; px++) {
-            float psi = az->psi_deg[(size_t)py * az->w + px];
             int gx = (int)((px + 0.5) * g->w / az->w), gy = (int)((py + 0.5) * g->h / az->h);
             const RainSample *s = &g->at[(size_t)gy * g->w + gx];
-            if (!isfinite(psi) || !(s->s > 0))
+            float psi = s->s > 0 ? psi_at(az, g, gx, gy) : NAN;
+            if (!isfinite(psi))
                 continue;
             double a = s->alpha * DEG, p = psi * DEG;
-            pt[n] = (FitPoint){ 2 * (px + 0.5) / az->w - 1, 2 * (py + 0.5) / az->h - 1,
+            pt[n] = (FitPoint){ 2 * (gx + 0.5) / g->w - 1, 2 * (gy + 0.5) / g->h - 1,
                                 { sin(a) * cos(p), sin(a) * sin(p), cos(a) }, 1 };
             n++;
         }

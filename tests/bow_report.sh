@@ -1,7 +1,7 @@
 #!/bin/bash
 # bow_report.sh — each render says where the bows fall (compositor/bowview.c, from the grey
 # pass's angles and the light probe's azimuths), checked against the camera model of
-# tests/view.c (bowcheck --bows): in the classic scene the antisolar point within 0.5
+# tests/view.c (bowcheck --bows): in the classic scene the antisolar point within 0.25
 # pixel of where the camera puts it, and the primary's and secondary's shares of their
 # circles in view within 0.03 of the circles' crossings with the rain's pixels; a camera
 # that is not a perspective one (a fisheye) gets no made-up point, only the rain pixel
@@ -18,8 +18,8 @@ if AA=0 DECLARES=Declare=Iris_Write_View=1 "$ROOT/scripts/render.sh" "$ROOT/test
     b=$w/bows.txt
     check "the render says where the bows fall" grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/r.log"
     read -r x y p s < <("$BIN/bowcheck" --bows "$w/iris_view.txt" "$w/rain.exr:10" "$(val primary_deg "$b")" "$(val secondary_deg "$b")")
-    check "the antisolar point at ($(val antisolar_x "$b"), $(val antisolar_y "$b")), the camera's at ($x, $y), within 0.5 px (fit error $(val fit_rms_px "$b") px)" \
-        bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.5 && near '$(val antisolar_y "$b")' '$y' 0.5"
+    check "the antisolar point at ($(val antisolar_x "$b"), $(val antisolar_y "$b")), the camera's at ($x, $y), within 0.25 px (fit error $(val fit_rms_px "$b") px)" \
+        bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.25 && near '$(val antisolar_y "$b")' '$y' 0.25"
     check "the primary ($(val primary_deg "$b") deg): $(val primary_in_view "$b") of its circle in view, the camera model's $p (within 0.03)" \
         near "$(val primary_in_view "$b")" "$p" 0.03
     check "the secondary ($(val secondary_deg "$b") deg): $(val secondary_in_view "$b") of its circle in view, the camera model's $s (within 0.03)" \

@@ -1,17 +1,20 @@
 /* test_rain.c — the compositor's fast path on synthetic inputs: the phase function's
- * pixel means (phase.c), compose.csv and the sun's spectrum (compose.c), and the grey
- * pass decoded into band light (rain.c). Needs $TABLES (bands.csv, compose.csv) for the
- * sun's spectrum against the real bases. */
+ * pixel means (phase.c), compose.csv and the sun's spectrum (compose.c), the grey
+ * pass decoded into band light (rain.c), and where the bows fall (bowview.c) for a
+ * pinhole camera and a fisheye worked out here. Needs $TABLES (bands.csv, compose.csv)
+ * for the sun's spectrum against the real bases. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "../compositor/bowview.h"
 #include "../compositor/compose.h"
 #include "../compositor/composite.h"
 #include "../compositor/phase.h"
 #include "../compositor/rain.h"
 #include "../common/cie.h"
+#include "../common/maths.h"
 #include "tap.h"
 
 #ifndef IRIS_DATA_DIR
@@ -209,8 +212,167 @@ static void test_tone(void)
            "tone: filmic scales a bright red below 1 keeping its ratios (%.4f %.4f %.4f); clip leaves it", rgb[0], rgb[1], rgb[2]);
 }
 
+/* A camera looking along +z (x right, y up in the image), the antisolar direction A at
+ * (ax, ay) in the image's tangent plane: each pixel's α and ψ round A, ψ from the right
+ * of A (U = the image's right made perpendicular to A) counter-clockwise, as iris.inc's
+ * probe gives it. fisheye = 1: an equidistant fisheye (radius ∝ angle) of 180 deg. */
+typedef struct {
+    int w, h, fisheye;
+    double f;   /* focal length, pixels (pinhole), or pixels per radian (fisheye) */
+    double a[3], u[3], v[3];
+} TestCam;
+
+static void tc_norm(double *d)
+{
+    double l = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (int i = 0; i < 3; i++)
+        d[i] /= l;
+}
+
+static void tc_ray(const TestCam *c, double px, double py, double d[3])
+{
+    double x = px - 0.5 * c->w, y = 0.5 * c->h - py;
+    if (!c->fisheye) {
+        d[0] = x, d[1] = y, d[2] = c->f;
+    } else {
+        double r = sqrt(x * x + y * y), t = r / c->f;
+        d[0] = r > 0 ? sin(t) * x / r : 0, d[1] = r > 0 ? sin(t) * y / r : 0, d[2] = cos(t);
+    }
+    tc_norm(d);
+}
+
+static void tc_angles(const TestCam *c, const double d[3], double *alpha, double *psi)
+{
+    double ca = d[0] * c->a[0] + d[1] * c->a[1] + d[2] * c->a[2];
+    *alpha = acos(fmax(-1, fmin(1, ca))) * 180 / PI;
+    double p = atan2(d[0] * c->v[0] + d[1] * c->v[1] + d[2] * c->v[2], d[0] * c->u[0] + d[1] * c->u[1] + d[2] * c->u[2]);
+    *psi = fmod(p * 180 / PI + 360, 360);
+}
+
+static TestCam tc_make(int w, int h, int fisheye, double f, double ax, double ay)
+{
+    TestCam c = { w, h, fisheye, f, { 0 }, { 0 }, { 0 } };
+    tc_ray(&c, ax, ay, c.a);
+    double right[3] = { 1, 0, 0 }, k = c.a[0]; /* U: right minus its part along A */
+    for (int i = 0; i < 3; i++)
+        c.u[i] = right[i] - k * c.a[i];
+    tc_norm(c.u);
+    c.v[0] = c.a[1] * c.u[2] - c.a[2] * c.u[1]; /* V = A x U: up, for a left-handed view */
+    c.v[1] = c.a[2] * c.u[0] - c.a[0] * c.u[2];
+    c.v[2] = c.a[0] * c.u[1] - c.a[1] * c.u[0];
+    if (c.v[1] < 0)
+        for (int i = 0; i < 3; i++)
+            c.v[i] = -c.v[i];
+    return c;
+}
+
+/* The camera's view rendered as the grey pass (SS 1, rain everywhere) and the probe (a
+ * quarter of the size) would give it; rain only where keep says. */
+static void tc_passes(const TestCam *c, RainGrey *g, BowAzimuth *az, int (*keep)(double alpha))
+{
+    g->w = c->w, g->h = c->h;
+    g->at = calloc((size_t)c->w * c->h, sizeof *g->at);
+    az->w = (c->w + 3) / 4, az->h = (c->h + 3) / 4;
+    az->psi_deg = malloc(sizeof(float) * (size_t)az->w * az->h);
+    double d[3], a, p;
+    for (int y = 0; y < c->h; y++)
+        for (int x = 0; x < c->w; x++) {
+            tc_ray(c, x + 0.5, y + 0.5, d);
+            tc_angles(c, d, &a, &p);
+            if (keep(a) && (!c->fisheye || hypot(x + 0.5 - 0.5 * c->w, y + 0.5 - 0.5 * c->h) < 0.5 * c->w))
+                g->at[(size_t)y * c->w + x] = (RainSample){ 1.0f, (float)a, 0, 0 };
+        }
+    for (int y = 0; y < az->h; y++)
+        for (int x = 0; x < az->w; x++) {
+            double px = (x + 0.5) * c->w / az->w, py = (y + 0.5) * c->h / az->h;
+            tc_ray(c, px, py, d);
+            tc_angles(c, d, &a, &p);
+            int in = keep(a) && (!c->fisheye || hypot(px - 0.5 * c->w, py - 0.5 * c->h) < 0.5 * c->w);
+            az->psi_deg[(size_t)y * az->w + x] = in ? (float)p : NAN;
+        }
+}
+
+static int keep_all(double alpha) { (void)alpha; return 1; }
+static int keep_shell(double alpha) { return alpha > 36 && alpha < 58; }
+
+/* The share of 5 deg bins of the circle at alpha_deg that fall inside the image, by
+ * stepping round it in the camera's own geometry. */
+static double tc_circle_in_view(const TestCam *c, double alpha_deg)
+{
+    int hit = 0;
+    for (int b = 0; b < 72; b++) {
+        int seen = 0;
+        for (double psi = 5.0 * b + 0.05; psi < 5.0 * (b + 1) && !seen; psi += 0.1) {
+            double t = alpha_deg * PI / 180, q = psi * PI / 180, d[3];
+            for (int i = 0; i < 3; i++)
+                d[i] = cos(t) * c->a[i] + sin(t) * (cos(q) * c->u[i] + sin(q) * c->v[i]);
+            if (d[2] <= 0)
+                continue;
+            double x = 0.5 * c->w + c->f * d[0] / d[2], y = 0.5 * c->h - c->f * d[1] / d[2];
+            seen = x >= 0 && y >= 0 && x < c->w && y < c->h;
+        }
+        hit += seen;
+    }
+    return hit / 72.0;
+}
+
+static void test_bowview(void)
+{
+    RainGrey g;
+    BowAzimuth az;
+    BowView v;
+    /* A pinhole, 96x72, 60 deg across; the antisolar point below the image. */
+    double f = 48 / tan(30 * PI / 180);
+    TestCam c = tc_make(96, 72, 0, f, 40.3, 101.7);
+    tc_passes(&c, &g, &az, keep_all);
+    int rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    tap_ok(rc == 0 && v.fitted && fabs(v.x_px - 40.3) < 0.3 && fabs(v.y_px - 101.7) < 0.3 && !v.behind,
+           "bowview: a pinhole's antisolar point found at (%.2f, %.2f), truly (40.3, 101.7), below the view "
+           "(fit error %.3f px)", v.x_px, v.y_px, v.fit_rms_px);
+    double p = tc_circle_in_view(&c, 42.0), s = tc_circle_in_view(&c, 51.0);
+    tap_ok(fabs(v.primary.in_view - p) <= 1.5 / 72 && fabs(v.secondary.in_view - s) <= 1.5 / 72,
+           "bowview: the primary's share in view %.3f (camera %.3f), the secondary's %.3f (%.3f)",
+           v.primary.in_view, p, v.secondary.in_view, s);
+    tap_ok(v.primary.narcs == 1 && v.primary.arc_from[0] < 90 && v.primary.arc_to[0] > 90,
+           "bowview: the primary's arc in view holds its top (azimuth %d-%d)", v.primary.arc_from[0],
+           v.primary.arc_to[0]);
+    rain_grey_free(&g);
+    free(az.psi_deg);
+    /* Behind the camera: the sun in front. */
+    c = tc_make(96, 72, 0, f, 48, 36);
+    for (int i = 0; i < 3; i++)
+        c.a[i] = -c.a[i], c.u[i] = -c.u[i];
+    tc_passes(&c, &g, &az, keep_all);
+    rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    tap_ok(rc == 0 && v.fitted && v.behind && v.primary.in_view == 0,
+           "bowview: the antisolar point behind the camera said so (fitted %d, behind %d), no bow in view (%.3f)",
+           v.fitted, v.behind, v.primary.in_view);
+    rain_grey_free(&g);
+    free(az.psi_deg);
+    /* A 180 deg fisheye looking at the antisolar point, rain only round the bows: no point
+     * made up, both bows whole, the rain nearest the point at 36 deg. */
+    c = tc_make(96, 96, 1, 48 / (PI / 2), 48, 48);
+    tc_passes(&c, &g, &az, keep_shell);
+    rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    tap_ok(rc == 0 && !v.fitted && v.primary.in_view == 1 && v.secondary.in_view == 1 && v.nearest_deg > 36 &&
+               v.nearest_deg < 38,
+           "bowview: a fisheye not fitted (%.1f px off), both bows whole (%.3f, %.3f), nearest rain %.2f deg",
+           v.fit_rms_px, v.primary.in_view, v.secondary.in_view, v.nearest_deg);
+    rain_grey_free(&g);
+    free(az.psi_deg);
+    /* No rain at all. */
+    c = tc_make(16, 12, 0, 16, 8, 6);
+    tc_passes(&c, &g, &az, keep_all);
+    for (int i = 0; i < 16 * 12; i++)
+        g.at[i].s = 0;
+    tap_ok(bowview_measure(&g, &az, 1, 42.0, 51.0, &v) == -1 && v.rain == 0, "bowview: no rain, no report");
+    rain_grey_free(&g);
+    free(az.psi_deg);
+}
+
 int main(void)
 {
+    test_bowview();
     double lam[2] = { 500, 600 }, lo[2] = { 450, 550 }, hi[2] = { 550, 650 };
     BandSet b2 = { 2, 100, lam, lo, hi };
     test_phase(&b2);
