@@ -3,10 +3,15 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+
+#include <fcntl.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
 
 using namespace OIIO;
 
@@ -58,6 +63,44 @@ static bool is_exr(const char *path)
     return n >= 4 && std::strcmp(path + n - 4, ".exr") == 0;
 }
 
+/* Free space on the disk holding path, for a message. */
+static std::string free_space(const char *path)
+{
+    struct statvfs st;
+    std::string dir(path);
+    size_t slash = dir.rfind('/');
+    dir = slash == std::string::npos ? "." : dir.substr(0, slash + 1);
+    if (statvfs(dir.c_str(), &st) != 0)
+        return "";
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "; %.1f MiB free on its disk", (double)st.f_bavail * st.f_frsize / 1048576.0);
+    return buf;
+}
+
+/* What a writer did not report (OpenImageIO's PNG writer takes a full disk silently): the
+ * file, flushed to its disk and read back whole, is the image, or the write failed. */
+static int verify_written(const char *path, const Image *img, char *err, size_t errlen)
+{
+    int fd = open(path, O_RDONLY);
+    if (fd < 0 || fsync(fd) != 0) {
+        int e = errno;
+        if (fd >= 0)
+            close(fd);
+        return fail(err, errlen, std::string("cannot write '") + path + "': " + std::strerror(e) + free_space(path));
+    }
+    close(fd);
+    Image back;
+    char why[1024];
+    if (image_read(path, &back, why, sizeof why) != 0)
+        return fail(err, errlen, std::string("cannot write '") + path + "': it does not read back whole (" + why +
+                                     ")" + free_space(path));
+    bool same = back.width == img->width && back.height == img->height && back.channels == img->channels;
+    image_free(&back);
+    if (!same)
+        return fail(err, errlen, std::string("cannot write '") + path + "': it reads back at another size");
+    return 0;
+}
+
 extern "C" int image_write(const char *path, const Image *img, const ImageAttribute *attrs,
                            int nattrs, char *err, size_t errlen)
 {
@@ -84,5 +127,6 @@ extern "C" int image_write(const char *path, const Image *img, const ImageAttrib
         spec.attribute("compression", "zip");
     if (!out->open(path, spec) || !out->write_image(TypeDesc::FLOAT, img->pixels) || !out->close())
         return fail(err, errlen, std::string("cannot write '") + path + "': " + out->geterror());
-    return 0;
+    out.reset();
+    return verify_written(path, img, err, errlen);
 }

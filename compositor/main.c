@@ -478,7 +478,7 @@ static int write_atomic(const char *path, const Image *img, const ImageAttribute
              dot && (!slash || dot > slash) ? dot : "");
     if (image_write(tmp, img, a, na, err, sizeof err) != 0) {
         unlink(tmp);
-        fprintf(stderr, "compositor: %s\n", err);
+        fprintf(stderr, "compositor: '%s' is not written, the old one is kept: %s\n", path, err);
         return EXIT_IO;
     }
     return 0;

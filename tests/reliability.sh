@@ -217,6 +217,27 @@ OUT="$TMP/one" BANDS="$TMP/one-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36
 check "two renders at once both finish" test "$(cat "$TMP/two-a")$(cat "$TMP/two-b")" = 00
 check "a render made beside another equals one made alone" idiff -q -fail 0 "$TMP/two/meadow.exr" "$TMP/one/meadow.exr"
 
+# A full disk while the compositor writes: exit 1, the output named, the good one kept,
+# no temporary file left (OpenImageIO's PNG writer does not report it: before, exit 0 and
+# an empty PNG in place of the good one). A tmpfs filled to its last byte.
+if [ "$(id -u)" = 0 ] && mkdir -p "$TMP/full" && mount -t tmpfs -o size=64k tmpfs "$TMP/full" 2>/dev/null; then
+    for ext in png exr; do
+        echo good >"$TMP/full/out.$ext"
+        dd if=/dev/zero of="$TMP/full/fill" bs=1k 2>/dev/null
+        readarray -t bandv < <(bands21)
+        "$CO" --quiet --bands "$TABLES/bands.csv" --"$ext" "$TMP/full/out.$ext" "${bandv[@]}" >/dev/null 2>"$TMP/full.err"
+        rc=$?
+        check "disk full writing the $ext (exit $rc): exit 1, '$(grep -o "compositor: .* is not written, the old one is kept" "$TMP/full.err" | head -1)'" \
+            bash -c "[ $rc = 1 ] && grep -q \"^compositor: '$TMP/full/out.$ext' is not written, the old one is kept: .*free on its disk\" '$TMP/full.err'"
+        check "disk full writing the $ext: the good one kept, no temporary file left ($(ls -A "$TMP/full" | tr '\n' ' '))" \
+            bash -c "[ \"\$(cat '$TMP/full/out.$ext')\" = good ] && [ \"\$(ls -A '$TMP/full' | sort | tr '\n' ' ')\" = 'fill out.$ext ' ]"
+        rm -f "$TMP/full/fill" "$TMP/full/out.$ext"
+    done
+    umount "$TMP/full"
+else
+    skip "disk full while the compositor writes" "mounting a tmpfs needs root (and a kernel that lets this container mount)"
+fi
+
 # Memory: valgrind memcheck on tablegen and the compositor (plain builds: valgrind and
 # ASan do not mix, so under SANITIZE=1 these come from build/bin).
 VB=${VALGRIND_BIN:-$BIN}
