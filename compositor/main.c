@@ -63,9 +63,25 @@ typedef struct {
     char illum_name[256];
 } Colour;
 
+/* 0 when the illuminant is a light over the bands' range: nowhere negative, somewhere
+ * positive; -1 negative somewhere, 1 zero everywhere (its white would be 0/0). */
+static int illuminant_check(const CieTable *t, const BandSet *bands)
+{
+    double lo = bands->lo_nm[0], hi = bands->hi_nm[bands->count - 1], top = 0;
+    for (int i = 0; i < t->n; i++) {
+        double lam = t->lambda0_nm + i, v = t->v[(size_t)i * t->ncomp];
+        if (lam < lo - 1 || lam > hi + 1)
+            continue;
+        if (!(v >= 0))
+            return -1;
+        top = fmax(top, v);
+    }
+    return top > 0 ? 0 : 1;
+}
+
 static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour *col)
 {
-    CieTable cmf, d65, illum;
+    CieTable cmf, d65, illum = { 0 };
     char err[1024];
     if (cie_load(&cmf, o->cmf_path, 3, err, sizeof err) != 0)
         return bad("%s", err);
@@ -85,9 +101,14 @@ static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour 
         rc = cie_load(&illum, o->illuminant, 1, err, sizeof err);
         snprintf(col->illum_name, sizeof col->illum_name, "%s", o->illuminant);
     }
+    if (rc == 0 && (rc = illuminant_check(&illum, bands)) != 0)
+        snprintf(err, sizeof err, "'%s' is %s over the bands' %g-%g nm: a light's spectrum is positive somewhere "
+                 "and nowhere negative (give a spectrum, or d65 or e)", o->illuminant,
+                 rc < 0 ? "negative" : "zero everywhere", bands->lo_nm[0], bands->hi_nm[bands->count - 1]);
     if (rc != 0) {
         cie_free(&cmf);
         cie_free(&d65);
+        cie_free(&illum);
         return bad("illuminant: %s", err);
     }
     double (*white)[3] = malloc(sizeof *white * (size_t)bands->count);

@@ -21,6 +21,10 @@ label=${frame:-still}
 band_images() { # IMAGE_PREFIX: the compositor's band arguments, in band order
     for ((k = 0; k < nbands; k++)); do printf '%s/%s%03d.exr:%d\n' "$dir" "$1" $((k / PACK)) $((k % PACK)); done
 }
+scene_info_ok "$dir" || {
+    echo "$dir/iris_scene.txt is damaged (not as iris.inc writes it): render again to renew it" >"$progress/failed_composite_$label"
+    exit 1
+}
 rain_args=()
 water=0
 if has_water "$dir"; then water=1; fi

@@ -12,7 +12,9 @@
 #                            PASS.absent: the paths tried and missing (NUL-separated) (one appearing is a
 #                            file found earlier on the search path). PASS is pass_NAME in
 #                            the pass folder, which is POV-Ray's working folder.
-#   why PASS [SCENE_DIR]     prints why PASS.exr is out of date, in one line, or nothing;
+#   why PASS [SCENE_DIR]     prints why PASS.exr is out of date, in one line, or nothing
+#                            (PASS.image: the SHA-256 of the image as POV-Ray wrote it, which
+#                            render_pass.sh keeps with the record);
 #                            paths below SCENE_DIR are shown relative to it.
 # Paths through the pass folder's links (in/, see pov_scene.sh) are recorded as their
 # targets; files in the pass folder itself (POV-Ray's outputs, its povray.ini probe) and
@@ -112,7 +114,11 @@ why() {
     local pass=$1 dir=${2:-} p rec
     show() { if [ -n "$dir" ] && [[ $1 == "$dir"/* ]]; then echo "${1#"$dir"/}"; else echo "$1"; fi; }
     [ -f "$pass.exr" ] || { echo "not rendered yet"; return; }
-    [ -f "$pass.deps" ] && [ -f "$pass.absent" ] && [ -f "$pass.key" ] || { echo "no record of the files it read"; return; }
+    [ -f "$pass.deps" ] && [ -f "$pass.absent" ] && [ -f "$pass.key" ] && [ -f "$pass.image" ] ||
+        { echo "no record of the files it read"; return; }
+    # The image itself, as POV-Ray wrote it (a truncated or replaced one renders again).
+    [ "$(sha256sum <"$pass.exr" | cut -c1-64)" = "$(cat "$pass.image")" ] ||
+        { echo "its image is not the one POV-Ray wrote (truncated or changed)"; return; }
     if [ -f "$pass.key.new" ] && ! cmp -s "$pass.key" "$pass.key.new"; then
         # The key's lines are "what value"; name the first that differs.
         local what
@@ -126,7 +132,8 @@ why() {
     local recs=() names=()
     readarray -d '' recs <"$pass.deps"
     for rec in "${recs[@]}"; do names+=("${rec:66}"); done
-    [ ${#names[@]} -gt 0 ] || return 0
+    # Every pass reads its scene at least: an empty record is a lost one.
+    [ ${#names[@]} -gt 0 ] || { echo "its record of the files it read is empty"; return; }
     # One sha256sum for all; only when that differs, the files one by one to name it.
     if sha256sum -z -- "${names[@]}" 2>/dev/null | cmp -s - "$pass.deps"; then return 0; fi
     for rec in "${recs[@]}"; do

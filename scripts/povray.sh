@@ -12,6 +12,9 @@
 # Usage: scripts/povray.sh [povray options]     (run from the folder that gets the output)
 #        scripts/povray.sh --can-trace           exit 0 when strace can trace here (ptrace
 #                                                 permitted, seccomp filters supported)
+#        scripts/povray.sh --conf                makes the private povray.conf, before any
+#                                                 pass (one made while a pass runs is newer
+#                                                 than that pass, which then renders again)
 set -e
 # Only opens stop POV-Ray (a seccomp filter); paths in hex (-xx), so any name is read back.
 trace_opts="-f --seccomp-bpf -qq -xx -e trace=open,openat,creat -e signal=none"
@@ -28,6 +31,7 @@ if [ ! -f "$conf" ]; then
     printf '[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\nread* = /\nread+write* = .\n' >"$tmp"
     mv "$tmp" "$conf"
 fi
+[ "${1:-}" != --conf ] || exit 0
 if [ -n "${IRIS_TRACE:-}" ]; then
     # shellcheck disable=SC2086
     HOME="$home" exec strace $trace_opts -o "$IRIS_TRACE" povray "$@"

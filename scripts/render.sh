@@ -128,6 +128,15 @@ BANDS=${BANDS:-$root/build/bands}
 if [ "$MODE" = bands ]; then pack_tag="-pack$PACK"; else pack_tag=""; fi
 work="$BANDS/$(scene_key "$scene")/${W}x${H}-$MODE$pack_tag-aa$AA-ss$SS-t$tag"
 mkdir -p "$work" 2>/dev/null || die "cannot create the band folder '$work'"
+# One render at a time in a band folder: a second waits for the first (and then finds its
+# passes done) instead of the two deleting each other's work. The lock is held by every
+# process of the render (make, the passes), so it lasts as long as any of them.
+exec 9>"$work/.lock" || die "cannot lock the band folder '$work'"
+if ! flock -n 9; then
+    echo "render: another render is using '$work'; waiting for it to finish" >&2
+    flock 9 || die "cannot lock the band folder '$work'"
+fi
+"$root/scripts/povray.sh" --conf || die "cannot write POV-Ray's settings under '$root/build/povhome'"
 "$root/scripts/pov_scene.sh" --links "$work/in" "$scene" "$TABLES" || die "cannot make the link folder '$work/in'"
 # The output folder is made only when there is an image to put in it.
 probe=$OUT
@@ -224,6 +233,8 @@ plan_frame() {
         why=$("$root/scripts/passdeps.sh" why "$dir/${f%.exr}" "$(dirname -- "$scene")")
         if [ "$kind" = 0 ] && [ "$f" = pass_scene.exr ] && [ ! -f "$dir/iris_scene.txt" ]; then
             why=${why:-its record of the scene (iris_scene.txt) is missing}
+        elif [ "$kind" = 0 ] && [ "$f" = pass_scene.exr ] && ! scene_info_ok "$dir"; then
+            why=${why:-its record of the scene (iris_scene.txt) is damaged}
         fi
         if [ "$trace" = 0 ]; then why=${why:-its record cannot be kept}; fi
         if [ -n "$why" ]; then

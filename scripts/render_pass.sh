@@ -62,9 +62,14 @@ if ! "$root/scripts/pov_scene.sh" in "$tmp" "$w" "$h" "$aa" "$IRIS_THREADS" \
     echo "POV-Ray failed on $(basename -- "$IRIS_SCENE") (pass $label): ${why:-see $work/$log}" >"$progress/failed_$label"
     exit 1
 fi
-# The image is renamed into place last: a pass counts as rendered only with its record.
+# The image is renamed into place last: a pass counts as rendered only with its record,
+# which holds the image's own hash. Rendered untraced, it has no record at all: the old
+# one, of the files an earlier render read, would pass for this image's.
 if [ -n "${IRIS_TRACE:-}" ]; then
-    "$root/scripts/passdeps.sh" record "$trace" "$pass" "$t0" && mv "$pass.key.new" "$pass.key" || exit 1
+    sha256sum <"$tmp" | cut -c1-64 >"$pass.image.new" && mv "$pass.image.new" "$pass.image" &&
+        "$root/scripts/passdeps.sh" record "$trace" "$pass" "$t0" && mv "$pass.key.new" "$pass.key" || exit 1
+else
+    rm -f "$pass.deps" "$pass.absent" "$pass.key" "$pass.image" || exit 1
 fi
 [ ! -f ".$pass.rca.tmp$$" ] || mv -f ".$pass.rca.tmp$$" "$pass.rca"
 mv "$tmp" "$out"

@@ -1,0 +1,89 @@
+#!/bin/bash
+# faults.sh — the render's faults of issue 25 that the driver of today mends, each as it
+# was reproduced (each check fails on the code before): a lost (emptied) pass record; a
+# render without strace leaving the old records to vouch for its new images; a truncated
+# cached pass image; a damaged iris_scene.txt read as a sun of 1; an illuminant of zeros;
+# two renders of one scene at once; POV-Ray's settings file made while the first passes
+# ran. The scene: a copy of tests/scenes/rainbow.pov with an include of its own.
+. "$(dirname "$0")/lib.sh"
+scratch
+export BIN OUT="$TMP/out" AA=0
+TABLES=${TABLES:-$ROOT/build/tables}
+mkdir -p "$TMP/s"
+cp "$ROOT/tests/scenes/rainbow.pov" "$TMP/s/f.pov"
+printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
+printf '#include "tint.inc"\nsphere { <0, 40, 600>, 30 pigment { Fault_Tint } }\n' >>"$TMP/s/f.pov"
+cp "$ROOT"/tests/scenes/*.df3 "$TMP/s/" 2>/dev/null
+render() { # NAME [ENV...]: a render of the copy into band folder TMP/bNAME, its log TMP/NAME.log
+    local n=$1
+    shift
+    env "$@" BANDS="${B:-$TMP/b$n}" NAME="$n" "$ROOT/scripts/render.sh" "$TMP/s/f.pov" 64 48 >"$TMP/$n.log" 2>&1
+}
+same() { idiff -q -fail 0 -failpercent 0 "$OUT/$1.exr" "$OUT/$2.exr" >/dev/null 2>&1; }
+pass_dir() { ls -d "${B:-$TMP/b$1}"/f-*/64x48-*; }
+render ref || { not_ok "the scene renders ($(tail -1 "$TMP/ref.log"))"; tap_status; exit; }
+
+# 1. A lost record: emptied, the pass is not taken for up to date.
+B=$TMP/b1 render one && : >"$(B=$TMP/b1 pass_dir)/pass_grey.deps" && B=$TMP/b1 render one2
+check "an emptied record: the pass renders again ($(grep -o 'pass grey: .*' "$TMP/one2.log" | head -1))" \
+    bash -c "grep -q 'pass grey: its record of the files it read is empty' '$TMP/one2.log' && grep -q ', 1 to render' '$TMP/one2.log'"
+
+# 2. Rendered without strace, an edit reverted, rendered with it: the reverted edit must
+# not stay in the image (the untraced render's images kept the old records).
+mkdir -p "$TMP/nostrace"
+printf '#!/bin/sh\nexit 1\n' >"$TMP/nostrace/strace"
+chmod +x "$TMP/nostrace/strace"
+B=$TMP/b2 render two
+printf '#declare Fault_Tint = rgb <1, 0, 0>;\n' >"$TMP/s/tint.inc"
+B=$TMP/b2 render two_untraced PATH="$TMP/nostrace:$PATH"
+printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
+B=$TMP/b2 render two_back
+check "an untraced render leaves no record: after the edit is reverted the passes render again ($(to_render "$TMP/two_back.log") to render)" \
+    test "$(to_render "$TMP/two_back.log")" -gt 0
+check "... and the image is the scene as it is again" same two_back ref
+
+# 3. A cached pass image truncated: rendered again, not a failure every time after.
+B=$TMP/b3 render three
+w=$(B=$TMP/b3 pass_dir three)
+head -c 2000 "$w/pass_base.exr" >"$w/pass_base.exr.cut" && mv "$w/pass_base.exr.cut" "$w/pass_base.exr"
+B=$TMP/b3 render three2
+rc=$?
+check "a truncated pass image renders again (exit $rc: $(grep -o 'pass base: .*' "$TMP/three2.log" | head -1))" \
+    bash -c "[ $rc = 0 ] && grep -q 'pass base: its image is not the one POV-Ray wrote' '$TMP/three2.log'"
+check "... and the image is the scene's" same three2 ref
+
+# 4. A damaged iris_scene.txt: the scene pass renders again, not a sun of 1.
+B=$TMP/b4 render four
+w=$(B=$TMP/b4 pass_dir four)
+printf 'sun garbage\n' >"$w/iris_scene.txt"
+B=$TMP/b4 render four2
+rc=$?
+check "a damaged iris_scene.txt: the scene pass renders again (exit $rc: $(grep -o 'pass scene: .*' "$TMP/four2.log" | head -1))" \
+    bash -c "[ $rc = 0 ] && grep -q 'pass scene: its record of the scene (iris_scene.txt) is damaged' '$TMP/four2.log'"
+check "... and the image is the scene's, its sun as the scene says" same four2 ref
+
+# 5. An illuminant of zeros: refused before any pass, no NaN image.
+{ echo "wavelength,s"; for l in $(seq 360 830); do echo "$l,0"; done; } >"$TMP/zero.csv"
+B=$TMP/b5 render five ILLUMINANT="$TMP/zero.csv"
+rc=$?
+check "an illuminant of zeros: exit 2 before rendering ($(tail -1 "$TMP/five.log"))" \
+    bash -c "[ $rc = 2 ] && tail -1 '$TMP/five.log' | grep -q 'is zero everywhere over the bands' && [ ! -e '$OUT/five.png' ] && [ ! -d '$TMP/b5' ]"
+
+# 6. Two renders of the scene at once, in one band folder: both finish, the later waits,
+# and both images equal one made alone.
+( B=$TMP/b6 render six_a; echo $? >"$TMP/six_a.rc" ) &
+sleep 0.3
+( B=$TMP/b6 render six_b; echo $? >"$TMP/six_b.rc" ) &
+wait
+check "two renders at once: both finish (exit $(cat "$TMP/six_a.rc") and $(cat "$TMP/six_b.rc"))" \
+    test "$(cat "$TMP/six_a.rc")$(cat "$TMP/six_b.rc")" = 00
+check "... one of them waited for the other" grep -q "^render: another render is using .*; waiting for it to finish" "$TMP/six_a.log" "$TMP/six_b.log"
+check "... and both images equal one made alone" bash -c "$(declare -f same); OUT='$OUT' same six_a ref && OUT='$OUT' same six_b ref"
+
+# 7. POV-Ray's settings file (build/povhome) missing: made before the passes, so the
+# first render's records hold and the next render renders nothing.
+rm -rf "$ROOT/build/povhome"
+B=$TMP/b7 render seven && B=$TMP/b7 render seven2
+check "with POV-Ray's settings made by the first render, the next renders nothing ($(to_render "$TMP/seven2.log") to render: $(grep -o 'pass [a-z_]*: .*' "$TMP/seven2.log" | head -1))" \
+    test "$(to_render "$TMP/seven2.log")" = 0
+tap_status
