@@ -4,7 +4,9 @@
  * One IMAGE argument per band, in band order; CHANNEL (default 0) picks the channel that
  * holds the band, so a packed render carrying three bands is named three times. */
 #define _POSIX_C_SOURCE 200809L
+#include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -487,6 +489,37 @@ static void remove_tmp(void)
             unlink(tmp_paths[k]);
 }
 
+/* Temporary files of path (".NAME.tmpPID.EXT") that a compositor killed outright (kill -9,
+ * a crash) left behind: removed when their process is gone. */
+static void remove_stale_tmp(const char *path)
+{
+    const char *slash = strrchr(path, '/'), *name = slash ? slash + 1 : path;
+    char dir[4096], prefix[512];
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path) : 1, slash ? path : ".");
+    if (slash == path)
+        snprintf(dir, sizeof dir, "/");
+    if (snprintf(prefix, sizeof prefix, ".%s.tmp", name) >= (int)sizeof prefix)
+        return;
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        if (strncmp(e->d_name, prefix, strlen(prefix)) != 0)
+            continue;
+        char *end;
+        long pid = strtol(e->d_name + strlen(prefix), &end, 10);
+        if (end == e->d_name + strlen(prefix) || pid <= 0 || pid == (long)getpid())
+            continue;
+        if (kill((pid_t)pid, 0) != 0 && errno == ESRCH) {
+            char full[4700];
+            snprintf(full, sizeof full, "%s/%s", dir, e->d_name);
+            unlink(full);
+        }
+    }
+    closedir(d);
+}
+
 /* Writes via a temporary name in the same folder (same extension, so OpenImageIO picks
  * the format), renamed over the target only when complete. */
 static int write_atomic(const char *path, const Image *img, const ImageAttribute *a, int na,
@@ -495,6 +528,7 @@ static int write_atomic(const char *path, const Image *img, const ImageAttribute
     char err[1024];
     const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
     int dir = slash ? (int)(slash - path + 1) : 0;
+    remove_stale_tmp(path);
     snprintf(tmp, tmplen, "%.*s.%s.tmp%ld%s", dir, path, slash ? slash + 1 : path, (long)getpid(),
              dot && (!slash || dot > slash) ? dot : "");
     if (image_write(tmp, img, a, na, err, sizeof err) != 0) {

@@ -24,7 +24,7 @@ trace=".$pass.trace$$"
 log="$pass.log"
 progress=${IRIS_PROGRESS:-$work/progress}
 cd "$work" || exit 1
-cleanup() { rm -f "$trace" ".$pass.tmp$$-"*.exr ".$pass.rca.tmp$$"; }
+cleanup() { rm -f "$trace" ".$pass.tmp$$-"* ".$pass.rca.tmp$$"; } # the image, POV-Ray's .pov-state
 trap cleanup EXIT
 trap 'cleanup; exit 130' INT TERM
 # A retried pass (a farm's second attempt) has no failure until it fails again.

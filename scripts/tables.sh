@@ -47,6 +47,10 @@ echo "render: $what: tablegen ${args[*]} --step $step" >&2
 if ! "$BIN/tablegen" "${args[@]}" --step "$step" --quiet --out "$dir" >&2; then
     die "tablegen failed on the options${sidecar:+ in $sidecar}"
 fi
+# tablegen replaces the set whole or not at all; once it has, the old key goes: a rebuild
+# stopped here (raingen failing, an interrupt) leaves a set with no key, made again next
+# time, never new tables under the old key.
+rm -f "$dir/.tables-key" || die "cannot renew the tables in '$dir'"
 "$BIN/raingen" --out "$dir" >/dev/null || die "raingen failed for $dir"
 printf '%s\n' "$key" >"$dir/.tables-key.tmp" && mv "$dir/.tables-key.tmp" "$dir/.tables-key"
 echo "$dir"

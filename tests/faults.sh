@@ -3,8 +3,9 @@
 # was reproduced (each check fails on the code before): a lost (emptied) pass record; a
 # render without strace leaving the old records to vouch for its new images; a truncated
 # cached pass image; a damaged iris_scene.txt read as a sun of 1; an illuminant of zeros;
-# two renders of one scene at once; POV-Ray's settings file made while the first passes
-# ran. The scene: a copy of tests/scenes/rainbow.pov with an include of its own.
+# two renders of one scene at once; a table rebuild stopped halfway under its old key; a
+# killed compositor's temporary image; POV-Ray's settings file made while the first
+# passes ran. The scene: a copy of tests/scenes/rainbow.pov with an include of its own.
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN OUT="$TMP/out" AA=0
@@ -79,6 +80,32 @@ check "two renders at once: both finish (exit $(cat "$TMP/six_a.rc") and $(cat "
     test "$(cat "$TMP/six_a.rc")$(cat "$TMP/six_b.rc")" = 00
 check "... one of them waited for the other" grep -q "^render: another render is using .*; waiting for it to finish" "$TMP/six_a.log" "$TMP/six_b.log"
 check "... and both images equal one made alone" bash -c "$(declare -f same); OUT='$OUT' same six_a ref && OUT='$OUT' same six_b ref"
+
+# 8. A table rebuild stopped after tablegen (raingen failing): the set keeps no key, so
+# going back to the old options makes their tables again instead of taking the new ones.
+mkdir -p "$TMP/bin8" "$TMP/t8"
+ln -s "$BIN/tablegen" "$TMP/bin8/tablegen"
+printf '#!/bin/sh\nexit 1\n' >"$TMP/bin8/raingen"
+chmod +x "$TMP/bin8/raingen"
+cp "$TMP/s/f.pov" "$TMP/t8/g.pov"
+echo "--rays 20000" >"$TMP/t8/g.tables"
+d8=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/t8/g.pov" 15 "$TMP/t8/build" 2>/dev/null)
+echo "--rays 30000" >"$TMP/t8/g.tables"
+BIN=$TMP/bin8 "$ROOT/scripts/tables.sh" "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
+echo "--rays 20000" >"$TMP/t8/g.tables"
+BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
+check "a table rebuild stopped halfway, the options put back: their own tables again ($(grep -o 'Iris_Rays_Per_Band = [0-9]*' "$d8/iris_bands.inc"))" \
+    grep -q 'Iris_Rays_Per_Band = 20000;' "$d8/iris_bands.inc"
+
+# 10. A compositor killed outright leaves its temporary image: the next one removes it
+# (its process is gone), not another's that still runs.
+sleep 0 & dead=$!
+wait "$dead"
+touch "$OUT/.ten.png.tmp$dead.png" "$OUT/.ten.png.tmp$$.png"
+B=$TMP/b10 render ten
+check "a dead compositor's temporary image removed, a live one's kept ($(cd "$OUT" && ls -A | grep -c '^\.ten') left)" \
+    bash -c "[ ! -e '$OUT/.ten.png.tmp$dead.png' ] && [ -e '$OUT/.ten.png.tmp$$.png' ]"
+rm -f "$OUT/.ten.png.tmp$$.png"
 
 # 7. POV-Ray's settings file (build/povhome) missing: made before the passes, so the
 # first render's records hold and the next render renders nothing.
