@@ -8,7 +8,8 @@
 # gcc -MD does for make, that list becomes the pass's record, but by content:
 #   record TRACE PASS START  PASS.deps: the SHA-256 of each file read (sha256sum -z lines;
 #                            a file modified after START, the pass's start in epoch
-#                            seconds, gets no valid hash, so the pass renders again);
+#                            seconds, by its content or its inode's change time, gets no
+#                            valid hash, so the pass renders again);
 #                            PASS.absent: the paths tried and missing (NUL-separated) (one appearing is a
 #                            file found earlier on the search path). PASS is pass_NAME in
 #                            the pass folder, which is POV-Ray's working folder.
@@ -82,10 +83,12 @@ record() {
     done < <(opens "$trace")
     local files=()
     for p in "${reads[@]}"; do [ -n "${written[$p]:-}" ] || files+=("$p"); done
-    # A file changed while POV-Ray ran may have been read in either version.
+    # A file changed while POV-Ray ran may have been read in either version: its content
+    # time, or its inode's change time, which no edit can set back (cp -p, touch -d keep
+    # the old content time).
     local changed=()
     if [ ${#files[@]} -gt 0 ]; then
-        readarray -d '' changed < <(find "${files[@]}" -maxdepth 0 -newermt "@$start" -print0 2>/dev/null)
+        readarray -d '' changed < <(find "${files[@]}" -maxdepth 0 \( -newermt "@$start" -o -newerct "@$start" \) -print0 2>/dev/null)
     fi
     declare -A late=()
     for p in "${changed[@]}"; do late[$p]=1; done

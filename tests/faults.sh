@@ -4,8 +4,8 @@
 # render without strace leaving the old records to vouch for its new images; a truncated
 # cached pass image; a damaged iris_scene.txt read as a sun of 1; an illuminant of zeros;
 # two renders of one scene at once; a table rebuild stopped halfway under its old key; a
-# killed compositor's temporary image; POV-Ray's settings file made while the first
-# passes ran. The scene: a copy of tests/scenes/rainbow.pov with an include of its own.
+# killed compositor's temporary image; an include edited during a pass with its time
+# kept; POV-Ray's settings file made while the first passes ran. The scene: a copy of tests/scenes/rainbow.pov with an include of its own.
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN OUT="$TMP/out" AA=0
@@ -15,10 +15,10 @@ cp "$ROOT/tests/scenes/rainbow.pov" "$TMP/s/f.pov"
 printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
 printf '#include "tint.inc"\nsphere { <0, 40, 600>, 30 pigment { Fault_Tint } }\n' >>"$TMP/s/f.pov"
 cp "$ROOT"/tests/scenes/*.df3 "$TMP/s/" 2>/dev/null
-render() { # NAME [ENV...]: a render of the copy into band folder TMP/bNAME, its log TMP/NAME.log
+render() { # NAME [ENV...]: a render of the copy (RW x RH, 64x48) into band folder B (TMP/bNAME), its log TMP/NAME.log
     local n=$1
     shift
-    env "$@" BANDS="${B:-$TMP/b$n}" NAME="$n" "$ROOT/scripts/render.sh" "$TMP/s/f.pov" 64 48 >"$TMP/$n.log" 2>&1
+    env "$@" BANDS="${B:-$TMP/b$n}" NAME="$n" "$ROOT/scripts/render.sh" "$TMP/s/f.pov" "${RW:-64}" "${RH:-48}" >"$TMP/$n.log" 2>&1
 }
 same() { idiff -q -fail 0 -failpercent 0 "$OUT/$1.exr" "$OUT/$2.exr" >/dev/null 2>&1; }
 pass_dir() { ls -d "${B:-$TMP/b$1}"/f-*/64x48-*; }
@@ -106,6 +106,25 @@ B=$TMP/b10 render ten
 check "a dead compositor's temporary image removed, a live one's kept ($(cd "$OUT" && ls -A | grep -c '^\.ten') left)" \
     bash -c "[ ! -e '$OUT/.ten.png.tmp$dead.png' ] && [ -e '$OUT/.ten.png.tmp$$.png' ]"
 rm -f "$OUT/.ten.png.tmp$$.png"
+
+# 11. An include edited while a pass renders, its content time kept (cp -p): the pass
+# that read the old version renders again next time.
+printf '#declare Fault_Tint = rgb <1, 0, 0>;\n' >"$TMP/red.inc"
+touch -r "$TMP/s/tint.inc" "$TMP/red.inc"
+( AA=0.3 RW=320 RH=240 B=$TMP/b11 render eleven ) & # anti-aliased: a scene pass long enough
+r11=$!
+for _ in $(seq 1 400); do
+    grep -qs 'Rendering' "$TMP"/b11/f-*/320x240-*/pass_scene.log && break # parsed: tint.inc read
+    sleep 0.05
+done
+cp -p "$TMP/red.inc" "$TMP/s/tint.inc"
+wait "$r11"
+AA=0.3 RW=320 RH=240 B=$TMP/b11 render eleven2
+AA=0.3 RW=320 RH=240 B=$TMP/b11r render eleven_ref
+check "an include edited during a pass, its time kept: that pass renders again ($(grep -o 'pass scene: .*' "$TMP/eleven2.log" | head -1))" \
+    grep -q 'pass scene: tint.inc changed while it rendered' "$TMP/eleven2.log"
+check "... and the image is the scene as it is now" same eleven2 eleven_ref
+printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
 
 # 7. POV-Ray's settings file (build/povhome) missing: made before the passes, so the
 # first render's records hold and the next render renders nothing.
