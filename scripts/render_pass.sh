@@ -39,7 +39,8 @@ rm -f "$out"
 # the same indirect light, so their differences are the rain's light alone.
 radiosity=()
 if [ "$out" = pass_scene.exr ]; then
-    rm -f pass_scene.rca
+    # What the scene pass records of the scene (iris_scene.txt, iris.inc's) is its own.
+    rm -f pass_scene.rca iris_scene.txt
     radiosity=(+RFO +RF".$pass.rca.tmp$$")
 elif [ -s pass_scene.rca ]; then
     radiosity=(+RFI +RFpass_scene.rca Declare=Iris__Radiosity_Cache=1)
@@ -72,6 +73,9 @@ else
     rm -f "$pass.deps" "$pass.absent" "$pass.key" "$pass.image" || exit 1
 fi
 [ ! -f ".$pass.rca.tmp$$" ] || mv -f ".$pass.rca.tmp$$" "$pass.rca"
+# A scene without Iris_Sun records nothing: an empty record says so (a missing one would
+# render its scene pass again every time).
+[ "$out" != pass_scene.exr ] || [ -f iris_scene.txt ] || : >iris_scene.txt || exit 1
 mv "$tmp" "$out"
 t1=$(date +%s.%N)
 # progress/done_LABEL holds the pass's wall time, s (make bench reads it).

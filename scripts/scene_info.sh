@@ -9,7 +9,8 @@
 #                        --pass-encoding), empty when none was recorded
 #   scene_info_ok DIR    exit 0 when DIR/iris_scene.txt is missing or as iris.inc writes it:
 #                        known lines, each with its count of numbers (sun: a colour >= 0 and
-#                        a direction not 0); a damaged one (garbage) is not read for a sun of 1
+#                        a direction not 0), or none (a scene without Iris_Sun); a damaged
+#                        one (garbage) is not read for a sun of 1
 # scene_line DIR KEY FIELDS DEFAULT: fields FIELDS (e.g. "2 3 4") of the first line KEY,
 # joined by commas, or DEFAULT when there is none.
 scene_line() {
@@ -27,9 +28,8 @@ scene_info_ok() {
     [ ! -e "$1/iris_scene.txt" ] || LC_ALL=C awk '
         function num(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
         BEGIN { want["sun"] = 7; want["gamma"] = 2; want["encoding"] = 4; want["water"] = 3 }
-        { if (!($1 in want) || NF != want[$1]) exit 1
-          for (i = 2; i <= NF; i++) if (!num($i)) exit 1
-          if ($1 == "sun" && ($2 < 0 || $3 < 0 || $4 < 0 || $5 * $5 + $6 * $6 + $7 * $7 == 0)) exit 1
-          n++ }
-        END { exit !(n > 0) }' "$1/iris_scene.txt"
+        { if (!($1 in want) || NF != want[$1]) { bad = 1; exit }
+          for (i = 2; i <= NF; i++) if (!num($i)) { bad = 1; exit }
+          if ($1 == "sun" && ($2 < 0 || $3 < 0 || $4 < 0 || $5 * $5 + $6 * $6 + $7 * $7 == 0)) { bad = 1; exit } }
+        END { exit bad }' "$1/iris_scene.txt"
 }

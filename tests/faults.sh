@@ -5,7 +5,8 @@
 # cached pass image; a damaged iris_scene.txt read as a sun of 1; an illuminant of zeros;
 # two renders of one scene at once; a table rebuild stopped halfway under its old key; a
 # killed compositor's temporary image; an include edited during a pass with its time
-# kept; POV-Ray's settings file made while the first passes ran. The scene: a copy of tests/scenes/rainbow.pov with an include of its own.
+# kept; a scene without Iris_Sun taken for one with a lost record; POV-Ray's settings
+# file made while the first passes ran. The scene: a copy of tests/scenes/rainbow.pov with an include of its own.
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN OUT="$TMP/out" AA=0
@@ -125,6 +126,14 @@ check "an include edited during a pass, its time kept: that pass renders again (
     grep -q 'pass scene: tint.inc changed while it rendered' "$TMP/eleven2.log"
 check "... and the image is the scene as it is now" same eleven2 eleven_ref
 printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
+
+# 12. A scene without Iris_Sun (no rain, no iris.inc): its second render renders nothing
+# (its scene pass, recording no sun, was taken for one whose record is missing).
+printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\ncamera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3>, rgb 1 }\nsphere { 0, 1 pigment { rgb <0.8, 0.5, 0.2> } }\n' >"$TMP/plain.pov"
+BANDS=$TMP/b12 NAME=twelve "$ROOT/scripts/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve.log" 2>&1
+BANDS=$TMP/b12 NAME=twelve "$ROOT/scripts/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve2.log" 2>&1
+check "a scene without Iris_Sun: its second render renders nothing ($(to_render "$TMP/twelve2.log") to render: $(grep -o 'pass [a-z_]*: .*' "$TMP/twelve2.log" | head -1))" \
+    test "$(to_render "$TMP/twelve2.log")" = 0
 
 # 7. POV-Ray's settings file (build/povhome) missing: made before the passes, so the
 # first render's records hold and the next render renders nothing.
