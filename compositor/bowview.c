@@ -222,18 +222,6 @@ static float psi_at(const BowAzimuth *az, const RainGrey *g, int x, int y)
     return (float)(a < 0 ? a + 360 : a);
 }
 
-/* A sub-pixel's footprint in α: how much α changes to its neighbours with rain. */
-static double footprint_deg(const RainGrey *g, int x, int y)
-{
-    const RainSample *s = &g->at[(size_t)y * g->w + x];
-    double f = 0;
-    if (x + 1 < g->w && s[1].s > 0)
-        f = fmax(f, fabs(s[1].alpha - s->alpha));
-    if (y + 1 < g->h && s[g->w].s > 0)
-        f = fmax(f, fabs(s[g->w].alpha - s->alpha));
-    return f;
-}
-
 int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
                     BowView *v)
 {
@@ -257,7 +245,9 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
                 v->nearest_x = (x + 0.5) / ss;
                 v->nearest_y = (y + 0.5) / ss;
             }
-            double tol = fmax(0.5, footprint_deg(g, x, y));
+            double gx, gy; /* the sub-pixel's footprint in α (rain.c) */
+            rain_footprint(g, x, y, &gx, &gy);
+            double tol = fmax(0.5, fmax(fabs(gx), fabs(gy)));
             int bin = (int)(fmod(psi + 360.0, 360.0) / (360.0 / BOWVIEW_BINS)) % BOWVIEW_BINS;
             if (fabs(s->alpha - primary_deg) <= tol)
                 pbin[bin] = 1;

@@ -135,6 +135,13 @@ static double slope(const RainSample *s, size_t i, size_t step, int has_prev, in
     return 0.0;
 }
 
+void rain_footprint(const RainGrey *g, int x, int y, double *gx, double *gy)
+{
+    size_t i = (size_t)y * g->w + x;
+    *gx = slope(g->at, i, 1, x > 0, x + 1 < g->w);
+    *gy = slope(g->at, i, (size_t)g->w, y > 0, y + 1 < g->h);
+}
+
 /* Whether the footprint along one axis is measured: a lit neighbour there, or no
  * neighbour at all (an image one sub-pixel across, which spans nothing along it). */
 static int footprint_known(const RainSample *s, size_t i, size_t step, int has_prev, int has_next)

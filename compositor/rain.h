@@ -57,6 +57,10 @@ typedef struct {
 int rain_decode_grey(const Image *grey, const Image *base, const Compose *cp, RainGrey *out);
 void rain_grey_free(RainGrey *g);
 
+/* How α changes across sub-pixel (x, y) of g, towards its lit neighbours (deg per
+ * sub-pixel): along x into *gx, along y into *gy; 0 along an axis with none. */
+void rain_footprint(const RainGrey *g, int x, int y, double *gx, double *gy);
+
 /* Adds every band's light from the decoded grey pass. Returns 0, or -1 (out of memory). */
 int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, int footprint,
                   RainStats *st);
