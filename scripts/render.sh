@@ -231,10 +231,12 @@ plan_frame() {
         printf '%s\n' "$pov_id" "$iris_id" "scene $scene" "tables $TABLES" "size ${pw}x$ph" "antialiasing $paa" \
             "options Declare=Iris__Pass_Kind=$kind ${extra:-} $DECLARES" >"$dir/${f%.exr}.key.new"
         why=$("$root/scripts/passdeps.sh" why "$dir/${f%.exr}" "$(dirname -- "$scene")")
-        if [ "$kind" = 0 ] && [ "$f" = pass_scene.exr ] && [ ! -f "$dir/iris_scene.txt" ]; then
-            why=${why:-its record of the scene (iris_scene.txt) is missing}
-        elif [ "$kind" = 0 ] && [ "$f" = pass_scene.exr ] && ! scene_info_ok "$dir"; then
-            why=${why:-its record of the scene (iris_scene.txt) is damaged}
+        if [ "$f" = pass_scene.exr ]; then
+            if [ ! -f "$dir/iris_scene.txt" ]; then
+                why=${why:-its record of the scene (iris_scene.txt) is missing}
+            elif ! scene_info_ok "$dir"; then
+                why=${why:-its record of the scene (iris_scene.txt) is damaged}
+            fi
         fi
         if [ "$trace" = 0 ]; then why=${why:-its record cannot be kept}; fi
         if [ -n "$why" ]; then
