@@ -303,7 +303,8 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
     } else {
         fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
                    "the rain's angles fit no perspective camera, %.1f px off: another kind of camera, the rain's "
-                   "eye not the camera's, or most rain seen through glass or in mirrors)",
+                   "eye not the camera's, most rain seen through glass or in mirrors, or a lens too narrow "
+                   "for the light probe's azimuths, which it keeps to 0.2 deg)",
                 v->nearest_deg, v->nearest_x, v->nearest_y, v->fit_rms_px);
     }
     fprintf(f, "; ");
