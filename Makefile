@@ -36,47 +36,81 @@ COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
-               $(BIN)/test_glory
+               $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
-               tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh
+               tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 CHECK_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/any_scene.sh tests/animation.sh tests/glory_render.sh \
-               tests/sun_transmittance.sh tests/gamma.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/figures.sh
+               tests/sun_transmittance.sh tests/gamma.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/figures.sh \
+               tests/options.sh
 
-# make render: SCENE (any .pov on disk), W, H, STEP (band spacing, nm), MODE (fast: one grey
-# rain pass; bands: one POV-Ray pass per PACK bands, the reference), PACK (1..3), EV
-# (exposure, stops), ILLUMINANT (d65, e or a CSV file), AA (the scene pass's anti-aliasing
-# threshold, 0 = off), SS (rain passes' samples per pixel along each axis), RAIN_ONLY=1, RAIN_OUT=1,
-# OUT (the output folder, out), NAME (OUT/NAME.png; the scene's file name), TONEMAP (the
-# PNG's tone curve: clip or filmic).
-# Animations: FRAMES (A-B or N: POV-Ray's initial and final frame), CLOCK (C0-C1, 0-1),
-# SUBSET (A-B: only these frames), CYCLIC=1; FARM=slurm (render on a Slurm cluster, more
-# sbatch options in FARM_OPTS); make movie (or MOVIE=1) also encodes an MP4 at FPS (24).
-SCENE   ?= scenes/rainbow.pov
-W       ?= 640
-H       ?= 480
-STEP    ?= 15
-PACK    ?= 3
-EV      ?= 0
+# make render runs build/bin/iris with these variables as its options (iris --help, the
+# README's table): the block below is printed by `build/bin/iris --make-vars` and
+# `--make-args`, and tests/options.sh fails when it differs.
+# BEGIN iris options
+SCENE ?= scenes/rainbow.pov
+W ?= 640
+H ?= 480
+AA ?= 0.3
+OUT ?= out
+NAME ?=
+DECLARES ?=
+MODE ?= fast
+STEP ?= 15
+PACK ?= 3
+EV ?= 0
 TONEMAP ?= filmic
 ILLUMINANT ?= d65
-MODE    ?= fast
-AA      ?= 0.3
-SS      ?= 1
+SS ?= 1
 RAIN_ONLY ?= 0
 RAIN_OUT ?= 0
-FRAMES  ?=
-CLOCK   ?=
-SUBSET  ?=
-CYCLIC  ?= 0
-FARM    ?= local
-FPS     ?= 24
-MOVIE   ?= 0
+FOOTPRINT ?= pixel
+TABLES ?=
+JOBS ?=
+BANDS ?=
+FRAMES ?=
+CLOCK ?=
+SUBSET ?=
+CYCLIC ?= 0
+FARM ?= local
+FARM_OPTS ?=
+MOVIE ?= 0
+FPS ?= 24
+IRIS_ARGS = \
+	--scene="$$IRIS_SCENE_ARG" \
+	--width=$(W) \
+	--height=$(H) \
+	--antialias=$(AA) \
+	--out="$(OUT)" \
+	--name="$(NAME)" \
+	--mode=$(MODE) \
+	--step=$(STEP) \
+	--pack=$(PACK) \
+	--ev=$(EV) \
+	--tonemap=$(TONEMAP) \
+	--illuminant="$(ILLUMINANT)" \
+	--ss=$(SS) \
+	--rain-only=$(RAIN_ONLY) \
+	--rain-out=$(RAIN_OUT) \
+	--footprint=$(FOOTPRINT) \
+	--tables="$(TABLES)" \
+	--jobs=$(JOBS) \
+	--bands-dir="$(BANDS)" \
+	--frames="$(FRAMES)" \
+	--clock="$(CLOCK)" \
+	--subset="$(SUBSET)" \
+	--cyclic=$(CYCLIC) \
+	--farm=$(FARM) \
+	--farm-opts="$(FARM_OPTS)" \
+	--movie=$(MOVIE) \
+	--fps=$(FPS) \
+	$(DECLARES)
+# END iris options
 # SCENE (any path: spaces, quotes, non-ASCII letters; or a scene's name in scenes/, e.g.
-# SCENE=fogbow) reaches render.sh through the environment, unexpanded and unsplit.
+# SCENE=fogbow) reaches iris through the environment, unexpanded and unsplit.
 export IRIS_SCENE_ARG := $(value SCENE)
 
 .PHONY: all tables test check bench clean deps render movie figures fuzz
@@ -98,7 +132,7 @@ fuzz_phase_SRC   = compositor/phase.c compositor/csv.c common/fail.c
 $(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h common/*.h tablegen/*.h compositor/*.h
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm
-all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(BIN)/radialcut
+all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(BIN)/radialcut $(BIN)/iris
 
 deps:
 	@scripts/deps.sh
@@ -167,21 +201,35 @@ $(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $(OBJ)/compositor/$*.o $<
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/$*.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
 
-$(OBJ)/common $(OBJ)/tablegen $(OBJ)/compositor $(OBJ)/tests $(BIN):
+# driver/: iris, the render's driver (plan, cache, locks, passes, compositing). Its unit
+# tests link only the modules they test.
+DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables farm setup
+DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/compositor/image_dl.o $(OBJ)/common/fail.o
+DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
+$(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
+	$(CC) $(CFLAGS) -DIRIS_ROOT='"$(CURDIR)"' -c -o $@ $<
+$(BIN)/iris: $(DRIVER_OBJ) $(OBJ)/driver/main.o $(BIN)/iris_image_io.so | $(BIN)
+	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl
+$(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/opt.o $(OBJ)/driver/args.o $(LDLIBS)
+$(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/record.o $(DRIVER_LIBS) $(LDLIBS)
+$(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(LDLIBS)
+
+$(OBJ)/driver $(OBJ)/common $(OBJ)/tablegen $(OBJ)/compositor $(OBJ)/tests $(BIN):
 	mkdir -p $@
 
-# Whether a table set is out of date is decided in one place, by content: scripts/tables.sh
-# (tablegen's and raingen's binaries, data/, the options), for make tables and render.sh.
-tables: $(BIN)/tablegen $(BIN)/raingen
-	@BIN=$(BIN) scripts/tables.sh - 15 $(CURDIR)/$(BUILD) >/dev/null
+# Whether a table set is out of date is decided in one place, by content: iris's tables.c
+# (tablegen's and raingen's binaries, data/, the options), for make tables and make render.
+tables: $(BIN)/tablegen $(BIN)/raingen $(BIN)/iris
+	@$(BIN)/iris --make-tables >/dev/null
 
-# render.sh picks the scene's table set (its sidecar SCENE.tables, e.g. a Mie model, or
-# the default set for STEP) through scripts/tables.sh.
+# make render: iris, with make's variables as its options; iris picks the scene's table set
+# (its sidecar SCENE.tables, or the default set for STEP), plans, renders and composites.
 render: deps
 	@$(MAKE) --no-print-directory all
-	@TABLES= STEP=$(STEP) PACK=$(PACK) EV=$(EV) TONEMAP=$(TONEMAP) ILLUMINANT=$(ILLUMINANT) MODE=$(MODE) AA=$(AA) SS=$(SS) \
-	  RAIN_ONLY=$(RAIN_ONLY) RAIN_OUT=$(RAIN_OUT) FRAMES=$(FRAMES) CLOCK=$(CLOCK) SUBSET=$(SUBSET) CYCLIC=$(CYCLIC) \
-	  FARM=$(FARM) FPS=$(FPS) MOVIE=$(MOVIE) scripts/render.sh "$$IRIS_SCENE_ARG" $(W) $(H)
+	@$(BIN)/iris $(IRIS_ARGS)
 
 # make movie: make render of an animation (FRAMES=...), then its frames as an MP4 (ffmpeg).
 movie:
@@ -198,7 +246,8 @@ test:
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
 	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \
 	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain \
-	    $(CURDIR)/build/san/bin/test_glory
+	    $(CURDIR)/build/san/bin/test_glory $(CURDIR)/build/san/bin/test_driver_args \
+	    $(CURDIR)/build/san/bin/test_driver_record $(CURDIR)/build/san/bin/test_driver_log
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 

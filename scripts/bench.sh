@@ -73,7 +73,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 scene=${SCENE:-$root/scenes/rainbow.pov}
 # The scene's own table set (the default scene's sidecar: Marshall-Palmer rain, the sun's
 # disc), as make render uses it.
-TABLES=${TABLES:-$(BIN=$BIN "$root/scripts/tables.sh" "$scene" 15 "$root/build")}
+TABLES=${TABLES:-$("$BIN/iris" --make-tables "$scene" 15 "$root/build")}
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
 pass_times() { # WORK: the wall time of each POV-Ray pass (render_pass.sh's progress/done_LABEL)
@@ -87,12 +87,12 @@ render_with() { # LABEL W H [ENV...]: one render from scratch (of $S, default th
     if [ -z "${AGAIN:-}" ]; then rm -rf "$tmp/bands"; else rm -f "$tmp"/bands/*/*/pass_*.exr; fi
     rm -rf "$tmp/out"
     t0=$(now)
-    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/scripts/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log" 2>&1
+    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/tests/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log" 2>&1
     since "$t0"
 }
 plain_with() { # W H [DECLARES]: one plain render's wall time
     t0=$(now)
-    TABLES=$TABLES DECLARES=${3:-} "$root/scripts/render_plain.sh" "$scene" "$1" "$2" "$tmp/plain.exr"
+    TABLES=$TABLES DECLARES=${3:-} "$root/tests/render_plain.sh" "$scene" "$1" "$2" "$tmp/plain.exr"
     since "$t0"
 }
 min() { awk -v a="$1" -v b="$2" 'BEGIN { print (a < b ? a : b) }'; }
@@ -132,7 +132,7 @@ for _ in 1 2; do # the traced render last: the cached render below reuses its pa
     traced+=("$(render_with traced 640 480 MODE=fast)")
 done
 t0=$(now)
-BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/scripts/render.sh" "$scene" 640 480 >"$tmp/cached.log"
+BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/tests/render.sh" "$scene" 640 480 >"$tmp/cached.log"
 cached=$(since "$t0")
 grep -q ', 0 to render' "$tmp/cached.log" || echo "bench: the cached render rendered passes again" >&2
 awk -v a="${traced[0]}" -v b="${traced[1]}" -v c="${untraced[0]}" -v d="${untraced[1]}" -v k="$cached" 'BEGIN {
@@ -172,7 +172,7 @@ awk -v a="$fast" -v b="$f5" 'BEGIN { printf "render 640x480: MODE=fast with 61 b
 # A rainbow over a lake (scenes/lake.pov, Iris_Water: the rain's mirrored copy and the
 # reflection rainbow's own grey pass) against the same scene with a meadow for the lake.
 lake=$root/scenes/lake.pov
-LT=$(BIN=$BIN "$root/scripts/tables.sh" "$lake" 15 "$root/build")
+LT=$("$BIN/iris" --make-tables "$lake" 15 "$root/build")
 # With water, a scene's first render learns of it from its scene pass and renders the
 # reflection rainbow's pass after the others; later renders (here: the same, its images
 # removed) know it and render all passes in one go.
@@ -192,12 +192,12 @@ if [ -f "$ex/cornell.pov" ]; then
     cp -r "$ex" "$tmp/cornell"
     wrapper cornell radiosity/cornell.pov "<27.8, 27.3, -80>" "<27.8, 27.3, 0>" "<27.8, 54.88, 27.95>" "LightColor * 7" 80 \
         >"$tmp/cornell/rain_cornell.pov"
-    CT=$(BIN=$BIN "$root/scripts/tables.sh" "$tmp/cornell/rain_cornell.pov" 15 "$root/build")
+    CT=$("$BIN/iris" --make-tables "$tmp/cornell/rain_cornell.pov" 15 "$root/build")
     for size in 320x240 640x480; do
         w=${size%x*} h=${size#*x} plain=1e9 rain=1e9
         for _ in 1 2; do
             t0=$(now)
-            TABLES=$TABLES DECLARES=Declare=No_Rain=1 "$root/scripts/render_plain.sh" "$tmp/cornell/rain_cornell.pov" "$w" "$h" "$tmp/plain.exr"
+            TABLES=$TABLES DECLARES=Declare=No_Rain=1 "$root/tests/render_plain.sh" "$tmp/cornell/rain_cornell.pov" "$w" "$h" "$tmp/plain.exr"
             plain=$(min "$plain" "$(since "$t0")")
             t=$(S=$tmp/cornell/rain_cornell.pov T=$CT render_with cornell "$w" "$h" MODE=fast)
             if awk -v t="$t" -v r="$rain" 'BEGIN { exit !(t < r) }'; then

@@ -10,7 +10,7 @@ scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
 TABLES=${TABLES:-$ROOT/build/tables}
 SCENE="$ROOT/tests/scenes/anim_sun.pov"
-RD="$ROOT/scripts/render.sh"
+RD="$ROOT/tests/render.sh"
 nb=$(csv_rows "$TABLES/bands.csv")
 mid=$((nb / 2))
 W=240 H=180
@@ -30,7 +30,7 @@ if AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/anim.log" 2>&1; then
         awk -v a="$e1" -v b="$e2" -v c="$e3" 'BEGIN { exit !(a == 10 && b == 15 && c == 20) }'
     # The rain's light along the meridian through the antisolar point (azimuth 0 +- 2 deg),
     # against the angle from the zenith; the bow's top is its outer edge there.
-    if AA=0 DECLARES="Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$SCENE" $W $H "$TMP/calib.exr" >/dev/null 2>&1; then
+    if AA=0 DECLARES="Declare=Calib=1" "$ROOT/tests/render_plain.sh" "$SCENE" $W $H "$TMP/calib.exr" >/dev/null 2>&1; then
         tab=$(table_profile $mid | edge)
         top() { # FRAME ELEVATION: the zenith angle of the bow's outer edge on the meridian
             "$BIN/bowcheck" --alpha-profile "$TMP/calib.exr:0" "$(frame_dir "$1")/rain.exr:$mid" 1 -2 2 |

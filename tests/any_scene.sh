@@ -17,8 +17,8 @@ scene=$TMP/scene/stock.pov
 
 # 1. No rain: make render against one plain POV-Ray render of the same file, both with
 # POV-Ray's adaptive anti-aliasing (0.3).
-if DECLARES="Declare=Stock_No_Rain=1" OUT="$TMP/norain" "$ROOT/scripts/render.sh" "$scene" 160 120 >"$TMP/r1.log" 2>&1 &&
-    DECLARES="Declare=Stock_No_Rain=1" "$ROOT/scripts/render_plain.sh" "$scene" 160 120 "$TMP/plain.exr"; then
+if DECLARES="Declare=Stock_No_Rain=1" OUT="$TMP/norain" "$ROOT/tests/render.sh" "$scene" 160 120 >"$TMP/r1.log" 2>&1 &&
+    DECLARES="Declare=Stock_No_Rain=1" "$ROOT/tests/render_plain.sh" "$scene" 160 120 "$TMP/plain.exr"; then
     read -r _ mean _ max _ _ _ p99 _ < <("$BIN/deltae" "$TMP/norain/stock.exr" "$TMP/plain.exr")
     check "stock materials, no rain: make render vs plain POV-Ray, CIEDE2000 mean $mean < 0.5" awk -v m="$mean" 'BEGIN { exit !(m < 0.5) }'
     check "stock materials, no rain: 99th percentile CIEDE2000 $p99 < 2 (max $max)" awk -v m="$p99" 'BEGIN { exit !(m < 2) }'
@@ -31,16 +31,15 @@ fi
 # ground fog in front of the rain adds light the rain does not dim (so the rain's effect
 # on a pixel is not one grey factor there): these renders leave both out, to compare
 # pixels one for one.
-tag() { printf '%s|%s' "$TABLES" "$1" | cksum | cut -d' ' -f1; }
 plain="Declare=Stock_No_Radiosity=1 Declare=Stock_No_Fog=1"
 d_rain="Declare=Iris_Write_View=1 $plain" d_dry="Declare=Stock_No_Rain=1 $plain"
 # Anti-aliasing is off (AA=0): it decides from colour, so it would sample edges near the
 # rain differently in the two renders.
-if AA=0 DECLARES="$d_rain" "$ROOT/scripts/render.sh" "$scene" 160 120 >"$TMP/r2.log" 2>&1 &&
-    AA=0 DECLARES="$d_rain" RAIN_ONLY=1 OUT="$TMP/rainonly" "$ROOT/scripts/render.sh" "$scene" 160 120 >"$TMP/r3.log" 2>&1 &&
-    AA=0 DECLARES="$d_dry" OUT="$TMP/dry" "$ROOT/scripts/render.sh" "$scene" 160 120 >>"$TMP/r3.log" 2>&1; then
-    w=$(ls -d "$BANDS"/stock-*/160x120-fast-aa0-*-t"$(tag "$d_rain")")
-    wn=$(ls -d "$BANDS"/stock-*/160x120-fast-aa0-*-t"$(tag "$d_dry")")
+if AA=0 DECLARES="$d_rain" "$ROOT/tests/render.sh" "$scene" 160 120 >"$TMP/r2.log" 2>&1 &&
+    AA=0 DECLARES="$d_rain" RAIN_ONLY=1 OUT="$TMP/rainonly" "$ROOT/tests/render.sh" "$scene" 160 120 >"$TMP/r3.log" 2>&1 &&
+    AA=0 DECLARES="$d_dry" OUT="$TMP/dry" "$ROOT/tests/render.sh" "$scene" 160 120 >>"$TMP/r3.log" 2>&1; then
+    w=$(AA=0 DECLARES="$d_rain" band_dir "$scene" 160 120)
+    wn=$(AA=0 DECLARES="$d_dry" band_dir "$scene" 160 120)
     nb=$(csv_rows "$TABLES/bands.csv")
     "$BIN/bowcheck" "$w/iris_view.txt" "$w/rain.exr:0" "$w/rain.exr:$((nb / 2))" "$w/rain.exr:$((nb - 1))" >"$TMP/bow.txt"
     adopt "stock materials with rain: " "$TMP/bow.txt"
@@ -61,10 +60,10 @@ fi
 # is printed, and why the rain is compared with the tinted white-sun rain.) Colours are
 # scaled to the same luminance before CIEDE2000, so only chromaticity is compared.
 warm() { # DECLARE OUT: a rain-only render of warm_sun.pov
-    DECLARES="Declare=Iris_Write_View=1 $1" RAIN_ONLY=1 OUT="$2" "$ROOT/scripts/render.sh" "$ROOT/tests/scenes/warm_sun.pov" 160 120
+    DECLARES="Declare=Iris_Write_View=1 $1" RAIN_ONLY=1 OUT="$2" "$ROOT/tests/render.sh" "$ROOT/tests/scenes/warm_sun.pov" 160 120
 }
 if warm "" "$TMP/warm" >"$TMP/w.log" 2>&1 && warm "Declare=White_Sun=1" "$TMP/white" >>"$TMP/w.log" 2>&1; then
-    w=$(ls -d "$BANDS"/warm_sun-*/160x120-fast-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1 " | cksum | cut -d' ' -f1)")
+    w=$(DECLARES="Declare=Iris_Write_View=1" band_dir "$ROOT/tests/scenes/warm_sun.pov" 160 120)
     rgb_of() { # IMAGE: the mean of each channel over the rain 15-30 deg from the antisolar point
         for c in 0 1 2; do
             "$BIN/bowcheck" --profile "$w/iris_view.txt" "$1:$c" -60 60 |

@@ -13,7 +13,7 @@ export BIN BANDS="$TMP/bands" OUT="$TMP/out"
 TABLES=${TABLES:-$ROOT/build/tables}
 val() { awk -F= -v k="$1" '$1 == k { print $2 }' "$2"; }
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d <= t && d >= -t) }'; }
-if AA=0 DECLARES=Declare=Iris_Write_View=1 "$ROOT/scripts/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
+if AA=0 DECLARES=Declare=Iris_Write_View=1 "$ROOT/tests/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
     w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
     b=$w/bows.txt
     check "the render says where the bows fall" grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/r.log"
@@ -39,7 +39,7 @@ camera { fisheye location Eye look_at <0, 0, 1> angle 180 }
 Iris_Sun(<0, 0, -1>, 1)
 Iris_Rain(difference { sphere { Eye, 100 } sphere { Eye, 50 } }, Eye, 0.002)
 POV
-if AA=0 "$ROOT/scripts/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/f.log" 2>&1; then
+if AA=0 "$ROOT/tests/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/f.log" 2>&1; then
     b=$(ls -d "$BANDS"/fisheye-*/96x96-fast-*)/bows.txt
     check "a fisheye: no antisolar point made up (fitted=$(val fitted "$b"), fit error $(val fit_rms_px "$b") px)" test "$(val fitted "$b")" = 0
     check "a fisheye: the rain pixel nearest the antisolar point sees it $(val nearest_deg "$b") deg away (< 2), at ($(val nearest_x "$b"), $(val nearest_y "$b")), the image's centre" \
@@ -51,7 +51,7 @@ else
 fi
 # Iris_Bow_Shell: the rain only where the bows are, both whole under the same fisheye.
 sed -i 's/^Iris_Rain(.*/Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.002)/' "$TMP/fisheye.pov"
-if AA=0 "$ROOT/scripts/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/s.log" 2>&1; then
+if AA=0 "$ROOT/tests/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/s.log" 2>&1; then
     b=$(ls -td "$BANDS"/fisheye-*/96x96-fast-* | head -1)/bows.txt
     lo=$(awk '/Iris_Band_Bow1_Deg/ { gsub(/.*\{|\}.*/, ""); n = split($0, a, ","); m = a[1]; for (i = 2; i <= n; i++) if (a[i] + 0 < m + 0) m = a[i]; print m }' "$TABLES/iris_bands.inc")
     check "Iris_Bow_Shell: no rain nearer the antisolar point than 4 deg inside the primary ($(val nearest_deg "$b") deg, primary $lo deg at the shortest band)" \

@@ -9,7 +9,7 @@
 scratch
 export BIN OUT="$TMP/out"
 SCENE="$ROOT/tests/scenes/anim_sun.pov"
-RD="$ROOT/scripts/render.sh"
+RD="$ROOT/tests/render.sh"
 cluster="$TMP/cluster"
 if [ "$(id -u)" != 0 ]; then
     skip "a one-node Slurm cluster renders an animation" "starting slurmctld, slurmd and munged needs root"
@@ -62,7 +62,7 @@ farm fail.log DECLARES="Declare=Fail_Once=1 Declare=Fail_Frame=2"
 rc=$?
 # its band folder: the one whose frames hold the scene's marks
 w=$(dirname "$(dirname "$(ls "$TMP"/farm/anim_sun-*/*/frame_0001/fail_once.txt 2>/dev/null | head -1)")")
-requeued=$(cat "$w"/progress/retried_* 2>/dev/null | grep -c ' pass_scene.exr ')
+requeued=$(cat "$w"/progress/retried_* 2>/dev/null | grep -c ' pass_scene$')
 retried_ok=0
 for f in 1 3; do [ -s "$w/frame_000$f/pass_scene.exr" ] && [ -f "$w/frame_000$f/fail_once.txt" ] && retried_ok=$((retried_ok + 1)); done
 check "scene passes that fail once are requeued by Slurm ($requeued of 3) and succeed the second time (frames 1 and 3: $retried_ok of 2)" \

@@ -41,7 +41,7 @@ compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
     label=$1 name=$2 t=$3 ss=$6 slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
     for mode in fast bands; do
         if ! TABLES=$t MODE=$mode FOOTPRINT=df3 SS=$ss DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" \
-            BANDS="$TMP/bands-$slug" "$ROOT/scripts/render.sh" "$(scene_path "$name")" 96 72 >"$TMP/$name-$mode.log" 2>&1; then
+            BANDS="$TMP/bands-$slug" "$ROOT/tests/render.sh" "$(scene_path "$name")" 96 72 >"$TMP/$name-$mode.log" 2>&1; then
             not_ok "$label renders in MODE=$mode ($(tail -1 "$TMP/$name-$mode.log"))"
             return
         fi
@@ -60,7 +60,7 @@ compare "rainbow (point sun)" rainbow "$TABLES" -60 60 3
 "$BIN/tablegen" --sun-deg 0.53 --out "$TMP/disc" --quiet && "$BIN/raingen" --out "$TMP/disc" >/dev/null
 compare "rainbow (0.53 deg sun)" rainbow "$TMP/disc" -60 60 1
 for name in fogbow supernumerary; do
-    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$(scene_path "$name")" 15 "$BUILD" 2>/dev/null)
+    own=$("$BIN/iris" --make-tables "$(scene_path "$name")" 15 "$BUILD" 2>/dev/null)
     compare "$name" "$name" "$own" -50 50 1
 done
 
@@ -71,11 +71,11 @@ done
 # rain that nothing hides, so only the bow needs anti-aliasing, under the real sun's disc
 # (under a point sun the bow's edge is a step in p, which no sampling converges on).
 S=$SCENES/cameras.pov
-AA=0 DECLARES="Declare=Cam=3 Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$S" 64 64 "$TMP/calib64.exr"
+AA=0 DECLARES="Declare=Cam=3 Declare=Calib=1" "$ROOT/tests/render_plain.sh" "$S" 64 64 "$TMP/calib64.exr"
 aa_compare() { # LABEL TABLES STRICT
     slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
-    if TABLES=$2 AA=0 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa1" "$ROOT/scripts/render.sh" "$S" 64 64 >"$TMP/aa.log" 2>&1 &&
-        TABLES=$2 AA=0 SS=8 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa8" "$ROOT/scripts/render.sh" "$S" 64 64 >>"$TMP/aa.log" 2>&1; then
+    if TABLES=$2 AA=0 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa1" "$ROOT/tests/render.sh" "$S" 64 64 >"$TMP/aa.log" 2>&1 &&
+        TABLES=$2 AA=0 SS=8 DECLARES="Declare=Cam=3" BANDS="$TMP/aa-$slug" OUT="$TMP/aa8" "$ROOT/tests/render.sh" "$S" 64 64 >>"$TMP/aa.log" 2>&1; then
         w1=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss1-*) w8=$(ls -d "$TMP/aa-$slug"/cameras-*/64x64-fast-aa0-ss8-*)
         read -r at worst < <(worst_band "--alpha-profile $TMP/calib64.exr" "$w1/rain.exr" "$w8/rain.exr")
         read -r _ mean _ max _ < <("$BIN/deltae" "$TMP/aa1/cameras.exr" "$TMP/aa8/cameras.exr")
@@ -98,8 +98,8 @@ aa_compare "0.53 deg sun" "$TMP/disc" 1
 nb=$(csv_rows "$TABLES/bands.csv")
 for cam in 1 2; do
     label=$([ $cam = 1 ] && echo "fisheye" || echo "rolled perspective camera")
-    if AA=0 DECLARES="Declare=Cam=$cam" "$ROOT/scripts/render.sh" "$SCENES/cameras.pov" 160 160 >"$TMP/cam.log" 2>&1 &&
-        AA=0 DECLARES="Declare=Cam=$cam Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$SCENES/cameras.pov" 160 160 "$TMP/calib$cam.exr"; then
+    if AA=0 DECLARES="Declare=Cam=$cam" "$ROOT/tests/render.sh" "$SCENES/cameras.pov" 160 160 >"$TMP/cam.log" 2>&1 &&
+        AA=0 DECLARES="Declare=Cam=$cam Declare=Calib=1" "$ROOT/tests/render_plain.sh" "$SCENES/cameras.pov" 160 160 "$TMP/calib$cam.exr"; then
         w=$(ls -td "$BANDS"/cameras-*/160x160-fast-* | head -1)
         for k in 0 $((nb / 2)) $((nb - 1)); do
             img=$("$BIN/bowcheck" --alpha-profile "$TMP/calib$cam.exr" "$w/rain.exr:$k" | awk -F, 'NR > 1 { print $1, $2 }' | edge)
@@ -114,7 +114,7 @@ done
 
 # A mirror beside the rain: pixels whose rain is seen reflected mix angles, and the fast
 # path says so (the straight line to the camera sets the angle in both modes).
-AA=0 "$ROOT/scripts/render.sh" "$SCENES/mirror.pov" 96 72 >"$TMP/mirror.log" 2>&1
+AA=0 "$ROOT/tests/render.sh" "$SCENES/mirror.pov" 96 72 >"$TMP/mirror.log" 2>&1
 check "rain seen in a mirror: the compositor warns ($(grep -o '[0-9]* of [0-9]* rain pixels see the rain at several angles' "$TMP/mirror.log"))" \
     grep -q 'several angles' "$TMP/mirror.log"
 tap_status

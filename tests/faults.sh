@@ -19,14 +19,14 @@ cp "$ROOT"/tests/scenes/*.df3 "$TMP/s/" 2>/dev/null
 render() { # NAME [ENV...]: a render of the copy (RW x RH, 64x48) into band folder B (TMP/bNAME), its log TMP/NAME.log
     local n=$1
     shift
-    env "$@" BANDS="${B:-$TMP/b$n}" NAME="$n" "$ROOT/scripts/render.sh" "$TMP/s/f.pov" "${RW:-64}" "${RH:-48}" >"$TMP/$n.log" 2>&1
+    env "$@" BANDS="${B:-$TMP/b$n}" NAME="$n" "$ROOT/tests/render.sh" "$TMP/s/f.pov" "${RW:-64}" "${RH:-48}" >"$TMP/$n.log" 2>&1
 }
 same() { idiff -q -fail 0 -failpercent 0 "$OUT/$1.exr" "$OUT/$2.exr" >/dev/null 2>&1; }
 pass_dir() { ls -d "${B:-$TMP/b$1}"/f-*/64x48-*; }
 render ref || { not_ok "the scene renders ($(tail -1 "$TMP/ref.log"))"; tap_status; exit; }
 
 # 1. A lost record: emptied, the pass is not taken for up to date.
-B=$TMP/b1 render one && : >"$(B=$TMP/b1 pass_dir)/pass_grey.deps" && B=$TMP/b1 render one2
+B=$TMP/b1 render one && : >"$(B=$TMP/b1 pass_dir)/pass_grey.rec" && B=$TMP/b1 render one2
 check "an emptied record: the pass renders again ($(grep -o 'pass grey: .*' "$TMP/one2.log" | head -1))" \
     bash -c "grep -q 'pass grey: its record of the files it read is empty' '$TMP/one2.log' && grep -q ', 1 to render' '$TMP/one2.log'"
 
@@ -86,15 +86,16 @@ check "... and both images equal one made alone" bash -c "$(declare -f same); OU
 # going back to the old options makes their tables again instead of taking the new ones.
 mkdir -p "$TMP/bin8" "$TMP/t8"
 ln -s "$BIN/tablegen" "$TMP/bin8/tablegen"
+cp "$BIN/iris" "$TMP/bin8/iris" # iris takes tablegen and raingen from its own folder
 printf '#!/bin/sh\nexit 1\n' >"$TMP/bin8/raingen"
 chmod +x "$TMP/bin8/raingen"
 cp "$TMP/s/f.pov" "$TMP/t8/g.pov"
 echo "--rays 20000" >"$TMP/t8/g.tables"
-d8=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/t8/g.pov" 15 "$TMP/t8/build" 2>/dev/null)
+d8=$("$BIN/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" 2>/dev/null)
 echo "--rays 30000" >"$TMP/t8/g.tables"
-BIN=$TMP/bin8 "$ROOT/scripts/tables.sh" "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
+"$TMP/bin8/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
 echo "--rays 20000" >"$TMP/t8/g.tables"
-BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
+"$BIN/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
 check "a table rebuild stopped halfway, the options put back: their own tables again ($(grep -o 'Iris_Rays_Per_Band = [0-9]*' "$d8/iris_bands.inc"))" \
     grep -q 'Iris_Rays_Per_Band = 20000;' "$d8/iris_bands.inc"
 
@@ -130,8 +131,8 @@ printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
 # 12. A scene without Iris_Sun (no rain, no iris.inc): its second render renders nothing
 # (its scene pass, recording no sun, was taken for one whose record is missing).
 printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\ncamera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3>, rgb 1 }\nsphere { 0, 1 pigment { rgb <0.8, 0.5, 0.2> } }\n' >"$TMP/plain.pov"
-BANDS=$TMP/b12 NAME=twelve "$ROOT/scripts/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve.log" 2>&1
-BANDS=$TMP/b12 NAME=twelve "$ROOT/scripts/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve2.log" 2>&1
+BANDS=$TMP/b12 NAME=twelve "$ROOT/tests/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve.log" 2>&1
+BANDS=$TMP/b12 NAME=twelve "$ROOT/tests/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve2.log" 2>&1
 check "a scene without Iris_Sun: its second render renders nothing ($(to_render "$TMP/twelve2.log") to render: $(grep -o 'pass [a-z_]*: .*' "$TMP/twelve2.log" | head -1))" \
     test "$(to_render "$TMP/twelve2.log")" = 0
 

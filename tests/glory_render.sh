@@ -17,10 +17,10 @@ rings() { # "alpha value" lines: the first two local maxima beyond 0.6 deg, para
                   d = v[i - 1] - 2 * v[i] + v[i + 1]
                   printf "%.3f ", a[i] + (d != 0 ? 0.5 * (a[i + 1] - a[i]) * (v[i - 1] - v[i + 1]) / d : 0); n++ } }'
 }
-if AA=0 RAIN_ONLY=1 "$ROOT/scripts/render.sh" "$SCENE" $W $H >"$TMP/fast.log" 2>&1 &&
-    AA=0 DECLARES="Declare=Calib=1" "$ROOT/scripts/render_plain.sh" "$SCENE" $W $H "$TMP/calib.exr" >/dev/null 2>&1; then
+if AA=0 RAIN_ONLY=1 "$ROOT/tests/render.sh" "$SCENE" $W $H >"$TMP/fast.log" 2>&1 &&
+    AA=0 DECLARES="Declare=Calib=1" "$ROOT/tests/render_plain.sh" "$SCENE" $W $H "$TMP/calib.exr" >/dev/null 2>&1; then
     w=$(ls -d "$BANDS"/glory-*/${W}x$H-fast-*)
-    TABLES=$(sed -n 's/^tables //p' "$w/pass_grey.key")
+    TABLES=$(sed -n 's/^key tables //p' "$w/pass_grey.rec")
     ref=$(csv_value "$TABLES/compose.csv" 0 alpha_ref_deg)
     check "the glory's tables measure the grey pass's angles from $ref deg, the fine range's middle" \
         awk -v r="$ref" 'BEGIN { exit !(r == 6) }'
@@ -32,7 +32,7 @@ if AA=0 RAIN_ONLY=1 "$ROOT/scripts/render.sh" "$SCENE" $W $H >"$TMP/fast.log" 2>
         check "glory at $lam nm: rings at $i1 and $i2 deg from the antisolar point in the image, $t1 and $t2 deg in the table (within 0.1 deg)" \
             awk -v a="$i1" -v b="$i2" -v c="$t1" -v d="$t2" 'BEGIN { exit !(a > 0.6 && b > a && (a - c) ^ 2 < 0.01 && (b - d) ^ 2 < 0.01) }'
     done
-    if AA=0 RAIN_ONLY=1 MODE=bands OUT="$TMP/bands-out" "$ROOT/scripts/render.sh" "$SCENE" $W $H >"$TMP/bands.log" 2>&1; then
+    if AA=0 RAIN_ONLY=1 MODE=bands OUT="$TMP/bands-out" "$ROOT/tests/render.sh" "$SCENE" $W $H >"$TMP/bands.log" 2>&1; then
         wb=$(ls -d "$BANDS"/glory-*/${W}x$H-bands-*)
         read -r band worst < <("$BIN/bowcheck" --worst-band --alpha-profile "$TMP/calib.exr:0" "$w/rain.exr" "$wb/rain.exr" 0 8)
         check "the glory, fast path against MODE=bands within 8 deg of the antisolar point: worst band $band differs by $worst of its peak (< 1 %)" \

@@ -15,11 +15,11 @@ S=240 # pixels across the fisheye
 
 render_lake() { # HEIGHT [DECLARE]: the fast render; prints its pass folder
     d="Declare=Eye_Height=$1${2:+ $2}"
-    AA=0 DECLARES="$d" "$ROOT/scripts/render.sh" "$SCENE" $S $S >"$TMP/render$1.log" 2>&1 &&
-        ls -d "$BANDS"/lake-*/${S}x$S-fast-*-t"$(printf '%s|%s' "$TABLES" "$d" | cksum | cut -d' ' -f1)"
+    AA=0 DECLARES="$d" "$ROOT/tests/render.sh" "$SCENE" $S $S >"$TMP/render$1.log" 2>&1 &&
+        AA=0 DECLARES="$d" band_dir "$SCENE" $S $S
 }
 calib() { # HEIGHT C OUT
-    AA=0 DECLARES="Declare=Eye_Height=$1 Declare=Calib=$2" "$ROOT/scripts/render_plain.sh" "$SCENE" $S $S "$3" >/dev/null 2>&1
+    AA=0 DECLARES="Declare=Eye_Height=$1 Declare=Calib=$2" "$ROOT/tests/render_plain.sh" "$SCENE" $S $S "$3" >/dev/null 2>&1
 }
 profile() { "$BIN/bowcheck" --alpha-profile "$@" | awk -F, 'NR > 1 { print $1, $2 }'; }
 within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a > 30 && d < t && d > -t) }'; }
@@ -99,13 +99,13 @@ ok_modes=1
 "$BIN/tablegen" --quiet --sun-deg 0.53 --out "$TMP/disc" || ok_modes=0
 for mode in fast bands; do
     TABLES=$TMP/disc AA=0 MODE=$mode FOOTPRINT=df3 DECLARES="Declare=Eye_Height=2" OUT="$TMP/out-$mode" \
-        "$ROOT/scripts/render.sh" "$SCENE" $C $C >"$TMP/$mode.log" 2>&1 || { ok_modes=0; not_ok "lake.pov renders in MODE=$mode ($(tail -1 "$TMP/$mode.log"))"; }
+        "$ROOT/tests/render.sh" "$SCENE" $C $C >"$TMP/$mode.log" 2>&1 || { ok_modes=0; not_ok "lake.pov renders in MODE=$mode ($(tail -1 "$TMP/$mode.log"))"; }
 done
 if [ $ok_modes = 1 ] && S=$C TABLES=$TMP/disc calib 2 3 "$TMP/m3.exr" && S=$C TABLES=$TMP/disc calib 2 1 "$TMP/m1.exr" &&
     S=$C TABLES=$TMP/disc calib 2 4 "$TMP/m4.exr" &&
     oiiotool "$TMP/m1.exr" "$TMP/m4.exr" --mul -o "$TMP/m1w.exr"; then
-    tagc=$(printf '%s|%s' "$TMP/disc" "Declare=Eye_Height=2" | cksum | cut -d' ' -f1)
-    wf=$(ls -d "$BANDS"/lake-*/${C}x$C-fast-*-t$tagc) wb=$(ls -d "$BANDS"/lake-*/${C}x$C-bands-*-t$tagc)
+    wf=$(TABLES=$TMP/disc AA=0 MODE=fast DECLARES="Declare=Eye_Height=2" band_dir "$SCENE" $C $C)
+    wb=$(TABLES=$TMP/disc AA=0 MODE=bands DECLARES="Declare=Eye_Height=2" band_dir "$SCENE" $C $C)
     for c in "m3.exr|directly" "m1w.exr|in the water"; do
         read -r at worst < <(band_worst "$TMP/${c%|*}" "$wf/rain.exr" "$wb/rain.exr")
         check "lake, fast vs MODE=bands, the rain seen ${c#*|}: every band's profile within 1 % of its peak (worst: band $at, $worst)" \
@@ -116,8 +116,8 @@ fi
 # One eye: rain lit for an eye away from the camera's is warned of, naming both points;
 # Iris_Eye (the camera's) is not. POV-Ray says so while it parses: a plain render at a
 # stamp's size is enough.
-if AA=0 DECLARES="Declare=Eye_Height=2 Declare=Wrong_Eye=1" "$ROOT/scripts/render_plain.sh" "$SCENE" 16 16 "$TMP/eye.exr" >/dev/null 2>&1 &&
-    AA=0 DECLARES="Declare=Eye_Height=2" "$ROOT/scripts/render_plain.sh" "$SCENE" 16 16 "$TMP/eye0.exr" >/dev/null 2>&1; then
+if AA=0 DECLARES="Declare=Eye_Height=2 Declare=Wrong_Eye=1" "$ROOT/tests/render_plain.sh" "$SCENE" 16 16 "$TMP/eye.exr" >/dev/null 2>&1 &&
+    AA=0 DECLARES="Declare=Eye_Height=2" "$ROOT/tests/render_plain.sh" "$SCENE" 16 16 "$TMP/eye0.exr" >/dev/null 2>&1; then
     # POV-Ray wraps its messages at 80 columns: joined first.
     said=$(tr '\n' ' ' <"$TMP/eye.exr.log" | sed 's/  */ /g' | grep -o 'the rain is lit for an eye at <[^>]*> but Iris_Camera is at <[^>]*>' | head -1)
     check "an eye 10 m from the camera is warned of, naming both points: $said" \

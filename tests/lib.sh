@@ -47,6 +47,10 @@ adopt() {
     done <"$2"
 }
 
+# band_dir SCENE W H: the band folder a render of SCENE at W x H with the environment's
+# settings (as tests/render.sh takes them) keeps its passes in, as iris --explain says.
+band_dir() { "$ROOT/tests/render.sh" --explain "$@" 2>/dev/null | sed -n 's/^band folder //p'; }
+
 # to_render LOG: how many POV-Ray passes a render's log says it had to render.
 to_render() { sed -n 's/.*, \([0-9]*\) to render.*/\1/p' "$1" | head -1; }
 

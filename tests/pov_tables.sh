@@ -27,7 +27,7 @@ global_settings { assumed_gamma 1 }
 #end
 #fclose Out
 POV
-    (cd "$TMP" && rm -f samples.txt && "$ROOT/scripts/povray.sh" +L"$TABLES" +Isample.pov +W1 +H1 -D -F -GA 2>"$TMP/pov.log")
+    (cd "$TMP" && rm -f samples.txt && "$BIN/iris" --povray +L"$TABLES" +Isample.pov +W1 +H1 -D -F -GA 2>"$TMP/pov.log")
 }
 
 for band in 0 $((count / 2)) $((count - 1)); do

@@ -26,7 +26,7 @@ plane { y, 0 pigment { rgb 0.3 } }
 POV
 passes="grey, scene, base, light, light_base"
 for run in first cached; do
-    if AA=0 "$ROOT/scripts/render.sh" "$scene" 48 36 >"$TMP/$run.log" 2>&1; then
+    if AA=0 "$ROOT/tests/render.sh" "$scene" 48 36 >"$TMP/$run.log" 2>&1; then
         n=$(grep -c "a warning of the scene's own" "$TMP/$run.log")
         check "$run render: the scene's #warning once ($n lines), from every pass, at its line in the scene" \
             grep -qxF "render: POV-Ray warns (passes $passes): $scene line 6: Parse Warning: a warning of the scene's own" "$TMP/$run.log"
@@ -41,7 +41,7 @@ done
 check "the second render's passes were all cached" grep -q ', 0 to render' "$TMP/cached.log"
 # A failed pass: POV-Ray's error, at its line in the scene.
 sed -i 's/^plane/plane_oops/' "$scene"
-AA=0 "$ROOT/scripts/render.sh" "$scene" 48 36 >"$TMP/fail.log" 2>&1
+AA=0 "$ROOT/tests/render.sh" "$scene" 48 36 >"$TMP/fail.log" 2>&1
 rc=$?
 check "a parse error: exit 2, its message naming the scene's line 12 ($(tail -1 "$TMP/fail.log"))" \
     bash -c "[ $rc = 2 ] && tail -1 '$TMP/fail.log' | grep -qF 'POV-Ray failed on warns.pov (pass' && tail -1 '$TMP/fail.log' | grep -qF '$scene line 12: Parse Error:'"

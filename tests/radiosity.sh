@@ -12,7 +12,7 @@ TABLES=${TABLES:-$ROOT/build/tables}
 stats() { # IMAGE_A IMAGE_B CUT: the mean and max of |A - B| over CUT, and A's mean (first channel)
     oiiotool "$1" "$2" --absdiff --cut "$3" --printstats 2>/dev/null | awk '/Stats Avg/ { a = $3 } /Stats Max/ { m = $3 } END { print a, m }'
 }
-if AA=0 "$ROOT/scripts/render.sh" "$ROOT/tests/scenes/radiosity.pov" 96 72 >"$TMP/r.log" 2>&1; then
+if AA=0 "$ROOT/tests/render.sh" "$ROOT/tests/scenes/radiosity.pov" 96 72 >"$TMP/r.log" 2>&1; then
     w=$(ls -d "$BANDS"/radiosity-*/96x72-fast-*)
     check "the scene pass saved radiosity's cache ($(wc -l <"$w/pass_scene.rca") samples)" test -s "$w/pass_scene.rca"
     read -r mean max < <(stats "$w/pass_grey.exr" "$w/pass_base.exr" 32x72+64+0)
@@ -25,13 +25,17 @@ else
     not_ok "the radiosity scene renders ($(tail -1 "$TMP/r.log"))"
 fi
 # Without radiosity: an empty cache, and the next render's passes do not wait for the scene pass.
-if AA=0 "$ROOT/scripts/render.sh" "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p.log" 2>&1; then
+if AA=0 "$ROOT/tests/render.sh" "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p.log" 2>&1; then
     w=$(ls -d "$BANDS"/rainbow-*/64x48-fast-*)
     check "a scene without radiosity: its scene pass leaves an empty cache" bash -c "[ -f '$w/pass_scene.rca' ] && [ ! -s '$w/pass_scene.rca' ]"
     rm -f "$w"/pass_*.exr
-    AA=0 "$ROOT/scripts/render.sh" "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p2.log" 2>&1
-    check "a scene without radiosity: in its next render no pass waits for the scene pass" \
-        bash -c "! grep -q '^pass_[a-z_]*\\.exr: pass_scene\\.exr' '$w/passes.mk' && grep -q '^pass_grey.exr:' '$w/passes.mk'"
+    AA=0 "$ROOT/tests/render.sh" --plan-json "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p2.json" 2>&1
+    check "a scene without radiosity: in its next render no pass waits for the scene pass ($(grep -c '"after_scene":.*true' "$TMP/p2.json") do, of $(grep -c '"stale":.*true' "$TMP/p2.json") to render)" \
+        bash -c "! grep -q '\"after_scene\":.*true' '$TMP/p2.json' && [ \$(grep -c '\"stale\":.*true' '$TMP/p2.json') = 5 ]"
+    rm -f "$w/pass_scene.rca"
+    AA=0 "$ROOT/tests/render.sh" --plan-json "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p3.json" 2>&1
+    check "... while with no cache recorded, the 4 other passes wait for it ($(grep -c '"after_scene":.*true' "$TMP/p3.json"))" \
+        test "$(grep -c '"after_scene":.*true' "$TMP/p3.json")" = 4
 else
     not_ok "the classic scene renders ($(tail -1 "$TMP/p.log"))"
 fi

@@ -6,7 +6,7 @@
 . "$(dirname "$0")/lib.sh"
 scratch
 export TABLES=${TABLES:-$ROOT/build/tables} BIN BANDS="$TMP/bands"
-TG="$BIN/tablegen" CO="$BIN/compositor" RD="$ROOT/scripts/render.sh"
+TG="$BIN/tablegen" CO="$BIN/compositor" RD="$ROOT/tests/render.sh"
 mkdir -p "$TMP/cwd" "$TMP/outc" "$TMP/imgs"
 "$TG" --rays 2000 --out "$TMP/good" --quiet
 good=$(tree_digest "$TMP/good")

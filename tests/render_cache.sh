@@ -38,7 +38,7 @@ POV
     oiiotool --pattern checker:width=4:height=4:color1=0.9,0.2,0.1:color2=0.1,0.3,0.8 16x16 3 -d uint8 -o "$1/card.png"
 }
 # render LOG SCENE [W]: render.sh at 32x24 (or W x 24)
-render() { log=$1; shift; "$ROOT/scripts/render.sh" "$1" "${2:-32}" 24 >"$TMP/$log.log" 2>&1; }
+render() { log=$1; shift; "$ROOT/tests/render.sh" "$1" "${2:-32}" 24 >"$TMP/$log.log" 2>&1; }
 to_render() { sed -n 's/.*passes, \([0-9]*\) to render.*/\1/p' "$TMP/$1.log"; }
 digest() { sha256sum <"$1" | cut -c1-16; }
 cached() { find "$BANDS" -name 'pass_*' -type f -print0 | LC_ALL=C sort -z | xargs -0 stat -c '%n %s %Y' | sha256sum; }
@@ -112,7 +112,7 @@ check "a same-name scene in another folder renders its own passes ($(to_render b
 render a "$S"
 check "and the first one is still cached (0 to render), its image back" \
     test "$(to_render a)" = 0 -a "$(digest "$OUT/scene.png")" = "$img_a" -a "$img_a" != "$img_b"
-check "NAME= names the output" bash -c "NAME=blue '$ROOT/scripts/render.sh' '$TMP/b/scene.pov' 32 24 >/dev/null 2>&1 && test \"\$(sha256sum <'$OUT/blue.png' | cut -c1-16)\" = $img_b"
+check "NAME= names the output" bash -c "NAME=blue '$ROOT/tests/render.sh' '$TMP/b/scene.pov' 32 24 >/dev/null 2>&1 && test \"\$(sha256sum <'$OUT/blue.png' | cut -c1-16)\" = $img_b"
 
 # Any path: each renders (POV-Ray reads it through the pass folder's links).
 for n in "my rainbow" "it's" 'cost$5' "grün" 'say "hi"'; do
@@ -129,7 +129,7 @@ d="$TMP/paths/lead"
 scene_in "$d" "<0.5, 0.5, 0.5>"
 mv "$d/scene.pov" "$d/-lead.pov"
 check "a scene file name with a leading - renders (given relative, from its folder)" \
-    bash -c "cd '$d' && '$ROOT/scripts/render.sh' -lead.pov 32 24 >/dev/null 2>&1 && test -s '$OUT/-lead.png'"
+    bash -c "cd '$d' && '$ROOT/tests/render.sh' -lead.pov 32 24 >/dev/null 2>&1 && test -s '$OUT/-lead.png'"
 check "make render SCENE= takes a path with a space, a quote and \$" bash -c \
     "cd '$ROOT' && make -s render SCENE=\"\$0\" W=32 H=24 AA=0 OUT='$TMP/viamake' >'$TMP/make.log' 2>&1 && test -s '$TMP/viamake/it'\\''s.png'" \
     "$TMP/paths/it's dir/it's.pov"
@@ -139,7 +139,7 @@ check "make render SCENE= takes a path with \$ (not expanded by make)" bash -c \
 nl="$TMP/paths/line
 break.pov"
 cp "$S" "$nl"
-if "$ROOT/scripts/render.sh" "$nl" 32 24 >"$TMP/stdout" 2>"$TMP/stderr"; then
+if "$ROOT/tests/render.sh" "$nl" 32 24 >"$TMP/stdout" 2>"$TMP/stderr"; then
     not_ok "a scene path with a line break is refused (it rendered)"
 else
     rc=$?

@@ -6,7 +6,7 @@
 . "$(dirname "$0")/lib.sh"
 scratch
 export TABLES=${TABLES:-$ROOT/build/tables} BIN BANDS="$TMP/bands" OUT="$TMP/out"
-render() { "$ROOT/scripts/render.sh" "$@" >"$TMP/render.log" 2>&1; }
+render() { "$ROOT/tests/render.sh" "$@" >"$TMP/render.log" 2>&1; }
 # within A B IDIFF-OPTIONS: idiff passes (exit 0) or only warns (exit 1) at these thresholds.
 within() { a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2>&1; [ $? -le 1 ]; }
 # pass_of WORK K: "image:channel" of band K, from the render's own bands.txt.
@@ -16,7 +16,7 @@ nb=$(csv_rows "$TABLES/bands.csv")
 # Colour round trip: a rain-free scene through make render's pipeline against one plain
 # RGB POV-Ray render of the same file (both with anti-aliasing 0.3): the scene pass is the
 # scene as written, so they must agree. CIEDE2000 per pixel on the linear EXRs.
-if render "$ROOT/scenes/meadow.pov" 96 72 && "$ROOT/scripts/render_plain.sh" "$ROOT/scenes/meadow.pov" 96 72 "$TMP/plain.exr"; then
+if render "$ROOT/scenes/meadow.pov" 96 72 && "$ROOT/tests/render_plain.sh" "$ROOT/scenes/meadow.pov" 96 72 "$TMP/plain.exr"; then
     read -r _ mean _ max _ _ _ p99 _ < <("$BIN/deltae" "$OUT/meadow.exr" "$TMP/plain.exr")
     check "colour round trip: mean CIEDE2000 $mean < 0.5" awk -v m="$mean" 'BEGIN { exit !(m != "" && m < 0.5) }'
     check "colour round trip: 99th percentile CIEDE2000 $p99 < 2 (max $max)" awk -v m="$p99" 'BEGIN { exit !(m != "" && m < 2) }'
@@ -38,9 +38,9 @@ fi
 # The default scene (scenes/rainbow.pov) with its own tables (its sidecar: Marshall-Palmer
 # rain under the sun's disc) passes the same bow checks, and with TONEMAP=filmic at EV=0
 # no channel of its PNG is clipped on more than 0.1 % of the pixels.
-if own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/rainbow.pov" 15 "$ROOT/build" 2>"$TMP/own.log") &&
+if own=$("$BIN/iris" --make-tables "$ROOT/scenes/rainbow.pov" 15 "$ROOT/build" 2>"$TMP/own.log") &&
     TABLES=$own AA=0 TONEMAP=filmic OUT="$TMP/default" DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
-    w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*-t"$(printf '%s|%s' "$own" "Declare=Iris_Write_View=1" | cksum | cut -d' ' -f1)")
+    w=$(TABLES=$own AA=0 DECLARES="Declare=Iris_Write_View=1" band_dir "$ROOT/scenes/rainbow.pov" 160 120)
     "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
         >"$TMP/bow_default.txt"
     adopt "default scene, $(csv_value "$own/bands.csv" 0 sizes) rain: " "$TMP/bow_default.txt"
@@ -71,8 +71,8 @@ check "TONEMAP=clip at EV=+3 does shift them (max $h_clip deg, $c_clip % clipped
 # within 1 % of that band's brightest rain; Alexander's dark band keeps its contrast.
 if AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120 &&
     AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120; then
-    rec=$(ls -d "$BANDS"/rainbow-*/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Write_View=1" | cksum | cut -d' ' -f1)")
-    dir=$(ls -d "$BANDS"/rainbow-*/160x120-bands-*-t"$(printf '%s|%s' "$TABLES" "Declare=Iris_Rain_Only=1" | cksum | cut -d' ' -f1)")
+    rec=$(AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" band_dir "$ROOT/tests/scenes/rainbow.pov" 160 120)
+    dir=$(AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" band_dir "$ROOT/tests/scenes/rainbow.pov" 160 120)
     worst=$("$BIN/bandcmp" "$rec/rain.exr" "$dir/rain.exr" | awk '$1 == "worst" { print $3 }')
     check "rain recovered from the scene = rain rendered alone: worst band off by $worst of its peak (< 1 %)" \
         awk -v w="$worst" 'BEGIN { exit !(w != "" && w < 0.01) }'
@@ -131,7 +131,7 @@ for ref in "$ROOT"/tests/ref/*.exr; do
     name=$(basename "$ref" .exr)
     scene=${name%_*}
     size=${name##*_}
-    own=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$(scene_path "$scene")" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
+    own=$("$BIN/iris" --make-tables "$(scene_path "$scene")" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
     if TABLES=${own:-$TABLES} AA=0 render "$(scene_path "$scene")" "${size%x*}" "${size#*x}"; then
         if within "$ref" "$OUT/$scene.exr" -fail 0.01 -failpercent 0.5 &&
             within "$ref" "$OUT/$scene.exr" -fail 0.002 -failpercent 5; then
@@ -150,14 +150,14 @@ printf '#declare My_Green = rgb <0.2, 0.5, 0.2>;\n' >"$TMP/elsewhere/mine.inc"
 sed 's/rgb <0.3, 0.7, 0.35>/My_Green/; s/#include "iris.inc"/#include "iris.inc"\n#include "mine.inc"/' \
     "$ROOT/scenes/meadow.pov" >"$TMP/elsewhere/own.pov"
 check "a user's scene outside the project renders (own.pov in $TMP/elsewhere)" \
-    bash -c "AA=0 '$ROOT/scripts/render.sh' '$TMP/elsewhere/own.pov' 32 24 >/dev/null 2>&1 && test -s '$OUT/own.png'"
+    bash -c "AA=0 '$ROOT/tests/render.sh' '$TMP/elsewhere/own.pov' 32 24 >/dev/null 2>&1 && test -s '$OUT/own.png'"
 check "the EXR carries bands, CMF and illuminant as attributes" \
     bash -c "iinfo -v '$OUT/own.exr' | grep -q 'iris:bands_nm: \"400,415' && iinfo -v '$OUT/own.exr' | grep -q 'iris:illuminant: \"CIE D65' && iinfo -v '$OUT/own.exr' | grep -q 'iris:cmf'"
 
 # The driver refuses bad input before rendering anything.
 refuse_render() {
     what=$1; shift
-    if "$ROOT/scripts/render.sh" "$@" >"$TMP/stdout" 2>"$TMP/stderr"; then
+    if "$ROOT/tests/render.sh" "$@" >"$TMP/stdout" 2>"$TMP/stderr"; then
         not_ok "render.sh refuses $what (it succeeded)"
     else
         check "render.sh refuses $what: $(head -1 "$TMP/stderr")" grep -q '^render: ' "$TMP/stderr"

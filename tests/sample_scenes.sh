@@ -53,12 +53,12 @@ domes="cornell mtmand mediasky"
 
 . "$ROOT/tests/sample_wrapper.sh"
 plain() { # NAME DECLARES OUT: a plain POV-Ray render of the wrapper
-    AA=0 DECLARES="$2" "$ROOT/scripts/render_plain.sh" "$TMP/$1/rain_$1.pov" $W $H "$3" >/dev/null 2>&1
+    AA=0 DECLARES="$2" "$ROOT/tests/render_plain.sh" "$TMP/$1/rain_$1.pov" $W $H "$3" >/dev/null 2>&1
 }
 render() { # NAME DECLARES OUT_NAME: make render's pipeline on the wrapper; its log in TMP
-    AA=0 DECLARES="$2" NAME=$3 "$ROOT/scripts/render.sh" "$TMP/$1/rain_$1.pov" $W $H >"$TMP/$3.log" 2>&1
+    AA=0 DECLARES="$2" NAME=$3 "$ROOT/tests/render.sh" "$TMP/$1/rain_$1.pov" $W $H >"$TMP/$3.log" 2>&1
 }
-pass_dir() { ls -d "$BANDS"/rain_"$1"-*/${W}x$H-fast-*-t"$(printf '%s|%s' "$TABLES" "$2" | cksum | cut -d' ' -f1)"; }
+pass_dir() { AA=0 DECLARES="$2" band_dir "$TMP/$1/rain_$1.pov" $W $H; }
 within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && d < t && d > -t) }'; }
 
 for entry in "${scenes[@]}"; do

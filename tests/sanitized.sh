@@ -49,4 +49,31 @@ else
     not_ok "[asan+ubsan] tablegen writes a Mie table set: $(head -5 "$TMP/mie.err")"
 fi
 BIN="$SAN/bin" sanitized bash "$ROOT/tests/tablegen_cli.sh"
+sanitized "$SAN/bin/test_driver_args"
+sanitized "$SAN/bin/test_driver_record"
+sanitized "$SAN/bin/test_driver_log"
+# iris itself: a render, then the same again from its records (the cache's decisions), a
+# refusal, --explain and --plan-json, every one with leak checks.
+iris_san() { # LOG ARGS...: the sanitized iris on the test scene at 32x24
+    log=$1
+    shift
+    "$SAN/bin/iris" +I"$ROOT/tests/scenes/rainbow.pov" +W32 +H24 -A --bands-dir="$TMP/bands" --out="$TMP/out" "$@" \
+        >"$TMP/$log" 2>&1
+}
+for run in first cached; do
+    if iris_san "iris_$run.log" && ! grep -q 'Sanitizer' "$TMP/iris_$run.log"; then
+        ok "[asan+ubsan] iris renders ($run: $(grep -o '[0-9]* to render' "$TMP/iris_$run.log"))"
+    else
+        not_ok "[asan+ubsan] iris renders ($run): $(grep -m3 'Sanitizer\|ERROR\|render:' "$TMP/iris_$run.log" | tr '\n' ' ')"
+    fi
+done
+for opt in --explain --plan-json --mode=x; do
+    iris_san "iris_opt.log" "$opt"
+    rc=$?
+    if ! grep -q 'Sanitizer' "$TMP/iris_opt.log" && { [ $rc = 0 ] || [ $rc = 2 ]; }; then
+        ok "[asan+ubsan] iris $opt (exit $rc)"
+    else
+        not_ok "[asan+ubsan] iris $opt (exit $rc): $(grep -m3 'Sanitizer\|ERROR' "$TMP/iris_opt.log" | tr '\n' ' ')"
+    fi
+done
 tap_status

@@ -53,7 +53,7 @@ global_settings { assumed_gamma 1 }
 #end
 #fclose Out
 POV
-    (cd "$TMP" && rm -f t.txt && "$ROOT/scripts/povray.sh" +L"$ROOT/povinc" +L"$TABLES" +L"$TMP" +It.pov +W1 +H1 -D -F -GA \
+    (cd "$TMP" && rm -f t.txt && "$BIN/iris" --povray +L"$ROOT/povinc" +L"$TABLES" +L"$TMP" +It.pov +W1 +H1 -D -F -GA \
         2>"$TMP/pov.log") && [ -s "$TMP/t.txt" ]
 }
 
@@ -107,7 +107,7 @@ for bad in "Iris_Sun_Samples 2.5 Iris_Sun_Samples=2\\.50* is not a whole number"
     "Iris_Rain_Samples 400 Iris_Rain_Samples=400\\.0* is not a whole number 1\\.\\.256"; do
     read -r name value message <<<"$bad"
     printf '#version 3.7;\n#declare %s = %s;\n#include "iris.inc"\n' "$name" "$value" >"$TMP/bad.pov"
-    if (cd "$TMP" && ! "$ROOT/scripts/povray.sh" +L"$ROOT/povinc" +L"$TABLES" +Ibad.pov +W1 +H1 -D -F -GS -GR 2>bad.log) &&
+    if (cd "$TMP" && ! "$BIN/iris" --povray +L"$ROOT/povinc" +L"$TABLES" +Ibad.pov +W1 +H1 -D -F -GS -GR 2>bad.log) &&
         tr '\n' ' ' <"$TMP/bad.log" | tr -s ' ' | grep -q "$message"; then
         ok "$name=$value is refused with a message naming it"
     else

@@ -41,14 +41,14 @@ bow_stats() {
 
 render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the view written
     name=$1
-    if ! tables=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$(scene_path "$name")" 15 "$BUILD" 2>"$TMP/$name.tables.log"); then
+    if ! tables=$("$BIN/iris" --make-tables "$(scene_path "$name")" 15 "$BUILD" 2>"$TMP/$name.tables.log"); then
         not_ok "$name: scene tables ($(tail -1 "$TMP/$name.tables.log"))"
         return 1
     fi
     check "$name: its tables come from scenes/$name.tables ($(grep -h '^#declare Iris_Model\|^#declare Iris_Drop_Sizes\|^#declare Iris_Drop_Radius_um' "$tables/iris_bands.inc" | sed 's/#declare //; s/;//' | tr '\n' ' '))" \
         grep -q '^#declare Iris_Model = "mie";' "$tables/iris_bands.inc"
     if ! TABLES=$tables AA=0 DECLARES="Declare=Iris_Write_View=1" \
-        "$ROOT/scripts/render.sh" "$(scene_path "$name")" 160 120 >"$TMP/$name.log" 2>&1; then
+        "$ROOT/tests/render.sh" "$(scene_path "$name")" 160 120 >"$TMP/$name.log" 2>&1; then
         not_ok "$name renders ($(tail -1 "$TMP/$name.log"))"
         return 1
     fi
@@ -115,7 +115,7 @@ for case in "$ROOT/build/tables 1 0.01" "$TMP/slab-mie 1 0.01" "$ROOT/build/tabl
     k=$(csv_select "$t/bands.csv" index lambda_nm | awk -F, '$2 == 550 { print $1 }')
     for mode in bands fast; do
         TABLES=$t MODE=$mode AA=0 BANDS="$TMP/slab-bands" OUT="$TMP/slab-out" DECLARES="Declare=Thick=$thick Declare=Slab_Sigma=$sigma" \
-            "$ROOT/scripts/render.sh" "$TMP/slab.pov" 8 8 >"$TMP/slab.log" 2>&1
+            "$ROOT/tests/render.sh" "$TMP/slab.pov" 8 8 >"$TMP/slab.log" 2>&1
         work=$(ls -td "$TMP"/slab-bands/slab-*/8x8-$mode-* | head -1)
         img=$(oiiotool "$work/rain.exr" --ch "$k" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e-]*\) .*/\1/p')
         read -r model ratio expect tau < <({ csv_select "$t/bands.csv" lambda_nm qsca qext model | sed 's/^/band,/'
@@ -133,19 +133,19 @@ done
 # make render SCENE=fogbow finds scenes/fogbow.pov and renders it with its sidecar's tables.
 make -s -C "$ROOT" render SCENE=fogbow W=8 H=6 OUT="$TMP/mk" BANDS="$TMP/mkbands" >"$TMP/mk.log" 2>&1
 check "make render SCENE=fogbow renders scenes/fogbow.pov with its own table set" \
-    grep -q "^tables .*/tables-fogbow-[0-9a-f]*-step15\$" "$TMP"/mkbands/fogbow-*/8x6-*/pass_scene.key
+    grep -q "^key tables .*/tables-fogbow-[0-9a-f]*-step15\$" "$TMP"/mkbands/fogbow-*/8x6-*/pass_scene.rec
 
 # ---- the sidecar's table set is cached, and remade when the options change -------------
-out=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2>&1 >/dev/null)
+out=$("$BIN/iris" --make-tables "$ROOT/scenes/fogbow.pov" 15 "$BUILD" 2>&1 >/dev/null)
 check "scene tables unchanged: not made again (stderr: '${out}')" test -z "$out"
 mkdir -p "$TMP/own"
 cp "$ROOT/scenes/fogbow.pov" "$TMP/own/fog.pov"
 printf -- '--model mie --radius 10 --lambda-samples 2\n' >"$TMP/own/fog.tables"
-d1=$(BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" 2>/dev/null)
+d1=$("$BIN/iris" --make-tables "$TMP/own/fog.pov" 60 "$TMP/build" 2>/dev/null)
 check "a user's sidecar (single 10 um drops) makes its own table set" grep -q '^#declare Iris_Drop_Radius_um = 10;' "$d1/iris_bands.inc"
 digest=$(tree_digest "$d1")
 printf -- '--model mie --radius -3\n' >"$TMP/own/fog.tables"
-if BIN=$BIN "$ROOT/scripts/tables.sh" "$TMP/own/fog.pov" 60 "$TMP/build" >/dev/null 2>"$TMP/bad.err"; then
+if "$BIN/iris" --make-tables "$TMP/own/fog.pov" 60 "$TMP/build" >/dev/null 2>"$TMP/bad.err"; then
     not_ok "a sidecar with a bad radius is refused (it succeeded)"
 else
     check "a sidecar with a bad radius is refused: $(tail -1 "$TMP/bad.err")" grep -q "radius" "$TMP/bad.err"

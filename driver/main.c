@@ -1,0 +1,323 @@
+/* main.c — iris: renders any POV-Ray scene with Iris' spectral rain, called the way
+ * povray is (`iris +Iscene.pov +W640 +H480 +A0.3 +Oout/scene.png`, an INI file,
+ * Declare=..., any other POV-Ray option passed to every pass; Iris's own settings as long
+ * options or Iris_ INI keys: opt.h).
+ *
+ * The scene renders as written, in RGB (the scene pass, with the rain's extinction); the
+ * rain's in-scattered light is rendered apart and made spectral (the fast path's grey pass,
+ * or the bands mode's passes through the df3 tables) and composited (compositor/) into
+ * OUT/NAME.png (sRGB) and .exr (linear). The steps and why each runs: plan.c; the passes'
+ * records: record.c; running them: run.c (or farm.c on Slurm); a frame's compositing:
+ * frame.c. Passes are kept in band folders, BANDS/<scene key>/<options>, one render at a
+ * time in each (a lock), one render at a time of each output.
+ * Exit status: 0 done, 2 bad input or a failed step (one line on stderr), 130 interrupted
+ * (finished passes are kept; the next run renders only the rest). */
+#define _GNU_SOURCE
+#include <dirent.h>
+#include <errno.h>
+#include <stdarg.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "setup.h"
+#include "args.h"
+#include "farm.h"
+#include "plan.h"
+#include "povlog.h"
+#include "record.h"
+#include "run.h"
+#include "tables.h"
+#include "util.h"
+
+#ifndef IRIS_ROOT
+#define IRIS_ROOT "."
+#endif
+
+static void print_plan(const plan *p, const char *scene_name)
+{
+    int npasses = 0, nreasons = 0;
+    for (int f = 0; f < p->nframes; f++)
+        for (int k = 0; k < p->frame[f].npass; k++)
+            npasses += !p->frame[f].pass[k].if_water;
+    char also[128] = "";
+    if (p->maybe)
+        snprintf(also, sizeof also, " (and %d if the scene has water: its scene pass will say)", p->maybe);
+    char farm[32] = "";
+    if (!strcmp(p->farm, "slurm"))
+        snprintf(farm, sizeof farm, ", FARM=slurm");
+    const char *mode = p->fast ? "fast" : "bands";
+    if (p->anim)
+        printf("render: %s, frames %d-%d of %d-%d (%d) at %dx%d, MODE=%s: %d bands, %d POV-Ray passes, %d to render%s, "
+               "%d jobs%s\n",
+               scene_name, p->from, p->to, p->first, p->last, p->nframes, p->w, p->h, mode, p->nbands, npasses, p->todo,
+               also, p->jobs, farm);
+    else
+        printf("render: %s at %dx%d, MODE=%s: %d bands, %d POV-Ray passes, %d to render%s, %d jobs%s\n", scene_name,
+               p->w, p->h, mode, p->nbands, npasses, p->todo, also, p->jobs, farm);
+    /* One line per stale pass; an animation's first render would list every pass. */
+    int limit = p->anim && p->todo > 12 ? 6 : p->todo;
+    for (int f = 0; f < p->nframes; f++)
+        for (int k = 0; k < p->frame[f].npass; k++) {
+            const plan_pass *ps = &p->frame[f].pass[k];
+            if (!ps->why || ps->if_water)
+                continue;
+            if (nreasons++ < limit)
+                printf("pass %s: %s\n", ps->label, ps->why);
+        }
+    if (nreasons > limit)
+        printf("... and %d more passes\n", nreasons - limit);
+    fflush(stdout);
+}
+
+/* POV-Ray's warnings in the render's pass logs (a cached pass's too: its image is in the
+ * render), each once, after the passes that raised it. */
+static void pov_warnings(const plan *p)
+{
+    povlog_summary s = {0};
+    for (int f = 0; f < p->nframes; f++)
+        for (int k = 0; k < p->frame[f].npass; k++) {
+            const plan_pass *ps = &p->frame[f].pass[k];
+            char *log = xprintf("%s/%s.log", p->frame[f].dir, ps->name);
+            povlog l = {0};
+            if (access(log, F_OK) == 0 && povlog_read(&l, log, p->scene, p->root) == 0)
+                povlog_summary_add(&s, ps->label, &l);
+            povlog_free(&l);
+            free(log);
+        }
+    fflush(stdout);
+    povlog_summary_print(&s, stderr);
+    povlog_summary_free(&s);
+}
+
+static int movie(const plan *p)
+{
+    char *sh = xprintf("%s/scripts/movie.sh", p->root), *dir = xprintf("%s/%s", p->out_dir, p->name),
+         *a = xprintf("%d", p->from), *b = xprintf("%d", p->to), *fps = xprintf("%g", p->fps);
+    char *const argv[] = {sh, dir, p->name, a, b, fps, NULL};
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid == 0) {
+        execv(sh, argv);
+        _exit(127);
+    }
+    int st = 0;
+    waitpid(pid, &st, 0);
+    return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : 2;
+}
+
+/* iris --plain=OUT.exr ...: one ordinary RGB POV-Ray render of the scene (no rain passes:
+ * iris.inc then renders the rain in R, G and B from the three bands weighing most in sRGB),
+ * with the command line the passes get: the reference of the colour round trip and the
+ * benchmark's baseline. */
+static int plain_render(const args *a, const char *out)
+{
+    plan p;
+    setup_plan(&p, a, 1);
+    povray_conf(p.root);
+    long pid_self = (long)getpid();
+    char *dir = path_dir(out), *tmp = xprintf(".plain.tmp%ld.exr", pid_self);
+    char *full_tmp = xprintf("%s/%s", dir, tmp), *log = xprintf("%s.log", out);
+    free(p.work);
+    p.work = xprintf("%s/.plain%ld", dir, pid_self); /* its own link folder, in/ */
+    make_links(&p);
+    args_list v = {0};
+    plan_pass ps = {.w = p.w, .h = p.h, .aa = p.aa};
+    args_push(&v, "povray");
+    plan_pov_argv(&p, &ps, tmp, &v);
+    char *in = xprintf(".plain%ld/in/", pid_self);
+    for (int i = 0; i < v.n; i++) /* the link folder is in .plainPID/, not here */
+        if (!strncmp(v.v[i], "+Iin/", 5) || !strncmp(v.v[i], "+Lin/", 5)) {
+            char *w = xprintf("%.2s%s%s", v.v[i], in, v.v[i] + 5);
+            free(v.v[i]);
+            v.v[i] = w;
+        }
+    for (int i = 0; i < p.declares.n; i++)
+        args_push(&v, p.declares.v[i]);
+    for (int i = 0; i < p.pov.n; i++)
+        args_push(&v, p.pov.v[i]);
+    char **exec_v = xmalloc((size_t)(v.n + 1) * sizeof *exec_v);
+    memcpy(exec_v, v.v, (size_t)v.n * sizeof *exec_v);
+    exec_v[v.n] = NULL;
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        if (chdir(dir) || fd < 0)
+            _exit(127);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        setenv("HOME", xprintf("%s/build/povhome", p.root), 1);
+        execvp("povray", exec_v);
+        _exit(127);
+    }
+    int st = 0;
+    waitpid(pid, &st, 0);
+    char *rm[] = {"rm", "-rf", p.work, NULL};
+    run_quiet(rm, NULL, 0, NULL);
+    if (!(WIFEXITED(st) && WEXITSTATUS(st) == 0 && rename(full_tmp, out) == 0)) {
+        unlink(full_tmp);
+        die("POV-Ray failed on %s (log: %s)", p.scene, log);
+    }
+    return 0;
+}
+
+/* iris --povray ARGS...: POV-Ray as iris runs it (its private povray.conf). */
+static int povray_as_iris(char **argv)
+{
+    povray_conf(IRIS_ROOT);
+    char *home = xprintf("%s/build/povhome", IRIS_ROOT);
+    setenv("HOME", home, 1);
+    argv[0] = "povray";
+    execvp("povray", argv);
+    die("cannot run povray: %s", strerror(errno));
+}
+
+static void info_flags(const args *a)
+{
+    if (a->help)
+        opt_print_help(stdout);
+    else if (a->make_vars)
+        opt_print_make_vars(stdout);
+    else if (a->make_args)
+        opt_print_make_args(stdout);
+    else if (a->readme_table)
+        opt_print_readme_table(stdout);
+    else
+        return;
+    exit(0);
+}
+
+/* The locks of a render: its band folder's, then its output's (one render at a time of
+ * each output, whatever band folder it renders in). Held until iris exits. */
+static void take_locks(const plan *p)
+{
+    char *lf = xprintf("%s/.lock", p->work), *what = xprintf("'%s'", p->work);
+    lock_file(lf, what);
+    free(lf);
+    free(what);
+    char *ld = xprintf("%s/.locks", p->bands_root), *full = path_full(p->out_dir);
+    char hex[REC_HASH_HEX];
+    char *key = xprintf("%s/%s", full ? full : p->out_dir, p->name);
+    rec_sha256_mem(key, strlen(key), hex);
+    hex[16] = '\0';
+    if (mkdir_p(ld))
+        die("cannot create '%s'", ld);
+    lf = xprintf("%s/%s.lock", ld, hex);
+    what = xprintf("the output '%s/%s'", p->out_dir, p->name);
+    lock_file(lf, what);
+    free(lf);
+    free(what);
+    free(ld);
+    free(full);
+    free(key);
+}
+
+/* The steps, the wait, the warnings and the last line. */
+static int render_plan(plan *p)
+{
+    char *scene_name = default_name(p->scene);
+    print_plan(p, scene_name);
+    free(scene_name);
+    char *prog = xprintf("%s/progress", p->work);
+    char *rm[] = {"rm", "-rf", prog, NULL};
+    run_quiet(rm, NULL, 0, NULL);
+    if (mkdir(prog, 0777))
+        die("cannot create '%s'", prog);
+    free(prog);
+    double t0 = now_s();
+    int rc = !strcmp(p->farm, "slurm") ? farm_run(p) : run_local(p);
+    pov_warnings(p);
+    if (rc == 130)
+        return 130;
+    if (rc == 1 && strcmp(p->farm, "slurm"))
+        die("%s", run_failure());
+    if (rc)
+        return 2;
+    double secs = now_s() - t0;
+    if (!p->anim) {
+        printf("render: wrote %s/%s.png and %s/%s.exr in %.1f s\n", p->out_dir, p->name, p->out_dir, p->name, secs);
+        return 0;
+    }
+    printf("render: wrote %d frames, %s/%s/%s_%04d..%04d.png and .exr, in %.1f s\n", p->nframes, p->out_dir, p->name,
+           p->name, p->from, p->to, secs);
+    return p->movie ? movie(p) : 0;
+}
+
+static int render(const args *a)
+{
+    plan p;
+    int dry = a->explain || a->plan_json;
+    setup_plan(&p, a, dry);
+    if (!dry) {
+        take_locks(&p);
+        povray_conf(p.root);
+        make_links(&p);
+        remove_leftovers(&p);
+    }
+    plan_decide(&p);
+    if (!p.trace)
+        fprintf(stderr, "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render\n");
+    int rc = 0;
+    if (a->plan_json)
+        plan_print_json(&p, stdout);
+    else if (a->explain)
+        plan_print_explain(&p, stdout);
+    else
+        rc = render_plan(&p);
+    plan_free(&p);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    farm_keep_argv(argc, argv);
+    if (argc > 1 && !strcmp(argv[1], "--exec"))
+        return run_exec_child(argc - 2, argv + 2);
+    if (argc > 1 && !strcmp(argv[1], "--make-tables")) { /* make tables; [SCENE|- [STEP [BUILD]]] */
+        char err[1024], *bin = exe_dir(), *build = argc > 4 ? xstrdup(argv[4]) : xprintf("%s/build", IRIS_ROOT);
+        char *scene = argc > 2 && strcmp(argv[2], "-") ? path_full(argv[2]) : NULL;
+        if (argc > 2 && strcmp(argv[2], "-") && (!scene || !file_exists(scene)))
+            die("scene '%s' does not exist", argv[2]);
+        char *dir = tables_for(IRIS_ROOT, bin, build, scene, argc > 3 ? argv[3] : "15", err, sizeof err);
+        if (!dir)
+            die("%s", err);
+        printf("%s\n", dir);
+        free(dir);
+        free(bin);
+        return 0;
+    }
+    if (argc > 1 && !strcmp(argv[1], "--povray"))
+        return povray_as_iris(argv + 1);
+    const char *plain = NULL;
+    if (argc > 1 && !strncmp(argv[1], "--plain=", 8)) {
+        plain = argv[1] + 8;
+        argv[1] = argv[0];
+        argv++;
+        argc--;
+    }
+    if (argc > 1 && !strcmp(argv[1], "--task"))
+        return farm_task_main(argc - 2, argv + 2);
+    /* make dies (TERM to make alone): iris stops, and stops what it started. */
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    signal(SIGPIPE, SIG_IGN);
+    args a;
+    args_init(&a);
+    char err[2048];
+    if (args_parse(&a, argc, argv, err, sizeof err))
+        die("%s", err);
+    info_flags(&a);
+    if (plain)
+        return plain_render(&a, plain);
+    int rc = render(&a);
+    args_free(&a);
+    return rc;
+}

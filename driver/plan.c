@@ -1,0 +1,439 @@
+/* plan.c — a render's plan: frames, passes, their keys and why each renders (plan.h). */
+#define _GNU_SOURCE
+#include "plan.h"
+
+#include <cjson/cJSON.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "sceneinfo.h"
+#include "util.h"
+
+static plan_pass *pass_add(plan_frame *fr, const char *name, const char *label, pass_kind kind, int w, int h,
+                           double aa)
+{
+    fr->pass = xrealloc(fr->pass, (size_t)(fr->npass + 1) * sizeof *fr->pass);
+    plan_pass *ps = &fr->pass[fr->npass++];
+    memset(ps, 0, sizeof *ps);
+    ps->name = xstrdup(name);
+    ps->label = xstrdup(label);
+    ps->kind = kind;
+    ps->w = w;
+    ps->h = h;
+    ps->aa = aa;
+    char *k = xprintf("Declare=Iris__Pass_Kind=%d", (int)kind);
+    args_push(&ps->opts, k);
+    free(k);
+    return ps;
+}
+
+static void push_list(args_list *to, const args_list *from)
+{
+    for (int i = 0; i < from->n; i++)
+        args_push(to, from->v[i]);
+}
+
+/* POV-Ray's animation options for frame f alone: POV-Ray sets clock, clock_delta,
+ * frame_number, initial_frame and final_frame as in its own loop. */
+static void frame_opts(const plan *p, int f, args_list *l)
+{
+    char *s[6] = {xprintf("+KFI%d", p->first), xprintf("+KFF%d", p->last), xprintf("+KI%s", p->clock0),
+                  xprintf("+KF%s", p->clock1), xprintf("+SF%d", f), xprintf("+EF%d", f)};
+    for (int i = 0; i < 4; i++)
+        args_push(l, s[i]);
+    if (p->cyclic)
+        args_push(l, "+KC");
+    for (int i = 4; i < 6; i++)
+        args_push(l, s[i]);
+    for (int i = 0; i < 6; i++)
+        free(s[i]);
+}
+
+/* The rain passes of one light: the grey pass, or PACK bands a pass. */
+static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water, const args_list *fo)
+{
+    int ws = p->w * p->ss, hs = p->h * p->ss;
+    if (p->fast) {
+        char *label = xprintf("%s%s", fl, water ? "grey_water" : "grey");
+        plan_pass *ps = pass_add(fr, water ? "pass_grey_water" : "pass_grey", label, KIND_GREY, ws, hs, 0);
+        free(label);
+        if (water)
+            args_push(&ps->opts, "Declare=Iris__Light=1");
+        push_list(&ps->opts, fo);
+        ps->if_water = water == 2;
+        return;
+    }
+    for (int first = 0; first < p->nbands; first += p->pack) {
+        int count = p->nbands - first < p->pack ? p->nbands - first : p->pack;
+        char *name = xprintf("%s%03d", water ? "pass_w" : "pass_", first / p->pack);
+        char *label = xprintf("%s%s_%d-%d", fl, water ? "water" : "bands", first + 1, first + count);
+        plan_pass *ps = pass_add(fr, name, label, KIND_BANDS, ws, hs, 0);
+        char *a = xprintf("Declare=Iris__Pass=%d", first), *b = xprintf("Declare=Iris__Pass_Bands=%d", count);
+        args_push(&ps->opts, a);
+        args_push(&ps->opts, b);
+        if (water)
+            args_push(&ps->opts, "Declare=Iris__Light=1");
+        push_list(&ps->opts, fo);
+        ps->if_water = water == 2;
+        free(a);
+        free(b);
+        free(name);
+        free(label);
+    }
+}
+
+/* Water: 1 the frame's scene pass recorded it, 2 not known yet, 0 none. */
+static int frame_water(const plan_frame *fr)
+{
+    sceneinfo si;
+    char why[256];
+    char *path = xprintf("%s/iris_scene.txt", fr->dir);
+    int rc = sceneinfo_read(path, &si, why, sizeof why);
+    free(path);
+    if (rc == 1)
+        return 2;
+    return rc == 0 && si.water;
+}
+
+static void frame_passes(const plan *p, plan_frame *fr)
+{
+    char *fl = fr->number < 0 ? xstrdup("") : xprintf("f%04d-", fr->number);
+    args_list fo = {0};
+    if (fr->number >= 0)
+        frame_opts(p, fr->number, &fo);
+    int water = frame_water(fr);
+    if (water)
+        rain_passes(p, fr, fl, water, &fo);
+    rain_passes(p, fr, fl, 0, &fo);
+    int ws = p->w * p->ss, hs = p->h * p->ss, wq = (p->w + 3) / 4, hq = (p->h + 3) / 4;
+    char *l;
+    plan_pass *ps = pass_add(fr, "pass_scene", l = xprintf("%sscene", fl), KIND_SCENE, p->w, p->h, p->aa);
+    free(l);
+    args_push(&ps->opts, "Declare=Iris__Write_Info=1");
+    push_list(&ps->opts, &fo);
+    /* The compositor's base: the scene sampled as the rain passes are (iris.inc's kind 3). */
+    ps = pass_add(fr, "pass_base", l = xprintf("%sbase", fl), KIND_BASE, ws, hs, 0);
+    free(l);
+    push_list(&ps->opts, &fo);
+    /* The light probe (kind 4) at a quarter of the size, and its own base. */
+    ps = pass_add(fr, "pass_light", l = xprintf("%slight", fl), KIND_LIGHT, wq, hq, 0);
+    free(l);
+    push_list(&ps->opts, &fo);
+    ps = pass_add(fr, "pass_light_base", l = xprintf("%slight_base", fl), KIND_BASE, wq, hq, 0);
+    free(l);
+    push_list(&ps->opts, &fo);
+    list_free(&fo);
+    free(fl);
+}
+
+static char *escaped_args(const args_list *l)
+{
+    size_t cap = 64, len = 0;
+    char *s = xmalloc(cap);
+    s[0] = '\0';
+    for (int i = 0; i < l->n; i++) {
+        size_t need = 4 * strlen(l->v[i]) + 2;
+        char *e = xmalloc(need);
+        if (rec_escape(l->v[i], e, need))
+            e[0] = '\0';
+        size_t el = strlen(e);
+        if (len + el + 2 > cap)
+            s = xrealloc(s, cap = 2 * (len + el + 2));
+        if (len)
+            s[len++] = ' ';
+        memcpy(s + len, e, el + 1);
+        len += el;
+        free(e);
+    }
+    return s;
+}
+
+static void pass_key(const plan *p, plan_pass *ps)
+{
+    char *v;
+    rec_key_add(&ps->key, "povray", p->pov_id);
+    rec_key_add(&ps->key, "iris", p->iris_id);
+    rec_key_add(&ps->key, "scene", p->scene);
+    rec_key_add(&ps->key, "tables", p->tables);
+    rec_key_add(&ps->key, "size", v = xprintf("%dx%d", ps->w, ps->h));
+    free(v);
+    rec_key_add(&ps->key, "antialiasing", v = xprintf("%g", ps->aa));
+    free(v);
+    rec_key_add(&ps->key, "libraries", v = escaped_args(&p->libs));
+    free(v);
+    args_list all = {0};
+    push_list(&all, &ps->opts);
+    push_list(&all, &p->declares);
+    push_list(&all, &p->pov);
+    rec_key_add(&ps->key, "options", v = escaped_args(&all));
+    free(v);
+    list_free(&all);
+}
+
+void plan_build(plan *p)
+{
+    p->nframes = p->anim ? p->to - p->from + 1 : 1;
+    p->frame = xmalloc((size_t)p->nframes * sizeof *p->frame);
+    for (int i = 0; i < p->nframes; i++) {
+        plan_frame *fr = &p->frame[i];
+        memset(fr, 0, sizeof *fr);
+        fr->number = p->anim ? p->from + i : -1;
+        fr->rel = p->anim ? xprintf("frame_%04d", fr->number) : xstrdup(".");
+        fr->dir = p->anim ? xprintf("%s/%s", p->work, fr->rel) : xstrdup(p->work);
+        fr->out = p->anim ? xprintf("%s/%s/%s_%04d", p->out_dir, p->name, p->name, fr->number)
+                          : xprintf("%s/%s", p->out_dir, p->name);
+        frame_passes(p, fr);
+        for (int k = 0; k < fr->npass; k++)
+            pass_key(p, &fr->pass[k]);
+    }
+}
+
+char *plan_pass_image(const plan_frame *fr, const plan_pass *ps) { return xprintf("%s/%s.exr", fr->dir, ps->name); }
+
+static char *pass_why(const plan *p, const plan_frame *fr, const plan_pass *ps)
+{
+    char why[4096];
+    char *image = plan_pass_image(fr, ps), *rec = xprintf("%s/%s.rec", fr->dir, ps->name);
+    const char *outs[1] = {image};
+    int stale = rec_why(rec, &ps->key, outs, 1, p->scene_dir, why, sizeof why);
+    free(image);
+    free(rec);
+    if (stale)
+        return xstrdup(why);
+    if (ps->kind == KIND_SCENE) {
+        sceneinfo si;
+        char *path = xprintf("%s/iris_scene.txt", fr->dir);
+        int rc = sceneinfo_read(path, &si, why, sizeof why);
+        free(path);
+        if (rc == 1)
+            return xstrdup("its record of the scene (iris_scene.txt) is missing");
+        if (rc < 0)
+            return xstrdup("its record of the scene (iris_scene.txt) is damaged");
+    }
+    if (!p->trace)
+        return xstrdup("its record cannot be kept");
+    return NULL;
+}
+
+static long file_size(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) ? -1 : (long)st.st_size;
+}
+
+/* Which passes wait for their frame's scene pass (plan_pass.after_scene). */
+static void frame_order(plan_frame *fr)
+{
+    int scene_stale = 0;
+    for (int k = 0; k < fr->npass; k++)
+        scene_stale |= fr->pass[k].kind == KIND_SCENE && fr->pass[k].why;
+    char *rca = xprintf("%s/pass_scene.rca", fr->dir);
+    long cache = file_size(rca);
+    free(rca);
+    for (int k = 0; k < fr->npass; k++) {
+        plan_pass *ps = &fr->pass[k];
+        ps->after_scene = scene_stale && ps->kind != KIND_SCENE && ps->why && (ps->if_water || cache != 0);
+    }
+}
+
+void plan_decide(plan *p)
+{
+    p->todo = p->maybe = 0;
+    for (int i = 0; i < p->nframes; i++) {
+        for (int k = 0; k < p->frame[i].npass; k++) {
+            plan_pass *ps = &p->frame[i].pass[k];
+            free(ps->why);
+            ps->why = pass_why(p, &p->frame[i], ps);
+            if (ps->if_water)
+                p->maybe++;
+            else if (ps->why)
+                p->todo++;
+        }
+        frame_order(&p->frame[i]);
+    }
+}
+
+void plan_pov_argv(const plan *p, const plan_pass *ps, const char *tmp_image, args_list *a)
+{
+    char *s;
+    args_push(a, "+Iin/scene.pov");
+    args_push(a, s = xprintf("+O%s", tmp_image));
+    free(s);
+    args_push(a, "+FE");
+    args_push(a, s = xprintf("+W%d", ps->w));
+    free(s);
+    args_push(a, s = xprintf("+H%d", ps->h));
+    free(s);
+    args_push(a, "+Lin/dir");
+    for (int i = 0; i < p->libs.n; i++) {
+        args_push(a, s = xprintf("+Lin/lib%d", i + 1));
+        free(s);
+    }
+    args_push(a, "+Lin/povinc");
+    args_push(a, "+Lin/tables");
+    if (ps->aa > 0) {
+        args_push(a, s = xprintf("+A%g", ps->aa));
+        free(s);
+        args_push(a, "+AM2");
+        args_push(a, "+R2");
+    } else {
+        args_push(a, "-A");
+    }
+    args_push(a, s = xprintf("+WT%d", p->jobs));
+    free(s);
+    const char *quiet[] = {"-D", "-V", "-GS", "-GR"};
+    for (int i = 0; i < 4; i++)
+        args_push(a, quiet[i]);
+}
+
+void plan_pass_argv(const plan *p, const plan_pass *ps, const char *tmp_image, int radiosity, const char *rca_tmp,
+                    args_list *a)
+{
+    char *s;
+    plan_pov_argv(p, ps, tmp_image, a);
+    args_push(a, ps->opts.v[0]); /* Declare=Iris__Pass_Kind */
+    /* Radiosity is computed once, by the scene pass, as the scene asks; the other passes
+     * load its cache and gather almost nothing of their own (iris.inc's
+     * Iris__Radiosity_Cache), so their differences are the rain's light alone. */
+    if (radiosity == 1) {
+        args_push(a, "+RFO");
+        args_push(a, s = xprintf("+RF%s", rca_tmp));
+        free(s);
+    } else if (radiosity == 2) {
+        args_push(a, "+RFI");
+        args_push(a, "+RFpass_scene.rca");
+        args_push(a, "Declare=Iris__Radiosity_Cache=1");
+    }
+    for (int i = 1; i < ps->opts.n; i++)
+        args_push(a, ps->opts.v[i]);
+    push_list(a, &p->declares);
+    push_list(a, &p->pov);
+}
+
+void plan_free(plan *p)
+{
+    for (int i = 0; i < p->nframes; i++) {
+        plan_frame *fr = &p->frame[i];
+        for (int k = 0; k < fr->npass; k++) {
+            plan_pass *ps = &fr->pass[k];
+            free(ps->name);
+            free(ps->label);
+            free(ps->why);
+            list_free(&ps->opts);
+            rec_key_free(&ps->key);
+        }
+        free(fr->pass);
+        free(fr->rel);
+        free(fr->dir);
+        free(fr->out);
+    }
+    free(p->frame);
+    p->frame = NULL;
+    p->nframes = 0;
+    char **text[] = {&p->root,       &p->bin,    &p->scene,     &p->scene_dir, &p->tables,  &p->work,
+                     &p->bands_root, &p->out_dir, &p->name,     &p->illuminant, &p->tonemap, &p->footprint,
+                     &p->farm,       &p->farm_opts, &p->clock0, &p->clock1,    &p->pov_id,  &p->iris_id};
+    for (size_t i = 0; i < sizeof text / sizeof *text; i++) {
+        free(*text[i]);
+        *text[i] = NULL;
+    }
+    list_free(&p->declares);
+    list_free(&p->pov);
+    list_free(&p->libs);
+}
+
+static const char *kind_name(pass_kind k)
+{
+    static const char *const names[] = {"scene", "grey", "bands", "base", "light"};
+    return names[k];
+}
+
+void plan_print_explain(const plan *p, FILE *f)
+{
+    fprintf(f, "scene %s\ntables %s\nband folder %s\n", p->scene, p->tables, p->work);
+    for (int i = 0; i < p->nframes; i++) {
+        const plan_frame *fr = &p->frame[i];
+        if (fr->number >= 0)
+            fprintf(f, "frame %d (%s) -> %s.png\n", fr->number, fr->rel, fr->out);
+        else
+            fprintf(f, "still -> %s.png\n", fr->out);
+        for (int k = 0; k < fr->npass; k++) {
+            const plan_pass *ps = &fr->pass[k];
+            fprintf(f, "  pass %-14s %-5s %dx%d  %s\n", ps->label, kind_name(ps->kind), ps->w, ps->h,
+                    ps->if_water ? "renders if its scene pass finds water"
+                    : ps->why    ? ps->why
+                                 : "up to date");
+        }
+        fprintf(f, "  compositing after its passes\n");
+    }
+    fprintf(f, "%d to render, %d if the scene has water\n", p->todo, p->maybe);
+}
+
+static cJSON *strings(const args_list *l)
+{
+    cJSON *a = cJSON_CreateArray();
+    for (int i = 0; i < l->n; i++)
+        cJSON_AddItemToArray(a, cJSON_CreateString(l->v[i]));
+    return a;
+}
+
+static cJSON *pass_json(const plan *p, const plan_pass *ps)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "name", ps->name);
+    cJSON_AddStringToObject(o, "label", ps->label);
+    cJSON_AddStringToObject(o, "kind", kind_name(ps->kind));
+    cJSON_AddNumberToObject(o, "width", ps->w);
+    cJSON_AddNumberToObject(o, "height", ps->h);
+    cJSON_AddNumberToObject(o, "antialias", ps->aa);
+    cJSON_AddBoolToObject(o, "if_water", ps->if_water);
+    cJSON_AddBoolToObject(o, "stale", ps->why != NULL);
+    cJSON_AddBoolToObject(o, "after_scene", ps->after_scene);
+    if (ps->why)
+        cJSON_AddStringToObject(o, "why", ps->why);
+    else
+        cJSON_AddNullToObject(o, "why");
+    args_list argv = {0};
+    args_push(&argv, "povray");
+    plan_pass_argv(p, ps, "OUTPUT.exr", ps->kind == KIND_SCENE ? 1 : 0, "RADIOSITY.rca", &argv);
+    cJSON_AddItemToObject(o, "argv", strings(&argv));
+    list_free(&argv);
+    return o;
+}
+
+void plan_print_json(const plan *p, FILE *f)
+{
+    cJSON *root = cJSON_CreateObject();
+    cJSON_AddStringToObject(root, "scene", p->scene);
+    cJSON_AddStringToObject(root, "tables", p->tables);
+    cJSON_AddStringToObject(root, "work", p->work);
+    cJSON_AddStringToObject(root, "mode", p->fast ? "fast" : "bands");
+    cJSON_AddNumberToObject(root, "width", p->w);
+    cJSON_AddNumberToObject(root, "height", p->h);
+    cJSON_AddNumberToObject(root, "bands", p->nbands);
+    cJSON_AddNumberToObject(root, "jobs", p->jobs);
+    cJSON_AddNumberToObject(root, "to_render", p->todo);
+    cJSON_AddNumberToObject(root, "if_water", p->maybe);
+    cJSON_AddBoolToObject(root, "traced", p->trace);
+    cJSON *frames = cJSON_AddArrayToObject(root, "frames");
+    for (int i = 0; i < p->nframes; i++) {
+        const plan_frame *fr = &p->frame[i];
+        cJSON *o = cJSON_CreateObject();
+        if (fr->number >= 0)
+            cJSON_AddNumberToObject(o, "number", fr->number);
+        else
+            cJSON_AddNullToObject(o, "number");
+        cJSON_AddStringToObject(o, "dir", fr->dir);
+        cJSON_AddStringToObject(o, "out", fr->out);
+        cJSON *passes = cJSON_AddArrayToObject(o, "passes");
+        for (int k = 0; k < fr->npass; k++)
+            cJSON_AddItemToArray(passes, pass_json(p, &fr->pass[k]));
+        cJSON_AddItemToArray(frames, o);
+    }
+    char *s = cJSON_Print(root);
+    if (s)
+        fprintf(f, "%s\n", s);
+    cJSON_free(s);
+    cJSON_Delete(root);
+}

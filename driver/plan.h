@@ -1,0 +1,81 @@
+/* plan.h — a render's plan, typed: its frames, each frame's POV-Ray passes (argv arrays,
+ * never a string split again), why each pass must render, and each frame's compositing.
+ *
+ * The scene renders as written in RGB (the scene pass), and the rain's light apart: in the
+ * fast mode one grey pass, in the bands mode one pass per PACK bands; a base pass (the
+ * scene sampled as the rain passes are), the light probe and its base. With water
+ * (iris_scene.txt says so) the rain has a second light with passes of its own; before the
+ * frame's scene pass has ever run that is not known, and those passes wait for it
+ * (if_water). */
+#ifndef IRIS_PLAN_H
+#define IRIS_PLAN_H
+
+#include "args.h"
+#include "record.h"
+
+/* iris.inc's Iris__Pass_Kind */
+typedef enum { KIND_SCENE = 0, KIND_GREY = 1, KIND_BANDS = 2, KIND_BASE = 3, KIND_LIGHT = 4 } pass_kind;
+
+typedef struct {
+    char *name;       /* "pass_grey": the image NAME.exr, its record NAME.rec, log NAME.log */
+    char *label;      /* "grey", "bands_1-3", "f0002-scene" */
+    pass_kind kind;
+    int w, h;
+    double aa;        /* POV-Ray's +A threshold; 0 off */
+    int if_water;     /* renders only if the frame's scene pass records water */
+    args_list opts;   /* its own POV-Ray options (Declare=Iris__Pass_Kind=..., the frame's) */
+    rec_key key;      /* what its record must match */
+    char *why;        /* why it renders, or NULL: up to date */
+    int after_scene;  /* it waits for its frame's scene pass: that renders now and may leave
+                         radiosity's cache (unless its last run left an empty one), or it
+                         is a water pass (if_water) */
+} plan_pass;
+
+typedef struct {
+    int number;       /* the animation's frame number; -1 a still */
+    char *rel;        /* "." or "frame_0002": its folder in the band folder */
+    char *dir;        /* the folder's full path */
+    char *out;        /* the output without extension: OUT/NAME or OUT/NAME/NAME_0002 */
+    plan_pass *pass;
+    int npass;
+} plan_frame;
+
+typedef struct {
+    /* where */
+    char *root, *bin, *scene, *scene_dir, *tables, *work, *bands_root, *out_dir, *name;
+    /* how */
+    int w, h, ss, pack, nbands, jobs, trace, fast, rain_only, rain_out;
+    double aa, ev, fps;
+    char *illuminant, *tonemap, *footprint, *farm, *farm_opts;
+    int movie;
+    args_list declares, pov, libs;
+    /* the animation: anim 0 a still */
+    int anim, first, last, from, to, cyclic;
+    char *clock0, *clock1;
+    /* what */
+    plan_frame *frame;
+    int nframes;
+    int todo, maybe;  /* passes to render; water passes that may */
+    char *pov_id, *iris_id;
+} plan;
+
+/* The frames, their passes and keys, from the settings in p (all but frame, todo, maybe). */
+void plan_build(plan *p);
+/* Decides each pass's why (records, the scene pass's iris_scene.txt, tracing) and counts
+ * todo and maybe. */
+void plan_decide(plan *p);
+/* The POV-Ray argv of pass ps of frame fr (after "povray"), with TMP_IMAGE as its output;
+ * radiosity: 0 none, 1 the scene pass saves its cache, 2 a pass loads it. */
+void plan_pass_argv(const plan *p, const plan_pass *ps, const char *tmp_image, int radiosity,
+                    const char *rca_tmp, args_list *argv);
+/* The POV-Ray options every pass and the plain render share (the scene and the search
+ * path through the link folder in/, the output, size, anti-aliasing, threads, quiet). */
+void plan_pov_argv(const plan *p, const plan_pass *ps, const char *tmp_image, args_list *argv);
+/* iris --explain: the plan and why each pass renders; --plan-json: the same as JSON. */
+void plan_print_explain(const plan *p, FILE *f);
+void plan_print_json(const plan *p, FILE *f);
+/* The pass's outputs' full paths (its image), for records. */
+char *plan_pass_image(const plan_frame *fr, const plan_pass *ps);
+void plan_free(plan *p);
+
+#endif

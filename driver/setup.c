@@ -1,0 +1,438 @@
+/* setup.c — a render's plan from iris's arguments (setup.h): the scene, the settings, the
+ * tables, the band folder, POV-Ray's and iris's identity, the frames and passes. */
+#define _GNU_SOURCE
+#include <dirent.h>
+#include <errno.h>
+#include <stdarg.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "anim.h"
+#include "setup.h"
+#include "args.h"
+#include "plan.h"
+#include "record.h"
+#include "tables.h"
+#include "util.h"
+
+#ifndef IRIS_ROOT
+#define IRIS_ROOT "."
+#endif
+
+int die(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fflush(stdout);
+    fputs("render: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    exit(2);
+}
+
+char *exe_dir(void)
+{
+    char buf[4096];
+    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+    if (n <= 0)
+        return xstrdup(".");
+    buf[n] = '\0';
+    return path_dir(buf);
+}
+
+/* A program on PATH, its full path (NULL: none). */
+char *on_path(const char *prog)
+{
+    const char *path = getenv("PATH");
+    if (!path)
+        return NULL;
+    char *copy = xstrdup(path), *save = NULL, *found = NULL;
+    for (char *d = strtok_r(copy, ":", &save); d && !found; d = strtok_r(NULL, ":", &save)) {
+        char *f = xprintf("%s/%s", *d ? d : ".", prog);
+        if (access(f, X_OK) == 0)
+            found = f;
+        else
+            free(f);
+    }
+    free(copy);
+    return found;
+}
+
+static char *id16(const char *what, const char *path)
+{
+    char hex[REC_HASH_HEX];
+    char *real = realpath(path, NULL);
+    if (!real || rec_sha256_file(real, hex))
+        die("cannot read %s ('%s')", what, path);
+    free(real);
+    hex[16] = '\0';
+    return xprintf("%s", hex);
+}
+
+/* Runs argv quietly; its exit status, or -1. */
+int run_quiet(char *const argv[], const char *capture, size_t n, char *out)
+{
+    int fd[2];
+    if (pipe(fd))
+        return -1;
+    pid_t pid = fork();
+    if (pid == 0) {
+        close(fd[0]);
+        int null = open("/dev/null", O_RDWR);
+        dup2(null, 0);
+        dup2(capture ? fd[1] : null, 1);
+        dup2(capture ? fd[1] : null, 2);
+        execvp(argv[0], argv);
+        _exit(127);
+    }
+    close(fd[1]);
+    size_t got = 0;
+    ssize_t r;
+    while (out && got + 1 < n && (r = read(fd[0], out + got, n - 1 - got)) > 0)
+        got += (size_t)r;
+    if (out)
+        out[got] = '\0';
+    close(fd[0]);
+    int st;
+    if (pid < 0 || waitpid(pid, &st, 0) < 0)
+        return -1;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* Recording what POV-Ray reads needs strace, and ptrace permitted. */
+static int can_trace(void)
+{
+    char *const argv[] = {"strace", "-f", "--seccomp-bpf", "-qq", "-xx", "-e", "trace=open,openat,creat",
+                          "-e", "signal=none", "-o", "/dev/null", "true", NULL};
+    return run_quiet(argv, NULL, 0, NULL) == 0;
+}
+
+/* A name without folder and .pov is a scene of the project (SCENE=fogbow). */
+static char *scene_path(const char *root, const char *arg)
+{
+    if (!*arg)
+        die("no scene: give +Iscene.pov (or a scene's name in scenes/, e.g. fogbow)");
+    char *in_scenes = xprintf("%s/scenes/%s.pov", root, arg);
+    char *s = access(arg, F_OK) != 0 && file_exists(in_scenes) ? in_scenes : (free(in_scenes), xstrdup(arg));
+    if (in_scenes != s)
+        in_scenes = NULL;
+    if (strchr(s, '\n'))
+        die("the scene's path has a line break in it; rename the file or its folder");
+    if (!file_exists(s))
+        die("scene '%s' does not exist", s);
+    char *full = path_full(s);
+    if (!full || access(full, R_OK))
+        die("scene '%s' is not readable", s);
+    free(s);
+    return full;
+}
+
+char *default_name(const char *scene)
+{
+    char *base = path_base(scene);
+    size_t n = strlen(base);
+    if (n > 4 && !strcmp(base + n - 4, ".pov"))
+        base[n - 4] = '\0';
+    return base;
+}
+
+/* The compositor checks its own options (EV, ILLUMINANT) now, not after an hour of rendering. */
+static void check_compositor(const plan *p)
+{
+    char *co = xprintf("%s/compositor", p->bin), *bands = xprintf("%s/bands.csv", p->tables),
+         *comp = xprintf("%s/compose.csv", p->tables), *ev = xprintf("%.17g", p->ev);
+    char *const argv[] = {co,         "--bands",    bands,      "--compose", comp,     "--illuminant",
+                          p->illuminant, "--exposure", ev,         "--tonemap", p->tonemap, "--weights",
+                          "/dev/null", NULL};
+    char out[2048];
+    int rc = run_quiet(argv, "capture", sizeof out, out);
+    if (rc != 0) {
+        char *nl = strchr(out, '\n');
+        if (nl)
+            *nl = '\0';
+        const char *why = !strncmp(out, "compositor: ", 12) ? out + 12 : out;
+        die("%s", *why ? why : "the compositor refuses its options");
+    }
+    free(co);
+    free(bands);
+    free(comp);
+    free(ev);
+}
+
+static int csv_rows(const char *path)
+{
+    char *s = read_file(path, NULL);
+    if (!s)
+        return -1;
+    int n = 0;
+    for (char *c = s; *c; c++)
+        n += *c == '\n';
+    free(s);
+    return n - 1;
+}
+
+/* The band folder: BANDS/<scene key>/<size>-<mode>[-packP]-aa<AA>-ss<SS>-t<tag>, the tag
+ * from the tables and every POV-Ray option the passes get. */
+static char *band_folder(const plan *p, const char *bands_root)
+{
+    size_t cap = 256, len = 0;
+    char *all = xmalloc(cap);
+    const args_list *lists[] = {&p->declares, &p->pov, &p->libs};
+    len = (size_t)snprintf(all, cap, "%s", p->tables) + 1;
+    for (int l = 0; l < 3; l++)
+        for (int i = 0; i < lists[l]->n; i++) {
+            size_t m = strlen(lists[l]->v[i]) + 1;
+            if (len + m + 2 > cap)
+                all = xrealloc(all, cap = 2 * (len + m + 2));
+            memcpy(all + len, lists[l]->v[i], m);
+            len += m;
+        }
+    char hex[REC_HASH_HEX];
+    rec_sha256_mem(all, len, hex);
+    free(all);
+    hex[12] = '\0';
+    char *key = tables_scene_key(p->scene);
+    char *pack = p->fast ? xstrdup("") : xprintf("-pack%d", p->pack);
+    char *w = xprintf("%s/%s/%dx%d-%s%s-aa%g-ss%d-t%s", bands_root, key, p->w, p->h, p->fast ? "fast" : "bands", pack,
+                      p->aa, p->ss, hex);
+    free(key);
+    free(pack);
+    return w;
+}
+
+/* One render at a time holds FILE's lock: a second waits for the first, and says so. */
+int lock_file(const char *file, const char *what)
+{
+    int fd = open(file, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0)
+        die("cannot lock %s ('%s'): %s", what, file, strerror(errno));
+    if (flock(fd, LOCK_EX | LOCK_NB)) {
+        fprintf(stderr, "render: another render is using %s; waiting for it to finish\n", what);
+        if (flock(fd, LOCK_EX))
+            die("cannot lock %s ('%s'): %s", what, file, strerror(errno));
+    }
+    return fd;
+}
+
+/* Debian's POV-Ray reads and writes only in permitted folders: a private HOME under
+ * build/ holds a povray.conf that permits reading everywhere and writing below the folder
+ * POV-Ray runs in; the user's own ~/.povray is neither read nor changed. */
+void povray_conf(const char *root)
+{
+    char *dir = xprintf("%s/build/povhome/.povray/3.7", root), *conf = xprintf("%s/povray.conf", dir);
+    static const char text[] = "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n"
+                               "[Permitted Paths]\nread* = /\nread+write* = .\n";
+    if (!file_exists(conf)) {
+        if (mkdir_p(dir) || write_file_atomic(conf, text, sizeof text - 1))
+            die("cannot write POV-Ray's settings under '%s/build/povhome'", root);
+        /* A file POV-Ray reads counts as changed while a pass ran when it is newer than the
+         * pass's start less a clock tick (record.h): made now, it is older than that. */
+        struct timespec tick = {0, 20000000};
+        nanosleep(&tick, NULL);
+    }
+    free(dir);
+    free(conf);
+}
+
+/* POV-Ray gets no user path on its command line (it takes none with a double quote or a
+ * non-ASCII letter): a link folder in/ holds scene.pov, dir (its folder), povinc, tables
+ * and lib1.. (the +L folders), read by these names from the folder POV-Ray runs in. */
+static void link_one(const char *in, const char *name, const char *target)
+{
+    char *tmp = xprintf("%s/.%s.%ld", in, name, (long)getpid()), *to = xprintf("%s/%s", in, name);
+    unlink(tmp);
+    if (symlink(target, tmp) || rename(tmp, to))
+        die("cannot make the link folder '%s': %s", in, strerror(errno));
+    free(tmp);
+    free(to);
+}
+
+void make_links(const plan *p)
+{
+    char *in = xprintf("%s/in", p->work), *povinc = xprintf("%s/povinc", p->root);
+    if (mkdir_p(in))
+        die("cannot make the link folder '%s'", in);
+    link_one(in, "scene.pov", p->scene);
+    link_one(in, "dir", p->scene_dir);
+    link_one(in, "povinc", povinc);
+    link_one(in, "tables", p->tables);
+    for (int i = 0; i < p->libs.n; i++) {
+        char *n = xprintf("lib%d", i + 1);
+        link_one(in, n, p->libs.v[i]);
+        free(n);
+    }
+    for (int f = 0; f < p->nframes && p->anim; f++) {
+        char *d = xprintf("%s/frame_%04d", p->work, p->from + f), *l = xprintf("%s/in", d);
+        if (mkdir_p(d))
+            die("cannot create the frame folder '%s'", d);
+        char *tmp = xprintf("%s.%ld", l, (long)getpid());
+        unlink(tmp);
+        if (symlink("../in", tmp) || rename(tmp, l))
+            die("cannot create the frame folder '%s'", d);
+        free(tmp);
+        free(d);
+        free(l);
+    }
+    free(in);
+    free(povinc);
+}
+
+/* Temporary files a killed render left (it held this band folder's lock, as we do now). */
+void remove_leftovers(const plan *p)
+{
+    for (int f = 0; f < p->nframes; f++) {
+        char *dir = p->frame[f].dir;
+        DIR *d = opendir(dir);
+        struct dirent *e;
+        while (d && (e = readdir(d)))
+            if (!strncmp(e->d_name, ".pass_", 6)) {
+                char *x = xprintf("%s/%s", dir, e->d_name);
+                unlink(x);
+                free(x);
+            }
+        if (d)
+            closedir(d);
+    }
+}
+
+static void output_folder_check(const char *out)
+{
+    char *probe = xstrdup(out);
+    while (access(probe, F_OK) != 0) {
+        char *up = path_dir(probe);
+        free(probe);
+        probe = up;
+    }
+    char *real = realpath(probe, NULL);
+    if (!dir_exists(probe) || access(probe, W_OK) || (real && !strncmp(real, "/proc", 5)))
+        die("cannot write to the output folder '%s'", out);
+    free(real);
+    free(probe);
+}
+
+static void settings(plan *p, const args *a)
+{
+    const opt_values *o = &a->opt;
+    p->w = (int)o->num[OPT_WIDTH];
+    p->h = (int)o->num[OPT_HEIGHT];
+    p->aa = o->num[OPT_ANTIALIAS];
+    p->ss = (int)o->num[OPT_SS];
+    p->pack = (int)o->num[OPT_PACK];
+    p->fast = !strcmp(o->text[OPT_MODE], "fast");
+    p->rain_only = (int)o->num[OPT_RAIN_ONLY];
+    p->rain_out = (int)o->num[OPT_RAIN_OUT];
+    p->ev = o->num[OPT_EV];
+    p->fps = o->num[OPT_FPS];
+    p->movie = (int)o->num[OPT_MOVIE];
+    p->illuminant = xstrdup(o->text[OPT_ILLUMINANT]);
+    p->tonemap = xstrdup(o->text[OPT_TONEMAP]);
+    p->footprint = xstrdup(o->text[OPT_FOOTPRINT]);
+    p->farm = xstrdup(o->text[OPT_FARM]);
+    p->farm_opts = xstrdup(o->text[OPT_FARM_OPTS]);
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    p->jobs = *o->text[OPT_JOBS] ? (int)o->num[OPT_JOBS] : (int)(cores > 0 ? cores : 1);
+    for (int i = 0; i < a->declares.n; i++)
+        args_push(&p->declares, a->declares.v[i]);
+    for (int i = 0; i < a->pov.n; i++)
+        args_push(&p->pov, a->pov.v[i]);
+    if (a->libs.n > 64)
+        die("at most 64 library folders (+L), not %d", a->libs.n);
+    for (int i = 0; i < a->libs.n; i++) {
+        char *full = realpath(a->libs.v[i], NULL);
+        if (!full)
+            die("library folder (+L) '%s' does not exist", a->libs.v[i]);
+        args_push(&p->libs, full);
+        free(full);
+    }
+}
+
+static void checks(const plan *p)
+{
+    if (p->movie && !p->anim)
+        die("MOVIE=1 needs an animation: give FRAMES=A-B too");
+    char *x;
+    if (p->movie && !(x = on_path("ffmpeg")))
+        die("MOVIE=1 needs ffmpeg (not on PATH): run make deps as root, or apt-get install ffmpeg");
+    if (!strcmp(p->farm, "slurm")) {
+        const char *need[] = {"sbatch", "squeue", "scancel", "scontrol"};
+        for (int i = 0; i < 4; i++) {
+            if (!(x = on_path(need[i])))
+                die("FARM=slurm needs Slurm's %s on PATH (Debian: slurm-client), on a machine that can submit jobs",
+                    need[i]);
+            free(x);
+        }
+    }
+    if (!(x = on_path("povray")))
+        die("POV-Ray is not installed (povray not on PATH): run make deps as root");
+    free(x);
+}
+
+static void tables(plan *p, const args *a)
+{
+    char err[1024], *build = xprintf("%s/build", p->root);
+    const char *t = a->opt.text[OPT_TABLES];
+    if (*t) {
+        p->tables = realpath(t, NULL);
+        if (!p->tables)
+            p->tables = xstrdup(t);
+    } else if (!(p->tables = tables_for(p->root, p->bin, build, p->scene, a->opt.text[OPT_STEP], err, sizeof err))) {
+        die("%s", err);
+    }
+    free(build);
+    const char *need[] = {"bands.csv", "iris_bands.inc", "compose.csv"};
+    for (int i = 0; i < 3; i++) {
+        char *f = xprintf("%s/%s", p->tables, need[i]);
+        if (!file_exists(f))
+            die("no tables in '%s' (or tables from an older tablegen): run make tables", p->tables);
+        free(f);
+    }
+    char *co = xprintf("%s/compositor", p->bin);
+    if (access(co, X_OK))
+        die("no compositor in '%s': run make", p->bin);
+    free(co);
+    char *bands = xprintf("%s/bands.csv", p->tables);
+    p->nbands = csv_rows(bands);
+    free(bands);
+}
+
+void setup_plan(plan *p, const args *a, int dry)
+{
+    char err[2048];
+    memset(p, 0, sizeof *p);
+    p->root = xstrdup(IRIS_ROOT);
+    p->bin = exe_dir();
+    p->scene = scene_path(p->root, a->opt.text[OPT_SCENE]);
+    p->scene_dir = path_dir(p->scene);
+    p->name = *a->opt.text[OPT_NAME] ? xstrdup(a->opt.text[OPT_NAME]) : default_name(p->scene);
+    if (!*p->name || strchr(p->name, '/') || !strcmp(p->name, ".") || !strcmp(p->name, ".."))
+        die("NAME must be a file name for the output, without a folder, not '%s'", p->name);
+    p->out_dir = xstrdup(a->opt.text[OPT_OUT]);
+    settings(p, a);
+    if (anim_parse(a, p, err, sizeof err))
+        die("%s", err);
+    checks(p);
+    tables(p, a);
+    check_compositor(p);
+    const char *bands_root = a->opt.text[OPT_BANDS_DIR];
+    p->bands_root = *bands_root ? xstrdup(bands_root) : xprintf("%s/build/bands", p->root);
+    p->work = band_folder(p, p->bands_root);
+    if (!dry && mkdir_p(p->work))
+        die("cannot create the band folder '%s'", p->work);
+    output_folder_check(p->out_dir);
+    char *povray = on_path("povray");
+    p->pov_id = id16("POV-Ray", povray);
+    free(povray);
+    p->iris_id = id16("iris itself", "/proc/self/exe");
+    p->trace = can_trace();
+    plan_build(p);
+}

@@ -1,0 +1,39 @@
+/* util.h — the small things every part of iris needs: checked allocation, formatted
+ * strings, paths, and files written whole (temp file in the same folder, fsync, rename). */
+#ifndef IRIS_UTIL_H
+#define IRIS_UTIL_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "args.h"
+
+void *xmalloc(size_t n);
+void *xrealloc(void *p, size_t n);
+char *xstrdup(const char *s);
+/* A malloc'd string, as printf would print it. */
+char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* The folder part of a path ("." when none) and the file part, malloc'd. */
+char *path_dir(const char *path);
+char *path_base(const char *path);
+/* PATH's full path through its folder's physical location (the file itself need not be a
+ * real path, a link stays a link); NULL when its folder does not exist. */
+char *path_full(const char *path);
+/* mkdir -p; 0 or -1 (errno). */
+int mkdir_p(const char *path);
+int file_exists(const char *path);
+int dir_exists(const char *path);
+
+/* Writes TEXT (n bytes) to PATH whole: PATH.tmpPID, fsync, rename. 0 or -1 (errno). */
+int write_file_atomic(const char *path, const char *text, size_t n);
+/* The whole content of a file, NUL-terminated, malloc'd (NULL on error, errno set). */
+char *read_file(const char *path, size_t *n);
+
+/* Frees an args_list's strings and array and empties it. */
+void list_free(args_list *l);
+
+/* Seconds since an arbitrary start (CLOCK_MONOTONIC) and since the epoch. */
+double now_s(void);
+
+#endif
