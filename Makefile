@@ -41,7 +41,7 @@ TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
-               tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh
+               tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 CHECK_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/any_scene.sh tests/animation.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/figures.sh \
@@ -229,7 +229,7 @@ tables: $(BIN)/tablegen $(BIN)/raingen $(BIN)/iris
 # (its sidecar SCENE.tables, or the default set for STEP), plans, renders and composites.
 render: deps
 	@$(MAKE) --no-print-directory all
-	@$(BIN)/iris $(IRIS_ARGS)
+	@exec $(BIN)/iris $(IRIS_ARGS)
 
 # make movie: make render of an animation (FRAMES=...), then its frames as an MP4 (ffmpeg).
 movie:

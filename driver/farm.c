@@ -604,11 +604,9 @@ static int submit_and_wait(farm_ctx *c)
     for (int i = 0; i < 30; i++) {
         char *msg = first_failure(c->progress);
         if (msg) {
-            fflush(stdout);
-            if (*msg)
-                fprintf(stderr, "render: %s\n", msg);
-            else
-                fprintf(stderr, "render: the farm's jobs failed (see %s/logs)\n", c->farm);
+            char *why = *msg ? xstrdup(msg) : xprintf("the farm's jobs failed (see %s/logs)", c->farm);
+            run_set_failure(why); /* the render's last line, after POV-Ray's warnings */
+            free(why);
             free(msg);
             return 1;
         }
@@ -625,8 +623,7 @@ static int submit_and_wait(farm_ctx *c)
                             k.frames, nf, c->farm);
         char *f = xprintf("%s/failed_farm", c->progress), *line = xprintf("%s\n", msg);
         write_text(f, line);
-        fflush(stdout);
-        fprintf(stderr, "render: %s\n", msg);
+        run_set_failure(msg);
         free(f);
         free(line);
         free(msg);

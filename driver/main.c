@@ -197,14 +197,15 @@ static void info_flags(const args *a)
 }
 
 /* The locks of a render: its band folder's, then its output's (one render at a time of
- * each output, whatever band folder it renders in). Held until iris exits. */
+ * each output, whatever band folder it renders in: build/locks/<hash of its path>.lock).
+ * Held until iris exits. */
 static void take_locks(const plan *p)
 {
     char *lf = xprintf("%s/.lock", p->work), *what = xprintf("'%s'", p->work);
     lock_file(lf, what);
     free(lf);
     free(what);
-    char *ld = xprintf("%s/.locks", p->bands_root), *full = path_full(p->out_dir);
+    char *ld = xprintf("%s/build/locks", p->root), *full = path_full(p->out_dir);
     char hex[REC_HASH_HEX];
     char *key = xprintf("%s/%s", full ? full : p->out_dir, p->name);
     rec_sha256_mem(key, strlen(key), hex);
@@ -238,7 +239,7 @@ static int render_plan(plan *p)
     pov_warnings(p);
     if (rc == 130)
         return 130;
-    if (rc == 1 && strcmp(p->farm, "slurm"))
+    if (rc == 1)
         die("%s", run_failure());
     if (rc)
         return 2;

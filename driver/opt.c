@@ -26,8 +26,9 @@ const opt_spec opt_table[OPT_COUNT] = {
             "the image's height, pixels"),
     OPT_ROW(OPT_ANTIALIAS, "antialias", "AA", "+A", OPT_NUM, 0, 3, NULL, "0.3", NULL, NULL,
             "the scene pass's anti-aliasing threshold (POV-Ray's +A; 0 = off, as -A)"),
-    OPT_ROW(OPT_OUT, "out", "OUT", "+O", OPT_PATH, 0, 0, NULL, "out", NULL, NULL,
-            "the output folder (+Ofolder/name.png sets both out and name)"),
+    OPT_ROW(OPT_OUT, "out", "OUT", "+O", OPT_PATH, 0, 0, NULL, ".", "out", NULL,
+            "the output folder: iris's default the current one, as POV-Ray's, make render's out/ "
+            "(+Ofolder/name.png sets both out and name)"),
     OPT_ROW(OPT_NAME, "name", "NAME", NULL, OPT_TEXT, 0, 0, NULL, "", NULL, NULL,
             "the output's name, OUT/NAME.png and .exr (default: the scene's file name)"),
     OPT_ROW(OPT_DECLARES, "declares", "DECLARES", NULL, OPT_ARGS, 0, 0, NULL, "", NULL, NULL,

@@ -831,5 +831,11 @@ static int run_one(plan *p, task_type type, int frame, int pass)
 
 const char *run_failure(void) { return fail_msg ? fail_msg : "a step failed"; }
 
+void run_set_failure(const char *why)
+{
+    free(fail_msg);
+    fail_msg = xstrdup(why);
+}
+
 int run_one_pass(plan *p, int frame, int pass) { return run_one(p, T_PASS, frame, pass); }
 int run_one_frame(plan *p, int frame) { return run_one(p, T_FRAME, frame, -1); }

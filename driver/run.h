@@ -24,6 +24,8 @@ int run_one_pass(plan *p, int frame, int pass);
 int run_one_frame(plan *p, int frame);
 
 const char *run_failure(void);
+/* The farm's failure, to be the render's last line. */
+void run_set_failure(const char *why);
 
 /* Stops every running child (TERM, then KILL after 10 s) and removes temporary files. */
 void run_stop_all(void);

@@ -5,7 +5,7 @@
 // Auth: the Iris project
 //
 // The scene renders as written, in RGB, with every POV-Ray feature; only the light the
-// rain scatters is spectral. scripts/render.sh (make render) renders the scene file in
+// rain scatters is spectral. iris (make render; driver/) renders the scene file in
 // passes, each told what it is by Declare=Iris__Pass_Kind=K on the command line:
 //   0 scene   the scene as written; the rain only dims what lies behind it (extinction)
 //   1 grey    the scene, plus the rain's in-scattered light S of a grey sun of 1 encoded
@@ -16,7 +16,7 @@
 //   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
 //   4 light   the light probe: the rain lit as rendered (red) and from just beyond its box
 //             (green), and the azimuth round the antisolar point (blue / green)
-// With Declare=Iris__Radiosity_Cache=1 (render.sh, when the scene pass left radiosity's
+// With Declare=Iris__Radiosity_Cache=1 (iris, when the scene pass left radiosity's
 // cache for the pass to load) the pass does no radiosity pretrace of its own.
 // The compositor takes each rain pass minus a scene pass sampled the same way, so only
 // the rain's light is left, and adds it, weighted by the CIE matching functions and the
@@ -37,7 +37,7 @@
 //   plane { y, 0 pigment { rgb <0.25, 0.35, 0.12> } }   // anything POV-Ray renders
 //   sky_sphere { pigment { rgb <0.35, 0.5, 0.8> } }
 //
-// Then: make render SCENE=/path/to/your.pov   (or scripts/render.sh your.pov)
+// Then: make render SCENE=/path/to/your.pov   (or build/bin/iris +Iyour.pov +W640 +H480)
 // For real drop sizes (fog, supernumerary bows), put your.tables beside your.pov with the
 // tablegen options, e.g. "--model mie --sizes gamma --radius 20 --width 0.02": make render
 // builds that table set for it. The macros below read whichever set they are given.
@@ -68,7 +68,7 @@
 //                           sample is sampled, for its transmittance (8; see "the sunlight's
 //                           way" below); 0: POV-Ray's own shadow rays through the rain (slow)
 //   Iris_Rain_Shadows       the rain shadows the scene's lights (true); with Iris_Sun_Samples
-//                           > 0 only where the rain is not lit: the scene pass (render.sh's
+//                           > 0 only where the rain is not lit: the scene pass (iris's
 //                           base pass sets it false, to match the rain passes)
 //   Iris_Reflection_Rainbow the sunlight Iris_Water reflects lights the rain (true)
 //   Iris_Rain_Reflected     the rain is seen in the scene's mirrors too (true); false: only
@@ -250,7 +250,7 @@
   #end
 #end
 // Iris__Write_Info: this pass records the sun (iris_scene.txt) and, with Iris_Camera,
-// the view (iris_view.txt) in its folder; render.sh asks one pass for it
+// the view (iris_view.txt) in its folder; iris asks one pass for it
 // (Declare=Iris__Write_Info=1).
 #ifndef (Iris__Write_Info) #declare Iris__Write_Info = false; #end
 
@@ -532,7 +532,7 @@
     // group still cast their shadows on it.
     light_group {
       #if (Iris__Pass_Kind = Iris__Kind_Light)
-        // The light probe (render.sh's pass_light): red, the sunlight as every rain pass
+        // The light probe (iris's pass_light): red, the sunlight as every rain pass
         // lights the rain; green, the same light standing just beyond the rain's box, which
         // nothing outside that box can shadow. Their ratio says how much of the sunlight
         // the scene's objects (a sky dome, a cloud layer, a room) take from the rain.

@@ -26,8 +26,9 @@ if [ "${FAKE_SBATCH_FAIL:-0}" = "$n" ]; then
 fi
 echo "$((100 + n))"
 EOF
-# squeue: every job has ended (no line, exit 0); scancel, scontrol: logged.
-printf '#!/bin/bash\necho "squeue $*" >>"$FAKE_LOG"\n' >"$fake/squeue"
+# squeue: every job has ended (no line, exit 0), or with FAKE_RUNNING=1 job 101 runs on;
+# scancel, scontrol: logged.
+printf '#!/bin/bash\necho "squeue $*" >>"$FAKE_LOG"\n[ -z "$FAKE_RUNNING" ] || echo 101\n' >"$fake/squeue"
 printf '#!/bin/bash\necho "scancel $*" >>"$FAKE_LOG"\n' >"$fake/scancel"
 printf '#!/bin/bash\necho "scontrol $*" >>"$FAKE_LOG"\n' >"$fake/scontrol"
 chmod +x "$fake"/*
@@ -111,4 +112,16 @@ rc=$?
 check "refused water passes: exit $rc, and the passes submitted are cancelled ($(grep '^scancel' "$log"))" \
     bash -c "[ $rc = 2 ] && tail -1 '$TMP/refused2.log' | grep -q '^render: sbatch refused the iris-water jobs: ' && grep -qx 'scancel 101' '$log' && ! grep -q 'job-name=iris-frame' '$log'"
 
+# 4. An interrupt while the farm renders cancels its jobs.
+rm -f "$fake/n" "$log"
+env AA=0 FRAMES=1-3 FARM=slurm BANDS="$TMP/bands" OUT="$TMP/out" FAKE_RUNNING=1 \
+    "$ROOT/tests/render.sh" "$SCENE" 32 24 >"$TMP/int.log" 2>&1 &
+pid=$!
+for _ in $(seq 100); do grep -q '^farm: ' "$TMP/int.log" && break; sleep 0.1; done
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+check "SIGTERM while it waits: exit $rc, every job cancelled ($(grep '^scancel' "$log")): $(tail -1 "$TMP/int.log")" \
+    bash -c "[ $rc = 130 ] && grep -qx 'scancel 101 102 103' '$log' &&
+             tail -1 '$TMP/int.log' | grep -qx \"render: interrupted; the farm's jobs are cancelled, finished passes are kept, run again to resume\""
 tap_status

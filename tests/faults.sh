@@ -30,6 +30,16 @@ B=$TMP/b1 render one && : >"$(B=$TMP/b1 pass_dir)/pass_grey.rec" && B=$TMP/b1 re
 check "an emptied record: the pass renders again ($(grep -o 'pass grey: .*' "$TMP/one2.log" | head -1))" \
     bash -c "grep -q 'pass grey: its record of the files it read is empty' '$TMP/one2.log' && grep -q ', 1 to render' '$TMP/one2.log'"
 
+# ... deleted, and garbled (a line no record has): the same.
+: >"$TMP/one3.log"
+rm "$(B=$TMP/b1 pass_dir)/pass_base.rec" && B=$TMP/b1 render one3
+check "a deleted record: the pass renders again ($(grep -o 'pass base: .*' "$TMP/one3.log" | head -1))" \
+    bash -c "grep -q 'pass base: no record of the files it read' '$TMP/one3.log' && grep -q ', 1 to render' '$TMP/one3.log'"
+sed -i 's/^read \([0-9a-f]*\) /read \1garbage /' "$(B=$TMP/b1 pass_dir)/pass_light.rec" && B=$TMP/b1 render one4
+check "a garbled record: the pass renders again ($(grep -o 'pass light: .*' "$TMP/one4.log" | head -1))" \
+    bash -c "grep -q 'pass light: its record of the files it read is damaged' '$TMP/one4.log' && grep -q ', 1 to render' '$TMP/one4.log'"
+check "... and the image is the scene's" same one4 ref
+
 # 2. Rendered without strace, an edit reverted, rendered with it: the reverted edit must
 # not stay in the image (the untraced render's images kept the old records).
 mkdir -p "$TMP/nostrace"

@@ -9,6 +9,9 @@ BIN=${BIN:-$(cd "$(dirname "$0")/.." && pwd)/build/bin}
 plain=()
 case "${1:-}" in --plain=* | --explain | --plan-json) plain=("$1"); shift ;; esac # tests/render_plain.sh, band_dir
 [ $# -ge 1 ] || { echo "usage: tests/render.sh [--plain=OUT.exr] SCENE [W [H]]" >&2; exit 2; }
+# make render's output folder is out/ (iris's own default is the current folder, as POV-Ray's)
+: "${OUT:=$(cd "$(dirname "$0")/.." && pwd)/out}"
+export OUT
 args=("+I$1")
 [ $# -lt 2 ] || args+=("+W$2")
 [ $# -lt 3 ] || args+=("+H$3")

@@ -1,0 +1,92 @@
+#!/bin/bash
+# iris_cli.sh — iris called the way povray is: a user's command line
+# `povray +Iscenes/meadow.pov +W320 +H240 +A0.3` with povray replaced by iris renders the
+# scene with the rain spectral (its bows located); the same render from an INI file (and
+# from iris's own long options) gives the same image; POV-Ray's own options reach every
+# pass; iris --explain then finds every pass up to date. From make render to POV-Ray there
+# are 3 processes (make, iris, strace); a second render of the same output from another
+# band folder waits for the first (the output's lock), and both finish.
+. "$(dirname "$0")/lib.sh"
+scratch
+unset OUT RAIN_OUT
+IRIS=$BIN/iris
+mkdir -p "$TMP/user"
+cd "$TMP/user" || exit 1
+cp "$ROOT/scenes/meadow.pov" .
+# 1. The user's POV-Ray command, iris in povray's place: the image lands where POV-Ray's would.
+if "$IRIS" +Imeadow.pov +W320 +H240 +A0.3 --bands-dir="$TMP/b1" >"$TMP/cmd.log" 2>&1; then
+    ok "iris +Imeadow.pov +W320 +H240 +A0.3 renders: $(grep -o 'wrote .*' "$TMP/cmd.log")"
+else
+    not_ok "iris +Imeadow.pov +W320 +H240 +A0.3 renders ($(tail -1 "$TMP/cmd.log"))"
+fi
+check "... into the current folder as POV-Ray would, meadow.png and meadow.exr" test -s meadow.png -a -s meadow.exr
+# meadow.pov has no rain: the image is the scene as plain POV-Ray renders it.
+"$IRIS" --plain="$TMP/plain.exr" +Imeadow.pov +W320 +H240 +A0.3 >/dev/null 2>&1
+read -r _ mean _ max _ < <("$BIN/deltae" meadow.exr "$TMP/plain.exr")
+check "... the scene as plain POV-Ray renders it (CIEDE2000 mean $mean < 0.5, max $max)" awk -v m="$mean" 'BEGIN { exit !(m != "" && m < 0.5) }'
+# A scene with rain, called the same way: the rain is spectral, its bows located.
+cp "$ROOT/tests/scenes/rainbow.pov" .
+"$IRIS" +Irainbow.pov +W160 +H120 +A0.3 --bands-dir="$TMP/b0" >"$TMP/rain.log" 2>&1
+w0=$(ls -d "$TMP"/b0/rainbow-*/160x120-*)
+check "iris +Irainbow.pov +W160 +H120 +A0.3: the rain spectral, 21 bands from its grey pass, the bows located ($(grep -E '^(fitted|antisolar_x|antisolar_y)=' "$w0/bows.txt" | tr '\n' ' '))" \
+    bash -c "grep -q 'MODE=fast: 21 bands' '$TMP/rain.log' && grep -qx 'fitted=1' '$w0/bows.txt' && [ -s '$w0/pass_grey.exr' ] && [ -s rainbow.png ]"
+check "... and the scene pass anti-aliased at 0.3 (+A0.3 +AM2 +R2 on its command line)" \
+    grep -q '"+A0.3"' <("$IRIS" +Imeadow.pov +W320 +H240 +A0.3 --bands-dir="$TMP/b1" --plan-json)
+# 2. The same from an INI file (its keys, a comment, a section not asked for), into ini/.
+mkdir -p ini
+cat >meadow.ini <<'INI'
+; meadow at 320x240, as POV-Ray reads it
+Input_File_Name=meadow.pov
+Width=320
+Height=240
+Antialias=on
+Antialias_Threshold=0.3
+Output_File_Name=ini/meadow.png
+Iris_Mode=fast
+[Other]
+Width=16
+INI
+if "$IRIS" meadow.ini --bands-dir="$TMP/b2" >"$TMP/ini.log" 2>&1; then
+    check "iris meadow.ini renders into ini/, the same image as the command line's (rendered apart)" \
+        idiff -q -fail 0 -failpercent 0 ini/meadow.exr meadow.exr
+else
+    not_ok "iris meadow.ini renders ($(tail -1 "$TMP/ini.log"))"
+fi
+# 3. Iris's long options and a POV-Ray option passed on: +Q5 reaches every pass (their
+# command lines in the plan) and changes the image.
+"$IRIS" +Imeadow.pov +W320 +H240 +A0.3 +Q5 --bands-dir="$TMP/b1" --plan-json >"$TMP/q5.json"
+npass=$(grep -c '"label":' "$TMP/q5.json")
+nq=$(grep -c '"+Q5"' "$TMP/q5.json")
+check "a POV-Ray option (+Q5) is passed to every pass ($nq of $npass)" test "$nq" = "$npass" -a "$npass" -ge 5
+# 4. A render from its records: --explain finds every pass up to date.
+"$IRIS" +Imeadow.pov +W320 +H240 +A0.3 --bands-dir="$TMP/b1" --explain >"$TMP/explain.txt"
+check "iris --explain after the render: every pass up to date ($(grep -c 'up to date$' "$TMP/explain.txt") of $(grep -c '^  pass ' "$TMP/explain.txt"))" \
+    bash -c "[ \$(grep -c '^  pass .*up to date\$' '$TMP/explain.txt') -ge 5 ] && grep -q '^0 to render' '$TMP/explain.txt'"
+# 5. From make render to POV-Ray: make, iris, strace.
+cd "$ROOT" || exit 1
+setsid make -s render SCENE="$TMP/user/meadow.pov" W=320 H=240 OUT="$TMP/mk" BANDS="$TMP/b3" >"$TMP/make.log" 2>&1 &
+mk=$!
+chain=""
+for _ in $(seq 300); do
+    for p in $(pgrep -x povray); do
+        [[ $(readlink "/proc/$p/cwd") == "$TMP/b3"* ]] || continue
+        chain="" q=$p
+        while q=$(ps -o ppid= -p "$q" | tr -d ' ') && [ "$q" -gt 1 ]; do
+            name=$(ps -o comm= -p "$q")
+            chain+="$name "
+            [ "$name" = make ] && break
+        done
+        break 2
+    done
+    sleep 0.1
+done
+wait "$mk"
+check "from make render to POV-Ray: $chain(3 processes: strace, iris, make)" test "$chain" = "strace iris make "
+# 6. Two renders of one output at once from two band folders (another AA): the second waits.
+( "$IRIS" +I"$TMP/user/meadow.pov" +W160 +H120 -A --bands-dir="$TMP/b4" --out="$TMP/same" >"$TMP/l1.log" 2>&1; echo $? >"$TMP/l1.rc" ) &
+sleep 0.5
+( "$IRIS" +I"$TMP/user/meadow.pov" +W160 +H120 +A0.3 --bands-dir="$TMP/b5" --out="$TMP/same" >"$TMP/l2.log" 2>&1; echo $? >"$TMP/l2.rc" ) &
+wait
+check "two renders of one output at once: both finish (exit $(cat "$TMP/l1.rc") and $(cat "$TMP/l2.rc")), the second waiting for the output ($(grep -ho "another render is using the output[^;]*" "$TMP"/l[12].log | head -1))" \
+    bash -c "[ \$(cat '$TMP/l1.rc') = 0 ] && [ \$(cat '$TMP/l2.rc') = 0 ] && grep -q 'another render is using the output' '$TMP/l1.log' '$TMP/l2.log'"
+tap_status

@@ -1,0 +1,86 @@
+#!/bin/bash
+# kill.sh — iris stopped by any signal stops everything it started (issue 25's fault 8):
+# kill -9 of make render's whole process group, TERM to make alone, kill -9 of iris alone
+# while POV-Ray renders and while the compositor runs. After each, no POV-Ray, strace or
+# compositor of the render is left running, the last good image is untouched, and the
+# next render finishes, leaves no temporary file and equals one made without a kill.
+. "$(dirname "$0")/lib.sh"
+scratch
+export BIN OUT="$TMP/out" AA=0 SS=2
+mkdir -p "$TMP/s"
+cp "$ROOT/tests/scenes/rainbow.pov" "$TMP/s/k.pov"
+W=240 H=180
+# mine NAME: the PIDs of processes called NAME working for this test (their folder or
+# command line is in TMP).
+mine() {
+    local p
+    for p in $(pgrep -x "$1"); do
+        if [[ $(readlink "/proc/$p/cwd" 2>/dev/null) == "$TMP"* ]] || { tr '\0' ' ' <"/proc/$p/cmdline"; } 2>/dev/null | grep -q "$TMP"; then
+            echo "$p"
+        fi
+    done
+}
+wait_for() { # NAME: until a process NAME of this test runs (up to 30 s)
+    for _ in $(seq 300); do [ -n "$(mine "$1")" ] && return 0; sleep 0.1; done
+    return 1
+}
+gone_all() { # after up to 5 s, none of this test's povray, strace, compositor or iris is left
+    for _ in $(seq 50); do
+        [ -z "$(mine povray)$(mine strace)$(mine compositor)$(mine iris)" ] && return 0
+        sleep 0.1
+    done
+    return 1
+}
+render() { BANDS="$TMP/bands" "$ROOT/tests/render.sh" "$TMP/s/k.pov" $W $H; } # the render, in the foreground
+digest() { sha256sum <"$OUT/k.png" | cut -c1-16; }
+render >"$TMP/ref.log" 2>&1 || { not_ok "the scene renders ($(tail -1 "$TMP/ref.log"))"; tap_status; exit; }
+cp "$OUT/k.exr" "$TMP/ref.exr"
+good=$(digest)
+# stale: the scene edited, so the next render renders every pass again
+stale() { printf '// %s\n' "$1" >>"$TMP/s/k.pov"; }
+after() { # WHAT: the checks after a kill, then the next render's
+    gone_all
+    local gone=$?
+    check "$1: no POV-Ray, strace, compositor or iris of the render left running ($(mine povray | wc -l) POV-Ray left)" test $gone = 0
+    check "$1: the last good image is untouched" test "$(digest)" = "$good"
+    render >"$TMP/next.log" 2>&1
+    local rc=$? left
+    left=$(find "$TMP/bands" "$OUT" -name '.*tmp*' -o -name '.*.trace*' | wc -l)
+    check "$1: the next render finishes (exit $rc) and leaves no temporary file ($left)" \
+        bash -c "[ $rc = 0 ] && [ $left = 0 ]"
+    check "$1: ... and its image equals one made without a kill" idiff -q -fail 0 "$OUT/k.exr" "$TMP/ref.exr"
+    good=$(digest)
+}
+
+# 1. kill -9 of make render's process group (a terminal's job being killed).
+stale one
+setsid make -s -C "$ROOT" render SCENE="$TMP/s/k.pov" W=$W H=$H BANDS="$TMP/bands" >"$TMP/m1.log" 2>&1 &
+pgid=$!
+wait_for povray && kill -9 -- -"$pgid"
+{ wait "$pgid"; } 2>/dev/null
+after "kill -9 of make render's process group while POV-Ray renders"
+
+# 2. TERM to make alone: iris learns it from its parent's death and stops its passes.
+stale two
+setsid make -s -C "$ROOT" render SCENE="$TMP/s/k.pov" W=$W H=$H BANDS="$TMP/bands" >"$TMP/m2.log" 2>&1 &
+mpid=$!
+wait_for povray && kill -TERM "$mpid"
+{ wait "$mpid"; } 2>/dev/null
+after "TERM to make alone while POV-Ray renders"
+
+# 3. kill -9 of iris alone: each strace and POV-Ray dies with it.
+stale three
+render >"$TMP/i3.log" 2>&1 &
+ipid=$!
+wait_for povray && kill -9 $(mine iris)
+{ wait "$ipid"; } 2>/dev/null
+after "kill -9 of iris alone while POV-Ray renders"
+
+# 4. kill -9 of iris while the compositor runs.
+stale four
+render >"$TMP/i4.log" 2>&1 &
+ipid=$!
+wait_for compositor && kill -9 $(mine iris)
+{ wait "$ipid"; } 2>/dev/null
+after "kill -9 of iris alone while the compositor runs"
+tap_status
