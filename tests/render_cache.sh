@@ -8,7 +8,9 @@
 # leading - render (through render.sh and make render), one with a line break is refused.
 . "$(dirname "$0")/lib.sh"
 scratch
-export BIN BANDS="$TMP/bands" OUT="$TMP/out" TABLES=${TABLES:-$ROOT/build/tables}
+# A copy of the tables: touching them (below) must not disturb tests running beside this one.
+cp -r "${TABLES:-$ROOT/build/tables}" "$TMP/tables"
+export BIN BANDS="$TMP/bands" OUT="$TMP/out" TABLES="$TMP/tables"
 export AA=0 # the cache's behaviour, cheaply: three passes a render (scene, base, grey)
 
 # scene_in DIR GROUND: a small rain scene in DIR whose ground colour comes from

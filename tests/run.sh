@@ -3,32 +3,80 @@
 # with the one summary line CI reads: "N passed, N failed". A check this machine cannot
 # run ("ok ... # SKIP reason") is neither: it is listed, with its reason, before that
 # line. Exit status 1 on any failure.
+# The tests are independent (each works in its own scratch folder), so TEST_JOBS of them
+# (3) run at once, each one's output shown whole when it ends; a test that changes what
+# others read (build/povhome: tests/faults.sh) runs alone, after the rest.
 # Usage: tests/run.sh TEST...   (each an executable printing TAP-style lines)
+jobs=${TEST_JOBS:-3}
+serial=" tests/faults.sh "
+logs=$(mktemp -d)
+trap 'rm -rf "$logs"' EXIT
 passed=0
 failed=0
 skipped=()
-for t in "$@"; do
-    echo "== $t"
-    t0=$SECONDS
-    log=$(mktemp)
-    "$t" 2>&1 | tee "$log"
-    rc=${PIPESTATUS[0]}
+n=0
+run_one() { # INDEX TEST: its output and exit status in logs/INDEX.*
+    local t0=$SECONDS
+    "$2" >"$logs/$1.out" 2>&1
+    echo $? >"$logs/$1.rc"
+    echo $((SECONDS - t0)) >"$logs/$1.secs"
+}
+report() { # INDEX TEST
+    local log=$logs/$1.out rc p s f
+    rc=$(cat "$logs/$1.rc")
+    echo "== $2"
+    cat "$log"
     p=$(grep '^ok ' "$log" | grep -vc ' # SKIP')
     s=$(grep -c '^ok .* # SKIP' "$log")
     while IFS= read -r line; do skipped+=("$line"); done < <(grep '^ok .* # SKIP' "$log")
     f=$(grep -c '^not ok ' "$log")
     if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then
-        echo "not ok - $t exited $rc"
+        echo "not ok - $2 exited $rc"
         f=1
     fi
     if [ $((p + f + s)) -eq 0 ]; then
-        echo "not ok - $t ran no test"
+        echo "not ok - $2 ran no test"
         f=1
     fi
     passed=$((passed + p))
     failed=$((failed + f))
-    rm -f "$log"
-    echo "# $t: $((SECONDS - t0)) s"
+    echo "# $2: $(cat "$logs/$1.secs") s"
+}
+# The parallel ones: started in order, reported in order as they end.
+declare -A running=()
+names=()
+reported=0
+drain() { # reports, in order, every test that has ended; waits while LIMIT or more run
+    local limit=$1
+    while :; do
+        while [ "$reported" -lt ${#names[@]} ] && [ -f "$logs/$reported.rc" ]; do
+            report "$reported" "${names[$reported]}"
+            unset "running[$reported]"
+            reported=$((reported + 1))
+        done
+        local live=0 i
+        for i in "${!running[@]}"; do [ -f "$logs/$i.rc" ] || live=$((live + 1)); done
+        [ "$live" -ge "$limit" ] || break
+        sleep 0.2
+    done
+}
+for t in "$@"; do
+    [[ $serial == *" $t "* ]] && continue
+    names[n]=$t
+    run_one "$n" "$t" &
+    running[$n]=1
+    n=$((n + 1))
+    drain "$jobs"
+done
+while [ "$reported" -lt ${#names[@]} ]; do drain 1; sleep 0.2; done
+wait
+for t in "$@"; do
+    [[ $serial == *" $t "* ]] || continue
+    names[n]=$t
+    run_one "$n" "$t"
+    report "$n" "$t"
+    reported=$((reported + 1))
+    n=$((n + 1))
 done
 if [ ${#skipped[@]} -gt 0 ]; then
     echo "${#skipped[@]} skipped, each with the reason this machine cannot run it:"
