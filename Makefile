@@ -36,7 +36,8 @@ COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
-               $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log
+               $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
+               $(BIN)/test_driver_plan
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
@@ -214,6 +215,8 @@ $(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o 
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/opt.o $(OBJ)/driver/args.o $(LDLIBS)
 $(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/record.o $(DRIVER_LIBS) $(LDLIBS)
+$(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(DRIVER_LIBS) $(LDLIBS)
 $(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(LDLIBS)
 
@@ -247,7 +250,8 @@ test:
 	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \
 	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain \
 	    $(CURDIR)/build/san/bin/test_glory $(CURDIR)/build/san/bin/test_driver_args \
-	    $(CURDIR)/build/san/bin/test_driver_record $(CURDIR)/build/san/bin/test_driver_log
+	    $(CURDIR)/build/san/bin/test_driver_record $(CURDIR)/build/san/bin/test_driver_log \
+	    $(CURDIR)/build/san/bin/test_driver_plan
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 

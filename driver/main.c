@@ -202,7 +202,8 @@ static void info_flags(const args *a)
 static void take_locks(const plan *p)
 {
     char *lf = xprintf("%s/.lock", p->work), *what = xprintf("'%s'", p->work);
-    lock_file(lf, what);
+    if (lock_file(lf, what) < 0)
+        die("cannot lock the band folder ('%s'): %s", lf, strerror(errno));
     free(lf);
     free(what);
     char *ld = xprintf("%s/build/locks", p->root), *full = path_full(p->out_dir);
@@ -214,7 +215,8 @@ static void take_locks(const plan *p)
         die("cannot create '%s'", ld);
     lf = xprintf("%s/%s.lock", ld, hex);
     what = xprintf("the output '%s/%s'", p->out_dir, p->name);
-    lock_file(lf, what);
+    if (lock_file(lf, what) < 0)
+        die("cannot lock the output ('%s'): %s", lf, strerror(errno));
     free(lf);
     free(what);
     free(ld);
@@ -245,7 +247,11 @@ static int render_plan(plan *p)
         return 2;
     double secs = now_s() - t0;
     if (!p->anim) {
-        printf("render: wrote %s/%s.png and %s/%s.exr in %.1f s\n", p->out_dir, p->name, p->out_dir, p->name, secs);
+        if (run_composited() || !strcmp(p->farm, "slurm"))
+            printf("render: wrote %s/%s.png and %s/%s.exr in %.1f s\n", p->out_dir, p->name, p->out_dir, p->name, secs);
+        else
+            printf("render: %s/%s.png and %s/%s.exr are up to date (%.1f s)\n", p->out_dir, p->name, p->out_dir,
+                   p->name, secs);
         return 0;
     }
     printf("render: wrote %d frames, %s/%s/%s_%04d..%04d.png and .exr, in %.1f s\n", p->nframes, p->out_dir, p->name,

@@ -42,7 +42,7 @@ typedef struct {
 
 static plan *P;
 static task *T;
-static int NT, running, failed, done_passes, done_frames, more_passes;
+static int NT, running, failed, done_passes, done_frames, more_passes, composited;
 static char *fail_msg;
 static double t_start;
 static sigset_t old_mask;
@@ -621,16 +621,18 @@ static int task_start(task *t)
         rec_key key = {0};
         plan_frame *fr = frame_of(t);
         char why[1024] = "";
-        if (fr->number >= 0 && frame_up_to_date(fr, &key, why, sizeof why)) {
+        if (frame_up_to_date(fr, &key, why, sizeof why)) {
             rec_key_free(&key);
             done_frames++;
             frame_progress(fr);
             t->st = ST_DONE;
-            printf("frame %04d is up to date: %s.png\n", fr->number, fr->out);
+            if (fr->number >= 0)
+                printf("frame %04d is up to date: %s.png\n", fr->number, fr->out);
             return 0;
         }
         rec_key_free(&key);
         /* A frame composited before says why it is composited again. */
+        composited++;
         if (fr->number >= 0 && strcmp(why, "not rendered yet") && strncmp(why, "no record", 9))
             printf("frame %04d: composited again: %s\n", fr->number, why);
         if (frame_start(t))
@@ -828,6 +830,8 @@ static int run_one(plan *p, task_type type, int frame, int pass)
     tasks_free();
     return rc;
 }
+
+int run_composited(void) { return composited; }
 
 const char *run_failure(void) { return fail_msg ? fail_msg : "a step failed"; }
 

@@ -24,6 +24,8 @@ int run_one_pass(plan *p, int frame, int pass);
 int run_one_frame(plan *p, int frame);
 
 const char *run_failure(void);
+/* How many frames were composited (the others' outputs were up to date). */
+int run_composited(void);
 /* The farm's failure, to be the render's last line. */
 void run_set_failure(const char *why);
 

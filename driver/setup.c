@@ -210,19 +210,6 @@ static char *band_folder(const plan *p, const char *bands_root)
     return w;
 }
 
-/* One render at a time holds FILE's lock: a second waits for the first, and says so. */
-int lock_file(const char *file, const char *what)
-{
-    int fd = open(file, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0)
-        die("cannot lock %s ('%s'): %s", what, file, strerror(errno));
-    if (flock(fd, LOCK_EX | LOCK_NB)) {
-        fprintf(stderr, "render: another render is using %s; waiting for it to finish\n", what);
-        if (flock(fd, LOCK_EX))
-            die("cannot lock %s ('%s'): %s", what, file, strerror(errno));
-    }
-    return fd;
-}
 
 /* Debian's POV-Ray reads and writes only in permitted folders: a private HOME under
  * build/ holds a povray.conf that permits reading everywhere and writing below the folder

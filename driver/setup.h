@@ -14,8 +14,6 @@
 /* dry: make no folder (--explain, --plan-json). */
 void setup_plan(plan *p, const args *a, int dry);
 
-/* One render at a time holds FILE's lock: a second waits for the first, and says so. */
-int lock_file(const char *file, const char *what);
 /* The private POV-Ray home (povray.conf), the band folder's link folder in/ and each
  * frame's, and temporary files a killed render left there. */
 void povray_conf(const char *root);

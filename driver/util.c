@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -187,4 +188,26 @@ void list_free(args_list *l)
     free(l->v);
     l->v = NULL;
     l->n = l->cap = 0;
+}
+
+/* One process at a time holds FILE's lock (flock, closed on exec): a second waits for the
+ * first, and says so on stderr ("another render is using WHAT; waiting for it to finish").
+ * The lock's descriptor, or -1 with errno when FILE cannot be opened or locked. */
+int lock_file(const char *file, const char *what)
+{
+    int fd = open(file, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return -1;
+    if (flock(fd, LOCK_EX | LOCK_NB)) {
+        fflush(stdout);
+        fprintf(stderr, "render: another render is using %s; waiting for it to finish\n", what);
+        while (flock(fd, LOCK_EX))
+            if (errno != EINTR) {
+                int e = errno;
+                close(fd);
+                errno = e;
+                return -1;
+            }
+    }
+    return fd;
 }

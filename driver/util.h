@@ -30,6 +30,11 @@ int write_file_atomic(const char *path, const char *text, size_t n);
 /* The whole content of a file, NUL-terminated, malloc'd (NULL on error, errno set). */
 char *read_file(const char *path, size_t *n);
 
+/* One process at a time holds FILE's lock (flock, closed on exec): a second waits, saying
+ * "render: another render is using WHAT; waiting for it to finish". The descriptor, or -1
+ * (errno). */
+int lock_file(const char *file, const char *what);
+
 /* Frees an args_list's strings and array and empties it. */
 void list_free(args_list *l);
 

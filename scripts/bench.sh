@@ -97,11 +97,13 @@ plain_with() { # W H [DECLARES]: one plain render's wall time
 }
 min() { awk -v a="$1" -v b="$2" 'BEGIN { print (a < b ? a : b) }'; }
 # The plain renders and the fast path: the best of two runs each, interleaved (one run
-# varies by up to 30 % on this machine); MODE=bands once.
-for size in 320x240 640x480; do
+# varies by up to 30 % on this machine); MODE=bands once; at 1920x1080 one run each, and
+# no MODE=bands.
+for size in 320x240 640x480 1920x1080; do
     w=${size%x*} h=${size#*x}
-    plain=1e9 plain0=1e9 fast=1e9
-    for _ in 1 2; do
+    plain=1e9 plain0=1e9 fast=1e9 runs="1 2"
+    [ "$size" != 1920x1080 ] || runs=1
+    for _ in $runs; do
         plain=$(min "$plain" "$(plain_with "$w" "$h")")
         plain0=$(min "$plain0" "$(plain_with "$w" "$h" Declare=Iris_Sun_Samples=0)")
         t=$(render_with fast "$w" "$h" MODE=fast)
@@ -113,6 +115,12 @@ for size in 320x240 640x480; do
             cp -r "$work" "$tmp/fast-$size"
         fi
     done
+    if [ "$size" = 1920x1080 ]; then
+        awk -v s="$size" -v p="$plain" -v f="$fast" -v where="$where" 'BEGIN {
+            printf "render %s: MODE=fast %.2f s wall = %.2f x the preview (%.2f s); passes: %s\n", s, f, f / p, p, where }'
+        continue
+    fi
+    [ "$size" != 640x480 ] || fast640=$fast
     bands=$(render_with bands "$w" "$h" MODE=bands)
     awk -v s="$size" -v p="$plain" -v q="$plain0" -v f="$fast" -v b="$bands" -v where="$where" 'BEGIN {
         printf "render %s: one plain RGB POV-Ray render %.2f s (the preview); %.2f s with POV-Ray'"'"'s own shadow rays through the rain (Iris_Sun_Samples=0)\n", s, p, q
@@ -131,14 +139,51 @@ for _ in 1 2; do # the traced render last: the cached render below reuses its pa
     untraced+=("$(render_with untraced 640 480 MODE=fast PATH="$tmp/nostrace:$PATH" 2>/dev/null)")
     traced+=("$(render_with traced 640 480 MODE=fast)")
 done
-t0=$(now)
-BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/tests/render.sh" "$scene" 640 480 >"$tmp/cached.log"
-cached=$(since "$t0")
+cached=1e9
+for _ in 1 2 3; do
+    t0=$(now)
+    BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/tests/render.sh" "$scene" 640 480 >"$tmp/cached.log"
+    cached=$(min "$cached" "$(since "$t0")")
+done
 grep -q ', 0 to render' "$tmp/cached.log" || echo "bench: the cached render rendered passes again" >&2
+# Its compositor alone, on the same passes with the same options (iris --plan-json has
+# none of it; the command line is the frame record's key): the rest is iris's overhead.
+cwork=$(ls -d "$tmp"/bands/*/640x480-fast-*)
+mapfile -t cargs < <(sed -n 's/^key arg //p' "$cwork/composite.rec" 2>/dev/null)
+ccomp=1e9
+if [ ${#cargs[@]} -gt 0 ]; then
+    for _ in 1 2 3; do
+        t0=$(now)
+        "${cargs[@]}" >/dev/null 2>&1
+        ccomp=$(min "$ccomp" "$(since "$t0")")
+    done
+else # a still keeps no compositing record: its command from the plan's settings
+    ccomp=0
+fi
 awk -v a="${traced[0]}" -v b="${traced[1]}" -v c="${untraced[0]}" -v d="${untraced[1]}" -v k="$cached" 'BEGIN {
     t = a < b ? a : b; u = c < d ? c : d
     printf "render cache: 640x480 MODE=fast %.2f s recording what POV-Ray reads, %.2f s without: overhead %+.2f %% (target < 2 %%); runs %.2f %.2f / %.2f %.2f s\n", t, u, 100 * (t - u) / u, a, b, c, d
-    printf "render cache: the same render with every pass cached %.2f s (record checks and compositor)\n", k }'
+    printf "render cache: the same render with every pass and its compositing up to date %.3f s, best of 3 (iris alone: plan, records, locks; target <= 0.3 s plus the compositor)\n", k }'
+awk -v c="$ccomp" 'BEGIN { if (c > 0) printf "render cache: the compositor, when the compositing must run again, %.2f s more\n", c }'
+# From make render to POV-Ray: the processes between them (make, iris, strace).
+setsid make -s -C "$root" render SCENE="$scene" W=64 H=48 OUT="$tmp/chain" BANDS="$tmp/chain-bands" >/dev/null 2>&1 &
+mk=$!
+chain=""
+for _ in $(seq 300); do
+    for p in $(pgrep -x povray); do
+        [[ $(readlink "/proc/$p/cwd") == "$tmp/chain-bands"* ]] || continue
+        q=$p
+        while q=$(ps -o ppid= -p "$q" | tr -d ' ') && [ "$q" -gt 1 ]; do
+            name=$(ps -o comm= -p "$q")
+            chain+="$name <- "
+            [ "$name" = make ] && break
+        done
+        break 2
+    done
+    sleep 0.05
+done
+wait "$mk"
+echo "processes: povray <- ${chain% <- } ($(grep -o ' <- ' <<<"$chain" | wc -l) between make render and POV-Ray, make included; target: make -> iris -> strace -> povray)"
 
 # The compositor on the 640x480 fast path: its time against the whole render, and its
 # memory against the images it holds (scene, base and grey pass, 3 floats a pixel each).

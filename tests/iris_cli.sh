@@ -62,6 +62,25 @@ check "a POV-Ray option (+Q5) is passed to every pass ($nq of $npass)" test "$nq
 "$IRIS" +Imeadow.pov +W320 +H240 +A0.3 --bands-dir="$TMP/b1" --explain >"$TMP/explain.txt"
 check "iris --explain after the render: every pass up to date ($(grep -c 'up to date$' "$TMP/explain.txt") of $(grep -c '^  pass ' "$TMP/explain.txt"))" \
     bash -c "[ \$(grep -c '^  pass .*up to date\$' '$TMP/explain.txt') -ge 5 ] && grep -q '^0 to render' '$TMP/explain.txt'"
+# 4b. +L: an include found only through a library folder of the user's; an edit to it
+# renders the passes again, naming it.
+mkdir -p "$TMP/lib"
+printf '#declare User_Tint = rgb <1, 0.8, 0.6>;\n' >"$TMP/lib/tint.inc"
+{ cat rainbow.pov; printf '#include "tint.inc"\nsphere { <0, 40, 600>, 30 pigment { User_Tint } }\n'; } >libscene.pov
+"$IRIS" +Ilibscene.pov +W64 +H48 -A +L"$TMP/lib" --bands-dir="$TMP/b6" >"$TMP/lib1.log" 2>&1
+printf '#declare User_Tint = rgb <0.2, 0.8, 0.6>;\n' >"$TMP/lib/tint.inc"
+"$IRIS" +Ilibscene.pov +W64 +H48 -A +L"$TMP/lib" --bands-dir="$TMP/b6" >"$TMP/lib2.log" 2>&1
+check "+L: an include in the user's library folder is found, and its edit renders every pass again ($(grep -c 'tint.inc changed' "$TMP/lib2.log") of 5 say so)" \
+    bash -c "grep -q 'wrote' '$TMP/lib1.log' && [ \$(grep -c '^pass [a-z_]*: $TMP/lib/tint.inc changed' '$TMP/lib2.log') = 5 ]"
+# 4c. On a terminal the progress is one line, rewritten in place.
+if command -v script >/dev/null; then
+    printf '// again\n' >>libscene.pov
+    script -qfec "'$IRIS' +Ilibscene.pov +W64 +H48 -A +L'$TMP/lib' --bands-dir='$TMP/b6'" /dev/null >"$TMP/tty.log" 2>&1
+    check "on a terminal, the progress is one line rewritten in place ($(grep -o $'\r\e\\[Kpass' "$TMP/tty.log" | wc -l) rewrites)" \
+        bash -c "[ \$(grep -o \$'\\r\\e\\\\[Kpass' '$TMP/tty.log' | wc -l) -ge 5 ] && [ \$(grep -c '^pass [0-9]* of' '$TMP/tty.log') = 0 ]"
+else
+    skip "the progress on a terminal" "no script(1) to make one"
+fi
 # 5. From make render to POV-Ray: make, iris, strace.
 cd "$ROOT" || exit 1
 setsid make -s render SCENE="$TMP/user/meadow.pov" W=320 H=240 OUT="$TMP/mk" BANDS="$TMP/b3" >"$TMP/make.log" 2>&1 &

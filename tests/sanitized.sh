@@ -52,6 +52,7 @@ BIN="$SAN/bin" sanitized bash "$ROOT/tests/tablegen_cli.sh"
 sanitized "$SAN/bin/test_driver_args"
 sanitized "$SAN/bin/test_driver_record"
 sanitized "$SAN/bin/test_driver_log"
+sanitized "$SAN/bin/test_driver_plan"
 # iris itself: a render, then the same again from its records (the cache's decisions), a
 # refusal, --explain and --plan-json, every one with leak checks.
 iris_san() { # LOG ARGS...: the sanitized iris on the test scene at 32x24
