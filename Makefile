@@ -26,10 +26,9 @@ endif
 BUILD   ?= build
 BIN      = $(CURDIR)/$(BUILD)/bin
 OBJ      = $(CURDIR)/$(BUILD)/obj
-TABLES   = $(CURDIR)/$(BUILD)/tables
 DATA_DIR = $(CURDIR)/data
 VALGRIND_BIN = $(CURDIR)/build/bin
-export BIN TABLES VALGRIND_BIN
+export BIN VALGRIND_BIN
 
 COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)

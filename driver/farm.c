@@ -71,6 +71,7 @@ static int run_cmd(char *const argv[], char **out, char **err, int merge)
     fflush(stderr);
     pid_t pid = fork();
     if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
         signal(SIGPIPE, SIG_DFL);
         sigprocmask(SIG_SETMASK, &farm_old_mask, NULL);
         int null = open("/dev/null", O_RDWR);
@@ -441,14 +442,14 @@ static char *list_text(const plan *p, int water, int frames, int *count)
     return s;
 }
 
-static char *self_exe(void)
+/* sbatch's options for an array that runs after the jobs AFTER (colon-separated ids, or
+ * NULL: none); with kill, a failed one cancels it instead of leaving it pending. */
+static void after_jobs(args_list *extra, const char *after, int kill)
 {
-    char buf[PATH_MAX];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0)
-        return NULL;
-    buf[n] = '\0';
-    return xstrdup(buf);
+    if (after)
+        list_pushf(extra, "--dependency=afterok:%s", after);
+    if (kill)
+        args_push(extra, "--kill-on-invalid-dep=yes");
 }
 
 static int farm_write(farm_ctx *c, int *np, int *nw, int *nf)
@@ -470,7 +471,7 @@ static int farm_write(farm_ctx *c, int *np, int *nw, int *nf)
         memcpy(at, kept_argv[i], l);
         at += l;
     }
-    char *cwd = getcwd(NULL, 0), *exe = self_exe();
+    char *cwd = getcwd(NULL, 0), *exe = exe_path();
     char *files[6] = {xprintf("%s/argv", c->farm), xprintf("%s/cwd", c->farm), xprintf("%s/passes.txt", c->farm),
                       xprintf("%s/water.txt", c->farm), xprintf("%s/frames.txt", c->farm),
                       xprintf("%s/jobs.txt", c->farm)};
@@ -527,12 +528,7 @@ static int submit_and_wait(farm_ctx *c)
         goto stopped;
     if (nw > 0) {
         args_list extra = {0};
-        if (after) {
-            char *d = xprintf("--dependency=afterok:%s", after);
-            args_push(&extra, d);
-            free(d);
-            args_push(&extra, "--kill-on-invalid-dep=yes");
-        }
+        after_jobs(&extra, after, after != NULL);
         rc = arrays(c, "iris-water", "water.txt", nw, &extra, &ids);
         list_free(&extra);
         if (rc)
@@ -545,12 +541,7 @@ static int submit_and_wait(farm_ctx *c)
     }
     {
         args_list extra = {0};
-        if (after) {
-            char *d = xprintf("--dependency=afterok:%s", after);
-            args_push(&extra, d);
-            free(d);
-        }
-        args_push(&extra, "--kill-on-invalid-dep=yes");
+        after_jobs(&extra, after, 1);
         rc = arrays(c, "iris-frame", "frames.txt", nf, &extra, &ids);
         list_free(&extra);
         if (rc)

@@ -11,24 +11,11 @@
 #include "sceneinfo.h"
 #include "util.h"
 
-static void pushf(args_list *l, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void pushf(args_list *l, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    char *s = NULL;
-    if (vasprintf(&s, fmt, ap) < 0)
-        s = NULL;
-    va_end(ap);
-    args_push(l, s ? s : "");
-    free(s);
-}
-
 /* The band images in band order: DIR/PREFIXnnn.exr:channel. */
 static void band_images(const plan *p, const plan_frame *fr, const char *prefix, args_list *a)
 {
     for (int k = 0; k < p->nbands; k++)
-        pushf(a, "%s/%s%03d.exr:%d", fr->dir, prefix, k / p->pack, k % p->pack);
+        list_pushf(a, "%s/%s%03d.exr:%d", fr->dir, prefix, k / p->pack, k % p->pack);
 }
 
 int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, size_t errlen)
@@ -45,32 +32,32 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     free(info);
     if (rc == 1)
         memset(&si, 0, sizeof si), si.gamma = 1;
-    pushf(a, "%s/compositor", p->bin);
+    list_pushf(a, "%s/compositor", p->bin);
     args_push(a, "--quiet");
-    pushf(a, "--bands=%s/bands.csv", p->tables);
-    pushf(a, "--compose=%s/compose.csv", p->tables);
+    list_pushf(a, "--bands=%s/bands.csv", p->tables);
+    list_pushf(a, "--compose=%s/compose.csv", p->tables);
     if (si.has_sun)
-        pushf(a, "--sun=%.9g,%.9g,%.9g", si.sun_rgb[0], si.sun_rgb[1], si.sun_rgb[2]);
+        list_pushf(a, "--sun=%.9g,%.9g,%.9g", si.sun_rgb[0], si.sun_rgb[1], si.sun_rgb[2]);
     else
         args_push(a, "--sun=1,1,1");
-    pushf(a, "--illuminant=%s", p->illuminant);
-    pushf(a, "--exposure=%.17g", p->ev);
-    pushf(a, "--tonemap=%s", p->tonemap);
-    pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
-    pushf(a, "--base=%s/pass_base.exr", fr->dir);
-    pushf(a, "--supersample=%d", p->ss);
-    pushf(a, "--png=%s.png", fr->out);
-    pushf(a, "--exr=%s.exr", fr->out);
+    list_pushf(a, "--illuminant=%s", p->illuminant);
+    list_pushf(a, "--exposure=%.17g", p->ev);
+    list_pushf(a, "--tonemap=%s", p->tonemap);
+    list_pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
+    list_pushf(a, "--base=%s/pass_base.exr", fr->dir);
+    list_pushf(a, "--supersample=%d", p->ss);
+    list_pushf(a, "--png=%s.png", fr->out);
+    list_pushf(a, "--exr=%s.exr", fr->out);
     if (p->rain_out)
-        pushf(a, "--rain-out=%s/rain.exr", fr->dir);
+        list_pushf(a, "--rain-out=%s/rain.exr", fr->dir);
     if (p->fast) {
-        pushf(a, "--grey=%s/pass_grey.exr", fr->dir);
-        pushf(a, "--droplet=%s/droplet.csv", p->tables);
-        pushf(a, "--footprint=%s", p->footprint);
+        list_pushf(a, "--grey=%s/pass_grey.exr", fr->dir);
+        list_pushf(a, "--droplet=%s/droplet.csv", p->tables);
+        list_pushf(a, "--footprint=%s", p->footprint);
         /* the sun's height above the water: its incidence sets the water's reflectance */
         if (si.water) {
-            pushf(a, "--grey-water=%s/pass_grey_water.exr", fr->dir);
-            pushf(a, "--water-cos=%.12g", sceneinfo_sun_height(&si));
+            list_pushf(a, "--grey-water=%s/pass_grey_water.exr", fr->dir);
+            list_pushf(a, "--water-cos=%.12g", sceneinfo_sun_height(&si));
         }
     } else {
         band_images(p, fr, "pass_", a);
@@ -80,38 +67,38 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     if (p->rain_only)
         args_push(a, "--rain-only");
     /* The scene's working space (assumed_gamma) and how the rain passes were encoded in it. */
-    pushf(a, "--gamma=%.9g", si.has_gamma ? si.gamma : 1.0);
-    pushf(a, "--light-probe=%s/pass_light.exr", fr->dir);
-    pushf(a, "--light-base=%s/pass_light_base.exr", fr->dir);
+    list_pushf(a, "--gamma=%.9g", si.has_gamma ? si.gamma : 1.0);
+    list_pushf(a, "--light-probe=%s/pass_light.exr", fr->dir);
+    list_pushf(a, "--light-base=%s/pass_light_base.exr", fr->dir);
     /* Where the bows fall (the fast path's grey pass gives the angles): bows.txt. */
     if (p->fast)
-        pushf(a, "--bows=%s/bows.txt", fr->dir);
+        list_pushf(a, "--bows=%s/bows.txt", fr->dir);
     if (si.has_encoding)
-        pushf(a, "--pass-encoding=%.12g,%.9g,%.9g", si.encoding[0], si.encoding[1], si.encoding[2]);
+        list_pushf(a, "--pass-encoding=%.12g,%.9g,%.9g", si.encoding[0], si.encoding[1], si.encoding[2]);
     return 0;
 }
 
 void frame_files(const plan *p, const plan_frame *fr, args_list *reads, args_list *outputs)
 {
-    pushf(reads, "%s/compositor", p->bin);
-    pushf(reads, "%s/iris_image_io.so", p->bin);
+    list_pushf(reads, "%s/compositor", p->bin);
+    list_pushf(reads, "%s/iris_image_io.so", p->bin);
     const char *csv[] = {"bands.csv", "compose.csv", "droplet.csv"};
     for (int i = 0; i < 3; i++)
-        pushf(reads, "%s/%s", p->tables, csv[i]);
+        list_pushf(reads, "%s/%s", p->tables, csv[i]);
     for (int k = 0; k < fr->npass; k++) {
         char *img = plan_pass_image(fr, &fr->pass[k]);
         if (access(img, F_OK) == 0)
             args_push(reads, img);
         free(img);
     }
-    pushf(reads, "%s/iris_scene.txt", fr->dir);
+    list_pushf(reads, "%s/iris_scene.txt", fr->dir);
     if (p->illuminant[0] && access(p->illuminant, F_OK) == 0)
         args_push(reads, p->illuminant);
-    pushf(outputs, "%s.png", fr->out);
-    pushf(outputs, "%s.exr", fr->out);
+    list_pushf(outputs, "%s.png", fr->out);
+    list_pushf(outputs, "%s.exr", fr->out);
     if (p->rain_out) {
-        pushf(outputs, "%s/rain.exr", fr->dir);
-        pushf(outputs, "%s/bands.txt", fr->dir);
+        list_pushf(outputs, "%s/rain.exr", fr->dir);
+        list_pushf(outputs, "%s/bands.txt", fr->dir);
     }
 }
 

@@ -105,11 +105,17 @@ static int movie(const plan *p)
     fflush(stdout);
     pid_t pid = fork();
     if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
         execv(sh, argv);
         _exit(127);
     }
     int st = 0;
     waitpid(pid, &st, 0);
+    free(sh);
+    free(dir);
+    free(a);
+    free(b);
+    free(fps);
     return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : 2;
 }
 

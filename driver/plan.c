@@ -216,12 +216,6 @@ static char *pass_why(const plan *p, const plan_frame *fr, const plan_pass *ps)
     return NULL;
 }
 
-static long file_size(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) ? -1 : (long)st.st_size;
-}
-
 /* Which passes wait for their frame's scene pass (plan_pass.after_scene). */
 static void frame_order(plan_frame *fr)
 {
@@ -256,32 +250,25 @@ void plan_decide(plan *p)
 
 void plan_pov_argv(const plan *p, const plan_pass *ps, const char *tmp_image, args_list *a)
 {
-    char *s;
     args_push(a, "+Iin/scene.pov");
-    args_push(a, s = xprintf("+O%s", tmp_image));
-    free(s);
+    list_pushf(a, "+O%s", tmp_image);
     args_push(a, "+FE");
-    args_push(a, s = xprintf("+W%d", ps->w));
-    free(s);
-    args_push(a, s = xprintf("+H%d", ps->h));
-    free(s);
+    list_pushf(a, "+W%d", ps->w);
+    list_pushf(a, "+H%d", ps->h);
     args_push(a, "+Lin/dir");
     for (int i = 0; i < p->libs.n; i++) {
-        args_push(a, s = xprintf("+Lin/lib%d", i + 1));
-        free(s);
+        list_pushf(a, "+Lin/lib%d", i + 1);
     }
     args_push(a, "+Lin/povinc");
     args_push(a, "+Lin/tables");
     if (ps->aa > 0) {
-        args_push(a, s = xprintf("+A%g", ps->aa));
-        free(s);
+        list_pushf(a, "+A%g", ps->aa);
         args_push(a, "+AM2");
         args_push(a, "+R2");
     } else {
         args_push(a, "-A");
     }
-    args_push(a, s = xprintf("+WT%d", p->jobs));
-    free(s);
+    list_pushf(a, "+WT%d", p->jobs);
     const char *quiet[] = {"-D", "-V", "-GS", "-GR"};
     for (int i = 0; i < 4; i++)
         args_push(a, quiet[i]);
@@ -290,7 +277,6 @@ void plan_pov_argv(const plan *p, const plan_pass *ps, const char *tmp_image, ar
 void plan_pass_argv(const plan *p, const plan_pass *ps, const char *tmp_image, int radiosity, const char *rca_tmp,
                     args_list *a)
 {
-    char *s;
     plan_pov_argv(p, ps, tmp_image, a);
     args_push(a, ps->opts.v[0]); /* Declare=Iris__Pass_Kind */
     /* Radiosity is computed once, by the scene pass, as the scene asks; the other passes
@@ -298,8 +284,7 @@ void plan_pass_argv(const plan *p, const plan_pass *ps, const char *tmp_image, i
      * Iris__Radiosity_Cache), so their differences are the rain's light alone. */
     if (radiosity == 1) {
         args_push(a, "+RFO");
-        args_push(a, s = xprintf("+RF%s", rca_tmp));
-        free(s);
+        list_pushf(a, "+RF%s", rca_tmp);
     } else if (radiosity == 2) {
         args_push(a, "+RFI");
         args_push(a, "+RFpass_scene.rca");

@@ -124,20 +124,10 @@ static void file_unlink(const plan_frame *fr, const char *name, const char *ext)
     free(f);
 }
 
-static long file_size(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) ? -1 : (long)st.st_size;
-}
-
 static char *iris_exe(void)
 {
-    char buf[4096];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0)
-        return xstrdup("iris");
-    buf[n] = '\0';
-    return xstrdup(buf);
+    char *e = exe_path();
+    return e ? e : xstrdup("iris");
 }
 
 static int pass_start(task *t)

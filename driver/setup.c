@@ -42,12 +42,10 @@ int die(const char *fmt, ...)
 
 char *exe_dir(void)
 {
-    char buf[4096];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    if (n <= 0)
-        return xstrdup(".");
-    buf[n] = '\0';
-    return path_dir(buf);
+    char *e = exe_path();
+    char *d = e ? path_dir(e) : xstrdup(".");
+    free(e);
+    return d;
 }
 
 /* A program on PATH, its full path (NULL: none). */
@@ -87,6 +85,7 @@ int run_quiet(char *const argv[], const char *capture, size_t n, char *out)
         return -1;
     pid_t pid = fork();
     if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL); /* it dies with iris */
         close(fd[0]);
         int null = open("/dev/null", O_RDWR);
         dup2(null, 0);

@@ -4,8 +4,10 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -137,6 +139,7 @@ static int run_tool(args_list *a, int quiet_stdout)
     v[a->n] = NULL;
     pid_t pid = fork();
     if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL); /* tablegen dies with iris (it keeps the old set whole) */
         /* tablegen's report goes to stderr, raingen's nowhere: stdout is the render's. */
         if (quiet_stdout ? freopen("/dev/null", "w", stdout) == NULL : dup2(2, 1) < 0)
             _exit(127);

@@ -38,6 +38,13 @@ int lock_file(const char *file, const char *what);
 /* Frees an args_list's strings and array and empties it. */
 void list_free(args_list *l);
 
+/* iris's own executable's full path (NULL when /proc cannot tell). */
+char *exe_path(void);
+/* A file's size in bytes, -1 when it does not exist. */
+long file_size(const char *path);
+/* Appends a printf-formatted string to l. */
+void list_pushf(args_list *l, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 /* Seconds since an arbitrary start (CLOCK_MONOTONIC) and since the epoch. */
 double now_s(void);
 

@@ -76,7 +76,7 @@ scene=${SCENE:-$root/scenes/rainbow.pov}
 TABLES=${TABLES:-$("$BIN/iris" --make-tables "$scene" 15 "$root/build")}
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.2f", b - a }'; }
-pass_times() { # WORK: the wall time of each POV-Ray pass (render_pass.sh's progress/done_LABEL)
+pass_times() { # WORK: the wall time of each POV-Ray pass (iris's progress/done_LABEL)
     for f in "$1"/progress/done_*; do printf '%s %s\n' "${f##*/done_}" "$(cat "$f")"; done |
         awk '{ printf "%s%s %.1f s", n++ ? ", " : "", $1, $2 }'
 }
@@ -129,7 +129,7 @@ for size in 320x240 640x480 1920x1080; do
 done
 
 # The render cache's cost: recording what POV-Ray reads (strace) against the same render
-# without it (a stand-in strace that fails makes render.sh render untraced), best of two
+# without it (a stand-in strace that fails makes iris render untraced), best of two
 # each, interleaved; and a render with every pass cached (the record checks + compositor).
 mkdir -p "$tmp/nostrace"
 printf '#!/bin/sh\nexit 1\n' >"$tmp/nostrace/strace"
@@ -166,24 +166,8 @@ awk -v a="${traced[0]}" -v b="${traced[1]}" -v c="${untraced[0]}" -v d="${untrac
     printf "render cache: the same render with every pass and its compositing up to date %.3f s, best of 3 (iris alone: plan, records, locks; target <= 0.3 s plus the compositor)\n", k }'
 awk -v c="$ccomp" 'BEGIN { if (c > 0) printf "render cache: the compositor, when the compositing must run again, %.2f s more\n", c }'
 # From make render to POV-Ray: the processes between them (make, iris, strace).
-setsid make -s -C "$root" render SCENE="$scene" W=64 H=48 OUT="$tmp/chain" BANDS="$tmp/chain-bands" >/dev/null 2>&1 &
-mk=$!
-chain=""
-for _ in $(seq 300); do
-    for p in $(pgrep -x povray); do
-        [[ $(readlink "/proc/$p/cwd") == "$tmp/chain-bands"* ]] || continue
-        q=$p
-        while q=$(ps -o ppid= -p "$q" | tr -d ' ') && [ "$q" -gt 1 ]; do
-            name=$(ps -o comm= -p "$q")
-            chain+="$name <- "
-            [ "$name" = make ] && break
-        done
-        break 2
-    done
-    sleep 0.05
-done
-wait "$mk"
-echo "processes: povray <- ${chain% <- } ($(grep -o ' <- ' <<<"$chain" | wc -l) between make render and POV-Ray, make included; target: make -> iris -> strace -> povray)"
+chain=$("$root/tests/process_chain.sh" "$tmp/chain-bands" SCENE="$scene" W=64 H=48 OUT="$tmp/chain")
+echo "processes: from make render to POV-Ray: $chain ($(wc -w <<<"$chain") processes above POV-Ray; target 3: make, iris, strace)"
 
 # The compositor on the 640x480 fast path: its time against the whole render, and its
 # memory against the images it holds (scene, base and grey pass, 3 floats a pixel each).
@@ -207,7 +191,7 @@ awk -v c="$csec" -v k="$ckb" -v t="$tkb" -v r="$fast" -v os="$osec" -v ok="$okb"
     img = 3 * 640 * 480 * 3 * 4 / 1048576
     printf "compositor: fast path at 640x480 %.2f s = %.1f %% of the render; %.0f MiB resident for %.1f MiB of input images\n", c, 100 * c / r, k / 1024, img
     printf "compositor: of that, %.0f MiB is OpenImageIO and its libraries (the same run on 8x6 passes) and %.1f MiB the images and the compositor'"'"'s own buffers: %.2f x the images (target < 2)\n", t / 1024, (k - t) / 1024, (k - t) / 1024 / img
-    printf "compositor: its option check alone (render.sh runs it first) %.2f s, %.0f MiB resident = %.2f %% of the render\n", os, ok / 1024, 100 * os / r }'
+    printf "compositor: its option check alone (iris runs it first) %.2f s, %.0f MiB resident = %.2f %% of the render\n", os, ok / 1024, 100 * os / r }'
 
 # How the fast path scales: pixels (above) and bands: STEP=5 (61 bands) against 15 (21).
 "$BIN/tablegen" --step 5 --quiet --out "$tmp/step5" && "$BIN/raingen" --out "$tmp/step5" >/dev/null

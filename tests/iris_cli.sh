@@ -82,25 +82,8 @@ else
     skip "the progress on a terminal" "no script(1) to make one"
 fi
 # 5. From make render to POV-Ray: make, iris, strace.
-cd "$ROOT" || exit 1
-setsid make -s render SCENE="$TMP/user/meadow.pov" W=320 H=240 OUT="$TMP/mk" BANDS="$TMP/b3" >"$TMP/make.log" 2>&1 &
-mk=$!
-chain=""
-for _ in $(seq 300); do
-    for p in $(pgrep -x povray); do
-        [[ $(readlink "/proc/$p/cwd") == "$TMP/b3"* ]] || continue
-        chain="" q=$p
-        while q=$(ps -o ppid= -p "$q" | tr -d ' ') && [ "$q" -gt 1 ]; do
-            name=$(ps -o comm= -p "$q")
-            chain+="$name "
-            [ "$name" = make ] && break
-        done
-        break 2
-    done
-    sleep 0.1
-done
-wait "$mk"
-check "from make render to POV-Ray: $chain(3 processes: strace, iris, make)" test "$chain" = "strace iris make "
+chain=$("$ROOT/tests/process_chain.sh" "$TMP/b3" SCENE="$TMP/user/meadow.pov" W=320 H=240 OUT="$TMP/mk")
+check "from make render to POV-Ray: $chain (3 processes: strace, iris, make)" test "$chain" = "strace iris make"
 # 6. Two renders of one output at once from two band folders (another AA): the second waits.
 ( "$IRIS" +I"$TMP/user/meadow.pov" +W160 +H120 -A --bands-dir="$TMP/b4" --out="$TMP/same" >"$TMP/l1.log" 2>&1; echo $? >"$TMP/l1.rc" ) &
 sleep 0.5

@@ -11,11 +11,12 @@ mkdir -p "$TMP/s"
 cp "$ROOT/tests/scenes/rainbow.pov" "$TMP/s/k.pov"
 W=240 H=180
 # mine NAME: the PIDs of processes called NAME working for this test (their folder or
-# command line is in TMP).
+# command line is in TMP; a tablegen, whose are not, by its parent, an iris of the test).
 mine() {
     local p
     for p in $(pgrep -x "$1"); do
-        if [[ $(readlink "/proc/$p/cwd" 2>/dev/null) == "$TMP"* ]] || { tr '\0' ' ' <"/proc/$p/cmdline"; } 2>/dev/null | grep -q "$TMP"; then
+        if [[ $(readlink "/proc/$p/cwd" 2>/dev/null) == "$TMP"* ]] || { tr '\0' ' ' <"/proc/$p/cmdline"; } 2>/dev/null | grep -q "$TMP" ||
+            { [ "$1" = tablegen ] && mine iris | grep -qx "$(ps -o ppid= -p "$p" | tr -d ' ')"; }; then
             echo "$p"
         fi
     done
@@ -83,4 +84,23 @@ ipid=$!
 wait_for compositor && kill -9 $(mine iris)
 { wait "$ipid"; } 2>/dev/null
 after "kill -9 of iris alone while the compositor runs"
+
+# 5. kill -9 of iris while tablegen makes the scene's own table set (a sidecar asking for
+# many rays): tablegen dies with it, and the set is made whole by the next render.
+cp "$TMP/s/k.pov" "$TMP/s/t.pov"
+echo "--rays 20000000" >"$TMP/s/t.tables"
+BANDS="$TMP/tbands" TABLES= "$ROOT/tests/render.sh" "$TMP/s/t.pov" 32 24 >"$TMP/t5.log" 2>&1 &
+ipid=$!
+wait_for tablegen && kill -9 $(mine iris)
+{ wait "$ipid"; } 2>/dev/null
+gone_all && [ -z "$(mine tablegen)" ]
+gone=$?
+check "kill -9 of iris while tablegen makes tables: no tablegen or POV-Ray left ($(mine tablegen | wc -l) tablegen)" test $gone = 0
+BANDS="$TMP/tbands" TABLES= "$ROOT/tests/render.sh" "$TMP/s/t.pov" 32 24 >"$TMP/t5b.log" 2>&1
+rc=$?
+check "... and the next render makes the set and renders (exit $rc: $(grep -o 'tables for t: tablegen [^$]*' "$TMP/t5b.log" | head -1))" \
+    bash -c "[ $rc = 0 ] && grep -q 'tables for t: tablegen --rays 20000000' '$TMP/t5b.log'"
+# The scene's set lives in build/ (named by the scene's path): removed with the test.
+set5=$(TABLES= "$ROOT/tests/render.sh" --explain "$TMP/s/t.pov" 32 24 2>/dev/null | sed -n 's/^tables //p')
+[[ $set5 == "$ROOT"/build/tables-t-* ]] && rm -rf "$set5"
 tap_status

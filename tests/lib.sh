@@ -6,6 +6,9 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 . "$ROOT/scripts/csv.sh"
 export -f csv_rows csv_select csv_value # for checks run in bash -c
 BIN=${BIN:-$ROOT/build/bin}
+# The tests render with the default table set unless they say otherwise (TABLES, iris's
+# --tables; make render finds a scene's own set when TABLES is empty).
+export TABLES=${TABLES:-$ROOT/build/tables}
 # The tests' renders are small: POV-Ray's start and stop (about 0.7 s of waiting each run)
 # outweigh its work, so four passes at a time (render.sh's JOBS) overlap that waiting.
 export JOBS=${JOBS:-4}

@@ -151,7 +151,7 @@ expect render 2 "EV out of range (checked before rendering)" -- env EV=100 $r "$
 expect render 2 "an illuminant file that does not exist" -- env ILLUMINANT="$TMP/none.csv" $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "MODE=slow" -- env MODE=slow $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "SS=9" -- env SS=9 $r "$ROOT/scenes/meadow.pov" 16 12
-expect render 2 "RAIN_ONLY=yes" -- env RAIN_ONLY=yes $r "$ROOT/scenes/meadow.pov" 16 12
+expect render 2 "RAIN_ONLY=maybe" -- env RAIN_ONLY=maybe $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "JOBS zero" -- env JOBS=0 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "AA not a number" -- env AA=fine OUT="$TMP/new" "$RD" "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "POV-Ray not installed (PATH without povray)" -- env PATH="$TMP/nopov" $r "$ROOT/scenes/meadow.pov" 16 12

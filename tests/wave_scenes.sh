@@ -131,7 +131,7 @@ for case in "$ROOT/build/tables 1 0.01" "$TMP/slab-mie 1 0.01" "$ROOT/build/tabl
 done
 
 # make render SCENE=fogbow finds scenes/fogbow.pov and renders it with its sidecar's tables.
-make -s -C "$ROOT" render SCENE=fogbow W=8 H=6 OUT="$TMP/mk" BANDS="$TMP/mkbands" >"$TMP/mk.log" 2>&1
+make -s -C "$ROOT" render TABLES= SCENE=fogbow W=8 H=6 OUT="$TMP/mk" BANDS="$TMP/mkbands" >"$TMP/mk.log" 2>&1
 check "make render SCENE=fogbow renders scenes/fogbow.pov with its own table set" \
     grep -q "^key tables .*/tables-fogbow-[0-9a-f]*-step15\$" "$TMP"/mkbands/fogbow-*/8x6-*/pass_scene.rec
 

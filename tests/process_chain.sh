@@ -1,0 +1,27 @@
+#!/bin/bash
+# process_chain.sh — the processes between make render and POV-Ray: runs
+# `make render VAR=value...` (BANDS=DIR among them: a band folder of its own) and, while
+# its first POV-Ray pass runs, prints the names of that POV-Ray's ancestors up to make,
+# one line, nearest first ("strace iris make"). Used by tests/iris_cli.sh and make bench.
+# usage: tests/process_chain.sh BANDS_DIR [make render's VAR=value...]
+root=$(cd "$(dirname "$0")/.." && pwd)
+bands=$1
+shift
+setsid make -s -C "$root" render BANDS="$bands" "$@" >/dev/null 2>&1 &
+mk=$!
+chain=""
+for _ in $(seq 600); do
+    for p in $(pgrep -x povray); do
+        [[ $(readlink "/proc/$p/cwd") == "$bands"* ]] || continue
+        q=$p
+        while q=$(ps -o ppid= -p "$q" | tr -d ' ') && [ "$q" -gt 1 ]; do
+            name=$(ps -o comm= -p "$q")
+            chain+="$name "
+            [ "$name" = make ] && break
+        done
+        break 2
+    done
+    sleep 0.05
+done
+wait "$mk"
+echo "${chain% }"
