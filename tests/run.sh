@@ -8,6 +8,8 @@
 # others read (build/povhome: tests/faults.sh) runs alone, after the rest.
 # Usage: tests/run.sh TEST...   (each an executable printing TAP-style lines)
 jobs=${TEST_JOBS:-3}
+# The tests' table set unless the caller names one (the C tests read TABLES too).
+export TABLES=${TABLES:-$(cd "$(dirname "$0")/.." && pwd)/build/tables}
 serial=" tests/faults.sh "
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT

@@ -186,6 +186,46 @@ static void test_bows(const CsvTable *t, const Band *b, int nb)
            first2);
 }
 
+/* Degree of linear polarization (I_s - I_p) / (I_s + I_p) of order k's light at the
+ * Descartes ray, from Fresnel's equations worked out here (two refractions, k internal
+ * reflections): the reference for the tables' phase_s and phase_p at the bows. */
+static double descartes_dop(double n, int k)
+{
+    double i = acos(sqrt((n * n - 1.0) / (k * k + 2.0 * k)));
+    double r = asin(sin(i) / n);
+    double rs = pow(sin(i - r) / sin(i + r), 2), rp = pow(tan(i - r) / tan(i + r), 2);
+    double s = pow(1 - rs, 2) * pow(rs, k), pp = pow(1 - rp, 2) * pow(rp, k);
+    return (s - pp) / (s + pp);
+}
+
+/* The rainbow's light is polarized along the arc: at each band's primary and secondary
+ * peak the tables' (phase_s - phase_p) / (phase_s + phase_p) is Fresnel's at the Descartes
+ * ray within 0.03 (at 550 nm: 92 % and 81 %). */
+static void test_polarization(const CsvTable *t, const Band *b, int nb)
+{
+    int k1 = csv_col(t, "k1"), k2 = csv_col(t, "k2"), nc = csv_col(t, "n");
+    int cs = csv_col(t, "phase_s"), cp = csv_col(t, "phase_p");
+    double worst1 = 0, worst2 = 0;
+    for (int j = 0; j < nb; j++) {
+        double n = csv_at(t, b[j].first, nc), lambda = csv_at(t, b[j].first, 0);
+        int p1 = peak_row(t, &b[j], k1), p2 = peak_row(t, &b[j], k2);
+        double s1 = csv_at(t, p1, cs), q1 = csv_at(t, p1, cp), s2 = csv_at(t, p2, cs), q2 = csv_at(t, p2, cp);
+        double dop1 = (s1 - q1) / (s1 + q1), dop2 = (s2 - q2) / (s2 + q2);
+        double f1 = descartes_dop(n, 1), f2 = descartes_dop(n, 2);
+        worst1 = fmax(worst1, fabs(dop1 - f1));
+        worst2 = fmax(worst2, fabs(dop2 - f2));
+        if (fabs(lambda - 550) < 8)
+            printf("# %g nm: degree of polarization at the primary's peak %.3f (Fresnel at the Descartes ray %.3f), "
+                   "secondary %.3f (%.3f)\n", lambda, dop1, f1, dop2, f2);
+    }
+    tap_ok(cs >= 0 && cp >= 0 && worst1 <= 0.03, "primary's peak polarized as Fresnel says at the Descartes ray, in every band (worst %.4f <= 0.03)", worst1);
+    tap_ok(cs >= 0 && cp >= 0 && worst2 <= 0.03, "secondary's peak likewise (worst %.4f <= 0.03)", worst2);
+    double n550 = 1.3336; /* Huibers at 550 nm: the figures observers quote */
+    tap_ok(fabs(descartes_dop(n550, 1) - 0.92) < 0.01 && fabs(descartes_dop(n550, 2) - 0.81) < 0.01,
+           "Fresnel at the Descartes ray: primary %.3f, secondary %.3f polarized (quoted: 92 %%, 81 %%)", descartes_dop(n550, 1),
+           descartes_dop(n550, 2));
+}
+
 static void test_energy(const CsvTable *t, const Band *b, int nb)
 {
     int ph = csv_col(t, "phase"), ps = csv_col(t, "phase_s"), pp = csv_col(t, "phase_p");
@@ -250,6 +290,7 @@ int main(int argc, char **argv)
     if (nb > 0) {
         test_layout(&t, &bands[0]);
         test_bows(&t, bands, nb);
+        test_polarization(&t, bands, nb);
         test_energy(&t, bands, nb);
     }
     free(t.v);
