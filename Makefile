@@ -36,7 +36,7 @@ TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave s
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
                $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
-               $(BIN)/test_driver_plan
+               $(BIN)/test_driver_plan $(BIN)/test_driver_farm
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
@@ -216,6 +216,8 @@ $(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/re
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/record.o $(DRIVER_LIBS) $(LDLIBS)
 $(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(DRIVER_LIBS) $(LDLIBS)
+$(BIN)/test_driver_farm: tests/test_driver_farm.c tests/*.h $(DRIVER_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(DRIVER_OBJ) $(DRIVER_LIBS) $(LDLIBS) -ldl
 $(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(LDLIBS)
 
@@ -250,7 +252,7 @@ test:
 	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain \
 	    $(CURDIR)/build/san/bin/test_glory $(CURDIR)/build/san/bin/test_driver_args \
 	    $(CURDIR)/build/san/bin/test_driver_record $(CURDIR)/build/san/bin/test_driver_log \
-	    $(CURDIR)/build/san/bin/test_driver_plan
+	    $(CURDIR)/build/san/bin/test_driver_plan $(CURDIR)/build/san/bin/test_driver_farm
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
 	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
 

@@ -53,6 +53,7 @@ sanitized "$SAN/bin/test_driver_args"
 sanitized "$SAN/bin/test_driver_record"
 sanitized "$SAN/bin/test_driver_log"
 sanitized "$SAN/bin/test_driver_plan"
+sanitized "$SAN/bin/test_driver_farm"
 # iris itself: a render, then the same again from its records (the cache's decisions), a
 # refusal, --explain and --plan-json, every one with leak checks.
 iris_san() { # LOG ARGS...: the sanitized iris on the test scene at 32x24
