@@ -225,6 +225,15 @@ static void pov_failed(task *t)
 /* The image reads back whole, or it is not a pass (a full disk POV-Ray did not report). */
 static int image_ok(const char *path, char *err, size_t errlen)
 {
+    /* On its disk first (POV-Ray does not fsync), then read back whole. */
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || fsync(fd)) {
+        snprintf(err, errlen, "cannot flush it to its disk: %s", strerror(errno));
+        if (fd >= 0)
+            close(fd);
+        return -1;
+    }
+    close(fd);
     Image img = {0};
     if (image_read(path, &img, err, errlen))
         return -1;

@@ -127,6 +127,7 @@ for size in 320x240 640x480 1920x1080; do
         printf "render %s: MODE=fast  %.2f s wall = %.2f x the preview, %.2f x POV-Ray'"'"'s own (target <= 0.5); passes (wall, run two at a time): %s\n", s, f, f / p, f / q, where
         printf "render %s: MODE=bands %.2f s wall = %.2f x the preview, %.2f x POV-Ray'"'"'s own (target <= 7.5)\n", s, b, b / p, b / q }'
 done
+fast=$fast640 # the 640x480 fast path: what the compositor's share and the 61 bands compare with
 
 # The render cache's cost: recording what POV-Ray reads (strace) against the same render
 # without it (a stand-in strace that fails makes iris render untraced), best of two

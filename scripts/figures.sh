@@ -5,7 +5,7 @@
 #   W, H (render of the default scene for figure 6; 320x240), TABLES, BIN
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-. "$root/scripts/csv.sh"
+. "$root/tests/csv.sh"
 FIGURES=${FIGURES:-$root/out/figures}
 SIZE=${SIZE:-800,600}
 W=${W:-320}

@@ -3,7 +3,7 @@
 
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-. "$ROOT/scripts/csv.sh"
+. "$ROOT/tests/csv.sh"
 export -f csv_rows csv_select csv_value # for checks run in bash -c
 BIN=${BIN:-$ROOT/build/bin}
 # The tests render with the default table set unless they say otherwise (TABLES, iris's
