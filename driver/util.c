@@ -42,15 +42,20 @@ char *xstrdup(const char *s)
     return memcpy(xmalloc(n), s, n);
 }
 
+static char *vxprintf(const char *fmt, va_list ap)
+{
+    char *s = NULL;
+    if (vasprintf(&s, fmt, ap) < 0)
+        out_of_memory();
+    return s;
+}
+
 char *xprintf(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    char *s = NULL;
-    int n = vasprintf(&s, fmt, ap);
+    char *s = vxprintf(fmt, ap);
     va_end(ap);
-    if (n < 0)
-        out_of_memory();
     return s;
 }
 
@@ -232,11 +237,8 @@ void list_pushf(args_list *l, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    char *s = NULL;
-    int n = vasprintf(&s, fmt, ap);
+    char *s = vxprintf(fmt, ap);
     va_end(ap);
-    if (n < 0)
-        out_of_memory();
     args_push(l, s);
     free(s);
 }
