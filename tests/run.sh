@@ -5,12 +5,15 @@
 # line. Exit status 1 on any failure.
 # The tests are independent (each works in its own scratch folder), so TEST_JOBS of them
 # (3) run at once, each one's output shown whole when it ends; a test that changes what
-# others read (build/povhome: tests/faults.sh) runs alone, after the rest.
+# others read (build/povhome: tests/faults.sh) runs alone, after the rest, and so does
+# tests/radiosity.sh: it checks that two multi-threaded POV-Ray passes loading one
+# radiosity cache agree exactly, and under the load of other tests POV-Ray's threads once
+# gathered a few samples of their own in another order (max 0.005 in one CI run).
 # Usage: tests/run.sh TEST...   (each an executable printing TAP-style lines)
 jobs=${TEST_JOBS:-3}
 # The tests' table set unless the caller names one (the C tests read TABLES too).
 export TABLES=${TABLES:-$(cd "$(dirname "$0")/.." && pwd)/build/tables}
-serial=" tests/faults.sh "
+serial=" tests/faults.sh tests/radiosity.sh "
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT
 passed=0
