@@ -137,14 +137,9 @@ static int plain_render(const args *a, const char *out)
     args_list v = {0};
     plan_pass ps = {.w = p.w, .h = p.h, .aa = p.aa};
     args_push(&v, "povray");
-    plan_pov_argv(&p, &ps, tmp, &v);
-    char *in = xprintf(".plain%ld/in/", pid_self);
-    for (int i = 0; i < v.n; i++) /* the link folder is in .plainPID/, not here */
-        if (!strncmp(v.v[i], "+Iin/", 5) || !strncmp(v.v[i], "+Lin/", 5)) {
-            char *w = xprintf("%.2s%s%s", v.v[i], in, v.v[i] + 5);
-            free(v.v[i]);
-            v.v[i] = w;
-        }
+    char *in = xprintf(".plain%ld/in", pid_self); /* its link folder, beside OUT */
+    plan_pov_argv(&p, &ps, in, tmp, &v);
+    free(in);
     for (int i = 0; i < p.declares.n; i++)
         args_push(&v, p.declares.v[i]);
     for (int i = 0; i < p.pov.n; i++)

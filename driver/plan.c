@@ -248,19 +248,19 @@ void plan_decide(plan *p)
     }
 }
 
-void plan_pov_argv(const plan *p, const plan_pass *ps, const char *tmp_image, args_list *a)
+void plan_pov_argv(const plan *p, const plan_pass *ps, const char *in, const char *tmp_image, args_list *a)
 {
-    args_push(a, "+Iin/scene.pov");
+    list_pushf(a, "+I%s/scene.pov", in);
     list_pushf(a, "+O%s", tmp_image);
     args_push(a, "+FE");
     list_pushf(a, "+W%d", ps->w);
     list_pushf(a, "+H%d", ps->h);
-    args_push(a, "+Lin/dir");
+    list_pushf(a, "+L%s/dir", in);
     for (int i = 0; i < p->libs.n; i++) {
-        list_pushf(a, "+Lin/lib%d", i + 1);
+        list_pushf(a, "+L%s/lib%d", in, i + 1);
     }
-    args_push(a, "+Lin/povinc");
-    args_push(a, "+Lin/tables");
+    list_pushf(a, "+L%s/povinc", in);
+    list_pushf(a, "+L%s/tables", in);
     if (ps->aa > 0) {
         list_pushf(a, "+A%g", ps->aa);
         args_push(a, "+AM2");
@@ -277,7 +277,7 @@ void plan_pov_argv(const plan *p, const plan_pass *ps, const char *tmp_image, ar
 void plan_pass_argv(const plan *p, const plan_pass *ps, const char *tmp_image, int radiosity, const char *rca_tmp,
                     args_list *a)
 {
-    plan_pov_argv(p, ps, tmp_image, a);
+    plan_pov_argv(p, ps, "in", tmp_image, a);
     args_push(a, ps->opts.v[0]); /* Declare=Iris__Pass_Kind */
     /* Radiosity is computed once, by the scene pass, as the scene asks; the other passes
      * load its cache and gather almost nothing of their own (iris.inc's

@@ -69,8 +69,9 @@ void plan_decide(plan *p);
 void plan_pass_argv(const plan *p, const plan_pass *ps, const char *tmp_image, int radiosity,
                     const char *rca_tmp, args_list *argv);
 /* The POV-Ray options every pass and the plain render share (the scene and the search
- * path through the link folder in/, the output, size, anti-aliasing, threads, quiet). */
-void plan_pov_argv(const plan *p, const plan_pass *ps, const char *tmp_image, args_list *argv);
+ * path through the link folder IN, relative to POV-Ray's folder: "in" for a pass; the
+ * output, size, anti-aliasing, threads, quiet). */
+void plan_pov_argv(const plan *p, const plan_pass *ps, const char *in, const char *tmp_image, args_list *argv);
 /* iris --explain: the plan and why each pass renders; --plan-json: the same as JSON. */
 void plan_print_explain(const plan *p, FILE *f);
 void plan_print_json(const plan *p, FILE *f);

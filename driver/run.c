@@ -38,6 +38,9 @@ typedef struct {
     struct timespec start;  /* wall clock, for the record */
     char *tmp, *trace, *rca_tmp, *log;
     int radiosity;
+    /* a frame's compositing: its command line, key, and what it reads and writes */
+    args_list argv, reads, outs;
+    rec_key key;
 } task;
 
 static plan *P;
@@ -396,20 +399,12 @@ static void settle(const plan_frame *fr)
 static int frame_start(task *t)
 {
     plan_frame *fr = frame_of(t);
-    char err[1024];
-    args_list a = {0};
-    if (frame_argv(P, fr, &a, err, sizeof err)) {
-        task_fail(err);
-        list_free(&a);
-        return -1;
-    }
     char *dir = path_dir(fr->out);
     if (mkdir_p(dir)) {
         char *m = xprintf("cannot create the output folder '%s': %s", dir, strerror(errno));
         task_fail(m);
         free(m);
         free(dir);
-        list_free(&a);
         return -1;
     }
     free(dir);
@@ -424,8 +419,7 @@ static int frame_start(task *t)
     t->log = xprintf("%s/composite.err", fr->dir);
     clock_gettime(CLOCK_REALTIME, &t->start);
     t->t0 = now_s();
-    t->pid = spawn(NULL, &a, t->log, 0);
-    list_free(&a);
+    t->pid = spawn(NULL, &t->argv, t->log, 0);
     return t->pid > 0 ? 0 : -1;
 }
 
@@ -439,21 +433,24 @@ static void show_file(const char *path)
     free(s);
 }
 
-static int frame_up_to_date(const plan_frame *fr, rec_key *key, char *why, size_t whylen)
+/* The frame's compositing, worked out once (frame.h) for its check, its run and its
+ * record. Returns 0, or -1 with the reason in err (a damaged iris_scene.txt). */
+static int frame_prepare(task *t, char *err, size_t errlen)
 {
-    char err[512];
-    args_list a = {0}, reads = {0}, outs = {0};
-    int ok = 0;
-    if (frame_argv(P, fr, &a, err, sizeof err) == 0) {
-        frame_key(&a, key);
-        frame_files(P, fr, &reads, &outs);
-        char *rec = frame_record(fr);
-        ok = !rec_why(rec, key, (const char *const *)outs.v, outs.n, NULL, why, whylen);
-        free(rec);
-    }
-    list_free(&a);
-    list_free(&reads);
-    list_free(&outs);
+    plan_frame *fr = frame_of(t);
+    if (frame_argv(P, fr, &t->argv, err, errlen))
+        return -1;
+    frame_key(&t->argv, &t->key);
+    frame_files(P, fr, &t->reads, &t->outs);
+    return 0;
+}
+
+/* 1 when the frame's record matches: its outputs are up to date; else why in why. */
+static int frame_up_to_date(const task *t, char *why, size_t whylen)
+{
+    char *rec = frame_record(frame_of(t));
+    int ok = !rec_why(rec, &t->key, (const char *const *)t->outs.v, t->outs.n, NULL, why, whylen);
+    free(rec);
     return ok;
 }
 
@@ -493,21 +490,11 @@ static void frame_finish(task *t, int status)
         free(bt);
         free(txt);
     }
-    rec_key key = {0};
-    args_list a = {0}, reads = {0}, outs = {0};
-    if (frame_argv(P, fr, &a, err, sizeof err) == 0) {
-        frame_key(&a, &key);
-        frame_files(P, fr, &reads, &outs);
-        char *rec = frame_record(fr);
-        if (rec_write_files(rec, &key, (const char *const *)reads.v, reads.n, (const char *const *)outs.v, outs.n,
-                            t->start, err, sizeof err))
-            fprintf(stderr, "render: the compositing's record is not kept (%s): it runs again next time\n", err);
-        free(rec);
-    }
-    rec_key_free(&key);
-    list_free(&a);
-    list_free(&reads);
-    list_free(&outs);
+    char *rec = frame_record(fr);
+    if (rec_write_files(rec, &t->key, (const char *const *)t->reads.v, t->reads.n, (const char *const *)t->outs.v,
+                        t->outs.n, t->start, err, sizeof err))
+        fprintf(stderr, "render: the compositing's record is not kept (%s): it runs again next time\n", err);
+    free(rec);
     done_frames++;
     frame_progress(fr);
     t->st = ST_DONE;
@@ -617,11 +604,13 @@ static int water_needed(const task *t)
 static int task_start(task *t)
 {
     if (t->type == T_FRAME) {
-        rec_key key = {0};
         plan_frame *fr = frame_of(t);
-        char why[1024] = "";
-        if (frame_up_to_date(fr, &key, why, sizeof why)) {
-            rec_key_free(&key);
+        char why[1024] = "", err[1024];
+        if (frame_prepare(t, err, sizeof err)) {
+            task_fail(err);
+            return t->st = ST_FAIL, -1;
+        }
+        if (frame_up_to_date(t, why, sizeof why)) {
             done_frames++;
             frame_progress(fr);
             t->st = ST_DONE;
@@ -629,7 +618,6 @@ static int task_start(task *t)
                 printf("frame %04d is up to date: %s.png\n", fr->number, fr->out);
             return 0;
         }
-        rec_key_free(&key);
         /* A frame composited before says why it is composited again. */
         composited++;
         if (fr->number >= 0 && strcmp(why, "not rendered yet") && strncmp(why, "no record", 9))
@@ -738,6 +726,10 @@ static void tasks_free(void)
         free(T[i].trace);
         free(T[i].rca_tmp);
         free(T[i].log);
+        list_free(&T[i].argv);
+        list_free(&T[i].reads);
+        list_free(&T[i].outs);
+        rec_key_free(&T[i].key);
     }
     free(T);
     T = NULL;
