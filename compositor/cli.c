@@ -51,6 +51,17 @@ void cli_usage(FILE *f)
           "                      (sub-)pixel spans; 'point' takes p at its centre angle;\n"
           "                      'df3' as POV-Ray's band passes read it, through the df3's\n"
           "                      interpolation (for comparing the two modes)\n"
+          "  --polarizer DEG     a linear polarizer on the camera, its axis DEG counter-clockwise\n"
+          "                      from the image's horizontal: the scene's light passes at one\n"
+          "                      half, the rain's by its polarization along and across the bow\n"
+          "  --extinction E      the polarizer passes E (0..1) of the light across its axis,\n"
+          "                      relative to along it (0: ideal)\n"
+          "  --stokes            add the linear Stokes images S1, S2 (image axes; per RGB\n"
+          "                      channel) and the degree of polarization to the EXR\n"
+          "  --s-bands           with band images: as many again follow, band k's light\n"
+          "                      polarized along the bow alone (needs --orientation)\n"
+          "  --orientation FILE  a grey pass giving the bow's direction in the image for the\n"
+          "                      band images (--orientation-water FILE: for the water's set)\n"
           "  --rain-only         leave the scene out: the rain's light alone\n"
           "  --rain-out FILE     write each band's rain light (EXR, one channel per band)\n"
           "  --png FILE          sRGB 8-bit output\n"
@@ -140,6 +151,17 @@ static int take_value(CompositorOptions *o, int c, const char *arg, char *err, s
         o->alpha_sign = v[2];
         return CLI_RUN;
     }
+    case 'P':
+        o->polarizer_deg = strtod(arg, &end);
+        if (end == arg || *end || errno || !(fabs(o->polarizer_deg) <= 1e6))
+            return fail(err, errlen, "--polarizer: '%s' is not an angle in degrees (-1e6..1e6)", arg);
+        o->has_polarizer = 1;
+        return CLI_RUN;
+    case 'X':
+        o->extinction = strtod(arg, &end);
+        if (end == arg || *end || errno || !(o->extinction >= 0 && o->extinction <= 1))
+            return fail(err, errlen, "--extinction: '%s' is not a fraction 0..1", arg);
+        return CLI_RUN;
     case 'W':
         o->water_cos = strtod(arg, &end);
         if (end == arg || *end || errno || !(o->water_cos > 0 && o->water_cos <= 1))
@@ -176,6 +198,15 @@ static int check_combination(const CompositorOptions *o, char *err, size_t errle
         return fail(err, errlen, "--light-probe and --light-base go together (the probe minus the scene at its size)");
     if (o->bows && !(o->light_probe && o->grey))
         return fail(err, errlen, "--bows needs --light-probe and --grey (the azimuth and the angle of the rain's pixels)");
+    if (o->s_bands && (o->grey || !o->orientation))
+        return fail(err, errlen, "--s-bands goes with band images and needs --orientation (a grey pass: the bow's "
+                    "direction)");
+    if ((o->orientation || o->orientation_water) && !o->s_bands)
+        return fail(err, errlen, "--orientation is for --s-bands (the grey pass gives its own direction)");
+    if (o->orientation_water && !o->orientation)
+        return fail(err, errlen, "--orientation-water needs --orientation");
+    if (o->stokes && !o->exr)
+        return fail(err, errlen, "--stokes needs --exr (the Stokes images are channels of the EXR)");
     if (o->rain_only && !o->grey && !o->ninputs)
         return fail(err, errlen, "--rain-only needs rain: --grey or band images");
     return CLI_RUN;
@@ -200,6 +231,9 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "gamma", required_argument, NULL, 'y' }, { "pass-encoding", required_argument, NULL, 'E' },
         { "light-probe", required_argument, NULL, 'L' }, { "light-base", required_argument, NULL, 'K' },
         { "bows", required_argument, NULL, 'V' },
+        { "polarizer", required_argument, NULL, 'P' }, { "extinction", required_argument, NULL, 'X' },
+        { "stokes", no_argument, NULL, 'Q' },      { "s-bands", no_argument, NULL, 'A' },
+        { "orientation", required_argument, NULL, 'O' }, { "orientation-water", required_argument, NULL, 'U' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
@@ -241,7 +275,11 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'L': o->light_probe = optarg; break;
         case 'K': o->light_base = optarg; break;
         case 'V': o->bows = optarg; break;
-        case 'f': case 's': case 'n': case 'x': case 't': case 'W': case 'y': case 'E':
+        case 'Q': o->stokes = 1; break;
+        case 'A': o->s_bands = 1; break;
+        case 'O': o->orientation = optarg; break;
+        case 'U': o->orientation_water = optarg; break;
+        case 'f': case 's': case 'n': case 'x': case 't': case 'W': case 'y': case 'E': case 'P': case 'X':
             if (take_value(o, c, optarg, err, errlen) != CLI_RUN)
                 return CLI_BAD;
             break;

@@ -17,6 +17,14 @@ typedef struct {
                                            * unshadowed (G), and the azimuth round the antisolar
                                            * point (B / G); --light-base: the scene at its size */
     const char *bows; /* --bows FILE: where the bows fall (bowview.h), as name=value lines */
+    /* Polarization: a linear polarizer in front of the camera (--polarizer, its axis in deg
+     * counter-clockwise from the image's horizontal; --extinction, the light across its axis
+     * it lets through, relative to along it), the Stokes images (--stokes). With band
+     * images, --s-bands: as many images again follow, of the light polarized along the bow
+     * alone; --orientation (and --orientation-water): grey passes giving the bow's direction. */
+    int has_polarizer, stokes, s_bands;
+    double polarizer_deg, extinction;
+    const char *orientation, *orientation_water;
     int repair, xyz_out, quiet, rain_only, supersample;
     int footprint; /* RAIN_PIXEL, RAIN_POINT or RAIN_DF3 (rain.h) */
     int tonemap;   /* COMPOSITE_CLIP or COMPOSITE_FILMIC (composite.h): the PNG's tone curve */

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/statvfs.h>
@@ -101,6 +102,26 @@ static int verify_written(const char *path, const Image *img, char *err, size_t 
     return 0;
 }
 
+/* The channels' names when the attribute iris:channel_names lists them ("R,G,B,S1.R,…"). */
+static std::vector<std::string> channel_names(const ImageAttribute *attrs, int nattrs)
+{
+    std::vector<std::string> names;
+    for (int k = 0; k < nattrs; k++) {
+        if (std::strcmp(attrs[k].name, "iris:channel_names") != 0)
+            continue;
+        std::string all = attrs[k].value, item;
+        for (size_t i = 0; i <= all.size(); i++) {
+            if (i == all.size() || all[i] == ',') {
+                names.push_back(item);
+                item.clear();
+            } else {
+                item += all[i];
+            }
+        }
+    }
+    return names;
+}
+
 extern "C" int image_write(const char *path, const Image *img, const ImageAttribute *attrs,
                            int nattrs, char *err, size_t errlen)
 {
@@ -108,7 +129,11 @@ extern "C" int image_write(const char *path, const Image *img, const ImageAttrib
     if (!out)
         return fail(err, errlen, std::string("cannot write '") + path + "': " + OIIO::geterror());
     ImageSpec spec(img->width, img->height, img->channels, is_exr(path) ? TypeDesc::HALF : TypeDesc::UINT8);
-    if (img->channels == 3) {
+    std::vector<std::string> named = channel_names(attrs, nattrs);
+    if ((int)named.size() == img->channels) {
+        spec.channelnames = named;
+        spec.alpha_channel = -1;
+    } else if (img->channels == 3) {
         spec.channelnames = { "R", "G", "B" };
     } else {
         /* EXR stores channels sorted by name: zero-padded names keep them in order, and

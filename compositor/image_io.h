@@ -25,7 +25,8 @@ void image_free(Image *img);
 
 /* Writes img to path, format from the extension: ".exr" as half float, anything else as
  * 8 bits per channel (values are clamped to [0, 1] by the caller); channels other than
- * R, G, B are named band000, band001, … in order. Attributes are stored
+ * R, G, B are named band000, band001, … in order, unless the attribute
+ * iris:channel_names lists as many names ("R,G,B,S1.R,…"). Attributes are stored
  * as string metadata. The file is flushed to its disk and read back whole before it
  * counts as written (a full disk that the format's writer did not report). Returns 0, or
  * -1 with err set; a failed write may leave a partial file at path, so callers write to a

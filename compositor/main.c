@@ -189,8 +189,9 @@ static const char *beside_bands(const CompositorOptions *o, const char *given, c
 }
 
 typedef struct {
-    double *xyz;  /* [w · h · 3] */
-    float *rain;  /* [w · h · nbands] with --rain-out */
+    double *xyz;    /* [w · h · 3] */
+    float *rain;    /* [w · h · nbands] with --rain-out */
+    double *stokes; /* [w · h · 6] S1, S2 (CIE XYZ) with --polarizer or --stokes */
     int w, h;
 } Result;
 
@@ -222,17 +223,31 @@ static int report_bows(const CompositorOptions *o, const PhaseSet *ps, const Rai
 
 /* Every band's light from the decoded grey pass, onto the canvas; with az (the sun's grey
  * pass), where the bows fall. */
+/* Says so when much of the rain's light has no known direction along the bow. */
+#define UNORIENTED_WARN 0.01
+static void report_unoriented(const RainStats *st)
+{
+    if (st->light > 0 && st->unoriented_light > UNORIENTED_WARN * st->light)
+        fprintf(stderr, "compositor: warning: %.1f %% of the rain's light (%zu sub-pixels) has no known direction "
+                "along the bow (too few lit neighbours, or angles mixed in one pixel): it is taken as unpolarized "
+                "there\n", 100.0 * st->unoriented_light / st->light, st->unoriented_pixels);
+}
+
 static int add_grey(const CompositorOptions *o, const BandSet *bands, const Compose *cp, RainCanvas *c,
                     const RainGrey *g, const BowAzimuth *az)
 {
-    PhaseSet ps;
+    PhaseSet ps, ps_s = { 0 };
     RainStats st;
     char buf[4200], err[1024];
     int rc = 0;
     const char *dpath = beside_bands(o, o->droplet, "droplet.csv", buf, sizeof buf);
     if (phase_load(dpath, bands, &ps, err, sizeof err) != 0)
         return bad("%s", err);
-    if (rain_add_grey(c, g, cp, &ps, o->footprint, &st) != 0)
+    if (c->stokes && phase_load_column(dpath, bands, "phase_s", &ps_s, err, sizeof err) != 0) {
+        phase_free(&ps);
+        return bad("%s (the polarizer and --stokes need droplet.csv's phase_s: make the tables again)", err);
+    }
+    if (rain_add_grey(c, g, cp, &ps, c->stokes ? &ps_s : NULL, o->footprint, &st) != 0)
         rc = bad("out of memory");
     else if (st.mixed_pixels > st.rain_pixels / 1000) {
         /* Along most rays: not a mirror here and there but the rain's eye elsewhere. */
@@ -245,23 +260,33 @@ static int add_grey(const CompositorOptions *o, const BandSet *bands, const Comp
                     : ": mirrors, glass?); the phase function is averaged over that spread, MODE=bands "
                       "renders them as POV-Ray sees them");
     }
+    if (!rc && c->stokes)
+        report_unoriented(&st);
     if (!rc && az)
         rc = report_bows(o, &ps, g, az, c);
     phase_free(&ps);
+    phase_free(&ps_s);
     return rc;
 }
 
 /* The band images, minus the base, onto the canvas. first is the first band's image,
  * already read (rain_first) at first_path; this takes it over. */
 static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *c, const Image *base,
-                     Image *first, const char *first_path)
+                     Image *first, const char *first_path, const RainGrey *orient, const RainGrey *orient_water)
 {
     char path[4096], loaded[4096];
     int rc = 0, ws = c->w * c->ss, hs = c->h * c->ss;
+    /* sets of nbands images: the sun's light, the water's (Iris_Water); with --s-bands the
+     * same again, polarized along the bow alone */
+    int nsets = o->ninputs / c->nbands / (o->s_bands ? 2 : 1);
+    RainStats st = { 0 };
     Image img = *first;
     memset(first, 0, sizeof *first);
     snprintf(loaded, sizeof loaded, "%s", first_path);
     for (int k = 0; k < o->ninputs && !rc; k++) {
+        int set = k / c->nbands, s_set = set >= nsets, water = set % nsets == 1;
+        if (s_set && !c->stokes)
+            break; /* no polarizer, no Stokes images: the light along the bow is not needed */
         int ch;
         if (cli_band_arg(o->inputs[k], path, sizeof path, &ch) != 0) {
             rc = bad("band image argument '%.200s' is too long or names a channel above %d", o->inputs[k],
@@ -288,9 +313,13 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
         }
         /* A second set (the water's light, Iris_Water) adds to the same bands. */
         int band = k % c->nbands;
-        rain_add_band(c, band, &img, ch, base, cp ? cp->rain_gain[band] : 1.0);
+        const RainGrey *g = water ? orient_water : orient;
+        rain_add_band(c, band, &img, ch, base, cp ? cp->rain_gain[band] : 1.0, g && g->at ? g : NULL,
+                      s_set ? 2.0 : -1.0, &st);
     }
     image_free(&img);
+    if (!rc && c->stokes)
+        report_unoriented(&st);
     return rc;
 }
 
@@ -391,6 +420,16 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
             rc = decode_grey(o->grey_water, &P->cp, &img, base, &P->water);
         image_free(&img);
     }
+    /* The band images' orientation: the grey passes, decoded the same way. */
+    const char *orient[2] = { o->orientation, o->orientation_water };
+    RainGrey *into[2] = { &P->grey, &P->water };
+    for (int i = 0; i < 2 && !rc; i++) {
+        Image img = { 0 };
+        if (orient[i] && !(rc = read_pass(o, "orientation pass", orient[i], &img)) &&
+            !(rc = check_size(&img, orient[i], P->ws, P->hs, "the rain passes")))
+            rc = decode_grey(orient[i], &P->cp, &img, base, into[i]);
+        image_free(&img);
+    }
     if (o->grey)
         image_free(&P->base); /* decoded: the band images below still need it */
     return rc;
@@ -401,10 +440,11 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
 static int passes_add_rain(const CompositorOptions *o, const BandSet *bands, const Colour *col,
                            const BowAzimuth *az, Passes *P, Result *r)
 {
-    RainCanvas c = { r->w, r->h, P->ss, bands->count, (const double (*)[3])col->xyz_w, P->sun, r->xyz, r->rain };
+    RainCanvas c = { r->w, r->h, P->ss, bands->count, (const double (*)[3])col->xyz_w, P->sun, r->xyz, r->rain,
+                     r->stokes };
     if (!o->grey)
         return add_bands(o, P->have_cp ? &P->cp : NULL, &c, P->base_path ? P->basep : NULL, &P->first,
-                         P->first_path);
+                         P->first_path, &P->grey, &P->water);
     int rc = add_grey(o, bands, &P->cp, &c, &P->grey, az);
     if (!rc && o->grey_water) {
         /* The same sun, times the water's unpolarized reflectance at its incidence. */
@@ -461,7 +501,9 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     if (!rc) {
         r->xyz = calloc(npix * 3, sizeof *r->xyz);
         r->rain = o->rain_out ? calloc(npix * (size_t)bands->count, sizeof *r->rain) : NULL;
-        if (!r->xyz || (o->rain_out && !r->rain))
+        int pol = o->has_polarizer || o->stokes;
+        r->stokes = pol ? calloc(npix * 6, sizeof *r->stokes) : NULL;
+        if (!r->xyz || (o->rain_out && !r->rain) || (pol && !r->stokes))
             rc = bad("out of memory");
     }
     if (!rc && P.rain)
@@ -474,6 +516,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     if (rc) {
         free(r->xyz);
         free(r->rain);
+        free(r->stokes);
         memset(r, 0, sizeof *r);
     }
     return rc;
@@ -548,15 +591,53 @@ static void attr_list(char *buf, size_t len, const BandSet *b, const double *v, 
             used += (size_t)snprintf(buf + used, len - used, "%s%.9g", used ? "," : "", v[k * stride + c]);
 }
 
+/* Pixel p's light through the polarizer, if there is one (CIE XYZ): the scene's light and
+ * the rain's unpolarized part at (1 + E) / 2, its polarized part S1 cos 2ψ + S2 sin 2ψ at
+ * (1 − E) / 2 (E the extinction: an ideal polarizer has 0). */
+static void filtered_xyz(const CompositorOptions *o, const Result *r, size_t p, double out[3])
+{
+    const double *v = r->xyz + 3 * p;
+    if (!o->has_polarizer) {
+        memcpy(out, v, sizeof(double) * 3);
+        return;
+    }
+    const double *q = r->stokes + 6 * p, e = o->extinction;
+    double a = 2.0 * o->polarizer_deg * (3.14159265358979323846 / 180.0), c = cos(a), sn = sin(a);
+    for (int i = 0; i < 3; i++)
+        out[i] = 0.5 * (1.0 + e) * v[i] + 0.5 * (1.0 - e) * (c * q[i] + sn * q[3 + i]);
+}
+
+/* The EXR's channels after R, G, B with --stokes: the degree of polarization of the
+ * luminance, and S0, S1, S2 per channel (in the order OpenImageIO reads EXR channels back:
+ * R, G, B, then by name). */
+#define STOKES_CHANNELS 10
+
+/* The degree of polarization and the linear Stokes images of pixel p into v[0], v[1 ..
+ * STOKES_CHANNELS): the light before the
+ * polarizer, linear sRGB (or XYZ) by the plain matrix, not gamut-mapped, so that any
+ * polarizer can be applied to them afterwards as the compositor does. */
+static void stokes_pixel(const CompositorOptions *o, const Colour *col, const Result *r, size_t p, double gain,
+                         float *v)
+{
+    const double *xyz[3] = { r->xyz + 3 * p, r->stokes + 6 * p, r->stokes + 6 * p + 3 };
+    for (int s = 0; s < 3; s++)
+        for (int c = 0; c < 3; c++) {
+            double x = o->xyz_out ? xyz[s][c]
+                                  : col->m[c][0] * xyz[s][0] + col->m[c][1] * xyz[s][1] + col->m[c][2] * xyz[s][2];
+            v[1 + 3 * s + c] = (float)(gain * x);
+        }
+    double y0 = xyz[0][1], y1 = xyz[1][1], y2 = xyz[2][1];
+    v[0] = y0 > 0 ? (float)fmin(1.0, sqrt(y1 * y1 + y2 * y2) / y0) : 0.0f;
+}
+
 static int write_outputs(const CompositorOptions *o, const BandSet *bands, const Colour *col,
                          const Result *res)
 {
-    const double *xyz = res->xyz;
-    int w = res->w, h = res->h;
+    int w = res->w, h = res->h, nexr = 3 + (o->stokes ? STOKES_CHANNELS : 0);
     size_t npix = (size_t)w * (size_t)h;
     /* One buffer: the linear EXR's pixels, then, once that is written, the PNG's. */
-    Image out = { w, h, 3, malloc(sizeof(float) * npix * 3) };
-    static char lam[65536], edges[65536], weights[200000], expo[64];
+    Image out = { w, h, nexr, malloc(sizeof(float) * npix * (size_t)nexr) };
+    static char lam[65536], edges[65536], weights[200000], expo[64], pol[256], names[256];
     if (!out.pixels)
         return bad("out of memory");
     double gain = pow(2.0, o->exposure_ev);
@@ -571,6 +652,15 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     free(ed);
     attr_list(weights, sizeof weights, bands, &col->xyz_w[0][0], 3, 3);
     snprintf(expo, sizeof expo, "%g", o->exposure_ev);
+    if (o->has_polarizer)
+        snprintf(pol, sizeof pol, "ideal linear polarizer, axis %.9g deg counter-clockwise from the image's "
+                 "horizontal, extinction %.9g", o->polarizer_deg, o->extinction);
+    else
+        snprintf(pol, sizeof pol, "none");
+    const char *c3 = o->xyz_out ? "X,Y,Z" : "R,G,B";
+    const char *l3[3] = { o->xyz_out ? "X" : "R", o->xyz_out ? "Y" : "G", o->xyz_out ? "Z" : "B" };
+    snprintf(names, sizeof names, "%s,DoP,S0.%s,S0.%s,S0.%s,S1.%s,S1.%s,S1.%s,S2.%s,S2.%s,S2.%s", c3, l3[0], l3[1],
+             l3[2], l3[0], l3[1], l3[2], l3[0], l3[1], l3[2]);
     ImageAttribute attrs[] = {
         { "iris:bands_nm", lam },
         { "iris:band_edges_nm", edges },
@@ -580,24 +670,37 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         { "iris:colour_space", o->xyz_out ? "CIE XYZ" : "linear sRGB (BT.709 primaries, D65 white)" },
         { "iris:gamut_mapping", "desaturate towards equal-luminance grey" },
         { "iris:exposure_ev", expo },
+        { "iris:polarizer", pol },
+        { "iris:stokes", "S0, S1, S2: the linear Stokes parameters of the light before the polarizer, "
+                         "S1 along the image's x axis (+) against y (-), S2 at +45 deg (counter-clockwise) "
+                         "against -45 deg, per channel by the plain colour matrix (not gamut-mapped; "
+                         "through an axis at psi: ((1+e) S0 + (1-e)(S1 cos 2psi + S2 sin 2psi)) / 2); "
+                         "DoP: the degree of polarization of the luminance, sqrt(S1^2 + S2^2) / S0 of Y; "
+                         "the scene's own light unpolarized" },
+        { "iris:channel_names", names },
     };
-    int na = (int)(sizeof attrs / sizeof attrs[0]);
+    int na = (int)(sizeof attrs / sizeof attrs[0]) - (o->stokes ? 0 : 2);
     char *tmp_exr = tmp_paths[0], *tmp_png = tmp_paths[1], *tmp_rain = tmp_paths[2];
     int rc = 0;
     interrupt_guard(remove_tmp);
     if (o->exr) {
         for (size_t p = 0; p < npix; p++) {
-            double rgb[3];
-            composite_srgb(col->m, xyz + 3 * p, rgb);
+            double rgb[3], v[3];
+            filtered_xyz(o, res, p, v);
+            composite_srgb(col->m, v, rgb);
             for (int c = 0; c < 3; c++)
-                out.pixels[3 * p + c] = (float)(gain * (o->xyz_out ? xyz[3 * p + c] : rgb[c]));
+                out.pixels[(size_t)nexr * p + c] = (float)(gain * (o->xyz_out ? v[c] : rgb[c]));
+            if (o->stokes)
+                stokes_pixel(o, col, res, p, gain, out.pixels + (size_t)nexr * p + 3);
         }
         rc = write_atomic(o->exr, &out, attrs, na, tmp_exr, sizeof tmp_paths[0]);
     }
+    out.channels = 3;
     if (!rc && o->png) {
         for (size_t p = 0; p < npix; p++) {
-            double rgb[3];
-            composite_srgb(col->m, xyz + 3 * p, rgb);
+            double rgb[3], v[3];
+            filtered_xyz(o, res, p, v);
+            composite_srgb(col->m, v, rgb);
             double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
             composite_tone(o->tonemap, toned);
             for (int c = 0; c < 3; c++)
@@ -729,10 +832,11 @@ int main(int argc, char **argv)
     int rc;
     if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
         return bad("%s", err);
-    if ((o.ninputs || ((o.png || o.exr || o.rain_out) && !o.grey && !o.scene)) && o.ninputs != bands.count &&
-        o.ninputs != 2 * bands.count) {
+    int per = o.s_bands ? 2 : 1; /* --s-bands: each set twice, all light and along the bow */
+    if ((o.ninputs || ((o.png || o.exr || o.rain_out) && !o.grey && !o.scene)) && o.ninputs != per * bands.count &&
+        o.ninputs != 2 * per * bands.count) {
         int rc = bad("%s lists %d bands but %d band images were given (%s)", o.bands_path, bands.count,
-                     o.ninputs, o.ninputs < bands.count ? "missing bands" : "extra bands");
+                     o.ninputs, o.ninputs < per * bands.count ? "missing bands" : "extra bands");
         bands_free(&bands);
         return rc;
     }
@@ -754,6 +858,7 @@ int main(int argc, char **argv)
                o.png ? o.png : "", o.png && o.exr ? " " : "", o.exr ? o.exr : "");
     free(res.xyz);
     free(res.rain);
+    free(res.stokes);
     free(col.xyz_w);
     bands_free(&bands);
     return rc;

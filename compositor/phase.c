@@ -67,14 +67,18 @@ static int integrate(PhaseSet *ps)
     return 0;
 }
 
-int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)
+int phase_parse_column(const char *text, const BandSet *b, const char *column, PhaseSet *ps, char *err,
+                       size_t errlen)
 {
     memset(ps, 0, sizeof *ps);
     size_t len = strcspn(text, "\r\n");
-    int cl = csv_field_index(text, len, "lambda_nm"), cp = csv_field_index(text, len, "phase");
+    int cl = csv_field_index(text, len, "lambda_nm"), cp = csv_field_index(text, len, column);
     int clo = csv_field_index(text, len, "theta_lo_deg"), chi = csv_field_index(text, len, "theta_hi_deg");
-    if (cl < 0 || cp < 0 || clo < 0 || chi < 0)
-        return fail_at_line(err, errlen, "droplet.csv", 1, "header lacks lambda_nm,phase,theta_lo_deg,theta_hi_deg");
+    if (cl < 0 || cp < 0 || clo < 0 || chi < 0) {
+        char why[160];
+        snprintf(why, sizeof why, "header lacks lambda_nm,%.40s,theta_lo_deg,theta_hi_deg", column);
+        return fail_at_line(err, errlen, "droplet.csv", 1, why);
+    }
     ps->nbands = b->count;
     int k = 0, bin = 0, cap = 0, lineno = 1, rc = 0;
     const char *line = text + len;
@@ -131,14 +135,25 @@ int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, siz
     return rc;
 }
 
-int phase_load(const char *path, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)
+int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)
+{
+    return phase_parse_column(text, b, "phase", ps, err, errlen);
+}
+
+int phase_load_column(const char *path, const BandSet *b, const char *column, PhaseSet *ps, char *err,
+                      size_t errlen)
 {
     char *text = csv_read_text(path, "droplet table", err, errlen);
     if (!text)
         return -1;
-    int rc = phase_parse(text, b, ps, err, errlen);
+    int rc = phase_parse_column(text, b, column, ps, err, errlen);
     free(text);
     return rc;
+}
+
+int phase_load(const char *path, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)
+{
+    return phase_load_column(path, b, "phase", ps, err, errlen);
 }
 
 /* The bin holding α (0 ≤ α ≤ 180). */

@@ -20,15 +20,49 @@ static void add(RainCanvas *c, size_t sub_x, size_t sub_y, int k, double light)
         c->bands[o * (size_t)c->nbands + k] += (float)l;
 }
 
-void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image *base, double gain)
+/* Adds light polarized along the bow, q = I_s − I_p of band k, at direction (cos 2t, sin 2t)
+ * to the Stokes canvas: S1 = q cos 2t, S2 = q sin 2t. */
+static void add_stokes(RainCanvas *c, size_t sub_x, size_t sub_y, int k, double q, double cos2t, double sin2t)
 {
+    size_t o = (sub_y / (size_t)c->ss) * (size_t)c->w + sub_x / (size_t)c->ss;
+    double l = q * c->sun[k] / ((double)c->ss * c->ss);
+    for (int i = 0; i < 3; i++) {
+        c->stokes[6 * o + i] += l * cos2t * c->xyz_w[k][i];
+        c->stokes[6 * o + 3 + i] += l * sin2t * c->xyz_w[k][i];
+    }
+}
+
+/* Counts light whose bow direction is unknown (Y of band k's light l). */
+static void unoriented(RainStats *st, const RainCanvas *c, int k, double l, int known)
+{
+    double y = fabs(l * c->sun[k] * c->xyz_w[k][1]);
+    st->light += y;
+    if (!known) {
+        st->unoriented_light += y;
+        st->unoriented_pixels++;
+    }
+}
+
+void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image *base, double gain,
+                   const RainGrey *orient, double pol_weight, RainStats *st)
+{
+    int pol = c->stokes && orient && orient->w == pass->width && orient->h == pass->height;
     for (size_t y = 0; y < (size_t)pass->height; y++)
         for (size_t x = 0; x < (size_t)pass->width; x++) {
             size_t i = y * (size_t)pass->width + x;
             double v = pass->pixels[i * (size_t)pass->channels + (size_t)ch];
             if (base)
                 v -= base->pixels[i * (size_t)base->channels + (size_t)ch];
-            add(c, x, y, k, v / gain);
+            if (!(pol_weight > 0)) /* a pass of I_s alone is polarization, not more light */
+                add(c, x, y, k, v / gain);
+            if (!pol || v == 0.0)
+                continue;
+            double c2, s2;
+            int known = rain_orientation(orient, (int)x, (int)y, &c2, &s2) == 0;
+            if (pol_weight < 0)
+                unoriented(st, c, k, v / gain, known);
+            if (known)
+                add_stokes(c, x, y, k, pol_weight * v / gain, c2, s2);
         }
 }
 
@@ -184,16 +218,67 @@ static double var_noise_tail(const RainSample *sub, size_t w, size_t h)
     return tail;
 }
 
-int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, int footprint,
-                  RainStats *st)
+/* Whether sub-pixel (x, y) of g is inside and lit. */
+static int lit_at(const RainGrey *g, int x, int y)
+{
+    return x >= 0 && y >= 0 && x < g->w && y < g->h && g->at[(size_t)y * g->w + x].s > 0;
+}
+
+/* The least-squares gradient (bx, by) of α over the lit sub-pixels within the reach of (x, y);
+ * symmetric: only those whose mirror image through (x, y) is lit too, so that α's curvature
+ * (the bow's circles) does not tilt it. Returns 0, or -1 when the points are too few or in
+ * a line. */
+static int alpha_gradient(const RainGrey *g, int x, int y, int symmetric, double *bx, double *by)
+{
+    const int R = RAIN_ORIENT_REACH;
+    double n = 0, sx = 0, sy = 0, sa = 0, sxx = 0, syy = 0, sxy = 0, sxa = 0, sya = 0;
+    double a0 = g->at[(size_t)y * g->w + x].alpha;
+    for (int dy = -R; dy <= R; dy++)
+        for (int dx = -R; dx <= R; dx++) {
+            if (!lit_at(g, x + dx, y + dy) || (symmetric && !lit_at(g, x - dx, y - dy)))
+                continue;
+            double a = g->at[(size_t)(y + dy) * g->w + x + dx].alpha - a0;
+            n++;
+            sx += dx, sy += dy, sa += a;
+            sxx += dx * dx, syy += dy * dy, sxy += dx * dy, sxa += dx * a, sya += dy * a;
+        }
+    if (n < 3)
+        return -1;
+    /* about the points' means */
+    double cxx = sxx - sx * sx / n, cyy = syy - sy * sy / n, cxy = sxy - sx * sy / n;
+    double cxa = sxa - sx * sa / n, cya = sya - sy * sa / n, det = cxx * cyy - cxy * cxy;
+    if (!(det > 1e-9 * (cxx + cyy) * (cxx + cyy)))
+        return -1;
+    *bx = (cyy * cxa - cxy * cya) / det;
+    *by = (cxx * cya - cxy * cxa) / det;
+    return 0;
+}
+
+int rain_orientation(const RainGrey *g, int x, int y, double *cos2t, double *sin2t)
+{
+    double bx, by;
+    if (alpha_gradient(g, x, y, 1, &bx, &by) != 0 && alpha_gradient(g, x, y, 0, &bx, &by) != 0)
+        return -1;
+    double r2 = bx * bx + by * by;
+    if (!(r2 > 1e-16))
+        return -1;
+    /* the gradient (bx, −by) in axes with y up; t is 90° from it */
+    *cos2t = (by * by - bx * bx) / r2;
+    *sin2t = 2.0 * bx * by / r2;
+    return 0;
+}
+
+int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, const PhaseSet *ps_s,
+                  int footprint, RainStats *st)
 {
     size_t w = (size_t)g->w, h = (size_t)g->h;
     const RainSample *sub = g->at;
-    double *p = malloc(sizeof(double) * (size_t)c->nbands);
+    int pol = c->stokes && ps_s;
+    double *p = malloc(sizeof(double) * (size_t)c->nbands * 2), *p_s = p + c->nbands;
     if (!p)
         return -1;
-    st->rain_pixels = st->mixed_pixels = 0;
-    st->max_spread_deg = 0.0;
+    st->rain_pixels = st->mixed_pixels = st->unoriented_pixels = 0;
+    st->max_spread_deg = st->light = st->unoriented_light = 0.0;
     double tail = var_noise_tail(sub, w, h);
     for (size_t y = 0; y < h; y++)
         for (size_t x = 0; x < w; x++) {
@@ -201,26 +286,40 @@ int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const Pha
             if (!(sub[i].s > 0))
                 continue;
             st->rain_pixels++;
-            double gx, gy, extra = extra_var(sub, i, x, y, w, h, &gx, &gy);
+            double gx, gy, extra = extra_var(sub, i, x, y, w, h, &gx, &gy), wa = gx, wb = gy;
             /* A sub-pixel whose neighbours along an axis are all unlit (the rain's edge, a
              * fisheye's rim) has no measured footprint there: it is not taken for a mixed one. */
             int known = footprint_known(sub, i, 1, x > 0, x + 1 < w) && footprint_known(sub, i, w, y > 0, y + 1 < h);
-            if (known && extra > MIXED_VAR_DEG2 && extra > 4.0 * sub[i].var_noise && extra > 4.0 * tail) {
+            int mixed = known && extra > MIXED_VAR_DEG2 && extra > 4.0 * sub[i].var_noise && extra > 4.0 * tail;
+            if (mixed) {
                 /* Several angles in one pixel (rain seen directly and reflected, say): a box
                  * as wide as the measured spread, instead of the footprint's. */
                 st->mixed_pixels++;
-                double spread = fmin(sqrt(12.0 * sub[i].var), 180.0);
-                st->max_spread_deg = fmax(st->max_spread_deg, spread);
-                phase_mean(ps, sub[i].alpha, spread, 0.0, p);
+                wa = fmin(sqrt(12.0 * sub[i].var), 180.0);
+                wb = 0.0;
+                st->max_spread_deg = fmax(st->max_spread_deg, wa);
             } else if (footprint == RAIN_POINT) {
-                phase_mean(ps, sub[i].alpha, 0.0, 0.0, p);
+                wa = wb = 0.0;
             } else if (footprint == RAIN_DF3) {
-                phase_mean(ps, sub[i].alpha, cp->voxel_deg, 0.0, p);
-            } else {
-                phase_mean(ps, sub[i].alpha, gx, gy, p);
+                wa = cp->voxel_deg;
+                wb = 0.0;
             }
+            phase_mean(ps, sub[i].alpha, wa, wb, p);
             for (int k = 0; k < c->nbands; k++)
                 add(c, x, y, k, cp->grey_scale[k] * p[k] * sub[i].s);
+            if (!pol)
+                continue;
+            /* A pixel mixing angles mixes directions too: its polarization is not known. */
+            double c2, s2;
+            int oriented = !mixed && rain_orientation(g, (int)x, (int)y, &c2, &s2) == 0;
+            if (oriented)
+                phase_mean(ps_s, sub[i].alpha, wa, wb, p_s);
+            for (int k = 0; k < c->nbands; k++) {
+                double l = cp->grey_scale[k] * sub[i].s;
+                unoriented(st, c, k, l * p[k], oriented);
+                if (oriented) /* I_s − I_p = (2 p_s/2 − p) of the light */
+                    add_stokes(c, x, y, k, l * (p_s[k] - p[k]), c2, s2);
+            }
         }
     free(p);
     return 0;

@@ -9,7 +9,11 @@
  *          grey_scale[k] · p̄_k · S, p̄_k the phase function averaged over the α the
  *          sub-pixel sees: its mean from S u / S, its spread from how the mean changes to
  *          the neighbouring sub-pixels (a pixel's footprint), or from S u² where that
- *          says the pixel mixes angles (rain seen directly and in a mirror). */
+ *          says the pixel mixes angles (rain seen directly and in a mirror).
+ * Polarization: with a Stokes canvas, each sub-pixel's light also adds its linear Stokes
+ * parameters S1, S2 in the image's axes (x right, y up): light polarized along the bow
+ * (I_s) less light across it (I_p), at the bow's local direction t in the image, which is
+ * perpendicular to how α changes across the image (rain_orientation). */
 #ifndef IRIS_RAIN_H
 #define IRIS_RAIN_H
 
@@ -25,16 +29,27 @@ typedef struct {
     const double *sun;        /* per band: the sun's spectrum */
     double *xyz;              /* [w · h · 3] the rain's light, CIE XYZ */
     float *bands;             /* [w · h · nbands] per band radiance, or NULL */
+    double *stokes;           /* [w · h · 6] the rain's S1 then S2, CIE XYZ, or NULL */
 } RainCanvas;
 
 typedef struct {
     size_t rain_pixels;  /* sub-pixels with rain light above the rounding floor */
     size_t mixed_pixels; /* of those, seeing α spread far wider than their footprint */
     double max_spread_deg;
+    size_t unoriented_pixels; /* with a Stokes canvas: whose bow direction is unknown
+                               * (taken as unpolarized) */
+    double light, unoriented_light; /* their rain light (Y), all and unoriented */
 } RainStats;
 
-/* Adds band k's light: (pass channel ch − base channel ch) / gain. */
-void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image *base, double gain);
+typedef struct RainGrey RainGrey;
+
+/* Adds band k's light: (pass channel ch − base channel ch) / gain. With a Stokes canvas
+ * and orient (a decoded grey pass of the same size giving the bow's direction), also
+ * pol_weight times that light, polarized along the bow, to S1 and S2: a band pass of all
+ * the light adds it with −1, one of the light polarized along the bow (I_s) with 2, so
+ * that together they add I_s − I_p. st counts the sub-pixels without a direction. */
+void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image *base, double gain,
+                   const RainGrey *orient, double pol_weight, RainStats *st);
 
 /* How the grey pass reads p for a sub-pixel: averaged over the angles it spans (the
  * default), at its mean angle, or at its mean angle as POV-Ray's band passes read the
@@ -48,10 +63,10 @@ typedef struct {
     float var_noise;     /* the variance's rounding error, deg² */
 } RainSample;
 
-typedef struct {
+struct RainGrey {
     int w, h;
     RainSample *at; /* [h][w] */
-} RainGrey;
+};
 
 /* Decodes grey − base (base may be NULL). Returns 0, or -1 (out of memory). */
 int rain_decode_grey(const Image *grey, const Image *base, const Compose *cp, RainGrey *out);
@@ -61,8 +76,17 @@ void rain_grey_free(RainGrey *g);
  * sub-pixel): along x into *gx, along y into *gy; 0 along an axis with none. */
 void rain_footprint(const RainGrey *g, int x, int y, double *gx, double *gy);
 
-/* Adds every band's light from the decoded grey pass. Returns 0, or -1 (out of memory). */
-int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, int footprint,
-                  RainStats *st);
+/* The bow's local direction t at sub-pixel (x, y), as cos 2t and sin 2t (t from the image's
+ * x axis towards its top): perpendicular to the gradient of α fitted over the lit
+ * sub-pixels within RAIN_ORIENT_REACH of it. Returns 0, or -1 where it is unknown (too
+ * few lit neighbours, or α flat there). */
+#define RAIN_ORIENT_REACH 2
+int rain_orientation(const RainGrey *g, int x, int y, double *cos2t, double *sin2t);
+
+/* Adds every band's light from the decoded grey pass; with a Stokes canvas, ps_s (the
+ * light polarized along the bow, droplet.csv's phase_s) gives its polarization. Returns 0,
+ * or -1 (out of memory). */
+int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const PhaseSet *ps, const PhaseSet *ps_s,
+                  int footprint, RainStats *st);
 
 #endif

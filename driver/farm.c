@@ -6,7 +6,7 @@
  *   passes.txt  "pass FRAME PASS" a line: the stale passes (FRAME the frame's folder in
  *               the band folder, "." for a still; PASS the pass's name, pass_grey)
  *   water.txt   "water FRAME PASS": the stale passes that render only if the frame's
- *               scene pass records water
+ *               scene pass records water (or, in MODE=bands, a polarizer: if_scene)
  *   frames.txt  "frame FRAME": every frame's compositing
  *   task.sh     the batch script: #!/bin/sh, exec IRIS --task FARM_DIR "$@"
  *   jobs.txt    the job ids submitted, one a line
@@ -426,7 +426,7 @@ static char *list_text(const plan *p, int water, int frames, int *count)
                 line = xprintf("frame %s\n", fr->rel);
             } else {
                 const plan_pass *ps = &fr->pass[k];
-                if (frames || !ps->why || !ps->if_water != !water)
+                if (frames || !ps->why || !ps->if_scene != !water)
                     continue;
                 line = xprintf("%s %s %s\n", water ? "water" : "pass", fr->rel, ps->name);
             }
@@ -729,15 +729,15 @@ static int task_step(const char *farm, char *line, int status_fd)
             if (!strcmp(fr->pass[i].name, name))
                 k = i;
     if (!is_frame && k < 0) {
-        if (is_water) { /* the frame's scene pass recorded no water: nothing to render */
-            printf("no water in %s (its scene pass says): %s is not needed\n", fr->rel, name);
+        if (is_water) { /* the frame's scene pass recorded no water (or polarizer): nothing to render */
+            printf("no water or polarizer in %s (its scene pass says): %s is not needed\n", fr->rel, name);
             return 0;
         }
         fprintf(stderr, "render: farm task: frame '%s' has no pass %s in the plan\n", rel, name);
         return 2;
     }
-    if (!is_frame && fr->pass[k].if_water) { /* its scene pass has said nothing: no water */
-        printf("no water in %s (its scene pass recorded none): %s is not needed\n", fr->rel, name);
+    if (!is_frame && fr->pass[k].if_scene) { /* its scene pass has said nothing: no water */
+        printf("no water or polarizer in %s (its scene pass recorded none): %s is not needed\n", fr->rel, name);
         return 0;
     }
     char *label = is_frame ? (fr->number >= 0 ? xprintf("composite_frame_%04d", fr->number) : xstrdup("composite_still"))

@@ -32,6 +32,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     free(info);
     if (rc == 1)
         memset(&si, 0, sizeof si), si.gamma = 1;
+    int pol = p->has_polarizer || p->stokes || si.has_polarizer;
     list_pushf(a, "%s/compositor", p->bin);
     args_push(a, "--quiet");
     list_pushf(a, "--bands=%s/bands.csv", p->tables);
@@ -63,7 +64,23 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
         band_images(p, fr, "pass_", a);
         if (si.water)
             band_images(p, fr, "pass_w", a);
+        if (pol) { /* the light polarized along the bow, and the grey passes for its direction */
+            band_images(p, fr, "pass_s", a);
+            if (si.water)
+                band_images(p, fr, "pass_sw", a);
+            args_push(a, "--s-bands");
+            list_pushf(a, "--orientation=%s/pass_grey.exr", fr->dir);
+            if (si.water)
+                list_pushf(a, "--orientation-water=%s/pass_grey_water.exr", fr->dir);
+        }
     }
+    /* The polarizer: the command line's, else the scene's (Iris_Polarizer). */
+    if (p->has_polarizer || si.has_polarizer)
+        list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si.polarizer_deg);
+    if (p->has_polarizer || si.has_polarizer)
+        list_pushf(a, "--extinction=%.17g", p->extinction);
+    if (p->stokes)
+        args_push(a, "--stokes");
     if (p->rain_only)
         args_push(a, "--rain-only");
     /* The scene's working space (assumed_gamma) and how the rain passes were encoded in it. */

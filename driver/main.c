@@ -46,10 +46,10 @@ static void print_plan(const plan *p, const char *scene_name)
     int npasses = 0, nreasons = 0;
     for (int f = 0; f < p->nframes; f++)
         for (int k = 0; k < p->frame[f].npass; k++)
-            npasses += !p->frame[f].pass[k].if_water;
+            npasses += !p->frame[f].pass[k].if_scene;
     char also[128] = "";
     if (p->maybe)
-        snprintf(also, sizeof also, " (and %d if the scene has water: its scene pass will say)", p->maybe);
+        snprintf(also, sizeof also, " (and %d if the scene has water or a polarizer: its scene pass will say)", p->maybe);
     char farm[32] = "";
     if (!strcmp(p->farm, "slurm"))
         snprintf(farm, sizeof farm, ", FARM=slurm");
@@ -67,7 +67,7 @@ static void print_plan(const plan *p, const char *scene_name)
     for (int f = 0; f < p->nframes; f++)
         for (int k = 0; k < p->frame[f].npass; k++) {
             const plan_pass *ps = &p->frame[f].pass[k];
-            if (!ps->why || ps->if_water)
+            if (!ps->why || ps->if_scene)
                 continue;
             if (nreasons++ < limit)
                 printf("pass %s: %s\n", ps->label, ps->why);

@@ -50,6 +50,13 @@ const opt_spec opt_table[OPT_COUNT] = {
             "the sunlight's spectrum: d65, e, or a CSV file"),
     OPT_ROW(OPT_SS, "ss", "SS", NULL, OPT_INT, 1, 8, NULL, "1", NULL, "samples per pixel along each axis",
             "rain passes' samples per pixel along each axis"),
+    OPT_ROW(OPT_POLARIZER, "polarizer", "POLARIZER", NULL, OPT_NUM, -360, 360, NULL, "", NULL, "deg",
+            "a linear polarizer on the camera, its axis deg counter-clockwise from the image's "
+            "horizontal (default: the scene's Iris_Polarizer, else none)"),
+    OPT_ROW(OPT_EXTINCTION, "extinction", "EXTINCTION", NULL, OPT_NUM, 0, 1, NULL, "0", NULL, NULL,
+            "the polarizer's leak: the light across its axis it passes, relative to along it (0: ideal)"),
+    OPT_ROW(OPT_STOKES, "stokes", "STOKES", NULL, OPT_BOOL, 0, 0, NULL, "0", NULL, NULL,
+            "1: the EXR also holds the Stokes images S0, S1, S2 per channel and the degree of polarization"),
     OPT_ROW(OPT_RAIN_ONLY, "rain-only", "RAIN_ONLY", NULL, OPT_BOOL, 0, 0, NULL, "0", NULL, NULL,
             "1: the rain's light alone, without the scene"),
     OPT_ROW(OPT_RAIN_OUT, "rain-out", "RAIN_OUT", NULL, OPT_BOOL, 0, 0, NULL, "0", NULL, NULL,

@@ -50,32 +50,37 @@ static void frame_opts(const plan *p, int f, args_list *l)
         free(s[i]);
 }
 
-/* The rain passes of one light: the grey pass, or PACK bands a pass. */
-static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water, const args_list *fo)
+/* The rain passes of one light (water: 0 the sun's, else the water's): the grey pass, or
+ * PACK bands a pass (s_only: of the light polarized along the bow alone); cond: if_scene. */
+static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water, int grey, int s_only, int cond,
+                        const args_list *fo)
 {
     int ws = p->w * p->ss, hs = p->h * p->ss;
-    if (p->fast) {
+    if (grey) {
         char *label = xprintf("%s%s", fl, water ? "grey_water" : "grey");
         plan_pass *ps = pass_add(fr, water ? "pass_grey_water" : "pass_grey", label, KIND_GREY, ws, hs, 0);
         free(label);
         if (water)
             args_push(&ps->opts, "Declare=Iris__Light=1");
         push_list(&ps->opts, fo);
-        ps->if_water = water == 2;
+        ps->if_scene = cond;
         return;
     }
     for (int first = 0; first < p->nbands; first += p->pack) {
         int count = p->nbands - first < p->pack ? p->nbands - first : p->pack;
-        char *name = xprintf("%s%03d", water ? "pass_w" : "pass_", first / p->pack);
-        char *label = xprintf("%s%s_%d-%d", fl, water ? "water" : "bands", first + 1, first + count);
+        char *name = xprintf("%s%s%03d", s_only ? "pass_s" : "pass_", water ? "w" : "", first / p->pack);
+        char *label = xprintf("%s%s%s_%d-%d", fl, water ? "water" : "bands", s_only ? "_s" : "", first + 1,
+                              first + count);
         plan_pass *ps = pass_add(fr, name, label, KIND_BANDS, ws, hs, 0);
         char *a = xprintf("Declare=Iris__Pass=%d", first), *b = xprintf("Declare=Iris__Pass_Bands=%d", count);
         args_push(&ps->opts, a);
         args_push(&ps->opts, b);
+        if (s_only)
+            args_push(&ps->opts, "Declare=Iris__Pass_Pol=1");
         if (water)
             args_push(&ps->opts, "Declare=Iris__Light=1");
         push_list(&ps->opts, fo);
-        ps->if_water = water == 2;
+        ps->if_scene = cond;
         free(a);
         free(b);
         free(name);
@@ -83,17 +88,24 @@ static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water
     }
 }
 
-/* Water: 1 the frame's scene pass recorded it, 2 not known yet, 0 none. */
-static int frame_water(const plan_frame *fr)
+/* What the frame's scene pass recorded: 1 when its iris_scene.txt reads, 0 when it is
+ * missing or damaged (not known yet). */
+static int frame_info(const plan_frame *fr, sceneinfo *si)
 {
-    sceneinfo si;
     char why[256];
     char *path = xprintf("%s/iris_scene.txt", fr->dir);
-    int rc = sceneinfo_read(path, &si, why, sizeof why);
+    int rc = sceneinfo_read(path, si, why, sizeof why);
     free(path);
-    if (rc == 1)
-        return 2;
-    return rc == 0 && si.water;
+    return rc == 0;
+}
+
+/* Whether the frame needs its light polarized along the bow: 1 yes, 2 not known until its
+ * scene pass runs (it may declare Iris_Polarizer), 0 no. */
+static int frame_polarized(const plan *p, int known, const sceneinfo *si)
+{
+    if (p->has_polarizer || p->stokes)
+        return 1;
+    return known ? si->has_polarizer : 2;
 }
 
 static void frame_passes(const plan *p, plan_frame *fr)
@@ -102,10 +114,19 @@ static void frame_passes(const plan *p, plan_frame *fr)
     args_list fo = {0};
     if (fr->number >= 0)
         frame_opts(p, fr->number, &fo);
-    int water = frame_water(fr);
-    if (water)
-        rain_passes(p, fr, fl, water, &fo);
-    rain_passes(p, fr, fl, 0, &fo);
+    sceneinfo si;
+    int known = frame_info(fr, &si);
+    /* water: 1 the scene pass recorded it, 2 not known yet, 0 none */
+    int water = known ? si.water : 2, pol = p->fast ? 0 : frame_polarized(p, known, &si);
+    int wcond = water == 2 ? IF_WATER : 0, pcond = pol == 2 ? IF_POLARIZER : 0;
+    for (int w = water ? 1 : 0; w >= 0; w--) {
+        int cond = w ? wcond : 0;
+        rain_passes(p, fr, fl, w, p->fast, 0, cond, &fo);
+        if (pol) { /* MODE=bands, polarized: the bow's direction and the light along it */
+            rain_passes(p, fr, fl, w, 1, 0, cond | pcond, &fo);
+            rain_passes(p, fr, fl, w, 0, 1, cond | pcond, &fo);
+        }
+    }
     int ws = p->w * p->ss, hs = p->h * p->ss, wq = (p->w + 3) / 4, hq = (p->h + 3) / 4;
     char *l;
     plan_pass *ps = pass_add(fr, "pass_scene", l = xprintf("%sscene", fl), KIND_SCENE, p->w, p->h, p->aa);
@@ -227,7 +248,7 @@ static void frame_order(plan_frame *fr)
     free(rca);
     for (int k = 0; k < fr->npass; k++) {
         plan_pass *ps = &fr->pass[k];
-        ps->after_scene = scene_stale && ps->kind != KIND_SCENE && ps->why && (ps->if_water || cache != 0);
+        ps->after_scene = scene_stale && ps->kind != KIND_SCENE && ps->why && (ps->if_scene || cache != 0);
     }
 }
 
@@ -239,7 +260,7 @@ void plan_decide(plan *p)
             plan_pass *ps = &p->frame[i].pass[k];
             free(ps->why);
             ps->why = pass_why(p, &p->frame[i], ps);
-            if (ps->if_water)
+            if (ps->if_scene)
                 p->maybe++;
             else if (ps->why)
                 p->todo++;
@@ -328,6 +349,15 @@ void plan_free(plan *p)
     list_free(&p->libs);
 }
 
+const char *plan_condition(int if_scene)
+{
+    switch (if_scene) {
+    case IF_WATER: return "renders if its scene pass finds water";
+    case IF_POLARIZER: return "renders if its scene pass finds a polarizer (Iris_Polarizer)";
+    default: return "renders if its scene pass finds water and a polarizer";
+    }
+}
+
 static const char *kind_name(pass_kind k)
 {
     static const char *const names[] = {"scene", "grey", "bands", "base", "light"};
@@ -346,13 +376,13 @@ void plan_print_explain(const plan *p, FILE *f)
         for (int k = 0; k < fr->npass; k++) {
             const plan_pass *ps = &fr->pass[k];
             fprintf(f, "  pass %-14s %-5s %dx%d  %s\n", ps->label, kind_name(ps->kind), ps->w, ps->h,
-                    ps->if_water ? "renders if its scene pass finds water"
+                    ps->if_scene ? plan_condition(ps->if_scene)
                     : ps->why    ? ps->why
                                  : "up to date");
         }
         fprintf(f, "  compositing after its passes\n");
     }
-    fprintf(f, "%d to render, %d if the scene has water\n", p->todo, p->maybe);
+    fprintf(f, "%d to render, %d if the scene has water or a polarizer\n", p->todo, p->maybe);
 }
 
 static cJSON *strings(const args_list *l)
@@ -372,7 +402,7 @@ static cJSON *pass_json(const plan *p, const plan_pass *ps)
     cJSON_AddNumberToObject(o, "width", ps->w);
     cJSON_AddNumberToObject(o, "height", ps->h);
     cJSON_AddNumberToObject(o, "antialias", ps->aa);
-    cJSON_AddBoolToObject(o, "if_water", ps->if_water);
+    cJSON_AddBoolToObject(o, "if_scene", ps->if_scene);
     cJSON_AddBoolToObject(o, "stale", ps->why != NULL);
     cJSON_AddBoolToObject(o, "after_scene", ps->after_scene);
     if (ps->why)
@@ -399,7 +429,7 @@ void plan_print_json(const plan *p, FILE *f)
     cJSON_AddNumberToObject(root, "bands", p->nbands);
     cJSON_AddNumberToObject(root, "jobs", p->jobs);
     cJSON_AddNumberToObject(root, "to_render", p->todo);
-    cJSON_AddNumberToObject(root, "if_water", p->maybe);
+    cJSON_AddNumberToObject(root, "if_scene", p->maybe);
     cJSON_AddBoolToObject(root, "traced", p->trace);
     cJSON *frames = cJSON_AddArrayToObject(root, "frames");
     for (int i = 0; i < p->nframes; i++) {

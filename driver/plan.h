@@ -6,7 +6,9 @@
  * scene sampled as the rain passes are), the light probe and its base. With water
  * (iris_scene.txt says so) the rain has a second light with passes of its own; before the
  * frame's scene pass has ever run that is not known, and those passes wait for it
- * (if_water). */
+ * (if_scene). So do MODE=bands's passes of the polarized light (a polarizer or the Stokes
+ * images: the light polarized along the bow, band by band, and the grey pass for the bow's
+ * direction) when only the scene can say it has a polarizer (Iris_Polarizer). */
 #ifndef IRIS_PLAN_H
 #define IRIS_PLAN_H
 
@@ -16,19 +18,22 @@
 /* iris.inc's Iris__Pass_Kind */
 typedef enum { KIND_SCENE = 0, KIND_GREY = 1, KIND_BANDS = 2, KIND_BASE = 3, KIND_LIGHT = 4 } pass_kind;
 
+enum { IF_WATER = 1, IF_POLARIZER = 2 };
+
 typedef struct {
     char *name;       /* "pass_grey": the image NAME.exr, its record NAME.rec, log NAME.log */
     char *label;      /* "grey", "bands_1-3", "f0002-scene" */
     pass_kind kind;
     int w, h;
     double aa;        /* POV-Ray's +A threshold; 0 off */
-    int if_water;     /* renders only if the frame's scene pass records water */
+    int if_scene;     /* renders only if the frame's scene pass records what it is for:
+                         water (IF_WATER), a polarizer (IF_POLARIZER), or both */
     args_list opts;   /* its own POV-Ray options (Declare=Iris__Pass_Kind=..., the frame's) */
     rec_key key;      /* what its record must match */
     char *why;        /* why it renders, or NULL: up to date */
     int after_scene;  /* it waits for its frame's scene pass: that renders now and may leave
                          radiosity's cache (unless its last run left an empty one), or it
-                         is a water pass (if_water) */
+                         is a conditional pass (if_scene) */
 } plan_pass;
 
 typedef struct {
@@ -48,6 +53,9 @@ typedef struct {
     double aa, ev, fps;
     char *illuminant, *tonemap, *footprint, *farm, *farm_opts;
     int movie;
+    /* polarization: POLARIZER given (then polarizer_deg), EXTINCTION, STOKES */
+    int has_polarizer, stokes;
+    double polarizer_deg, extinction;
     args_list declares, pov, libs;
     /* the animation: anim 0 a still */
     int anim, first, last, from, to, cyclic;
@@ -78,5 +86,8 @@ void plan_print_json(const plan *p, FILE *f);
 /* The pass's outputs' full paths (its image), for records. */
 char *plan_pass_image(const plan_frame *fr, const plan_pass *ps);
 void plan_free(plan *p);
+
+/* What a conditional pass (if_scene) waits to learn, as --explain says it. */
+const char *plan_condition(int if_scene);
 
 #endif

@@ -547,7 +547,7 @@ static void dep_add(task *t, int d)
 
 /* The tasks: the frames' stale passes, then each frame's compositing. A frame's other
  * passes wait for its scene pass when that may leave radiosity's cache for them (unless
- * its last run left an empty one) and to learn whether the scene has water (if_water).
+ * its last run left an empty one) and to learn whether the scene has water or a polarizer (if_scene).
  * The passes of frame i wait for frame i - window's compositing, so frames come out in
  * order while JOBS stay busy. */
 static void tasks_build(void)
@@ -590,15 +590,16 @@ static int deps_state(const task *t)
     return 1;
 }
 
-/* A water pass once its scene pass has run: it renders only if the scene has water. */
-static int water_needed(const task *t)
+/* A conditional pass once its scene pass has run: it renders only if the scene has what
+ * it is for (water, a polarizer). */
+static int scene_needs(const task *t)
 {
     sceneinfo si;
     char why[256];
     char *info = xprintf("%s/iris_scene.txt", frame_of(t)->dir);
-    int rc = sceneinfo_read(info, &si, why, sizeof why);
+    int rc = sceneinfo_read(info, &si, why, sizeof why), c = pass_of(t)->if_scene;
     free(info);
-    return rc == 0 && si.water;
+    return rc == 0 && (!(c & IF_WATER) || si.water) && (!(c & IF_POLARIZER) || si.has_polarizer);
 }
 
 static int task_start(task *t)
@@ -625,8 +626,8 @@ static int task_start(task *t)
         if (frame_start(t))
             return t->st = ST_FAIL, -1;
     } else {
-        if (pass_of(t)->if_water) {
-            if (!water_needed(t))
+        if (pass_of(t)->if_scene) {
+            if (!scene_needs(t))
                 return t->st = ST_SKIP, 0;
             more_passes++;
         }

@@ -5,6 +5,8 @@
  *                        sRGB curve)
  *   encoding F REF SIGN  the rain passes' encoding in it (the compositor's --pass-encoding)
  *   water N FLAG         FLAG 1: the scene has Iris_Water with its reflection rainbow
+ *   polarizer DEG        the scene's Iris_Polarizer: a polarizer's axis, deg from the
+ *                        image's horizontal
  * An empty file is a scene without Iris_Sun. Any other line, a line with the wrong count
  * of numbers, or a value out of range makes the record damaged: the scene pass renders
  * again (a damaged record is never read as a sun of 1). */
@@ -21,13 +23,15 @@ typedef struct {
     int has_encoding;
     double encoding[3];
     int water;                /* 1: the scene has water with its reflection rainbow */
+    int has_polarizer;
+    double polarizer_deg;     /* the scene's Iris_Polarizer */
 } sceneinfo;
 
 /* Reads PATH (a pass folder's iris_scene.txt). Returns 0 (read, or an empty file: no sun),
  * 1 when the file is missing, or -1 when it is damaged or cannot be read (why: "line N:
  * what is wrong with it", or "cannot be read: ..."). Numbers are as awk's
  * /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ (no "nan", "inf" or hex) and
- * finite; the first sun, gamma and encoding line counts, and any water line with FLAG 1.
+ * finite; the first sun, gamma, encoding and polarizer line counts, and any water line with FLAG 1.
  * Unless it returns 0, s is as for a scene without Iris_Sun (gamma 1). */
 int sceneinfo_read(const char *path, sceneinfo *s, char *why, size_t whylen);
 /* The sun's height: the y of the direction to it as written (iris.inc writes it as a unit

@@ -317,6 +317,10 @@ static void settings(plan *p, const args *a)
     p->fast = !strcmp(o->text[OPT_MODE], "fast");
     p->rain_only = (int)o->num[OPT_RAIN_ONLY];
     p->rain_out = (int)o->num[OPT_RAIN_OUT];
+    p->has_polarizer = *o->text[OPT_POLARIZER] != '\0';
+    p->polarizer_deg = o->num[OPT_POLARIZER];
+    p->extinction = o->num[OPT_EXTINCTION];
+    p->stokes = (int)o->num[OPT_STOKES];
     p->ev = o->num[OPT_EV];
     p->fps = o->num[OPT_FPS];
     p->movie = (int)o->num[OPT_MOVIE];

@@ -74,6 +74,11 @@
 //   Iris_Rain_Reflected     the rain is seen in the scene's mirrors too (true); false: only
 //                           directly (no_reflection), where its angle is exact (mirrors
 //                           other than Iris_Water see it at the direct ray's angle)
+//   Iris_Polarizer          a linear polarizer on the camera: its axis, deg counter-clockwise
+//                           from the image's horizontal (e.g. clock * 180 turns it in an
+//                           animation); iris's POLARIZER overrides it. Declare it before
+//                           Iris_Sun or the rain macros: the scene pass records it for the
+//                           compositor, which applies it (POV-Ray knows no polarization)
 //
 // Physics: in-scattered radiance is sigma_s * p(theta, lambda) * sun, theta the angle
 // between the sunlight and the direction to the camera; sigma_s = Sigma * Qsca and the
@@ -338,6 +343,17 @@
             str(Iris__Grey_Sign(), 0, 0), "\n")
     #fclose Iris__Info
   #end
+  Iris__Note_Polarizer()
+#end
+
+// The scene's Iris_Polarizer, recorded once for the compositor (iris_scene.txt).
+#macro Iris__Note_Polarizer()
+  #ifdef (Iris_Polarizer) #ifndef (Iris__Polarizer_Noted) #if (Iris__Write_Info)
+    #fopen Iris__Info "iris_scene.txt" append
+    #write (Iris__Info, "polarizer ", str(Iris_Polarizer, 0, 9), "\n")
+    #fclose Iris__Info
+    #declare Iris__Polarizer_Noted = true;
+  #end #end #end
 #end
 
 // The grey pass's angle channel stores S * Sign * (alpha / 180 deg - Ref): in a linear
@@ -415,9 +431,19 @@
   matrix <U.x, U.y, U.z, S.x, S.y, S.z, V.x, V.y, V.z, Cx, Cy, Cz>
 #end
 
-// Phase function of band K as a pattern function of the df3 x coordinate.
+// Phase function of band K as a pattern function of the df3 x coordinate: of all the
+// light, or with Declare=Iris__Pass_Pol=1 of the light polarized along the bow alone
+// (the s light, half of phase_s, on the same scale).
+#ifndef (Iris__Pass_Pol) #declare Iris__Pass_Pol = 0; #end
+#if (Iris__Pass_Pol) #ifndef (Iris_Band_Df3_S)
+  #error "iris.inc: these tables have no df3 maps of the polarized light (Iris_Band_Df3_S): make them again"
+#end #end
 #macro Iris__Phase_Pattern(K)
-  function { pattern { density_file df3 Iris_Band_Df3[K] interpolate 1 } }
+  #if (Iris__Pass_Pol)
+    function { pattern { density_file df3 Iris_Band_Df3_S[K] interpolate 1 } }
+  #else
+    function { pattern { density_file df3 Iris_Band_Df3[K] interpolate 1 } }
+  #end
 #end
 
 // The in-scattering medium of a rain pass (or the preview): density Rain times the pass's
@@ -604,6 +630,7 @@
 // lights the rain too (the reflection rainbow), as two more copies.
 #macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain, Rain_F)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
+  Iris__Note_Polarizer()
   #ifdef (Iris__Radiosity_Cache) #ifndef (Iris__Rain_Called)
     // A pass after the scene pass, its radiosity cache loaded (render_pass.sh): no
     // pretrace of its own, cached samples reused (the scene's radiosity block came first).

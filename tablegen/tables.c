@@ -260,17 +260,19 @@ static void put_be(FILE *f, uint32_t v, int bytes)
         fputc((int)((v >> (8 * k)) & 0xFF), f);
 }
 
-/* nvox × 1 × 1 voxels; voxel v covers θ ∈ [v, v + 1) · voxel_deg and holds its bin's phase. */
-static void write_df3(FILE *f, const TableSet *s, int band)
+/* nvox × 1 × 1 voxels; voxel v covers θ ∈ [v, v + 1) · voxel_deg and holds its bin's phase:
+ * of all the light (pol 2), or of the light polarized along the bow alone (pol 0: phase_s / 2,
+ * so that it and its complement add up to the phase), on the same scale. */
+static void write_df3(FILE *f, const TableSet *s, int band, int pol)
 {
     const BucketLayout *b = s->layout;
-    double scale = s->summary[band].phase_max;
+    double scale = s->summary[band].phase_max, part = pol == 2 ? 1.0 : 0.5;
     put_be(f, (uint32_t)b->nvox, 2);
     put_be(f, 1, 2);
     put_be(f, 1, 2);
     for (int v = 0; v < b->nvox; v++) {
-        double p = droplet_phase(&s->tables[band], b, -1, b->vox_bin[v], 2);
-        put_be(f, (uint32_t)llround(p / scale * DF3_MAX), 4);
+        double p = part * droplet_phase(&s->tables[band], b, -1, b->vox_bin[v], pol);
+        put_be(f, (uint32_t)llround(fmin(p / scale, 1.0) * DF3_MAX), 4);
     }
 }
 
@@ -341,7 +343,7 @@ static void write_names(FILE *f, const char *name, int n, const char *ext)
 {
     fprintf(f, "#declare %s = array[%d] {", name, n);
     for (int k = 0; k < n; k++)
-        fprintf(f, "%s\"droplet_%03d.%s\"", k ? ", " : "", k, ext);
+        fprintf(f, "%s\"droplet_%03d%s\"", k ? ", " : "", k, ext);
     fputs("};\n", f);
 }
 
@@ -507,8 +509,10 @@ static int write_master_inc(FILE *f, const TableSet *s)
         return -1;
     write_water(f, s);
     write_gamma_probe_names(f);
-    write_names(f, "Iris_Band_Include", n, "inc");
-    write_names(f, "Iris_Band_Df3", n, "df3");
+    write_names(f, "Iris_Band_Include", n, ".inc");
+    write_names(f, "Iris_Band_Df3", n, ".df3");
+    fprintf(f, "// The same of the light polarized along the bow alone (phase_s / 2, on the same scale).\n");
+    write_names(f, "Iris_Band_Df3_S", n, "_s.df3");
     guard_close(f, "Iris_Bands");
     return 0;
 }
@@ -535,7 +539,8 @@ static int csv_fn(FILE *f, const TableSet *s, int band) { (void)band; write_csv(
 static int bands_fn(FILE *f, const TableSet *s, int band) { (void)band; write_bands_csv(f, s); return 0; }
 static int compose_fn(FILE *f, const TableSet *s, int band) { (void)band; write_compose_csv(f, s); return 0; }
 static int master_fn(FILE *f, const TableSet *s, int band) { (void)band; return write_master_inc(f, s); }
-static int df3_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band); return 0; }
+static int df3_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 2); return 0; }
+static int df3_s_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 0); return 0; }
 static int band_inc_fn(FILE *f, const TableSet *s, int band) { write_band_inc(f, s, band); return 0; }
 static int probe_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe(f); return 0; }
 
@@ -545,6 +550,10 @@ int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
     for (int k = 0; k < s->bands->count; k++) {
         band_name(name, sizeof name, k, "df3");
         if (stage(d, name, df3_fn, s, k, err, errlen))
+            return -1;
+        band_name(name, sizeof name, k, "df3");
+        memcpy(strrchr(name, '.'), "_s.df3", 7);
+        if (stage(d, name, df3_s_fn, s, k, err, errlen))
             return -1;
         band_name(name, sizeof name, k, "inc");
         if (stage(d, name, band_inc_fn, s, k, err, errlen))

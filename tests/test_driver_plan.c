@@ -101,7 +101,7 @@ static void test_fast(void)
     tap_ok(fr->npass == 6 && order, "fast: the water's grey pass (not known yet), grey, scene, base, light, light base, in that order (%d)", fr->npass);
     const plan_pass *w = find(fr, "pass_grey_water"), *g = find(fr, "pass_grey"), *s = find(fr, "pass_scene"),
                     *l = find(fr, "pass_light");
-    tap_ok(w && w->if_water && has(&w->opts, "Declare=Iris__Light=1") >= 0, "the water pass waits for the scene pass and lights the rain by the water");
+    tap_ok(w && w->if_scene && has(&w->opts, "Declare=Iris__Light=1") >= 0, "the water pass waits for the scene pass and lights the rain by the water");
     tap_ok(g && g->w == 128 && g->h == 96 && g->aa == 0 && s && s->w == 64 && s->aa == 0.3,
            "rain passes SS x larger without anti-aliasing, the scene pass at the size with the user's");
     tap_ok(l && l->w == 16 && l->h == 12, "the light probe at a quarter of the size, rounded up (%dx%d)", l ? l->w : 0, l ? l->h : 0);

@@ -108,12 +108,12 @@ static void test_phase(const BandSet *b2)
     Image grey = { W, 1, 3, gp }, base = { W, 1, 3, bp };
     double xyz_w[2][3] = { { 1, 0, 0 }, { 0, 1, 0 } }, sun[2] = { 1, 1 }, xyz[W * 3] = { 0 };
     float bands_out[W * 2] = { 0 };
-    RainCanvas cv = { W, 1, 1, 2, (const double (*)[3])xyz_w, sun, xyz, bands_out };
+    RainCanvas cv = { W, 1, 1, 2, (const double (*)[3])xyz_w, sun, xyz, bands_out, NULL };
     RainStats st;
     RainGrey dec;
     tap_ok(rain_decode_grey(&grey, &base, &cp, &dec) == 0 && dec.w == W && dec.h == 1,
            "rain: the grey pass decodes to one sample per sub-pixel");
-    rain_add_grey(&cv, &dec, &cp, &ps, 0, &st);
+    rain_add_grey(&cv, &dec, &cp, &ps, NULL, 0, &st);
     rain_grey_free(&dec);
     worst = 0;
     for (int x = 1; x < W - 1; x++) {
@@ -370,12 +370,104 @@ static void test_bowview(void)
     free(az.psi_deg);
 }
 
+/* rain_orientation on circles of α round a point below the image (a bow's centre): the bow's
+ * direction is the circle's tangent, worked out here from the geometry. */
+static void test_orientation(void)
+{
+    enum { W = 41, H = 31 };
+    RainGrey g = { W, H, calloc(W * H, sizeof(RainSample)) };
+    double cx = 20, cy = 60, worst = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            g.at[y * W + x].s = (x < 30 || y < 10) ? 1.0f : 0.0f; /* a corner unlit */
+            g.at[y * W + x].alpha = (float)(0.1 * hypot(x - cx, y - cy));
+        }
+    int unknown = 0;
+    double worst_edge = 0; /* within the reach of the lit region's edge: a one-sided fit */
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            if (!(g.at[y * W + x].s > 0))
+                continue;
+            double c2, s2, t = atan2(-(y - cy), x - cx) + PI / 2; /* y up */
+            if (rain_orientation(&g, x, y, &c2, &s2) != 0) {
+                unknown++;
+                continue;
+            }
+            double e = fmax(fabs(c2 - cos(2 * t)), fabs(s2 - sin(2 * t)));
+            int inner = x >= 2 && y >= 2 && x < W - 2 && y < H - 2 && (x < 28 || y < 8);
+            if (inner)
+                worst = fmax(worst, e);
+            else
+                worst_edge = fmax(worst_edge, e);
+        }
+    tap_ok(unknown == 0 && worst < 2e-3 && worst_edge < 0.1, "rain: the bow's direction is the tangent of the "
+           "circles of alpha (worst cos/sin 2t error %.5f inside, %.4f at the lit region's edges; %d unknown)",
+           worst, worst_edge, unknown);
+    double c2 = 0, s2 = 0;
+    rain_orientation(&g, 20, 0, &c2, &s2);
+    tap_ok(fabs(c2 - 1) < 1e-6 && fabs(s2) < 1e-6, "rain: at the bow's top its direction is horizontal (%.6f, %.6f)",
+           c2, s2);
+    for (int i = 0; i < W * H; i++)
+        g.at[i].s = 0;
+    g.at[5 * W + 5].s = 1;
+    tap_ok(rain_orientation(&g, 5, 5, &c2, &s2) == -1, "rain: a lone lit sub-pixel has no known direction");
+    for (int i = 0; i < W * H; i++)
+        g.at[i] = (RainSample){ 1.0f, 42.0f, 0, 0 };
+    tap_ok(rain_orientation(&g, 5, 5, &c2, &s2) == -1, "rain: where alpha is flat the direction is unknown");
+    free(g.at);
+}
+
+/* Stokes images from the grey pass: α rising to the right (a bow's side: its direction is
+ * vertical, t = 90 deg) and phase_s = 1.5 p, so I_s - I_p = 0.5 I, all in -S1. */
+static void test_stokes(const BandSet *b2)
+{
+    char *t = malloc(1 << 16);
+    size_t n = (size_t)sprintf(t, "lambda_nm,n,cos_lo,cos_hi,phase,theta_lo_deg,theta_hi_deg,phase_s\n");
+    for (int k = 0; k < 2; k++)
+        for (int bin = 0; bin < 18; bin++)
+            n += (size_t)sprintf(t + n, "%d,1.33,0,0,%.10g,%d,%d,%.10g\n", k ? 600 : 500, synthetic_p(k, bin),
+                                 170 - 10 * bin, 180 - 10 * bin, 1.5 * synthetic_p(k, bin));
+    PhaseSet ps, ps_s;
+    char err[256];
+    int ok = phase_parse(t, b2, &ps, err, sizeof err) == 0 &&
+             phase_parse_column(t, b2, "phase_s", &ps_s, err, sizeof err) == 0;
+    tap_ok(ok, "rain: droplet.csv's phase_s column loads (%s)", ok ? "" : err);
+    free(t);
+    if (!ok)
+        return;
+    enum { W = 12, H = 5 };
+    RainGrey g = { W, H, calloc(W * H, sizeof(RainSample)) };
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            g.at[y * W + x] = (RainSample){ 2.0f, (float)(38.0 + 0.5 * x), 0.5f * 0.5f / 12, 0 };
+    double cs[2] = { 1, 1 }, gs[2] = { 1, 1 }, rg[2] = { 1, 1 }, *bases[UPSAMPLE_BASES] = { 0 };
+    Compose cp = { 2, rg, gs, { 0 }, 1, 0, 0.05, 1 };
+    (void)cs;
+    (void)bases;
+    double xyz_w[2][3] = { { 0, 1, 0 }, { 0, 1, 0 } }, sun[2] = { 1, 1 }, xyz[W * H * 3] = { 0 },
+           stokes[W * H * 6] = { 0 };
+    RainCanvas cv = { W, H, 1, 2, (const double (*)[3])xyz_w, sun, xyz, NULL, stokes };
+    RainStats st;
+    rain_add_grey(&cv, &g, &cp, &ps, &ps_s, RAIN_PIXEL, &st);
+    double worst = 0;
+    for (int i = 0; i < W * H; i++)
+        worst = fmax(worst, fmax(fabs(stokes[6 * i + 1] + 0.5 * xyz[3 * i + 1]), fabs(stokes[6 * i + 4])) /
+                                xyz[3 * i + 1]);
+    tap_ok(worst < 1e-9 && st.unoriented_pixels == 0,
+           "rain: a bow's side polarized along the bow gives S1 = -(I_s - I_p), S2 = 0 (worst %.2g of I)", worst);
+    phase_free(&ps);
+    phase_free(&ps_s);
+    free(g.at);
+}
+
 int main(void)
 {
     test_bowview();
+    test_orientation();
     double lam[2] = { 500, 600 }, lo[2] = { 450, 550 }, hi[2] = { 550, 650 };
     BandSet b2 = { 2, 100, lam, lo, hi };
     test_phase(&b2);
+    test_stokes(&b2);
     test_sun();
     test_tone();
     return tap_done();
