@@ -58,8 +58,8 @@ void cli_usage(FILE *f)
           "                      relative to along it (0: ideal)\n"
           "  --stokes            add the linear Stokes images S1, S2 (image axes; per RGB\n"
           "                      channel) and the degree of polarization to the EXR\n"
-          "  --s-bands           with band images: as many again follow, band k's light\n"
-          "                      polarized along the bow alone (needs --orientation)\n"
+          "  --sp-bands          the band images are of the light polarized along the bow, then\n"
+          "                      as many of the light across it (needs --orientation)\n"
           "  --orientation FILE  a grey pass giving the bow's direction in the image for the\n"
           "                      band images (--orientation-water FILE: for the water's set)\n"
           "  --rain-only         leave the scene out: the rain's light alone\n"
@@ -198,11 +198,11 @@ static int check_combination(const CompositorOptions *o, char *err, size_t errle
         return fail(err, errlen, "--light-probe and --light-base go together (the probe minus the scene at its size)");
     if (o->bows && !(o->light_probe && o->grey))
         return fail(err, errlen, "--bows needs --light-probe and --grey (the azimuth and the angle of the rain's pixels)");
-    if (o->s_bands && (o->grey || !o->orientation))
-        return fail(err, errlen, "--s-bands goes with band images and needs --orientation (a grey pass: the bow's "
+    if (o->sp_bands && (o->grey || !o->orientation))
+        return fail(err, errlen, "--sp-bands goes with band images and needs --orientation (a grey pass: the bow's "
                     "direction)");
-    if ((o->orientation || o->orientation_water) && !o->s_bands)
-        return fail(err, errlen, "--orientation is for --s-bands (the grey pass gives its own direction)");
+    if ((o->orientation || o->orientation_water) && !o->sp_bands)
+        return fail(err, errlen, "--orientation is for --sp-bands (the grey pass gives its own direction)");
     if (o->orientation_water && !o->orientation)
         return fail(err, errlen, "--orientation-water needs --orientation");
     if (o->stokes && !o->exr)
@@ -232,7 +232,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "light-probe", required_argument, NULL, 'L' }, { "light-base", required_argument, NULL, 'K' },
         { "bows", required_argument, NULL, 'V' },
         { "polarizer", required_argument, NULL, 'P' }, { "extinction", required_argument, NULL, 'X' },
-        { "stokes", no_argument, NULL, 'Q' },      { "s-bands", no_argument, NULL, 'A' },
+        { "stokes", no_argument, NULL, 'Q' },      { "sp-bands", no_argument, NULL, 'A' },
         { "orientation", required_argument, NULL, 'O' }, { "orientation-water", required_argument, NULL, 'U' },
         { NULL, 0, NULL, 0 },
     };
@@ -276,7 +276,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'K': o->light_base = optarg; break;
         case 'V': o->bows = optarg; break;
         case 'Q': o->stokes = 1; break;
-        case 'A': o->s_bands = 1; break;
+        case 'A': o->sp_bands = 1; break;
         case 'O': o->orientation = optarg; break;
         case 'U': o->orientation_water = optarg; break;
         case 'f': case 's': case 'n': case 'x': case 't': case 'W': case 'y': case 'E': case 'P': case 'X':

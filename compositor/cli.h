@@ -20,9 +20,10 @@ typedef struct {
     /* Polarization: a linear polarizer in front of the camera (--polarizer, its axis in deg
      * counter-clockwise from the image's horizontal; --extinction, the light across its axis
      * it lets through, relative to along it), the Stokes images (--stokes). With band
-     * images, --s-bands: as many images again follow, of the light polarized along the bow
-     * alone; --orientation (and --orientation-water): grey passes giving the bow's direction. */
-    int has_polarizer, stokes, s_bands;
+     * images, --sp-bands: they are of the light polarized along the bow, then as many of the
+     * light across it; --orientation (and --orientation-water): grey passes giving the
+     * bow's direction. */
+    int has_polarizer, stokes, sp_bands;
     double polarizer_deg, extinction;
     const char *orientation, *orientation_water;
     int repair, xyz_out, quiet, rain_only, supersample;

@@ -192,6 +192,7 @@ typedef struct {
     double *xyz;    /* [w · h · 3] */
     float *rain;    /* [w · h · nbands] with --rain-out */
     double *stokes; /* [w · h · 6] S1, S2 (CIE XYZ) with --polarizer or --stokes */
+    float *rain_stokes; /* [w · h · nbands · 2] per band S1, S2 with --rain-out and --polarizer */
     int w, h;
 } Result;
 
@@ -276,17 +277,15 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
 {
     char path[4096], loaded[4096];
     int rc = 0, ws = c->w * c->ss, hs = c->h * c->ss;
-    /* sets of nbands images: the sun's light, the water's (Iris_Water); with --s-bands the
-     * same again, polarized along the bow alone */
-    int nsets = o->ninputs / c->nbands / (o->s_bands ? 2 : 1);
+    /* sets of nbands images: the sun's light, the water's (Iris_Water); with --sp-bands of
+     * the light polarized along the bow, then the same across it */
+    int nsets = o->ninputs / c->nbands / (o->sp_bands ? 2 : 1);
     RainStats st = { 0 };
     Image img = *first;
     memset(first, 0, sizeof *first);
     snprintf(loaded, sizeof loaded, "%s", first_path);
     for (int k = 0; k < o->ninputs && !rc; k++) {
-        int set = k / c->nbands, s_set = set >= nsets, water = set % nsets == 1;
-        if (s_set && !c->stokes)
-            break; /* no polarizer, no Stokes images: the light along the bow is not needed */
+        int set = k / c->nbands, p_set = set >= nsets, water = set % nsets == 1;
         int ch;
         if (cli_band_arg(o->inputs[k], path, sizeof path, &ch) != 0) {
             rc = bad("band image argument '%.200s' is too long or names a channel above %d", o->inputs[k],
@@ -315,7 +314,7 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
         int band = k % c->nbands;
         const RainGrey *g = water ? orient_water : orient;
         rain_add_band(c, band, &img, ch, base, cp ? cp->rain_gain[band] : 1.0, g && g->at ? g : NULL,
-                      s_set ? 2.0 : -1.0, &st);
+                      !o->sp_bands ? 0.0 : p_set ? -1.0 : 1.0, &st);
     }
     image_free(&img);
     if (!rc && c->stokes)
@@ -441,7 +440,7 @@ static int passes_add_rain(const CompositorOptions *o, const BandSet *bands, con
                            const BowAzimuth *az, Passes *P, Result *r)
 {
     RainCanvas c = { r->w, r->h, P->ss, bands->count, (const double (*)[3])col->xyz_w, P->sun, r->xyz, r->rain,
-                     r->stokes };
+                     r->stokes, r->rain_stokes };
     if (!o->grey)
         return add_bands(o, P->have_cp ? &P->cp : NULL, &c, P->base_path ? P->basep : NULL, &P->first,
                          P->first_path, &P->grey, &P->water);
@@ -503,7 +502,9 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         r->rain = o->rain_out ? calloc(npix * (size_t)bands->count, sizeof *r->rain) : NULL;
         int pol = o->has_polarizer || o->stokes;
         r->stokes = pol ? calloc(npix * 6, sizeof *r->stokes) : NULL;
-        if (!r->xyz || (o->rain_out && !r->rain) || (pol && !r->stokes))
+        int rain_pol = o->rain_out && o->has_polarizer;
+        r->rain_stokes = rain_pol ? calloc(npix * (size_t)bands->count * 2, sizeof *r->rain_stokes) : NULL;
+        if (!r->xyz || (o->rain_out && !r->rain) || (pol && !r->stokes) || (rain_pol && !r->rain_stokes))
             rc = bad("out of memory");
     }
     if (!rc && P.rain)
@@ -517,6 +518,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
         free(r->xyz);
         free(r->rain);
         free(r->stokes);
+        free(r->rain_stokes);
         memset(r, 0, sizeof *r);
     }
     return rc;
@@ -605,6 +607,16 @@ static void filtered_xyz(const CompositorOptions *o, const Result *r, size_t p, 
     double a = 2.0 * o->polarizer_deg * (3.14159265358979323846 / 180.0), c = cos(a), sn = sin(a);
     for (int i = 0; i < 3; i++)
         out[i] = 0.5 * (1.0 + e) * v[i] + 0.5 * (1.0 - e) * (c * q[i] + sn * q[3 + i]);
+}
+
+/* The rain's light per band through the polarizer, in place (--rain-out). */
+static void filter_bands(const CompositorOptions *o, const Result *r, int nb)
+{
+    double a = 2.0 * o->polarizer_deg * (3.14159265358979323846 / 180.0), c = cos(a), sn = sin(a), e = o->extinction;
+    for (size_t i = 0; i < (size_t)r->w * (size_t)r->h * (size_t)nb; i++) {
+        const float *q = r->rain_stokes + 2 * i;
+        r->rain[i] = (float)(0.5 * (1.0 + e) * r->rain[i] + 0.5 * (1.0 - e) * (c * q[0] + sn * q[1]));
+    }
 }
 
 /* The EXR's channels after R, G, B with --stokes: the degree of polarization of the
@@ -709,8 +721,11 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         rc = write_atomic(o->png, &out, attrs + 2, 2, tmp_png, sizeof tmp_paths[1]);
     }
     if (!rc && o->rain_out) {
-        /* Per band radiance of the rain alone, linear, band k in channel k. */
+        /* Per band radiance of the rain alone, linear, band k in channel k: through the
+         * polarizer, if there is one. */
         Image rain = { w, h, bands->count, res->rain };
+        if (res->rain_stokes)
+            filter_bands(o, res, bands->count);
         rc = write_atomic(o->rain_out, &rain, attrs, 2, tmp_rain, sizeof tmp_paths[2]);
     }
     if (!rc && ((o->exr && rename(tmp_exr, o->exr) != 0) || (o->png && rename(tmp_png, o->png) != 0) ||
@@ -832,7 +847,7 @@ int main(int argc, char **argv)
     int rc;
     if (bandset_load(o.bands_path, &bands, err, sizeof err) != 0)
         return bad("%s", err);
-    int per = o.s_bands ? 2 : 1; /* --s-bands: each set twice, all light and along the bow */
+    int per = o.sp_bands ? 2 : 1; /* --sp-bands: each set twice, along the bow and across it */
     if ((o.ninputs || ((o.png || o.exr || o.rain_out) && !o.grey && !o.scene)) && o.ninputs != per * bands.count &&
         o.ninputs != 2 * per * bands.count) {
         int rc = bad("%s lists %d bands but %d band images were given (%s)", o.bands_path, bands.count,
@@ -859,6 +874,7 @@ int main(int argc, char **argv)
     free(res.xyz);
     free(res.rain);
     free(res.stokes);
+    free(res.rain_stokes);
     free(col.xyz_w);
     bands_free(&bands);
     return rc;

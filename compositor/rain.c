@@ -30,6 +30,11 @@ static void add_stokes(RainCanvas *c, size_t sub_x, size_t sub_y, int k, double 
         c->stokes[6 * o + i] += l * cos2t * c->xyz_w[k][i];
         c->stokes[6 * o + 3 + i] += l * sin2t * c->xyz_w[k][i];
     }
+    if (c->bands_stokes) {
+        float *b = c->bands_stokes + 2 * (o * (size_t)c->nbands + (size_t)k);
+        b[0] += (float)(l * cos2t);
+        b[1] += (float)(l * sin2t);
+    }
 }
 
 /* Counts light whose bow direction is unknown (Y of band k's light l). */
@@ -53,14 +58,12 @@ void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image 
             double v = pass->pixels[i * (size_t)pass->channels + (size_t)ch];
             if (base)
                 v -= base->pixels[i * (size_t)base->channels + (size_t)ch];
-            if (!(pol_weight > 0)) /* a pass of I_s alone is polarization, not more light */
-                add(c, x, y, k, v / gain);
-            if (!pol || v == 0.0)
+            add(c, x, y, k, v / gain);
+            if (!pol || pol_weight == 0.0 || v == 0.0)
                 continue;
             double c2, s2;
             int known = rain_orientation(orient, (int)x, (int)y, &c2, &s2) == 0;
-            if (pol_weight < 0)
-                unoriented(st, c, k, v / gain, known);
+            unoriented(st, c, k, v / gain, known);
             if (known)
                 add_stokes(c, x, y, k, pol_weight * v / gain, c2, s2);
         }

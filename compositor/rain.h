@@ -30,6 +30,7 @@ typedef struct {
     double *xyz;              /* [w · h · 3] the rain's light, CIE XYZ */
     float *bands;             /* [w · h · nbands] per band radiance, or NULL */
     double *stokes;           /* [w · h · 6] the rain's S1 then S2, CIE XYZ, or NULL */
+    float *bands_stokes;      /* [w · h · nbands · 2] per band S1, S2 (with stokes), or NULL */
 } RainCanvas;
 
 typedef struct {
@@ -44,10 +45,10 @@ typedef struct {
 typedef struct RainGrey RainGrey;
 
 /* Adds band k's light: (pass channel ch − base channel ch) / gain. With a Stokes canvas
- * and orient (a decoded grey pass of the same size giving the bow's direction), also
- * pol_weight times that light, polarized along the bow, to S1 and S2: a band pass of all
- * the light adds it with −1, one of the light polarized along the bow (I_s) with 2, so
- * that together they add I_s − I_p. st counts the sub-pixels without a direction. */
+ * and orient (a decoded grey pass of the same size giving the bow's direction), that light
+ * is polarized along the bow (pol_weight 1: a pass of the s light) or across it (-1: the p
+ * light), and adds to S1 and S2 too; 0: unpolarized as far as this pass says. st counts
+ * the sub-pixels without a direction. */
 void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image *base, double gain,
                    const RainGrey *orient, double pol_weight, RainStats *st);
 

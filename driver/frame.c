@@ -60,19 +60,19 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
             list_pushf(a, "--grey-water=%s/pass_grey_water.exr", fr->dir);
             list_pushf(a, "--water-cos=%.12g", sceneinfo_sun_height(&si));
         }
-    } else {
+    } else if (!pol) {
         band_images(p, fr, "pass_", a);
         if (si.water)
             band_images(p, fr, "pass_w", a);
-        if (pol) { /* the light polarized along the bow, and the grey passes for its direction */
-            band_images(p, fr, "pass_s", a);
-            if (si.water)
-                band_images(p, fr, "pass_sw", a);
-            args_push(a, "--s-bands");
-            list_pushf(a, "--orientation=%s/pass_grey.exr", fr->dir);
-            if (si.water)
-                list_pushf(a, "--orientation-water=%s/pass_grey_water.exr", fr->dir);
-        }
+    } else { /* the light along the bow and across it, and the grey passes for its direction */
+        const char *sets[] = {"pass_s", "pass_sw", "pass_p", "pass_pw"};
+        for (int i = 0; i < 4; i++)
+            if (!(i % 2) || si.water)
+                band_images(p, fr, sets[i], a);
+        args_push(a, "--sp-bands");
+        list_pushf(a, "--orientation=%s/pass_grey.exr", fr->dir);
+        if (si.water)
+            list_pushf(a, "--orientation-water=%s/pass_grey_water.exr", fr->dir);
     }
     /* The polarizer: the command line's, else the scene's (Iris_Polarizer). */
     if (p->has_polarizer || si.has_polarizer)

@@ -51,8 +51,9 @@ static void frame_opts(const plan *p, int f, args_list *l)
 }
 
 /* The rain passes of one light (water: 0 the sun's, else the water's): the grey pass, or
- * PACK bands a pass (s_only: of the light polarized along the bow alone); cond: if_scene. */
-static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water, int grey, int s_only, int cond,
+ * PACK bands a pass (pol: of all the light 0, of the light polarized along the bow 1 or
+ * across it 2, iris.inc's Iris__Pass_Pol); cond: if_scene. */
+static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water, int grey, int pol, int cond,
                         const args_list *fo)
 {
     int ws = p->w * p->ss, hs = p->h * p->ss;
@@ -68,15 +69,16 @@ static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water
     }
     for (int first = 0; first < p->nbands; first += p->pack) {
         int count = p->nbands - first < p->pack ? p->nbands - first : p->pack;
-        char *name = xprintf("%s%s%03d", s_only ? "pass_s" : "pass_", water ? "w" : "", first / p->pack);
-        char *label = xprintf("%s%s%s_%d-%d", fl, water ? "water" : "bands", s_only ? "_s" : "", first + 1,
+        const char *sp[] = {"", "s", "p"};
+        char *name = xprintf("pass_%s%s%03d", sp[pol], water ? "w" : "", first / p->pack);
+        char *label = xprintf("%s%s%s%s_%d-%d", fl, water ? "water" : "bands", pol ? "_" : "", sp[pol], first + 1,
                               first + count);
         plan_pass *ps = pass_add(fr, name, label, KIND_BANDS, ws, hs, 0);
         char *a = xprintf("Declare=Iris__Pass=%d", first), *b = xprintf("Declare=Iris__Pass_Bands=%d", count);
         args_push(&ps->opts, a);
         args_push(&ps->opts, b);
-        if (s_only)
-            args_push(&ps->opts, "Declare=Iris__Pass_Pol=1");
+        if (pol)
+            args_push(&ps->opts, pol == 1 ? "Declare=Iris__Pass_Pol=1" : "Declare=Iris__Pass_Pol=2");
         if (water)
             args_push(&ps->opts, "Declare=Iris__Light=1");
         push_list(&ps->opts, fo);
@@ -121,11 +123,12 @@ static void frame_passes(const plan *p, plan_frame *fr)
     int wcond = water == 2 ? IF_WATER : 0, pcond = pol == 2 ? IF_POLARIZER : 0;
     for (int w = water ? 1 : 0; w >= 0; w--) {
         int cond = w ? wcond : 0;
-        rain_passes(p, fr, fl, w, p->fast, 0, cond, &fo);
-        if (pol) { /* MODE=bands, polarized: the bow's direction and the light along it */
-            rain_passes(p, fr, fl, w, 1, 0, cond | pcond, &fo);
-            rain_passes(p, fr, fl, w, 0, 1, cond | pcond, &fo);
-        }
+        /* MODE=bands, polarized: the bow's direction, and the light along it and across it
+         * (which add up to all the light: not rendered when it is known to be polarized) */
+        if (pol != 1)
+            rain_passes(p, fr, fl, w, p->fast, 0, cond, &fo);
+        for (int k = 0; pol && k < 3; k++)
+            rain_passes(p, fr, fl, w, k == 0, k, cond | pcond, &fo);
     }
     int ws = p->w * p->ss, hs = p->h * p->ss, wq = (p->w + 3) / 4, hq = (p->h + 3) / 4;
     char *l;

@@ -432,18 +432,22 @@
 #end
 
 // Phase function of band K as a pattern function of the df3 x coordinate: of all the
-// light, or with Declare=Iris__Pass_Pol=1 of the light polarized along the bow alone
-// (the s light, half of phase_s, on the same scale).
+// light, or with Declare=Iris__Pass_Pol=1 of the light polarized along the bow alone (the
+// s light, half of phase_s, on the same scale), =2 across it (the p light).
 #ifndef (Iris__Pass_Pol) #declare Iris__Pass_Pol = 0; #end
-#if (Iris__Pass_Pol) #ifndef (Iris_Band_Df3_S)
-  #error "iris.inc: these tables have no df3 maps of the polarized light (Iris_Band_Df3_S): make them again"
+#if (Iris__Pass_Pol != 0 & Iris__Pass_Pol != 1 & Iris__Pass_Pol != 2)
+  #error "iris.inc: Iris__Pass_Pol must be 0 (all the light), 1 (along the bow) or 2 (across it)"
+#end
+#if (Iris__Pass_Pol) #ifndef (Iris_Band_Df3_P)
+  #error "iris.inc: these tables have no df3 maps of the polarized light (Iris_Band_Df3_P): make them again"
 #end #end
 #macro Iris__Phase_Pattern(K)
-  #if (Iris__Pass_Pol)
-    function { pattern { density_file df3 Iris_Band_Df3_S[K] interpolate 1 } }
-  #else
-    function { pattern { density_file df3 Iris_Band_Df3[K] interpolate 1 } }
+  #switch (Iris__Pass_Pol)
+    #case (1) #local F = Iris_Band_Df3_S[K]; #break
+    #case (2) #local F = Iris_Band_Df3_P[K]; #break
+    #else #local F = Iris_Band_Df3[K];
   #end
+  function { pattern { density_file df3 F interpolate 1 } }
 #end
 
 // The in-scattering medium of a rain pass (or the preview): density Rain times the pass's

@@ -261,8 +261,8 @@ static void put_be(FILE *f, uint32_t v, int bytes)
 }
 
 /* nvox × 1 × 1 voxels; voxel v covers θ ∈ [v, v + 1) · voxel_deg and holds its bin's phase:
- * of all the light (pol 2), or of the light polarized along the bow alone (pol 0: phase_s / 2,
- * so that it and its complement add up to the phase), on the same scale. */
+ * of all the light (pol 2), or of the light polarized along the bow alone (pol 0: phase_s / 2)
+ * or across it (pol 1: phase_p / 2), which add up to it, on the same scale. */
 static void write_df3(FILE *f, const TableSet *s, int band, int pol)
 {
     const BucketLayout *b = s->layout;
@@ -511,8 +511,10 @@ static int write_master_inc(FILE *f, const TableSet *s)
     write_gamma_probe_names(f);
     write_names(f, "Iris_Band_Include", n, ".inc");
     write_names(f, "Iris_Band_Df3", n, ".df3");
-    fprintf(f, "// The same of the light polarized along the bow alone (phase_s / 2, on the same scale).\n");
+    fprintf(f, "// The same of the light polarized along the bow (phase_s / 2) and across it (phase_p / 2),\n"
+               "// on the same scale: they add up to the light.\n");
     write_names(f, "Iris_Band_Df3_S", n, "_s.df3");
+    write_names(f, "Iris_Band_Df3_P", n, "_p.df3");
     guard_close(f, "Iris_Bands");
     return 0;
 }
@@ -541,6 +543,7 @@ static int compose_fn(FILE *f, const TableSet *s, int band) { (void)band; write_
 static int master_fn(FILE *f, const TableSet *s, int band) { (void)band; return write_master_inc(f, s); }
 static int df3_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 2); return 0; }
 static int df3_s_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 0); return 0; }
+static int df3_p_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 1); return 0; }
 static int band_inc_fn(FILE *f, const TableSet *s, int band) { write_band_inc(f, s, band); return 0; }
 static int probe_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe(f); return 0; }
 
@@ -554,6 +557,9 @@ int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
         band_name(name, sizeof name, k, "df3");
         memcpy(strrchr(name, '.'), "_s.df3", 7);
         if (stage(d, name, df3_s_fn, s, k, err, errlen))
+            return -1;
+        memcpy(strrchr(name, '_'), "_p.df3", 7);
+        if (stage(d, name, df3_p_fn, s, k, err, errlen))
             return -1;
         band_name(name, sizeof name, k, "inc");
         if (stage(d, name, band_inc_fn, s, k, err, errlen))

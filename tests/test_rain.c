@@ -108,7 +108,7 @@ static void test_phase(const BandSet *b2)
     Image grey = { W, 1, 3, gp }, base = { W, 1, 3, bp };
     double xyz_w[2][3] = { { 1, 0, 0 }, { 0, 1, 0 } }, sun[2] = { 1, 1 }, xyz[W * 3] = { 0 };
     float bands_out[W * 2] = { 0 };
-    RainCanvas cv = { W, 1, 1, 2, (const double (*)[3])xyz_w, sun, xyz, bands_out, NULL };
+    RainCanvas cv = { W, 1, 1, 2, (const double (*)[3])xyz_w, sun, xyz, bands_out, NULL, NULL };
     RainStats st;
     RainGrey dec;
     tap_ok(rain_decode_grey(&grey, &base, &cp, &dec) == 0 && dec.w == W && dec.h == 1,
@@ -446,7 +446,7 @@ static void test_stokes(const BandSet *b2)
     (void)bases;
     double xyz_w[2][3] = { { 0, 1, 0 }, { 0, 1, 0 } }, sun[2] = { 1, 1 }, xyz[W * H * 3] = { 0 },
            stokes[W * H * 6] = { 0 };
-    RainCanvas cv = { W, H, 1, 2, (const double (*)[3])xyz_w, sun, xyz, NULL, stokes };
+    RainCanvas cv = { W, H, 1, 2, (const double (*)[3])xyz_w, sun, xyz, NULL, stokes, NULL };
     RainStats st;
     rain_add_grey(&cv, &g, &cp, &ps, &ps_s, RAIN_PIXEL, &st);
     double worst = 0;

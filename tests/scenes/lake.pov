@@ -21,22 +21,7 @@ Iris_Sun(Sun, 1)
 #declare Iris_Camera_Pos = Eye;
 camera { fisheye location Eye look_at Eye + z angle 150 right x up y }
 
-#macro Angle_Sky(A, Azimuth)
-  // R: the angle of each direction from A, / 180 deg; G: its azimuth around A from up
-  #local Ax = A.x; #local Ay = A.y; #local Az = A.z;
-  #local U = vnormalize(y - vdot(y, A) * A); #local V = vcross(A, U);
-  #local Ux = U.x; #local Uy = U.y; #local Uz = U.z; #local Vx = V.x; #local Vy = V.y; #local Vz = V.z;
-  sky_sphere { pigment { average pigment_map {
-    [1 function { min(0.9999999, acos(max(-1, min(1, (Ax * x + Ay * y + Az * z) / sqrt(x * x + y * y + z * z)))) / pi) }
-       color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    #if (Azimuth)
-    [1 function { min(0.9999999, (atan2(Vx * x + Vy * y + Vz * z, Ux * x + Uy * y + Uz * z) / pi + 1) / 2) }
-       color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    #else
-    [1 rgb 0]
-    #end
-    [1 rgb 0] } } }
-#end
+#include "angle_sky.inc"
 
 #if (Calib = 0)
   Iris_Water(0, box { <-1e5, -10, -1e5>, <1e5, 10, 1e5> })

@@ -1,0 +1,188 @@
+#!/bin/bash
+# polarization.sh — the rain's polarization as rendered: through a polarizer on the camera
+# and in the Stokes images (STOKES=1). Every pixel's angle from the antisolar point and its
+# azimuth round it come from POV-Ray itself (cameras.pov's Calib=2), and polcheck works out
+# the bow's local direction in the image from that calibration alone, never from the
+# compositor's own estimate.
+#   1. Upright camera on the antisolar point: with the filter's axis horizontal the top of
+#      the primary keeps its brightness x (1 + DoP) / 2 and the sides fall to (1 - DoP) / 2,
+#      the reverse at 90 deg, and every pixel's angle of polarization is along the bow.
+#   2. A rolled camera (the filter turned with it) and a fisheye give the same filtered bow
+#      at the bow's top and sides.
+#   3. Per band, the degree of polarization at the primary's and secondary's peaks against
+#      the tables' (phase_s - phase_p) / (phase_s + phase_p) there and against Fresnel's
+#      equations at the Descartes ray, worked out here.
+#   4. The fast path against MODE=bands through the filter at 0, 45 and 90 deg.
+#   5. 0.25 mm Mie drops: the first supernumerary's angle in I_s and in I_p.
+. "$(dirname "$0")/lib.sh"
+scratch
+export BIN BANDS="$TMP/bands"
+TABLES=${TABLES:-$ROOT/build/tables}
+BUILD=${BUILD_DIR:-$ROOT/build}
+S="$ROOT/tests/scenes/cameras.pov"
+P="$BIN/polcheck"
+
+# render NAME SIZE CAM [VAR=VALUE...]: the rain alone through cameras.pov's camera CAM
+# into $TMP/NAME.exr (and its calibration $TMP/calib-CAM-SIZE.exr).
+render() {
+    name=$1 size=$2 cam=$3
+    shift 3
+    calib="$TMP/calib-$cam-$size.exr"
+    [ -f "$calib" ] || AA=0 DECLARES="Declare=Cam=$cam Declare=Calib=2 ${CAM_OPTS:-}" \
+        "$ROOT/tests/render_plain.sh" "$S" "$size" "$size" "$calib" >"$TMP/$name.log" 2>&1 || return 1
+    env AA=0 RAIN_ONLY=1 OUT="$TMP/$name" DECLARES="Declare=Cam=$cam ${CAM_OPTS:-}" "$@" \
+        "$ROOT/tests/render.sh" "$S" "$size" "$size" >>"$TMP/$name.log" 2>&1 &&
+        mv "$TMP/$name/cameras.exr" "$TMP/$name.exr"
+}
+# field TEXT KEY: the number after KEY in polcheck's output
+field() { echo "$1" | awk -v k="$2" '{ for (i = 1; i < NF; i++) if ($i == k) print $(i + 1) }'; }
+within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = (a - b) / b; exit !(d < t && d > -t) }'; }
+
+# 1. The upright camera.
+ok=1
+render up 160 4 STOKES=1 && render up0 160 4 POLARIZER=0 && render up90 160 4 POLARIZER=90 || ok=0
+if [ $ok = 1 ]; then
+    c="$TMP/calib-4-160.exr"
+    # within 3 deg of the top and of each side, where the bow's direction is within 3 deg
+    # of horizontal or vertical: the filter along it or across it to cos 6 deg
+    for part in "top -3 3" "left 87 93" "right -93 -87"; do
+        set -- $part
+        for psi in 0 90; do
+            out=$("$P" --filter "$c" "$TMP/up.exr" "$TMP/up$psi.exr" "$psi" "$2" "$3" 40.5 42.5)
+            ratio=$(field "$out" ratio) dop=$(field "$out" dop) chi=$(field "$out" chi_worst_deg)
+            eval "ratio_${1}_$psi=$ratio dop_${1}_$psi=$dop"
+            # the filter along the bow (0 deg at the top, 90 at the sides) or across it
+            sign=-
+            { [ "$1" = top ] && [ $psi = 0 ]; } || { [ "$1" != top ] && [ $psi = 90 ]; } && sign=+
+            want=$(awk -v d="$dop" -v s="$sign" 'BEGIN { printf "%.5f", s == "+" ? (1 + d) / 2 : (1 - d) / 2 }')
+            check "upright camera, primary's $1 through the filter at $psi deg: x $ratio of its light, (1 $sign DoP) / 2 = $want (DoP $dop; within 3 %)" \
+                within "$ratio" "$want" 0.03
+        done
+        check "upright camera, primary's $1: every pixel's angle of polarization along the bow (worst $chi deg < 2)" \
+            awk -v c="$chi" 'BEGIN { exit !(c < 2) }'
+    done
+else
+    not_ok "cameras.pov renders through the upright camera ($(tail -1 "$TMP/up.log"))"
+fi
+
+# 2. The rolled camera, the filter turned with it (the image turns clockwise by Roll =
+# 30 deg, so the top's direction is -30 deg), and the fisheye, at the bow's top and sides.
+for cam in 5 1; do
+    label=$([ $cam = 5 ] && echo "camera rolled 30 deg, filter at -30 and 60" || echo "fisheye")
+    turn=$([ $cam = 5 ] && echo -30 || echo 0)
+    if render "c$cam" 160 $cam STOKES=1 && render "c${cam}a" 160 $cam POLARIZER=$turn &&
+        render "c${cam}b" 160 $cam POLARIZER=$((turn + 90)) && [ $ok = 1 ]; then
+        c="$TMP/calib-$cam-160.exr"
+        for part in "top -3 3" "left 87 93"; do
+            set -- $part
+            for f in a b; do
+                psi=$([ $f = a ] && echo $turn || echo $((turn + 90))) up_psi=$([ $f = a ] && echo 0 || echo 90)
+                out=$("$P" --filter "$c" "$TMP/c$cam.exr" "$TMP/c$cam$f.exr" "$psi" "$2" "$3" 40.5 42.5)
+                ratio=$(field "$out" ratio) dop=$(field "$out" dop)
+                want=$(eval echo "\$ratio_${1}_$up_psi") want_dop=$(eval echo "\$dop_${1}_$up_psi")
+                # the filter's effect relative to the bow, cos 2(psi - t) = (2 ratio - 1) / DoP,
+                # apart from how much the pixels' footprints mix angles (the DoP)
+                read -r e e0 < <(awk -v r="$ratio" -v d="$dop" -v r0="$want" -v d0="$want_dop" \
+                    'BEGIN { printf "%.4f %.4f\n", (2 * r - 1) / d, (2 * r0 - 1) / d0 }')
+                check "$label: the primary's $1 through the filter at $psi deg passes x $ratio of its light, the upright camera's at $up_psi deg x $want (within 0.03); relative to the bow cos 2(psi - t) = $e, upright $e0 (within 0.02)" \
+                    awk -v a="$ratio" -v b="$want" -v e="$e" -v f="$e0" 'BEGIN { exit !((a - b) ^ 2 < 0.0009 && (e - f) ^ 2 < 0.0004) }'
+            done
+        done
+    else
+        not_ok "cameras.pov renders through camera $cam and the upright one ($(tail -1 "$TMP/c$cam.log"))"
+    fi
+done
+
+# 3. Per band at the bows' top (a narrow upright camera: 0.05 deg a pixel, the filter along
+# the bow and across it), the degree of polarization at each bow's peak (0.05 deg bins).
+# table_dop K LO HI: band K's (s - p) / (s + p) from droplet.csv over alpha LO..HI deg
+table_dop() {
+    awk -F, -v k="$1" -v lo="$2" -v hi="$3" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        $c["lambda_nm"] != last { last = $c["lambda_nm"]; band++ }
+        band == k + 1 { a0 = 180 - $c["theta_hi_deg"]; a1 = 180 - $c["theta_lo_deg"]
+            w = (a1 < hi ? a1 : hi) - (a0 > lo ? a0 : lo)
+            if (w > 0) { s += w * $c["phase_s"]; p += w * $c["phase_p"] } }
+        END { printf "%.5f\n", (s - p) / (s + p) }' "$TABLES/droplet.csv"
+}
+# fresnel_dop N ORDER: geometric optics at the Descartes ray: (f_s - f_p) / (f_s + f_p),
+# f = (1 - R)^2 R^ORDER with R of each polarization at the ray's incidence
+fresnel_dop() {
+    awk -v n="$1" -v k="$2" 'BEGIN { ci = sqrt((n * n - 1) / (k * k + 2 * k)); si = sqrt(1 - ci * ci)
+        sr = si / n; cr = sqrt(1 - sr * sr)
+        rs = ((ci - n * cr) / (ci + n * cr)) ^ 2; rp = ((n * ci - cr) / (n * ci + cr)) ^ 2
+        fs = (1 - rs) ^ 2 * rs ^ k; fp = (1 - rp) ^ 2 * rp ^ k; printf "%.5f\n", (fs - fp) / (fs + fp) }'
+}
+# the band folder's rain.exr (RAIN_OUT=1) of the last render of SIZE, copied to $TMP/FILE
+keep_rain() { cp "$(ls -td "$BANDS"/cameras-*/"$1x$1"-fast-* | head -1)/rain.exr" "$TMP/$2"; }
+if render top0 480 6 POLARIZER=0 RAIN_OUT=1 && keep_rain 480 rain0.exr &&
+    render top90 480 6 POLARIZER=90 RAIN_OUT=1 && keep_rain 480 rain90.exr; then
+    nb=$(csv_rows "$TABLES/bands.csv")
+    for k in 0 $((nb / 2)) $((nb - 1)); do
+        n=$(csv_value "$TABLES/bands.csv" "$k" n) lam=$(csv_value "$TABLES/bands.csv" "$k" lambda_nm)
+        for bow in "primary 36 45 1" "secondary 48 56 2"; do
+            set -- $bow
+            out=$("$P" --band-peak "$TMP/calib-6-480.exr" "$TMP/rain0.exr" "$TMP/rain90.exr" "$k" -3 3 "$2" "$3" 0.05)
+            a=$(field "$out" peak_deg) dop=$(field "$out" dop)
+            # the bin, widened by half a pixel's footprint each way
+            tab=$(table_dop $k "$(awk -v a="$a" 'BEGIN { print a - 0.05 }')" "$(awk -v a="$a" 'BEGIN { print a + 0.05 }')")
+            fr=$(fresnel_dop "$n" "$4")
+            check "$lam nm, $1 bow's peak (alpha $a deg): rendered DoP $dop, the tables' $tab there (within 0.02)" \
+                awk -v a="$dop" -v b="$tab" 'BEGIN { exit !(a != "" && a - b < 0.02 && b - a < 0.02) }'
+            check "$lam nm, $1 bow's peak: rendered DoP $dop, Fresnel at the Descartes ray $fr (within 0.03)" \
+                awk -v a="$dop" -v b="$fr" 'BEGIN { exit !(a != "" && a - b < 0.03 && b - a < 0.03) }'
+        done
+    done
+else
+    not_ok "cameras.pov renders through the narrow camera ($(tail -1 "$TMP/top0.log"))"
+fi
+
+# 4. The fast path against MODE=bands through the filter (the default scene, sampled
+# alike as in fast_path.sh): every band's radial profile within 1 % of its peak.
+for psi in 0 45 90; do
+    for mode in fast bands; do
+        if ! TABLES=$TABLES MODE=$mode FOOTPRINT=df3 SS=3 POLARIZER=$psi RAIN_OUT=1 \
+            DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" BANDS="$TMP/bands-fb" \
+            "$ROOT/tests/render.sh" "$(scene_path rainbow)" 96 72 >"$TMP/fb-$mode.log" 2>&1; then
+            not_ok "the default scene renders in MODE=$mode through the filter ($(tail -1 "$TMP/fb-$mode.log"))"
+            continue 2
+        fi
+        cp "$(ls -d "$TMP/bands-fb"/rainbow-*/96x72-$mode-*)/rain.exr" "$TMP/fb-$mode.exr"
+    done
+    wb=$(ls -d "$TMP/bands-fb"/rainbow-*/96x72-bands-*)
+    read -r at worst < <("$BIN/bowcheck" --worst-band --profile "$wb/iris_view.txt" -60 60 "$TMP/fb-fast.exr" "$TMP/fb-bands.exr")
+    check "the filter at $psi deg, fast vs MODE=bands: every band's radial profile within 1 % of its peak (worst: band $at, $worst)" \
+        awk -v w="$worst" 'BEGIN { exit !(w < 0.01) }'
+done
+
+# 5. 0.25 mm Mie drops (the supernumerary scene's tables) at the bow's top, 0.05 deg a
+# pixel: the first supernumerary inside the primary through the filter along the bow (I_s)
+# and across it (I_p), each where the tables' phase_s and phase_p have it.
+mie=$("$BIN/iris" --make-tables "$ROOT/scenes/supernumerary.pov" 15 "$BUILD" 2>"$TMP/mie.log")
+k=$(($(csv_rows "$mie/bands.csv") / 2)) lam=$(csv_value "$mie/bands.csv" "$(($(csv_rows "$mie/bands.csv") / 2))" lambda_nm)
+# first_super "ALPHA VALUE" lines: the supernumerary's alpha, the first local maximum below
+# the primary's peak going inwards
+first_super() {
+    sort -n | awk '{ a[NR] = $1; v[NR] = $2 } END { pk = 1; for (i = 1; i <= NR; i++) if (v[i] > v[pk]) pk = i
+        for (i = pk - 2; i > 1; i--) if (v[i] > v[i - 1] && v[i] >= v[i + 1]) { printf "%.3f\n", a[i]; exit } }'
+}
+table_super() { # COLUMN: band k's COLUMN against alpha, between 36 and 43 deg
+    awk -F, -v k="$k" -v col="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        $c["lambda_nm"] != last { last = $c["lambda_nm"]; band++ }
+        band == k + 1 { a = 180 - 0.5 * ($c["theta_lo_deg"] + $c["theta_hi_deg"]); if (a > 36 && a < 43) print a, $c[col] }' \
+        "$mie/droplet.csv"
+}
+export CAM_OPTS="Declare=Cam_Angle=8 Declare=Cam_Centre=40"
+if [ -n "$mie" ] && render sup0 160 6 TABLES="$mie" POLARIZER=0 RAIN_OUT=1 && keep_rain 160 sup0.exr &&
+    render sup90 160 6 TABLES="$mie" POLARIZER=90 RAIN_OUT=1 && keep_rain 160 sup90.exr; then
+    prof() { "$BIN/bowcheck" --alpha-profile "$TMP/calib-6-160.exr" "$1:$k" 1 -2 2 | awk -F, 'NR > 1 && $3 >= 3 { print $1, $2 }'; }
+    rs=$(prof "$TMP/sup0.exr" | first_super) rp=$(prof "$TMP/sup90.exr" | first_super)
+    ts=$(table_super phase_s | first_super) tp=$(table_super phase_p | first_super)
+    check "0.25 mm drops, $lam nm: the first supernumerary at $rs deg in I_s and $rp in I_p, the tables' at $ts and $tp (each within 0.1 deg)" \
+        awk -v a="$rs" -v b="$rp" -v c="$ts" -v d="$tp" 'BEGIN { exit !(a != "" && b != "" && (a - c) ^ 2 < 0.01 && (b - d) ^ 2 < 0.01) }'
+    check "0.25 mm drops: the supernumerary's shift between I_s and I_p rendered $(awk -v a="$rs" -v b="$rp" 'BEGIN { print a - b }') deg, the tables' $(awk -v a="$ts" -v b="$tp" 'BEGIN { print a - b }') (within 0.1 deg, and not 0)" \
+        awk -v a="$rs" -v b="$rp" -v c="$ts" -v d="$tp" 'BEGIN { x = a - b; y = c - d; exit !((x - y) ^ 2 < 0.01 && (y > 0.02 || y < -0.02)) }'
+else
+    not_ok "the supernumerary scene's tables and renders ($(tail -1 "$TMP/mie.log") $(tail -1 "$TMP/sup0.log" 2>/dev/null))"
+fi
+unset CAM_OPTS
+tap_status
