@@ -12,7 +12,10 @@
  * Valid where the deviation is quadratic in b, i.e. within a few degrees of the bow, and
  * for large drops: the theory neglects the change of amplitude across the wavefront and
  * the curvature of the drop surface, so it places the bows of drops below ~50 µm wrongly
- * (tests/test_wave.c measures it against Mie). */
+ * (tests/test_wave.c measures it against Mie). The same neglect makes its polarization
+ * approximate: each polarization gets the rainbow ray's Fresnel factor T, so p's fringes are
+ * s's, while in Mie theory p's supernumeraries fall on s's minima (the inner ray passes
+ * Brewster's angle 0.8 deg inside the bow at 550 nm; tests/test_wave.c prints both). */
 #ifndef IRIS_AIRY_H
 #define IRIS_AIRY_H
 

@@ -80,11 +80,40 @@ static void test_normalization(double x)
     mie_free(&s);
 }
 
+/* Rayleigh's limit (x << 1, Bohren & Huffman 5.2): the sphere is a dipole, S1 = -i x^3
+ * (m^2 - 1)/(m^2 + 2) at every angle and S2 = S1 cos(theta), so s-polarized light is
+ * isotropic and p-polarized light vanishes at 90 deg (polarization 1 there). The series
+ * must agree to its first correction, of order x^2. */
+static void test_rayleigh(double x)
+{
+    double m = 1.335;
+    MieSphere s;
+    if (!tap_ok(mie_sphere(&s, m, x) == 0, "x = %g: series computed", x))
+        return;
+    double complex want = -I * x * x * x * (m * m - 1) / (m * m + 2), s1, s2;
+    double worst1 = 0, worst2 = 0;
+    for (int deg = 0; deg <= 180; deg += 5) {
+        double mu = cos(deg * PI / 180.0);
+        mie_amplitudes(&s, mu, &s1, &s2);
+        worst1 = fmax(worst1, cabs(s1 / want - 1));
+        worst2 = fmax(worst2, cabs(s2 / s1 - mu));
+    }
+    mie_amplitudes(&s, 0.0, &s1, &s2);
+    double i1 = creal(s1 * conj(s1)), i2 = creal(s2 * conj(s2)), dop = (i1 - i2) / (i1 + i2);
+    tap_ok(worst1 < x * x && worst2 < x * x && dop > 1 - x * x,
+           "Rayleigh limit, m = %g, x = %g (%d terms): S1 is the dipole's -i x^3 (m^2-1)/(m^2+2) within %.1e, "
+           "S2/S1 is cos(theta) within %.1e (both < x^2 = %.1e), polarization at 90 deg %.8f",
+           m, x, s.nterms, worst1, worst2, x * x, dop);
+    mie_free(&s);
+}
+
 int main(void)
 {
     tap_ok(mie_terms(100) == (int)(100 + 4.05 * cbrt(100) + 2), "Wiscombe's term count for x = 100 (%d)", mie_terms(100));
     test_references();
     test_normalization(10);
     test_normalization(100);
+    test_rayleigh(0.01);
+    test_rayleigh(0.05);
     return tap_done();
 }

@@ -1,5 +1,6 @@
 /* test_wave.c — wave-optics tables: the Airy function, quadrature, Mie phase functions
- * against published values, energy, the geometric limit, supernumeraries and fogbows.
+ * against published values, energy, the geometric limit, supernumeraries and fogbows,
+ * and their polarization (phase_s, phase_p: Rayleigh's limit, the bow, p's fringes).
  * References: Bohren & Huffman (1983) appendix A (BHMIE sample output, m = 1.55,
  * x = 2π·0.525/0.6328); Wiscombe (1979) NCAR/TN-140 old MIEV0 cases (m = 1.5); Airy
  * function values as tabulated by Abramowitz & Stegun (1964) ch. 10 / DLMF §9, to the
@@ -223,38 +224,50 @@ static void test_quadrature_convergence(void)
     droplet_free(&b);
 }
 
-/* Moving average of the unpolarized phase over 2h+1 fine bins; bins outside the fine
- * region are not smoothed. */
-static double smooth_phase(const DropletTable *t, int bin, int h)
+/* Moving average of polarization pol's phase (0 s, 1 p, 2 unpolarized) over 2h+1 fine
+ * bins; bins outside the fine region are not smoothed. */
+static double smooth_pol(const DropletTable *t, int bin, int h, int pol)
 {
     double s = 0;
     int n = 0;
     for (int k = bin - h; k <= bin + h; k++)
         if (k >= 0 && k < t->nbins) {
-            s += droplet_phase(t, &wave_layout, -1, k, 2);
+            s += droplet_phase(t, &wave_layout, -1, k, pol);
             n++;
         }
     return s / n;
 }
 
-/* Scattering angle (deg) of the brightest smoothed bin in [lo, hi]. */
-static double peak_in(const DropletTable *t, double lo, double hi, int h, double *value)
+static double smooth_phase(const DropletTable *t, int bin, int h)
+{
+    return smooth_pol(t, bin, h, 2);
+}
+
+/* Scattering angle (deg) of the brightest (sign 1) or darkest (sign -1) smoothed bin of
+ * polarization pol in [lo, hi]. */
+static double extreme_pol(const DropletTable *t, double lo, double hi, int h, int pol, int sign, double *value)
 {
     int best = -1;
-    double bv = -1;
+    double bv = 0;
     for (int bin = 0; bin < t->nbins; bin++) {
         double m = bin_mid(bin);
         if (m >= lo && m <= hi) {
-            double v = smooth_phase(t, bin, h);
-            if (v > bv) {
+            double v = sign * smooth_pol(t, bin, h, pol);
+            if (best < 0 || v > bv) {
                 bv = v;
                 best = bin;
             }
         }
     }
     if (value)
-        *value = bv;
+        *value = sign * bv;
     return bin_mid(best);
+}
+
+/* Scattering angle (deg) of the brightest smoothed bin in [lo, hi]. */
+static double peak_in(const DropletTable *t, double lo, double hi, int h, double *value)
+{
+    return extreme_pol(t, lo, hi, h, 2, 1, value);
 }
 
 /* Airy's spacing between the primary and its first supernumerary, deg: the first two
@@ -329,6 +342,36 @@ static void test_polarization(void)
            "Mie's s and p tables average to 1 (s %.4f, p %.4f)", pm, pg, total_s, total_p);
     droplet_free(&g);
     droplet_free(&m);
+}
+
+/* Rayleigh's limit in the table: a sphere of x = 0.11 (10 nm at 550 nm, the smallest
+ * radius tablegen takes) is nearly a dipole, so
+ * phase_s is isotropic (3/2 of the mean, 1.5 / 4 pi per sr) and phase_p / phase_s is
+ * cos^2(theta) averaged over each bin's solid angle, forward and backward (the two halves
+ * come from one pass, S at theta and pi - theta): p vanishes at 90 deg. The series' first
+ * correction is of order x^2. */
+static void test_rayleigh_table(void)
+{
+    DropletTable t;
+    SizesSpec s = single(0.01);
+    if (make_table(&t, WAVE_MIE, 550, &s, 3.0) != 0)
+        return;
+    double x = 2 * PI * 0.01 / 0.55, worst_ratio = 0, worst_s = 0, dop90 = 1;
+    for (int bin = 0; bin < t.nbins; bin++) {
+        double cl = cos(buckets_theta_lo_deg(&wave_layout, bin) * PI / 180);
+        double ch = cos(buckets_theta_hi_deg(&wave_layout, bin) * PI / 180);
+        double want = (cl * cl * cl - ch * ch * ch) / (3 * (cl - ch)); /* mean cos^2 over the bin */
+        double ps = droplet_phase(&t, &wave_layout, -1, bin, 0), pp = droplet_phase(&t, &wave_layout, -1, bin, 1);
+        worst_ratio = fmax(worst_ratio, fabs(pp / ps - want));
+        worst_s = fmax(worst_s, fabs(ps * 4 * PI / 1.5 - 1));
+        if (buckets_theta_lo_deg(&wave_layout, bin) == 90 || buckets_theta_hi_deg(&wave_layout, bin) == 90)
+            dop90 = fmin(dop90, (ps - pp) / (ps + pp));
+    }
+    tap_ok(worst_ratio < x * x && worst_s < x * x && dop90 > 0.9999,
+           "Rayleigh limit in the table, x = %.3f: phase_p/phase_s is the bins' mean cos^2(theta) within %.1e, "
+           "phase_s is isotropic 1.5/(4 pi) within %.1e (both < x^2 = %.1e); the bins at 90 deg are "
+           "polarized %.6f", x, worst_ratio, worst_s, x * x, dop90);
+    droplet_free(&t);
 }
 
 static void test_supernumeraries(void)
@@ -441,6 +484,98 @@ static void test_airy_against_mie(void)
     }
 }
 
+/* Degree of polarization (s - p)/(s + p) of the smoothed bins at scattering angle th. */
+static double dop_at(const DropletTable *t, double th, int h)
+{
+    int bin = 0;
+    while (bin + 1 < t->nbins && buckets_theta_hi_deg(&wave_layout, bin) <= th)
+        bin++;
+    double s = smooth_pol(t, bin, h, 0), p = smooth_pol(t, bin, h, 1);
+    return (s - p) / (s + p);
+}
+
+/* Correlation of the smoothed s and p phases over scattering angles [lo, hi] deg. */
+static double sp_correlation(const DropletTable *t, double lo, double hi, int h)
+{
+    double n = 0, ms = 0, mp = 0, ss = 0, pp = 0, sp = 0;
+    for (int bin = 0; bin < t->nbins; bin++)
+        if (bin_mid(bin) >= lo && bin_mid(bin) <= hi) {
+            double s = smooth_pol(t, bin, h, 0), p = smooth_pol(t, bin, h, 1);
+            n++;
+            ms += s;
+            mp += p;
+            ss += s * s;
+            pp += p * p;
+            sp += s * p;
+        }
+    ms /= n;
+    mp /= n;
+    return (sp / n - ms * mp) / sqrt((ss / n - ms * ms) * (pp / n - mp * mp));
+}
+
+/* Supernumeraries in polarized light (Konnen & de Boer, Appl. Opt. 18, 1961, 1979). The two
+ * rays of order 1 that interfere at an angle meet the back of the drop on either side of
+ * the rainbow ray (impact parameter 0.860 at 550 nm); once the inner one's is below
+ * Brewster's, n / sqrt(1 + n^2) = 0.800 (0.77 deg inside Descartes' bow, Airy's z = 1.6 for
+ * 0.25 mm drops), its p amplitude has the other sign: the p fringes are shifted by half a
+ * fringe, p's maxima on s's minima. At 0.25 mm the shift sets in between the primary
+ * (z = 1.02) and s's first minimum (z = 2.34), which p's broad bow covers, so p's first
+ * supernumerary maximum is s's second minimum (z = 4.09): farther from the bow than s's
+ * first supernumerary (z = 3.25), by about half a fringe. Airy's theory, which gives each
+ * polarization one Fresnel factor, that of the rainbow ray, keeps s's fringes in p (its
+ * polarization at the bow is right, its p fringes are not): printed, not required. */
+static void test_polarized_supernumeraries(void)
+{
+    DropletTable m, a, g;
+    SizesSpec s = narrow_gamma(250);
+    DropletParams gp = { 550, 8, 400000, 1 };
+    if (make_table(&m, WAVE_MIE, 550, &s, 3.0) || make_table(&a, WAVE_AIRY, 550, &s, 3.0) ||
+        droplet_trace(&g, &wave_layout, &gp))
+        return;
+    int h = 2;
+    double sa = airy_spacing(250, 550);
+    double bow = extreme_pol(&m, 136, 150, h, 0, 1, NULL);
+    double sup_s = extreme_pol(&m, bow + 0.5 * sa, bow + 1.5 * sa, h, 0, 1, NULL);
+    double sup_p = extreme_pol(&m, bow + 0.5 * sa, bow + 1.5 * sa, h, 1, 1, NULL);
+    double min2_s = extreme_pol(&m, sup_s, sup_s + sa, h, 0, -1, NULL);
+    printf("# polarized supernumeraries, Mie r = 0.25 mm (narrow gamma), 550 nm, from the antisolar point: "
+           "s bow %.2f deg, first supernumerary s %.2f deg, p %.2f deg (p - s = %+.2f deg), s's second minimum %.2f deg\n",
+           180 - bow, 180 - sup_s, 180 - sup_p, sup_s - sup_p, 180 - min2_s);
+    tap_ok(sup_p - sup_s >= wave_layout.voxel_deg && fabs(sup_p - min2_s) <= 0.1,
+           "Mie, 0.25 mm: the first supernumerary maximum in p (%.2f deg from the antisolar point) lies %.2f deg "
+           "farther from the bow than in s (%.2f deg), in s's second minimum (%.2f deg): the p fringes are shifted "
+           "by half a fringe", 180 - sup_p, sup_p - sup_s, 180 - sup_s, 180 - min2_s);
+    double cm = sp_correlation(&m, 140.5, 142.5, h), ca = sp_correlation(&a, 140.5, 142.5, h);
+    tap_ok(cm < -0.5, "Mie, 0.25 mm: s and p supernumeraries 37.5-39.5 deg from the antisolar point are in "
+           "antiphase (correlation %.2f)", cm);
+    /* Polarization at each table's bow: geometric optics at the k = 1 column's peak. */
+    int gb = droplet_peak_bin(&g, &wave_layout, DROPLET_COL_K(1));
+    double dg = (droplet_phase(&g, &wave_layout, -1, gb, 0) - droplet_phase(&g, &wave_layout, -1, gb, 1)) /
+                (droplet_phase(&g, &wave_layout, -1, gb, 0) + droplet_phase(&g, &wave_layout, -1, gb, 1));
+    AiryBow w = airy_bow(g.n, 1);
+    double fresnel = (w.t[0] - w.t[1]) / (w.t[0] + w.t[1]);
+    double bow_a = extreme_pol(&a, 136, 150, h, 0, 1, NULL);
+    double dm = dop_at(&m, bow, h), da = dop_at(&a, bow_a, h);
+    tap_ok(dg > 0.85 && fabs(dm - dg) < 0.03,
+           "Mie, 0.25 mm: polarization at the primary's peak (%.2f deg) %.3f, geometric optics at its peak %.3f "
+           "(Fresnel at the Descartes ray %.3f), within 0.03", 180 - bow, dm, dg, fresnel);
+    double sup_as = extreme_pol(&a, bow_a + 0.5 * sa, bow_a + 1.5 * sa, h, 0, 1, NULL);
+    double sup_ap = extreme_pol(&a, bow_a + 0.5 * sa, bow_a + 1.5 * sa, h, 1, 1, NULL);
+    double dg_a = dop_at(&g, bow_a, 0);
+    /* Airy's model is the geometric table times Airy's fringes, the same for s and p: at its
+     * peak it has the geometric rays' polarization there, 0.4 deg inside Descartes' ray,
+     * where the inner ray is nearer Brewster's angle, not the rainbow ray's (Mie's). */
+    tap_ok(da > 0.8 && fabs(da - dg) < 0.06,
+           "Airy, 0.25 mm: s and p differ; polarization at the primary's peak (%.2f deg) %.3f, within 0.06 of "
+           "geometric optics' at its peak (%.3f; geometric at %.2f deg: %.3f; Mie %.3f)", 180 - bow_a, da, dg,
+           180 - bow_a, dg_a, dm);
+    printf("# Airy, 0.25 mm: first supernumerary s %.2f deg, p %.2f deg; s and p correlation over 37.5-39.5 deg "
+           "%+.2f (Mie %+.2f): Airy's p fringes are s's\n", 180 - sup_as, 180 - sup_ap, ca, cm);
+    droplet_free(&m);
+    droplet_free(&a);
+    droplet_free(&g);
+}
+
 /* A point of light at 135 deg seen under a 0.53 deg sun: a semicircle profile of variance
  * rho^2 / 4 (plus the voxel's own width^2 / 12), no wider than the disc, centred where the
  * point was, its energy kept. */
@@ -541,9 +676,11 @@ int main(void)
     test_quadrature_convergence();
     test_geometric_limit();
     test_polarization();
+    test_rayleigh_table();
     test_supernumeraries();
     test_fogbow();
     test_airy_against_mie();
+    test_polarized_supernumeraries();
     test_solar_disc();
     test_sizes();
     buckets_free(&wave_layout);
