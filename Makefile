@@ -32,7 +32,7 @@ export BIN VALGRIND_BIN
 
 COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
-TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun
+TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
                $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \

@@ -64,6 +64,32 @@ for r in 10 20 100 250 500; do
 done
 "$BIN/tablegen" --band 550 --bucket-deg 0.02 --coarse-factor 25 --out "$data/geometric" --quiet
 table_dat "$data/geometric" >"$data/geometric.dat"
+# Figure 9: the degree of polarization (s - p) / (s + p) against the angle from the
+# antisolar point, per order (geometric optics at 550 nm, tablegen --order-polarization:
+# the tracer's own s and p per order; a blank line where an order sends no light) and of
+# the whole table (geometric, and Mie's 0.25 mm drops from figure 7's tables).
+"$BIN/tablegen" --band 550 --bucket-deg 0.02 --coarse-factor 25 --order-polarization --out "$data/orders"
+for k in 1 2 3; do
+    csv_select "$data/orders/droplet_orders.csv" theta_lo_deg theta_hi_deg "k${k}_s" "k${k}_p" | awk -F, '
+        { r = 180 - 0.5 * ($1 + $2)
+          if ($3 + $4 > 0) { printf "%.4f %.6f\n", r, ($3 - $4) / ($3 + $4); gap = 0 }
+          else if (!gap) { print ""; gap = 1 } }' >"$data/dop-k$k.dat"
+done
+csv_select "$data/orders/descartes.csv" k bow_deg dop | awk -F, '$1 <= 3 { print $1, $2, $3 }' >"$data/dop-descartes.dat"
+# table_dop DIR HALF_DEG: s and p averaged over the bins within HALF_DEG of each bin (rows
+# run in increasing angle from the antisolar point), then their degree of polarization.
+table_dop() {
+    csv_select "$1/droplet.csv" theta_lo_deg theta_hi_deg phase_s phase_p | awk -F, -v h="$2" '
+        { r[NR] = 180 - 0.5 * ($1 + $2); s[NR] = $3; p[NR] = $4 }
+        END { for (i = 1; i <= NR; i++) { a = 0; b = 0
+                  for (j = i; j >= 1 && r[i] - r[j] <= h + 1e-9; j--) { a += s[j]; b += p[j] }
+                  for (j = i + 1; j <= NR && r[j] - r[i] <= h + 1e-9; j++) { a += s[j]; b += p[j] }
+                  printf "%.4f %.6f\n", r[i], (a - b) / (a + b) } }'
+}
+table_dop "$data/geometric" 0 >"$data/dop-geometric.dat"
+# Mie's: over 0.14 deg, which keeps the supernumeraries (0.6-1.1 deg apart) and evens out
+# the size distribution's finer ripple (0.06 deg), strong in p where p is faint.
+table_dop "$data/mie-250" 0.07 >"$data/dop-mie-250.dat"
 # The spectral locus, closed by the line of purples.
 awk -F, 'NR > 1 { s = $2 + $3 + $4; if (s > 0) { printf "%.6f,%.6f\n", $2 / s, $3 / s
     if (!first) first = sprintf("%.6f,%.6f", $2 / s, $3 / s) } } END { print first }' "$root/data/cie1931_2deg_1nm.csv" \

@@ -14,6 +14,7 @@
 #include "../common/cie.h"
 #include "droplet.h"
 #include "options.h"
+#include "orders.h"
 #include "../common/outdir.h"
 #include "raypath.h"
 #include "sun.h"
@@ -216,6 +217,37 @@ static int ray_paths(const TablegenOptions *o, const BandSet *bands)
     return rc;
 }
 
+/* Each order's polarization for the figures: the bands traced as for the tables (same
+ * tracer, options and solar disc), their per-column s and p and each order's Descartes ray
+ * (orders.h). */
+static int order_polarization(const TablegenOptions *o, const BandSet *bands, const BucketLayout *layout,
+                              DropletTable *tables)
+{
+    char err[1024];
+    OutDir d;
+    SizesNodes none = { 0 };
+    if (outdir_begin(&d, o->out_dir, err, sizeof err) != 0)
+        return bad_input(err);
+    outdir_guard_signals(&d);
+    if (trace_all(bands, layout, o, &none, tables) != 0) {
+        fprintf(stderr, "tablegen: out of memory\n");
+        outdir_abort(&d);
+        return 1;
+    }
+    FILE *f = outdir_open(&d, "droplet_orders.csv");
+    if (f)
+        orders_write_csv(f, bands, layout, tables);
+    int rc = !f || outdir_close(f) != 0;
+    if (!rc && (f = outdir_open(&d, "descartes.csv")) != NULL)
+        orders_write_descartes(f, bands, tables);
+    rc = rc || !f || outdir_close(f) != 0 || outdir_commit(&d, err, sizeof err) != 0;
+    if (rc) {
+        fprintf(stderr, "tablegen: cannot write the order polarization in '%s'\n", o->out_dir);
+        outdir_abort(&d);
+    }
+    return rc;
+}
+
 static void report(const TablegenOptions *o, const BandSet *bands, const DropletTable *tables,
                    const SizesNodes *sizes, double seconds)
 {
@@ -321,8 +353,8 @@ int main(int argc, char **argv)
         return bad_input(why);
     }
     Upsampling up = { 0 };
-    int rc = wave && (o.noise_seeds || o.ray_paths)
-                 ? bad_input("--noise and --ray-paths are for the geometric model (ray tracing)")
+    int rc = wave && (o.noise_seeds || o.ray_paths || o.order_polarization)
+                 ? bad_input("--noise, --ray-paths and --order-polarization are for the geometric model (ray tracing)")
                  : band_colour(&o, &bands, &up);
     DropletTable *tables = calloc((size_t)bands.count, sizeof *tables);
     if (!rc && !tables)
@@ -330,6 +362,7 @@ int main(int argc, char **argv)
     if (!rc)
         rc = o.noise_seeds  ? estimate_noise(&bands, &layout, &o)
              : o.ray_paths ? ray_paths(&o, &bands)
+             : o.order_polarization ? order_polarization(&o, &bands, &layout, tables)
                            : write_tables(&o, &bands, &layout, tables, &up);
     for (int k = 0; tables && k < bands.count; k++)
         droplet_free(&tables[k]);

@@ -60,6 +60,9 @@ void options_usage(FILE *f)
           "  --noise M           write nothing; estimate the primary-peak noise over M seeds\n"
           "  --ray-paths N       write nothing else; ray_paths.csv (N rays per order through\n"
           "                      the middle band's drop) and ray_angles.csv, for figures\n"
+          "  --order-polarization  write nothing else; droplet_orders.csv (each order's phase\n"
+          "                      in s and p, every band and bin) and descartes.csv (each\n"
+          "                      order's Descartes ray and its Fresnel polarization), for figures\n"
           "  --model M           geometric (default: ray optics, any drop size), mie (Lorenz-Mie,\n"
           "                      exact for spheres) or airy (Airy's theory near the bows, ray\n"
           "                      optics elsewhere, Fraunhofer diffraction; within 0.05 deg of Mie\n                      for r >= 0.25 mm, 0.15 deg at 0.1 mm)\n"
@@ -116,7 +119,7 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 }
 
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
-       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_QUIET, O_STATS, O_HELP, O_VERSION,
+       O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_ORDERPOL, O_QUIET, O_STATS, O_HELP, O_VERSION,
        O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR, O_SUN,
        O_FINE, O_LSAMPLES };
 
@@ -136,6 +139,7 @@ static const struct option long_opts[] = {
     { "illuminant", required_argument, NULL, O_ILLUM },
     { "noise", required_argument, NULL, O_NOISE },
     { "ray-paths", required_argument, NULL, O_PATHS },
+    { "order-polarization", no_argument, NULL, O_ORDERPOL },
     { "quiet", no_argument, NULL, O_QUIET },
     { "stats", no_argument, NULL, O_STATS },
     { "model", required_argument, NULL, O_MODEL },
@@ -405,6 +409,9 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
         if (!parse_whole(arg, 1, 10000, &v))
             return fail(err, errlen, "--ray-paths: '%s' is not a whole number of rays in 1..10000", arg);
         o->ray_paths = (int)v;
+        break;
+    case O_ORDERPOL:
+        o->order_polarization = 1;
         break;
     case O_QUIET:
         o->quiet = 1;

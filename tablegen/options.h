@@ -25,6 +25,7 @@ typedef struct {
     const char *illuminant_path; /* illuminant the RGB → spectrum bases are fitted under */
     int noise_seeds;        /* > 0: estimate the table noise instead of writing files */
     int ray_paths;          /* > 0: write ray_paths.csv / ray_angles.csv for figures instead */
+    int order_polarization; /* write droplet_orders.csv / descartes.csv for figures instead */
     int quiet;
     int stats;                /* summary as name=value pairs */
     WaveModel model;        /* geometric (default), mie or airy */

@@ -17,7 +17,7 @@ tap_status
 fi
 ok "scripts/figures.sh runs at 320x240"
 for name in fig1_one_ray fig2_all_rays fig3_phase fig4_index_bows fig5_band_weights fig6_chromaticity \
-    fig7_phase_by_radius fig8_airy_mie; do
+    fig7_phase_by_radius fig8_airy_mie fig9_polarization; do
     png="$fig/$name.png"
     size=$(iinfo "$png" 2>/dev/null | sed -n 's/.*: *\([0-9]*\) *x *\([0-9]*\),.*/\1x\2/p')
     # Not blank: the luminance varies somewhere (a plot on white has dark lines).
@@ -54,4 +54,16 @@ bow_of() { awk -v lo=34 -v hi=44 '$2 >= lo && $2 <= hi && $3 > m { m = $3; a = $
 b10=$(bow_of mie-10) b100=$(bow_of mie-100) b500=$(bow_of mie-500) bg=$(bow_of geometric)
 check "figure 7's primary moves in as drops shrink: $b10 (10 um) < $b100 (0.1 mm) < $b500 (0.5 mm) < $bg deg (geometric)" \
     awk -v a="$b10" -v b="$b100" -v c="$b500" -v d="$bg" 'BEGIN { exit !(a < b && b < c && c < d) }'
+# Figure 9: each order's curve reaches Descartes' ray (the end of its lit side), polarized
+# there as Fresnel says; Mie's 0.25 mm bow is as strongly polarized.
+ends=$(awk '$1 <= 2 { print $1, $2 }' "$fig/data/dop-descartes.dat" | while read -r k bow; do
+    awk -v b="$bow" 'NF && (n == 0 || ($1 - b) ^ 2 < best) { best = ($1 - b) ^ 2; r = $1; d = $2; n++ }
+        END { printf "%s %s ", r, d }' "$fig/data/dop-k$k.dat"; done)
+marks9=$(awk '$1 <= 2 { printf "%s %s ", $2, $3 }' "$fig/data/dop-descartes.dat")
+check "figure 9: orders 1 and 2 reach (angle, polarization) $ends next to Fresnel at the Descartes rays $marks9 (0.93, 0.81)" \
+    awk -v a="$ends" -v b="$marks9" 'BEGIN { split(a, x, " "); split(b, y, " "); ok = 1
+        for (i = 1; i <= 3; i += 2) ok = ok && (x[i] - y[i]) ^ 2 < 0.05 ^ 2 && (x[i + 1] - y[i + 1]) ^ 2 < 0.03 ^ 2
+        exit !(ok && y[2] > 0.92 && y[2] < 0.94 && y[4] > 0.8 && y[4] < 0.82) }'
+mie9=$(awk '$1 > 40.5 && $1 < 42.5 && $2 > m { m = $2 } END { print m }' "$fig/data/dop-mie-250.dat")
+check "figure 9: Mie's 0.25 mm primary is polarized up to $mie9 (> 0.85)" awk -v m="$mie9" 'BEGIN { exit !(m > 0.85) }'
 tap_status

@@ -80,6 +80,28 @@ check "geometric tables record model geometric, efficiencies 1" bash -c "
     grep -q '^#declare Iris_Model = \"geometric\";' '$TMP/good/iris_bands.inc' &&
     ! csv_select '$TMP/good/bands.csv' qsca qext model | grep -vqx '1,1,geometric'"
 
+# --order-polarization: the same trace as the tables, split by order and polarization.
+"$TG" $fast --band 550 --order-polarization --out "$TMP/orders"
+check "--order-polarization writes only droplet_orders.csv and descartes.csv" \
+    test "$(ls "$TMP/orders" | tr '\n' ' ')" = "descartes.csv droplet_orders.csv "
+check "droplet_orders.csv is droplet.csv split: each column's s and p average to its column, the s (p) columns sum to phase_s (phase_p)" \
+    awk -F, 'FNR == 1 { for (c = 1; c <= NF; c++) col[FILENAME == ARGV[1], $c] = c; next }
+        function off(a, b) { return (a - b) ^ 2 > (1e-9 * (a + b)) ^ 2 + 1e-300 }
+        FILENAME == ARGV[1] { k1[FNR] = $col[1, "k1"]; ps[FNR] = $col[1, "phase_s"]; pp[FNR] = $col[1, "phase_p"]; th[FNR] = $col[1, "theta_lo_deg"]; next }
+        { s = 0; p = 0; for (c = col[0, "ext_s"]; c <= NF; c += 2) { s += $c; p += $(c + 1) }
+          if (off(0.5 * ($col[0, "k1_s"] + $col[0, "k1_p"]), k1[FNR]) || off(s, ps[FNR]) || off(p, pp[FNR]) ||
+              $col[0, "theta_lo_deg"] != th[FNR]) bad = 1; n++ }
+        END { exit bad || n == 0 }' "$TMP/one/droplet.csv" "$TMP/orders/droplet_orders.csv"
+dops=$(awk -F, 'NR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
+    { for (k = 1; k <= 2; k++) { s = $col["k" k "_s"]; p = $col["k" k "_p"]
+          if (s + p > best[k]) { best[k] = s + p; dop[k] = (s - p) / (s + p) } } }
+    END { printf "%.4f %.4f", dop[1], dop[2] }' "$TMP/orders/droplet_orders.csv")
+fres=$(csv_select "$TMP/orders/descartes.csv" k dop | awk -F, '$1 <= 2 { printf "%s%s", (NR > 1 ? " " : ""), $2 }')
+check "each order's polarization at its peak ($dops) is Fresnel's at its Descartes ray in descartes.csv ($fres) within 0.03" \
+    awk -v a="$dops" -v b="$fres" 'BEGIN { split(a, x, " "); split(b, y, " ")
+        exit !((x[1] - y[1]) ^ 2 < 0.03 ^ 2 && (x[2] - y[2]) ^ 2 < 0.03 ^ 2 && y[1] > 0.9 && y[2] > 0.78) }'
+refuse "--order-polarization for a wave model" --order-polarization --model mie --radius 100 --out "$TMP/new"
+
 noise=$("$TG" --noise 8 | sed -n 's/.*relative std \([0-9.]*\) %.*/\1/p')
 check "default tables are quiet: primary-peak noise ${noise} % < 0.5 %" \
     awk -v n="$noise" 'BEGIN { exit !(n != "" && n < 0.5) }'
