@@ -37,14 +37,15 @@ static void add_stokes(RainCanvas *c, size_t sub_x, size_t sub_y, int k, double 
     }
 }
 
-/* Counts light whose bow direction is unknown (Y of band k's light l). */
-static void unoriented(RainStats *st, const RainCanvas *c, int k, double l, int known)
+/* Counts light whose bow direction is unknown (Y of band k's light l), and the sub-pixel
+ * once (pixel: its first band's call). */
+static void unoriented(RainStats *st, const RainCanvas *c, int k, double l, int known, int pixel)
 {
     double y = fabs(l * c->sun[k] * c->xyz_w[k][1]);
     st->light += y;
     if (!known) {
         st->unoriented_light += y;
-        st->unoriented_pixels++;
+        st->unoriented_pixels += pixel != 0;
     }
 }
 
@@ -63,7 +64,7 @@ void rain_add_band(RainCanvas *c, int k, const Image *pass, int ch, const Image 
                 continue;
             double c2, s2;
             int known = rain_orientation(orient, (int)x, (int)y, &c2, &s2) == 0;
-            unoriented(st, c, k, v / gain, known);
+            unoriented(st, c, k, v / gain, known, k == 0 && pol_weight > 0);
             if (known)
                 add_stokes(c, x, y, k, pol_weight * v / gain, c2, s2);
         }
@@ -319,7 +320,7 @@ int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const Pha
                 phase_mean(ps_s, sub[i].alpha, wa, wb, p_s);
             for (int k = 0; k < c->nbands; k++) {
                 double l = cp->grey_scale[k] * sub[i].s;
-                unoriented(st, c, k, l * p[k], oriented);
+                unoriented(st, c, k, l * p[k], oriented, k == 0);
                 if (oriented) /* I_s − I_p = (2 p_s/2 − p) of the light */
                     add_stokes(c, x, y, k, l * (p_s[k] - p[k]), c2, s2);
             }

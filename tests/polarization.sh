@@ -14,6 +14,9 @@
 #      equations at the Descartes ray, worked out here.
 #   4. The fast path against MODE=bands through the filter at 0, 45 and 90 deg.
 #   5. 0.25 mm Mie drops: the first supernumerary's angle in I_s and in I_p.
+#   6. The scene's own Iris_Polarizer (turned by the clock in an animation, in both modes;
+#      POLARIZER overrides it), the extinction ratio, the Stokes EXR's channels and
+#      attributes, and the warning where the bow's direction is unknown (a mirror).
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN BANDS="$TMP/bands"
@@ -137,10 +140,13 @@ else
 fi
 
 # 4. The fast path against MODE=bands through the filter (the default scene, sampled
-# alike as in fast_path.sh): every band's radial profile within 1 % of its peak.
+# alike as in fast_path.sh, under the real sun's disc: under a point sun the bow's outer
+# edge is a caustic spike whose sampling moves the filtered bow's peak by over 1 %, at
+# 90 deg 1.16 % of it): every band's radial profile within 1 % of the filtered bow's peak.
+"$BIN/tablegen" --sun-deg 0.53 --out "$TMP/disc" --quiet && "$BIN/raingen" --out "$TMP/disc" >/dev/null
 for psi in 0 45 90; do
     for mode in fast bands; do
-        if ! TABLES=$TABLES MODE=$mode FOOTPRINT=df3 SS=3 POLARIZER=$psi RAIN_OUT=1 \
+        if ! TABLES="$TMP/disc" MODE=$mode FOOTPRINT=df3 SS=3 POLARIZER=$psi RAIN_OUT=1 \
             DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" BANDS="$TMP/bands-fb" \
             "$ROOT/tests/render.sh" "$(scene_path rainbow)" 96 72 >"$TMP/fb-$mode.log" 2>&1; then
             not_ok "the default scene renders in MODE=$mode through the filter ($(tail -1 "$TMP/fb-$mode.log"))"
@@ -185,4 +191,54 @@ else
     not_ok "the supernumerary scene's tables and renders ($(tail -1 "$TMP/mie.log") $(tail -1 "$TMP/sup0.log" 2>/dev/null))"
 fi
 unset CAM_OPTS
+
+# 6. The scene's Iris_Polarizer. same LABEL A.exr B.exr: CIEDE2000 max below 0.01
+same() {
+    read -r _ _ _ max _ < <("$BIN/deltae" "$2" "$3")
+    check "$1 (CIEDE2000 max $max)" awk -v m="$max" 'BEGIN { exit !(m != "" && m < 0.01) }'
+}
+for mode in fast bands; do
+    b="$TMP/b6-$mode" o="AA=0 RAIN_ONLY=1 MODE=$mode BANDS=$b"
+    if env $o OUT="$TMP/anim-$mode" FRAMES=2 DECLARES="Declare=Cam=6 Declare=Pol_Clock=1" \
+        "$ROOT/tests/render.sh" "$S" 48 48 >"$TMP/anim-$mode.log" 2>&1 &&
+        env $o OUT="$TMP/p0-$mode" POLARIZER=0 DECLARES="Declare=Cam=6" "$ROOT/tests/render.sh" "$S" 48 48 >/dev/null 2>&1 &&
+        env $o OUT="$TMP/p90-$mode" POLARIZER=90 DECLARES="Declare=Cam=6" "$ROOT/tests/render.sh" "$S" 48 48 >/dev/null 2>&1 &&
+        env $o OUT="$TMP/over-$mode" POLARIZER=0 DECLARES="Declare=Cam=6 Declare=Iris_Polarizer=90" \
+            "$ROOT/tests/render.sh" "$S" 48 48 >/dev/null 2>&1; then
+        same "MODE=$mode: an animation's Iris_Polarizer = clock * 90, frame 1 as POLARIZER=0" \
+            "$TMP/anim-$mode/cameras/cameras_0001.exr" "$TMP/p0-$mode/cameras.exr"
+        same "MODE=$mode: ... frame 2 as POLARIZER=90" "$TMP/anim-$mode/cameras/cameras_0002.exr" "$TMP/p90-$mode/cameras.exr"
+        same "MODE=$mode: POLARIZER=0 overrides the scene's Iris_Polarizer = 90" "$TMP/over-$mode/cameras.exr" \
+            "$TMP/p0-$mode/cameras.exr"
+    else
+        not_ok "MODE=$mode renders with the scene's Iris_Polarizer ($(tail -1 "$TMP/anim-$mode.log"))"
+    fi
+done
+check "MODE=bands, first render: the passes of the polarized light waited for the scene pass to find Iris_Polarizer" \
+    grep -q "if its scene pass finds a polarizer\|if the scene has water or a polarizer" "$TMP/anim-bands.log"
+
+# The extinction ratio: a real filter passes E of the light across its axis.
+if [ -f "$TMP/up.exr" ] && render upe 160 4 POLARIZER=90 EXTINCTION=0.01; then
+    c="$TMP/calib-4-160.exr"
+    r0=$(field "$("$P" --filter "$c" "$TMP/up.exr" "$TMP/up90.exr" 90 -3 3 40.5 42.5)" ratio)
+    re=$(field "$("$P" --filter "$c" "$TMP/up.exr" "$TMP/upe.exr" 90 -3 3 40.5 42.5)" ratio)
+    want=$(awk -v r="$r0" 'BEGIN { printf "%.5f", r + 0.01 * (1 - r) }')
+    check "EXTINCTION=0.01: the primary's top across the filter passes x $re, the ideal filter's $r0 plus 1 % of the rest, $want (within 1e-4)" \
+        awk -v a="$re" -v b="$want" 'BEGIN { d = a - b; exit !(d < 1e-4 && d > -1e-4) }'
+else
+    not_ok "the upright camera renders with EXTINCTION=0.01"
+fi
+info=$(iinfo -v "$TMP/up.exr" 2>/dev/null)
+check "STOKES=1: the EXR's channels R, G, B, DoP, S0, S1, S2 per channel" \
+    grep -q "channel list: R, G, B, DoP, S0.R, S0.G, S0.B, S1.R, S1.G, S1.B, S2.R, S2.G, S2.B" <<<"$info"
+check "STOKES=1: its attributes say what the Stokes images are and that no polarizer was on" \
+    bash -c 'grep -q "iris:stokes: \"S0, S1, S2: the linear Stokes parameters" <<<"$1" && grep -q "iris:polarizer: \"none\"" <<<"$1"' _ "$info"
+check "the filtered EXR names its polarizer" \
+    bash -c 'iinfo -v "$1" | grep -q "iris:polarizer: \"ideal linear polarizer, axis 90 deg"' _ "$TMP/up90.exr"
+
+# Where the bow's direction cannot be known (rain seen in a mirror mixes angles), it says so.
+AA=0 POLARIZER=0 OUT="$TMP/mirror" "$ROOT/tests/render.sh" "$ROOT/tests/scenes/mirror.pov" 96 72 >"$TMP/mirror.log" 2>&1
+check "a mirror beside the rain: the compositor says how much of the rain's light has no known direction ($(grep -o '[0-9.]* % of the rain.s light' "$TMP/mirror.log"))" \
+    grep -q "has no known direction along the bow" "$TMP/mirror.log"
+check "the rain seen directly: no such warning" bash -c "! grep -q 'no known direction' '$TMP/up.log' '$TMP/up0.log'"
 tap_status

@@ -149,6 +149,62 @@ static void test_bands(void)
     plan_free(&p);
 }
 
+/* Count of fr's passes whose name starts with prefix, and how many of them wait on cond. */
+static int count_passes(const plan_frame *fr, const char *prefix, int cond, int *waiting)
+{
+    int n = 0;
+    *waiting = 0;
+    for (int k = 0; k < fr->npass; k++)
+        if (!strncmp(fr->pass[k].name, prefix, strlen(prefix))) {
+            n++;
+            *waiting += fr->pass[k].if_scene == cond;
+        }
+    return n;
+}
+
+/* MODE=bands polarized: the light along the bow and across it, and the grey pass for its
+ * direction; from POLARIZER, from the scene's record, or waiting for the scene pass. */
+static void test_bands_polarized(void)
+{
+    /* 0: POLARIZER given; 1: the scene recorded a polarizer; 2: it recorded none; 3: nothing recorded */
+    const char *info[] = {"sun 1 1 1 0 0.5 -1\n", "sun 1 1 1 0 0.5 -1\npolarizer 30\n", "sun 1 1 1 0 0.5 -1\n", NULL};
+    for (int c = 0; c < 4; c++) {
+        plan p;
+        base_plan(&p, 0);
+        p.has_polarizer = c == 0;
+        mkdir_p(p.work);
+        char *path = xprintf("%s/iris_scene.txt", p.work);
+        unlink(path);
+        if (info[c])
+            write_text(path, info[c]);
+        free(path);
+        plan_build(&p);
+        const plan_frame *fr = &p.frame[0];
+        int ws, wp, wt, wg, ww;
+        int s = count_passes(fr, "pass_s0", IF_POLARIZER, &ws), pp = count_passes(fr, "pass_p0", IF_POLARIZER, &wp);
+        int total = count_passes(fr, "pass_0", 0, &wt), grey = count_passes(fr, "pass_grey", IF_POLARIZER, &wg);
+        int water_s = count_passes(fr, "pass_sw", IF_WATER | IF_POLARIZER, &ww);
+        const plan_pass *s0 = find(fr, "pass_s000"), *p0 = find(fr, "pass_p000");
+        int opts = s0 && p0 && has(&s0->opts, "Declare=Iris__Pass_Pol=1") >= 0 && has(&p0->opts, "Declare=Iris__Pass_Pol=2") >= 0;
+        if (c == 0)
+            tap_ok(s == 7 && pp == 7 && ws == 0 && total == 0 && grey == 1 && wg == 0 && opts,
+                   "bands, POLARIZER given: 7 passes along the bow, 7 across it, none of all the light, the grey pass; "
+                   "none waiting (%d, %d, %d, %d)", s, pp, total, grey);
+        else if (c == 1)
+            tap_ok(s == 7 && pp == 7 && ws == 0 && total == 0 && opts,
+                   "bands, the scene recorded a polarizer: the same passes (%d, %d, %d)", s, pp, total);
+        else if (c == 2)
+            tap_ok(s == 0 && pp == 0 && grey == 0 && total == 7,
+                   "bands, the scene recorded none: only the light's 7 passes (%d, %d, %d)", s, pp, total);
+        else
+            tap_ok(s == 7 && ws == 7 && pp == 7 && wp == 7 && total == 7 && water_s == 7 && ww == 7 && grey == 2 &&
+                       wg == 1,
+                   "bands, nothing recorded yet: the light's passes, and along and across the bow (with the water's) "
+                   "waiting for the scene pass to say (%d of %d, %d, %d)", ws, s, total, ww);
+        plan_free(&p);
+    }
+}
+
 static void test_animation(void)
 {
     plan p;
@@ -262,6 +318,7 @@ int main(void)
         return 1;
     test_fast();
     test_bands();
+    test_bands_polarized();
     test_animation();
     test_decide();
     test_lock();

@@ -7,7 +7,8 @@
 // antisolar point). Declare=Calib=1 renders, instead of the rain, a sky whose
 // colour is each ray's angle from the antisolar point (degrees / 180), so a test can read
 // every pixel's angle from POV-Ray itself (tests/fast_path.sh); Calib=2 adds its azimuth
-// round the antisolar point in G (angle_sky.inc: 0 the bows' top).
+// round the antisolar point in G (angle_sky.inc: 0 the bows' top). Declare=Pol_Clock=1
+// declares Iris_Polarizer = clock * 90.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 #include "iris.inc"
@@ -50,6 +51,8 @@ Iris_Sun(Sun, 1)
     function { min(0.9999999, acos(max(-1, min(1, (Ax * x + Ay * y + Az * z) / sqrt(x * x + y * y + z * z)))) / pi) }
     color_map { [0 rgb 0] [1 rgb 1] } } }
 #end #else
+  // Declare=Pol_Clock=1: the scene turns a polarizer with the clock (0 to 90 deg)
+  #ifdef (Pol_Clock) #declare Iris_Polarizer = clock * 90; #end
   Iris_Rain(difference { sphere { Eye, 600 } sphere { Eye, 200 } }, Eye, 0.002)
   background { rgb 0 }
 #end
