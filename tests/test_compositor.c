@@ -273,6 +273,10 @@ static void test_bad(void)
     list(img, sizeof img, bands.count, -1, NULL);
     refuse("a bad exposure", "--exposure much", img);
     refuse("an unknown option", "--sparkle", img);
+    refuse("a polarizer angle that is not a number", "--polarizer north", img);
+    refuse("an extinction above 1", "--polarizer 0 --extinction 1.5", img);
+    refuse("band images of both polarizations without the bow's direction", "--sp-bands", img);
+    refuse("the bow's direction without band images of both polarizations", "--orientation g.exr", img);
     refuse("a missing illuminant file", "--illuminant nowhere.csv", img);
     list(img, sizeof img, bands.count, 5, "nan.exr");
     int rc = run("--repair --exr repaired.exr", img, NULL);

@@ -405,6 +405,9 @@ static void test_scene_good(void)
     tap_ok(s.has_gamma && s.gamma == 2.2, "sceneinfo: gamma");
     tap_ok(s.has_encoding && s.encoding[0] == 4 && s.encoding[1] == 42 && s.encoding[2] == -1, "sceneinfo: encoding");
     tap_ok(s.water == 1, "sceneinfo: water with its reflection rainbow");
+    tap_ok(!s.has_polarizer, "sceneinfo: no polarizer line, no polarizer");
+    rc = info(SUN "polarizer -30.5\npolarizer 10\n", &s, why, sizeof why);
+    tap_ok(rc == 0 && s.has_polarizer && s.polarizer_deg == -30.5, "sceneinfo: the scene's Iris_Polarizer, the first line counting (%s)", why);
 
     rc = info(SUN "water\t0.5  0\n", &s, why, sizeof why);
     tap_ok(rc == 0 && s.water == 0 && s.has_sun, "sceneinfo: water without its rainbow (flag 0), tabs between fields");
@@ -446,6 +449,8 @@ static void test_scene_damaged(void)
     damaged(SUN "gamma 1 2\n", "line 2: 'gamma' takes 1 number, not 2", "a gamma line with 2 numbers");
     damaged("encoding 4 42 1 1 1 1 1 1 1 1\n", "line 1: 'encoding' takes 3 numbers, not 10", "a long encoding line");
     damaged("water 1\n", "line 1: 'water' takes 2 numbers, not 1", "a water line without its flag");
+    damaged("polarizer\n", "line 1: 'polarizer' takes 1 number, not 0", "a polarizer line without its angle");
+    damaged("polarizer 1e7\n", "line 1: the polarizer's angle is beyond 1e6 deg", "a polarizer angle beyond 1e6 deg");
     damaged("sun nan 1 1 0 1 0\n", "line 1: 'nan' is not a number", "\"nan\"");
     damaged("sun 1 1 1 0 inf 0\n", "line 1: 'inf' is not a number", "\"inf\"");
     damaged("sun 1 1 1 0 0x1p0 0\n", "line 1: '0x1p0' is not a number", "hex");
