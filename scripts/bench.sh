@@ -13,6 +13,8 @@
 #   render cache           the cost of recording what POV-Ray reads (target < 2 %), and of
 #                          a render whose passes are all cached
 #   compositor             its share of the fast path and its memory above OpenImageIO's
+#   polarizer              its cost: the compositor's with the filter and the Stokes images
+#                          (target < 5 % of a render, no pass of its own in the fast path)
 #   lake                   a rainbow over a lake (Iris_Water) against the same scene with a
 #                          meadow for the lake
 #   radiosity              POV-Ray's Cornell box with rain against its plain render
@@ -193,6 +195,19 @@ awk -v c="$csec" -v k="$ckb" -v t="$tkb" -v r="$fast" -v os="$osec" -v ok="$okb"
     printf "compositor: fast path at 640x480 %.2f s = %.1f %% of the render; %.0f MiB resident for %.1f MiB of input images\n", c, 100 * c / r, k / 1024, img
     printf "compositor: of that, %.0f MiB is OpenImageIO and its libraries (the same run on 8x6 passes) and %.1f MiB the images and the compositor'"'"'s own buffers: %.2f x the images (target < 2)\n", t / 1024, (k - t) / 1024, (k - t) / 1024 / img
     printf "compositor: its option check alone (iris runs it first) %.2f s, %.0f MiB resident = %.2f %% of the render\n", os, ok / 1024, 100 * os / r }'
+
+# The polarizer's cost: in the fast path it renders no pass (the same plan: the grey pass
+# gives the bow's direction), so its cost is the compositor's, best of 3 each, with the
+# filter, and with the Stokes images as well, against the plain compositing.
+best_comp() { # [OPTIONS]: the compositor's best time of 3 on the 640x480 fast path
+    b=1e9
+    for _ in 1 2 3; do read -r t _ < <(comp "$work" "$@"); b=$(min "$b" "$t"); done
+    echo "$b"
+}
+c0=$(best_comp) cp30=$(best_comp --polarizer 30) cst=$(best_comp --polarizer 30 --stokes)
+np=$("$root/tests/render.sh" --plan-json "$scene" 640 480 | grep -c '"kind"') npol=$(POLARIZER=30 "$root/tests/render.sh" --plan-json "$scene" 640 480 | grep -c '"kind"')
+awk -v a="$c0" -v b="$cp30" -v c="$cst" -v r="$fast" -v np="$np" -v nq="$npol" 'BEGIN {
+    printf "polarizer 640x480: %d POV-Ray passes with it, %d without; the compositor %.2f s with the filter, %.2f s with the Stokes images too, %.2f s without: +%.1f %% and +%.1f %% of the render (target < 5 %%)\n", nq, np, b, c, a, 100 * (b - a) / r, 100 * (c - a) / r }'
 
 # How the fast path scales: pixels (above) and bands: STEP=5 (61 bands) against 15 (21).
 "$BIN/tablegen" --step 5 --quiet --out "$tmp/step5" && "$BIN/raingen" --out "$tmp/step5" >/dev/null
