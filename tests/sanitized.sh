@@ -69,6 +69,16 @@ for run in first cached; do
         not_ok "[asan+ubsan] iris renders ($run): $(grep -m3 'Sanitizer\|ERROR\|render:' "$TMP/iris_$run.log" | tr '\n' ' ')"
     fi
 done
+# Polarized: the fast path through a filter with the Stokes images, and MODE=bands's
+# passes along the bow and across it (the sanitized compositor under both).
+for mode in fast bands; do
+    if iris_san "iris_pol_$mode.log" --mode=$mode --polarizer=30 --extinction=0.01 --stokes=1 --rain-out=1 &&
+        ! grep -q 'Sanitizer' "$TMP/iris_pol_$mode.log"; then
+        ok "[asan+ubsan] iris renders through a polarizer with the Stokes images, MODE=$mode"
+    else
+        not_ok "[asan+ubsan] iris renders through a polarizer, MODE=$mode: $(grep -m3 'Sanitizer\|ERROR\|render:' "$TMP/iris_pol_$mode.log" | tr '\n' ' ')"
+    fi
+done
 for opt in --explain --plan-json --mode=x; do
     iris_san "iris_opt.log" "$opt"
     rc=$?
