@@ -1,21 +1,26 @@
-/* fresnel.c — Fresnel amplitude coefficients squared, written in the cosine form. */
+/* fresnel.c — Fresnel amplitude coefficients and their squares, written in the cosine form. */
 #include "fresnel.h"
 
 #include <math.h>
 
-FresnelReflectance fresnel_dielectric(double cos_i, double eta)
+FresnelAmplitude fresnel_amplitude(double cos_i, double eta)
 {
-    FresnelReflectance f;
+    FresnelAmplitude a;
     double sin2_i = 1.0 - cos_i * cos_i;
     double sin2_t = sin2_i / (eta * eta);
     if (sin2_t >= 1.0) { /* total internal reflection: cannot happen entering water */
-        f.rs = f.rp = 1.0;
-        return f;
+        a.as = a.ap = 1.0;
+        return a;
     }
     double cos_t = sqrt(1.0 - sin2_t);
-    double as = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
-    double ap = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
-    f.rs = as * as;
-    f.rp = ap * ap;
+    a.as = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+    a.ap = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    return a;
+}
+
+FresnelReflectance fresnel_dielectric(double cos_i, double eta)
+{
+    FresnelAmplitude a = fresnel_amplitude(cos_i, eta);
+    FresnelReflectance f = { a.as * a.as, a.ap * a.ap };
     return f;
 }

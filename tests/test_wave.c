@@ -1,6 +1,7 @@
-/* test_wave.c — wave-optics tables: the Airy function, quadrature, Mie phase functions
- * against published values, energy, the geometric limit, supernumeraries and fogbows,
- * and their polarization (phase_s, phase_p: Rayleigh's limit, the bow, p's fringes).
+/* test_wave.c — wave-optics tables: the Airy function and its derivative, quadrature, Mie
+ * phase functions against published values, energy, the geometric limit, supernumeraries
+ * and fogbows, and their polarization (phase_s, phase_p: Rayleigh's limit, the bow, p's
+ * fringes in Mie and in Airy's theory).
  * References: Bohren & Huffman (1983) appendix A (BHMIE sample output, m = 1.55,
  * x = 2π·0.525/0.6328); Wiscombe (1979) NCAR/TN-140 old MIEV0 cases (m = 1.5); Airy
  * function values as tabulated by Abramowitz & Stegun (1964) ch. 10 / DLMF §9, to the
@@ -49,6 +50,54 @@ static void test_airy_function(void)
     double m = airy_ai(-1.018792971647471);
     tap_ok(fabs(m - 0.5356566560156999) < 1e-9 && airy_ai(-0.99) < m && airy_ai(-1.05) < m,
            "Ai(-z) peaks at z = 1.0187930 with 0.535656656 (got %.10f)", m);
+}
+
+/* Ai'(z) against the values of DLMF §9 (as mpmath gives them to 16 digits), and its zeros
+ * a'_1..a'_8, where Ai² has its maxima: on the series' range and past it on both sides. */
+static void test_airy_derivative(void)
+{
+    static const double ref[][2] = {
+        { 0, -0.2588194037928068 }, { 1, -0.1591474412967932 }, { -1, -0.01016056711664521 },
+        { 2, -0.05309038443365363 }, { -2, 0.6182590207416910 }, { 5, -2.474138908684625e-4 },
+        { -5, 0.3271928185544431 }, { 6, -2.476520039703495e-5 }, { 10, -3.520633676738924e-10 },
+        { -7.5, 0.3188095066985546 }, { -8, 0.9355609381983066 }, { -8.5, -0.03231334828463914 },
+        { -10, 0.9962650441327901 }, { -20, 0.8928628567364712 },
+    };
+    double worst = 0;
+    for (size_t k = 0; k < sizeof ref / sizeof ref[0]; k++)
+        worst = fmax(worst, fabs(airy_aip(ref[k][0]) - ref[k][1]));
+    tap_ok(worst < 1e-9, "Ai'(z) at 14 points, series and both asymptotic sides: worst error %.1e", worst);
+    static const double zeros[] = { -1.018792971647471, -3.248197582179837, -4.820099211178736,
+                                    -6.163307355639487, -7.372177255047770, -8.488486734019722,
+                                    -9.535449052433547, -10.52766039695741 };
+    worst = 0;
+    for (int k = 0; k < 8; k++)
+        worst = fmax(worst, fabs(airy_aip(zeros[k])));
+    tap_ok(worst < 1e-9, "Ai' vanishes at its first eight zeros: |Ai'| <= %.1e", worst);
+}
+
+/* Airy's bow in each polarization averages to its two geometric rays, of amplitudes
+ * a0 ± a1 u (airy.h), far on the lit side: Ai²(−z) to 1 / (2π √z), Ai'²(−z) to √z / (2π),
+ * over whole fringes. At 0.25 mm and 550 nm (x = 2856) p's second term, a1's, outweighs
+ * the first from z = (a0 x / (a1 γ))² on. */
+static void test_airy_geometric_mean(void)
+{
+    AiryBow w = airy_bow(water_index(550), 1);
+    double x = 2 * PI * 250 / 0.55, g = airy_gamma(&w, x), worst = 0;
+    for (int pol = 0; pol < 2; pol++) {
+        /* ζ = (2/3) z^(3/2) from 40π to 80π: 40 whole fringes of Ai² and of Ai'² */
+        double z0 = pow(1.5 * 40 * PI, 2.0 / 3.0), z1 = pow(1.5 * 80 * PI, 2.0 / 3.0), e = 0;
+        int n = 40000;
+        for (int i = 0; i < n; i++) {
+            double z = z0 + (z1 - z0) * (i + 0.5) / n;
+            e += airy_energy_density(&w, x, z / g, pol) * (z1 - z0) / n / g;
+        }
+        worst = fmax(worst, fabs(e / airy_geometric_energy(&w, z0 / g, z1 / g, pol) - 1));
+    }
+    double zt = pow(x * w.amp[1] / (g * w.slope[1]), 2);
+    tap_ok(worst < 0.01 && zt > 1 && zt < 2.34,
+           "Airy's s and p bows average to their geometric rays a0 +- a1 u over 40 fringes (within %.1e); at 0.25 mm "
+           "and 550 nm p's fringes turn over from z = %.2f on, before the first minimum (2.34)", worst, zt);
 }
 
 static void test_gauss_legendre(void)
@@ -513,6 +562,52 @@ static double sp_correlation(const DropletTable *t, double lo, double hi, int h)
     return (sp / n - ms * mp) / sqrt((ss / n - ms * ms) * (pp / n - mp * mp));
 }
 
+/* A table's bow in polarized light, smoothed over 2h + 1 bins (scattering angles, deg): s's
+ * primary and first supernumerary, p's first supernumerary (the brightest p in the same
+ * window, 0.5 to 1.5 Airy spacings inside s's primary), s's second minimum, the polarization
+ * at s's primary, and the s and p fringes' correlation 1.9 to 3.7 Airy spacings inside it
+ * (37.4-39.4 deg from the antisolar point at 0.25 mm). */
+typedef struct {
+    double bow, sup_s, sup_p, min2_s, dop, corr, corr_lo, corr_hi;
+} PolarizedBow;
+
+static PolarizedBow polarized_bow(const DropletTable *t, double r_um, int h)
+{
+    PolarizedBow b;
+    double sa = airy_spacing(r_um, t->lambda_nm);
+    b.bow = extreme_pol(t, 136, 150, h, 0, 1, NULL);
+    b.sup_s = extreme_pol(t, b.bow + 0.5 * sa, b.bow + 1.5 * sa, h, 0, 1, NULL);
+    b.sup_p = extreme_pol(t, b.bow + 0.5 * sa, b.bow + 1.5 * sa, h, 1, 1, NULL);
+    b.min2_s = extreme_pol(t, b.sup_s, b.sup_s + sa, h, 0, -1, NULL);
+    b.dop = dop_at(t, b.bow, h);
+    b.corr_lo = b.bow + 1.9 * sa;
+    b.corr_hi = b.bow + 3.7 * sa;
+    b.corr = sp_correlation(t, b.corr_lo, b.corr_hi, h);
+    return b;
+}
+
+/* Airy's bow in polarized light against Mie's, 550 nm, tables a and m of drops of radius r_um:
+ * p's fringes in antiphase with s's as in Mie (correlation below -0.5), the polarization at
+ * the primary's peak within 0.01 of Mie's and, if sup, p's first supernumerary within 0.1
+ * deg of Mie's. With one Fresnel amplitude across the wavefront, the rainbow ray's, Airy's p
+ * fringes were s's: correlations +0.98, the polarization at the peak 0.040, 0.022
+ * and 0.014 below Mie's, p's first supernumerary 0.34 and 0.22 deg from Mie's at 0.25 and
+ * 0.5 mm. */
+static void airy_polarized_against_mie(const DropletTable *a, const DropletTable *m, double r_um, const char *sizes,
+                                       int sup)
+{
+    PolarizedBow ba = polarized_bow(a, r_um, 2), bm = polarized_bow(m, r_um, 2);
+    printf("# Airy vs Mie in polarized light, %g mm %s, 550 nm: first supernumerary s %.2f / %.2f deg, "
+           "p %.2f / %.2f deg; polarization at the primary %.3f / %.3f\n", r_um / 1000, sizes, 180 - ba.sup_s,
+           180 - bm.sup_s, 180 - ba.sup_p, 180 - bm.sup_p, ba.dop, bm.dop);
+    int sup_ok = !sup || fabs(ba.sup_p - bm.sup_p) <= 0.1;
+    tap_ok(ba.corr < -0.5 && bm.corr < -0.5 && fabs(ba.dop - bm.dop) < 0.01 && sup_ok,
+           "Airy's p fringes turn over as Mie's at %g mm (%s): s and p correlation %.1f-%.1f deg from the antisolar "
+           "point %+.2f (Mie %+.2f), polarization at the primary's peak %.3f (Mie %.3f), p's first "
+           "supernumerary %.2f deg (Mie %.2f%s)", r_um / 1000, sizes, 180 - ba.corr_hi, 180 - ba.corr_lo, ba.corr,
+           bm.corr, ba.dop, bm.dop, 180 - ba.sup_p, 180 - bm.sup_p, sup ? "" : ", not compared");
+}
+
 /* Supernumeraries in polarized light (Konnen & de Boer, Appl. Opt. 18, 1961, 1979). The two
  * rays of order 1 that interfere at an angle meet the back of the drop on either side of
  * the rainbow ray (impact parameter 0.860 at 550 nm); once the inner one's is below
@@ -521,9 +616,7 @@ static double sp_correlation(const DropletTable *t, double lo, double hi, int h)
  * fringe, p's maxima on s's minima. At 0.25 mm the shift sets in between the primary
  * (z = 1.02) and s's first minimum (z = 2.34), which p's broad bow covers, so p's first
  * supernumerary maximum is s's second minimum (z = 4.09): farther from the bow than s's
- * first supernumerary (z = 3.25), by about half a fringe. Airy's theory, which gives each
- * polarization one Fresnel factor, that of the rainbow ray, keeps s's fringes in p (its
- * polarization at the bow is right, its p fringes are not): printed, not required. */
+ * first supernumerary (z = 3.25), by about half a fringe. */
 static void test_polarized_supernumeraries(void)
 {
     DropletTable m, a, g;
@@ -532,48 +625,46 @@ static void test_polarized_supernumeraries(void)
     if (make_table(&m, WAVE_MIE, 550, &s, 3.0) || make_table(&a, WAVE_AIRY, 550, &s, 3.0) ||
         droplet_trace(&g, &wave_layout, &gp))
         return;
-    int h = 2;
-    double sa = airy_spacing(250, 550);
-    double bow = extreme_pol(&m, 136, 150, h, 0, 1, NULL);
-    double sup_s = extreme_pol(&m, bow + 0.5 * sa, bow + 1.5 * sa, h, 0, 1, NULL);
-    double sup_p = extreme_pol(&m, bow + 0.5 * sa, bow + 1.5 * sa, h, 1, 1, NULL);
-    double min2_s = extreme_pol(&m, sup_s, sup_s + sa, h, 0, -1, NULL);
+    PolarizedBow b = polarized_bow(&m, 250, 2);
     printf("# polarized supernumeraries, Mie r = 0.25 mm (narrow gamma), 550 nm, from the antisolar point: "
            "s bow %.2f deg, first supernumerary s %.2f deg, p %.2f deg (p - s = %+.2f deg), s's second minimum %.2f deg\n",
-           180 - bow, 180 - sup_s, 180 - sup_p, sup_s - sup_p, 180 - min2_s);
-    tap_ok(sup_p - sup_s >= wave_layout.voxel_deg && fabs(sup_p - min2_s) <= 0.1,
+           180 - b.bow, 180 - b.sup_s, 180 - b.sup_p, b.sup_s - b.sup_p, 180 - b.min2_s);
+    tap_ok(b.sup_p - b.sup_s >= wave_layout.voxel_deg && fabs(b.sup_p - b.min2_s) <= 0.1,
            "Mie, 0.25 mm: the first supernumerary maximum in p (%.2f deg from the antisolar point) lies %.2f deg "
            "farther from the bow than in s (%.2f deg), in s's second minimum (%.2f deg): the p fringes are shifted "
-           "by half a fringe", 180 - sup_p, sup_p - sup_s, 180 - sup_s, 180 - min2_s);
-    double cm = sp_correlation(&m, 140.5, 142.5, h), ca = sp_correlation(&a, 140.5, 142.5, h);
-    tap_ok(cm < -0.5, "Mie, 0.25 mm: s and p supernumeraries 37.5-39.5 deg from the antisolar point are in "
-           "antiphase (correlation %.2f)", cm);
-    /* Polarization at each table's bow: geometric optics at the k = 1 column's peak. */
+           "by half a fringe", 180 - b.sup_p, b.sup_p - b.sup_s, 180 - b.sup_s, 180 - b.min2_s);
+    tap_ok(b.corr < -0.5, "Mie, 0.25 mm: s and p supernumeraries %.1f-%.1f deg from the antisolar point are in "
+           "antiphase (correlation %.2f)", 180 - b.corr_hi, 180 - b.corr_lo, b.corr);
+    /* Polarization at the bow: geometric optics at the k = 1 column's peak. */
     int gb = droplet_peak_bin(&g, &wave_layout, DROPLET_COL_K(1));
     double dg = (droplet_phase(&g, &wave_layout, -1, gb, 0) - droplet_phase(&g, &wave_layout, -1, gb, 1)) /
                 (droplet_phase(&g, &wave_layout, -1, gb, 0) + droplet_phase(&g, &wave_layout, -1, gb, 1));
     AiryBow w = airy_bow(g.n, 1);
     double fresnel = (w.t[0] - w.t[1]) / (w.t[0] + w.t[1]);
-    double bow_a = extreme_pol(&a, 136, 150, h, 0, 1, NULL);
-    double dm = dop_at(&m, bow, h), da = dop_at(&a, bow_a, h);
-    tap_ok(dg > 0.85 && fabs(dm - dg) < 0.03,
+    tap_ok(dg > 0.85 && fabs(b.dop - dg) < 0.03,
            "Mie, 0.25 mm: polarization at the primary's peak (%.2f deg) %.3f, geometric optics at its peak %.3f "
-           "(Fresnel at the Descartes ray %.3f), within 0.03", 180 - bow, dm, dg, fresnel);
-    double sup_as = extreme_pol(&a, bow_a + 0.5 * sa, bow_a + 1.5 * sa, h, 0, 1, NULL);
-    double sup_ap = extreme_pol(&a, bow_a + 0.5 * sa, bow_a + 1.5 * sa, h, 1, 1, NULL);
-    double dg_a = dop_at(&g, bow_a, 0);
-    /* Airy's model is the geometric table times Airy's fringes, the same for s and p: at its
-     * peak it has the geometric rays' polarization there, 0.4 deg inside Descartes' ray,
-     * where the inner ray is nearer Brewster's angle, not the rainbow ray's (Mie's). */
-    tap_ok(da > 0.8 && fabs(da - dg) < 0.06,
-           "Airy, 0.25 mm: s and p differ; polarization at the primary's peak (%.2f deg) %.3f, within 0.06 of "
-           "geometric optics' at its peak (%.3f; geometric at %.2f deg: %.3f; Mie %.3f)", 180 - bow_a, da, dg,
-           180 - bow_a, dg_a, dm);
-    printf("# Airy, 0.25 mm: first supernumerary s %.2f deg, p %.2f deg; s and p correlation over 37.5-39.5 deg "
-           "%+.2f (Mie %+.2f): Airy's p fringes are s's\n", 180 - sup_as, 180 - sup_ap, ca, cm);
+           "(Fresnel at the Descartes ray %.3f), within 0.03", 180 - b.bow, b.dop, dg, fresnel);
+    airy_polarized_against_mie(&a, &m, 250, "narrow gamma", 1);
     droplet_free(&m);
     droplet_free(&a);
     droplet_free(&g);
+}
+
+/* The same for single drops of 0.5 and 1 mm, the sizes the scenes' tables give to Airy's
+ * theory. At 1 mm p's fringes turn over at z = 3.9 (airy.h), between s's first supernumerary
+ * (3.25) and second minimum (4.09): p's first supernumerary is flat, and not compared. */
+static void test_airy_polarized_supernumeraries(void)
+{
+    const double radii[] = { 500, 1000 };
+    for (int k = 0; k < 2; k++) {
+        SizesSpec s = single(radii[k]);
+        DropletTable m, a;
+        if (make_table(&m, WAVE_MIE, 550, &s, 3.0) || make_table(&a, WAVE_AIRY, 550, &s, 3.0))
+            return;
+        airy_polarized_against_mie(&a, &m, radii[k], "single drop", k == 0);
+        droplet_free(&m);
+        droplet_free(&a);
+    }
 }
 
 /* A point of light at 135 deg seen under a 0.53 deg sun: a semicircle profile of variance
@@ -669,6 +760,8 @@ int main(void)
         return 1;
     }
     test_airy_function();
+    test_airy_derivative();
+    test_airy_geometric_mean();
     test_gauss_legendre();
     test_bohren_huffman_phase();
     test_backscatter_large_x();
@@ -681,6 +774,7 @@ int main(void)
     test_fogbow();
     test_airy_against_mie();
     test_polarized_supernumeraries();
+    test_airy_polarized_supernumeraries();
     test_solar_disc();
     test_sizes();
     buckets_free(&wave_layout);
