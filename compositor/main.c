@@ -642,18 +642,14 @@ static void stokes_pixel(const CompositorOptions *o, const Colour *col, const Re
     v[0] = y0 > 0 ? (float)fmin(1.0, sqrt(y1 * y1 + y2 * y2) / y0) : 0.0f;
 }
 
-static int write_outputs(const CompositorOptions *o, const BandSet *bands, const Colour *col,
-                         const Result *res)
+/* The outputs' attributes: what the bands, colours, exposure and polarizer were, and with
+ * --stokes what the Stokes channels are. The texts live in static buffers. */
+#define OUT_ATTRS 11
+static int out_attrs(const CompositorOptions *o, const BandSet *bands, const Colour *col, ImageAttribute *attrs)
 {
-    int w = res->w, h = res->h, nexr = 3 + (o->stokes ? STOKES_CHANNELS : 0);
-    size_t npix = (size_t)w * (size_t)h;
-    /* One buffer: the linear EXR's pixels, then, once that is written, the PNG's. */
-    Image out = { w, h, nexr, malloc(sizeof(float) * npix * (size_t)nexr) };
     static char lam[65536], edges[65536], weights[200000], expo[64], pol[256], names[256];
-    if (!out.pixels)
-        return bad("out of memory");
-    double gain = pow(2.0, o->exposure_ev);
     attr_list(lam, sizeof lam, bands, bands->lambda_nm, 1, 1);
+    edges[0] = '\0';
     double *ed = malloc(sizeof(double) * 2 * (size_t)bands->count);
     for (int k = 0; ed && k < bands->count; k++) {
         ed[2 * k] = bands->lo_nm[k];
@@ -669,11 +665,10 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
                  "horizontal, extinction %.9g", o->polarizer_deg, o->extinction);
     else
         snprintf(pol, sizeof pol, "none");
-    const char *c3 = o->xyz_out ? "X,Y,Z" : "R,G,B";
     const char *l3[3] = { o->xyz_out ? "X" : "R", o->xyz_out ? "Y" : "G", o->xyz_out ? "Z" : "B" };
-    snprintf(names, sizeof names, "%s,DoP,S0.%s,S0.%s,S0.%s,S1.%s,S1.%s,S1.%s,S2.%s,S2.%s,S2.%s", c3, l3[0], l3[1],
-             l3[2], l3[0], l3[1], l3[2], l3[0], l3[1], l3[2]);
-    ImageAttribute attrs[] = {
+    snprintf(names, sizeof names, "%s,%s,%s,DoP,S0.%s,S0.%s,S0.%s,S1.%s,S1.%s,S1.%s,S2.%s,S2.%s,S2.%s", l3[0], l3[1],
+             l3[2], l3[0], l3[1], l3[2], l3[0], l3[1], l3[2], l3[0], l3[1], l3[2]);
+    const ImageAttribute all[OUT_ATTRS] = {
         { "iris:bands_nm", lam },
         { "iris:band_edges_nm", edges },
         { "iris:cmf", "CIE 1931 2-degree standard observer, integrated over each band" },
@@ -691,33 +686,62 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
                          "the scene's own light unpolarized" },
         { "iris:channel_names", names },
     };
-    int na = (int)(sizeof attrs / sizeof attrs[0]) - (o->stokes ? 0 : 2);
+    memcpy(attrs, all, sizeof all);
+    return OUT_ATTRS - (o->stokes ? 0 : 2);
+}
+
+/* The EXR's pixels into out (3 channels, or 3 + STOKES_CHANNELS with --stokes): linear,
+ * through the polarizer, gamut-mapped (or XYZ), times gain. */
+static void exr_pixels(const CompositorOptions *o, const Colour *col, const Result *res, double gain, Image *out)
+{
+    size_t n = (size_t)out->channels;
+    for (size_t p = 0; p < (size_t)res->w * (size_t)res->h; p++) {
+        double rgb[3], v[3];
+        filtered_xyz(o, res, p, v);
+        composite_srgb(col->m, v, rgb);
+        for (int c = 0; c < 3; c++)
+            out->pixels[n * p + c] = (float)(gain * (o->xyz_out ? v[c] : rgb[c]));
+        if (o->stokes)
+            stokes_pixel(o, col, res, p, gain, out->pixels + n * p + 3);
+    }
+}
+
+/* The PNG's pixels into out (3 channels): as the EXR's, tone-mapped and sRGB-encoded. */
+static void png_pixels(const CompositorOptions *o, const Colour *col, const Result *res, double gain, Image *out)
+{
+    for (size_t p = 0; p < (size_t)res->w * (size_t)res->h; p++) {
+        double rgb[3], v[3];
+        filtered_xyz(o, res, p, v);
+        composite_srgb(col->m, v, rgb);
+        double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
+        composite_tone(o->tonemap, toned);
+        for (int c = 0; c < 3; c++)
+            out->pixels[3 * p + c] = (float)composite_srgb_encode(toned[c]);
+    }
+}
+
+static int write_outputs(const CompositorOptions *o, const BandSet *bands, const Colour *col,
+                         const Result *res)
+{
+    int w = res->w, h = res->h, nexr = 3 + (o->stokes ? STOKES_CHANNELS : 0);
+    size_t npix = (size_t)w * (size_t)h;
+    /* One buffer: the linear EXR's pixels, then, once that is written, the PNG's. */
+    Image out = { w, h, nexr, malloc(sizeof(float) * npix * (size_t)nexr) };
+    if (!out.pixels)
+        return bad("out of memory");
+    double gain = pow(2.0, o->exposure_ev);
+    ImageAttribute attrs[OUT_ATTRS];
+    int na = out_attrs(o, bands, col, attrs);
     char *tmp_exr = tmp_paths[0], *tmp_png = tmp_paths[1], *tmp_rain = tmp_paths[2];
     int rc = 0;
     interrupt_guard(remove_tmp);
     if (o->exr) {
-        for (size_t p = 0; p < npix; p++) {
-            double rgb[3], v[3];
-            filtered_xyz(o, res, p, v);
-            composite_srgb(col->m, v, rgb);
-            for (int c = 0; c < 3; c++)
-                out.pixels[(size_t)nexr * p + c] = (float)(gain * (o->xyz_out ? v[c] : rgb[c]));
-            if (o->stokes)
-                stokes_pixel(o, col, res, p, gain, out.pixels + (size_t)nexr * p + 3);
-        }
+        exr_pixels(o, col, res, gain, &out);
         rc = write_atomic(o->exr, &out, attrs, na, tmp_exr, sizeof tmp_paths[0]);
     }
     out.channels = 3;
     if (!rc && o->png) {
-        for (size_t p = 0; p < npix; p++) {
-            double rgb[3], v[3];
-            filtered_xyz(o, res, p, v);
-            composite_srgb(col->m, v, rgb);
-            double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
-            composite_tone(o->tonemap, toned);
-            for (int c = 0; c < 3; c++)
-                out.pixels[3 * p + c] = (float)composite_srgb_encode(toned[c]);
-        }
+        png_pixels(o, col, res, gain, &out);
         rc = write_atomic(o->png, &out, attrs + 2, 2, tmp_png, sizeof tmp_paths[1]);
     }
     if (!rc && o->rain_out) {

@@ -18,6 +18,43 @@ static void band_images(const plan *p, const plan_frame *fr, const char *prefix,
         list_pushf(a, "%s/%s%03d.exr:%d", fr->dir, prefix, k / p->pack, k % p->pack);
 }
 
+/* The compositor's rain inputs: the grey passes (fast), or the band images (of all the
+ * light, or along the bow and across it with the grey passes for its direction), and the
+ * polarizer: the command line's, else the scene's (Iris_Polarizer). */
+static void rain_args(const plan *p, const plan_frame *fr, const sceneinfo *si, args_list *a)
+{
+    int pol = p->has_polarizer || p->stokes || si->has_polarizer;
+    if (p->fast) {
+        list_pushf(a, "--grey=%s/pass_grey.exr", fr->dir);
+        list_pushf(a, "--droplet=%s/droplet.csv", p->tables);
+        list_pushf(a, "--footprint=%s", p->footprint);
+        /* the sun's height above the water: its incidence sets the water's reflectance */
+        if (si->water) {
+            list_pushf(a, "--grey-water=%s/pass_grey_water.exr", fr->dir);
+            list_pushf(a, "--water-cos=%.12g", sceneinfo_sun_height(si));
+        }
+    } else if (!pol) {
+        band_images(p, fr, "pass_", a);
+        if (si->water)
+            band_images(p, fr, "pass_w", a);
+    } else { /* the light along the bow and across it, and the grey passes for its direction */
+        const char *sets[] = {"pass_s", "pass_sw", "pass_p", "pass_pw"};
+        for (int i = 0; i < 4; i++)
+            if (!(i % 2) || si->water)
+                band_images(p, fr, sets[i], a);
+        args_push(a, "--sp-bands");
+        list_pushf(a, "--orientation=%s/pass_grey.exr", fr->dir);
+        if (si->water)
+            list_pushf(a, "--orientation-water=%s/pass_grey_water.exr", fr->dir);
+    }
+    if (p->has_polarizer || si->has_polarizer) {
+        list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si->polarizer_deg);
+        list_pushf(a, "--extinction=%.17g", p->extinction);
+    }
+    if (p->stokes)
+        args_push(a, "--stokes");
+}
+
 int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, size_t errlen)
 {
     sceneinfo si;
@@ -32,7 +69,6 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     free(info);
     if (rc == 1)
         memset(&si, 0, sizeof si), si.gamma = 1;
-    int pol = p->has_polarizer || p->stokes || si.has_polarizer;
     list_pushf(a, "%s/compositor", p->bin);
     args_push(a, "--quiet");
     list_pushf(a, "--bands=%s/bands.csv", p->tables);
@@ -51,36 +87,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     list_pushf(a, "--exr=%s.exr", fr->out);
     if (p->rain_out)
         list_pushf(a, "--rain-out=%s/rain.exr", fr->dir);
-    if (p->fast) {
-        list_pushf(a, "--grey=%s/pass_grey.exr", fr->dir);
-        list_pushf(a, "--droplet=%s/droplet.csv", p->tables);
-        list_pushf(a, "--footprint=%s", p->footprint);
-        /* the sun's height above the water: its incidence sets the water's reflectance */
-        if (si.water) {
-            list_pushf(a, "--grey-water=%s/pass_grey_water.exr", fr->dir);
-            list_pushf(a, "--water-cos=%.12g", sceneinfo_sun_height(&si));
-        }
-    } else if (!pol) {
-        band_images(p, fr, "pass_", a);
-        if (si.water)
-            band_images(p, fr, "pass_w", a);
-    } else { /* the light along the bow and across it, and the grey passes for its direction */
-        const char *sets[] = {"pass_s", "pass_sw", "pass_p", "pass_pw"};
-        for (int i = 0; i < 4; i++)
-            if (!(i % 2) || si.water)
-                band_images(p, fr, sets[i], a);
-        args_push(a, "--sp-bands");
-        list_pushf(a, "--orientation=%s/pass_grey.exr", fr->dir);
-        if (si.water)
-            list_pushf(a, "--orientation-water=%s/pass_grey_water.exr", fr->dir);
-    }
-    /* The polarizer: the command line's, else the scene's (Iris_Polarizer). */
-    if (p->has_polarizer || si.has_polarizer)
-        list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si.polarizer_deg);
-    if (p->has_polarizer || si.has_polarizer)
-        list_pushf(a, "--extinction=%.17g", p->extinction);
-    if (p->stokes)
-        args_push(a, "--stokes");
+    rain_args(p, fr, &si, a);
     if (p->rain_only)
         args_push(a, "--rain-only");
     /* The scene's working space (assumed_gamma) and how the rain passes were encoded in it. */
