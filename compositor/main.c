@@ -419,14 +419,16 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
             rc = decode_grey(o->grey_water, &P->cp, &img, base, &P->water);
         image_free(&img);
     }
-    /* The band images' orientation: the grey passes, decoded the same way. */
+    /* The band images' orientation: the grey passes, decoded the same way, the bow's
+     * direction worked out once for every band image. */
     const char *orient[2] = { o->orientation, o->orientation_water };
     RainGrey *into[2] = { &P->grey, &P->water };
     for (int i = 0; i < 2 && !rc; i++) {
         Image img = { 0 };
         if (orient[i] && !(rc = read_pass(o, "orientation pass", orient[i], &img)) &&
-            !(rc = check_size(&img, orient[i], P->ws, P->hs, "the rain passes")))
-            rc = decode_grey(orient[i], &P->cp, &img, base, into[i]);
+            !(rc = check_size(&img, orient[i], P->ws, P->hs, "the rain passes")) &&
+            !(rc = decode_grey(orient[i], &P->cp, &img, base, into[i])) && rain_orient_all(into[i]) != 0)
+            rc = bad("out of memory");
         image_free(&img);
     }
     if (o->grey)

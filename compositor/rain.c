@@ -125,6 +125,7 @@ int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey
     PassNoise noise = b ? pass_noise(g, b) : (PassNoise){ 0.0, 0.0 };
     out->w = g->width;
     out->h = g->height;
+    out->dir = NULL;
     out->at = calloc(n ? n : 1, sizeof *out->at);
     if (!out->at)
         return -1;
@@ -157,7 +158,9 @@ int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey
 void rain_grey_free(RainGrey *g)
 {
     free(g->at);
+    free(g->dir);
     g->at = NULL;
+    g->dir = NULL;
 }
 
 /* How α changes from sub-pixel i to its lit neighbours along one axis (deg per sub-pixel). */
@@ -260,6 +263,12 @@ static int alpha_gradient(const RainGrey *g, int x, int y, int symmetric, double
 
 int rain_orientation(const RainGrey *g, int x, int y, double *cos2t, double *sin2t)
 {
+    if (g->dir) {
+        const float *d = g->dir + 2 * ((size_t)y * g->w + x);
+        *cos2t = d[0];
+        *sin2t = d[1];
+        return isnan(d[0]) ? -1 : 0;
+    }
     double bx, by;
     if (alpha_gradient(g, x, y, 1, &bx, &by) != 0 && alpha_gradient(g, x, y, 0, &bx, &by) != 0)
         return -1;
@@ -269,6 +278,25 @@ int rain_orientation(const RainGrey *g, int x, int y, double *cos2t, double *sin
     /* the gradient (bx, −by) in axes with y up; t is 90° from it */
     *cos2t = (by * by - bx * bx) / r2;
     *sin2t = 2.0 * bx * by / r2;
+    return 0;
+}
+
+int rain_orient_all(RainGrey *g)
+{
+    size_t n = (size_t)g->w * (size_t)g->h;
+    float *dir = malloc(sizeof(float) * 2 * (n ? n : 1));
+    if (!dir)
+        return -1;
+    for (int y = 0; y < g->h; y++)
+        for (int x = 0; x < g->w; x++) {
+            double c2 = NAN, s2 = NAN;
+            float *d = dir + 2 * ((size_t)y * g->w + x);
+            if (!(g->at[(size_t)y * g->w + x].s > 0) || rain_orientation(g, x, y, &c2, &s2) != 0)
+                c2 = s2 = NAN;
+            d[0] = (float)c2;
+            d[1] = (float)s2;
+        }
+    g->dir = dir;
     return 0;
 }
 

@@ -67,6 +67,8 @@ typedef struct {
 struct RainGrey {
     int w, h;
     RainSample *at; /* [h][w] */
+    float *dir;     /* [h][w][2] the bow's direction, cos 2t and sin 2t (NAN: unknown), once
+                     * rain_orient_all has worked it out; else NULL */
 };
 
 /* Decodes grey − base (base may be NULL). Returns 0, or -1 (out of memory). */
@@ -83,6 +85,9 @@ void rain_footprint(const RainGrey *g, int x, int y, double *gx, double *gy);
  * few lit neighbours, or α flat there). */
 #define RAIN_ORIENT_REACH 2
 int rain_orientation(const RainGrey *g, int x, int y, double *cos2t, double *sin2t);
+/* Works out the bow's direction at every sub-pixel once, into g->dir, for the band images
+ * that each read it. Returns 0, or -1 (out of memory). */
+int rain_orient_all(RainGrey *g);
 
 /* Adds every band's light from the decoded grey pass; with a Stokes canvas, ps_s (the
  * light polarized along the bow, droplet.csv's phase_s) gives its polarization. Returns 0,

@@ -375,7 +375,7 @@ static void test_bowview(void)
 static void test_orientation(void)
 {
     enum { W = 41, H = 31 };
-    RainGrey g = { W, H, calloc(W * H, sizeof(RainSample)) };
+    RainGrey g = { W, H, calloc(W * H, sizeof(RainSample)), NULL };
     double cx = 20, cy = 60, worst = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
@@ -403,6 +403,24 @@ static void test_orientation(void)
     tap_ok(unknown == 0 && worst < 2e-3 && worst_edge < 0.1, "rain: the bow's direction is the tangent of the "
            "circles of alpha (worst cos/sin 2t error %.5f inside, %.4f at the lit region's edges; %d unknown)",
            worst, worst_edge, unknown);
+    /* worked out once for the band images: the same at every sub-pixel */
+    double same = 0;
+    int mism = rain_orient_all(&g);
+    for (int y = 0; y < H && g.dir; y++)
+        for (int x = 0; x < W; x++) {
+            double a, b, c, d;
+            float *dir = g.dir;
+            g.dir = NULL;
+            int r1 = rain_orientation(&g, x, y, &a, &b);
+            g.dir = dir;
+            int r2 = rain_orientation(&g, x, y, &c, &d);
+            mism += (r1 != r2) && g.at[y * W + x].s > 0;
+            if (r1 == 0 && r2 == 0)
+                same = fmax(same, fmax(fabs(a - c), fabs(b - d)));
+        }
+    tap_ok(g.dir && mism == 0 && same < 1e-6, "rain: the directions worked out once are those of each sub-pixel (%.1e)", same);
+    free(g.dir);
+    g.dir = NULL;
     double c2 = 0, s2 = 0;
     rain_orientation(&g, 20, 0, &c2, &s2);
     tap_ok(fabs(c2 - 1) < 1e-6 && fabs(s2) < 1e-6, "rain: at the bow's top its direction is horizontal (%.6f, %.6f)",
@@ -436,7 +454,7 @@ static void test_stokes(const BandSet *b2)
     if (!ok)
         return;
     enum { W = 12, H = 5 };
-    RainGrey g = { W, H, calloc(W * H, sizeof(RainSample)) };
+    RainGrey g = { W, H, calloc(W * H, sizeof(RainSample)), NULL };
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++)
             g.at[y * W + x] = (RainSample){ 2.0f, (float)(38.0 + 0.5 * x), 0.5f * 0.5f / 12, 0 };
