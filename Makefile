@@ -32,9 +32,9 @@ export BIN VALGRIND_BIN
 
 COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
-TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders
+TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
-UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
+UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_spheroid $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
                $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
                $(BIN)/test_driver_plan $(BIN)/test_driver_farm
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit $(BIN)/polcheck
@@ -159,6 +159,9 @@ $(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/rain_options.o $(OBJ)/
 $(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
+$(BIN)/test_spheroid: tests/test_spheroid.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
+
 $(BIN)/test_mie: tests/test_mie.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
@@ -255,7 +258,7 @@ test:
 	@scripts/deps.sh test
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
-	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_compositor \
+	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_spheroid $(CURDIR)/build/san/bin/test_compositor \
 	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain \
 	    $(CURDIR)/build/san/bin/test_glory $(CURDIR)/build/san/bin/test_driver_args \
 	    $(CURDIR)/build/san/bin/test_driver_record $(CURDIR)/build/san/bin/test_driver_log \

@@ -1,6 +1,7 @@
 /* fresnel.c — Fresnel amplitude coefficients and their squares, written in the cosine form. */
 #include "fresnel.h"
 
+#include <complex.h>
 #include <math.h>
 
 FresnelAmplitude fresnel_amplitude(double cos_i, double eta)
@@ -23,4 +24,21 @@ FresnelReflectance fresnel_dielectric(double cos_i, double eta)
     FresnelAmplitude a = fresnel_amplitude(cos_i, eta);
     FresnelReflectance f = { a.as * a.as, a.ap * a.ap };
     return f;
+}
+
+FresnelComplex fresnel_amplitude_complex(double cos_i, double eta)
+{
+    FresnelComplex c;
+    double sin2_t = (1.0 - cos_i * cos_i) / (eta * eta);
+    c.total = sin2_t >= 1.0;
+    if (!c.total) {
+        FresnelAmplitude a = fresnel_amplitude(cos_i, eta);
+        c.as = a.as;
+        c.ap = a.ap;
+        return c;
+    }
+    double kappa = sqrt(sin2_t - 1.0); /* cos t = i kappa */
+    c.as = (cos_i - I * eta * kappa) / (cos_i + I * eta * kappa);
+    c.ap = (eta * cos_i - I * kappa) / (eta * cos_i + I * kappa);
+    return c;
 }

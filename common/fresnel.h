@@ -23,4 +23,14 @@ FresnelAmplitude fresnel_amplitude(double cos_i, double eta);
  * tracer relies on for every internal bounce. */
 FresnelReflectance fresnel_dielectric(double cos_i, double eta);
 
+/* The amplitudes where they may be complex: light inside water meeting air (eta < 1)
+ * past the critical angle is totally reflected, |r_s| = |r_p| = 1, each with a phase of
+ * its own (cos t = i sqrt(sin^2 t - 1)), so linear polarization turns elliptical. A sphere
+ * never does this; a spheroid's skew rays do. Below the critical angle, fresnel_amplitude's. */
+typedef struct {
+    double _Complex as, ap;
+    int total;  /* 1 past the critical angle: nothing is transmitted */
+} FresnelComplex;
+FresnelComplex fresnel_amplitude_complex(double cos_i, double eta);
+
 #endif

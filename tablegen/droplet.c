@@ -10,8 +10,6 @@
 #include "../common/water.h"
 
 #include "../common/maths.h"
-#define TAIL_EPS 1e-12        /* power left inside the drop when a ray is let go */
-#define TAIL_MAX_ORDERS 100000 /* grazing rays reflect ~1e4 times before they fade */
 
 typedef struct {
     double *energy;
@@ -48,7 +46,7 @@ static void trace_tail(Deposit *d, int col, double dev, double step,
                        double ts, double tp, double rs, double rp,
                        double left_s, double left_p)
 {
-    for (int k = 0; k < TAIL_MAX_ORDERS && left_s + left_p > TAIL_EPS; k++) {
+    for (int k = 0; k < DROPLET_TAIL_MAX_ORDERS && left_s + left_p > DROPLET_TAIL_EPS; k++) {
         deposit(d, col, dev, left_s * ts, left_p * tp);
         left_s *= rs;
         left_p *= rp;
@@ -83,7 +81,7 @@ static void trace_ray(Deposit *d, double n, int max_k, double u)
                ws / ts, wp / tp);
 }
 
-static uint64_t band_stream(uint64_t seed, double lambda_nm)
+uint64_t droplet_band_stream(uint64_t seed, double lambda_nm)
 {
     uint64_t bits;
     memcpy(&bits, &lambda_nm, sizeof bits);
@@ -93,7 +91,7 @@ static uint64_t band_stream(uint64_t seed, double lambda_nm)
     return a ^ rng_next(&s);
 }
 
-int droplet_trace(DropletTable *t, const BucketLayout *b, const DropletParams *p)
+int droplet_alloc(DropletTable *t, const BucketLayout *b, const DropletParams *p)
 {
     memset(t, 0, sizeof *t);
     t->lambda_nm = p->lambda_nm;
@@ -105,11 +103,17 @@ int droplet_trace(DropletTable *t, const BucketLayout *b, const DropletParams *p
     t->qsca = t->qext = 1.0; /* every ray that hits is scattered; water does not absorb */
     size_t len = 2 * (size_t)t->ncols * (size_t)t->nbins;
     t->energy = calloc(len, sizeof *t->energy);
-    if (!t->energy)
+    return t->energy ? 0 : -1;
+}
+
+int droplet_trace(DropletTable *t, const BucketLayout *b, const DropletParams *p)
+{
+    if (droplet_alloc(t, b, p) != 0)
         return -1;
+    size_t len = 2 * (size_t)t->ncols * (size_t)t->nbins;
 
     Deposit d = { t->energy, b->nbins, b->vox_bin, b->nvox, b->nvox / PI, 0 };
-    uint64_t rng = band_stream(p->seed, p->lambda_nm);
+    uint64_t rng = droplet_band_stream(p->seed, p->lambda_nm);
     double inv_rays = 1.0 / (double)p->rays;
     for (uint64_t j = 0; j < p->rays; j++)
         trace_ray(&d, t->n, p->max_k, ((double)j + rng_uniform(&rng)) * inv_rays);

@@ -20,6 +20,12 @@
 #define DROPLET_COL_EXT 0
 #define DROPLET_COL_K(k) (1 + (k))
 
+/* The tail: power left inside the drop (of 1 per polarization) when a ray is let go, and
+ * the reflections after which it is let go whatever is left (grazing rays reflect ~1e4
+ * times before they fade). Every tracer uses these. */
+#define DROPLET_TAIL_EPS 1e-12
+#define DROPLET_TAIL_MAX_ORDERS 100000
+
 typedef struct {
     double lambda_nm;
     double n;           /* water index at lambda_nm */
@@ -45,9 +51,17 @@ typedef struct {
     uint64_t seed;
 } DropletParams;
 
+/* An empty table for p's band on layout b (every tracer's start: water's index, the
+ * columns, efficiencies 1). Returns 0, or -1 when out of memory. */
+int droplet_alloc(DropletTable *t, const BucketLayout *b, const DropletParams *p);
+
 /* Traces one band. Returns 0, or -1 when out of memory. */
 int droplet_trace(DropletTable *t, const BucketLayout *b, const DropletParams *p);
 void droplet_free(DropletTable *t);
+
+/* The jitter's random stream for one band: the seed and the wavelength mixed, so bands
+ * are independent and each is the same whichever thread traces it. */
+uint64_t droplet_band_stream(uint64_t seed, double lambda_nm);
 
 /* Fraction of incident power of polarization pol (0 = s, 1 = p, 2 = unpolarized mean)
  * in column col and bin. */

@@ -38,6 +38,7 @@ fi
 # Physics checks need the default rays' noise; they run on the regular tables, with the
 # sanitized test program. The CLI and compositor tests run the sanitized tools.
 sanitized "$SAN/bin/test_tablegen" "${TABLES:-$ROOT/build/tables}"
+sanitized "$SAN/bin/test_spheroid"
 BIN="$SAN/bin" TABLES="$TMP/tables" sanitized "$SAN/bin/test_compositor"
 sanitized "$SAN/bin/test_mie"
 sanitized "$SAN/bin/test_wave"

@@ -1,0 +1,394 @@
+/* test_spheroid.c — physics checks of the spheroid tracer (tablegen/spheroid.h).
+ *
+ * Axis ratio 1 against the sphere's tracer (droplet.h) slice by slice in φ; energy
+ * conservation per ray and over all (θ, φ), with total internal reflection; and the bows
+ * at the top of a flattened drop against a second method written here: a 2-D trace in the
+ * vertical plane of the sun through the drop's elliptical section (Snell and reflection
+ * as 2-D vectors, the extreme deviation by dense sampling and golden-section search),
+ * with Fresnel's factors along that ray in the Stokes sine/tangent form. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../common/water.h"
+#include "../tablegen/buckets.h"
+#include "../tablegen/droplet.h"
+#include "../tablegen/spheroid.h"
+#include "tap.h"
+
+#include "../common/maths.h"
+#define DEG (PI / 180.0)
+
+static BucketLayout layout;
+
+static SpheroidParams params(double lambda_nm, uint64_t rays, double axis_ratio, double elevation_deg,
+                             double cant_deg, int nphi)
+{
+    SpheroidParams p = { { lambda_nm, 8, rays, 1 }, { SPHEROID_SHAPE_SPHEROID, axis_ratio, elevation_deg, cant_deg },
+                         nphi };
+    return p;
+}
+
+/* Total variation distance between two phase functions of θ (pol 0 s, 1 p, 2 both):
+ * half the integral of |p1 − p2| over the sphere. */
+static double tv_distance(const DropletTable *a, const DropletTable *b, int pol)
+{
+    double tv = 0;
+    for (int bin = 0; bin < layout.nbins; bin++)
+        tv += fabs(droplet_phase(a, &layout, -1, bin, pol) - droplet_phase(b, &layout, -1, bin, pol)) *
+              buckets_solid_angle(&layout, bin);
+    return 0.5 * tv;
+}
+
+static double bin_bow_deg(int bin)
+{
+    return 180.0 - 0.5 * (buckets_theta_lo_deg(&layout, bin) + buckets_theta_hi_deg(&layout, bin));
+}
+
+/* Slices j0..j1 − 1 of s merged: their p is the mean of theirs. */
+static int merge_slices(const SpheroidSlices *s, int j0, int j1, DropletTable *out)
+{
+    DropletParams dp = { s->slice[0].lambda_nm, s->slice[0].max_k, s->slice[0].rays, 1 };
+    if (droplet_alloc(out, &layout, &dp) != 0)
+        return -1;
+    size_t len = 2 * (size_t)out->ncols * (size_t)out->nbins;
+    for (int j = j0; j < j1; j++)
+        for (size_t k = 0; k < len; k++)
+            out->energy[k] += s->slice[j].energy[k] / (j1 - j0);
+    return 0;
+}
+
+/* The worst total variation between the sphere and s's slices merged by `group` (pol 0 s,
+ * 1 p, 2 both); *at the worst group's first slice. */
+static double worst_tv(const SpheroidSlices *s, const DropletTable *sphere, int group, int pol, int *at)
+{
+    double worst = 0;
+    for (int j = 0; j < s->nphi; j += group) {
+        DropletTable m;
+        if (merge_slices(s, j, j + group, &m) != 0)
+            return 1e9;
+        double tv = tv_distance(&m, sphere, pol);
+        if (tv > worst) {
+            worst = tv;
+            *at = j;
+        }
+        droplet_free(&m);
+    }
+    return worst;
+}
+
+/* Axis ratio 1 is a sphere: every φ's p(θ), and its s and p parts, is the sphere's table.
+ * Total variation 2e-4 takes about 36 / N per slice of N rays (the jitter's noise in the
+ * finest bins), so the 5 deg slices are checked at that noise and 45 deg ones at 2e-4. */
+static void test_sphere_limit(void)
+{
+    const uint64_t rays = 2000000;
+    const int group = SPHEROID_PHI_BINS / 4;
+    DropletTable sphere, mean;
+    SpheroidSlices s;
+    DropletParams dp = { 550, 8, 4000000, 7 };
+    SpheroidParams p = params(550, rays, 1.0, 0, 0, SPHEROID_PHI_BINS);
+    if (!tap_ok(droplet_trace(&sphere, &layout, &dp) == 0 && spheroid_trace(&mean, &s, &layout, &p) == 0,
+                "trace a sphere (droplet.c) and a spheroid of axis ratio 1"))
+        return;
+    int at[3], fine_at = 0;
+    double worst[3], fine = worst_tv(&s, &sphere, 1, 2, &fine_at), noise = 1.5 * 36.0 * SPHEROID_PHI_BINS / (double)rays;
+    for (int pol = 0; pol < 3; pol++)
+        worst[pol] = worst_tv(&s, &sphere, group, pol, &at[pol]);
+    tap_ok(worst[2] <= 2e-4, "axis ratio 1, sun at the horizon, 550 nm, %llu rays: p(theta) in every 45 deg of phi is the "
+           "sphere's: total variation <= 2e-4 (worst %.2e, phi %g-%g deg)", (unsigned long long)rays, worst[2],
+           spheroid_phi_lo_deg(&s, at[2]), spheroid_phi_hi_deg(&s, at[2] + group - 1));
+    tap_ok(worst[0] <= 2e-4 && worst[1] <= 2e-4, "and its s and p parts likewise (worst %.2e and %.2e)", worst[0], worst[1]);
+    tap_ok(fine <= noise, "every 5 deg slice is the sphere's within the jitter's noise: total variation %.2e <= %.2e "
+           "(phi %g-%g deg)", fine, noise, spheroid_phi_lo_deg(&s, fine_at), spheroid_phi_hi_deg(&s, fine_at));
+    tap_ok(tv_distance(&mean, &sphere, 2) <= 5e-5, "its phi-average too (%.2e <= 5e-5)", tv_distance(&mean, &sphere, 2));
+    droplet_free(&mean);
+    spheroid_free(&s);
+    droplet_free(&sphere);
+}
+
+/* A sphere does not care where the sun is or how it is tilted: the same jitter gives the
+ * same table to rounding, slice by slice. */
+static void test_sphere_turned(void)
+{
+    DropletTable a, b;
+    SpheroidSlices sa, sb;
+    SpheroidParams p = params(550, 50000, 1.0, 0, 0, SPHEROID_PHI_BINS), q = params(550, 50000, 1.0, 35, 10, SPHEROID_PHI_BINS);
+    spheroid_trace(&a, &sa, &layout, &p);
+    spheroid_trace(&b, &sb, &layout, &q);
+    double worst = 0;
+    for (int j = 0; j < sa.nphi; j++)
+        for (int pol = 0; pol < 3; pol++)
+            worst = fmax(worst, tv_distance(&sa.slice[j], &sb.slice[j], pol));
+    tap_ok(worst <= 1e-9, "a sphere canted by 10 deg under a 35 deg sun gives a vertical one's table under a sun at the "
+           "horizon, every slice (total variation %.1e)", worst);
+    droplet_free(&a);
+    droplet_free(&b);
+    spheroid_free(&sa);
+    spheroid_free(&sb);
+}
+
+/* Σ of a table's energy over every column, bin and polarization (unpolarized). */
+static double table_energy(const DropletTable *t)
+{
+    double e = 0;
+    for (int c = 0; c < t->ncols; c++)
+        for (int bin = 0; bin < t->nbins; bin++)
+            e += droplet_energy(t, c, bin, 2);
+    return e;
+}
+
+static void energy_case(double axis_ratio, double elevation_deg, double cant_deg)
+{
+    DropletTable mean;
+    SpheroidSlices s;
+    SpheroidParams p = params(650, 40000, axis_ratio, elevation_deg, cant_deg, SPHEROID_PHI_BINS);
+    if (spheroid_trace(&mean, &s, &layout, &p) != 0) {
+        tap_ok(0, "trace axis ratio %g", axis_ratio);
+        return;
+    }
+    double slices = 0;
+    for (int j = 0; j < s.nphi; j++)
+        slices += table_energy(&s.slice[j]) / s.nphi;
+    tap_ok(s.worst_ray_error <= 1e-12 && fabs(slices - 1) <= 1e-12 && fabs(table_energy(&mean) - 1) <= 1e-12,
+           "axis ratio %g, sun %g deg high, canting %g deg: every ray hands out its power to %.1e (<= 1e-12); over all "
+           "(theta, phi) %.1e, the phi-average %.1e (%llu total internal reflections, %llu rays let go trapped)",
+           axis_ratio, elevation_deg, cant_deg, s.worst_ray_error, fabs(slices - 1), fabs(table_energy(&mean) - 1),
+           (unsigned long long)s.total_reflections, (unsigned long long)s.trapped);
+    droplet_free(&mean);
+    spheroid_free(&s);
+}
+
+static void test_energy(void)
+{
+    energy_case(1.0, 0, 0);
+    energy_case(0.95, 0, 0);
+    energy_case(0.7, 20, 10);
+    energy_case(0.5, 60, 30);
+}
+
+/* --- the second method: 2-D rays in the vertical plane of the sun (sun at the horizon). */
+
+typedef struct {
+    double x, z;
+} V2;
+
+static V2 v2(double x, double z) { V2 v = { x, z }; return v; }
+static double dot2(V2 a, V2 b) { return a.x * b.x + a.z * b.z; }
+
+/* The ellipse x² + z²/c² = 1: its outward unit normal at p. */
+static V2 normal2(V2 p, double c)
+{
+    V2 m = v2(p.x, p.z / (c * c));
+    double l = sqrt(dot2(m, m));
+    return v2(m.x / l, m.z / l);
+}
+
+/* Refraction of d at a surface of unit normal m (either side) from index n1 into n2;
+ * returns 0 past the critical angle. *cos_i and *cos_t: the angles' cosines. */
+static int snell2(V2 *d, V2 m, double n1, double n2, double *cos_i, double *cos_t)
+{
+    double c = -dot2(*d, m);
+    if (c < 0) {
+        m = v2(-m.x, -m.z);
+        c = -c;
+    }
+    double eta = n1 / n2, s2 = eta * eta * (1 - c * c);
+    if (s2 >= 1)
+        return 0;
+    double ct = sqrt(1 - s2);
+    *d = v2(eta * d->x + (eta * c - ct) * m.x, eta * d->z + (eta * c - ct) * m.z);
+    *cos_i = c;
+    *cos_t = ct;
+    return 1;
+}
+
+/* Fresnel in the Stokes forms r_s = −sin(i−t)/sin(i+t), r_p = tan(i−t)/tan(i+t). */
+static void stokes_r(double cos_i, double cos_t, double *rs, double *rp)
+{
+    double i = acos(fmin(1, cos_i)), t = acos(fmin(1, cos_t));
+    if (i < 1e-9) {
+        *rs = *rp = 0; /* not reached: the bows' rays are oblique */
+        return;
+    }
+    *rs = pow(sin(i - t) / sin(i + t), 2);
+    *rp = pow(tan(i - t) / tan(i + t), 2);
+}
+
+typedef struct {
+    double theta_deg;  /* scattering angle */
+    double down;       /* the exit's vertical component (< 0: seen at the bow's top) */
+    double ws, wp;     /* Fresnel weights T R^k T of s and p */
+    int ok;
+} Ray2;
+
+/* A ray at height h travelling +x through the ellipse of axis ratio c, k internal reflections. */
+static Ray2 trace2(double c, double n, double h, int k)
+{
+    Ray2 r = { 0, 0, 1, 1, 0 };
+    V2 p = v2(-sqrt(1 - h * h / (c * c)), h), d = v2(1, 0);
+    double ci, ct, rs, rp;
+    if (!snell2(&d, normal2(p, c), 1, n, &ci, &ct))
+        return r;
+    stokes_r(ci, ct, &rs, &rp);
+    r.ws *= 1 - rs;
+    r.wp *= 1 - rp;
+    for (int b = 0; b <= k; b++) {
+        double a = d.x * d.x + d.z * d.z / (c * c), bb = p.x * d.x + p.z * d.z / (c * c);
+        double t = -2 * bb / a;
+        p = v2(p.x + t * d.x, p.z + t * d.z);
+        V2 m = normal2(p, c);
+        if (b == k)
+            break;
+        double dm = dot2(d, m), cos_i = fabs(dm), s2 = n * n * (1 - cos_i * cos_i);
+        if (s2 >= 1)
+            return r; /* totally reflected: not a ray of this order's bow */
+        stokes_r(cos_i, sqrt(1 - s2), &rs, &rp);
+        r.ws *= rs;
+        r.wp *= rp;
+        d = v2(d.x - 2 * dm * m.x, d.z - 2 * dm * m.z);
+    }
+    if (!snell2(&d, normal2(p, c), n, 1, &ci, &ct))
+        return r;
+    stokes_r(ct, ci, &rs, &rp); /* the same interface seen from outside: R is the same */
+    r.ws *= 1 - rs;
+    r.wp *= 1 - rp;
+    r.theta_deg = acos(fmax(-1, fmin(1, d.x))) / DEG;
+    r.down = d.z;
+    r.ok = 1;
+    return r;
+}
+
+/* The order's bow at the top: the extreme θ of the rays leaving downwards (the primary's
+ * least θ, the secondary's greatest), by dense sampling then golden section. */
+static Ray2 top_bow(double c, double n, int k, double *h_out)
+{
+    const int m = 20000;
+    double sign = k == 1 ? 1 : -1, best = 1e9, hb = 0;
+    for (int j = 1; j < m; j++) {
+        double h = c * (-1 + 2.0 * j / m);
+        Ray2 r = trace2(c, n, h, k);
+        if (r.ok && r.down < 0 && sign * r.theta_deg < best) {
+            best = sign * r.theta_deg;
+            hb = h;
+        }
+    }
+    double lo = hb - 2 * c / m, hi = hb + 2 * c / m, g = (sqrt(5) - 1) / 2;
+    for (int it = 0; it < 100; it++) {
+        double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+        if (sign * trace2(c, n, a, k).theta_deg < sign * trace2(c, n, b, k).theta_deg)
+            hi = b;
+        else
+            lo = a;
+    }
+    *h_out = 0.5 * (lo + hi);
+    return trace2(c, n, *h_out, k);
+}
+
+static double descartes_bow_deg(double n, int k)
+{
+    double i = acos(sqrt((n * n - 1.0) / (k * k + 2.0 * k))), r = asin(sin(i) / n);
+    double d = fmod(2.0 * (i - r) + k * (PI - 2.0 * r), 2.0 * PI);
+    return 180 - (d > PI ? 2.0 * PI - d : d) / DEG;
+}
+
+/* The 2-D method itself: a circle gives Descartes; the issue's figures for red light. */
+static void test_second_method(double n)
+{
+    double h, sphere1 = 180 - top_bow(1.0, n, 1, &h).theta_deg, sphere2 = 180 - top_bow(1.0, n, 2, &h).theta_deg;
+    double top1 = 180 - top_bow(0.95, n, 1, &h).theta_deg, top2 = 180 - top_bow(0.95, n, 2, &h).theta_deg;
+    tap_ok(fabs(sphere1 - descartes_bow_deg(n, 1)) < 1e-6 && fabs(sphere2 - descartes_bow_deg(n, 2)) < 1e-6,
+           "2-D trace through a circle: the bows at Descartes' %.4f and %.4f deg (%.1e, %.1e)", descartes_bow_deg(n, 1),
+           descartes_bow_deg(n, 2), sphere1 - descartes_bow_deg(n, 1), sphere2 - descartes_bow_deg(n, 2));
+    printf("# 650 nm, 2-D vertical section of axis ratio 0.95: primary's top %.3f deg (sphere %.3f, %.3f inside), "
+           "secondary's %.3f deg (sphere %.3f, %.3f outside)\n", top1, sphere1, sphere1 - top1, top2, sphere2, top2 - sphere2);
+    tap_ok(fabs(top1 - 36.9) < 0.05 && fabs(sphere1 - 42.3) < 0.05 && fabs(sphere1 - top1 - 5.4) < 0.05 &&
+               fabs(top2 - sphere2 - 0.6) < 0.05,
+           "it reproduces issue 27's figures for red light (650 nm): the primary's top %.2f deg against %.2f, %.2f deg "
+           "inside (36.9, 42.3, 5.4); the secondary's %.2f deg outside (0.6)", top1, sphere1, sphere1 - top1, top2 - sphere2);
+}
+
+/* The 3-D tracer against the 2-D one at the top of the bow, and the sides against the
+ * sphere's: a flattened drop (axis ratio 0.95) under a sun at the horizon, red light. */
+static void test_top_and_sides(void)
+{
+    const double lambda = 650, c = 0.95, n = water_index(lambda);
+    test_second_method(n);
+    DropletTable mean, sphere;
+    SpheroidSlices s;
+    SpheroidParams p = params(lambda, 400000, c, 0, 0, SPHEROID_PHI_BINS);
+    DropletParams dp = { lambda, 8, 1000000, 3 };
+    if (!tap_ok(spheroid_trace(&mean, &s, &layout, &p) == 0 && droplet_trace(&sphere, &layout, &dp) == 0,
+                "trace the spheroid and the sphere at %g nm", lambda))
+        return;
+    double h1, h2;
+    Ray2 r1 = top_bow(c, n, 1, &h1), r2 = top_bow(c, n, 2, &h2);
+    int b1 = droplet_peak_bin(&s.slice[0], &layout, DROPLET_COL_K(1));
+    int b2 = droplet_peak_bin(&s.slice[0], &layout, DROPLET_COL_K(2));
+    double d1 = bin_bow_deg(b1) - (180 - r1.theta_deg), d2 = bin_bow_deg(b2) - (180 - r2.theta_deg);
+    tap_ok(fabs(d1) <= 0.05 && fabs(d2) <= 0.05,
+           "phi 0-5 deg (the top): the 3-D primary peaks at %.3f deg, the 2-D trace %.3f (%+.3f); the secondary %.3f, "
+           "%.3f (%+.3f): within 0.05 deg", bin_bow_deg(b1), 180 - r1.theta_deg, d1, bin_bow_deg(b2),
+           180 - r2.theta_deg, d2);
+    /* Fresnel along the 2-D ray: at the top the scattering plane is every interface's
+     * plane of incidence, so the light keeps the polarization it has there. */
+    double dop1 = (r1.ws - r1.wp) / (r1.ws + r1.wp), dop2 = (r2.ws - r2.wp) / (r2.ws + r2.wp);
+    double ps1 = droplet_phase(&s.slice[0], &layout, -1, b1, 0), pp1 = droplet_phase(&s.slice[0], &layout, -1, b1, 1);
+    double ps2 = droplet_phase(&s.slice[0], &layout, -1, b2, 0), pp2 = droplet_phase(&s.slice[0], &layout, -1, b2, 1);
+    double t1 = (ps1 - pp1) / (ps1 + pp1), t2 = (ps2 - pp2) / (ps2 + pp2);
+    tap_ok(fabs(t1 - dop1) <= 0.03 && fabs(t2 - dop2) <= 0.03,
+           "and is polarized there as Fresnel says along the 2-D ray: primary %.3f (2-D %.3f), secondary %.3f (%.3f), "
+           "within 0.03", t1, dop1, t2, dop2);
+    int sb1 = droplet_peak_bin(&sphere, &layout, DROPLET_COL_K(1)), sb2 = droplet_peak_bin(&sphere, &layout, DROPLET_COL_K(2));
+    int side = 1;
+    for (int j = SPHEROID_PHI_BINS / 2 - 1; j <= SPHEROID_PHI_BINS / 2; j++) {
+        int a1 = droplet_peak_bin(&s.slice[j], &layout, DROPLET_COL_K(1));
+        int a2 = droplet_peak_bin(&s.slice[j], &layout, DROPLET_COL_K(2));
+        side &= abs(a1 - sb1) <= 1 && abs(a2 - sb2) <= 1;
+        printf("# phi %g-%g deg: primary %.3f deg, secondary %.3f deg (sphere %.3f, %.3f)\n", spheroid_phi_lo_deg(&s, j),
+               spheroid_phi_hi_deg(&s, j), bin_bow_deg(a1), bin_bow_deg(a2), bin_bow_deg(sb1), bin_bow_deg(sb2));
+    }
+    tap_ok(side, "phi 85-95 deg (the sides): both bows within one bin of the sphere's");
+    droplet_free(&mean);
+    droplet_free(&sphere);
+    spheroid_free(&s);
+}
+
+static void test_determinism(void)
+{
+    DropletTable a, b;
+    SpheroidSlices sa, sb;
+    SpheroidParams p = params(500, 5000, 0.8, 10, 5, SPHEROID_PHI_BINS);
+    spheroid_trace(&a, &sa, &layout, &p);
+    spheroid_trace(&b, &sb, &layout, &p);
+    size_t len = 2 * (size_t)a.ncols * (size_t)a.nbins * sizeof(double);
+    int same = !memcmp(a.energy, b.energy, len);
+    for (int j = 0; j < sa.nphi; j++)
+        same &= !memcmp(sa.slice[j].energy, sb.slice[j].energy, len);
+    tap_ok(same, "the same parameters and seed give the same tables, bit for bit");
+    droplet_free(&b);
+    spheroid_free(&sb);
+    p.ray.seed = 2;
+    spheroid_trace(&b, &sb, &layout, &p);
+    tap_ok(memcmp(a.energy, b.energy, len) != 0, "another seed other jitter");
+    droplet_free(&a);
+    droplet_free(&b);
+    spheroid_free(&sa);
+    spheroid_free(&sb);
+    p.nphi = 0;
+    tap_ok(spheroid_trace(&a, &sa, &layout, &p) == -1 && !sa.slice && !a.energy, "0 phi bins are refused, nothing left allocated");
+}
+
+int main(void)
+{
+    if (!tap_ok(buckets_init(&layout, 0.05, 10) == NULL, "default bins"))
+        return tap_done();
+    test_determinism();
+    test_energy();
+    test_top_and_sides();
+    test_sphere_turned();
+    test_sphere_limit();
+    buckets_free(&layout);
+    return tap_done();
+}
