@@ -2,7 +2,8 @@
 # bench.sh — prints Iris' speed figures (make bench). Figures, not pass/fail: targets are
 # stated beside them for the reader.
 #   tablegen paths/s/core  single-threaded trace of the default band set (target >= 5e7)
-#   default set wall time  whole tablegen run, all cores, files written (target < 1 s)
+#   default set wall time  whole tablegen run, all cores, files written (target < 1 s); a
+#                          spheroid's set (flattened drops, p(theta, phi)) against it
 #   wave-optics tables     time per band at the default angular sampling (0.02 deg across
 #                          115-165 deg): Mie for single radii on one core (target < 1 s per
 #                          band at 0.5 mm), and distributions on all cores
@@ -41,6 +42,12 @@ for k in 1 2 3; do
     best=$(awk -v a="$best" -v b="$t" 'BEGIN { print (a == "" || b < a) ? b : a }')
 done
 awk -v t="$best" -v n="$(nproc)" 'BEGIN { printf "tablegen: default 21-band set in %.3f s wall, %d cores, best of 3 (target < 1 s)\n", t, n }'
+# Flattened drops (issue 27): a spheroid's set, traced in 3-D into p(theta, phi), against it.
+t0=$(date +%s.%N)
+line=$("$BIN/tablegen" --stats --shape spheroid --axis-ratio 0.95 --out "$tmp/spheroid")
+t=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+awk -v t="$t" -v s="$best" -v p="$(stat_of paths <<<"$line")" -v c="$(stat_of seconds <<<"$line")" -v n="$(nproc)" 'BEGIN {
+    printf "tablegen: spheroid 21-band set (axis ratio 0.95, p(theta, phi), droplet_phi.csv) in %.2f s wall = %.1f x the sphere'"'"'s, %.3g ray paths/s/core\n", t, t / s, p / c / n }'
 "$BIN/tablegen" --noise 16 | sed 's/^/tablegen: /'
 
 # Wave optics: the trace time tablegen reports (tables computed, before writing).

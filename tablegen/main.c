@@ -17,6 +17,7 @@
 #include "orders.h"
 #include "../common/outdir.h"
 #include "raypath.h"
+#include "spheroid.h"
 #include "sun.h"
 #include "tables.h"
 #include "../common/water.h"
@@ -30,6 +31,7 @@ typedef struct {
     const TablegenOptions *opt;
     const SizesNodes *sizes;
     DropletTable *tables;
+    SpheroidSlices *phi;  /* [bands] for spheroids, else NULL */
     pthread_mutex_t lock;
     int next;   /* next band to trace */
     int failed;
@@ -48,6 +50,16 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* A spheroid's band: p(theta, phi) in w->phi[k], its mean over phi in w->tables[k]. */
+static int spheroid_band(Work *w, int k, const DropletParams *p)
+{
+    SpheroidParams sp = { *p, w->opt->drop, SPHEROID_PHI_BINS };
+    if (spheroid_trace(&w->tables[k], &w->phi[k], w->layout, &sp) != 0)
+        return -1;
+    w->tables[k].sun_error = spheroid_sun_blur(&w->tables[k], &w->phi[k], w->layout, w->opt->sun_deg);
+    return w->tables[k].sun_error < 0 ? -1 : 0;
+}
+
 static void *worker(void *arg)
 {
     Work *w = arg;
@@ -61,10 +73,15 @@ static void *worker(void *arg)
         DropletParams p = { w->bands->lambda_nm[k], o->max_k, o->rays, o->seed };
         WaveParams wp = { o->model, p.lambda_nm, w->sizes, o->mie_max_radius_um, o->nodes_per_ripple, p,
                           w->bands->lo_nm[k], w->bands->hi_nm[k], o->lambda_samples };
-        int rc = o->model == WAVE_GEOMETRIC ? droplet_trace(&w->tables[k], w->layout, &p)
+        int rc;
+        if (w->phi) {
+            rc = spheroid_band(w, k, &p);
+        } else {
+            rc = o->model == WAVE_GEOMETRIC ? droplet_trace(&w->tables[k], w->layout, &p)
                                             : wave_table(&w->tables[k], w->layout, &wp);
-        if (rc == 0 && (w->tables[k].sun_error = sun_disc_blur(&w->tables[k], w->layout, o->sun_deg)) < 0)
-            rc = -1;
+            if (rc == 0 && (w->tables[k].sun_error = sun_disc_blur(&w->tables[k], w->layout, o->sun_deg)) < 0)
+                rc = -1;
+        }
         if (rc != 0) {
             pthread_mutex_lock(&w->lock);
             w->failed = 1;
@@ -81,11 +98,12 @@ static int thread_count(const TablegenOptions *o, int bands)
     return (int)(n < bands ? n : bands);
 }
 
-/* Traces every band; each band is one job, so the result does not depend on threads. */
+/* Traces every band; each band is one job, so the result does not depend on threads.
+ * phi: [bands->count] slices for spheroids, else NULL. */
 static int trace_all(const BandSet *bands, const BucketLayout *layout,
-                     const TablegenOptions *o, const SizesNodes *sizes, DropletTable *tables)
+                     const TablegenOptions *o, const SizesNodes *sizes, DropletTable *tables, SpheroidSlices *phi)
 {
-    Work w = { bands, layout, o, sizes, tables, PTHREAD_MUTEX_INITIALIZER, 0, 0 };
+    Work w = { bands, layout, o, sizes, tables, phi, PTHREAD_MUTEX_INITIALIZER, 0, 0 };
     int nt = thread_count(o, bands->count);
     /* One slot per thread: the core count has no upper bound (a fixed array overflowed
      * past 256 cores). Without memory for it, this thread does all the work. */
@@ -229,7 +247,7 @@ static int order_polarization(const TablegenOptions *o, const BandSet *bands, co
     if (outdir_begin(&d, o->out_dir, err, sizeof err) != 0)
         return bad_input(err);
     outdir_guard_signals(&d);
-    if (trace_all(bands, layout, o, &none, tables) != 0) {
+    if (trace_all(bands, layout, o, &none, tables, NULL) != 0) {
         fprintf(stderr, "tablegen: out of memory\n");
         outdir_abort(&d);
         return 1;
@@ -261,15 +279,26 @@ static void report(const TablegenOptions *o, const BandSet *bands, const Droplet
         mie += tables[k].mie_drops;
         airy += tables[k].airy_drops;
     }
+    const SpheroidSpec *g = &o->drop;
     if (o->stats) { /* for scripts: name=value, nothing to parse out of prose */
-        printf("bands=%d rays=%llu paths=%llu seconds=%.6f model=%s mie_drops=%d airy_drops=%d lambda_samples=%d\n",
+        printf("bands=%d rays=%llu paths=%llu seconds=%.6f model=%s mie_drops=%d airy_drops=%d lambda_samples=%d",
                bands->count, (unsigned long long)o->rays, (unsigned long long)paths, seconds,
                wave_model_names[o->model], mie, airy, tables[0].lambda_samples);
+        if (g->shape != SPHEROID_SHAPE_SPHERE)
+            printf(" shape=%s axis_ratio=%g sun_elevation_deg=%g cant_deg=%g", spheroid_shape_names[g->shape],
+                   g->axis_ratio, g->sun_elevation_deg, g->cant_deg);
+        putchar('\n');
         return;
     }
     char disc[96] = "";
     if (o->sun_deg > 0)
         snprintf(disc, sizeof disc, " under a %g deg sun (energy kept to %.0e)", o->sun_deg, sun);
+    if (g->shape != SPHEROID_SHAPE_SPHERE) {
+        printf("tablegen: spheroids of axis ratio %g (canting %g deg), sun %g deg high: %d bands x %llu rays, "
+               "%llu paths in %.3f s%s, wrote %s\n", g->axis_ratio, g->cant_deg, g->sun_elevation_deg, bands->count,
+               (unsigned long long)o->rays, (unsigned long long)paths, seconds, disc, o->out_dir);
+        return;
+    }
     if (o->model == WAVE_GEOMETRIC) {
         printf("tablegen: %d bands x %llu rays, %llu paths in %.3f s%s, wrote %s\n",
                bands->count, (unsigned long long)o->rays, (unsigned long long)paths, seconds, disc,
@@ -300,16 +329,18 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
         return bad_input(err);
     outdir_guard_signals(&d);
     BandSummary *summary = calloc((size_t)bands->count, sizeof *summary);
+    int spheroid = o->drop.shape != SPHEROID_SHAPE_SPHERE;
+    SpheroidSlices *phi = spheroid ? calloc((size_t)bands->count, sizeof *phi) : NULL;
     double t0 = now_s();
     int rc = 0;
-    if (!summary || trace_all(bands, layout, o, &sizes, tables) != 0) {
+    if (!summary || (spheroid && !phi) || trace_all(bands, layout, o, &sizes, tables, phi) != 0) {
         snprintf(err, sizeof err, "out of memory");
         rc = 1;
     }
     double t1 = now_s();
     TableSet set = { bands, layout, tables, summary, up, o->rays, o->seed, o->max_k,
                      o->model, &o->sizes, &sizes, o->sun_deg,
-                     o->fine_given ? 180.0 - 0.5 * (o->fine_deg[1][0] + o->fine_deg[1][1]) : -1.0 };
+                     o->fine_given ? 180.0 - 0.5 * (o->fine_deg[1][0] + o->fine_deg[1][1]) : -1.0, &o->drop, phi };
     if (rc == 0) {
         tables_summarize(&set);
         if (tables_write_all(&set, &d, err, sizeof err) != 0 ||
@@ -322,6 +353,9 @@ static int write_tables(const TablegenOptions *o, const BandSet *bands,
     } else if (!o->quiet) {
         report(o, bands, tables, &sizes, t1 - t0);
     }
+    for (int k = 0; phi && k < bands->count; k++)
+        spheroid_free(&phi[k]);
+    free(phi);
     sizes_free(&sizes);
     free(summary);
     return rc;

@@ -36,6 +36,8 @@ void options_defaults(TablegenOptions *o)
     o->nodes_per_ripple = 3.0;
     o->nfine = 1;
     o->lambda_samples = 0;
+    o->drop.shape = SPHEROID_SHAPE_SPHERE;
+    o->drop.axis_ratio = 1.0;
 }
 
 void options_usage(FILE *f)
@@ -93,6 +95,16 @@ void options_usage(FILE *f)
           "                      a distribution; at most 256), else 1\n"
           "  --sun-deg D         the sun's apparent diameter, deg: tables seen under its disc\n"
           "                      (0 = a point sun, the default; the real sun is 0.53)\n"
+          "  --shape S           sphere (default) or spheroid: a falling drop flattened by the air,\n"
+          "                      its axis vertical; geometric optics (a 3-D vector ray trace). Its\n"
+          "                      tables depend on where the light goes around the sun's direction:\n"
+          "                      droplet_phi.csv holds p(theta, phi), droplet.csv its mean over phi;\n"
+          "                      fine bins over 115-165 deg, as wave models have (its bows move)\n"
+          "  --axis-ratio A      spheroid: vertical over horizontal semi-axis, 0.5..1\n"
+          "  --sun-elevation-deg E  the sun above the horizon, -89..89 deg (0); a spheroid's tables\n"
+          "                      depend on it, a sphere's do not\n"
+          "  --cant-deg C        spheroid: drops wobble, each horizontal component of the axis's\n"
+          "                      tilt Gaussian with this standard deviation, 0..60 deg (0)\n"
           "  --quiet             no summary on stdout\n"
           "  --stats             the summary as one line of name=value pairs (bands, rays, paths,\n"
           "                      seconds, model, mie_drops, airy_drops), for scripts\n"
@@ -121,7 +133,7 @@ static int parse_whole(const char *s, double lo, double hi, double *v)
 enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
        O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_ORDERPOL, O_QUIET, O_STATS, O_HELP, O_VERSION,
        O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR, O_SUN,
-       O_FINE, O_LSAMPLES };
+       O_FINE, O_LSAMPLES, O_SHAPE, O_AXIS, O_ELEV, O_CANT };
 
 static const struct option long_opts[] = {
     { "lambda-min", required_argument, NULL, O_LMIN },
@@ -155,6 +167,10 @@ static const struct option long_opts[] = {
     { "sun-deg", required_argument, NULL, O_SUN },
     { "fine", required_argument, NULL, O_FINE },
     { "lambda-samples", required_argument, NULL, O_LSAMPLES },
+    { "shape", required_argument, NULL, O_SHAPE },
+    { "axis-ratio", required_argument, NULL, O_AXIS },
+    { "sun-elevation-deg", required_argument, NULL, O_ELEV },
+    { "cant-deg", required_argument, NULL, O_CANT },
     { "help", no_argument, NULL, O_HELP },
     { "version", no_argument, NULL, O_VERSION },
     { NULL, 0, NULL, 0 },
@@ -232,6 +248,31 @@ static int take_wave(TablegenOptions *o, int c, const char *arg, char *err, size
     return OPTIONS_RUN;
 }
 
+static int take_shape(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
+{
+    int k;
+    switch (c) {
+    case O_SHAPE:
+        if ((k = lookup(arg, spheroid_shape_names, 2)) < 0)
+            return fail(err, errlen, "--shape: '%s' is not sphere or spheroid", arg);
+        o->drop.shape = (SpheroidShape)k;
+        break;
+    case O_AXIS:
+        if (!parse_real(arg, &o->drop.axis_ratio) || o->drop.axis_ratio < 0.5 || o->drop.axis_ratio > 1)
+            return fail(err, errlen, "--axis-ratio: '%s' is not an axis ratio (vertical over horizontal) in 0.5..1", arg);
+        break;
+    case O_ELEV:
+        if (!parse_real(arg, &o->drop.sun_elevation_deg) || fabs(o->drop.sun_elevation_deg) > 89)
+            return fail(err, errlen, "--sun-elevation-deg: '%s' is not an elevation in -89..89 deg", arg);
+        break;
+    case O_CANT:
+        if (!parse_real(arg, &o->drop.cant_deg) || o->drop.cant_deg < 0 || o->drop.cant_deg > 60)
+            return fail(err, errlen, "--cant-deg: '%s' is not a canting spread in 0..60 deg", arg);
+        break;
+    }
+    return OPTIONS_RUN;
+}
+
 /* --fine LO:HI[,LO:HI...]: fine regions in deg of theta (0 forward, 180 back), after the
  * bows' own (regions 1.. of o->fine_deg). */
 static int parse_fine(TablegenOptions *o, const char *arg, char *err, size_t errlen)
@@ -261,16 +302,17 @@ static int parse_fine(TablegenOptions *o, const char *arg, char *err, size_t err
     return OPTIONS_RUN;
 }
 
-/* The bins' fine regions: the bows' (wider for wave models), then --fine's; without
+/* The bins' fine regions: the bows' (wider for wave models, and for spheroids, whose bows
+ * move with φ: at axis ratio 0.9 the primary's top is near 28 deg), then --fine's; without
  * --fine, Mie drops of 15 um or less (cloud drops: coronas, glories) get fine
  * bins out to 80 deg / r_um from 0 and 180 deg (5..20 deg, on the coarse grid), where
  * their rings lie (the first corona minimum is near 0.6 lambda / r rad: 2.4 deg at
  * 10 um in red). */
 static void options_layout(TablegenOptions *o)
 {
-    int wave = o->model != WAVE_GEOMETRIC;
-    o->fine_deg[0][0] = wave ? IRIS_WAVE_FINE_LO_DEG : IRIS_FINE_LO_DEG;
-    o->fine_deg[0][1] = wave ? IRIS_WAVE_FINE_HI_DEG : IRIS_FINE_HI_DEG;
+    int wide = o->model != WAVE_GEOMETRIC || o->drop.shape != SPHEROID_SHAPE_SPHERE;
+    o->fine_deg[0][0] = wide ? IRIS_WAVE_FINE_LO_DEG : IRIS_FINE_LO_DEG;
+    o->fine_deg[0][1] = wide ? IRIS_WAVE_FINE_HI_DEG : IRIS_FINE_HI_DEG;
     if (o->fine_given)
         return;
     o->nfine = 1;
@@ -289,8 +331,27 @@ static void options_layout(TablegenOptions *o)
 /* After all options: wave-model defaults and the checks that need several options. */
 /* Which options the command line gave: their defaults depend on the model. */
 typedef struct {
-    int bucket, coarse, width, radius, sizes, radii;
+    int bucket, coarse, width, radius, sizes, radii, axis, cant;
 } Given;
+
+/* A spheroid needs its axis ratio and geometric optics; a sphere has neither axis ratio
+ * nor canting. */
+static int finish_shape(const TablegenOptions *o, const Given *given, char *err, size_t errlen)
+{
+    if (o->drop.shape == SPHEROID_SHAPE_SPHERE) {
+        if (given->axis || given->cant)
+            return fail(err, errlen, "--axis-ratio and --cant-deg describe a spheroid: give --shape spheroid");
+        return OPTIONS_RUN;
+    }
+    if (!given->axis)
+        return fail(err, errlen, "--shape spheroid needs --axis-ratio (vertical over horizontal semi-axis, 0.5..1)");
+    if (o->model != WAVE_GEOMETRIC)
+        return fail(err, errlen, "--shape spheroid is traced in geometric optics: --model %s is for spheres",
+                    wave_model_names[o->model]);
+    if (o->noise_seeds || o->ray_paths || o->order_polarization)
+        return fail(err, errlen, "--noise, --ray-paths and --order-polarization are for spheres");
+    return OPTIONS_RUN;
+}
 
 static int finish_wave(TablegenOptions *o, const Given *given, char *err, size_t errlen)
 {
@@ -388,6 +449,11 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
         break;
     case O_FINE:
         return parse_fine(o, arg, err, errlen);
+    case O_SHAPE:
+    case O_AXIS:
+    case O_ELEV:
+    case O_CANT:
+        return take_shape(o, c, arg, err, errlen);
     case O_LSAMPLES:
         if (strcmp(arg, "auto") == 0)
             o->lambda_samples = 0;
@@ -439,6 +505,8 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
         given.radius |= c == O_RADIUS;
         given.sizes |= c == O_SIZES;
         given.radii |= c == O_RADII;
+        given.axis |= c == O_AXIS;
+        given.cant |= c == O_CANT;
         if (c == O_HELP)
             return OPTIONS_HELP;
         if (c == O_VERSION)
@@ -457,7 +525,7 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     if (o->lambda_min_nm > o->lambda_max_nm)
         return fail(err, errlen, "--lambda-min %g is greater than --lambda-max %g",
                     o->lambda_min_nm, o->lambda_max_nm);
-    if (finish_wave(o, &given, err, errlen) != OPTIONS_RUN)
+    if (finish_wave(o, &given, err, errlen) != OPTIONS_RUN || finish_shape(o, &given, err, errlen) != OPTIONS_RUN)
         return OPTIONS_BAD;
     options_layout(o);
     return OPTIONS_RUN;

@@ -8,6 +8,7 @@
 
 #include "buckets.h"
 #include "sizes.h"
+#include "spheroid.h"
 #include "wave.h"
 
 typedef struct {
@@ -39,6 +40,8 @@ typedef struct {
     double fine_deg[IRIS_FINE_MAX][2];
     int fine_given;         /* --fine: the grey pass measures alpha from its first region */
     int lambda_samples;     /* wavelengths averaged per band, wave models; 0: from the ripple */
+    SpheroidSpec drop;      /* the drops' shape (sphere by default), axis ratio, canting, and
+                             * the sun's elevation a spheroid's tables depend on */
 } TablegenOptions;
 
 enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2 };

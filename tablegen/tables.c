@@ -211,6 +211,24 @@ static void write_csv(FILE *f, const TableSet *s)
     }
 }
 
+/* droplet_phi.csv: p(θ, φ) of every band, φ slice and bin (bins in droplet.csv's order,
+ * increasing cos θ). φ is the azimuth around the antisolar point of where the light is
+ * seen, 0 at the bow's top, 180 at its bottom, left and right folded together. */
+static void write_phi_csv(FILE *f, const TableSet *s)
+{
+    const BucketLayout *b = s->layout;
+    fputs("lambda_nm,phi_lo_deg,phi_hi_deg,theta_lo_deg,theta_hi_deg,phase,phase_s,phase_p\n", f);
+    for (int band = 0; band < s->bands->count; band++) {
+        const SpheroidSlices *p = &s->phi[band];
+        for (int j = 0; j < p->nphi; j++)
+            for (int bin = b->nbins - 1; bin >= 0; bin--)
+                fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10e,%.10e,%.10e\n", s->tables[band].lambda_nm,
+                        spheroid_phi_lo_deg(p, j), spheroid_phi_hi_deg(p, j), buckets_theta_lo_deg(b, bin),
+                        buckets_theta_hi_deg(b, bin), droplet_phase(&p->slice[j], b, -1, bin, 2),
+                        droplet_phase(&p->slice[j], b, -1, bin, 0), droplet_phase(&p->slice[j], b, -1, bin, 1));
+    }
+}
+
 /* compose.csv: what the compositor needs per band beyond bands.csv — the rain passes'
  * encoding, the df3 voxel (POV-Ray interpolates p linearly across one voxel, which the
  * compositor can mimic to compare the fast path with band passes) and the RGB → spectrum
@@ -365,6 +383,16 @@ static void write_model(FILE *f, const TableSet *s)
     fprintf(f, "#declare Iris_Drop_Area_um2 = %.10g;\n", s->tables[0].area_um2);
     fputs("// The sun's apparent diameter the tables are seen under, deg (0: a point sun).\n", f);
     fprintf(f, "#declare Iris_Sun_Diameter_Deg = %.10g;\n", s->sun_deg);
+    if (s->drop->shape == SPHEROID_SHAPE_SPHERE)
+        return;
+    fputs("// The drops are not spheres: their shape (vertical over horizontal semi-axis, the axis's\n"
+          "// canting spread) and the sun's elevation the tables hold, deg; droplet_phi.csv has\n"
+          "// p(theta, phi) in Iris_Phi_Bins slices of phi over 0..180 deg, these includes' tables its mean.\n", f);
+    fprintf(f, "#declare Iris_Drop_Shape = \"%s\";\n", spheroid_shape_names[s->drop->shape]);
+    fprintf(f, "#declare Iris_Drop_Axis_Ratio = %.10g;\n", s->drop->axis_ratio);
+    fprintf(f, "#declare Iris_Drop_Cant_Deg = %.10g;\n", s->drop->cant_deg);
+    fprintf(f, "#declare Iris_Tables_Sun_Elevation_Deg = %.10g;\n", s->drop->sun_elevation_deg);
+    fprintf(f, "#declare Iris_Phi_Bins = %d;\n", s->phi[0].nphi);
 }
 
 /* Per band efficiencies and cross-sections, for the rain macro. */
@@ -540,6 +568,7 @@ static int stage(OutDir *d, const char *name, WriteFn fn, const TableSet *s, int
 static int csv_fn(FILE *f, const TableSet *s, int band) { (void)band; write_csv(f, s); return 0; }
 static int bands_fn(FILE *f, const TableSet *s, int band) { (void)band; write_bands_csv(f, s); return 0; }
 static int compose_fn(FILE *f, const TableSet *s, int band) { (void)band; write_compose_csv(f, s); return 0; }
+static int phi_fn(FILE *f, const TableSet *s, int band) { (void)band; write_phi_csv(f, s); return 0; }
 static int master_fn(FILE *f, const TableSet *s, int band) { (void)band; return write_master_inc(f, s); }
 static int df3_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 2); return 0; }
 static int df3_s_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 0); return 0; }
@@ -569,6 +598,7 @@ int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
         stage(d, "bands.csv", bands_fn, s, 0, err, errlen) ||
         stage(d, "compose.csv", compose_fn, s, 0, err, errlen) ||
         stage(d, IRIS_GAMMA_PROBE, probe_fn, s, 0, err, errlen) ||
+        (s->phi && stage(d, "droplet_phi.csv", phi_fn, s, 0, err, errlen)) ||
         stage(d, "iris_bands.inc", master_fn, s, 0, err, errlen)) /* last: the set's seal */
         return -1;
     return 0;

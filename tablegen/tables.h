@@ -6,6 +6,8 @@
  *              and the POV-Ray declarations that turn df3 values back into 1/sr
  * iris_bands.inc  the band list, so scenes and scripts never hard-code it
  * compose.csv  per band: the rain passes' gains and the RGB → spectrum bases (compositor)
+ * droplet_phi.csv  non-spherical drops only: every band, φ slice and bin, p(θ, φ) and its s
+ *              and p parts (droplet.csv, and all else, then holds the mean over φ)
  */
 #ifndef IRIS_TABLES_H
 #define IRIS_TABLES_H
@@ -17,6 +19,7 @@
 #include "droplet.h"
 #include "../common/outdir.h"
 #include "sizes.h"
+#include "spheroid.h"
 #include "../common/upsample.h"
 #include "wave.h"
 
@@ -53,6 +56,8 @@ typedef struct {
     const SizesNodes *radii;      /* and the radii they were averaged over */
     double sun_deg;               /* the sun's apparent diameter the tables are seen under */
     double alpha_ref_deg;         /* the grey pass's reference angle (< 0: the bows' mean) */
+    const SpheroidSpec *drop;     /* the drops' shape */
+    const SpheroidSlices *phi;    /* [bands->count] p(θ, φ) for spheroids, else NULL */
 } TableSet;
 
 /* Radius of a bin's centre from the antisolar point, degrees (180° − θ). */

@@ -102,6 +102,43 @@ check "each order's polarization at its peak ($dops) is Fresnel's at its Descart
         exit !((x[1] - y[1]) ^ 2 < 0.03 ^ 2 && (x[2] - y[2]) ^ 2 < 0.03 ^ 2 && y[1] > 0.9 && y[2] > 0.78) }'
 refuse "--order-polarization for a wave model" --order-polarization --model mie --radius 100 --out "$TMP/new"
 
+# Spheroids (flattened falling drops): their options refused cleanly where they do not
+# apply; p(theta, phi) in droplet_phi.csv, droplet.csv its mean over phi.
+refuse "a shape it does not know" $fast --shape cube --out "$TMP/new"
+refuse "a spheroid without its axis ratio" $fast --shape spheroid --out "$TMP/new"
+refuse "an axis ratio below 0.5" $fast --shape spheroid --axis-ratio 0.4 --out "$TMP/new"
+refuse "an axis ratio above 1" $fast --shape spheroid --axis-ratio 1.2 --out "$TMP/new"
+refuse "an axis ratio for a sphere" $fast --axis-ratio 0.9 --out "$TMP/new"
+refuse "canting for a sphere" $fast --cant-deg 5 --out "$TMP/new"
+refuse "negative canting" $fast --shape spheroid --axis-ratio 0.9 --cant-deg -2 --out "$TMP/new"
+refuse "the sun at the zenith" $fast --shape spheroid --axis-ratio 0.9 --sun-elevation-deg 90 --out "$TMP/new"
+refuse "a spheroid in wave optics" --shape spheroid --axis-ratio 0.9 --model mie --radius 100 --out "$TMP/new"
+refuse "--noise for a spheroid" --shape spheroid --axis-ratio 0.9 --noise 4 --out "$TMP/new"
+"$TG" $fast --sun-elevation-deg 30 --out "$TMP/sphere30" --quiet
+check "a sphere's tables do not depend on the sun's elevation (the same bytes) and have no droplet_phi.csv" \
+    diff -r "$TMP/good" "$TMP/sphere30"
+sph="--shape spheroid --axis-ratio 0.9 --sun-elevation-deg 10 --cant-deg 5 --rays 20000 --step 60"
+"$TG" $sph --out "$TMP/sph1" --quiet
+"$TG" $sph --out "$TMP/sph2" --threads 1 --quiet
+check "spheroid tables: the same options give byte-identical files on 1 and on all threads" diff -r "$TMP/sph1" "$TMP/sph2"
+check "spheroid tables record their shape and sun in iris_bands.inc" bash -c "
+    grep -q '^#declare Iris_Drop_Shape = \"spheroid\";' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris_Drop_Axis_Ratio = 0.9;' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris_Drop_Cant_Deg = 5;' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris_Tables_Sun_Elevation_Deg = 10;' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris_Phi_Bins = 36;' '$TMP/sph1/iris_bands.inc'"
+check "droplet_phi.csv: 36 slices of 5 deg over 0-180 deg, droplet.csv's bins in each, for every band" \
+    awk -F, 'NR == FNR { if (FNR > 1) { bins[$1]++; th[$1, bins[$1]] = $6 "," $7 } next }
+        FNR == 1 { ok = $0 == "lambda_nm,phi_lo_deg,phi_hi_deg,theta_lo_deg,theta_hi_deg,phase,phase_s,phase_p"; next }
+        { r = (FNR - 2) % bins[$1] + 1; j = int((FNR - 2) / bins[$1]) % 36
+          if ($2 != 5 * j || $3 != 5 * j + 5 || $4 "," $5 != th[$1, r]) ok = 0; n++ }
+        END { exit !(ok && n == 36 * (NR - n - 2)) }' "$TMP/sph1/droplet.csv" "$TMP/sph1/droplet_phi.csv"
+check "droplet.csv is droplet_phi.csv's mean over phi (phase, phase_s, phase_p)" \
+    awk -F, 'NR == FNR { if (FNR > 1) for (c = 6; c <= 8; c++) s[$1, $4, c] += $c / 36; next }
+        FNR > 1 { for (c = 5; c <= 9; c += (c == 5 ? 3 : 1)) { m = s[$1, $6, c == 5 ? 6 : c - 1]
+              if ((m - $c) ^ 2 > (1e-9 * $c) ^ 2 + 1e-300) bad = 1 } n++ }
+        END { exit bad || n == 0 }' "$TMP/sph1/droplet_phi.csv" "$TMP/sph1/droplet.csv"
+
 noise=$("$TG" --noise 8 | sed -n 's/.*relative std \([0-9.]*\) %.*/\1/p')
 check "default tables are quiet: primary-peak noise ${noise} % < 0.5 %" \
     awk -v n="$noise" 'BEGIN { exit !(n != "" && n < 0.5) }'
