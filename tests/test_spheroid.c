@@ -218,28 +218,36 @@ static void stokes_r(double cos_i, double cos_t, double *rs, double *rp)
 
 typedef struct {
     double theta_deg;  /* scattering angle */
-    double down;       /* the exit's vertical component (< 0: seen at the bow's top) */
+    double up;         /* the exit's component along up (< 0: seen at the bow's top) */
     double ws, wp;     /* Fresnel weights T R^k T of s and p */
     int ok;
 } Ray2;
 
-/* A ray at height h travelling +x through the ellipse of axis ratio c, k internal reflections. */
-static Ray2 trace2(double c, double n, double h, int k)
+/* A ray of sunlight from elevation e_deg, offset h from the centre across it (along up,
+ * the vertical across the light), through the ellipse of axis ratio c: k internal
+ * reflections. */
+static Ray2 trace2(double c, double n, double e_deg, double h, int k)
 {
     Ray2 r = { 0, 0, 1, 1, 0 };
-    V2 p = v2(-sqrt(1 - h * h / (c * c)), h), d = v2(1, 0);
-    double ci, ct, rs, rp;
+    V2 d0 = v2(cos(e_deg * DEG), -sin(e_deg * DEG)), up = v2(-d0.z, d0.x), d = d0, q = v2(h * up.x, h * up.z);
+    double a = d.x * d.x + d.z * d.z / (c * c), b = q.x * d.x + q.z * d.z / (c * c);
+    double disc = b * b - a * (q.x * q.x + q.z * q.z / (c * c) - 1), ci, ct, rs, rp;
+    if (disc < 0)
+        return r; /* misses the drop */
+    double t = (-b - sqrt(disc)) / a;
+    V2 p = v2(q.x + t * d.x, q.z + t * d.z);
     if (!snell2(&d, normal2(p, c), 1, n, &ci, &ct))
         return r;
     stokes_r(ci, ct, &rs, &rp);
     r.ws *= 1 - rs;
     r.wp *= 1 - rp;
-    for (int b = 0; b <= k; b++) {
-        double a = d.x * d.x + d.z * d.z / (c * c), bb = p.x * d.x + p.z * d.z / (c * c);
-        double t = -2 * bb / a;
+    for (int j = 0; j <= k; j++) {
+        a = d.x * d.x + d.z * d.z / (c * c);
+        b = p.x * d.x + p.z * d.z / (c * c);
+        t = -2 * b / a;
         p = v2(p.x + t * d.x, p.z + t * d.z);
         V2 m = normal2(p, c);
-        if (b == k)
+        if (j == k)
             break;
         double dm = dot2(d, m), cos_i = fabs(dm), s2 = n * n * (1 - cos_i * cos_i);
         if (s2 >= 1)
@@ -254,37 +262,39 @@ static Ray2 trace2(double c, double n, double h, int k)
     stokes_r(ct, ci, &rs, &rp); /* the same interface seen from outside: R is the same */
     r.ws *= 1 - rs;
     r.wp *= 1 - rp;
-    r.theta_deg = acos(fmax(-1, fmin(1, d.x))) / DEG;
-    r.down = d.z;
+    r.theta_deg = acos(fmax(-1, fmin(1, dot2(d, d0)))) / DEG;
+    r.up = dot2(d, up);
     r.ok = 1;
     return r;
 }
 
-/* The order's bow at the top: the extreme θ of the rays leaving downwards (the primary's
- * least θ, the secondary's greatest), by dense sampling then golden section. */
-static Ray2 top_bow(double c, double n, int k, double *h_out)
+/* The order's bow at the top (or the bottom) of the bow: the extreme θ of the rays seen
+ * there (the primary's least θ, the secondary's greatest), by dense sampling then golden
+ * section. */
+static Ray2 bow_end(double c, double n, double e_deg, int k, int top)
 {
-    const int m = 20000;
+    const int m = 40000;
     double sign = k == 1 ? 1 : -1, best = 1e9, hb = 0;
     for (int j = 1; j < m; j++) {
-        double h = c * (-1 + 2.0 * j / m);
-        Ray2 r = trace2(c, n, h, k);
-        if (r.ok && r.down < 0 && sign * r.theta_deg < best) {
+        double h = -1 + 2.0 * j / m;
+        Ray2 r = trace2(c, n, e_deg, h, k);
+        if (r.ok && (top ? r.up < 0 : r.up > 0) && sign * r.theta_deg < best) {
             best = sign * r.theta_deg;
             hb = h;
         }
     }
-    double lo = hb - 2 * c / m, hi = hb + 2 * c / m, g = (sqrt(5) - 1) / 2;
+    double lo = hb - 2.0 / m, hi = hb + 2.0 / m, g = (sqrt(5) - 1) / 2;
     for (int it = 0; it < 100; it++) {
         double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-        if (sign * trace2(c, n, a, k).theta_deg < sign * trace2(c, n, b, k).theta_deg)
+        if (sign * trace2(c, n, e_deg, a, k).theta_deg < sign * trace2(c, n, e_deg, b, k).theta_deg)
             hi = b;
         else
             lo = a;
     }
-    *h_out = 0.5 * (lo + hi);
-    return trace2(c, n, *h_out, k);
+    return trace2(c, n, e_deg, 0.5 * (lo + hi), k);
 }
+
+static Ray2 top_bow(double c, double n, int k) { return bow_end(c, n, 0, k, 1); }
 
 static double descartes_bow_deg(double n, int k)
 {
@@ -296,8 +306,8 @@ static double descartes_bow_deg(double n, int k)
 /* The 2-D method itself: a circle gives Descartes; the figures for red light. */
 static void test_second_method(double n)
 {
-    double h, sphere1 = 180 - top_bow(1.0, n, 1, &h).theta_deg, sphere2 = 180 - top_bow(1.0, n, 2, &h).theta_deg;
-    double top1 = 180 - top_bow(0.95, n, 1, &h).theta_deg, top2 = 180 - top_bow(0.95, n, 2, &h).theta_deg;
+    double sphere1 = 180 - top_bow(1.0, n, 1).theta_deg, sphere2 = 180 - top_bow(1.0, n, 2).theta_deg;
+    double top1 = 180 - top_bow(0.95, n, 1).theta_deg, top2 = 180 - top_bow(0.95, n, 2).theta_deg;
     tap_ok(fabs(sphere1 - descartes_bow_deg(n, 1)) < 1e-6 && fabs(sphere2 - descartes_bow_deg(n, 2)) < 1e-6,
            "2-D trace through a circle: the bows at Descartes' %.4f and %.4f deg (%.1e, %.1e)", descartes_bow_deg(n, 1),
            descartes_bow_deg(n, 2), sphere1 - descartes_bow_deg(n, 1), sphere2 - descartes_bow_deg(n, 2));
@@ -322,8 +332,7 @@ static void test_top_and_sides(void)
     if (!tap_ok(spheroid_trace(&mean, &s, &layout, &p) == 0 && droplet_trace(&sphere, &layout, &dp) == 0,
                 "trace the spheroid and the sphere at %g nm", lambda))
         return;
-    double h1, h2;
-    Ray2 r1 = top_bow(c, n, 1, &h1), r2 = top_bow(c, n, 2, &h2);
+    Ray2 r1 = top_bow(c, n, 1), r2 = top_bow(c, n, 2);
     int b1 = droplet_peak_bin(&s.slice[0], &layout, DROPLET_COL_K(1));
     int b2 = droplet_peak_bin(&s.slice[0], &layout, DROPLET_COL_K(2));
     double d1 = bin_bow_deg(b1) - (180 - r1.theta_deg), d2 = bin_bow_deg(b2) - (180 - r2.theta_deg);
@@ -352,6 +361,31 @@ static void test_top_and_sides(void)
     tap_ok(side, "phi 85-95 deg (the sides): both bows within one bin of the sphere's");
     droplet_free(&mean);
     droplet_free(&sphere);
+    spheroid_free(&s);
+}
+
+/* A sun 20 deg high: the bow's top and bottom see the drop differently (35.4 and 41.5 deg
+ * for the primary): slice 0 against the 2-D trace's top, the last slice against its bottom. */
+static void test_high_sun(void)
+{
+    const double lambda = 650, c = 0.95, e = 20, n = water_index(lambda);
+    DropletTable mean;
+    SpheroidSlices s;
+    SpheroidParams p = params(lambda, 300000, c, e, 0, SPHEROID_PHI_BINS);
+    if (!tap_ok(spheroid_trace(&mean, &s, &layout, &p) == 0, "trace the spheroid under a %g deg sun", e))
+        return;
+    double worst = 0;
+    char what[256] = "";
+    for (int end = 0; end < 2; end++)
+        for (int k = 1; k <= 2; k++) {
+            double want = 180 - bow_end(c, n, e, k, !end).theta_deg;
+            double got = bin_bow_deg(droplet_peak_bin(&s.slice[end ? s.nphi - 1 : 0], &layout, DROPLET_COL_K(k)));
+            worst = fmax(worst, fabs(got - want));
+            snprintf(what + strlen(what), sizeof what - strlen(what), "%s%s %s %.3f (2-D %.3f)", end || k > 1 ? ", " : "",
+                     end ? "bottom" : "top", k == 1 ? "primary" : "secondary", got, want);
+        }
+    tap_ok(worst <= 0.05, "sun %g deg high, axis ratio %g, %g nm: %s: within 0.05 deg (worst %.3f)", e, c, lambda, what, worst);
+    droplet_free(&mean);
     spheroid_free(&s);
 }
 
@@ -387,6 +421,7 @@ int main(void)
     test_determinism();
     test_energy();
     test_top_and_sides();
+    test_high_sun();
     test_sphere_turned();
     test_sphere_limit();
     buckets_free(&layout);
