@@ -857,6 +857,17 @@ static int report_light(const CompositorOptions *o, BowAzimuth *az)
     return 0;
 }
 
+/* Tables of spheroidal drops hold p(θ, φ) (droplet_phi.csv beside bands.csv), which the
+ * rendering does not read yet: it says so, the bows drawn from droplet.csv's mean over φ. */
+static void warn_spheroid(const CompositorOptions *o)
+{
+    char buf[4200];
+    if (access(beside_bands(o, NULL, "droplet_phi.csv", buf, sizeof buf), F_OK) == 0)
+        fprintf(stderr, "compositor: warning: these tables are of spheroidal drops (%s): their bows move with the "
+                "azimuth round the antisolar point, which the rendering does not follow yet: the bows are drawn "
+                "from the mean over it, the same at the bow's top and sides\n", buf);
+}
+
 int main(int argc, char **argv)
 {
     CompositorOptions o;
@@ -886,6 +897,8 @@ int main(int argc, char **argv)
     rc = load_colour(&o, &bands, &col);
     if (!rc)
         rc = write_tables_out(&o, &bands, &col);
+    if (!rc && images)
+        warn_spheroid(&o);
     BowAzimuth az = { 0 };
     if (!rc && images && o.light_probe)
         rc = report_light(&o, &az);
