@@ -742,9 +742,18 @@ static void test_speed(void)
     printf("# rec_why on 60 read files (16 KiB each) and 180 absent paths: %.0f us with an empty cache, %.0f us "
            "cached\n",
            1e6 * cold, 1e6 * warm);
-    tap_ok(rc == 0 && !stale && warm < 0.005,
-           "rec_why on a record of 60 files read and 180 absent is fast once they are cached (%.0f us < 5 ms)",
-           1e6 * warm);
+    /* The speed target holds for the build make render runs; under ASan (several times
+     * slower, and sharing the machine with the other tests) what is checked is that the
+     * cache spares the hashing. */
+#ifdef __SANITIZE_ADDRESS__
+    const double target = 1e9;
+#else
+    const double target = 0.005;
+#endif
+    tap_ok(rc == 0 && !stale && warm < target && warm < cold / 3,
+           "rec_why on a record of 60 files read and 180 absent is fast once they are cached (%.0f us%s, a third of "
+           "the %.0f us uncached at most)",
+           1e6 * warm, target < 1 ? " < 5 ms" : "", 1e6 * cold);
     rec_cache_clear();
     rec_key_free(&k);
 }

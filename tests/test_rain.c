@@ -272,6 +272,7 @@ static void tc_passes(const TestCam *c, RainGrey *g, BowAzimuth *az, int (*keep)
 {
     g->w = c->w, g->h = c->h;
     g->at = calloc((size_t)c->w * c->h, sizeof *g->at);
+    g->dir = NULL;
     az->w = (c->w + 3) / 4, az->h = (c->h + 3) / 4;
     az->psi_deg = malloc(sizeof(float) * (size_t)az->w * az->h);
     double d[3], a, p;
