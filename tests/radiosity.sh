@@ -12,7 +12,12 @@ TABLES=${TABLES:-$ROOT/build/tables}
 stats() { # IMAGE_A IMAGE_B CUT: the mean and max of |A - B| over CUT, and A's mean (first channel)
     oiiotool "$1" "$2" --absdiff --cut "$3" --printstats 2>/dev/null | awk '/Stats Avg/ { a = $3 } /Stats Max/ { m = $3 } END { print a, m }'
 }
-if AA=0 "$ROOT/tests/render.sh" "$ROOT/tests/scenes/radiosity.pov" 96 72 >"$TMP/r.log" 2>&1; then
+# One POV-Ray thread a pass (+WT1): with two, the threads of a pass that loads the cache
+# still gathered a few samples of their own now and then, in an order that differs from
+# run to run (max 0.0009 of the light, in 2 of about 10 CI runs): that is POV-Ray's thread
+# scheduling, which the compositor's noise estimate (rain.c: pass_noise) allows for; what
+# this checks is that the passes share one radiosity solution.
+if AA=0 DECLARES="+WT1" "$ROOT/tests/render.sh" "$ROOT/tests/scenes/radiosity.pov" 96 72 >"$TMP/r.log" 2>&1; then
     w=$(ls -d "$BANDS"/radiosity-*/96x72-fast-*)
     check "the scene pass saved radiosity's cache ($(wc -l <"$w/pass_scene.rca") samples)" test -s "$w/pass_scene.rca"
     read -r mean max < <(stats "$w/pass_grey.exr" "$w/pass_base.exr" 32x72+64+0)
