@@ -21,6 +21,7 @@
 #include "cli.h"
 #include "compose.h"
 #include "composite.h"
+#include "csv.h"
 #include "image_io.h"
 #include "phase.h"
 #include "rain.h"
@@ -242,12 +243,19 @@ static int add_grey(const CompositorOptions *o, const BandSet *bands, const Comp
     char buf[4200], err[1024];
     int rc = 0;
     const char *dpath = beside_bands(o, o->droplet, "droplet.csv", buf, sizeof buf);
-    if (phase_load(dpath, bands, &ps, err, sizeof err) != 0)
+    char *text = csv_read_text(dpath, "droplet table", err, sizeof err);
+    if (!text)
         return bad("%s", err);
-    if (c->stokes && phase_load_column(dpath, bands, "phase_s", &ps_s, err, sizeof err) != 0) {
+    if (phase_parse(text, bands, &ps, err, sizeof err) != 0) {
+        free(text);
+        return bad("%s", err);
+    }
+    if (c->stokes && phase_parse_column(text, bands, "phase_s", &ps_s, err, sizeof err) != 0) {
+        free(text);
         phase_free(&ps);
         return bad("%s (the polarizer and --stokes need droplet.csv's phase_s: make the tables again)", err);
     }
+    free(text);
     if (rain_add_grey(c, g, cp, &ps, c->stokes ? &ps_s : NULL, o->footprint, &st) != 0)
         rc = bad("out of memory");
     else if (st.mixed_pixels > st.rain_pixels / 1000) {
@@ -595,29 +603,36 @@ static void attr_list(char *buf, size_t len, const BandSet *b, const double *v, 
             used += (size_t)snprintf(buf + used, len - used, "%s%.9g", used ? "," : "", v[k * stride + c]);
 }
 
-/* Pixel p's light through the polarizer, if there is one (CIE XYZ): the scene's light and
- * the rain's unpolarized part at (1 + E) / 2, its polarized part S1 cos 2ψ + S2 sin 2ψ at
- * (1 − E) / 2 (E the extinction: an ideal polarizer has 0). */
-static void filtered_xyz(const CompositorOptions *o, const Result *r, size_t p, double out[3])
+/* What the polarizer passes, as weights of the Stokes parameters: S0 (the scene's light and
+ * the rain's unpolarized part) at (1 + E) / 2, the polarized part S1 cos 2ψ + S2 sin 2ψ at
+ * (1 − E) / 2 (E the extinction: an ideal polarizer has 0); without one, S0 alone. */
+typedef struct {
+    double s0, s1, s2;
+} Filter;
+
+static Filter filter_of(const CompositorOptions *o)
 {
-    const double *v = r->xyz + 3 * p;
-    if (!o->has_polarizer) {
-        memcpy(out, v, sizeof(double) * 3);
-        return;
-    }
-    const double *q = r->stokes + 6 * p, e = o->extinction;
-    double a = 2.0 * o->polarizer_deg * (3.14159265358979323846 / 180.0), c = cos(a), sn = sin(a);
+    if (!o->has_polarizer)
+        return (Filter){ 1.0, 0.0, 0.0 };
+    double a = 2.0 * o->polarizer_deg * (3.14159265358979323846 / 180.0), e = o->extinction;
+    return (Filter){ 0.5 * (1.0 + e), 0.5 * (1.0 - e) * cos(a), 0.5 * (1.0 - e) * sin(a) };
+}
+
+/* Pixel p's light through the filter (CIE XYZ). */
+static void filtered_xyz(const Filter *f, const Result *r, size_t p, double out[3])
+{
+    const double *v = r->xyz + 3 * p, *q = r->stokes ? r->stokes + 6 * p : NULL;
     for (int i = 0; i < 3; i++)
-        out[i] = 0.5 * (1.0 + e) * v[i] + 0.5 * (1.0 - e) * (c * q[i] + sn * q[3 + i]);
+        out[i] = f->s0 * v[i] + (q ? f->s1 * q[i] + f->s2 * q[3 + i] : 0.0);
 }
 
 /* The rain's light per band through the polarizer, in place (--rain-out). */
 static void filter_bands(const CompositorOptions *o, const Result *r, int nb)
 {
-    double a = 2.0 * o->polarizer_deg * (3.14159265358979323846 / 180.0), c = cos(a), sn = sin(a), e = o->extinction;
+    Filter f = filter_of(o);
     for (size_t i = 0; i < (size_t)r->w * (size_t)r->h * (size_t)nb; i++) {
         const float *q = r->rain_stokes + 2 * i;
-        r->rain[i] = (float)(0.5 * (1.0 + e) * r->rain[i] + 0.5 * (1.0 - e) * (c * q[0] + sn * q[1]));
+        r->rain[i] = (float)(f.s0 * r->rain[i] + f.s1 * q[0] + f.s2 * q[1]);
     }
 }
 
@@ -697,9 +712,10 @@ static int out_attrs(const CompositorOptions *o, const BandSet *bands, const Col
 static void exr_pixels(const CompositorOptions *o, const Colour *col, const Result *res, double gain, Image *out)
 {
     size_t n = (size_t)out->channels;
+    Filter f = filter_of(o);
     for (size_t p = 0; p < (size_t)res->w * (size_t)res->h; p++) {
         double rgb[3], v[3];
-        filtered_xyz(o, res, p, v);
+        filtered_xyz(&f, res, p, v);
         composite_srgb(col->m, v, rgb);
         for (int c = 0; c < 3; c++)
             out->pixels[n * p + c] = (float)(gain * (o->xyz_out ? v[c] : rgb[c]));
@@ -711,9 +727,10 @@ static void exr_pixels(const CompositorOptions *o, const Colour *col, const Resu
 /* The PNG's pixels into out (3 channels): as the EXR's, tone-mapped and sRGB-encoded. */
 static void png_pixels(const CompositorOptions *o, const Colour *col, const Result *res, double gain, Image *out)
 {
+    Filter f = filter_of(o);
     for (size_t p = 0; p < (size_t)res->w * (size_t)res->h; p++) {
         double rgb[3], v[3];
-        filtered_xyz(o, res, p, v);
+        filtered_xyz(&f, res, p, v);
         composite_srgb(col->m, v, rgb);
         double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
         composite_tone(o->tonemap, toned);

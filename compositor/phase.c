@@ -140,20 +140,14 @@ int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, siz
     return phase_parse_column(text, b, "phase", ps, err, errlen);
 }
 
-int phase_load_column(const char *path, const BandSet *b, const char *column, PhaseSet *ps, char *err,
-                      size_t errlen)
+int phase_load(const char *path, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)
 {
     char *text = csv_read_text(path, "droplet table", err, errlen);
     if (!text)
         return -1;
-    int rc = phase_parse_column(text, b, column, ps, err, errlen);
+    int rc = phase_parse(text, b, ps, err, errlen);
     free(text);
     return rc;
-}
-
-int phase_load(const char *path, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)
-{
-    return phase_load_column(path, b, "phase", ps, err, errlen);
 }
 
 /* The bin holding α (0 ≤ α ≤ 180). */

@@ -23,8 +23,6 @@ int phase_load(const char *droplet_csv, const BandSet *b, PhaseSet *ps, char *er
 int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, size_t errlen);
 /* The same for another column of droplet.csv: "phase_s" is the light polarized along the
  * bow (perpendicular to the scattering plane), phase = (phase_s + phase_p) / 2. */
-int phase_load_column(const char *droplet_csv, const BandSet *b, const char *column, PhaseSet *ps, char *err,
-                      size_t errlen);
 int phase_parse_column(const char *text, const BandSet *b, const char *column, PhaseSet *ps, char *err,
                        size_t errlen);
 void phase_free(PhaseSet *ps);
