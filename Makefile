@@ -42,11 +42,11 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.s
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \
-               tests/polarization.sh tests/spheroid_render.sh
+               tests/polarization.sh tests/spheroid_render.sh tests/rain_samples.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 CHECK_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/any_scene.sh tests/animation.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/figures.sh \
-               tests/options.sh
+               tests/options.sh tests/rain_samples.sh
 
 # make render runs build/bin/iris with these variables as its options (iris --help, the
 # README's table): the block below is printed by `build/bin/iris --make-vars` and

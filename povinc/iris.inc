@@ -110,13 +110,21 @@
                 str(Iris__Table_Format, 0, 0), ": run make tables")
 #end
 
-#ifndef (Iris_Rain_Samples) #declare Iris_Rain_Samples = 6; #end
 #ifndef (Iris_Sun_Samples) #declare Iris_Sun_Samples = 8; #end
 #ifndef (Iris_Rain_Shadows) #declare Iris_Rain_Shadows = true; #end
 #ifndef (Iris_Rain_Reflected) #declare Iris_Rain_Reflected = true; #end
+#ifndef (Iris_Rain_Interval_Depth) #declare Iris_Rain_Interval_Depth = 0.25; #end
 // POV-Ray stops with "internal nesting limit" somewhere between 256 and 400 intervals.
-#if (Iris_Rain_Samples < 1 | Iris_Rain_Samples > 256 | Iris_Rain_Samples != int(Iris_Rain_Samples))
-  #error concat("iris.inc: Iris_Rain_Samples=", str(Iris_Rain_Samples, 0, -1), " is not a whole number 1..256")
+#declare Iris__Rain_Samples_Cap = 256;
+// Fewer than 6 never: thin rain keeps the samples it always had (its density's shafts).
+#declare Iris__Rain_Samples_Floor = 6;
+#ifdef (Iris_Rain_Samples)
+  #if (Iris_Rain_Samples < 1 | Iris_Rain_Samples > Iris__Rain_Samples_Cap | Iris_Rain_Samples != int(Iris_Rain_Samples))
+    #error concat("iris.inc: Iris_Rain_Samples=", str(Iris_Rain_Samples, 0, -1), " is not a whole number 1..256")
+  #end
+#end
+#if (Iris_Rain_Interval_Depth <= 0)
+  #error concat("iris.inc: Iris_Rain_Interval_Depth=", str(Iris_Rain_Interval_Depth, 0, -1), " is not an optical depth > 0")
 #end
 #if (Iris_Sun_Samples < 0 | Iris_Sun_Samples != int(Iris_Sun_Samples))
   #error concat("iris.inc: Iris_Sun_Samples=", str(Iris_Sun_Samples, 0, -1), " is not a whole number >= 0")
@@ -133,15 +141,16 @@
 // Media are sampled at fixed points, never adaptively: a rain pass is recovered as its
 // difference from the scene pass, so both must put their samples at the same points
 // whatever light the rain adds. Fixed samples do that: POV-Ray's method 2, one sample at
-// the middle of each of Iris_Rain_Samples equal intervals of a ray's way through the
-// rain, each dimmed by the rain before it. Its default, method 3, puts 3 trapezoids of 6
+// the middle of each of N equal intervals of a ray's way through the rain's container,
+// each dimmed by the rain before it. Its default, method 3, puts 3 trapezoids of 6
 // samples' ends over the whole way: where the light a drop sends falls off along the ray
 // (the sunlight and the view both dimmed deeper in), the trapezoids overshoot, by 28 % on
 // the default scene's rain, 52 % on the fogbow's and 3.2x on the glory's fog sea, against
-// 200 samples; at 6 midpoints the same rains come out 1.6 % and 5.2 % low (the glory's
-// scene takes 24), for fewer density evaluations.
-#macro Iris__Media_Sampling()
-  method 2 intervals Iris_Rain_Samples samples 1 jitter 0
+// 200 samples. N is one number for every ray through a rain (POV-Ray's intervals), so it
+// is chosen for the ray that needs most (Iris__Rain_Samples_For, below), and the rest
+// of the midpoint rule's error is taken out analytically (Iris__Interval_Fn).
+#macro Iris__Media_Sampling(N)
+  method 2 intervals N samples 1 jitter 0
 #end
 #declare Iris_Sun_Distance = 1e7;
 
@@ -471,14 +480,16 @@
   }
 #end
 
-// The in-scattering medium of a rain pass (or the preview): density Rain times the pass's
-// angular encoding. Light arrives along -sun and leaves towards the camera.
-#macro Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Sun, Gains)
+// The in-scattering medium of a rain pass (or the preview): the rain's density, as its
+// intervals' light has it (Interval, a function of the point and the eye:
+// Iris__Interval_Fn), sampled at N intervals, times the pass's angular encoding. Light
+// arrives along -sun and leaves towards the camera.
+#macro Iris__Scattering(L, Cx, Cy, Cz, Sigma, Mask, Sun, Gains, N, Interval)
   // alpha / 180 deg, from 0 at the antisolar point to 1 at the sun (a value of 1 would
   // wrap to 0: only the one ray straight at the sun's centre)
   #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz) } }
   media {
-    Iris__Media_Sampling()
+    Iris__Media_Sampling(N)
     #if (Iris__Pass_Kind = Iris__Kind_Light)
       // The light probe: isotropic, each light in a channel of its own (Iris__Rain_Copy),
       // lifted above the scene's light by the grey pass's gain (its base is subtracted).
@@ -562,7 +573,7 @@
         }
       }
     #end
-    density { Rain }
+    density { function { Interval(x, y, z) } color_map { [0 rgb 0] [1 rgb Iris__Interval_Max] } }
     density { Mask }
     density { Sun }
   }
@@ -578,18 +589,19 @@
 // stands (its shadow rays test what lies between; POV-Ray lights no media with a
 // shadowless light), Colour, Gains (per channel; a bands pass' band gains multiply them),
 // Mask (a density: where that light reaches), Sun (a density: the light's transmittance
-// through the rain). Casts: whether it dims the shadow rays of its own light and the
-// scene's; Seen: 0 by every ray, 1 by camera rays only, 2 in reflections only. One container
-// holds all the media a ray meets there: POV-Ray lights a ray's media with the lights of
-// the object the ray leaves, so overlapping copies lit by different lights cannot work.
-#macro Iris__Rain_Copy(Shape, Eye, Lit, L, Light_Pos, Colour, Gains, Sigma, Rain, Mask, Sun, Ext, Casts, Seen)
+// through the rain), N (media samples) and Interval (the rain's density, Iris__Scattering).
+// Casts: whether it dims the shadow rays of its own light and the scene's; Seen: 0 by
+// every ray, 1 by camera rays only, 2 in reflections only. One container holds all the
+// media a ray meets there: POV-Ray lights a ray's media with the lights of the object the
+// ray leaves, so overlapping copies lit by different lights cannot work.
+#macro Iris__Rain_Copy(Shape, Eye, Lit, L, Light_Pos, Colour, Gains, Sigma, Mask, Sun, N, Interval, Ext, Casts, Seen)
   #local Cx = Eye.x; #local Cy = Eye.y; #local Cz = Eye.z;
   #local Copy = object {
     Shape
     hollow
     pigment { rgbt 1 }
     interior {
-      #if (Lit) Iris__Scattering(L, Cx, Cy, Cz, Sigma, Rain, Mask, Sun, Gains) #end
+      #if (Lit) Iris__Scattering(L, Cx, Cy, Cz, Sigma, Mask, Sun, Gains, N, Interval) #end
       media { Ext }
     }
     #if (Seen = 1) no_reflection #end
@@ -637,7 +649,7 @@
 
 // The sunlight's way through the rain. POV-Ray would dim the light reaching a media
 // sample by tracing a shadow ray through the rain and integrating every medium of its
-// container along it at Iris_Rain_Samples points, the scattering medium's density
+// container along it at its media samples, the scattering medium's density
 // included: three quarters of a rain pass (measured on the default scene), and its few
 // samples dim the sunlight there by 5 % too much. So the rain is no_shadow wherever it is
 // lit, other objects still shadow it, and each sample's density carries the transmittance
@@ -671,6 +683,233 @@
   function { Along(x, y, z, Exit(x, y, z)) }
 #end
 
+// ---- media samples by optical depth ----------------------------------------------------
+// POV-Ray's method 2 splits every ray's way through a rain's container into the same N
+// intervals and takes each interval's light as its middle's, dimmed by the rain before
+// that middle. Into rain the light a drop sends falls off along the ray: the view fades
+// by the rain before the drop, and the sunlight reaching the drop by the rain it crossed,
+// more deeply in. Across an interval the light goes nearly as exp(-X t), t from -1/2 to
+// 1/2, X the interval's decay (its optical depth along the ray plus the change of the
+// sunlight's along it); the midpoint rule gives it as 1, the integral is
+// sinh(X / 2) / (X / 2): 1 % low at X = 0.5, 8.7 % at X = 1.5 (a slab of optical depth 3
+// in 6 samples, the sun 120 deg from the view), 58 % at X = 5 (optical depth 10).
+// So two things, both the same in every pass:
+//   - the samples: N, when the scene does not declare Iris_Rain_Samples, such that no
+//     interval of the camera's rays through the rain has an optical depth above
+//     Iris_Rain_Interval_Depth (0.25), at least 6 and at most 256 (Iris__Rain_Depth
+//     measures the rays, Iris__Rain_Samples_For chooses);
+//   - the exponential: each media sample takes, for its light, the density its whole
+//     interval's light asks (Iris__Interval_Fn), exact for rain whose density is linear
+//     along the interval at any optical depth, where the container is a box or
+//     Iris_Bow_Shell's shell; in other containers the midpoint rule stays as it is.
+
+// The part t0 < t < t1 (t >= 0) of the line E + t D inside the box Lo..Hi, as <t0, t1>:
+// t1 <= t0 when the line misses the box.
+#macro Iris__Box_Span(E, D, Lo, Hi)
+  #local Ea = array[3] { E.x, E.y, E.z };
+  #local Da = array[3] { D.x, D.y, D.z };
+  #local La = array[3] { Lo.x, Lo.y, Lo.z };
+  #local Ha = array[3] { Hi.x, Hi.y, Hi.z };
+  #local T0 = 0; #local T1 = 1e30;
+  #for (A, 0, 2)
+    #if (Da[A] = 0)
+      #if (Ea[A] < La[A] | Ea[A] > Ha[A]) #local T1 = -1; #end
+    #else
+      #local U = (La[A] - Ea[A]) / Da[A]; #local V = (Ha[A] - Ea[A]) / Da[A];
+      #local T0 = max(T0, min(U, V)); #local T1 = min(T1, max(U, V));
+    #end
+  #end
+  <T0, T1>
+#end
+
+// The optical depth K * the integral of F along the ray E + t D (D a unit vector) through
+// the box Lo..Hi, by the midpoint rule in 64 steps.
+#macro Iris__Ray_Depth(E, D, Lo, Hi, K, F)
+  #local S = Iris__Box_Span(E, D, Lo, Hi);
+  #local Tau = 0;
+  #if (S.v > S.u)
+    #local M = 64;
+    #local Len = S.v - S.u;
+    #local Sum = 0;
+    #for (J, 0, M - 1)
+      #local P = E + (S.u + (J + 0.5) / M * Len) * D;
+      #local Sum = Sum + F(P.x, P.y, P.z);
+    #end
+    #local Tau = K * Len / M * Sum;
+  #end
+  Tau
+#end
+
+// The largest optical depth a camera ray sees through the rain F (its density, zero
+// outside it) in the box Lo..Hi, K the extinction per unit length at density 1. With
+// Iris_Camera, over its view (16 x 12 rays from its corners in), and with Water (the
+// water's height H) the same rays mirrored in the water, as the rain seen in it; without,
+// over rays from the eye E to 6 x 6 x 6 points through the box. From its 64 steps a ray
+// a step wide (1.5 % of its length) may be missed, and a dense streak between the rays.
+#macro Iris__Rain_Depth(Lo, Hi, E, K, F, Water, H)
+  #local Tau = 0;
+  #ifdef (Iris_Camera_Pos)
+    #local O = Iris_Camera_Pos;
+    #local Fw = vnormalize(Iris_Camera_Look_At - O);
+    #local Rt = vnormalize(vcross((abs(Fw.y) < 0.999 ? y : z), Fw));
+    #local Up = vcross(Fw, Rt);
+    #local Th = tan(radians(Iris_Camera_Angle / 2));
+    #local Tv = Th * image_height / image_width;
+    #local Nu = 16; #local Nv = 12;
+    #for (I, 0, Nu - 1)
+      #for (J, 0, Nv - 1)
+        #local D = vnormalize(Fw + (2 * I / (Nu - 1) - 1) * Th * Rt + (2 * J / (Nv - 1) - 1) * Tv * Up);
+        #local Tau = max(Tau, Iris__Ray_Depth(O, D, Lo, Hi, K, F));
+        #if (Water & D.y < 0)
+          #local Tau = max(Tau, Iris__Ray_Depth(<O.x, 2 * H - O.y, O.z>, <D.x, -D.y, D.z>, Lo, Hi, K, F));
+        #end
+      #end
+    #end
+  #else
+    #for (I, 0, 215)
+      #local P = Lo + (Hi - Lo) * <mod(I, 6), mod(div(I, 6), 6), div(I, 36)> / 5;
+      #if (vlength(P - E) > 0)
+        #local Tau = max(Tau, Iris__Ray_Depth(E, vnormalize(P - E), Lo, Hi, K, F));
+      #end
+    #end
+  #end
+  Tau
+#end
+
+// The media samples of a rain whose camera rays see optical depths up to Tau: the
+// scene's Iris_Rain_Samples, or enough for intervals of Iris_Rain_Interval_Depth at most,
+// 6 to 256; a warning when the intervals come out more than twice that deep.
+#macro Iris__Rain_Samples_For(Tau)
+  #local Aim = Iris_Rain_Interval_Depth;
+  #local Want = max(Iris__Rain_Samples_Floor, ceil(Tau / Aim - 1e-9));
+  #ifdef (Iris_Rain_Samples)
+    #local N = Iris_Rain_Samples;
+    #if (Tau / N > 2 * Aim)
+      #warning concat("iris.inc: Iris_Rain_Samples=", str(N, 0, 0), " leaves this rain's intervals an optical depth of up to ",
+                      str(Tau / N, 0, 2), " along the camera's rays (without it iris.inc takes ", str(min(Want, Iris__Rain_Samples_Cap), 0, 0),
+                      ", ", str(Aim, 0, 2), " each): its light is off where its density changes along them")
+    #end
+  #else
+    #local N = min(Want, Iris__Rain_Samples_Cap);
+    #if (Want > Iris__Rain_Samples_Cap)
+      #warning concat("iris.inc: this rain's optical depth along the camera's rays reaches ", str(Tau, 0, 1), ": its ",
+                      str(Iris__Rain_Samples_Cap, 0, 0), " media samples, the most POV-Ray takes, leave intervals of up to ",
+                      str(Tau / N, 0, 2), " (aim ", str(Aim, 0, 2), "), and its light is off where its density changes along them: ",
+                      "end its box where its light comes from, or thin it")
+    #end
+  #end
+  N
+#end
+
+// The density, over Iris__Interval_Max (a function in 0..1 of x, y, z), that a media sample
+// of a ray from the eye E takes for the light of its whole interval. POV-Ray takes the
+// interval's light as its middle's, dimmed to the middle. Against the middle, a point t
+// along the interval (-ds/2..ds/2) has density rho(t), and its light is dimmed by
+// exp(-a A(t)) more, A the density's integral from the middle to t along the ray:
+// a = Kv + Ks s, the view's extinction per unit length at density 1 (Kv) and the
+// sunlight's (Ks) times s, how much the sunlight's way to the point (through the box
+// Lo_S..Hi_S towards L, as Iris__Sun_T) lengthens per unit along the ray. The interval's
+// light is then that of a density
+//   (1 / ds) integral rho(t) exp(-a A(t)) dt = (exp(a A-) - exp(-a A+)) / (a ds)
+// (A+ and A- the density's integrals over the two halves, by the trapezoid rule from
+// Rain_F at the middle and the two ends), times exp(Kv (rho(0) ds / 2 - A-)): POV-Ray
+// dims the middle by the middle's own density over the first half. Exact for a density
+// linear along the interval, at any optical depth; for thin rain the mean of the
+// midpoint and trapezoid rules. Kind: what the container is (Iris__Container_Kind). In
+// a box Lo..Hi the interval is the N-th part of the line's way through it from the eye
+// on; in Iris_Bow_Shell's shell (Near to Far round E), of Far - Near, and the sunlight's
+// part of the decay is left out (its way through the shell is not the box's: about a
+// quarter of the view's for the shell's rays, which the sunlight leaves by the cone
+// outside the secondary); elsewhere the density is Rain_F, the midpoint rule. A ray that
+// ends on something inside the box is corrected for a longer interval's exponential,
+// and its density averaged over a longer way: at most X^2 / 24 too bright, X the deepest
+// interval's decay, which Iris_Rain_Interval_Depth keeps small. A density that changes
+// across the sunlight's way is not followed.
+#declare Iris__Interval_Max = 2;
+// The token x, y or z (axis A) in a function's code.
+#macro Iris__Axis_Token(A) #switch (A) #case (0) x #break #case (1) y #break #else z #end #end
+#macro Iris__Interval_Fn(E, Kind, Lo, Hi, Near, Far, N, Kv, L, Lo_S, Hi_S, Ks, Rain_F)
+  // The line from the eye through the sample, E + t (P - E), P at t = 1, crosses the box
+  // Lo..Hi from t0 to t1: per axis (e: the eye, q = P - E), at (lo - e) / q and
+  // (hi - e) / q, which is which fixed by the side of the slab the eye is on. Dt = t1 -
+  // max(0, t0): the way in units of |P - E|, its N-th part an interval. Dt_R takes 1 / q.
+  #local Ea = array[3] { E.x, E.y, E.z };
+  #local Ca = array[3] { Lo.x - E.x, Lo.y - E.y, Lo.z - E.z };
+  #local Da = array[3] { Hi.x - E.x, Hi.y - E.y, Hi.z - E.z };
+  #local Dt_R = function(x, y, z) {
+    min(1e30
+      #for (A, 0, 2)
+        #if (Ca[A] > 0) , Da[A] * Iris__Axis_Token(A)
+        #elseif (Da[A] < 0) , Ca[A] * Iris__Axis_Token(A)
+        #else , select(Iris__Axis_Token(A), Ca[A] * Iris__Axis_Token(A), 1e30, Da[A] * Iris__Axis_Token(A))
+        #end
+      #end
+    ) - max(0
+      #for (A, 0, 2)
+        #if (Ca[A] > 0) , Ca[A] * Iris__Axis_Token(A)
+        #elseif (Da[A] < 0) , Da[A] * Iris__Axis_Token(A)
+        #end
+      #end
+    ) }
+  #local Ex = Ea[0]; #local Ey = Ea[1]; #local Ez = Ea[2];
+  // The sunlight's way from a point towards L to where it leaves the box Lo_S..Hi_S (as
+  // Iris__Sun_T): its change across the interval, Exit at the end minus at the start.
+  #local Sa = array[3] { L.x, L.y, L.z };
+  #local Fa = array[3] { (L.x > 0 ? Hi_S.x : Lo_S.x), (L.y > 0 ? Hi_S.y : Lo_S.y), (L.z > 0 ? Hi_S.z : Lo_S.z) };
+  #local Exit = function(x, y, z) { min(1e30 #for (A, 0, 2) #if (Sa[A] != 0) , (Fa[A] - Iris__Axis_Token(A)) / Sa[A] #end #end) }
+  // Mean: h half an interval's length, g = a h, the decay over it; m the density at P, n
+  // and p at the interval's ends. Half: d half an interval in t.
+  #local D_Max = Iris__Interval_Max;
+  #local Kv2 = 0.5 * Kv;
+  #local Mean = function(h, g, m, n, p) {
+    min(D_Max, select(abs(g) * (n + 2 * m + p) - 1e-6, exp(Kv2 * h * (m - n)) * 0.25 * (n + 2 * m + p),
+      (exp(min(30, Kv2 * h * (m - n) + 0.5 * g * (m + n))) - exp(max(-60, min(30, Kv2 * h * (m - n) - 0.5 * g * (m + p))))) / (2 * g))) / D_Max }
+  #local Half = function(x, y, z, d, h) {
+    Mean(h, Kv * h + 0.5 * Ks * (Exit(x + d * (x - Ex), y + d * (y - Ey), z + d * (z - Ez)) - Exit(x - d * (x - Ex), y - d * (y - Ey), z - d * (z - Ez))),
+         Rain_F(x, y, z),
+         Rain_F(x - d * (x - Ex), y - d * (y - Ey), z - d * (z - Ez)), Rain_F(x + d * (x - Ex), y + d * (y - Ey), z + d * (z - Ez))) }
+  #local At = function(x, y, z, d) { Half(x, y, z, d, d * sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))) }
+  #local Inv = 0.5 / N;
+  #switch (Kind)
+    #case (Iris__Container_Box)
+      function { At(x, y, z, Inv * max(0, Dt_R(1 / (x - Ex), 1 / (y - Ey), 1 / (z - Ez)))) }
+    #break
+    #case (Iris__Container_Shell)
+      // Half an interval is (Far - Near) / 2N long; the view's decay alone.
+      #local H_Shell = Inv * (Far - Near);
+      #local Half_Shell = function(x, y, z, d, h) {
+        Mean(h, Kv * h, Rain_F(x, y, z),
+             Rain_F(x - d * (x - Ex), y - d * (y - Ey), z - d * (z - Ez)), Rain_F(x + d * (x - Ex), y + d * (y - Ey), z + d * (z - Ez))) }
+      function { Half_Shell(x, y, z, H_Shell / max(1e-30, sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))), H_Shell) }
+    #break
+    #else
+      // The midpoint rule as POV-Ray has it.
+      function { Rain_F(x, y, z) / D_Max }
+  #end
+#end
+
+// What a rain's container is for the rays from eye E, as Iris__Interval_Fn takes it: a
+// box (its inside, In, fills its bounding box Lo..Hi at 6 x 6 x 6 points), the Iris_Bow_Shell
+// last made (its box, and E its eye), or neither.
+#declare Iris__Container_Other = 0;
+#declare Iris__Container_Box = 1;
+#declare Iris__Container_Shell = 2;
+#macro Iris__Container_Kind(E, In, Lo, Hi)
+  #local Kind = Iris__Container_Box;
+  #for (I, 0, 215)
+    #local P = Lo + (Hi - Lo) * (<mod(I, 6), mod(div(I, 6), 6), div(I, 36)> + 0.5) / 6;
+    #if (In(P.x, P.y, P.z) < 0.5) #local Kind = Iris__Container_Other; #end
+  #end
+  #ifdef (Iris__Shell_Eye)
+    #local Scale = 1e-9 * (1 + vlength(Hi - Lo) + vlength(Lo));
+    #if (Kind = Iris__Container_Other & vlength(Lo - Iris__Shell_Lo) < Scale & vlength(Hi - Iris__Shell_Hi) < Scale &
+         vlength(E - Iris__Shell_Eye) < Scale)
+      #local Kind = Iris__Container_Shell;
+    #end
+  #end
+  Kind
+#end
+
 // Rain: a density block (the drops' density in 0..1 over world space). The rain is drawn
 // as copies, each lit by one light and seen from one eye: with Iris_Water, the rain seen
 // in the water is lit for the eye mirrored in it, and the sunlight the water reflects up
@@ -685,19 +924,30 @@
   #end #end
   #declare Iris__Rain_Called = true;
   #local E = Iris__Rain_Eye(Camera_Pos);
+  #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
+  #ifdef (Iris_Water_Height) #local Water = true; #local H = Iris_Water_Height; #else #local Water = false; #local H = 0; #end
+  // The media samples, from the optical depth the camera's rays see (the same in every
+  // pass): Iris_Rain_Samples_Used and Iris_Rain_Depth_Seen tell the scene what was chosen.
+  #local K = Sigma * Iris_Qext_Mean;
+  #local In = function { pattern { object { Shape } } }
+  #local Rain_In = function { In(x, y, z) * Rain_F(x, y, z) }
+  #declare Iris_Rain_Depth_Seen = Iris__Rain_Depth(Lo, Hi, E, K, Rain_In, Water, H);
+  #declare Iris_Rain_Samples_Used = Iris__Rain_Samples_For(Iris_Rain_Depth_Seen);
+  #local N = Iris_Rain_Samples_Used;
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed
   // identically in the scene pass and in the rain passes it is subtracted from.
   // What POV-Ray shows (the scene pass, a preview) is dimmed by exp(-tau) in its output:
   // tau / gamma in working values. The passes the compositor decodes keep tau itself.
   #local Shown = (Iris__Pass_Kind = Iris__Kind_Scene | Iris__Pass_Kind = Iris__Kind_Preview);
+  #local Kv = K / (Shown ? Iris__Ext_Gamma : 1);
   #local Extinction = media {
-    Iris__Media_Sampling()
-    absorption rgb Sigma * Iris_Qext_Mean / (Shown ? Iris__Ext_Gamma : 1)
+    Iris__Media_Sampling(N)
+    absorption rgb Kv
     density { Rain }
   }
   #local Lit = (Iris__Pass_Kind != Iris__Kind_Scene & Iris__Pass_Kind != Iris__Kind_Base);
-  #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
-  #ifdef (Iris_Water_Height) #local Water = true; #local H = Iris_Water_Height; #else #local Water = false; #end
+  // The rays' way through the rain, for the midpoint rule's correction: above the water.
+  #local Lo_V = <Lo.x, (Water ? max(Lo.y, H) : Lo.y), Lo.z>; #local Hi_V = Hi;
   #if (Iris__Light = 0)
     // The sun.
     #local L = Iris_Sun_Dir;
@@ -739,22 +989,31 @@
   // The light's way through the rain: to Shape's box, or to the water coming up from it.
   #if (Iris__Light = 1) #local Lo = <Lo.x, max(Lo.y, H), Lo.z>; #end
   #if (Iris_Sun_Samples > 0)
-    #local In = function { pattern { object { Shape } } }
-    #local Sun_T = Iris__Sun_T(Lo, Hi, L, Sigma * Iris_Qext_Mean, function { In(x, y, z) * Rain_F(x, y, z) })
+    #local Sun_T = Iris__Sun_T(Lo, Hi, L, K, Rain_In)
     #local Sun = density { function { Sun_T(x, y, z) } }
     #local Casts = (Iris__Pass_Kind = Iris__Kind_Scene & Iris_Rain_Shadows);
+    #local Ks = K;
   #else
+    // POV-Ray's shadow rays through the extinction medium.
     #local Sun = density { rgb 1 }
     #local Casts = true;
+    #local Ks = Kv;
   #end
+  #local Kind = Iris__Container_Kind(E, In, Lo_V, Hi_V);
+  #local Near = 0; #local Far = 0;
+  #if (Kind = Iris__Container_Shell) #local Near = Iris__Shell_Near; #local Far = Iris__Shell_Far; #end
+  #local Interval = Iris__Interval_Fn(E, Kind, Lo_V, Hi_V, Near, Far, N, Kv, L, Lo, Hi, Ks, Rain_F)
   #if (!Water)
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, (Iris_Rain_Reflected ? 0 : 1))
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Mask, Sun, N, Interval, Extinction, Casts, (Iris_Rain_Reflected ? 0 : 1))
   #else
+    // Seen in the water, from the mirrored eye: a shell round the eye is no shell round it.
+    #local E_M = <E.x, 2 * H - E.y, E.z>;
+    #local Interval_M = Iris__Interval_Fn(E_M, Iris__Container_Kind(E_M, In, Lo_V, Hi_V), Lo_V, Hi_V, 0, 0, N, Kv, L, Lo, Hi, Ks, Rain_F)
     // The rain seen directly, and the rain seen in the water, lit for the mirrored eye
     // (not in the light probe: its azimuths are the direct view's, for the bows' report).
     #local Lit_Mirrored = (Lit & Iris__Pass_Kind != Iris__Kind_Light);
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, Casts, 1)
-    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit_Mirrored, L, Pos, C, G, Sigma, Rain, Mask, Sun, Extinction, false, 2)
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Mask, Sun, N, Interval, Extinction, Casts, 1)
+    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit_Mirrored, L, Pos, C, G, Sigma, Mask, Sun, N, Interval_M, Extinction, false, 2)
   #end
 #end
 
@@ -819,12 +1078,16 @@
   #end
   #local Lo = max(1, Lo - 4); #local Hi = min(89, Hi + 4);
   #local H = 1.01 * Far;
-  intersection {
+  #local Shell = intersection {
     sphere { Eye, Far }
     #if (Near > 0) sphere { Eye, Near inverse } #end
     cone { Eye, 0, Eye + H * A, H * tan(radians(Hi)) }
     cone { Eye, 0, Eye + H * A, H * tan(radians(Lo)) inverse }
   }
+  // The rain macros know it by its box: each ray from Eye crosses it from Near to Far.
+  #declare Iris__Shell_Lo = min_extent(Shell); #declare Iris__Shell_Hi = max_extent(Shell);
+  #declare Iris__Shell_Eye = Eye; #declare Iris__Shell_Near = Near; #declare Iris__Shell_Far = Far;
+  object { Shell }
 #end
 
 #version Iris_Inc_Temp;

@@ -9,10 +9,10 @@
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 5 ambient_light 0 }
 // The fog is optically thick: its light comes from the top few metres, where the sunlight
-// and the view both fade within about 11 m along a ray, so each ray takes 24 samples
-// through it (iris.inc's 6 would come out 97 % dark) and the fog box ends 25 m below
-// its top, deeper than any light comes from (0.3 % of it against a 150 m sea).
-#declare Iris_Rain_Samples = 24;
+// and the view both fade within about 11 m along a ray. iris.inc gives each ray through
+// it as many media samples as its optical depth asks (Iris_Rain_Samples_Used), so the fog
+// box ends 25 m below its top, deeper than any light comes from (0.3 % of it against a
+// 150 m sea): a deeper box would cost samples and add nothing.
 #include "iris.inc"
 
 #declare Eye = <0, 17.9, 0>;                     // the observer's eyes, 10-18 m above the fog
