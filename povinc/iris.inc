@@ -62,8 +62,17 @@
 // Camera_Pos is where the camera is: the rain's scattering angle is measured from it.
 // Iris_Eye as Camera_Pos means Iris_Camera's location; another point is warned of.
 // Settings (declare before including to change):
-//   Iris_Rain_Samples       media samples per ray through rain, fixed, the same in every pass (6);
-//                           more for optically thick rain (one per extinction length or so)
+//   Iris_Rain_Samples       media samples per ray through rain, the same in every pass; by
+//                           default each rain macro chooses them from its optical depth
+//                           along the camera's rays (Iris_Camera's view, else every ray
+//                           from Camera_Pos through the shape's box): intervals of at most
+//                           Iris_Rain_Interval_Depth, at least 6 and at most 256, past which
+//                           it warns. A number 1..256 fixes it (warned of when it leaves
+//                           intervals over twice that depth). Each macro then declares
+//                           Iris_Rain_Samples_Used, Iris_Rain_Depth_Seen (the largest optical
+//                           depth along those rays) and Iris_Rain_Depth_Box (its box's
+//                           diagonal at full density); see "media samples by optical depth"
+//   Iris_Rain_Interval_Depth the optical depth each interval may have (0.25)
 //   Iris_Sun_Samples        points at which the sunlight's way through the rain to each media
 //                           sample is sampled, for its transmittance (8; see "the sunlight's
 //                           way" below); 0: POV-Ray's own shadow rays through the rain (slow)
@@ -91,7 +100,12 @@
 // way to each sample by exp(-Sigma * Qext * the rain along the way), sampled at
 // Iris_Sun_Samples points; the rain itself then casts no shadow wherever it is lit (the
 // preview and the rain passes), so a preview's ground under the rain lacks the rain's
-// shadow, which make render's scene pass has.
+// shadow, which make render's scene pass has. Thick rain: each ray through the rain is
+// sampled at N points, N chosen from the optical depth the camera's rays see (the
+// default scene's curtain 9, the fogbow's fog 26, the glory's fog sea 162), and each
+// sample's light is its interval's integral, not its midpoint's value: a uniform slab
+// comes out within 0.1 % of its closed form at optical depths 0.1 to 10
+// (tests/rain_samples.sh; the midpoint rule at 6 samples was 8.7 % low at 3, 58 % at 10).
 
 #ifndef (Iris_Inc_Temp)
 #declare Iris_Inc_Temp = version;
@@ -932,6 +946,8 @@
   #local In = function { pattern { object { Shape } } }
   #local Rain_In = function { In(x, y, z) * Rain_F(x, y, z) }
   #declare Iris_Rain_Depth_Seen = Iris__Rain_Depth(Lo, Hi, E, K, Rain_In, Water, H);
+  // The bound that needs no rays: the box's diagonal at density 1 (make bench's cost of it).
+  #declare Iris_Rain_Depth_Box = K * vlength(Hi - Lo);
   #declare Iris_Rain_Samples_Used = Iris__Rain_Samples_For(Iris_Rain_Depth_Seen);
   #local N = Iris_Rain_Samples_Used;
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed

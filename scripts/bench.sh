@@ -296,6 +296,34 @@ else
     echo "radiosity: not measured ($ex/cornell.pov is missing: Debian's povray-examples, make test installs it)"
 fi
 
+# Media samples by optical depth (iris.inc's Iris__Rain_Samples_For): on the default,
+# fogbow and glory scenes at 320x240, MODE=fast from scratch, best of two, with the samples
+# iris.inc chooses (intervals of optical depth 0.25 at most along the camera's rays),
+# against the 6 it took before for every rain (the glory declared 24), and one render with
+# the bound that needs no rays (the box's diagonal at full density, at most 256).
+chosen() { # SCENE TABLES: "samples depth box_depth" as iris.inc has them for the scene
+    mkdir -p "$tmp/chosen"
+    printf '#include "%s"\n#fopen Q "q.txt" write\n#write (Q, str(Iris_Rain_Samples_Used, 0, 0), " ", str(Iris_Rain_Depth_Seen, 0, 3), " ", str(Iris_Rain_Depth_Box, 0, 3), "\\n")\n#fclose Q\n' "$1" >"$tmp/chosen/q.pov"
+    (cd "$tmp/chosen" && rm -f q.txt && "$BIN/iris" --povray +L"$root/povinc" +L"$2" +Iq.pov +W320 +H240 +SR1 +ER1 -D -F -GA >/dev/null 2>&1) || true
+    cat "$tmp/chosen/q.txt" 2>/dev/null || echo "? ? ?"
+}
+for name in rainbow fogbow glory; do
+    ms=$root/scenes/$name.pov
+    mt=$("$BIN/iris" --make-tables "$ms" 15 "$root/build")
+    read -r n depth box < <(chosen "$ms" "$mt")
+    nb=$(awk -v b="$box" 'BEGIN { n = int(b / 0.25) + 1; print (n > 256 ? 256 : n) }')
+    old=6
+    [ "$name" != glory ] || old=24
+    auto=1e9 fixed=1e9
+    for _ in 1 2; do
+        auto=$(min "$auto" "$(S=$ms T=$mt render_with samples 320 240 MODE=fast)")
+        fixed=$(min "$fixed" "$(S=$ms T=$mt render_with samples 320 240 MODE=fast DECLARES=Declare=Iris_Rain_Samples=$old)")
+    done
+    bound=$(S=$ms T=$mt render_with samples 320 240 MODE=fast DECLARES=Declare=Iris_Rain_Samples=$nb)
+    awk -v s="$name" -v n="$n" -v d="$depth" -v a="$auto" -v o="$old" -v f="$fixed" -v nb="$nb" -v bd="$box" -v b="$bound" 'BEGIN {
+        printf "media samples 320x240 %s: iris.inc chooses %d (optical depth up to %.1f along the camera'"'"'s rays) %.2f s; %d samples %.2f s: x%.2f; the box'"'"'s bound (depth %.0f) %d samples %.2f s: x%.2f\n", s, n, d, a, o, f, a / f, bd, nb, b, b / f }'
+done
+
 # Animations: frames per hour at 320x240, the default scene's sun setting over 6 frames,
 # every pass from scratch (the tables made already), locally and on a one-node Slurm
 # cluster started here (tests/slurm_cluster.sh) with 1 and then 2 CPU slots: one POV-Ray

@@ -73,8 +73,8 @@ render() {
     cat "$work/chosen.txt" >"$TMP/$name.chosen" 2>/dev/null || echo "? ?" >"$TMP/$name.chosen"
     oiiotool "$work/rain.exr" --ch "$k" --printstats 2>/dev/null | sed -n 's/.*Stats Avg: *\([0-9.e+-]*\) .*/\1/p'
 }
-# slab NAME MODE TAU_NORMAL VIEW_DEG LIMIT [DECLARES...]: a render against the closed form;
-# prints the ratio.
+# slab NAME MODE TAU_NORMAL VIEW_DEG LIMIT [DECLARES...]: a render against the closed form
+# (the ratio kept in $TMP/NAME.ratio).
 slab() {
     name=$1 mode=$2 tn=$3 deg=$4 lim=$5
     shift 5
@@ -96,9 +96,7 @@ slab() {
 # choose DECLARES...: "samples depth" and the warnings of a parse of the slab.
 choose() {
     rm -f "$TMP/chosen.txt"
-    args=()
-    for d in "$@"; do args+=("$d"); done
-    (cd "$TMP" && "$BIN/iris" --povray +L"$ROOT/povinc" +L"$TABLES" +Islab.pov +W8 +H8 -D -F -GS -GR "${args[@]}" >pov.log 2>&1)
+    (cd "$TMP" && "$BIN/iris" --povray +L"$ROOT/povinc" +L"$TABLES" +Islab.pov +W8 +H8 -D -F -GS -GR "$@" >pov.log 2>&1)
     cat "$TMP/chosen.txt" 2>/dev/null
 }
 for case in "0.1 6" "1 6" "3 12" "10 40"; do

@@ -100,7 +100,8 @@ fi
 # would be 50 % off with Mie — and a thick one (tau = 1, k tau = 3), where the light
 # falls off 20-fold along the ray inside: POV-Ray's default media sampling (method 3,
 # with its shadow rays through the rain), as iris.inc used it before, came out 27 %
-# bright there; iris.inc's midpoints come out 1 % dark.
+# bright there, its midpoints alone 1 % dark; each sample now stands for its interval's
+# integral (thicker slabs: tests/rain_samples.sh).
 cat >"$TMP/slab.pov" <<'POV'
 #version 3.7;
 global_settings { assumed_gamma 1 }
