@@ -851,14 +851,14 @@
   #local Ca = array[3] { Lo.x - E.x, Lo.y - E.y, Lo.z - E.z };
   #local Da = array[3] { Hi.x - E.x, Hi.y - E.y, Hi.z - E.z };
   #local Dt_R = function(x, y, z) {
-    min(1e30
+    min(1e30, 1e30
       #for (A, 0, 2)
         #if (Ca[A] > 0) , Da[A] * Iris__Axis_Token(A)
         #elseif (Da[A] < 0) , Ca[A] * Iris__Axis_Token(A)
         #else , select(Iris__Axis_Token(A), Ca[A] * Iris__Axis_Token(A), 1e30, Da[A] * Iris__Axis_Token(A))
         #end
       #end
-    ) - max(0
+    ) - max(0, 0
       #for (A, 0, 2)
         #if (Ca[A] > 0) , Ca[A] * Iris__Axis_Token(A)
         #elseif (Da[A] < 0) , Da[A] * Iris__Axis_Token(A)
@@ -870,31 +870,36 @@
   // Iris__Sun_T): its change across the interval, Exit at the end minus at the start.
   #local Sa = array[3] { L.x, L.y, L.z };
   #local Fa = array[3] { (L.x > 0 ? Hi_S.x : Lo_S.x), (L.y > 0 ? Hi_S.y : Lo_S.y), (L.z > 0 ? Hi_S.z : Lo_S.z) };
-  #local Exit = function(x, y, z) { min(1e30 #for (A, 0, 2) #if (Sa[A] != 0) , (Fa[A] - Iris__Axis_Token(A)) / Sa[A] #end #end) }
-  // Mean: h half an interval's length, g = a h, the decay over it; m the density at P, n
-  // and p at the interval's ends. Half: d half an interval in t.
+  #local Int_Exit = function(x, y, z) { min(1e30, 1e30 #for (A, 0, 2) #if (Sa[A] != 0) , (Fa[A] - Iris__Axis_Token(A)) / Sa[A] #end #end) }
+  // Int_Mean: H half an interval's length, G = a H, the decay over it; M the density at
+  // the sample, N and P at the interval's ends. Int_Half: D half an interval in t.
   #local D_Max = Iris__Interval_Max;
   #local Kv2 = 0.5 * Kv;
-  #local Mean = function(h, g, m, n, p) {
-    min(D_Max, select(abs(g) * (n + 2 * m + p) - 1e-6, exp(Kv2 * h * (m - n)) * 0.25 * (n + 2 * m + p),
-      (exp(min(30, Kv2 * h * (m - n) + 0.5 * g * (m + n))) - exp(max(-60, min(30, Kv2 * h * (m - n) - 0.5 * g * (m + p))))) / (2 * g))) / D_Max }
-  #local Half = function(x, y, z, d, h) {
-    Mean(h, Kv * h + 0.5 * Ks * (Exit(x + d * (x - Ex), y + d * (y - Ey), z + d * (z - Ez)) - Exit(x - d * (x - Ex), y - d * (y - Ey), z - d * (z - Ez))),
+  #local Int_Mean = function(Iris__H, Iris__G, Iris__M, Iris__N, Iris__P) {
+    min(D_Max, select(abs(Iris__G) * (Iris__N + 2 * Iris__M + Iris__P) - 1e-6,
+                      exp(Kv2 * Iris__H * (Iris__M - Iris__N)) * 0.25 * (Iris__N + 2 * Iris__M + Iris__P),
+      (exp(min(30, Kv2 * Iris__H * (Iris__M - Iris__N) + 0.5 * Iris__G * (Iris__M + Iris__N)))
+       - exp(max(-60, min(30, Kv2 * Iris__H * (Iris__M - Iris__N) - 0.5 * Iris__G * (Iris__M + Iris__P))))) / (2 * Iris__G))) / D_Max }
+  #local Int_Half = function(x, y, z, Iris__D, Iris__H) {
+    Int_Mean(Iris__H, Kv * Iris__H + 0.5 * Ks * (Int_Exit(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))
+                                            - Int_Exit(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez))),
          Rain_F(x, y, z),
-         Rain_F(x - d * (x - Ex), y - d * (y - Ey), z - d * (z - Ez)), Rain_F(x + d * (x - Ex), y + d * (y - Ey), z + d * (z - Ez))) }
-  #local At = function(x, y, z, d) { Half(x, y, z, d, d * sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))) }
+         Rain_F(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez)),
+         Rain_F(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))) }
+  #local Int_At = function(x, y, z, Iris__D) { Int_Half(x, y, z, Iris__D, Iris__D * sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))) }
   #local Inv = 0.5 / N;
   #switch (Kind)
     #case (Iris__Container_Box)
-      function { At(x, y, z, Inv * max(0, Dt_R(1 / (x - Ex), 1 / (y - Ey), 1 / (z - Ez)))) }
+      function { Int_At(x, y, z, Inv * max(0, Dt_R(1 / (x - Ex), 1 / (y - Ey), 1 / (z - Ez)))) }
     #break
     #case (Iris__Container_Shell)
       // Half an interval is (Far - Near) / 2N long; the view's decay alone.
       #local H_Shell = Inv * (Far - Near);
-      #local Half_Shell = function(x, y, z, d, h) {
-        Mean(h, Kv * h, Rain_F(x, y, z),
-             Rain_F(x - d * (x - Ex), y - d * (y - Ey), z - d * (z - Ez)), Rain_F(x + d * (x - Ex), y + d * (y - Ey), z + d * (z - Ez))) }
-      function { Half_Shell(x, y, z, H_Shell / max(1e-30, sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))), H_Shell) }
+      #local Int_Half_Shell = function(x, y, z, Iris__D, Iris__H) {
+        Int_Mean(Iris__H, Kv * Iris__H, Rain_F(x, y, z),
+             Rain_F(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez)),
+             Rain_F(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))) }
+      function { Int_Half_Shell(x, y, z, H_Shell / max(1e-30, sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))), H_Shell) }
     #break
     #else
       // The midpoint rule as POV-Ray has it.
