@@ -47,7 +47,7 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.s
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 CHECK_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/any_scene.sh tests/animation.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/figures.sh \
-               tests/options.sh tests/sunlight.sh tests/rain_samples.sh
+               tests/options.sh tests/sunlight.sh
 
 # make render runs build/bin/iris with these variables as its options (iris --help, the
 # README's table): the block below is printed by `build/bin/iris --make-vars` and

@@ -990,6 +990,8 @@
 #declare Iris__Container_Other = 0;
 #declare Iris__Container_Box = 1;
 #declare Iris__Container_Shell = 2;
+// Iris__Rain_Midpoint (true): the midpoint rule in every container, as before the
+// interval's integral (tests/rain_samples.sh compares the default scene's look with it).
 #macro Iris__Container_Kind(E, In, Lo, Hi)
   #local Kind = Iris__Container_Box;
   #for (I, 0, 215)
@@ -1003,6 +1005,7 @@
       #local Kind = Iris__Container_Shell;
     #end
   #end
+  #ifdef (Iris__Rain_Midpoint) #if (Iris__Rain_Midpoint) #local Kind = Iris__Container_Other; #end #end
   Kind
 #end
 

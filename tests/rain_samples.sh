@@ -151,4 +151,42 @@ PROFILE=2 KIND=layered slab "p2-10-fixed6" fast 10 0 1 Declare=Iris_Rain_Samples
 a=$(cat "$TMP/p2-10.ratio") b=$(cat "$TMP/p2-10-fixed6.ratio")
 check "the layered slab at optical depth 10 needs its samples: with Iris_Rain_Samples=6 it comes out $b of the closed form, off by more than 2 %, and by more than with iris.inc's choice ($a)" \
     awk -v a="$a" -v b="$b" 'BEGIN { da = a - 1; if (da < 0) da = -da; db = b - 1; if (db < 0) db = -db; exit !(db > da && db > 0.02) }'
+# ---- the look, where 6 samples were fine already ---------------------------------------
+# Against the method before (6 midpoints: Iris_Rain_Samples=6 and iris.inc's private
+# Iris__Rain_Midpoint) and a converged render (128 midpoints): the classic scene
+# (tests/scenes/rainbow.pov: thin rain, 6 samples still, the interval's integral alone)
+# within 0.5 % of the converged rain light in the mean and nearer it bin by bin than
+# before; the default scene (scenes/rainbow.pov, its own tables; 9 samples now) as a whole
+# as it was, CIEDE2000 mean under 0.5 and 99th percentile under 2, as a plain POV-Ray
+# render is held to.
+OLD="Declare=Iris_Rain_Samples=6 Declare=Iris__Rain_Midpoint=1"
+classic() { # NAME DECLARES: the pass folder of a 160x120 fast render of the classic scene
+    local d="Declare=Iris_Write_View=1 $2"
+    TABLES=$TABLES MODE=fast AA=0 BANDS="$TMP/b-classic" OUT="$TMP/o-classic-$1" DECLARES="$d" \
+        "$ROOT/tests/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/classic-$1.log" 2>&1 &&
+        TABLES=$TABLES MODE=fast AA=0 BANDS="$TMP/b-classic" DECLARES="$d" band_dir "$ROOT/tests/scenes/rainbow.pov" 160 120
+}
+mean_light() { oiiotool "$1" --printstats 2>/dev/null | awk '/Stats Avg/ { for (i = 3; i <= NF; i++) if ($i + 0 == $i) { s += $i; n++ } } END { if (n) printf "%.7g", s / n }'; }
+if new=$(classic new "") && old=$(classic old "$OLD") && ref=$(classic ref "Declare=Iris_Rain_Samples=128 Declare=Iris__Rain_Midpoint=1"); then
+    read -r _ wn < <("$BIN/bowcheck" --worst-band --profile "$new/iris_view.txt" -180 180 "$new/rain.exr" "$ref/rain.exr")
+    read -r _ wo < <("$BIN/bowcheck" --worst-band --profile "$new/iris_view.txt" -180 180 "$old/rain.exr" "$ref/rain.exr")
+    mn=$(mean_light "$new/rain.exr") mo=$(mean_light "$old/rain.exr") mr=$(mean_light "$ref/rain.exr")
+    check "the classic scene's thin rain: its mean light $mn within 0.5 % of 128 midpoints' $mr (6 midpoints: $mo)" \
+        awk -v a="$mn" -v r="$mr" 'BEGIN { exit !(a != "" && r > 0 && a / r > 0.995 && a / r < 1.005) }'
+    check "the classic scene's thin rain: nearer 128 midpoints' in its worst band's worst bin ($wn of the peak) than 6 midpoints ($wo)" \
+        awk -v n="$wn" -v o="$wo" 'BEGIN { exit !(n != "" && o != "" && n < o) }'
+else
+    not_ok "the classic scene renders ($(tail -1 "$TMP/classic-new.log"))"
+fi
+look() { # NAME DECLARES: scenes/rainbow.pov at 240x180, MODE=fast, with its own tables
+    env -u TABLES MODE=fast AA=0 BANDS="$TMP/b-look" OUT="$TMP/look-$1" DECLARES="$2" \
+        "$ROOT/tests/render.sh" "$ROOT/scenes/rainbow.pov" 240 180 >"$TMP/look-$1.log" 2>&1
+}
+if look new "" && look old "$OLD"; then
+    read -r _ mean _ max _ _ _ p99 _ < <("$BIN/deltae" "$TMP/look-new/rainbow.exr" "$TMP/look-old/rainbow.exr")
+    check "the default scene looks as it did with 6 midpoints: CIEDE2000 mean $mean (< 0.5), 99th percentile $p99 (< 2), max $max" \
+        awk -v m="$mean" -v p="$p99" 'BEGIN { exit !(m != "" && m < 0.5 && p < 2) }'
+else
+    not_ok "the default scene renders ($(tail -1 "$TMP/look-new.log"; tail -1 "$TMP/look-old.log" 2>/dev/null))"
+fi
 tap_status
