@@ -627,10 +627,12 @@
       // df3 voxel v holds theta in [v, v+1) voxels; interpolate 1 puts voxel v's value at
       // x = v / N, so theta (rad) maps to x = theta / (N * voxel) - 0.5 / N, clamped to the
       // table (trilinear lookups wrap round at its last voxel).
-      #local N = Iris_Phase_Df3_Voxels;
-      #local Per_W = 180 / (N * Iris_Phase_Deg_Per_Voxel);
-      #local Half = 0.5 / N;
-      #local X_Max = (N - 1) / N;
+      // (Voxels, not N: a macro's parameter is its caller's variable, and N is the media
+      // samples the caller passes on to the rain's next copy)
+      #local Voxels = Iris_Phase_Df3_Voxels;
+      #local Per_W = 180 / (Voxels * Iris_Phase_Deg_Per_Voxel);
+      #local Half = 0.5 / Voxels;
+      #local X_Max = (Voxels - 1) / Voxels;
       #local Theta_X = function(x, y, z) { max(0, min(X_Max, (1 - Alpha_W(x, y, z)) * Per_W - Half)) }
       // Drops that are not spheres: the df3's y axis holds Iris_Phi_Bins slices of phi
       // (slice j's value at y = j / Nphi, as along x), phi from Iris__Phi_Fn.
@@ -839,7 +841,8 @@
 // a step wide (1.5 % of its length) may be missed, and a dense streak between the rays.
 #macro Iris__Rain_Depth(Lo, Hi, E, K, F, Water, H)
   #local Tau = 0;
-  #ifdef (Iris_Camera_Pos)
+  // Iris_Camera's view (a scene may declare Iris_Camera_Pos alone, for its own camera)
+  #ifdef (Iris_Camera_Look_At)
     #local O = Iris_Camera_Pos;
     #local Fw = vnormalize(Iris_Camera_Look_At - O);
     #local Rt = vnormalize(vcross((abs(Fw.y) < 0.999 ? y : z), Fw));
