@@ -32,11 +32,14 @@ images_check() {
 # images within CIEDE2000 0.5 / 2. Under the point sun the bow's outer edge is geometric
 # optics' caustic, a spike in the last 0.05 deg voxel, where the grey pass's angle (stored
 # in half floats: 0.003 deg at the primary) moves a sample's share of the spike by several
-# % of it: there SS=3 averages nine samples a pixel. At SS=2 the worst band's profile
+# % of it: there SS=4 averages sixteen samples a pixel. At SS=2 the worst band's profile
 # differed by 0.81 % with POV-Ray's shadow rays and method 3, by 1.14 % with iris.inc's
 # sampled sunlight and by 3.1 % with its midpoint samples as well, the same samples
 # weighted otherwise by the rain; 0.75 % at SS=3 (and 0.05 % of the peak per pixel at
-# the 99th percentile throughout).
+# the 99th percentile throughout). With each sample standing for its interval's integral
+# (the rain's weights along and across the rays changed again, not the angles): 1.10 %
+# at SS=2, 1.04 % at SS=3, 0.76 % at SS=4 (the midpoints: 3.08, 0.75, 0.65 %): noise of
+# the spike's quantization, which the samples average.
 compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
     label=$1 name=$2 t=$3 ss=$6 slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
     for mode in fast bands; do
@@ -55,7 +58,7 @@ compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
     images_check "$label, fast vs MODE=bands" "$TMP/out-fast/$name.exr" "$TMP/out-bands/$name.exr"
     check "$label: no warning of mixed angles in the fast path" bash -c "! grep -q 'several angles' '$TMP/$name-fast.log'"
 }
-compare "rainbow (point sun)" rainbow "$TABLES" -60 60 3
+compare "rainbow (point sun)" rainbow "$TABLES" -60 60 4
 # The same scene under the sun's 0.53 deg disc.
 "$BIN/tablegen" --sun-deg 0.53 --out "$TMP/disc" --quiet && "$BIN/raingen" --out "$TMP/disc" >/dev/null
 compare "rainbow (0.53 deg sun)" rainbow "$TMP/disc" -60 60 1
