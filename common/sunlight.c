@@ -15,6 +15,14 @@
 #define LOSCHMIDT_CM3 2.6867811e19 /* molecules per cm³ at 0 °C and 1 atm: 1 atm-cm of a gas */
 #define OZONE_HEIGHT_KM 22.0       /* Bird & Riordan's ozone layer */
 #define EARTH_RADIUS_KM 6370.0
+/* The US Standard Atmosphere 1976's troposphere (as sunlight_pressure_ratio) and what the
+ * O2 pair column takes of it. */
+#define SEA_LEVEL_K 288.15
+#define LAPSE_K_PER_KM 6.5
+#define TROPOPAUSE_KM 11.0
+#define STD_EXPONENT 5.255877     /* g M / (R Γ): P ∝ T^5.255877 */
+#define SEA_LEVEL_CM3 2.546916e19 /* n = P0 / (k_B T0), 101325 Pa and 288.15 K */
+#define O2_FRACTION 0.2095        /* O2's share of dry air by volume */
 
 void sunlight_defaults(SunAtmosphere *a)
 {
@@ -178,12 +186,56 @@ static int load_ozone(SunData *d, const char *path, char *err, size_t errlen)
     return rc;
 }
 
+/* O2–O2's cross-section averaged over [l − 0.5, l + 0.5) nm for every nanometre that lies
+ * wholly within the file's range (0 where it gives no sample: Thalman & Volkamer leave out
+ * 389–428 and 496–509 nm, between the bands); `per_cm`: the first column is a (vacuum)
+ * wavenumber in cm⁻¹, HITRAN's, else a wavelength in nm. Negative values (the noise about
+ * zero between the bands) average out; a negative mean is taken as 0. */
+static int load_o4_file(SunData *d, const char *path, int per_cm, char *err, size_t errlen)
+{
+    Csv c;
+    if (csv_numbers(path, per_cm ? "wavenumber_cm1" : "wavelength_nm", 2, &c, err, errlen) ||
+        increasing(&c, path, err, errlen)) {
+        free(c.v);
+        return -1;
+    }
+    double sum[SUNLIGHT_N] = { 0 }, first = c.v[0], last = c.v[2 * (c.rows - 1)];
+    double lo_nm = per_cm ? 1e7 / last : first, hi_nm = per_cm ? 1e7 / first : last;
+    int n[SUNLIGHT_N] = { 0 };
+    for (int r = 0; r < c.rows; r++) {
+        int l = (int)floor((per_cm ? 1e7 / c.v[2 * r] : c.v[2 * r]) + 0.5) - SUNLIGHT_LO_NM;
+        if (l >= 0 && l < SUNLIGHT_N)
+            sum[l] += c.v[2 * r + 1], n[l]++;
+    }
+    free(c.v);
+    for (int l = SUNLIGHT_LO_NM; l <= SUNLIGHT_HI_NM; l++) {
+        int i = l - SUNLIGHT_LO_NM;
+        if (l - 0.5 >= lo_nm && l + 0.5 <= hi_nm)
+            d->o4[i] = n[i] ? fmax(0.0, sum[i] / n[i]) : 0.0;
+    }
+    return 0;
+}
+
+/* Thalman & Volkamer's 293 K measurement (335.7–600.8 nm) and their 630 nm band at 287 K
+ * (600.1–654 nm, as HITRAN has it). */
+static int load_o4_293k(SunData *d, const char *path, char *err, size_t errlen)
+{
+    return load_o4_file(d, path, 0, err, errlen);
+}
+
+static int load_o4_630nm(SunData *d, const char *path, char *err, size_t errlen)
+{
+    return load_o4_file(d, path, 1, err, errlen);
+}
+
 int sunlight_load(SunData *d, const char *data_dir, char *err, size_t errlen)
 {
     memset(d, 0, sizeof *d);
-    static const char *const names[3] = { "astm_g173.csv", "spectrl2_coefficients.csv", "o3_bogumil2003_243k.csv" };
-    int (*const load[3])(SunData *, const char *, char *, size_t) = { load_etr, load_spectrl2, load_ozone };
-    for (int i = 0; i < 3; i++) {
+    static const char *const names[5] = { "astm_g173.csv", "spectrl2_coefficients.csv", "o3_bogumil2003_243k.csv",
+                                          "o4_thalman2013_293k.csv", "o4_thalman2013_287k_630nm.csv" };
+    int (*const load[5])(SunData *, const char *, char *, size_t) = { load_etr, load_spectrl2, load_ozone,
+                                                                      load_o4_293k, load_o4_630nm };
+    for (int i = 0; i < 5; i++) {
         char path[4096];
         if ((size_t)snprintf(path, sizeof path, "%s/%s", data_dir, names[i]) >= sizeof path)
             return fail_with(-1, err, errlen, "the data folder's path is too long");
@@ -211,6 +263,18 @@ double sunlight_pressure_ratio(double altitude_km)
     return pow(1.0 - 0.0065 * altitude_km * 1000.0 / 288.15, 5.255877);
 }
 
+/* ∫ n_O2² dz over the US Standard Atmosphere 1976 above altitude_km, in closed form (the
+ * formula in sunlight.h): the troposphere's polytrope, then the isothermal layer above. */
+double sunlight_o2_pair_column(double altitude_km)
+{
+    double th = SEA_LEVEL_K - LAPSE_K_PER_KM * altitude_km, tt = SEA_LEVEL_K - LAPSE_K_PER_KM * TROPOPAUSE_KM;
+    double k = STD_EXPONENT - 1, e = 2 * k + 1; /* n ∝ T^k, so n² dz = −n² dT / Γ ∝ T^(e−1) */
+    double nh = O2_FRACTION * SEA_LEVEL_CM3 * pow(th / SEA_LEVEL_K, k), nt = nh * pow(tt / th, k);
+    double troposphere_km = th / (LAPSE_K_PER_KM * e) * (1.0 - pow(tt / th, e));
+    double scale_km = tt / (LAPSE_K_PER_KM * STD_EXPONENT); /* R T / (M g) above the tropopause */
+    return (nh * nh * troposphere_km + nt * nt * 0.5 * scale_km) * 1e5;
+}
+
 double sunlight_transmittance(const SunData *d, const SunAtmosphere *a, double elevation_deg, int lambda_nm)
 {
     if (!(elevation_deg >= 0) || lambda_nm < SUNLIGHT_LO_NM || lambda_nm > SUNLIGHT_HI_NM)
@@ -224,7 +288,8 @@ double sunlight_transmittance(const SunData *d, const SunAtmosphere *a, double e
     double aw = d->water[i] * a->water_cm * m, au = d->mixed[i] * mp;
     double tau_w = 0.2385 * aw / pow(1.0 + 20.07 * aw, 0.45);
     double tau_u = 1.41 * au / pow(1.0 + 118.3 * au, 0.45);
-    return exp(-(tau_r + tau_a + tau_o + tau_w + tau_u));
+    double tau_o4 = d->o4[i] * sunlight_o2_pair_column(a->altitude_km) * m;
+    return exp(-(tau_r + tau_a + tau_o + tau_w + tau_u + tau_o4));
 }
 
 double sunlight_direct(const SunData *d, const SunAtmosphere *a, double elevation_deg, int lambda_nm)

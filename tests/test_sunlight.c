@@ -1,5 +1,6 @@
 /* test_sunlight.c — the direct sun's spectrum (common/sunlight.c) against published values:
- * Kasten & Young's air mass table, the US Standard Atmosphere's pressure, ASTM G-173's
+ * Kasten & Young's air mass table, the US Standard Atmosphere's pressure (and its O2 pair
+ * column against the integral), ASTM G-173's
  * direct spectrum at air mass 1.5 in its own atmosphere, and the sunset's reddening; and
  * the table set's sunlight (tablegen's iris_bands.inc and atmosphere.csv in $TABLES) made
  * of the same numbers. */
@@ -50,6 +51,26 @@ static void pressure(void)
     double p1 = sunlight_pressure_ratio(1), p5 = sunlight_pressure_ratio(5);
     tap_ok(fabs(p1 * 1013.25 - 898.76) < 0.5 && fabs(p5 * 1013.25 - 540.48) < 0.5,
            "pressure at 1 km %.2f hPa (898.76), at 5 km %.2f hPa (540.48)", p1 * 1013.25, p5 * 1013.25);
+}
+
+/* The O2 pair column's closed form against ∫ n_O2² dz summed in 1 m steps to 80 km: n from
+ * sunlight_pressure_ratio and T = 288.15 - 6.5 z K up to 11 km, isothermal (216.65 K,
+ * scale height 6.34 km) above. */
+static void pair_column(void)
+{
+    double worst = 0, sea = sunlight_o2_pair_column(0);
+    for (double h = 0; h <= 9; h += 3) {
+        double s = 0, p11 = sunlight_pressure_ratio(11), dz = 0.001;
+        for (double z = h + 0.5 * dz; z < 80; z += dz) {
+            double t = z < 11 ? 288.15 - 6.5 * z : 216.65;
+            double p = z < 11 ? sunlight_pressure_ratio(z) : p11 * exp(-(z - 11) * 6.5 * 5.255877 / 216.65);
+            double n = 0.2095 * 101325 / (1.380649e-23 * t) * 1e-6 * p; /* P0 p / (k_B T), per cm³ */
+            s += n * n * dz * 1e5;
+        }
+        worst = fmax(worst, fabs(sunlight_o2_pair_column(h) / s - 1));
+    }
+    tap_ok(worst < 1e-4 && sea > 1.3e43 && sea < 1.34e43, "the O2 pair column: %.4g molecules^2 cm^-5 at sea level, "
+           "within %.1e of the standard atmosphere's integral at 0-9 km", sea, worst);
 }
 
 /* ∫ f over [a, b] on the 1 nm rows (trapezoid). */
@@ -104,8 +125,10 @@ static void astm_g173(const SunData *d)
     int worst_at = 0;
     for (int b = 400; b < 700; b += 10) {
         double r = band_sum(mod, b, b + 10) / band_sum(ref, b, b + 10) - 1;
-        /* 620-630 nm holds the O2 gamma band and water lines at 622-632 nm, which
-         * SPECTRL2's coefficients (none between 610 and 690 nm) leave out */
+        /* 620-630 nm, checked on its own: it holds O2-O2's 630 nm band (Thalman &
+         * Volkamer's, in the model) and the O2 gamma band and water lines at 622-632 nm,
+         * which SPECTRL2's coefficients (none between 610 and 690 nm) leave out and the
+         * model does not add: what is left of them is this band's +2.2 % */
         if (b == 620)
             oxygen = r;
         else if (fabs(r) > fabs(worst))
@@ -115,9 +138,8 @@ static void astm_g173(const SunData *d)
     printf("# direct normal against ASTM G-173 (model / G-173 - 1, %%, per 10 nm band from):%s\n", list);
     tap_ok(fabs(worst) < 0.03, "air mass 1.5: every other 10 nm band of 400-700 nm within 3 %% of ASTM G-173's "
            "direct spectrum (worst %+.2f %% at %d-%d nm)", 100 * worst, worst_at, worst_at + 10);
-    tap_todo(fabs(oxygen) < 0.03, "SPECTRL2's tables have no gas coefficient between 610 and 690 nm: the O2 gamma "
-             "band and the water lines at 622-632 nm are missing",
-             "air mass 1.5: 620-630 nm within 3 %% of ASTM G-173's direct spectrum (%+.2f %%)", 100 * oxygen);
+    tap_ok(fabs(oxygen) < 0.03, "air mass 1.5: 620-630 nm (O2-O2's 630 nm band; no O2 gamma band or water lines) "
+           "within 3 %% of ASTM G-173's direct spectrum (%+.2f %%)", 100 * oxygen);
     double all = band_sum(mod, 400, 700) / band_sum(ref, 400, 700) - 1;
     tap_ok(fabs(all) < 0.01, "air mass 1.5: 400-700 nm as a whole within 1 %% (%+.2f %%)", 100 * all);
 }
@@ -317,6 +339,7 @@ int main(void)
     BandSet bands;
     air_mass();
     pressure();
+    pair_column();
     if (!tap_ok(d && sunlight_load(d, IRIS_DATA_DIR, err, sizeof err) == 0, "data/'s sunlight tables load %s", err))
         return tap_done();
     if (!tap_ok(cie_load(&cmf, IRIS_DATA_DIR "/cie1931_2deg_1nm.csv", 3, err, sizeof err) == 0 &&
