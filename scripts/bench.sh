@@ -22,11 +22,11 @@
 #                          pass) against one with spheres
 #   lake                   a rainbow over a lake (Iris_Water) against the same scene with a
 #                          meadow for the lake
+#   radiosity              POV-Ray's Cornell box with rain against its plain render
+#                          (target <= 1.5x)
 #   media samples          the samples iris.inc chooses by optical depth on the default,
 #                          fogbow and glory scenes against the 6 (glory: 24) fixed before,
 #                          and against the box's bound that needs no rays
-#   radiosity              POV-Ray's Cornell box with rain against its plain render
-#                          (target <= 1.5x)
 #   animation              frames per hour at 320x240 here, and on a one-node Slurm cluster
 #                          with 1 and 2 CPU slots
 set -e
