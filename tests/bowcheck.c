@@ -9,17 +9,21 @@
  * left of the antisolar point (azimuth -50..-15 deg) and a sector in the ridge's shadow
  * on the right (+30..+60 deg).
  *
- * usage: bowcheck --profile VIEW IMAGE[:CH] AZ_LO AZ_HI
+ * usage: bowcheck --profile [--bin-deg D] VIEW IMAGE[:CH] AZ_LO AZ_HI
  * prints the image's mean over azimuths AZ_LO..AZ_HI (deg) against alpha as CSV
- * (alpha_deg,mean,pixels), for scenes of any geometry (tests/wave_scenes.sh).
+ * (alpha_deg,mean,pixels: the bin's centre, its pixels' mean and how many, for the bins of
+ * 3 pixels or more), for scenes of any geometry (tests/wave_scenes.sh). The bins are
+ * D deg wide (0.02..10; 0.25 if not given), from alpha 0 to 100 deg.
  *
- * usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH]
+ * usage: bowcheck --alpha-profile [--bin-deg D] ALPHA[:CH] IMAGE[:CH] [AZ_CH AZ_LO AZ_HI]
  * the same profile over all pixels, alpha read per pixel from an image (degrees / 180):
  * a render of the scene whose sky encodes each ray's angle from the antisolar point, so
- * any camera (fisheye, rolled) is measured without a camera model here.
+ * any camera (fisheye, rolled) is measured without a camera model here; with AZ_CH, only
+ * the pixels whose azimuth in that channel of ALPHA ((deg + 180) / 360) lies in
+ * AZ_LO..AZ_HI deg.
  *
- * usage: bowcheck --worst-band (--profile VIEW AZ_LO AZ_HI | --alpha-profile ALPHA[:CH]
- *                 [--az AZ_CH AZ_LO AZ_HI]) A.exr B.exr [LO HI]
+ * usage: bowcheck --worst-band [--bin-deg D] (--profile VIEW AZ_LO AZ_HI
+ *                 | --alpha-profile ALPHA[:CH] [--az AZ_CH AZ_LO AZ_HI]) A.exr B.exr [LO HI]
  * the profile above of every channel (band) of A and of B, in one run: prints "band worst",
  * the band (from 1) whose profiles differ most and by how much, as a fraction of B's peak,
  * over the bins both have (3 pixels or more), with alpha in LO..HI deg if given.
@@ -41,12 +45,15 @@
 #include "tap.h"
 
 #include "../common/maths.h"
-#define BIN_DEG 0.25
-#define NBINS 400 /* alpha 0..100 deg */
+#define MAX_BINS 5000 /* alpha 0..100 deg in bins of 0.02 deg or more */
+
+/* The profiles' bin width (deg) and how many bins cover alpha 0..100 deg (--bin-deg). */
+static double bin_deg = 0.25;
+static int nbins = 400;
 
 typedef struct {
-    double sum[NBINS];
-    int count[NBINS];
+    double sum[MAX_BINS];
+    int count[MAX_BINS];
 } Profile;
 
 static double mean(const Profile *p, int b) { return p->count[b] ? p->sum[b] / p->count[b] : 0.0; }
@@ -55,18 +62,18 @@ static double mean(const Profile *p, int b) { return p->count[b] ? p->sum[b] / p
 static double peak(const Profile *p, double lo, double hi, double *value)
 {
     int best = -1;
-    for (int b = (int)(lo / BIN_DEG); b < (int)(hi / BIN_DEG); b++)
+    for (int b = (int)(lo / bin_deg); b < (int)(hi / bin_deg); b++)
         if (p->count[b] >= 3 && (best < 0 || mean(p, b) > mean(p, best)))
             best = b;
     *value = best < 0 ? 0.0 : mean(p, best);
-    return best < 0 ? -1.0 : (best + 0.5) * BIN_DEG;
+    return best < 0 ? -1.0 : (best + 0.5) * bin_deg;
 }
 
 static double average(const Profile *p, double lo, double hi)
 {
     double s = 0;
     int n = 0;
-    for (int b = (int)(lo / BIN_DEG); b < (int)(hi / BIN_DEG); b++) {
+    for (int b = (int)(lo / bin_deg); b < (int)(hi / bin_deg); b++) {
         s += p->sum[b];
         n += p->count[b];
     }
@@ -95,8 +102,8 @@ static int *view_bins(const char *path, double lo, double hi, int *w, int *h)
         for (int i = 0; i < v.width; i++) {
             double alpha, az, ray_y;
             view_pixel(&v, i, j, &alpha, &az, &ray_y);
-            int b = (int)(alpha / BIN_DEG);
-            bin[(size_t)j * v.width + i] = (b >= NBINS || az < lo || az > hi) ? -1 : b;
+            int b = (int)(alpha / bin_deg);
+            bin[(size_t)j * v.width + i] = (b >= nbins || az < lo || az > hi) ? -1 : b;
         }
     *w = v.width, *h = v.height;
     return bin;
@@ -117,9 +124,9 @@ static int *alpha_bins(const char *arg, int caz, double lo, double hi, int *w, i
     }
     int *bin = malloc(sizeof(int) * (size_t)a.width * (size_t)a.height);
     for (size_t i = 0; bin && i < (size_t)a.width * a.height; i++) {
-        int b = (int)(180.0 * a.pixels[i * a.channels + ca] / BIN_DEG);
+        int b = (int)(180.0 * a.pixels[i * a.channels + ca] / bin_deg);
         double az = caz >= 0 ? 360.0 * a.pixels[i * a.channels + caz] - 180.0 : 0.0;
-        bin[i] = (b < 0 || b >= NBINS || (caz >= 0 && (az < lo || az > hi))) ? -1 : b;
+        bin[i] = (b < 0 || b >= nbins || (caz >= 0 && (az < lo || az > hi))) ? -1 : b;
     }
     *w = a.width, *h = a.height;
     image_free(&a);
@@ -147,9 +154,9 @@ static int print_profile(const int *bin, int w, int h, const char *arg)
         return 2;
     channel_profile(&img, ch, bin, &p);
     puts("alpha_deg,mean,pixels");
-    for (int b = 0; b < NBINS; b++)
+    for (int b = 0; b < nbins; b++)
         if (p.count[b] >= 3)
-            printf("%.3f,%.6g,%d\n", (b + 0.5) * BIN_DEG, mean(&p, b), p.count[b]);
+            printf("%.3f,%.6g,%d\n", (b + 0.5) * bin_deg, mean(&p, b), p.count[b]);
     image_free(&img);
     return 0;
 }
@@ -159,7 +166,7 @@ static int profile(int argc, char **argv)
     int w = 0, h = 0, *bin = argc == 6 ? view_bins(argv[2], atof(argv[4]), atof(argv[5]), &w, &h) : NULL;
     int rc = bin ? print_profile(bin, w, h, argv[3]) : 2;
     if (rc)
-        fprintf(stderr, "usage: bowcheck --profile VIEW IMAGE[:CH] AZ_LO AZ_HI\n");
+        fprintf(stderr, "usage: bowcheck --profile [--bin-deg D] VIEW IMAGE[:CH] AZ_LO AZ_HI\n");
     free(bin);
     return rc;
 }
@@ -176,7 +183,7 @@ static int alpha_profile(int argc, char **argv)
         bin = alpha_bins(argv[2], atoi(argv[4]), atof(argv[5]), atof(argv[6]), &w, &h);
     int rc = bin ? print_profile(bin, w, h, argv[3]) : 2;
     if (rc)
-        fprintf(stderr, "usage: bowcheck --alpha-profile ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]\n");
+        fprintf(stderr, "usage: bowcheck --alpha-profile [--bin-deg D] ALPHA[:CH] IMAGE[:CH] [AZ_CH LO HI]\n");
     free(bin);
     return rc;
 }
@@ -209,8 +216,8 @@ static int worst_band(int argc, char **argv)
     if (!bin || (argc != next + 2 && argc != next + 4) || image_read(argv[next], &a, err, sizeof err) != 0 ||
         image_read(argv[next + 1], &b, err, sizeof err) != 0 || a.width != w || a.height != h ||
         b.width != w || b.height != h || a.channels != b.channels) {
-        fprintf(stderr, "usage: bowcheck --worst-band (--profile VIEW AZ_LO AZ_HI | --alpha-profile ALPHA[:CH]) "
-                        "A.exr B.exr [LO HI] (same size and channels)\n");
+        fprintf(stderr, "usage: bowcheck --worst-band [--bin-deg D] (--profile VIEW AZ_LO AZ_HI | "
+                        "--alpha-profile ALPHA[:CH]) A.exr B.exr [LO HI] (same size and channels)\n");
         free(bin);
         return 2;
     }
@@ -222,8 +229,8 @@ static int worst_band(int argc, char **argv)
         channel_profile(&a, k, bin, &pa);
         channel_profile(&b, k, bin, &pb);
         double d = 0, top = 0;
-        for (int i = 0; i < NBINS; i++) {
-            double c = (i + 0.5) * BIN_DEG;
+        for (int i = 0; i < nbins; i++) {
+            double c = (i + 0.5) * bin_deg;
             if (pa.count[i] < 3 || pb.count[i] < 3 || c <= lo || c >= hi)
                 continue;
             d = fmax(d, fabs(mean(&pa, i) - mean(&pb, i)));
@@ -281,8 +288,32 @@ static int bows(int argc, char **argv)
     return 0;
 }
 
+/* MODE --bin-deg D ...: sets the profiles' bin width and takes the option out of argv.
+ * 0 if there is none or D is a width 0.02..10 deg, -1 otherwise. */
+static int bin_option(int *argc, char **argv)
+{
+    if (*argc < 3 || strcmp(argv[2], "--bin-deg") != 0)
+        return 0;
+    char *end = NULL;
+    double d = *argc > 3 ? strtod(argv[3], &end) : 0.0;
+    if (!end || end == argv[3] || *end != '\0' || !(d >= 100.0 / MAX_BINS && d <= 10.0)) {
+        fprintf(stderr, "bowcheck: --bin-deg wants a width of %.2f..10 deg, not '%s'\n", 100.0 / MAX_BINS,
+                *argc > 3 ? argv[3] : "");
+        return -1;
+    }
+    bin_deg = d;
+    nbins = (int)(100.0 / d + 1e-9);
+    for (int i = 4; i <= *argc; i++) /* argv[argc] is NULL */
+        argv[i - 2] = argv[i];
+    *argc -= 2;
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc > 1 && (strcmp(argv[1], "--profile") == 0 || strcmp(argv[1], "--alpha-profile") == 0 ||
+                     strcmp(argv[1], "--worst-band") == 0) && bin_option(&argc, argv) != 0)
+        return 2;
     if (argc > 1 && strcmp(argv[1], "--bows") == 0)
         return bows(argc, argv);
     if (argc > 1 && strcmp(argv[1], "--worst-band") == 0)
@@ -310,8 +341,8 @@ int main(int argc, char **argv)
             view_pixel(&v, i, j, &alpha, &az, &ray_y);
             if (ray_y < 0.01) /* ground: no rain seen there */
                 continue;
-            int b = (int)(alpha / BIN_DEG);
-            if (b >= NBINS)
+            int b = (int)(alpha / bin_deg);
+            if (b >= nbins)
                 continue;
             Profile *p = (az > -50 && az < -15) ? lit : (az > 30 && az < 60) ? shade : NULL;
             if (!p)
@@ -340,7 +371,7 @@ int main(int argc, char **argv)
            dark, inside);
     double shade_max = 0.0;
     int shade_px = 0;
-    for (int b = (int)(36 / BIN_DEG); b < (int)(57 / BIN_DEG); b++) {
+    for (int b = (int)(36 / bin_deg); b < (int)(57 / bin_deg); b++) {
         shade_max = fmax(shade_max, mean(&shade[1], b));
         shade_px += shade[1].count[b];
     }

@@ -13,7 +13,8 @@
 #      the tables' (phase_s - phase_p) / (phase_s + phase_p) there and against Fresnel's
 #      equations at the Descartes ray, worked out here.
 #   4. The fast path against MODE=bands through the filter at 0, 45 and 90 deg.
-#   5. 0.25 mm Mie drops: the first supernumerary's angle in I_s and in I_p.
+#   5. 0.25 mm Mie drops: the first supernumerary inside the primary (where I_s peaks) in
+#      I_s and in I_p, against the tables averaged into the render's 0.05 deg bins.
 #   6. The scene's own Iris_Polarizer (turned by the clock in an animation, in both modes;
 #      POLARIZER overrides it), the extinction ratio, the Stokes EXR's channels and
 #      attributes, and the warning where the bow's direction is unknown (a mirror).
@@ -162,31 +163,56 @@ done
 
 # 5. 0.25 mm Mie drops (the supernumerary scene's tables) at the bow's top, 0.05 deg a
 # pixel: the first supernumerary inside the primary through the filter along the bow (I_s)
-# and across it (I_p), each where the tables' phase_s and phase_p have it.
+# and across it (I_p), each where the tables' phase_s and phase_p have it, and the shift
+# between the two. The primary's peak is where I_s peaks, for both filters (in the render
+# the I_s image's, in the tables phase_s's), and from there each profile's first maximum
+# inwards is its first supernumerary. I_p's own primary is weak (a shoulder near the I_s
+# peak, not a maximum) and I_p ripples with a period of ~0.75 deg (maxima near 40.6, 39.6,
+# 38.85 and 38.1 deg, 1.3-1.5 x the minima between), half a fringe off I_s: its first
+# maximum inside the I_s peak lies in the I_s primary's dark fringe, ~0.55 deg outside the
+# I_s supernumerary. I_p's largest value is no mark of the primary: it is one of two ripple
+# maxima (38.1 and 38.85) equal in the tables within 0.02 %, which of them wins in a render
+# hangs on trends under 1 % across the view. The render is binned at 0.05 deg (bowcheck
+# --bin-deg; ~50 pixels a bin, where 0.25 deg bins alias the ripple) and the tables' 0.02
+# deg rows averaged into the same bins, so both go through the same reading.
 mie=$("$BIN/iris" --make-tables "$ROOT/scenes/supernumerary.pov" 15 "$BUILD" 2>"$TMP/mie.log")
 k=$(($(csv_rows "$mie/bands.csv") / 2)) lam=$(csv_value "$mie/bands.csv" "$(($(csv_rows "$mie/bands.csv") / 2))" lambda_nm)
-# first_super "ALPHA VALUE" lines: the supernumerary's alpha, the first local maximum below
-# the primary's peak going inwards
+SUPER_BIN=0.05
+# first_super PEAK_DEG < "ALPHA VALUE" lines: the first maximum going inwards from the bin
+# at PEAK_DEG, one the profile then falls 2 % below before rising above it again (not a
+# shoulder: phase_p's is 5e-5 deep, its ripple's 25 % and more)
 first_super() {
-    sort -n | awk '{ a[NR] = $1; v[NR] = $2 } END { pk = 1; for (i = 1; i <= NR; i++) if (v[i] > v[pk]) pk = i
-        for (i = pk - 2; i > 1; i--) if (v[i] > v[i - 1] && v[i] >= v[i + 1]) { printf "%.3f\n", a[i]; exit } }'
+    sort -n | awk -v peak="$1" '{ a[NR] = $1; v[NR] = $2; d = (a[NR] - peak) ^ 2; if (NR == 1 || d < best) { best = d; pk = NR } }
+        END { for (i = pk - 1; i > 1; i--) if (v[i] > v[i - 1] && v[i] >= v[i + 1]) {
+                  for (j = i - 1; j >= 1 && v[j] <= v[i]; j--) if (v[j] < 0.98 * v[i]) { printf "%.3f\n", a[i]; exit }
+              } }'
 }
-table_super() { # COLUMN: band k's COLUMN against alpha, between 36 and 43 deg
-    awk -F, -v k="$k" -v col="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+# table_super COLUMN: band k's COLUMN against alpha, averaged into the render's bins
+# (SUPER_BIN deg from alpha 0, weighted by each row's overlap), the bins 36..43 deg
+table_super() {
+    awk -F, -v k="$k" -v col="$1" -v d="$SUPER_BIN" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
         $c["lambda_nm"] != last { last = $c["lambda_nm"]; band++ }
-        band == k + 1 { a = 180 - 0.5 * ($c["theta_lo_deg"] + $c["theta_hi_deg"]); if (a > 36 && a < 43) print a, $c[col] }' \
-        "$mie/droplet.csv"
+        band == k + 1 { lo = 180 - $c["theta_hi_deg"]; hi = 180 - $c["theta_lo_deg"]; if (hi <= 36 || lo >= 43) next
+            for (b = int(lo / d); b * d < hi; b++) {
+                x = lo > b * d ? lo : b * d; y = hi < (b + 1) * d ? hi : (b + 1) * d
+                if (y > x) { s[b] += (y - x) * $c[col]; w[b] += y - x }
+            } }
+        END { for (b in w) if (w[b] > 0.999 * d && (b + 0.5) * d > 36 && (b + 0.5) * d < 43) printf "%.3f %.6g\n", (b + 0.5) * d, s[b] / w[b] }' \
+        "$mie/droplet.csv" | sort -n
 }
 export CAM_OPTS="Declare=Cam_Angle=8 Declare=Cam_Centre=40"
 if [ -n "$mie" ] && render sup0 160 6 TABLES="$mie" POLARIZER=0 RAIN_OUT=1 && keep_rain 160 sup0.exr &&
     render sup90 160 6 TABLES="$mie" POLARIZER=90 RAIN_OUT=1 && keep_rain 160 sup90.exr; then
-    prof() { "$BIN/bowcheck" --alpha-profile "$TMP/calib-6-160.exr" "$1:$k" 1 -2 2 | awk -F, 'NR > 1 && $3 >= 3 { print $1, $2 }'; }
-    rs=$(prof "$TMP/sup0.exr" | first_super) rp=$(prof "$TMP/sup90.exr" | first_super)
-    ts=$(table_super phase_s | first_super) tp=$(table_super phase_p | first_super)
-    check "0.25 mm drops, $lam nm: the first supernumerary at $rs deg in I_s and $rp in I_p, the tables' at $ts and $tp (each within 0.1 deg)" \
-        awk -v a="$rs" -v b="$rp" -v c="$ts" -v d="$tp" 'BEGIN { exit !(a != "" && b != "" && (a - c) ^ 2 < 0.01 && (b - d) ^ 2 < 0.01) }'
+    prof() { "$BIN/bowcheck" --alpha-profile --bin-deg "$SUPER_BIN" "$TMP/calib-6-160.exr" "$1:$k" 1 -2 2 | awk -F, 'NR > 1 && $3 >= 3 { print $1, $2 }'; }
+    table_super phase_s >"$TMP/tab_s" && table_super phase_p >"$TMP/tab_p"
+    prof "$TMP/sup0.exr" >"$TMP/ren_s" && prof "$TMP/sup90.exr" >"$TMP/ren_p"
+    rpk=$(bow_peak <"$TMP/ren_s" | cut -d' ' -f1) tpk=$(bow_peak <"$TMP/tab_s" | cut -d' ' -f1)
+    rs=$(first_super "$rpk" <"$TMP/ren_s") rp=$(first_super "$rpk" <"$TMP/ren_p")
+    ts=$(first_super "$tpk" <"$TMP/tab_s") tp=$(first_super "$tpk" <"$TMP/tab_p")
+    check "0.25 mm drops, $lam nm, $SUPER_BIN deg bins: inside the primary's peak (I_s: rendered $rpk deg, the tables' $tpk) the first supernumerary at $rs deg in I_s and $rp in I_p, the tables' at $ts and $tp (each within 0.1 deg)" \
+        awk -v a="$rs" -v b="$rp" -v c="$ts" -v d="$tp" 'BEGIN { exit !(a != "" && b != "" && c != "" && d != "" && (a - c) ^ 2 < 0.01 && (b - d) ^ 2 < 0.01) }'
     check "0.25 mm drops: the supernumerary's shift between I_s and I_p rendered $(awk -v a="$rs" -v b="$rp" 'BEGIN { print a - b }') deg, the tables' $(awk -v a="$ts" -v b="$tp" 'BEGIN { print a - b }') (within 0.1 deg, and not 0)" \
-        awk -v a="$rs" -v b="$rp" -v c="$ts" -v d="$tp" 'BEGIN { x = a - b; y = c - d; exit !((x - y) ^ 2 < 0.01 && (y > 0.02 || y < -0.02)) }'
+        awk -v a="$rs" -v b="$rp" -v c="$ts" -v d="$tp" 'BEGIN { x = a - b; y = c - d; exit !(a != "" && b != "" && c != "" && d != "" && (x - y) ^ 2 < 0.01 && (y > 0.02 || y < -0.02)) }'
 else
     not_ok "the supernumerary scene's tables and renders ($(tail -1 "$TMP/mie.log") $(tail -1 "$TMP/sup0.log" 2>/dev/null))"
 fi
