@@ -25,11 +25,21 @@ wait_for() { # NAME: until a process NAME of this test runs (up to 30 s)
     for _ in $(seq 300); do [ -n "$(mine "$1")" ] && return 0; sleep 0.1; done
     return 1
 }
+left_now() { # what is left: a count of each, and the first one's command line
+    local n p all=
+    for n in povray strace compositor iris; do
+        p=$(mine $n)
+        all="$all$(echo "$p" | grep -c .) $n, "
+        [ -z "$p" ] || all="$all[$(tr '\0' ' ' <"/proc/$(echo "$p" | head -1)/cmdline" 2>/dev/null | cut -c1-120)] "
+    done
+    echo "${all%, } left"
+}
 gone_all() { # after up to 5 s, none of this test's povray, strace, compositor or iris is left
     for _ in $(seq 50); do
-        [ -z "$(mine povray)$(mine strace)$(mine compositor)$(mine iris)" ] && return 0
+        [ -z "$(mine povray)$(mine strace)$(mine compositor)$(mine iris)" ] && { LEFT="none left"; return 0; }
         sleep 0.1
     done
+    LEFT="after 5 s: $(left_now)"
     return 1
 }
 render() { BANDS="$TMP/bands" "$ROOT/tests/render.sh" "$TMP/s/k.pov" $W $H; } # the render, in the foreground
@@ -42,7 +52,7 @@ stale() { printf '// %s\n' "$1" >>"$TMP/s/k.pov"; }
 after() { # WHAT: the checks after a kill, then the next render's
     gone_all
     local gone=$?
-    check "$1: no POV-Ray, strace, compositor or iris of the render left running ($(mine povray | wc -l) POV-Ray left)" test $gone = 0
+    check "$1: no POV-Ray, strace, compositor or iris of the render left running ($LEFT)" test $gone = 0
     check "$1: the last good image is untouched" test "$(digest)" = "$good"
     render >"$TMP/next.log" 2>&1
     local rc=$? left
@@ -95,7 +105,7 @@ wait_for tablegen && kill -9 $(mine iris)
 { wait "$ipid"; } 2>/dev/null
 gone_all && [ -z "$(mine tablegen)" ]
 gone=$?
-check "kill -9 of iris while tablegen makes tables: no tablegen or POV-Ray left ($(mine tablegen | wc -l) tablegen)" test $gone = 0
+check "kill -9 of iris while tablegen makes tables: no tablegen or POV-Ray left ($(mine tablegen | wc -l) tablegen; $LEFT)" test $gone = 0
 BANDS="$TMP/tbands" TABLES= "$ROOT/tests/render.sh" "$TMP/s/t.pov" 32 24 >"$TMP/t5b.log" 2>&1
 rc=$?
 check "... and the next render makes the set and renders (exit $rc: $(grep -o 'tables for t: tablegen [^$]*' "$TMP/t5b.log" | head -1))" \
