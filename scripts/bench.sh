@@ -307,7 +307,11 @@ fi
 chosen() { # SCENE TABLES: "samples depth box_depth" as iris.inc has them for the scene
     mkdir -p "$tmp/chosen"
     printf '#include "%s"\n#fopen Q "q.txt" write\n#write (Q, str(Iris_Rain_Samples_Used, 0, 0), " ", str(Iris_Rain_Depth_Seen, 0, 3), " ", str(Iris_Rain_Depth_Box, 0, 3), "\\n")\n#fclose Q\n' "$1" >"$tmp/chosen/q.pov"
-    (cd "$tmp/chosen" && rm -f q.txt && "$BIN/iris" --povray +L"$root/povinc" +L"$2" +Iq.pov +W320 +H240 +SR1 +ER1 -D -F -GA >/dev/null 2>&1) || true
+    # (POV-Ray takes +SR1 +ER1 as fractions, the whole image: row 2 alone; iris by its
+    # absolute path, from the scratch folder)
+    local iris
+    iris=$(cd "$BIN" && pwd)/iris
+    (cd "$tmp/chosen" && rm -f q.txt && "$iris" --povray +L"$root/povinc" +L"$2" +Iq.pov +W320 +H240 +SR2 +ER2 -D -F -GA >/dev/null 2>&1) || true
     cat "$tmp/chosen/q.txt" 2>/dev/null || echo "? ? ?"
 }
 for name in rainbow fogbow glory; do
