@@ -45,9 +45,10 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.s
                tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \
                tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
-CHECK_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/any_scene.sh tests/animation.sh tests/glory_render.sh \
-               tests/sun_transmittance.sh tests/gamma.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/figures.sh \
-               tests/options.sh tests/sunlight.sh
+# (longest first: tests/run.sh starts them in order, three at a time)
+CHECK_TESTS  = tests/faults.sh tests/tablegen_cli.sh tests/sunlight.sh tests/any_scene.sh tests/figures.sh tests/animation.sh \
+               tests/glory_render.sh tests/gamma.sh tests/bow_report.sh tests/radiosity.sh tests/pov_warnings.sh tests/sun_transmittance.sh \
+               tests/pov_tables.sh tests/options.sh
 
 # make render runs build/bin/iris with these variables as its options (iris --help, the
 # README's table): the block below is printed by `build/bin/iris --make-vars` and
