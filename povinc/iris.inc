@@ -753,20 +753,26 @@
 // (tests/sun_transmittance.sh); a hollow or curved rain's edges cost up to half a step's
 // depth each. Rain_F: the density in 0..1, zero outside the rain; L: unit vector towards
 // the light; K: extinction per unit length at density 1. Returns a function of x, y, z.
+// The way from a point towards L (a unit vector) to where it leaves the box Lo..Hi, as a
+// function of the point (0 outside the box).
+#macro Iris__Box_Exit(Lo, Hi, L)
+  // The box's face the ray leaves by, per axis, and 1 / L along it (no face where L is
+  // across that axis).
+  #local Ax = (L.x > 0 ? Hi.x : Lo.x); #local Ay = (L.y > 0 ? Hi.y : Lo.y); #local Az = (L.z > 0 ? Hi.z : Lo.z);
+  #local Ix = 0; #local Iy = 0; #local Iz = 0;
+  #if (L.x != 0) #local Ix = 1 / L.x; #end
+  #if (L.y != 0) #local Iy = 1 / L.y; #end
+  #if (L.z != 0) #local Iz = 1 / L.z; #end
+  #local Far = 1e30;
+  function(x, y, z) {
+    max(0, min(select(Ix, (Ax - x) * Ix, Far, (Ax - x) * Ix),
+           min(select(Iy, (Ay - y) * Iy, Far, (Ay - y) * Iy), select(Iz, (Az - z) * Iz, Far, (Az - z) * Iz)))) }
+#end
+
 #macro Iris__Sun_T(Lo, Hi, L, K, Rain_F)
   #local N = Iris_Sun_Samples;
   #local Lx = L.x; #local Ly = L.y; #local Lz = L.z;
-  // The box's face the ray leaves by, per axis, and 1 / L along it (no face where L is
-  // across that axis).
-  #local Ax = (Lx > 0 ? Hi.x : Lo.x); #local Ay = (Ly > 0 ? Hi.y : Lo.y); #local Az = (Lz > 0 ? Hi.z : Lo.z);
-  #local Ix = 0; #local Iy = 0; #local Iz = 0;
-  #if (Lx != 0) #local Ix = 1 / Lx; #end
-  #if (Ly != 0) #local Iy = 1 / Ly; #end
-  #if (Lz != 0) #local Iz = 1 / Lz; #end
-  #local Far = 1e30;
-  #local Exit = function(x, y, z) {
-    max(0, min(select(Ix, (Ax - x) * Ix, Far, (Ax - x) * Ix),
-           min(select(Iy, (Ay - y) * Iy, Far, (Ay - y) * Iy), select(Iz, (Az - z) * Iz, Far, (Az - z) * Iz)))) }
+  #local Exit = Iris__Box_Exit(Lo, Hi, L)
   #local Along = function(x, y, z, D) {
     exp(-K * D / N * (0
       #for (I, 0, N - 1)
@@ -947,12 +953,10 @@
     ) }
   #local Ex = Ea[0]; #local Ey = Ea[1]; #local Ez = Ea[2];
   // The sunlight's way from a point towards L to where it leaves the box Lo_S..Hi_S (as
-  // Iris__Sun_T): its change across the interval, Exit at the end minus at the start.
-  #local Sa = array[3] { L.x, L.y, L.z };
-  #local Fa = array[3] { (L.x > 0 ? Hi_S.x : Lo_S.x), (L.y > 0 ? Hi_S.y : Lo_S.y), (L.z > 0 ? Hi_S.z : Lo_S.z) };
-  #local Int_Exit = function(x, y, z) { min(1e30, 1e30 #for (A, 0, 2) #if (Sa[A] != 0) , (Fa[A] - Iris__Axis_Token(A)) / Sa[A] #end #end) }
+  // Iris__Sun_T has it): its change across the interval, at the end minus at the start.
+  #local Int_Exit = Iris__Box_Exit(Lo_S, Hi_S, L)
   // Int_Mean: H half an interval's length, G = a H, the decay over it; M the density at
-  // the sample, N and P at the interval's ends. Int_Half: D half an interval in t.
+  // the sample, N and P at the interval's ends.
   #local D_Max = Iris__Interval_Max;
   #local Kv2 = 0.5 * Kv;
   #local Int_Mean = function(Iris__H, Iris__G, Iris__M, Iris__N, Iris__P) {
@@ -960,12 +964,17 @@
                       exp(Kv2 * Iris__H * (Iris__M - Iris__N)) * 0.25 * (Iris__N + 2 * Iris__M + Iris__P),
       (exp(min(30, Kv2 * Iris__H * (Iris__M - Iris__N) + 0.5 * Iris__G * (Iris__M + Iris__N)))
        - exp(max(-60, min(30, Kv2 * Iris__H * (Iris__M - Iris__N) - 0.5 * Iris__G * (Iris__M + Iris__P))))) / (2 * Iris__G))) / D_Max }
-  #local Int_Half = function(x, y, z, Iris__D, Iris__H) {
-    Int_Mean(Iris__H, Kv * Iris__H + 0.5 * Ks * (Int_Exit(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))
-                                            - Int_Exit(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez))),
-         Rain_F(x, y, z),
+  // Int_Rain: Int_Mean with the density at the sample and at the interval's ends, D
+  // (half an interval in t) either side of it; Int_Half: with the decay of the view and
+  // the sunlight's change across the interval.
+  #local Int_Rain = function(x, y, z, Iris__D, Iris__H, Iris__G) {
+    Int_Mean(Iris__H, Iris__G, Rain_F(x, y, z),
          Rain_F(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez)),
          Rain_F(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))) }
+  #local Int_Half = function(x, y, z, Iris__D, Iris__H) {
+    Int_Rain(x, y, z, Iris__D, Iris__H,
+             Kv * Iris__H + 0.5 * Ks * (Int_Exit(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))
+                                      - Int_Exit(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez)))) }
   #local Int_At = function(x, y, z, Iris__D) { Int_Half(x, y, z, Iris__D, Iris__D * sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))) }
   #local Inv = 0.5 / N;
   #switch (Kind)
@@ -975,11 +984,7 @@
     #case (Iris__Container_Shell)
       // Half an interval is (Far - Near) / 2N long; the view's decay alone.
       #local H_Shell = Inv * (Far - Near);
-      #local Int_Half_Shell = function(x, y, z, Iris__D, Iris__H) {
-        Int_Mean(Iris__H, Kv * Iris__H, Rain_F(x, y, z),
-             Rain_F(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez)),
-             Rain_F(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))) }
-      function { Int_Half_Shell(x, y, z, H_Shell / max(1e-30, sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))), H_Shell) }
+      function { Int_Rain(x, y, z, H_Shell / max(1e-30, sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))), H_Shell, Kv * H_Shell) }
     #break
     #else
       // The midpoint rule as POV-Ray has it.
@@ -1112,12 +1117,13 @@
   #else
     // Seen in the water, from the mirrored eye: a shell round the eye is no shell round it.
     #local E_M = <E.x, 2 * H - E.y, E.z>;
-    #local Interval_M = Iris__Interval_Fn(E_M, Iris__Container_Kind(E_M, In, Lo_V, Hi_V), Lo_V, Hi_V, 0, 0, N, Kv, L, Lo, Hi, Ks, Rain_F)
+    #local Kind_M = (Kind = Iris__Container_Shell ? Iris__Container_Other : Kind);
+    #local Interval_M = Iris__Interval_Fn(E_M, Kind_M, Lo_V, Hi_V, 0, 0, N, Kv, L, Lo, Hi, Ks, Rain_F)
     // The rain seen directly, and the rain seen in the water, lit for the mirrored eye
     // (not in the light probe: its azimuths are the direct view's, for the bows' report).
     #local Lit_Mirrored = (Lit & Iris__Pass_Kind != Iris__Kind_Light);
     Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Mask, Sun, N, Interval, Extinction, Casts, 1)
-    Iris__Rain_Copy(Shape, <E.x, 2 * H - E.y, E.z>, Lit_Mirrored, L, Pos, C, G, Sigma, Mask, Sun, N, Interval_M, Extinction, false, 2)
+    Iris__Rain_Copy(Shape, E_M, Lit_Mirrored, L, Pos, C, G, Sigma, Mask, Sun, N, Interval_M, Extinction, false, 2)
   #end
 #end
 
