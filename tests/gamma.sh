@@ -10,8 +10,7 @@ TABLES=${TABLES:-$ROOT/build/tables}
 SCENE="$ROOT/tests/scenes/gamma.pov"
 render() { # GAMMA: the fast render; prints its pass folder
     local d="Declare=Scene_Gamma=$1 Declare=Iris_Write_View=1"
-    AA=0 DECLARES="$d" "$ROOT/tests/render.sh" "$SCENE" 160 120 >"$TMP/g$1.log" 2>&1 &&
-        AA=0 DECLARES="$d" band_dir "$SCENE" 160 120
+    AA=0 DECLARES="$d" render_dir "$TMP/g$1.log" "$SCENE" 160 120
 }
 if ref=$(render 1); then
     for g in 1.3 2.2; do

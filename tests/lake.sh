@@ -15,8 +15,7 @@ S=240 # pixels across the fisheye
 
 render_lake() { # HEIGHT [DECLARE]: the fast render; prints its pass folder
     d="Declare=Eye_Height=$1${2:+ $2}"
-    AA=0 DECLARES="$d" "$ROOT/tests/render.sh" "$SCENE" $S $S >"$TMP/render$1.log" 2>&1 &&
-        AA=0 DECLARES="$d" band_dir "$SCENE" $S $S
+    AA=0 DECLARES="$d" render_dir "$TMP/render$1.log" "$SCENE" $S $S
 }
 calib() { # HEIGHT C OUT
     AA=0 DECLARES="Declare=Eye_Height=$1 Declare=Calib=$2" "$ROOT/tests/render_plain.sh" "$SCENE" $S $S "$3" >/dev/null 2>&1

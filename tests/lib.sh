@@ -58,6 +58,9 @@ adopt() {
 # band_dir SCENE W H: the band folder a render of SCENE at W x H with the environment's
 # settings (as tests/render.sh takes them) keeps its passes in, as iris --explain says.
 band_dir() { "$ROOT/tests/render.sh" --explain "$@" 2>/dev/null | sed -n 's/^band folder //p'; }
+# render_dir LOG SCENE W H: renders SCENE at W x H with the environment's settings (as
+# tests/render.sh takes them), its output in LOG; prints its band folder (band_dir)
+render_dir() { "$ROOT/tests/render.sh" "$2" "$3" "$4" >"$1" 2>&1 && band_dir "$2" "$3" "$4"; }
 
 # to_render LOG: how many POV-Ray passes a render's log says it had to render.
 to_render() { sed -n 's/.*, \([0-9]*\) to render.*/\1/p' "$1" | head -1; }

@@ -163,8 +163,7 @@ OLD="Declare=Iris_Rain_Samples=6 Declare=Iris__Rain_Midpoint=1"
 classic() { # NAME DECLARES: the pass folder of a 160x120 fast render of the classic scene
     local d="Declare=Iris_Write_View=1 $2"
     TABLES=$TABLES MODE=fast AA=0 BANDS="$TMP/b-classic" OUT="$TMP/o-classic-$1" DECLARES="$d" \
-        "$ROOT/tests/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/classic-$1.log" 2>&1 &&
-        TABLES=$TABLES MODE=fast AA=0 BANDS="$TMP/b-classic" DECLARES="$d" band_dir "$ROOT/tests/scenes/rainbow.pov" 160 120
+        render_dir "$TMP/classic-$1.log" "$ROOT/tests/scenes/rainbow.pov" 160 120
 }
 mean_light() { oiiotool "$1" --printstats 2>/dev/null | awk '/Stats Avg/ { for (i = 3; i <= NF; i++) if ($i + 0 == $i) { s += $i; n++ } } END { if (n) printf "%.7g", s / n }'; }
 if new=$(classic new "") && old=$(classic old "$OLD") && ref=$(classic ref "Declare=Iris_Rain_Samples=128 Declare=Iris__Rain_Midpoint=1"); then
