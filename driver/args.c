@@ -15,8 +15,13 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <unistd.h>
 
 #define ARGS_INI_DEPTH 16 /* INI files naming INI files, at most this deep */
+/* Debian's POV-Ray 3.7: POVCONFDIR, POVCONFDIR_BACKWARD, POVLIBDIR */
+#define ARGS_SYSINI "/etc/povray/3.7/povray.ini"
+#define ARGS_SYSINI_OLD "/etc/povray.ini"
+#define ARGS_POVLIBDIR "/usr/share/povray-3.7"
 
 /* Where a word came from, for messages, and where the reason goes. */
 typedef struct {
@@ -27,6 +32,13 @@ typedef struct {
 } args_ctx;
 
 static int args_word(args *a, const char *w, const args_ctx *c);
+static int args_ini(args *a, const char *arg, const args_ctx *c);
+
+static int args_is_pov(const char *w)
+{
+    size_t n = strlen(w);
+    return n > 4 && !strcasecmp(w + n - 4, ".pov");
+}
 
 /* ---- small things ---- */
 
@@ -120,7 +132,7 @@ void args_free(args *a)
     args_list_clear(&a->declares);
     args_list_clear(&a->libs);
     args_list_clear(&a->pov);
-    char **strs[] = {&a->kfi, &a->kff, &a->ki, &a->kf, &a->sf, &a->ef, &a->aa_threshold};
+    char **strs[] = {&a->kfi, &a->kff, &a->ki, &a->kf, &a->sf, &a->ef, &a->aa_threshold, &a->povini};
     for (size_t i = 0; i < sizeof strs / sizeof *strs; i++) {
         free(*strs[i]);
         *strs[i] = NULL;
@@ -138,7 +150,8 @@ static int args_opt(args *a, int id, const char *value, const args_ctx *c)
 }
 
 /* The scene pass's anti-aliasing: ON (-1 unchanged, 0 off, 1 on) and a threshold (NULL
- * unchanged); OPT_ANTIALIAS follows them (0 when off, the threshold or 0.3 when on). */
+ * unchanged); OPT_ANTIALIAS follows them (0 when off, the threshold or POV-Ray's 0.3 when
+ * on). As in POV-Ray, a threshold alone (Antialias_Threshold=) does not turn it on. */
 static int args_aa(args *a, int on, const char *threshold, const args_ctx *c)
 {
     if (threshold) {
@@ -146,33 +159,47 @@ static int args_aa(args *a, int on, const char *threshold, const args_ctx *c)
             return 2;
         args_replace(&a->aa_threshold, threshold);
     }
+    a->aa_iris = 0;
     if (on >= 0)
         a->aa_on = on;
     else if (a->aa_on < 0)
         a->aa_on = atof(opt_table[OPT_ANTIALIAS].def) != 0;
-    const char *t = a->aa_on ? (a->aa_threshold ? a->aa_threshold : opt_table[OPT_ANTIALIAS].def) : "0";
+    /* on without a threshold: POV-Ray's, 0.3 */
+    const char *t = a->aa_on ? (a->aa_threshold ? a->aa_threshold : "0.3") : "0";
     return args_opt(a, OPT_ANTIALIAS, t, c);
 }
 
-/* +Ofolder/name.png: the folder is --out ("." when none), the name without its extension
- * --name; a path ending in '/' names only the folder. */
+/* +O as POV-Ray 3.7 reads it (frontend/imageprocessing.cpp, GetOutputFilename): a path
+ * ending in '/' names the folder (the name stays the scene's); any other, a file, relative
+ * to the current folder, its name without a ".png" (or iris's other output, ".exr") or a
+ * final '.'; another extension stays in the name (+Oa.tga: a.tga.png, as povray). */
 static int args_output(args *a, const char *path, const args_ctx *c)
 {
     if (!*path)
         return args_fail(c, "+O (Output_File_Name) needs a path, e.g. +Oout/scene.png");
+    if (!strcmp(path, "-"))
+        return args_fail(c, "iris writes files, not standard output: drop '+O-' (or give +Oname.png)");
     const char *slash = strrchr(path, '/');
     size_t dn = slash ? (size_t)(slash - path) : 0;
     while (dn > 0 && path[dn - 1] == '/')
         dn--;
     char *dir = slash ? args_dupn(path, dn ? dn : 1) : args_dup(".");
-    int rc = args_opt(a, OPT_OUT, dir, c);
-    free(dir);
     const char *file = slash ? slash + 1 : path;
-    if (rc || !*file)
+    if (!*file) { /* a folder: the name stays as it was (the scene's) */
+        int rc = args_opt(a, OPT_OUT, dir, c);
+        free(dir);
         return rc;
-    const char *dot = strrchr(file, '.');
-    char *name = args_dupn(file, dot && dot != file ? (size_t)(dot - file) : strlen(file));
-    rc = args_opt(a, OPT_NAME, name, c);
+    }
+    size_t n = strlen(file);
+    if (n > 4 && (!strcmp(file + n - 4, ".png") || !strcmp(file + n - 4, ".exr")))
+        n -= 4;
+    else if (n > 1 && file[n - 1] == '.')
+        n--;
+    char *name = args_dupn(file, n);
+    int rc = args_opt(a, OPT_OUT, dir, c);
+    if (!rc)
+        rc = args_opt(a, OPT_NAME, name, c);
+    free(dir);
     free(name);
     return rc;
 }
@@ -243,7 +270,9 @@ static int args_setting(args *a, int id, const char *value, const args_ctx *c)
     if (id == OPT_ANTIALIAS) {
         if (args_opt(a, OPT_ANTIALIAS, value, c))
             return 2;
-        return a->opt.num[OPT_ANTIALIAS] == 0 ? args_aa(a, 0, NULL, c) : args_aa(a, 1, value, c);
+        int rc = a->opt.num[OPT_ANTIALIAS] == 0 ? args_aa(a, 0, NULL, c) : args_aa(a, 1, value, c);
+        a->aa_iris = 1;
+        return rc;
     }
     if (id == OPT_DECLARES)
         return args_declares(a, value, c);
@@ -545,43 +574,171 @@ static int args_long(args *a, const char *w, const args_ctx *c)
 
 /* ---- INI files ---- */
 
-/* Cuts LINE at its comment (';' outside quotes) and trims it; returns its start. */
-static char *args_ini_clean(char *line)
+/* An INI file as POV-Ray 3.7 reads it (source/base/processoptions.cpp, ParseFile): a line
+ * is a [Section] header, a comment (';' or '#' first), switches (+X / -X, several to a
+ * line, each up to a space, ';' or '#', a quoted value after one kept with it), one
+ * Key=Value (spaces about '=' allowed; the value quoted, or up to a space, ',' ';' or '#',
+ * or to the line's end or comment when what follows is no key or switch: an unquoted path
+ * with spaces; values after commas each an option), a quoted string (a file, as on the
+ * command line), or a file name. Nothing continues a line. "//" is no comment to POV-Ray
+ * (it refuses the file), nor to iris, which says so. Lines starting "--" are iris's long
+ * options. */
+
+static int args_ini_end(int ch) { return !ch || isspace((unsigned char)ch) || ch == ';' || ch == '#'; }
+
+/* A token from *P up to a space, ',', ';', '#', a quote or one of STOP; malloc'd. */
+static char *args_ini_token(const char **p, const char *stop)
 {
-    int quoted = 0;
-    for (char *p = line; *p; p++) {
-        if (*p == '"')
-            quoted = !quoted;
-        else if (*p == ';' && !quoted) {
-            *p = '\0';
-            break;
+    const char *s = *p, *q = s;
+    while (*q && !args_ini_end(*q) && *q != ',' && *q != '"' && *q != '\'' && !strchr(stop, *q))
+        q++;
+    *p = q;
+    return args_dupn(s, (size_t)(q - s));
+}
+
+/* A quoted string at *P (its opening quote): "..." or '...', with the quotes; NULL when it
+ * does not close on the line. */
+static char *args_ini_quoted(const char **p)
+{
+    const char *close = strchr(*p + 1, **p);
+    if (!close)
+        return NULL;
+    char *s = args_dupn(*p, (size_t)(close - *p + 1));
+    *p = close + 1;
+    return s;
+}
+
+static void args_ini_space(const char **p)
+{
+    while (**p == ' ' || **p == '\t')
+        (*p)++;
+}
+
+/* Is the word at P POV-Ray's: a switch (+/- and a letter) or Key= (a name and '=')? Smart
+ * mode's test of whether an unquoted value ends before it. */
+static int args_ini_next_option(const char *p)
+{
+    if ((*p == '+' || *p == '-') && isalpha((unsigned char)p[1]))
+        return 1;
+    if (!isalnum((unsigned char)*p) && *p != '_')
+        return 0;
+    while (isalnum((unsigned char)*p) || *p == '_')
+        p++;
+    args_ini_space(&p);
+    return *p == '=';
+}
+
+/* Key=Value at *P (KEY read); each value (after commas too) one option "Key=value". */
+static int args_ini_keyval(args *a, const char *key, const char **p, const args_ctx *c)
+{
+    args_ini_space(p);
+    if (**p != '=')
+        return 1;
+    (*p)++;
+    for (;;) {
+        args_ini_space(p);
+        char *v;
+        if (**p == '"' || **p == '\'') {
+            if (!(v = args_ini_quoted(p)))
+                return args_fail(c, "%s's value opens a quote (%c) that does not close on its line", key, **p);
+        } else {
+            const char *s = *p;
+            free(args_ini_token(p, ""));
+            const char *after = *p;
+            args_ini_space(&after);
+            /* an unquoted value with spaces, to the line's end or its comment */
+            if (*after && *after != ';' && *after != '#' && *after != ',' && !args_ini_next_option(after)) {
+                const char *e = strpbrk(after, ";#");
+                e = e ? e : after + strlen(after);
+                while (e > after && isspace((unsigned char)e[-1]))
+                    e--;
+                *p = e;
+            }
+            v = args_dupn(s, (size_t)(*p - s));
         }
+        char *w = args_oom(malloc(strlen(key) + strlen(v) + 2));
+        sprintf(w, "%s=%s", key, v);
+        free(v);
+        int rc = args_word(a, w, c);
+        free(w);
+        if (rc)
+            return rc;
+        args_ini_space(p);
+        if (**p != ',')
+            return 0;
+        (*p)++;
     }
-    while (isspace((unsigned char)*line))
-        line++;
-    size_t n = strlen(line);
-    while (n > 0 && isspace((unsigned char)line[n - 1]))
-        line[--n] = '\0';
-    return line;
 }
 
-/* A line of switches ("+W320 +H240", "--mode bands"): its words (spaces inside double
- * quotes kept), read as a command line's. */
-static int args_ini_switches(args *a, const char *line, const args_ctx *c)
-{
-    args_list words = {0};
-    args_split(line, 1, &words);
-    int rc = args_words(a, words.n, words.v, c);
-    args_list_clear(&words);
-    return rc;
-}
-
-/* A switch line is split into words; any other (Key=Value, a file) is one option. */
+/* One line of an INI file (its section's, trimmed, not empty). */
 static int args_ini_line(args *a, const char *line, const args_ctx *c)
 {
-    if (line[0] == '+' || line[0] == '-')
-        return args_ini_switches(a, line, c);
-    return args_word(a, line, c);
+    if (!strncmp(line, "--", 2)) { /* iris's long options: "--mode bands" */
+        args_list words = {0};
+        args_split(line, 1, &words);
+        int rc = args_words(a, words.n, words.v, c);
+        args_list_clear(&words);
+        return rc;
+    }
+    if (!strncmp(line, "//", 2))
+        return args_fail(c, "'//' starts no comment in POV-Ray's INI files (povray refuses the file too): "
+                            "start the line with ';'");
+    const char *p = line;
+    int rc = 0;
+    while (!rc && *p && *p != ';' && *p != '#') {
+        char *w = NULL;
+        if (*p == '+' || *p == '-') {
+            const char *s = p++;
+            free(args_ini_token(&p, "[]="));
+            char *sw = args_dupn(s, (size_t)(p - s)), *q = NULL;
+            if ((*p == '"' || *p == '\'') && !(q = args_ini_quoted(&p))) {
+                rc = args_fail(c, "the switch '%s' opens a quote that does not close on its line", sw);
+                free(sw);
+                break;
+            }
+            w = args_oom(malloc(strlen(sw) + (q ? strlen(q) : 0) + 1));
+            sprintf(w, "%s%s", sw, q ? q : "");
+            free(sw);
+            free(q);
+            if (strlen(w) < 2)
+                rc = args_fail(c, "'%s' alone is no switch: write +X or -X with X an option's letter", w);
+            else
+                rc = args_word(a, w, c);
+        } else if (*p == '"' || *p == '\'') {
+            char *q = args_ini_quoted(&p);
+            if (!q)
+                return args_fail(c, "a quote (%c) that does not close on its line", *p);
+            w = args_unquote(q);
+            free(q);
+            rc = args_word(a, w, c);
+        } else if (isalnum((unsigned char)*p) || *p == '_') {
+            const char *s = p;
+            char *key = args_ini_token(&p, "[]=");
+            const char *q = p;
+            args_ini_space(&q);
+            if (*q == '=') {
+                rc = args_ini_keyval(a, key, &q, c);
+                free(key);
+                return rc; /* one option a line, as POV-Ray */
+            }
+            free(key);
+            p = s;
+            w = args_ini_token(&p, "");
+            rc = args_word(a, w, c);
+        } else {
+            w = args_ini_token(&p, "");
+            if (!*w) {
+                rc = args_fail(c, "'%s' is no option POV-Ray reads in an INI file", p);
+            } else {
+                rc = strchr(w, '=') ? args_fail(c, "'%s' is no Key=Value POV-Ray reads", w) : args_word(a, w, c);
+            }
+            if (!*w)
+                break;
+        }
+        free(w);
+        args_ini_space(&p);
+    }
+    return rc;
 }
 
 /* "where" for line n of FILE, malloc'd. */
@@ -593,7 +750,8 @@ static char *args_ini_where(const char *file, long n)
     return w;
 }
 
-/* Reads FILE's lines before its first section (SECTION NULL), or those of [SECTION]. */
+/* Reads FILE's lines before its first section (SECTION NULL), or those of [SECTION]
+ * (its name as written, case aside, as POV-Ray compares them). */
 static int args_ini_read(args *a, FILE *f, const char *file, const char *section, const args_ctx *c, int *found)
 {
     char *buf = NULL;
@@ -604,13 +762,18 @@ static int args_ini_read(args *a, FILE *f, const char *file, const char *section
         char *line = buf;
         if (++n == 1 && !strncmp(line, "\xEF\xBB\xBF", 3))
             line += 3; /* a UTF-8 byte order mark */
-        line = args_ini_clean(line);
+        while (isspace((unsigned char)*line))
+            line++;
         size_t len = strlen(line);
-        if (!len)
+        while (len > 0 && isspace((unsigned char)line[len - 1]))
+            line[--len] = '\0';
+        if (!len || line[0] == ';' || line[0] == '#')
             continue;
-        if (line[0] == '[' && line[len - 1] == ']') {
-            line[len - 1] = '\0';
-            in = section && !strcasecmp(args_ini_clean(line + 1), section);
+        if (line[0] == '[') {
+            char *close = strchr(line + 1, ']');
+            if (close)
+                *close = '\0';
+            in = section && !strcasecmp(line + 1, section);
             *found |= in;
             continue;
         }
@@ -625,15 +788,17 @@ static int args_ini_read(args *a, FILE *f, const char *file, const char *section
     return rc;
 }
 
-/* An INI file, "file.ini" or "file.ini[Section]". */
+/* An INI file, "file.ini" or "file.ini[Section]" (the section from the first '[' to the
+ * first ']' after it, as POV-Ray splits it). */
 static int args_ini(args *a, const char *arg, const args_ctx *c)
 {
     if (c->depth >= ARGS_INI_DEPTH)
         return args_fail(c, "INI files name each other more than %d deep: '%s'", ARGS_INI_DEPTH, arg);
-    size_t n = strlen(arg);
-    const char *open = n && arg[n - 1] == ']' ? strrchr(arg, '[') : NULL;
-    char *file = args_dupn(arg, open ? (size_t)(open - arg) : n);
-    char *section = open ? args_dupn(open + 1, n - (size_t)(open - arg) - 2) : NULL;
+    const char *open = strchr(arg, '['), *close = open ? strchr(open, ']') : NULL;
+    if (open && !close)
+        return args_fail(c, "'%s' opens a section ('[') it does not close: write file.ini[Section]", arg);
+    char *file = args_dupn(arg, open ? (size_t)(open - arg) : strlen(arg));
+    char *section = open ? args_dupn(open + 1, (size_t)(close - open - 1)) : NULL;
     int rc, found = 0;
     FILE *f = fopen(file, "r");
     if (!f) {
@@ -653,14 +818,24 @@ static int args_ini(args *a, const char *arg, const args_ctx *c)
 
 /* ---- words ---- */
 
-static int args_is_pov(const char *w)
+
+/* A quoted word ("file.ini[Section]" as POV-Ray's documentation writes it, or 'x.pov'):
+ * a file, as POV-Ray reads a quoted string, a scene or an INI file. */
+static int args_quoted_word(args *a, const char *w, const args_ctx *c)
 {
     size_t n = strlen(w);
-    return n > 4 && !strcasecmp(w + n - 4, ".pov");
+    if (n < 2 || w[n - 1] != w[0])
+        return args_fail(c, "'%s' opens a quote (%c) it does not close", w, w[0]);
+    char *u = args_dupn(w + 1, n - 2);
+    int rc = args_is_pov(u) ? args_opt(a, OPT_SCENE, u, c) : args_ini(a, u, c);
+    free(u);
+    return rc;
 }
 
 static int args_word(args *a, const char *w, const args_ctx *c)
 {
+    if (w[0] == '"' || w[0] == '\'')
+        return args_quoted_word(a, w, c);
     int *flag = args_flag(a, w), rc = 0;
     if (flag)
         return *flag = 1, 0;
@@ -727,4 +902,42 @@ int args_parse(args *a, int argc, char **argv, char *err, size_t errlen)
 {
     args_ctx c = {NULL, err, errlen, 0};
     return argc > 1 ? args_words(a, argc - 1, argv + 1, &c) : 0;
+}
+
+/* POV-Ray's own settings file, looked up as vfe/unix/unixoptions.cpp's Process_povray_ini
+ * does: POVINI (a warning when it names no file), ./povray.ini, ~/.povray/3.7/povray.ini,
+ * /etc/povray/3.7/povray.ini, ~/.povrayrc, /etc/povray.ini; the first found alone. */
+int args_povray_ini(args *a, char *err, size_t errlen)
+{
+    const char *env = getenv("POVINI"), *home = getenv("HOME");
+    free(a->povini);
+    a->povini = NULL;
+    if (env && *env) {
+        if (access(env, R_OK) == 0)
+            a->povini = args_dup(env);
+        else
+            fprintf(stderr, "iris: POVINI environment: cannot open %s: %s (as povray, iris reads the next "
+                            "povray.ini it finds)\n", env, strerror(errno));
+    }
+    char *cand[5] = {args_dup("./povray.ini"), NULL, args_dup(ARGS_SYSINI), NULL, args_dup(ARGS_SYSINI_OLD)};
+    if (home && *home) {
+        cand[1] = args_oom(malloc(strlen(home) + 32));
+        sprintf(cand[1], "%s/.povray/3.7/povray.ini", home);
+        cand[3] = args_oom(malloc(strlen(home) + 16));
+        sprintf(cand[3], "%s/.povrayrc", home);
+    }
+    for (int i = 0; i < 5; i++) {
+        if (!a->povini && cand[i] && access(cand[i], F_OK) == 0)
+            a->povini = args_dup(cand[i]);
+        free(cand[i]);
+    }
+    if (!a->povini) {
+        if (access(ARGS_POVLIBDIR "/include", F_OK) == 0) {
+            fprintf(stderr, "iris: cannot open an INI file, adding default library path (as povray)\n");
+            args_push(&a->libs, ARGS_POVLIBDIR "/include");
+        }
+        return 0;
+    }
+    args_ctx c = {NULL, err, errlen, 0};
+    return args_ini(a, a->povini, &c);
 }

@@ -46,6 +46,10 @@ typedef struct {
      * of them was given: */
     int aa_on;            /* -1 not given, 0 off, 1 on */
     char *aa_threshold;   /* the last threshold given (malloc'd), NULL = none (0.3) */
+    int aa_iris;          /* the last of them was iris's --antialias (make's AA): the scene
+                             pass then takes +AM2 +R2 unless +AM/+R are given; POV-Ray's
+                             +A/Antialias= take POV-Ray's (method 1, depth 3) */
+    char *povini;         /* the povray.ini read first (args_povray_ini), or NULL */
     /* What iris is asked to do besides rendering: */
     int help, explain, plan_json, make_vars, make_args, readme_table;
 } args;
@@ -61,6 +65,9 @@ int args_parse(args *a, int argc, char **argv, char *err, size_t errlen);
  * "--mode=bands", "Iris_Mode=bands", or a scene.pov or file.ini to read); where names the
  * source for messages ("file.ini line 3"; NULL: none). A line of several switches is
  * several calls; "--name value" is one word, "--name=value". */
+/* POV-Ray's povray.ini, found as povray finds it (POVINI, ./povray.ini, the user's, the
+ * system's) and read as the first options; a->povini names it. Returns 0 or 2 (err). */
+int args_povray_ini(args *a, char *err, size_t errlen);
 int args_option(args *a, const char *opt, const char *where, char *err, size_t errlen);
 
 #endif

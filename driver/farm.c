@@ -698,7 +698,7 @@ static int task_step(const char *farm, char *line, int status_fd)
     args a;
     args_init(&a);
     char err[2048];
-    if (args_parse(&a, argc, argv, err, sizeof err)) {
+    if (args_povray_ini(&a, err, sizeof err) || args_parse(&a, argc, argv, err, sizeof err)) {
         fprintf(stderr, "render: %s\n", err);
         return 2;
     }

@@ -80,6 +80,25 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     list_pushf(a, "%s/compositor", p->bin);
     args_push(a, "--quiet");
     list_pushf(a, "--bands=%s/bands.csv", fr->tables);
+    if (!si.rain) { /* no rain macro ran: the scene pass is the picture, as POV-Ray renders it */
+        if (p->rain_only) {
+            snprintf(err, errlen, "RAIN_ONLY=1 (--rain-only): the scene has no rain (no Iris_Rain, Iris_Rain_Fn or "
+                     "Iris_Rain_Map ran in its scene pass); drop it, or add the rain");
+            return -1;
+        }
+        list_pushf(a, "--exposure=%.17g", p->ev);
+        list_pushf(a, "--tonemap=%s", p->tonemap);
+        list_pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
+        list_pushf(a, "--png=%s.png", fr->out);
+        list_pushf(a, "--exr=%s.exr", fr->out);
+        if (p->rain_out)
+            list_pushf(a, "--rain-out=%s/rain.exr", fr->dir);
+        if (p->has_polarizer || si.has_polarizer) {
+            list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si.polarizer_deg);
+            list_pushf(a, "--extinction=%.17g", p->extinction);
+        }
+        return 0;
+    }
     list_pushf(a, "--compose=%s/compose.csv", fr->tables);
     if (si.has_sun)
         list_pushf(a, "--sun=%.9g,%.9g,%.9g", si.sun_rgb[0], si.sun_rgb[1], si.sun_rgb[2]);

@@ -49,7 +49,8 @@ static void print_plan(const plan *p, const char *scene_name)
             npasses += !p->frame[f].pass[k].if_scene;
     char also[128] = "";
     if (p->maybe)
-        snprintf(also, sizeof also, " (and %d if the scene has water or a polarizer: its scene pass will say)", p->maybe);
+        snprintf(also, sizeof also, " (and %d if the scene has rain, water or a polarizer: its scene pass will say)",
+                 p->maybe);
     char farm[32] = "";
     if (!strcmp(p->farm, "slurm"))
         snprintf(farm, sizeof farm, ", FARM=slurm");
@@ -99,9 +100,9 @@ static void pov_warnings(const plan *p)
 
 static int movie(const plan *p)
 {
-    char *sh = xprintf("%s/scripts/movie.sh", p->root), *dir = xprintf("%s/%s", p->out_dir, p->name),
-         *a = xprintf("%d", p->from), *b = xprintf("%d", p->to), *fps = xprintf("%g", p->fps);
-    char *const argv[] = {sh, dir, p->name, a, b, fps, NULL};
+    char *sh = xprintf("%s/scripts/movie.sh", p->root), *dir = xstrdup(p->out_dir), *a = xprintf("%d", p->from),
+         *b = xprintf("%d", p->to), *fps = xprintf("%g", p->fps), *dg = xprintf("%d", plan_frame_digits(p));
+    char *const argv[] = {sh, dir, p->name, a, b, fps, dg, NULL};
     fflush(stdout);
     pid_t pid = fork();
     if (pid == 0) {
@@ -116,6 +117,7 @@ static int movie(const plan *p)
     free(a);
     free(b);
     free(fps);
+    free(dg);
     return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : 2;
 }
 
@@ -156,7 +158,7 @@ static int plain_render(const args *a, const char *out)
             _exit(127);
         dup2(fd, 1);
         dup2(fd, 2);
-        setenv("HOME", xprintf("%s/build/povhome", p.root), 1);
+        povray_child_env(p.root);
         execvp("povray", exec_v);
         _exit(127);
     }
@@ -175,8 +177,7 @@ static int plain_render(const args *a, const char *out)
 static int povray_as_iris(char **argv)
 {
     povray_conf(IRIS_ROOT);
-    char *home = xprintf("%s/build/povhome", IRIS_ROOT);
-    setenv("HOME", home, 1);
+    povray_child_env(IRIS_ROOT);
     argv[0] = "povray";
     execvp("povray", argv);
     die("cannot run povray: %s", strerror(errno));
@@ -255,8 +256,9 @@ static int render_plan(plan *p)
                    p->name, secs);
         return 0;
     }
-    printf("render: wrote %d frames, %s/%s/%s_%04d..%04d.png and .exr, in %.1f s\n", p->nframes, p->out_dir, p->name,
-           p->name, p->from, p->to, secs);
+    int dg = plan_frame_digits(p);
+    printf("render: wrote %d frames, %s/%s%0*d..%0*d.png and .exr, in %.1f s\n", p->nframes, p->out_dir, p->name, dg,
+           p->from, dg, p->to, secs);
     return p->movie ? movie(p) : 0;
 }
 
@@ -323,7 +325,8 @@ int main(int argc, char **argv)
     args a;
     args_init(&a);
     char err[2048];
-    if (args_parse(&a, argc, argv, err, sizeof err))
+    /* POV-Ray's povray.ini first, then the command line, as povray reads them */
+    if (args_povray_ini(&a, err, sizeof err) || args_parse(&a, argc, argv, err, sizeof err))
         die("%s", err);
     info_flags(&a);
     if (plain)

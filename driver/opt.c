@@ -20,17 +20,20 @@
 const opt_spec opt_table[OPT_COUNT] = {
     OPT_ROW(OPT_SCENE, "scene", "SCENE", "+I", OPT_PATH, 0, 0, NULL, "", "scenes/rainbow.pov", NULL,
             "the scene: any .pov file, or the name of a scene in scenes/ (e.g. fogbow)"),
-    OPT_ROW(OPT_WIDTH, "width", "W", "+W", OPT_INT, 1, 16384, NULL, "640", NULL, "pixels",
-            "the image's width, pixels"),
-    OPT_ROW(OPT_HEIGHT, "height", "H", "+H", OPT_INT, 1, 16384, NULL, "480", NULL, "pixels",
-            "the image's height, pixels"),
-    OPT_ROW(OPT_ANTIALIAS, "antialias", "AA", "+A", OPT_NUM, 0, 3, NULL, "0.3", NULL, NULL,
-            "the scene pass's anti-aliasing threshold (POV-Ray's +A; 0 = off, as -A)"),
-    OPT_ROW(OPT_OUT, "out", "OUT", "+O", OPT_PATH, 0, 0, NULL, ".", "out", NULL,
-            "the output folder: iris's default the current one, as POV-Ray's, make render's out/ "
-            "(+Ofolder/name.png sets both out and name)"),
+    OPT_ROW(OPT_WIDTH, "width", "W", "+W", OPT_INT, 1, 16384, NULL, "160", "640", "pixels",
+            "the image's width, pixels (iris: POV-Ray's, its povray.ini's or else 160)"),
+    OPT_ROW(OPT_HEIGHT, "height", "H", "+H", OPT_INT, 1, 16384, NULL, "120", "480", "pixels",
+            "the image's height, pixels (iris: POV-Ray's, its povray.ini's or else 120)"),
+    OPT_ROW(OPT_ANTIALIAS, "antialias", "AA", "+A", OPT_NUM, 0, 3, NULL, "0", "0.3", NULL,
+            "the scene pass's anti-aliasing threshold, 0 = off: iris's default POV-Ray's (off; +A alone "
+            "0.3, +AM/+R as given, else method 1, depth 3); --antialias (make's AA) also +AM2 +R2 unless "
+            "+AM/+R are given"),
+    OPT_ROW(OPT_OUT, "out", "OUT", "+O", OPT_PATH, 0, 0, NULL, "", "out", NULL,
+            "the output folder: iris's default POV-Ray's, the scene's folder; make render's out/ "
+            "(+Oname.png: NAME in the current folder, +Ofolder/: the folder, as POV-Ray reads +O)"),
     OPT_ROW(OPT_NAME, "name", "NAME", NULL, OPT_TEXT, 0, 0, NULL, "", NULL, NULL,
-            "the output's name, OUT/NAME.png and .exr (default: the scene's file name)"),
+            "the output's name, OUT/NAME.png and .exr beside it; an animation's frames OUT/NAMEnn.png "
+            "(the number as wide as the last frame's, as POV-Ray) (default: the scene's file name)"),
     OPT_ROW(OPT_DECLARES, "declares", "DECLARES", NULL, OPT_ARGS, 0, 0, NULL, "", NULL, NULL,
             "make only: more POV-Ray options for every pass, split into words "
             "(Declare=Rain=2, +KFI1 +KFF24); on iris's command line they are plain arguments"),

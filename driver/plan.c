@@ -128,8 +128,12 @@ static void frame_passes(const plan *p, plan_frame *fr)
     /* water: 1 the scene pass recorded it, 2 not known yet, 0 none */
     int water = known ? si.water : 2, pol = p->fast ? 0 : frame_polarized(p, known, &si);
     int wcond = water == 2 ? IF_WATER : 0, pcond = pol == 2 ? IF_POLARIZER : 0;
+    /* The rain passes wait for the scene pass to say the scene has rain, unless it said
+     * so last time or the scene's text names a rain macro (then they run beside it). */
+    int rcond = (known && si.rain) || p->rain_hint ? 0 : IF_RAIN;
+    int first_rain = fr->npass;
     for (int w = water ? 1 : 0; w >= 0; w--) {
-        int cond = w ? wcond : 0;
+        int cond = (w ? wcond : 0) | rcond;
         /* MODE=bands, polarized: the bow's direction, and the light along it and across it
          * (which add up to all the light: not rendered when it is known to be polarized) */
         if (pol != 1)
@@ -146,14 +150,19 @@ static void frame_passes(const plan *p, plan_frame *fr)
     /* The compositor's base: the scene sampled as the rain passes are (iris.inc's kind 3). */
     ps = pass_add(fr, "pass_base", l = xprintf("%sbase", fl), KIND_BASE, ws, hs, 0);
     free(l);
+    ps->if_scene = rcond;
     push_list(&ps->opts, &fo);
     /* The light probe (kind 4) at a quarter of the size, and its own base. */
     ps = pass_add(fr, "pass_light", l = xprintf("%slight", fl), KIND_LIGHT, wq, hq, 0);
     free(l);
+    ps->if_scene = rcond;
     push_list(&ps->opts, &fo);
     ps = pass_add(fr, "pass_light_base", l = xprintf("%slight_base", fl), KIND_BASE, wq, hq, 0);
     free(l);
+    ps->if_scene = rcond;
     push_list(&ps->opts, &fo);
+    for (int k = first_rain; k < fr->npass; k++)
+        fr->pass[k].rain_pass = fr->pass[k].kind != KIND_SCENE;
     list_free(&fo);
     free(fl);
 }
@@ -186,6 +195,7 @@ static void pass_key(const plan *p, const plan_frame *fr, plan_pass *ps)
     rec_key_add(&ps->key, "povray", p->pov_id);
     rec_key_add(&ps->key, "iris", p->iris_id);
     rec_key_add(&ps->key, "scene", p->scene);
+    rec_key_add(&ps->key, "povray.ini", p->povini ? p->povini : "none");
     rec_key_add(&ps->key, "tables", fr->tables);
     rec_key_add(&ps->key, "size", v = xprintf("%dx%d", ps->w, ps->h));
     free(v);
@@ -202,6 +212,14 @@ static void pass_key(const plan *p, const plan_frame *fr, plan_pass *ps)
     list_free(&all);
 }
 
+int plan_frame_digits(const plan *p)
+{
+    int d = 1;
+    for (long n = (long)p->last + (p->cyclic ? 1 : 0); n >= 10; n /= 10)
+        d++;
+    return d;
+}
+
 void plan_build(plan *p)
 {
     p->nframes = p->anim ? p->to - p->from + 1 : 1;
@@ -212,7 +230,9 @@ void plan_build(plan *p)
         fr->number = p->anim ? p->from + i : -1;
         fr->rel = p->anim ? xprintf("frame_%04d", fr->number) : xstrdup(".");
         fr->dir = p->anim ? xprintf("%s/%s", p->work, fr->rel) : xstrdup(p->work);
-        fr->out = p->anim ? xprintf("%s/%s/%s_%04d", p->out_dir, p->name, p->name, fr->number)
+        /* POV-Ray's names: OUT/NAME.png, a frame OUT/NAMEnn.png, its number as wide as the
+         * last frame's (one more in a cyclic animation, as POV-Ray counts it) */
+        fr->out = p->anim ? xprintf("%s/%s%0*d", p->out_dir, p->name, plan_frame_digits(p), fr->number)
                           : xprintf("%s/%s", p->out_dir, p->name);
         fr->tables = xstrdup(p->frame_tables ? p->frame_tables[i] : p->tables);
         frame_passes(p, fr);
@@ -263,6 +283,35 @@ static void frame_order(plan_frame *fr)
     }
 }
 
+static void pass_free(plan_pass *ps)
+{
+    free(ps->name);
+    free(ps->label);
+    free(ps->why);
+    list_free(&ps->opts);
+    rec_key_free(&ps->key);
+}
+
+/* A frame whose scene pass is up to date and records no rain: its scene pass is its
+ * render, its rain passes none of it. */
+static void drop_rain(plan_frame *fr)
+{
+    int fresh = 0;
+    for (int k = 0; k < fr->npass; k++)
+        fresh |= fr->pass[k].kind == KIND_SCENE && !fr->pass[k].why;
+    sceneinfo si;
+    if (!fresh || !frame_info(fr, &si) || si.rain)
+        return;
+    int n = 0;
+    for (int k = 0; k < fr->npass; k++) {
+        if (fr->pass[k].rain_pass)
+            pass_free(&fr->pass[k]);
+        else
+            fr->pass[n++] = fr->pass[k];
+    }
+    fr->npass = n;
+}
+
 void plan_decide(plan *p)
 {
     p->todo = p->maybe = 0;
@@ -271,6 +320,10 @@ void plan_decide(plan *p)
             plan_pass *ps = &p->frame[i].pass[k];
             free(ps->why);
             ps->why = pass_why(p, &p->frame[i], ps);
+        }
+        drop_rain(&p->frame[i]);
+        for (int k = 0; k < p->frame[i].npass; k++) {
+            plan_pass *ps = &p->frame[i].pass[k];
             if (ps->if_scene)
                 p->maybe++;
             else if (ps->why)
@@ -295,8 +348,12 @@ void plan_pov_argv(const plan *p, const plan_pass *ps, const char *in, const cha
     list_pushf(a, "+L%s/tables", in);
     if (ps->aa > 0) {
         list_pushf(a, "+A%g", ps->aa);
-        args_push(a, "+AM2");
-        args_push(a, "+R2");
+        /* POV-Ray's method and depth unless asked (+AM/+R among p->pov, after these);
+         * make render's AA (--antialias) keeps Iris's own, method 2 at depth 2 */
+        if (p->aa_iris) {
+            args_push(a, "+AM2");
+            args_push(a, "+R2");
+        }
     } else {
         args_push(a, "-A");
     }
@@ -332,14 +389,8 @@ void plan_free(plan *p)
 {
     for (int i = 0; i < p->nframes; i++) {
         plan_frame *fr = &p->frame[i];
-        for (int k = 0; k < fr->npass; k++) {
-            plan_pass *ps = &fr->pass[k];
-            free(ps->name);
-            free(ps->label);
-            free(ps->why);
-            list_free(&ps->opts);
-            rec_key_free(&ps->key);
-        }
+        for (int k = 0; k < fr->npass; k++)
+            pass_free(&fr->pass[k]);
         free(fr->pass);
         free(fr->rel);
         free(fr->dir);
@@ -355,7 +406,7 @@ void plan_free(plan *p)
     p->nframes = 0;
     char **text[] = {&p->root,       &p->bin,    &p->scene,     &p->scene_dir, &p->tables,  &p->work,
                      &p->bands_root, &p->out_dir, &p->name,     &p->illuminant, &p->tonemap, &p->footprint,
-                     &p->farm,       &p->farm_opts, &p->clock0, &p->clock1,    &p->pov_id,  &p->iris_id};
+                     &p->farm,       &p->farm_opts, &p->clock0, &p->clock1,    &p->pov_id,  &p->iris_id, &p->povini};
     for (size_t i = 0; i < sizeof text / sizeof *text; i++) {
         free(*text[i]);
         *text[i] = NULL;
@@ -370,7 +421,11 @@ const char *plan_condition(int if_scene)
     switch (if_scene) {
     case IF_WATER: return "renders if its scene pass finds water";
     case IF_POLARIZER: return "renders if its scene pass finds a polarizer (Iris_Polarizer)";
-    default: return "renders if its scene pass finds water and a polarizer";
+    case IF_WATER | IF_POLARIZER: return "renders if its scene pass finds water and a polarizer";
+    case IF_RAIN: return "renders if its scene pass finds rain (a rain macro)";
+    case IF_RAIN | IF_WATER: return "renders if its scene pass finds rain and water";
+    case IF_RAIN | IF_POLARIZER: return "renders if its scene pass finds rain and a polarizer";
+    default: return "renders if its scene pass finds rain, water and a polarizer";
     }
 }
 
@@ -398,7 +453,7 @@ void plan_print_explain(const plan *p, FILE *f)
         }
         fprintf(f, "  compositing after its passes\n");
     }
-    fprintf(f, "%d to render, %d if the scene has water or a polarizer\n", p->todo, p->maybe);
+    fprintf(f, "%d to render, %d if the scene has rain, water or a polarizer\n", p->todo, p->maybe);
 }
 
 static cJSON *strings(const args_list *l)

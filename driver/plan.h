@@ -18,7 +18,7 @@
 /* iris.inc's Iris__Pass_Kind */
 typedef enum { KIND_SCENE = 0, KIND_GREY = 1, KIND_BANDS = 2, KIND_BASE = 3, KIND_LIGHT = 4 } pass_kind;
 
-enum { IF_WATER = 1, IF_POLARIZER = 2 };
+enum { IF_WATER = 1, IF_POLARIZER = 2, IF_RAIN = 4 };
 
 typedef struct {
     char *name;       /* "pass_grey": the image NAME.exr, its record NAME.rec, log NAME.log */
@@ -31,6 +31,8 @@ typedef struct {
     args_list opts;   /* its own POV-Ray options (Declare=Iris__Pass_Kind=..., the frame's) */
     rec_key key;      /* what its record must match */
     char *why;        /* why it renders, or NULL: up to date */
+    int rain_pass;    /* a pass of the rain's (all but the scene pass): none renders when
+                         the frame's up-to-date scene pass records no rain (plan_decide) */
     int after_scene;  /* it waits for its frame's scene pass: that renders now and may leave
                          radiosity's cache (unless its last run left an empty one), or it
                          is a conditional pass (if_scene) */
@@ -54,9 +56,14 @@ typedef struct {
                             else NULL: every frame has tables */
     /* how */
     int w, h, ss, pack, nbands, jobs, trace, fast, rain_only, rain_out;
+    int rain_hint;    /* the scene's text or an include of it names a rain macro
+                         (sceneinfo_mentions): its rain passes start with its scene pass;
+                         else they wait for it to say it has rain (IF_RAIN) */
     int phi;          /* the tables hold p(θ, φ) (droplet_phi.csv): the fast path renders the
                          grey passes' φ variants (Iris__Pass_Phi) too */
     double aa, ev, fps;
+    int aa_iris;      /* the scene pass's +A came from --antialias (make's AA): +AM2 +R2 */
+    char *povini;     /* "path sha" of the povray.ini iris read, or "none" (the keys') */
     char *illuminant, *tonemap, *footprint, *farm, *farm_opts;
     int movie;
     /* polarization: POLARIZER given (then polarizer_deg), EXTINCTION, STOKES */
@@ -93,6 +100,9 @@ void plan_print_json(const plan *p, FILE *f);
 char *plan_pass_image(const plan_frame *fr, const plan_pass *ps);
 void plan_free(plan *p);
 
+/* How many digits a frame's number takes in its output's name: the last frame's (one more
+ * when cyclic), as POV-Ray's animationprocessing.cpp counts them. */
+int plan_frame_digits(const plan *p);
 /* POV-Ray's animation options for frame f alone (+KFI +KFF +KI +KF [+KC] +SF +EF). */
 void plan_frame_opts(const plan *p, int f, args_list *l);
 

@@ -18,6 +18,7 @@
 #include "../compositor/image_io.h"
 #include "frame.h"
 #include "povlog.h"
+#include "setup.h"
 #include "sceneinfo.h"
 #include "util.h"
 
@@ -85,8 +86,7 @@ static pid_t spawn(const char *dir, const args_list *argv, const char *log, int 
     if (getppid() == 1)
         _exit(127);
     if (pov_home) {
-        char *home = xprintf("%s/build/povhome", P->root);
-        setenv("HOME", home, 1);
+        povray_child_env(P->root);
     }
     char **v = xmalloc((size_t)(argv->n + 1) * sizeof *v);
     memcpy(v, argv->v, (size_t)argv->n * sizeof *v);
@@ -599,7 +599,8 @@ static int scene_needs(const task *t)
     char *info = xprintf("%s/iris_scene.txt", frame_of(t)->dir);
     int rc = sceneinfo_read(info, &si, why, sizeof why), c = pass_of(t)->if_scene;
     free(info);
-    return rc == 0 && (!(c & IF_WATER) || si.water) && (!(c & IF_POLARIZER) || si.has_polarizer);
+    return rc == 0 && (!(c & IF_WATER) || si.water) && (!(c & IF_POLARIZER) || si.has_polarizer) &&
+           (!(c & IF_RAIN) || si.rain);
 }
 
 static int task_start(task *t)

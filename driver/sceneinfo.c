@@ -93,7 +93,7 @@ typedef struct {
 } line_kind;
 
 static const line_kind kinds[] = {{"sun", 6}, {"gamma", 1}, {"encoding", 3}, {"water", 2}, {"polarizer", 1},
-                                  {"sunlight", 1}};
+                                  {"sunlight", 1}, {"rain", 1}};
 
 /* Splits line (changed) at spaces and tabs; returns the count of its fields, the first
  * MAX_FIELDS of them in field. */
@@ -158,6 +158,8 @@ static int line_read(char *line, sceneinfo *s, int lineno, char *why, size_t why
         memcpy(s->encoding, v, sizeof s->encoding);
     } else if (strcmp(field[0], "water") == 0 && v[1] == 1) {
         s->water = 1;
+    } else if (strcmp(field[0], "rain") == 0 && v[0] == 1) {
+        s->rain = 1;
     } else if (strcmp(field[0], "polarizer") == 0 && !s->has_polarizer) {
         if (!(fabs(v[0]) <= 1e6))
             return bad(why, whylen, lineno, "the polarizer's angle is beyond 1e6 deg");

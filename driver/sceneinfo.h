@@ -10,6 +10,8 @@
  *   water N FLAG         FLAG 1: the scene has Iris_Water with its reflection rainbow
  *   polarizer DEG        the scene's Iris_Polarizer: a polarizer's axis, deg from the
  *                        image's horizontal
+ *   rain FLAG            FLAG 1: a rain macro ran (Iris_Rain, Iris_Rain_Fn, Iris_Rain_Map):
+ *                        without it the scene has no rain, and its scene pass is the render
  * An empty file is a scene without Iris_Sun. Any other line, a line with the wrong count
  * of numbers, or a value out of range makes the record damaged: the scene pass renders
  * again (a damaged record is never read as a sun of 1). */
@@ -26,6 +28,7 @@ typedef struct {
     int has_encoding;
     double encoding[3];
     int water;                /* 1: the scene has water with its reflection rainbow */
+    int rain;                 /* 1: the scene has rain (a rain macro ran) */
     int has_polarizer;
     double polarizer_deg;     /* the scene's Iris_Polarizer */
     int has_sunlight;

@@ -221,18 +221,39 @@ static char *band_folder(const plan *p, const char *bands_root)
 void povray_conf(const char *root)
 {
     char *dir = xprintf("%s/build/povhome/.povray/3.7", root), *conf = xprintf("%s/povray.conf", dir);
+    /* iris.ini: the passes' POVINI, empty (povray_child_env) */
+    char *ini = xprintf("%s/iris.ini", dir);
     static const char text[] = "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n"
                                "[Permitted Paths]\nread* = /\nread+write* = .\n";
+    int made = 0;
     if (!file_exists(conf)) {
         if (mkdir_p(dir) || write_file_atomic(conf, text, sizeof text - 1))
             die("cannot write POV-Ray's settings under '%s/build/povhome'", root);
+        made = 1;
+    }
+    if (!file_exists(ini)) {
+        if (mkdir_p(dir) || write_file_atomic(ini, "", 0))
+            die("cannot write POV-Ray's settings under '%s/build/povhome'", root);
+        made = 1;
+    }
+    if (made) {
         /* A file POV-Ray reads counts as changed while a pass ran when it is newer than the
          * pass's start less a clock tick (record.h): made now, it is older than that. */
         struct timespec tick = {0, 20000000};
         nanosleep(&tick, NULL);
     }
+    free(ini);
     free(dir);
     free(conf);
+}
+
+void povray_child_env(const char *root)
+{
+    char *home = xprintf("%s/build/povhome", root), *ini = xprintf("%s/.povray/3.7/iris.ini", home);
+    setenv("HOME", home, 1);
+    setenv("POVINI", ini, 1);
+    free(home);
+    free(ini);
 }
 
 /* POV-Ray gets no user path on its command line (it takes none with a double quote or a
@@ -337,6 +358,19 @@ static void settings(plan *p, const args *a)
     p->w = (int)o->num[OPT_WIDTH];
     p->h = (int)o->num[OPT_HEIGHT];
     p->aa = o->num[OPT_ANTIALIAS];
+    p->aa_iris = a->aa_iris;
+    /* POV-Ray's povray.ini that iris read (its options are the passes'): in every key */
+    if (a->povini) {
+        char hex[REC_HASH_HEX];
+        char *real = realpath(a->povini, NULL);
+        if (!real || rec_sha256_file(real, hex))
+            die("cannot read POV-Ray's povray.ini ('%s')", a->povini);
+        hex[16] = '\0';
+        p->povini = xprintf("%s %s", real, hex);
+        free(real);
+    } else {
+        p->povini = xstrdup("none");
+    }
     p->ss = (int)o->num[OPT_SS];
     p->pack = (int)o->num[OPT_PACK];
     p->fast = !strcmp(o->text[OPT_MODE], "fast");
@@ -374,6 +408,89 @@ static void settings(plan *p, const args *a)
         args_push(&p->libs, full);
         free(full);
     }
+}
+
+/* ---- does the scene name a rain macro? ---- */
+
+#define RAIN_SCAN_FILES 256
+
+typedef struct {
+    const plan *p;
+    char *seen[RAIN_SCAN_FILES];
+    int nseen;
+} rain_scan;
+
+/* An include's file as POV-Ray finds it: the scene's folder, the +L folders; NULL when
+ * none is found (POV-Ray's own includes, found elsewhere, name no rain macro). */
+static char *rain_find(const rain_scan *r, const char *name)
+{
+    if (name[0] == '/')
+        return file_exists(name) ? xstrdup(name) : NULL;
+    char *f = xprintf("%s/%s", r->p->scene_dir, name);
+    for (int i = 0; !file_exists(f) && i < r->p->libs.n; i++) {
+        free(f);
+        f = xprintf("%s/%s", r->p->libs.v[i], name);
+    }
+    if (file_exists(f))
+        return f;
+    free(f);
+    return NULL;
+}
+
+/* 1 when FILE or a file it includes names a rain macro (Iris_Rain...), or includes a file
+ * by a name it computes (it may); iris.inc and Iris's own includes (povinc/) do not count. */
+static int rain_in(rain_scan *r, const char *file, int depth)
+{
+    char *real = realpath(file, NULL), *povinc = xprintf("%s/povinc/", r->p->root), *pi = realpath(povinc, NULL);
+    int mine = real && pi && !strncmp(real, pi, strlen(pi)) && real[strlen(pi)] == '/';
+    free(povinc);
+    free(pi);
+    if (!real || mine || depth > 32 || r->nseen >= RAIN_SCAN_FILES) {
+        int rc = real && !mine ? 1 : 0; /* too deep or too many: it may */
+        free(real);
+        return rc;
+    }
+    for (int i = 0; i < r->nseen; i++)
+        if (!strcmp(r->seen[i], real)) {
+            free(real);
+            return 0;
+        }
+    r->seen[r->nseen++] = real;
+    char *text = read_file(real, NULL);
+    if (!text)
+        return 1;
+    int found = strstr(text, "Iris_Rain") != NULL;
+    for (char *c = text; !found && (c = strstr(c, "include")); c += 7) {
+        char *h = c;
+        while (h > text && (h[-1] == ' ' || h[-1] == '\t'))
+            h--;
+        if (h == text || h[-1] != '#')
+            continue;
+        char *q = c + 7;
+        while (*q == ' ' || *q == '\t' || *q == '\n' || *q == '\r')
+            q++;
+        char *end = *q == '"' ? strchr(q + 1, '"') : NULL;
+        if (!end) {
+            found = 1; /* a name it computes */
+            break;
+        }
+        char *name = strndup(q + 1, (size_t)(end - q - 1)), *inc = rain_find(r, name);
+        if (inc)
+            found = rain_in(r, inc, depth + 1);
+        free(inc);
+        free(name);
+    }
+    free(text);
+    return found;
+}
+
+static int scene_names_rain(const plan *p)
+{
+    rain_scan r = {.p = p};
+    int rc = rain_in(&r, p->scene, 0);
+    for (int i = 0; i < r.nseen; i++)
+        free(r.seen[i]);
+    return rc;
 }
 
 static void checks(const plan *p)
@@ -472,7 +589,8 @@ void setup_plan(plan *p, const args *a, int dry)
     p->name = *a->opt.text[OPT_NAME] ? xstrdup(a->opt.text[OPT_NAME]) : default_name(p->scene);
     if (!*p->name || strchr(p->name, '/') || !strcmp(p->name, ".") || !strcmp(p->name, ".."))
         die("NAME must be a file name for the output, without a folder, not '%s'", p->name);
-    p->out_dir = xstrdup(a->opt.text[OPT_OUT]);
+    /* no +O: beside the scene, as POV-Ray writes it */
+    p->out_dir = xstrdup(*a->opt.text[OPT_OUT] ? a->opt.text[OPT_OUT] : p->scene_dir);
     settings(p, a);
     if (anim_parse(a, p, err, sizeof err))
         die("%s", err);
@@ -490,5 +608,6 @@ void setup_plan(plan *p, const args *a, int dry)
     free(povray);
     p->iris_id = id16("iris itself", "/proc/self/exe");
     p->trace = can_trace();
+    p->rain_hint = scene_names_rain(p);
     plan_build(p);
 }

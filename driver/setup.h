@@ -17,6 +17,9 @@ void setup_plan(plan *p, const args *a, int dry);
 /* The private POV-Ray home (povray.conf), the band folder's link folder in/ and each
  * frame's, and temporary files a killed render left there. */
 void povray_conf(const char *root);
+/* In a child about to run POV-Ray: HOME the private one (povray.conf) and POVINI its empty
+ * iris.ini: the povray.ini iris read is already in the options iris gives it. */
+void povray_child_env(const char *root);
 void make_links(const plan *p);
 void remove_leftovers(const plan *p);
 

@@ -17,6 +17,7 @@
 
 #include "../common/fail.h"
 #include "sceneinfo.h"
+#include "setup.h"
 #include "util.h"
 
 static int remove_one(const char *path, const struct stat *st, int flag, struct FTW *ftw)
@@ -65,7 +66,7 @@ static int run_pov(const plan *p, const char *dir, int f)
         int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666), null = open("/dev/null", O_RDONLY);
         if (fd < 0 || null < 0 || chdir(dir) || dup2(null, 0) < 0 || dup2(fd, 1) < 0 || dup2(fd, 2) < 0)
             _exit(127);
-        setenv("HOME", home, 1);
+        povray_child_env(p->root);
         char **v = xmalloc((size_t)(a.n + 1) * sizeof *v);
         memcpy(v, a.v, (size_t)a.n * sizeof *v);
         v[a.n] = NULL;

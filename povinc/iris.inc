@@ -1024,6 +1024,12 @@
 #macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain, Rain_F)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
   Iris__Note_Polarizer()
+  // The scene has rain (iris_scene.txt's "rain 1"): without it iris renders the scene pass alone.
+  #if (Iris__Write_Info) #ifndef (Iris__Rain_Called)
+    #fopen Iris__Info "iris_scene.txt" append
+    #write (Iris__Info, "rain 1\n")
+    #fclose Iris__Info
+  #end #end
   #ifdef (Iris__Radiosity_Cache) #ifndef (Iris__Rain_Called)
     // A pass after the scene pass, its radiosity cache loaded (render_pass.sh): no
     // pretrace of its own, cached samples reused (the scene's radiosity block came first).
