@@ -801,8 +801,21 @@ static int args_ini(args *a, const char *arg, const args_ctx *c)
     char *section = open ? args_dupn(open + 1, (size_t)(close - open - 1)) : NULL;
     int rc, found = 0;
     FILE *f = fopen(file, "r");
+    int e = errno;
+    /* not here: in the library folders given so far, as POV-Ray looks for it */
+    for (int i = 0; !f && file[0] != '/' && i < a->libs.n; i++) {
+        char *in = args_oom(malloc(strlen(a->libs.v[i]) + strlen(file) + 2));
+        sprintf(in, "%s/%s", a->libs.v[i], file);
+        if ((f = fopen(in, "r"))) {
+            free(file);
+            file = in;
+        } else {
+            free(in);
+        }
+    }
     if (!f) {
-        rc = args_fail(c, "cannot read the INI file '%s': %s", file, strerror(errno));
+        rc = args_fail(c, "cannot read the INI file '%s'%s: %s", file,
+                       file[0] != '/' && a->libs.n ? " (here or in the library folders, +L)" : "", strerror(e));
     } else {
         rc = args_ini_read(a, f, file, section, c, &found);
         if (!rc && ferror(f))
