@@ -19,8 +19,10 @@ frame_dir() { ls -d "$BANDS"/anim_sun-*/${W}x$H-fast-*/frame_000"$1"; }
 # 1. Three frames, the sun at 10 + 10 x clock deg: clock 0, 0.5, 1 as POV-Ray sets it.
 if AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/anim.log" 2>&1; then
     n=0
-    for f in 1 2 3; do [ -s "$OUT/anim_sun/anim_sun_000$f.png" ] && [ -s "$OUT/anim_sun/anim_sun_000$f.exr" ] && n=$((n + 1)); done
-    check "FRAMES=1-3 writes out/anim_sun/anim_sun_0001..0003.png and .exr ($n of 3)" test $n -eq 3
+    for f in 1 2 3; do [ -s "$OUT/anim_sun$f.png" ] && [ -s "$OUT/anim_sun$f.exr" ] && n=$((n + 1)); done
+    others=$(find "$OUT" -type f ! -name 'anim_sun[123].png' ! -name 'anim_sun[123].exr' | wc -l)
+    check "FRAMES=1-3 writes out/anim_sun1..3.png and .exr, POV-Ray's frame names ($n of 3, $others other files)" \
+        test $n -eq 3 -a "$others" -eq 0
     check "the progress gives passes, frames done and an ETA" \
         grep -q '^pass [0-9]* of 15 .*ETA [0-9.]* s  frames done [0-9] of 3$' "$TMP/anim.log"
     # Each frame's scene pass recorded its sun: its elevation is POV-Ray's clock at work.
@@ -121,7 +123,7 @@ refuse "FARM=cloud" FARM=cloud
 
 # 4. make movie: an MP4 of the frames that ffprobe reads, H.264 in yuv420p.
 if make -s -C "$ROOT" movie SCENE="$SCENE" FRAMES=1-3 W=160 H=120 FPS=12 OUT="$TMP/movie" BANDS="$b2" AA=0 >"$TMP/movie.log" 2>&1; then
-    mp4="$TMP/movie/anim_sun/anim_sun.mp4"
+    mp4="$TMP/movie/anim_sun.mp4"
     probe=$(ffprobe -v error -count_frames -select_streams v:0 \
         -show_entries stream=codec_name,pix_fmt,width,height,nb_read_frames,r_frame_rate -of csv=p=0 "$mp4" 2>&1)
     check "make movie writes anim_sun.mp4 that ffprobe reads: $probe (h264, yuv420p, 160x120, 12 fps, 3 frames)" \

@@ -30,8 +30,9 @@ cp "$ROOT/tests/scenes/rainbow.pov" .
 w0=$(ls -d "$TMP"/b0/rainbow-*/160x120-*)
 check "iris +Irainbow.pov +W160 +H120 +A0.3: the rain spectral, 21 bands from its grey pass, the bows located ($(grep -E '^(fitted|antisolar_x|antisolar_y)=' "$w0/bows.txt" | tr '\n' ' '))" \
     bash -c "grep -q 'MODE=fast: 21 bands' '$TMP/rain.log' && grep -qx 'fitted=1' '$w0/bows.txt' && [ -s '$w0/pass_grey.exr' ] && [ -s rainbow.png ]"
-check "... and the scene pass anti-aliased at 0.3 (+A0.3 +AM2 +R2 on its command line)" \
-    grep -q '"+A0.3"' <("$IRIS" +Imeadow.pov +W320 +H240 +A0.3 --bands-dir="$TMP/b1" --plan-json)
+"$IRIS" +Imeadow.pov +W320 +H240 +A0.3 --bands-dir="$TMP/b1" --plan-json >"$TMP/aa.json"
+check "... and the scene pass anti-aliased at 0.3 as POV-Ray's +A0.3 is (+A0.3 on its command line, POV-Ray's method: no +AM2)" \
+    bash -c "grep -q '\"+A0.3\"' '$TMP/aa.json' && ! grep -q '\"+AM2\"' '$TMP/aa.json'"
 # 2. The same from an INI file (its keys, a comment, a section not asked for), into ini/.
 mkdir -p ini
 cat >meadow.ini <<'INI'
@@ -58,10 +59,11 @@ fi
 npass=$(grep -c '"label":' "$TMP/q5.json")
 nq=$(grep -c '"+Q5"' "$TMP/q5.json")
 check "a POV-Ray option (+Q5) is passed to every pass ($nq of $npass)" test "$nq" = "$npass" -a "$npass" -ge 5
-# 4. A render from its records: --explain finds every pass up to date.
+# 4. A render from its records: --explain finds every pass up to date (meadow has no rain:
+# its scene pass alone).
 "$IRIS" +Imeadow.pov +W320 +H240 +A0.3 --bands-dir="$TMP/b1" --explain >"$TMP/explain.txt"
-check "iris --explain after the render: every pass up to date ($(grep -c 'up to date$' "$TMP/explain.txt") of $(grep -c '^  pass ' "$TMP/explain.txt"))" \
-    bash -c "[ \$(grep -c '^  pass .*up to date\$' '$TMP/explain.txt') -ge 5 ] && grep -q '^0 to render' '$TMP/explain.txt'"
+check "iris --explain after the render: every pass up to date ($(grep -c 'up to date$' "$TMP/explain.txt") of $(grep -c '^  pass ' "$TMP/explain.txt")), the rainless scene's one pass its scene pass" \
+    bash -c "[ \$(grep -c '^  pass .*up to date\$' '$TMP/explain.txt') = 1 ] && grep -q '^  pass scene .*up to date\$' '$TMP/explain.txt' && [ \$(grep -c '^  pass ' '$TMP/explain.txt') = 1 ] && grep -q '^0 to render' '$TMP/explain.txt'"
 # 4b. +L: an include found only through a library folder of the user's; an edit to it
 # renders the passes again, naming it.
 mkdir -p "$TMP/lib"

@@ -12,6 +12,8 @@ case "${1:-}" in --plain=* | --explain | --plan-json) plain=("$1"); shift ;; esa
 # make render's output folder is out/ (iris's own default is the current folder, as POV-Ray's)
 : "${OUT:=$(cd "$(dirname "$0")/.." && pwd)/out}"
 export OUT
+# and its anti-aliasing make's AA (0.3, method 2: iris's own default is POV-Ray's, off)
+[ -n "${AA+set}" ] || AA=$("$BIN/iris" --make-vars | sed -n 's/^AA ?= *//p')
 args=("+I$1")
 [ $# -lt 2 ] || args+=("+W$2")
 [ $# -lt 3 ] || args+=("+H$3")
