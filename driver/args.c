@@ -670,16 +670,30 @@ static int args_ini_keyval(args *a, const char *key, const char **p, const args_
     }
 }
 
+/* Iris's own words from P to the line's end or comment: "--mode bands", "-j 3". */
+static int args_ini_iris(args *a, const char *p, const args_ctx *c)
+{
+    char *rest = args_dup(p);
+    int quoted = 0;
+    for (char *q = rest; *q; q++) {
+        if (*q == '"')
+            quoted = !quoted;
+        else if ((*q == ';' || *q == '#') && !quoted) {
+            *q = '\0';
+            break;
+        }
+    }
+    args_list words = {0};
+    args_split(rest, 1, &words);
+    int rc = args_words(a, words.n, words.v, c);
+    args_list_clear(&words);
+    free(rest);
+    return rc;
+}
+
 /* One line of an INI file (its section's, trimmed, not empty). */
 static int args_ini_line(args *a, const char *line, const args_ctx *c)
 {
-    if (!strncmp(line, "--", 2)) { /* iris's long options: "--mode bands" */
-        args_list words = {0};
-        args_split(line, 1, &words);
-        int rc = args_words(a, words.n, words.v, c);
-        args_list_clear(&words);
-        return rc;
-    }
     if (!strncmp(line, "//", 2))
         return args_fail(c, "'//' starts no comment in POV-Ray's INI files (povray refuses the file too): "
                             "start the line with ';'");
@@ -687,6 +701,10 @@ static int args_ini_line(args *a, const char *line, const args_ctx *c)
     int rc = 0;
     while (!rc && *p && *p != ';' && *p != '#') {
         char *w = NULL;
+        /* iris's long options and -j N, to the line's end (words POV-Ray has not) */
+        if (!strncmp(p, "--", 2) || (!strncmp(p, "-j", 2) && (!p[2] || isspace((unsigned char)p[2]) ||
+                                                             isdigit((unsigned char)p[2]))))
+            return args_ini_iris(a, p, c);
         if (*p == '+' || *p == '-') {
             const char *s = p++;
             free(args_ini_token(&p, "[]="));
@@ -752,7 +770,8 @@ static char *args_ini_where(const char *file, long n)
 
 /* Reads FILE's lines before its first section (SECTION NULL), or those of [SECTION]
  * (its name as written, case aside, as POV-Ray compares them). */
-static int args_ini_read(args *a, FILE *f, const char *file, const char *section, const args_ctx *c, int *found)
+static int args_ini_read(args *a, FILE *f, const char *file, const char *section, const args_ctx *c, int *found,
+                         char **near)
 {
     char *buf = NULL;
     size_t cap = 0;
@@ -775,6 +794,21 @@ static int args_ini_read(args *a, FILE *f, const char *file, const char *section
                 *close = '\0';
             in = section && !strcasecmp(line + 1, section);
             *found |= in;
+            if (section && !in && !*near) { /* the same name but for spaces about it */
+                const char *s = line + 1;
+                while (isspace((unsigned char)*s))
+                    s++;
+                size_t k = strlen(s), m = strlen(section);
+                while (k > 0 && isspace((unsigned char)s[k - 1]))
+                    k--;
+                const char *t = section;
+                while (isspace((unsigned char)*t))
+                    t++, m--;
+                while (m > 0 && isspace((unsigned char)t[m - 1]))
+                    m--;
+                if (k == m && !strncasecmp(s, t, k))
+                    *near = args_dup(line + 1);
+            }
             continue;
         }
         if (!in)
@@ -800,6 +834,7 @@ static int args_ini(args *a, const char *arg, const args_ctx *c)
     char *file = args_dupn(arg, open ? (size_t)(open - arg) : strlen(arg));
     char *section = open ? args_dupn(open + 1, (size_t)(close - open - 1)) : NULL;
     int rc, found = 0;
+    char *near = NULL;
     FILE *f = fopen(file, "r");
     int e = errno;
     /* not here: in the library folders given so far, as POV-Ray looks for it */
@@ -817,15 +852,19 @@ static int args_ini(args *a, const char *arg, const args_ctx *c)
         rc = args_fail(c, "cannot read the INI file '%s'%s: %s", file,
                        file[0] != '/' && a->libs.n ? " (here or in the library folders, +L)" : "", strerror(e));
     } else {
-        rc = args_ini_read(a, f, file, section, c, &found);
+        rc = args_ini_read(a, f, file, section, c, &found, &near);
         if (!rc && ferror(f))
             rc = args_fail(c, "cannot read the INI file '%s': %s", file, strerror(errno));
+        else if (!rc && section && !found && near)
+            rc = args_fail(c, "the INI file '%s' has no section [%s]; it has [%s]: POV-Ray matches a section's name as "
+                              "written, spaces too (write %.*s[%s])", file, section, near, (int)(open - arg), arg, near);
         else if (!rc && section && !found)
             rc = args_fail(c, "the INI file '%s' has no section [%s]", file, section);
         fclose(f);
     }
     free(file);
     free(section);
+    free(near);
     return rc;
 }
 

@@ -150,6 +150,17 @@ static void test_output(void)
     tap_ok(rc == 0 && !strcmp(a.opt.text[OPT_OUT], "/") && !strcmp(a.opt.text[OPT_NAME], "x.tar"),
            "+O/x.tar.exr: out /, only the last extension goes");
     args_free(&a);
+    rc = parse(&a, "+Oa.tga", NULL);
+    tap_ok(rc == 0 && !strcmp(a.opt.text[OPT_OUT], ".") && !strcmp(a.opt.text[OPT_NAME], "a.tga"),
+           "+Oa.tga: another extension stays in the name (a.tga.png, as povray writes)");
+    args_free(&a);
+    rc = parse(&a, "+Oshot.", NULL);
+    tap_ok(rc == 0 && !strcmp(a.opt.text[OPT_NAME], "shot"), "+Oshot.: the final '.' goes");
+    args_free(&a);
+    rc = parse(&a, "+Iscene.pov", NULL);
+    tap_ok(rc == 0 && !strcmp(a.opt.text[OPT_OUT], "") && !a.opt.given[OPT_OUT],
+           "no +O: out unset (beside the scene, as POV-Ray)");
+    args_free(&a);
     rc = parse(&a, "+Oa//b", NULL);
     tap_ok(rc == 0 && !strcmp(a.opt.text[OPT_OUT], "a") && !strcmp(a.opt.text[OPT_NAME], "b"),
            "+Oa//b: doubled slashes, no extension");
@@ -177,7 +188,8 @@ static void test_antialias(void)
     tap_ok(gives(OPT_ANTIALIAS, "0.1", "+A0.1", "-A", "+A", NULL), "+A0.1 -A +A: 0.1 again");
     tap_ok(gives(OPT_ANTIALIAS, "0", "Antialias=off", NULL), "Antialias=off");
     tap_ok(gives(OPT_ANTIALIAS, "0.3", "-A", "Antialias=on", NULL), "Antialias=on");
-    tap_ok(gives(OPT_ANTIALIAS, "0.5", "Antialias_Threshold=0.5", NULL), "Antialias_Threshold= alone: on");
+    tap_ok(gives(OPT_ANTIALIAS, "0", "Antialias_Threshold=0.5", NULL), "Antialias_Threshold= alone: off, as POV-Ray");
+    tap_ok(gives(OPT_ANTIALIAS, "0.5", "Antialias_Threshold=0.5", "Antialias=on", NULL), "... until Antialias=on");
     tap_ok(gives(OPT_ANTIALIAS, "0", "Antialias_Threshold=0.5", "Antialias=off", NULL),
            "Antialias_Threshold then Antialias=off");
     tap_ok(gives(OPT_ANTIALIAS, "0.5", "-A", "Antialias_Threshold=0.5", "+A", NULL), "a threshold while off waits");
@@ -185,8 +197,14 @@ static void test_antialias(void)
     tap_ok(gives(OPT_ANTIALIAS, "0.3", "--antialias=0", "+A", NULL), "--antialias=0 is off, +A then 0.3");
     tap_ok(gives(OPT_ANTIALIAS, "0.2", "-A", "Iris_Antialias=0.2", NULL), "Iris_Antialias=0.2 turns it on");
     rc = parse(&a, "+W320", NULL);
-    tap_ok(rc == 0 && !a.opt.given[OPT_ANTIALIAS] && a.aa_on == -1 && !strcmp(a.opt.text[OPT_ANTIALIAS], "0.3"),
-           "no AA option: the default, not given");
+    tap_ok(rc == 0 && !a.opt.given[OPT_ANTIALIAS] && a.aa_on == -1 && !strcmp(a.opt.text[OPT_ANTIALIAS], "0"),
+           "no AA option: POV-Ray's default, off, not given");
+    args_free(&a);
+    rc = parse(&a, "--antialias=0.3", NULL);
+    tap_ok(rc == 0 && a.aa_iris == 1, "--antialias: iris's (make's AA: +AM2 +R2 unless asked)");
+    args_free(&a);
+    rc = parse(&a, "--antialias=0.3", "+A0.2", NULL);
+    tap_ok(rc == 0 && a.aa_iris == 0, "... and POV-Ray's +A after it: POV-Ray's");
     args_free(&a);
     rc = parse(&a, "+AM2", "+AG1", NULL);
     tap_ok(rc == 0 && !a.opt.given[OPT_ANTIALIAS] && a.pov.n == 2 && !strcmp(a.pov.v[0], "+AM2"),
@@ -242,7 +260,11 @@ static void test_ini(void)
     tap_ok(rc == 0 && !a.opt.given[OPT_MODE] && a.pov.n == 0, "file.ini[Hi]: not the lines before it");
     args_free(&a);
     rc = parse(&a, lo, NULL);
-    tap_ok(rc == 0 && a.opt.num[OPT_WIDTH] == 160 && a.opt.num[OPT_HEIGHT] == 480, "[ Lo ]: the last section");
+    tap_ok(rc == 2 && strstr(err, "has no section [Lo]; it has [ Lo ]"), "[ Lo ] is not [Lo], as in POV-Ray: the message names it (%s)", err);
+    args_free(&a);
+    snprintf(lo, n, "%s[ lo ]", main_ini);
+    rc = parse(&a, lo, NULL);
+    tap_ok(rc == 0 && a.opt.num[OPT_WIDTH] == 160 && a.opt.num[OPT_HEIGHT] == 120, "file.ini[ lo ]: the section [ Lo ], its lines alone");
     args_free(&a);
     tap_ok(refused("no section [Missing]", missing, NULL), "a missing section is an error");
 
@@ -475,10 +497,10 @@ static void test_types(void)
                set_bad(OPT_MOVIE, "y", "not 'y'"),
            "bool 2, empty, y");
     tap_ok(set_ok(OPT_SCENE, "", "") && set_ok(OPT_FRAMES, "", "") && set_ok(OPT_TABLES, "", "") &&
-               set_ok(OPT_NAME, "", ""),
+               set_ok(OPT_NAME, "", "") && set_ok(OPT_OUT, "", ""),
            "empty unsets a setting whose default is empty");
     tap_ok(set_bad(OPT_ILLUMINANT, "", "ILLUMINANT (--illuminant) must not be empty") &&
-               set_bad(OPT_OUT, "", "OUT (--out, +O) must not be empty"),
+               set_bad(OPT_TONEMAP, "", "TONEMAP (--tonemap) must be filmic or clip, not ''"),
            "empty refused where the default is not");
     tap_ok(set_ok(OPT_ILLUMINANT, "my sun.csv", "my sun.csv") && set_ok(OPT_FRAMES, "1-24", "1-24"), "text as given");
     tap_ok(set_bad(OPT_SCENE, "a\nb.pov", "SCENE (--scene, +I) has a line break") &&
@@ -494,7 +516,7 @@ static void test_types(void)
            "opt_set refuses ids out of the table");
     tap_ok(opt_set(&v, OPT_SS, "4", e, sizeof e) == 0 && v.num[OPT_SS] == 4 &&
                opt_set(&v, OPT_RAIN_ONLY, "yes", e, sizeof e) == 0 && v.num[OPT_RAIN_ONLY] == 1 &&
-               v.num[OPT_WIDTH] == 640 && v.num[OPT_EV] == 0,
+               v.num[OPT_WIDTH] == 160 && v.num[OPT_HEIGHT] == 120 && v.num[OPT_ANTIALIAS] == 0 && v.num[OPT_EV] == 0,
            "num follows text; defaults' numbers");
     opt_free(&v);
     tap_ok(opt_parse_bool("Yes") == 1 && opt_parse_bool("OFF") == 0 && opt_parse_bool("") == -1 &&
@@ -718,6 +740,43 @@ static void test_readme_and_help(void)
     tap_ok(all, "every setting has a name, a default and a one-line help");
 }
 
+/* INI syntax as POV-Ray 3.7 parses it (processoptions.cpp's ParseFile). */
+static void test_pov_ini(void)
+{
+    char *f = tmp_file("pov.ini", "# a hash comment\n"
+                                  "+W96 +H72 # switches, then a comment\n"
+                                  "Antialias = \"on\" ; spaces about '='\n"
+                                  "Library_Path=/tmp/a, /tmp/b\n"
+                                  "Output_File_Name=my shot.png ; an unquoted path with a space\n"
+                                  "[320x240, AA 0.3]\n"
+                                  "Width=320\n");
+    args a;
+    int rc = parse(&a, f, NULL);
+    tap_ok(rc == 0 && a.opt.num[OPT_WIDTH] == 96 && a.opt.num[OPT_HEIGHT] == 72, "'#' comments, two switches a line");
+    tap_ok(rc == 0 && !strcmp(a.opt.text[OPT_ANTIALIAS], "0.3"), "Antialias = \"on\": POV-Ray's 0.3");
+    tap_ok(rc == 0 && a.libs.n == 2 && !strcmp(a.libs.v[0], "/tmp/a") && !strcmp(a.libs.v[1], "/tmp/b"),
+           "Key=a, b: two options");
+    tap_ok(rc == 0 && !strcmp(a.opt.text[OPT_NAME], "my shot"), "an unquoted value with a space, to its comment");
+    args_free(&a);
+    size_t n = strlen(f) + 40;
+    char *q = malloc(n);
+    if (!q)
+        abort();
+    snprintf(q, n, "\"%s[320x240, AA 0.3]\"", f);
+    tap_ok(gives(OPT_WIDTH, "320", q, NULL), "\"file.ini[Section]\" quoted, as POV-Ray's documentation writes it");
+    snprintf(q, n, "%s[320x240, AA 0.3", f);
+    tap_ok(refused("opens a section ('[') it does not close", q, NULL), "an unclosed section is refused");
+    free(q);
+    char *sl = tmp_file("slash.ini", "// not a comment\nWidth=8\n");
+    tap_ok(refused("slash.ini line 1: '//' starts no comment", sl, NULL), "'//' is refused, as povray refuses it");
+    char *bad = tmp_file("badkv.ini", "Width=\"8\n");
+    tap_ok(refused("badkv.ini line 1: Width's value opens a quote", bad, NULL), "an unclosed quote is refused");
+    tap_ok(refused("opens a quote", "\"x.ini", NULL), "an unclosed quote on the command line is refused");
+    free(f);
+    free(sl);
+    free(bad);
+}
+
 int main(void)
 {
     if (!mkdtemp(tmpdir)) {
@@ -728,6 +787,7 @@ int main(void)
     test_output();
     test_antialias();
     test_ini();
+    test_pov_ini();
     test_later_wins();
     test_animation();
     test_passthrough();
