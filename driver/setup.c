@@ -599,6 +599,15 @@ void setup_plan(plan *p, const args *a, int dry)
     check_compositor(p);
     const char *bands_root = a->opt.text[OPT_BANDS_DIR];
     p->bands_root = *bands_root ? xstrdup(bands_root) : xprintf("%s/build/bands", p->root);
+    if (p->bands_root[0] != '/') { /* the passes run in their own folders: a full path */
+        char *cwd = getcwd(NULL, 0);
+        if (!cwd)
+            die("cannot read the current folder: %s", strerror(errno));
+        char *full = xprintf("%s/%s", cwd, p->bands_root);
+        free(p->bands_root);
+        free(cwd);
+        p->bands_root = full;
+    }
     p->work = band_folder(p, p->bands_root);
     if (!dry && mkdir_p(p->work))
         die("cannot create the band folder '%s'", p->work);
