@@ -173,11 +173,13 @@ static int plain_render(const args *a, const char *out)
     return 0;
 }
 
-/* iris --povray ARGS...: POV-Ray as iris runs it (its private povray.conf). */
+/* iris --povray ARGS...: POV-Ray as iris runs it (its private povray.conf), reading its
+ * own povray.ini (POVINI, the system's) as povray does: no iris reads it for it here. */
 static int povray_as_iris(char **argv)
 {
     povray_conf(IRIS_ROOT);
-    povray_child_env(IRIS_ROOT);
+    char *home = xprintf("%s/build/povhome", IRIS_ROOT);
+    setenv("HOME", home, 1);
     argv[0] = "povray";
     execvp("povray", argv);
     die("cannot run povray: %s", strerror(errno));
