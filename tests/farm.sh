@@ -36,7 +36,7 @@ AA=0 FRAMES=1-3 BANDS="$TMP/local" OUT="$TMP/local-out" "$RD" "$SCENE" 160 120 >
 if farm farm.log; then
     same=0
     for f in 1 2 3; do
-        idiff -q -fail 0 "$TMP/farm-out/anim_sun/anim_sun_000$f.exr" "$TMP/local-out/anim_sun/anim_sun_000$f.exr" && same=$((same + 1))
+        idiff -q -fail 0 "$TMP/farm-out/anim_sun$f.exr" "$TMP/local-out/anim_sun$f.exr" && same=$((same + 1))
     done
     check "FARM=slurm renders the 3 frames; each equals the local render's (idiff, no difference): $same of 3" test $same -eq 3
     check "the passes ran as one job array and the frames as jobs after it: $(grep -o 'submitted to Slurm: jobs [^;]*' "$TMP/farm.log")" \

@@ -232,8 +232,8 @@ for mode in fast bands; do
         env $o OUT="$TMP/over-$mode" POLARIZER=0 DECLARES="Declare=Cam=6 Declare=Iris_Polarizer=90" \
             "$ROOT/tests/render.sh" "$S" 48 48 >/dev/null 2>&1; then
         same "MODE=$mode: an animation's Iris_Polarizer = clock * 90, frame 1 as POLARIZER=0" \
-            "$TMP/anim-$mode/cameras/cameras_0001.exr" "$TMP/p0-$mode/cameras.exr"
-        same "MODE=$mode: ... frame 2 as POLARIZER=90" "$TMP/anim-$mode/cameras/cameras_0002.exr" "$TMP/p90-$mode/cameras.exr"
+            "$TMP/anim-$mode/cameras1.exr" "$TMP/p0-$mode/cameras.exr"
+        same "MODE=$mode: ... frame 2 as POLARIZER=90" "$TMP/anim-$mode/cameras2.exr" "$TMP/p90-$mode/cameras.exr"
         same "MODE=$mode: POLARIZER=0 overrides the scene's Iris_Polarizer = 90" "$TMP/over-$mode/cameras.exr" \
             "$TMP/p0-$mode/cameras.exr"
     else
