@@ -81,6 +81,11 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     args_push(a, "--quiet");
     list_pushf(a, "--bands=%s/bands.csv", fr->tables);
     if (!si.rain) { /* no rain macro ran: the scene pass is the picture, as POV-Ray renders it */
+        if (!si.has_sunlight && !strcmp(p->illuminant, "sun")) {
+            snprintf(err, errlen, "ILLUMINANT=sun needs the scene's sun: it has no Iris_Sun (Iris_Sun(Direction, "
+                     "Strength) gives the elevation the sunlight is computed for)");
+            return -1;
+        }
         if (p->rain_only) {
             snprintf(err, errlen, "RAIN_ONLY=1 (--rain-only): the scene has no rain (no Iris_Rain, Iris_Rain_Fn or "
                      "Iris_Rain_Map ran in its scene pass); drop it, or add the rain");
