@@ -13,7 +13,7 @@
 #                          the same scene at 320x240 and 640x480 (MODE=fast target <= 0.5x,
 #                          MODE=bands <= 7.5x), where the time goes, the compositor's share
 #                          and memory, and the fast path with 61 bands
-#   no rain                a scene without rain (meadow) through iris, one POV-Ray pass,
+#   no rain                a scene without rain (POV-Ray's camera/perspective.pov) through iris, one POV-Ray pass,
 #                          against povray with the same arguments (target <= 1.2 x)
 #   render cache           the cost of recording what POV-Ray reads (target < 2 %), and of
 #                          a render whose passes are all cached
@@ -162,24 +162,31 @@ for size in 320x240 640x480 1920x1080; do
 done
 fast=$fast640 # the 640x480 fast path: what the compositor's share and the 61 bands compare with
 
-# A scene without rain (scenes/meadow.pov) as a POV-Ray user runs it: iris in povray's
-# place, the same arguments, its one POV-Ray pass from scratch each run (a new band
-# folder), against povray itself; best of 3 each, interleaved (target <= 1.2 x).
+# A scene without rain as a POV-Ray user runs it: POV-Ray's own camera/perspective.pov
+# (povray-examples), iris in povray's place with the same arguments, its one POV-Ray pass
+# from scratch each run (a new band folder), against povray itself; best of 3 each,
+# interleaved (target <= 1.2 x).
 ibin=$(cd "$BIN" && pwd)
-mkdir -p "$tmp/norain"
-cp "$root/scenes/meadow.pov" "$tmp/norain/"
-pov=1e9 dry=1e9
-for _ in 1 2 3; do
-    t0=$(now)
-    (cd "$tmp/norain" && povray -D +Imeadow.pov +W320 +H240 >/dev/null 2>&1)
-    pov=$(min "$pov" "$(since "$t0")")
-    rm -rf "$tmp/norain-bands"
-    t0=$(now)
-    (cd "$tmp/norain" && "$ibin/iris" +Imeadow.pov +W320 +H240 --bands-dir="$tmp/norain-bands" >"$tmp/norain.log" 2>&1)
-    dry=$(min "$dry" "$(since "$t0")")
-done
-awk -v i="$dry" -v p="$pov" -v n="$(find "$tmp/norain-bands" -path '*/progress/done_*' | wc -l)" 'BEGIN {
-    printf "no rain: scenes/meadow.pov at 320x240, iris %.2f s (%d POV-Ray pass) = %.2f x povray with the same arguments (%.2f s), best of 3 (target <= 1.2)\n", i, n, i / p, p }'
+ex=/usr/share/doc/povray/examples/camera
+if [ -f "$ex/perspective.pov" ]; then
+    mkdir -p "$tmp/norain"
+    cp "$ex/perspective.pov" "$ex/camera-context.inc" "$tmp/norain/"
+    pov=1e9 dry=1e9
+    for _ in 1 2 3; do
+        t0=$(now)
+        (cd "$tmp/norain" && povray -D +Iperspective.pov +W320 +H240 >/dev/null 2>&1) || echo "bench: povray failed on perspective.pov" >&2
+        pov=$(min "$pov" "$(since "$t0")")
+        rm -rf "$tmp/norain-bands"
+        t0=$(now)
+        (cd "$tmp/norain" && "$ibin/iris" +Iperspective.pov +W320 +H240 --bands-dir="$tmp/norain-bands" >"$tmp/norain.log" 2>&1) ||
+            echo "bench: iris failed on perspective.pov: $(tail -1 "$tmp/norain.log")" >&2
+        dry=$(min "$dry" "$(since "$t0")")
+    done
+    awk -v i="$dry" -v p="$pov" -v n="$(find "$tmp/norain-bands" -path '*/progress/done_*' | wc -l)" 'BEGIN {
+        printf "no rain: POV-Ray'"'"'s camera/perspective.pov at 320x240, iris %.2f s (%d POV-Ray pass) = %.2f x povray with the same arguments (%.2f s), best of 3 (target <= 1.2)\n", i, n, i / p, p }'
+else
+    echo "no rain: skipped (no povray-examples: $ex/perspective.pov)"
+fi
 
 # The render cache's cost: recording what POV-Ray reads (strace) against the same render
 # without it (a stand-in strace that fails makes iris render untraced), best of two
