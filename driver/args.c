@@ -991,5 +991,16 @@ int args_povray_ini(args *a, char *err, size_t errlen)
         return 0;
     }
     args_ctx c = {NULL, err, errlen, 0};
-    return args_ini(a, a->povini, &c);
+    int rc = args_ini(a, a->povini, &c);
+    /* Its library folders that are not there are no error, as to povray (a +L given
+     * on the command line that names nothing is) */
+    int n = 0;
+    for (int i = 0; i < a->libs.n; i++) {
+        if (access(a->libs.v[i], F_OK) == 0)
+            a->libs.v[n++] = a->libs.v[i];
+        else
+            free(a->libs.v[i]);
+    }
+    a->libs.n = n;
+    return rc;
 }
