@@ -747,11 +747,10 @@ static int args_ini_line(args *a, const char *line, const args_ctx *c)
             w = args_ini_token(&p, "");
             if (!*w) {
                 rc = args_fail(c, "'%s' is no option POV-Ray reads in an INI file", p);
-            } else {
-                rc = strchr(w, '=') ? args_fail(c, "'%s' is no Key=Value POV-Ray reads", w) : args_word(a, w, c);
-            }
-            if (!*w)
+                free(w);
                 break;
+            }
+            rc = strchr(w, '=') ? args_fail(c, "'%s' is no Key=Value POV-Ray reads", w) : args_word(a, w, c);
         }
         free(w);
         args_ini_space(&p);
