@@ -5,13 +5,17 @@
  *        [any other POV-Ray option, passed to every pass]
  *
  * POV-Ray's switches (+X / -X, case-insensitive) and Key=Value options may come on the
- * command line or in INI files, in any order; the last one given wins, as in POV-Ray. An
- * INI file's lines are options (';' starts a comment); without a [Section] in its
- * argument only the lines before its first section are read, with one, that section's.
+ * command line or in INI files, in any order; the last one given wins, as in POV-Ray.
+ * POV-Ray's povray.ini comes first (args_povray_ini). INI files are parsed as POV-Ray 3.7
+ * parses them (args.c: ';' and '#' comments, several switches a line, one Key = Value, a
+ * quoted "file.ini[Section]" on the command line; '//' refused), found here or in the
+ * library folders given so far; without a [Section] in its argument only the lines before
+ * its first section are read, with one, that section's.
  * Iris's own settings are long options (opt.h) or INI keys Iris_Name=value.
  * iris reads itself: the scene (+I, Input_File_Name), the size (+W +H, Width Height), the
  * scene pass's anti-aliasing (+A, -A, Antialias, Antialias_Threshold), the output
- * (+O, Output_File_Name: its folder is --out, its name --name), library folders (+L,
+ * (+O, Output_File_Name, read as POV-Ray reads it: its folder is --out, its name --name;
+ * without it, beside the scene), library folders (+L,
  * Library_Path), Declare=, and the animation (+KFI +KFF +KI +KF +SF +EF +KC, and their INI
  * keys Initial_Frame, ...). Options that would break the passes (+SC +EC +SR +ER: a part
  * of the image; +F other than PNG/EXR) are refused with the reason. Display, pause and
