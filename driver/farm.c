@@ -730,14 +730,14 @@ static int task_step(const char *farm, char *line, int status_fd)
                 k = i;
     if (!is_frame && k < 0) {
         if (is_water) { /* the frame's scene pass recorded no water (or polarizer): nothing to render */
-            printf("no water or polarizer in %s (its scene pass says): %s is not needed\n", fr->rel, name);
+            printf("no rain, water or polarizer in %s (its scene pass says): %s is not needed\n", fr->rel, name);
             return 0;
         }
         fprintf(stderr, "render: farm task: frame '%s' has no pass %s in the plan\n", rel, name);
         return 2;
     }
     if (!is_frame && fr->pass[k].if_scene) { /* its scene pass has said nothing: no water */
-        printf("no water or polarizer in %s (its scene pass recorded none): %s is not needed\n", fr->rel, name);
+        printf("no rain, water or polarizer in %s (its scene pass recorded none): %s is not needed\n", fr->rel, name);
         return 0;
     }
     char *label = is_frame ? (fr->number >= 0 ? xprintf("composite_frame_%04d", fr->number) : xstrdup("composite_still"))
