@@ -7,7 +7,8 @@
 # size, and the same picture (CIEDE2000 mean < 0.05, TONEMAP=clip); +O read as POV-Ray
 # reads it; INI syntax as POV-Ray parses it ('#' comments, several switches a line,
 # Key = "Value", '//' refused); POVINI read first and in the cache's key; a scene without
-# rain (without iris.inc, or with it and no rain macro) renders one POV-Ray pass.
+# rain (without iris.inc, or with it and no rain macro) renders one POV-Ray pass, and rain
+# its text does not name still renders (its passes after the scene pass says so).
 . "$(dirname "$0")/lib.sh"
 scratch
 IRIS=$BIN/iris
@@ -126,4 +127,19 @@ for s in plain sun_only; do
     check "$s.pov (no rain macro): its first render runs the scene pass alone ($before; $ran POV-Ray run), and its plan after is that one pass ($after)" \
         test "$before" = scene -a "$ran" = 1 -a "$after" = "1 scene False"
 done
+# 7. Rain the scene's text does not name (its macro reached through a macro of its own):
+# the rain passes wait for the scene pass, which says it has rain, and then render; the
+# image is the one the same rain gives when named.
+mkdir -p "$TMP/hidden"
+cp "$ROOT/tests/scenes/rainbow.pov" "$TMP/hidden/named.pov"
+sed -e 's|^Iris_Rain_Map(|My_Map(|' -e '0,/#include "iris.inc"/s||#include "iris.inc"\
+#macro My_Map(S, E, G, F) #local Lo = min_extent(S); #local Size = max_extent(S) - Lo;\
+  Iris__Rain(S, E, G, density { density_file df3 F interpolate 1 scale Size translate Lo },\
+    function { pattern { density_file df3 F interpolate 1 scale Size translate Lo } }) #end|' \
+    "$ROOT/tests/scenes/rainbow.pov" >"$TMP/hidden/hidden.pov"
+(cd "$TMP/hidden" && "$IRIS" +Ihidden.pov +W64 +H48 --bands-dir="$TMP/hb" >"$TMP/hidden.log" 2>&1 &&
+    "$IRIS" +Inamed.pov +W64 +H48 --bands-dir="$TMP/nb" >"$TMP/named.log" 2>&1)
+m=$("$BIN/deltae" "$TMP/hidden/hidden.exr" "$TMP/hidden/named.exr" 2>/dev/null | awk '{ print $2 }')
+check "rain the scene's text does not name: first the scene pass alone ($(grep -o '[0-9]* POV-Ray passes, [0-9]* to render' "$TMP/hidden.log")), then its rain passes ($(grep -c '^pass [0-9]* of' "$TMP/hidden.log") passes ran); the image is the named rain's (CIEDE2000 mean ${m:-none} < 0.01)" \
+    bash -c "grep -q '1 POV-Ray passes, 1 to render' '$TMP/hidden.log' && [ \$(grep -c '^pass [0-9]* of' '$TMP/hidden.log') = 5 ] && grep -q 'My_Map' '$TMP/hidden/hidden.pov' && ! grep -q 'Iris_Rain' '$TMP/hidden/hidden.pov' && awk -v m='${m:-99}' 'BEGIN { exit !(m < 0.01) }'"
 tap_status
