@@ -199,7 +199,8 @@ static void pass_key(const plan *p, const plan_frame *fr, plan_pass *ps)
     rec_key_add(&ps->key, "tables", fr->tables);
     rec_key_add(&ps->key, "size", v = xprintf("%dx%d", ps->w, ps->h));
     free(v);
-    rec_key_add(&ps->key, "antialiasing", v = xprintf("%g", ps->aa));
+    /* the threshold, and Iris's method and depth when --antialias gave it (plan_pov_argv) */
+    rec_key_add(&ps->key, "antialiasing", v = xprintf("%g%s", ps->aa, ps->aa > 0 && p->aa_iris ? " +AM2 +R2" : ""));
     free(v);
     rec_key_add(&ps->key, "libraries", v = escaped_args(&p->libs));
     free(v);
