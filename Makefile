@@ -38,7 +38,7 @@ TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ) $(OBJ)/compos
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_spheroid $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
                $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
                $(BIN)/test_driver_plan $(BIN)/test_driver_farm $(BIN)/test_sunlight
-TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit $(BIN)/polcheck $(BIN)/sunbow
+TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit $(BIN)/polcheck $(BIN)/sunbow $(BIN)/sdlnames
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \

@@ -117,6 +117,194 @@
 #declare Iris_Inc_Temp = version;
 #version 3.7;
 
+// ---- names: iris.inc's own (tests/sdlnames.c writes this block: build/bin/sdlnames rename povinc/iris.inc) ----
+// Every macro parameter, #local, loop variable and function parameter in this file is
+// private (Iris__*; a function's parameters Iris__Arg_*, nothing else's name), so a scene's
+// names never meet them: POV-Ray refuses a function parameter the scene has declared, and
+// a #local the scene has declared as a macro. A scene that declares one is told so here.
+#macro Iris__Name_Clash(Iris__Name)
+  #error concat("iris.inc: the scene declares ", Iris__Name, ", which iris.inc uses internally: rename it")
+#end
+// The functions' parameters, checked again at the start of each public macro.
+#macro Iris__Check_Names()
+  #ifdef (Iris__Arg_D) Iris__Name_Clash("Iris__Arg_D") #end
+  #ifdef (Iris__Arg_G) Iris__Name_Clash("Iris__Arg_G") #end
+  #ifdef (Iris__Arg_H) Iris__Name_Clash("Iris__Arg_H") #end
+  #ifdef (Iris__Arg_M) Iris__Name_Clash("Iris__Arg_M") #end
+  #ifdef (Iris__Arg_N) Iris__Name_Clash("Iris__Arg_N") #end
+  #ifdef (Iris__Arg_P) Iris__Name_Clash("Iris__Arg_P") #end
+#end
+Iris__Check_Names()
+// The macros' parameters, #locals and loop variables.
+#ifdef (Iris__A) Iris__Name_Clash("Iris__A") #end
+#ifdef (Iris__Aim) Iris__Name_Clash("Iris__Aim") #end
+#ifdef (Iris__Along) Iris__Name_Clash("Iris__Along") #end
+#ifdef (Iris__Alpha_W) Iris__Name_Clash("Iris__Alpha_W") #end
+#ifdef (Iris__Angle) Iris__Name_Clash("Iris__Angle") #end
+#ifdef (Iris__Ax) Iris__Name_Clash("Iris__Ax") #end
+#ifdef (Iris__Ay) Iris__Name_Clash("Iris__Ay") #end
+#ifdef (Iris__Az) Iris__Name_Clash("Iris__Az") #end
+#ifdef (Iris__C) Iris__Name_Clash("Iris__C") #end
+#ifdef (Iris__C0) Iris__Name_Clash("Iris__C0") #end
+#ifdef (Iris__C1) Iris__Name_Clash("Iris__C1") #end
+#ifdef (Iris__Ca) Iris__Name_Clash("Iris__Ca") #end
+#ifdef (Iris__Camera_Pos) Iris__Name_Clash("Iris__Camera_Pos") #end
+#ifdef (Iris__Casts) Iris__Name_Clash("Iris__Casts") #end
+#ifdef (Iris__Cc) Iris__Name_Clash("Iris__Cc") #end
+#ifdef (Iris__Ce) Iris__Name_Clash("Iris__Ce") #end
+#ifdef (Iris__Colour) Iris__Name_Clash("Iris__Colour") #end
+#ifdef (Iris__Copy) Iris__Name_Clash("Iris__Copy") #end
+#ifdef (Iris__Cs) Iris__Name_Clash("Iris__Cs") #end
+#ifdef (Iris__Cx) Iris__Name_Clash("Iris__Cx") #end
+#ifdef (Iris__Cy) Iris__Name_Clash("Iris__Cy") #end
+#ifdef (Iris__Cz) Iris__Name_Clash("Iris__Cz") #end
+#ifdef (Iris__D) Iris__Name_Clash("Iris__D") #end
+#ifdef (Iris__D_Max) Iris__Name_Clash("Iris__D_Max") #end
+#ifdef (Iris__Da) Iris__Name_Clash("Iris__Da") #end
+#ifdef (Iris__Df3) Iris__Name_Clash("Iris__Df3") #end
+#ifdef (Iris__Dir) Iris__Name_Clash("Iris__Dir") #end
+#ifdef (Iris__Direction) Iris__Name_Clash("Iris__Direction") #end
+#ifdef (Iris__Dt_R) Iris__Name_Clash("Iris__Dt_R") #end
+#ifdef (Iris__Dx) Iris__Name_Clash("Iris__Dx") #end
+#ifdef (Iris__Dy) Iris__Name_Clash("Iris__Dy") #end
+#ifdef (Iris__Dz) Iris__Name_Clash("Iris__Dz") #end
+#ifdef (Iris__E) Iris__Name_Clash("Iris__E") #end
+#ifdef (Iris__E_M) Iris__Name_Clash("Iris__E_M") #end
+#ifdef (Iris__Ea) Iris__Name_Clash("Iris__Ea") #end
+#ifdef (Iris__Ex) Iris__Name_Clash("Iris__Ex") #end
+#ifdef (Iris__Exit) Iris__Name_Clash("Iris__Exit") #end
+#ifdef (Iris__Ext) Iris__Name_Clash("Iris__Ext") #end
+#ifdef (Iris__Extinction) Iris__Name_Clash("Iris__Extinction") #end
+#ifdef (Iris__Ey) Iris__Name_Clash("Iris__Ey") #end
+#ifdef (Iris__Eye) Iris__Name_Clash("Iris__Eye") #end
+#ifdef (Iris__Ez) Iris__Name_Clash("Iris__Ez") #end
+#ifdef (Iris__F) Iris__Name_Clash("Iris__F") #end
+#ifdef (Iris__Far) Iris__Name_Clash("Iris__Far") #end
+#ifdef (Iris__Fn) Iris__Name_Clash("Iris__Fn") #end
+#ifdef (Iris__Fw) Iris__Name_Clash("Iris__Fw") #end
+#ifdef (Iris__G) Iris__Name_Clash("Iris__G") #end
+#ifdef (Iris__G0) Iris__Name_Clash("Iris__G0") #end
+#ifdef (Iris__G1) Iris__Name_Clash("Iris__G1") #end
+#ifdef (Iris__Gain) Iris__Name_Clash("Iris__Gain") #end
+#ifdef (Iris__Gains) Iris__Name_Clash("Iris__Gains") #end
+#ifdef (Iris__Given) Iris__Name_Clash("Iris__Given") #end
+#ifdef (Iris__H) Iris__Name_Clash("Iris__H") #end
+#ifdef (Iris__H_Shell) Iris__Name_Clash("Iris__H_Shell") #end
+#ifdef (Iris__Ha) Iris__Name_Clash("Iris__Ha") #end
+#ifdef (Iris__Half) Iris__Name_Clash("Iris__Half") #end
+#ifdef (Iris__Height) Iris__Name_Clash("Iris__Height") #end
+#ifdef (Iris__Hi) Iris__Name_Clash("Iris__Hi") #end
+#ifdef (Iris__Hi_S) Iris__Name_Clash("Iris__Hi_S") #end
+#ifdef (Iris__Hi_V) Iris__Name_Clash("Iris__Hi_V") #end
+#ifdef (Iris__I) Iris__Name_Clash("Iris__I") #end
+#ifdef (Iris__In) Iris__Name_Clash("Iris__In") #end
+#ifdef (Iris__Int_At) Iris__Name_Clash("Iris__Int_At") #end
+#ifdef (Iris__Int_Exit) Iris__Name_Clash("Iris__Int_Exit") #end
+#ifdef (Iris__Int_Half) Iris__Name_Clash("Iris__Int_Half") #end
+#ifdef (Iris__Int_Mean) Iris__Name_Clash("Iris__Int_Mean") #end
+#ifdef (Iris__Int_Rain) Iris__Name_Clash("Iris__Int_Rain") #end
+#ifdef (Iris__Interval) Iris__Name_Clash("Iris__Interval") #end
+#ifdef (Iris__Interval_M) Iris__Name_Clash("Iris__Interval_M") #end
+#ifdef (Iris__Inv) Iris__Name_Clash("Iris__Inv") #end
+#ifdef (Iris__Ix) Iris__Name_Clash("Iris__Ix") #end
+#ifdef (Iris__Iy) Iris__Name_Clash("Iris__Iy") #end
+#ifdef (Iris__Iz) Iris__Name_Clash("Iris__Iz") #end
+#ifdef (Iris__J) Iris__Name_Clash("Iris__J") #end
+#ifdef (Iris__K) Iris__Name_Clash("Iris__K") #end
+#ifdef (Iris__K0) Iris__Name_Clash("Iris__K0") #end
+#ifdef (Iris__K1) Iris__Name_Clash("Iris__K1") #end
+#ifdef (Iris__K2) Iris__Name_Clash("Iris__K2") #end
+#ifdef (Iris__Kind) Iris__Name_Clash("Iris__Kind") #end
+#ifdef (Iris__Kind_M) Iris__Name_Clash("Iris__Kind_M") #end
+#ifdef (Iris__Ks) Iris__Name_Clash("Iris__Ks") #end
+#ifdef (Iris__Kv) Iris__Name_Clash("Iris__Kv") #end
+#ifdef (Iris__Kv2) Iris__Name_Clash("Iris__Kv2") #end
+#ifdef (Iris__L) Iris__Name_Clash("Iris__L") #end
+#ifdef (Iris__La) Iris__Name_Clash("Iris__La") #end
+#ifdef (Iris__Len) Iris__Name_Clash("Iris__Len") #end
+#ifdef (Iris__Light_Pos) Iris__Name_Clash("Iris__Light_Pos") #end
+#ifdef (Iris__Lit) Iris__Name_Clash("Iris__Lit") #end
+#ifdef (Iris__Lit_From_Water) Iris__Name_Clash("Iris__Lit_From_Water") #end
+#ifdef (Iris__Lit_Mirrored) Iris__Name_Clash("Iris__Lit_Mirrored") #end
+#ifdef (Iris__Lo) Iris__Name_Clash("Iris__Lo") #end
+#ifdef (Iris__Lo_S) Iris__Name_Clash("Iris__Lo_S") #end
+#ifdef (Iris__Lo_V) Iris__Name_Clash("Iris__Lo_V") #end
+#ifdef (Iris__Location) Iris__Name_Clash("Iris__Location") #end
+#ifdef (Iris__Look_At) Iris__Name_Clash("Iris__Look_At") #end
+#ifdef (Iris__Lu) Iris__Name_Clash("Iris__Lu") #end
+#ifdef (Iris__Lx) Iris__Name_Clash("Iris__Lx") #end
+#ifdef (Iris__Ly) Iris__Name_Clash("Iris__Ly") #end
+#ifdef (Iris__Lz) Iris__Name_Clash("Iris__Lz") #end
+#ifdef (Iris__M) Iris__Name_Clash("Iris__M") #end
+#ifdef (Iris__Mask) Iris__Name_Clash("Iris__Mask") #end
+#ifdef (Iris__N) Iris__Name_Clash("Iris__N") #end
+#ifdef (Iris__Name) Iris__Name_Clash("Iris__Name") #end
+#ifdef (Iris__Near) Iris__Name_Clash("Iris__Near") #end
+#ifdef (Iris__Near_Pos) Iris__Name_Clash("Iris__Near_Pos") #end
+#ifdef (Iris__Nphi) Iris__Name_Clash("Iris__Nphi") #end
+#ifdef (Iris__Nu) Iris__Name_Clash("Iris__Nu") #end
+#ifdef (Iris__Nv) Iris__Name_Clash("Iris__Nv") #end
+#ifdef (Iris__O) Iris__Name_Clash("Iris__O") #end
+#ifdef (Iris__P) Iris__Name_Clash("Iris__P") #end
+#ifdef (Iris__P0) Iris__Name_Clash("Iris__P0") #end
+#ifdef (Iris__P1) Iris__Name_Clash("Iris__P1") #end
+#ifdef (Iris__P2) Iris__Name_Clash("Iris__P2") #end
+#ifdef (Iris__Per_W) Iris__Name_Clash("Iris__Per_W") #end
+#ifdef (Iris__Phi_Q) Iris__Name_Clash("Iris__Phi_Q") #end
+#ifdef (Iris__Phi_Y) Iris__Name_Clash("Iris__Phi_Y") #end
+#ifdef (Iris__Plane) Iris__Name_Clash("Iris__Plane") #end
+#ifdef (Iris__Pos) Iris__Name_Clash("Iris__Pos") #end
+#ifdef (Iris__Probe) Iris__Name_Clash("Iris__Probe") #end
+#ifdef (Iris__Q) Iris__Name_Clash("Iris__Q") #end
+#ifdef (Iris__Rain_Density) Iris__Name_Clash("Iris__Rain_Density") #end
+#ifdef (Iris__Rain_F) Iris__Name_Clash("Iris__Rain_F") #end
+#ifdef (Iris__Rain_Fn) Iris__Name_Clash("Iris__Rain_Fn") #end
+#ifdef (Iris__Rain_In) Iris__Name_Clash("Iris__Rain_In") #end
+#ifdef (Iris__Ref) Iris__Name_Clash("Iris__Ref") #end
+#ifdef (Iris__Region) Iris__Name_Clash("Iris__Region") #end
+#ifdef (Iris__Rt) Iris__Name_Clash("Iris__Rt") #end
+#ifdef (Iris__S) Iris__Name_Clash("Iris__S") #end
+#ifdef (Iris__S0) Iris__Name_Clash("Iris__S0") #end
+#ifdef (Iris__S1) Iris__Name_Clash("Iris__S1") #end
+#ifdef (Iris__S2) Iris__Name_Clash("Iris__S2") #end
+#ifdef (Iris__S_Max) Iris__Name_Clash("Iris__S_Max") #end
+#ifdef (Iris__Sc) Iris__Name_Clash("Iris__Sc") #end
+#ifdef (Iris__Scale) Iris__Name_Clash("Iris__Scale") #end
+#ifdef (Iris__Seen) Iris__Name_Clash("Iris__Seen") #end
+#ifdef (Iris__Sg) Iris__Name_Clash("Iris__Sg") #end
+#ifdef (Iris__Shape) Iris__Name_Clash("Iris__Shape") #end
+#ifdef (Iris__Shell) Iris__Name_Clash("Iris__Shell") #end
+#ifdef (Iris__Shown) Iris__Name_Clash("Iris__Shown") #end
+#ifdef (Iris__Sigma) Iris__Name_Clash("Iris__Sigma") #end
+#ifdef (Iris__Size) Iris__Name_Clash("Iris__Size") #end
+#ifdef (Iris__Strength) Iris__Name_Clash("Iris__Strength") #end
+#ifdef (Iris__Sum) Iris__Name_Clash("Iris__Sum") #end
+#ifdef (Iris__Sun) Iris__Name_Clash("Iris__Sun") #end
+#ifdef (Iris__Sun_T_Fn) Iris__Name_Clash("Iris__Sun_T_Fn") #end
+#ifdef (Iris__Sx) Iris__Name_Clash("Iris__Sx") #end
+#ifdef (Iris__Sy) Iris__Name_Clash("Iris__Sy") #end
+#ifdef (Iris__Sz) Iris__Name_Clash("Iris__Sz") #end
+#ifdef (Iris__T0) Iris__Name_Clash("Iris__T0") #end
+#ifdef (Iris__T1) Iris__Name_Clash("Iris__T1") #end
+#ifdef (Iris__Tau) Iris__Name_Clash("Iris__Tau") #end
+#ifdef (Iris__Th) Iris__Name_Clash("Iris__Th") #end
+#ifdef (Iris__Theta_X) Iris__Name_Clash("Iris__Theta_X") #end
+#ifdef (Iris__Tv) Iris__Name_Clash("Iris__Tv") #end
+#ifdef (Iris__U) Iris__Name_Clash("Iris__U") #end
+#ifdef (Iris__Up) Iris__Name_Clash("Iris__Up") #end
+#ifdef (Iris__V) Iris__Name_Clash("Iris__V") #end
+#ifdef (Iris__V0) Iris__Name_Clash("Iris__V0") #end
+#ifdef (Iris__V1) Iris__Name_Clash("Iris__V1") #end
+#ifdef (Iris__Voxels) Iris__Name_Clash("Iris__Voxels") #end
+#ifdef (Iris__W0) Iris__Name_Clash("Iris__W0") #end
+#ifdef (Iris__W1) Iris__Name_Clash("Iris__W1") #end
+#ifdef (Iris__Want) Iris__Name_Clash("Iris__Want") #end
+#ifdef (Iris__Water) Iris__Name_Clash("Iris__Water") #end
+#ifdef (Iris__X) Iris__Name_Clash("Iris__X") #end
+#ifdef (Iris__X_Max) Iris__Name_Clash("Iris__X_Max") #end
+#ifdef (Iris__Xc) Iris__Name_Clash("Iris__Xc") #end
+// ---- end of names ----
+
 #include "iris_bands.inc"
 
 // The table format this file reads (tablegen's IRIS_TABLE_FORMAT): tables written by an
@@ -172,8 +360,8 @@
 // 200 samples. N is one number for every ray through a rain (POV-Ray's intervals), so it
 // is chosen for the ray that needs most (Iris__Rain_Samples_For, below), and the rest
 // of the midpoint rule's error is taken out analytically (Iris__Interval_Fn).
-#macro Iris__Media_Sampling(N)
-  method 2 intervals N samples 1 jitter 0
+#macro Iris__Media_Sampling(Iris__N)
+  method 2 intervals Iris__N samples 1 jitter 0
 #end
 #declare Iris_Sun_Distance = 1e7;
 
@@ -202,23 +390,23 @@
 // Iris_Scene_Sun call it. Iris_Working_Gamma, declared before, overrides it (0 = sRGB).
 #macro Iris__Probe_Working_Space()
   #ifndef (Iris_Working_Gamma)
-    #local Probe = function { pigment { image_map { pgm Iris_Gamma_Probe_File gamma 1.0 } } }
-    #local C0 = Probe(0.25, 0.5, 0); #local C1 = Probe(0.75, 0.5, 0);
-    #local W0 = C0.red; #local W1 = C1.red;
-    #local V0 = Iris_Gamma_Probe_Values[0]; #local V1 = Iris_Gamma_Probe_Values[1];
-    #local G0 = ln(V0) / ln(W0); #local G1 = ln(V1) / ln(W1);
-    #if (abs(W0 - V0) < 1e-4 & abs(W1 - V1) < 1e-4)
+    #local Iris__Probe = function { pigment { image_map { pgm Iris_Gamma_Probe_File gamma 1.0 } } }
+    #local Iris__C0 = Iris__Probe(0.25, 0.5, 0); #local Iris__C1 = Iris__Probe(0.75, 0.5, 0);
+    #local Iris__W0 = Iris__C0.red; #local Iris__W1 = Iris__C1.red;
+    #local Iris__V0 = Iris_Gamma_Probe_Values[0]; #local Iris__V1 = Iris_Gamma_Probe_Values[1];
+    #local Iris__G0 = ln(Iris__V0) / ln(Iris__W0); #local Iris__G1 = ln(Iris__V1) / ln(Iris__W1);
+    #if (abs(Iris__W0 - Iris__V0) < 1e-4 & abs(Iris__W1 - Iris__V1) < 1e-4)
       // No conversion: gamma 1, or gamma correction off (a pre-3.7 scene without
       // assumed_gamma), which writes its EXR through the sRGB curve.
       #declare Iris_Working_Gamma = (Iris_Inc_Temp < 3.7 ? 0 : 1);
-    #elseif (abs(G0 - G1) < 0.002 * G0)
+    #elseif (abs(Iris__G0 - Iris__G1) < 0.002 * Iris__G0)
       // assumed_gamma as written (the probe's levels give it to about 1e-7)
-      #declare Iris_Working_Gamma = floor(0.5 * (G0 + G1) * 1e5 + 0.5) / 1e5;
-    #elseif (abs(W0 - Iris__Srgb_Encode(V0)) < 1e-4 & abs(W1 - Iris__Srgb_Encode(V1)) < 1e-4)
+      #declare Iris_Working_Gamma = floor(0.5 * (Iris__G0 + Iris__G1) * 1e5 + 0.5) / 1e5;
+    #elseif (abs(Iris__W0 - Iris__Srgb_Encode(Iris__V0)) < 1e-4 & abs(Iris__W1 - Iris__Srgb_Encode(Iris__V1)) < 1e-4)
       #declare Iris_Working_Gamma = 0;
     #else
       #error concat("iris.inc: the scene's working colour space (assumed_gamma) is neither a power law nor sRGB (probe ",
-                    str(W0, 0, 6), ", ", str(W1, 0, 6), "): declare Iris_Working_Gamma (0 = sRGB) before including iris.inc")
+                    str(Iris__W0, 0, 6), ", ", str(Iris__W1, 0, 6), "): declare Iris_Working_Gamma (0 = sRGB) before including iris.inc")
     #end
   #end
   #if (Iris_Working_Gamma < 0)
@@ -229,24 +417,24 @@
   #declare Iris__Ext_Gamma = (Iris_Working_Gamma = 0 ? 2.2 : Iris_Working_Gamma);
   #declare Iris__Gain_Factor = min(1, Iris__Encode(Iris_Pass_Ceiling) / Iris_Pass_Ceiling);
 #end
-#macro Iris__Srgb_Encode(X) (X <= 0.0031308 ? 12.92 * X : 1.055 * pow(X, 1 / 2.4) - 0.055) #end
-#macro Iris__Srgb_Decode(X) (X < 0.04045 ? X / 12.92 : pow((X + 0.055) / 1.055, 2.4)) #end
+#macro Iris__Srgb_Encode(Iris__X) (Iris__X <= 0.0031308 ? 12.92 * Iris__X : 1.055 * pow(Iris__X, 1 / 2.4) - 0.055) #end
+#macro Iris__Srgb_Decode(Iris__X) (Iris__X < 0.04045 ? Iris__X / 12.92 : pow((Iris__X + 0.055) / 1.055, 2.4)) #end
 // Encode: a linear value as the working value POV-Ray writes back as it; Decode: back.
-#macro Iris__Encode(X)
-  #local Xc = max(0, X);
-  #if (Iris_Working_Gamma = 0) Iris__Srgb_Encode(Xc) #else pow(Xc, 1 / Iris_Working_Gamma) #end
+#macro Iris__Encode(Iris__X)
+  #local Iris__Xc = max(0, Iris__X);
+  #if (Iris_Working_Gamma = 0) Iris__Srgb_Encode(Iris__Xc) #else pow(Iris__Xc, 1 / Iris_Working_Gamma) #end
 #end
-#macro Iris__Decode(X)
-  #local Xc = max(0, X);
-  #if (Iris_Working_Gamma = 0) Iris__Srgb_Decode(Xc) #else pow(Xc, Iris_Working_Gamma) #end
+#macro Iris__Decode(Iris__X)
+  #local Iris__Xc = max(0, Iris__X);
+  #if (Iris_Working_Gamma = 0) Iris__Srgb_Decode(Iris__Xc) #else pow(Iris__Xc, Iris_Working_Gamma) #end
 #end
-#macro Iris__Encode_Colour(C)
-  #local Cc = color C;
-  rgb <Iris__Encode(Cc.red), Iris__Encode(Cc.green), Iris__Encode(Cc.blue)>
+#macro Iris__Encode_Colour(Iris__C)
+  #local Iris__Cc = color Iris__C;
+  rgb <Iris__Encode(Iris__Cc.red), Iris__Encode(Iris__Cc.green), Iris__Encode(Iris__Cc.blue)>
 #end
-#macro Iris__Decode_Colour(C)
-  #local Cc = color C;
-  rgb <Iris__Decode(Cc.red), Iris__Decode(Cc.green), Iris__Decode(Cc.blue)>
+#macro Iris__Decode_Colour(Iris__C)
+  #local Iris__Cc = color Iris__C;
+  rgb <Iris__Decode(Iris__Cc.red), Iris__Decode(Iris__Cc.green), Iris__Decode(Iris__Cc.blue)>
 #end
 
 // ---- which pass this render is ------------------------------------------------------
@@ -277,13 +465,13 @@
   #if (Iris__Pass_Bands < 1 | Iris__Pass_Bands > 3)
     #error "iris.inc: Iris__Pass_Bands must be 1, 2 or 3"
   #end
-  #for (Iris_C, 0, 2)
+  #for (Iris__C, 0, 2)
     // Channels past the pass's last band repeat it; the compositor ignores them.
-    #declare Iris_Channel_Band[Iris_C] = min(Iris__Pass + min(Iris_C, Iris__Pass_Bands - 1), Iris_Band_Count - 1);
+    #declare Iris_Channel_Band[Iris__C] = min(Iris__Pass + min(Iris__C, Iris__Pass_Bands - 1), Iris_Band_Count - 1);
   #end
 #else
-  #for (Iris_C, 0, 2)
-    #declare Iris_Channel_Band[Iris_C] = Iris_Preview_Band[Iris_C];
+  #for (Iris__C, 0, 2)
+    #declare Iris_Channel_Band[Iris__C] = Iris_Preview_Band[Iris__C];
   #end
 #end
 // Iris__Write_Info: this pass records the sun (iris_scene.txt) and, with Iris_Camera,
@@ -293,9 +481,9 @@
 
 // C: any colour expression, returned as it is (scenes written for the spectral surface
 // passes of earlier Iris versions keep working). Iris_Rain_Only blacks them out.
-#macro Iris_Colour(C)
-  #local Cc = color C;
-  #if (Iris_Rain_Only) rgbft <0, 0, 0, Cc.filter, Cc.transmit> #else Cc #end
+#macro Iris_Colour(Iris__C) Iris__Check_Names()
+  #local Iris__Cc = color Iris__C;
+  #if (Iris_Rain_Only) rgbft <0, 0, 0, Iris__Cc.filter, Iris__Cc.transmit> #else Iris__Cc #end
 #end
 
 // A Lambertian finish whose radiance is reflectance * sun, as Iris' media assume.
@@ -304,18 +492,18 @@
 // ---- camera and sun ------------------------------------------------------------------
 // Angle: horizontal field of view, degrees. With Declare=Iris_Write_View=1 the view is
 // written to iris_view.txt (used by the image tests to map pixels to angles).
-#macro Iris_Camera(Location, Look_At, Angle)
-  #declare Iris_Camera_Pos = Location;
-  #declare Iris_Camera_Look_At = Look_At;
-  #declare Iris_Camera_Angle = Angle;
+#macro Iris_Camera(Iris__Location, Iris__Look_At, Iris__Angle) Iris__Check_Names()
+  #declare Iris_Camera_Pos = Iris__Location;
+  #declare Iris_Camera_Look_At = Iris__Look_At;
+  #declare Iris_Camera_Angle = Iris__Angle;
   #ifdef (Iris_Write_View) #if (Iris__Write_Info) Iris__Write_View() #end #end
   camera {
     perspective
-    location Location
+    location Iris__Location
     right x * image_width / image_height
     up y
-    angle Angle
-    look_at Look_At
+    angle Iris__Angle
+    look_at Iris__Look_At
   }
 #end
 
@@ -327,23 +515,23 @@
 // Iris_Scene_Sun instead. A Strength that is Iris_Sunlight(Direction) times a number K is
 // natural sunlight: the surfaces see its colour, the rain K times its spectrum (whatever
 // ILLUMINANT says). With ILLUMINANT=sun every Strength is times Iris_Sunlight(Direction).
-#macro Iris_Sun(Direction, Strength)
-  #local Cs = color Strength; // a number becomes grey; filter and transmit are dropped
-  #local S = <Cs.red, Cs.green, Cs.blue>;
-  #local D = vnormalize(Direction);
+#macro Iris_Sun(Iris__Direction, Iris__Strength) Iris__Check_Names()
+  #local Iris__Cs = color Iris__Strength; // a number becomes grey; filter and transmit are dropped
+  #local Iris__S = <Iris__Cs.red, Iris__Cs.green, Iris__Cs.blue>;
+  #local Iris__D = vnormalize(Iris__Direction);
   Iris__Probe_Working_Space()
-  #local K = Iris__Sunlight_Multiple(D, S);
-  #if (K >= 0)
-    #declare Iris__Sun_Spectrum = <K, K, K>;
-    #local Seen = S;
+  #local Iris__K = Iris__Sunlight_Multiple(Iris__D, Iris__S);
+  #if (Iris__K >= 0)
+    #declare Iris__Sun_Spectrum = <Iris__K, Iris__K, Iris__K>;
+    #local Iris__Seen = Iris__S;
   #elseif (Iris__Sunlight)
-    #declare Iris__Sun_Spectrum = S;
-    #local L = Iris_Sunlight(D);
-    #local Seen = S * L;
+    #declare Iris__Sun_Spectrum = Iris__S;
+    #local Iris__L = Iris_Sunlight(Iris__D);
+    #local Iris__Seen = Iris__S * Iris__L;
   #else
-    #local Seen = S;
+    #local Iris__Seen = Iris__S;
   #end
-  Iris__Set_Sun(D, rgb Seen, D * Iris_Sun_Distance)
+  Iris__Set_Sun(Iris__D, rgb Iris__Seen, Iris__D * Iris_Sun_Distance)
   light_source {
     Iris_Sun_Dir * Iris_Sun_Distance
     Iris__Encode_Colour(Iris_Sun_Colour)
@@ -359,41 +547,41 @@
 // (atmosphere.csv: --turbidity, --angstrom, --ozone, --water-vapour, --altitude),
 // interpolated in elevation. Use it anywhere as a colour; as Iris_Sun's Strength (times a
 // number) the rain is lit by the same light's spectrum.
-#macro Iris_Sunlight(Direction)
+#macro Iris_Sunlight(Iris__Direction) Iris__Check_Names()
   #ifndef (Iris_Sunlight_Rgb)
     #error "iris.inc: these tables have no Iris_Sunlight_Rgb (made by an older tablegen): run make tables"
   #end
-  #local D = vnormalize(Direction);
-  #local E = degrees(asin(min(1, max(-1, D.y))));
-  #if (E < 0)
-    #local C = <0, 0, 0>;
+  #local Iris__D = vnormalize(Iris__Direction);
+  #local Iris__E = degrees(asin(min(1, max(-1, Iris__D.y))));
+  #if (Iris__E < 0)
+    #local Iris__C = <0, 0, 0>;
   #else
-    #local X = E * Iris_Sunlight_Steps_Per_Deg;
-    #local J = min(floor(X), dimension_size(Iris_Sunlight_Rgb, 1) - 2);
-    #local F = X - J;
-    #local C = Iris_Sunlight_Rgb[J] * (1 - F) + Iris_Sunlight_Rgb[J + 1] * F;
+    #local Iris__X = Iris__E * Iris_Sunlight_Steps_Per_Deg;
+    #local Iris__J = min(floor(Iris__X), dimension_size(Iris_Sunlight_Rgb, 1) - 2);
+    #local Iris__F = Iris__X - Iris__J;
+    #local Iris__C = Iris_Sunlight_Rgb[Iris__J] * (1 - Iris__F) + Iris_Sunlight_Rgb[Iris__J + 1] * Iris__F;
   #end
-  #declare Iris__Sunlight_Dir = D;
-  #declare Iris__Sunlight_Colour = C;
-  C
+  #declare Iris__Sunlight_Dir = Iris__D;
+  #declare Iris__Sunlight_Colour = Iris__C;
+  Iris__C
 #end
 
 // K >= 0 when S (a colour as a vector) is K times the last colour Iris_Sunlight returned,
 // for the direction D (a unit vector); else -1.
-#macro Iris__Sunlight_Multiple(D, S)
-  #local K = -1;
+#macro Iris__Sunlight_Multiple(Iris__D, Iris__S)
+  #local Iris__K = -1;
   #ifdef (Iris__Sunlight_Colour)
-    #if (vlength(D - Iris__Sunlight_Dir) < 1e-9)
-      #local L = Iris__Sunlight_Colour;
-      #if (vdot(L, L) > 0)
-        #local Q = vdot(S, L) / vdot(L, L);
-        #if (Q >= 0 & vlength(S - Q * L) <= 1e-6 * vlength(S)) #local K = Q; #end
-      #elseif (vlength(S) = 0)
-        #local K = 0;
+    #if (vlength(Iris__D - Iris__Sunlight_Dir) < 1e-9)
+      #local Iris__L = Iris__Sunlight_Colour;
+      #if (vdot(Iris__L, Iris__L) > 0)
+        #local Iris__Q = vdot(Iris__S, Iris__L) / vdot(Iris__L, Iris__L);
+        #if (Iris__Q >= 0 & vlength(Iris__S - Iris__Q * Iris__L) <= 1e-6 * vlength(Iris__S)) #local Iris__K = Iris__Q; #end
+      #elseif (vlength(Iris__S) = 0)
+        #local Iris__K = 0;
       #end
     #end
   #end
-  K
+  Iris__K
 #end
 
 // Iris_Scene_Sun(Location, Colour, Eye): the rain's sun is the scene's own light_source at
@@ -403,35 +591,35 @@
 // it sits in, a cloud layer above it) shadows the rain no more than it shadows the scene.
 // Colour is taken as POV-Ray takes it in this scene (through its assumed_gamma), so the
 // rain is lit as the scene's surfaces are. Iris_Eye then means Eye in the rain macros.
-#macro Iris_Scene_Sun(Location, Colour, Eye)
-  #local Cs = color Colour;
-  #local Ce = rgb <Cs.red, Cs.green, Cs.blue>;
-  #if (vlength(Location - Eye) = 0) #error "iris.inc: Iris_Scene_Sun's Location is at its Eye: give the scene's light_source location and the camera's" #end
+#macro Iris_Scene_Sun(Iris__Location, Iris__Colour, Iris__Eye) Iris__Check_Names()
+  #local Iris__Cs = color Iris__Colour;
+  #local Iris__Ce = rgb <Iris__Cs.red, Iris__Cs.green, Iris__Cs.blue>;
+  #if (vlength(Iris__Location - Iris__Eye) = 0) #error "iris.inc: Iris_Scene_Sun's Location is at its Eye: give the scene's light_source location and the camera's" #end
   #if (Iris__Sunlight)
     #error "iris.inc: ILLUMINANT=sun lights the scene through Iris_Sun, but this scene's sun is Iris_Scene_Sun, the scene's own light_source: give it the colour Iris_Sunlight(Direction) and leave ILLUMINANT out, or use Iris_Sun"
   #end
-  #declare Iris__Scene_Eye = Eye;
+  #declare Iris__Scene_Eye = Iris__Eye;
   Iris__Probe_Working_Space()
-  Iris__Set_Sun(vnormalize(Location - Eye), Iris__Decode_Colour(Ce), Location)
+  Iris__Set_Sun(vnormalize(Iris__Location - Iris__Eye), Iris__Decode_Colour(Iris__Ce), Iris__Location)
 #end
 
 // The sun both macros set, after probing the working space: direction Dir (unit), linear
 // colour C, and where the rain's light stands (Pos: its shadow test sees what lies
 // between a drop and the plane through Pos across the light).
-#macro Iris__Set_Sun(Dir, C, Pos)
+#macro Iris__Set_Sun(Iris__Dir, Iris__C, Iris__Pos)
   #ifdef (Iris_Sun_Dir)
     #error "iris.inc: Iris_Sun or Iris_Scene_Sun is called twice: Iris' rain is lit by one sun"
   #end
-  #declare Iris_Sun_Dir = Dir;
-  #declare Iris_Sun_Colour = C;
-  #declare Iris__Sun_Pos = Pos;
+  #declare Iris_Sun_Dir = Iris__Dir;
+  #declare Iris_Sun_Colour = Iris__C;
+  #declare Iris__Sun_Pos = Iris__Pos;
   #if (Iris__Write_Info)
     // The rain's sun: the colour its spectrum is upsampled from; with natural sunlight
     // (Iris__Sun_Spectrum, set by Iris_Sun) the multiplier of the direct sun's light at
     // the elevation on the "sunlight" line.
-    #ifdef (Iris__Sun_Spectrum) #local Sc = color Iris__Sun_Spectrum; #else #local Sc = Iris_Sun_Colour; #end
+    #ifdef (Iris__Sun_Spectrum) #local Iris__Sc = color Iris__Sun_Spectrum; #else #local Iris__Sc = Iris_Sun_Colour; #end
     #fopen Iris__Info "iris_scene.txt" write
-    #write (Iris__Info, "sun ", str(Sc.red, 0, 9), " ", str(Sc.green, 0, 9), " ", str(Sc.blue, 0, 9), " ",
+    #write (Iris__Info, "sun ", str(Iris__Sc.red, 0, 9), " ", str(Iris__Sc.green, 0, 9), " ", str(Iris__Sc.blue, 0, 9), " ",
             vstr(3, Iris_Sun_Dir, " ", 0, 12), "\n")
     #ifdef (Iris__Sun_Spectrum)
       #write (Iris__Info, "sunlight ", str(degrees(asin(min(1, max(-1, Iris_Sun_Dir.y)))), 0, 9), "\n")
@@ -489,18 +677,18 @@
 // Not handled: curved or tilted mirrors, refraction through glass, several cameras; the
 // reflected sunlight is not shadowed on its way (a cliff's shadow on the water).
 #declare Iris__Water_Body = rgb <0.015, 0.025, 0.03>;
-#macro Iris_Water(Height, Region)
+#macro Iris_Water(Iris__Height, Iris__Region) Iris__Check_Names()
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before Iris_Water" #end
   #ifdef (Iris_Water_Height) #error "iris.inc: Iris_Water is called twice: Iris takes one water plane" #end
   #ifdef (Iris__Rain_Called)
     #error "iris.inc: call Iris_Water before the rain macros: the rain is lit for the water"
   #end
   #if (Iris_Sun_Dir.y <= 0) #error "iris.inc: Iris_Water needs the sun above the horizon" #end
-  #declare Iris_Water_Height = Height;
-  #declare Iris_Water_Region = object { Region };
+  #declare Iris_Water_Height = Iris__Height;
+  #declare Iris_Water_Region = object { Iris__Region };
   intersection {
-    plane { y, Height }
-    object { Region }
+    plane { y, Iris__Height }
+    object { Iris__Region }
     texture {
       pigment { Iris__Water_Body }
       finish { ambient 0 emission 0 diffuse 1 specular 0 reflection { 0, 1 fresnel on } conserve_energy }
@@ -509,7 +697,7 @@
   }
   #if (Iris__Write_Info)
     #fopen Iris__Info "iris_scene.txt" append
-    #write (Iris__Info, "water ", str(Height, 0, 9), " ", str(Iris_Reflection_Rainbow, 0, 0), "\n")
+    #write (Iris__Info, "water ", str(Iris__Height, 0, 9), " ", str(Iris_Reflection_Rainbow, 0, 0), "\n")
     #fclose Iris__Info
   #end
 #end
@@ -524,11 +712,11 @@
 // the light) and its origin at the camera, so that a spherical warp's latitude value is
 // 1 - theta / 180 deg = alpha / 180 deg (theta: the angle between the light and the
 // direction to the camera).
-#macro Iris__Light_Frame(L, Cx, Cy, Cz)
-  #local S = vnormalize(L);
-  #local U = vnormalize(vcross(S, (abs(S.y) < 0.9 ? y : x)));
-  #local V = vcross(U, S);
-  matrix <U.x, U.y, U.z, S.x, S.y, S.z, V.x, V.y, V.z, Cx, Cy, Cz>
+#macro Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)
+  #local Iris__S = vnormalize(Iris__L);
+  #local Iris__U = vnormalize(vcross(Iris__S, (abs(Iris__S.y) < 0.9 ? y : x)));
+  #local Iris__V = vcross(Iris__U, Iris__S);
+  matrix <Iris__U.x, Iris__U.y, Iris__U.z, Iris__S.x, Iris__S.y, Iris__S.z, Iris__V.x, Iris__V.y, Iris__V.z, Iris__Cx, Iris__Cy, Iris__Cz>
 #end
 
 // Phase function of band K as a pattern function of the df3 x coordinate: of all the
@@ -543,13 +731,13 @@
 #if (Iris__Pass_Pol) #ifndef (Iris_Band_Df3_P)
   #error "iris.inc: these tables have no df3 maps of the polarized light (Iris_Band_Df3_P): make them again"
 #end #end
-#macro Iris__Phase_Pattern(K)
+#macro Iris__Phase_Pattern(Iris__K)
   #switch (Iris__Pass_Pol)
-    #case (1) #local F = Iris_Band_Df3_S[K]; #break
-    #case (2) #local F = Iris_Band_Df3_P[K]; #break
-    #else #local F = Iris_Band_Df3[K];
+    #case (1) #local Iris__F = Iris_Band_Df3_S[Iris__K]; #break
+    #case (2) #local Iris__F = Iris_Band_Df3_P[Iris__K]; #break
+    #else #local Iris__F = Iris_Band_Df3[Iris__K];
   #end
-  function { pattern { density_file df3 F interpolate 1 } }
+  function { pattern { density_file df3 Iris__F interpolate 1 } }
 #end
 
 // phi / 180 deg at world point (x, y, z): phi is the azimuth round the antisolar direction
@@ -559,15 +747,15 @@
 // direction S the light leaves along -(P - C) and down is -D, D = y - S.y S. A light from
 // below (the water's reflection of the sun, L.y < 0) is the sun's mirror image: the same
 // drops under it scatter to phi as the sun's do to 180 - phi.
-#macro Iris__Phi_Fn(L, Cx, Cy, Cz)
-  #local S = vnormalize(L);
-  #local D = (y - S.y * S) / max(1e-12, vlength(y - S.y * S)) * (L.y < 0 ? -1 : 1);
-  #local Dx = D.x; #local Dy = D.y; #local Dz = D.z;
-  #local Sx = S.x; #local Sy = S.y; #local Sz = S.z;
+#macro Iris__Phi_Fn(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)
+  #local Iris__S = vnormalize(Iris__L);
+  #local Iris__D = (y - Iris__S.y * Iris__S) / max(1e-12, vlength(y - Iris__S.y * Iris__S)) * (Iris__L.y < 0 ? -1 : 1);
+  #local Iris__Dx = Iris__D.x; #local Iris__Dy = Iris__D.y; #local Iris__Dz = Iris__D.z;
+  #local Iris__Sx = Iris__S.x; #local Iris__Sy = Iris__S.y; #local Iris__Sz = Iris__S.z;
   function(x, y, z) {
-    acos(max(-1, min(1, ((x - Cx) * Dx + (y - Cy) * Dy + (z - Cz) * Dz) /
-      max(1e-30, sqrt(max(0, pow(x - Cx, 2) + pow(y - Cy, 2) + pow(z - Cz, 2) -
-                             pow((x - Cx) * Sx + (y - Cy) * Sy + (z - Cz) * Sz, 2))))))) / pi
+    acos(max(-1, min(1, ((x - Iris__Cx) * Iris__Dx + (y - Iris__Cy) * Iris__Dy + (z - Iris__Cz) * Iris__Dz) /
+      max(1e-30, sqrt(max(0, pow(x - Iris__Cx, 2) + pow(y - Iris__Cy, 2) + pow(z - Iris__Cz, 2) -
+                             pow((x - Iris__Cx) * Iris__Sx + (y - Iris__Cy) * Iris__Sy + (z - Iris__Cz) * Iris__Sz, 2))))))) / pi
   }
 #end
 
@@ -575,50 +763,50 @@
 // intervals' light has it (Interval, a function of the point and the eye:
 // Iris__Interval_Fn), sampled at N intervals, times the pass's angular encoding. Light
 // arrives along -sun and leaves towards the camera.
-#macro Iris__Scattering(L, Cx, Cy, Cz, Sigma, Mask, Sun, Gains, N, Interval)
+#macro Iris__Scattering(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__Gains, Iris__N, Iris__Interval)
   // alpha / 180 deg, from 0 at the antisolar point to 1 at the sun (a value of 1 would
   // wrap to 0: only the one ray straight at the sun's centre)
-  #local Alpha_W = function { pattern { gradient y warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz) } }
+  #local Iris__Alpha_W = function { pattern { gradient y warp { spherical } Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz) } }
   media {
-    Iris__Media_Sampling(N)
+    Iris__Media_Sampling(Iris__N)
     #if (Iris__Pass_Kind = Iris__Kind_Light)
       // The light probe: isotropic, each light in a channel of its own (Iris__Rain_Copy),
       // lifted above the scene's light by the grey pass's gain (its base is subtracted).
       // Blue: the green light times the azimuth around the antisolar point / 360 deg
       // (0 right, 90 the bows' top, for a viewer facing away from the sun), from which
       // the compositor tells how much of each bow is in view and where the point lies.
-      scattering { 1, rgb Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
+      scattering { 1, rgb Iris__Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
       density {
         gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <1, 1, 1>] }
-        warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz)
+        warp { spherical } Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)
       }
     #elseif (Iris__Pass_Kind = Iris__Kind_Grey & Iris__Pass_Phi)
       // The grey pass's phi variant (drops that are not spheres): channels S, S q, S q^2
       // with q = phi / 180 deg, as the grey pass encodes its angle.
-      scattering { 1, rgb Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
-      #local Q = Iris__Phi_Fn(L, Cx, Cy, Cz);
+      scattering { 1, rgb Iris__Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
+      #local Iris__Q = Iris__Phi_Fn(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz);
       density {
         average
         density_map {
           [1 function { 0 } color_map { [0 rgb <3, 0, 0>] [1 rgb <3, 0, 0>] }]
-          [1 function { Q(x, y, z) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-          [1 function { pow(Q(x, y, z), 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+          [1 function { Iris__Q(x, y, z) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+          [1 function { pow(Iris__Q(x, y, z), 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
         }
       }
     #elseif (Iris__Pass_Kind = Iris__Kind_Grey)
       // Channels S, S u, S u^2 with u = alpha / 180 deg - Ref: "average" of three entries
       // weighted x3; u itself is the warp's pattern value, mapped linearly.
       // In a working space other than linear: Ref 0 or 1 and Sign such that all is >= 0.
-      #local Ref = Iris__Grey_Ref();
-      #local Sg = Iris__Grey_Sign();
-      scattering { 1, rgb Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
+      #local Iris__Ref = Iris__Grey_Ref();
+      #local Iris__Sg = Iris__Grey_Sign();
+      scattering { 1, rgb Iris__Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
       density {
         average
         density_map {
           [1 function { 0 } color_map { [0 rgb <3, 0, 0>] [1 rgb <3, 0, 0>] }]
-          [1 gradient y color_map { [0 rgb <0, -3 * Sg * Ref, 0>] [1 rgb <0, 3 * Sg * (1 - Ref), 0>] }
-             warp { spherical } Iris__Light_Frame(L, Cx, Cy, Cz)]
-          [1 function { pow(Alpha_W(x, y, z) - Ref, 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+          [1 gradient y color_map { [0 rgb <0, -3 * Iris__Sg * Iris__Ref, 0>] [1 rgb <0, 3 * Iris__Sg * (1 - Iris__Ref), 0>] }
+             warp { spherical } Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)]
+          [1 function { pow(Iris__Alpha_W(x, y, z) - Iris__Ref, 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
         }
       }
     #else
@@ -629,52 +817,52 @@
       // table (trilinear lookups wrap round at its last voxel).
       // (Voxels, not N: a macro's parameter is its caller's variable, and N is the media
       // samples the caller passes on to the rain's next copy)
-      #local Voxels = Iris_Phase_Df3_Voxels;
-      #local Per_W = 180 / (Voxels * Iris_Phase_Deg_Per_Voxel);
-      #local Half = 0.5 / Voxels;
-      #local X_Max = (Voxels - 1) / Voxels;
-      #local Theta_X = function(x, y, z) { max(0, min(X_Max, (1 - Alpha_W(x, y, z)) * Per_W - Half)) }
+      #local Iris__Voxels = Iris_Phase_Df3_Voxels;
+      #local Iris__Per_W = 180 / (Iris__Voxels * Iris_Phase_Deg_Per_Voxel);
+      #local Iris__Half = 0.5 / Iris__Voxels;
+      #local Iris__X_Max = (Iris__Voxels - 1) / Iris__Voxels;
+      #local Iris__Theta_X = function(x, y, z) { max(0, min(Iris__X_Max, (1 - Iris__Alpha_W(x, y, z)) * Iris__Per_W - Iris__Half)) }
       // Drops that are not spheres: the df3's y axis holds Iris_Phi_Bins slices of phi
       // (slice j's value at y = j / Nphi, as along x), phi from Iris__Phi_Fn.
       #ifdef (Iris_Phi_Bins)
-        #local Nphi = Iris_Phi_Bins;
-        #local Phi_Q = Iris__Phi_Fn(L, Cx, Cy, Cz);
-        #local Phi_Y = function(x, y, z) { max(0, min((Nphi - 1) / Nphi, Phi_Q(x, y, z) - 0.5 / Nphi)) }
+        #local Iris__Nphi = Iris_Phi_Bins;
+        #local Iris__Phi_Q = Iris__Phi_Fn(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz);
+        #local Iris__Phi_Y = function(x, y, z) { max(0, min((Iris__Nphi - 1) / Iris__Nphi, Iris__Phi_Q(x, y, z) - 0.5 / Iris__Nphi)) }
       #else
-        #local Phi_Y = function(x, y, z) { 0.5 }
+        #local Iris__Phi_Y = function(x, y, z) { 0.5 }
       #end
-      #local K0 = Iris_Channel_Band[0]; #local K1 = Iris_Channel_Band[1]; #local K2 = Iris_Channel_Band[2];
-      #local P0 = Iris__Phase_Pattern(K0);
-      #local P1 = Iris__Phase_Pattern(K1);
-      #local P2 = Iris__Phase_Pattern(K2);
-      #local S0 = Iris_Band_Phase_Scale_Pov[K0] * Iris_Band_Qsca[K0];
-      #local S1 = Iris_Band_Phase_Scale_Pov[K1] * Iris_Band_Qsca[K1];
-      #local S2 = Iris_Band_Phase_Scale_Pov[K2] * Iris_Band_Qsca[K2];
-      #local S_Max = max(S0, max(S1, S2));
+      #local Iris__K0 = Iris_Channel_Band[0]; #local Iris__K1 = Iris_Channel_Band[1]; #local Iris__K2 = Iris_Channel_Band[2];
+      #local Iris__P0 = Iris__Phase_Pattern(Iris__K0);
+      #local Iris__P1 = Iris__Phase_Pattern(Iris__K1);
+      #local Iris__P2 = Iris__Phase_Pattern(Iris__K2);
+      #local Iris__S0 = Iris_Band_Phase_Scale_Pov[Iris__K0] * Iris_Band_Qsca[Iris__K0];
+      #local Iris__S1 = Iris_Band_Phase_Scale_Pov[Iris__K1] * Iris_Band_Qsca[Iris__K1];
+      #local Iris__S2 = Iris_Band_Phase_Scale_Pov[Iris__K2] * Iris_Band_Qsca[Iris__K2];
+      #local Iris__S_Max = max(Iris__S0, max(Iris__S1, Iris__S2));
       #if (Iris__Pass_Kind = Iris__Kind_Bands)
-        #local Gain = <Iris_Band_Rain_Gain[K0], Iris_Band_Rain_Gain[K1], Iris_Band_Rain_Gain[K2]> * Gains * Iris__Gain_Factor;
+        #local Iris__Gain = <Iris_Band_Rain_Gain[Iris__K0], Iris_Band_Rain_Gain[Iris__K1], Iris_Band_Rain_Gain[Iris__K2]> * Iris__Gains * Iris__Gain_Factor;
       #else
-        #local Gain = Gains;
+        #local Iris__Gain = Iris__Gains;
       #end
-      scattering { 1, rgb Sigma * S_Max * Gain extinction 0 }
+      scattering { 1, rgb Iris__Sigma * Iris__S_Max * Iris__Gain extinction 0 }
       density {
         average
         density_map {
-          [1 function { P0(Theta_X(x, y, z), Phi_Y(x, y, z), 0.5) } color_map { [0 rgb 0] [1 rgb <3 * S0 / S_Max, 0, 0>] }]
-          [1 function { P1(Theta_X(x, y, z), Phi_Y(x, y, z), 0.5) } color_map { [0 rgb 0] [1 rgb <0, 3 * S1 / S_Max, 0>] }]
-          [1 function { P2(Theta_X(x, y, z), Phi_Y(x, y, z), 0.5) } color_map { [0 rgb 0] [1 rgb <0, 0, 3 * S2 / S_Max>] }]
+          [1 function { Iris__P0(Iris__Theta_X(x, y, z), Iris__Phi_Y(x, y, z), 0.5) } color_map { [0 rgb 0] [1 rgb <3 * Iris__S0 / Iris__S_Max, 0, 0>] }]
+          [1 function { Iris__P1(Iris__Theta_X(x, y, z), Iris__Phi_Y(x, y, z), 0.5) } color_map { [0 rgb 0] [1 rgb <0, 3 * Iris__S1 / Iris__S_Max, 0>] }]
+          [1 function { Iris__P2(Iris__Theta_X(x, y, z), Iris__Phi_Y(x, y, z), 0.5) } color_map { [0 rgb 0] [1 rgb <0, 0, 3 * Iris__S2 / Iris__S_Max>] }]
         }
       }
     #end
-    density { function { Interval(x, y, z) } color_map { [0 rgb 0] [1 rgb Iris__Interval_Max] } }
-    density { Mask }
-    density { Sun }
+    density { function { Iris__Interval(x, y, z) } color_map { [0 rgb 0] [1 rgb Iris__Interval_Max] } }
+    density { Iris__Mask }
+    density { Iris__Sun }
   }
 #end
 
 // Corner I (0..7) of the box Lo..Hi.
-#macro Iris__Box_Corner(Lo, Hi, I)
-  <select(mod(I, 2) - 0.5, Lo.x, Hi.x), select(mod(div(I, 2), 2) - 0.5, Lo.y, Hi.y), select(div(I, 4) - 0.5, Lo.z, Hi.z)>
+#macro Iris__Box_Corner(Iris__Lo, Iris__Hi, Iris__I)
+  <select(mod(Iris__I, 2) - 0.5, Iris__Lo.x, Iris__Hi.x), select(mod(div(Iris__I, 2), 2) - 0.5, Iris__Lo.y, Iris__Hi.y), select(div(Iris__I, 4) - 0.5, Iris__Lo.z, Iris__Hi.z)>
 #end
 
 // One copy of the rain, seen from one eye, with its extinction Ext and, when Lit, the
@@ -687,25 +875,25 @@
 // every ray, 1 by camera rays only, 2 in reflections only. One container holds all the
 // media a ray meets there: POV-Ray lights a ray's media with the lights of the object the
 // ray leaves, so overlapping copies lit by different lights cannot work.
-#macro Iris__Rain_Copy(Shape, Eye, Lit, L, Light_Pos, Colour, Gains, Sigma, Mask, Sun, N, Interval, Ext, Casts, Seen)
-  #local Cx = Eye.x; #local Cy = Eye.y; #local Cz = Eye.z;
-  #local Copy = object {
-    Shape
+#macro Iris__Rain_Copy(Iris__Shape, Iris__Eye, Iris__Lit, Iris__L, Iris__Light_Pos, Iris__Colour, Iris__Gains, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval, Iris__Ext, Iris__Casts, Iris__Seen)
+  #local Iris__Cx = Iris__Eye.x; #local Iris__Cy = Iris__Eye.y; #local Iris__Cz = Iris__Eye.z;
+  #local Iris__Copy = object {
+    Iris__Shape
     hollow
     pigment { rgbt 1 }
     interior {
-      #if (Lit) Iris__Scattering(L, Cx, Cy, Cz, Sigma, Mask, Sun, Gains, N, Interval) #end
-      media { Ext }
+      #if (Iris__Lit) Iris__Scattering(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__Gains, Iris__N, Iris__Interval) #end
+      media { Iris__Ext }
     }
-    #if (Seen = 1) no_reflection #end
-    #if (Seen = 2) no_image #end
-    #if (!Casts) no_shadow #end
+    #if (Iris__Seen = 1) no_reflection #end
+    #if (Iris__Seen = 2) no_image #end
+    #if (!Iris__Casts) no_shadow #end
     // Radiosity's rays pass through the rain: the scene's indirect light is the same in
     // every pass (so their differences are the rain's light alone), and the rain's media
     // are not sampled by the many rays of each radiosity sample.
     no_radiosity
   }
-  #if (Lit)
+  #if (Iris__Lit)
     // The rain is lit by its own light, no other light of the scene; objects outside the
     // group still cast their shadows on it.
     light_group {
@@ -714,30 +902,30 @@
         // lights the rain; green, the same light standing just beyond the rain's box, which
         // nothing outside that box can shadow. Their ratio says how much of the sunlight
         // the scene's objects (a sky dome, a cloud layer, a room) take from the rain.
-        #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
-        #local Lu = vnormalize(L);
-        #local Far = -1e30;
-        #for (I, 0, 7) #local Far = max(Far, vdot(Iris__Box_Corner(Lo, Hi, I), Lu)); #end
-        #local Near_Pos = (Far + 1 + 1e-3 * abs(Far)) * Lu;
-        light_source { Light_Pos color rgb <1, 0, 0> parallel point_at Light_Pos - Lu }
-        light_source { Near_Pos color rgb <0, 1, 1> parallel point_at Near_Pos - Lu }
+        #local Iris__Lo = min_extent(Iris__Shape); #local Iris__Hi = max_extent(Iris__Shape);
+        #local Iris__Lu = vnormalize(Iris__L);
+        #local Iris__Far = -1e30;
+        #for (Iris__I, 0, 7) #local Iris__Far = max(Iris__Far, vdot(Iris__Box_Corner(Iris__Lo, Iris__Hi, Iris__I), Iris__Lu)); #end
+        #local Iris__Near_Pos = (Iris__Far + 1 + 1e-3 * abs(Iris__Far)) * Iris__Lu;
+        light_source { Iris__Light_Pos color rgb <1, 0, 0> parallel point_at Iris__Light_Pos - Iris__Lu }
+        light_source { Iris__Near_Pos color rgb <0, 1, 1> parallel point_at Iris__Near_Pos - Iris__Lu }
       #else
-        light_source { Light_Pos color Colour parallel point_at Light_Pos - vnormalize(L) }
+        light_source { Iris__Light_Pos color Iris__Colour parallel point_at Iris__Light_Pos - vnormalize(Iris__L) }
       #end
-      object { Copy }
+      object { Iris__Copy }
       global_lights off
     }
   #else
-    object { Copy }
+    object { Iris__Copy }
   #end
 #end
 
 // The water's unpolarized reflectance for sunlight in band K (tablegen's table, at the
 // sun's incidence on the level water).
-#macro Iris__Water_R(K)
-  #local I = degrees(acos(min(1, max(0, Iris_Sun_Dir.y)))) * Iris_Water_R_Steps / 90;
-  #local J = min(Iris_Water_R_Steps - 1, floor(I));
-  (Iris_Band_Water_R[K][J] + (I - J) * (Iris_Band_Water_R[K][J + 1] - Iris_Band_Water_R[K][J]))
+#macro Iris__Water_R(Iris__K)
+  #local Iris__I = degrees(acos(min(1, max(0, Iris_Sun_Dir.y)))) * Iris_Water_R_Steps / 90;
+  #local Iris__J = min(Iris_Water_R_Steps - 1, floor(Iris__I));
+  (Iris_Band_Water_R[Iris__K][Iris__J] + (Iris__I - Iris__J) * (Iris_Band_Water_R[Iris__K][Iris__J + 1] - Iris_Band_Water_R[Iris__K][Iris__J]))
 #end
 
 // The sunlight's way through the rain. POV-Ray would dim the light reaching a media
@@ -755,31 +943,31 @@
 // the light; K: extinction per unit length at density 1. Returns a function of x, y, z.
 // The way from a point towards L (a unit vector) to where it leaves the box Lo..Hi, as a
 // function of the point (0 outside the box).
-#macro Iris__Box_Exit(Lo, Hi, L)
+#macro Iris__Box_Exit(Iris__Lo, Iris__Hi, Iris__L)
   // The box's face the ray leaves by, per axis, and 1 / L along it (no face where L is
   // across that axis).
-  #local Ax = (L.x > 0 ? Hi.x : Lo.x); #local Ay = (L.y > 0 ? Hi.y : Lo.y); #local Az = (L.z > 0 ? Hi.z : Lo.z);
-  #local Ix = 0; #local Iy = 0; #local Iz = 0;
-  #if (L.x != 0) #local Ix = 1 / L.x; #end
-  #if (L.y != 0) #local Iy = 1 / L.y; #end
-  #if (L.z != 0) #local Iz = 1 / L.z; #end
-  #local Far = 1e30;
+  #local Iris__Ax = (Iris__L.x > 0 ? Iris__Hi.x : Iris__Lo.x); #local Iris__Ay = (Iris__L.y > 0 ? Iris__Hi.y : Iris__Lo.y); #local Iris__Az = (Iris__L.z > 0 ? Iris__Hi.z : Iris__Lo.z);
+  #local Iris__Ix = 0; #local Iris__Iy = 0; #local Iris__Iz = 0;
+  #if (Iris__L.x != 0) #local Iris__Ix = 1 / Iris__L.x; #end
+  #if (Iris__L.y != 0) #local Iris__Iy = 1 / Iris__L.y; #end
+  #if (Iris__L.z != 0) #local Iris__Iz = 1 / Iris__L.z; #end
+  #local Iris__Far = 1e30;
   function(x, y, z) {
-    max(0, min(select(Ix, (Ax - x) * Ix, Far, (Ax - x) * Ix),
-           min(select(Iy, (Ay - y) * Iy, Far, (Ay - y) * Iy), select(Iz, (Az - z) * Iz, Far, (Az - z) * Iz)))) }
+    max(0, min(select(Iris__Ix, (Iris__Ax - x) * Iris__Ix, Iris__Far, (Iris__Ax - x) * Iris__Ix),
+           min(select(Iris__Iy, (Iris__Ay - y) * Iris__Iy, Iris__Far, (Iris__Ay - y) * Iris__Iy), select(Iris__Iz, (Iris__Az - z) * Iris__Iz, Iris__Far, (Iris__Az - z) * Iris__Iz)))) }
 #end
 
-#macro Iris__Sun_T(Lo, Hi, L, K, Rain_F)
-  #local N = Iris_Sun_Samples;
-  #local Lx = L.x; #local Ly = L.y; #local Lz = L.z;
-  #local Exit = Iris__Box_Exit(Lo, Hi, L)
-  #local Along = function(x, y, z, D) {
-    exp(-K * D / N * (0
-      #for (I, 0, N - 1)
-        + Rain_F(x + (I + 0.5) / N * D * Lx, y + (I + 0.5) / N * D * Ly, z + (I + 0.5) / N * D * Lz)
+#macro Iris__Sun_T(Iris__Lo, Iris__Hi, Iris__L, Iris__K, Iris__Rain_F)
+  #local Iris__N = Iris_Sun_Samples;
+  #local Iris__Lx = Iris__L.x; #local Iris__Ly = Iris__L.y; #local Iris__Lz = Iris__L.z;
+  #local Iris__Exit = Iris__Box_Exit(Iris__Lo, Iris__Hi, Iris__L)
+  #local Iris__Along = function(x, y, z, Iris__Arg_D) {
+    exp(-Iris__K * Iris__Arg_D / Iris__N * (0
+      #for (Iris__I, 0, Iris__N - 1)
+        + Iris__Rain_F(x + (Iris__I + 0.5) / Iris__N * Iris__Arg_D * Iris__Lx, y + (Iris__I + 0.5) / Iris__N * Iris__Arg_D * Iris__Ly, z + (Iris__I + 0.5) / Iris__N * Iris__Arg_D * Iris__Lz)
       #end
     )) }
-  function { Along(x, y, z, Exit(x, y, z)) }
+  function { Iris__Along(x, y, z, Iris__Exit(x, y, z)) }
 #end
 
 // ---- media samples by optical depth ----------------------------------------------------
@@ -804,39 +992,39 @@
 
 // The part t0 < t < t1 (t >= 0) of the line E + t D inside the box Lo..Hi, as <t0, t1>:
 // t1 <= t0 when the line misses the box.
-#macro Iris__Box_Span(E, D, Lo, Hi)
-  #local Ea = array[3] { E.x, E.y, E.z };
-  #local Da = array[3] { D.x, D.y, D.z };
-  #local La = array[3] { Lo.x, Lo.y, Lo.z };
-  #local Ha = array[3] { Hi.x, Hi.y, Hi.z };
-  #local T0 = 0; #local T1 = 1e30;
-  #for (A, 0, 2)
-    #if (Da[A] = 0)
-      #if (Ea[A] < La[A] | Ea[A] > Ha[A]) #local T1 = -1; #end
+#macro Iris__Box_Span(Iris__E, Iris__D, Iris__Lo, Iris__Hi)
+  #local Iris__Ea = array[3] { Iris__E.x, Iris__E.y, Iris__E.z };
+  #local Iris__Da = array[3] { Iris__D.x, Iris__D.y, Iris__D.z };
+  #local Iris__La = array[3] { Iris__Lo.x, Iris__Lo.y, Iris__Lo.z };
+  #local Iris__Ha = array[3] { Iris__Hi.x, Iris__Hi.y, Iris__Hi.z };
+  #local Iris__T0 = 0; #local Iris__T1 = 1e30;
+  #for (Iris__A, 0, 2)
+    #if (Iris__Da[Iris__A] = 0)
+      #if (Iris__Ea[Iris__A] < Iris__La[Iris__A] | Iris__Ea[Iris__A] > Iris__Ha[Iris__A]) #local Iris__T1 = -1; #end
     #else
-      #local U = (La[A] - Ea[A]) / Da[A]; #local V = (Ha[A] - Ea[A]) / Da[A];
-      #local T0 = max(T0, min(U, V)); #local T1 = min(T1, max(U, V));
+      #local Iris__U = (Iris__La[Iris__A] - Iris__Ea[Iris__A]) / Iris__Da[Iris__A]; #local Iris__V = (Iris__Ha[Iris__A] - Iris__Ea[Iris__A]) / Iris__Da[Iris__A];
+      #local Iris__T0 = max(Iris__T0, min(Iris__U, Iris__V)); #local Iris__T1 = min(Iris__T1, max(Iris__U, Iris__V));
     #end
   #end
-  <T0, T1>
+  <Iris__T0, Iris__T1>
 #end
 
 // The optical depth K * the integral of F along the ray E + t D (D a unit vector) through
 // the box Lo..Hi, by the midpoint rule in 64 steps.
-#macro Iris__Ray_Depth(E, D, Lo, Hi, K, F)
-  #local S = Iris__Box_Span(E, D, Lo, Hi);
-  #local Tau = 0;
-  #if (S.v > S.u)
-    #local M = 64;
-    #local Len = S.v - S.u;
-    #local Sum = 0;
-    #for (J, 0, M - 1)
-      #local P = E + (S.u + (J + 0.5) / M * Len) * D;
-      #local Sum = Sum + F(P.x, P.y, P.z);
+#macro Iris__Ray_Depth(Iris__E, Iris__D, Iris__Lo, Iris__Hi, Iris__K, Iris__F)
+  #local Iris__S = Iris__Box_Span(Iris__E, Iris__D, Iris__Lo, Iris__Hi);
+  #local Iris__Tau = 0;
+  #if (Iris__S.v > Iris__S.u)
+    #local Iris__M = 64;
+    #local Iris__Len = Iris__S.v - Iris__S.u;
+    #local Iris__Sum = 0;
+    #for (Iris__J, 0, Iris__M - 1)
+      #local Iris__P = Iris__E + (Iris__S.u + (Iris__J + 0.5) / Iris__M * Iris__Len) * Iris__D;
+      #local Iris__Sum = Iris__Sum + Iris__F(Iris__P.x, Iris__P.y, Iris__P.z);
     #end
-    #local Tau = K * Len / M * Sum;
+    #local Iris__Tau = Iris__K * Iris__Len / Iris__M * Iris__Sum;
   #end
-  Tau
+  Iris__Tau
 #end
 
 // The largest optical depth a camera ray sees through the rain F (its density, zero
@@ -845,60 +1033,60 @@
 // water's height H) the same rays mirrored in the water, as the rain seen in it; without,
 // over rays from the eye E to 6 x 6 x 6 points through the box. From its 64 steps a ray
 // a step wide (1.5 % of its length) may be missed, and a dense streak between the rays.
-#macro Iris__Rain_Depth(Lo, Hi, E, K, F, Water, H)
-  #local Tau = 0;
+#macro Iris__Rain_Depth(Iris__Lo, Iris__Hi, Iris__E, Iris__K, Iris__F, Iris__Water, Iris__H)
+  #local Iris__Tau = 0;
   // Iris_Camera's view (a scene may declare Iris_Camera_Pos alone, for its own camera)
   #ifdef (Iris_Camera_Look_At)
-    #local O = Iris_Camera_Pos;
-    #local Fw = vnormalize(Iris_Camera_Look_At - O);
-    #local Rt = vnormalize(vcross((abs(Fw.y) < 0.999 ? y : z), Fw));
-    #local Up = vcross(Fw, Rt);
-    #local Th = tan(radians(Iris_Camera_Angle / 2));
-    #local Tv = Th * image_height / image_width;
-    #local Nu = 16; #local Nv = 12;
-    #for (I, 0, Nu - 1)
-      #for (J, 0, Nv - 1)
-        #local D = vnormalize(Fw + (2 * I / (Nu - 1) - 1) * Th * Rt + (2 * J / (Nv - 1) - 1) * Tv * Up);
-        #local Tau = max(Tau, Iris__Ray_Depth(O, D, Lo, Hi, K, F));
-        #if (Water & D.y < 0)
-          #local Tau = max(Tau, Iris__Ray_Depth(<O.x, 2 * H - O.y, O.z>, <D.x, -D.y, D.z>, Lo, Hi, K, F));
+    #local Iris__O = Iris_Camera_Pos;
+    #local Iris__Fw = vnormalize(Iris_Camera_Look_At - Iris__O);
+    #local Iris__Rt = vnormalize(vcross((abs(Iris__Fw.y) < 0.999 ? y : z), Iris__Fw));
+    #local Iris__Up = vcross(Iris__Fw, Iris__Rt);
+    #local Iris__Th = tan(radians(Iris_Camera_Angle / 2));
+    #local Iris__Tv = Iris__Th * image_height / image_width;
+    #local Iris__Nu = 16; #local Iris__Nv = 12;
+    #for (Iris__I, 0, Iris__Nu - 1)
+      #for (Iris__J, 0, Iris__Nv - 1)
+        #local Iris__D = vnormalize(Iris__Fw + (2 * Iris__I / (Iris__Nu - 1) - 1) * Iris__Th * Iris__Rt + (2 * Iris__J / (Iris__Nv - 1) - 1) * Iris__Tv * Iris__Up);
+        #local Iris__Tau = max(Iris__Tau, Iris__Ray_Depth(Iris__O, Iris__D, Iris__Lo, Iris__Hi, Iris__K, Iris__F));
+        #if (Iris__Water & Iris__D.y < 0)
+          #local Iris__Tau = max(Iris__Tau, Iris__Ray_Depth(<Iris__O.x, 2 * Iris__H - Iris__O.y, Iris__O.z>, <Iris__D.x, -Iris__D.y, Iris__D.z>, Iris__Lo, Iris__Hi, Iris__K, Iris__F));
         #end
       #end
     #end
   #else
-    #for (I, 0, 215)
-      #local P = Lo + (Hi - Lo) * <mod(I, 6), mod(div(I, 6), 6), div(I, 36)> / 5;
-      #if (vlength(P - E) > 0)
-        #local Tau = max(Tau, Iris__Ray_Depth(E, vnormalize(P - E), Lo, Hi, K, F));
+    #for (Iris__I, 0, 215)
+      #local Iris__P = Iris__Lo + (Iris__Hi - Iris__Lo) * <mod(Iris__I, 6), mod(div(Iris__I, 6), 6), div(Iris__I, 36)> / 5;
+      #if (vlength(Iris__P - Iris__E) > 0)
+        #local Iris__Tau = max(Iris__Tau, Iris__Ray_Depth(Iris__E, vnormalize(Iris__P - Iris__E), Iris__Lo, Iris__Hi, Iris__K, Iris__F));
       #end
     #end
   #end
-  Tau
+  Iris__Tau
 #end
 
 // The media samples of a rain whose camera rays see optical depths up to Tau: the
 // scene's Iris_Rain_Samples, or enough for intervals of Iris_Rain_Interval_Depth at most,
 // 6 to 256; a warning when the intervals come out more than twice that deep.
-#macro Iris__Rain_Samples_For(Tau)
-  #local Aim = Iris_Rain_Interval_Depth;
-  #local Want = max(Iris__Rain_Samples_Floor, ceil(Tau / Aim - 1e-9));
+#macro Iris__Rain_Samples_For(Iris__Tau)
+  #local Iris__Aim = Iris_Rain_Interval_Depth;
+  #local Iris__Want = max(Iris__Rain_Samples_Floor, ceil(Iris__Tau / Iris__Aim - 1e-9));
   #ifdef (Iris_Rain_Samples)
-    #local N = Iris_Rain_Samples;
-    #if (Tau / N > 2 * Aim)
-      #warning concat("iris.inc: Iris_Rain_Samples=", str(N, 0, 0), " leaves this rain's intervals an optical depth of up to ",
-                      str(Tau / N, 0, 2), " along the camera's rays (without it iris.inc takes ", str(min(Want, Iris__Rain_Samples_Cap), 0, 0),
-                      ", ", str(Aim, 0, 2), " each): its light is off where its density changes along them")
+    #local Iris__N = Iris_Rain_Samples;
+    #if (Iris__Tau / Iris__N > 2 * Iris__Aim)
+      #warning concat("iris.inc: Iris_Rain_Samples=", str(Iris__N, 0, 0), " leaves this rain's intervals an optical depth of up to ",
+                      str(Iris__Tau / Iris__N, 0, 2), " along the camera's rays (without it iris.inc takes ", str(min(Iris__Want, Iris__Rain_Samples_Cap), 0, 0),
+                      ", ", str(Iris__Aim, 0, 2), " each): its light is off where its density changes along them")
     #end
   #else
-    #local N = min(Want, Iris__Rain_Samples_Cap);
-    #if (Want > Iris__Rain_Samples_Cap)
-      #warning concat("iris.inc: this rain's optical depth along the camera's rays reaches ", str(Tau, 0, 1), ": its ",
+    #local Iris__N = min(Iris__Want, Iris__Rain_Samples_Cap);
+    #if (Iris__Want > Iris__Rain_Samples_Cap)
+      #warning concat("iris.inc: this rain's optical depth along the camera's rays reaches ", str(Iris__Tau, 0, 1), ": its ",
                       str(Iris__Rain_Samples_Cap, 0, 0), " media samples, the most POV-Ray takes, leave intervals of up to ",
-                      str(Tau / N, 0, 2), " (aim ", str(Aim, 0, 2), "), and its light is off where its density changes along them: ",
+                      str(Iris__Tau / Iris__N, 0, 2), " (aim ", str(Iris__Aim, 0, 2), "), and its light is off where its density changes along them: ",
                       "end its box where its light comes from, or thin it")
     #end
   #end
-  N
+  Iris__N
 #end
 
 // The density, over Iris__Interval_Max (a function in 0..1 of x, y, z), that a media sample
@@ -927,68 +1115,68 @@
 // across the sunlight's way is not followed.
 #declare Iris__Interval_Max = 2;
 // The token x, y or z (axis A) in a function's code.
-#macro Iris__Axis_Token(A) #switch (A) #case (0) x #break #case (1) y #break #else z #end #end
-#macro Iris__Interval_Fn(E, Kind, Lo, Hi, Near, Far, N, Kv, L, Lo_S, Hi_S, Ks, Rain_F)
+#macro Iris__Axis_Token(Iris__A) #switch (Iris__A) #case (0) x #break #case (1) y #break #else z #end #end
+#macro Iris__Interval_Fn(Iris__E, Iris__Kind, Iris__Lo, Iris__Hi, Iris__Near, Iris__Far, Iris__N, Iris__Kv, Iris__L, Iris__Lo_S, Iris__Hi_S, Iris__Ks, Iris__Rain_F)
   // The line from the eye through the sample, E + t (P - E), P at t = 1, crosses the box
   // Lo..Hi from t0 to t1: per axis (e: the eye, q = P - E), at (lo - e) / q and
   // (hi - e) / q, which is which fixed by the side of the slab the eye is on. Dt = t1 -
   // max(0, t0): the way in units of |P - E|, its N-th part an interval. Dt_R takes 1 / q.
-  #local Ea = array[3] { E.x, E.y, E.z };
-  #local Ca = array[3] { Lo.x - E.x, Lo.y - E.y, Lo.z - E.z };
-  #local Da = array[3] { Hi.x - E.x, Hi.y - E.y, Hi.z - E.z };
-  #local Dt_R = function(x, y, z) {
+  #local Iris__Ea = array[3] { Iris__E.x, Iris__E.y, Iris__E.z };
+  #local Iris__Ca = array[3] { Iris__Lo.x - Iris__E.x, Iris__Lo.y - Iris__E.y, Iris__Lo.z - Iris__E.z };
+  #local Iris__Da = array[3] { Iris__Hi.x - Iris__E.x, Iris__Hi.y - Iris__E.y, Iris__Hi.z - Iris__E.z };
+  #local Iris__Dt_R = function(x, y, z) {
     min(1e30, 1e30
-      #for (A, 0, 2)
-        #if (Ca[A] > 0) , Da[A] * Iris__Axis_Token(A)
-        #elseif (Da[A] < 0) , Ca[A] * Iris__Axis_Token(A)
-        #else , select(Iris__Axis_Token(A), Ca[A] * Iris__Axis_Token(A), 1e30, Da[A] * Iris__Axis_Token(A))
+      #for (Iris__A, 0, 2)
+        #if (Iris__Ca[Iris__A] > 0) , Iris__Da[Iris__A] * Iris__Axis_Token(Iris__A)
+        #elseif (Iris__Da[Iris__A] < 0) , Iris__Ca[Iris__A] * Iris__Axis_Token(Iris__A)
+        #else , select(Iris__Axis_Token(Iris__A), Iris__Ca[Iris__A] * Iris__Axis_Token(Iris__A), 1e30, Iris__Da[Iris__A] * Iris__Axis_Token(Iris__A))
         #end
       #end
     ) - max(0, 0
-      #for (A, 0, 2)
-        #if (Ca[A] > 0) , Ca[A] * Iris__Axis_Token(A)
-        #elseif (Da[A] < 0) , Da[A] * Iris__Axis_Token(A)
+      #for (Iris__A, 0, 2)
+        #if (Iris__Ca[Iris__A] > 0) , Iris__Ca[Iris__A] * Iris__Axis_Token(Iris__A)
+        #elseif (Iris__Da[Iris__A] < 0) , Iris__Da[Iris__A] * Iris__Axis_Token(Iris__A)
         #end
       #end
     ) }
-  #local Ex = Ea[0]; #local Ey = Ea[1]; #local Ez = Ea[2];
+  #local Iris__Ex = Iris__Ea[0]; #local Iris__Ey = Iris__Ea[1]; #local Iris__Ez = Iris__Ea[2];
   // The sunlight's way from a point towards L to where it leaves the box Lo_S..Hi_S (as
   // Iris__Sun_T has it): its change across the interval, at the end minus at the start.
-  #local Int_Exit = Iris__Box_Exit(Lo_S, Hi_S, L)
+  #local Iris__Int_Exit = Iris__Box_Exit(Iris__Lo_S, Iris__Hi_S, Iris__L)
   // Int_Mean: H half an interval's length, G = a H, the decay over it; M the density at
   // the sample, N and P at the interval's ends.
-  #local D_Max = Iris__Interval_Max;
-  #local Kv2 = 0.5 * Kv;
-  #local Int_Mean = function(Iris__H, Iris__G, Iris__M, Iris__N, Iris__P) {
-    min(D_Max, select(abs(Iris__G) * (Iris__N + 2 * Iris__M + Iris__P) - 1e-6,
-                      exp(Kv2 * Iris__H * (Iris__M - Iris__N)) * 0.25 * (Iris__N + 2 * Iris__M + Iris__P),
-      (exp(min(30, Kv2 * Iris__H * (Iris__M - Iris__N) + 0.5 * Iris__G * (Iris__M + Iris__N)))
-       - exp(max(-60, min(30, Kv2 * Iris__H * (Iris__M - Iris__N) - 0.5 * Iris__G * (Iris__M + Iris__P))))) / (2 * Iris__G))) / D_Max }
+  #local Iris__D_Max = Iris__Interval_Max;
+  #local Iris__Kv2 = 0.5 * Iris__Kv;
+  #local Iris__Int_Mean = function(Iris__Arg_H, Iris__Arg_G, Iris__Arg_M, Iris__Arg_N, Iris__Arg_P) {
+    min(Iris__D_Max, select(abs(Iris__Arg_G) * (Iris__Arg_N + 2 * Iris__Arg_M + Iris__Arg_P) - 1e-6,
+                      exp(Iris__Kv2 * Iris__Arg_H * (Iris__Arg_M - Iris__Arg_N)) * 0.25 * (Iris__Arg_N + 2 * Iris__Arg_M + Iris__Arg_P),
+      (exp(min(30, Iris__Kv2 * Iris__Arg_H * (Iris__Arg_M - Iris__Arg_N) + 0.5 * Iris__Arg_G * (Iris__Arg_M + Iris__Arg_N)))
+       - exp(max(-60, min(30, Iris__Kv2 * Iris__Arg_H * (Iris__Arg_M - Iris__Arg_N) - 0.5 * Iris__Arg_G * (Iris__Arg_M + Iris__Arg_P))))) / (2 * Iris__Arg_G))) / Iris__D_Max }
   // Int_Rain: Int_Mean with the density at the sample and at the interval's ends, D
   // (half an interval in t) either side of it; Int_Half: with the decay of the view and
   // the sunlight's change across the interval.
-  #local Int_Rain = function(x, y, z, Iris__D, Iris__H, Iris__G) {
-    Int_Mean(Iris__H, Iris__G, Rain_F(x, y, z),
-         Rain_F(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez)),
-         Rain_F(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))) }
-  #local Int_Half = function(x, y, z, Iris__D, Iris__H) {
-    Int_Rain(x, y, z, Iris__D, Iris__H,
-             Kv * Iris__H + 0.5 * Ks * (Int_Exit(x + Iris__D * (x - Ex), y + Iris__D * (y - Ey), z + Iris__D * (z - Ez))
-                                      - Int_Exit(x - Iris__D * (x - Ex), y - Iris__D * (y - Ey), z - Iris__D * (z - Ez)))) }
-  #local Int_At = function(x, y, z, Iris__D) { Int_Half(x, y, z, Iris__D, Iris__D * sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))) }
-  #local Inv = 0.5 / N;
-  #switch (Kind)
+  #local Iris__Int_Rain = function(x, y, z, Iris__Arg_D, Iris__Arg_H, Iris__Arg_G) {
+    Iris__Int_Mean(Iris__Arg_H, Iris__Arg_G, Iris__Rain_F(x, y, z),
+         Iris__Rain_F(x - Iris__Arg_D * (x - Iris__Ex), y - Iris__Arg_D * (y - Iris__Ey), z - Iris__Arg_D * (z - Iris__Ez)),
+         Iris__Rain_F(x + Iris__Arg_D * (x - Iris__Ex), y + Iris__Arg_D * (y - Iris__Ey), z + Iris__Arg_D * (z - Iris__Ez))) }
+  #local Iris__Int_Half = function(x, y, z, Iris__Arg_D, Iris__Arg_H) {
+    Iris__Int_Rain(x, y, z, Iris__Arg_D, Iris__Arg_H,
+             Iris__Kv * Iris__Arg_H + 0.5 * Iris__Ks * (Iris__Int_Exit(x + Iris__Arg_D * (x - Iris__Ex), y + Iris__Arg_D * (y - Iris__Ey), z + Iris__Arg_D * (z - Iris__Ez))
+                                      - Iris__Int_Exit(x - Iris__Arg_D * (x - Iris__Ex), y - Iris__Arg_D * (y - Iris__Ey), z - Iris__Arg_D * (z - Iris__Ez)))) }
+  #local Iris__Int_At = function(x, y, z, Iris__Arg_D) { Iris__Int_Half(x, y, z, Iris__Arg_D, Iris__Arg_D * sqrt(pow(x - Iris__Ex, 2) + pow(y - Iris__Ey, 2) + pow(z - Iris__Ez, 2))) }
+  #local Iris__Inv = 0.5 / Iris__N;
+  #switch (Iris__Kind)
     #case (Iris__Container_Box)
-      function { Int_At(x, y, z, Inv * max(0, Dt_R(1 / (x - Ex), 1 / (y - Ey), 1 / (z - Ez)))) }
+      function { Iris__Int_At(x, y, z, Iris__Inv * max(0, Iris__Dt_R(1 / (x - Iris__Ex), 1 / (y - Iris__Ey), 1 / (z - Iris__Ez)))) }
     #break
     #case (Iris__Container_Shell)
       // Half an interval is (Far - Near) / 2N long; the view's decay alone.
-      #local H_Shell = Inv * (Far - Near);
-      function { Int_Rain(x, y, z, H_Shell / max(1e-30, sqrt(pow(x - Ex, 2) + pow(y - Ey, 2) + pow(z - Ez, 2))), H_Shell, Kv * H_Shell) }
+      #local Iris__H_Shell = Iris__Inv * (Iris__Far - Iris__Near);
+      function { Iris__Int_Rain(x, y, z, Iris__H_Shell / max(1e-30, sqrt(pow(x - Iris__Ex, 2) + pow(y - Iris__Ey, 2) + pow(z - Iris__Ez, 2))), Iris__H_Shell, Iris__Kv * Iris__H_Shell) }
     #break
     #else
       // The midpoint rule as POV-Ray has it.
-      function { Rain_F(x, y, z) / D_Max }
+      function { Iris__Rain_F(x, y, z) / Iris__D_Max }
   #end
 #end
 
@@ -1000,28 +1188,28 @@
 #declare Iris__Container_Shell = 2;
 // Iris__Rain_Midpoint (true): the midpoint rule in every container, as before the
 // interval's integral (tests/rain_samples.sh compares the default scene's look with it).
-#macro Iris__Container_Kind(E, In, Lo, Hi)
-  #local Kind = Iris__Container_Box;
-  #for (I, 0, 215)
-    #local P = Lo + (Hi - Lo) * (<mod(I, 6), mod(div(I, 6), 6), div(I, 36)> + 0.5) / 6;
-    #if (In(P.x, P.y, P.z) < 0.5) #local Kind = Iris__Container_Other; #end
+#macro Iris__Container_Kind(Iris__E, Iris__In, Iris__Lo, Iris__Hi)
+  #local Iris__Kind = Iris__Container_Box;
+  #for (Iris__I, 0, 215)
+    #local Iris__P = Iris__Lo + (Iris__Hi - Iris__Lo) * (<mod(Iris__I, 6), mod(div(Iris__I, 6), 6), div(Iris__I, 36)> + 0.5) / 6;
+    #if (Iris__In(Iris__P.x, Iris__P.y, Iris__P.z) < 0.5) #local Iris__Kind = Iris__Container_Other; #end
   #end
   #ifdef (Iris__Shell_Eye)
-    #local Scale = 1e-9 * (1 + vlength(Hi - Lo) + vlength(Lo));
-    #if (Kind = Iris__Container_Other & vlength(Lo - Iris__Shell_Lo) < Scale & vlength(Hi - Iris__Shell_Hi) < Scale &
-         vlength(E - Iris__Shell_Eye) < Scale)
-      #local Kind = Iris__Container_Shell;
+    #local Iris__Scale = 1e-9 * (1 + vlength(Iris__Hi - Iris__Lo) + vlength(Iris__Lo));
+    #if (Iris__Kind = Iris__Container_Other & vlength(Iris__Lo - Iris__Shell_Lo) < Iris__Scale & vlength(Iris__Hi - Iris__Shell_Hi) < Iris__Scale &
+         vlength(Iris__E - Iris__Shell_Eye) < Iris__Scale)
+      #local Iris__Kind = Iris__Container_Shell;
     #end
   #end
-  #ifdef (Iris__Rain_Midpoint) #if (Iris__Rain_Midpoint) #local Kind = Iris__Container_Other; #end #end
-  Kind
+  #ifdef (Iris__Rain_Midpoint) #if (Iris__Rain_Midpoint) #local Iris__Kind = Iris__Container_Other; #end #end
+  Iris__Kind
 #end
 
 // Rain: a density block (the drops' density in 0..1 over world space). The rain is drawn
 // as copies, each lit by one light and seen from one eye: with Iris_Water, the rain seen
 // in the water is lit for the eye mirrored in it, and the sunlight the water reflects up
 // lights the rain too (the reflection rainbow), as two more copies.
-#macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain, Rain_F)
+#macro Iris__Rain(Iris__Shape, Iris__Camera_Pos, Iris__Sigma, Iris__Rain_Density, Iris__Rain_F)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
   Iris__Note_Polarizer()
   #ifdef (Iris__Radiosity_Cache) #ifndef (Iris__Rain_Called)
@@ -1030,146 +1218,146 @@
     global_settings { radiosity { pretrace_start 1 pretrace_end 1 always_sample off } }
   #end #end
   #declare Iris__Rain_Called = true;
-  #local E = Iris__Rain_Eye(Camera_Pos);
-  #local Lo = min_extent(Shape); #local Hi = max_extent(Shape);
-  #ifdef (Iris_Water_Height) #local Water = true; #local H = Iris_Water_Height; #else #local Water = false; #local H = 0; #end
+  #local Iris__E = Iris__Rain_Eye(Iris__Camera_Pos);
+  #local Iris__Lo = min_extent(Iris__Shape); #local Iris__Hi = max_extent(Iris__Shape);
+  #ifdef (Iris_Water_Height) #local Iris__Water = true; #local Iris__H = Iris_Water_Height; #else #local Iris__Water = false; #local Iris__H = 0; #end
   // The media samples, from the optical depth the camera's rays see (the same in every
   // pass): Iris_Rain_Samples_Used and Iris_Rain_Depth_Seen tell the scene what was chosen.
-  #local K = Sigma * Iris_Qext_Mean;
-  #local In = function { pattern { object { Shape } } }
-  #local Rain_In = function { In(x, y, z) * Rain_F(x, y, z) }
-  #declare Iris_Rain_Depth_Seen = Iris__Rain_Depth(Lo, Hi, E, K, Rain_In, Water, H);
+  #local Iris__K = Iris__Sigma * Iris_Qext_Mean;
+  #local Iris__In = function { pattern { object { Iris__Shape } } }
+  #local Iris__Rain_In = function { Iris__In(x, y, z) * Iris__Rain_F(x, y, z) }
+  #declare Iris_Rain_Depth_Seen = Iris__Rain_Depth(Iris__Lo, Iris__Hi, Iris__E, Iris__K, Iris__Rain_In, Iris__Water, Iris__H);
   // The bound that needs no rays: the box's diagonal at density 1 (make bench's cost of it).
-  #declare Iris_Rain_Depth_Box = K * vlength(Hi - Lo);
+  #declare Iris_Rain_Depth_Box = Iris__K * vlength(Iris__Hi - Iris__Lo);
   #declare Iris_Rain_Samples_Used = Iris__Rain_Samples_For(Iris_Rain_Depth_Seen);
-  #local N = Iris_Rain_Samples_Used;
+  #local Iris__N = Iris_Rain_Samples_Used;
   // Extinction: the band mean in every pass, so that the scene behind the rain is dimmed
   // identically in the scene pass and in the rain passes it is subtracted from.
   // What POV-Ray shows (the scene pass, a preview) is dimmed by exp(-tau) in its output:
   // tau / gamma in working values. The passes the compositor decodes keep tau itself.
-  #local Shown = (Iris__Pass_Kind = Iris__Kind_Scene | Iris__Pass_Kind = Iris__Kind_Preview);
-  #local Kv = K / (Shown ? Iris__Ext_Gamma : 1);
-  #local Extinction = media {
-    Iris__Media_Sampling(N)
-    absorption rgb Kv
-    density { Rain }
+  #local Iris__Shown = (Iris__Pass_Kind = Iris__Kind_Scene | Iris__Pass_Kind = Iris__Kind_Preview);
+  #local Iris__Kv = Iris__K / (Iris__Shown ? Iris__Ext_Gamma : 1);
+  #local Iris__Extinction = media {
+    Iris__Media_Sampling(Iris__N)
+    absorption rgb Iris__Kv
+    density { Iris__Rain_Density }
   }
-  #local Lit = (Iris__Pass_Kind != Iris__Kind_Scene & Iris__Pass_Kind != Iris__Kind_Base);
+  #local Iris__Lit = (Iris__Pass_Kind != Iris__Kind_Scene & Iris__Pass_Kind != Iris__Kind_Base);
   // The rays' way through the rain, for the midpoint rule's correction: above the water.
-  #local Lo_V = <Lo.x, (Water ? max(Lo.y, H) : Lo.y), Lo.z>; #local Hi_V = Hi;
+  #local Iris__Lo_V = <Iris__Lo.x, (Iris__Water ? max(Iris__Lo.y, Iris__H) : Iris__Lo.y), Iris__Lo.z>; #local Iris__Hi_V = Iris__Hi;
   #if (Iris__Light = 0)
     // The sun.
-    #local L = Iris_Sun_Dir;
-    #local Pos = Iris__Sun_Pos;
-    #if (Iris__Pass_Kind = Iris__Kind_Preview) #local C = Iris_Sun_Colour; #else #local C = rgb 1; #end
-    #local G = <1, 1, 1>;
-    #local Mask = density { rgb 1 }
+    #local Iris__L = Iris_Sun_Dir;
+    #local Iris__Pos = Iris__Sun_Pos;
+    #if (Iris__Pass_Kind = Iris__Kind_Preview) #local Iris__C = Iris_Sun_Colour; #else #local Iris__C = rgb 1; #end
+    #local Iris__G = <1, 1, 1>;
+    #local Iris__Mask = density { rgb 1 }
   #else
     // Sunlight reflected by the water, coming up from below: it reaches rain whose ray
     // back along it meets the water surface inside the region, with the water's
     // reflectance at the sun's incidence (in the bands passes' gains; the compositor gives
     // it to the grey pass per band).
-    #if (!Water | !Iris_Reflection_Rainbow)
+    #if (!Iris__Water | !Iris_Reflection_Rainbow)
       #error "iris.inc: Iris__Light=1 (the sunlight the water reflects) needs Iris_Water and Iris_Reflection_Rainbow"
     #end
-    #local Sx = Iris_Sun_Dir.x; #local Sy = Iris_Sun_Dir.y; #local Sz = Iris_Sun_Dir.z;
-    #local L = <Sx, -Sy, Sz>;
-    #local Region = function { pattern { object { Iris_Water_Region } } }
-    #local Lit_From_Water = function(x, y, z) {
-      select(y - H, 0, 0, Region(x + Sx * (y - H) / Sy, H, z + Sz * (y - H) / Sy)) }
-    #local Mask = density { function { Lit_From_Water(x, y, z) } }
+    #local Iris__Sx = Iris_Sun_Dir.x; #local Iris__Sy = Iris_Sun_Dir.y; #local Iris__Sz = Iris_Sun_Dir.z;
+    #local Iris__L = <Iris__Sx, -Iris__Sy, Iris__Sz>;
+    #local Iris__Region = function { pattern { object { Iris_Water_Region } } }
+    #local Iris__Lit_From_Water = function(x, y, z) {
+      select(y - Iris__H, 0, 0, Iris__Region(x + Iris__Sx * (y - Iris__H) / Iris__Sy, Iris__H, z + Iris__Sz * (y - Iris__H) / Iris__Sy)) }
+    #local Iris__Mask = density { function { Iris__Lit_From_Water(x, y, z) } }
     // The light's shadow rays must stop short of the water (else the lake bed and the
     // ground under the water shadow it): its plane, across the light, is put where every
     // ray from the rain's bounding box meets it before the water surface. So terrain
     // between the water and the rain does not shadow this light either.
-    #local Plane = 1e30;
-    #for (I, 0, 7)
-      #local P = Iris__Box_Corner(Lo, Hi, I);
-      #local Plane = min(Plane, P.y * (1 / Sy - Sy) + Sx * P.x + Sz * P.z - H / Sy);
+    #local Iris__Plane = 1e30;
+    #for (Iris__I, 0, 7)
+      #local Iris__P = Iris__Box_Corner(Iris__Lo, Iris__Hi, Iris__I);
+      #local Iris__Plane = min(Iris__Plane, Iris__P.y * (1 / Iris__Sy - Iris__Sy) + Iris__Sx * Iris__P.x + Iris__Sz * Iris__P.z - Iris__H / Iris__Sy);
     #end
-    #local Pos = (Plane - 1) * L;
-    #local C = rgb 1;
+    #local Iris__Pos = (Iris__Plane - 1) * Iris__L;
+    #local Iris__C = rgb 1;
     #if (Iris__Pass_Kind = Iris__Kind_Bands)
-      #local G = <Iris__Water_R(Iris_Channel_Band[0]), Iris__Water_R(Iris_Channel_Band[1]), Iris__Water_R(Iris_Channel_Band[2])>;
+      #local Iris__G = <Iris__Water_R(Iris_Channel_Band[0]), Iris__Water_R(Iris_Channel_Band[1]), Iris__Water_R(Iris_Channel_Band[2])>;
     #else
-      #local G = <1, 1, 1>;
+      #local Iris__G = <1, 1, 1>;
     #end
   #end
   // The light's way through the rain: to Shape's box, or to the water coming up from it.
-  #if (Iris__Light = 1) #local Lo = <Lo.x, max(Lo.y, H), Lo.z>; #end
+  #if (Iris__Light = 1) #local Iris__Lo = <Iris__Lo.x, max(Iris__Lo.y, Iris__H), Iris__Lo.z>; #end
   #if (Iris_Sun_Samples > 0)
-    #local Sun_T = Iris__Sun_T(Lo, Hi, L, K, Rain_In)
-    #local Sun = density { function { Sun_T(x, y, z) } }
-    #local Casts = (Iris__Pass_Kind = Iris__Kind_Scene & Iris_Rain_Shadows);
-    #local Ks = K;
+    #local Iris__Sun_T_Fn = Iris__Sun_T(Iris__Lo, Iris__Hi, Iris__L, Iris__K, Iris__Rain_In)
+    #local Iris__Sun = density { function { Iris__Sun_T_Fn(x, y, z) } }
+    #local Iris__Casts = (Iris__Pass_Kind = Iris__Kind_Scene & Iris_Rain_Shadows);
+    #local Iris__Ks = Iris__K;
   #else
     // POV-Ray's shadow rays through the extinction medium.
-    #local Sun = density { rgb 1 }
-    #local Casts = true;
-    #local Ks = Kv;
+    #local Iris__Sun = density { rgb 1 }
+    #local Iris__Casts = true;
+    #local Iris__Ks = Iris__Kv;
   #end
-  #local Kind = Iris__Container_Kind(E, In, Lo_V, Hi_V);
-  #local Near = 0; #local Far = 0;
-  #if (Kind = Iris__Container_Shell) #local Near = Iris__Shell_Near; #local Far = Iris__Shell_Far; #end
-  #local Interval = Iris__Interval_Fn(E, Kind, Lo_V, Hi_V, Near, Far, N, Kv, L, Lo, Hi, Ks, Rain_F)
-  #if (!Water)
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Mask, Sun, N, Interval, Extinction, Casts, (Iris_Rain_Reflected ? 0 : 1))
+  #local Iris__Kind = Iris__Container_Kind(Iris__E, Iris__In, Iris__Lo_V, Iris__Hi_V);
+  #local Iris__Near = 0; #local Iris__Far = 0;
+  #if (Iris__Kind = Iris__Container_Shell) #local Iris__Near = Iris__Shell_Near; #local Iris__Far = Iris__Shell_Far; #end
+  #local Iris__Interval = Iris__Interval_Fn(Iris__E, Iris__Kind, Iris__Lo_V, Iris__Hi_V, Iris__Near, Iris__Far, Iris__N, Iris__Kv, Iris__L, Iris__Lo, Iris__Hi, Iris__Ks, Iris__Rain_F)
+  #if (!Iris__Water)
+    Iris__Rain_Copy(Iris__Shape, Iris__E, Iris__Lit, Iris__L, Iris__Pos, Iris__C, Iris__G, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval, Iris__Extinction, Iris__Casts, (Iris_Rain_Reflected ? 0 : 1))
   #else
     // Seen in the water, from the mirrored eye: a shell round the eye is no shell round it.
-    #local E_M = <E.x, 2 * H - E.y, E.z>;
-    #local Kind_M = (Kind = Iris__Container_Shell ? Iris__Container_Other : Kind);
-    #local Interval_M = Iris__Interval_Fn(E_M, Kind_M, Lo_V, Hi_V, 0, 0, N, Kv, L, Lo, Hi, Ks, Rain_F)
+    #local Iris__E_M = <Iris__E.x, 2 * Iris__H - Iris__E.y, Iris__E.z>;
+    #local Iris__Kind_M = (Iris__Kind = Iris__Container_Shell ? Iris__Container_Other : Iris__Kind);
+    #local Iris__Interval_M = Iris__Interval_Fn(Iris__E_M, Iris__Kind_M, Iris__Lo_V, Iris__Hi_V, 0, 0, Iris__N, Iris__Kv, Iris__L, Iris__Lo, Iris__Hi, Iris__Ks, Iris__Rain_F)
     // The rain seen directly, and the rain seen in the water, lit for the mirrored eye
     // (not in the light probe: its azimuths are the direct view's, for the bows' report).
-    #local Lit_Mirrored = (Lit & Iris__Pass_Kind != Iris__Kind_Light);
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Mask, Sun, N, Interval, Extinction, Casts, 1)
-    Iris__Rain_Copy(Shape, E_M, Lit_Mirrored, L, Pos, C, G, Sigma, Mask, Sun, N, Interval_M, Extinction, false, 2)
+    #local Iris__Lit_Mirrored = (Iris__Lit & Iris__Pass_Kind != Iris__Kind_Light);
+    Iris__Rain_Copy(Iris__Shape, Iris__E, Iris__Lit, Iris__L, Iris__Pos, Iris__C, Iris__G, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval, Iris__Extinction, Iris__Casts, 1)
+    Iris__Rain_Copy(Iris__Shape, Iris__E_M, Iris__Lit_Mirrored, Iris__L, Iris__Pos, Iris__C, Iris__G, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval_M, Iris__Extinction, false, 2)
   #end
 #end
 
 // The eye a rain macro was given: Iris_Eye means Iris_Camera's location; an eye away from
 // Iris_Camera's is warned of (the bows would be drawn for a viewer who is not there).
-#macro Iris__Rain_Eye(Camera_Pos)
-  #local Given = Camera_Pos;
-  #if (vlength(Given - Iris_Eye) = 0)
+#macro Iris__Rain_Eye(Iris__Camera_Pos)
+  #local Iris__Given = Iris__Camera_Pos;
+  #if (vlength(Iris__Given - Iris_Eye) = 0)
     #ifdef (Iris_Camera_Pos)
-      #local Eye = Iris_Camera_Pos;
+      #local Iris__Eye = Iris_Camera_Pos;
     #else
       #ifndef (Iris__Scene_Eye)
         #error "iris.inc: a rain macro was given Iris_Eye but neither Iris_Camera nor Iris_Scene_Sun has been called: call one first, or give the camera's location"
       #end
-      #local Eye = Iris__Scene_Eye;
+      #local Iris__Eye = Iris__Scene_Eye;
     #end
   #else
-    #local Eye = Given;
+    #local Iris__Eye = Iris__Given;
     #ifdef (Iris_Camera_Pos)
-      #if (vlength(Eye - Iris_Camera_Pos) > 1e-6 * (1 + vlength(Iris_Camera_Pos)))
-        #warning concat("iris.inc: the rain is lit for an eye at <", vstr(3, Eye, ", ", 0, 3), "> but Iris_Camera is at <",
+      #if (vlength(Iris__Eye - Iris_Camera_Pos) > 1e-6 * (1 + vlength(Iris_Camera_Pos)))
+        #warning concat("iris.inc: the rain is lit for an eye at <", vstr(3, Iris__Eye, ", ", 0, 3), "> but Iris_Camera is at <",
                         vstr(3, Iris_Camera_Pos, ", ", 0, 3), ">: the bows are drawn for a viewer who is not at the camera (pass Iris_Eye)")
       #end
     #end
   #end
-  Eye
+  Iris__Eye
 #end
 
 // Fn: the density as a function of world x, y, z in 0..1.
-#macro Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)
-  #local Rain_Fn = function(x, y, z) { Fn(x, y, z) }
-  Iris__Rain(Shape, Camera_Pos, Sigma, density { function { Rain_Fn(x, y, z) } }, Rain_Fn)
+#macro Iris_Rain_Fn(Iris__Shape, Iris__Camera_Pos, Iris__Sigma, Iris__Fn) Iris__Check_Names()
+  #local Iris__Rain_Fn = function(x, y, z) { Iris__Fn(x, y, z) }
+  Iris__Rain(Iris__Shape, Iris__Camera_Pos, Iris__Sigma, density { function { Iris__Rain_Fn(x, y, z) } }, Iris__Rain_Fn)
 #end
 
-#macro Iris_Rain(Shape, Camera_Pos, Sigma)
-  Iris__Rain(Shape, Camera_Pos, Sigma, density { rgb 1 }, function { 1 })
+#macro Iris_Rain(Iris__Shape, Iris__Camera_Pos, Iris__Sigma) Iris__Check_Names()
+  Iris__Rain(Iris__Shape, Iris__Camera_Pos, Iris__Sigma, density { rgb 1 }, function { 1 })
 #end
 
 // Df3: a density file (e.g. "rain_curtain.df3" from raingen) stretched over Shape's
 // bounding box.
-#macro Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)
-  #local Lo = min_extent(Shape);
-  #local Size = max_extent(Shape) - Lo;
-  #local Rain_F = function { pattern { density_file df3 Df3 interpolate 1 scale Size translate Lo } }
-  Iris__Rain(Shape, Camera_Pos, Sigma,
-    density { density_file df3 Df3 interpolate 1 scale Size translate Lo }, Rain_F)
+#macro Iris_Rain_Map(Iris__Shape, Iris__Camera_Pos, Iris__Sigma, Iris__Df3) Iris__Check_Names()
+  #local Iris__Lo = min_extent(Iris__Shape);
+  #local Iris__Size = max_extent(Iris__Shape) - Iris__Lo;
+  #local Iris__Rain_F = function { pattern { density_file df3 Iris__Df3 interpolate 1 scale Iris__Size translate Iris__Lo } }
+  Iris__Rain(Iris__Shape, Iris__Camera_Pos, Iris__Sigma,
+    density { density_file df3 Iris__Df3 interpolate 1 scale Iris__Size translate Iris__Lo }, Iris__Rain_F)
 #end
 
 // The part of a spherical shell round Eye, Near to Far away, in which the bows are seen:
@@ -1177,27 +1365,27 @@
 // tables' Iris_Band_Bow1_Deg and _Bow2_Deg), round the antisolar point of the sun set
 // before it. Rain there shows both bows whole, with Alexander's dark band, and nothing
 // elsewhere: Iris_Rain(Iris_Bow_Shell(Eye, 300, 600), Eye, 0.002).
-#macro Iris_Bow_Shell(Eye, Near, Far)
+#macro Iris_Bow_Shell(Iris__Eye, Iris__Near, Iris__Far) Iris__Check_Names()
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun (or Iris_Scene_Sun) before Iris_Bow_Shell" #end
-  #if (Near < 0 | Far <= Near) #error "iris.inc: Iris_Bow_Shell needs 0 <= Near < Far" #end
-  #local A = -vnormalize(Iris_Sun_Dir);
-  #local Lo = 180; #local Hi = 0;
-  #for (K, 0, Iris_Band_Count - 1)
-    #local Lo = min(Lo, Iris_Band_Bow1_Deg[K]);
-    #local Hi = max(Hi, Iris_Band_Bow2_Deg[K]);
+  #if (Iris__Near < 0 | Iris__Far <= Iris__Near) #error "iris.inc: Iris_Bow_Shell needs 0 <= Near < Far" #end
+  #local Iris__A = -vnormalize(Iris_Sun_Dir);
+  #local Iris__Lo = 180; #local Iris__Hi = 0;
+  #for (Iris__K, 0, Iris_Band_Count - 1)
+    #local Iris__Lo = min(Iris__Lo, Iris_Band_Bow1_Deg[Iris__K]);
+    #local Iris__Hi = max(Iris__Hi, Iris_Band_Bow2_Deg[Iris__K]);
   #end
-  #local Lo = max(1, Lo - 4); #local Hi = min(89, Hi + 4);
-  #local H = 1.01 * Far;
-  #local Shell = intersection {
-    sphere { Eye, Far }
-    #if (Near > 0) sphere { Eye, Near inverse } #end
-    cone { Eye, 0, Eye + H * A, H * tan(radians(Hi)) }
-    cone { Eye, 0, Eye + H * A, H * tan(radians(Lo)) inverse }
+  #local Iris__Lo = max(1, Iris__Lo - 4); #local Iris__Hi = min(89, Iris__Hi + 4);
+  #local Iris__H = 1.01 * Iris__Far;
+  #local Iris__Shell = intersection {
+    sphere { Iris__Eye, Iris__Far }
+    #if (Iris__Near > 0) sphere { Iris__Eye, Iris__Near inverse } #end
+    cone { Iris__Eye, 0, Iris__Eye + Iris__H * Iris__A, Iris__H * tan(radians(Iris__Hi)) }
+    cone { Iris__Eye, 0, Iris__Eye + Iris__H * Iris__A, Iris__H * tan(radians(Iris__Lo)) inverse }
   }
   // The rain macros know it by its box: each ray from Eye crosses it from Near to Far.
-  #declare Iris__Shell_Lo = min_extent(Shell); #declare Iris__Shell_Hi = max_extent(Shell);
-  #declare Iris__Shell_Eye = Eye; #declare Iris__Shell_Near = Near; #declare Iris__Shell_Far = Far;
-  object { Shell }
+  #declare Iris__Shell_Lo = min_extent(Iris__Shell); #declare Iris__Shell_Hi = max_extent(Iris__Shell);
+  #declare Iris__Shell_Eye = Iris__Eye; #declare Iris__Shell_Near = Iris__Near; #declare Iris__Shell_Far = Iris__Far;
+  object { Iris__Shell }
 #end
 
 #version Iris_Inc_Temp;
