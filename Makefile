@@ -39,7 +39,7 @@ UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_spheroid $(BIN)/test_compositor 
                $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
                $(BIN)/test_driver_plan $(BIN)/test_driver_farm $(BIN)/test_sunlight
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit $(BIN)/polcheck $(BIN)/sunbow $(BIN)/sdlnames
-SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
+SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/names.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \

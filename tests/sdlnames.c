@@ -17,7 +17,10 @@
  *                                   of IRIS.INC checks the names first
  *        sdlnames names IRIS.INC    the private names, one a line (the block's list)
  *        sdlnames plain IRIS.INC    the same names without Iris__ / Iris__Arg_ (what they
- *                                   were called before they were private) */
+ *                                   were called before they were private)
+ *        sdlnames idents INC...     every identifier of the files not named Iris_*, one a
+ *                                   line: POV-Ray's keywords, and any name of their own
+ *                                   that is not private */
 #define _POSIX_C_SOURCE 200809L
 #include <ctype.h>
 #include <stdio.h>
@@ -333,10 +336,22 @@ static void load(const char *path, int record_public)
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: sdlnames rename|check|names|plain IRIS.INC [INC...]\n");
+        fprintf(stderr, "usage: sdlnames rename|check|names|plain|idents IRIS.INC [INC...]\n");
         return 2;
     }
     const char *mode = argv[1], *inc = argv[2];
+    if (!strcmp(mode, "idents")) {
+        Names all = {0};
+        for (int a = 2; a < argc; a++) {
+            read_file(argv[a]);
+            tokenize();
+            for (size_t i = 0; i < ntok; i++)
+                if (toks[i].ident && strncmp(tok_str(i), "Iris_", 5)) names_add(&all, tok_str(i));
+        }
+        names_sort(&all);
+        for (size_t i = 0; i < all.n; i++) puts(all.v[i]);
+        return 0;
+    }
     if (!strcmp(mode, "names") || !strcmp(mode, "plain")) {
         load(inc, 0);
         Names all = {0};
