@@ -265,11 +265,12 @@ static char *renamed(size_t *out_len)
 {
     size_t b, e;
     block_span(&b, &e);
-    /* the existing names, to refuse a rename onto one */
+    /* the file's other names (not locals, not function parameters), to refuse a rename
+     * onto one: a local may share a name with other macros' locals, never with a global
+     * or a macro */
     Names all = {0};
     for (size_t i = 0; i < ntok; i++)
-        if (toks[i].ident && !block_start_tok(i, b, e) && !toks[i].fparam &&
-            (!names_has(&locals, tok_str(i)) || !strncmp(tok_str(i), PRIV, 6)))
+        if (toks[i].ident && !block_start_tok(i, b, e) && !toks[i].fparam && !names_has(&locals, tok_str(i)))
             names_add(&all, tok_str(i));
     Names loc = {0}, arg = {0};
     names_add(&loc, "Iris__Name"); /* the block's own macro's parameter */
