@@ -56,9 +56,9 @@ letters=$(echo {A..Z} {a..z} | tr ' ' '\n')
 # anything but floats: each name is tried as a macro, which needs a name nothing has. A
 # parse stops at the first that cannot be, which is left out (the names before it parsed),
 # until all that is left parses. POV-Ray's start and stop
-# are mostly waiting, so the names are tried in 40 parts at once.
+# are mostly waiting, so the names are tried in 16 parts at once.
 mkdir -p "$TMP/try"
-awk -v k=40 '{ print > (dir "/part" (NR % k)) }' dir="$TMP/try" "$TMP/candidates"
+awk -v k=16 '{ print > (dir "/part" (NR % k)) }' dir="$TMP/try" "$TMP/candidates"
 : >"$TMP/names"
 : >"$TMP/reserved"
 for _ in $(seq 100); do
@@ -141,6 +141,7 @@ variant() { # KIND: its checks, as TAP lines
         read -r -a d <<<"${passes[$i]}"
         (pov "all_$kind.pov" 16 12 "+O$TMP/all_$kind$i.png" ${d[@]+"${d[@]}"} >"$TMP/all_$kind$i.log" 2>&1
             echo $? >"$TMP/all_$kind$i.rc") &
+        [ $((i % 4)) != 3 ] || wait # four at a time
     done
     wait
     for i in "${!passes[@]}"; do
@@ -151,7 +152,7 @@ variant() { # KIND: its checks, as TAP lines
         test -z "$fails"
     # Through iris: the bow in view, located.
     scene "$kind" bow >"$TMP/scene/bow_$kind.pov"
-    if AA=0 "$ROOT/tests/render.sh" "$TMP/scene/bow_$kind.pov" 80 60 >"$TMP/iris_$kind.log" 2>&1; then
+    if AA=0 JOBS=2 "$ROOT/tests/render.sh" "$TMP/scene/bow_$kind.pov" 80 60 >"$TMP/iris_$kind.log" 2>&1; then
         check "$n names declared as ${kind}s: iris renders the bow, its report locates the primary ($(grep -m1 -o 'bows: .*' "$TMP/iris_$kind.log" | cut -c1-120))" \
             grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/iris_$kind.log"
     else
