@@ -55,8 +55,8 @@ letters=$(echo {A..Z} {a..z} | tr ' ' '\n')
 # POV-Ray's reserved words cannot be declared, nor its own identifiers (image_width) as
 # anything but floats: each name is tried as a macro, which needs a name nothing has. A
 # parse stops at the first that cannot be, which is left out (the names before it parsed),
-# until all that is left parses. POV-Ray's start and stop
-# are mostly waiting, so the names are tried in 16 parts at once.
+# until all that is left parses. POV-Ray's start and stop are mostly waiting, so the names
+# are tried in 16 parts at once.
 mkdir -p "$TMP/try"
 awk -v k=16 '{ print > (dir "/part" (NR % k)) }' dir="$TMP/try" "$TMP/candidates"
 : >"$TMP/names"
@@ -76,7 +76,12 @@ for _ in $(seq 100); do
             continue
         fi
         line=$(sed -n "s/^File '.*try_$p.pov' line \([0-9]*\):.*/\1/p" "$TMP/try/$p.log" | head -1)
-        [ -n "$line" ] || { sed 's/^/# /' "$TMP/try/$p.log" | tail -5; line=1; }
+        if [ -z "$line" ]; then # not a name POV-Ray refused: say why, and stop trying these
+            sed 's/^/# /' "$TMP/try/$p.log" | tail -5
+            cat "$TMP/try/$p" >>"$TMP/untried"
+            rm "$TMP/try/$p"
+            continue
+        fi
         head -n $((line - 1)) "$TMP/try/$p" >>"$TMP/names"
         sed -n "${line}p" "$TMP/try/$p" >>"$TMP/reserved"
         tail -n +$((line + 1)) "$TMP/try/$p" >"$TMP/try/$p.rest"
@@ -88,6 +93,7 @@ done
 LC_ALL=C sort -o "$TMP/names" "$TMP/names"
 awk '{ printf "#macro %s() 1 #end\n", $1 }' "$TMP/names" >"$TMP/scene/decl.pov"
 n=$(grep -c . "$TMP/names")
+[ ! -s "$TMP/untried" ] || not_ok "$(grep -c . "$TMP/untried") names could not be tried: POV-Ray failed without naming a line"
 echo "# POV-Ray's reserved words among them (left out): $(tr '\n' ' ' <"$TMP/reserved")"
 check_log "$TMP/decl.log" "$n names to declare (of $(grep -c . "$TMP/candidates"); $(grep -c . "$TMP/reserved") of POV-Ray's own left out) all parse as a scene's" \
     bash -c "$(declare -f pov); TMP='$TMP' ROOT='$ROOT' TABLES='$TABLES' pov decl.pov 1 1 >'$TMP/decl.log' 2>&1"
