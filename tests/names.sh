@@ -193,6 +193,7 @@ POV
     fi
 }
 arg=$(echo "$guarded" | head -1)
+arg=${arg:-Iris__Arg_D} # (an iris.inc without the list: the name it would have)
 guard "a function parameter's name ($arg) declared before the include" "$arg" "#declare $arg = 1;" ""
 guard "a function parameter's name ($arg) declared after the include" "$arg" "" "#declare $arg = <1, 2, 3>;"
 guard "a macro's #local (Iris__Lo) declared as a macro before the include" Iris__Lo "#macro Iris__Lo() 1 #end" ""
