@@ -68,6 +68,7 @@ static void animation(plan *p)
     p->farm = xstrdup("slurm");
     p->farm_opts = xstrdup("--partition=render --cpus-per-task=2");
     p->w = 32, p->h = 24, p->ss = 1, p->pack = 3, p->nbands = 21, p->jobs = 2, p->trace = 1, p->fast = 1;
+    p->rain_hint = 1; /* the scene's text names its rain */
     p->anim = 1, p->first = 1, p->last = 3, p->from = 1, p->to = 3;
     p->clock0 = xstrdup("0"), p->clock1 = xstrdup("1");
     p->pov_id = xstrdup("pov"), p->iris_id = xstrdup("iris");

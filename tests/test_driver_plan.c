@@ -29,6 +29,7 @@ static void base_plan(plan *p, int fast)
     p->name = xstrdup("s");
     p->w = 64, p->h = 48, p->ss = 2, p->pack = 3, p->nbands = 21, p->jobs = 2, p->trace = 1, p->fast = fast;
     p->aa = 0.3;
+    p->rain_hint = 1; /* the scene's text names its rain: its rain passes run beside its scene pass */
     p->pov_id = xstrdup("povray-id");
     p->iris_id = xstrdup("iris-id");
     args_push(&p->declares, "Declare=Rain=a b");
@@ -110,8 +111,15 @@ static void test_fast(void)
     int kind = has(&a, "Declare=Iris__Pass_Kind=0"), info = has(&a, "Declare=Iris__Write_Info=1"),
         dec = has(&a, "Declare=Rain=a b"), q = has(&a, "+Q5");
     tap_ok(has(&a, "+Iin/scene.pov") == 0 && has(&a, "+OT.exr") > 0 && has(&a, "+FE") > 0 && has(&a, "+A0.3") > 0 &&
-               has(&a, "+AM2") > 0 && has(&a, "+WT2") > 0 && has(&a, "-D") > 0,
-           "the scene pass's POV-Ray options: the scene and search path through in/, its output, EXR, +A0.3 +AM2, threads");
+               has(&a, "+AM2") < 0 && has(&a, "+R2") < 0 && has(&a, "+WT2") > 0 && has(&a, "-D") > 0,
+           "the scene pass's POV-Ray options: the scene and search path through in/, its output, EXR, +A0.3 with POV-Ray's "
+           "own method and depth, threads");
+    list_free(&a);
+    p.aa_iris = 1; /* make render's AA (--antialias): Iris's method 2 at depth 2 */
+    plan_pass_argv(&p, s, "T.exr", 1, "R.rca", &a);
+    tap_ok(has(&a, "+A0.3") > 0 && has(&a, "+AM2") > has(&a, "+A0.3") && has(&a, "+R2") > 0,
+           "... with --antialias (make's AA): +A0.3 +AM2 +R2");
+    p.aa_iris = 0;
     tap_ok(kind > 0 && has(&a, "+RFO") > kind && has(&a, "+RFR.rca") > kind && info > kind && dec > info && q > dec,
            "... then its kind, radiosity saved, its own options, the scene's Declare= (a value with a space kept whole), POV-Ray's options last");
     list_free(&a);
@@ -167,7 +175,7 @@ static int count_passes(const plan_frame *fr, const char *prefix, int cond, int 
 static void test_bands_polarized(void)
 {
     /* 0: POLARIZER given; 1: the scene recorded a polarizer; 2: it recorded none; 3: nothing recorded */
-    const char *info[] = {"sun 1 1 1 0 0.5 -1\n", "sun 1 1 1 0 0.5 -1\npolarizer 30\n", "sun 1 1 1 0 0.5 -1\n", NULL};
+    const char *info[] = {"sun 1 1 1 0 0.5 -1\nrain 1\n", "sun 1 1 1 0 0.5 -1\npolarizer 30\n", "sun 1 1 1 0 0.5 -1\nrain 1\n", NULL};
     for (int c = 0; c < 4; c++) {
         plan p;
         base_plan(&p, 0);
@@ -218,7 +226,9 @@ static void test_animation(void)
         e = has(&g->opts, "+KC"), f = has(&g->opts, "+SF4"), h = has(&g->opts, "+EF4");
     tap_ok(a > 0 && b > 0 && c > 0 && d > 0 && e > 0 && f > 0 && h > 0, "frame 4's passes: the whole animation's options and +SF4 +EF4");
     tap_ok(!strcmp(g->label, "f0004-grey"), "its labels say the frame (%s)", g->label);
-    char *want = xprintf("%s/out/s/s_0004", dir);
+    /* POV-Ray's frame names: NAME and the number, as wide as the last frame's (10, and
+     * one more for +KC: 2 digits), beside each other in the output folder */
+    char *want = xprintf("%s/out/s04", dir);
     tap_ok(!strcmp(p.frame[1].out, want), "its output %s", p.frame[1].out);
     free(want);
     plan_free(&p);
@@ -240,7 +250,7 @@ static void test_decide(void)
     tap_ok(g->why && !strcmp(g->why, "not rendered yet") && g->after_scene, "... each 'not rendered yet', waiting for the scene pass (no cache known)");
     for (int k = 0; k < p.frame[0].npass; k++)
         fake_record(&p.frame[0], &p.frame[0].pass[k]);
-    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\n");
+    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\n");
     plan_free(&p);
     base_plan(&p, 1);
     plan_build(&p);
@@ -252,7 +262,7 @@ static void test_decide(void)
     tap_ok(p.todo == 1 && s->why && strstr(s->why, "iris_scene.txt) is damaged"), "a damaged iris_scene.txt: the scene pass alone renders (%s)", s->why ? s->why : "-");
     g = find(&p.frame[0], "pass_grey");
     tap_ok(!g->after_scene, "... and nothing else waits for it, having nothing to render");
-    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\n");
+    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\n");
     plan_free(&p);
     base_plan(&p, 1);
     args_push(&p.pov, "+Q9");
@@ -267,6 +277,41 @@ static void test_decide(void)
     plan_decide(&p);
     tap_ok(p.todo == 5, "where strace cannot trace, every pass renders (%d)", p.todo);
     plan_free(&p);
+}
+
+/* A scene without rain: one POV-Ray pass once its scene pass has said so; before, its
+ * rain passes wait for that pass unless the scene's text names a rain macro. */
+static void test_rainless(void)
+{
+    plan p;
+    base_plan(&p, 1);
+    p.rain_hint = 0;
+    mkdir_p(p.work);
+    char *info = xprintf("%s/iris_scene.txt", p.work);
+    unlink(info);
+    plan_build(&p);
+    plan_decide(&p);
+    const plan_pass *g = find(&p.frame[0], "pass_grey"), *s = find(&p.frame[0], "pass_scene");
+    tap_ok(g && g->if_scene && s && !s->if_scene && p.todo == 1,
+           "no rain named, nothing rendered: the scene pass renders, the rain passes wait for it (%d to render)", p.todo);
+    for (int k = 0; k < p.frame[0].npass; k++)
+        fake_record(&p.frame[0], &p.frame[0].pass[k]);
+    put(xstrdup(info), "sun 1 1 1 0 0.5 -1\nrain 0\n");
+    plan_free(&p);
+    base_plan(&p, 1);
+    p.rain_hint = 1; /* even where its text names one (a comment, a macro never called) */
+    plan_build(&p);
+    plan_decide(&p);
+    tap_ok(p.frame[0].npass == 1 && !strcmp(p.frame[0].pass[0].name, "pass_scene") && p.todo == 0 && p.maybe == 0,
+           "its scene pass recorded no rain: the render is that one pass (%d passes, %d to render)", p.frame[0].npass, p.todo);
+    put(xstrdup(info), "sun 1 1 1 0 0.5 -1\nrain 1\n");
+    plan_free(&p);
+    base_plan(&p, 1);
+    plan_build(&p);
+    plan_decide(&p);
+    tap_ok(p.frame[0].npass == 5, "it recorded rain: every pass (%d)", p.frame[0].npass);
+    plan_free(&p);
+    free(info);
 }
 
 /* The lock: a second holder waits until the first lets go, and says so. */
@@ -321,6 +366,7 @@ int main(void)
     test_bands_polarized();
     test_animation();
     test_decide();
+    test_rainless();
     test_lock();
     char *rm = xprintf("rm -rf '%s'", dir);
     if (system(rm)) {
