@@ -62,6 +62,16 @@
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
 //   Iris_Bow_Shell(Eye, Near, Far)          a shape for the rain: a shell round Eye, Near to
 //                                           Far away, where the bows are (call Iris_Sun first)
+//   Iris_Bow_Where(Eye, Look_At, Angle_Deg, Sun_Dir)  where the bows fall for a perspective
+//                                           camera (horizontal field of view Angle_Deg, sky
+//                                           +y) and the direction to the sun (a scene's
+//                                           light: its location - Eye): one #debug line, and
+//                                           Iris_Bow_Antisolar, Iris_Bow_Antisolar_Off_Deg,
+//                                           Iris_Bow_Primary_In_View, _Secondary_In_View
+//                                           (fractions of each circle inside the image)
+//   Iris_Bow_Sun(Eye, Look_At, Angle_Deg)   the direction to a sun that puts the primary
+//                                           across the view's centre (its top there):
+//                                           Iris_Sun(Iris_Bow_Sun(Eye, Look_At, 60), 1)
 //   Iris_Water(Height, Region)              still water at y = Height inside Region: the bow
 //                                           seen in it, the reflection rainbow (call it
 //                                           after Iris_Sun, before the rain macros)
@@ -1198,6 +1208,128 @@
   #declare Iris__Shell_Lo = min_extent(Shell); #declare Iris__Shell_Hi = max_extent(Shell);
   #declare Iris__Shell_Eye = Eye; #declare Iris__Shell_Near = Near; #declare Iris__Shell_Far = Far;
   object { Shell }
+#end
+
+// ---- placing the bow -----------------------------------------------------------------
+// The bows' radii are the tables' (the middle band's, as the render's bows report takes
+// them): tablegen writes the physics, this file none of it.
+#macro Iris__Bow_Primary_Deg() Iris_Band_Bow1_Deg[div(Iris_Band_Count, 2)] #end
+#macro Iris__Bow_Secondary_Deg() Iris_Band_Bow2_Deg[div(Iris_Band_Count, 2)] #end
+
+// The frame of a perspective camera at Iris__E looking at Iris__L, the sky +y:
+// Iris__Bow_V (the view's direction), _R (the image's right), _U (its up), all unit.
+#macro Iris__Bow_Frame(Iris__E, Iris__L)
+  #if (vlength(Iris__L - Iris__E) = 0) #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: Look_At is at Eye" #end
+  #declare Iris__Bow_V = vnormalize(Iris__L - Iris__E);
+  #if (vlength(vcross(y, Iris__Bow_V)) < 1e-9)
+    #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: the camera looks straight up or down, its sky (+y) gives the image no up: give it another Look_At"
+  #end
+  #declare Iris__Bow_R = vnormalize(vcross(y, Iris__Bow_V));
+  #declare Iris__Bow_U = vcross(Iris__Bow_V, Iris__Bow_R);
+#end
+
+// The fraction of the circle Iris__Th deg round the unit direction Iris__A that lies inside
+// the image of the frame Iris__Bow_Frame set, horizontal field of view Iris__Fov deg,
+// aspect image_width / image_height (720 points round it).
+#macro Iris__Bow_Circle_In_View(Iris__A, Iris__Th, Iris__Fov)
+  #local Iris__Th_H = tan(radians(Iris__Fov / 2));
+  #local Iris__Th_V = Iris__Th_H * image_height / image_width;
+  #local Iris__P = vcross(Iris__A, (abs(Iris__A.y) < 0.9 ? y : x));
+  #local Iris__P = vnormalize(Iris__P);
+  #local Iris__Q = vcross(Iris__A, Iris__P);
+  #local Iris__Seen = 0;
+  #for (Iris__I, 0, 719)
+    #local Iris__Psi = radians((Iris__I + 0.5) / 2);
+    #local Iris__D = cos(radians(Iris__Th)) * Iris__A + sin(radians(Iris__Th)) * (cos(Iris__Psi) * Iris__P + sin(Iris__Psi) * Iris__Q);
+    #local Iris__Z = vdot(Iris__D, Iris__Bow_V);
+    #if (Iris__Z > 0)
+      #if (abs(vdot(Iris__D, Iris__Bow_R)) <= Iris__Th_H * Iris__Z & abs(vdot(Iris__D, Iris__Bow_U)) <= Iris__Th_V * Iris__Z)
+        #local Iris__Seen = Iris__Seen + 1;
+      #end
+    #end
+  #end
+  (Iris__Seen / 720)
+#end
+
+// Iris_Bow_Where(Eye, Look_At, Angle_Deg, Sun_Dir): where the bows fall for a perspective
+// camera at Eye looking at Look_At (sky +y) with horizontal field of view Angle_Deg (its
+// angle), the image's aspect image_width / image_height, lit by a sun in the direction
+// Sun_Dir (towards the sun; for a scene's own light, its location - Eye). Says it in one
+// #debug line and declares Iris_Bow_Antisolar (unit), Iris_Bow_Antisolar_Off_Deg (from the
+// view's direction), Iris_Bow_Antisolar_X / _Y (the pixel it projects to, as the render's
+// bows report counts them; only when in front of the camera), Iris_Bow_Primary_In_View
+// and Iris_Bow_Secondary_In_View (the fraction 0..1 of each circle inside the image).
+#macro Iris_Bow_Where(Iris__BW_Eye, Iris__BW_Look_At, Iris__BW_Angle, Iris__BW_Sun)
+  #if (vlength(Iris__BW_Sun) = 0) #error "iris.inc: Iris_Bow_Where's Sun_Dir is <0, 0, 0>: give the direction to the sun" #end
+  Iris__Bow_Frame(Iris__BW_Eye, Iris__BW_Look_At)
+  #declare Iris_Bow_Antisolar = -vnormalize(Iris__BW_Sun);
+  #local Iris__BW_A = Iris_Bow_Antisolar;
+  #local Iris__BW_Z = vdot(Iris__BW_A, Iris__Bow_V);
+  #declare Iris_Bow_Antisolar_Off_Deg = degrees(acos(max(-1, min(1, Iris__BW_Z))));
+  #local Iris__BW_Right = degrees(atan2(vdot(Iris__BW_A, Iris__Bow_R), Iris__BW_Z));
+  #local Iris__BW_Up = degrees(atan2(vdot(Iris__BW_A, Iris__Bow_U), vlength(<Iris__BW_Z, vdot(Iris__BW_A, Iris__Bow_R), 0>)));
+  #local Iris__BW_P = Iris__Bow_Primary_Deg();
+  #local Iris__BW_S = Iris__Bow_Secondary_Deg();
+  #declare Iris_Bow_Primary_In_View = Iris__Bow_Circle_In_View(Iris__BW_A, Iris__BW_P, Iris__BW_Angle);
+  #declare Iris_Bow_Secondary_In_View = Iris__Bow_Circle_In_View(Iris__BW_A, Iris__BW_S, Iris__BW_Angle);
+  #if (Iris__BW_Z > 1e-9)
+    #local Iris__BW_T = tan(radians(Iris__BW_Angle / 2));
+    #declare Iris_Bow_Antisolar_X = (1 + vdot(Iris__BW_A, Iris__Bow_R) / Iris__BW_Z / Iris__BW_T) * image_width / 2;
+    #declare Iris_Bow_Antisolar_Y = (1 - vdot(Iris__BW_A, Iris__Bow_U) / Iris__BW_Z / (Iris__BW_T * image_height / image_width)) * image_height / 2;
+    #if (Iris_Bow_Antisolar_X >= 0 & Iris_Bow_Antisolar_X <= image_width & Iris_Bow_Antisolar_Y >= 0 & Iris_Bow_Antisolar_Y <= image_height)
+      #local Iris__BW_In = " in the view";
+    #else
+      #local Iris__BW_In = " outside the view";
+    #end
+    #local Iris__BW_Px = concat(", pixel (", str(Iris_Bow_Antisolar_X, 0, 1), ", ", str(Iris_Bow_Antisolar_Y, 0, 1), ")", Iris__BW_In);
+  #else
+    #ifdef (Iris_Bow_Antisolar_X) #undef Iris_Bow_Antisolar_X #end
+    #ifdef (Iris_Bow_Antisolar_Y) #undef Iris_Bow_Antisolar_Y #end
+    #local Iris__BW_Px = ", behind the camera (it looks towards the sun's side)";
+  #end
+  #if (Iris__BW_Up < 0) #local Iris__BW_Vt = "below"; #else #local Iris__BW_Vt = "above"; #end
+  #if (Iris__BW_Right < 0) #local Iris__BW_Hz = "left"; #else #local Iris__BW_Hz = "right"; #end
+  #if (Iris_Bow_Primary_In_View > 0)
+    #local Iris__BW_Pt = concat("in view, ", str(100 * Iris_Bow_Primary_In_View, 0, 0), " % of its circle");
+  #else
+    #local Iris__BW_Pt = "not in view";
+  #end
+  #if (Iris_Bow_Secondary_In_View > 0)
+    #local Iris__BW_St = concat("in view, ", str(100 * Iris_Bow_Secondary_In_View, 0, 0), " % of its circle");
+  #else
+    #local Iris__BW_St = "not in view";
+  #end
+  // In pieces: POV-Ray cuts a message at about 200 characters; one line all the same.
+  #debug concat("iris.inc: Iris_Bow_Where: the antisolar point is ", str(abs(Iris__BW_Up), 0, 1), " deg ", Iris__BW_Vt, " and ",
+    str(abs(Iris__BW_Right), 0, 1), " deg ", Iris__BW_Hz, " of the view's centre")
+  #debug concat(" (", str(Iris_Bow_Antisolar_Off_Deg, 0, 1), " deg from the view's direction", Iris__BW_Px, ")")
+  #debug concat("; primary (", str(Iris__BW_P, 0, 1), " deg) ", Iris__BW_Pt)
+  #debug concat("; secondary (", str(Iris__BW_S, 0, 1), " deg) ", Iris__BW_St, "\n")
+#end
+
+// Iris_Bow_Sun(Eye, Look_At, Angle_Deg): the direction to the sun (unit) that puts the
+// primary across the view of that camera (as Iris_Bow_Where takes it): the antisolar point
+// straight below the view's centre by the primary's angle, so the primary's top crosses
+// the centre: Iris_Sun(Iris_Bow_Sun(Eye, Look_At, 95), 1). A camera looking up by more than
+// the primary's angle would need a sun below the horizon: then the sun just above it
+// (Iris__Bow_Sun_Min_Deg) straight behind the camera, the primary low in the view, and a
+// #warning if even that leaves it out of view.
+#declare Iris__Bow_Sun_Min_Deg = 1;
+#macro Iris_Bow_Sun(Iris__BS_Eye, Iris__BS_Look_At, Iris__BS_Angle)
+  Iris__Bow_Frame(Iris__BS_Eye, Iris__BS_Look_At)
+  #local Iris__BS_P = radians(Iris__Bow_Primary_Deg());
+  #local Iris__BS_Sun = vnormalize(sin(Iris__BS_P) * Iris__Bow_U - cos(Iris__BS_P) * Iris__Bow_V);
+  #if (Iris__BS_Sun.y < sin(radians(Iris__Bow_Sun_Min_Deg)))
+    // The sun on the view's vertical plane, behind the camera, just above the horizon.
+    #local Iris__BS_H = vnormalize(<Iris__Bow_V.x, 0, Iris__Bow_V.z>);
+    #local Iris__BS_Sun = vnormalize(-cos(radians(Iris__Bow_Sun_Min_Deg)) * Iris__BS_H + sin(radians(Iris__Bow_Sun_Min_Deg)) * y);
+    #local Iris__BS_In = Iris__Bow_Circle_In_View(-Iris__BS_Sun, degrees(Iris__BS_P), Iris__BS_Angle);
+    #if (Iris__BS_In = 0)
+      #warning concat("iris.inc: Iris_Bow_Sun: the camera looks ", str(degrees(asin(Iris__Bow_V.y)), 0, 1), " deg up, over the primary's ",
+        str(degrees(Iris__BS_P), 0, 1), " deg + half the view: no sun above the horizon puts the primary in view")
+    #end
+  #end
+  Iris__BS_Sun
 #end
 
 #version Iris_Inc_Temp;

@@ -18,12 +18,11 @@ wrapper() {
 #declare S_Eye = $3;
 #declare S_View = vnormalize($4 - S_Eye);
 #declare S_Across = vnormalize(vcross(y, S_View));
-#declare S_Up = vcross(S_View, S_Across);
 #declare S_Size = $7;
 #ifdef (Bow_Sun)
-  // The antisolar point 42 deg below the view: the primary crosses its centre.
-  #declare S_Anti = vnormalize(cos(radians(42)) * S_View - sin(radians(42)) * S_Up);
-  Iris_Scene_Sun(S_Eye - S_Size * S_Anti, rgb 1, S_Eye)
+  // Iris_Bow_Sun: the antisolar point the primary's angle below the view, so the primary
+  // crosses its centre (the field of view matters only to a camera looking up past it).
+  Iris_Scene_Sun(S_Eye + S_Size * Iris_Bow_Sun(S_Eye, $4, 60), rgb 1, S_Eye)
 #elseif (Far_Sun)
   // Iris' own sun, 1e7 away in the scene's sun's direction: what a sky object or a room
   // holding the scene's sun stands between.
