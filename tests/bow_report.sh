@@ -61,4 +61,54 @@ if AA=0 "$ROOT/tests/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/s.log" 2>&1; the
 else
     not_ok "a fisheye with Iris_Bow_Shell renders ($(tail -1 "$TMP/s.log"))"
 fi
+# Iris_Bow_Where's prediction against the render's located bow, for a few cameras (rain
+# all round the eye, so each circle's share of the view is the camera's): the antisolar
+# point's pixel within 0.5 px, each circle's share of the view within 0.03; Iris_Bow_Sun
+# (cameras 0 and 3) puts the primary in view, its top (azimuth 90) among its arcs, with
+# the sun above the horizon even for a camera looking up 50 deg (camera 3).
+cat >"$TMP/where.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#declare Eye = <0, 0, 0>;
+#switch (Cam)
+  #case (0) #declare Look = <0, 0.1, 1>; #declare Ang = 90; #declare Sun = Iris_Bow_Sun(Eye, Look, Ang); #break
+  #case (1) #declare Look = <0.3, 0.2, 1>; #declare Ang = 100; #declare Sun = <0.5, 0.4, -1>; #break
+  #case (2) #declare Look = <-1, -0.3, 0.4>; #declare Ang = 70; #declare Sun = <1, 0.7, 0.2>; #break
+  #case (3) #declare Look = <0, tan(radians(50)), 1>; #declare Ang = 90; #declare Sun = Iris_Bow_Sun(Eye, Look, Ang); #break
+#end
+#debug concat("where-test: sun ", vstr(3, vnormalize(Sun), " ", 0, 6), "\n")
+Iris_Bow_Where(Eye, Look, Ang, Sun)
+camera { location Eye look_at Look angle Ang right x * image_width / image_height }
+Iris_Sun(Sun, 1)
+Iris_Rain(difference { sphere { Eye, 100 } sphere { Eye, 50 } }, Eye, 0.002)
+POV
+for cam in 0 1 2 3; do
+    if w=$(AA=0 DECLARES="Declare=Cam=$cam" render_dir "$TMP/w$cam.log" "$TMP/where.pov" 160 120); then
+        b=$w/bows.txt
+        # The #debug line of the scene pass, as POV-Ray wraps it, joined.
+        line=$(tr -d '\n' <"$w/pass_scene.log" | grep -o 'iris.inc: Iris_Bow_Where: [^%]*%[^%]*% of its circle' | head -1)
+        px=$(sed -n 's/.*pixel (\([-0-9.]*\), \([-0-9.]*\)).*/\1 \2/p' <<<"$line")
+        pp=$(sed -n 's/.*primary ([0-9.]* deg) in view, \([0-9]*\) %.*/\1/p' <<<"$line")
+        ps=$(sed -n 's/.*secondary ([0-9.]* deg) in view, \([0-9]*\) %.*/\1/p' <<<"$line")
+        read -r x y <<<"$px"
+        check "camera $cam: Iris_Bow_Where's antisolar point ($x, $y) where the render locates it ($(val antisolar_x "$b"), $(val antisolar_y "$b")), within 0.5 px" \
+            bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.5 && near '$(val antisolar_y "$b")' '$y' 0.5"
+        check "camera $cam: Iris_Bow_Where's primary $pp % of its circle in view, the render's $(val primary_in_view "$b") (within 0.03)" \
+            near "$(val primary_in_view "$b")" "$(awk -v p="$pp" 'BEGIN { if (p != "") print p / 100 }')" 0.03
+        check "camera $cam: Iris_Bow_Where's secondary $ps % of its circle in view, the render's $(val secondary_in_view "$b") (within 0.03)" \
+            near "$(val secondary_in_view "$b")" "$(awk -v p="$ps" 'BEGIN { if (p != "") print p / 100 }')" 0.03
+        if [ "$cam" = 0 ] || [ "$cam" = 3 ]; then
+            sy=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*where-test: sun [-0-9.]* \([-0-9.]*\) .*/\1/p' | head -1)
+            arcs=$(grep '^primary_arc' "$b" | cut -d= -f2 | tr '\n' ' ')
+            check "camera $cam: Iris_Bow_Sun's sun above the horizon (y $sy), the primary in view ($(val primary_in_view "$b")), its top among its arcs ($arcs)" \
+                awk -v sy="$sy" -v p="$(val primary_in_view "$b")" -v a="$arcs" 'BEGIN { top = 0; n = split(a, r, " ")
+                    for (i = 1; i <= n; i++) { split(r[i], e, "-"); f = e[1] + 0; t = e[2] + 0
+                        if ((f <= t && f <= 90 && 90 <= t) || (f > t && (90 >= f || 90 <= t))) top = 1 }
+                    exit !(sy != "" && sy > 0 && p > 0.1 && top) }'
+        fi
+    else
+        not_ok "camera $cam renders ($(tail -1 "$TMP/w$cam.log"))"
+    fi
+done
 tap_status
