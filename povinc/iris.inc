@@ -1031,7 +1031,7 @@
 // as copies, each lit by one light and seen from one eye: with Iris_Water, the rain seen
 // in the water is lit for the eye mirrored in it, and the sunlight the water reflects up
 // lights the rain too (the reflection rainbow), as two more copies.
-#macro Iris__Rain(Shape, Camera_Pos, Sigma, Rain, Rain_F)
+#macro Iris__Rain_Body(Shape, Camera_Pos, Sigma, Rain, Rain_F)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
   Iris__Note_Polarizer()
   #ifdef (Iris__Radiosity_Cache) #ifndef (Iris__Rain_Called)
@@ -1137,6 +1137,32 @@
   #end
 #end
 
+// A rain inside the Iris_Bow_Shell last made (its every point at 10 x 10 x 10 points over
+// its box within the shell) takes the shell's fade (Iris__Shell_Fade) times its density,
+// so that the shell's edges do not show; any other rain its density as given.
+#macro Iris__Rain(Iris__R_Shape, Iris__R_Eye, Iris__R_Sigma, Iris__R_Rain, Iris__R_Rain_F)
+  #local Iris__R_Faded = false;
+  #ifdef (Iris__Shell_Fade)
+    #local Iris__R_In = function { pattern { object { Iris__R_Shape } } }
+    #local Iris__R_Lo = min_extent(Iris__R_Shape); #local Iris__R_Hi = max_extent(Iris__R_Shape);
+    #local Iris__R_Faded = true; #local Iris__R_Seen = 0;
+    #for (Iris__R_I, 0, 999)
+      #local Iris__R_P = Iris__R_Lo + (Iris__R_Hi - Iris__R_Lo) * (<mod(Iris__R_I, 10), mod(div(Iris__R_I, 10), 10), div(Iris__R_I, 100)> + 0.5) / 10;
+      #if (Iris__R_In(Iris__R_P.x, Iris__R_P.y, Iris__R_P.z) > 0.5)
+        #local Iris__R_Seen = Iris__R_Seen + 1;
+        #if (Iris__Shell_Outside(Iris__R_P.x, Iris__R_P.y, Iris__R_P.z) > 0) #local Iris__R_Faded = false; #end
+      #end
+    #end
+    #if (Iris__R_Seen = 0) #local Iris__R_Faded = false; #end
+  #end
+  #if (Iris__R_Faded)
+    #local Iris__R_F = function { Iris__Shell_Fade(x, y, z) * Iris__R_Rain_F(x, y, z) }
+    Iris__Rain_Body(Iris__R_Shape, Iris__R_Eye, Iris__R_Sigma, density { function { Iris__R_F(x, y, z) } }, Iris__R_F)
+  #else
+    Iris__Rain_Body(Iris__R_Shape, Iris__R_Eye, Iris__R_Sigma, Iris__R_Rain, Iris__R_Rain_F)
+  #end
+#end
+
 // The eye a rain macro was given: Iris_Eye means Iris_Camera's location; an eye away from
 // Iris_Camera's is warned of (the bows would be drawn for a viewer who is not there).
 #macro Iris__Rain_Eye(Camera_Pos)
@@ -1183,31 +1209,58 @@
 #end
 
 // The part of a spherical shell round Eye, Near to Far away, in which the bows are seen:
-// from 4 deg inside the primary to 4 deg outside the secondary of every band (the
+// full from 4 deg inside the primary to 4 deg outside the secondary of every band (the
 // tables' Iris_Band_Bow1_Deg and _Bow2_Deg), round the antisolar point of the sun set
 // before it. Rain there shows both bows whole, with Alexander's dark band, and nothing
-// elsewhere: Iris_Rain(Iris_Bow_Shell(Eye, 300, 600), Eye, 0.002).
-#macro Iris_Bow_Shell(Eye, Near, Far)
+// elsewhere: Iris_Rain(Iris_Bow_Shell(Eye, 300, 600), Eye, 0.002). Its edges do not show:
+// the rain macros give a rain inside it the density Iris__Shell_Fade, falling smoothly
+// (6t^5 - 15t^4 + 10t^3, flat at both ends) to 0 over Iris__Shell_Fade_Deg more each way
+// and over the first and last Iris__Shell_Fade_Depth of its depth (its optical depth
+// along each ray 1 - Iris__Shell_Fade_Depth of a full shell's).
+#declare Iris__Shell_Fade_Deg = 4;
+#declare Iris__Shell_Fade_Depth = 0.1;
+#macro Iris_Bow_Shell(Iris__BH_Eye, Iris__BH_Near, Iris__BH_Far)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun (or Iris_Scene_Sun) before Iris_Bow_Shell" #end
-  #if (Near < 0 | Far <= Near) #error "iris.inc: Iris_Bow_Shell needs 0 <= Near < Far" #end
-  #local A = -vnormalize(Iris_Sun_Dir);
-  #local Lo = 180; #local Hi = 0;
-  #for (K, 0, Iris_Band_Count - 1)
-    #local Lo = min(Lo, Iris_Band_Bow1_Deg[K]);
-    #local Hi = max(Hi, Iris_Band_Bow2_Deg[K]);
+  #if (Iris__BH_Near < 0 | Iris__BH_Far <= Iris__BH_Near) #error "iris.inc: Iris_Bow_Shell needs 0 <= Near < Far" #end
+  #local Iris__BH_A = -vnormalize(Iris_Sun_Dir);
+  #local Iris__BH_Lo = 180; #local Iris__BH_Hi = 0;
+  #for (Iris__BH_K, 0, Iris_Band_Count - 1)
+    #local Iris__BH_Lo = min(Iris__BH_Lo, Iris_Band_Bow1_Deg[Iris__BH_K]);
+    #local Iris__BH_Hi = max(Iris__BH_Hi, Iris_Band_Bow2_Deg[Iris__BH_K]);
   #end
-  #local Lo = max(1, Lo - 4); #local Hi = min(89, Hi + 4);
-  #local H = 1.01 * Far;
-  #local Shell = intersection {
-    sphere { Eye, Far }
-    #if (Near > 0) sphere { Eye, Near inverse } #end
-    cone { Eye, 0, Eye + H * A, H * tan(radians(Hi)) }
-    cone { Eye, 0, Eye + H * A, H * tan(radians(Lo)) inverse }
+  // Full density from Lo1 to Hi1, none beyond Lo0 and Hi0.
+  #local Iris__BH_Lo1 = max(1 + Iris__Shell_Fade_Deg, Iris__BH_Lo - 4); #local Iris__BH_Hi1 = min(89 - Iris__Shell_Fade_Deg, Iris__BH_Hi + 4);
+  #local Iris__BH_Lo0 = Iris__BH_Lo1 - Iris__Shell_Fade_Deg; #local Iris__BH_Hi0 = Iris__BH_Hi1 + Iris__Shell_Fade_Deg;
+  #local Iris__BH_H = 1.01 * Iris__BH_Far;
+  #local Iris__BH_Shell = intersection {
+    sphere { Iris__BH_Eye, Iris__BH_Far }
+    #if (Iris__BH_Near > 0) sphere { Iris__BH_Eye, Iris__BH_Near inverse } #end
+    cone { Iris__BH_Eye, 0, Iris__BH_Eye + Iris__BH_H * Iris__BH_A, Iris__BH_H * tan(radians(Iris__BH_Hi0)) }
+    cone { Iris__BH_Eye, 0, Iris__BH_Eye + Iris__BH_H * Iris__BH_A, Iris__BH_H * tan(radians(Iris__BH_Lo0)) inverse }
   }
+  // The fade: the angle from the antisolar point (deg) and the distance from the eye.
+  #local Iris__BH_Ex = Iris__BH_Eye.x; #local Iris__BH_Ey = Iris__BH_Eye.y; #local Iris__BH_Ez = Iris__BH_Eye.z;
+  #local Iris__BH_Ax = Iris__BH_A.x; #local Iris__BH_Ay = Iris__BH_A.y; #local Iris__BH_Az = Iris__BH_A.z;
+  #local Iris__BH_W = Iris__Shell_Fade_Depth / 2 * (Iris__BH_Far - Iris__BH_Near);
+  #local Iris__BH_N = Iris__BH_Near; #local Iris__BH_F = Iris__BH_Far;
+  #local Iris__BH_Fd = Iris__Shell_Fade_Deg;
+  #local Iris__BH_R = function(x, y, z) { sqrt(pow(x - Iris__BH_Ex, 2) + pow(y - Iris__BH_Ey, 2) + pow(z - Iris__BH_Ez, 2)) }
+  #local Iris__BH_Alpha = function(x, y, z) {
+    degrees(acos(max(-1, min(1, ((x - Iris__BH_Ex) * Iris__BH_Ax + (y - Iris__BH_Ey) * Iris__BH_Ay + (z - Iris__BH_Ez) * Iris__BH_Az)
+                                / max(1e-30, Iris__BH_R(x, y, z)))))) }
+  #local Iris__BH_Step = function(Iris__T) { pow(max(0, min(1, Iris__T)), 3) * (10 - 15 * max(0, min(1, Iris__T)) + 6 * pow(max(0, min(1, Iris__T)), 2)) }
+  #declare Iris__Shell_Fade = function(x, y, z) {
+    Iris__BH_Step((Iris__BH_Alpha(x, y, z) - Iris__BH_Lo0) / Iris__BH_Fd) * Iris__BH_Step((Iris__BH_Hi0 - Iris__BH_Alpha(x, y, z)) / Iris__BH_Fd)
+    * Iris__BH_Step((Iris__BH_R(x, y, z) - Iris__BH_N) / Iris__BH_W) * Iris__BH_Step((Iris__BH_F - Iris__BH_R(x, y, z)) / Iris__BH_W) }
+  // Above 0 where a point lies clearly outside the shell (a rain not inside it).
+  #local Iris__BH_Tol = 1e-6 * (1 + Iris__BH_Far);
+  #declare Iris__Shell_Outside = function(x, y, z) {
+    max(Iris__BH_Lo0 - 0.01 - Iris__BH_Alpha(x, y, z), Iris__BH_Alpha(x, y, z) - Iris__BH_Hi0 - 0.01,
+        Iris__BH_N - Iris__BH_Tol - Iris__BH_R(x, y, z), Iris__BH_R(x, y, z) - Iris__BH_F - Iris__BH_Tol) }
   // The rain macros know it by its box: each ray from Eye crosses it from Near to Far.
-  #declare Iris__Shell_Lo = min_extent(Shell); #declare Iris__Shell_Hi = max_extent(Shell);
-  #declare Iris__Shell_Eye = Eye; #declare Iris__Shell_Near = Near; #declare Iris__Shell_Far = Far;
-  object { Shell }
+  #declare Iris__Shell_Lo = min_extent(Iris__BH_Shell); #declare Iris__Shell_Hi = max_extent(Iris__BH_Shell);
+  #declare Iris__Shell_Eye = Iris__BH_Eye; #declare Iris__Shell_Near = Iris__BH_Near; #declare Iris__Shell_Far = Iris__BH_Far;
+  object { Iris__BH_Shell }
 #end
 
 // ---- placing the bow -----------------------------------------------------------------

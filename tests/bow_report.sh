@@ -6,7 +6,7 @@
 # circles in view within 0.03 of the circles' crossings with the rain's pixels; a camera
 # that is not a perspective one (a fisheye) gets no made-up point, only the rain pixel
 # nearest to it, and its bows' shares still; Iris_Bow_Shell puts rain where the bows are,
-# both whole in that view, and none nearer the antisolar point.
+# both whole in that view, and none nearer the antisolar point; its edges fade (no step).
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
@@ -54,8 +54,8 @@ sed -i 's/^Iris_Rain(.*/Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.002)/' "$
 if AA=0 "$ROOT/tests/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/s.log" 2>&1; then
     b=$(ls -td "$BANDS"/fisheye-*/96x96-fast-* | head -1)/bows.txt
     lo=$(awk '/Iris_Band_Bow1_Deg/ { gsub(/.*\{|\}.*/, ""); n = split($0, a, ","); m = a[1]; for (i = 2; i <= n; i++) if (a[i] + 0 < m + 0) m = a[i]; print m }' "$TABLES/iris_bands.inc")
-    check "Iris_Bow_Shell: no rain nearer the antisolar point than 4 deg inside the primary ($(val nearest_deg "$b") deg, primary $lo deg at the shortest band)" \
-        awk -v n="$(val nearest_deg "$b")" -v lo="$lo" 'BEGIN { exit !(n != "" && n > lo - 4 - 1.5 && n < lo - 4 + 1.5) }'
+    check "Iris_Bow_Shell: no rain nearer the antisolar point than 8 deg inside the primary, where its fade ends ($(val nearest_deg "$b") deg, primary $lo deg at the shortest band)" \
+        awk -v n="$(val nearest_deg "$b")" -v lo="$lo" 'BEGIN { exit !(n != "" && n > lo - 8 - 1.5 && n < lo - 8 + 1.5) }'
     check "Iris_Bow_Shell: both bows whole in view ($(val primary_in_view "$b"), $(val secondary_in_view "$b"))" \
         bash -c "$(declare -f near); near '$(val primary_in_view "$b")' 1 0.001 && near '$(val secondary_in_view "$b")' 1 0.001"
 else
@@ -111,4 +111,29 @@ for cam in 0 1 2 3; do
         not_ok "camera $cam renders ($(tail -1 "$TMP/w$cam.log"))"
     fi
 done
+# Iris_Bow_Shell's edges fade: along a row from the antisolar point (the image's centre,
+# 130 deg wide, 480 px: 0.15-0.6 deg a pixel), each band's largest pixel-to-pixel jump of
+# the rain's light (RAIN_OUT=1's rain.exr) inside the shell's inner edge (3 deg inside the
+# shortest band's primary on) under 0.15 of that band's largest across its primary, and
+# outside its outer edge under 0.02 (the hard-edged shell: 0.36 and 0.053).
+cat >"$TMP/fade.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#declare Eye = <0, 0, 0>;
+Iris_Sun(<0, 0, -1>, 1)
+Iris_Camera(Eye, <0, 0, 1>, 130)
+Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.004)
+POV
+if w=$(AA=0 RAIN_OUT=1 render_dir "$TMP/fade.log" "$TMP/fade.pov" 480 12); then
+    b1=$(sed -n 's/.*Iris_Band_Bow1_Deg = array\[[0-9]*\] {\(.*\)};/\1/p' "$TABLES/iris_bands.inc" | tr -d ' ')
+    b2=$(sed -n 's/.*Iris_Band_Bow2_Deg = array\[[0-9]*\] {\(.*\)};/\1/p' "$TABLES/iris_bands.inc" | tr -d ' ')
+    read -r ri ki ro ko < <(oiiotool --dumpdata "$w/rain.exr" | awk -v W=480 -v H=12 -v F=130 -v B1="$b1" -v B2="$b2" -f "$ROOT/tests/shell_jumps.awk")
+    check "Iris_Bow_Shell's inner edge fades: its largest jump $ri of the primary's (band $ki) < 0.15" \
+        awk -v r="$ri" 'BEGIN { exit !(r != "" && r < 0.15) }'
+    check "Iris_Bow_Shell's outer edge fades: its largest jump $ro of the primary's (band $ko) < 0.02" \
+        awk -v r="$ro" 'BEGIN { exit !(r != "" && r < 0.02) }'
+else
+    not_ok "Iris_Bow_Shell seen from its antisolar point renders ($(tail -1 "$TMP/fade.log"))"
+fi
 tap_status
