@@ -231,14 +231,22 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
     v->secondary.deg = secondary_deg;
     v->nearest_deg = INFINITY;
     int w = g->w / ss, h = g->h / ss;
+    double tail = rain_noise_tail(g);
     for (int y = 0; y < g->h; y++)
         for (int x = 0; x < g->w; x++) {
             const RainSample *s = &g->at[(size_t)y * g->w + x];
             if (!(s->s > 0))
                 continue;
+            v->seen++;
             float psi = psi_at(az, g, x, y);
-            if (!isfinite(psi))
+            if (!isfinite(psi)) { /* the probe sees no rain here: the rain is seen in a mirror */
+                v->mirrored++;
                 continue;
+            }
+            if (rain_mixed(g, x, y, tail)) {
+                v->mixed++;
+                continue;
+            }
             v->rain++;
             if (s->alpha < v->nearest_deg) {
                 v->nearest_deg = s->alpha;
@@ -256,8 +264,10 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
         }
     circle_arcs(pbin, &v->primary);
     circle_arcs(sbin, &v->secondary);
-    if (v->rain == 0)
+    if (v->seen == 0)
         return -1;
+    if (v->rain == 0)
+        return 0;
     /* The fit: one point per probe pixel with rain, at the grey sub-pixel under its centre
      * (its α, and ψ interpolated there). */
     FitPoint *pt = malloc(sizeof *pt * (size_t)az->w * az->h);
@@ -267,7 +277,7 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
             int gx = (int)((px + 0.5) * g->w / az->w), gy = (int)((py + 0.5) * g->h / az->h);
             const RainSample *s = &g->at[(size_t)gy * g->w + gx];
             float psi = s->s > 0 ? psi_at(az, g, gx, gy) : NAN;
-            if (!isfinite(psi))
+            if (!isfinite(psi) || rain_mixed(g, gx, gy, tail))
                 continue;
             double a = s->alpha * DEG, p = psi * DEG;
             pt[n] = (FitPoint){ 2 * (gx + 0.5) / g->w - 1, 2 * (gy + 0.5) / g->h - 1,
@@ -289,9 +299,30 @@ static void circle_text(const char *name, const BowCircle *c, FILE *f)
         fprintf(f, " deg)");
 }
 
+/* How much of the rain in view is not seen directly, in percent. */
+static double indirect_pct(const BowView *v) { return v->seen ? 100.0 * (v->mirrored + v->mixed) / v->seen : 0; }
+
+/* Where the rain not seen directly is seen: in mirrors or water (the probe does not see
+ * it), through glass (its angles mixed along the ray), or both. */
+static const char *indirect_where(const BowView *v)
+{
+    if (v->mixed == 0)
+        return "in mirrors or water";
+    if (v->mirrored == 0)
+        return "through glass or in curved mirrors (its angles vary along the ray)";
+    return "in mirrors, water or glass";
+}
+
 void bowview_print(const BowView *v, int w, int h, FILE *f)
 {
     fprintf(f, "compositor: bows: ");
+    int most_indirect = 2 * (v->mirrored + v->mixed) > v->seen;
+    if (v->rain == 0) {
+        fprintf(f, "no rain is seen directly: all the rain in view is seen %s (its bows stand where they show "
+                   "them); the antisolar point is not located%s\n",
+                indirect_where(v), v->mixed > v->mirrored ? ", or the rain is lit for an eye that is not the camera's" : "");
+        return;
+    }
     if (v->fitted) {
         const char *where = v->x_px >= 0 && v->x_px <= w && v->y_px >= 0 && v->y_px <= h ? "in the view"
                             : v->y_px > h ? "below the view" : v->y_px < 0 ? "above the view"
@@ -300,14 +331,31 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
             fprintf(f, "the antisolar point is behind the camera (it looks towards the sun's side)");
         else
             fprintf(f, "the antisolar point is at pixel (%.0f, %.0f), %s", v->x_px, v->y_px, where);
+    } else if (most_indirect) {
+        /* Not a kind of camera: most rain is not seen directly, and what is says too little. */
+        fprintf(f, "the antisolar point is not located: most of the rain in view (%.0f %%) is seen %s, not "
+                   "directly",
+                indirect_pct(v), indirect_where(v));
+        fprintf(f, ", and the rain seen directly (%.0f %%) is too little to locate it", 100.0 - indirect_pct(v));
+        if (v->mixed > v->mirrored)
+            fprintf(f, " (or the rain is lit for an eye that is not the camera's)");
+    } else if (v->fit_rms_px == 0 || !isfinite(v->fit_rms_px)) {
+        fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
+                   "too little rain seen directly to fit a camera to it)",
+                v->nearest_deg, v->nearest_x, v->nearest_y);
     } else {
         fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
                    "the rain's angles fit no perspective camera, %.1f px off: another kind of camera, the rain's "
-                   "eye not the camera's, most rain seen through glass or in mirrors, or a lens too narrow "
-                   "for the light probe's azimuths, which it keeps to 0.2 deg)",
+                   "eye not the camera's, or a lens too narrow for the light probe's azimuths, which it keeps "
+                   "to 0.2 deg)",
                 v->nearest_deg, v->nearest_x, v->nearest_y, v->fit_rms_px);
     }
     fprintf(f, "; ");
+    if (most_indirect && !v->fitted)
+        fprintf(f, "of the rain seen directly: ");
+    else if (v->mirrored + v->mixed > 0 && 100 * (v->mirrored + v->mixed) >= v->seen)
+        fprintf(f, "of the rain seen directly (%.0f %% of the rain in view; the rest seen %s): ", 100.0 - indirect_pct(v),
+                indirect_where(v));
     circle_text("primary", &v->primary, f);
     fprintf(f, ", ");
     circle_text("secondary", &v->secondary, f);
@@ -322,7 +370,9 @@ int bowview_write(const BowView *v, int w, int h, const char *path)
     FILE *f = fopen(tmp, "w"); /* renamed into place whole: never half a report */
     if (!f)
         return -1;
-    fprintf(f, "width=%d\nheight=%d\nrain_subpixels=%d\nfitted=%d\n", w, h, v->rain, v->fitted);
+    fprintf(f, "width=%d\nheight=%d\nrain_subpixels=%d\nrain_seen_subpixels=%d\nrain_mirrored_subpixels=%d\n"
+               "rain_mixed_subpixels=%d\nfitted=%d\n",
+            w, h, v->rain, v->seen, v->mirrored, v->mixed, v->fitted);
     if (v->fitted)
         fprintf(f, "antisolar_x=%.3f\nantisolar_y=%.3f\nantisolar_behind=%d\n", v->x_px, v->y_px, v->behind);
     fprintf(f, "fit_rms_px=%.4f\nnearest_deg=%.4f\nnearest_x=%.2f\nnearest_y=%.2f\n", v->fit_rms_px,

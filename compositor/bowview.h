@@ -10,7 +10,10 @@
  * puts the direction α = 0: the image position as a projective map of the direction
  * (α, ψ), fitted to the rain's pixels (a 3x3 homography); a camera that is not a
  * perspective one (or an eye not the camera's) leaves the fit's error large, and then only
- * the rain pixel nearest the point is given. */
+ * the rain pixel nearest the point is given. Only the rain seen directly counts: the rain
+ * the probe does not see (iris.inc draws it there not to be seen in mirrors) and the rain
+ * whose angles mix along its ray (rain_mixed: through glass) is counted apart, and when it
+ * is most of the rain in view the report says so. */
 #ifndef IRIS_BOWVIEW_H
 #define IRIS_BOWVIEW_H
 
@@ -37,7 +40,12 @@ typedef struct {
 
 typedef struct {
     BowCircle primary, secondary;
-    int rain;                   /* rain sub-pixels the probe saw */
+    int rain;                   /* rain sub-pixels seen directly: the probe saw them (it sees
+                                 * no rain in mirrors or water), their angles not mixed */
+    int seen;                   /* rain sub-pixels in view, however seen (the grey pass) */
+    int mirrored;               /* of those, not in the probe: seen in mirrors or water */
+    int mixed;                  /* of those, in the probe but their angles mixed along the
+                                 * ray (glass, or an eye not the camera's) */
     int fitted;                 /* the perspective fit held */
     double x_px, y_px;          /* the antisolar point, output pixels from the top left */
     int behind;                 /* it lies behind the camera */
@@ -50,7 +58,7 @@ typedef struct {
 double bowview_peak_deg(const PhaseSet *ps, int k, double lo, double hi);
 
 /* Measures the view; g's sub-pixels are ss x ss per output pixel. Returns 0, or -1 when
- * the probe saw no rain (v->rain = 0). */
+ * no rain is in view (v->seen = 0). */
 int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
                     BowView *v);
 

@@ -252,6 +252,27 @@ static double var_noise_tail(const RainSample *sub, size_t w, size_t h)
     return tail;
 }
 
+double rain_noise_tail(const RainGrey *g) { return var_noise_tail(g->at, (size_t)g->w, (size_t)g->h); }
+
+/* Sub-pixel i at (x, y) mixes angles (see rain.h): its extra variance in *extra, its
+ * footprint's slopes in *gx, *gy. */
+static int mixed_at(const RainSample *sub, size_t i, size_t x, size_t y, size_t w, size_t h, double tail,
+                    double *extra, double *gx, double *gy)
+{
+    *extra = extra_var(sub, i, x, y, w, h, gx, gy);
+    /* A sub-pixel whose neighbours along an axis are all unlit (the rain's edge, a
+     * fisheye's rim) has no measured footprint there: it is not taken for a mixed one. */
+    int known = footprint_known(sub, i, 1, x > 0, x + 1 < w) && footprint_known(sub, i, w, y > 0, y + 1 < h);
+    return known && *extra > MIXED_VAR_DEG2 && *extra > 4.0 * sub[i].var_noise && *extra > 4.0 * tail;
+}
+
+int rain_mixed(const RainGrey *g, int x, int y, double tail)
+{
+    double extra, gx, gy;
+    size_t i = (size_t)y * g->w + x;
+    return g->at[i].s > 0 && mixed_at(g->at, i, (size_t)x, (size_t)y, (size_t)g->w, (size_t)g->h, tail, &extra, &gx, &gy);
+}
+
 /* Whether sub-pixel (x, y) of g is inside and lit. */
 static int lit_at(const RainGrey *g, int x, int y)
 {
@@ -362,11 +383,9 @@ int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const Rai
             if (!(sub[i].s > 0))
                 continue;
             st->rain_pixels++;
-            double gx, gy, extra = extra_var(sub, i, x, y, w, h, &gx, &gy), wa = gx, wb = gy;
-            /* A sub-pixel whose neighbours along an axis are all unlit (the rain's edge, a
-             * fisheye's rim) has no measured footprint there: it is not taken for a mixed one. */
-            int known = footprint_known(sub, i, 1, x > 0, x + 1 < w) && footprint_known(sub, i, w, y > 0, y + 1 < h);
-            int mixed = known && extra > MIXED_VAR_DEG2 && extra > 4.0 * sub[i].var_noise && extra > 4.0 * tail;
+            double gx, gy, extra;
+            int mixed = mixed_at(sub, i, x, y, w, h, tail, &extra, &gx, &gy);
+            double wa = gx, wb = gy;
             if (mixed) {
                 /* Several angles in one pixel (rain seen directly and reflected, say): a box
                  * as wide as the measured spread, instead of the footprint's. */

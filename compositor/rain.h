@@ -89,6 +89,12 @@ void rain_grey_free(RainGrey *g);
  * sub-pixel): along x into *gx, along y into *gy; 0 along an axis with none. */
 void rain_footprint(const RainGrey *g, int x, int y, double *gx, double *gy);
 
+/* Whether lit sub-pixel (x, y) of g sees α spread far wider than its footprint (angles
+ * mixed along its ray or within it: a mirror or glass, or an eye not the camera's), as
+ * rain_add_grey counts mixed_pixels; tail: rain_noise_tail(g), the scene's noise. */
+double rain_noise_tail(const RainGrey *g);
+int rain_mixed(const RainGrey *g, int x, int y, double tail);
+
 /* The bow's local direction t at sub-pixel (x, y), as cos 2t and sin 2t (t from the image's
  * x axis towards its top): perpendicular to the gradient of α fitted over the lit
  * sub-pixels within RAIN_ORIENT_REACH of it. Returns 0, or -1 where it is unknown (too

@@ -17,7 +17,8 @@
 //             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
 //   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
 //   4 light   the light probe: the rain lit as rendered (red) and from just beyond its box
-//             (green), and the azimuth round the antisolar point (blue / green)
+//             (green), and the azimuth round the antisolar point (blue / green); the rain
+//             seen directly only (no_reflection), not in mirrors or water
 // With Declare=Iris__Radiosity_Cache=1 (iris, when the scene pass left radiosity's
 // cache for the pass to load) the pass does no radiosity pretrace of its own.
 // The compositor takes each rain pass minus a scene pass sampled the same way, so only
@@ -1123,7 +1124,9 @@
   #if (Kind = Iris__Container_Shell) #local Near = Iris__Shell_Near; #local Far = Iris__Shell_Far; #end
   #local Interval = Iris__Interval_Fn(E, Kind, Lo_V, Hi_V, Near, Far, N, Kv, L, Lo, Hi, Ks, Rain_F)
   #if (!Water)
-    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Mask, Sun, N, Interval, Extinction, Casts, (Iris_Rain_Reflected ? 0 : 1))
+    // The light probe sees the rain directly only (the bows' report counts that rain).
+    Iris__Rain_Copy(Shape, E, Lit, L, Pos, C, G, Sigma, Mask, Sun, N, Interval, Extinction, Casts,
+                    (Iris_Rain_Reflected & Iris__Pass_Kind != Iris__Kind_Light ? 0 : 1))
   #else
     // Seen in the water, from the mirrored eye: a shell round the eye is no shell round it.
     #local E_M = <E.x, 2 * H - E.y, E.z>;
@@ -1215,8 +1218,8 @@
 // elsewhere: Iris_Rain(Iris_Bow_Shell(Eye, 300, 600), Eye, 0.002). Its edges do not show:
 // the rain macros give a rain inside it the density Iris__Shell_Fade, falling smoothly
 // (6t^5 - 15t^4 + 10t^3, flat at both ends) to 0 over Iris__Shell_Fade_Deg more each way
-// and over the first and last Iris__Shell_Fade_Depth of its depth (its optical depth
-// along each ray 1 - Iris__Shell_Fade_Depth of a full shell's).
+// and over the first and last Iris__Shell_Fade_Depth / 2 of its depth (its optical depth
+// along each ray 1 - Iris__Shell_Fade_Depth / 2 of a full shell's).
 #declare Iris__Shell_Fade_Deg = 4;
 #declare Iris__Shell_Fade_Depth = 0.1;
 #macro Iris_Bow_Shell(Iris__BH_Eye, Iris__BH_Near, Iris__BH_Far)

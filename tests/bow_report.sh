@@ -136,4 +136,44 @@ if w=$(AA=0 RAIN_OUT=1 render_dir "$TMP/fade.log" "$TMP/fade.pov" 480 12); then
 else
     not_ok "Iris_Bow_Shell seen from its antisolar point renders ($(tail -1 "$TMP/fade.log"))"
 fi
+# Rain seen in a mirror: the report counts only the rain seen directly (the light probe
+# sees no rain in mirrors) and says how much is seen in mirrors, not a kind of camera. A
+# mirror across 85 % of the view (the rain behind the camera in it, the rest seen directly
+# on either side): the antisolar point located from that rest where Iris_Bow_Where puts
+# it, within 0.5 px; a mirror across all of it: no rain seen directly, said so.
+cat >"$TMP/mirror.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#declare Eye = <0, 0, 0>;
+#declare Look = <0, 0, 1>;
+camera { location Eye look_at Look angle 60 right x * image_width / image_height }
+#declare Sun = Iris_Bow_Sun(Eye, Look, 60);
+Iris_Sun(Sun, 1)
+Iris_Bow_Where(Eye, Look, 60, Sun)
+#ifndef (Half) #declare Half = 2.45; #end
+box { <-Half, -10, 5>, <Half, 10, 5.01> pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 } }
+Iris_Rain(difference { sphere { Eye, 100 } sphere { Eye, 50 } }, Eye, 0.002)
+POV
+if w=$(AA=0 render_dir "$TMP/m1.log" "$TMP/mirror.pov" 160 120); then
+    b=$w/bows.txt
+    line=$(grep -m1 '^compositor: bows:' "$TMP/m1.log")
+    check "a mirror across 85 % of the view: the report says how much of the rain is seen directly, the rest in mirrors (${line#compositor: bows: })" \
+        grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), below the view; of the rain seen directly (1[0-9] % of the rain in view; the rest seen in mirrors or water): primary' "$TMP/m1.log"
+    check "a mirror across 85 % of the view: $(val rain_mirrored_subpixels "$b") of $(val rain_seen_subpixels "$b") rain sub-pixels seen in it (over 75 %)" \
+        awk -v m="$(val rain_mirrored_subpixels "$b")" -v n="$(val rain_seen_subpixels "$b")" 'BEGIN { exit !(n > 0 && m > 0.75 * n) }'
+    px=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*Iris_Bow_Where: .*pixel (\([-0-9.]*\), \([-0-9.]*\)).*/\1 \2/p' | head -1)
+    read -r x y <<<"$px"
+    check "a mirror across 85 % of the view: the antisolar point located from the rain seen directly ($(val antisolar_x "$b"), $(val antisolar_y "$b")) where Iris_Bow_Where puts it ($x, $y), within 0.5 px" \
+        bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.5 && near '$(val antisolar_y "$b")' '$y' 0.5"
+else
+    not_ok "a mirror across 85 % of the view renders ($(tail -1 "$TMP/m1.log"))"
+fi
+if AA=0 DECLARES="Declare=Half=10" "$ROOT/tests/render.sh" "$TMP/mirror.pov" 160 120 >"$TMP/m2.log" 2>&1; then
+    line=$(grep -m1 '^compositor: bows:' "$TMP/m2.log")
+    check "a mirror across the whole view: no rain seen directly, said so, no kind of camera named (${line#compositor: bows: })" \
+        bash -c "grep -q '^compositor: bows: no rain is seen directly: all the rain in view is seen in mirrors or water' '$TMP/m2.log' && ! grep -q 'kind of camera' '$TMP/m2.log'"
+else
+    not_ok "a mirror across the whole view renders ($(tail -1 "$TMP/m2.log"))"
+fi
 tap_status
