@@ -222,6 +222,18 @@ static float psi_at(const BowAzimuth *az, const RainGrey *g, int x, int y)
     return (float)(a < 0 ? a + 360 : a);
 }
 
+/* Whether the probe pixel under grey sub-pixel (x, y) saw rain: it sees the rain seen
+ * directly only, so where it saw none the grey pass's rain is seen in a mirror. */
+static int probe_sees(const BowAzimuth *az, const RainGrey *g, int x, int y)
+{
+    int px = (int)((x + 0.5) * az->w / g->w), py = (int)((y + 0.5) * az->h / g->h);
+    if (px >= az->w)
+        px = az->w - 1;
+    if (py >= az->h)
+        py = az->h - 1;
+    return isfinite(az->psi_deg[(size_t)py * az->w + px]);
+}
+
 int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
                     BowView *v)
 {
@@ -238,7 +250,7 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
             if (!(s->s > 0))
                 continue;
             v->seen++;
-            float psi = psi_at(az, g, x, y);
+            float psi = probe_sees(az, g, x, y) ? psi_at(az, g, x, y) : NAN;
             if (!isfinite(psi)) { /* the probe sees no rain here: the rain is seen in a mirror */
                 v->mirrored++;
                 continue;

@@ -363,6 +363,46 @@ static void test_bowview(void)
            v.fit_rms_px, v.primary.in_view, v.secondary.in_view, v.nearest_deg);
     rain_grey_free(&g);
     free(az.psi_deg);
+    /* A mirror across the right three quarters: the probe sees no rain there (iris.inc's
+     * probe sees the rain directly only), the grey pass the rain it reflects. The point
+     * is located from the rest (within 1 px: the fit from a quarter of the view), and the
+     * report says how much is seen in mirrors. */
+    c = tc_make(96, 72, 0, f, 40.3, 101.7);
+    tc_passes(&c, &g, &az, keep_all);
+    for (int y = 0; y < az.h; y++)
+        for (int x = az.w / 4; x < az.w; x++)
+            az.psi_deg[(size_t)y * az.w + x] = NAN;
+    rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    char line[1024] = "";
+    FILE *t = tmpfile();
+    if (t) {
+        bowview_print(&v, 96, 72, t);
+        rewind(t);
+        if (!fgets(line, sizeof line, t))
+            line[0] = 0;
+        fclose(t);
+    }
+    tap_ok(rc == 0 && v.fitted && fabs(v.x_px - 40.3) < 1 && fabs(v.y_px - 101.7) < 1 &&
+               v.mirrored > 0.7 * v.seen && v.rain + v.mirrored + v.mixed == v.seen &&
+               strstr(line, "of the rain seen directly (2") && strstr(line, "the rest seen in mirrors or water"),
+           "bowview: rain mostly in a mirror: located from the rest at (%.2f, %.2f), %d of %d sub-pixels in the "
+           "mirror: %s", v.x_px, v.y_px, v.mirrored, v.seen, line);
+    /* The whole view a mirror: no rain seen directly, said so, no kind of camera named. */
+    for (size_t i = 0; i < (size_t)az.w * az.h; i++)
+        az.psi_deg[i] = NAN;
+    rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    line[0] = 0;
+    if ((t = tmpfile())) {
+        bowview_print(&v, 96, 72, t);
+        rewind(t);
+        if (!fgets(line, sizeof line, t))
+            line[0] = 0;
+        fclose(t);
+    }
+    tap_ok(rc == 0 && v.rain == 0 && !v.fitted && strstr(line, "no rain is seen directly") && !strstr(line, "camera"),
+           "bowview: all the rain in a mirror: %s", line);
+    rain_grey_free(&g);
+    free(az.psi_deg);
     /* No rain at all. */
     c = tc_make(16, 12, 0, 16, 8, 6);
     tc_passes(&c, &g, &az, keep_all);
