@@ -157,36 +157,60 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* The perspective fit, refitted twice without the points far off it (rain seen in mirrors
- * or through glass): beyond 3 times the median error, or 1 px. */
-static void fit_point(FitPoint *pt, int n, int w, int hh, BowView *v)
+/* The perspective fit, robust to rain seen otherwise than directly that the probe and
+ * the mixing test let through (through rippled water, say: smooth but off the camera):
+ * first refitted to the better half of the points (those within the median error, or 1
+ * px), FIT_TRIM_ROUNDS times, then to every point within 3 times the median error of
+ * those (or 1 px), twice. It holds when those points are at least half of them and
+ * within FIT_MAX_RMS_PX. */
+#define FIT_TRIM_ROUNDS 4
+static void fit_point(FitPoint *pt, int n, int w, int hh, BowView *v, double hout[9], double *keep_out)
 {
-    double h[9], rms = 0, *e2 = malloc(sizeof(double) * (size_t)n);
-    int used = 0;
-    for (int round = 0; e2 && round < 3; round++) {
+    double h[9], rms = 0, *e2 = malloc(sizeof(double) * (size_t)n), *all = malloc(sizeof(double) * (size_t)n);
+    int used = 0, rounds = FIT_TRIM_ROUNDS + 3;
+    for (int round = 0; e2 && all && round < rounds; round++) {
         fit_homography(pt, n, h);
         double sum = 0;
         used = 0;
-        for (int i = 0; i < n; i++)
+        for (int i = 0; i < n; i++) {
+            all[i] = fit_err2(h, &pt[i], w, hh);
             if (pt[i].use) {
-                e2[used++] = fit_err2(h, &pt[i], w, hh);
-                sum += e2[used - 1];
+                e2[used++] = all[i];
+                sum += all[i];
             }
+        }
         rms = used ? sqrt(sum / used) : INFINITY;
-        if (round == 2 || used == 0)
+        if (round == rounds - 1 || used == 0)
             break;
-        qsort(e2, (size_t)used, sizeof *e2, cmp_double);
-        double keep = fmax(9 * e2[used / 2], 1.0);
+        double keep;
+        if (round < FIT_TRIM_ROUNDS) {
+            memcpy(e2, all, sizeof(double) * (size_t)n);
+            qsort(e2, (size_t)n, sizeof *e2, cmp_double);
+            keep = fmax(e2[n / 2], 1.0);
+        } else {
+            qsort(e2, (size_t)used, sizeof *e2, cmp_double);
+            keep = fmax(9 * e2[used / 2], 1.0);
+        }
         for (int i = 0; i < n; i++)
-            pt[i].use = pt[i].use && fit_err2(h, &pt[i], w, hh) <= keep;
+            pt[i].use = all[i] <= keep;
+        *keep_out = keep;
+    }
+    if (!e2 || !all)
+        used = 0;
+    int half = 2 * used >= n;
+    if (!half && all) { /* the error over every point, as the report gives it */
+        double sum = 0;
+        for (int i = 0; i < n; i++)
+            sum += all[i];
+        rms = sqrt(sum / n);
     }
     free(e2);
-    if (!e2)
-        used = 0;
+    free(all);
     v->fit_rms_px = rms;
-    v->fitted = used >= FIT_MIN_POINTS && isfinite(rms) && rms <= FIT_MAX_RMS_PX && h[8] != 0;
+    v->fitted = half && used >= FIT_MIN_POINTS && isfinite(rms) && rms <= FIT_MAX_RMS_PX && h[8] != 0;
     if (!v->fitted)
         return;
+    memcpy(hout, h, sizeof h);
     v->x_px = (h[2] / h[8] + 1) * 0.5 * w;
     v->y_px = (h[5] / h[8] + 1) * 0.5 * hh;
     double zs = 0; /* the side of the camera the rain's directions are on */
@@ -234,6 +258,60 @@ static int probe_sees(const BowAzimuth *az, const RainGrey *g, int x, int y)
     return isfinite(az->psi_deg[(size_t)py * az->w + px]);
 }
 
+/* Whether α jumps about at lit sub-pixel (x, y): along x or y, with both neighbours lit,
+ * its second difference above JUMPY_DEG and above its slope. Rain seen directly has α
+ * smooth across the image (its second difference a small part of its slope, but at the
+ * antisolar point itself); rain seen through rippled water or uneven glass does not. */
+#define JUMPY_DEG 0.5
+static int probe_sees(const BowAzimuth *az, const RainGrey *g, int x, int y);
+static int jumpy(const RainGrey *g, const BowAzimuth *az, int x, int y)
+{
+    const RainSample *s = g->at;
+    size_t i = (size_t)y * g->w + x;
+    for (int axis = 0; axis < 2; axis++) {
+        size_t step = axis ? (size_t)g->w : 1;
+        int has_prev = axis ? y > 0 : x > 0, has_next = axis ? y + 1 < g->h : x + 1 < g->w;
+        if (!has_prev || !has_next || !(s[i - step].s > 0) || !(s[i + step].s > 0))
+            continue;
+        /* Beside a mirror's edge its neighbour sees other angles: not a jump of its own. */
+        if (!probe_sees(az, g, axis ? x : x - 1, axis ? y - 1 : y) || !probe_sees(az, g, axis ? x : x + 1, axis ? y + 1 : y))
+            continue;
+        /* At the antisolar point α = |the angle| has a kink: within two steps of it. */
+        if (s[i].alpha <= 2 * fmax(fabs(s[i + step].alpha - s[i].alpha), fabs(s[i].alpha - s[i - step].alpha)))
+            continue;
+        double d1 = 0.5 * fabs(s[i + step].alpha - s[i - step].alpha);
+        double d2 = fabs(s[i + step].alpha - 2.0 * s[i].alpha + s[i - step].alpha);
+        if (d2 > JUMPY_DEG && d2 > d1)
+            return 1;
+    }
+    return 0;
+}
+
+/* How grey sub-pixel (x, y), lit, is seen: 0 in a mirror (the probe sees no rain there), 1
+ * otherwise than directly (its angles mixed or jumping: glass, rippled water), 2 directly,
+ * its azimuth into *psi. */
+static int seen_how(const RainGrey *g, const BowAzimuth *az, int x, int y, double tail, float *psi)
+{
+    *psi = probe_sees(az, g, x, y) ? psi_at(az, g, x, y) : NAN;
+    if (!isfinite(*psi))
+        return 0;
+    return rain_mixed(g, x, y, tail) || jumpy(g, az, x, y) ? 1 : 2;
+}
+
+/* How far off the fitted camera a sub-pixel may lie and count as seen directly, besides
+ * the fit's own bound: ψ interpolated from the quarter-size probe, from one side at the
+ * rain's edges, is off by up to half a probe pixel. */
+#define SUB_OFF_PX 3.0
+
+/* The unit direction of (α, ψ) in the antisolar frame. */
+static void direction(double alpha_deg, double psi_deg, double d[3])
+{
+    double a = alpha_deg * DEG, p = psi_deg * DEG;
+    d[0] = sin(a) * cos(p);
+    d[1] = sin(a) * sin(p);
+    d[2] = cos(a);
+}
+
 int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
                     BowView *v)
 {
@@ -243,19 +321,45 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
     v->secondary.deg = secondary_deg;
     v->nearest_deg = INFINITY;
     int w = g->w / ss, h = g->h / ss;
-    double tail = rain_noise_tail(g);
+    double tail = rain_noise_tail(g), hfit[9] = { 0 }, keep = 0;
+    float psi;
+    /* The fit first: one point per probe pixel with rain seen directly, at the grey
+     * sub-pixel under its centre (its α, and ψ interpolated there). */
+    FitPoint *pt = malloc(sizeof *pt * (size_t)az->w * az->h);
+    int n = 0;
+    for (int py = 0; pt && py < az->h; py++)
+        for (int px = 0; px < az->w; px++) {
+            int gx = (int)((px + 0.5) * g->w / az->w), gy = (int)((py + 0.5) * g->h / az->h);
+            const RainSample *s = &g->at[(size_t)gy * g->w + gx];
+            if (!(s->s > 0) || seen_how(g, az, gx, gy, tail, &psi) != 2)
+                continue;
+            pt[n] = (FitPoint){ 2 * (gx + 0.5) / g->w - 1, 2 * (gy + 0.5) / g->h - 1, { 0, 0, 0 }, 1 };
+            direction(s->alpha, psi, pt[n].d);
+            n++;
+        }
+    if (pt && n >= FIT_MIN_POINTS)
+        fit_point(pt, n, w, h, v, hfit, &keep);
+    free(pt);
+    /* Then every sub-pixel: with a perspective camera found, rain far off it is not seen
+     * directly either (through rippled water or glass that left its angles smooth). */
     for (int y = 0; y < g->h; y++)
         for (int x = 0; x < g->w; x++) {
             const RainSample *s = &g->at[(size_t)y * g->w + x];
             if (!(s->s > 0))
                 continue;
             v->seen++;
-            float psi = probe_sees(az, g, x, y) ? psi_at(az, g, x, y) : NAN;
-            if (!isfinite(psi)) { /* the probe sees no rain here: the rain is seen in a mirror */
+            int how = seen_how(g, az, x, y, tail, &psi);
+            if (how == 2 && v->fitted) {
+                FitPoint q = { 2 * (x + 0.5) / g->w - 1, 2 * (y + 0.5) / g->h - 1, { 0, 0, 0 }, 1 };
+                direction(s->alpha, psi, q.d);
+                if (fit_err2(hfit, &q, w, h) > fmax(keep, SUB_OFF_PX * SUB_OFF_PX))
+                    how = 1;
+            }
+            if (how == 0) {
                 v->mirrored++;
                 continue;
             }
-            if (rain_mixed(g, x, y, tail)) {
+            if (how == 1) {
                 v->mixed++;
                 continue;
             }
@@ -276,30 +380,7 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
         }
     circle_arcs(pbin, &v->primary);
     circle_arcs(sbin, &v->secondary);
-    if (v->seen == 0)
-        return -1;
-    if (v->rain == 0)
-        return 0;
-    /* The fit: one point per probe pixel with rain, at the grey sub-pixel under its centre
-     * (its α, and ψ interpolated there). */
-    FitPoint *pt = malloc(sizeof *pt * (size_t)az->w * az->h);
-    int n = 0;
-    for (int py = 0; pt && py < az->h; py++)
-        for (int px = 0; px < az->w; px++) {
-            int gx = (int)((px + 0.5) * g->w / az->w), gy = (int)((py + 0.5) * g->h / az->h);
-            const RainSample *s = &g->at[(size_t)gy * g->w + gx];
-            float psi = s->s > 0 ? psi_at(az, g, gx, gy) : NAN;
-            if (!isfinite(psi) || rain_mixed(g, gx, gy, tail))
-                continue;
-            double a = s->alpha * DEG, p = psi * DEG;
-            pt[n] = (FitPoint){ 2 * (gx + 0.5) / g->w - 1, 2 * (gy + 0.5) / g->h - 1,
-                                { sin(a) * cos(p), sin(a) * sin(p), cos(a) }, 1 };
-            n++;
-        }
-    if (pt && n >= FIT_MIN_POINTS)
-        fit_point(pt, n, w, h, v);
-    free(pt);
-    return 0;
+    return v->seen == 0 ? -1 : 0;
 }
 
 static void circle_text(const char *name, const BowCircle *c, FILE *f)

@@ -72,7 +72,9 @@
 //                                           (fractions of each circle inside the image)
 //   Iris_Bow_Sun(Eye, Look_At, Angle_Deg)   the direction to a sun that puts the primary
 //                                           across the view's centre (its top there):
-//                                           Iris_Sun(Iris_Bow_Sun(Eye, Look_At, 60), 1)
+//                                           Iris_Sun(Iris_Bow_Sun(Eye, Look_At, 60), 1);
+//                                           both take the camera's sky as +y, or as
+//                                           Iris_Bow_Sky if the scene declares it
 //   Iris_Water(Height, Region)              still water at y = Height inside Region: the bow
 //                                           seen in it, the reflection rainbow (call it
 //                                           after Iris_Sun, before the rain macros)
@@ -1272,15 +1274,18 @@
 #macro Iris__Bow_Primary_Deg() Iris_Band_Bow1_Deg[div(Iris_Band_Count, 2)] #end
 #macro Iris__Bow_Secondary_Deg() Iris_Band_Bow2_Deg[div(Iris_Band_Count, 2)] #end
 
-// The frame of a perspective camera at Iris__E looking at Iris__L, the sky +y:
-// Iris__Bow_V (the view's direction), _R (the image's right), _U (its up), all unit.
+// The frame of a perspective camera at Iris__E looking at Iris__L, its sky +y (or the
+// scene's Iris_Bow_Sky, declared for a camera whose sky is another, as POV-Ray's sky):
+// Iris__Bow_Sky_Dir (unit), Iris__Bow_V (the view's direction), _R (the image's right),
+// _U (its up), all unit, as POV-Ray makes them from look_at and sky.
 #macro Iris__Bow_Frame(Iris__E, Iris__L)
+  #ifdef (Iris_Bow_Sky) #declare Iris__Bow_Sky_Dir = vnormalize(Iris_Bow_Sky); #else #declare Iris__Bow_Sky_Dir = y; #end
   #if (vlength(Iris__L - Iris__E) = 0) #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: Look_At is at Eye" #end
   #declare Iris__Bow_V = vnormalize(Iris__L - Iris__E);
-  #if (vlength(vcross(y, Iris__Bow_V)) < 1e-9)
-    #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: the camera looks straight up or down, its sky (+y) gives the image no up: give it another Look_At"
+  #if (vlength(vcross(Iris__Bow_Sky_Dir, Iris__Bow_V)) < 1e-9)
+    #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: the camera looks straight along its sky (+y, or Iris_Bow_Sky), which gives the image no up: give it another Look_At"
   #end
-  #declare Iris__Bow_R = vnormalize(vcross(y, Iris__Bow_V));
+  #declare Iris__Bow_R = vnormalize(vcross(Iris__Bow_Sky_Dir, Iris__Bow_V));
   #declare Iris__Bow_U = vcross(Iris__Bow_V, Iris__Bow_R);
 #end
 
@@ -1375,13 +1380,13 @@
   Iris__Bow_Frame(Iris__BS_Eye, Iris__BS_Look_At)
   #local Iris__BS_P = radians(Iris__Bow_Primary_Deg());
   #local Iris__BS_Sun = vnormalize(sin(Iris__BS_P) * Iris__Bow_U - cos(Iris__BS_P) * Iris__Bow_V);
-  #if (Iris__BS_Sun.y < sin(radians(Iris__Bow_Sun_Min_Deg)))
+  #if (vdot(Iris__BS_Sun, Iris__Bow_Sky_Dir) < sin(radians(Iris__Bow_Sun_Min_Deg)))
     // The sun on the view's vertical plane, behind the camera, just above the horizon.
-    #local Iris__BS_H = vnormalize(<Iris__Bow_V.x, 0, Iris__Bow_V.z>);
-    #local Iris__BS_Sun = vnormalize(-cos(radians(Iris__Bow_Sun_Min_Deg)) * Iris__BS_H + sin(radians(Iris__Bow_Sun_Min_Deg)) * y);
+    #local Iris__BS_H = vnormalize(Iris__Bow_V - vdot(Iris__Bow_V, Iris__Bow_Sky_Dir) * Iris__Bow_Sky_Dir);
+    #local Iris__BS_Sun = vnormalize(-cos(radians(Iris__Bow_Sun_Min_Deg)) * Iris__BS_H + sin(radians(Iris__Bow_Sun_Min_Deg)) * Iris__Bow_Sky_Dir);
     #local Iris__BS_In = Iris__Bow_Circle_In_View(-Iris__BS_Sun, degrees(Iris__BS_P), Iris__BS_Angle);
     #if (Iris__BS_In = 0)
-      #warning concat("iris.inc: Iris_Bow_Sun: the camera looks ", str(degrees(asin(Iris__Bow_V.y)), 0, 1), " deg up, over the primary's ",
+      #warning concat("iris.inc: Iris_Bow_Sun: the camera looks ", str(degrees(asin(vdot(Iris__Bow_V, Iris__Bow_Sky_Dir))), 0, 1), " deg up, over the primary's ",
         str(degrees(Iris__BS_P), 0, 1), " deg + half the view: no sun above the horizon puts the primary in view")
     #end
   #end
