@@ -7,6 +7,8 @@
 # that is not a perspective one (a fisheye) gets no made-up point, only the rain pixel
 # nearest to it, and its bows' shares still; Iris_Bow_Shell puts rain where the bows are,
 # both whole in that view, and none nearer the antisolar point; its edges fade (no step).
+# Iris_Bow_Where predicts what the render locates, Iris_Bow_Sun puts the primary in view
+# (or warns why it cannot); rain seen in a mirror is counted apart and said to be.
 . "$(dirname "$0")/lib.sh"
 scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
@@ -76,6 +78,7 @@ global_settings { assumed_gamma 1 }
   #case (1) #declare Look = <0.3, 0.2, 1>; #declare Ang = 100; #declare Sun = <0.5, 0.4, -1>; #break
   #case (2) #declare Look = <-1, -0.3, 0.4>; #declare Ang = 70; #declare Sun = <1, 0.7, 0.2>; #break
   #case (3) #declare Look = <0, tan(radians(50)), 1>; #declare Ang = 90; #declare Sun = Iris_Bow_Sun(Eye, Look, Ang); #break
+  #case (4) #declare Look = <0, tan(radians(80)), 1>; #declare Ang = 30; #declare Sun = Iris_Bow_Sun(Eye, Look, Ang); #break
 #end
 #debug concat("where-test: sun ", vstr(3, vnormalize(Sun), " ", 0, 6), "\n")
 Iris_Bow_Where(Eye, Look, Ang, Sun)
@@ -135,6 +138,16 @@ if w=$(AA=0 RAIN_OUT=1 render_dir "$TMP/fade.log" "$TMP/fade.pov" 480 12); then
         awk -v r="$ro" 'BEGIN { exit !(r != "" && r < 0.02) }'
 else
     not_ok "Iris_Bow_Shell seen from its antisolar point renders ($(tail -1 "$TMP/fade.log"))"
+fi
+# A camera looking up 80 deg with a 30 deg lens: no sun above the horizon puts the primary
+# in view; Iris_Bow_Sun warns and gives the sun 1 deg above the horizon behind the camera.
+if w=$(AA=0 DECLARES="Declare=Cam=4" render_dir "$TMP/w4.log" "$TMP/where.pov" 32 24); then
+    sy=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*where-test: sun [-0-9.]* \([-0-9.]*\) .*/\1/p' | head -1)
+    check "camera 4 (80 deg up): Iris_Bow_Sun warns that no sun above the horizon puts the primary in view, its sun 1 deg up (y $sy)" \
+        bash -c "grep -q 'Iris_Bow_Sun: the camera looks 80.0 deg up.*no sun above the horizon puts the primary in view' '$TMP/w4.log' &&
+                 awk -v sy='$sy' 'BEGIN { exit !(sy > 0.0170 && sy < 0.0180) }'"
+else
+    not_ok "camera 4 renders ($(tail -1 "$TMP/w4.log"))"
 fi
 # Rain seen in a mirror: the report counts only the rain seen directly (the light probe
 # sees no rain in mirrors) and says how much is seen in mirrors, not a kind of camera. A
