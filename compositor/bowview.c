@@ -436,6 +436,13 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
         fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
                    "too little rain seen directly to fit a camera to it)",
                 v->nearest_deg, v->nearest_x, v->nearest_y);
+    } else if (20 * v->mixed > v->seen) {
+        /* Much of the rain seen through glass: the rest may be bent smoothly by it too. */
+        fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
+                   "the rain's angles fit no perspective camera, %.1f px off: %.0f %% of the rain in view is seen "
+                   "at angles that vary along the ray, through glass or in curved mirrors, which bend the rest "
+                   "too, or the rain's eye is not the camera's)",
+                v->nearest_deg, v->nearest_x, v->nearest_y, v->fit_rms_px, 100.0 * v->mixed / v->seen);
     } else {
         fprintf(f, "the antisolar point is %.1f deg from the rain pixel (%.0f, %.0f) nearest to it (not located: "
                    "the rain's angles fit no perspective camera, %.1f px off: another kind of camera, the rain's "
@@ -446,6 +453,8 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
     fprintf(f, "; ");
     if (most_indirect && !v->fitted)
         fprintf(f, "of the rain seen directly: ");
+    else if (!v->fitted && 20 * v->mixed > v->seen)
+        fprintf(f, "of the other %.0f %% of the rain in view: ", 100.0 - indirect_pct(v));
     else if (v->mirrored + v->mixed > 0 && 100 * (v->mirrored + v->mixed) >= v->seen)
         fprintf(f, "of the rain seen directly (%.0f %% of the rain in view; the rest seen %s): ", 100.0 - indirect_pct(v),
                 indirect_where(v));
