@@ -62,7 +62,8 @@
 //   Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)   same, density from a df3 over Shape's box
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
 //   Iris_Bow_Shell(Eye, Near, Far)          a shape for the rain: a shell round Eye, Near to
-//                                           Far away, where the bows are (call Iris_Sun first)
+//                                           Far away, where the bows are (call Iris_Sun first);
+//                                           the rain in it fades to nothing at its edges
 //   Iris_Bow_Where(Eye, Look_At, Angle_Deg, Sun_Dir)  where the bows fall for a perspective
 //                                           camera (horizontal field of view Angle_Deg, sky
 //                                           +y) and the direction to the sun (a scene's
