@@ -189,4 +189,23 @@ if AA=0 DECLARES="Declare=Half=10" "$ROOT/tests/render.sh" "$TMP/mirror.pov" 160
 else
     not_ok "a mirror across the whole view renders ($(tail -1 "$TMP/m2.log"))"
 fi
+# Rain seen through a glass ball filling the view of a perspective camera: not located,
+# and the report says glass, not another kind of camera.
+cat >"$TMP/glass.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 10 }
+#include "iris.inc"
+#declare Eye = <0, 0, 0>;
+camera { location Eye look_at z angle 60 right x * image_width / image_height }
+Iris_Sun(Iris_Bow_Sun(Eye, z, 60), 1)
+sphere { 10 * z, 7 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } interior { ior 1.5 } }
+Iris_Rain(difference { sphere { Eye, 100 } sphere { Eye, 50 } }, Eye, 0.002)
+POV
+if AA=0 "$ROOT/tests/render.sh" "$TMP/glass.pov" 160 120 >"$TMP/g.log" 2>&1; then
+    line=$(grep -m1 '^compositor: bows:' "$TMP/g.log")
+    check "a glass ball filling a perspective camera's view: glass said, no kind of camera named (${line#compositor: bows: })" \
+        bash -c "grep -q '^compositor: bows: .*through glass' '$TMP/g.log' && ! grep -q 'kind of camera' '$TMP/g.log'"
+else
+    not_ok "a glass ball renders ($(tail -1 "$TMP/g.log"))"
+fi
 tap_status
