@@ -1362,11 +1362,14 @@
     #local Iris__BW_St = "not in view";
   #end
   // In pieces: POV-Ray cuts a message at about 200 characters; one line all the same.
+  // Said once, by the pass at the image's own size (iris's other passes are other sizes).
+  #if (Iris__Pass_Kind = Iris__Kind_Scene | Iris__Pass_Kind = Iris__Kind_Preview)
   #debug concat("iris.inc: Iris_Bow_Where: the antisolar point is ", str(abs(Iris__BW_Up), 0, 1), " deg ", Iris__BW_Vt, " and ",
     str(abs(Iris__BW_Right), 0, 1), " deg ", Iris__BW_Hz, " of the view's centre")
   #debug concat(" (", str(Iris_Bow_Antisolar_Off_Deg, 0, 1), " deg from the view's direction", Iris__BW_Px, ")")
   #debug concat("; primary (", str(Iris__BW_P, 0, 1), " deg) ", Iris__BW_Pt)
   #debug concat("; secondary (", str(Iris__BW_S, 0, 1), " deg) ", Iris__BW_St, "\n")
+  #end
 #end
 
 // Iris_Bow_Sun(Eye, Look_At, Angle_Deg): the direction to the sun (unit) that puts the
