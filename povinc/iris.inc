@@ -1255,6 +1255,9 @@
     degrees(acos(max(-1, min(1, ((x - Iris__BH_Ex) * Iris__BH_Ax + (y - Iris__BH_Ey) * Iris__BH_Ay + (z - Iris__BH_Ez) * Iris__BH_Az)
                                 / max(1e-30, Iris__BH_R(x, y, z)))))) }
   #local Iris__BH_Step = function(Iris__T) { pow(max(0, min(1, Iris__T)), 3) * (10 - 15 * max(0, min(1, Iris__T)) + 6 * pow(max(0, min(1, Iris__T)), 2)) }
+  // (Redeclared by each Iris_Bow_Shell: the rain macros take the last one's.)
+  #ifdef (Iris__Shell_Fade) #undef Iris__Shell_Fade #end
+  #ifdef (Iris__Shell_Outside) #undef Iris__Shell_Outside #end
   #declare Iris__Shell_Fade = function(x, y, z) {
     Iris__BH_Step((Iris__BH_Alpha(x, y, z) - Iris__BH_Lo0) / Iris__BH_Fd) * Iris__BH_Step((Iris__BH_Hi0 - Iris__BH_Alpha(x, y, z)) / Iris__BH_Fd)
     * Iris__BH_Step((Iris__BH_R(x, y, z) - Iris__BH_N) / Iris__BH_W) * Iris__BH_Step((Iris__BH_F - Iris__BH_R(x, y, z)) / Iris__BH_W) }

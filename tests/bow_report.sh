@@ -126,6 +126,7 @@ global_settings { assumed_gamma 1 }
 #declare Eye = <0, 0, 0>;
 Iris_Sun(<0, 0, -1>, 1)
 Iris_Camera(Eye, <0, 0, 1>, 130)
+#declare Unused = Iris_Bow_Shell(Eye, 10, 20);  // a shell made twice: the last one counts
 Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.004)
 POV
 if w=$(AA=0 RAIN_OUT=1 render_dir "$TMP/fade.log" "$TMP/fade.pov" 480 12); then
