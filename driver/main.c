@@ -87,8 +87,12 @@ static void pov_warnings(const plan *p)
             const plan_pass *ps = &p->frame[f].pass[k];
             char *log = xprintf("%s/%s.log", p->frame[f].dir, ps->name);
             povlog l = {0};
-            if (access(log, F_OK) == 0 && povlog_read(&l, log, p->scene, p->root) == 0)
+            if (access(log, F_OK) == 0 && povlog_read(&l, log, p->scene, p->root) == 0) {
                 povlog_summary_add(&s, ps->label, &l);
+                /* What iris.inc says (Iris_Bow_Where), once: from the scene pass, the image's size. */
+                if (ps->kind == KIND_SCENE)
+                    povlog_notes_print(&l, stderr);
+            }
             povlog_free(&l);
             free(log);
         }

@@ -301,8 +301,18 @@ static int start_message(reader *r, const char *s)
     return buf_str(&r->msg, rest);
 }
 
+/* A line of iris.inc's own (#debug): "iris.inc: " and no POV-Ray message. */
+static int is_note(const char *s) { return starts(s, "iris.inc: ") && !is_message(s); }
+
 static int read_line(reader *r, const char *s)
 {
+    if (is_note(s)) {
+        if (flush(r))
+            return -1;
+        buf_clear(&r->where);
+        r->kind = POVLOG_NOTE;
+        return buf_str(&r->msg, s);
+    }
     if (is_location(s))
         return flush(r) || location_where(s, &r->where) ? -1 : 0;
     if (is_message(s))
@@ -355,6 +365,13 @@ void povlog_free(povlog *l)
         free(l->msg[i].text);
     free(l->msg);
     *l = (povlog){0};
+}
+
+void povlog_notes_print(const povlog *l, FILE *f)
+{
+    for (int i = 0; i < l->n; i++)
+        if (l->msg[i].kind == POVLOG_NOTE)
+            fprintf(f, "render: %s\n", l->msg[i].text);
 }
 
 const char *povlog_first_error(const povlog *l)

@@ -14,7 +14,8 @@
 #include <stddef.h>
 #include <stdio.h>
 
-typedef enum { POVLOG_WARNING, POVLOG_ERROR } povlog_kind;
+/* POVLOG_NOTE: a line iris.inc itself says (#debug "iris.inc: ..."), for the user. */
+typedef enum { POVLOG_WARNING, POVLOG_ERROR, POVLOG_NOTE } povlog_kind;
 
 typedef struct {
     povlog_kind kind;
@@ -33,6 +34,8 @@ typedef struct {
  * (errno) when LOG cannot be read or memory runs out: the messages read so far stay in l. */
 int povlog_read(povlog *l, const char *log, const char *scene, const char *root);
 void povlog_free(povlog *l);
+/* The notes of l (POVLOG_NOTE), each on a line "render: TEXT" to f. */
+void povlog_notes_print(const povlog *l, FILE *f);
 /* The first error's text, or NULL. */
 const char *povlog_first_error(const povlog *l);
 

@@ -95,6 +95,11 @@ for cam in 0 1 2 3; do
         pp=$(sed -n 's/.*primary ([0-9.]* deg) in view, \([0-9]*\) %.*/\1/p' <<<"$line")
         ps=$(sed -n 's/.*secondary ([0-9.]* deg) in view, \([0-9]*\) %.*/\1/p' <<<"$line")
         read -r x y <<<"$px"
+        if [ "$cam" = 1 ]; then
+            said=$(grep '^render: iris.inc: Iris_Bow_Where: ' "$TMP/w1.log")
+            check "camera 1: iris says Iris_Bow_Where's line once, as it is in the scene pass's log" \
+                test -n "$line" -a "$said" = "render: $line"
+        fi
         check "camera $cam: Iris_Bow_Where's antisolar point ($x, $y) where the render locates it ($(val antisolar_x "$b"), $(val antisolar_y "$b")), within 0.5 px" \
             bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.5 && near '$(val antisolar_y "$b")' '$y' 0.5"
         check "camera $cam: Iris_Bow_Where's primary $pp % of its circle in view, the render's $(val primary_in_view "$b") (within 0.03)" \

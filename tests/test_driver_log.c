@@ -476,6 +476,46 @@ static void test_scene_damaged(void)
     tap_ok(rc == -1 && strcmp(why, "line 1: a NUL b") == 0, "sceneinfo: a NUL byte, the reason cut to its buffer (%s)", why);
 }
 
+/* Iris_Bow_Where's #debug line, wrapped as POV-Ray wraps it, beside a warning: one note,
+ * joined, printed as "render: iris.inc: ...", and not a warning nor an error. */
+static const char log_note[] =
+    "==== [Parsing...] ==========================================================\n"
+    "iris.inc: Iris_Bow_Where: the antisolar point is 27.4 deg below and 46.6 deg\n"
+    " left of the view's centre (52.4 deg from the view's direction, pixel (9.0,\n"
+    " 110.6)\n"
+    " in the view); primary (41.9 deg) in view, 36 % of its circle; secondary (51.2\n"
+    " deg) in view, 35 % of its circle\n"
+    "File 'in/scene.pov' line 9: Parse Warning: New instance of assumed_gamma ignored\n"
+    "----------------------------------------------------------------------------\n";
+
+static void test_note(void)
+{
+    int rc;
+    povlog l = read_log("note.log", log_note, SCENE, ROOT, &rc);
+    const char *want = "iris.inc: Iris_Bow_Where: the antisolar point is 27.4 deg below and 46.6 deg left of the "
+                       "view's centre (52.4 deg from the view's direction, pixel (9.0, 110.6) in the view); primary "
+                       "(41.9 deg) in view, 36 % of its circle; secondary (51.2 deg) in view, 35 % of its circle";
+    tap_ok(rc == 0 && l.n == 2 && msg_is(&l, 0, POVLOG_NOTE, want) && l.msg[1].kind == POVLOG_WARNING &&
+               povlog_first_error(&l) == NULL,
+           "iris.inc's #debug line: one note, its wrapped lines joined, the warning after it kept, no error");
+    char out[1024] = "";
+    FILE *f = tmpfile();
+    if (f) {
+        povlog_notes_print(&l, f);
+        rewind(f);
+        if (!fgets(out, sizeof out, f))
+            out[0] = 0;
+        fclose(f);
+    }
+    tap_ok(strncmp(out, "render: iris.inc: Iris_Bow_Where: ", 34) == 0 && strstr(out, "35 % of its circle\n"),
+           "the note printed as one line: %s", out);
+    povlog_summary s = {0};
+    povlog_summary_add(&s, "scene", &l);
+    tap_ok(s.n == 1, "the summary of warnings leaves the note out (%d warnings)", s.n);
+    povlog_summary_free(&s);
+    povlog_free(&l);
+}
+
 int main(void)
 {
     if (!mkdtemp(tmp)) {
@@ -489,6 +529,7 @@ int main(void)
     test_rules();
     test_long();
     test_summary();
+    test_note();
     test_scene_good();
     test_scene_damaged();
     char cmd[sizeof tmp + 16];
