@@ -17,7 +17,8 @@
 //             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
 //   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
 //   4 light   the light probe: the rain lit as rendered (red) and from just beyond its box
-//             (green), and the azimuth round the antisolar point (blue / green)
+//             (green), and the azimuth round the antisolar point (blue / green); the rain
+//             seen directly only (no_reflection), not in mirrors or water
 // With Declare=Iris__Radiosity_Cache=1 (iris, when the scene pass left radiosity's
 // cache for the pass to load) the pass does no radiosity pretrace of its own.
 // The compositor takes each rain pass minus a scene pass sampled the same way, so only
@@ -61,7 +62,20 @@
 //   Iris_Rain_Map(Shape, Camera_Pos, Sigma, Df3)   same, density from a df3 over Shape's box
 //   Iris_Rain_Fn(Shape, Camera_Pos, Sigma, Fn)     same, density Fn(x,y,z) in 0..1 (world)
 //   Iris_Bow_Shell(Eye, Near, Far)          a shape for the rain: a shell round Eye, Near to
-//                                           Far away, where the bows are (call Iris_Sun first)
+//                                           Far away, where the bows are (call Iris_Sun first);
+//                                           the rain in it fades to nothing at its edges
+//   Iris_Bow_Where(Eye, Look_At, Angle_Deg, Sun_Dir)  where the bows fall for a perspective
+//                                           camera (horizontal field of view Angle_Deg, sky
+//                                           +y) and the direction to the sun (a scene's
+//                                           light: its location - Eye): one #debug line, and
+//                                           Iris_Bow_Antisolar, Iris_Bow_Antisolar_Off_Deg,
+//                                           Iris_Bow_Primary_In_View, _Secondary_In_View
+//                                           (fractions of each circle inside the image)
+//   Iris_Bow_Sun(Eye, Look_At, Angle_Deg)   the direction to a sun that puts the primary
+//                                           across the view's centre (its top there):
+//                                           Iris_Sun(Iris_Bow_Sun(Eye, Look_At, 60), 1);
+//                                           both take the camera's sky as +y, or as
+//                                           Iris_Bow_Sky if the scene declares it
 //   Iris_Water(Height, Region)              still water at y = Height inside Region: the bow
 //                                           seen in it, the reflection rainbow (call it
 //                                           after Iris_Sun, before the rain macros)
@@ -133,6 +147,7 @@
   #ifdef (Iris__Arg_M) Iris__Name_Clash("Iris__Arg_M") #end
   #ifdef (Iris__Arg_N) Iris__Name_Clash("Iris__Arg_N") #end
   #ifdef (Iris__Arg_P) Iris__Name_Clash("Iris__Arg_P") #end
+  #ifdef (Iris__Arg_T) Iris__Name_Clash("Iris__Arg_T") #end
 #end
 Iris__Check_Names()
 // The macros' parameters, #locals and loop variables.
@@ -144,6 +159,57 @@ Iris__Check_Names()
 #ifdef (Iris__Ax) Iris__Name_Clash("Iris__Ax") #end
 #ifdef (Iris__Ay) Iris__Name_Clash("Iris__Ay") #end
 #ifdef (Iris__Az) Iris__Name_Clash("Iris__Az") #end
+#ifdef (Iris__BH_A) Iris__Name_Clash("Iris__BH_A") #end
+#ifdef (Iris__BH_Alpha) Iris__Name_Clash("Iris__BH_Alpha") #end
+#ifdef (Iris__BH_Ax) Iris__Name_Clash("Iris__BH_Ax") #end
+#ifdef (Iris__BH_Ay) Iris__Name_Clash("Iris__BH_Ay") #end
+#ifdef (Iris__BH_Az) Iris__Name_Clash("Iris__BH_Az") #end
+#ifdef (Iris__BH_Ex) Iris__Name_Clash("Iris__BH_Ex") #end
+#ifdef (Iris__BH_Ey) Iris__Name_Clash("Iris__BH_Ey") #end
+#ifdef (Iris__BH_Eye) Iris__Name_Clash("Iris__BH_Eye") #end
+#ifdef (Iris__BH_Ez) Iris__Name_Clash("Iris__BH_Ez") #end
+#ifdef (Iris__BH_F) Iris__Name_Clash("Iris__BH_F") #end
+#ifdef (Iris__BH_Far) Iris__Name_Clash("Iris__BH_Far") #end
+#ifdef (Iris__BH_Fd) Iris__Name_Clash("Iris__BH_Fd") #end
+#ifdef (Iris__BH_H) Iris__Name_Clash("Iris__BH_H") #end
+#ifdef (Iris__BH_Hi) Iris__Name_Clash("Iris__BH_Hi") #end
+#ifdef (Iris__BH_Hi0) Iris__Name_Clash("Iris__BH_Hi0") #end
+#ifdef (Iris__BH_Hi1) Iris__Name_Clash("Iris__BH_Hi1") #end
+#ifdef (Iris__BH_K) Iris__Name_Clash("Iris__BH_K") #end
+#ifdef (Iris__BH_Lo) Iris__Name_Clash("Iris__BH_Lo") #end
+#ifdef (Iris__BH_Lo0) Iris__Name_Clash("Iris__BH_Lo0") #end
+#ifdef (Iris__BH_Lo1) Iris__Name_Clash("Iris__BH_Lo1") #end
+#ifdef (Iris__BH_N) Iris__Name_Clash("Iris__BH_N") #end
+#ifdef (Iris__BH_Near) Iris__Name_Clash("Iris__BH_Near") #end
+#ifdef (Iris__BH_R) Iris__Name_Clash("Iris__BH_R") #end
+#ifdef (Iris__BH_Shell) Iris__Name_Clash("Iris__BH_Shell") #end
+#ifdef (Iris__BH_Step) Iris__Name_Clash("Iris__BH_Step") #end
+#ifdef (Iris__BH_Tol) Iris__Name_Clash("Iris__BH_Tol") #end
+#ifdef (Iris__BH_W) Iris__Name_Clash("Iris__BH_W") #end
+#ifdef (Iris__BS_Angle) Iris__Name_Clash("Iris__BS_Angle") #end
+#ifdef (Iris__BS_Eye) Iris__Name_Clash("Iris__BS_Eye") #end
+#ifdef (Iris__BS_H) Iris__Name_Clash("Iris__BS_H") #end
+#ifdef (Iris__BS_In) Iris__Name_Clash("Iris__BS_In") #end
+#ifdef (Iris__BS_Look_At) Iris__Name_Clash("Iris__BS_Look_At") #end
+#ifdef (Iris__BS_P) Iris__Name_Clash("Iris__BS_P") #end
+#ifdef (Iris__BS_Sun) Iris__Name_Clash("Iris__BS_Sun") #end
+#ifdef (Iris__BW_A) Iris__Name_Clash("Iris__BW_A") #end
+#ifdef (Iris__BW_Angle) Iris__Name_Clash("Iris__BW_Angle") #end
+#ifdef (Iris__BW_Eye) Iris__Name_Clash("Iris__BW_Eye") #end
+#ifdef (Iris__BW_Hz) Iris__Name_Clash("Iris__BW_Hz") #end
+#ifdef (Iris__BW_In) Iris__Name_Clash("Iris__BW_In") #end
+#ifdef (Iris__BW_Look_At) Iris__Name_Clash("Iris__BW_Look_At") #end
+#ifdef (Iris__BW_P) Iris__Name_Clash("Iris__BW_P") #end
+#ifdef (Iris__BW_Pt) Iris__Name_Clash("Iris__BW_Pt") #end
+#ifdef (Iris__BW_Px) Iris__Name_Clash("Iris__BW_Px") #end
+#ifdef (Iris__BW_Right) Iris__Name_Clash("Iris__BW_Right") #end
+#ifdef (Iris__BW_S) Iris__Name_Clash("Iris__BW_S") #end
+#ifdef (Iris__BW_St) Iris__Name_Clash("Iris__BW_St") #end
+#ifdef (Iris__BW_Sun) Iris__Name_Clash("Iris__BW_Sun") #end
+#ifdef (Iris__BW_T) Iris__Name_Clash("Iris__BW_T") #end
+#ifdef (Iris__BW_Up) Iris__Name_Clash("Iris__BW_Up") #end
+#ifdef (Iris__BW_Vt) Iris__Name_Clash("Iris__BW_Vt") #end
+#ifdef (Iris__BW_Z) Iris__Name_Clash("Iris__BW_Z") #end
 #ifdef (Iris__C) Iris__Name_Clash("Iris__C") #end
 #ifdef (Iris__C0) Iris__Name_Clash("Iris__C0") #end
 #ifdef (Iris__C1) Iris__Name_Clash("Iris__C1") #end
@@ -181,6 +247,7 @@ Iris__Check_Names()
 #ifdef (Iris__F) Iris__Name_Clash("Iris__F") #end
 #ifdef (Iris__Far) Iris__Name_Clash("Iris__Far") #end
 #ifdef (Iris__Fn) Iris__Name_Clash("Iris__Fn") #end
+#ifdef (Iris__Fov) Iris__Name_Clash("Iris__Fov") #end
 #ifdef (Iris__Fw) Iris__Name_Clash("Iris__Fw") #end
 #ifdef (Iris__G) Iris__Name_Clash("Iris__G") #end
 #ifdef (Iris__G0) Iris__Name_Clash("Iris__G0") #end
@@ -255,7 +322,21 @@ Iris__Check_Names()
 #ifdef (Iris__Plane) Iris__Name_Clash("Iris__Plane") #end
 #ifdef (Iris__Pos) Iris__Name_Clash("Iris__Pos") #end
 #ifdef (Iris__Probe) Iris__Name_Clash("Iris__Probe") #end
+#ifdef (Iris__Psi) Iris__Name_Clash("Iris__Psi") #end
 #ifdef (Iris__Q) Iris__Name_Clash("Iris__Q") #end
+#ifdef (Iris__R_Eye) Iris__Name_Clash("Iris__R_Eye") #end
+#ifdef (Iris__R_F) Iris__Name_Clash("Iris__R_F") #end
+#ifdef (Iris__R_Faded) Iris__Name_Clash("Iris__R_Faded") #end
+#ifdef (Iris__R_Hi) Iris__Name_Clash("Iris__R_Hi") #end
+#ifdef (Iris__R_I) Iris__Name_Clash("Iris__R_I") #end
+#ifdef (Iris__R_In) Iris__Name_Clash("Iris__R_In") #end
+#ifdef (Iris__R_Lo) Iris__Name_Clash("Iris__R_Lo") #end
+#ifdef (Iris__R_P) Iris__Name_Clash("Iris__R_P") #end
+#ifdef (Iris__R_Rain) Iris__Name_Clash("Iris__R_Rain") #end
+#ifdef (Iris__R_Rain_F) Iris__Name_Clash("Iris__R_Rain_F") #end
+#ifdef (Iris__R_Seen) Iris__Name_Clash("Iris__R_Seen") #end
+#ifdef (Iris__R_Shape) Iris__Name_Clash("Iris__R_Shape") #end
+#ifdef (Iris__R_Sigma) Iris__Name_Clash("Iris__R_Sigma") #end
 #ifdef (Iris__Rain_Density) Iris__Name_Clash("Iris__Rain_Density") #end
 #ifdef (Iris__Rain_F) Iris__Name_Clash("Iris__Rain_F") #end
 #ifdef (Iris__Rain_Fn) Iris__Name_Clash("Iris__Rain_Fn") #end
@@ -273,7 +354,6 @@ Iris__Check_Names()
 #ifdef (Iris__Seen) Iris__Name_Clash("Iris__Seen") #end
 #ifdef (Iris__Sg) Iris__Name_Clash("Iris__Sg") #end
 #ifdef (Iris__Shape) Iris__Name_Clash("Iris__Shape") #end
-#ifdef (Iris__Shell) Iris__Name_Clash("Iris__Shell") #end
 #ifdef (Iris__Shown) Iris__Name_Clash("Iris__Shown") #end
 #ifdef (Iris__Sigma) Iris__Name_Clash("Iris__Sigma") #end
 #ifdef (Iris__Size) Iris__Name_Clash("Iris__Size") #end
@@ -288,6 +368,8 @@ Iris__Check_Names()
 #ifdef (Iris__T1) Iris__Name_Clash("Iris__T1") #end
 #ifdef (Iris__Tau) Iris__Name_Clash("Iris__Tau") #end
 #ifdef (Iris__Th) Iris__Name_Clash("Iris__Th") #end
+#ifdef (Iris__Th_H) Iris__Name_Clash("Iris__Th_H") #end
+#ifdef (Iris__Th_V) Iris__Name_Clash("Iris__Th_V") #end
 #ifdef (Iris__Theta_X) Iris__Name_Clash("Iris__Theta_X") #end
 #ifdef (Iris__Tv) Iris__Name_Clash("Iris__Tv") #end
 #ifdef (Iris__U) Iris__Name_Clash("Iris__U") #end
@@ -303,6 +385,7 @@ Iris__Check_Names()
 #ifdef (Iris__X) Iris__Name_Clash("Iris__X") #end
 #ifdef (Iris__X_Max) Iris__Name_Clash("Iris__X_Max") #end
 #ifdef (Iris__Xc) Iris__Name_Clash("Iris__Xc") #end
+#ifdef (Iris__Z) Iris__Name_Clash("Iris__Z") #end
 // ---- end of names ----
 
 #include "iris_bands.inc"
@@ -1209,7 +1292,7 @@ Iris__Check_Names()
 // as copies, each lit by one light and seen from one eye: with Iris_Water, the rain seen
 // in the water is lit for the eye mirrored in it, and the sunlight the water reflects up
 // lights the rain too (the reflection rainbow), as two more copies.
-#macro Iris__Rain(Iris__Shape, Iris__Camera_Pos, Iris__Sigma, Iris__Rain_Density, Iris__Rain_F)
+#macro Iris__Rain_Body(Iris__Shape, Iris__Camera_Pos, Iris__Sigma, Iris__Rain_Density, Iris__Rain_F)
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun before any Iris_Rain macro" #end
   Iris__Note_Polarizer()
   // The scene has rain (iris_scene.txt's "rain 1"): without it iris renders the scene pass alone.
@@ -1307,7 +1390,9 @@ Iris__Check_Names()
   #if (Iris__Kind = Iris__Container_Shell) #local Iris__Near = Iris__Shell_Near; #local Iris__Far = Iris__Shell_Far; #end
   #local Iris__Interval = Iris__Interval_Fn(Iris__E, Iris__Kind, Iris__Lo_V, Iris__Hi_V, Iris__Near, Iris__Far, Iris__N, Iris__Kv, Iris__L, Iris__Lo, Iris__Hi, Iris__Ks, Iris__Rain_F)
   #if (!Iris__Water)
-    Iris__Rain_Copy(Iris__Shape, Iris__E, Iris__Lit, Iris__L, Iris__Pos, Iris__C, Iris__G, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval, Iris__Extinction, Iris__Casts, (Iris_Rain_Reflected ? 0 : 1))
+    // The light probe sees the rain directly only (the bows' report counts that rain).
+    Iris__Rain_Copy(Iris__Shape, Iris__E, Iris__Lit, Iris__L, Iris__Pos, Iris__C, Iris__G, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval, Iris__Extinction, Iris__Casts,
+                    (Iris_Rain_Reflected & Iris__Pass_Kind != Iris__Kind_Light ? 0 : 1))
   #else
     // Seen in the water, from the mirrored eye: a shell round the eye is no shell round it.
     #local Iris__E_M = <Iris__E.x, 2 * Iris__H - Iris__E.y, Iris__E.z>;
@@ -1318,6 +1403,32 @@ Iris__Check_Names()
     #local Iris__Lit_Mirrored = (Iris__Lit & Iris__Pass_Kind != Iris__Kind_Light);
     Iris__Rain_Copy(Iris__Shape, Iris__E, Iris__Lit, Iris__L, Iris__Pos, Iris__C, Iris__G, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval, Iris__Extinction, Iris__Casts, 1)
     Iris__Rain_Copy(Iris__Shape, Iris__E_M, Iris__Lit_Mirrored, Iris__L, Iris__Pos, Iris__C, Iris__G, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__N, Iris__Interval_M, Iris__Extinction, false, 2)
+  #end
+#end
+
+// A rain inside the Iris_Bow_Shell last made (its every point at 10 x 10 x 10 points over
+// its box within the shell) takes the shell's fade (Iris__Shell_Fade) times its density,
+// so that the shell's edges do not show; any other rain its density as given.
+#macro Iris__Rain(Iris__R_Shape, Iris__R_Eye, Iris__R_Sigma, Iris__R_Rain, Iris__R_Rain_F)
+  #local Iris__R_Faded = false;
+  #ifdef (Iris__Shell_Fade)
+    #local Iris__R_In = function { pattern { object { Iris__R_Shape } } }
+    #local Iris__R_Lo = min_extent(Iris__R_Shape); #local Iris__R_Hi = max_extent(Iris__R_Shape);
+    #local Iris__R_Faded = true; #local Iris__R_Seen = 0;
+    #for (Iris__R_I, 0, 999)
+      #local Iris__R_P = Iris__R_Lo + (Iris__R_Hi - Iris__R_Lo) * (<mod(Iris__R_I, 10), mod(div(Iris__R_I, 10), 10), div(Iris__R_I, 100)> + 0.5) / 10;
+      #if (Iris__R_In(Iris__R_P.x, Iris__R_P.y, Iris__R_P.z) > 0.5)
+        #local Iris__R_Seen = Iris__R_Seen + 1;
+        #if (Iris__Shell_Outside(Iris__R_P.x, Iris__R_P.y, Iris__R_P.z) > 0) #local Iris__R_Faded = false; #end
+      #end
+    #end
+    #if (Iris__R_Seen = 0) #local Iris__R_Faded = false; #end
+  #end
+  #if (Iris__R_Faded)
+    #local Iris__R_F = function { Iris__Shell_Fade(x, y, z) * Iris__R_Rain_F(x, y, z) }
+    Iris__Rain_Body(Iris__R_Shape, Iris__R_Eye, Iris__R_Sigma, density { function { Iris__R_F(x, y, z) } }, Iris__R_F)
+  #else
+    Iris__Rain_Body(Iris__R_Shape, Iris__R_Eye, Iris__R_Sigma, Iris__R_Rain, Iris__R_Rain_F)
   #end
 #end
 
@@ -1367,31 +1478,189 @@ Iris__Check_Names()
 #end
 
 // The part of a spherical shell round Eye, Near to Far away, in which the bows are seen:
-// from 4 deg inside the primary to 4 deg outside the secondary of every band (the
+// full from 4 deg inside the primary to 4 deg outside the secondary of every band (the
 // tables' Iris_Band_Bow1_Deg and _Bow2_Deg), round the antisolar point of the sun set
 // before it. Rain there shows both bows whole, with Alexander's dark band, and nothing
-// elsewhere: Iris_Rain(Iris_Bow_Shell(Eye, 300, 600), Eye, 0.002).
-#macro Iris_Bow_Shell(Iris__Eye, Iris__Near, Iris__Far) Iris__Check_Names()
+// elsewhere: Iris_Rain(Iris_Bow_Shell(Eye, 300, 600), Eye, 0.002). Its edges do not show:
+// the rain macros give a rain inside it the density Iris__Shell_Fade, falling smoothly
+// (6t^5 - 15t^4 + 10t^3, flat at both ends) to 0 over Iris__Shell_Fade_Deg more each way
+// and over the first and last Iris__Shell_Fade_Depth / 2 of its depth (its optical depth
+// along each ray 1 - Iris__Shell_Fade_Depth / 2 of a full shell's).
+#declare Iris__Shell_Fade_Deg = 4;
+#declare Iris__Shell_Fade_Depth = 0.1;
+#macro Iris_Bow_Shell(Iris__BH_Eye, Iris__BH_Near, Iris__BH_Far) Iris__Check_Names()
   #ifndef (Iris_Sun_Dir) #error "iris.inc: call Iris_Sun (or Iris_Scene_Sun) before Iris_Bow_Shell" #end
-  #if (Iris__Near < 0 | Iris__Far <= Iris__Near) #error "iris.inc: Iris_Bow_Shell needs 0 <= Near < Far" #end
-  #local Iris__A = -vnormalize(Iris_Sun_Dir);
-  #local Iris__Lo = 180; #local Iris__Hi = 0;
-  #for (Iris__K, 0, Iris_Band_Count - 1)
-    #local Iris__Lo = min(Iris__Lo, Iris_Band_Bow1_Deg[Iris__K]);
-    #local Iris__Hi = max(Iris__Hi, Iris_Band_Bow2_Deg[Iris__K]);
+  #if (Iris__BH_Near < 0 | Iris__BH_Far <= Iris__BH_Near) #error "iris.inc: Iris_Bow_Shell needs 0 <= Near < Far" #end
+  #local Iris__BH_A = -vnormalize(Iris_Sun_Dir);
+  #local Iris__BH_Lo = 180; #local Iris__BH_Hi = 0;
+  #for (Iris__BH_K, 0, Iris_Band_Count - 1)
+    #local Iris__BH_Lo = min(Iris__BH_Lo, Iris_Band_Bow1_Deg[Iris__BH_K]);
+    #local Iris__BH_Hi = max(Iris__BH_Hi, Iris_Band_Bow2_Deg[Iris__BH_K]);
   #end
-  #local Iris__Lo = max(1, Iris__Lo - 4); #local Iris__Hi = min(89, Iris__Hi + 4);
-  #local Iris__H = 1.01 * Iris__Far;
-  #local Iris__Shell = intersection {
-    sphere { Iris__Eye, Iris__Far }
-    #if (Iris__Near > 0) sphere { Iris__Eye, Iris__Near inverse } #end
-    cone { Iris__Eye, 0, Iris__Eye + Iris__H * Iris__A, Iris__H * tan(radians(Iris__Hi)) }
-    cone { Iris__Eye, 0, Iris__Eye + Iris__H * Iris__A, Iris__H * tan(radians(Iris__Lo)) inverse }
+  // Full density from Lo1 to Hi1, none beyond Lo0 and Hi0.
+  #local Iris__BH_Lo1 = max(1 + Iris__Shell_Fade_Deg, Iris__BH_Lo - 4); #local Iris__BH_Hi1 = min(89 - Iris__Shell_Fade_Deg, Iris__BH_Hi + 4);
+  #local Iris__BH_Lo0 = Iris__BH_Lo1 - Iris__Shell_Fade_Deg; #local Iris__BH_Hi0 = Iris__BH_Hi1 + Iris__Shell_Fade_Deg;
+  #local Iris__BH_H = 1.01 * Iris__BH_Far;
+  #local Iris__BH_Shell = intersection {
+    sphere { Iris__BH_Eye, Iris__BH_Far }
+    #if (Iris__BH_Near > 0) sphere { Iris__BH_Eye, Iris__BH_Near inverse } #end
+    cone { Iris__BH_Eye, 0, Iris__BH_Eye + Iris__BH_H * Iris__BH_A, Iris__BH_H * tan(radians(Iris__BH_Hi0)) }
+    cone { Iris__BH_Eye, 0, Iris__BH_Eye + Iris__BH_H * Iris__BH_A, Iris__BH_H * tan(radians(Iris__BH_Lo0)) inverse }
   }
+  // The fade: the angle from the antisolar point (deg) and the distance from the eye.
+  #local Iris__BH_Ex = Iris__BH_Eye.x; #local Iris__BH_Ey = Iris__BH_Eye.y; #local Iris__BH_Ez = Iris__BH_Eye.z;
+  #local Iris__BH_Ax = Iris__BH_A.x; #local Iris__BH_Ay = Iris__BH_A.y; #local Iris__BH_Az = Iris__BH_A.z;
+  #local Iris__BH_W = Iris__Shell_Fade_Depth / 2 * (Iris__BH_Far - Iris__BH_Near);
+  #local Iris__BH_N = Iris__BH_Near; #local Iris__BH_F = Iris__BH_Far;
+  #local Iris__BH_Fd = Iris__Shell_Fade_Deg;
+  #local Iris__BH_R = function(x, y, z) { sqrt(pow(x - Iris__BH_Ex, 2) + pow(y - Iris__BH_Ey, 2) + pow(z - Iris__BH_Ez, 2)) }
+  #local Iris__BH_Alpha = function(x, y, z) {
+    degrees(acos(max(-1, min(1, ((x - Iris__BH_Ex) * Iris__BH_Ax + (y - Iris__BH_Ey) * Iris__BH_Ay + (z - Iris__BH_Ez) * Iris__BH_Az)
+                                / max(1e-30, Iris__BH_R(x, y, z)))))) }
+  #local Iris__BH_Step = function(Iris__Arg_T) { pow(max(0, min(1, Iris__Arg_T)), 3) * (10 - 15 * max(0, min(1, Iris__Arg_T)) + 6 * pow(max(0, min(1, Iris__Arg_T)), 2)) }
+  // (Redeclared by each Iris_Bow_Shell: the rain macros take the last one's.)
+  #ifdef (Iris__Shell_Fade) #undef Iris__Shell_Fade #end
+  #ifdef (Iris__Shell_Outside) #undef Iris__Shell_Outside #end
+  #declare Iris__Shell_Fade = function(x, y, z) {
+    Iris__BH_Step((Iris__BH_Alpha(x, y, z) - Iris__BH_Lo0) / Iris__BH_Fd) * Iris__BH_Step((Iris__BH_Hi0 - Iris__BH_Alpha(x, y, z)) / Iris__BH_Fd)
+    * Iris__BH_Step((Iris__BH_R(x, y, z) - Iris__BH_N) / Iris__BH_W) * Iris__BH_Step((Iris__BH_F - Iris__BH_R(x, y, z)) / Iris__BH_W) }
+  // Above 0 where a point lies clearly outside the shell (a rain not inside it).
+  #local Iris__BH_Tol = 1e-6 * (1 + Iris__BH_Far);
+  #declare Iris__Shell_Outside = function(x, y, z) {
+    max(Iris__BH_Lo0 - 0.01 - Iris__BH_Alpha(x, y, z), Iris__BH_Alpha(x, y, z) - Iris__BH_Hi0 - 0.01,
+        Iris__BH_N - Iris__BH_Tol - Iris__BH_R(x, y, z), Iris__BH_R(x, y, z) - Iris__BH_F - Iris__BH_Tol) }
   // The rain macros know it by its box: each ray from Eye crosses it from Near to Far.
-  #declare Iris__Shell_Lo = min_extent(Iris__Shell); #declare Iris__Shell_Hi = max_extent(Iris__Shell);
-  #declare Iris__Shell_Eye = Iris__Eye; #declare Iris__Shell_Near = Iris__Near; #declare Iris__Shell_Far = Iris__Far;
-  object { Iris__Shell }
+  #declare Iris__Shell_Lo = min_extent(Iris__BH_Shell); #declare Iris__Shell_Hi = max_extent(Iris__BH_Shell);
+  #declare Iris__Shell_Eye = Iris__BH_Eye; #declare Iris__Shell_Near = Iris__BH_Near; #declare Iris__Shell_Far = Iris__BH_Far;
+  object { Iris__BH_Shell }
+#end
+
+// ---- placing the bow -----------------------------------------------------------------
+// The bows' radii are the tables' (the middle band's, as the render's bows report takes
+// them): tablegen writes the physics, this file none of it.
+#macro Iris__Bow_Primary_Deg() Iris_Band_Bow1_Deg[div(Iris_Band_Count, 2)] #end
+#macro Iris__Bow_Secondary_Deg() Iris_Band_Bow2_Deg[div(Iris_Band_Count, 2)] #end
+
+// The frame of a perspective camera at Iris__E looking at Iris__L, its sky +y (or the
+// scene's Iris_Bow_Sky, declared for a camera whose sky is another, as POV-Ray's sky):
+// Iris__Bow_Sky_Dir (unit), Iris__Bow_V (the view's direction), _R (the image's right),
+// _U (its up), all unit, as POV-Ray makes them from look_at and sky.
+#macro Iris__Bow_Frame(Iris__E, Iris__L)
+  #ifdef (Iris_Bow_Sky) #declare Iris__Bow_Sky_Dir = vnormalize(Iris_Bow_Sky); #else #declare Iris__Bow_Sky_Dir = y; #end
+  #if (vlength(Iris__L - Iris__E) = 0) #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: Look_At is at Eye" #end
+  #declare Iris__Bow_V = vnormalize(Iris__L - Iris__E);
+  #if (vlength(vcross(Iris__Bow_Sky_Dir, Iris__Bow_V)) < 1e-9)
+    #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: the camera looks straight along its sky (+y, or Iris_Bow_Sky), which gives the image no up: give it another Look_At"
+  #end
+  #declare Iris__Bow_R = vnormalize(vcross(Iris__Bow_Sky_Dir, Iris__Bow_V));
+  #declare Iris__Bow_U = vcross(Iris__Bow_V, Iris__Bow_R);
+#end
+
+// The fraction of the circle Iris__Th deg round the unit direction Iris__A that lies inside
+// the image of the frame Iris__Bow_Frame set, horizontal field of view Iris__Fov deg,
+// aspect image_width / image_height (720 points round it).
+#macro Iris__Bow_Circle_In_View(Iris__A, Iris__Th, Iris__Fov)
+  #local Iris__Th_H = tan(radians(Iris__Fov / 2));
+  #local Iris__Th_V = Iris__Th_H * image_height / image_width;
+  #local Iris__P = vcross(Iris__A, (abs(Iris__A.y) < 0.9 ? y : x));
+  #local Iris__P = vnormalize(Iris__P);
+  #local Iris__Q = vcross(Iris__A, Iris__P);
+  #local Iris__Seen = 0;
+  #for (Iris__I, 0, 719)
+    #local Iris__Psi = radians((Iris__I + 0.5) / 2);
+    #local Iris__D = cos(radians(Iris__Th)) * Iris__A + sin(radians(Iris__Th)) * (cos(Iris__Psi) * Iris__P + sin(Iris__Psi) * Iris__Q);
+    #local Iris__Z = vdot(Iris__D, Iris__Bow_V);
+    #if (Iris__Z > 0)
+      #if (abs(vdot(Iris__D, Iris__Bow_R)) <= Iris__Th_H * Iris__Z & abs(vdot(Iris__D, Iris__Bow_U)) <= Iris__Th_V * Iris__Z)
+        #local Iris__Seen = Iris__Seen + 1;
+      #end
+    #end
+  #end
+  (Iris__Seen / 720)
+#end
+
+// Iris_Bow_Where(Eye, Look_At, Angle_Deg, Sun_Dir): where the bows fall for a perspective
+// camera at Eye looking at Look_At (sky +y) with horizontal field of view Angle_Deg (its
+// angle), the image's aspect image_width / image_height, lit by a sun in the direction
+// Sun_Dir (towards the sun; for a scene's own light, its location - Eye). Says it in one
+// #debug line and declares Iris_Bow_Antisolar (unit), Iris_Bow_Antisolar_Off_Deg (from the
+// view's direction), Iris_Bow_Antisolar_X / _Y (the pixel it projects to, as the render's
+// bows report counts them; only when in front of the camera), Iris_Bow_Primary_In_View
+// and Iris_Bow_Secondary_In_View (the fraction 0..1 of each circle inside the image).
+#macro Iris_Bow_Where(Iris__BW_Eye, Iris__BW_Look_At, Iris__BW_Angle, Iris__BW_Sun) Iris__Check_Names()
+  #if (vlength(Iris__BW_Sun) = 0) #error "iris.inc: Iris_Bow_Where's Sun_Dir is <0, 0, 0>: give the direction to the sun" #end
+  Iris__Bow_Frame(Iris__BW_Eye, Iris__BW_Look_At)
+  #declare Iris_Bow_Antisolar = -vnormalize(Iris__BW_Sun);
+  #local Iris__BW_A = Iris_Bow_Antisolar;
+  #local Iris__BW_Z = vdot(Iris__BW_A, Iris__Bow_V);
+  #declare Iris_Bow_Antisolar_Off_Deg = degrees(acos(max(-1, min(1, Iris__BW_Z))));
+  #local Iris__BW_Right = degrees(atan2(vdot(Iris__BW_A, Iris__Bow_R), Iris__BW_Z));
+  #local Iris__BW_Up = degrees(atan2(vdot(Iris__BW_A, Iris__Bow_U), vlength(<Iris__BW_Z, vdot(Iris__BW_A, Iris__Bow_R), 0>)));
+  #local Iris__BW_P = Iris__Bow_Primary_Deg();
+  #local Iris__BW_S = Iris__Bow_Secondary_Deg();
+  #declare Iris_Bow_Primary_In_View = Iris__Bow_Circle_In_View(Iris__BW_A, Iris__BW_P, Iris__BW_Angle);
+  #declare Iris_Bow_Secondary_In_View = Iris__Bow_Circle_In_View(Iris__BW_A, Iris__BW_S, Iris__BW_Angle);
+  #if (Iris__BW_Z > 1e-9)
+    #local Iris__BW_T = tan(radians(Iris__BW_Angle / 2));
+    #declare Iris_Bow_Antisolar_X = (1 + vdot(Iris__BW_A, Iris__Bow_R) / Iris__BW_Z / Iris__BW_T) * image_width / 2;
+    #declare Iris_Bow_Antisolar_Y = (1 - vdot(Iris__BW_A, Iris__Bow_U) / Iris__BW_Z / (Iris__BW_T * image_height / image_width)) * image_height / 2;
+    #if (Iris_Bow_Antisolar_X >= 0 & Iris_Bow_Antisolar_X <= image_width & Iris_Bow_Antisolar_Y >= 0 & Iris_Bow_Antisolar_Y <= image_height)
+      #local Iris__BW_In = " in the view";
+    #else
+      #local Iris__BW_In = " outside the view";
+    #end
+    #local Iris__BW_Px = concat(", pixel (", str(Iris_Bow_Antisolar_X, 0, 1), ", ", str(Iris_Bow_Antisolar_Y, 0, 1), ")", Iris__BW_In);
+  #else
+    #ifdef (Iris_Bow_Antisolar_X) #undef Iris_Bow_Antisolar_X #end
+    #ifdef (Iris_Bow_Antisolar_Y) #undef Iris_Bow_Antisolar_Y #end
+    #local Iris__BW_Px = ", behind the camera (it looks towards the sun's side)";
+  #end
+  #if (Iris__BW_Up < 0) #local Iris__BW_Vt = "below"; #else #local Iris__BW_Vt = "above"; #end
+  #if (Iris__BW_Right < 0) #local Iris__BW_Hz = "left"; #else #local Iris__BW_Hz = "right"; #end
+  #if (Iris_Bow_Primary_In_View > 0)
+    #local Iris__BW_Pt = concat("in view, ", str(100 * Iris_Bow_Primary_In_View, 0, 0), " % of its circle");
+  #else
+    #local Iris__BW_Pt = "not in view";
+  #end
+  #if (Iris_Bow_Secondary_In_View > 0)
+    #local Iris__BW_St = concat("in view, ", str(100 * Iris_Bow_Secondary_In_View, 0, 0), " % of its circle");
+  #else
+    #local Iris__BW_St = "not in view";
+  #end
+  // In pieces: POV-Ray cuts a message at about 200 characters; one line all the same.
+  // Said once, by the pass at the image's own size (iris's other passes are other sizes).
+  #if (Iris__Pass_Kind = Iris__Kind_Scene | Iris__Pass_Kind = Iris__Kind_Preview)
+  #debug concat("iris.inc: Iris_Bow_Where: the antisolar point is ", str(abs(Iris__BW_Up), 0, 1), " deg ", Iris__BW_Vt, " and ",
+    str(abs(Iris__BW_Right), 0, 1), " deg ", Iris__BW_Hz, " of the view's centre")
+  #debug concat(" (", str(Iris_Bow_Antisolar_Off_Deg, 0, 1), " deg from the view's direction", Iris__BW_Px, ")")
+  #debug concat("; primary (", str(Iris__BW_P, 0, 1), " deg) ", Iris__BW_Pt)
+  #debug concat("; secondary (", str(Iris__BW_S, 0, 1), " deg) ", Iris__BW_St, "\n")
+  #end
+#end
+
+// Iris_Bow_Sun(Eye, Look_At, Angle_Deg): the direction to the sun (unit) that puts the
+// primary across the view of that camera (as Iris_Bow_Where takes it): the antisolar point
+// straight below the view's centre by the primary's angle, so the primary's top crosses
+// the centre: Iris_Sun(Iris_Bow_Sun(Eye, Look_At, 95), 1). A camera looking up by more than
+// the primary's angle would need a sun below the horizon: then the sun just above it
+// (Iris__Bow_Sun_Min_Deg) straight behind the camera, the primary low in the view, and a
+// #warning if even that leaves it out of view.
+#declare Iris__Bow_Sun_Min_Deg = 1;
+#macro Iris_Bow_Sun(Iris__BS_Eye, Iris__BS_Look_At, Iris__BS_Angle) Iris__Check_Names()
+  Iris__Bow_Frame(Iris__BS_Eye, Iris__BS_Look_At)
+  #local Iris__BS_P = radians(Iris__Bow_Primary_Deg());
+  #local Iris__BS_Sun = vnormalize(sin(Iris__BS_P) * Iris__Bow_U - cos(Iris__BS_P) * Iris__Bow_V);
+  #if (vdot(Iris__BS_Sun, Iris__Bow_Sky_Dir) < sin(radians(Iris__Bow_Sun_Min_Deg)))
+    // The sun on the view's vertical plane, behind the camera, just above the horizon.
+    #local Iris__BS_H = vnormalize(Iris__Bow_V - vdot(Iris__Bow_V, Iris__Bow_Sky_Dir) * Iris__Bow_Sky_Dir);
+    #local Iris__BS_Sun = vnormalize(-cos(radians(Iris__Bow_Sun_Min_Deg)) * Iris__BS_H + sin(radians(Iris__Bow_Sun_Min_Deg)) * Iris__Bow_Sky_Dir);
+    #local Iris__BS_In = Iris__Bow_Circle_In_View(-Iris__BS_Sun, degrees(Iris__BS_P), Iris__BS_Angle);
+    #if (Iris__BS_In = 0)
+      #warning concat("iris.inc: Iris_Bow_Sun: the camera looks ", str(degrees(asin(vdot(Iris__Bow_V, Iris__Bow_Sky_Dir))), 0, 1), " deg up, over the primary's ",
+        str(degrees(Iris__BS_P), 0, 1), " deg + half the view: no sun above the horizon puts the primary in view")
+    #end
+  #end
+  Iris__BS_Sun
 #end
 
 #version Iris_Inc_Temp;
