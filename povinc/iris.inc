@@ -181,9 +181,14 @@
 // POV-Ray computes every colour of a scene linearly in its working space, set by
 // assumed_gamma, and writes an EXR through that space's curve: each pixel is
 // Decode(working value), pow(v, assumed_gamma) for a power law (POV-Ray clips negative
-// values there to 0), the sRGB curve for `assumed_gamma srgb` and for a scene of
-// #version 3.6 or older that gives none (POV-Ray then turns gamma correction off and its
-// EXR is the sRGB decoding of the working values). So the rain passes' encoded light
+// values there to 0), the sRGB curve for `assumed_gamma srgb`. POV-Ray 3.7's rule (its
+// parser, parse.cpp): gamma handling is on whenever the scene gives assumed_gamma, at any
+// #version; a scene that gives none is taken as assumed_gamma 1 at #version 3.7 and has
+// gamma handling off below 3.7 (and with no #version at all, which POV-Ray takes as
+// 3.62). With it off, POV-Ray converts neither colours nor images and writes its PNG
+// as the working values are and its EXR through its display gamma, sRGB unless
+// Display_Gamma says otherwise (frontend/renderfrontend.h): Iris then takes the working
+// space as sRGB, which is what POV-Ray's own PNG shows. So the rain passes' encoded light
 // would come out bent (a bow 7 deg off at 1.3) or overflow half floats (at 2.2). Iris
 // keeps its numbers physical in every space instead:
 //   - the rain passes store their light as always, in working values; the compositor
@@ -196,9 +201,17 @@
 //     which POV-Ray decodes, and the rain is lit by that decoded colour;
 //   - the scene pass dims what lies behind the rain by exp(-tau) in the output (the working
 //     extinction is tau / gamma; for the sRGB curve tau / 2.2, which it approximates).
-// POV-Ray converts each image it reads into the working space, and no SDL expression
-// tells that space: tablegen's gamma probe (a linear PGM of two known levels) is read
-// back through it. The probe must run after the scene's global_settings, so Iris_Sun and
+// No SDL expression tells the working space or whether gamma handling is on; POV-Ray's
+// image reading does (parstxtr.cpp's Parse_Image), so tablegen's probes are read back
+// through it: a linear PGM of two known levels, read with `gamma 1.0`, comes back as
+// Encode(level), which gives the curve; it comes back unchanged both at assumed_gamma 1
+// and with gamma handling off, and then a PNG of the same levels whose gAMA chunk says
+// decoding gamma 2 tells them apart: POV-Ray decodes it (the levels squared) with gamma
+// handling on and reads it as it is with it off. (A PNG read with no gamma keyword in a
+// pre-3.7 scene makes POV-Ray warn that PNG gamma handling has changed; the #version 3.7
+// between the file's name and the closing brace is read after the file's gamma handling
+// is settled and before that warning is considered, and the scene's version is restored
+// straight after.) The probe must run after the scene's global_settings, so Iris_Sun and
 // Iris_Scene_Sun call it. Iris_Working_Gamma, declared before, overrides it (0 = sRGB).
 #macro Iris__Probe_Working_Space()
   #ifndef (Iris_Working_Gamma)
@@ -208,9 +221,24 @@
     #local V0 = Iris_Gamma_Probe_Values[0]; #local V1 = Iris_Gamma_Probe_Values[1];
     #local G0 = ln(V0) / ln(W0); #local G1 = ln(V1) / ln(W1);
     #if (abs(W0 - V0) < 1e-4 & abs(W1 - V1) < 1e-4)
-      // No conversion: gamma 1, or gamma correction off (a pre-3.7 scene without
-      // assumed_gamma), which writes its EXR through the sRGB curve.
-      #declare Iris_Working_Gamma = (Iris_Inc_Temp < 3.7 ? 0 : 1);
+      // No conversion: assumed_gamma 1, or gamma handling off; the PNG probe tells which.
+      #local Iris__Ws_Version = version;
+      #local Iris__Ws_Png = function { pigment { image_map { png Iris_Gamma_Probe_Png #version 3.7; } } }
+      #version Iris__Ws_Version;
+      #local Iris__Ws_P0 = Iris__Ws_Png(0.25, 0.5, 0).red; #local Iris__Ws_P1 = Iris__Ws_Png(0.75, 0.5, 0).red;
+      #if (abs(Iris__Ws_P0 - V0) < 1e-4 & abs(Iris__Ws_P1 - V1) < 1e-4)
+        // Gamma handling off (#version < 3.7, no assumed_gamma): POV-Ray writes its EXR
+        // through the display gamma, sRGB unless the render's Display_Gamma says otherwise.
+        #declare Iris_Working_Gamma = 0;
+      #elseif (abs(Iris__Ws_P0 - pow(V0, Iris_Gamma_Probe_Png_Gamma)) < 1e-4
+               & abs(Iris__Ws_P1 - pow(V1, Iris_Gamma_Probe_Png_Gamma)) < 1e-4)
+        #declare Iris_Working_Gamma = 1;
+      #else
+        #error concat("iris.inc: POV-Ray read the gamma probe ", Iris_Gamma_Probe_Png, " as ", str(Iris__Ws_P0, 0, 6), ", ",
+                      str(Iris__Ws_P1, 0, 6), ", neither as written nor decoded, so whether the scene's gamma handling is on",
+                      " cannot be told: declare Iris_Working_Gamma (1 = assumed_gamma 1, 0 = sRGB or gamma handling off)",
+                      " before including iris.inc")
+      #end
     #elseif (abs(G0 - G1) < 0.002 * G0)
       // assumed_gamma as written (the probe's levels give it to about 1e-7)
       #declare Iris_Working_Gamma = floor(0.5 * (G0 + G1) * 1e5 + 0.5) / 1e5;

@@ -523,21 +523,104 @@ static void write_water(FILE *f, const TableSet *s)
 /* The gamma probe: POV-Ray computes in the scene's working colour space (assumed_gamma)
  * and converts to it every image it reads. A 16-bit greyscale PGM of two known linear
  * values (declared with gamma 1.0 in iris.inc) comes back as Encode(value): iris.inc
- * learns the working curve from it, which no SDL expression can tell. */
+ * learns the working curve from it, which no SDL expression can tell. It reads the same
+ * whether gamma handling is off (a scene of #version < 3.7 without assumed_gamma) or
+ * assumed_gamma is 1, so two more probes tell POV-Ray 3.7's modes apart (its parser,
+ * parstxtr.cpp's Parse_Image): the same levels as a PNG whose gAMA chunk says decoding
+ * gamma 2, read with no gamma keyword, come back as they are with gamma handling off and
+ * through that gamma (squared) with it on; and a TGA (no gamma information of its own)
+ * comes back as it is in a pre-3.7 scene (gamma handling off, or assumed_gamma given
+ * before #version 3.7, where files default to the working gamma) and through the sRGB
+ * curve in a 3.7 one (files default to sRGB), which tells iris.inc at its top whether
+ * the scene set a #version at all (POV-Ray's `version` reads 3.7 either way). */
 #define IRIS_GAMMA_PROBE "iris_gamma.pgm"
+#define IRIS_GAMMA_PROBE_PNG "iris_gamma.png"
+#define IRIS_GAMMA_PROBE_TGA "iris_gamma.tga"
 static const int gamma_probe_levels[2] = { 32768, 3277 };
+static const int gamma_probe_tga_levels[2] = { 128, 32 };
 
 static void write_gamma_probe(FILE *f)
 {
     fprintf(f, "P2\n2 1\n65535\n%d %d\n", gamma_probe_levels[0], gamma_probe_levels[1]);
 }
 
+static unsigned long png_crc(unsigned long c, const unsigned char *b, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        c ^= b[i];
+        for (int k = 0; k < 8; k++)
+            c = (c >> 1) ^ (0xEDB88320UL & (0UL - (c & 1UL)));
+    }
+    return c;
+}
+
+static void put_be32(unsigned char *p, unsigned long v)
+{
+    p[0] = (unsigned char)(v >> 24); p[1] = (unsigned char)(v >> 16);
+    p[2] = (unsigned char)(v >> 8); p[3] = (unsigned char)v;
+}
+
+static void png_chunk(FILE *f, const char *type, const unsigned char *data, size_t n)
+{
+    unsigned char b[8];
+    put_be32(b, (unsigned long)n);
+    memcpy(b + 4, type, 4);
+    fwrite(b, 1, 8, f);
+    if (n)
+        fwrite(data, 1, n, f);
+    unsigned long c = png_crc(0xFFFFFFFFUL, (const unsigned char *)type, 4);
+    c = png_crc(c, data, n) ^ 0xFFFFFFFFUL;
+    put_be32(b, c);
+    fwrite(b, 1, 4, f);
+}
+
+/* The PNG probe: 2x1, 16-bit grey, gAMA 0.5 (decoding gamma 2), its one row stored as an
+ * uncompressed deflate block. */
+static void write_gamma_probe_png(FILE *f)
+{
+    static const unsigned char sig[8] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n' };
+    unsigned char ihdr[13] = { 0, 0, 0, 2, 0, 0, 0, 1, 16, 0, 0, 0, 0 };
+    unsigned char gama[4];
+    unsigned char row[5] = { 0, (unsigned char)(gamma_probe_levels[0] >> 8), (unsigned char)gamma_probe_levels[0],
+                             (unsigned char)(gamma_probe_levels[1] >> 8), (unsigned char)gamma_probe_levels[1] };
+    unsigned char idat[2 + 5 + sizeof row + 4] = { 0x78, 0x01, 1, sizeof row, 0, (unsigned char)~sizeof row, 0xFF };
+    unsigned long a = 1, b = 0; /* Adler-32 of the row */
+    for (size_t i = 0; i < sizeof row; i++) {
+        a = (a + row[i]) % 65521UL;
+        b = (b + a) % 65521UL;
+    }
+    memcpy(idat + 7, row, sizeof row);
+    put_be32(idat + 7 + sizeof row, (b << 16) | a);
+    put_be32(gama, 50000);
+    fwrite(sig, 1, sizeof sig, f);
+    png_chunk(f, "IHDR", ihdr, sizeof ihdr);
+    png_chunk(f, "gAMA", gama, sizeof gama);
+    png_chunk(f, "IDAT", idat, sizeof idat);
+    png_chunk(f, "IEND", NULL, 0);
+}
+
+/* The TGA probe: 2x1, uncompressed 24-bit, grey levels gamma_probe_tga_levels / 255. */
+static void write_gamma_probe_tga(FILE *f)
+{
+    unsigned char h[18] = { 0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 1, 0, 24, 0x20 };
+    fwrite(h, 1, sizeof h, f);
+    for (int i = 0; i < 2; i++)
+        for (int c = 0; c < 3; c++)
+            fputc(gamma_probe_tga_levels[i], f);
+}
+
 static void write_gamma_probe_names(FILE *f)
 {
-    fputs("// The gamma probe (a 2x1 linear PGM): its two pixels' values as written.\n", f);
+    fputs("// The gamma probes (2x1 images: a linear PGM, a PNG of decoding gamma 2, a TGA): their\n"
+          "// two pixels' values as written.\n", f);
     fprintf(f, "#declare Iris_Gamma_Probe_File = \"%s\";\n", IRIS_GAMMA_PROBE);
     fprintf(f, "#declare Iris_Gamma_Probe_Values = array[2] {%d / 65535, %d / 65535};\n", gamma_probe_levels[0],
             gamma_probe_levels[1]);
+    fprintf(f, "#declare Iris_Gamma_Probe_Png = \"%s\";\n", IRIS_GAMMA_PROBE_PNG);
+    fprintf(f, "#declare Iris_Gamma_Probe_Png_Gamma = 2;\n");
+    fprintf(f, "#declare Iris_Gamma_Probe_Tga = \"%s\";\n", IRIS_GAMMA_PROBE_TGA);
+    fprintf(f, "#declare Iris_Gamma_Probe_Tga_Values = array[2] {%d / 255, %d / 255};\n", gamma_probe_tga_levels[0],
+            gamma_probe_tga_levels[1]);
 }
 
 /* The direct sun's colour for iris.inc's Iris_Sunlight: linear sRGB by elevation, relative
@@ -648,6 +731,8 @@ static int df3_s_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band
 static int df3_p_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 1); return 0; }
 static int band_inc_fn(FILE *f, const TableSet *s, int band) { write_band_inc(f, s, band); return 0; }
 static int probe_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe(f); return 0; }
+static int probe_png_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe_png(f); return 0; }
+static int probe_tga_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe_tga(f); return 0; }
 static int atmosphere_fn(FILE *f, const TableSet *s, int band) { (void)band; sunlight_write(f, s->atmosphere); return 0; }
 
 int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
@@ -672,6 +757,8 @@ int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
         stage(d, "bands.csv", bands_fn, s, 0, err, errlen) ||
         stage(d, "compose.csv", compose_fn, s, 0, err, errlen) ||
         stage(d, IRIS_GAMMA_PROBE, probe_fn, s, 0, err, errlen) ||
+        stage(d, IRIS_GAMMA_PROBE_PNG, probe_png_fn, s, 0, err, errlen) ||
+        stage(d, IRIS_GAMMA_PROBE_TGA, probe_tga_fn, s, 0, err, errlen) ||
         stage(d, "atmosphere.csv", atmosphere_fn, s, 0, err, errlen) ||
         (s->phi && stage(d, "droplet_phi.csv", phi_fn, s, 0, err, errlen)) ||
         stage(d, "iris_bands.inc", master_fn, s, 0, err, errlen)) /* last: the set's seal */
