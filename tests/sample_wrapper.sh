@@ -5,12 +5,21 @@
 # beside a copy of the sample's folder (ABOVE, optional: the rain only above that height). Declares: No_Rain (the original alone), Far_Sun
 # (Iris_Sun 1e7 away), Bow_Sun (a sun putting the primary across the view), Calib=1..3
 # (calibration renders: each ray's angle, the rain's mask).
-# wrapper NAME FILE EYE LOOK SUN COLOUR SIZE [ABOVE]: the wrapper file, written beside the copy.
+# The wrapper's first line is the scene's own first #version directive (none if it has
+# none): POV-Ray 3.7 warns of "other declarations preceding the first #version directive"
+# when a scene's first token is not a #version (the wrapper's #include would be), and the
+# scene's own #version then sets the version it is read at, as without the wrapper.
+# scene_version FILE: that line, as the scene writes it (its comment dropped), or nothing.
+scene_version() { sed -n 's|//.*||; /^[[:space:]]*#[[:space:]]*version\b/ { s/[[:space:]]*$//; p; q }' "$1"; }
+# wrapper NAME FILE EYE LOOK SUN COLOUR SIZE [ABOVE]: the wrapper file, written beside the
+# copy (FILE relative to EX, POV-Ray's sample scenes).
 wrapper() {
-    local above=""
+    local above="" version
     [ -z "${8:-}" ] || above="  plane { -y, -($8) }  // above the scene's water, not seen through it"$'\n'
+    version=$(scene_version "${EX:-/usr/share/doc/povray/examples}/$2")
+    [ -z "$version" ] || echo "$version"
     cat <<EOF
-// Rain appended to POV-Ray's $2, included unedited.
+// Rain appended to POV-Ray's $2, included unedited (the line above: its own #version).
 #include "$(basename "$2")"
 #ifndef (No_Rain)
 #ifndef (Far_Sun) #declare Far_Sun = 0; #end
