@@ -115,7 +115,34 @@
 
 #ifndef (Iris_Inc_Temp)
 #declare Iris_Inc_Temp = version;
-#version 3.7;
+
+#include "iris_gamma.inc"
+#ifndef (Iris_Gamma_Probe_Tga)
+  #error "iris.inc: iris_gamma.inc has no gamma probes iris_gamma.png and iris_gamma.tga (an older tablegen): run make tables"
+#end
+// iris.inc reads itself at #version 3.7 and gives the scene its own #version back at its
+// end, unless the scene has none: POV-Ray then takes the scene as 3.62 (gamma handling off
+// without assumed_gamma) although `version` reads 3.7, and any #version, iris.inc's too,
+// would change that (and make POV-Ray warn of declarations preceding the first #version),
+// so iris.inc and the includes tablegen writes then set none. Such a scene is told by
+// tablegen's TGA probe, which POV-Ray reads as it is before 3.7 and through the sRGB curve
+// at 3.7 (into the working space): read as it is while `version` says 3.7, unless the
+// working space is sRGB itself (the PGM probe says so): a scene with no #version and
+// assumed_gamma srgb reads every probe as a #version 3.7 one does and is taken as one (its
+// #version then 3.7: POV-Ray warns of declarations preceding it, and applies 3.7's rules
+// for transparent texture layers, ambient under radiosity and sky_sphere filter).
+#declare Iris__No_Version = false;
+#if (Iris_Inc_Temp >= 3.7)
+  #declare Iris__Ws_Tga = function { pigment { image_map { tga Iris_Gamma_Probe_Tga } } }
+  #declare Iris__Ws_Pgm = function { pigment { image_map { pgm Iris_Gamma_Probe_File gamma 1.0 } } }
+  #declare Iris__No_Version = (abs(Iris__Ws_Tga(0.25, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[0]) < 1e-4
+                               & abs(Iris__Ws_Tga(0.75, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[1]) < 1e-4
+                               & abs(Iris__Ws_Pgm(0.25, 0.5, 0).red
+                                     - (1.055 * pow(Iris_Gamma_Probe_Values[0], 1 / 2.4) - 0.055)) > 1e-4);
+  #undef Iris__Ws_Tga
+  #undef Iris__Ws_Pgm
+#end
+#if (!Iris__No_Version) #version 3.7; #end
 
 #include "iris_bands.inc"
 
@@ -222,9 +249,14 @@
     #local G0 = ln(V0) / ln(W0); #local G1 = ln(V1) / ln(W1);
     #if (abs(W0 - V0) < 1e-4 & abs(W1 - V1) < 1e-4)
       // No conversion: assumed_gamma 1, or gamma handling off; the PNG probe tells which.
-      #local Iris__Ws_Version = version;
-      #local Iris__Ws_Png = function { pigment { image_map { png Iris_Gamma_Probe_Png #version 3.7; } } }
-      #version Iris__Ws_Version;
+      #if (Iris__No_Version)
+        // No #version to restore: read as it is (POV-Ray warns only with gamma handling on).
+        #local Iris__Ws_Png = function { pigment { image_map { png Iris_Gamma_Probe_Png } } }
+      #else
+        #local Iris__Ws_Version = version;
+        #local Iris__Ws_Png = function { pigment { image_map { png Iris_Gamma_Probe_Png #version 3.7; } } }
+        #version Iris__Ws_Version;
+      #end
       #local Iris__Ws_P0 = Iris__Ws_Png(0.25, 0.5, 0).red; #local Iris__Ws_P1 = Iris__Ws_Png(0.75, 0.5, 0).red;
       #if (abs(Iris__Ws_P0 - V0) < 1e-4 & abs(Iris__Ws_P1 - V1) < 1e-4)
         // Gamma handling off (#version < 3.7, no assumed_gamma): POV-Ray writes its EXR
@@ -233,6 +265,11 @@
       #elseif (abs(Iris__Ws_P0 - pow(V0, Iris_Gamma_Probe_Png_Gamma)) < 1e-4
                & abs(Iris__Ws_P1 - pow(V1, Iris_Gamma_Probe_Png_Gamma)) < 1e-4)
         #declare Iris_Working_Gamma = 1;
+        #if (Iris__No_Version)
+          #warning concat("iris.inc: POV-Ray's warning above that PNG input gamma handling has changed is iris.inc's ",
+                          "working-space probe reading ", Iris_Gamma_Probe_Png, " in a scene with no #version ",
+                          "(nothing of the scene's changes): a #version line first in the scene removes it")
+        #end
       #else
         #error concat("iris.inc: POV-Ray read the gamma probe ", Iris_Gamma_Probe_Png, " as ", str(Iris__Ws_P0, 0, 6), ", ",
                       str(Iris__Ws_P1, 0, 6), ", neither as written nor decoded, so whether the scene's gamma handling is on",
@@ -1228,5 +1265,5 @@
   object { Shell }
 #end
 
-#version Iris_Inc_Temp;
+#if (!Iris__No_Version) #version Iris_Inc_Temp; #end
 #end

@@ -304,15 +304,20 @@ static void write_df3(FILE *f, const TableSet *s, int band, int pol)
     }
 }
 
+/* Each include reads itself at #version 3.7 and gives the scene its own back, unless
+ * iris.inc found the scene has no #version (Iris__No_Version, iris_gamma.inc's probe):
+ * any #version would then change how POV-Ray takes the scene. */
 static void guard_open(FILE *f, const char *name)
 {
-    fprintf(f, "#ifndef (%s_Inc_Temp)\n#declare %s_Inc_Temp = version;\n#version 3.7;\n\n",
+    fprintf(f, "#ifndef (%s_Inc_Temp)\n#declare %s_Inc_Temp = version;\n"
+               "#ifndef (Iris__No_Version) #declare Iris__No_Version = false; #end\n"
+               "#if (!Iris__No_Version) #version 3.7; #end\n\n",
             name, name);
 }
 
 static void guard_close(FILE *f, const char *name)
 {
-    fprintf(f, "\n#version %s_Inc_Temp;\n#end\n", name);
+    fprintf(f, "\n#if (!Iris__No_Version) #version %s_Inc_Temp; #end\n#end\n", name);
 }
 
 static void write_band_inc(FILE *f, const TableSet *s, int band)
@@ -611,8 +616,9 @@ static void write_gamma_probe_tga(FILE *f)
 
 static void write_gamma_probe_names(FILE *f)
 {
-    fputs("// The gamma probes (2x1 images: a linear PGM, a PNG of decoding gamma 2, a TGA): their\n"
-          "// two pixels' values as written.\n", f);
+    fputs("// iris_gamma.inc: the gamma probes (2x1 images: a linear PGM, a PNG of decoding gamma 2,\n"
+          "// a TGA), their two pixels' values as written. No #version here: iris.inc reads this\n"
+          "// first, to tell whether the scene has one.\n", f);
     fprintf(f, "#declare Iris_Gamma_Probe_File = \"%s\";\n", IRIS_GAMMA_PROBE);
     fprintf(f, "#declare Iris_Gamma_Probe_Values = array[2] {%d / 65535, %d / 65535};\n", gamma_probe_levels[0],
             gamma_probe_levels[1]);
@@ -692,7 +698,6 @@ static int write_master_inc(FILE *f, const TableSet *s)
         return -1;
     write_water(f, s);
     write_sunlight(f, s);
-    write_gamma_probe_names(f);
     write_names(f, "Iris_Band_Include", n, ".inc");
     write_names(f, "Iris_Band_Df3", n, ".df3");
     fprintf(f, "// The same of the light polarized along the bow (phase_s / 2) and across it (phase_p / 2),\n"
@@ -731,6 +736,7 @@ static int df3_s_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band
 static int df3_p_fn(FILE *f, const TableSet *s, int band) { write_df3(f, s, band, 1); return 0; }
 static int band_inc_fn(FILE *f, const TableSet *s, int band) { write_band_inc(f, s, band); return 0; }
 static int probe_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe(f); return 0; }
+static int probe_inc_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe_names(f); return 0; }
 static int probe_png_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe_png(f); return 0; }
 static int probe_tga_fn(FILE *f, const TableSet *s, int band) { (void)s; (void)band; write_gamma_probe_tga(f); return 0; }
 static int atmosphere_fn(FILE *f, const TableSet *s, int band) { (void)band; sunlight_write(f, s->atmosphere); return 0; }
@@ -758,6 +764,7 @@ int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen)
         stage(d, "compose.csv", compose_fn, s, 0, err, errlen) ||
         stage(d, IRIS_GAMMA_PROBE, probe_fn, s, 0, err, errlen) ||
         stage(d, IRIS_GAMMA_PROBE_PNG, probe_png_fn, s, 0, err, errlen) ||
+        stage(d, "iris_gamma.inc", probe_inc_fn, s, 0, err, errlen) ||
         stage(d, IRIS_GAMMA_PROBE_TGA, probe_tga_fn, s, 0, err, errlen) ||
         stage(d, "atmosphere.csv", atmosphere_fn, s, 0, err, errlen) ||
         (s->phi && stage(d, "droplet_phi.csv", phi_fn, s, 0, err, errlen)) ||

@@ -1,11 +1,11 @@
 #!/bin/bash
 # working_space.sh — the working space as POV-Ray 3.7 decides it: the classic scene
 # (tests/scenes/rainbow.pov) written as a user would, its first line `#version V;` for V in
-# 3.5, 3.6, 3.7 and its global_settings' assumed_gamma absent, 1, 1.5, 2.2 or srgb. POV-Ray's
-# rule (parse.cpp): gamma handling is on whenever assumed_gamma is given, whatever the
-# #version; with none given it is assumed_gamma 1 at 3.7 and off below (colours and images
-# not converted, the PNG the working values as they are, the EXR their sRGB decoding). In
-# every case POV-Ray accepts:
+# 3.5, 3.6, 3.7 (or none at all) and its global_settings' assumed_gamma absent, 1, 1.5, 2.2
+# or srgb. POV-Ray's rule (parse.cpp): gamma handling is on whenever assumed_gamma is given,
+# whatever the #version; with none given it is assumed_gamma 1 at 3.7 and off below, and
+# with no #version, taken as 3.62 (colours and images not converted, the PNG the working
+# values as they are, the EXR their sRGB decoding). In every case POV-Ray accepts:
 #   - iris_scene.txt's gamma is that rule's (0 = sRGB, which is also gamma handling off),
 #     and POV-Ray's own EXR of a card of colour rgb 0.5 is that gamma's decoding of 0.5
 #     (what the compositor assumes of the passes);
@@ -27,11 +27,12 @@ body=$(sed '/^#version/d; s/assumed_gamma 1 //' "$ROOT/tests/scenes/rainbow.pov"
 # scene V G: writes the scene for #version V and assumed_gamma G (- = none); prints its path
 scene() {
     local f="$TMP/scenes/ws_${1}_$2.pov"
-    { echo "#version $1;"; [ "$2" = - ] || echo "global_settings { assumed_gamma $2 }"; echo "$body"; } >"$f"
+    { [ "$1" = none ] || echo "#version $1;"; [ "$2" = - ] || echo "global_settings { assumed_gamma $2 }"; echo "$body"; } >"$f"
     echo "$f"
 }
 # expected V G: the working gamma POV-Ray's rule gives (0 = sRGB or gamma handling off)
-expected() { case "$2" in -) awk -v v="$1" 'BEGIN { print (v < 3.7 ? 0 : 1) }' ;; srgb) echo 0 ;; *) echo "$2" ;; esac; }
+# (a scene with no #version POV-Ray takes as 3.62)
+expected() { case "$2" in -) awk -v v="$1" 'BEGIN { print (v == "none" || v < 3.7 ? 0 : 1) }' ;; srgb) echo 0 ;; *) echo "$2" ;; esac; }
 # decode X G: X through the working curve G back to linear, as compositor/working.c does
 decode() {
     awk -v x="$1" -v g="$2" 'BEGIN { if (g == 0) y = (x < 0.04045 ? x / 12.92 : ((x + 0.055) / 1.055) ^ 2.4)
@@ -46,17 +47,26 @@ plain() {
     (cd "$(dirname "$1")" && povray "+I$1" +W160 +H120 -A +FE "+O$2" "+L$ROOT/povinc" "+L$TABLES" -D -V) 2>"${2%.exr}.log"
 }
 # check_warnings WHAT: no warning of Iris's in the render's log, and each of POV-Ray's that
-# iris passes on is one plain povray gives for the same file too (the scene's own).
+# iris passes on is one plain povray gives for the scene's first lines alone (the card,
+# without iris.inc: the scene's own). With no #version and assumed_gamma 1, POV-Ray warns
+# of iris.inc's PNG probe (iris.inc cannot set a #version to avoid it there) and iris.inc
+# says so, with the fix.
 check_warnings() {
-    local l="$TMP/r_${v}_$g.log" p="$TMP/plain_${v}_$g.log" n=0 bad=""
+    local l="$TMP/r_${v}_$g.log" p="$TMP/card_${v}_$g.log" n=0 bad="" known=""
+    [ "$v $g" = "none 1" ] && known="PNG input image default gamma|iris.inc: POV-Ray's warning above"
     while IFS= read -r line; do
         n=$((n + 1))
         text=$(sed 's/^render: POV-Ray warns ([^)]*): //; s/^.* line [0-9]*: //; s/^\(Possible \)\?Parse \(Warning\|Error\): //' <<<"$line" | cut -c1-40)
-        grep -qF "$text" "$p" || bad="$bad${bad:+; }$text"
+        grep -qF "$text" "$p" || { [ -n "$known" ] && grep -qE "$known" <<<"$text"; } || bad="$bad${bad:+; }$text"
     done < <(grep '^render: POV-Ray warns' "$l")
     check "$1: no warning of Iris's ($(grep -v '^render: POV-Ray warns' "$l" | grep -ci 'warning') lines)" \
         bash -c "! grep -v '^render: POV-Ray warns' '$l' | grep -qi 'warning'"
-    check "$1: POV-Ray's $n warnings are plain povray's own for the file${bad:+ (not: $bad)}" test -z "$bad"
+    if [ "$v $g" = "none srgb" ] && [ -n "$bad" ] && ! grep -qv "^This scene had other declarations" <<<"${bad//; /$'\n'}"; then
+        # With no #version, assumed_gamma srgb reads every probe as at #version 3.7 with it.
+        todo "$1: POV-Ray's $n warnings are the scene's own (not: $bad) # TODO iris.inc cannot tell a scene with no #version from a #version 3.7 one when assumed_gamma is srgb, and sets its #version"
+    else
+        check "$1: POV-Ray's $n warnings are the scene's own${known:+ and iris.inc's PNG probe's}${bad:+ (not: $bad)}" test -z "$bad"
+    fi
 }
 edge11() { "$BIN/bowcheck" --profile "$1/iris_view.txt" "$1/rain.exr:11" -180 180 | awk -F, 'NR > 1 { print $1, $2 }' | edge; }
 
@@ -66,14 +76,16 @@ ref_edge=$(edge11 "$ref")
 oiiotool "$ref/rain.exr" --chsum --mulc 1e6 --clamp:min=0:max=1 -o "$TMP/rainmask.exr"
 echo "# reference (#version 3.7, assumed_gamma 1): band 11's outer edge at $ref_edge deg"
 printf '# %-7s %-6s %-7s %-9s %-22s %-9s %s\n' version gamma working "EXR(0.5)" "worst band" "edge11" "dE00 mean/max outside the rain"
-for v in 3.5 3.6 3.7; do
+for v in none 3.5 3.6 3.7; do
     for g in - 1 1.5 2.2 srgb; do
         what="#version $v, assumed_gamma $g"
         [ "$g" = - ] && what="#version $v, no assumed_gamma"
+        [ "$v" = none ] && what="no #version, ${what#*, }"
         s=$(scene "$v" "$g")
         # POV-Ray's own output of a known colour in this case: an emitting card of rgb 0.5.
         card="$TMP/scenes/card_${v}_$g.pov"
-        { head -n "$([ "$g" = - ] && echo 1 || echo 2)" "$s"
+        n=0; [ "$v" = none ] || n=$((n + 1)); [ "$g" = - ] || n=$((n + 1))
+        { head -n "$n" "$s"
           echo 'camera { orthographic location <0, 0, -1> look_at 0 right x up y }'
           echo 'plane { z, 0 pigment { rgb 0.5 } finish { ambient 0 emission 1 diffuse 0 } }'; } >"$card"
         if ! (cd "$TMP/scenes" && povray "+I$card" +W4 +H4 -A +FE "+O$TMP/card_${v}_$g.exr" -D -V) 2>"$TMP/card_${v}_$g.log"; then
