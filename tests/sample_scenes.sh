@@ -67,10 +67,20 @@ for entry in "${scenes[@]}"; do
     cp -r "$EX/$(dirname "$file")" "$TMP/$name"
     wrapper "$name" "$file" "$eye" "$look" "$sun" "$colour" "$size" "$above" >"$TMP/$name/rain_$name.pov"
 
-    # Without rain: no Iris warning.
+    # Plain POV-Ray on the wrapper (with rain; 8x6 pixels, the warning is the parser's):
+    # no "other declarations preceding the first #version", the wrapper's first line being
+    # the scene's own #version, and Declare= on the command line counting as none.
+    if (cd "$TMP/$name" && povray "+Irain_$name.pov" +W8 +H6 -A -D -V -F "+L$ROOT/povinc" "+L$TABLES" \
+        Declare=Far_Sun=0) >"$TMP/${name}_pov.log" 2>&1; then
+        check "$name: plain povray on the wrapper, no warning of declarations before the first #version" \
+            bash -c "! grep -q 'preceding the first #version' '$TMP/${name}_pov.log'"
+    else
+        not_ok "$name: plain povray renders the wrapper ($(grep -m1 -i 'error' "$TMP/${name}_pov.log"))"
+    fi
+    # Without rain: no Iris warning, none of declarations before the first #version.
     if render "$name" "Declare=No_Rain=1" "${name}_dry"; then
         check "$name without rain: no Iris warning ($(grep -c 'warning' "$TMP/${name}_dry.log") lines)" \
-            bash -c "! grep -q 'compositor: warning\|iris.inc' '$TMP/${name}_dry.log'"
+            bash -c "! grep -q 'compositor: warning\|iris.inc\|preceding the first #version' '$TMP/${name}_dry.log'"
     else
         not_ok "$name without rain renders ($(tail -1 "$TMP/${name}_dry.log"))"
     fi
