@@ -215,9 +215,13 @@
 // 3.62). With it off, POV-Ray converts neither colours nor images and writes its PNG
 // as the working values are and its EXR through its display gamma, sRGB unless
 // Display_Gamma says otherwise (frontend/renderfrontend.h): Iris then takes the working
-// space as sRGB, which is what POV-Ray's own PNG shows. So the rain passes' encoded light
-// would come out bent (a bow 7 deg off at 1.3) or overflow half floats (at 2.2). Iris
-// keeps its numbers physical in every space instead:
+// space as sRGB, which is what POV-Ray's own PNG shows (POV-Ray's own EXR of an rgb 0.5
+// card: 0.2140 then and with srgb, 0.5 at gamma 1, 0.2177 at 2.2; tests/working_space.sh).
+// (Display_Gamma, or +MV3.7 on the command line, which turns gamma handling on for the
+// output alone, change that EXR in a way no probe sees: declare Iris_Working_Gamma then.)
+// Taken as they come, the rain passes' encoded light would come out bent (a bow 7 deg off
+// at 1.3) or overflow half floats (at 2.2). Iris keeps its numbers physical in every space
+// instead:
 //   - the rain passes store their light as always, in working values; the compositor
 //     takes each pixel back through Encode before it subtracts and decodes (iris_scene.txt
 //     records the curve), with gains scaled by Encode(Iris_Pass_Ceiling) / ceiling so the

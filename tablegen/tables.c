@@ -616,9 +616,9 @@ static void write_gamma_probe_tga(FILE *f)
 
 static void write_gamma_probe_names(FILE *f)
 {
-    fputs("// iris_gamma.inc: the gamma probes (2x1 images: a linear PGM, a PNG of decoding gamma 2,\n"
-          "// a TGA), their two pixels' values as written. No #version here: iris.inc reads this\n"
-          "// first, to tell whether the scene has one.\n", f);
+    fputs("// The gamma probes (2x1 images: a linear PGM, a PNG of decoding gamma 2, a TGA), their\n"
+          "// two pixels' values as written (iris_gamma.inc, with no #version of its own, iris.inc\n"
+          "// reads first, to tell whether the scene has one).\n", f);
     fprintf(f, "#declare Iris_Gamma_Probe_File = \"%s\";\n", IRIS_GAMMA_PROBE);
     fprintf(f, "#declare Iris_Gamma_Probe_Values = array[2] {%d / 65535, %d / 65535};\n", gamma_probe_levels[0],
             gamma_probe_levels[1]);
@@ -698,6 +698,7 @@ static int write_master_inc(FILE *f, const TableSet *s)
         return -1;
     write_water(f, s);
     write_sunlight(f, s);
+    write_gamma_probe_names(f); /* also here, for an iris.inc that does not read iris_gamma.inc */
     write_names(f, "Iris_Band_Include", n, ".inc");
     write_names(f, "Iris_Band_Df3", n, ".df3");
     fprintf(f, "// The same of the light polarized along the bow (phase_s / 2) and across it (phase_p / 2),\n"
