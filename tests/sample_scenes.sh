@@ -3,7 +3,8 @@
 # each as it ships: a wrapper beside a copy of its folder includes the unedited original
 # and appends iris.inc, the rain's sun and a rain shell around the eye over the left half
 # of the view. Chosen for variety: old gammas (1.2, 1.3, 2.2, and a #version 3.6 scene
-# with none), a sky sphere, a sky object (mtmand), a room with radiosity and an area
+# with none), a #version 3.6 scene with assumed_gamma 1 (skysph1, linear: it was taken as
+# sRGB), a sky sphere, a sky object (mtmand), a room with radiosity and an area
 # light, isosurfaces, height fields, crand's per-pixel noise, a panoramic camera, a 360 deg
 # fisheye (at 480x480: its pixels span 0.75 deg), media clouds (mediasky). In the fisheye
 # and mediasky the rain stays above the scene's reflecting floor and water: a surface
@@ -44,6 +45,7 @@ scenes=(
     "mtmand|advanced/mtmand.pov|<-150, 300, -650>|<-40, 150, 0>|<-400, 300, -60>|MainLight|300|160 120"
     "mediasky|advanced/mediasky.pov|<-5, 1, -25>|<0, 7.5, 0>|vnormalize(vrotate(z, <-12, 8, 0>)) * 500|White * 2|30||0.2"
     "fisheye|camera/fisheye.pov|<1, 4, 3>|<0, 1, 2>|<-5, 10, 10>|White * 2|12|480 480|0.05"
+    "skysph1|interior/skysph1.pov|<0, 2.5, -4>|<0, 4, 0>|<5, 10, -60>|White|40"
 )
 # Scenes whose sun stands inside a sky object (mtmand's sphere of radius 1200), a room
 # (the Cornell box) or below clouds (mediasky's, media that POV-Ray dims the light to
