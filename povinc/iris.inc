@@ -129,7 +129,34 @@
 
 #ifndef (Iris_Inc_Temp)
 #declare Iris_Inc_Temp = version;
-#version 3.7;
+
+#include "iris_gamma.inc"
+#ifndef (Iris_Gamma_Probe_Tga)
+  #error "iris.inc: iris_gamma.inc has no gamma probes iris_gamma.png and iris_gamma.tga (an older tablegen): run make tables"
+#end
+// iris.inc reads itself at #version 3.7 and gives the scene its own #version back at its
+// end, unless the scene has none: POV-Ray then takes the scene as 3.62 (gamma handling off
+// without assumed_gamma) although `version` reads 3.7, and any #version, iris.inc's too,
+// would change that (and make POV-Ray warn of declarations preceding the first #version),
+// so iris.inc and the includes tablegen writes then set none. Such a scene is told by
+// tablegen's TGA probe, which POV-Ray reads as it is before 3.7 and through the sRGB curve
+// at 3.7 (into the working space): read as it is while `version` says 3.7, unless the
+// working space is sRGB itself (the PGM probe says so): a scene with no #version and
+// assumed_gamma srgb reads every probe as a #version 3.7 one does and is taken as one (its
+// #version then 3.7: POV-Ray warns of declarations preceding it, and applies 3.7's rules
+// for transparent texture layers, ambient under radiosity and sky_sphere filter).
+#declare Iris__No_Version = false;
+#if (Iris_Inc_Temp >= 3.7)
+  #declare Iris__Ws_Tga = function { pigment { image_map { tga Iris_Gamma_Probe_Tga } } }
+  #declare Iris__Ws_Pgm = function { pigment { image_map { pgm Iris_Gamma_Probe_File gamma 1.0 } } }
+  #declare Iris__No_Version = (abs(Iris__Ws_Tga(0.25, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[0]) < 1e-4
+                               & abs(Iris__Ws_Tga(0.75, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[1]) < 1e-4
+                               & abs(Iris__Ws_Pgm(0.25, 0.5, 0).red
+                                     - (1.055 * pow(Iris_Gamma_Probe_Values[0], 1 / 2.4) - 0.055)) > 1e-4);
+  #undef Iris__Ws_Tga
+  #undef Iris__Ws_Pgm
+#end
+#if (!Iris__No_Version) #version 3.7; #end
 
 // ---- names: iris.inc's own (tests/sdlnames.c writes this block: build/bin/sdlnames rename povinc/iris.inc) ----
 // Every macro parameter, #local, loop variable and function parameter in this file is
@@ -382,6 +409,10 @@ Iris__Check_Names()
 #ifdef (Iris__W1) Iris__Name_Clash("Iris__W1") #end
 #ifdef (Iris__Want) Iris__Name_Clash("Iris__Want") #end
 #ifdef (Iris__Water) Iris__Name_Clash("Iris__Water") #end
+#ifdef (Iris__Ws_P0) Iris__Name_Clash("Iris__Ws_P0") #end
+#ifdef (Iris__Ws_P1) Iris__Name_Clash("Iris__Ws_P1") #end
+#ifdef (Iris__Ws_Png) Iris__Name_Clash("Iris__Ws_Png") #end
+#ifdef (Iris__Ws_Version) Iris__Name_Clash("Iris__Ws_Version") #end
 #ifdef (Iris__X) Iris__Name_Clash("Iris__X") #end
 #ifdef (Iris__X_Max) Iris__Name_Clash("Iris__X_Max") #end
 #ifdef (Iris__Xc) Iris__Name_Clash("Iris__Xc") #end
@@ -452,11 +483,20 @@ Iris__Check_Names()
 // POV-Ray computes every colour of a scene linearly in its working space, set by
 // assumed_gamma, and writes an EXR through that space's curve: each pixel is
 // Decode(working value), pow(v, assumed_gamma) for a power law (POV-Ray clips negative
-// values there to 0), the sRGB curve for `assumed_gamma srgb` and for a scene of
-// #version 3.6 or older that gives none (POV-Ray then turns gamma correction off and its
-// EXR is the sRGB decoding of the working values). So the rain passes' encoded light
-// would come out bent (a bow 7 deg off at 1.3) or overflow half floats (at 2.2). Iris
-// keeps its numbers physical in every space instead:
+// values there to 0), the sRGB curve for `assumed_gamma srgb`. POV-Ray 3.7's rule (its
+// parser, parse.cpp): gamma handling is on whenever the scene gives assumed_gamma, at any
+// #version; a scene that gives none is taken as assumed_gamma 1 at #version 3.7 and has
+// gamma handling off below 3.7 (and with no #version at all, which POV-Ray takes as
+// 3.62). With it off, POV-Ray converts neither colours nor images and writes its PNG
+// as the working values are and its EXR through its display gamma, sRGB unless
+// Display_Gamma says otherwise (frontend/renderfrontend.h): Iris then takes the working
+// space as sRGB, which is what POV-Ray's own PNG shows (POV-Ray's own EXR of an rgb 0.5
+// card: 0.2140 then and with srgb, 0.5 at gamma 1, 0.2177 at 2.2; tests/working_space.sh).
+// (Display_Gamma, or +MV3.7 on the command line, which turns gamma handling on for the
+// output alone, change that EXR in a way no probe sees: declare Iris_Working_Gamma then.)
+// Taken as they come, the rain passes' encoded light would come out bent (a bow 7 deg off
+// at 1.3) or overflow half floats (at 2.2). Iris keeps its numbers physical in every space
+// instead:
 //   - the rain passes store their light as always, in working values; the compositor
 //     takes each pixel back through Encode before it subtracts and decodes (iris_scene.txt
 //     records the curve), with gains scaled by Encode(Iris_Pass_Ceiling) / ceiling so the
@@ -467,9 +507,17 @@ Iris__Check_Names()
 //     which POV-Ray decodes, and the rain is lit by that decoded colour;
 //   - the scene pass dims what lies behind the rain by exp(-tau) in the output (the working
 //     extinction is tau / gamma; for the sRGB curve tau / 2.2, which it approximates).
-// POV-Ray converts each image it reads into the working space, and no SDL expression
-// tells that space: tablegen's gamma probe (a linear PGM of two known levels) is read
-// back through it. The probe must run after the scene's global_settings, so Iris_Sun and
+// No SDL expression tells the working space or whether gamma handling is on; POV-Ray's
+// image reading does (parstxtr.cpp's Parse_Image), so tablegen's probes are read back
+// through it: a linear PGM of two known levels, read with `gamma 1.0`, comes back as
+// Encode(level), which gives the curve; it comes back unchanged both at assumed_gamma 1
+// and with gamma handling off, and then a PNG of the same levels whose gAMA chunk says
+// decoding gamma 2 tells them apart: POV-Ray decodes it (the levels squared) with gamma
+// handling on and reads it as it is with it off. (A PNG read with no gamma keyword in a
+// pre-3.7 scene makes POV-Ray warn that PNG gamma handling has changed; the #version 3.7
+// between the file's name and the closing brace is read after the file's gamma handling
+// is settled and before that warning is considered, and the scene's version is restored
+// straight after.) The probe must run after the scene's global_settings, so Iris_Sun and
 // Iris_Scene_Sun call it. Iris_Working_Gamma, declared before, overrides it (0 = sRGB).
 #macro Iris__Probe_Working_Space()
   #ifndef (Iris_Working_Gamma)
@@ -479,9 +527,34 @@ Iris__Check_Names()
     #local Iris__V0 = Iris_Gamma_Probe_Values[0]; #local Iris__V1 = Iris_Gamma_Probe_Values[1];
     #local Iris__G0 = ln(Iris__V0) / ln(Iris__W0); #local Iris__G1 = ln(Iris__V1) / ln(Iris__W1);
     #if (abs(Iris__W0 - Iris__V0) < 1e-4 & abs(Iris__W1 - Iris__V1) < 1e-4)
-      // No conversion: gamma 1, or gamma correction off (a pre-3.7 scene without
-      // assumed_gamma), which writes its EXR through the sRGB curve.
-      #declare Iris_Working_Gamma = (Iris_Inc_Temp < 3.7 ? 0 : 1);
+      // No conversion: assumed_gamma 1, or gamma handling off; the PNG probe tells which.
+      #if (Iris__No_Version)
+        // No #version to restore: read as it is (POV-Ray warns only with gamma handling on).
+        #local Iris__Ws_Png = function { pigment { image_map { png Iris_Gamma_Probe_Png } } }
+      #else
+        #local Iris__Ws_Version = version;
+        #local Iris__Ws_Png = function { pigment { image_map { png Iris_Gamma_Probe_Png #version 3.7; } } }
+        #version Iris__Ws_Version;
+      #end
+      #local Iris__Ws_P0 = Iris__Ws_Png(0.25, 0.5, 0).red; #local Iris__Ws_P1 = Iris__Ws_Png(0.75, 0.5, 0).red;
+      #if (abs(Iris__Ws_P0 - Iris__V0) < 1e-4 & abs(Iris__Ws_P1 - Iris__V1) < 1e-4)
+        // Gamma handling off (#version < 3.7, no assumed_gamma): POV-Ray writes its EXR
+        // through the display gamma, sRGB unless the render's Display_Gamma says otherwise.
+        #declare Iris_Working_Gamma = 0;
+      #elseif (abs(Iris__Ws_P0 - pow(Iris__V0, Iris_Gamma_Probe_Png_Gamma)) < 1e-4
+               & abs(Iris__Ws_P1 - pow(Iris__V1, Iris_Gamma_Probe_Png_Gamma)) < 1e-4)
+        #declare Iris_Working_Gamma = 1;
+        #if (Iris__No_Version)
+          #warning concat("iris.inc: POV-Ray's warning above that PNG input gamma handling has changed is iris.inc's ",
+                          "working-space probe reading ", Iris_Gamma_Probe_Png, " in a scene with no #version ",
+                          "(nothing of the scene's changes): a #version line first in the scene removes it")
+        #end
+      #else
+        #error concat("iris.inc: POV-Ray read the gamma probe ", Iris_Gamma_Probe_Png, " as ", str(Iris__Ws_P0, 0, 6), ", ",
+                      str(Iris__Ws_P1, 0, 6), ", neither as written nor decoded, so whether the scene's gamma handling is on",
+                      " cannot be told: declare Iris_Working_Gamma (1 = assumed_gamma 1, 0 = sRGB or gamma handling off)",
+                      " before including iris.inc")
+      #end
     #elseif (abs(Iris__G0 - Iris__G1) < 0.002 * Iris__G0)
       // assumed_gamma as written (the probe's levels give it to about 1e-7)
       #declare Iris_Working_Gamma = floor(0.5 * (Iris__G0 + Iris__G1) * 1e5 + 0.5) / 1e5;
@@ -1663,5 +1736,5 @@ Iris__Check_Names()
   Iris__BS_Sun
 #end
 
-#version Iris_Inc_Temp;
+#if (!Iris__No_Version) #version Iris_Inc_Temp; #end
 #end

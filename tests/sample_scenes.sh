@@ -3,7 +3,8 @@
 # each as it ships: a wrapper beside a copy of its folder includes the unedited original
 # and appends iris.inc, the rain's sun and a rain shell around the eye over the left half
 # of the view. Chosen for variety: old gammas (1.2, 1.3, 2.2, and a #version 3.6 scene
-# with none), a sky sphere, a sky object (mtmand), a room with radiosity and an area
+# with none), a #version 3.6 scene with assumed_gamma 1 (skysph1, linear: it was taken as
+# sRGB), a sky sphere, a sky object (mtmand), a room with radiosity and an area
 # light, isosurfaces, height fields, crand's per-pixel noise, a panoramic camera, a 360 deg
 # fisheye (at 480x480: its pixels span 0.75 deg), media clouds (mediasky). In the fisheye
 # and mediasky the rain stays above the scene's reflecting floor and water: a surface
@@ -44,6 +45,7 @@ scenes=(
     "mtmand|advanced/mtmand.pov|<-150, 300, -650>|<-40, 150, 0>|<-400, 300, -60>|MainLight|300|160 120"
     "mediasky|advanced/mediasky.pov|<-5, 1, -25>|<0, 7.5, 0>|vnormalize(vrotate(z, <-12, 8, 0>)) * 500|White * 2|30||0.2"
     "fisheye|camera/fisheye.pov|<1, 4, 3>|<0, 1, 2>|<-5, 10, 10>|White * 2|12|480 480|0.05"
+    "skysph1|interior/skysph1.pov|<0, 2.5, -4>|<0, 4, 0>|<5, 10, -60>|White|40"
 )
 # Scenes whose sun stands inside a sky object (mtmand's sphere of radius 1200), a room
 # (the Cornell box) or below clouds (mediasky's, media that POV-Ray dims the light to
@@ -67,10 +69,20 @@ for entry in "${scenes[@]}"; do
     cp -r "$EX/$(dirname "$file")" "$TMP/$name"
     wrapper "$name" "$file" "$eye" "$look" "$sun" "$colour" "$size" "$above" >"$TMP/$name/rain_$name.pov"
 
-    # Without rain: no Iris warning.
+    # Plain POV-Ray on the wrapper (with rain; 8x6 pixels, the warning is the parser's):
+    # no "other declarations preceding the first #version", the wrapper's first line being
+    # the scene's own #version, and Declare= on the command line counting as none.
+    if (cd "$TMP/$name" && povray "+Irain_$name.pov" +W8 +H6 -A -D -V -F "+L$ROOT/povinc" "+L$TABLES" \
+        Declare=Far_Sun=0) >"$TMP/${name}_pov.log" 2>&1; then
+        check "$name: plain povray on the wrapper, no warning of declarations before the first #version" \
+            bash -c "! grep -q 'preceding the first #version' '$TMP/${name}_pov.log'"
+    else
+        not_ok "$name: plain povray renders the wrapper ($(grep -m1 -i 'error' "$TMP/${name}_pov.log"))"
+    fi
+    # Without rain: no Iris warning, none of declarations before the first #version.
     if render "$name" "Declare=No_Rain=1" "${name}_dry"; then
         check "$name without rain: no Iris warning ($(grep -c 'warning' "$TMP/${name}_dry.log") lines)" \
-            bash -c "! grep -q 'compositor: warning\|iris.inc' '$TMP/${name}_dry.log'"
+            bash -c "! grep -q 'compositor: warning\|iris.inc\|preceding the first #version' '$TMP/${name}_dry.log'"
     else
         not_ok "$name without rain renders ($(tail -1 "$TMP/${name}_dry.log"))"
     fi
