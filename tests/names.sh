@@ -159,8 +159,10 @@ variant() { # KIND: its checks, as TAP lines
     # Through iris: the bow in view, located.
     scene "$kind" bow >"$TMP/scene/bow_$kind.pov"
     if AA=0 JOBS=2 "$ROOT/tests/render.sh" "$TMP/scene/bow_$kind.pov" 80 60 >"$TMP/iris_$kind.log" 2>&1; then
-        check "$n names declared as ${kind}s: iris renders the bow, its report locates the primary ($(grep -m1 -o 'bows: .*' "$TMP/iris_$kind.log" | cut -c1-120))" \
-            grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/iris_$kind.log"
+        b="$(AA=0 JOBS=2 band_dir "$TMP/scene/bow_$kind.pov" 80 60)/bows.txt"
+        fit=$(sed -n 's/^fitted=//p' "$b" 2>/dev/null) share=$(sed -n 's/^primary_in_view=//p' "$b" 2>/dev/null)
+        check "$n names declared as ${kind}s: iris renders the bow, its report locates the primary (bows.txt: fitted=$fit, primary_in_view=$share)" \
+            awk -v f="$fit" -v s="$share" 'BEGIN { exit !(f == 1 && s > 0) }'
     else
         not_ok "$n names declared as ${kind}s: iris renders the bow ($(grep -m1 'Parse Error\|error' "$TMP/iris_$kind.log" | cut -c1-200))"
     fi
