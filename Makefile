@@ -6,7 +6,8 @@
 #            → POV-Ray band renders → compositor → out/.
 #
 #   make            build the tools            make test    every test (installs deps)
-#   make tables     the default table set      make bench   speed figures
+#   make tables     the default table set      make bench   speed figures (and make corpus:
+#                                              POV-Ray's sample scenes with rain)
 #   make clean      remove build/ and out/     make test SANITIZE=1   ASan + UBSan build
 
 CC      ?= gcc
@@ -122,7 +123,7 @@ IRIS_ARGS = \
 # SCENE=fogbow) reaches iris through the environment, unexpanded and unsplit.
 export IRIS_SCENE_ARG := $(value SCENE)
 
-.PHONY: all tables test check bench clean deps render movie figures fuzz
+.PHONY: all tables test check bench corpus clean deps render movie figures fuzz
 
 # libFuzzer targets (clang): every parser Iris owns. make fuzz runs each FUZZ_SECONDS.
 FUZZ_SECONDS ?= 60
@@ -278,8 +279,13 @@ check:
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS)
 	@tests/run.sh $(UNIT_TESTS) $(CHECK_TESTS)
 
-bench: all
+bench: all corpus
 	@scripts/bench.sh
+
+# make corpus: POV-Ray's own sample scenes (Debian's povray-examples) with rain added by one
+# automatic wrapper, rendered by iris (scripts/corpus.sh; its table in build/corpus/).
+corpus: all tables $(BIN)/deltae $(BIN)/bowcheck
+	@scripts/corpus.sh
 
 fuzz: deps $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@FUZZ=$(FUZZ) FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh $(FUZZ_TARGETS)

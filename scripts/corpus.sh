@@ -1,0 +1,235 @@
+#!/bin/bash
+# corpus.sh — every sample scene of Debian's povray-examples that plain POV-Ray renders at
+# 160x120 in under 20 s, with rain added by one automatic wrapper (the README's recipe: the
+# scene included unedited, then iris.inc, a sun that puts the primary's top at the view's
+# centre, rain in an Iris_Bow_Shell round the eye), rendered by iris (make corpus; make bench
+# runs it). Per scene: rendered or failed (the error's first line), the primary's outer
+# edge in band 11 against the table's (each pixel's angle from a calibration render of
+# POV-Ray itself), each warning iris printed and whether it is true, and the difference
+# outside the rain from plain POV-Ray (CIEDE2000 mean).
+#   scripts/corpus.sh [SCENE.pov...]     default: every scene of the examples
+# Environment: EXAMPLES (/usr/share/doc/povray/examples), CORPUS_JOBS (2: scenes at a time),
+# LIMIT (20 s), README=1 (write the table into README.md between its markers).
+# Writes build/corpus/: povray_times.tsv (plain POV-Ray's time per scene, keyed by the
+# scene's content: reruns skip the measurement), corpus.tsv, corpus.md, and per scene its
+# wrapper, logs and images under work/.
+set -uo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BIN=${BIN:-$ROOT/build/bin}
+EX=${EXAMPLES:-/usr/share/doc/povray/examples}
+INC=/usr/share/povray-3.7/include
+OUTD=${CORPUS_OUT:-$ROOT/build/corpus}
+LIMIT=${LIMIT:-20}
+PAR=${CORPUS_JOBS:-2}
+W=160 H=120
+export ROOT BIN EX INC OUTD LIMIT W H
+mkdir -p "$OUTD/work" "$OUTD/times"
+
+# measure SCENE (relative to EX): plain POV-Ray at 160x120 with a timeout, from a copy of the
+# scene's folder; one line "key scene status seconds note" in times/KEY.tsv.
+measure() {
+    local rel=$1 key t0 t1 rc d note status
+    key=$(sha256sum "$EX/$rel" | cut -c1-16)
+    [ -s "$OUTD/times/$key.tsv" ] && return 0
+    d=$(mktemp -d "${TMPDIR:-/tmp}/corpus.XXXXXX")
+    cp -r "$EX/$(dirname "$rel")/." "$d/"
+    t0=$(date +%s.%N)
+    (cd "$d" && timeout "$LIMIT" nice -n 10 povray +I"$(basename "$rel")" +W$W +H$H -D -GA +FN +O"$d/plain.png" \
+        +L"$EX/$(dirname "$rel")" +L"$INC" >"$d/log" 2>&1)
+    rc=$?
+    t1=$(date +%s.%N)
+    note=""
+    if [ $rc = 124 ]; then status=timeout
+    elif [ $rc = 0 ] && [ -s "$d/plain.png" ]; then status=ok
+    else
+        status=failed
+        note=$(grep -m1 -i 'error' "$d/log" | tr '\t' ' ' | cut -c1-200)
+        [ -n "$note" ] || note="exit $rc"
+        local ini="$EX/${rel%.pov}.ini"
+        [ -f "$ini" ] && note="needs its own INI ($(basename "$ini")) perhaps: $note"
+    fi
+    printf '%s\t%s\t%s\t%.2f\t%s\n' "$key" "$rel" "$status" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" "$note" \
+        >"$OUTD/times/$key.tsv"
+    rm -rf "$d"
+}
+export -f measure
+
+# 2. The rain, per scene that POV-Ray rendered in time.
+. "$ROOT/tests/lib.sh" # edge, table_profile, band_dir; TABLES, RAIN_OUT=1
+export JOBS=1          # iris's passes one at a time: with JOBS scenes at a time, at most JOBS POV-Rays
+nb=$(csv_rows "$TABLES/bands.csv")
+K=$((nb > 10 ? 10 : nb / 2)) # band 11: 550 nm with the default 15 nm step
+TAB=$(table_profile $K | edge)
+export K TAB
+# The sun: Iris_Bow_Sun where iris.inc has it, else the tests' Bow_Sun (the antisolar point
+# 42 deg below the view's centre along the camera's up).
+if grep -q '#macro Iris_Bow_Sun' "$ROOT/povinc/iris.inc"; then SUNMACRO=1; else SUNMACRO=0; fi
+export SUNMACRO
+
+# wrapper REL CAMERA_SDL: the wrapper, the README's recipe, for the scene REL.
+wrapper() {
+    cat <<SDL
+// Rain added to POV-Ray's $1 by scripts/corpus.sh: the scene included unedited, its
+// camera read from its text (its own identifiers resolve here), then iris.inc, a sun that
+// puts the primary's top at the view's centre, rain in an Iris_Bow_Shell round the eye.
+#include "$(basename "$1")"
+#ifndef (No_Rain)
+#include "iris.inc"
+// POV-Ray's default camera, then the scene's camera's items as POV-Ray applies them.
+#declare Corpus__Loc = <0, 0, 0>; #declare Corpus__Dir = z; #declare Corpus__Right = 1.33 * x;
+#declare Corpus__Up = y; #declare Corpus__Sky = y; #declare Corpus__Size = -1;
+#macro Corpus__Angle(Corpus__A)
+  #declare Corpus__Dir = vnormalize(Corpus__Dir) * vlength(Corpus__Right) / tan(radians(Corpus__A) / 2) / 2;
+#end
+#macro Corpus__Look_At(Corpus__P)
+  #local Corpus__DL = vlength(Corpus__Dir); #local Corpus__UL = vlength(Corpus__Up); #local Corpus__RL = vlength(Corpus__Right);
+  #local Corpus__H = vdot(vcross(Corpus__Up, Corpus__Dir), Corpus__Right);
+  #declare Corpus__Dir = vnormalize(Corpus__P - Corpus__Loc);
+  #local Corpus__R = vcross(Corpus__Sky, Corpus__Dir);
+  #if (vlength(Corpus__R) > 1e-10) #declare Corpus__Right = vnormalize(Corpus__R); #else #declare Corpus__Right = vnormalize(Corpus__Right); #end
+  #declare Corpus__Up = vcross(Corpus__Dir, Corpus__Right) * Corpus__UL;
+  #declare Corpus__Dir = Corpus__Dir * Corpus__DL;
+  #declare Corpus__Right = Corpus__Right * (Corpus__H > 0 ? Corpus__RL : -Corpus__RL);
+  #declare Corpus__Size = vlength(Corpus__P - Corpus__Loc);
+#end
+#macro Corpus__Rotate(Corpus__V)
+  #declare Corpus__Loc = vrotate(Corpus__Loc, Corpus__V); #declare Corpus__Dir = vrotate(Corpus__Dir, Corpus__V);
+  #declare Corpus__Right = vrotate(Corpus__Right, Corpus__V); #declare Corpus__Up = vrotate(Corpus__Up, Corpus__V);
+#end
+#macro Corpus__Scale(Corpus__V)
+  #declare Corpus__Loc = Corpus__Loc * Corpus__V; #declare Corpus__Dir = Corpus__Dir * Corpus__V;
+  #declare Corpus__Right = Corpus__Right * Corpus__V; #declare Corpus__Up = Corpus__Up * Corpus__V;
+  #if (Corpus__Size > 0) #declare Corpus__Size = Corpus__Size * vlength(Corpus__V) / sqrt(3); #end
+#end
+$2
+#declare Corpus__View = vnormalize(Corpus__Dir);
+#declare Corpus__Look = Corpus__Loc + Corpus__Dir;
+#declare Corpus__Angle_Deg = degrees(2 * atan2(vlength(Corpus__Right) / 2, vlength(Corpus__Dir)));
+// The scene's size: the look_at point's distance, else the camera's from the origin, else 10.
+#if (Corpus__Size <= 0) #declare Corpus__Size = (vlength(Corpus__Loc) > 0 ? vlength(Corpus__Loc) : 10); #end
+SDL
+    if [ "$SUNMACRO" = 1 ]; then
+        echo '#declare Corpus__Sun = vnormalize(Iris_Bow_Sun(Corpus__Loc, Corpus__Look, Corpus__Angle_Deg));'
+    else
+        cat <<'SDL'
+#declare Corpus__Upv = vnormalize(Corpus__Up - vdot(Corpus__Up, Corpus__View) * Corpus__View);
+#declare Corpus__Sun = -vnormalize(cos(radians(42)) * Corpus__View - sin(radians(42)) * Corpus__Upv);
+SDL
+    fi
+    cat <<'SDL'
+// The sun stands 4 sizes away: what lies beyond it does not shadow the rain.
+Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
+#declare Corpus__Rain = Iris_Bow_Shell(Corpus__Loc, 0.2 * Corpus__Size, 0.7 * Corpus__Size)
+#ifndef (Calib)
+  Iris_Rain(Corpus__Rain, Iris_Eye, 0.5 / Corpus__Size)
+#elseif (Calib = 1)
+  // Every ray's angle from the antisolar point / 180 deg, on a sphere round the eye, coded
+  // so that POV-Ray writes it linearly whatever the scene's working space.
+  #declare Corpus__Ax = -Iris_Sun_Dir.x; #declare Corpus__Ay = -Iris_Sun_Dir.y; #declare Corpus__Az = -Iris_Sun_Dir.z;
+  #declare Corpus__Ex = Corpus__Loc.x; #declare Corpus__Ey = Corpus__Loc.y; #declare Corpus__Ez = Corpus__Loc.z;
+  #declare Corpus__Alpha = function(x, y, z) { acos(max(-1, min(1, ((x - Corpus__Ex) * Corpus__Ax + (y - Corpus__Ey) * Corpus__Ay + (z - Corpus__Ez) * Corpus__Az) /
+      max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
+  #declare Corpus__Gm = Iris_Working_Gamma;
+  sphere { Corpus__Loc, 1e-4 * Corpus__Size hollow no_shadow
+    pigment { function { select(Corpus__Gm, 0, select(Corpus__Alpha(x, y, z) - 0.0031308, 12.92 * Corpus__Alpha(x, y, z),
+                12.92 * Corpus__Alpha(x, y, z), 1.055 * pow(Corpus__Alpha(x, y, z), 1 / 2.4) - 0.055), pow(Corpus__Alpha(x, y, z), 1 / max(Corpus__Gm, 1e-6))) }
+              color_map { [0 rgb 0] [1 rgb 1] } }
+    finish { ambient 0 diffuse 0 emission 1 } }
+#else
+  // The rain's shape itself, white (Calib=2) or black (3): where they differ, the rain.
+  object { Corpus__Rain no_shadow pigment { rgb (Calib = 2 ? 1 : 0) } finish { ambient 0 diffuse 0 emission 1 } }
+#end
+#end
+SDL
+}
+export -f wrapper
+
+# field TEXT: TEXT fit for one TSV field (no tabs or newlines)
+field() { tr '\t\n' '  ' <<<"$1" | sed 's/  */ /g; s/^ //; s/ $//'; }
+export -f field
+
+# run_one REL SECONDS: the scene's wrapper and renders under work/NAME; one TSV line in
+# work/NAME/result.tsv.
+run_one() {
+    local rel=$1 secs=$2 name d src cam status="" err="" edge="" bow="" de="" px="" warns="" w
+    name=$(sed 's|\.pov$||; s|/|_|g' <<<"$rel")
+    d=$OUTD/work/$name
+    rm -rf "$d"
+    mkdir -p "$d/src"
+    cp -r "$EX/$(dirname "$rel")/." "$d/src/"
+    src=$d/src/$(basename "$rel")
+    cam=$(perl "$ROOT/scripts/corpus_camera.pl" "$src")
+    if [ "${cam%%$'\n'*}" != "camera ok" ]; then
+        printf '%s\t%s\tcamera unread\t%s\t\t\t\t\t\t\n' "$rel" "$secs" "$(field "${cam#camera no: }")" >"$d/result.tsv"
+        return 0
+    fi
+    wrapper "$rel" "$(tail -n +2 <<<"$cam")" >"$d/src/corpus_rain.pov"
+    local wrap=$d/src/corpus_rain.pov
+    export BANDS=$d/bands OUT=$d/out AA=0 TONEMAP=clip RAIN_OUT=1
+    plainr() { DECLARES="$1" timeout 120 nice -n 10 "$ROOT/tests/render_plain.sh" "$wrap" $W $H "$2" >/dev/null 2>&1; }
+    if DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris timeout 600 nice -n 10 "$ROOT/tests/render.sh" "$wrap" $W $H >"$d/iris.log" 2>&1; then
+        status=rendered
+    else
+        status=failed
+        err=$(grep -m1 -i 'error' "$d/iris.log")
+        [ -n "$err" ] || err=$(tail -1 "$d/iris.log")
+        grep -q 'iris\.inc' <<<"$err" && status="failed in iris.inc"
+    fi
+    if [ "$status" = rendered ]; then
+        w=$(DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris band_dir "$wrap" $W $H)
+        echo "$w" >"$d/band_dir"
+        if plainr "Declare=No_Rain=1" "$d/plain.exr" && plainr "Declare=Calib=1" "$d/c1.exr" &&
+            plainr "Declare=Calib=2" "$d/c2.exr" && plainr "Declare=Calib=3" "$d/c3.exr" &&
+            oiiotool "$d/c2.exr" "$d/c3.exr" --absdiff -o "$d/mask.exr" 2>/dev/null; then
+            read -r _ de _ _ _ px _ < <("$BIN/deltae" --mask "$d/mask.exr" "$d/out/iris.exr" "$d/plain.exr" 2>/dev/null)
+            edge=$("$BIN/bowcheck" --alpha-profile "$d/c1.exr" "$w/rain.exr:$K" 2>/dev/null | awk -F, 'NR > 1 { print $1, $2 }' | edge 2>/dev/null)
+            if awk -v a="$edge" -v b="$TAB" 'BEGIN { d = a - b; exit !(a != "" && a != "nan" && a + 0 > 30 && d < 0.25 && d > -0.25) }'; then bow=within
+            elif [ -n "$edge" ] && awk -v a="$edge" 'BEGIN { exit !(a + 0 > 30) }'; then bow=off
+            else bow=none; edge=""; fi
+        else
+            bow=uncalibrated
+        fi
+        warns=$(judge "$d" "$w")
+    fi
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$rel" "$secs" "$status" "$(field "$err")" "$edge" "$TAB" "$bow" "$de" "$px" "$(field "$warns")" \
+        >"$d/result.tsv"
+}
+export -f run_one
+
+# judge DIR BANDDIR: each warning the render printed, with whether it is true, "; "-separated.
+judge() {
+    local d=$1 w=$2 line v
+    while IFS= read -r line; do
+        v=unjudged
+        case "$line" in
+        *"other declarations preceding the first #version"*) v="true: the wrapper's first line is its #include" ;;
+        *"POV-Ray warns"*)
+            local what
+            what=$(sed 's/.*line [0-9]*: //' <<<"$line" | cut -c1-60)
+            if grep -qF "$what" "$d/plain.exr.log" 2>/dev/null; then v="true: POV-Ray's own, in the plain render too"; fi ;;
+        esac
+        printf '%s [%s]; ' "$(cut -c1-300 <<<"$line")" "$v"
+    done < <(grep -i 'warning\|warns' "$d/iris.log" | grep -v '^ *$')
+}
+export -f judge
+
+if [ "${1:-}" = --measure-one ]; then measure "$2"; exit; fi
+if [ "${1:-}" = --run-one ]; then run_one "$2" "$3"; exit; fi
+
+if [ $# -gt 0 ]; then
+    scenes=()
+    for s in "$@"; do scenes+=("${s#"$EX"/}"); done
+else
+    mapfile -t scenes < <(cd "$EX" && find . -name '*.pov' | sed 's|^\./||' | LC_ALL=C sort)
+fi
+
+# 1. Plain POV-Ray's time per scene (cached by content).
+printf '%s\n' "${scenes[@]}" | xargs -d '\n' -P "$PAR" -n 1 "$0" --measure-one
+cat "$OUTD"/times/*.tsv | LC_ALL=C sort -t$'\t' -k2,2 >"$OUTD/povray_times.tsv"
+
+
+# 2. The rain: each scene POV-Ray rendered in time.
+awk -F'\t' '$3 == "ok" { print $2 "\t" $4 }' "$OUTD/povray_times.tsv" >"$OUTD/in_time.tsv"
+printf '%s\n' "${scenes[@]}" | LC_ALL=C sort >"$OUTD/asked.txt"
+awk -F'\t' 'NR == FNR { want[$1] = 1; next } ($1 in want) { print $1 "\t" $2 }' "$OUTD/asked.txt" "$OUTD/in_time.tsv" |
+    xargs -d '\n' -P "$PAR" -n 1 bash -c 'IFS=$'"'"'\t'"'"' read -r r s <<<"$1"; "'"$0"'" --run-one "$r" "$s"' _
