@@ -123,17 +123,15 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
 #ifndef (Calib)
   Iris_Rain(Corpus__Rain, Iris_Eye, 0.5 / Corpus__Size)
 #elseif (Calib = 1)
-  // Every ray's angle from the antisolar point / 180 deg, on a sphere round the eye, coded
-  // so that POV-Ray writes it linearly whatever the scene's working space.
+  // Every ray's angle from the antisolar point / 180 deg in red, on a sphere round the eye;
+  // green 0.5 and blue 0.25 everywhere: what POV-Ray writes for them gives its working
+  // space's curve, by which corpus.sh reads red back (iris.inc's guess of it not used).
   #declare Corpus__Ax = -Iris_Sun_Dir.x; #declare Corpus__Ay = -Iris_Sun_Dir.y; #declare Corpus__Az = -Iris_Sun_Dir.z;
   #declare Corpus__Ex = Corpus__Loc.x; #declare Corpus__Ey = Corpus__Loc.y; #declare Corpus__Ez = Corpus__Loc.z;
-  #declare Corpus__Alpha = function(x, y, z) { acos(max(-1, min(1, ((x - Corpus__Ex) * Corpus__Ax + (y - Corpus__Ey) * Corpus__Ay + (z - Corpus__Ez) * Corpus__Az) /
-      max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
-  #declare Corpus__Gm = Iris_Working_Gamma;
   sphere { Corpus__Loc, 1e-4 * Corpus__Size hollow no_shadow
-    pigment { function { select(Corpus__Gm, 0, select(Corpus__Alpha(x, y, z) - 0.0031308, 12.92 * Corpus__Alpha(x, y, z),
-                12.92 * Corpus__Alpha(x, y, z), 1.055 * pow(Corpus__Alpha(x, y, z), 1 / 2.4) - 0.055), pow(Corpus__Alpha(x, y, z), 1 / max(Corpus__Gm, 1e-6))) }
-              color_map { [0 rgb 0] [1 rgb 1] } }
+    pigment { function { acos(max(-1, min(1, ((x - Corpus__Ex) * Corpus__Ax + (y - Corpus__Ey) * Corpus__Ay + (z - Corpus__Ez) * Corpus__Az) /
+      max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
+              color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
     finish { ambient 0 diffuse 0 emission 1 } }
 #else
   // The rain's shape itself, white (Calib=2) or black (3): where they differ, the rain.
@@ -181,8 +179,9 @@ run_one() {
         if plainr "Declare=No_Rain=1" "$d/plain.exr" && plainr "Declare=Calib=1" "$d/c1.exr" &&
             plainr "Declare=Calib=2" "$d/c2.exr" && plainr "Declare=Calib=3" "$d/c3.exr" &&
             oiiotool "$d/c2.exr" "$d/c3.exr" --absdiff -o "$d/mask.exr" 2>/dev/null; then
+            decode_alpha "$d/c1.exr" "$d/alpha.exr" >"$d/curve.txt"
             read -r _ de _ _ _ px _ < <("$BIN/deltae" --mask "$d/mask.exr" "$d/out/iris.exr" "$d/plain.exr" 2>/dev/null)
-            edge=$("$BIN/bowcheck" --alpha-profile "$d/c1.exr" "$w/rain.exr:$K" 2>/dev/null | awk -F, 'NR > 1 { print $1, $2 }' | edge 2>/dev/null)
+            edge=$("$BIN/bowcheck" --alpha-profile "$d/alpha.exr" "$w/rain.exr:$K" 2>/dev/null | awk -F, 'NR > 1 { print $1, $2 }' | edge 2>/dev/null)
             if awk -v a="$edge" -v b="$TAB" 'BEGIN { d = a - b; exit !(a != "" && a != "nan" && a + 0 > 30 && d < 0.25 && d > -0.25) }'; then bow=within
             elif [ -n "$edge" ] && awk -v a="$edge" 'BEGIN { exit !(a + 0 > 30) }'; then bow=off
             else bow=none; edge=""; fi
@@ -196,6 +195,23 @@ run_one() {
 }
 export -f run_one
 
+# decode_alpha C1 OUT: the calibration's red channel back through POV-Ray's working space's
+# curve, told by its green (0.5) and blue (0.25): linear, sRGB or a power; prints which.
+decode_alpha() {
+    local g b
+    read -r g b < <(oiiotool --stats "$1" 2>/dev/null | awk '/Stats Avg:/ { print $4, $5; exit }')
+    if awk -v g="$g" 'BEGIN { exit !(g > 0.49 && g < 0.51) }'; then
+        oiiotool "$1" --ch R -o "$2" && echo "linear (green $g)"
+    elif awk -v g="$g" -v b="$b" 'BEGIN { exit !(g > 0.2130 && g < 0.2150 && b > 0.0503 && b < 0.0513) }'; then
+        oiiotool "$1" --ch R --colorconvert linear sRGB -o "$2" && echo "sRGB (green $g, blue $b)"
+    else
+        local p
+        p=$(awk -v g="$g" 'BEGIN { printf "%.6f", log(0.5) / log(g) }')
+        oiiotool "$1" --ch R --powc "$p" -o "$2" && echo "power $(awk -v p="$p" 'BEGIN { printf "%.4f", 1 / p }') (green $g, blue $b)"
+    fi
+}
+export -f decode_alpha
+
 # judge DIR BANDDIR: each warning the render printed, with whether it is true, "; "-separated.
 judge() {
     local d=$1 w=$2 line v
@@ -203,6 +219,18 @@ judge() {
         v=unjudged
         case "$line" in
         *"other declarations preceding the first #version"*) v="true: the wrapper's first line is its #include" ;;
+        *"of the sunlight it would get unshadowed"*)
+            # Against the light probe's passes (red: the rain lit as rendered, green: lit
+            # from just beyond its box, each minus its base), summed here again.
+            local said got
+            said=$(grep -o 'gets [a-z: ]*[0-9.]* %' <<<"$line" | grep -o '[0-9.]* %' | tr -d ' %')
+            if [ -f "$w/pass_light.exr" ] && [ -f "$w/pass_light_base.exr" ] &&
+                oiiotool "$w/pass_light.exr" "$w/pass_light_base.exr" --sub -o "$d/light_diff.exr" 2>/dev/null; then
+                got=$(oiiotool --stats "$d/light_diff.exr" 2>/dev/null | awk '/Stats Avg:/ { if ($4 > 0) printf "%.1f", 100 * ($3 > 0 ? $3 : 0) / $4; exit }')
+                if [ -n "$got" ] && awk -v a="$got" -v b="$said" 'BEGIN { exit !(a < 50 && (a - b < 1 && b - a < 1)) }'; then
+                    v="true: the light probe gives $got %"
+                elif [ -n "$got" ]; then v="false: the light probe gives $got %"; fi
+            fi ;;
         *"POV-Ray warns"*)
             local what
             what=$(sed 's/.*line [0-9]*: //' <<<"$line" | cut -c1-60)
@@ -233,3 +261,53 @@ awk -F'\t' '$3 == "ok" { print $2 "\t" $4 }' "$OUTD/povray_times.tsv" >"$OUTD/in
 printf '%s\n' "${scenes[@]}" | LC_ALL=C sort >"$OUTD/asked.txt"
 awk -F'\t' 'NR == FNR { want[$1] = 1; next } ($1 in want) { print $1 "\t" $2 }' "$OUTD/asked.txt" "$OUTD/in_time.tsv" |
     xargs -d '\n' -P "$PAR" -n 1 bash -c 'IFS=$'"'"'\t'"'"' read -r r s <<<"$1"; "'"$0"'" --run-one "$r" "$s"' _
+
+# 3. The table: corpus.tsv (every scene asked), corpus.md (the README's table), the counts.
+{
+    printf 'scene\tpovray_s\tstatus\terror\tedge_deg\ttable_deg\tbow\tdeltae_mean\toutside_px\twarnings\n'
+    while IFS= read -r rel; do
+        name=$(sed 's|\.pov$||; s|/|_|g' <<<"$rel")
+        if [ -s "$OUTD/work/$name/result.tsv" ] && grep -qF "$rel" "$OUTD/in_time.tsv"; then
+            cat "$OUTD/work/$name/result.tsv"
+        else
+            awk -F'\t' -v r="$rel" -v lim="$LIMIT" '$2 == r {
+                s = ($3 == "timeout") ? "povray over " lim " s" : ($3 == "failed" ? "povray failed" : "not run")
+                printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
+        fi
+    done <"$OUTD/asked.txt"
+} >"$OUTD/corpus.tsv"
+
+summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
+        if ($3 !~ /^povray/) t++
+        if ($3 == "rendered") r++
+        if ($7 == "within") b++
+        else if ($3 == "camera unread" || ($3 == "rendered" && $10 ~ /compositor: warning/)) why++
+        if ($3 ~ /^failed/) f++
+        if ($3 == "failed in iris.inc" || $10 ~ /iris\.inc line/) e++ }
+    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why, %d failed, %d errors inside iris.inc\n",
+        n, t, lim, r, b, why, f, e }' "$OUTD/corpus.tsv")
+
+{
+    echo "$summary ($(date -u +%Y-%m-%d), \`make corpus\`; build/corpus/corpus.tsv has every scene)."
+    echo
+    echo "| scene | POV-Ray s | iris | band 11's primary edge (table $TAB°) | ΔE00 outside the rain | warnings (true / unjudged / false) |"
+    echo "|---|---|---|---|---|---|"
+    awk -F'\t' 'NR > 1 && $3 !~ /^povray/ {
+        st = $3; if ($4 != "") st = st ": " substr($4, 1, 120)
+        bow = ($5 != "") ? sprintf("%.2f° (%s)", $5, $7) : $7
+        w = $10; nt = gsub(/\[true/, "&", w); nu = gsub(/\[unjudged/, "&", w); nf = gsub(/\[false/, "&", w)
+        ws = (nt + nu + nf) ? sprintf("%d / %d / %d", nt, nu, nf) : ""
+        gsub(/\|/, "\\|", st)
+        printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, st, bow, $8, ws }' "$OUTD/corpus.tsv"
+    n=$(awk -F'\t' 'NR > 1 && $3 ~ /^povray/' "$OUTD/corpus.tsv" | wc -l)
+    echo
+    echo "Not rendered by plain POV-Ray in under $LIMIT s at 160x120 ($n): $(awk -F'\t' 'NR > 1 && $3 ~ /^povray/ { printf "%s%s (%s)", n++ ? ", " : "", $1, $3 }' "$OUTD/corpus.tsv")."
+} >"$OUTD/corpus.md"
+echo "corpus: $summary"
+echo "corpus: build/corpus/corpus.tsv, build/corpus/corpus.md"
+
+if [ "${README:-0}" = 1 ]; then
+    awk -v f="$OUTD/corpus.md" '/<!-- BEGIN corpus -->/ { print; while ((getline l < f) > 0) print l; skip = 1; next }
+        /<!-- END corpus -->/ { skip = 0 } !skip' "$ROOT/README.md" >"$OUTD/README.new" && mv "$OUTD/README.new" "$ROOT/README.md"
+    echo "corpus: README.md's table written"
+fi

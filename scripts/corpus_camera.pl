@@ -65,7 +65,7 @@ my $body = $b->{body};
 $body =~ s/^\s+|\s+$//g;
 if ($body =~ /#/) { print "camera no: directives (#if, #declare, ...) inside the camera block\n"; exit 0; }
 my $other = qr/orthographic|fisheye|ultra_wide_angle|omnimax|panoramic|cylinder|spherical|mesh_camera/;
-if ($body =~ /\b($other)\b/) { print "camera no: a $1 camera (not perspective)\n"; exit 0; }
+if ($body =~ /\b($other)\b/) { print "camera no: not a perspective camera ($1)\n"; exit 0; }
 if ($body =~ /\b(matrix|transform)\b/) { print "camera no: a camera $1\n"; exit 0; }
 $body =~ s/^perspective\b\s*//;
 # Items at depth 0: a keyword, then its expression up to the next keyword.
