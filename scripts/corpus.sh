@@ -8,6 +8,7 @@
 # POV-Ray itself), each warning iris printed and whether it is true, and the difference
 # outside the rain from plain POV-Ray (CIEDE2000 mean).
 #   scripts/corpus.sh [SCENE.pov...]     default: every scene of the examples
+#   scripts/corpus.sh --report           the table again from what build/corpus/work/ holds
 # Environment: EXAMPLES (/usr/share/doc/povray/examples), CORPUS_JOBS (2: scenes at a time),
 # LIMIT (20 s), README=1 (write the table into README.md between its markers).
 # Writes build/corpus/: povray_times.tsv (plain POV-Ray's time per scene, keyed by the
@@ -133,9 +134,12 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
     finish { ambient 0 diffuse 0 emission 1 } }
-#else
+#elseif (Calib <= 3)
   // The rain's shape itself, white (Calib=2) or black (3): where they differ, the rain.
   object { Corpus__Rain no_shadow pigment { rgb (Calib = 2 ? 1 : 0) } finish { ambient 0 diffuse 0 emission 1 } }
+#else
+  // The same, not seen in mirrors (4 white, 5 black): where it is less, rain seen reflected.
+  object { Corpus__Rain no_shadow no_reflection pigment { rgb (Calib = 4 ? 1 : 0) } finish { ambient 0 diffuse 0 emission 1 } }
 #end
 #end
 SDL
@@ -149,7 +153,7 @@ export -f field
 # run_one REL SECONDS: the scene's wrapper and renders under work/NAME; one TSV line in
 # work/NAME/result.tsv.
 run_one() {
-    local rel=$1 secs=$2 name d src cam status="" err="" edge="" bow="" de="" px="" warns="" w
+    local rel=$1 secs=$2 name d src cam status="" err="" edge="" bow="" de="" px="" warns="" w bows=""
     name=$(sed 's|\.pov$||; s|/|_|g' <<<"$rel")
     d=$OUTD/work/$name
     rm -rf "$d"
@@ -158,7 +162,7 @@ run_one() {
     src=$d/src/$(basename "$rel")
     cam=$(perl "$ROOT/scripts/corpus_camera.pl" "$src")
     if [ "${cam%%$'\n'*}" != "camera ok" ]; then
-        printf '%s\t%s\tcamera unread\t%s\t\t\t\t\t\t\n' "$rel" "$secs" "$(field "${cam#camera no: }")" >"$d/result.tsv"
+        printf '%s\t%s\tcamera unread\t%s\t\t\t\t\t\t\t\n' "$rel" "$secs" "$(field "${cam#camera no: }")" >"$d/result.tsv"
         return 0
     fi
     wrapper "$rel" "$(tail -n +2 <<<"$cam")" >"$d/src/corpus_rain.pov"
@@ -180,7 +184,14 @@ run_one() {
             plainr "Declare=Calib=2" "$d/c2.exr" && plainr "Declare=Calib=3" "$d/c3.exr" &&
             oiiotool "$d/c2.exr" "$d/c3.exr" --absdiff -o "$d/mask.exr" 2>/dev/null; then
             decode_alpha "$d/c1.exr" "$d/alpha.exr" >"$d/curve.txt"
-            read -r _ de _ _ _ px _ < <("$BIN/deltae" --mask "$d/mask.exr" "$d/out/iris.exr" "$d/plain.exr" 2>/dev/null)
+            # Rain seen in mirrors: the mask with the rain no_reflection falls short of it.
+            if plainr "Declare=Calib=4" "$d/c4.exr" && plainr "Declare=Calib=5" "$d/c5.exr" &&
+                oiiotool "$d/c4.exr" "$d/c5.exr" --absdiff -o "$d/mask_direct.exr" 2>/dev/null &&
+                oiiotool "$d/mask.exr" "$d/mask_direct.exr" --sub --ch R --rangecheck -1 0.05 >"$d/reflected.log" 2>&1; then
+                awk '$2 == ">" { print $1 }' "$d/reflected.log" >"$d/reflected.txt"
+            fi
+            read -r _ de _ _ _ px _ < <("$BIN/deltae" --mask "$d/mask.exr" "$d/out/iris.exr" "$d/plain.exr" 2>"$d/deltae.err")
+            [ -n "$de" ] || { de=none; px=0; } # the rain fills the view (deltae: no pixel to compare)
             edge=$("$BIN/bowcheck" --alpha-profile "$d/alpha.exr" "$w/rain.exr:$K" 2>/dev/null | awk -F, 'NR > 1 { print $1, $2 }' | edge 2>/dev/null)
             if awk -v a="$edge" -v b="$TAB" 'BEGIN { d = a - b; exit !(a != "" && a != "nan" && a + 0 > 30 && d < 0.25 && d > -0.25) }'; then bow=within
             elif [ -n "$edge" ] && awk -v a="$edge" 'BEGIN { exit !(a + 0 > 30) }'; then bow=off
@@ -189,8 +200,9 @@ run_one() {
             bow=uncalibrated
         fi
         warns=$(judge "$d" "$w")
+        bows=$(grep -m1 '^compositor: bows:' "$d/iris.log" | sed 's/^compositor: bows: //' | cut -c1-240)
     fi
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$rel" "$secs" "$status" "$(field "$err")" "$edge" "$TAB" "$bow" "$de" "$px" "$(field "$warns")" \
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$rel" "$secs" "$status" "$(field "$err")" "$edge" "$TAB" "$bow" "$de" "$px" "$(field "$warns")" "$(field "$bows")" \
         >"$d/result.tsv"
 }
 export -f run_one
@@ -233,10 +245,15 @@ judge() {
             fi ;;
         *"POV-Ray warns"*)
             local what
-            what=$(sed 's/.*line [0-9]*: //' <<<"$line" | cut -c1-60)
-            if grep -qF "$what" "$d/plain.exr.log" 2>/dev/null; then v="true: POV-Ray's own, in the plain render too"; fi ;;
+            what=$(sed 's/^[^)]*): //; s/.*line [0-9]*: //' <<<"$line" | cut -c1-60)
+            if tr '\n' ' ' <"$d/plain.exr.log" 2>/dev/null | sed 's/  */ /g' | grep -qF "$what"; then v="true: POV-Ray's own, in the plain render too"; fi ;;
+        *"rain pixels see the rain at several angles"*)
+            local refl
+            refl=$(cat "$d/reflected.txt" 2>/dev/null)
+            if [ -n "$refl" ] && [ "$refl" -gt 0 ]; then v="true: $refl pixels see the rain in a mirror (its mask with and without no_reflection)"
+            elif [ -n "$refl" ]; then v="unjudged: no rain seen in a mirror; glass or the scene's noise not measured"; fi ;;
         esac
-        printf '%s [%s]; ' "$(cut -c1-300 <<<"$line")" "$v"
+        printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
     done < <(grep -i 'warning\|warns' "$d/iris.log" | grep -v '^ *$')
 }
 export -f judge
@@ -244,13 +261,18 @@ export -f judge
 if [ "${1:-}" = --measure-one ]; then measure "$2"; exit; fi
 if [ "${1:-}" = --run-one ]; then run_one "$2" "$3"; exit; fi
 
-if [ $# -gt 0 ]; then
+REPORT=0
+[ "${1:-}" != --report ] || { REPORT=1; shift; } # the table again from work/, nothing rendered
+if [ $REPORT = 1 ]; then
+    mapfile -t scenes <"$OUTD/asked.txt"
+elif [ $# -gt 0 ]; then
     scenes=()
     for s in "$@"; do scenes+=("${s#"$EX"/}"); done
 else
     mapfile -t scenes < <(cd "$EX" && find . -name '*.pov' | sed 's|^\./||' | LC_ALL=C sort)
 fi
 
+if [ $REPORT = 0 ]; then
 # 1. Plain POV-Ray's time per scene (cached by content).
 printf '%s\n' "${scenes[@]}" | xargs -d '\n' -P "$PAR" -n 1 "$0" --measure-one
 cat "$OUTD"/times/*.tsv | LC_ALL=C sort -t$'\t' -k2,2 >"$OUTD/povray_times.tsv"
@@ -261,10 +283,11 @@ awk -F'\t' '$3 == "ok" { print $2 "\t" $4 }' "$OUTD/povray_times.tsv" >"$OUTD/in
 printf '%s\n' "${scenes[@]}" | LC_ALL=C sort >"$OUTD/asked.txt"
 awk -F'\t' 'NR == FNR { want[$1] = 1; next } ($1 in want) { print $1 "\t" $2 }' "$OUTD/asked.txt" "$OUTD/in_time.tsv" |
     xargs -d '\n' -P "$PAR" -n 1 bash -c 'IFS=$'"'"'\t'"'"' read -r r s <<<"$1"; "'"$0"'" --run-one "$r" "$s"' _
+fi
 
 # 3. The table: corpus.tsv (every scene asked), corpus.md (the README's table), the counts.
 {
-    printf 'scene\tpovray_s\tstatus\terror\tedge_deg\ttable_deg\tbow\tdeltae_mean\toutside_px\twarnings\n'
+    printf 'scene\tpovray_s\tstatus\terror\tedge_deg\ttable_deg\tbow\tdeltae_mean\toutside_px\twarnings\tbows\n'
     while IFS= read -r rel; do
         name=$(sed 's|\.pov$||; s|/|_|g' <<<"$rel")
         if [ -s "$OUTD/work/$name/result.tsv" ] && grep -qF "$rel" "$OUTD/in_time.tsv"; then
@@ -272,7 +295,7 @@ awk -F'\t' 'NR == FNR { want[$1] = 1; next } ($1 in want) { print $1 "\t" $2 }' 
         else
             awk -F'\t' -v r="$rel" -v lim="$LIMIT" '$2 == r {
                 s = ($3 == "timeout") ? "povray over " lim " s" : ($3 == "failed" ? "povray failed" : "not run")
-                printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
+                printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
         fi
     done <"$OUTD/asked.txt"
 } >"$OUTD/corpus.tsv"
@@ -290,13 +313,22 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
 {
     echo "$summary ($(date -u +%Y-%m-%d), \`make corpus\`; build/corpus/corpus.tsv has every scene)."
     echo
-    echo "| scene | POV-Ray s | iris | band 11's primary edge (table $TAB°) | ΔE00 outside the rain | warnings (true / unjudged / false) |"
+    echo "| scene | POV-Ray s | iris | band 11's primary edge (table $TAB°) | ΔE00 outside the rain | warnings (each: true, false or unjudged) |"
     echo "|---|---|---|---|---|---|"
     awk -F'\t' 'NR > 1 && $3 !~ /^povray/ {
         st = $3; if ($4 != "") st = st ": " substr($4, 1, 120)
         bow = ($5 != "") ? sprintf("%.2f° (%s)", $5, $7) : $7
-        w = $10; nt = gsub(/\[true/, "&", w); nu = gsub(/\[unjudged/, "&", w); nf = gsub(/\[false/, "&", w)
-        ws = (nt + nu + nf) ? sprintf("%d / %d / %d", nt, nu, nf) : ""
+        # each warning in short (after its "warning:" or POV-Ray'"'"'s "Parse Warning:"), its verdict
+        n = split($10, a, / \|\| ?/); ws = ""
+        for (i = 1; i <= n; i++) {
+            if (a[i] !~ /\[/) continue
+            v = a[i]; sub(/.*\[/, "", v); sub(/[]:].*/, "", v)
+            t = a[i]; sub(/ \[[^[]*$/, "", t)
+            if (t ~ /(Warning|warning): /) sub(/.*(Warning|warning): /, "", t)
+            if (length(t) > 70) t = substr(t, 1, 67) "..."
+            gsub(/\|/, "\\|", t)
+            ws = ws (ws == "" ? "" : "; ") t " (" v ")"
+        }
         gsub(/\|/, "\\|", st)
         printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, st, bow, $8, ws }' "$OUTD/corpus.tsv"
     n=$(awk -F'\t' 'NR > 1 && $3 ~ /^povray/' "$OUTD/corpus.tsv" | wc -l)
