@@ -47,13 +47,14 @@ measure() {
         note=$(grep -m1 -i 'error' "$d/log" | tr '\t' ' ' | cut -c1-200)
         [ -n "$note" ] || note="exit $rc"
         local ini="$EX/${rel%.pov}.ini"
-        [ -f "$ini" ] && note="needs its own INI ($(basename "$ini")) perhaps: $note"
+        [ -f "$ini" ] && note="fails without its own INI ($(basename "$ini")), not tried with it: $note"
     fi
     printf '%s\t%s\t%s\t%.2f\t%s\n' "$key" "$rel" "$status" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" "$note" \
         >"$OUTD/times/$key.tsv"
     rm -rf "$d"
 }
 export -f measure
+if [ "${1:-}" = --measure-one ]; then measure "$2"; exit; fi
 
 # 2. The rain, per scene that POV-Ray rendered in time.
 . "$ROOT/tests/lib.sh" # edge, table_profile, band_dir; TABLES, RAIN_OUT=1
@@ -258,13 +259,13 @@ judge() {
 }
 export -f judge
 
-if [ "${1:-}" = --measure-one ]; then measure "$2"; exit; fi
 if [ "${1:-}" = --run-one ]; then run_one "$2" "$3"; exit; fi
 
 REPORT=0
 [ "${1:-}" != --report ] || { REPORT=1; shift; } # the table again from work/, nothing rendered
 if [ $REPORT = 1 ]; then
     mapfile -t scenes <"$OUTD/asked.txt"
+    cat "$OUTD"/times/*.tsv | LC_ALL=C sort -t$'\t' -k2,2 >"$OUTD/povray_times.tsv"
 elif [ $# -gt 0 ]; then
     scenes=()
     for s in "$@"; do scenes+=("${s#"$EX"/}"); done
@@ -300,15 +301,21 @@ fi
     done <"$OUTD/asked.txt"
 } >"$OUTD/corpus.tsv"
 
+# said why: the bow not within 0.25 deg and iris said a true thing of it (a warning of its
+# own judged true), or the wrapper could not read the camera; warned: only warnings the
+# script could not judge; silent: neither.
 summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
         if ($3 !~ /^povray/) t++
         if ($3 == "rendered") r++
+        iw = $10; gsub(/render: POV-Ray warns[^|]*\|\|/, "", iw) # iris'"'"'s own warnings only
         if ($7 == "within") b++
-        else if ($3 == "camera unread" || ($3 == "rendered" && $10 ~ /compositor: warning/)) why++
+        else if ($3 == "camera unread" || ($3 == "rendered" && iw ~ /compositor: warning[^|]*\[true/)) why++
+        else if ($3 == "rendered" && iw ~ /compositor: warning/) warned++
+        else if ($3 == "rendered") silent++
         if ($3 ~ /^failed/) f++
         if ($3 == "failed in iris.inc" || $10 ~ /iris\.inc line/) e++ }
-    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why, %d failed, %d errors inside iris.inc\n",
-        n, t, lim, r, b, why, f, e }' "$OUTD/corpus.tsv")
+    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed, %d errors inside iris.inc\n",
+        n, t, lim, r, b, why, warned, silent, f, e }' "$OUTD/corpus.tsv")
 
 {
     echo "$summary ($(date -u +%Y-%m-%d), \`make corpus\`; build/corpus/corpus.tsv has every scene)."
