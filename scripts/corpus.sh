@@ -135,12 +135,12 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
     finish { ambient 0 diffuse 0 emission 1 } }
-#elseif (Calib <= 3)
-  // The rain's shape itself, white (Calib=2) or black (3): where they differ, the rain.
-  object { Corpus__Rain no_shadow pigment { rgb (Calib = 2 ? 1 : 0) } finish { ambient 0 diffuse 0 emission 1 } }
 #else
-  // The same, not seen in mirrors (4 white, 5 black): where it is less, rain seen reflected.
-  object { Corpus__Rain no_shadow no_reflection pigment { rgb (Calib = 4 ? 1 : 0) } finish { ambient 0 diffuse 0 emission 1 } }
+  // The rain's shape itself in a colour no scene shows (Calib=2): where the render differs
+  // from the scene's own, the rain; the same not seen in mirrors (4): where that differs
+  // less, rain seen reflected.
+  object { Corpus__Rain no_shadow #if (Calib = 4) no_reflection #end
+    pigment { rgb <0.1234, 0.8765, 0.4321> } finish { ambient 0 diffuse 0 emission 1 } }
 #end
 #end
 SDL
@@ -182,13 +182,13 @@ run_one() {
         w=$(DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris band_dir "$wrap" $W $H)
         echo "$w" >"$d/band_dir"
         if plainr "Declare=No_Rain=1" "$d/plain.exr" && plainr "Declare=Calib=1" "$d/c1.exr" &&
-            plainr "Declare=Calib=2" "$d/c2.exr" && plainr "Declare=Calib=3" "$d/c3.exr" &&
-            oiiotool "$d/c2.exr" "$d/c3.exr" --absdiff -o "$d/mask.exr" 2>/dev/null; then
+            plainr "Declare=Calib=2" "$d/c2.exr" && rain_mask "$d/c2.exr" "$d/plain.exr" "$d/mask.exr"; then
             decode_alpha "$d/c1.exr" "$d/alpha.exr" >"$d/curve.txt"
-            # Rain seen in mirrors: the mask with the rain no_reflection falls short of it.
-            if plainr "Declare=Calib=4" "$d/c4.exr" && plainr "Declare=Calib=5" "$d/c5.exr" &&
-                oiiotool "$d/c4.exr" "$d/c5.exr" --absdiff -o "$d/mask_direct.exr" 2>/dev/null &&
-                oiiotool "$d/mask.exr" "$d/mask_direct.exr" --sub --ch R --rangecheck -1 0.05 >"$d/reflected.log" 2>&1; then
+            # Rain seen in mirrors (where iris says some rain is seen at several angles): the
+            # mask with the rain no_reflection falls short of it.
+            if grep -q 'see the rain at several angles' "$d/iris.log" && plainr "Declare=Calib=4" "$d/c4.exr" &&
+                rain_mask "$d/c4.exr" "$d/plain.exr" "$d/mask_direct.exr" &&
+                oiiotool "$d/mask.exr" "$d/mask_direct.exr" --sub --ch 0 --rangecheck -1 0.05 >"$d/reflected.log" 2>&1; then
                 awk '$2 == ">" { print $1 }' "$d/reflected.log" >"$d/reflected.txt"
             fi
             read -r _ de _ _ _ px _ < <("$BIN/deltae" --mask "$d/mask.exr" "$d/out/iris.exr" "$d/plain.exr" 2>"$d/deltae.err")
@@ -207,6 +207,14 @@ run_one() {
         >"$d/result.tsv"
 }
 export -f run_one
+
+# rain_mask CALIB PLAIN OUT: 1 where the calibration render differs from the plain one (the
+# rain's shape seen there), else 0.
+rain_mask() {
+    oiiotool "$1" "$2" --absdiff --chsum -o "$3.tmp.exr" >/dev/null 2>&1 &&
+        oiiotool "$3.tmp.exr" --subc 1e-4 --mulc 1e9 --clamp:min=0:max=1 -o "$3" >/dev/null 2>&1 && rm -f "$3.tmp.exr"
+}
+export -f rain_mask
 
 # decode_alpha C1 OUT: the calibration's red channel back through POV-Ray's working space's
 # curve, told by its green (0.5) and blue (0.25): linear, sRGB or a power; prints which.
