@@ -290,7 +290,13 @@ cat "$OUTD"/times/*.tsv | LC_ALL=C sort -t$'\t' -k2,2 >"$OUTD/povray_times.tsv"
 # 2. The rain: each scene POV-Ray rendered in time.
 awk -F'\t' '$3 == "ok" { print $2 "\t" $4 }' "$OUTD/povray_times.tsv" >"$OUTD/in_time.tsv"
 printf '%s\n' "${scenes[@]}" | LC_ALL=C sort >"$OUTD/asked.txt"
+# Quickest first (the most scenes done if it is cut short); CORPUS_RESUME=1: the scenes with
+# a result already left as they are.
 awk -F'\t' 'NR == FNR { want[$1] = 1; next } ($1 in want) { print $1 "\t" $2 }' "$OUTD/asked.txt" "$OUTD/in_time.tsv" |
+    sort -t$'\t' -k2,2g | while IFS=$'\t' read -r r s; do
+        [ "${CORPUS_RESUME:-0}" = 1 ] && [ -s "$OUTD/work/$(sed 's|\.pov$||; s|/|_|g' <<<"$r")/result.tsv" ] && continue
+        printf '%s\t%s\n' "$r" "$s"
+    done |
     xargs -d '\n' -P "$PAR" -n 1 bash -c 'IFS=$'"'"'\t'"'"' read -r r s <<<"$1"; "'"$0"'" --run-one "$r" "$s"' _
 fi
 
