@@ -154,7 +154,7 @@ export -f field
 # run_one REL SECONDS: the scene's wrapper and renders under work/NAME; one TSV line in
 # work/NAME/result.tsv.
 run_one() {
-    local rel=$1 secs=$2 name d src cam status="" err="" edge="" bow="" de="" px="" warns="" w bows=""
+    local rel=$1 secs=$2 name d src cam status="" err="" edge="" bow="" de="" px="" warns="" w bows="" curve="" offsph="" aim=""
     name=$(sed 's|\.pov$||; s|/|_|g' <<<"$rel")
     d=$OUTD/work/$name
     rm -rf "$d"
@@ -163,7 +163,7 @@ run_one() {
     src=$d/src/$(basename "$rel")
     cam=$(perl "$ROOT/scripts/corpus_camera.pl" "$src")
     if [ "${cam%%$'\n'*}" != "camera ok" ]; then
-        printf '%s\t%s\tcamera unread\t%s\t\t\t\t\t\t\t\n' "$rel" "$secs" "$(field "${cam#camera no: }")" >"$d/result.tsv"
+        printf '%s\t%s\tcamera unread\t%s\t\t\t\t\t\t\t\t\t\t\n' "$rel" "$secs" "$(field "${cam#camera no: }")" >"$d/result.tsv"
         return 0
     fi
     wrapper "$rel" "$(tail -n +2 <<<"$cam")" >"$d/src/corpus_rain.pov"
@@ -184,6 +184,7 @@ run_one() {
         if plainr "Declare=No_Rain=1" "$d/plain.exr" && plainr "Declare=Calib=1" "$d/c1.exr" &&
             plainr "Declare=Calib=2" "$d/c2.exr" && rain_mask "$d/c2.exr" "$d/plain.exr" "$d/mask.exr"; then
             decode_alpha "$d/c1.exr" "$d/alpha.exr" >"$d/curve.txt"
+            IFS='|' read -r curve offsph aim <"$d/curve.txt"
             # Rain seen in mirrors (where iris says some rain is seen at several angles): the
             # mask with the rain no_reflection falls short of it.
             if grep -q 'see the rain at several angles' "$d/iris.log" && plainr "Declare=Calib=4" "$d/c4.exr" &&
@@ -197,13 +198,16 @@ run_one() {
             if awk -v a="$edge" -v b="$TAB" 'BEGIN { d = a - b; exit !(a != "" && a != "nan" && a + 0 > 30 && d < 0.25 && d > -0.25) }'; then bow=within
             elif [ -n "$edge" ] && awk -v a="$edge" 'BEGIN { exit !(a + 0 > 30) }'; then bow=off
             else bow=none; edge=""; fi
+            # The calibration not seen on most pixels: the wrapper's camera is not the
+            # scene's, or something lies nearer the eye than its sphere.
+            if [ -n "$offsph" ] && [ "$offsph" -gt $((W * H / 20)) ]; then bow="uncalibrated"; fi
         else
             bow=uncalibrated
         fi
         warns=$(judge "$d" "$w")
         bows=$(grep -m1 '^compositor: bows:' "$d/iris.log" | sed 's/^compositor: bows: //' | cut -c1-240)
     fi
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$rel" "$secs" "$status" "$(field "$err")" "$edge" "$TAB" "$bow" "$de" "$px" "$(field "$warns")" "$(field "$bows")" \
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$rel" "$secs" "$status" "$(field "$err")" "$edge" "$TAB" "$bow" "$de" "$px" "$(field "$warns")" "$(field "$bows")" "$aim" "$offsph" "$curve" \
         >"$d/result.tsv"
 }
 export -f run_one
@@ -217,19 +221,30 @@ rain_mask() {
 export -f rain_mask
 
 # decode_alpha C1 OUT: the calibration's red channel back through POV-Ray's working space's
-# curve, told by its green (0.5) and blue (0.25): linear, sRGB or a power; prints which.
+# curve, told by its green (0.5) and blue (0.25), each taken as its commonest value: linear,
+# sRGB or a power; pixels whose green is not that (something nearer the eye than the
+# calibration's sphere, or a camera elsewhere) set to 0. Prints "curve|pixels off the
+# sphere|the view centre's angle from the antisolar point".
 decode_alpha() {
-    local g b
-    read -r g b < <(oiiotool --stats "$1" 2>/dev/null | awk '/Stats Avg:/ { print $4, $5; exit }')
+    local g b p curve off aim
+    read -r g b off < <(oiiotool --dumpdata "$1" 2>/dev/null | awk '/Pixel/ { n++; k = sprintf("%.4f %.4f", $(NF - 1), $NF); c[k]++; v[n] = $(NF - 1) }
+        END { for (k in c) if (c[k] > best) { best = c[k]; m = k }
+              split(m, q, " "); for (i = 1; i <= n; i++) if (v[i] - q[1] > 2e-3 || q[1] - v[i] > 2e-3) o++
+              print q[1], q[2], o + 0 }')
     if awk -v g="$g" 'BEGIN { exit !(g > 0.49 && g < 0.51) }'; then
-        oiiotool "$1" --ch R -o "$2" && echo "linear (green $g)"
+        oiiotool "$1" --ch R -o "$2.raw.exr" && curve="linear"
     elif awk -v g="$g" -v b="$b" 'BEGIN { exit !(g > 0.2130 && g < 0.2150 && b > 0.0503 && b < 0.0513) }'; then
-        oiiotool "$1" --ch R --colorconvert linear sRGB -o "$2" && echo "sRGB (green $g, blue $b)"
+        oiiotool "$1" --ch R --colorconvert linear sRGB -o "$2.raw.exr" && curve="sRGB"
     else
-        local p
-        p=$(awk -v g="$g" 'BEGIN { printf "%.6f", log(0.5) / log(g) }')
-        oiiotool "$1" --ch R --powc "$p" -o "$2" && echo "power $(awk -v p="$p" 'BEGIN { printf "%.4f", 1 / p }') (green $g, blue $b)"
+        p=$(awk -v g="$g" 'BEGIN { printf "%.6f", (g > 0 && g < 1) ? log(0.5) / log(g) : 1 }')
+        oiiotool "$1" --ch R --powc "$p" -o "$2.raw.exr" && curve="power $(awk -v p="$p" 'BEGIN { printf "%.4f", 1 / p }')"
     fi
+    # 1 where the green is the sphere's, else 0
+    oiiotool "$1" --ch G --subc "$g" --abs --subc 2e-3 --mulc -1e9 --clamp:min=0:max=1 -o "$2.ok.exr" >/dev/null 2>&1
+    oiiotool "$2.raw.exr" "$2.ok.exr" --mul -o "$2" >/dev/null 2>&1
+    aim=$(oiiotool "$2" --cut 2x2+$((W / 2 - 1))+$((H / 2 - 1)) --printstats 2>/dev/null | awk '/Stats Avg:/ { printf "%.2f", 180 * $3; exit }')
+    rm -f "$2.raw.exr" "$2.ok.exr"
+    echo "$curve (green $g, blue $b)|$off|$aim"
 }
 export -f decode_alpha
 
@@ -302,7 +317,7 @@ fi
 
 # 3. The table: corpus.tsv (every scene asked), corpus.md (the README's table), the counts.
 {
-    printf 'scene\tpovray_s\tstatus\terror\tedge_deg\ttable_deg\tbow\tdeltae_mean\toutside_px\twarnings\tbows\n'
+    printf 'scene\tpovray_s\tstatus\terror\tedge_deg\ttable_deg\tbow\tdeltae_mean\toutside_px\twarnings\tbows\taim_deg\toff_sphere_px\tworking_curve\n'
     while IFS= read -r rel; do
         name=$(sed 's|\.pov$||; s|/|_|g' <<<"$rel")
         if [ -s "$OUTD/work/$name/result.tsv" ] && grep -qF "$rel" "$OUTD/in_time.tsv"; then
@@ -310,7 +325,7 @@ fi
         else
             awk -F'\t' -v r="$rel" -v lim="$LIMIT" '$2 == r {
                 s = ($3 == "timeout") ? "povray over " lim " s" : ($3 == "failed" ? "povray failed" : "not run")
-                printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
+                printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
         fi
     done <"$OUTD/asked.txt"
 } >"$OUTD/corpus.tsv"
@@ -334,8 +349,8 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
 {
     echo "$summary ($(date -u +%Y-%m-%d), \`make corpus\`; build/corpus/corpus.tsv has every scene)."
     echo
-    echo "| scene | POV-Ray s | iris | band 11's primary edge (table $TAB°) | ΔE00 outside the rain | warnings (each: true, false or unjudged) |"
-    echo "|---|---|---|---|---|---|"
+    echo "| scene | POV-Ray s | iris | band 11's primary edge (table $TAB°) | view centre from the antisolar point | ΔE00 outside the rain | warnings (each: true, false or unjudged) |"
+    echo "|---|---|---|---|---|---|---|"
     awk -F'\t' 'NR > 1 && $3 !~ /^povray/ {
         st = $3; if ($4 != "") st = st ": " substr($4, 1, 120)
         bow = ($5 != "") ? sprintf("%.2f° (%s)", $5, $7) : $7
@@ -351,7 +366,9 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
             ws = ws (ws == "" ? "" : "; ") t " (" v ")"
         }
         gsub(/\|/, "\\|", st)
-        printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, st, bow, $8, ws }' "$OUTD/corpus.tsv"
+        aim = ($12 != "") ? $12 "°" : ""
+        if ($7 == "uncalibrated") aim = aim " (" $13 " px not the calibration)"
+        printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, st, bow, aim, $8, ws }' "$OUTD/corpus.tsv"
     n=$(awk -F'\t' 'NR > 1 && $3 ~ /^povray/' "$OUTD/corpus.tsv" | wc -l)
     echo
     echo "Not rendered by plain POV-Ray in under $LIMIT s at 160x120 ($n): $(awk -F'\t' 'NR > 1 && $3 ~ /^povray/ { printf "%s%s (%s)", n++ ? ", " : "", $1, $3 }' "$OUTD/corpus.tsv")."

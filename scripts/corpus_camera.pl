@@ -25,9 +25,11 @@ sub slurp { my ($f) = @_; open(my $h, '<', $f) or return undef; local $/; my $t 
 my $main = slurp($scene);
 defined $main or do { print "camera no: cannot read the scene\n"; exit 0; };
 my @texts = (["scene", strip($main)]);
-# Local includes (files beside the scene) it names, one level deep, also searched.
+# Included files (beside the scene, else POV-Ray's own include folder, $INC), one level
+# deep, also searched: a camera may come from one (stdcam.inc).
+my $inc = $ENV{INC} // "/usr/share/povray-3.7/include";
 while ($main =~ /#\s*include\s+"([^"]+)"/g) {
-    my $f = "$dir/$1";
+    my $f = -f "$dir/$1" ? "$dir/$1" : "$inc/$1";
     next unless -f $f;
     my $t = slurp($f);
     push @texts, [$1, strip($t)] if defined $t;
