@@ -282,6 +282,25 @@ judge() {
 }
 export -f judge
 
+# recalib NAME: a scene's calibration read again from its images (work/NAME's c1.exr and rain
+# pass), its result's bow fields rewritten: for results made before the calibration's
+# curve was measured from its commonest green.
+recalib() {
+    local d=$OUTD/work/$1 w curve offsph aim edge bow
+    [ -s "$d/c1.exr" ] && [ -s "$d/band_dir" ] || return 0
+    w=$(cat "$d/band_dir")
+    decode_alpha "$d/c1.exr" "$d/alpha.exr" >"$d/curve.txt"
+    IFS='|' read -r curve offsph aim <"$d/curve.txt"
+    edge=$("$BIN/bowcheck" --alpha-profile "$d/alpha.exr" "$w/rain.exr:$K" 2>/dev/null | awk -F, 'NR > 1 { print $1, $2 }' | edge 2>/dev/null)
+    if awk -v a="$edge" -v b="$TAB" 'BEGIN { d = a - b; exit !(a != "" && a != "nan" && a + 0 > 30 && d < 0.25 && d > -0.25) }'; then bow=within
+    elif [ -n "$edge" ] && awk -v a="$edge" 'BEGIN { exit !(a + 0 > 30) }'; then bow=off
+    else bow=none; edge=""; fi
+    if [ -n "$offsph" ] && [ "$offsph" -gt $((W * H / 20)) ]; then bow="uncalibrated"; fi
+    awk -F'\t' -v OFS='\t' -v e="$edge" -v b="$bow" -v a="$aim" -v o="$offsph" -v c="$curve" '{ $5 = e; $7 = b; $12 = a; $13 = o; $14 = c; print }' \
+        "$d/result.tsv" >"$d/result.new" && mv "$d/result.new" "$d/result.tsv"
+}
+export -f recalib
+if [ "${1:-}" = --recalib ]; then recalib "$2"; exit; fi
 if [ "${1:-}" = --run-one ]; then run_one "$2" "$3"; exit; fi
 
 REPORT=0
