@@ -174,9 +174,18 @@ run_one() {
         status=rendered
     else
         status=failed
-        err=$(grep -m1 -i 'error' "$d/iris.log")
+        # POV-Ray's failure line (after any "Possible Parse Error" warnings), with the
+        # warning before it when the failure itself names no place
+        err=$(grep -m1 'POV-Ray failed on' "$d/iris.log")
+        [ -n "$err" ] || err=$(grep -m1 -i 'error' "$d/iris.log")
         [ -n "$err" ] || err=$(tail -1 "$d/iris.log")
-        grep -q 'iris\.inc' <<<"$err" && status="failed in iris.inc"
+        if grep -q 'Uncategorized error\|Fatal error in parser' <<<"$err"; then
+            local before
+            before=$(grep -B1 -F "$err" "$d/iris.log" | head -1)
+            [ "$before" = "$err" ] || err="$err (after: $before)"
+        fi
+        if grep -q 'iris\.inc line [0-9]*: Parse Error: Parse halted by #error' <<<"$err"; then status="refused by iris.inc"
+        elif grep -q 'iris\.inc' <<<"$err"; then status="failed in iris.inc"; fi
     fi
     if [ "$status" = rendered ]; then
         w=$(DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris band_dir "$wrap" $W $H)
@@ -360,7 +369,7 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
         else if ($3 == "camera unread" || ($3 == "rendered" && iw ~ /compositor: warning[^|]*\[true/)) why++
         else if ($3 == "rendered" && iw ~ /compositor: warning/) warned++
         else if ($3 == "rendered") silent++
-        if ($3 ~ /^failed/) f++
+        if ($3 ~ /^failed|^refused/) f++
         if ($3 == "failed in iris.inc" || $10 ~ /iris\.inc line/) e++ }
     END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed, %d errors inside iris.inc\n",
         n, t, lim, r, b, why, warned, silent, f, e }' "$OUTD/corpus.tsv")
