@@ -370,9 +370,10 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
         else if ($3 == "rendered" && iw ~ /compositor: warning/) warned++
         else if ($3 == "rendered") silent++
         if ($3 ~ /^failed|^refused/) f++
-        if ($3 == "failed in iris.inc" || $10 ~ /iris\.inc line/) e++ }
-    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed, %d errors inside iris.inc\n",
-        n, t, lim, r, b, why, warned, silent, f, e }' "$OUTD/corpus.tsv")
+        if ($3 == "failed in iris.inc") e++
+        if ($3 == "refused by iris.inc") rf++ }
+    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed (%d errors inside iris.inc, %d refused by an #error of iris.inc)\n",
+        n, t, lim, r, b, why, warned, silent, f, e, rf }' "$OUTD/corpus.tsv")
 
 {
     echo "$summary ($(date -u +%Y-%m-%d), \`make corpus\`; build/corpus/corpus.tsv has every scene)."
