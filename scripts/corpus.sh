@@ -353,6 +353,7 @@ fi
         else
             awk -F'\t' -v r="$rel" -v lim="$LIMIT" '$2 == r {
                 s = ($3 == "timeout") ? "povray over " lim " s" : ($3 == "failed" ? "povray failed" : "not run")
+                if ($3 == "ok") s = "not run"
                 printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
         fi
     done <"$OUTD/asked.txt"
@@ -371,9 +372,10 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
         else if ($3 == "rendered") silent++
         if ($3 ~ /^failed|^refused/) f++
         if ($3 == "failed in iris.inc") e++
-        if ($3 == "refused by iris.inc") rf++ }
-    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed (%d errors inside iris.inc, %d refused by an #error of iris.inc)\n",
-        n, t, lim, r, b, why, warned, silent, f, e, rf }' "$OUTD/corpus.tsv")
+        if ($3 == "refused by iris.inc") rf++
+        if ($3 == "not run") nr++ }
+    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed (%d errors inside iris.inc, %d refused by an #error of iris.inc)%s\n",
+        n, t, lim, r, b, why, warned, silent, f, e, rf, nr ? sprintf("; %d not run yet (the run cut short)", nr) : "" }' "$OUTD/corpus.tsv")
 
 {
     echo "$summary ($(date -u +%Y-%m-%d), \`make corpus\`; build/corpus/corpus.tsv has every scene)."
