@@ -345,16 +345,20 @@ fi
 
 # 3. The table: corpus.tsv (every scene asked), corpus.md (the README's table), the counts.
 {
-    printf 'scene\tpovray_s\tstatus\terror\tedge_deg\ttable_deg\tbow\tdeltae_mean\toutside_px\twarnings\tbows\taim_deg\toff_sphere_px\tworking_curve\n'
+    printf 'scene\tpovray_s\tstatus\terror\tedge_deg\ttable_deg\tbow\tdeltae_mean\toutside_px\twarnings\tbows\taim_deg\toff_sphere_px\tworking_curve\tiris_working_space\n'
     while IFS= read -r rel; do
         name=$(sed 's|\.pov$||; s|/|_|g' <<<"$rel")
         if [ -s "$OUTD/work/$name/result.tsv" ] && grep -qF "$rel" "$OUTD/in_time.tsv"; then
-            cat "$OUTD/work/$name/result.tsv"
+            # and the working space iris took (its scene pass's record: 0 = sRGB), against
+            # the calibration's, POV-Ray's own
+            ig=""
+            [ -s "$OUTD/work/$name/band_dir" ] && ig=$(awk '$1 == "gamma" { printf "%g", $2 }' "$(cat "$OUTD/work/$name/band_dir")/iris_scene.txt" 2>/dev/null)
+            awk -F'\t' -v OFS='\t' -v ig="$ig" '{ $15 = (ig == "" ? "" : (ig == 0 ? "sRGB" : (ig == 1 ? "linear" : "power " ig))); print }' "$OUTD/work/$name/result.tsv"
         else
             awk -F'\t' -v r="$rel" -v lim="$LIMIT" '$2 == r {
                 s = ($3 == "timeout") ? "povray over " lim " s" : ($3 == "failed" ? "povray failed" : "not run")
                 if ($3 == "ok") s = "not run"
-                printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
+                printf "%s\t%s\t%s\t%s\t\t\t\t\t\t\t\t\t\t\t\n", r, $4, s, $5 }' "$OUTD/povray_times.tsv"
         fi
     done <"$OUTD/asked.txt"
 } >"$OUTD/corpus.tsv"
@@ -385,6 +389,10 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
     awk -F'\t' 'NR > 1 && $3 !~ /^povray/ {
         st = $3; if ($4 != "") st = st ": " substr($4, 1, 120)
         bow = ($5 != "") ? sprintf("%.2f° (%s)", $5, $7) : $7
+        # the working space POV-Ray used (the calibration curve) against the one iris took
+        pc = $14; sub(/ \(.*/, "", pc); ic = $15
+        if (pc != "" && ic != "" && pc != ic && !(pc ~ /^power/ && ic ~ /^power/ && (substr(pc, 7) - substr(ic, 7))^2 < 1e-4))
+            bow = bow "; iris took the working space as " ic ", POV-Ray'"'"'s is " pc
         # each warning in short (after its "warning:" or POV-Ray'"'"'s "Parse Warning:"), its verdict
         n = split($10, a, / \|\| ?/); ws = ""
         for (i = 1; i <= n; i++) {
