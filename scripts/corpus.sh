@@ -209,7 +209,7 @@ run_one() {
             else bow=none; edge=""; fi
             # The calibration not seen on most pixels: the wrapper's camera is not the
             # scene's, or something lies nearer the eye than its sphere.
-            if [ -n "$offsph" ] && [ "$offsph" -gt $((W * H / 20)) ]; then bow="uncalibrated"; fi
+            if [ -n "$offsph" ] && [ "$offsph" -gt $((W * H / 20)) ] || [ "${curve#no curve}" != "$curve" ]; then bow="uncalibrated"; fi
         else
             bow=uncalibrated
         fi
@@ -247,6 +247,11 @@ decode_alpha() {
     else
         p=$(awk -v g="$g" 'BEGIN { printf "%.6f", (g > 0 && g < 1) ? log(0.5) / log(g) : 1 }')
         oiiotool "$1" --ch R --powc "$p" -o "$2.raw.exr" && curve="power $(awk -v p="$p" 'BEGIN { printf "%.4f", 1 / p }')"
+    fi
+    # A power's blue is its green squared: else no curve of POV-Ray's gives them (fog or
+    # media between the eye and the sphere, a camera elsewhere)
+    if [ "${curve#power}" != "$curve" ] && ! awk -v g="$g" -v b="$b" 'BEGIN { d = b - g * g; exit !(d < 0.01 * g * g + 2e-4 && -d < 0.01 * g * g + 2e-4) }'; then
+        curve="no curve"
     fi
     # 1 where the green is the sphere's, else 0
     oiiotool "$1" --ch G --subc "$g" --abs --subc 2e-3 --mulc -1e9 --clamp:min=0:max=1 -o "$2.ok.exr" >/dev/null 2>&1
@@ -304,7 +309,7 @@ recalib() {
     if awk -v a="$edge" -v b="$TAB" 'BEGIN { d = a - b; exit !(a != "" && a != "nan" && a + 0 > 30 && d < 0.25 && d > -0.25) }'; then bow=within
     elif [ -n "$edge" ] && awk -v a="$edge" 'BEGIN { exit !(a + 0 > 30) }'; then bow=off
     else bow=none; edge=""; fi
-    if [ -n "$offsph" ] && [ "$offsph" -gt $((W * H / 20)) ]; then bow="uncalibrated"; fi
+    if [ -n "$offsph" ] && [ "$offsph" -gt $((W * H / 20)) ] || [ "${curve#no curve}" != "$curve" ]; then bow="uncalibrated"; fi
     awk -F'\t' -v OFS='\t' -v e="$edge" -v b="$bow" -v a="$aim" -v o="$offsph" -v c="$curve" '{ $5 = e; $7 = b; $12 = a; $13 = o; $14 = c; print }' \
         "$d/result.tsv" >"$d/result.new" && mv "$d/result.new" "$d/result.tsv"
 }
@@ -406,7 +411,7 @@ summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
         }
         gsub(/\|/, "\\|", st)
         aim = ($12 != "") ? $12 "°" : ""
-        if ($7 == "uncalibrated") aim = aim " (" $13 " px not the calibration)"
+        if ($7 == "uncalibrated") aim = aim " (" ($14 ~ /^no curve/ ? "its green and blue fit no curve" : $13 " px not the calibration") ")"
         printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, st, bow, aim, $8, ws }' "$OUTD/corpus.tsv"
     n=$(awk -F'\t' 'NR > 1 && $3 ~ /^povray/' "$OUTD/corpus.tsv" | wc -l)
     echo
