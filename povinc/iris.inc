@@ -255,6 +255,7 @@ Iris__Check_Names()
 #ifdef (Iris__D_Max) Iris__Name_Clash("Iris__D_Max") #end
 #ifdef (Iris__Da) Iris__Name_Clash("Iris__Da") #end
 #ifdef (Iris__Df3) Iris__Name_Clash("Iris__Df3") #end
+#ifdef (Iris__Diffuse) Iris__Name_Clash("Iris__Diffuse") #end
 #ifdef (Iris__Dir) Iris__Name_Clash("Iris__Dir") #end
 #ifdef (Iris__Direction) Iris__Name_Clash("Iris__Direction") #end
 #ifdef (Iris__Dt_R) Iris__Name_Clash("Iris__Dt_R") #end
@@ -642,6 +643,12 @@ Iris__Check_Names()
   #if (Iris_Rain_Only) rgbft <0, 0, 0, Iris__Cc.filter, Iris__Cc.transmit> #else Iris__Cc #end
 #end
 
+// A finish's items, every one given, so that no #default of the scene's reaches iris.inc's
+// own surfaces: diffuse Iris__Diffuse (0 or 1), no ambient, emission, highlights,
+// reflection or iridescence.
+#macro Iris__No_Default_Finish(Iris__Diffuse)
+  ambient 0 emission 0 diffuse Iris__Diffuse brilliance 1 crand 0 phong 0 specular 0 reflection 0
+#end
 // A Lambertian finish whose radiance is reflectance * sun, as Iris' media assume.
 #declare Iris_Matte = finish { ambient 0 emission 0 diffuse 1 specular 0 }
 
@@ -847,7 +854,8 @@ Iris__Check_Names()
     object { Iris__Region }
     texture {
       pigment { Iris__Water_Body }
-      finish { ambient 0 emission 0 diffuse 1 specular 0 reflection { 0, 1 fresnel on } conserve_energy }
+      normal { bumps 0 }
+      finish { Iris__No_Default_Finish(1) reflection { 0, 1 fresnel on } conserve_energy }
     }
     interior { ior Iris_Water_Ior }
   }
@@ -1036,7 +1044,9 @@ Iris__Check_Names()
   #local Iris__Copy = object {
     Iris__Shape
     hollow
-    pigment { rgbt 1 }
+    // Every part of its surface's texture given: a scene's #default (a normal's bump_size
+    // alone, a finish's reflection or highlights) would make it an error or a mirror.
+    texture { pigment { rgbt 1 } normal { bumps 0 } finish { Iris__No_Default_Finish(0) } }
     interior {
       #if (Iris__Lit) Iris__Scattering(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz, Iris__Sigma, Iris__Mask, Iris__Sun, Iris__Gains, Iris__N, Iris__Interval) #end
       media { Iris__Ext }

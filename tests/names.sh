@@ -199,4 +199,30 @@ arg=${arg:-Iris__Arg_D} # (an iris.inc without the list: the name it would have)
 guard "a function parameter's name ($arg) declared before the include" "$arg" "#declare $arg = 1;" ""
 guard "a function parameter's name ($arg) declared after the include" "$arg" "" "#declare $arg = <1, 2, 3>;"
 guard "a macro's #local (Iris__Lo) declared as a macro before the include" Iris__Lo "#macro Iris__Lo() 1 #end" ""
+
+# 3. A scene's #default never reaches iris.inc's own surfaces (POV-Ray's
+# textures/normals/normmap.pov gives a normal's bump_size alone, which is an error on a
+# surface with no normal of its own; a default reflection or highlight would show the rain's
+# container): with the rain nearly clear, the image is the one without rain.
+cat >"$TMP/scene/defaults.pov" <<'EOF2'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#default { normal { bump_size 1.5 } finish { phong 0.8 phong_size 20 reflection 0.3 specular 0.5 } }
+#include "iris.inc"
+camera { location <0, 1, -5> look_at <0, 1, 0> angle 60 }
+light_source { <5, 10, -10> rgb 1 }
+Iris_Sun(<0.3, 0.6, -1>, 1)
+Iris_Water(0.01, box { <-1, -1, -1>, <1, 1, 1> })
+plane { y, 0 pigment { checker rgb 0.2 rgb 0.8 } normal { bumps 0.3 scale 0.2 } }
+sky_sphere { pigment { rgb <0.3, 0.5, 0.9> } }
+#ifndef (No_Rain) Iris_Rain(sphere { <0, 1, 0>, 2 }, <0, 1, -5>, 1e-9) #end
+EOF2
+if pov defaults.pov 80 60 +FE "+O$TMP/defaults_rain.exr" >"$TMP/defaults.log" 2>&1 &&
+    pov defaults.pov 80 60 +FE "+O$TMP/defaults_dry.exr" Declare=No_Rain=1 >>"$TMP/defaults.log" 2>&1; then
+    read -r _ mean _ max _ < <("$BIN/deltae" "$TMP/defaults_rain.exr" "$TMP/defaults_dry.exr")
+    check "a scene's #default (a normal's bump_size, reflection, highlights): the nearly clear rain's image is the dry one's (CIEDE2000 mean $mean, max $max < 0.01)" \
+        awk -v m="$max" 'BEGIN { exit !(m + 0 == m && m < 0.01) }'
+else
+    not_ok "a scene's #default (a normal's bump_size, reflection, highlights) parses with iris.inc ($(grep -m1 -A1 'Parse Error' "$TMP/defaults.log" | tr '\n' ' ' | cut -c1-160))"
+fi
 tap_status
