@@ -185,9 +185,11 @@ $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(
 
 # The compositor opens OpenImageIO (the plugin iris_image_io.so beside it) only when it
 # reads or writes an image: linking it would cost 0.4 s and 130 MiB before main.
-COMPOSITOR_CORE = $(filter-out $(OBJ)/compositor/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/compositor/image_dl.o
+# Iris's own EXR and PNG files it reads and writes itself (image_native.c, zlib).
+COMPOSITOR_CORE = $(filter-out $(OBJ)/compositor/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/compositor/image_dl.o \
+                  $(OBJ)/compositor/image_native.o
 $(BIN)/compositor: $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(BIN)/iris_image_io.so | $(BIN)
-	$(CC) $(LDFLAGS) -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(LDLIBS) -ldl
+	$(CC) $(LDFLAGS) -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(LDLIBS) -ldl -lz
 
 $(OBJ)/compositor/image_io.pic.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
 	$(CXX) $(CXXFLAGS) -fPIC -c -o $@ $<
@@ -220,12 +222,13 @@ $(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
 # driver/: iris, the render's driver (plan, cache, locks, passes, compositing). Its unit
 # tests link only the modules they test.
 DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup
-DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/compositor/image_dl.o $(OBJ)/common/fail.o
+DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/compositor/image_dl.o $(OBJ)/compositor/image_native.o \
+              $(OBJ)/common/fail.o
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
 $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
 	$(CC) $(CFLAGS) -DIRIS_ROOT='"$(CURDIR)"' -c -o $@ $<
 $(BIN)/iris: $(DRIVER_OBJ) $(OBJ)/driver/main.o $(BIN)/iris_image_io.so | $(BIN)
-	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl
+	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl -lz
 $(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/opt.o $(OBJ)/driver/args.o $(LDLIBS)
 $(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o | $(BIN)

@@ -7,6 +7,7 @@
  * the plugin iris_image_io.so beside the compositor, and opened on demand. */
 #define _POSIX_C_SOURCE 200809L
 #include "image_io.h"
+#include "image_native.h"
 
 #include <dlfcn.h>
 #include <limits.h>
@@ -58,6 +59,9 @@ static int load(char *err, size_t errlen)
 
 int image_read(const char *path, Image *img, char *err, size_t errlen)
 {
+    int rc = native_read(path, img, err, errlen);
+    if (rc != NATIVE_NO)
+        return rc ? -1 : 0;
     memset(img, 0, sizeof *img);
     return load(err, errlen) ? -1 : read_fn(path, img, err, errlen);
 }
@@ -71,5 +75,8 @@ void image_free(Image *img)
 int image_write(const char *path, const Image *img, const ImageAttribute *attrs, int nattrs, char *err,
                 size_t errlen)
 {
+    int rc = native_write(path, img, attrs, nattrs, err, errlen);
+    if (rc != NATIVE_NO)
+        return rc ? -1 : 0;
     return load(err, errlen) ? -1 : write_fn(path, img, attrs, nattrs, err, errlen);
 }
