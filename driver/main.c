@@ -235,8 +235,20 @@ static int render_plan(plan *p)
     print_plan(p, scene_name);
     free(scene_name);
     char *prog = xprintf("%s/progress", p->work);
-    char *rm[] = {"rm", "-rf", prog, NULL};
-    run_quiet(rm, NULL, 0, NULL);
+    /* its files (done_*, frame_*) gone, in this process (rm -rf took 10 ms) */
+    DIR *d = opendir(prog);
+    for (struct dirent *e; d && (e = readdir(d));)
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+            char *f = xprintf("%s/%s", prog, e->d_name);
+            if (unlink(f) && errno == EISDIR) {
+                char *rm[] = {"rm", "-rf", f, NULL};
+                run_quiet(rm, NULL, 0, NULL);
+            }
+            free(f);
+        }
+    if (d)
+        closedir(d);
+    rmdir(prog);
     if (mkdir(prog, 0777))
         die("cannot create '%s'", prog);
     free(prog);

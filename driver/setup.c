@@ -67,14 +67,68 @@ char *on_path(const char *prog)
     return found;
 }
 
-static char *id16(const char *what, const char *path)
+/* A program's identity: the first 16 hex digits of its SHA-256, kept in build/ids by its
+ * path, device, inode, size, content and change times (hashing povray's 3.4 MB took 35 ms
+ * of every render). A change time no edit can set back, as the records' rule (record.h):
+ * a file changed less than a second before it is hashed is not kept. */
+static char *id16(const char *root, const char *what, const char *path)
 {
     char hex[REC_HASH_HEX];
     char *real = realpath(path, NULL);
-    if (!real || rec_sha256_file(real, hex))
+    struct stat st;
+    if (!real || stat(real, &st))
         die("cannot read %s ('%s')", what, path);
-    free(real);
+    char *cache = xprintf("%s/build/ids", root);
+    char *me = xprintf("%llu %llu %lld %lld.%09ld %lld.%09ld ", (unsigned long long)st.st_dev,
+                       (unsigned long long)st.st_ino, (long long)st.st_size, (long long)st.st_mtim.tv_sec,
+                       st.st_mtim.tv_nsec, (long long)st.st_ctim.tv_sec, st.st_ctim.tv_nsec);
+    size_t n = 0, ml = strlen(me), rl = strlen(real);
+    char *text = read_file(cache, &n), *found = NULL;
+    for (char *l = text; l && *l;) {
+        char *nl = strchr(l, '\n');
+        size_t len = nl ? (size_t)(nl - l) : strlen(l);
+        /* "HEX16 " + me + path */
+        if (len == 17 + ml + rl && l[16] == ' ' && !strncmp(l + 17, me, ml) && !strncmp(l + 17 + ml, real, rl)) {
+            found = xprintf("%.16s", l);
+            break;
+        }
+        l = nl ? nl + 1 : l + len;
+    }
+    if (found) {
+        free(text);
+        free(me);
+        free(cache);
+        free(real);
+        return found;
+    }
+    if (rec_sha256_file(real, hex))
+        die("cannot read %s ('%s')", what, path);
     hex[16] = '\0';
+    struct timespec now;
+    clock_gettime(CLOCK_REALTIME, &now);
+    if (now.tv_sec - st.st_ctim.tv_sec > 1 && now.tv_sec - st.st_mtim.tv_sec > 1) {
+        /* the other programs' lines kept, this one's replaced */
+        size_t cap = n + 64 + ml + rl, len = 0;
+        char *out = xmalloc(cap);
+        for (char *l = text; l && *l;) {
+            char *nl = strchr(l, '\n');
+            size_t ll = nl ? (size_t)(nl - l) : strlen(l);
+            if (!(ll > 17 + ml + rl && l[ll - rl - 1] == ' ' && !strncmp(l + ll - rl, real, rl))) {
+                memcpy(out + len, l, ll);
+                len += ll;
+                out[len++] = '\n';
+            }
+            l = nl ? nl + 1 : l + ll;
+        }
+        len += (size_t)snprintf(out + len, cap - len, "%s %s%s\n", hex, me, real);
+        if (write_file_atomic(cache, out, len)) { /* kept next time, or hashed again */
+        }
+        free(out);
+    }
+    free(text);
+    free(me);
+    free(cache);
+    free(real);
     return xprintf("%s", hex);
 }
 
@@ -109,12 +163,31 @@ int run_quiet(char *const argv[], const char *capture, size_t n, char *out)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-/* Recording what POV-Ray reads needs strace, and ptrace permitted. */
-static int can_trace(void)
+/* Recording what POV-Ray reads needs strace, and ptrace permitted: the probe started
+ * (trace_probe_start) while the compositor checks its options, then waited for. */
+static pid_t trace_probe_start(void)
 {
     char *const argv[] = {"strace", "-f", "--seccomp-bpf", "-qq", "-xx", "-e", "trace=open,openat,creat",
                           "-e", "signal=none", "-o", "/dev/null", "true", NULL};
-    return run_quiet(argv, NULL, 0, NULL) == 0;
+    pid_t pid = fork();
+    if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL); /* it dies with iris */
+        int null = open("/dev/null", O_RDWR);
+        dup2(null, 0);
+        dup2(null, 1);
+        dup2(null, 2);
+        execvp(argv[0], argv);
+        _exit(127);
+    }
+    return pid;
+}
+
+static int can_trace(pid_t probe)
+{
+    int st;
+    if (probe < 0 || waitpid(probe, &st, 0) < 0)
+        return 0;
+    return WIFEXITED(st) && WEXITSTATUS(st) == 0;
 }
 
 /* A name without folder and .pov is a scene of the project (SCENE=fogbow). */
@@ -596,6 +669,7 @@ void setup_plan(plan *p, const args *a, int dry)
         die("%s", err);
     checks(p);
     tables(p, a);
+    pid_t probe = trace_probe_start();
     check_compositor(p);
     const char *bands_root = a->opt.text[OPT_BANDS_DIR];
     p->bands_root = *bands_root ? xstrdup(bands_root) : xprintf("%s/build/bands", p->root);
@@ -613,10 +687,10 @@ void setup_plan(plan *p, const args *a, int dry)
         die("cannot create the band folder '%s'", p->work);
     output_folder_check(p->out_dir);
     char *povray = on_path("povray");
-    p->pov_id = id16("POV-Ray", povray);
+    p->pov_id = id16(p->root, "POV-Ray", povray);
     free(povray);
-    p->iris_id = id16("iris itself", "/proc/self/exe");
-    p->trace = can_trace();
+    p->iris_id = id16(p->root, "iris itself", "/proc/self/exe");
+    p->trace = can_trace(probe);
     p->rain_hint = scene_names_rain(p);
     plan_build(p);
 }
