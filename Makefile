@@ -141,7 +141,7 @@ fuzz_phase_SRC   = compositor/phase.c compositor/csv.c common/fail.c
 $(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h common/*.h tablegen/*.h compositor/*.h
 	@mkdir -p $(@D)
 	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm
-all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(BIN)/radialcut $(BIN)/iris
+all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(BIN)/radialcut $(BIN)/iris $(BIN)/iris_exec
 
 deps:
 	@scripts/deps.sh
@@ -227,6 +227,9 @@ DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/compositor/image_dl.o $(O
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
 $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
 	$(CC) $(CFLAGS) -DIRIS_ROOT='"$(CURDIR)"' -c -o $@ $<
+# strace's child, which becomes POV-Ray with the parent-death signal set (driver/exec_child.c).
+$(BIN)/iris_exec: driver/exec_child.c | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $<
 $(BIN)/iris: $(DRIVER_OBJ) $(OBJ)/driver/main.o $(BIN)/iris_image_io.so | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl -lz
 $(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)

@@ -127,9 +127,21 @@ static void file_unlink(const plan_frame *fr, const char *name, const char *ext)
     free(f);
 }
 
-static char *iris_exe(void)
+/* strace's child: iris_exec beside iris (iris --exec where it is missing). */
+static char *exec_helper(int *helper)
 {
     char *e = exe_path();
+    if (e) {
+        char *slash = strrchr(e, '/');
+        char *h = xprintf("%.*siris_exec", slash ? (int)(slash - e + 1) : 0, e);
+        if (access(h, X_OK) == 0) {
+            free(e);
+            *helper = 1;
+            return h;
+        }
+        free(h);
+    }
+    *helper = 0;
     return e ? e : xstrdup("iris");
 }
 
@@ -163,8 +175,10 @@ static int pass_start(task *t)
         for (size_t i = 0; i < sizeof trace_opts / sizeof *trace_opts; i++)
             args_push(&a, trace_opts[i]);
         args_push(&a, t->trace);
-        args_push(&a, exe = iris_exe());
-        args_push(&a, "--exec");
+        int helper;
+        args_push(&a, exe = exec_helper(&helper));
+        if (!helper)
+            args_push(&a, "--exec");
     }
     args_push(&a, "povray");
     plan_pass_argv(P, ps, rel_tmp, t->radiosity, rel_rca, &a);

@@ -164,9 +164,14 @@ int run_quiet(char *const argv[], const char *capture, size_t n, char *out)
 }
 
 /* Recording what POV-Ray reads needs strace, and ptrace permitted: the probe started
- * (trace_probe_start) while the compositor checks its options, then waited for. */
-static pid_t trace_probe_start(void)
+ * (setup_probe_start, as iris starts) while iris reads its options and the compositor
+ * checks its own, then waited for. */
+static pid_t probe_pid = -2; /* -2: not started */
+
+void setup_probe_start(void)
 {
+    if (probe_pid != -2)
+        return;
     char *const argv[] = {"strace", "-f", "--seccomp-bpf", "-qq", "-xx", "-e", "trace=open,openat,creat",
                           "-e", "signal=none", "-o", "/dev/null", "true", NULL};
     pid_t pid = fork();
@@ -179,12 +184,15 @@ static pid_t trace_probe_start(void)
         execvp(argv[0], argv);
         _exit(127);
     }
-    return pid;
+    probe_pid = pid < 0 ? -1 : pid;
 }
 
-static int can_trace(pid_t probe)
+static int can_trace(void)
 {
     int st;
+    setup_probe_start();
+    pid_t probe = probe_pid;
+    probe_pid = -2;
     if (probe < 0 || waitpid(probe, &st, 0) < 0)
         return 0;
     return WIFEXITED(st) && WEXITSTATUS(st) == 0;
@@ -669,7 +677,7 @@ void setup_plan(plan *p, const args *a, int dry)
         die("%s", err);
     checks(p);
     tables(p, a);
-    pid_t probe = trace_probe_start();
+    setup_probe_start();
     check_compositor(p);
     const char *bands_root = a->opt.text[OPT_BANDS_DIR];
     p->bands_root = *bands_root ? xstrdup(bands_root) : xprintf("%s/build/bands", p->root);
@@ -690,7 +698,7 @@ void setup_plan(plan *p, const args *a, int dry)
     p->pov_id = id16(p->root, "POV-Ray", povray);
     free(povray);
     p->iris_id = id16(p->root, "iris itself", "/proc/self/exe");
-    p->trace = can_trace(probe);
+    p->trace = can_trace();
     p->rain_hint = scene_names_rain(p);
     plan_build(p);
 }
