@@ -185,16 +185,6 @@ static int povray_as_iris(char **argv)
     die("cannot run povray: %s", strerror(errno));
 }
 
-/* A command line that only prints (--help and the make tables): no strace probe for it. */
-static int info_only(int argc, char **argv)
-{
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h") || !strncmp(argv[i], "--make-", 7) ||
-            !strcmp(argv[i], "--readme-table"))
-            return 1;
-    return 0;
-}
-
 static void info_flags(const args *a)
 {
     if (a->help)
@@ -346,8 +336,6 @@ int main(int argc, char **argv)
     /* make dies (TERM to make alone): iris stops, and stops what it started. */
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     signal(SIGPIPE, SIG_IGN);
-    if (!plain && !info_only(argc, argv))
-        setup_probe_start();
     args a;
     args_init(&a);
     char err[2048];

@@ -39,6 +39,7 @@ typedef struct {
     struct timespec start;  /* wall clock, for the record */
     char *tmp, *trace, *rca_tmp, *log;
     int radiosity;
+    int traced;             /* the pass started under strace */
     /* a frame's compositing: its command line, key, and what it reads and writes */
     args_list argv, reads, outs;
     rec_key key;
@@ -171,7 +172,8 @@ static int pass_start(task *t)
     t->log = xprintf("%s/%s.log", fr->dir, ps->name);
     args_list a = {0};
     char *exe = NULL;
-    if (P->trace) {
+    t->traced = P->trace;
+    if (t->traced) {
         for (size_t i = 0; i < sizeof trace_opts / sizeof *trace_opts; i++)
             args_push(&a, trace_opts[i]);
         args_push(&a, t->trace);
@@ -285,7 +287,7 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
     plan_pass *ps = pass_of(t);
     char *rec = xprintf("%s/%s.rec", fr->dir, ps->name);
     int rc = 0;
-    if (P->trace) {
+    if (t->traced) {
         char *lib[64];
         int nl = 4 + P->libs.n;
         rec_link *links = xmalloc((size_t)nl * sizeof *links);
@@ -313,11 +315,40 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
     return rc;
 }
 
+/* strace could not run POV-Ray at all (no ptrace here, no strace, a stand-in that fails):
+ * it failed and logged no open, where POV-Ray's own start opens its libraries. */
+static int strace_failed(const task *t, int status)
+{
+    return t->traced && !(WIFEXITED(status) && WEXITSTATUS(status) == 0) && file_size(t->trace) <= 0;
+}
+
 static void pass_finish(task *t, int status)
 {
     plan_frame *fr = frame_of(t);
     plan_pass *ps = pass_of(t);
     char err[1024];
+    if (strace_failed(t, status)) {
+        /* From now on every pass renders untraced, keeping no record (the plan knew no
+         * better: iris no longer runs strace once before the passes, 50 ms a render). */
+        if (P->trace) {
+            fflush(stdout);
+            fprintf(stderr, "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render\n");
+        }
+        P->trace = 0;
+        unlink(t->trace);
+        free(t->tmp);
+        free(t->rca_tmp);
+        free(t->trace);
+        free(t->log);
+        t->tmp = t->rca_tmp = t->trace = t->log = NULL;
+        running++;
+        if (pass_start(t) == 0)
+            return;
+        running--;
+        task_fail("cannot start POV-Ray");
+        t->st = ST_FAIL;
+        return;
+    }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || numbered_output(t)) {
         pov_failed(t);
         t->st = ST_FAIL;

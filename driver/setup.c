@@ -163,39 +163,14 @@ int run_quiet(char *const argv[], const char *capture, size_t n, char *out)
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-/* Recording what POV-Ray reads needs strace, and ptrace permitted: the probe started
- * (setup_probe_start, as iris starts) while iris reads its options and the compositor
- * checks its own, then waited for. */
-static pid_t probe_pid = -2; /* -2: not started */
-
-void setup_probe_start(void)
-{
-    if (probe_pid != -2)
-        return;
-    char *const argv[] = {"strace", "-f", "--seccomp-bpf", "-qq", "-xx", "-e", "trace=open,openat,creat",
-                          "-e", "signal=none", "-o", "/dev/null", "true", NULL};
-    pid_t pid = fork();
-    if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL); /* it dies with iris */
-        int null = open("/dev/null", O_RDWR);
-        dup2(null, 0);
-        dup2(null, 1);
-        dup2(null, 2);
-        execvp(argv[0], argv);
-        _exit(127);
-    }
-    probe_pid = pid < 0 ? -1 : pid;
-}
-
+/* Recording what POV-Ray reads needs strace, and ptrace permitted: strace on the PATH is
+ * taken to trace; a pass whose strace cannot (run.c: it fails having logged no open) is
+ * rendered again untraced, and so is every pass after it. */
 static int can_trace(void)
 {
-    int st;
-    setup_probe_start();
-    pid_t probe = probe_pid;
-    probe_pid = -2;
-    if (probe < 0 || waitpid(probe, &st, 0) < 0)
-        return 0;
-    return WIFEXITED(st) && WEXITSTATUS(st) == 0;
+    char *s = on_path("strace");
+    free(s);
+    return s != NULL;
 }
 
 /* A name without folder and .pov is a scene of the project (SCENE=fogbow). */
@@ -677,7 +652,6 @@ void setup_plan(plan *p, const args *a, int dry)
         die("%s", err);
     checks(p);
     tables(p, a);
-    setup_probe_start();
     check_compositor(p);
     const char *bands_root = a->opt.text[OPT_BANDS_DIR];
     p->bands_root = *bands_root ? xstrdup(bands_root) : xprintf("%s/build/bands", p->root);

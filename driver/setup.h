@@ -31,8 +31,4 @@ char *default_name(const char *scene);
 /* Runs argv; with capture, its output (n bytes at most) in out. Its exit status, or -1. */
 int run_quiet(char *const argv[], const char *capture, size_t n, char *out);
 
-/* Starts the check that strace can trace POV-Ray here (its answer is the plan's trace), so
- * that it runs while iris reads its options; setup_plan starts it if not yet started. */
-void setup_probe_start(void);
-
 #endif
