@@ -164,15 +164,17 @@ fast=$fast640 # the 640x480 fast path: what the compositor's share and the 61 ba
 
 # A scene without rain as a POV-Ray user runs it: POV-Ray's own camera/perspective.pov
 # (povray-examples), iris in povray's place with the same arguments, its one POV-Ray pass
-# from scratch each run (a new band folder), against povray itself; best of 3 each,
-# interleaved (target <= 1.2 x).
+# from scratch each run (a new band folder), against povray itself; best of 5 each,
+# interleaved (target <= 1.2 x). Where iris's time goes, from its best run: the pass as
+# iris ran it (strace, POV-Ray, the image read back: progress/done_scene), and the rest
+# (iris's plan and records, the compositor writing the PNG and the EXR).
 ibin=$(cd "$BIN" && pwd)
 ex=/usr/share/doc/povray/examples/camera
 if [ -f "$ex/perspective.pov" ]; then
     mkdir -p "$tmp/norain"
     cp "$ex/perspective.pov" "$ex/camera-context.inc" "$tmp/norain/"
-    pov=1e9 dry=1e9
-    for _ in 1 2 3; do
+    pov=1e9 dry=1e9 dpass=0
+    for _ in 1 2 3 4 5; do
         t0=$(now)
         (cd "$tmp/norain" && povray -D +Iperspective.pov +W320 +H240 >/dev/null 2>&1) || echo "bench: povray failed on perspective.pov" >&2
         pov=$(min "$pov" "$(since "$t0")")
@@ -180,10 +182,14 @@ if [ -f "$ex/perspective.pov" ]; then
         t0=$(now)
         (cd "$tmp/norain" && "$ibin/iris" +Iperspective.pov +W320 +H240 --bands-dir="$tmp/norain-bands" >"$tmp/norain.log" 2>&1) ||
             echo "bench: iris failed on perspective.pov: $(tail -1 "$tmp/norain.log")" >&2
-        dry=$(min "$dry" "$(since "$t0")")
+        t=$(since "$t0")
+        if awk -v t="$t" -v d="$dry" 'BEGIN { exit !(t < d) }'; then
+            dry=$t
+            dpass=$(cat "$(find "$tmp/norain-bands" -path '*/progress/done_scene' | head -1)" 2>/dev/null || echo 0)
+        fi
     done
-    awk -v i="$dry" -v p="$pov" -v n="$(find "$tmp/norain-bands" -path '*/progress/done_*' | wc -l)" 'BEGIN {
-        printf "no rain: POV-Ray'"'"'s camera/perspective.pov at 320x240, iris %.2f s (%d POV-Ray pass) = %.2f x povray with the same arguments (%.2f s), best of 3 (target <= 1.2)\n", i, n, i / p, p }'
+    awk -v i="$dry" -v p="$pov" -v s="$dpass" -v n="$(find "$tmp/norain-bands" -path '*/progress/done_*' | wc -l)" 'BEGIN {
+        printf "no rain: POV-Ray'"'"'s camera/perspective.pov at 320x240, iris %.2f s (%d POV-Ray pass) = %.2f x povray with the same arguments (%.2f s), best of 5 (target <= 1.2); of iris'"'"'s, the pass under strace %.2f s (%.2f s more than povray alone), the rest (plan, records, compositor) %.2f s\n", i, n, i / p, p, s, s - p, i - s }'
 else
     echo "no rain: skipped (no povray-examples: $ex/perspective.pov)"
 fi
