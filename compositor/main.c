@@ -645,6 +645,26 @@ static void remove_tmp(void)
             unlink(tmp_paths[k]);
 }
 
+/* Whether process pid is a compositor still running: not gone, not a zombie (killed with
+ * iris, not yet reaped by its new parent) and not another program under a reused pid. */
+static int compositor_alive(long pid)
+{
+    char f[64], buf[512];
+    snprintf(f, sizeof f, "/proc/%ld/stat", pid);
+    FILE *st = fopen(f, "r");
+    if (!st) /* no /proc: kill(2) alone */
+        return !(kill((pid_t)pid, 0) != 0 && errno == ESRCH);
+    size_t n = fread(buf, 1, sizeof buf - 1, st);
+    fclose(st);
+    buf[n] = '\0';
+    char *open = strchr(buf, '('), *close = strrchr(buf, ')');
+    if (!open || !close || close < open || close[1] != ' ')
+        return 1;
+    char state = close[2];
+    *close = '\0';
+    return state != 'Z' && state != 'X' && !strcmp(open + 1, "compositor");
+}
+
 /* Temporary files of path (".NAME.tmpPID.EXT") that a compositor killed outright (kill -9,
  * a crash) left behind: removed when their process is gone. */
 static void remove_stale_tmp(const char *path)
@@ -667,7 +687,7 @@ static void remove_stale_tmp(const char *path)
         long pid = strtol(e->d_name + strlen(prefix), &end, 10);
         if (end == e->d_name + strlen(prefix) || pid <= 0 || pid == (long)getpid())
             continue;
-        if (kill((pid_t)pid, 0) != 0 && errno == ESRCH) {
+        if (!compositor_alive(pid)) {
             char full[4700];
             snprintf(full, sizeof full, "%s/%s", dir, e->d_name);
             unlink(full);
