@@ -645,9 +645,9 @@ static void remove_tmp(void)
             unlink(tmp_paths[k]);
 }
 
-/* Whether process pid is a compositor still running: not gone, not a zombie (killed with
- * iris, not yet reaped by its new parent) and not another program under a reused pid. */
-static int compositor_alive(long pid)
+/* Whether process pid still runs: not gone, and not a zombie (a compositor killed with
+ * iris, not yet reaped by its new parent). */
+static int process_alive(long pid)
 {
     char f[64], buf[512];
     snprintf(f, sizeof f, "/proc/%ld/stat", pid);
@@ -660,9 +660,7 @@ static int compositor_alive(long pid)
     char *open = strchr(buf, '('), *close = strrchr(buf, ')');
     if (!open || !close || close < open || close[1] != ' ')
         return 1;
-    char state = close[2];
-    *close = '\0';
-    return state != 'Z' && state != 'X' && !strcmp(open + 1, "compositor");
+    return close[2] != 'Z' && close[2] != 'X';
 }
 
 /* Temporary files of path (".NAME.tmpPID.EXT") that a compositor killed outright (kill -9,
@@ -687,7 +685,7 @@ static void remove_stale_tmp(const char *path)
         long pid = strtol(e->d_name + strlen(prefix), &end, 10);
         if (end == e->d_name + strlen(prefix) || pid <= 0 || pid == (long)getpid())
             continue;
-        if (!compositor_alive(pid)) {
+        if (!process_alive(pid)) {
             char full[4700];
             snprintf(full, sizeof full, "%s/%s", dir, e->d_name);
             unlink(full);
