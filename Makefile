@@ -37,7 +37,7 @@ TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave s
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ) $(OBJ)/compositor/composite.o
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_spheroid $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
                $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
-               $(BIN)/test_driver_plan $(BIN)/test_driver_farm $(BIN)/test_sunlight
+               $(BIN)/test_driver_plan $(BIN)/test_driver_farm $(BIN)/test_sunlight $(BIN)/test_image_native
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit $(BIN)/polcheck $(BIN)/sunbow $(BIN)/sdlnames
 SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/names.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
@@ -185,11 +185,16 @@ $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(
 
 # The compositor opens OpenImageIO (the plugin iris_image_io.so beside it) only when it
 # reads or writes an image: linking it would cost 0.4 s and 130 MiB before main.
-# Iris's own EXR and PNG files it reads and writes itself (image_native.c, zlib).
+# Iris's own EXR and PNG files it reads and writes itself (image_native.c: OpenEXR's C
+# library OpenEXRCore and libpng, a few libraries, not OpenImageIO's 260).
+NATIVE_CFLAGS = $(shell pkg-config --cflags-only-I OpenEXR libpng16 2>/dev/null || echo -I/usr/include/OpenEXR)
+NATIVE_LIBS   = -lOpenEXRCore-3_1 -lpng16 -lz
+$(OBJ)/compositor/image_native.o: compositor/image_native.c compositor/*.h | $(OBJ)/compositor
+	$(CC) $(CFLAGS) $(NATIVE_CFLAGS) -c -o $@ $<
 COMPOSITOR_CORE = $(filter-out $(OBJ)/compositor/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/compositor/image_dl.o \
                   $(OBJ)/compositor/image_native.o
 $(BIN)/compositor: $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(BIN)/iris_image_io.so | $(BIN)
-	$(CC) $(LDFLAGS) -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(LDLIBS) -ldl -lz
+	$(CC) $(LDFLAGS) -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(LDLIBS) -ldl $(NATIVE_LIBS)
 
 $(OBJ)/compositor/image_io.pic.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
 	$(CXX) $(CXXFLAGS) -fPIC -c -o $@ $<
@@ -200,6 +205,11 @@ $(BIN)/iris_image_io.so: $(OBJ)/compositor/image_io.pic.o | $(BIN)
 $(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
 	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/radialcut.o $<
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
+
+# image_native.c against OpenImageIO: the same pixels written and read, bit for bit.
+$(BIN)/test_image_native: tests/test_image_native.c tests/*.h $(OBJ)/compositor/image_native.o $(OBJ)/compositor/image_io.o | $(BIN)
+	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/test_image_native.o $<
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/test_image_native.o $(OBJ)/compositor/image_native.o $(OBJ)/compositor/image_io.o $(OIIO_LIBS) $(NATIVE_LIBS) $(LDLIBS)
 
 # The direct sun's spectrum (common/sunlight.c) against published values, and the table set's.
 $(BIN)/test_sunlight: tests/test_sunlight.c tests/*.h $(COMMON_OBJ) $(OBJ)/compositor/composite.o | $(BIN)
@@ -231,7 +241,7 @@ $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
 $(BIN)/iris_exec: driver/exec_child.c | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $<
 $(BIN)/iris: $(DRIVER_OBJ) $(OBJ)/driver/main.o $(BIN)/iris_image_io.so | $(BIN)
-	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl -lz
+	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
 $(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/opt.o $(OBJ)/driver/args.o $(LDLIBS)
 $(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o | $(BIN)
@@ -239,7 +249,7 @@ $(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/re
 $(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(DRIVER_LIBS) $(LDLIBS)
 $(BIN)/test_driver_farm: tests/test_driver_farm.c tests/*.h $(DRIVER_OBJ) | $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(DRIVER_OBJ) $(DRIVER_LIBS) $(LDLIBS) -ldl
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(DRIVER_OBJ) $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
 $(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(LDLIBS)
 

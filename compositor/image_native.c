@@ -1,30 +1,34 @@
 /* image_native.c — image_native.h: the EXR and PNG files Iris itself reads and writes, with
- * zlib alone.
+ * OpenEXR's C library (OpenEXRCore) and libpng, not OpenImageIO.
  *
  * Opening OpenImageIO (iris_image_io.so) costs 0.3-1 s of the dynamic loader's time (its
- * 260 libraries, 168 000 relocations), more than a small POV-Ray render takes; every image
- * of a render is one of these:
+ * 260 libraries, 168 000 relocations), more than a small POV-Ray render takes; OpenEXRCore,
+ * libpng and zlib are three. Every image of a render is one of these:
  *   read   OpenEXR scanline images, one part, not deep, no subsampling, compression NONE,
- *          RLE, ZIPS or ZIP (POV-Ray's and Iris's own: ZIP), HALF, FLOAT or UINT channels
- *          named R, G, B [, A] (returned in that order) or none of those (returned in the
- *          file's order, which is by name), as OpenImageIO returns them;
- *   write  EXR as HALF with ZIP compression, and PNG with 8 bits a channel (1 to 4
- *          channels), with the same header OpenImageIO writes for them (the attributes as
- *          EXR strings; in a PNG as tEXt chunks).
- * Anything else is left to OpenImageIO (NATIVE_NO). */
+ *          RLE, ZIPS or ZIP (POV-Ray's and Iris's own: ZIP), HALF or FLOAT channels named
+ *          R, G, B [, A] (returned in that order) or none of those (returned in the file's
+ *          order, which is by name), as OpenImageIO returns them;
+ *   write  EXR as HALF with ZIP compression, and PNG with 8 bits a channel (grey or RGB),
+ *          with the header OpenImageIO writes for them (the attributes as EXR strings; in
+ *          a PNG as tEXt chunks).
+ * UINT channels (which OpenImageIO scales to [0, 1]) and PNGs with alpha (whose colours
+ * OpenImageIO stores unassociated) would not give OpenImageIO's pixels: they are its.
+ * Anything else is left to OpenImageIO (NATIVE_NO). Each file is encoded in memory, then
+ * written, flushed and read back (write_verified). */
 #define _POSIX_C_SOURCE 200809L
 #include "image_native.h"
 
 #include <errno.h>
 #include <fcntl.h>
-#include <math.h>
+#include <openexr.h>
+#include <png.h>
+#include <setjmp.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zlib.h>
 
 static int failf(char *err, size_t errlen, const char *fmt, const char *path, const char *why)
 {
@@ -36,59 +40,6 @@ static int ends_with(const char *s, const char *tail)
 {
     size_t n = strlen(s), m = strlen(tail);
     return n >= m && strcmp(s + n - m, tail) == 0;
-}
-
-/* ---- half floats (IEEE 754 binary16) ---- */
-
-static float half_to_float(uint16_t h)
-{
-    uint32_t s = (uint32_t)(h >> 15) << 31, e = (h >> 10) & 0x1f, m = h & 0x3ff, bits;
-    if (e == 0) {
-        if (m == 0) {
-            bits = s;
-        } else { /* subnormal: normalise */
-            e = 127 - 15 + 1;
-            while (!(m & 0x400)) {
-                m <<= 1;
-                e--;
-            }
-            m &= 0x3ff;
-            bits = s | (e << 23) | (m << 13);
-        }
-    } else if (e == 31) {
-        bits = s | 0x7f800000u | (m << 13);
-    } else {
-        bits = s | ((e + 127 - 15) << 23) | (m << 13);
-    }
-    float f;
-    memcpy(&f, &bits, sizeof f);
-    return f;
-}
-
-/* Rounded to nearest, ties to even (as Imath's half(float)). */
-static uint16_t float_to_half(float f)
-{
-    uint32_t x;
-    memcpy(&x, &f, sizeof x);
-    uint32_t sign = (x >> 16) & 0x8000, ax = x & 0x7fffffffu;
-    if (ax >= 0x7f800000u) /* inf or NaN */
-        return (uint16_t)(sign | 0x7c00 | (ax > 0x7f800000u ? 0x200 | ((ax >> 13) & 0x3ff) : 0));
-    if (ax >= 0x477ff000u) /* rounds to or beyond 65520: overflow */
-        return (uint16_t)(sign | 0x7c00);
-    if (ax < 0x38800000u) { /* below the smallest normal half: subnormal or zero */
-        if (ax < 0x33000000u)
-            return (uint16_t)sign;
-        uint32_t e = ax >> 23, m = (ax & 0x7fffff) | 0x800000;
-        int shift = 126 - (int)e; /* 14 .. 24 */
-        uint32_t r = m >> shift, rem = m & ((1u << shift) - 1), half = 1u << (shift - 1);
-        if (rem > half || (rem == half && (r & 1)))
-            r++;
-        return (uint16_t)(sign | r);
-    }
-    uint32_t r = ((ax - 0x38000000u) >> 13), rem = ax & 0x1fff;
-    if (rem > 0x1000 || (rem == 0x1000 && (r & 1)))
-        r++;
-    return (uint16_t)(sign | r);
 }
 
 /* ---- files ---- */
@@ -126,240 +77,8 @@ static unsigned char *slurp(const char *path, size_t *n, char *err, size_t errle
     return buf;
 }
 
-static uint32_t le32(const unsigned char *p) { return p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
-static uint64_t le64(const unsigned char *p) { return le32(p) | (uint64_t)le32(p + 4) << 32; }
 
-/* ---- EXR reading ---- */
-
-typedef struct {
-    char name[256];
-    int type; /* 0 UINT, 1 HALF, 2 FLOAT */
-} Chan;
-
-#define MAX_CHAN 1024
-
-/* ZIP/RLE's byte order and predictor undone: raw (n bytes) back into out. */
-static void unpredict(unsigned char *raw, size_t n, unsigned char *out)
-{
-    for (size_t i = 1; i < n; i++)
-        raw[i] = (unsigned char)(raw[i - 1] + raw[i] - 128);
-    const unsigned char *t1 = raw, *t2 = raw + (n + 1) / 2;
-    for (size_t i = 0; i < n; i++)
-        out[i] = (i & 1) ? *t2++ : *t1++;
-}
-
-static int rle_decode(const unsigned char *in, size_t n, unsigned char *out, size_t outn)
-{
-    size_t o = 0, i = 0;
-    while (i < n) {
-        int c = (signed char)in[i++];
-        if (c < 0) {
-            size_t k = (size_t)-c;
-            if (i + k > n || o + k > outn)
-                return -1;
-            memcpy(out + o, in + i, k);
-            i += k, o += k;
-        } else {
-            size_t k = (size_t)c + 1;
-            if (i >= n || o + k > outn)
-                return -1;
-            memset(out + o, in[i++], k);
-            o += k;
-        }
-    }
-    return o == outn ? 0 : -1;
-}
-
-int native_read(const char *path, Image *img, char *err, size_t errlen)
-{
-    memset(img, 0, sizeof *img);
-    if (!ends_with(path, ".exr"))
-        return NATIVE_NO;
-    size_t n;
-    unsigned char *f = slurp(path, &n, err, errlen);
-    if (!f)
-        return NATIVE_ERR;
-    int rc = NATIVE_NO;
-    Chan *ch = malloc(sizeof(Chan) * MAX_CHAN);
-    unsigned char *raw = NULL, *tmp = NULL;
-    float *px = NULL;
-    int nch = 0, comp = -1, x0 = 0, y0 = 0, x1 = -1, y1 = -1, have_dw = 0, sampled = 0;
-    if (!ch || n < 8 || le32(f) != 20000630u || (f[4] != 2) || (le32(f + 4) & 0x1a00u))
-        goto done; /* not a single-part scanline EXR (tiled, deep, multi-part): OpenImageIO */
-    size_t p = 8;
-    for (;;) {
-        if (p >= n)
-            goto trunc;
-        if (f[p] == 0) {
-            p++;
-            break;
-        }
-        const char *name = (const char *)f + p;
-        size_t nl = strnlen(name, n - p);
-        if (p + nl >= n)
-            goto trunc;
-        const char *type = name + nl + 1;
-        size_t tl = strnlen(type, n - (p + nl + 1));
-        size_t v = p + nl + 1 + tl + 1;
-        if (v + 4 > n)
-            goto trunc;
-        uint32_t size = le32(f + v);
-        v += 4;
-        if (size > n - v)
-            goto trunc;
-        const unsigned char *val = f + v;
-        if (!strcmp(name, "channels") && !strcmp(type, "chlist")) {
-            size_t q = 0;
-            while (q < size && val[q]) {
-                size_t l = strnlen((const char *)val + q, size - q);
-                if (q + l + 17 > size || l >= sizeof ch[0].name || nch >= MAX_CHAN)
-                    goto done;
-                memcpy(ch[nch].name, val + q, l + 1);
-                q += l + 1;
-                ch[nch].type = (int)le32(val + q);
-                if (le32(val + q + 8) != 1 || le32(val + q + 12) != 1)
-                    sampled = 1;
-                if (ch[nch].type < 0 || ch[nch].type > 2)
-                    goto done;
-                q += 16;
-                nch++;
-            }
-        } else if (!strcmp(name, "compression") && size == 1) {
-            comp = val[0];
-        } else if (!strcmp(name, "dataWindow") && size == 16) {
-            x0 = (int)le32(val), y0 = (int)le32(val + 4), x1 = (int)le32(val + 8), y1 = (int)le32(val + 12);
-            have_dw = 1;
-        }
-        p = v + size;
-    }
-    if (!have_dw || nch < 1 || sampled || comp < 0 || comp > 3 || x1 < x0 || y1 < y0)
-        goto done;
-    /* The order OpenImageIO gives: R, G, B, A first when the file has them; others then. */
-    int order[MAX_CHAN], k = 0, named = 0;
-    static const char *const rgba[4] = {"R", "G", "B", "A"};
-    for (int c = 0; c < nch; c++)
-        for (int r = 0; r < 4; r++)
-            if (!strcmp(ch[c].name, rgba[r]))
-                named++;
-    if (named) {
-        if (named != nch || (nch != 3 && nch != 4))
-            goto done; /* a mixture (layers, Y, DoP...): OpenImageIO's own order */
-        for (int r = 0; r < nch; r++)
-            for (int c = 0; c < nch; c++)
-                if (!strcmp(ch[c].name, rgba[r]))
-                    order[k++] = c;
-        if (k != nch)
-            goto done;
-    } else {
-        for (int c = 0; c < nch; c++)
-            order[c] = c;
-    }
-    int where[MAX_CHAN]; /* the file's channel c goes to output channel where[c] */
-    for (int c = 0; c < nch; c++)
-        where[order[c]] = c;
-    long w = (long)x1 - x0 + 1, h = (long)y1 - y0 + 1;
-    if (w > 1 << 20 || h > 1 << 20 || (double)w * (double)h * nch > 1e9)
-        goto done;
-    size_t line = 0;
-    for (int c = 0; c < nch; c++)
-        line += (size_t)w * (ch[c].type == 1 ? 2 : 4);
-    int lpc = comp == 3 ? 16 : 1;
-    long nchunks = (h + lpc - 1) / lpc;
-    if (p + 8 * (size_t)nchunks > n)
-        goto trunc;
-    px = malloc(sizeof(float) * (size_t)w * (size_t)h * (size_t)nch);
-    raw = malloc(line * (size_t)lpc);
-    tmp = malloc(line * (size_t)lpc);
-    if (!px || !raw || !tmp) {
-        rc = failf(err, errlen, "out of memory reading '%s'%s", path, "");
-        goto done;
-    }
-    unsigned char *seen = calloc((size_t)nchunks, 1);
-    if (!seen) {
-        rc = failf(err, errlen, "out of memory reading '%s'%s", path, "");
-        goto done;
-    }
-    for (long c = 0; c < nchunks; c++) {
-        uint64_t off = le64(f + p + 8 * (size_t)c);
-        if (off > n || n - off < 8) {
-            free(seen);
-            goto trunc;
-        }
-        long y = (long)(int32_t)le32(f + off);
-        uint32_t size = le32(f + off + 4);
-        if (size > n - off - 8 || (y - y0) % lpc || y < y0 || y > y1 || seen[(y - y0) / lpc]) {
-            free(seen);
-            goto trunc;
-        }
-        seen[(y - y0) / lpc] = 1;
-        long lines = y1 - y + 1 < lpc ? y1 - y + 1 : lpc;
-        size_t want = line * (size_t)lines;
-        const unsigned char *data = f + off + 8;
-        const unsigned char *use = data;
-        if (size != want) {
-            if (comp == 0) {
-                free(seen);
-                goto trunc;
-            }
-            if (comp == 1) {
-                if (rle_decode(data, size, tmp, want)) {
-                    free(seen);
-                    goto trunc;
-                }
-            } else {
-                uLongf got = (uLongf)want;
-                if (uncompress(tmp, &got, data, size) != Z_OK || got != want) {
-                    free(seen);
-                    goto trunc;
-                }
-            }
-            unpredict(tmp, want, raw);
-            use = raw;
-        }
-        /* line by line, channel by channel */
-        size_t q = 0;
-        for (long l = 0; l < lines; l++) {
-            float *row = px + (size_t)(y - y0 + l) * (size_t)w * (size_t)nch;
-            for (int cc = 0; cc < nch; cc++) {
-                int o = where[cc];
-                for (long x = 0; x < w; x++) {
-                    float v;
-                    if (ch[cc].type == 1) {
-                        v = half_to_float((uint16_t)(use[q] | use[q + 1] << 8));
-                        q += 2;
-                    } else if (ch[cc].type == 2) {
-                        uint32_t b = le32(use + q);
-                        memcpy(&v, &b, sizeof v);
-                        q += 4;
-                    } else {
-                        v = (float)le32(use + q);
-                        q += 4;
-                    }
-                    row[(size_t)x * (size_t)nch + (size_t)o] = v;
-                }
-            }
-        }
-    }
-    free(seen);
-    img->width = (int)w;
-    img->height = (int)h;
-    img->channels = nch;
-    img->pixels = px;
-    px = NULL;
-    rc = 0;
-    goto done;
-trunc:
-    rc = failf(err, errlen, "cannot read the pixels of '%s' (truncated?): %s", path, "damaged or incomplete EXR");
-done:
-    free(px);
-    free(raw);
-    free(tmp);
-    free(ch);
-    free(f);
-    return rc;
-}
-
-/* ---- writing ---- */
+/* ---- memory streams for OpenEXRCore ---- */
 
 typedef struct {
     unsigned char *d;
@@ -386,25 +105,208 @@ static void put(Buf *b, const void *s, size_t n)
     b->n += n;
 }
 
-static void put32(Buf *b, uint32_t v)
+
+/* OpenEXRCore's stream: the file's bytes in memory (reading) or a growing buffer
+ * (writing), and its last error message. */
+typedef struct {
+    const unsigned char *in;
+    size_t n;
+    Buf out;
+    char msg[200];
+} Stream;
+
+static void exr_error(exr_const_context_t ctx, exr_result_t code, const char *msg)
 {
-    unsigned char c[4] = {(unsigned char)v, (unsigned char)(v >> 8), (unsigned char)(v >> 16), (unsigned char)(v >> 24)};
-    put(b, c, 4);
+    void *u = NULL;
+    if (exr_get_user_data(ctx, &u) == EXR_ERR_SUCCESS && u)
+        snprintf(((Stream *)u)->msg, sizeof ((Stream *)u)->msg, "%s", msg ? msg : exr_get_default_error_message(code));
 }
 
-static void put64(Buf *b, uint64_t v)
+static int64_t exr_mem_read(exr_const_context_t ctx, void *u, void *buf, uint64_t sz, uint64_t off,
+                            exr_stream_error_func_ptr_t error_cb)
 {
-    put32(b, (uint32_t)v);
-    put32(b, (uint32_t)(v >> 32));
+    (void)ctx, (void)error_cb;
+    const Stream *s = u;
+    if (off >= s->n)
+        return 0;
+    if (sz > s->n - off)
+        sz = s->n - off;
+    memcpy(buf, s->in + off, sz);
+    return (int64_t)sz;
 }
 
-static void put_attr(Buf *b, const char *name, const char *type, const void *v, uint32_t size)
+static int64_t exr_mem_size(exr_const_context_t ctx, void *u)
 {
-    put(b, name, strlen(name) + 1);
-    put(b, type, strlen(type) + 1);
-    put32(b, size);
-    put(b, v, size);
+    (void)ctx;
+    return (int64_t)((const Stream *)u)->n;
 }
+
+static int64_t exr_mem_write(exr_const_context_t ctx, void *u, const void *buf, uint64_t sz, uint64_t off,
+                             exr_stream_error_func_ptr_t error_cb)
+{
+    (void)ctx, (void)error_cb;
+    Buf *b = &((Stream *)u)->out;
+    if (off > b->n) { /* a gap (the chunk table, written last): zeros for now */
+        size_t gap = (size_t)off - b->n;
+        unsigned char zero[256] = {0};
+        while (gap && !b->bad) {
+            size_t k = gap < sizeof zero ? gap : sizeof zero;
+            put(b, zero, k);
+            gap -= k;
+        }
+    }
+    if (off + sz > b->n) {
+        size_t keep = b->n;
+        b->n = (size_t)off; /* put appends: overwrite from off, then extend */
+        put(b, buf, (size_t)sz);
+        if (b->bad)
+            b->n = keep;
+    } else {
+        memcpy(b->d + off, buf, (size_t)sz);
+    }
+    return b->bad ? -1 : (int64_t)sz;
+}
+
+static exr_context_initializer_t exr_init(Stream *s)
+{
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = exr_error;
+    init.user_data = s;
+    init.read_fn = exr_mem_read;
+    init.size_fn = exr_mem_size;
+    init.write_fn = exr_mem_write;
+    init.flags = EXR_CONTEXT_FLAG_SILENT_HEADER_PARSE;
+    return init;
+}
+
+/* ---- EXR reading ---- */
+
+static uint32_t le32(const unsigned char *p) { return p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
+
+int native_read(const char *path, Image *img, char *err, size_t errlen)
+{
+    memset(img, 0, sizeof *img);
+    if (!ends_with(path, ".exr"))
+        return NATIVE_NO;
+    size_t n;
+    unsigned char *f = slurp(path, &n, err, errlen);
+    if (!f)
+        return NATIVE_ERR;
+    /* not a single-part scanline EXR (tiled, deep, multi-part, not an EXR): OpenImageIO */
+    if (n < 8 || le32(f) != 20000630u || f[4] != 2 || (le32(f + 4) & 0x1a00u)) {
+        free(f);
+        return NATIVE_NO;
+    }
+    Stream s = {.in = f, .n = n};
+    exr_context_initializer_t init = exr_init(&s);
+    exr_context_t ctx = NULL;
+    int rc = NATIVE_NO;
+    float *px = NULL, *tmp = NULL;
+    int *where = NULL;
+    exr_decode_pipeline_t dec = EXR_DECODE_PIPELINE_INITIALIZER;
+    int have_dec = 0;
+    if (exr_start_read(&ctx, path, &init) != EXR_ERR_SUCCESS)
+        goto trunc;
+    int parts = 0, lpc = 0;
+    exr_storage_t storage;
+    exr_compression_t comp;
+    exr_attr_box2i_t dw;
+    const exr_attr_chlist_t *cl = NULL;
+    if (exr_get_count(ctx, &parts) || parts != 1 || exr_get_storage(ctx, 0, &storage) ||
+        storage != EXR_STORAGE_SCANLINE)
+        goto done;
+    if (exr_get_compression(ctx, 0, &comp) || exr_get_data_window(ctx, 0, &dw) || exr_get_channels(ctx, 0, &cl) ||
+        exr_get_scanlines_per_chunk(ctx, 0, &lpc))
+        goto trunc;
+    int nch = cl->num_channels;
+    if (nch < 1 || comp > EXR_COMPRESSION_ZIP || dw.max.x < dw.min.x || dw.max.y < dw.min.y || lpc < 1)
+        goto done;
+    for (int c = 0; c < nch; c++)
+        if (cl->entries[c].x_sampling != 1 || cl->entries[c].y_sampling != 1 ||
+            (cl->entries[c].pixel_type != EXR_PIXEL_HALF && cl->entries[c].pixel_type != EXR_PIXEL_FLOAT))
+            goto done; /* UINT: OpenImageIO scales it to [0, 1] its own way */
+    /* The order OpenImageIO gives: R, G, B, A first when the file has them; others then. */
+    static const char *const rgba[4] = {"R", "G", "B", "A"};
+    where = malloc(sizeof(int) * (size_t)nch); /* the file's channel c goes to output channel where[c] */
+    if (!where) {
+        rc = failf(err, errlen, "out of memory reading '%s'%s", path, "");
+        goto done;
+    }
+    int named = 0;
+    for (int c = 0; c < nch; c++) {
+        where[c] = c;
+        for (int r = 0; r < 4; r++)
+            if (!strcmp(cl->entries[c].name.str, rgba[r]))
+                named++, where[c] = r;
+    }
+    if (named && (named != nch || (nch != 3 && nch != 4)))
+        goto done; /* a mixture (layers, Y, DoP...): OpenImageIO's own order */
+    if (named)
+        for (int c = 0; c < nch; c++)
+            for (int d = 0; d < c; d++)
+                if (where[c] == where[d] || where[c] >= nch)
+                    goto done;
+    long w = (long)dw.max.x - dw.min.x + 1, h = (long)dw.max.y - dw.min.y + 1;
+    if (w > 1 << 20 || h > 1 << 20 || (double)w * (double)h * nch > 1e9)
+        goto done;
+    /* Each chunk decoded a channel a plane (tmp), then interleaved in OpenImageIO's order:
+     * OpenEXRCore 3.1's four-channel interleaving unpacker ignores where each channel goes. */
+    px = malloc(sizeof(float) * (size_t)w * (size_t)h * (size_t)nch);
+    tmp = malloc(sizeof(float) * (size_t)w * (size_t)lpc * (size_t)nch);
+    if (!px || !tmp) {
+        rc = failf(err, errlen, "out of memory reading '%s'%s", path, "");
+        goto done;
+    }
+    for (long y = dw.min.y; y <= dw.max.y; y += lpc) {
+        exr_chunk_info_t ci;
+        if (exr_read_scanline_chunk_info(ctx, 0, (int)y, &ci))
+            goto trunc;
+        if (have_dec ? exr_decoding_update(ctx, 0, &ci, &dec) : exr_decoding_initialize(ctx, 0, &ci, &dec))
+            goto trunc;
+        have_dec = 1;
+        if (dec.channel_count != nch || ci.start_y < dw.min.y || ci.height < 1 || ci.height > lpc ||
+            ci.start_y + ci.height - 1 > dw.max.y)
+            goto trunc;
+        size_t plane = (size_t)w * (size_t)ci.height;
+        for (int c = 0; c < nch; c++) {
+            exr_coding_channel_info_t *ch = &dec.channels[c];
+            ch->decode_to_ptr = (uint8_t *)(tmp + plane * (size_t)c);
+            ch->user_pixel_stride = (int32_t)sizeof(float);
+            ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)w);
+            ch->user_data_type = EXR_PIXEL_FLOAT;
+            ch->user_bytes_per_element = sizeof(float);
+        }
+        if (exr_decoding_choose_default_routines(ctx, 0, &dec) || exr_decoding_run(ctx, 0, &dec))
+            goto trunc;
+        float *out = px + (size_t)(ci.start_y - dw.min.y) * (size_t)w * (size_t)nch;
+        for (int c = 0; c < nch; c++) {
+            const float *in = tmp + plane * (size_t)c;
+            for (size_t i = 0; i < plane; i++)
+                out[i * (size_t)nch + (size_t)where[c]] = in[i];
+        }
+    }
+    img->width = (int)w;
+    img->height = (int)h;
+    img->channels = nch;
+    img->pixels = px;
+    px = NULL;
+    rc = 0;
+    goto done;
+trunc:
+    rc = failf(err, errlen, "cannot read the pixels of '%s' (truncated?): %s", path,
+               s.msg[0] ? s.msg : "damaged or incomplete EXR");
+done:
+    if (have_dec)
+        exr_decoding_destroy(ctx, &dec);
+    exr_finish(&ctx);
+    free(where);
+    free(tmp);
+    free(px);
+    free(f);
+    return rc;
+}
+
+/* ---- writing ---- */
 
 /* The channels' names, as image_io.h gives them. */
 static int names_of(const Image *img, const ImageAttribute *attrs, int nattrs, char (*names)[256])
@@ -437,221 +339,135 @@ static int names_of(const Image *img, const ImageAttribute *attrs, int nattrs, c
     return 0;
 }
 
-static int cmp_name(const void *a, const void *b, void *names)
-{
-    return strcmp(((char (*)[256])names)[*(const int *)a], ((char (*)[256])names)[*(const int *)b]);
-}
 
-/* Sorting the few channels by name (EXR keeps them so): insertion sort. */
-static void sort_channels(int *idx, int n, char (*names)[256])
-{
-    for (int i = 1; i < n; i++)
-        for (int j = i; j > 0 && cmp_name(&idx[j - 1], &idx[j], names) > 0; j--) {
-            int t = idx[j];
-            idx[j] = idx[j - 1];
-            idx[j - 1] = t;
-        }
-}
-
-static int exr_encode(const Image *img, const ImageAttribute *attrs, int nattrs, Buf *b)
+static int exr_encode(const Image *img, const ImageAttribute *attrs, int nattrs, Stream *s, const char *path)
 {
     int nch = img->channels, w = img->width, h = img->height;
-    if (nch < 1 || nch > MAX_CHAN || w < 1 || h < 1)
+    if (nch < 1 || nch > 1024 || w < 1 || h < 1)
         return -1;
     char (*names)[256] = malloc(256 * (size_t)nch);
-    int *idx = malloc(sizeof(int) * (size_t)nch);
-    if (!names || !idx) {
-        free(names);
-        free(idx);
+    if (!names)
         return -1;
-    }
     names_of(img, attrs, nattrs, names);
+    exr_context_initializer_t init = exr_init(s);
+    init.zip_level = 4; /* as the hand-written codec had it: zlib's 6 took twice the time for 7 % less */
+    exr_context_t ctx = NULL;
+    exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
+    int have_enc = 0, part = 0, rc = -1, lpc = 0, *src = NULL;
+    const exr_attr_chlist_t *cl = NULL;
+    if (exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init) ||
+        exr_add_part(ctx, NULL, EXR_STORAGE_SCANLINE, &part) ||
+        exr_initialize_required_attr_simple(ctx, part, w, h, EXR_COMPRESSION_ZIP))
+        goto done;
     for (int c = 0; c < nch; c++)
-        idx[c] = c;
-    sort_channels(idx, nch, names);
-    static const unsigned char magic[8] = {0x76, 0x2f, 0x31, 0x01, 2, 0, 0, 0};
-    put(b, magic, 8);
-    /* the attributes, in the order OpenImageIO writes them (OpenEXR's: by name) */
-    Buf cl = {0};
+        if (exr_add_channel(ctx, part, names[c], EXR_PIXEL_HALF, EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1))
+            goto done;
+    for (int k = 0; k < nattrs; k++) /* all of them, iris:channel_names too, as OpenImageIO */
+        if (exr_attr_set_string(ctx, part, attrs[k].name, attrs[k].value))
+            goto done;
+    /* OpenEXR keeps the channels by name: the image's channel of each */
+    if (exr_get_channels(ctx, part, &cl) || cl->num_channels != nch || !(src = malloc(sizeof(int) * (size_t)nch)))
+        goto done;
     for (int c = 0; c < nch; c++) {
-        put(&cl, names[idx[c]], strlen(names[idx[c]]) + 1);
-        put32(&cl, 1);                       /* HALF */
-        put32(&cl, 0);                       /* pLinear, reserved */
-        put32(&cl, 1), put32(&cl, 1);        /* sampling */
+        src[c] = -1;
+        for (int k = 0; k < nch && src[c] < 0; k++)
+            if (!strcmp(cl->entries[c].name.str, names[k]))
+                src[c] = k;
+        if (src[c] < 0)
+            goto done;
     }
-    put(&cl, "", 1);
-    put_attr(b, "channels", "chlist", cl.d, (uint32_t)cl.n);
-    int clbad = cl.bad;
-    free(cl.d);
-    unsigned char zip = 3, order = 0;
-    put_attr(b, "compression", "compression", &zip, 1);
-    Buf box = {0};
-    put32(&box, 0), put32(&box, 0), put32(&box, (uint32_t)(w - 1)), put32(&box, (uint32_t)(h - 1));
-    if (!box.bad) {
-        put_attr(b, "dataWindow", "box2i", box.d, 16);
-        put_attr(b, "displayWindow", "box2i", box.d, 16);
+    if (exr_write_header(ctx) || exr_get_scanlines_per_chunk(ctx, part, &lpc) || lpc < 1)
+        goto done;
+    for (int y = 0; y < h; y += lpc) {
+        exr_chunk_info_t ci;
+        if (exr_write_scanline_chunk_info(ctx, part, y, &ci))
+            goto done;
+        if (have_enc ? exr_encoding_update(ctx, part, &ci, &enc) : exr_encoding_initialize(ctx, part, &ci, &enc))
+            goto done;
+        have_enc = 1;
+        const float *row = img->pixels + (size_t)y * (size_t)w * (size_t)nch;
+        for (int c = 0; c < nch; c++) {
+            exr_coding_channel_info_t *ch = &enc.channels[c];
+            ch->encode_from_ptr = (const uint8_t *)(row + src[c]);
+            ch->user_pixel_stride = (int32_t)(sizeof(float) * (size_t)nch);
+            ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)nch * (size_t)w);
+            ch->user_data_type = EXR_PIXEL_FLOAT;
+            ch->user_bytes_per_element = sizeof(float);
+        }
+        if (exr_encoding_choose_default_routines(ctx, part, &enc) || exr_encoding_run(ctx, part, &enc))
+            goto done;
     }
-    int boxbad = box.bad;
-    free(box.d);
-    /* the strings, by name, between displayWindow and lineOrder as OpenEXR sorts them */
-    int *ai = malloc(sizeof(int) * (size_t)(nattrs > 0 ? nattrs : 1)), na = 0;
-    for (int k = 0; ai && k < nattrs; k++)
-        if (strcmp(attrs[k].name, "iris:channel_names"))
-            ai[na++] = k;
-    for (int i = 1; ai && i < na; i++)
-        for (int j = i; j > 0 && strcmp(attrs[ai[j - 1]].name, attrs[ai[j]].name) > 0; j--) {
-            int t = ai[j];
-            ai[j] = ai[j - 1];
-            ai[j - 1] = t;
-        }
-    int done_lo = 0;
-    for (int i = 0; ai && i < na; i++) {
-        const ImageAttribute *a = &attrs[ai[i]];
-        if (!done_lo && strcmp(a->name, "lineOrder") > 0) {
-            put_attr(b, "lineOrder", "lineOrder", &order, 1);
-            done_lo = 1;
-        }
-        put_attr(b, a->name, "string", a->value, (uint32_t)strlen(a->value));
-    }
-    if (!done_lo)
-        put_attr(b, "lineOrder", "lineOrder", &order, 1);
-    free(ai);
-    float one = 1.0f, zero2[2] = {0, 0};
-    put_attr(b, "pixelAspectRatio", "float", &one, 4);
-    put_attr(b, "screenWindowCenter", "v2f", zero2, 8);
-    put_attr(b, "screenWindowWidth", "float", &one, 4);
-    put(b, "", 1);
-    int nchunks = (h + 15) / 16;
-    size_t table = b->n;
-    for (int c = 0; c < nchunks; c++)
-        put64(b, 0);
-    size_t line = (size_t)w * 2 * (size_t)nch;
-    unsigned char *raw = malloc(line * 16), *pre = malloc(line * 16);
-    uLong zcap = compressBound((uLong)(line * 16));
-    unsigned char *z = malloc(zcap);
-    int rc = (raw && pre && z && !clbad && !boxbad) ? 0 : -1;
-    for (int c = 0; !rc && c < nchunks; c++) {
-        int y = 16 * c, lines = h - y < 16 ? h - y : 16;
-        size_t q = 0;
-        for (int l = 0; l < lines; l++) {
-            const float *row = img->pixels + (size_t)(y + l) * (size_t)w * (size_t)nch;
-            for (int k = 0; k < nch; k++)
-                for (int x = 0; x < w; x++) {
-                    uint16_t v = float_to_half(row[(size_t)x * (size_t)nch + (size_t)idx[k]]);
-                    raw[q++] = (unsigned char)v;
-                    raw[q++] = (unsigned char)(v >> 8);
-                }
-        }
-        /* OpenEXR's ZIP: bytes split into even and odd halves, then differences */
-        unsigned char *t1 = pre, *t2 = pre + (q + 1) / 2;
-        for (size_t i = 0; i < q; i++)
-            *((i & 1) ? t2++ : t1++) = raw[i];
-        int prev = pre[0];
-        for (size_t i = 1; i < q; i++) {
-            int d = (int)pre[i] - prev + (128 + 256);
-            prev = pre[i];
-            pre[i] = (unsigned char)d;
-        }
-        uLongf zn = zcap;
-        if (compress2(z, &zn, pre, (uLong)q, 4) != Z_OK) {
-            rc = -1;
-            break;
-        }
-        uint64_t off = b->n;
-        memcpy(b->d + table + 8 * (size_t)c, (unsigned char[8]){(unsigned char)off, (unsigned char)(off >> 8),
-               (unsigned char)(off >> 16), (unsigned char)(off >> 24), (unsigned char)(off >> 32),
-               (unsigned char)(off >> 40), (unsigned char)(off >> 48), (unsigned char)(off >> 56)}, 8);
-        put32(b, (uint32_t)y);
-        if (zn < q) {
-            put32(b, (uint32_t)zn);
-            put(b, z, zn);
-        } else {
-            put32(b, (uint32_t)q);
-            put(b, raw, q);
-        }
-        if (b->bad)
-            rc = -1;
-    }
-    free(raw);
-    free(pre);
-    free(z);
+    rc = 0;
+done:
+    if (have_enc)
+        exr_encoding_destroy(ctx, &enc);
+    if (exr_finish(&ctx))
+        rc = -1;
+    free(src);
     free(names);
-    free(idx);
-    return rc || b->bad ? -1 : 0;
+    return rc || s->out.bad ? -1 : 0;
 }
 
-static void put_be32(Buf *b, uint32_t v)
+static void png_write_mem(png_structp p, png_bytep data, size_t n) { put(png_get_io_ptr(p), data, n); }
+static void png_flush_mem(png_structp p) { (void)p; }
+
+static void png_error_msg(png_structp p, png_const_charp msg)
 {
-    unsigned char c[4] = {(unsigned char)(v >> 24), (unsigned char)(v >> 16), (unsigned char)(v >> 8), (unsigned char)v};
-    put(b, c, 4);
+    Stream *s = png_get_error_ptr(p);
+    snprintf(s->msg, sizeof s->msg, "%s", msg);
+    png_longjmp(p, 1);
 }
 
-static void png_chunk(Buf *b, const char *type, const void *data, size_t n)
-{
-    put_be32(b, (uint32_t)n);
-    size_t at = b->n;
-    put(b, type, 4);
-    put(b, data, n);
-    if (b->bad)
-        return;
-    uLong crc = crc32(0L, b->d + at, (uInt)(n + 4));
-    put_be32(b, (uint32_t)crc);
-}
+static void png_warning_msg(png_structp p, png_const_charp msg) { (void)p, (void)msg; }
 
-static int png_encode(const Image *img, const ImageAttribute *attrs, int nattrs, Buf *b)
+static int png_encode(const Image *img, const ImageAttribute *attrs, int nattrs, Stream *s)
 {
     int nch = img->channels, w = img->width, h = img->height;
-    static const int colour[5] = {0, 0, 4, 2, 6};
-    if (nch < 1 || nch > 4 || w < 1 || h < 1)
+    if ((nch != 1 && nch != 3) || w < 1 || h < 1)
         return -1;
-    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    put(b, sig, 8);
-    unsigned char ihdr[13] = {(unsigned char)(w >> 24), (unsigned char)(w >> 16), (unsigned char)(w >> 8), (unsigned char)w,
-                              (unsigned char)(h >> 24), (unsigned char)(h >> 16), (unsigned char)(h >> 8), (unsigned char)h,
-                              8, (unsigned char)colour[nch], 0, 0, 0};
-    png_chunk(b, "IHDR", ihdr, 13);
+    png_text *text = calloc((size_t)(nattrs > 0 ? nattrs : 1), sizeof *text);
+    unsigned char *row = malloc((size_t)w * (size_t)nch);
+    png_structp p = text && row ? png_create_write_struct(PNG_LIBPNG_VER_STRING, s, png_error_msg, png_warning_msg) : NULL;
+    png_infop info = p ? png_create_info_struct(p) : NULL;
+    volatile int rc = -1; /* kept across libpng's longjmp */
+    if (!info)
+        goto done;
+    if (setjmp(png_jmpbuf(p)))
+        goto done;
+    png_set_write_fn(p, &s->out, png_write_mem, png_flush_mem);
+    png_set_filter(p, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB); /* one filter, not libpng's trial of five a row */
+    png_set_IHDR(p, info, (png_uint_32)w, (png_uint_32)h, 8, nch == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    int nt = 0;
     for (int k = 0; k < nattrs; k++) {
-        size_t kl = strlen(attrs[k].name), vl = strlen(attrs[k].value);
-        if (kl < 1 || kl > 79 || !strcmp(attrs[k].name, "iris:channel_names"))
+        size_t kl = strlen(attrs[k].name);
+        if (kl < 1 || kl > 79)
             continue;
-        char *t = malloc(kl + 1 + vl);
-        if (!t)
-            return -1;
-        memcpy(t, attrs[k].name, kl + 1);
-        memcpy(t + kl + 1, attrs[k].value, vl);
-        png_chunk(b, "tEXt", t, kl + 1 + vl);
-        free(t);
+        text[nt].compression = PNG_TEXT_COMPRESSION_NONE;
+        text[nt].key = (char *)attrs[k].name;
+        text[nt].text = (char *)attrs[k].value;
+        text[nt].text_length = strlen(attrs[k].value);
+        nt++;
     }
-    size_t row = 1 + (size_t)w * (size_t)nch, rawn = row * (size_t)h;
-    unsigned char *raw = malloc(rawn);
-    uLong zcap = compressBound((uLong)rawn);
-    unsigned char *z = malloc(zcap);
-    if (!raw || !z) {
-        free(raw);
-        free(z);
-        return -1;
-    }
-    /* each row with the Sub filter (1): the difference from the pixel to the left */
+    if (nt)
+        png_set_text(p, info, text, nt);
+    png_write_info(p, info);
     for (int y = 0; y < h; y++) {
-        unsigned char *r = raw + (size_t)y * row;
         const float *src = img->pixels + (size_t)y * (size_t)w * (size_t)nch;
-        r[0] = 1;
         for (size_t i = 0; i < (size_t)w * (size_t)nch; i++) {
-            float v = src[i];
-            int q = !(v > 0.0f) ? 0 : v >= 1.0f ? 255 : (int)(v * 255.0f + 0.5f);
-            r[1 + i] = (unsigned char)q;
+            float v = src[i]; /* as OpenImageIO quantises: rounded, clamped */
+            row[i] = (unsigned char)(!(v > 0.0f) ? 0 : v >= 1.0f ? 255 : (int)(v * 255.0f + 0.5f));
         }
-        for (size_t i = (size_t)w * (size_t)nch; i >= (size_t)nch + 1; i--)
-            r[i] = (unsigned char)(r[i] - r[i - (size_t)nch]);
+        png_write_row(p, row);
     }
-    uLongf zn = zcap;
-    int rc = compress2(z, &zn, raw, (uLong)rawn, 6) == Z_OK ? 0 : -1;
-    if (!rc)
-        png_chunk(b, "IDAT", z, zn);
-    png_chunk(b, "IEND", "", 0);
-    free(raw);
-    free(z);
-    return rc || b->bad ? -1 : 0;
+    png_write_end(p, info);
+    rc = 0;
+done:
+    if (p)
+        png_destroy_write_struct(&p, info ? &info : NULL);
+    free(row);
+    free(text);
+    return rc || s->out.bad ? -1 : 0;
 }
 
 /* The bytes onto the disk, flushed, and read back the same, or the write failed. */
@@ -691,15 +507,15 @@ int native_write(const char *path, const Image *img, const ImageAttribute *attrs
     int exr = ends_with(path, ".exr"), png = ends_with(path, ".png");
     if (!exr && !png)
         return NATIVE_NO;
-    if (png && (img->channels < 1 || img->channels > 4))
-        return NATIVE_NO;
-    Buf b = {0};
-    int rc = exr ? exr_encode(img, attrs, nattrs, &b) : png_encode(img, attrs, nattrs, &b);
+    if (png && img->channels != 1 && img->channels != 3)
+        return NATIVE_NO; /* alpha: OpenImageIO stores the colours unassociated from it */
+    Stream s = {0};
+    int rc = exr ? exr_encode(img, attrs, nattrs, &s, path) : png_encode(img, attrs, nattrs, &s);
     if (rc) {
-        free(b.d);
-        return failf(err, errlen, "cannot write '%s': %s", path, "out of memory");
+        free(s.out.d);
+        return failf(err, errlen, "cannot write '%s': %s", path, s.out.bad || !s.msg[0] ? "out of memory" : s.msg);
     }
-    rc = write_verified(path, &b, err, errlen);
-    free(b.d);
+    rc = write_verified(path, &s.out, err, errlen);
+    free(s.out.d);
     return rc;
 }

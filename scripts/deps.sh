@@ -7,7 +7,7 @@
 #        deps.sh test       that, ffmpeg, and Slurm, munge, ss and ps for the one-node cluster
 #                           tests/farm.sh starts, and POV-Ray's sample scenes (povray-examples,
 #                           tests/sample_scenes.sh); one apt-get update for all
-PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time strace libssl-dev libcjson-dev"
+PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time strace libssl-dev libcjson-dev libopenexr-dev libpng-dev"
 case "${1:-}" in
 "") ;;
 movie) PACKAGES="$PACKAGES ffmpeg" ;;
