@@ -68,8 +68,13 @@ export K TAB
 if grep -q '#macro Iris_Bow_Sun' "$ROOT/povinc/iris.inc"; then SUNMACRO=1; else SUNMACRO=0; fi
 export SUNMACRO
 
+# scene_version FILE: the scene's own #version line (tests/sample_wrapper.sh, the README's
+# recipe: the wrapper's first line, so POV-Ray sees no declarations before it).
+eval "$(grep '^scene_version()' "$ROOT/tests/sample_wrapper.sh")"
+export -f scene_version
 # wrapper REL CAMERA_SDL: the wrapper, the README's recipe, for the scene REL.
 wrapper() {
+    scene_version "$EX/$1"
     cat <<SDL
 // Rain added to POV-Ray's $1 by scripts/corpus.sh: the scene included unedited, its
 // camera read from its text (its own identifiers resolve here), then iris.inc, a sun that
@@ -105,6 +110,7 @@ wrapper() {
 #end
 $2
 #declare Corpus__View = vnormalize(Corpus__Dir);
+#declare Iris_Bow_Sky = Corpus__Sky; // the camera's sky (balcony's is z): the bow's "below"
 #declare Corpus__Look = Corpus__Loc + Corpus__Dir;
 #declare Corpus__Angle_Deg = degrees(2 * atan2(vlength(Corpus__Right) / 2, vlength(Corpus__Dir)));
 // The scene's size: the look_at point's distance, else the camera's from the origin, else 10.
@@ -268,7 +274,7 @@ judge() {
     while IFS= read -r line; do
         v=unjudged
         case "$line" in
-        *"other declarations preceding the first #version"*) v="true: the wrapper's first line is its #include" ;;
+        *"other declarations preceding the first #version"*) v="true: declarations precede the scene's first #version (a scene without one)" ;;
         *"of the sunlight it would get unshadowed"*)
             # Against the light probe's passes (red: the rain lit as rendered, green: lit
             # from just beyond its box, each minus its base), summed here again.
