@@ -63,6 +63,19 @@ static void rain_args(const plan *p, const plan_frame *fr, const sceneinfo *si, 
         args_push(a, "--stokes");
 }
 
+/* The compositor's options of every frame, rain or none: exposure, tone curve, the scene
+ * pass, the outputs. */
+static void output_args(const plan *p, const plan_frame *fr, args_list *a)
+{
+    list_pushf(a, "--exposure=%.17g", p->ev);
+    list_pushf(a, "--tonemap=%s", p->tonemap);
+    list_pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
+    list_pushf(a, "--png=%s.png", fr->out);
+    list_pushf(a, "--exr=%s.exr", fr->out);
+    if (p->rain_out)
+        list_pushf(a, "--rain-out=%s/rain.exr", fr->dir);
+}
+
 int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, size_t errlen)
 {
     sceneinfo si;
@@ -91,13 +104,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
                      "Iris_Rain_Map ran in its scene pass); drop it, or add the rain");
             return -1;
         }
-        list_pushf(a, "--exposure=%.17g", p->ev);
-        list_pushf(a, "--tonemap=%s", p->tonemap);
-        list_pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
-        list_pushf(a, "--png=%s.png", fr->out);
-        list_pushf(a, "--exr=%s.exr", fr->out);
-        if (p->rain_out)
-            list_pushf(a, "--rain-out=%s/rain.exr", fr->dir);
+        output_args(p, fr, a);
         if (p->has_polarizer || si.has_polarizer) {
             list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si.polarizer_deg);
             list_pushf(a, "--extinction=%.17g", p->extinction);
@@ -122,15 +129,9 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     } else {
         list_pushf(a, "--illuminant=%s", p->illuminant);
     }
-    list_pushf(a, "--exposure=%.17g", p->ev);
-    list_pushf(a, "--tonemap=%s", p->tonemap);
-    list_pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
+    output_args(p, fr, a);
     list_pushf(a, "--base=%s/pass_base.exr", fr->dir);
     list_pushf(a, "--supersample=%d", p->ss);
-    list_pushf(a, "--png=%s.png", fr->out);
-    list_pushf(a, "--exr=%s.exr", fr->out);
-    if (p->rain_out)
-        list_pushf(a, "--rain-out=%s/rain.exr", fr->dir);
     rain_args(p, fr, &si, a);
     if (p->rain_only)
         args_push(a, "--rain-only");
