@@ -28,6 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 static int failf(char *err, size_t errlen, const char *fmt, const char *path, const char *why)
@@ -470,6 +471,21 @@ done:
     return rc || s->out.bad ? -1 : 0;
 }
 
+/* A write that failed with errno E: its reason and, as image_io.cpp says it, the free space
+ * on the disk holding PATH (a full disk is the usual cause). */
+static int write_failed(const char *path, int e, char *err, size_t errlen)
+{
+    char dir[4096];
+    const char *slash = strrchr(path, '/');
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path + 1) : 1, slash ? path : ".");
+    struct statvfs st;
+    if (statvfs(dir, &st) != 0)
+        return failf(err, errlen, "cannot write '%s': %s", path, strerror(e));
+    char why[256];
+    snprintf(why, sizeof why, "%s; %.1f MiB free on its disk", strerror(e), (double)st.f_bavail * st.f_frsize / 1048576.0);
+    return failf(err, errlen, "cannot write '%s': %s", path, why);
+}
+
 /* The bytes onto the disk, flushed, and read back the same, or the write failed. */
 static int write_verified(const char *path, const Buf *b, char *err, size_t errlen)
 {
@@ -484,12 +500,12 @@ static int write_verified(const char *path, const Buf *b, char *err, size_t errl
         if (r <= 0) {
             int e = r < 0 ? errno : ENOSPC;
             close(fd);
-            return failf(err, errlen, "cannot write '%s': %s", path, strerror(e));
+            return write_failed(path, e, err, errlen);
         }
         done += (size_t)r;
     }
     if (fsync(fd) || close(fd))
-        return failf(err, errlen, "cannot write '%s': %s", path, strerror(errno));
+        return write_failed(path, errno, err, errlen);
     size_t n;
     unsigned char *back = slurp(path, &n, err, errlen);
     if (!back)
