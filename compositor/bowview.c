@@ -364,6 +364,7 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
                 continue;
             }
             v->rain++;
+            v->farthest_deg = fmax(v->farthest_deg, s->alpha);
             if (s->alpha < v->nearest_deg) {
                 v->nearest_deg = s->alpha;
                 v->nearest_x = (x + 0.5) / ss;
@@ -404,6 +405,17 @@ static const char *indirect_where(const BowView *v)
     if (v->mirrored == 0)
         return "through glass or in curved mirrors (its angles vary along the ray)";
     return "in mirrors, water or glass";
+}
+
+void bowview_warn(const BowView *v, FILE *f)
+{
+    if (v->rain == 0 || v->primary.in_view > 0 || v->secondary.in_view > 0)
+        return;
+    fprintf(f, "compositor: warning: no bow is in view: the lit rain seen directly lies %.1f to %.1f deg from the "
+               "antisolar point, and the primary (%.1f deg) and the secondary (%.1f deg) fall outside it, where "
+               "the rain is in shadow or out of view; Iris_Bow_Sun(Eye, Look_At, Angle) gives a sun that puts the "
+               "primary in view, or light the rain there\n",
+            v->nearest_deg, v->farthest_deg, v->primary.deg, v->secondary.deg);
 }
 
 void bowview_print(const BowView *v, int w, int h, FILE *f)
@@ -477,6 +489,7 @@ int bowview_write(const BowView *v, int w, int h, const char *path)
             w, h, v->rain, v->seen, v->mirrored, v->mixed, v->fitted);
     if (v->fitted)
         fprintf(f, "antisolar_x=%.3f\nantisolar_y=%.3f\nantisolar_behind=%d\n", v->x_px, v->y_px, v->behind);
+    fprintf(f, "farthest_deg=%.4f\n", v->farthest_deg);
     fprintf(f, "fit_rms_px=%.4f\nnearest_deg=%.4f\nnearest_x=%.2f\nnearest_y=%.2f\n", v->fit_rms_px,
             v->nearest_deg, v->nearest_x, v->nearest_y);
     const BowCircle *c[2] = { &v->primary, &v->secondary };

@@ -50,6 +50,7 @@ typedef struct {
     double x_px, y_px;          /* the antisolar point, output pixels from the top left */
     int behind;                 /* it lies behind the camera */
     double fit_rms_px;          /* the fit's error over the rain's pixels */
+    double farthest_deg;        /* the largest α of the rain seen directly */
     double nearest_deg;         /* the rain pixel seeing the rain nearest to it: its α .. */
     double nearest_x, nearest_y; /* .. and its place, output pixels */
 } BowView;
@@ -61,6 +62,10 @@ double bowview_peak_deg(const PhaseSet *ps, int k, double lo, double hi);
  * no rain is in view (v->seen = 0). */
 int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
                     BowView *v);
+
+/* When neither bow falls on the lit rain seen directly, one warning line saying so and
+ * where that rain lies (else nothing). */
+void bowview_warn(const BowView *v, FILE *f);
 
 /* One line for the author, "compositor: bows: ..."; and the same as name=value lines. */
 void bowview_print(const BowView *v, int w, int h, FILE *f);

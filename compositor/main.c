@@ -250,6 +250,7 @@ static int report_bows(const CompositorOptions *o, const PhaseSet *ps, const Rai
     if (bowview_measure(g, az, c->ss, primary, secondary, &v) != 0)
         return 0; /* no rain in view */
     bowview_print(&v, c->w, c->h, stderr);
+    bowview_warn(&v, stderr);
     if (o->bows && bowview_write(&v, c->w, c->h, o->bows) != 0)
         return io_fail("cannot write '%s': %s", o->bows);
     return 0;

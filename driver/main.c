@@ -153,21 +153,25 @@ static int plain_render(const args *a, const char *out)
     char **exec_v = xmalloc((size_t)(v.n + 1) * sizeof *exec_v);
     memcpy(exec_v, v.v, (size_t)v.n * sizeof *exec_v);
     exec_v[v.n] = NULL;
-    fflush(stdout);
-    pid_t pid = fork();
-    if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666);
-        if (chdir(dir) || fd < 0)
-            _exit(127);
-        dup2(fd, 1);
-        dup2(fd, 2);
-        povray_child_env(p.root);
-        execvp("povray", exec_v);
-        _exit(127);
-    }
     int st = 0;
-    waitpid(pid, &st, 0);
+    for (int tries = 0; tries < 4; tries++) {
+        fflush(stdout);
+        pid_t pid = fork();
+        if (pid == 0) {
+            prctl(PR_SET_PDEATHSIG, SIGKILL);
+            int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+            if (chdir(dir) || fd < 0)
+                _exit(127);
+            dup2(fd, 1);
+            dup2(fd, 2);
+            povray_child_env(p.root);
+            execvp("povray", exec_v);
+            _exit(127);
+        }
+        waitpid(pid, &st, 0);
+        if ((WIFEXITED(st) && WEXITSTATUS(st) == 0) || !povlog_start_timed_out(log))
+            break; /* else POV-Ray gave up starting its threads (a busy machine): again */
+    }
     char *rm[] = {"rm", "-rf", p.work, NULL};
     run_quiet(rm, NULL, 0, NULL);
     if (!(WIFEXITED(st) && WEXITSTATUS(st) == 0 && rename(full_tmp, out) == 0)) {

@@ -8,6 +8,7 @@
  * (in/scene.pov, in/dir/, in/povinc/) named as the user knows them. */
 #define _POSIX_C_SOURCE 200809L
 #include "povlog.h"
+#include "util.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -535,4 +536,13 @@ void povlog_summary_free(povlog_summary *s)
         warning_free(&s->w[i]);
     free(s->w);
     *s = (povlog_summary){0};
+}
+
+int povlog_start_timed_out(const char *log)
+{
+    size_t n;
+    char *s = read_file(log, &n);
+    int hit = s && strstr(s, "Timed out waiting for worker thread startup") && !strstr(s, "[Parsing");
+    free(s);
+    return hit;
 }

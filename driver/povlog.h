@@ -39,6 +39,11 @@ void povlog_notes_print(const povlog *l, FILE *f);
 /* The first error's text, or NULL. */
 const char *povlog_first_error(const povlog *l);
 
+/* The log LOG is of a POV-Ray whose front end gave up starting its render threads (it
+ * waits a fixed time, which a busy machine can exceed) before parsing anything: running it
+ * again is all it needs. */
+int povlog_start_timed_out(const char *log);
+
 /* The warnings of a render, each once, with the passes that raised it. */
 typedef struct {
     char *key;        /* "FILE line N: " and the words, numbers replaced by '#' */

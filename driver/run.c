@@ -40,6 +40,7 @@ typedef struct {
     char *tmp, *trace, *rca_tmp, *log;
     int radiosity;
     int traced;             /* the pass started under strace */
+    int restarts;           /* started again after POV-Ray's own start timed out */
     /* a frame's compositing: its command line, key, and what it reads and writes */
     args_list argv, reads, outs;
     rec_key key;
@@ -322,11 +323,43 @@ static int strace_failed(const task *t, int status)
     return t->traced && !(WIFEXITED(status) && WEXITSTATUS(status) == 0) && file_size(t->trace) <= 0;
 }
 
+/* POV-Ray gave up starting its render threads: nothing parsed, the pass is started again. */
+static int start_timed_out(const task *t, int status)
+{
+    return !(WIFEXITED(status) && WEXITSTATUS(status) == 0) && povlog_start_timed_out(t->log);
+}
+
+/* The task's files dropped and the pass started again (0), or the failure told (-1). */
+static int pass_restart(task *t)
+{
+    unlink(t->trace);
+    free(t->tmp);
+    free(t->rca_tmp);
+    free(t->trace);
+    free(t->log);
+    t->tmp = t->rca_tmp = t->trace = t->log = NULL;
+    running++;
+    if (pass_start(t) == 0)
+        return 0;
+    running--;
+    task_fail("cannot start POV-Ray");
+    t->st = ST_FAIL;
+    return -1;
+}
+
 static void pass_finish(task *t, int status)
 {
     plan_frame *fr = frame_of(t);
     plan_pass *ps = pass_of(t);
     char err[1024];
+    if (t->restarts < 3 && start_timed_out(t, status)) {
+        fflush(stdout);
+        fprintf(stderr, "render: pass %s: POV-Ray timed out starting its threads (a busy machine): started again\n",
+                ps->label);
+        t->restarts++;
+        pass_restart(t);
+        return;
+    }
     if (strace_failed(t, status)) {
         /* From now on every pass renders untraced, keeping no record (the plan knew no
          * better: iris no longer runs strace once before the passes, 50 ms a render). */
@@ -335,18 +368,7 @@ static void pass_finish(task *t, int status)
             fprintf(stderr, "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render\n");
         }
         P->trace = 0;
-        unlink(t->trace);
-        free(t->tmp);
-        free(t->rca_tmp);
-        free(t->trace);
-        free(t->log);
-        t->tmp = t->rca_tmp = t->trace = t->log = NULL;
-        running++;
-        if (pass_start(t) == 0)
-            return;
-        running--;
-        task_fail("cannot start POV-Ray");
-        t->st = ST_FAIL;
+        pass_restart(t);
         return;
     }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || numbered_output(t)) {

@@ -108,6 +108,18 @@ wrapper() {
   #declare Corpus__Right = Corpus__Right * Corpus__V; #declare Corpus__Up = Corpus__Up * Corpus__V;
   #if (Corpus__Size > 0) #declare Corpus__Size = Corpus__Size * vlength(Corpus__V) / sqrt(3); #end
 #end
+SDL
+    if grep -q Corpus__Transform <<<"$2"; then
+        cat <<'SDL'
+#include "transforms.inc" // vtransform: a camera's matrix or transform
+#macro Corpus__Transform(Corpus__T)
+  #local Corpus__O = vtransform(<0, 0, 0>, Corpus__T);
+  #declare Corpus__Loc = vtransform(Corpus__Loc, Corpus__T); #declare Corpus__Dir = vtransform(Corpus__Dir, Corpus__T) - Corpus__O;
+  #declare Corpus__Right = vtransform(Corpus__Right, Corpus__T) - Corpus__O; #declare Corpus__Up = vtransform(Corpus__Up, Corpus__T) - Corpus__O;
+#end
+SDL
+    fi
+    cat <<SDL
 $2
 #declare Corpus__View = vnormalize(Corpus__Dir);
 #declare Iris_Bow_Sky = Corpus__Sky; // the camera's sky (balcony's is z): the bow's "below"
@@ -140,13 +152,13 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
     pigment { function { acos(max(-1, min(1, ((x - Corpus__Ex) * Corpus__Ax + (y - Corpus__Ey) * Corpus__Ay + (z - Corpus__Ez) * Corpus__Az) /
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
-    finish { ambient 0 diffuse 0 emission 1 } }
+    normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 } }
 #else
   // The rain's shape itself in a colour no scene shows (Calib=2): where the render differs
   // from the scene's own, the rain; the same not seen in mirrors (4): where that differs
   // less, rain seen reflected.
   object { Corpus__Rain no_shadow #if (Calib = 4) no_reflection #end
-    pigment { rgb <0.1234, 0.8765, 0.4321> } finish { ambient 0 diffuse 0 emission 1 } }
+    pigment { rgb <0.1234, 0.8765, 0.4321> } normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 } }
 #end
 #end
 SDL
@@ -168,7 +180,11 @@ run_one() {
     cp -r "$EX/$(dirname "$rel")/." "$d/src/"
     src=$d/src/$(basename "$rel")
     cam=$(perl "$ROOT/scripts/corpus_camera.pl" "$src")
-    if [ "${cam%%$'\n'*}" != "camera ok" ]; then
+    # "camera ok[ KIND]": KIND, a camera that is not perspective, noted with the result
+    local kind=${cam%%$'\n'*}
+    kind=${kind#camera ok}
+    kind=${kind# }
+    if [[ "${cam%%$'\n'*}" != "camera ok"* ]]; then
         printf '%s\t%s\tcamera unread\t%s\t\t\t\t\t\t\t\t\t\t\n' "$rel" "$secs" "$(field "${cam#camera no: }")" >"$d/result.tsv"
         return 0
     fi
@@ -193,6 +209,7 @@ run_one() {
         if grep -q 'iris\.inc line [0-9]*: Parse Error: Parse halted by #error' <<<"$err"; then status="refused by iris.inc"
         elif grep -q 'iris\.inc' <<<"$err"; then status="failed in iris.inc"; fi
     fi
+    if [ "$status" = rendered ] && [ -n "$kind" ]; then err="the camera: $kind"; echo "$kind" >"$d/camera_kind"; fi
     if [ "$status" = rendered ]; then
         w=$(DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris band_dir "$wrap" $W $H)
         echo "$w" >"$d/band_dir"
@@ -242,9 +259,11 @@ export -f rain_mask
 # sphere|the view centre's angle from the antisolar point".
 decode_alpha() {
     local g b p curve off aim
-    read -r g b off < <(oiiotool --dumpdata "$1" 2>/dev/null | awk '/Pixel/ { n++; k = sprintf("%.4f %.4f", $(NF - 1), $NF); c[k]++; v[n] = $(NF - 1) }
+    # (a pixel black in all three: no ray there, outside a fisheye's disc, not counted off)
+    read -r g b off < <(oiiotool --dumpdata "$1" 2>/dev/null | awk '/Pixel/ { n++; k = sprintf("%.4f %.4f", $(NF - 1), $NF); c[k]++; v[n] = $(NF - 1)
+              z[n] = ($(NF - 2) == 0 && $(NF - 1) == 0 && $NF == 0) }
         END { for (k in c) if (c[k] > best) { best = c[k]; m = k }
-              split(m, q, " "); for (i = 1; i <= n; i++) if (v[i] - q[1] > 2e-3 || q[1] - v[i] > 2e-3) o++
+              split(m, q, " "); for (i = 1; i <= n; i++) if (!z[i] && (v[i] - q[1] > 2e-3 || q[1] - v[i] > 2e-3)) o++
               print q[1], q[2], o + 0 }')
     if awk -v g="$g" 'BEGIN { exit !(g > 0.49 && g < 0.51) }'; then
         oiiotool "$1" --ch R -o "$2.raw.exr" && curve="linear"
@@ -291,6 +310,24 @@ judge() {
             local what
             what=$(sed 's/^[^)]*): //; s/.*line [0-9]*: //' <<<"$line" | cut -c1-60)
             if tr '\n' ' ' <"$d/plain.exr.log" 2>/dev/null | sed 's/  */ /g' | grep -qF "$what"; then v="true: POV-Ray's own, in the plain render too"; fi ;;
+        *"no bow is in view: the lit rain seen directly lies"*)
+            # Against the calibration: the angles of the pixels where band K's rain is lit
+            # (above 1 % of its brightest), and whether each bow's angle falls outside them.
+            local p s got
+            read -r p s < <(sed 's/.*primary (\([0-9.]*\) deg) and the secondary (\([0-9.]*\) deg).*/\1 \2/' <<<"$line")
+            if [ -s "$d/alpha.exr" ] && [ -f "$w/rain.exr" ]; then
+                got=$(awk -v k="$K" 'FNR == 1 { f++; next }
+                    f == 1 { a[FNR] = 180 * $NF; next }
+                    f == 2 { r[FNR] = $(k + 4); if (r[FNR] > top) top = r[FNR] }
+                    END { lo = 999; hi = -1
+                          for (i in r) if (r[i] > 0.01 * top && a[i] > 0) { if (a[i] < lo) lo = a[i]; if (a[i] > hi) hi = a[i] }
+                          if (hi >= 0) printf "%.1f %.1f", lo, hi }' \
+                    <(oiiotool --dumpdata "$d/alpha.exr" 2>/dev/null) <(oiiotool --dumpdata "$w/rain.exr" 2>/dev/null))
+                if [ -n "$got" ] && awk -v g="$got" -v p="$p" -v s="$s" 'BEGIN { split(g, q, " ")
+                        exit !((p < q[1] - 0.5 || p > q[2] + 0.5) && (s < q[1] - 0.5 || s > q[2] + 0.5)) }'; then
+                    v="true: the calibration gives the lit rain at ${got/ /-} deg"
+                elif [ -n "$got" ]; then v="false: the calibration gives the lit rain at ${got/ /-} deg"; fi
+            fi ;;
         *"rain pixels see the rain at several angles"*)
             local refl
             refl=$(cat "$d/reflected.txt" 2>/dev/null)
@@ -299,6 +336,12 @@ judge() {
         esac
         printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
     done < <(grep -i 'warning\|warns' "$d/iris.log" | grep -v '^ *$')
+    # The bows line's word on a camera that is not perspective: true when the scene's is not.
+    line=$(grep -m1 '^compositor: bows: .*another kind of camera' "$d/iris.log")
+    if [ -n "$line" ]; then
+        if [ -s "$d/camera_kind" ]; then v="true: the scene's camera is $(cat "$d/camera_kind")"; else v="false: the scene's camera is perspective"; fi
+        printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
+    fi
 }
 export -f judge
 
@@ -375,22 +418,23 @@ fi
 } >"$OUTD/corpus.tsv"
 
 # said why: the bow not within 0.25 deg and iris said a true thing of it (a warning of its
-# own judged true), or the wrapper could not read the camera; warned: only warnings the
-# script could not judge; silent: neither.
+# own judged true); warned: only warnings the script could not judge; silent: neither;
+# not tried: the wrapper could not read the camera (iris never ran: nothing said).
 summary=$(awk -F'\t' -v lim="$LIMIT" 'NR > 1 { n++
         if ($3 !~ /^povray/) t++
         if ($3 == "rendered") r++
         iw = $10; gsub(/render: POV-Ray warns[^|]*\|\|/, "", iw) # iris'"'"'s own warnings only
         if ($7 == "within") b++
-        else if ($3 == "camera unread" || ($3 == "rendered" && iw ~ /compositor: warning[^|]*\[true/)) why++
+        else if ($3 == "rendered" && iw ~ /compositor: (warning|bows)[^|]*\[true/) why++
+        else if ($3 == "camera unread") unread++
         else if ($3 == "rendered" && iw ~ /compositor: warning/) warned++
         else if ($3 == "rendered") silent++
         if ($3 ~ /^failed|^refused/) f++
         if ($3 == "failed in iris.inc") e++
         if ($3 == "refused by iris.inc") rf++
         if ($3 == "not run") nr++ }
-    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed (%d errors inside iris.inc, %d refused by an #error of iris.inc)%s\n",
-        n, t, lim, r, b, why, warned, silent, f, e, rf, nr ? sprintf("; %d not run yet (the run cut short)", nr) : "" }' "$OUTD/corpus.tsv")
+    END { printf "%d scenes tried, %d rendered by POV-Ray in under %d s at 160x120, %d rendered by iris, %d with the bow within 0.25 deg, %d said why (%d more warned of something unjudged, %d said nothing), %d failed (%d errors inside iris.inc, %d refused by an #error of iris.inc), %d not tried (a camera the wrapper cannot read)%s\n",
+        n, t, lim, r, b, why, warned, silent, f, e, rf, unread, nr ? sprintf("; %d not run yet (the run cut short)", nr) : "" }' "$OUTD/corpus.tsv")
 
 {
     echo "$summary ($(date -u +%Y-%m-%d), \`make corpus\`; build/corpus/corpus.tsv has every scene)."

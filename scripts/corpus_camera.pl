@@ -2,12 +2,17 @@
 # corpus_camera.pl SCENE.pov — the scene's camera as SDL statements for scripts/corpus.sh's
 # wrapper, pasted after the scene's include so that its own identifiers resolve. Reads the
 # scene's text and the local files it includes (their folder's), comments taken out; finds
-# its camera { ... } blocks. Prints, on success, "camera ok" and then one statement a line,
-# each one of the block's items in the block's order, as POV-Ray applies them (location,
-# direction, right, up, sky, angle, look_at, rotate, translate, scale), onto POV-Ray's
-# default camera (Corpus__Camera_Default); or "camera no: WHY" for what it cannot read: no
-# block or several, a declared camera, a camera that is not perspective, a matrix or
-# transform, or an item it does not know.
+# its camera { ... } blocks. Prints, on success, "camera ok[ KIND]" (KIND: the camera's type
+# where it is not perspective) and then the SDL, one statement a line, each one of the
+# block's items in the block's order, as POV-Ray applies them (location, direction, right,
+# up, sky, angle, look_at, rotate, translate, scale), onto POV-Ray's default camera; or
+# "camera no: WHY" for what it cannot read (a matrix or transform, a mesh camera, directives
+# inside the block, an item it does not know).
+# Several blocks (chosen by the scene's #if or #switch, or declared and one used): only
+# POV-Ray can tell which it takes, so each used block gets a marker, "#declare Corpus__Cam =
+# N;" just after its "{", written into the copy of the scene (or of its local include) in
+# place (nothing else of the scene changes), and the SDL is a #switch on Corpus__Cam. A
+# camera "camera { Name ... }" of a declared camera takes that one's items first.
 use strict;
 use warnings;
 use File::Basename;
@@ -15,28 +20,31 @@ use File::Basename;
 my $scene = shift or die "usage: corpus_camera.pl SCENE.pov\n";
 my $dir = dirname($scene);
 
-sub strip {   # comments and strings out (strings become "")
+sub strip {   # comments and strings blanked, their length kept (offsets stay the file's)
     my ($t) = @_;
-    $t =~ s{//[^\n]*|/\*.*?\*/|"(?:[^"\\\n]|\\.)*"}{ my $m = $&; $m =~ /^"/ ? '""' : ' ' }gse;
+    $t =~ s{//[^\n]*|/\*.*?\*/|"(?:[^"\\\n]|\\.)*"}{ my $m = $&; $m =~ /^"/ ? '"' . (' ' x (length($m) - 2)) . '"' : ($m =~ tr/\n/ /cr) }gse;
     return $t;
 }
 sub slurp { my ($f) = @_; open(my $h, '<', $f) or return undef; local $/; my $t = <$h>; close $h; return $t; }
+sub refuse { print "camera no: $_[0]\n"; exit 0; }
 
 my $main = slurp($scene);
-defined $main or do { print "camera no: cannot read the scene\n"; exit 0; };
-my @texts = (["scene", strip($main)]);
-# Included files (beside the scene, else POV-Ray's own include folder, $INC), one level
-# deep, also searched: a camera may come from one (stdcam.inc).
+defined $main or refuse("cannot read the scene");
+my $version = ($main =~ /#\s*version\s+([0-9.]+)/) ? $1 : 3.7;
+# The scene and the files it includes (beside the scene, else POV-Ray's own include folder,
+# $INC), one level deep: a camera may come from one (stdcam.inc).
+my @texts = ({name => "scene", path => $scene, text => $main, local => 1});
 my $inc = $ENV{INC} // "/usr/share/povray-3.7/include";
 while ($main =~ /#\s*include\s+"([^"]+)"/g) {
-    my $f = -f "$dir/$1" ? "$dir/$1" : "$inc/$1";
+    my $local = -f "$dir/$1";
+    my $f = $local ? "$dir/$1" : "$inc/$1";
     next unless -f $f;
     my $t = slurp($f);
-    push @texts, [$1, strip($t)] if defined $t;
+    push @texts, {name => $1, path => $f, text => $t, local => $local} if defined $t;
 }
-my @blocks;
-for my $pair (@texts) {
-    my ($name, $t) = @$pair;
+my (@blocks, %declared);
+for my $tx (@texts) {
+    my $t = strip($tx->{text});
     while ($t =~ /\bcamera\s*\{/g) {
         my $start = pos($t);
         my ($depth, $i) = (1, $start);
@@ -46,79 +54,119 @@ for my $pair (@texts) {
             $depth-- if $c eq '}';
             $i++;
         }
-        # A camera declared (#declare Name = camera {...}) counts as a block.
         my $pre = substr($t, 0, $start);
-        my $declared = $pre =~ /#\s*(?:declare|local)\s+\w+\s*=\s*camera\s*\{\z/;
-        push @blocks, { file => $name, body => substr($t, $start, $i - $start - 1), declared => $declared };
+        my $b = {tx => $tx, start => $start, body => substr($t, $start, $i - $start - 1)};
+        if ($pre =~ /#\s*(?:declare|local)\s+(\w+)\s*=\s*camera\s*\{\z/) { $declared{$1} = $b; }
+        else { push @blocks, $b; }
     }
 }
-if (!@blocks) {
-    print "camera ok\n";   # POV-Ray's default camera
-    exit 0;
-}
-if (@blocks > 1) {
-    my %f = map { $_->{file} => 1 } @blocks;
-    printf "camera no: %d camera blocks (%s)\n", scalar(@blocks), join(", ", sort keys %f);
-    exit 0;
-}
-my $b = $blocks[0];
-if ($b->{declared}) { print "camera no: a declared camera (#declare ... = camera)\n"; exit 0; }
-my $body = $b->{body};
-$body =~ s/^\s+|\s+$//g;
-if ($body =~ /#/) { print "camera no: directives (#if, #declare, ...) inside the camera block\n"; exit 0; }
-my $other = qr/orthographic|fisheye|ultra_wide_angle|omnimax|panoramic|cylinder|spherical|mesh_camera/;
-if ($body =~ /\b($other)\b/) { print "camera no: not a perspective camera ($1)\n"; exit 0; }
-if ($body =~ /\b(matrix|transform)\b/) { print "camera no: a camera $1\n"; exit 0; }
-$body =~ s/^perspective\b\s*//;
-# Items at depth 0: a keyword, then its expression up to the next keyword.
-my @kw = qw(location direction right up sky angle look_at rotate translate scale
-            focal_point aperture blur_samples confidence variance normal);
-my %kw = map { $_ => 1 } @kw;
-my (@items, $cur);
-my $depth = 0;
-my $i = 0;
-while ($i < length($body)) {
-    my $c = substr($body, $i, 1);
-    if ($depth == 0 && substr($body, $i) =~ /^([A-Za-z_]\w*)/ && ($i == 0 || substr($body, $i - 1, 1) !~ /\w/)) {
-        my $w = $1;
-        if ($kw{$w}) { push @items, $cur if $cur; $cur = [$w, ""]; $i += length($w); next; }
-        if (!$cur) { print "camera no: a camera starting with '$w' (a declared camera?)\n"; exit 0; }
-        $cur->[1] .= $w; $i += length($w); next;
+# A lone declared camera never used by a camera block: POV-Ray's default camera.
+if (!@blocks) { print "camera ok\n"; exit 0; }
+
+# items BODY: the block's items [keyword, expression], its kind, after its declared camera's.
+sub items {
+    my ($body, $seen) = @_;
+    $body =~ s/^\s+|\s+$//g;
+    $body =~ s/#(?!\s*[A-Za-z_])//g;   # a stray '#' (image_size.pov) is no directive
+    refuse("directives (#if, #declare, ...) inside the camera block") if $body =~ /#/;
+    my @pre;
+    my $kind = "";
+    if ($body =~ /^([A-Za-z_]\w*)/ && $declared{$1}) {
+        my $n = $1;
+        refuse("camera $n declared from itself") if $seen->{$n}++;
+        my ($it, $k) = items($declared{$n}{body}, $seen);
+        @pre = @$it; $kind = $k;
+        $body = substr($body, length($n));
+        $body =~ s/^\s+//;
     }
-    $depth++ if $c =~ /[<({\[]/;
-    $depth-- if $c =~ /[>)}\]]/ && $depth > 0;
-    if (!$cur) { print "camera no: cannot read the camera block near '" . substr($body, $i, 20) . "'\n"; exit 0; }
-    $cur->[1] .= $c;
-    $i++;
+    refuse("a mesh camera") if $body =~ /\bmesh_camera\b/;
+    if ($body =~ s/^(perspective|orthographic|fisheye|ultra_wide_angle|omnimax|panoramic|spherical|cylinder\s*[0-9]+)\b\s*//) {
+        $kind = $1 eq "perspective" ? "" : ($1 =~ s/\s+//gr);
+    }
+    my @kw = qw(location direction right up sky angle look_at rotate translate scale matrix transform
+                focal_point aperture blur_samples confidence variance normal);
+    my %kw = map { $_ => 1 } @kw;
+    my (@items, $cur);
+    my $depth = 0;
+    my $i = 0;
+    while ($i < length($body)) {
+        my $c = substr($body, $i, 1);
+        if ($depth == 0 && substr($body, $i) =~ /^([A-Za-z_]\w*)/ && ($i == 0 || substr($body, $i - 1, 1) !~ /\w/)) {
+            my $w = $1;
+            if ($kw{$w}) { push @items, $cur if $cur; $cur = [$w, ""]; $i += length($w); next; }
+            refuse("a camera starting with '$w' (a camera declared where this script does not look?)") if !$cur;
+            $cur->[1] .= $w; $i += length($w); next;
+        }
+        $depth++ if $c =~ /[<({\[]/;
+        $depth-- if $c =~ /[>)}\]]/ && $depth > 0;
+        refuse("cannot read the camera block near '" . substr($body, $i, 20) . "'") if !$cur && $c !~ /\s/;
+        $cur->[1] .= $c if $cur;
+        $i++;
+    }
+    push @items, $cur if $cur;
+    return ([@pre, @items], $kind);
 }
-push @items, $cur if $cur;
-# POV-Ray 3.7 (a scene at #version 3.5 or later) takes the block's last location, direction,
-# up, right, sky, angle and look_at, then applies angle, then look_at, then the transforms
-# in their order; before 3.5, each item as it comes.
-my $version = ($main =~ /#\s*version\s+([0-9.]+)/) ? $1 : 3.7;
-my (%last, @trans, @seq);
-for my $it (@items) {
-    my ($k, $e) = @$it;
-    $e =~ s/^\s+|\s+$//g;
-    $e =~ s/\s+/ /g;
-    next if $k =~ /^(focal_point|aperture|blur_samples|confidence|variance|normal)$/;
-    if ($e eq "") { print "camera no: '$k' without a value\n"; exit 0; }
-    my %sdl = (
-        location => "#declare Corpus__Loc = ($e) + <0, 0, 0>;",
-        direction => "#declare Corpus__Dir = ($e) + <0, 0, 0>;",
-        right => "#declare Corpus__Right = ($e) + <0, 0, 0>;",
-        up => "#declare Corpus__Up = ($e) + <0, 0, 0>;",
-        sky => "#declare Corpus__Sky = ($e) + <0, 0, 0>;",
-        angle => "Corpus__Angle($e)",
-        look_at => "Corpus__Look_At(($e) + <0, 0, 0>)",
-        rotate => "Corpus__Rotate(($e) + <0, 0, 0>)",
-        translate => "#declare Corpus__Loc = Corpus__Loc + ($e);",
-        scale => "Corpus__Scale(($e) + <0, 0, 0>)",
-    );
-    push @seq, $sdl{$k};
-    if ($k =~ /^(rotate|translate|scale)$/) { push @trans, $sdl{$k}; } else { $last{$k} = $sdl{$k}; }
+
+# sdl ITEMS: the statements, as POV-Ray 3.7 applies them (a scene at #version 3.5 or later
+# takes the block's last location, direction, up, right, sky, angle and look_at, then
+# angle, then look_at, then the transforms in their order; before 3.5, each item as it comes).
+sub sdl {
+    my ($items) = @_;
+    my (%last, @trans, @seq);
+    for my $it (@$items) {
+        my ($k, $e) = @$it;
+        $e =~ s/^\s+|\s+$//g;
+        $e =~ s/\s+/ /g;
+        next if $k =~ /^(focal_point|aperture|blur_samples|confidence|variance|normal)$/;
+        refuse("'$k' without a value") if $e eq "";
+        $e =~ s/\s*,.*// if $k eq "angle";   # a spherical camera's "angle H, V": its H
+        my %sdl = (
+            location => "#declare Corpus__Loc = ($e) + <0, 0, 0>;",
+            direction => "#declare Corpus__Dir = ($e) + <0, 0, 0>;",
+            right => "#declare Corpus__Right = ($e) + <0, 0, 0>;",
+            up => "#declare Corpus__Up = ($e) + <0, 0, 0>;",
+            sky => "#declare Corpus__Sky = ($e) + <0, 0, 0>;",
+            angle => "Corpus__Angle($e)",
+            look_at => "Corpus__Look_At(($e) + <0, 0, 0>)",
+            rotate => "Corpus__Rotate(($e) + <0, 0, 0>)",
+            translate => "#declare Corpus__Loc = Corpus__Loc + ($e);",
+            scale => "Corpus__Scale(($e) + <0, 0, 0>)",
+            matrix => "Corpus__Transform(transform { matrix $e })",
+            transform => "Corpus__Transform(transform { $e })",
+        );
+        push @seq, $sdl{$k};
+        if ($k =~ /^(rotate|translate|scale|matrix|transform)$/) { push @trans, $sdl{$k}; } else { $last{$k} = $sdl{$k}; }
+    }
+    return @seq if $version < 3.5;
+    return ((grep { defined } map { $last{$_} } qw(location direction up right sky angle look_at)), @trans);
 }
-my @out;
-if ($version < 3.5) { @out = @seq; }
-else { @out = ((grep { defined } map { $last{$_} } qw(location direction up right sky angle look_at)), @trans); }
-print "camera ok\n", map { "$_\n" } @out;
+
+if (@blocks == 1) {
+    my ($it, $kind) = items($blocks[0]{body}, {});
+    print "camera ok", ($kind ne "" ? " $kind" : ""), "\n", map { "$_\n" } sdl($it);
+    exit 0;
+}
+# Several: every block read first (nothing is marked if one cannot be), then the markers.
+my (@out, %kinds);
+for my $n (1 .. @blocks) {
+    my ($it, $kind) = items($blocks[$n - 1]{body}, {});
+    refuse("several camera blocks, one in POV-Ray's include folder ($blocks[$n - 1]{tx}{name})") if !$blocks[$n - 1]{tx}{local};
+    $kinds{$kind eq "" ? "perspective" : $kind}++;
+    push @out, "#case ($n)", sdl($it), "#break";
+}
+my %bytext;
+push @{$bytext{$_->{tx}{path}}}, $_ for @blocks;
+my $n = 0;
+my %num = map { ($_ => ++$n) } @blocks;
+for my $path (keys %bytext) {
+    my $t = $bytext{$path}[0]{tx}{text};
+    for my $b (sort { $b->{start} <=> $a->{start} } @{$bytext{$path}}) {
+        substr($t, $b->{start}, 0) = " #declare Corpus__Cam = $num{$b}; ";
+    }
+    open(my $h, '>', $path) or refuse("cannot mark the camera blocks in $path");
+    print $h $t;
+    close $h or refuse("cannot mark the camera blocks in $path");
+}
+my @k = sort keys %kinds;
+my $kind = (@k == 1 && $k[0] eq "perspective") ? "" : " " . join(",", @k);
+print "camera ok$kind\n", "#ifdef (Corpus__Cam) #switch (Corpus__Cam)\n", map({ "$_\n" } @out), "#end #end\n";

@@ -216,6 +216,24 @@ rc=$?
 check "SIGTERM during tablegen (exit $rc): no output folder, no staging files left" \
     test "$rc" -eq 130 -a ! -e "$TMP/tg-int"
 
+# POV-Ray's front end gives up when its render threads are slow to start (a busy machine:
+# "Timed out waiting for worker thread startup", nothing parsed): iris starts that pass
+# again, says so, and the picture is the one an undisturbed render makes. A povray that
+# does that on its first two starts.
+mkdir -p "$TMP/slowpov"
+cat >"$TMP/slowpov/povray" <<EOF
+#!/bin/sh
+n=\$(cat "$TMP/slowpov/count" 2>/dev/null || echo 0)
+echo \$((n + 1)) >"$TMP/slowpov/count"
+if [ "\$n" -lt 2 ]; then echo "Timed out waiting for worker thread startup" >&2; exit 1; fi
+exec $(command -v povray) "\$@"
+EOF
+chmod +x "$TMP/slowpov/povray"
+PATH="$TMP/slowpov:$PATH" OUT="$TMP/slow" BANDS="$TMP/slow-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >"$TMP/slow.log" 2>&1
+rc=$?
+check "a pass whose POV-Ray timed out starting its threads is started again (exit $rc, $(grep -c 'started again' "$TMP/slow.log") said)" \
+    test "$rc" -eq 0 -a "$(grep -c 'timed out starting its threads.*started again' "$TMP/slow.log")" -eq 2
+
 # Two renders of different scenes at once do not interfere.
 ( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-a" ) &
 ( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-b" ) &
@@ -223,6 +241,8 @@ wait
 OUT="$TMP/one" BANDS="$TMP/one-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1
 check "two renders at once both finish" test "$(cat "$TMP/two-a")$(cat "$TMP/two-b")" = 00
 check "a render made beside another equals one made alone" idiff -q -fail 0 "$TMP/two/meadow.exr" "$TMP/one/meadow.exr"
+OUT="$TMP/unslow" BANDS="$TMP/unslow-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >/dev/null 2>&1
+check "the render whose POV-Ray was started again equals one made undisturbed" idiff -q -fail 0 "$TMP/slow/rainbow.exr" "$TMP/unslow/rainbow.exr"
 
 # A full disk while the compositor writes: exit 1, the output named, the good one kept,
 # no temporary file left (OpenImageIO's PNG writer does not report it: before, exit 0 and
