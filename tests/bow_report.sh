@@ -214,4 +214,27 @@ if AA=0 "$ROOT/tests/render.sh" "$TMP/glass.pov" 160 120 >"$TMP/g.log" 2>&1; the
 else
     not_ok "a glass ball renders ($(tail -1 "$TMP/g.log"))"
 fi
+# A lens too narrow for the bows (40 deg, looking at the antisolar point): no bow in view,
+# and a warning says so with the lit rain's angles, the view's own: 0 at its centre, at
+# its corners atan(1.25 tan 20 deg) = 24.46 deg (4:3). The classic scene has no such warning.
+cat >"$TMP/narrow.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#declare Eye = <0, 0, 0>;
+camera { location Eye look_at <0, 0, 1> angle 40 right 4/3 * x up y }
+Iris_Sun(<0, 0, -1>, 1)
+Iris_Rain(difference { sphere { Eye, 100 } sphere { Eye, 50 } }, Eye, 0.002)
+POV
+if AA=0 "$ROOT/tests/render.sh" "$TMP/narrow.pov" 80 60 >"$TMP/n.log" 2>&1; then
+    b=$(ls -d "$BANDS"/narrow-*/80x60-fast-*)/bows.txt
+    corner=$(awk 'BEGIN { printf "%.3f", atan2(1.25 * sin(20 * atan2(0, -1) / 180) / cos(20 * atan2(0, -1) / 180), 1) * 180 / atan2(0, -1) }')
+    check "a lens too narrow for the bows: a warning that no bow is in view" \
+        grep -q '^compositor: warning: no bow is in view: the lit rain seen directly lies [0-9.]* to [0-9.]* deg' "$TMP/n.log"
+    check "its lit rain from $(val nearest_deg "$b") deg (the view's centre: < 1) to $(val farthest_deg "$b") deg (its corner: $corner, within 0.5)" \
+        bash -c "$(declare -f near); near '$(val nearest_deg "$b")' 0 1 && near '$(val farthest_deg "$b")' '$corner' 0.5"
+    check "the classic scene, its bows in view, has no such warning" bash -c "! grep -q 'no bow is in view' '$TMP/r.log'"
+else
+    not_ok "a narrow lens renders ($(tail -1 "$TMP/n.log"))"
+fi
 tap_status
