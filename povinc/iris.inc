@@ -1633,9 +1633,16 @@ Iris__Check_Names()
   #if (vlength(Iris__L - Iris__E) = 0) #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: Look_At is at Eye" #end
   #declare Iris__Bow_V = vnormalize(Iris__L - Iris__E);
   #if (vlength(vcross(Iris__Bow_Sky_Dir, Iris__Bow_V)) < 1e-9)
-    #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: the camera looks straight along its sky (+y, or Iris_Bow_Sky), which gives the image no up: give it another Look_At"
+    // Looking straight along the sky, POV-Ray keeps the camera's right vector as it was
+    // (its default x, and says so): the image's up is then the view's direction times x.
+    #if (vlength(vcross(x, Iris__Bow_V)) < 1e-9)
+      #error "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: the camera looks straight along its sky (Iris_Bow_Sky) and along x, which gives the image no up: give it another Look_At"
+    #end
+    #warning "iris.inc: Iris_Bow_Where / Iris_Bow_Sun: the camera looks straight along its sky; the image's right is taken as x, as POV-Ray takes its right vector then (a camera with another right: its bows fall elsewhere)"
+    #declare Iris__Bow_R = vnormalize(x - vdot(x, Iris__Bow_V) * Iris__Bow_V);
+  #else
+    #declare Iris__Bow_R = vnormalize(vcross(Iris__Bow_Sky_Dir, Iris__Bow_V));
   #end
-  #declare Iris__Bow_R = vnormalize(vcross(Iris__Bow_Sky_Dir, Iris__Bow_V));
   #declare Iris__Bow_U = vcross(Iris__Bow_V, Iris__Bow_R);
 #end
 

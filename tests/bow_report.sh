@@ -66,8 +66,10 @@ fi
 # Iris_Bow_Where's prediction against the render's located bow, for a few cameras (rain
 # all round the eye, so each circle's share of the view is the camera's): the antisolar
 # point's pixel within 0.5 px, each circle's share of the view within 0.03; Iris_Bow_Sun
-# (cameras 0 and 3) puts the primary in view, its top (azimuth 90) among its arcs, with
-# the sun above the horizon even for a camera looking up 50 deg (camera 3).
+# (cameras 0, 3 and 5) puts the primary in view, its top (azimuth 90) among its arcs, with
+# the sun above the horizon even for a camera looking up 50 deg (camera 3), and for one
+# looking straight down its sky (camera 5: POV-Ray keeps its right vector then, as
+# Iris_Bow_Sun does).
 cat >"$TMP/where.pov" <<'POV'
 #version 3.7;
 global_settings { assumed_gamma 1 }
@@ -79,6 +81,7 @@ global_settings { assumed_gamma 1 }
   #case (2) #declare Look = <-1, -0.3, 0.4>; #declare Ang = 70; #declare Sun = <1, 0.7, 0.2>; #break
   #case (3) #declare Look = <0, tan(radians(50)), 1>; #declare Ang = 90; #declare Sun = Iris_Bow_Sun(Eye, Look, Ang); #break
   #case (4) #declare Look = <0, tan(radians(80)), 1>; #declare Ang = 30; #declare Sun = Iris_Bow_Sun(Eye, Look, Ang); #break
+  #case (5) #declare Look = <0, -1, 0>; #declare Ang = 90; #declare Sun = Iris_Bow_Sun(Eye, Look, Ang); #break
 #end
 #debug concat("where-test: sun ", vstr(3, vnormalize(Sun), " ", 0, 6), "\n")
 Iris_Bow_Where(Eye, Look, Ang, Sun)
@@ -86,7 +89,7 @@ camera { location Eye look_at Look angle Ang right x * image_width / image_heigh
 Iris_Sun(Sun, 1)
 Iris_Rain(difference { sphere { Eye, 100 } sphere { Eye, 50 } }, Eye, 0.002)
 POV
-for cam in 0 1 2 3; do
+for cam in 0 1 2 3 5; do
     if w=$(AA=0 DECLARES="Declare=Cam=$cam" render_dir "$TMP/w$cam.log" "$TMP/where.pov" 160 120); then
         b=$w/bows.txt
         # The #debug line of the scene pass, as POV-Ray wraps it, joined.
@@ -106,6 +109,15 @@ for cam in 0 1 2 3; do
             near "$(val primary_in_view "$b")" "$(awk -v p="$pp" 'BEGIN { if (p != "") print p / 100 }')" 0.03
         check "camera $cam: Iris_Bow_Where's secondary $ps % of its circle in view, the render's $(val secondary_in_view "$b") (within 0.03)" \
             near "$(val secondary_in_view "$b")" "$(awk -v p="$ps" 'BEGIN { if (p != "") print p / 100 }')" 0.03
+        if [ "$cam" = 5 ]; then
+            # Looking straight down no bow's top can be in view: the primary passes through
+            # the view's centre, the antisolar point its radius below it (towards the
+            # image's bottom, 80 px a unit of tan at 90 deg over 160 px), the sun above the horizon.
+            sy=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*where-test: sun [-0-9.]* \([-0-9.]*\) .*/\1/p' | head -1)
+            want=$(awk -v p="$(val primary_deg "$b")" 'BEGIN { printf "%.2f", 60 + 80 * sin(p * atan2(0, -1) / 180) / cos(p * atan2(0, -1) / 180) }')
+            check "camera 5 (straight down): Iris_Bow_Sun's sun above the horizon (y $sy), the primary through the view's centre (antisolar point at y $(val antisolar_y "$b"), $want wanted, within 1 px)" \
+                bash -c "$(declare -f near); near '$(val antisolar_y "$b")' '$want' 1 && near '$(val antisolar_x "$b")' 80 1 && awk -v sy='$sy' 'BEGIN { exit !(sy > 0) }'"
+        fi
         if [ "$cam" = 0 ] || [ "$cam" = 3 ]; then
             sy=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*where-test: sun [-0-9.]* \([-0-9.]*\) .*/\1/p' | head -1)
             arcs=$(grep '^primary_arc' "$b" | cut -d= -f2 | tr '\n' ' ')
