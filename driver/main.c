@@ -262,6 +262,7 @@ static int render_plan(plan *p)
     free(prog);
     double t0 = now_s();
     int rc = !strcmp(p->farm, "slurm") ? farm_run(p) : run_local(p);
+    rec_hash_store_save(); /* not kept: hashed again next time */
     pov_warnings(p);
     if (rc == 130)
         return 130;
@@ -288,6 +289,10 @@ static int render(const args *a)
 {
     plan p;
     int dry = a->explain || a->plan_json;
+    /* the large files' hashes (the tables, POV-Ray's images) kept for the next render */
+    char *store = xprintf("%s/build/hashes", IRIS_ROOT);
+    rec_hash_store(store);
+    free(store);
     setup_plan(&p, a, dry);
     if (!dry) {
         take_locks(&p);

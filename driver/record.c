@@ -307,9 +307,17 @@ static int cache_grow(void)
     return 0;
 }
 
+static void store_load(void);
+static int store_loaded;
+static pthread_mutex_t store_lock = PTHREAD_MUTEX_INITIALIZER;
+
 static int cache_get(const char *path, const struct stat *st, char hex[REC_HASH_HEX])
 {
     int hit = 0;
+    pthread_mutex_lock(&store_lock);
+    if (!store_loaded)
+        store_load();
+    pthread_mutex_unlock(&store_lock);
     pthread_mutex_lock(&cache_lock);
     if (cache.cap) {
         cache_entry *e = slot_in(cache.e, cache.cap, path);
@@ -335,6 +343,85 @@ static void cache_put(const char *path, const struct stat *st, const char hex[RE
         }
     }
     pthread_mutex_unlock(&cache_lock);
+}
+
+/* ---- the hashes kept between runs (rec_hash_store) ---- */
+
+#define STORE_MIN_BYTES 65536 /* smaller files hash faster than the store reads */
+#define STORE_MAX 1024
+static char *store_path;
+static int store_dirty;
+
+static void store_load(void)
+{
+    store_loaded = 1;
+    FILE *f = store_path ? fopen(store_path, "r") : NULL;
+    char line[4300], hex[REC_HASH_HEX];
+    while (f && fgets(line, sizeof line, f)) {
+        unsigned long long dev, ino;
+        long long size, ms, cs;
+        long mn, cn;
+        int at = 0;
+        size_t n = strlen(line);
+        if (n == 0 || line[n - 1] != '\n')
+            continue;
+        line[n - 1] = '\0';
+        if (sscanf(line, "%64[0-9a-f] %llu %llu %lld %lld.%ld %lld.%ld %n", hex, &dev, &ino, &size, &ms, &mn, &cs, &cn,
+                   &at) != 8 || at == 0 || strlen(hex) != 64 || line[at] != '/')
+            continue;
+        struct stat st = {0};
+        st.st_dev = (dev_t)dev, st.st_ino = (ino_t)ino, st.st_size = (off_t)size;
+        st.st_mtim.tv_sec = (time_t)ms, st.st_mtim.tv_nsec = mn, st.st_ctim.tv_sec = (time_t)cs, st.st_ctim.tv_nsec = cn;
+        cache_entry *e = cache.cap ? slot_in(cache.e, cache.cap, line + at) : NULL;
+        if (!(e && e->path)) /* what this run hashed itself comes first */
+            cache_put(line + at, &st, hex);
+    }
+    if (f)
+        fclose(f);
+}
+
+void rec_hash_store(const char *path)
+{
+    free(store_path);
+    store_path = path ? strdup(path) : NULL;
+    store_loaded = 0;
+}
+
+int rec_hash_store_save(void)
+{
+    if (!store_path || !store_dirty)
+        return 0;
+    char *tmp = malloc(strlen(store_path) + 32);
+    if (!tmp)
+        return -1;
+    sprintf(tmp, "%s.tmp%ld", store_path, (long)getpid());
+    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    int rc = f ? 0 : -1, kept = 0;
+    pthread_mutex_lock(&cache_lock);
+    for (size_t i = 0; f && i < cache.cap && kept < STORE_MAX; i++) {
+        const cache_entry *e = &cache.e[i];
+        if (!e->path || e->size < STORE_MIN_BYTES || e->path[0] != '/' || strchr(e->path, '\n'))
+            continue;
+        fprintf(f, "%s %llu %llu %lld %lld.%09ld %lld.%09ld %s\n", e->hex, (unsigned long long)e->dev,
+                (unsigned long long)e->ino, (long long)e->size, (long long)e->mtim.tv_sec, e->mtim.tv_nsec,
+                (long long)e->ctim.tv_sec, e->ctim.tv_nsec, e->path);
+        kept++;
+    }
+    pthread_mutex_unlock(&cache_lock);
+    if (f && (fflush(f) || ferror(f)))
+        rc = -1;
+    if (f && fclose(f))
+        rc = -1;
+    if (fd >= 0 && !f)
+        close(fd);
+    if (rc == 0 && rename(tmp, store_path))
+        rc = -1;
+    if (rc)
+        unlink(tmp);
+    free(tmp);
+    store_dirty = 0;
+    return rc;
 }
 
 void rec_cache_clear(void)
@@ -379,7 +466,7 @@ static int hash_stat(const char *path, const struct stat *st, char hex[REC_HASH_
     if (rc == 0 && fstat(fd, &after) == 0 && same_time(before.st_mtim, after.st_mtim) &&
         same_time(before.st_ctim, after.st_ctim) && before.st_size == after.st_size &&
         a_second_before(before.st_mtim, now) && a_second_before(before.st_ctim, now))
-        cache_put(path, &before, hex);
+        cache_put(path, &before, hex), store_dirty |= before.st_size >= STORE_MIN_BYTES;
     close(fd);
     errno = saved;
     return rc;

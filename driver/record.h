@@ -65,6 +65,13 @@ int rec_sha256_mem(const void *data, size_t n, char hex[REC_HASH_HEX]);
 /* Forgets every cached hash (tests; a long-running process giving the memory back). */
 void rec_cache_clear(void);
 
+/* Keeps the hashes of large files (64 KB and more) between runs in the file PATH, by
+ * their path, device, inode, size, content and change times, under the cache's rule (a
+ * file changed within a second of its hashing is not kept): rec_sha256_file reads them
+ * back, and rec_hash_store_save writes what this run added (atomically; 0 or -1). */
+void rec_hash_store(const char *path);
+int rec_hash_store_save(void);
+
 /* Writes RECORD (a path) for a step that ran in WORKDIR (POV-Ray's working folder: relative
  * paths in the log are relative to it) from the strace log TRACE, started at START.
  * Of the log's opens (a call with O_DIRECTORY is not one):

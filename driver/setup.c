@@ -202,7 +202,84 @@ char *default_name(const char *scene)
     return base;
 }
 
-/* The compositor checks its own options (EV, ILLUMINANT) now, not after an hour of rendering. */
+/* The key of a compositor check: its arguments, each file among them (also as
+ * --opt=FILE) by its content's identity, the compositor's own, and every file of data/
+ * (the CIE tables and illuminants it reads). 64 hex digits and a NUL into key. */
+static void check_key(const plan *p, char *const argv[], char key[REC_HASH_HEX])
+{
+    args_list t = {0};
+    for (int i = 0; argv[i]; i++) {
+        const char *eq = argv[i][0] == '-' ? strchr(argv[i], '=') : NULL, *f = eq ? eq + 1 : argv[i];
+        char *id = file_exists(f) ? id16(p->root, "a file the compositor reads", f) : NULL;
+        if (!id)
+            list_pushf(&t, "%s", argv[i]);
+        else if (eq)
+            list_pushf(&t, "%.*s=id:%s", (int)(eq - argv[i]), argv[i], id);
+        else
+            list_pushf(&t, "id:%s", id);
+        free(id);
+    }
+    char *data = xprintf("%s/data", p->root);
+    DIR *d = opendir(data);
+    for (struct dirent *e; d && (e = readdir(d));) {
+        char *f = xprintf("%s/%s", data, e->d_name);
+        char *id = e->d_name[0] != '.' && file_exists(f) ? id16(p->root, "a data file", f) : NULL;
+        if (id)
+            list_pushf(&t, "%s id:%s", e->d_name, id);
+        free(id);
+        free(f);
+    }
+    if (d)
+        closedir(d);
+    free(data);
+    size_t n = 0;
+    for (int i = 0; i < t.n; i++)
+        n += strlen(t.v[i]) + 1;
+    char *all = xmalloc(n + 1), *c = all;
+    for (int i = 0; i < t.n; i++)
+        c += sprintf(c, "%s\n", t.v[i]);
+    rec_sha256_mem(all, (size_t)(c - all), key);
+    free(all);
+    list_free(&t);
+}
+
+/* build/checked: the keys of the compositor checks that passed, newest last (at most 64). */
+static int check_known(const char *file, const char *key)
+{
+    char *text = read_file(file, NULL);
+    int hit = 0;
+    for (char *l = text; l && *l && !hit;) {
+        char *nl = strchr(l, '\n');
+        hit = nl && (size_t)(nl - l) == strlen(key) && !strncmp(l, key, strlen(key));
+        l = nl ? nl + 1 : l + strlen(l);
+    }
+    free(text);
+    return hit;
+}
+
+static void check_keep(const char *file, const char *key)
+{
+    char *text = read_file(file, NULL);
+    size_t n = text ? strlen(text) : 0, lines = 0, kl = strlen(key);
+    for (size_t i = 0; i < n; i++)
+        lines += text[i] == '\n';
+    char *from = text;
+    while (from && lines >= 64 && strchr(from, '\n'))
+        from = strchr(from, '\n') + 1, lines--;
+    size_t keep = from ? strlen(from) : 0;
+    char *out = xmalloc(keep + kl + 2);
+    memcpy(out, from ? from : "", keep);
+    memcpy(out + keep, key, kl);
+    out[keep + kl] = '\n';
+    if (write_file_atomic(file, out, keep + kl + 1)) { /* checked again next time */
+    }
+    free(out);
+    free(text);
+}
+
+/* The compositor checks its own options (EV, ILLUMINANT) now, not after an hour of
+ * rendering; a check that passed for the same arguments and files is not run again
+ * (check_key: a compositor process is 50 ms of a rainless scene's render). */
 static void check_compositor(const plan *p)
 {
     char *co = xprintf("%s/compositor", p->bin), *bands = xprintf("%s/bands.csv", p->tables),
@@ -213,8 +290,13 @@ static void check_compositor(const plan *p)
     char *const argv[] = {co,         "--bands",    bands,      "--compose", comp,     "--illuminant",
                           p->illuminant, "--exposure", ev,         "--tonemap", p->tonemap, "--weights",
                           "/dev/null", sun ? "--sun-elevation=90" : NULL, air, NULL};
-    char out[2048];
-    int rc = run_quiet(argv, "capture", sizeof out, out);
+    char out[2048], key[REC_HASH_HEX];
+    check_key(p, argv, key);
+    char *known = xprintf("%s/build/checked", p->root);
+    int rc = check_known(known, key) ? 0 : run_quiet(argv, "capture", sizeof out, out);
+    if (rc == 0 && !check_known(known, key))
+        check_keep(known, key);
+    free(known);
     if (rc != 0) {
         char *nl = strchr(out, '\n');
         if (nl)

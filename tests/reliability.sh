@@ -156,6 +156,13 @@ expect render 2 "a height that is not a number" -- $r "$ROOT/scenes/meadow.pov" 
 expect render 2 "PACK=4" -- env PACK=4 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "EV out of range (checked before rendering)" -- env EV=100 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "an illuminant file that does not exist" -- env ILLUMINANT="$TMP/none.csv" $r "$ROOT/scenes/meadow.pov" 16 12
+# The compositor's check of its options is kept for the same arguments and files
+# (setup.c's check_key): an illuminant file damaged after a render that checked it is
+# refused before rendering again, not taken as checked.
+cp "$ROOT/data/cie_d65_1nm.csv" "$TMP/ill.csv"
+env OUT="$TMP/illok" AA=0 ILLUMINANT="$TMP/ill.csv" "$RD" "$ROOT/scenes/meadow.pov" 16 12 >/dev/null 2>&1
+printf 'wavelength,x\n500,zero\n' >"$TMP/ill.csv"
+expect render 2 "an illuminant file damaged after a render that checked it" -- env ILLUMINANT="$TMP/ill.csv" $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "MODE=slow" -- env MODE=slow $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "SS=9" -- env SS=9 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "RAIN_ONLY=maybe" -- env RAIN_ONLY=maybe $r "$ROOT/scenes/meadow.pov" 16 12

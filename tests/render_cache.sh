@@ -148,4 +148,19 @@ else
     check "a scene path with a line break is refused, exit $rc, one line: $(head -1 "$TMP/stderr")" \
         test "$rc" = 2 -a "$(wc -l <"$TMP/stderr")" = 1
 fi
+# A large include (64 KB and more: its hash is kept between renders in build/hashes)
+# edited to the same size with its modification time set back: its change time still
+# tells, every pass renders again and the image changes.
+scene_in "$TMP/big" "<0.2, 0.5, 0.1>"
+head -c 70000 /dev/zero | tr '\0' ' ' >>"$TMP/big/lib/colours.inc"
+sleep 1.1 # past the second in which no hash is kept
+render big1 "$TMP/big/scene.pov"
+prev=$(digest "$OUT/scene.png")
+check "a large include's hash is kept between renders" grep -q " $TMP/big/lib/colours.inc\$" "$ROOT/build/hashes"
+touch -r "$TMP/big/lib/colours.inc" "$TMP/big/stamp"
+sed -i 's/0\.2, 0\.5, 0\.1/0.9, 0.5, 0.1/' "$TMP/big/lib/colours.inc"
+touch -r "$TMP/big/stamp" "$TMP/big/lib/colours.inc"
+render big2 "$TMP/big/scene.pov"
+check "a large include edited to its size and time: every pass renders again ($(to_render big2) of $npass)" test "$(to_render big2)" = $npass
+check "a large include edited to its size and time: the image changes" test "$(digest "$OUT/scene.png")" != "$prev"
 tap_status
