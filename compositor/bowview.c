@@ -403,8 +403,9 @@ static const char *indirect_where(const BowView *v)
     if (v->mixed == 0)
         return "in mirrors or water";
     if (v->mirrored == 0)
-        return "through glass or in curved mirrors (its angles vary along the ray)";
-    return "in mirrors, water or glass";
+        return "through glass or in curved mirrors (its angles vary along the ray), or lit for an eye that is not "
+               "the camera's";
+    return "in mirrors, water or glass, or lit for an eye that is not the camera's";
 }
 
 void bowview_warn(const BowView *v, FILE *f)

@@ -247,8 +247,14 @@ static int report_bows(const CompositorOptions *o, const PhaseSet *ps, const Rai
     BowView v;
     int k = ps->nbands / 2;
     double primary = bowview_peak_deg(ps, k, 30, 46.5), secondary = bowview_peak_deg(ps, k, 46.5, 60);
-    if (bowview_measure(g, az, c->ss, primary, secondary, &v) != 0)
-        return 0; /* no rain in view */
+    if (bowview_measure(g, az, c->ss, primary, secondary, &v) != 0) {
+        /* The grey pass sees no rain's light anywhere, mirrors and glass included. */
+        fprintf(stderr, "compositor: warning: no light of the rain reaches the image: the rain is out of view, "
+                        "behind the scene's objects, or in their shadow wherever the camera sees it (a room's "
+                        "walls, a dome, a roof); put the rain where the camera sees it, and light it with "
+                        "Iris_Scene_Sun(Location, Colour, Eye) from inside what encloses it\n");
+        return 0;
+    }
     bowview_print(&v, c->w, c->h, stderr);
     bowview_warn(&v, stderr);
     if (o->bows && bowview_write(&v, c->w, c->h, o->bows) != 0)

@@ -8,7 +8,6 @@
  * (in/scene.pov, in/dir/, in/povinc/) named as the user knows them. */
 #define _POSIX_C_SOURCE 200809L
 #include "povlog.h"
-#include "util.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -540,9 +539,14 @@ void povlog_summary_free(povlog_summary *s)
 
 int povlog_start_timed_out(const char *log)
 {
-    size_t n;
-    char *s = read_file(log, &n);
-    int hit = s && strstr(s, "Timed out waiting for worker thread startup") && !strstr(s, "[Parsing");
-    free(s);
-    return hit;
+    FILE *f = fopen(log, "r");
+    char line[512];
+    int hit = 0, parsed = 0;
+    while (f && fgets(line, sizeof line, f)) {
+        hit |= strstr(line, "Timed out waiting for worker thread startup") != NULL;
+        parsed |= strstr(line, "[Parsing") != NULL;
+    }
+    if (f)
+        fclose(f);
+    return hit && !parsed;
 }

@@ -152,13 +152,13 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
     pigment { function { acos(max(-1, min(1, ((x - Corpus__Ex) * Corpus__Ax + (y - Corpus__Ey) * Corpus__Ay + (z - Corpus__Ez) * Corpus__Az) /
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
-    normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 } }
+    normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
 #else
   // The rain's shape itself in a colour no scene shows (Calib=2): where the render differs
   // from the scene's own, the rain; the same not seen in mirrors (4): where that differs
   // less, rain seen reflected.
   object { Corpus__Rain no_shadow #if (Calib = 4) no_reflection #end
-    pigment { rgb <0.1234, 0.8765, 0.4321> } normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 } }
+    pigment { rgb <0.1234, 0.8765, 0.4321> } normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
 #end
 #end
 SDL
@@ -337,9 +337,11 @@ judge() {
         printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
     done < <(grep -i 'warning\|warns' "$d/iris.log" | grep -v '^ *$')
     # The bows line's word on a camera that is not perspective: true when the scene's is not.
-    line=$(grep -m1 '^compositor: bows: .*another kind of camera' "$d/iris.log")
+    line=$(grep -m1 "^compositor: bows: .*\\(another kind of camera\\|an eye that is not the camera's\\)" "$d/iris.log")
     if [ -n "$line" ]; then
-        if [ -s "$d/camera_kind" ]; then v="true: the scene's camera is $(cat "$d/camera_kind")"; else v="false: the scene's camera is perspective"; fi
+        if [ -s "$d/camera_kind" ]; then v="true: the scene's camera is $(cat "$d/camera_kind")"
+        elif grep -q 'another kind of camera' <<<"$line"; then v="false: the scene's camera is perspective"
+        else v="unjudged: a perspective camera (glass or an eye elsewhere not measured)"; fi
         printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
     fi
 }
