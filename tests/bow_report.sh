@@ -249,4 +249,24 @@ if AA=0 "$ROOT/tests/render.sh" "$TMP/narrow.pov" 80 60 >"$TMP/n.log" 2>&1; then
 else
     not_ok "a narrow lens renders ($(tail -1 "$TMP/n.log"))"
 fi
+# Rain in a closed room, the sun outside: no light of the rain reaches the image, and a
+# warning says so (before, nothing was said).
+cat >"$TMP/room.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#declare Eye = <0, 1, 0>;
+camera { location Eye look_at <0, 1, 1> angle 90 right 4/3 * x up y }
+Iris_Sun(<0, 1, -1>, 1)
+Iris_Rain(box { <-4, 0.1, 1>, <4, 2.9, 4> }, Eye, 0.2)
+difference { box { <-5, 0, -5>, <5, 3, 5> } box { <-4.9, 0.05, -4.9>, <4.9, 2.95, 4.9> }
+  pigment { rgb 0.5 } finish { Iris_Matte } }
+POV
+if AA=0 "$ROOT/tests/render.sh" "$TMP/room.pov" 80 60 >"$TMP/room.log" 2>&1; then
+    check "rain in a closed room, the sun outside: a warning that no light of the rain reaches the image" \
+        grep -q '^compositor: warning: no light of the rain reaches the image' "$TMP/room.log"
+    check "the classic scene, its rain lit, has no such warning" bash -c "! grep -q 'no light of the rain' '$TMP/r.log'"
+else
+    not_ok "rain in a closed room renders ($(tail -1 "$TMP/room.log"))"
+fi
 tap_status
