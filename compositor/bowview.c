@@ -292,6 +292,13 @@ static int jumpy(const RainGrey *g, const BowAzimuth *az, int x, int y)
  * its azimuth into *psi. */
 static int seen_how(const RainGrey *g, const BowAzimuth *az, int x, int y, double tail, float *psi)
 {
+    /* An angle no ray can have: the grey pass's moments disagree there (the scene's own
+     * media or fog sampled otherwise than in its base), unreadable (3). */
+    double a = g->at[(size_t)y * g->w + x].alpha;
+    if (!(a >= -0.5 && a <= 180.5)) {
+        *psi = NAN;
+        return 3;
+    }
     *psi = probe_sees(az, g, x, y) ? psi_at(az, g, x, y) : NAN;
     if (!isfinite(*psi))
         return 0;
@@ -355,6 +362,10 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
                 if (fit_err2(hfit, &q, w, h) > fmax(keep, SUB_OFF_PX * SUB_OFF_PX))
                     how = 1;
             }
+            if (how == 3) {
+                v->unreadable++;
+                continue;
+            }
             if (how == 0) {
                 v->mirrored++;
                 continue;
@@ -410,6 +421,12 @@ static const char *indirect_where(const BowView *v)
 
 void bowview_warn(const BowView *v, FILE *f)
 {
+    if (2 * v->unreadable > v->seen)
+        fprintf(f, "compositor: warning: %.0f %% of what the grey pass sees as the rain's light gives an angle no "
+                   "ray can have: the scene's own media or fog, sampled otherwise with the rain in it than "
+                   "without, unsettle the passes' difference there: the rain's light drawn there is that noise, "
+                   "not the rain's\n",
+                100.0 * v->unreadable / v->seen);
     if (v->rain == 0 || v->primary.in_view > 0 || v->secondary.in_view > 0)
         return;
     fprintf(f, "compositor: warning: no bow is in view: the lit rain seen directly lies %.1f to %.1f deg from the "
@@ -423,6 +440,14 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
 {
     fprintf(f, "compositor: bows: ");
     int most_indirect = 2 * (v->mirrored + v->mixed) > v->seen;
+    if (20 * v->unreadable > v->seen)
+        fprintf(f, "%.0f %% of the rain in view gives the grey pass no angle a ray can have (the scene's own "
+                   "media or fog along the ray; those pixels are left out here); ",
+                100.0 * v->unreadable / v->seen);
+    if (v->rain == 0 && v->unreadable > v->mirrored + v->mixed) {
+        fprintf(f, "the antisolar point is not located\n");
+        return;
+    }
     if (v->rain == 0) {
         fprintf(f, "no rain is seen directly: all the rain in view is seen %s (its bows stand where they show "
                    "them); the antisolar point is not located%s\n",
@@ -486,8 +511,8 @@ int bowview_write(const BowView *v, int w, int h, const char *path)
     if (!f)
         return -1;
     fprintf(f, "width=%d\nheight=%d\nrain_subpixels=%d\nrain_seen_subpixels=%d\nrain_mirrored_subpixels=%d\n"
-               "rain_mixed_subpixels=%d\nfitted=%d\n",
-            w, h, v->rain, v->seen, v->mirrored, v->mixed, v->fitted);
+               "rain_mixed_subpixels=%d\nrain_unreadable_subpixels=%d\nfitted=%d\n",
+            w, h, v->rain, v->seen, v->mirrored, v->mixed, v->unreadable, v->fitted);
     if (v->fitted)
         fprintf(f, "antisolar_x=%.3f\nantisolar_y=%.3f\nantisolar_behind=%d\n", v->x_px, v->y_px, v->behind);
     fprintf(f, "farthest_deg=%.4f\n", v->farthest_deg);

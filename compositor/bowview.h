@@ -46,6 +46,8 @@ typedef struct {
     int mirrored;               /* of those, not in the probe: seen in mirrors or water */
     int mixed;                  /* of those, in the probe but their angles mixed along the
                                  * ray (glass, or an eye not the camera's) */
+    int unreadable;             /* of those, at an angle no ray has (outside 0-180 deg: the
+                                 * grey pass's moments unsettled by the scene's own media) */
     int fitted;                 /* the perspective fit held */
     double x_px, y_px;          /* the antisolar point, output pixels from the top left */
     int behind;                 /* it lies behind the camera */

@@ -328,6 +328,11 @@ judge() {
                     v="true: the calibration gives the lit rain at ${got/ /-} deg"
                 elif [ -n "$got" ]; then v="false: the calibration gives the lit rain at ${got/ /-} deg"; fi
             fi ;;
+        *"gives an angle no ray can have"*)
+            # True where the scene (its folder's files) has media or fog of its own.
+            if grep -qE '(^|[^A-Za-z_])(media|fog)[[:space:]]*\{' "$d"/src/*.pov "$d"/src/*.inc 2>/dev/null; then
+                v="true: the scene has media or fog of its own"
+            else v="false: the scene has no media or fog"; fi ;;
         *"rain pixels see the rain at several angles"*)
             local refl
             refl=$(cat "$d/reflected.txt" 2>/dev/null)

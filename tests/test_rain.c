@@ -411,6 +411,35 @@ static void test_bowview(void)
     tap_ok(bowview_measure(&g, &az, 1, 42.0, 51.0, &v) == -1 && v.rain == 0, "bowview: no rain, no report");
     rain_grey_free(&g);
     free(az.psi_deg);
+    /* Angles no ray can have (the scene's media unsettling the grey pass: media1.pov gave
+     * 215-252 deg): left out, counted apart, and past half of the rain a warning. A
+     * quarter of the view first (the point still located from the rest), then all. */
+    c = tc_make(96, 72, 0, f, 40.3, 101.7);
+    tc_passes(&c, &g, &az, keep_all);
+    for (int y = 0; y < 72; y++)
+        for (int x = 72; x < 96; x++)
+            g.at[(size_t)y * 96 + x].alpha = 215.0f + (float)x;
+    rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    tap_ok(rc == 0 && v.fitted && fabs(v.x_px - 40.3) < 1 && fabs(v.y_px - 101.7) < 1 && v.unreadable == 72 * 24 &&
+               v.rain + v.mirrored + v.mixed + v.unreadable == v.seen && v.farthest_deg <= 180,
+           "bowview: impossible angles in a quarter of the view left out (%d sub-pixels), the point located from "
+           "the rest at (%.2f, %.2f), the farthest angle kept %.1f deg", v.unreadable, v.x_px, v.y_px,
+           v.farthest_deg);
+    for (size_t i = 0; i < (size_t)96 * 72; i++)
+        g.at[i].alpha = -40.0f;
+    rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    line[0] = 0;
+    if ((t = tmpfile())) {
+        bowview_warn(&v, t);
+        rewind(t);
+        if (!fgets(line, sizeof line, t))
+            line[0] = 0;
+        fclose(t);
+    }
+    tap_ok(rc == 0 && v.rain == 0 && v.unreadable == v.seen && strstr(line, "compositor: warning: 100 % of what the grey pass sees"),
+           "bowview: every angle impossible: warned (%s)", line);
+    rain_grey_free(&g);
+    free(az.psi_deg);
 }
 
 /* rain_orientation on circles of α round a point below the image (a bow's centre): the bow's
