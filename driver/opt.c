@@ -402,21 +402,30 @@ void opt_print_make_vars(FILE *f)
     }
 }
 
+/* Every variable reaches iris through the environment, unexpanded ($(value): make
+ * expands nothing of it) and as one argument ("$$IRIS_ARG_..." in the recipe's shell,
+ * whose expansion runs nothing), so no character in a setting can run a command or change
+ * another setting. DECLARES is split into words by iris itself (--declares). */
 void opt_print_make_args(FILE *f)
 {
+    /* the variables themselves not exported (make would expand a command line's value to
+     * put it in the recipe's environment: its $(shell ...) would run) */
+    fputs("unexport", f);
+    for (int i = 0; i < OPT_COUNT; i++)
+        if (opt_table[i].make_var)
+            fprintf(f, " %s", opt_table[i].make_var);
+    fputs("\n", f);
+    for (int i = 0; i < OPT_COUNT; i++)
+        if (opt_table[i].make_var)
+            fprintf(f, "export IRIS_ARG_%s := $(value %s)\n", opt_table[i].make_var, opt_table[i].make_var);
     fputs("IRIS_ARGS = \\\n", f);
     for (int i = 0; i < OPT_COUNT; i++) {
         const opt_spec *s = &opt_table[i];
-        if (!s->make_var || i == OPT_DECLARES)
-            continue;
-        if (i == OPT_SCENE)
-            fprintf(f, "\t--%s=\"$$IRIS_SCENE_ARG\" \\\n", s->name);
-        else if (s->type == OPT_PATH || s->type == OPT_TEXT)
-            fprintf(f, "\t--%s=\"$(%s)\" \\\n", s->name, s->make_var);
-        else
-            fprintf(f, "\t--%s=$(%s) \\\n", s->name, s->make_var);
+        if (s->make_var && i != OPT_DECLARES)
+            fprintf(f, "\t--%s=\"$$IRIS_ARG_%s\" \\\n", s->name, s->make_var);
     }
-    fprintf(f, "\t$(%s)\n", opt_table[OPT_DECLARES].make_var);
+    /* last, as its words came before: they may set what the others set */
+    fprintf(f, "\t--%s=\"$$IRIS_ARG_%s\"\n", opt_table[OPT_DECLARES].name, opt_table[OPT_DECLARES].make_var);
 }
 
 /* A Markdown cell: TEXT with '|' escaped, in backticks when code. */

@@ -2,7 +2,7 @@
 # render.sh — the tests' way to call iris, as they called the driver before it: make
 # render's variables taken from the environment (MODE=bands AA=0 DECLARES=... as the tests
 # set them), each mapped to iris's long option by iris's own option table (the lines of
-# `iris --make-args`: --name="$(VAR)"), then the scene and its size as POV-Ray options.
+# `iris --make-args`: --name="$$IRIS_ARG_VAR"), then the scene and its size as POV-Ray options.
 # usage: tests/render.sh SCENE [W [H]]       environment: BIN (build/bin), make's variables
 set -euo pipefail
 BIN=${BIN:-$(cd "$(dirname "$0")/.." && pwd)/build/bin}
@@ -18,11 +18,9 @@ args=("+I$1")
 [ $# -lt 2 ] || args+=("+W$2")
 [ $# -lt 3 ] || args+=("+H$3")
 while IFS= read -r line; do
-    [[ $line =~ --([a-z-]+)=\"?\$\(([A-Z_]+)\) ]] || continue
+    [[ $line =~ --([a-z-]+)=\"\$\$IRIS_ARG_([A-Z_]+)\" ]] || continue
     name=${BASH_REMATCH[1]} var=${BASH_REMATCH[2]}
     case "$var" in SCENE | W | H) continue ;; esac
     [ -n "${!var+set}" ] && args+=("--$name=${!var}")
 done < <("$BIN/iris" --make-args)
-# DECLARES: more POV-Ray options, split into words as make splits them.
-read -r -a words <<<"${DECLARES:-}"
-exec "$BIN/iris" ${plain[@]+"${plain[@]}"} "${args[@]}" ${words[@]+"${words[@]}"}
+exec "$BIN/iris" ${plain[@]+"${plain[@]}"} "${args[@]}"
