@@ -1,4 +1,5 @@
 /* bowview.c — where the bows fall in the image (see bowview.h). */
+#define _POSIX_C_SOURCE 200809L
 #include "bowview.h"
 
 #include "../common/maths.h"
@@ -6,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define DEG (PI / 180.0)
 #define FIT_MIN_POINTS 12
@@ -505,11 +507,15 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
 int bowview_write(const BowView *v, int w, int h, const char *path)
 {
     char tmp[4200];
-    if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
+    if (snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path) >= (int)sizeof tmp)
         return -1;
-    FILE *f = fopen(tmp, "w"); /* renamed into place whole: never half a report */
-    if (!f)
+    int fd = mkstemp(tmp); /* renamed into place whole: never half a report */
+    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (!f) {
+        if (fd >= 0)
+            close(fd), unlink(tmp);
         return -1;
+    }
     fprintf(f, "width=%d\nheight=%d\nrain_subpixels=%d\nrain_seen_subpixels=%d\nrain_mirrored_subpixels=%d\n"
                "rain_mixed_subpixels=%d\nrain_unreadable_subpixels=%d\nfitted=%d\n",
             w, h, v->rain, v->seen, v->mirrored, v->mixed, v->unreadable, v->fitted);

@@ -6,12 +6,14 @@
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "../common/cie.h"
@@ -642,14 +644,19 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     return rc;
 }
 
-/* Temporary outputs an interrupt must not leave behind. */
-static char tmp_paths[3][4200];
+/* Temporary outputs an interrupt must not leave behind: each in a folder of its own
+ * (".NAME.tmpPID.XXXXXX", made by mkdtemp: mode 0700, a name no one can foresee), so no
+ * one else can plant a file or a symlink where the compositor writes. */
+static char tmp_paths[3][4200], tmp_dirs[3][4200];
 
 static void remove_tmp(void)
 {
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < 3; k++) {
         if (tmp_paths[k][0])
             unlink(tmp_paths[k]);
+        if (tmp_dirs[k][0])
+            rmdir(tmp_dirs[k]);
+    }
 }
 
 /* Whether process pid still runs: not gone, and not a zombie (a compositor killed with
@@ -670,7 +677,34 @@ static int process_alive(long pid)
     return close[2] != 'Z' && close[2] != 'X';
 }
 
-/* Temporary files of path (".NAME.tmpPID.EXT") that a compositor killed outright (kill -9,
+/* A stale staging folder at full (a folder of this user's, nothing followed): its files,
+ * then itself. Anything else by that name (a file of an older compositor's) unlinked. */
+static void remove_stage(const char *full)
+{
+    struct stat st;
+    if (lstat(full, &st) != 0)
+        return;
+    if (!S_ISDIR(st.st_mode)) {
+        unlink(full);
+        return;
+    }
+    if (st.st_uid != geteuid())
+        return;
+    int fd = open(full, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    DIR *d = fd >= 0 ? fdopendir(fd) : NULL;
+    if (!d) {
+        if (fd >= 0)
+            close(fd);
+        return;
+    }
+    for (struct dirent *e; (e = readdir(d)) != NULL;)
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
+            unlinkat(dirfd(d), e->d_name, 0);
+    closedir(d);
+    rmdir(full);
+}
+
+/* Temporary folders of path (".NAME.tmpPID.*") that a compositor killed outright (kill -9,
  * a crash) left behind: removed when their process is gone. */
 static void remove_stale_tmp(const char *path)
 {
@@ -695,29 +729,53 @@ static void remove_stale_tmp(const char *path)
         if (!process_alive(pid)) {
             char full[4700];
             snprintf(full, sizeof full, "%s/%s", dir, e->d_name);
-            unlink(full);
+            remove_stage(full);
         }
     }
     closedir(d);
 }
 
-/* Writes via a temporary name in the same folder (same extension, so OpenImageIO picks
- * the format), renamed over the target only when complete. */
-static int write_atomic(const char *path, const Image *img, const ImageAttribute *a, int na,
-                        char *tmp, size_t tmplen)
+/* Writes into a staging folder of its own beside the target (the file in it with the
+ * target's extension, so the writer picks the format); renamed over the target only when
+ * complete (output_place). */
+static int write_atomic(const char *path, const Image *img, const ImageAttribute *a, int na, char *tmp, char *tdir,
+                        size_t tmplen)
 {
     char err[1024];
     const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
     int dir = slash ? (int)(slash - path + 1) : 0;
     remove_stale_tmp(path);
-    snprintf(tmp, tmplen, "%.*s.%s.tmp%ld%s", dir, path, slash ? slash + 1 : path, (long)getpid(),
-             dot && (!slash || dot > slash) ? dot : "");
+    if (snprintf(tdir, tmplen, "%.*s.%s.tmp%ld.XXXXXX", dir, path, slash ? slash + 1 : path, (long)getpid()) >=
+            (int)tmplen ||
+        !mkdtemp(tdir)) {
+        fprintf(stderr, "compositor: '%s' is not written, the old one is kept: cannot make a folder beside it: %s\n",
+                path, strerror(errno));
+        tdir[0] = '\0';
+        return EXIT_IO;
+    }
+    snprintf(tmp, tmplen, "%s/out%s", tdir, dot && (!slash || dot > slash) ? dot : "");
     if (image_write(tmp, img, a, na, err, sizeof err) != 0) {
         unlink(tmp);
+        rmdir(tdir);
+        tmp[0] = tdir[0] = '\0';
         fprintf(stderr, "compositor: '%s' is not written, the old one is kept: %s\n", path, err);
         return EXIT_IO;
     }
     return 0;
+}
+
+/* The staged tmp renamed over path, which must be absent or a regular file of this user's
+ * (rename replaces a symlink itself, never what it points to; this refuses to, and to
+ * replace a folder, a device or another user's file); tmp NULL: the check alone. 0, or -1
+ * with errno set. */
+static int output_place(const char *tmp, const char *path)
+{
+    struct stat st;
+    if (lstat(path, &st) == 0 && (!S_ISREG(st.st_mode) || st.st_uid != geteuid())) {
+        errno = S_ISLNK(st.st_mode) ? ELOOP : EEXIST;
+        return -1;
+    }
+    return tmp ? rename(tmp, path) : 0;
 }
 
 static void attr_list(char *buf, size_t len, const BandSet *b, const double *v, int stride, int n)
@@ -882,12 +940,12 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     interrupt_guard(remove_tmp);
     if (o->exr) {
         exr_pixels(o, col, res, gain, &out);
-        rc = write_atomic(o->exr, &out, attrs, na, tmp_exr, sizeof tmp_paths[0]);
+        rc = write_atomic(o->exr, &out, attrs, na, tmp_exr, tmp_dirs[0], sizeof tmp_paths[0]);
     }
     out.channels = 3;
     if (!rc && o->png) {
         png_pixels(o, col, res, gain, &out);
-        rc = write_atomic(o->png, &out, attrs + 2, 2, tmp_png, sizeof tmp_paths[1]);
+        rc = write_atomic(o->png, &out, attrs + 2, 2, tmp_png, tmp_dirs[1], sizeof tmp_paths[1]);
     }
     if (!rc && o->rain_out) {
         /* Per band radiance of the rain alone, linear, band k in channel k: through the
@@ -895,16 +953,28 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         Image rain = { w, h, bands->count, res->rain };
         if (res->rain_stokes)
             filter_bands(o, res, bands->count);
-        rc = write_atomic(o->rain_out, &rain, attrs, 2, tmp_rain, sizeof tmp_paths[2]);
+        rc = write_atomic(o->rain_out, &rain, attrs, 2, tmp_rain, tmp_dirs[2], sizeof tmp_paths[2]);
     }
-    if (!rc && ((o->exr && rename(tmp_exr, o->exr) != 0) || (o->png && rename(tmp_png, o->png) != 0) ||
-                (o->rain_out && rename(tmp_rain, o->rain_out) != 0))) {
-        fprintf(stderr, "compositor: cannot move the output into place: %s\n", strerror(errno));
-        rc = EXIT_IO;
-    }
-    if (rc)
-        remove_tmp();
-    tmp_exr[0] = tmp_png[0] = tmp_rain[0] = '\0';
+    const char *finals[3] = { o->exr, o->png, o->rain_out };
+    for (int k = 0; !rc && k < 3; k++) /* each checked first: all replaced, or none */
+        if (finals[k] && output_place(NULL, finals[k]) != 0) {
+            fprintf(stderr, "compositor: '%s' is not replaced, nor the other outputs: %s\n", finals[k],
+                    errno == ELOOP ? "it is a symlink (only a regular file of yours is replaced)"
+                                   : "it is not a regular file of yours");
+            rc = EXIT_IO;
+        }
+    for (int k = 0; !rc && k < 3; k++)
+        if (finals[k] && output_place(tmp_paths[k], finals[k]) != 0) {
+            fprintf(stderr, "compositor: '%s' is not replaced: %s\n", finals[k],
+                    errno == ELOOP ? "it is a symlink (only a regular file of yours is replaced)"
+                    : errno == EEXIST ? "it is not a regular file of yours"
+                                      : strerror(errno));
+            rc = EXIT_IO;
+        } else if (finals[k])
+            tmp_paths[k][0] = '\0';
+    remove_tmp();
+    for (int k = 0; k < 3; k++)
+        tmp_paths[k][0] = tmp_dirs[k][0] = '\0';
     free(out.pixels);
     return rc;
 }

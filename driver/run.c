@@ -527,12 +527,16 @@ static void frame_finish(task *t, int status)
     char err[1024];
     show_file(t->log); /* the compositor's warnings */
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        /* Its last line: the error that stopped it (the report and warnings come first) */
         size_t n;
-        char *s = read_file(t->log, &n);
-        char *nl = s ? strchr(s, '\n') : NULL;
-        if (nl)
-            *nl = '\0';
-        char *m = s && *s ? xstrdup(s) : xprintf("the compositor failed on %s", fr->number < 0 ? "still" : fr->rel);
+        char *s = read_file(t->log, &n), *last = s;
+        while (s && n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r'))
+            s[--n] = '\0';
+        for (char *c = s; c && *c; c++)
+            if (*c == '\n' && c[1])
+                last = c + 1;
+        char *m = last && *last ? xstrdup(last)
+                                : xprintf("the compositor failed on %s", fr->number < 0 ? "still" : fr->rel);
         task_fail(m);
         free(m);
         free(s);

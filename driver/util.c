@@ -124,11 +124,16 @@ int dir_exists(const char *path)
 
 int write_file_atomic(const char *path, const char *text, size_t n)
 {
-    char *tmp = xprintf("%s.tmp%ld", path, (long)getpid());
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    /* A name no one can foresee, created here (mkstemp: O_EXCL, never through a symlink) */
+    char *tmp = xprintf("%s.tmp%ld.XXXXXX", path, (long)getpid());
+    int fd = mkstemp(tmp);
     if (fd < 0) {
         free(tmp);
         return -1;
+    }
+    mode_t um = umask(0);
+    umask(um);
+    if (fchmod(fd, 0666 & ~um)) { /* as open(..., 0666) would have it */
     }
     size_t done = 0;
     while (done < n) {

@@ -241,6 +241,27 @@ rc=$?
 check "a pass whose POV-Ray timed out starting its threads is started again (exit $rc, $(grep -c 'started again' "$TMP/slow.log") said)" \
     test "$rc" -eq 0 -a "$(grep -c 'timed out starting its threads.*started again' "$TMP/slow.log")" -eq 2
 
+# Someone who can write to the output folder cannot make a render write elsewhere: the
+# compositor's temporary names were predictable (.NAME.png.tmpPID.png) and followed
+# through symlinks, so symlinks planted for every PID overwrote their target. Now it
+# writes in a folder of its own (mkdtemp), and replaces only a regular file of the user's.
+mkdir -p "$TMP/farm" "$TMP/farm2"
+echo precious >"$TMP/victim"
+p0=$(sh -c 'echo $$')
+for i in $(seq "$p0" $((p0 + 3000))); do
+    ln -s "$TMP/victim" "$TMP/farm/.rainbow.png.tmp$i.png"
+    ln -s "$TMP/victim" "$TMP/farm/.rainbow.exr.tmp$i.exr"
+done
+OUT="$TMP/farm" BANDS="$TMP/farm-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >"$TMP/farm.log" 2>&1
+rc=$?
+check "symlinks planted for every PID in the output folder: the render finishes (exit $rc), its PNG a regular file, the target untouched ($(head -c 40 "$TMP/victim"))" \
+    bash -c "test $rc -eq 0 -a -f '$TMP/farm/rainbow.png' -a ! -L '$TMP/farm/rainbow.png' && test \"\$(cat '$TMP/victim')\" = precious"
+ln -s "$TMP/victim" "$TMP/farm2/rainbow.png"
+OUT="$TMP/farm2" BANDS="$TMP/farm-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >"$TMP/farm2.log" 2>&1
+rc=$?
+check "the output itself a symlink: refused, iris's last line the compositor's error (exit $rc: $(tail -1 "$TMP/farm2.log" | cut -c1-120)), nothing replaced, the target untouched" \
+    bash -c "test $rc -ne 0 -a -L '$TMP/farm2/rainbow.png' -a ! -e '$TMP/farm2/rainbow.exr' && test \"\$(cat '$TMP/victim')\" = precious && tail -1 '$TMP/farm2.log' | grep -q '^render: compositor: .*is a symlink'"
+
 # Two renders of different scenes at once do not interfere.
 ( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-a" ) &
 ( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-b" ) &
