@@ -521,6 +521,13 @@ static int frame_up_to_date(const task *t, char *why, size_t whylen)
     return ok;
 }
 
+/* An image the compositor writes (bands.txt, iris's own, comes after it). */
+static int path_is_image(const char *p)
+{
+    size_t n = strlen(p);
+    return (n > 4 && !strcmp(p + n - 4, ".png")) || (n > 4 && !strcmp(p + n - 4, ".exr"));
+}
+
 static void frame_finish(task *t, int status)
 {
     plan_frame *fr = frame_of(t);
@@ -543,6 +550,17 @@ static void frame_finish(task *t, int status)
         t->st = ST_FAIL;
         return;
     }
+    /* Each output there and whole (a compositor exiting 0 is not proof it wrote them) */
+    for (int i = 0; i < t->outs.n; i++)
+        if (path_is_image(t->outs.v[i]) && image_ok(t->outs.v[i], err, sizeof err)) {
+            char *m = xprintf("the compositor exited as if done but '%s' is not a whole image (%s): the "
+                              "render is not done",
+                              t->outs.v[i], err);
+            task_fail(m);
+            free(m);
+            t->st = ST_FAIL;
+            return;
+        }
     if (P->rain_out) {
         size_t cap = 64, len = 0;
         char *txt = xmalloc(cap);

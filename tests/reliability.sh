@@ -262,6 +262,25 @@ rc=$?
 check "the output itself a symlink: refused, iris's last line the compositor's error (exit $rc: $(tail -1 "$TMP/farm2.log" | cut -c1-120)), nothing replaced, the target untouched" \
     bash -c "test $rc -ne 0 -a -L '$TMP/farm2/rainbow.png' -a ! -e '$TMP/farm2/rainbow.exr' && test \"\$(cat '$TMP/victim')\" = precious && tail -1 '$TMP/farm2.log' | grep -q '^render: compositor: .*is a symlink'"
 
+# A compositor that exits 0 having written nothing: iris does not say "wrote" (it did,
+# and exited 0). iris beside a stand-in compositor that checks its options as the real one
+# does and writes nothing when asked to composite.
+mkdir -p "$TMP/fakebin"
+for f in "$BIN"/*; do ln -s "$f" "$TMP/fakebin/"; done
+rm "$TMP/fakebin/compositor" "$TMP/fakebin/iris"
+cp "$BIN/iris" "$TMP/fakebin/iris"
+cat >"$TMP/fakebin/compositor" <<SH
+#!/bin/sh
+case "\$*" in *--png=*) exit 0 ;; esac
+exec "$BIN/compositor" "\$@"
+SH
+chmod +x "$TMP/fakebin/compositor"
+rm -rf "$TMP/nowrite"
+BIN="$TMP/fakebin" OUT="$TMP/nowrite" BANDS="$TMP/nowrite-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 32 24 >"$TMP/nowrite.log" 2>&1
+rc=$?
+check "a compositor that writes nothing: iris fails (exit $rc), never says it wrote, its last line says why ($(tail -1 "$TMP/nowrite.log" | cut -c1-100))" \
+    bash -c "test $rc -ne 0 && ! grep -q 'wrote' '$TMP/nowrite.log' && tail -1 '$TMP/nowrite.log' | grep -q 'is not a whole image'"
+
 # Two renders of different scenes at once do not interfere.
 ( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-a" ) &
 ( OUT="$TMP/two" BANDS="$TMP/two-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 48 36 >/dev/null 2>&1; echo $? >"$TMP/two-b" ) &
