@@ -248,10 +248,12 @@ static char *pass_why(const plan *p, const plan_frame *fr, const plan_pass *ps)
 {
     char why[4096];
     char *image = plan_pass_image(fr, ps), *rec = xprintf("%s/%s.rec", fr->dir, ps->name);
-    const char *outs[1] = {image};
-    int stale = rec_why(rec, &ps->key, outs, 1, p->scene_dir, why, sizeof why);
+    char *info = xprintf("%s/iris_scene.txt", fr->dir);
+    const char *outs[2] = {image, info}; /* the scene pass's record of the scene, by content */
+    int stale = rec_why(rec, &ps->key, outs, ps->kind == KIND_SCENE ? 2 : 1, p->scene_dir, why, sizeof why);
     free(image);
     free(rec);
+    free(info);
     if (stale)
         return xstrdup(why);
     if (ps->kind == KIND_SCENE) {

@@ -1238,7 +1238,7 @@ static int say(char *why, size_t whylen, const char *text)
 
 static const char *const image_changed = "its image is not the one POV-Ray wrote (truncated or changed)";
 
-/* Whether each output is as the record has it. */
+/* Whether each output is as the record has it: -1 if so, else the first that is not. */
 static int outputs_hold(const record *r, const char *const *outputs, int noutputs)
 {
     for (int i = 0; i < noutputs; i++) {
@@ -1247,9 +1247,9 @@ static int outputs_hold(const record *r, const char *const *outputs, int noutput
             k++;
         char hex[REC_HASH_HEX];
         if (k == r->n || rec_sha256_file(outputs[i], hex) || strcmp(hex, r->line[k].hash))
-            return 0;
+            return i;
     }
-    return 1;
+    return -1;
 }
 
 /* The first key line that differs: 1 with "<what> changed" in why, or 0. */
@@ -1333,8 +1333,14 @@ int rec_why(const char *path, const rec_key *key, const char *const *outputs, in
         return say(why, whylen, "out of memory (its key is incomplete)");
     record r;
     int stale = record_unusable(load_record(path, &r), why, whylen);
-    if (!stale && !outputs_hold(&r, outputs, noutputs))
+    int bad = stale ? -1 : outputs_hold(&r, outputs, noutputs);
+    if (bad == 0)
         stale = say(why, whylen, image_changed);
+    else if (bad > 0) { /* a file the step wrote for later steps (the scene pass's iris_scene.txt) */
+        const char *b = strrchr(outputs[bad], '/');
+        snprintf(why, whylen, "%s is not the one it wrote (emptied, cut short or changed)", b ? b + 1 : outputs[bad]);
+        stale = 1;
+    }
     if (!stale)
         stale = key_differs(&r, key, why, whylen) || absent_appeared(&r, show_below, why, whylen) ||
                 read_changed(&r, show_below, why, whylen);

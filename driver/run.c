@@ -301,8 +301,13 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
             lib[i] = xprintf("lib%d", i + 1);
             links[4 + i] = (rec_link){lib[i], P->libs.v[i]};
         }
-        const char *outs[1] = {image};
-        rc = rec_write(rec, &ps->key, t->trace, fr->dir, links, nl, outs, 1, t->start, err, errlen);
+        /* the scene pass's record of the scene too: the later steps read it, so an edit
+         * of it (emptied, cut short, a digit changed) renders the scene pass again */
+        char *info = xprintf("%s/iris_scene.txt", fr->dir);
+        const char *outs[2] = {image, info};
+        rc = rec_write(rec, &ps->key, t->trace, fr->dir, links, nl, outs, ps->kind == KIND_SCENE ? 2 : 1, t->start,
+                       err, errlen);
+        free(info);
         for (int i = 0; i < P->libs.n && i < 64; i++)
             free(lib[i]);
         free(links);
@@ -393,6 +398,12 @@ static void pass_finish(task *t, int status)
         /* A scene without Iris_Sun records nothing: an empty record says so. */
         if (rc == 1 && write_file_atomic(info, "", 0))
             rc = -1, snprintf(why, sizeof why, "cannot be written: %s", strerror(errno));
+        /* on its disk before the pass's record vouches for it (POV-Ray does not fsync) */
+        int fd = rc == 0 ? open(info, O_RDONLY | O_CLOEXEC) : -1;
+        if (rc == 0 && (fd < 0 || fsync(fd)))
+            rc = -1, snprintf(why, sizeof why, "cannot be flushed to its disk: %s", strerror(errno));
+        if (fd >= 0)
+            close(fd);
         if (rc < 0) {
             char *m = xprintf("the scene pass wrote a damaged %s (%s)", info, why);
             task_fail(m);

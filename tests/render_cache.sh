@@ -163,4 +163,22 @@ touch -r "$TMP/big/stamp" "$TMP/big/lib/colours.inc"
 render big2 "$TMP/big/scene.pov"
 check "a large include edited to its size and time: every pass renders again ($(to_render big2) of $npass)" test "$(to_render big2)" = $npass
 check "a large include edited to its size and time: the image changes" test "$(digest "$OUT/scene.png")" != "$prev"
+# The scene pass's record of the scene (iris_scene.txt), which the later steps read, is one
+# of its outputs by content: emptied, cut to its sun line, or one digit of the sun edited,
+# the scene pass renders again and the image is the one the scene makes (before, each was
+# taken: a sun of 1, 1, 1 or another sun, the image wrong).
+scene_in "$TMP/info" "<0.2, 0.5, 0.1>"
+render info0 "$TMP/info/scene.pov"
+good=$(digest "$OUT/scene.png")
+info=$(ls "$BANDS"/scene-*/32x24-*/iris_scene.txt | xargs ls -t | head -1)
+for how in emptied cut digit; do
+    case $how in
+    emptied) : >"$info" ;;
+    cut) sed -i '2,$d' "$info" ;;
+    digit) sed -i '1s/\(sun [0-9.]* [0-9.]* [0-9.]* [-0-9.]*\)[0-9] /\13 /' "$info" ;;
+    esac
+    render "info-$how" "$TMP/info/scene.pov"
+    check "iris_scene.txt $how: the scene pass renders again ($(grep -c '^pass scene: iris_scene.txt is not the one it wrote' "$TMP/info-$how.log") said so), the image the scene's" \
+        bash -c "grep -q '^pass scene: iris_scene.txt is not the one it wrote' '$TMP/info-$how.log' && test \"\$(sha256sum <'$OUT/scene.png' | cut -c1-16)\" = '$good'"
+done
 tap_status
