@@ -591,7 +591,10 @@ static int ends(const char *s, const char *suffix)
     return a >= b && strcmp(s + a - b, suffix) == 0;
 }
 
-/* Not a dependency: the kernel's files, the loader's, locales, shared libraries. */
+/* Not a dependency, by where the system keeps it (never by its name's shape: a scene in
+ * a folder "proj.so.1" is the scene's): the kernel's files, the loader's cache, locales and
+ * the C library's character set modules. Shared libraries are dependencies, by content, as
+ * POV-Ray's own program is (a library updated renders again). */
 static int system_file(const char *p)
 {
     static const char *const prefix[] = {"/proc/", "/sys/", "/dev/", "/etc/ld.so.", "/usr/lib/locale/",
@@ -599,12 +602,9 @@ static int system_file(const char *p)
     for (size_t i = 0; i < sizeof prefix / sizeof prefix[0]; i++)
         if (starts(p, prefix[i]))
             return 1;
-    if (!strcmp(p, "/etc/localtime") || strstr(p, "/gconv/") || ends(p, ".so"))
+    if (!strcmp(p, "/etc/localtime"))
         return 1;
-    for (const char *s = strstr(p, ".so."); s; s = strstr(s + 1, ".so."))
-        if (s[4] >= '0' && s[4] <= '9')
-            return 1;
-    return 0;
+    return (starts(p, "/usr/lib/") || starts(p, "/lib/")) && strstr(p, "/gconv/");
 }
 
 /* Whether relative path REL leaves its folder ("..", "a/../.."). */

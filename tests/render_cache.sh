@@ -181,4 +181,14 @@ for how in emptied cut digit; do
     check "iris_scene.txt $how: the scene pass renders again ($(grep -c '^pass scene: iris_scene.txt is not the one it wrote' "$TMP/info-$how.log") said so), the image the scene's" \
         bash -c "grep -q '^pass scene: iris_scene.txt is not the one it wrote' '$TMP/info-$how.log' && test \"\$(sha256sum <'$OUT/scene.png' | cut -c1-16)\" = '$good'"
 done
+# A scene in a folder whose name looks like a shared library's (proj.so.1): its files are
+# the scene's, recorded, and an edit renders again (before, every path with ".so.N" in it
+# was left out of the records: "up to date" with the old image).
+scene_in "$TMP/proj.so.1" "<0.2, 0.5, 0.1>"
+render so0 "$TMP/proj.so.1/scene.pov"
+before=$(digest "$OUT/scene.png")
+printf '#declare Ground = rgb %s;\n' "<0.7, 0.2, 0.1>" >"$TMP/proj.so.1/lib/colours.inc"
+render so1 "$TMP/proj.so.1/scene.pov"
+check "a scene in a folder named proj.so.1: an edit of its include renders again ($(to_render so1) passes) and changes the image" \
+    bash -c "[ '$(to_render so1)' -gt 0 ] && test \"\$(sha256sum <'$OUT/scene.png' | cut -c1-16)\" != '$before'"
 tap_status

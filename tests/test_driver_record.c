@@ -158,15 +158,17 @@ static void make_trace(void)
     FILE *t = fopen(P("trace.log"), "w");
     if (!t)
         bail("trace.log");
-    const char *sys[] = {"/etc/ld.so.cache", "/lib/x86_64-linux-gnu/libc.so.6", "/usr/lib/locale/C.utf8/LC_CTYPE",
+    /* system files, by where the system keeps them (a library is not one: plugin.so below) */
+    const char *sys[] = {"/etc/ld.so.cache", "/usr/lib/locale/C.utf8/LC_CTYPE",
                          "/usr/lib/x86_64-linux-gnu/gconv/gconv-modules.cache", "/proc/self/maps", "/dev/urandom",
-                         "/etc/localtime", "/usr/share/locale/locale.alias", P("lib/plugin.so")};
+                         "/etc/localtime", "/usr/share/locale/locale.alias"};
     for (size_t i = 0; i < sizeof sys / sizeof sys[0]; i++)
         op(t, "100 openat(AT_FDCWD, ", sys[i], ", O_RDONLY|O_CLOEXEC) = 3");
     op(t, "100 openat(AT_FDCWD, ", "povray.ini", ", O_RDONLY) = 3");
     op(t, "100 openat(AT_FDCWD, ", P("work/povray.ini"), ", O_RDONLY) = 3");
     op(t, "100 openat(AT_FDCWD, ", "in/scene.pov", ", O_RDONLY) = 4");
     op(t, "100 openat(AT_FDCWD, ", "in/scene.pov", ", O_RDONLY) = 4");
+    op(t, "100 openat(AT_FDCWD, ", P("lib/plugin.so"), ", O_RDONLY|O_CLOEXEC) = 3");
     op(t, "100 openat(AT_FDCWD, ", "in/dir/inc.inc", ", O_RDONLY <unfinished ...>");
     op(t, "101 openat(AT_FDCWD, ", P("lib/abs.inc"), ", O_RDONLY) = 5");
     op(t, "102 openat(AT_FDCWD, ", "in/tables/gone.inc", ", O_RDONLY <unfinished ...>");
@@ -397,6 +399,7 @@ static void test_write(void)
     strcat(expect, "iris record 1\nkey povray 3.7.0.10 unix\nkey size 320x240\nkey options +A0.3 Declare=X=1\n");
     strcat(expect, line_for(l, sizeof l, "output", hash_of("image v1"), image_path()));
     strcat(expect, line_for(l, sizeof l, "read", hash_of("#include \"inc.inc\"\nsphere { 0, 1 }\n"), P("src/scene.pov")));
+    strcat(expect, line_for(l, sizeof l, "read", hash_of("not really a library\n"), P("lib/plugin.so")));
     strcat(expect, line_for(l, sizeof l, "read", hash_of("#declare B = 3;\n"), P("lib/abs.inc")));
     strcat(expect, line_for(l, sizeof l, "read", hash_of("#declare A = 1;\n"), P("src/inc.inc")));
     strcat(expect, line_for(l, sizeof l, "read", hash_of("#declare T = 2;\n"), P("tables/t.inc")));
@@ -408,9 +411,9 @@ static void test_write(void)
     char *got = slurp(record_path(), NULL);
     int same = got && !strcmp(got, expect);
     tap_ok(same, "the record: key lines, the image, each file read once in the log's order (an interrupted call "
-                 "where it resumed, links mapped to their targets, a weird name escaped), each absent path; "
-                 "no system file, folder, file also written, unknown link, working-folder file, failed or "
-                 "unfinished call");
+                 "where it resumed, links mapped to their targets, a weird name escaped, a library by content), "
+                 "each absent path; no system file, folder, file also written, unknown link, working-folder file, "
+                 "failed or unfinished call");
     if (!same)
         printf("# expected:\n%s# got:\n%s", expect, got ? got : "(nothing)\n");
     free(got);
@@ -679,7 +682,8 @@ static void test_reads(void)
 
 static void test_strace(void)
 {
-    const char *what = "a real strace run of cat records the file it read, no library or locale, and is up to date";
+    const char *what = "a real strace run of cat records the file it read and its C library, no locale, and is up to "
+                       "date";
     char cmd[PATH_MAX * 4], err[512] = "", why[512] = "";
     const char *log = P("work2/strace.log"), *file = P("catme.txt");
     int ran = 0;
@@ -702,7 +706,7 @@ static void test_strace(void)
     char *rec = slurp(P("work2/cat.rec"), NULL), l[PATH_MAX * 5];
     line_for(l, sizeof l, "read", hash_of("cat me\n"), file);
     last_rc = rec_why(P("work2/cat.rec"), &k, outs, 1, NULL, why, sizeof why);
-    tap_ok(rc == 0 && rec && strstr(rec, l) && !strstr(rec, ".so") && !strstr(rec, "locale") && last_rc == 0,
+    tap_ok(rc == 0 && rec && strstr(rec, l) && strstr(rec, "/libc.so") && !strstr(rec, "locale") && last_rc == 0,
            "%s (%s)", what, rc ? err : last_rc ? why : "ok");
     free(rec);
     rec_key_free(&k);
