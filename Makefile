@@ -226,8 +226,10 @@ $(OBJ)/compositor/image_native.o: compositor/image_native.c compositor/*.h | $(O
 	$(CC) $(CFLAGS) $(NATIVE_CFLAGS) -c -o $@ $<
 COMPOSITOR_CORE = $(filter-out $(OBJ)/compositor/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/compositor/image_dl.o \
                   $(OBJ)/compositor/image_native.o
-$(BIN)/compositor: $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(BIN)/iris_image_io.so | $(BIN)
-	$(CC) $(LDFLAGS) -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(LDLIBS) -ldl $(NATIVE_LIBS)
+# The compositor's own fopen and open wrapped (readlog.c): it lists every file it read.
+$(BIN)/compositor: $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(OBJ)/compositor/readlog.o $(BIN)/iris_image_io.so | $(BIN)
+	$(CC) $(LDFLAGS) -Wl,--wrap=fopen,--wrap=open -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o \
+	    $(OBJ)/compositor/readlog.o $(LDLIBS) -ldl $(NATIVE_LIBS)
 
 $(OBJ)/compositor/image_io.pic.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
 	$(CXX) $(CXXFLAGS) -fPIC -c -o $@ $<

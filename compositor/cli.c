@@ -80,6 +80,7 @@ void cli_usage(FILE *f)
           "                      filmic (highlights rolled off, the channels' ratios kept);\n"
           "                      the EXR is linear either way\n"
           "  --xyz               write CIE XYZ instead of linear sRGB into the EXR\n"
+          "  --reads FILE        at the end, every file it read (one absolute path a line)\n"
           "  --weights FILE      write the per-band weights (CSV: XYZ, display sRGB); with no\n"
           "                      --png/--exr no images are needed\n"
           "  --gamut FILE        write the sRGB primaries and white as CIE xy (CSV)\n"
@@ -265,6 +266,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "grey-phi", required_argument, NULL, 'F' }, { "grey-phi-water", required_argument, NULL, 'I' },
         { "droplet-phi", required_argument, NULL, 'J' },
         { "sun-elevation", required_argument, NULL, 'Z' }, { "atmosphere", required_argument, NULL, 'M' },
+        { "reads", required_argument, NULL, 'T' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
@@ -291,6 +293,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'd': o->d65_path = optarg; break;
         case 'z': o->xyz_out = 1; break;
         case 'w': o->weights = optarg; break;
+        case 'T': o->reads = optarg; break;
         case 'g': o->gamut = optarg; break;
         case 'r': o->repair = 1; break;
         case 'q': o->quiet = 1; break;

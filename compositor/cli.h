@@ -8,6 +8,7 @@
 
 typedef struct {
     const char *bands_path, *cmf_path, *d65_path, *illuminant, *png, *exr, *weights, *gamut;
+    const char *reads; /* --reads: every file read, one a line, written at the end (readlog.c) */
     const char *scene, *base, *grey, *grey_water, *droplet, *compose, *rain_out;
     double exposure_ev, sun[3];
     double water_cos; /* the sun's incidence on the water, cosine (--water-cos), or -1 */

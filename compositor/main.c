@@ -27,6 +27,7 @@
 #include "csv.h"
 #include "image_io.h"
 #include "phase.h"
+#include "readlog.h"
 #include "rain.h"
 #include "working.h"
 #include "../common/fresnel.h"
@@ -754,7 +755,9 @@ static int write_atomic(const char *path, const Image *img, const ImageAttribute
         return EXIT_IO;
     }
     snprintf(tmp, tmplen, "%s/out%s", tdir, dot && (!slash || dot > slash) ? dot : "");
-    if (image_write(tmp, img, a, na, err, sizeof err) != 0) {
+    int wrc = image_write(tmp, img, a, na, err, sizeof err);
+    readlog_forget(tmp); /* read back by the writer, if at all: its own output */
+    if (wrc != 0) {
         unlink(tmp);
         rmdir(tdir);
         tmp[0] = tdir[0] = '\0';
@@ -1123,6 +1126,8 @@ int main(int argc, char **argv)
     free(az.psi_deg);
     if (!rc && images)
         rc = write_outputs(&o, &bands, &col, &res);
+    if (!rc && o.reads && readlog_write(o.reads) != 0)
+        rc = io_fail("cannot write '%s': %s", o.reads);
     if (!rc && !o.quiet && images)
         printf("compositor: %d bands, %dx%d, illuminant %s -> %s%s%s\n", bands.count, res.w, res.h, col.illum_name,
                o.png ? o.png : "", o.png && o.exr ? " " : "", o.exr ? o.exr : "");

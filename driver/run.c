@@ -590,8 +590,29 @@ static void frame_finish(task *t, int status)
         free(bt);
         free(txt);
     }
+    /* Every file the compositor read, as it listed them (compositor/readlog.c), besides
+     * those the plan knows it reads */
+    char *rl = xprintf("%s/composite.reads", fr->dir), *lines = read_file(rl, NULL);
+    for (char *l = lines, *nl; l && *l; l = nl ? nl + 1 : l + strlen(l)) {
+        nl = strchr(l, '\n');
+        if (nl)
+            *nl = '\0';
+        if (*l == '/')
+            args_push(&t->reads, l);
+    }
+    int listed = lines != NULL;
+    free(lines);
+    if (!listed) {
+        char *m = xprintf("the compositor left no list of what it read (%s): its step is not recorded", rl);
+        fprintf(stderr, "render: %s\n", m);
+        free(m);
+    }
+    unlink(rl);
+    free(rl);
     char *rec = frame_record(fr);
-    if (rec_write_files(rec, &t->key, (const char *const *)t->reads.v, t->reads.n, (const char *const *)t->outs.v,
+    if (!listed)
+        unlink(rec);
+    else if (rec_write_files(rec, &t->key, (const char *const *)t->reads.v, t->reads.n, (const char *const *)t->outs.v,
                         t->outs.n, t->start, err, sizeof err))
         fprintf(stderr, "render: the compositing's record is not kept (%s): it runs again next time\n", err);
     free(rec);

@@ -191,4 +191,14 @@ printf '#declare Ground = rgb %s;\n' "<0.7, 0.2, 0.1>" >"$TMP/proj.so.1/lib/colo
 render so1 "$TMP/proj.so.1/scene.pov"
 check "a scene in a folder named proj.so.1: an edit of its include renders again ($(to_render so1) passes) and changes the image" \
     bash -c "[ '$(to_render so1)' -gt 0 ] && test \"\$(sha256sum <'$OUT/scene.png' | cut -c1-16)\" != '$before'"
+# The compositing's record holds every file the compositor read, as it listed them
+# (compositor/readlog.c), by content: the CIE tables and illuminant of data/ among them
+# (before, a list kept by hand missed them: an edited data/cie_d65_1nm.csv gave the old
+# image with TABLES= given).
+rec=$(ls -t "$BANDS"/scene-*/32x24-*/composite.rec | head -1)
+for f in cie1931_2deg_1nm.csv cie_d65_1nm.csv; do
+    h=$(sha256sum <"$ROOT/data/$f" | cut -d' ' -f1)
+    check "the compositing's record has data/$f by its content" grep -qx "read $h $ROOT/data/$f" "$rec"
+done
+check "... and none of the compositor's own staged outputs" bash -c "! grep -q '/\\.scene\\.[a-z]*\\.tmp' '$rec'"
 tap_status
