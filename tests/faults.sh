@@ -71,7 +71,7 @@ printf 'sun garbage\n' >"$w/iris_scene.txt"
 B=$TMP/b4 render four2
 rc=$?
 check "a damaged iris_scene.txt: the scene pass renders again (exit $rc: $(grep -o 'pass scene: .*' "$TMP/four2.log" | head -1))" \
-    bash -c "[ $rc = 0 ] && grep -q 'pass scene: its record of the scene (iris_scene.txt) is damaged' '$TMP/four2.log'"
+    bash -c "[ $rc = 0 ] && grep -q 'pass scene: iris_scene.txt is not the one it wrote' '$TMP/four2.log'"
 check "... and the image is the scene's, its sun as the scene says" same four2 ref
 
 # 5. An illuminant of zeros: refused before any pass, no NaN image.

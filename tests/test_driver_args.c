@@ -663,21 +663,22 @@ static void test_make_vars(void)
     free(t);
 
     t = printed(opt_print_make_args, &lines);
-    tap_ok(lines == vars + 1, "make args: a line per setting and the first (%d)", lines);
-    tap_ok(starts(t, "IRIS_ARGS = \\\n\t--scene=\"$$IRIS_SCENE_ARG\" \\\n\t--width=$(W) \\\n"),
-           "make args: the definition, scene from IRIS_SCENE_ARG");
-    tap_ok(has_line(t, "\t--out=\"$(OUT)\" \\") && has_line(t, "\t--illuminant=\"$(ILLUMINANT)\" \\") &&
-               has_line(t, "\t--mode=$(MODE) \\") && has_line(t, "\t--rain-only=$(RAIN_ONLY) \\") &&
-               has_line(t, "\t--bands-dir=\"$(BANDS)\" \\"),
-           "make args: paths and text quoted, the rest not");
-    size_t n = strlen(t), tail = strlen(" \\\n\t$(DECLARES)\n");
-    tap_ok(n > tail && !strcmp(t + n - tail, " \\\n\t$(DECLARES)\n") && !strstr(t, "--declares"),
-           "make args: $(DECLARES) last, without a backslash");
+    /* unexport, an export a setting, IRIS_ARGS, an argument a setting */
+    tap_ok(lines == 2 * vars + 2, "make args: a line per setting twice, the unexport and the definition (%d)", lines);
+    tap_ok(starts(t, "unexport SCENE W H AA OUT NAME ") && has_line(t, "export IRIS_ARG_SCENE := $(value SCENE)") &&
+               has_line(t, "export IRIS_ARG_OUT := $(value OUT)") && strstr(t, "IRIS_ARGS = \\\n\t--scene=\"$$IRIS_ARG_SCENE\" \\\n"),
+           "make args: the settings not exported themselves, each exported unexpanded as IRIS_ARG_*, scene first");
+    tap_ok(has_line(t, "\t--out=\"$$IRIS_ARG_OUT\" \\") && has_line(t, "\t--width=\"$$IRIS_ARG_W\" \\") &&
+               has_line(t, "\t--mode=\"$$IRIS_ARG_MODE\" \\") && !strstr(t, "$(OUT)") && !strstr(t, "$(W)"),
+           "make args: every argument from the environment, quoted, none pasted by make");
+    size_t n = strlen(t), tail = strlen(" \\\n\t--declares=\"$$IRIS_ARG_DECLARES\"\n");
+    tap_ok(n > tail && !strcmp(t + n - tail, " \\\n\t--declares=\"$$IRIS_ARG_DECLARES\"\n"),
+           "make args: --declares last, without a backslash");
     all = 1;
     for (int i = 0; i < OPT_COUNT; i++) {
         char want[64];
         snprintf(want, sizeof want, "\t--%s=", opt_table[i].name);
-        all &= i == OPT_DECLARES || strstr(t, want) != NULL;
+        all &= !opt_table[i].make_var || strstr(t, want) != NULL;
     }
     tap_ok(all, "make args: every setting");
     free(t);

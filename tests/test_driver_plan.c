@@ -69,23 +69,26 @@ static void put(char *path, const char *text)
     free(path);
 }
 
-/* A record for pass ps as a render would leave it: its image and the scene as read. */
+/* A record for pass ps as a render would leave it: its image (and the scene pass its
+ * iris_scene.txt, which must be written first) and the scene as read. */
 static void fake_record(const plan_frame *fr, const plan_pass *ps)
 {
     char *img = plan_pass_image(fr, ps), *rec = xprintf("%s/%s.rec", fr->dir, ps->name);
+    char *info = xprintf("%s/iris_scene.txt", fr->dir);
     write_text(img, "an image");
     const char *reads[1] = {NULL};
     char *scene = xprintf("%s/s.pov", dir);
     reads[0] = scene;
-    const char *outs[1] = {img};
+    const char *outs[2] = {img, info};
     char err[256];
     struct timespec start;
     clock_gettime(CLOCK_REALTIME, &start);
     start.tv_sec += 10; /* nothing here changed while it "ran" */
-    rec_write_files(rec, &ps->key, reads, 1, outs, 1, start, err, sizeof err);
+    rec_write_files(rec, &ps->key, reads, 1, outs, ps->kind == KIND_SCENE ? 2 : 1, start, err, sizeof err);
     free(img);
     free(rec);
     free(scene);
+    free(info);
 }
 
 static void test_fast(void)
@@ -248,9 +251,9 @@ static void test_decide(void)
     tap_ok(p.todo == 5 && p.maybe == 1, "nothing rendered: 5 passes to render and 1 if there is water (%d, %d)", p.todo, p.maybe);
     const plan_pass *g = find(&p.frame[0], "pass_grey");
     tap_ok(g->why && !strcmp(g->why, "not rendered yet") && g->after_scene, "... each 'not rendered yet', waiting for the scene pass (no cache known)");
+    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\n");
     for (int k = 0; k < p.frame[0].npass; k++)
         fake_record(&p.frame[0], &p.frame[0].pass[k]);
-    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\n");
     plan_free(&p);
     base_plan(&p, 1);
     plan_build(&p);
@@ -259,7 +262,7 @@ static void test_decide(void)
     put(xprintf("%s/iris_scene.txt", p.work), "sun garbage\n");
     plan_decide(&p);
     const plan_pass *s = find(&p.frame[0], "pass_scene");
-    tap_ok(p.todo == 1 && s->why && strstr(s->why, "iris_scene.txt) is damaged"), "a damaged iris_scene.txt: the scene pass alone renders (%s)", s->why ? s->why : "-");
+    tap_ok(p.todo == 1 && s->why && strstr(s->why, "iris_scene.txt is not the one it wrote"), "a damaged iris_scene.txt: the scene pass alone renders (%s)", s->why ? s->why : "-");
     g = find(&p.frame[0], "pass_grey");
     tap_ok(!g->after_scene, "... and nothing else waits for it, having nothing to render");
     put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\n");
@@ -294,9 +297,9 @@ static void test_rainless(void)
     const plan_pass *g = find(&p.frame[0], "pass_grey"), *s = find(&p.frame[0], "pass_scene");
     tap_ok(g && g->if_scene && s && !s->if_scene && p.todo == 1,
            "no rain named, nothing rendered: the scene pass renders, the rain passes wait for it (%d to render)", p.todo);
+    put(xstrdup(info), "sun 1 1 1 0 0.5 -1\nrain 0\n");
     for (int k = 0; k < p.frame[0].npass; k++)
         fake_record(&p.frame[0], &p.frame[0].pass[k]);
-    put(xstrdup(info), "sun 1 1 1 0 0.5 -1\nrain 0\n");
     plan_free(&p);
     base_plan(&p, 1);
     p.rain_hint = 1; /* even where its text names one (a comment, a macro never called) */
