@@ -5,6 +5,7 @@
  * many libraries it pulls in), which the compositor's option check and its table-only
  * runs (--weights, --gamut) do not need. The OpenImageIO side (image_io.cpp) is built as
  * the plugin iris_image_io.so beside the compositor, and opened on demand. */
+#define _DEFAULT_SOURCE /* realpath, mkdtemp, symlink */
 #define _POSIX_C_SOURCE 200809L
 #include "image_io.h"
 #include "image_native.h"
@@ -57,13 +58,38 @@ static int load(char *err, size_t errlen)
     return 0;
 }
 
+/* OpenImageIO takes a '?' in a file's name for the start of its options ("a.exr?opt"):
+ * such a file is read through a link of a plain name ("in" and its extension) in a folder
+ * of its own (mkdtemp, under $TMPDIR or /tmp), any name POV-Ray accepts working. */
+static int read_plain_name(const char *path, Image *img, char *err, size_t errlen)
+{
+    const char *t = getenv("TMPDIR"), *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
+    char dir[PATH_MAX], link[PATH_MAX + 64];
+    char *full = realpath(path, NULL);
+    if (!full || snprintf(dir, sizeof dir, "%s/iris-image.XXXXXX", t && *t == '/' ? t : "/tmp") >= (int)sizeof dir ||
+        !mkdtemp(dir)) {
+        snprintf(err, errlen, "cannot read '%s': %s", path, full ? "no folder for a link to it" : "it is not there");
+        free(full);
+        return -1;
+    }
+    snprintf(link, sizeof link, "%s/in%s", dir, dot && (!slash || dot > slash) && !strchr(dot, '?') ? dot : "");
+    int rc = symlink(full, link) ? (snprintf(err, errlen, "cannot read '%s': no link to it", path), -1)
+                                 : read_fn(link, img, err, errlen);
+    unlink(link);
+    rmdir(dir);
+    free(full);
+    return rc;
+}
+
 int image_read(const char *path, Image *img, char *err, size_t errlen)
 {
     int rc = native_read(path, img, err, errlen);
     if (rc != NATIVE_NO)
         return rc ? -1 : 0;
     memset(img, 0, sizeof *img);
-    return load(err, errlen) ? -1 : read_fn(path, img, err, errlen);
+    if (load(err, errlen))
+        return -1;
+    return strchr(path, '?') ? read_plain_name(path, img, err, errlen) : read_fn(path, img, err, errlen);
 }
 
 void image_free(Image *img)

@@ -115,9 +115,11 @@ render a "$S"
 check "and the first one is still cached (0 to render), its image back" \
     test "$(to_render a)" = 0 -a "$(digest "$OUT/scene.png")" = "$img_a" -a "$img_a" != "$img_b"
 check "NAME= names the output" bash -c "NAME=blue '$ROOT/tests/render.sh' '$TMP/b/scene.pov' 32 24 >/dev/null 2>&1 && test \"\$(sha256sum <'$OUT/blue.png' | cut -c1-16)\" = $img_b"
+check "NAME= with a '?' names the output (before, every render failed)" bash -c "NAME='blue?' '$ROOT/tests/render.sh' '$TMP/b/scene.pov' 32 24 >/dev/null 2>&1 && test \"\$(sha256sum <'$OUT/blue?.png' | cut -c1-16)\" = $img_b"
 
-# Any path: each renders (POV-Ray reads it through the pass folder's links).
-for n in "my rainbow" "it's" 'cost$5' "grün" 'say "hi"'; do
+# Any path: each renders (POV-Ray reads it through the pass folder's links; a '?', which
+# OpenImageIO takes for its options, read through a plain name).
+for n in "my rainbow" "it's" 'cost$5' "grün" 'say "hi"' 'what?' 'a*b[1]'; do
     d="$TMP/paths/$n dir"
     scene_in "$d" "<0.5, 0.5, 0.5>"
     mv "$d/scene.pov" "$d/$n.pov"
