@@ -942,7 +942,9 @@ static int read_hash(const char *path, struct timespec start, char hex[REC_HASH_
         return 1;
     if (!S_ISREG(st.st_mode))
         return 0;
-    if (since(st.st_mtim, start) || since(st.st_ctim, start) || hash_stat(path, &st, hex))
+    /* by its change time alone: the kernel sets it on every change, where a modification
+     * time may be set anywhere (one in the future would render every pass every time) */
+    if (since(st.st_ctim, start) || hash_stat(path, &st, hex))
         memcpy(hex, zero_hash, REC_HASH_HEX);
     return 1;
 }

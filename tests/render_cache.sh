@@ -203,4 +203,11 @@ for f in cie1931_2deg_1nm.csv cie_d65_1nm.csv; do
     check "the compositing's record has data/$f by its content" grep -qx "read $h $ROOT/data/$f" "$rec"
 done
 check "... and none of the compositor's own staged outputs" bash -c "! grep -q '/\\.scene\\.[a-z]*\\.tmp' '$rec'"
+# An include whose modification time is in the future (a clock set wrong, an archive's
+# dates): recorded once, up to date after (before, every pass rendered every time).
+scene_in "$TMP/future" "<0.2, 0.5, 0.1>"
+touch -d '+2 days' "$TMP/future/lib/colours.inc"
+render fut0 "$TMP/future/scene.pov"
+render fut1 "$TMP/future/scene.pov"
+check "an include dated two days ahead: the next render has nothing to render ($(to_render fut1))" test "$(to_render fut1)" = 0
 tap_status
