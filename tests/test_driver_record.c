@@ -490,9 +490,10 @@ static void test_write_files(void)
     const char *future[] = {P("lib/future.inc")};
     rc = rec_write_files(P("work2/future.rec"), &k, future, 1, outs, 1, now(), err, sizeof err);
     got = slurp(P("work2/future.rec"), NULL);
-    line_for(l, sizeof l, "read", "0000000000000000000000000000000000000000000000000000000000000000", future[0]);
+    line_for(l, sizeof l, "read", hash_of("from the future\n"), future[0]);
     tap_ok(rc == 0 && got && strstr(got, l),
-           "a file whose content time is ahead of the start (its change time before it) gets the zero hash");
+           "a file whose content time is ahead of the start (its change time before it) gets its hash: a change "
+           "is told by the change time, which no one can set (a clock set wrong rendered every time)");
     free(got);
     puts_file(P("lib/just.inc"), "just made\n");
     struct timespec pause = {0, 40000000};
