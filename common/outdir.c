@@ -3,10 +3,13 @@
 #include "outdir.h"
 #include "interrupt.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 static char *join(const char *dir, const char *name)
@@ -88,6 +91,51 @@ void outdir_guard_signals(OutDir *d)
     interrupt_guard(remove_guarded);
 }
 
+/* A staging folder's files, then itself (nothing in it is a folder). */
+static void remove_tree(const char *dir)
+{
+    DIR *dd = opendir(dir);
+    for (struct dirent *e; dd && (e = readdir(dd));) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+            continue;
+        char *f = join(dir, e->d_name);
+        if (f)
+            unlink(f);
+        free(f);
+    }
+    if (dd)
+        closedir(dd);
+    rmdir(dir);
+}
+
+/* The staging folders of tablegens killed outright (kill -9: no handler ran) in out:
+ * ".tablegen-PID-XXXXXX" whose process is gone, and those of older tablegens
+ * (".tablegen-XXXXXX", no PID) untouched for a day. */
+static void remove_stale(const char *out)
+{
+    DIR *dd = opendir(out);
+    time_t now = time(NULL);
+    for (struct dirent *e; dd && (e = readdir(dd));) {
+        if (strncmp(e->d_name, ".tablegen-", 10))
+            continue;
+        char *f = join(out, e->d_name), *end;
+        struct stat st;
+        long pid = strtol(e->d_name + 10, &end, 10);
+        int stale = 0;
+        if (f && lstat(f, &st) == 0 && S_ISDIR(st.st_mode) && st.st_uid == geteuid()) {
+            if (end != e->d_name + 10 && *end == '-' && pid > 0)
+                stale = pid != (long)getpid() && kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+            else
+                stale = now - st.st_mtime > 86400;
+        }
+        if (stale)
+            remove_tree(f);
+        free(f);
+    }
+    if (dd)
+        closedir(dd);
+}
+
 int outdir_begin(OutDir *d, const char *out, char *err, size_t errlen)
 {
     memset(d, 0, sizeof *d);
@@ -97,7 +145,10 @@ int outdir_begin(OutDir *d, const char *out, char *err, size_t errlen)
         outdir_abort(d);
         return -1;
     }
-    d->staging = join(out, ".tablegen-XXXXXX");
+    remove_stale(out);
+    char name[64];
+    snprintf(name, sizeof name, ".tablegen-%ld-XXXXXX", (long)getpid());
+    d->staging = join(out, name);
     if (!d->staging || !mkdtemp(d->staging)) {
         snprintf(err, errlen, "cannot write to output folder '%s': %s", out, strerror(errno));
         free(d->staging);

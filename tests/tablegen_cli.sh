@@ -77,6 +77,17 @@ check "another seed gives other jitter" bash -c "! cmp -s '$TMP/good/droplet.csv
 check "--band 550 gives the 550 nm band of the full set" \
     bash -c "diff <(grep '^550,' '$TMP/good/droplet.csv') <(tail -n +2 '$TMP/one/droplet.csv')"
 check "no staging folders are left behind" bash -c "! ls -a '$TMP/good' '$TMP/one' | grep -q tablegen-"
+# The staging folders of tablegens killed outright (kill -9) are removed by the next run
+# into that folder: its PID's process gone, or (an older tablegen's, no PID) a day old;
+# a running one's kept.
+sh -c 'exit 0' & dead=$!
+wait "$dead"
+mkdir -p "$TMP/stale/.tablegen-$dead-abcdef" "$TMP/stale/.tablegen-XyZ123" "$TMP/stale/.tablegen-$$-livexx"
+touch "$TMP/stale/.tablegen-$dead-abcdef/droplet.csv"
+touch -d '-2 days' "$TMP/stale/.tablegen-XyZ123"
+"$TG" $fast --band 550 --out "$TMP/stale" --quiet
+check "a killed tablegen's staging folders removed by the next run, a running one's kept ($(ls -A "$TMP/stale" | grep tablegen- | tr '\n' ' '))" \
+    test "$(ls -A "$TMP/stale" | grep tablegen-)" = ".tablegen-$$-livexx"
 
 # Wave-optics tables: deterministic too, recorded as such, and the geometric columns nan.
 wave="--model mie --sizes gamma --radius 15 --width 0.05 --radii 8 --step 60 --lambda-samples 2"
