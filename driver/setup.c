@@ -29,15 +29,28 @@
 #define IRIS_ROOT "."
 #endif
 
+/* One line on stderr, "render: " and the message, its control bytes (a binary INI
+ * file's, a name's) shown escaped as \xNN: nothing in a bad input drives the terminal. */
 int die(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
+    char *m = NULL;
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    va_start(ap, fmt);
+    if (n >= 0 && (m = malloc((size_t)n + 1)))
+        vsnprintf(m, (size_t)n + 1, fmt, ap);
+    va_end(ap);
     fflush(stdout);
     fputs("render: ", stderr);
-    vfprintf(stderr, fmt, ap);
+    for (const unsigned char *c = (const unsigned char *)(m ? m : fmt); *c; c++)
+        if (*c < 0x20 || *c == 0x7f)
+            fprintf(stderr, "\\x%02x", *c);
+        else
+            fputc(*c, stderr);
     fputc('\n', stderr);
-    va_end(ap);
+    free(m);
     exit(2);
 }
 

@@ -168,6 +168,10 @@ expect render 2 "SS=9" -- env SS=9 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "RAIN_ONLY=maybe" -- env RAIN_ONLY=maybe $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "JOBS zero" -- env JOBS=0 $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "AA not a number" -- env AA=fine OUT="$TMP/new" "$RD" "$ROOT/scenes/meadow.pov" 16 12
+printf 'Width=\001\002\033[31mred\n' >"$TMP/binary.ini"
+expect render 2 "an INI file of control bytes" -- env OUT="$TMP/new" "$BIN/iris" "$TMP/binary.ini" +I"$ROOT/scenes/meadow.pov"
+check "... its bytes shown escaped, none sent to the terminal ($(cat -v "$TMP/stderr" | cut -c1-100))" \
+    bash -c "grep -q 'x1b\\[31mred' '$TMP/stderr' && ! LC_ALL=C grep -q \$'[\\x01-\\x08\\x0b-\\x1f]' '$TMP/stderr'"
 expect render 2 "POV-Ray not installed (PATH without povray)" -- env PATH="$TMP/nopov" $r "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "an unwritable output folder" -- env OUT=/proc/iris-out AA=0 "$RD" "$ROOT/scenes/meadow.pov" 16 12
 expect render 2 "tables from an older tablegen (format 0)" -- env TABLES="$TMP/oldtables" $r "$ROOT/scenes/meadow.pov" 16 12
