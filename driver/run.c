@@ -11,6 +11,7 @@
 #include <string.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -228,14 +229,30 @@ static void task_fail(const char *msg)
         fail_msg = xstrdup(msg);
 }
 
+/* The free bytes on the disk of folder dir (-1: not known). */
+static long long free_bytes(const char *dir)
+{
+    struct statvfs v;
+    return statvfs(dir, &v) ? -1 : (long long)v.f_bavail * (long long)v.f_frsize;
+}
+
 static void pov_failed(task *t)
 {
     povlog l = {0};
     povlog_read(&l, t->log, P->scene, P->root);
     const char *why = povlog_first_error(&l);
     char *base = path_base(P->scene);
-    char *msg = why ? xprintf("POV-Ray failed on %s (pass %s): %s", base, pass_of(t)->label, why)
-                    : xprintf("POV-Ray failed on %s (pass %s): see %s", base, pass_of(t)->label, t->log);
+    plan_frame *fr = frame_of(t);
+    long long left = free_bytes(fr->dir);
+    /* a full disk under the band folder: POV-Ray only says its render halted */
+    char *msg = left >= 0 && left < (1LL << 20)
+                    ? xprintf("POV-Ray failed on %s (pass %s): the band folder's disk is full (%lld KiB free on it, "
+                              "under %s): free space there, or give the passes another folder with BANDS= "
+                              "(--bands-dir)%s%s",
+                              base, pass_of(t)->label, left / 1024, fr->dir, why ? "; POV-Ray said: " : "",
+                              why ? why : "")
+                : why ? xprintf("POV-Ray failed on %s (pass %s): %s", base, pass_of(t)->label, why)
+                      : xprintf("POV-Ray failed on %s (pass %s): see %s", base, pass_of(t)->label, t->log);
     task_fail(msg);
     free(msg);
     free(base);
@@ -323,9 +340,14 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
 
 /* strace could not run POV-Ray at all (no ptrace here, no strace, a stand-in that fails):
  * it failed and logged no open, where POV-Ray's own start opens its libraries. */
+static long long free_bytes(const char *dir);
+
 static int strace_failed(const task *t, int status)
 {
-    return t->traced && !(WIFEXITED(status) && WEXITSTATUS(status) == 0) && file_size(t->trace) <= 0;
+    /* (not where the band folder's disk is full: strace could not write its log there) */
+    long long left = free_bytes(frame_of(t)->dir);
+    return t->traced && !(WIFEXITED(status) && WEXITSTATUS(status) == 0) && file_size(t->trace) <= 0 &&
+           !(left >= 0 && left < (1LL << 20));
 }
 
 /* POV-Ray gave up starting its render threads: nothing parsed, the pass is started again. */

@@ -311,6 +311,14 @@ if [ "$(id -u)" = 0 ] && mkdir -p "$TMP/full" && mount -t tmpfs -o size=64k tmpf
             bash -c "[ \"\$(cat '$TMP/full/out.$ext')\" = good ] && [ \"\$(ls -A '$TMP/full' | sort | tr '\n' ' ')\" = 'fill out.$ext ' ]"
         rm -f "$TMP/full/fill" "$TMP/full/out.$ext"
     done
+    # A full disk under the band folder: named as one, with its free space (before, POV-Ray's
+    # "Frontend halted render", or "strace cannot trace" when its log could not be written).
+    dd if=/dev/zero of="$TMP/full/fill" bs=1k 2>/dev/null
+    OUT="$TMP/fullout" BANDS="$TMP/full" AA=0 "$RD" "$ROOT/tests/scenes/rainbow.pov" 48 36 >"$TMP/fullb.log" 2>&1
+    rc=$?
+    check "a full disk under the band folder (exit $rc): iris's last line says so, with its free space ($(tail -1 "$TMP/fullb.log" | cut -c1-110))" \
+        bash -c "[ $rc != 0 ] && tail -1 '$TMP/fullb.log' | grep -q \"the band folder's disk is full ([0-9]* KiB free on it\" && ! grep -q 'strace cannot trace' '$TMP/fullb.log'"
+    rm -rf "$TMP/full"/*
     umount "$TMP/full"
 else
     skip "disk full while the compositor writes" "mounting a tmpfs needs root (and a kernel that lets this container mount)"
