@@ -155,13 +155,14 @@ IRIS_ARGS = \
 # in scenes/, e.g. SCENE=fogbow) reaches iris through the environment, unexpanded and
 # unsplit: nothing in a setting runs (make's $(shell ...) and the shell's `...` alike).
 
-.PHONY: all tables test check bench corpus clean deps render movie figures fuzz
+.PHONY: all tables test check bench corpus clean deps render movie figures fuzz fuzz-targets
 
 # libFuzzer targets (clang): every parser Iris owns. make fuzz runs each FUZZ_SECONDS.
 FUZZ_SECONDS ?= 60
 FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase
+FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase \
+               driver_cmdline driver_ini sceneinfo record
 fuzz_options_SRC = tablegen/options.c tablegen/sizes.c tablegen/dropshape.c common/fail.c common/sunlight.c common/cie.c common/bands.c
 fuzz_compositor_cli_SRC = compositor/cli.c compositor/working.c common/fail.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
@@ -170,10 +171,15 @@ fuzz_cie_SRC     = common/cie.c common/bands.c common/fail.c
 fuzz_view_SRC    = tests/view.c
 fuzz_compose_SRC = compositor/compose.c compositor/csv.c common/upsample.c common/fail.c
 fuzz_phase_SRC   = compositor/phase.c compositor/csv.c common/fail.c
+fuzz_driver_cmdline_SRC = driver/args.c driver/opt.c
+fuzz_driver_ini_SRC = driver/args.c driver/opt.c
+fuzz_sceneinfo_SRC = driver/sceneinfo.c
+fuzz_record_SRC  = driver/record.c
+fuzz_record_LIBS = -lcrypto -lcjson -pthread
 .SECONDEXPANSION:
-$(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h common/*.h tablegen/*.h compositor/*.h
+$(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h common/*.h tablegen/*.h compositor/*.h driver/*.h
 	@mkdir -p $(@D)
-	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm
+	$(FUZZ_CC) -o $@ $< $(fuzz_$*_SRC) -lm $(fuzz_$*_LIBS)
 all: $(BIN)/tablegen $(BIN)/raingen $(BIN)/compositor $(BIN)/iris_image_io.so $(BIN)/radialcut $(BIN)/iris $(BIN)/iris_exec
 
 deps:
@@ -336,6 +342,10 @@ bench: all corpus
 # automatic wrapper, rendered by iris (scripts/corpus.sh; its table in build/corpus/).
 corpus: all tables $(BIN)/deltae $(BIN)/bowcheck
 	@scripts/corpus.sh
+
+# the targets' names (tests/reliability.sh runs each briefly)
+fuzz-targets:
+	@echo $(FUZZ_TARGETS)
 
 fuzz: deps $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@FUZZ=$(FUZZ) FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh $(FUZZ_TARGETS)

@@ -357,7 +357,7 @@ elif [ -x "$ROOT/build/fuzz/fuzz_view" ]; then
     while read -r line; do
         case "$line" in *"nothing found"*) ok "$line" ;; fuzz*) not_ok "$line" ;; esac
     done < <(FUZZ="$ROOT/build/fuzz" FUZZ_SECONDS="${FUZZ_SMOKE_SECONDS:-2}" "$ROOT/scripts/fuzz.sh" \
-    options compositor_cli rain_options bandset cie view compose phase)
+    $(make -s -C "$ROOT" --no-print-directory fuzz-targets))
 else
     not_ok "fuzz targets are built (make fuzz builds them)"
 fi
