@@ -188,7 +188,9 @@ static int read_checked(const CompositorOptions *o, const char *what, const char
         return bad("'%s' has NaN or infinite pixels (use --repair to replace them by 0)", path);
     }
     if (nonfinite)
-        fprintf(stderr, "compositor: repaired %zu NaN/infinite values in '%s'\n", nonfinite, path);
+        fprintf(stderr, "compositor: warning: %zu values of '%s' are NaN or infinite (POV-Ray's own numerical "
+                        "fault, as its media can give): taken as 0, so those pixels may show too dark\n",
+                nonfinite, path);
     if (img->channels < 1) {
         image_free(img);
         return bad("'%s' has no channels", path);

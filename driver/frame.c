@@ -93,6 +93,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     list_pushf(a, "%s/compositor", p->bin);
     args_push(a, "--quiet");
     list_pushf(a, "--reads=%s/composite.reads", fr->dir); /* what it read, for its record */
+    args_push(a, "--repair"); /* a pass's NaN pixels (POV-Ray's): taken as 0, with a warning */
     list_pushf(a, "--bands=%s/bands.csv", fr->tables);
     if (!si.rain) { /* no rain macro ran: the scene pass is the picture, as POV-Ray renders it */
         if (!si.has_sunlight && !strcmp(p->illuminant, "sun")) {
