@@ -184,9 +184,82 @@ static exr_context_initializer_t exr_init(Stream *s)
 
 static uint32_t le32(const unsigned char *p) { return p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
 
+/* ---- PNG reading: 8 bits a channel, each value / 255 as OpenImageIO gives it (no gamma
+ * applied: the classic libpng API applies none unless asked); 16-bit files left to it ---- */
+
+typedef struct {
+    const unsigned char *in;
+    size_t n, at;
+} PngIn;
+
+static void png_in_read(png_structp png, png_bytep out, png_size_t len)
+{
+    PngIn *r = png_get_io_ptr(png);
+    if (len > r->n - r->at)
+        png_error(png, "the file ends early");
+    memcpy(out, r->in + r->at, len);
+    r->at += len;
+}
+
+static int png_read_native(const char *path, Image *img, char *err, size_t errlen)
+{
+    size_t n;
+    unsigned char *f = slurp(path, &n, err, errlen);
+    if (!f)
+        return NATIVE_ERR;
+    if (n < 8 || png_sig_cmp(f, 0, 8)) {
+        free(f);
+        return NATIVE_NO;
+    }
+    PngIn in = {f, n, 0};
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    float *volatile px = NULL;
+    volatile int rc = NATIVE_ERR;
+    if (!png || !info) {
+        snprintf(err, errlen, "cannot read '%s': out of memory", path);
+    } else if (setjmp(png_jmpbuf(png))) {
+        snprintf(err, errlen, "cannot read '%s': not a whole PNG image", path);
+        free(px);
+        px = NULL;
+    } else {
+        png_set_read_fn(png, &in, png_in_read);
+        png_read_info(png, info);
+        if (png_get_bit_depth(png, info) == 16) {
+            rc = NATIVE_NO;
+        } else {
+            png_set_expand(png); /* palette to RGB, low-bit grey to 8 bits, tRNS to alpha */
+            png_read_update_info(png, info);
+            png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+            int ch = png_get_channels(png, info);
+            size_t row = png_get_rowbytes(png, info);
+            unsigned char *buf = malloc(row ? row : 1);
+            px = buf && w && h && ch ? malloc(sizeof(float) * (size_t)w * h * (size_t)ch) : NULL;
+            if (!px) {
+                free(buf);
+                png_error(png, "out of memory");
+            }
+            for (png_uint_32 y = 0; y < h; y++) {
+                png_read_row(png, buf, NULL);
+                for (size_t k = 0; k < (size_t)w * (size_t)ch; k++)
+                    px[(size_t)y * w * (size_t)ch + k] = buf[k] * (1.0f / 255.0f); /* as OpenImageIO converts */
+            }
+            png_read_end(png, NULL);
+            free(buf);
+            *img = (Image){(int)w, (int)h, ch, px};
+            rc = 0;
+        }
+    }
+    png_destroy_read_struct(png ? &png : NULL, info ? &info : NULL, NULL);
+    free(f);
+    return rc;
+}
+
 int native_read(const char *path, Image *img, char *err, size_t errlen)
 {
     memset(img, 0, sizeof *img);
+    if (ends_with(path, ".png"))
+        return png_read_native(path, img, err, errlen);
     if (!ends_with(path, ".exr"))
         return NATIVE_NO;
     size_t n;

@@ -1,7 +1,8 @@
 /* test_image_native.c — image_native.c (OpenEXRCore, libpng) against OpenImageIO
  * (image_io.cpp): the EXR and PNG it writes hold, bit for bit, the pixels OpenImageIO
  * writes; the EXRs it reads (OpenImageIO's, in each compression and pixel type it
- * handles) give the pixels OpenImageIO reads; what it does not handle is NATIVE_NO, a
+ * handles) and the 8-bit PNGs it reads give the pixels OpenImageIO reads, bit for bit; what
+ * it does not handle (a 16-bit PNG) is NATIVE_NO, a
  * damaged file NATIVE_ERR. */
 #define _POSIX_C_SOURCE 200809L
 #include "../compositor/image_io.h"
@@ -162,8 +163,21 @@ int main(void)
             tap_ok(ok && system(cmd) == 0, "%s: the same text attributes", what);
             if (ok)
                 image_free(&a1), image_free(&a2);
+            char wr[96];
+            snprintf(wr, sizeof wr, "%s (OpenImageIO's file)", what);
+            read_both(at("o.png"), &a1, &a2, wr); /* iris's read-back of its PNGs, natively */
+            image_free(&a1), image_free(&a2);
         }
         image_free(&im);
+    }
+    {
+        Image t;
+        snprintf(cmd, sizeof cmd, "cd %s && oiiotool --pattern checker 8x8 3 -d uint16 -o w.png", dir);
+        tap_ok(system(cmd) == 0 && native_read(at("w.png"), &t, err, sizeof err) == NATIVE_NO,
+               "a 16-bit PNG is left to OpenImageIO");
+        snprintf(cmd, sizeof cmd, "cd %s && head -c 300 o.png > cut.png", dir);
+        int rc = system(cmd) == 0 ? native_read(at("cut.png"), &t, err, sizeof err) : 0;
+        tap_ok(rc == NATIVE_ERR, "a truncated PNG is an error (%s)", err);
     }
     tap_ok(native_write("/nonexistent/dir/x.exr", &(Image){1, 1, 3, (float[3]){0}}, NULL, 0, err, sizeof err) == NATIVE_ERR,
            "an EXR that cannot be written is an error (%s)", err);
