@@ -134,16 +134,20 @@ static int plain_render(const args *a, const char *out)
     plan p;
     setup_plan(&p, a, 1);
     povray_conf(p.root);
-    long pid_self = (long)getpid();
-    char *dir = path_dir(out), *tmp = xprintf(".plain.tmp%ld.exr", pid_self);
-    char *full_tmp = xprintf("%s/%s", dir, tmp), *log = xprintf("%s.log", out);
+    /* A folder of its own beside OUT (mkdtemp: no one can foresee it or plant in it) for
+     * its link folder in/ and POV-Ray's image, renamed over OUT when whole. */
+    char *dir = path_dir(out), *log = xprintf("%s.log", out), *stage = xprintf("%s/.plain.XXXXXX", dir);
+    if (!mkdtemp(stage))
+        die("cannot make a folder beside '%s': %s", out, strerror(errno));
+    const char *sb = strrchr(stage, '/') + 1;
+    char *tmp = xprintf("%s/out.exr", sb), *full_tmp = xprintf("%s/out.exr", stage);
     free(p.work);
-    p.work = xprintf("%s/.plain%ld", dir, pid_self); /* its own link folder, in/ */
+    p.work = xstrdup(stage);
     make_links(&p);
     args_list v = {0};
     plan_pass ps = {.w = p.w, .h = p.h, .aa = p.aa};
     args_push(&v, "povray");
-    char *in = xprintf(".plain%ld/in", pid_self); /* its link folder, beside OUT */
+    char *in = xprintf("%s/in", sb); /* its link folder, relative to OUT's */
     plan_pov_argv(&p, &ps, in, tmp, &v);
     free(in);
     for (int i = 0; i < p.declares.n; i++)
@@ -159,7 +163,7 @@ static int plain_render(const args *a, const char *out)
         pid_t pid = fork();
         if (pid == 0) {
             prctl(PR_SET_PDEATHSIG, SIGKILL);
-            int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+            int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0666);
             if (chdir(dir) || fd < 0)
                 _exit(127);
             dup2(fd, 1);
@@ -172,12 +176,15 @@ static int plain_render(const args *a, const char *out)
         if ((WIFEXITED(st) && WEXITSTATUS(st) == 0) || !povlog_start_timed_out(log))
             break; /* else POV-Ray gave up starting its threads (a busy machine): again */
     }
-    char *rm[] = {"rm", "-rf", p.work, NULL};
+    struct stat ost;
+    int ours = lstat(out, &ost) != 0 || (S_ISREG(ost.st_mode) && ost.st_uid == geteuid());
+    int ok = WIFEXITED(st) && WEXITSTATUS(st) == 0 && ours && rename(full_tmp, out) == 0;
+    char *rm[] = {"rm", "-rf", stage, NULL};
     run_quiet(rm, NULL, 0, NULL);
-    if (!(WIFEXITED(st) && WEXITSTATUS(st) == 0 && rename(full_tmp, out) == 0)) {
-        unlink(full_tmp);
+    if (!ours)
+        die("'%s' is not replaced: it is not a regular file of yours (a symlink?)", out);
+    if (!ok)
         die("POV-Ray failed on %s (log: %s)", p.scene, log);
-    }
     return 0;
 }
 

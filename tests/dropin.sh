@@ -113,6 +113,11 @@ printf '; edited\n' >>"$TMP/other.ini"
 (cd "$TMP/iris/povini" && POVINI="$TMP/other.ini" "$IRIS" +Iscene/plain.pov --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povini4.log" 2>&1)
 check "POVINI names another file, then that file is edited: the scene pass renders again each time ($(to_render "$TMP/povini2.log"), $(to_render "$TMP/povini3.log"): $(grep -o '^pass scene: .*' "$TMP/povini3.log")), then not ($(to_render "$TMP/povini4.log"))" \
     bash -c "[ '$(to_render "$TMP/povini2.log")' = 1 ] && [ '$(to_render "$TMP/povini3.log")' = 1 ] && grep -q '^pass scene: povray.ini changed' '$TMP/povini3.log' && [ '$(to_render "$TMP/povini4.log")' = 0 ]"
+# POVINI unset again: POV-Ray reads another povray.ini (or none): the scene pass renders
+# again (in the folder of its other options, or as "povray.ini changed"), never "up to date".
+(cd "$TMP/iris/povini" && env -u POVINI "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povini5.log" 2>&1)
+check "POVINI unset after it was set: the scene pass renders again ($(to_render "$TMP/povini5.log"): $(grep -o '^pass scene: .*' "$TMP/povini5.log"))" \
+    bash -c "[ '$(to_render "$TMP/povini5.log")' = 1 ] && grep -q '^pass scene: \(povray.ini changed\|not rendered yet\)' '$TMP/povini5.log'"
 # 6. No rain: one POV-Ray pass, without iris.inc and with it but no rain macro.
 { sed 's/^#version 3.7;$/#version 3.7;\n#include "iris.inc"/' "$TMP/plain.pov"; echo 'Iris_Sun(<1, 2, -1>, 1)'; } >"$TMP/sun_only.pov"
 for s in plain sun_only; do
