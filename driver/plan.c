@@ -196,6 +196,9 @@ static void pass_key(const plan *p, const plan_frame *fr, plan_pass *ps)
     rec_key_add(&ps->key, "iris", p->iris_id);
     rec_key_add(&ps->key, "scene", p->scene);
     rec_key_add(&ps->key, "povray.ini", p->povini ? p->povini : "none");
+    /* POV-Ray's own environment that changes what it reads (its include path); POVINI and
+     * HOME it gets from iris (povray_child_env) */
+    rec_key_add(&ps->key, "POVINC", getenv("POVINC") ? getenv("POVINC") : "unset");
     rec_key_add(&ps->key, "tables", fr->tables);
     rec_key_add(&ps->key, "size", v = xprintf("%dx%d", ps->w, ps->h));
     free(v);

@@ -118,6 +118,10 @@ check "POVINI names another file, then that file is edited: the scene pass rende
 (cd "$TMP/iris/povini" && env -u POVINI "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povini5.log" 2>&1)
 check "POVINI unset after it was set: the scene pass renders again ($(to_render "$TMP/povini5.log"): $(grep -o '^pass scene: .*' "$TMP/povini5.log"))" \
     bash -c "[ '$(to_render "$TMP/povini5.log")' = 1 ] && grep -q '^pass scene: \(povray.ini changed\|not rendered yet\)' '$TMP/povini5.log'"
+# POVINC (POV-Ray's own include path from the environment) set: the scene pass renders again.
+(cd "$TMP/iris/povini" && env -u POVINI "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" >/dev/null 2>&1)
+(cd "$TMP/iris/povini" && env -u POVINI POVINC="$TMP" "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povinc.log" 2>&1)
+check "POVINC set: the scene pass renders again ($(grep -o '^pass scene: .*' "$TMP/povinc.log"))" grep -q '^pass scene: POVINC changed' "$TMP/povinc.log"
 # 6. No rain: one POV-Ray pass, without iris.inc and with it but no rain macro.
 { sed 's/^#version 3.7;$/#version 3.7;\n#include "iris.inc"/' "$TMP/plain.pov"; echo 'Iris_Sun(<1, 2, -1>, 1)'; } >"$TMP/sun_only.pov"
 for s in plain sun_only; do
