@@ -9,6 +9,7 @@
 # outside the rain from plain POV-Ray (CIEDE2000 mean).
 #   scripts/corpus.sh [SCENE.pov...]     default: every scene of the examples
 #   scripts/corpus.sh --report           the table again from what build/corpus/work/ holds
+#   scripts/corpus.sh --rejudge NAME     NAME's warnings judged again (then --report)
 # Environment: EXAMPLES (/usr/share/doc/povray/examples), CORPUS_JOBS (2: scenes at a time),
 # LIMIT (20 s), README=1 (write the table into README.md between its markers).
 # Writes build/corpus/: povray_times.tsv (plain POV-Ray's time per scene, keyed by the
@@ -287,6 +288,19 @@ decode_alpha() {
 }
 export -f decode_alpha
 
+# lit_range DIR BANDDIR: "LO HI", the calibration's angles (deg) of the pixels where band K's
+# rain is lit (above 1 % of its brightest); nothing when none is.
+lit_range() {
+    awk -v k="$K" 'FNR == 1 { f++; next }
+        f == 1 { a[FNR] = 180 * $NF; next }
+        f == 2 { r[FNR] = $(k + 4); if (r[FNR] > top) top = r[FNR] }
+        END { lo = 999; hi = -1
+              for (i in r) if (r[i] > 0.01 * top && a[i] > 0) { if (a[i] < lo) lo = a[i]; if (a[i] > hi) hi = a[i] }
+              if (hi >= 0) printf "%.1f %.1f", lo, hi }' \
+        <(oiiotool --dumpdata "$1/alpha.exr" 2>/dev/null) <(oiiotool --dumpdata "$2/rain.exr" 2>/dev/null)
+}
+export -f lit_range
+
 # judge DIR BANDDIR: each warning the render printed, with whether it is true, "; "-separated.
 judge() {
     local d=$1 w=$2 line v
@@ -316,13 +330,7 @@ judge() {
             local p s got
             read -r p s < <(sed 's/.*primary (\([0-9.]*\) deg) and the secondary (\([0-9.]*\) deg).*/\1 \2/' <<<"$line")
             if [ -s "$d/alpha.exr" ] && [ -f "$w/rain.exr" ]; then
-                got=$(awk -v k="$K" 'FNR == 1 { f++; next }
-                    f == 1 { a[FNR] = 180 * $NF; next }
-                    f == 2 { r[FNR] = $(k + 4); if (r[FNR] > top) top = r[FNR] }
-                    END { lo = 999; hi = -1
-                          for (i in r) if (r[i] > 0.01 * top && a[i] > 0) { if (a[i] < lo) lo = a[i]; if (a[i] > hi) hi = a[i] }
-                          if (hi >= 0) printf "%.1f %.1f", lo, hi }' \
-                    <(oiiotool --dumpdata "$d/alpha.exr" 2>/dev/null) <(oiiotool --dumpdata "$w/rain.exr" 2>/dev/null))
+                got=$(lit_range "$d" "$w")
                 if [ -n "$got" ] && awk -v g="$got" -v p="$p" -v s="$s" 'BEGIN { split(g, q, " ")
                         exit !((p < q[1] - 0.5 || p > q[2] + 0.5) && (s < q[1] - 0.5 || s > q[2] + 0.5)) }'; then
                     v="true: the calibration gives the lit rain at ${got/ /-} deg"
@@ -341,6 +349,19 @@ judge() {
         esac
         printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
     done < <(grep -i 'warning\|warns' "$d/iris.log" | grep -v '^ *$')
+    # The bows line's "primary (P deg) 0 % of its circle in view": against the calibration,
+    # true when the lit rain's angles keep 0.5 deg clear of P.
+    line=$(grep -m1 '^compositor: bows: .*primary ([0-9.]* deg) 0 % of its circle in view' "$d/iris.log")
+    if [ -n "$line" ] && [ -s "$d/alpha.exr" ] && [ -f "$w/rain.exr" ]; then
+        local pp got
+        pp=$(sed 's/.*primary (\([0-9.]*\) deg) 0 % of its circle.*/\1/' <<<"$line")
+        got=$(lit_range "$d" "$w")
+        v=unjudged
+        if [ -n "$got" ] && awk -v g="$got" -v p="$pp" 'BEGIN { split(g, q, " "); exit !(p < q[1] - 0.5 || p > q[2] + 0.5) }'; then
+            v="true: the calibration gives the lit rain at ${got/ /-} deg"
+        elif [ -n "$got" ]; then v="false: the calibration gives the lit rain at ${got/ /-} deg"; fi
+        printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
+    fi
     # The bows line's word on a camera that is not perspective: true when the scene's is not.
     line=$(grep -m1 "^compositor: bows: .*\\(another kind of camera\\|an eye that is not the camera's\\)" "$d/iris.log")
     if [ -n "$line" ]; then
@@ -371,6 +392,20 @@ recalib() {
 }
 export -f recalib
 if [ "${1:-}" = --recalib ]; then recalib "$2"; exit; fi
+
+# rejudge NAME: a scene's warnings judged again from what work/NAME holds (its log, images
+# and calibration), its result's warnings field rewritten: for results made before a judge
+# was added.
+rejudge() {
+    local d=$OUTD/work/$1 w warns
+    [ -s "$d/band_dir" ] && [ -s "$d/result.tsv" ] || return 0
+    w=$(cat "$d/band_dir")
+    warns=$(judge "$d" "$w")
+    awk -F'\t' -v OFS='\t' -v x="$(field "$warns")" '{ $10 = x; print }' "$d/result.tsv" >"$d/result.new" &&
+        mv "$d/result.new" "$d/result.tsv"
+}
+export -f rejudge
+if [ "${1:-}" = --rejudge ]; then rejudge "$2"; exit; fi
 if [ "${1:-}" = --run-one ]; then run_one "$2" "$3"; exit; fi
 
 REPORT=0
