@@ -229,11 +229,13 @@ static void task_fail(const char *msg)
         fail_msg = xstrdup(msg);
 }
 
-/* The free bytes on the disk of folder dir (-1: not known). */
-static long long free_bytes(const char *dir)
+
+/* Whether the disk of folder dir is full (under 1 MiB free); its free bytes in *left. */
+static int disk_full(const char *dir, long long *left)
 {
     struct statvfs v;
-    return statvfs(dir, &v) ? -1 : (long long)v.f_bavail * (long long)v.f_frsize;
+    *left = statvfs(dir, &v) ? -1 : (long long)v.f_bavail * (long long)v.f_frsize;
+    return *left >= 0 && *left < (1LL << 20);
 }
 
 static void pov_failed(task *t)
@@ -243,9 +245,9 @@ static void pov_failed(task *t)
     const char *why = povlog_first_error(&l);
     char *base = path_base(P->scene);
     plan_frame *fr = frame_of(t);
-    long long left = free_bytes(fr->dir);
+    long long left;
     /* a full disk under the band folder: POV-Ray only says its render halted */
-    char *msg = left >= 0 && left < (1LL << 20)
+    char *msg = disk_full(fr->dir, &left)
                     ? xprintf("POV-Ray failed on %s (pass %s): the band folder's disk is full (%lld KiB free on it, "
                               "under %s): free space there, or give the passes another folder with BANDS= "
                               "(--bands-dir)%s%s",
@@ -339,15 +341,13 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
 }
 
 /* strace could not run POV-Ray at all (no ptrace here, no strace, a stand-in that fails):
- * it failed and logged no open, where POV-Ray's own start opens its libraries. */
-static long long free_bytes(const char *dir);
-
+ * it failed and logged no open, where POV-Ray's own start opens its libraries (not where
+ * the band folder's disk is full: strace could not write its log there). */
 static int strace_failed(const task *t, int status)
 {
-    /* (not where the band folder's disk is full: strace could not write its log there) */
-    long long left = free_bytes(frame_of(t)->dir);
+    long long left;
     return t->traced && !(WIFEXITED(status) && WEXITSTATUS(status) == 0) && file_size(t->trace) <= 0 &&
-           !(left >= 0 && left < (1LL << 20));
+           !disk_full(frame_of(t)->dir, &left);
 }
 
 /* POV-Ray gave up starting its render threads: nothing parsed, the pass is started again. */
