@@ -13,12 +13,10 @@ chain=""
 for _ in $(seq 600); do
     for p in $(pgrep -x povray); do
         [[ $(readlink "/proc/$p/cwd") == "$bands"* ]] || continue
-        q=$p
-        while q=$(ps -o ppid= -p "$q" | tr -d ' ') && [ "$q" -gt 1 ]; do
-            name=$(ps -o comm= -p "$q")
-            chain+="$name "
-            [ "$name" = make ] && break
-        done
+        # one snapshot of every process, walked up from POV-Ray (a ps per ancestor raced
+        # iris's exit once POV-Ray was done: the chain stopped short of make)
+        chain=$(ps -e -o pid=,ppid=,comm= | awk -v p="$p" '{ pp[$1] = $2; c[$1] = $3 }
+            END { q = pp[p]; while (q > 1 && (q in c)) { printf "%s ", c[q]; if (c[q] == "make") break; q = pp[q] } }')
         break 2
     done
     sleep 0.05
