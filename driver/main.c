@@ -269,6 +269,7 @@ static int render_plan(plan *p)
     free(prog);
     double t0 = now_s();
     int rc = !strcmp(p->farm, "slurm") ? farm_run(p) : run_local(p);
+    rec_hash_store_save(); /* not kept: hashed again next time */
     pov_warnings(p);
     if (rc == 130)
         return 130;
@@ -295,6 +296,10 @@ static int render(const args *a)
 {
     plan p;
     int dry = a->explain || a->plan_json;
+    /* the large files' hashes (the tables, POV-Ray's images) kept for the next render */
+    char *store = xprintf("%s/build/hashes", IRIS_ROOT);
+    rec_hash_store(store);
+    free(store);
     setup_plan(&p, a, dry);
     if (!dry) {
         take_locks(&p);
@@ -316,19 +321,11 @@ static int render(const args *a)
     return rc;
 }
 
-static void save_hashes(void) { rec_hash_store_save(); /* not kept: hashed again next time */ }
-
 int main(int argc, char **argv)
 {
     farm_keep_argv(argc, argv);
     if (argc > 1 && !strcmp(argv[1], "--exec"))
         return run_exec_child(argc - 2, argv + 2);
-    /* the large files' hashes (programs, tables, POV-Ray's images) kept for the next run,
-     * whatever this one does (written at its exit: a hash stays true of its file) */
-    char *store = xprintf("%s/build/hashes", IRIS_ROOT);
-    rec_hash_store(store);
-    free(store);
-    atexit(save_hashes);
     if (argc > 1 && !strcmp(argv[1], "--make-tables")) { /* make tables; [SCENE|- [STEP [BUILD]]] */
         char err[1024], *bin = exe_dir(), *build = argc > 4 ? xstrdup(argv[4]) : xprintf("%s/build", IRIS_ROOT);
         char *scene = argc > 2 && strcmp(argv[2], "-") ? path_full(argv[2]) : NULL;

@@ -229,13 +229,11 @@ static void task_fail(const char *msg)
         fail_msg = xstrdup(msg);
 }
 
-
-/* Whether the disk of folder dir is full (under 1 MiB free); its free bytes in *left. */
-static int disk_full(const char *dir, long long *left)
+/* The free bytes on the disk of folder dir (-1: not known). */
+static long long free_bytes(const char *dir)
 {
     struct statvfs v;
-    *left = statvfs(dir, &v) ? -1 : (long long)v.f_bavail * (long long)v.f_frsize;
-    return *left >= 0 && *left < (1LL << 20);
+    return statvfs(dir, &v) ? -1 : (long long)v.f_bavail * (long long)v.f_frsize;
 }
 
 static void pov_failed(task *t)
@@ -245,9 +243,9 @@ static void pov_failed(task *t)
     const char *why = povlog_first_error(&l);
     char *base = path_base(P->scene);
     plan_frame *fr = frame_of(t);
-    long long left;
+    long long left = free_bytes(fr->dir);
     /* a full disk under the band folder: POV-Ray only says its render halted */
-    char *msg = disk_full(fr->dir, &left)
+    char *msg = left >= 0 && left < (1LL << 20)
                     ? xprintf("POV-Ray failed on %s (pass %s): the band folder's disk is full (%lld KiB free on it, "
                               "under %s): free space there, or give the passes another folder with BANDS= "
                               "(--bands-dir)%s%s",
@@ -341,13 +339,15 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
 }
 
 /* strace could not run POV-Ray at all (no ptrace here, no strace, a stand-in that fails):
- * it failed and logged no open, where POV-Ray's own start opens its libraries (not where
- * the band folder's disk is full: strace could not write its log there). */
+ * it failed and logged no open, where POV-Ray's own start opens its libraries. */
+static long long free_bytes(const char *dir);
+
 static int strace_failed(const task *t, int status)
 {
-    long long left;
+    /* (not where the band folder's disk is full: strace could not write its log there) */
+    long long left = free_bytes(frame_of(t)->dir);
     return t->traced && !(WIFEXITED(status) && WEXITSTATUS(status) == 0) && file_size(t->trace) <= 0 &&
-           !disk_full(frame_of(t)->dir, &left);
+           !(left >= 0 && left < (1LL << 20));
 }
 
 /* POV-Ray gave up starting its render threads: nothing parsed, the pass is started again. */

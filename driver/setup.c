@@ -80,17 +80,69 @@ char *on_path(const char *prog)
     return found;
 }
 
-/* A file's identity: the first 16 hex digits of its SHA-256 (record.c's, whose hashes of
- * large files are kept between runs in build/hashes: hashing povray's 3.4 MB took 35 ms of
- * every render). */
-static char *id16(const char *what, const char *path)
+/* A program's identity: the first 16 hex digits of its SHA-256, kept in build/ids by its
+ * path, device, inode, size, content and change times (hashing povray's 3.4 MB took 35 ms
+ * of every render). A change time no edit can set back, as the records' rule (record.h):
+ * a file changed less than a second before it is hashed is not kept. */
+static char *id16(const char *root, const char *what, const char *path)
 {
     char hex[REC_HASH_HEX];
     char *real = realpath(path, NULL);
-    if (!real || rec_sha256_file(real, hex))
+    struct stat st;
+    if (!real || stat(real, &st))
         die("cannot read %s ('%s')", what, path);
+    char *cache = xprintf("%s/build/ids", root);
+    char *me = xprintf("%llu %llu %lld %lld.%09ld %lld.%09ld ", (unsigned long long)st.st_dev,
+                       (unsigned long long)st.st_ino, (long long)st.st_size, (long long)st.st_mtim.tv_sec,
+                       st.st_mtim.tv_nsec, (long long)st.st_ctim.tv_sec, st.st_ctim.tv_nsec);
+    size_t n = 0, ml = strlen(me), rl = strlen(real);
+    char *text = read_file(cache, &n), *found = NULL;
+    for (char *l = text; l && *l;) {
+        char *nl = strchr(l, '\n');
+        size_t len = nl ? (size_t)(nl - l) : strlen(l);
+        /* "HEX16 " + me + path */
+        if (len == 17 + ml + rl && l[16] == ' ' && !strncmp(l + 17, me, ml) && !strncmp(l + 17 + ml, real, rl)) {
+            found = xprintf("%.16s", l);
+            break;
+        }
+        l = nl ? nl + 1 : l + len;
+    }
+    if (found) {
+        free(text);
+        free(me);
+        free(cache);
+        free(real);
+        return found;
+    }
+    if (rec_sha256_file(real, hex))
+        die("cannot read %s ('%s')", what, path);
+    hex[16] = '\0';
+    struct timespec now;
+    clock_gettime(CLOCK_REALTIME, &now);
+    if (now.tv_sec - st.st_ctim.tv_sec > 1 && now.tv_sec - st.st_mtim.tv_sec > 1) {
+        /* the other programs' lines kept, this one's replaced */
+        size_t cap = n + 64 + ml + rl, len = 0;
+        char *out = xmalloc(cap);
+        for (char *l = text; l && *l;) {
+            char *nl = strchr(l, '\n');
+            size_t ll = nl ? (size_t)(nl - l) : strlen(l);
+            if (!(ll > 17 + ml + rl && l[ll - rl - 1] == ' ' && !strncmp(l + ll - rl, real, rl))) {
+                memcpy(out + len, l, ll);
+                len += ll;
+                out[len++] = '\n';
+            }
+            l = nl ? nl + 1 : l + ll;
+        }
+        len += (size_t)snprintf(out + len, cap - len, "%s %s%s\n", hex, me, real);
+        if (write_file_atomic(cache, out, len)) { /* kept next time, or hashed again */
+        }
+        free(out);
+    }
+    free(text);
+    free(me);
+    free(cache);
     free(real);
-    return xprintf("%.16s", hex);
+    return xprintf("%s", hex);
 }
 
 /* Runs argv quietly; its exit status, or -1. */
@@ -171,7 +223,7 @@ static void check_key(const plan *p, char *const argv[], char key[REC_HASH_HEX])
     args_list t = {0};
     for (int i = 0; argv[i]; i++) {
         const char *eq = argv[i][0] == '-' ? strchr(argv[i], '=') : NULL, *f = eq ? eq + 1 : argv[i];
-        char *id = file_exists(f) ? id16("a file the compositor reads", f) : NULL;
+        char *id = file_exists(f) ? id16(p->root, "a file the compositor reads", f) : NULL;
         if (!id)
             list_pushf(&t, "%s", argv[i]);
         else if (eq)
@@ -184,7 +236,7 @@ static void check_key(const plan *p, char *const argv[], char key[REC_HASH_HEX])
     DIR *d = opendir(data);
     for (struct dirent *e; d && (e = readdir(d));) {
         char *f = xprintf("%s/%s", data, e->d_name);
-        char *id = e->d_name[0] != '.' && file_exists(f) ? id16("a data file", f) : NULL;
+        char *id = e->d_name[0] != '.' && file_exists(f) ? id16(p->root, "a data file", f) : NULL;
         if (id)
             list_pushf(&t, "%s id:%s", e->d_name, id);
         free(id);
@@ -712,9 +764,9 @@ void setup_plan(plan *p, const args *a, int dry)
         die("cannot create the band folder '%s'", p->work);
     output_folder_check(p->out_dir);
     char *povray = on_path("povray");
-    p->pov_id = id16("POV-Ray", povray);
+    p->pov_id = id16(p->root, "POV-Ray", povray);
     free(povray);
-    p->iris_id = id16("iris itself", "/proc/self/exe");
+    p->iris_id = id16(p->root, "iris itself", "/proc/self/exe");
     p->trace = can_trace();
     p->rain_hint = scene_names_rain(p);
     plan_build(p);
