@@ -39,6 +39,10 @@ void cli_usage(FILE *f)
           "                      azimuth round the antisolar point), so p(theta, phi) of\n"
           "                      droplet_phi.csv weighs each pixel (--grey-phi-water FILE: of\n"
           "                      --grey-water's light; --droplet-phi FILE: default beside --bands)\n"
+          "  --grey-fine FILE    a working space other than linear: the grey pass's fine variant\n"
+          "                      (the angle about compose.csv's reference, in parts above and\n"
+          "                      below it), which places each pixel's angle instead of --grey\n"
+          "                      (--grey-fine-water FILE: of --grey-water's light)\n"
           "  --compose FILE      tablegen's compose.csv: the passes' gains, the sun's spectrum\n"
           "  --sun R,G,B         the sun's colour and strength (1,1,1)\n"
           "  --supersample N     rain passes and base are N times the output size (1)\n"
@@ -217,6 +221,10 @@ static int check_combination(const CompositorOptions *o, char *err, size_t errle
         return fail(err, errlen, "--grey-phi-water needs --grey-water and --grey-phi");
     if (o->grey_water && o->grey_phi && !o->grey_phi_water)
         return fail(err, errlen, "--grey-phi with --grey-water needs --grey-phi-water (the phi of the water's light)");
+    if (o->grey_fine && !o->grey)
+        return fail(err, errlen, "--grey-fine is the grey pass's fine variant: it needs --grey");
+    if (!o->grey_fine_water != !(o->grey_water && o->grey_fine))
+        return fail(err, errlen, "--grey-fine-water goes with --grey-water and --grey-fine, and they with it");
     if (o->droplet_phi && !o->grey_phi)
         return fail(err, errlen, "--droplet-phi goes with --grey-phi");
     if (o->grey_water && (!o->grey || o->water_cos < 0))
@@ -265,6 +273,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "orientation", required_argument, NULL, 'O' }, { "orientation-water", required_argument, NULL, 'U' },
         { "grey-phi", required_argument, NULL, 'F' }, { "grey-phi-water", required_argument, NULL, 'I' },
         { "droplet-phi", required_argument, NULL, 'J' },
+        { "grey-fine", required_argument, NULL, 'N' }, { "grey-fine-water", required_argument, NULL, 'Y' },
         { "sun-elevation", required_argument, NULL, 'Z' }, { "atmosphere", required_argument, NULL, 'M' },
         { "reads", required_argument, NULL, 'T' },
         { NULL, 0, NULL, 0 },
@@ -314,6 +323,8 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'O': o->orientation = optarg; break;
         case 'U': o->orientation_water = optarg; break;
         case 'F': o->grey_phi = optarg; break;
+        case 'N': o->grey_fine = optarg; break;
+        case 'Y': o->grey_fine_water = optarg; break;
         case 'I': o->grey_phi_water = optarg; break;
         case 'J': o->droplet_phi = optarg; break;
         case 'M': o->atmosphere = optarg; break;

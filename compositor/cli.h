@@ -35,6 +35,7 @@ typedef struct {
     /* Drops that are not spheres: the grey pass's φ variant (--grey-phi, --grey-phi-water
      * for --grey-water's light) and droplet_phi.csv (--droplet-phi; default beside --bands) */
     const char *grey_phi, *grey_phi_water, *droplet_phi;
+    const char *grey_fine, *grey_fine_water; /* the grey passes' fine variants */
     int repair, xyz_out, quiet, rain_only, supersample;
     int footprint; /* RAIN_PIXEL, RAIN_POINT or RAIN_DF3 (rain.h) */
     int tonemap;   /* COMPOSITE_CLIP or COMPOSITE_FILMIC (composite.h): the PNG's tone curve */

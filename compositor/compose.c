@@ -70,7 +70,7 @@ int compose_parse(const char *text, const BandSet *bs, Compose *c, char *err, si
         c->rain_gain[k] = v[F_GAIN];
         c->grey_scale[k] = v[F_SCALE];
         c->grey_gain = v[F_GREY];
-        c->alpha_ref_deg = v[F_REF];
+        c->alpha_ref_deg = c->fine_ref_deg = v[F_REF];
         c->alpha_sign = 1.0;
         c->voxel_deg = v[F_VOXEL];
         for (int b = 0; b < UPSAMPLE_BASES; b++)

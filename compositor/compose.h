@@ -21,6 +21,7 @@ typedef struct {
     double grey_gain, alpha_ref_deg;
     double voxel_deg; /* the df3 voxel POV-Ray's band passes interpolate p across */
     double alpha_sign; /* the grey pass stores S · sign · u (1 unless --pass-encoding says) */
+    double fine_ref_deg; /* the grey pass's fine variant's reference: compose.csv's, always */
 } Compose;
 
 /* Reads compose.csv for the band set b. Returns 0, or -1 with a one-line reason. */

@@ -522,6 +522,21 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
             rc = decode_grey(o->grey_water, &P->cp, &img, base, &P->water);
         image_free(&img);
     }
+    /* The grey passes' fine variants (a working space other than linear): each sample's
+     * angle about the tables' reference, in place of the grey pass's. */
+    const char *fine[2] = { o->grey_fine, o->grey_fine_water };
+    RainGrey *to[2] = { &P->grey, &P->water };
+    for (int i = 0; i < 2 && !rc; i++) {
+        Image img = { 0 };
+        if (fine[i] && !(rc = read_pass(o, "fine grey pass", fine[i], &img)) &&
+            !(rc = check_size(&img, fine[i], P->ws, P->hs, "the rain passes"))) {
+            if (img.channels < 3)
+                rc = bad("fine grey pass '%s' has %d channels, not 3", fine[i], img.channels);
+            else
+                rain_decode_fine(&img, base, &P->cp, to[i]);
+        }
+        image_free(&img);
+    }
     /* The grey passes' φ variants, into the same samples. */
     const char *phi[2] = { o->grey_phi, o->grey_phi_water };
     RainGrey *of[2] = { &P->grey, &P->water };

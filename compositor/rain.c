@@ -166,6 +166,35 @@ int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey
     return 0;
 }
 
+int rain_decode_fine(const Image *f, const Image *b, const Compose *cp, RainGrey *out)
+{
+    size_t n = (size_t)f->width * (size_t)f->height;
+    PassNoise noise = b ? pass_noise(f, b) : (PassNoise){ 0.0, 0.0 };
+    double G = cp->grey_gain, ref = cp->fine_ref_deg;
+    for (size_t i = 0; i < n; i++) {
+        RainSample *s = &out->at[i];
+        if (!(s->s > 0))
+            continue;
+        const float *fp = f->pixels + i * (size_t)f->channels;
+        const float *bp = b ? b->pixels + i * (size_t)b->channels : NULL;
+        double v[3], e[3], S = s->s;
+        for (int c = 0; c < 3; c++) {
+            double bc = bp ? bp[c] : 0.0;
+            v[c] = (fp[c] - bc) / G;
+            e[c] = (HALF_EPS * (fabs(fp[c]) + fabs(bc)) + (bp ? noise_at(&noise, bc) : 0.0)) / G;
+        }
+        /* S's own error, as the grey pass stored it over the same base */
+        double b0 = bp ? bp[0] : 0.0;
+        double eS = (HALF_EPS * (S * G + 2.0 * fabs(b0)) + (bp ? noise_at(&noise, b0) : 0.0)) / G;
+        double u = (v[0] - v[1]) / S, u2 = v[2] / S;
+        s->alpha = (float)(ref + 180.0 * u);
+        s->var = (float)(180.0 * 180.0 * (u2 - u * u));
+        double eu = (e[0] + e[1] + fabs(u) * eS) / S, eu2 = (e[2] + u2 * eS) / S;
+        s->var_noise = (float)(180.0 * 180.0 * (eu2 + 2.0 * fabs(u) * eu + eu * eu));
+    }
+    return 0;
+}
+
 int rain_decode_phi(const Image *g, const Image *b, const Compose *cp, RainGrey *out)
 {
     size_t n = (size_t)g->width * (size_t)g->height;

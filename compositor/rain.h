@@ -83,6 +83,10 @@ int rain_decode_grey(const Image *grey, const Image *base, const Compose *cp, Ra
  * deviation) in the sub-pixel. Returns 0, or -1 (out of memory). */
 #define RAIN_PHI_SPREAD_DEG 15.0
 int rain_decode_phi(const Image *phi, const Image *base, const Compose *cp, RainGrey *g);
+/* The grey pass's fine variant (S u+, S u-, S u², u = (α − fine_ref_deg) / 180 deg and
+ * u+, u- its parts above and below 0) − base: each lit sample's α and variance, from u
+ * about the reference over the grey pass's S. Returns 0. */
+int rain_decode_fine(const Image *fine, const Image *base, const Compose *cp, RainGrey *g);
 void rain_grey_free(RainGrey *g);
 
 /* How α changes across sub-pixel (x, y) of g, towards its lit neighbours (deg per

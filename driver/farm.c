@@ -11,7 +11,9 @@
  *   task.sh     the batch script: #!/bin/sh, exec IRIS --task FARM_DIR "$@"
  *   jobs.txt    the job ids submitted, one a line
  *   logs/       the tasks' output, NAME_JOB_TASK.out
- * and submits with sbatch (iris-pass, iris-water after it, iris-frame after both), then
+ * and submits with sbatch (iris-pass, iris-water after it: the passes that wait for their
+ * scene pass to say they are needed, water's and the grey pass's fine variants;
+ * iris-frame after both), then
  * waits with squeue. Each task (farm_task_main) runs the step in a child process and
  * watches it: a step that fails leaves progress/failed_LABEL (its message) and is
  * requeued once (progress/retried_JOB_TASK); its second attempt first removes the old
@@ -729,15 +731,17 @@ static int task_step(const char *farm, char *line, int status_fd)
             if (!strcmp(fr->pass[i].name, name))
                 k = i;
     if (!is_frame && k < 0) {
-        if (is_water) { /* the frame's scene pass recorded no water (or polarizer): nothing to render */
-            printf("no rain, water or polarizer in %s (its scene pass says): %s is not needed\n", fr->rel, name);
+        if (is_water) { /* the frame's scene pass recorded no water (or what else): nothing to render */
+            printf("%s is not needed: the scene pass of %s found nothing it is for (%s)\n", name, fr->rel,
+                   "rain, water, a polarizer or a working space other than linear");
             return 0;
         }
         fprintf(stderr, "render: farm task: frame '%s' has no pass %s in the plan\n", rel, name);
         return 2;
     }
     if (!is_frame && fr->pass[k].if_scene) { /* its scene pass has said nothing: no water */
-        printf("no rain, water or polarizer in %s (its scene pass recorded none): %s is not needed\n", fr->rel, name);
+        printf("%s is not needed: the scene pass of %s has not found what it is for (%s)\n", name, fr->rel,
+               "rain, water, a polarizer or a working space other than linear");
         return 0;
     }
     char *label = is_frame ? (fr->number >= 0 ? xprintf("composite_frame_%04d", fr->number) : xstrdup("composite_still"))

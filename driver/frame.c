@@ -35,6 +35,12 @@ static void rain_args(const plan *p, const plan_frame *fr, const sceneinfo *si, 
             list_pushf(a, "--grey-water=%s/pass_grey_water.exr", fr->dir);
             list_pushf(a, "--water-cos=%.12g", sceneinfo_sun_height(si));
         }
+        /* a working space other than linear: the angle about tablegen's reference */
+        if (sceneinfo_nonlinear(si)) {
+            list_pushf(a, "--grey-fine=%s/pass_grey_fine.exr", fr->dir);
+            if (si->water)
+                list_pushf(a, "--grey-fine-water=%s/pass_grey_fine_water.exr", fr->dir);
+        }
         /* drops that are not spheres: where round the antisolar point each pixel looks */
         if (p->phi) {
             list_pushf(a, "--grey-phi=%s/pass_grey_phi.exr", fr->dir);

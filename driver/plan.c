@@ -52,25 +52,31 @@ void plan_frame_opts(const plan *p, int f, args_list *l)
 
 /* The rain passes of one light (water: 0 the sun's, else the water's): the grey pass, or
  * PACK bands a pass (pol: of all the light 0, of the light polarized along the bow 1 or
- * across it 2, iris.inc's Iris__Pass_Pol); cond: if_scene. */
+ * across it 2, iris.inc's Iris__Pass_Pol); cond: if_scene; fine: the grey pass's fine
+ * variant 0 not needed (a linear working space), 1 needed, IF_NONLINEAR not known yet. */
 static void rain_passes(const plan *p, plan_frame *fr, const char *fl, int water, int grey, int pol, int cond,
-                        const args_list *fo)
+                        int fine, const args_list *fo)
 {
     int ws = p->w * p->ss, hs = p->h * p->ss;
     if (grey) {
-        /* the grey pass, and its φ variant for the fast path's tables of p(θ, φ) */
-        for (int phi = 0; phi <= (p->fast && p->phi); phi++) {
-            char *name = xprintf("pass_grey%s%s", phi ? "_phi" : "", water ? "_water" : "");
+        /* the grey pass, its φ variant for the fast path's tables of p(θ, φ), and its
+         * fine variant for a working space other than linear */
+        static const char *const variant[] = {"", "_phi", "_fine"};
+        static const char *const declare[] = {NULL, "Declare=Iris__Pass_Phi=1", "Declare=Iris__Pass_Fine=1"};
+        for (int v = 0; v < 3; v++) {
+            if ((v == 1 && !(p->fast && p->phi)) || (v == 2 && !(p->fast && fine)))
+                continue;
+            char *name = xprintf("pass_grey%s%s", variant[v], water ? "_water" : "");
             char *label = xprintf("%s%s", fl, name + 5);
             plan_pass *ps = pass_add(fr, name, label, KIND_GREY, ws, hs, 0);
             free(name);
             free(label);
-            if (phi)
-                args_push(&ps->opts, "Declare=Iris__Pass_Phi=1");
+            if (declare[v])
+                args_push(&ps->opts, declare[v]);
             if (water)
                 args_push(&ps->opts, "Declare=Iris__Light=1");
             push_list(&ps->opts, fo);
-            ps->if_scene = cond;
+            ps->if_scene = cond | (v == 2 && fine == IF_NONLINEAR ? IF_NONLINEAR : 0);
         }
         return;
     }
@@ -131,15 +137,16 @@ static void frame_passes(const plan *p, plan_frame *fr)
     /* The rain passes wait for the scene pass to say the scene has rain, unless it said
      * so last time or the scene's text names a rain macro (then they run beside it). */
     int rcond = (known && si.rain) || p->rain_hint ? 0 : IF_RAIN;
+    int fine = known ? sceneinfo_nonlinear(&si) : IF_NONLINEAR;
     int first_rain = fr->npass;
     for (int w = water ? 1 : 0; w >= 0; w--) {
         int cond = (w ? wcond : 0) | rcond;
         /* MODE=bands, polarized: the bow's direction, and the light along it and across it
          * (which add up to all the light: not rendered when it is known to be polarized) */
         if (pol != 1)
-            rain_passes(p, fr, fl, w, p->fast, 0, cond, &fo);
+            rain_passes(p, fr, fl, w, p->fast, 0, cond, fine, &fo);
         for (int k = 0; pol && k < 3; k++)
-            rain_passes(p, fr, fl, w, k == 0, k, cond | pcond, &fo);
+            rain_passes(p, fr, fl, w, k == 0, k, cond | pcond, 0, &fo);
     }
     int ws = p->w * p->ss, hs = p->h * p->ss, wq = (p->w + 3) / 4, hq = (p->h + 3) / 4;
     char *l;
@@ -424,15 +431,25 @@ void plan_free(plan *p)
 
 const char *plan_condition(int if_scene)
 {
-    switch (if_scene) {
-    case IF_WATER: return "renders if its scene pass finds water";
-    case IF_POLARIZER: return "renders if its scene pass finds a polarizer (Iris_Polarizer)";
-    case IF_WATER | IF_POLARIZER: return "renders if its scene pass finds water and a polarizer";
-    case IF_RAIN: return "renders if its scene pass finds rain (a rain macro)";
-    case IF_RAIN | IF_WATER: return "renders if its scene pass finds rain and water";
-    case IF_RAIN | IF_POLARIZER: return "renders if its scene pass finds rain and a polarizer";
-    default: return "renders if its scene pass finds rain, water and a polarizer";
-    }
+    /* each condition, alone and among others */
+    static const struct { int flag; const char *alone, *among; } c[] = {
+        {IF_RAIN, "rain (a rain macro)", "rain"},
+        {IF_WATER, "water", "water"},
+        {IF_POLARIZER, "a polarizer (Iris_Polarizer)", "a polarizer"},
+        {IF_NONLINEAR, "a working space other than linear (assumed_gamma)", "a working space other than linear"},
+    };
+    static char buf[256];
+    int n = 0, total = 0;
+    for (size_t i = 0; i < sizeof c / sizeof *c; i++)
+        total += !!(if_scene & c[i].flag);
+    size_t len = (size_t)snprintf(buf, sizeof buf, "renders if its scene pass finds");
+    for (size_t i = 0; i < sizeof c / sizeof *c && len < sizeof buf; i++)
+        if (if_scene & c[i].flag) {
+            const char *sep = n == 0 ? " " : n == total - 1 ? " and " : ", ";
+            len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%s", sep, total == 1 ? c[i].alone : c[i].among);
+            n++;
+        }
+    return buf;
 }
 
 static const char *kind_name(pass_kind k)

@@ -18,7 +18,7 @@
 /* iris.inc's Iris__Pass_Kind */
 typedef enum { KIND_SCENE = 0, KIND_GREY = 1, KIND_BANDS = 2, KIND_BASE = 3, KIND_LIGHT = 4 } pass_kind;
 
-enum { IF_WATER = 1, IF_POLARIZER = 2, IF_RAIN = 4 };
+enum { IF_WATER = 1, IF_POLARIZER = 2, IF_RAIN = 4, IF_NONLINEAR = 8 };
 
 typedef struct {
     char *name;       /* "pass_grey": the image NAME.exr, its record NAME.rec, log NAME.log */
@@ -27,7 +27,8 @@ typedef struct {
     int w, h;
     double aa;        /* POV-Ray's +A threshold; 0 off */
     int if_scene;     /* renders only if the frame's scene pass records what it is for:
-                         water (IF_WATER), a polarizer (IF_POLARIZER), or both */
+                         water (IF_WATER), a polarizer (IF_POLARIZER), rain (IF_RAIN),
+                         a working space other than linear (IF_NONLINEAR), or all they say */
     args_list opts;   /* its own POV-Ray options (Declare=Iris__Pass_Kind=..., the frame's) */
     rec_key key;      /* what its record must match */
     char *why;        /* why it renders, or NULL: up to date */

@@ -222,6 +222,11 @@ int rec_sha256_mem(const void *data, size_t n, char hex[REC_HASH_HEX])
 }
 
 /* The SHA-256 of what is left to read on fd. */
+/* Bytes this process has read to hash them (rec_bytes_hashed). */
+static _Atomic unsigned long long bytes_hashed;
+
+unsigned long long rec_bytes_hashed(void) { return bytes_hashed; }
+
 static int hash_fd(int fd, char hex[REC_HASH_HEX])
 {
     enum { CHUNK = 1 << 16 };
@@ -238,6 +243,7 @@ static int hash_fd(int fd, char hex[REC_HASH_HEX])
             break;
         }
         ok = EVP_DigestUpdate(ctx, buf, (size_t)got);
+        bytes_hashed += (unsigned long long)got;
         saved = EIO;
     }
     unsigned int len = 0;

@@ -61,6 +61,8 @@ typedef struct {
  * a second before it was hashed is not kept (file times can be that coarse: a second
  * edit could leave all of them as they were). */
 int rec_sha256_file(const char *path, char hex[REC_HASH_HEX]);
+/* How many bytes of files this process has read to hash them: what the cache spared. */
+unsigned long long rec_bytes_hashed(void);
 int rec_sha256_mem(const void *data, size_t n, char hex[REC_HASH_HEX]);
 /* Forgets every cached hash (tests; a long-running process giving the memory back). */
 void rec_cache_clear(void);

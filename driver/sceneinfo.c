@@ -217,3 +217,5 @@ int sceneinfo_read(const char *path, sceneinfo *s, char *why, size_t whylen)
 }
 
 double sceneinfo_sun_height(const sceneinfo *s) { return s->sun_dir[1]; }
+
+int sceneinfo_nonlinear(const sceneinfo *s) { return fabs(s->gamma - 1.0) >= 1e-6; }

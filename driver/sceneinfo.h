@@ -45,5 +45,8 @@ int sceneinfo_read(const char *path, sceneinfo *s, char *why, size_t whylen);
 /* The sun's height: the y of the direction to it as written (iris.inc writes it as a unit
  * vector, so the cosine of its zenith angle); 0 without a sun. */
 double sceneinfo_sun_height(const sceneinfo *s);
+/* 1 when the passes were written in a working space other than linear (gamma not 1, or
+ * 0: the sRGB curve), where the grey pass needs its fine variant; else 0. */
+int sceneinfo_nonlinear(const sceneinfo *s);
 
 #endif

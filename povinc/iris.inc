@@ -12,7 +12,9 @@
 //             as S, S*u, S*u^2 (u: the scattering angle, see Iris_Alpha_Ref_Deg) times
 //             Iris_Grey_Gain: the compositor applies each band's phase function per pixel;
 //             with Declare=Iris__Pass_Phi=1 the same encoding of phi / 180 deg, the azimuth
-//             round the antisolar point (drops that are not spheres: p(theta, phi))
+//             round the antisolar point (drops that are not spheres: p(theta, phi));
+//             with Declare=Iris__Pass_Fine=1 (a working space other than linear) S u+,
+//             S u-, S u^2 about tablegen's reference, u+ and u- u's parts above and below 0
 //   2 bands   the scene, plus the rain's light in bands Iris__Pass .. + Iris__Pass_Bands - 1
 //             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
 //   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
@@ -134,28 +136,29 @@
 #ifndef (Iris_Gamma_Probe_Tga)
   #error "iris.inc: iris_gamma.inc has no gamma probes iris_gamma.png and iris_gamma.tga (an older tablegen): run make tables"
 #end
-// iris.inc reads itself at #version 3.7 and gives the scene its own #version back at its
-// end, unless the scene has none: POV-Ray then takes the scene as 3.62 (gamma handling off
-// without assumed_gamma) although `version` reads 3.7, and any #version, iris.inc's too,
-// would change that (and make POV-Ray warn of declarations preceding the first #version),
-// so iris.inc and the includes tablegen writes then set none. Such a scene is told by
-// tablegen's TGA probe, which POV-Ray reads as it is before 3.7 and through the sRGB curve
-// at 3.7 (into the working space): read as it is while `version` says 3.7, unless the
-// working space is sRGB itself (the PGM probe says so): a scene with no #version and
-// assumed_gamma srgb reads every probe as a #version 3.7 one does and is taken as one (its
-// #version then 3.7: POV-Ray warns of declarations preceding it, and applies 3.7's rules
-// for transparent texture layers, ambient under radiosity and sky_sphere filter).
-#declare Iris__No_Version = false;
+// iris.inc reads itself at #version 3.7: a scene below it gets its own #version back at
+// iris.inc's end; a scene at 3.7 or above, or with none, reads iris.inc as it is, and
+// iris.inc and the includes tablegen writes set no #version (Iris__No_Version). A scene
+// with none POV-Ray takes as 3.62 (gamma handling off without assumed_gamma) although
+// `version` reads 3.7, and any #version, iris.inc's too, would change that (and make
+// POV-Ray warn of declarations preceding the first #version). Such a scene
+// (Iris__Versionless) is told by tablegen's TGA probe, which POV-Ray reads as it is before
+// 3.7 and through the sRGB curve at 3.7 (into the working space): read as it is while
+// `version` says 3.7, unless the working space is sRGB itself (the PGM probe says so): a
+// scene with no #version and assumed_gamma srgb reads every probe as a #version 3.7 one
+// does, and needs nothing the probes would tell: gamma handling is on with the sRGB curve.
+#declare Iris__Versionless = false;
 #if (Iris_Inc_Temp >= 3.7)
   #declare Iris__Ws_Tga = function { pigment { image_map { tga Iris_Gamma_Probe_Tga } } }
   #declare Iris__Ws_Pgm = function { pigment { image_map { pgm Iris_Gamma_Probe_File gamma 1.0 } } }
-  #declare Iris__No_Version = (abs(Iris__Ws_Tga(0.25, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[0]) < 1e-4
-                               & abs(Iris__Ws_Tga(0.75, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[1]) < 1e-4
-                               & abs(Iris__Ws_Pgm(0.25, 0.5, 0).red
-                                     - (1.055 * pow(Iris_Gamma_Probe_Values[0], 1 / 2.4) - 0.055)) > 1e-4);
+  #declare Iris__Versionless = (abs(Iris__Ws_Tga(0.25, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[0]) < 1e-4
+                                & abs(Iris__Ws_Tga(0.75, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[1]) < 1e-4
+                                & abs(Iris__Ws_Pgm(0.25, 0.5, 0).red
+                                      - (1.055 * pow(Iris_Gamma_Probe_Values[0], 1 / 2.4) - 0.055)) > 1e-4);
   #undef Iris__Ws_Tga
   #undef Iris__Ws_Pgm
 #end
+#declare Iris__No_Version = (Iris_Inc_Temp >= 3.7);
 #if (!Iris__No_Version) #version 3.7; #end
 
 // ---- names: iris.inc's own (tests/sdlnames.c writes this block: build/bin/sdlnames rename povinc/iris.inc) ----
@@ -352,6 +355,7 @@ Iris__Check_Names()
 #ifdef (Iris__Probe) Iris__Name_Clash("Iris__Probe") #end
 #ifdef (Iris__Psi) Iris__Name_Clash("Iris__Psi") #end
 #ifdef (Iris__Q) Iris__Name_Clash("Iris__Q") #end
+#ifdef (Iris__R) Iris__Name_Clash("Iris__R") #end
 #ifdef (Iris__R_Eye) Iris__Name_Clash("Iris__R_Eye") #end
 #ifdef (Iris__R_F) Iris__Name_Clash("Iris__R_F") #end
 #ifdef (Iris__R_Faded) Iris__Name_Clash("Iris__R_Faded") #end
@@ -545,7 +549,7 @@ Iris__Check_Names()
       #elseif (abs(Iris__Ws_P0 - pow(Iris__V0, Iris_Gamma_Probe_Png_Gamma)) < 1e-4
                & abs(Iris__Ws_P1 - pow(Iris__V1, Iris_Gamma_Probe_Png_Gamma)) < 1e-4)
         #declare Iris_Working_Gamma = 1;
-        #if (Iris__No_Version)
+        #if (Iris__Versionless)
           #warning concat("iris.inc: POV-Ray's warning above that PNG input gamma handling has changed is iris.inc's ",
                           "working-space probe reading ", Iris_Gamma_Probe_Png, " in a scene with no #version ",
                           "(nothing of the scene's changes): a #version line first in the scene removes it")
@@ -889,6 +893,9 @@ Iris__Check_Names()
 #ifndef (Iris__Pass_Pol) #declare Iris__Pass_Pol = 0; #end
 // Declare=Iris__Pass_Phi=1: the grey pass encodes phi (Iris__Phi_Fn) instead of alpha.
 #ifndef (Iris__Pass_Phi) #declare Iris__Pass_Phi = 0; #end
+// Declare=Iris__Pass_Fine=1: the grey pass's fine variant, for a working space other
+// than linear (alpha about tablegen's reference, in parts that are never negative).
+#ifndef (Iris__Pass_Fine) #declare Iris__Pass_Fine = 0; #end
 #if (Iris__Pass_Pol != 0 & Iris__Pass_Pol != 1 & Iris__Pass_Pol != 2)
   #error "iris.inc: Iris__Pass_Pol must be 0 (all the light), 1 (along the bow) or 2 (across it)"
 #end
@@ -955,6 +962,24 @@ Iris__Check_Names()
           [1 function { 0 } color_map { [0 rgb <3, 0, 0>] [1 rgb <3, 0, 0>] }]
           [1 function { Iris__Q(x, y, z) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
           [1 function { pow(Iris__Q(x, y, z), 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+        }
+      }
+    #elseif (Iris__Pass_Kind = Iris__Kind_Grey & Iris__Pass_Fine)
+      // The grey pass's fine variant, where the grey pass cannot centre its angle (a
+      // working space other than linear, whose curve POV-Ray cannot take below 0):
+      // channels S u+, S u-, S u^2 with u = alpha / 180 deg - tablegen's reference and
+      // u+, u- its parts above and below 0. Each is >= 0 and 0 at the reference, near the
+      // bows, where half floats keep the most digits; S is the grey pass's.
+      #local Iris__R = Iris_Alpha_Ref_Deg / 180;
+      scattering { 1, rgb Iris__Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
+      density {
+        average
+        density_map {
+          [1 gradient y color_map { [0 rgb 0] [Iris__R rgb 0] [1 rgb <3 * (1 - Iris__R), 0, 0>] }
+             warp { spherical } Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)]
+          [1 gradient y color_map { [0 rgb <0, 3 * Iris__R, 0>] [Iris__R rgb 0] [1 rgb 0] }
+             warp { spherical } Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)]
+          [1 function { pow(Iris__Alpha_W(x, y, z) - Iris__R, 2) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
         }
       }
     #elseif (Iris__Pass_Kind = Iris__Kind_Grey)

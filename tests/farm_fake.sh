@@ -53,9 +53,9 @@ check "the render ends (exit $rc) saying no frame was done: $(tail -1 "$TMP/farm
 check "three sbatch calls, in order: iris-pass, iris-water, iris-frame ($(grep -c '^sbatch ' "$log") calls)" \
     bash -c "[ \"\$(grep '^sbatch ' '$log' | grep -o -- '--job-name=[a-z-]*' | tr '\n' ' ')\" = '--job-name=iris-pass --job-name=iris-water --job-name=iris-frame ' ]"
 check "it says so: $(grep -o 'submitted to Slurm: .*' "$TMP/farm.log")" \
-    grep -q "^render: submitted to Slurm: jobs 101,102,103 (15 + 3 passes, 3 frames); logs in $work/farm/logs$" "$TMP/farm.log"
-check "the arrays' ranges: 15 passes, 3 water passes, 3 frames" \
-    bash -c "call() { grep \"^sbatch .*--job-name=\$1 \" '$log'; }; call iris-pass | grep -q -- ' --array=0-14 ' && call iris-water | grep -q -- ' --array=0-2 ' && call iris-frame | grep -q -- ' --array=0-2 '"
+    grep -q "^render: submitted to Slurm: jobs 101,102,103 (15 + 9 passes, 3 frames); logs in $work/farm/logs$" "$TMP/farm.log"
+check "the arrays' ranges: 15 passes, 9 that wait for their scene pass (water, the fine variants), 3 frames" \
+    bash -c "call() { grep \"^sbatch .*--job-name=\$1 \" '$log'; }; call iris-pass | grep -q -- ' --array=0-14 ' && call iris-water | grep -q -- ' --array=0-8 ' && call iris-frame | grep -q -- ' --array=0-2 '"
 check "the water passes wait for the passes, the frames for both: $(call iris-frame | grep -o -- '--dependency=[^ ]*')" \
     bash -c "grep -- '--job-name=iris-water ' '$log' | grep -q -- ' --dependency=afterok:101 --kill-on-invalid-dep=yes ' &&
              grep -- '--job-name=iris-frame ' '$log' | grep -q -- ' --dependency=afterok:101:102 --kill-on-invalid-dep=yes ' &&
@@ -69,7 +69,7 @@ done
 check "each array: --parsable --requeue --export=ALL, its log and folder, FARM_OPTS's words, then task.sh LIST 0 ($n of 3)" test $n = 3
 check "the task lists name steps by frame folder and pass: $(head -1 "$work/farm/passes.txt"); $(head -1 "$work/farm/water.txt"); $(head -1 "$work/farm/frames.txt")" \
     bash -c "[ \$(wc -l <'$work/farm/passes.txt') = 15 ] && [ \$(grep -c '^pass frame_000[123] pass_[a-z_0-9]*\$' '$work/farm/passes.txt') = 15 ] &&
-             [ \"\$(cat '$work/farm/water.txt')\" = \"\$(printf 'water frame_%04d pass_grey_water\n' 1 2 3)\" ] &&
+             [ \"\$(cat '$work/farm/water.txt')\" = \"\$(printf 'water frame_%04d pass_grey_water\nwater frame_%04d pass_grey_fine_water\nwater frame_%04d pass_grey_fine\n' 1 1 1 2 2 2 3 3 3)\" ] &&
              [ \"\$(cat '$work/farm/frames.txt')\" = \"\$(printf 'frame frame_%04d\n' 1 2 3)\" ]"
 check "task.sh runs iris --task on the farm's folder: $(tail -1 "$work/farm/task.sh")" \
     grep -qx "exec '$(readlink -f "$BIN/iris")' --task '$work/farm' \"\$@\"" "$work/farm/task.sh"
@@ -81,10 +81,14 @@ check "it waited with squeue for its own jobs, by their states" \
 # 2. Tasks, as Slurm runs task.sh, on render 1's farm folder.
 rm -f "$log"
 task() { env SLURM_ARRAY_JOB_ID=101 "$@" "$BIN/iris" --task "$work/farm" "${list:-water.txt}" "${first:-0}"; }
-out=$(SLURM_ARRAY_TASK_ID=1 task 2>&1)
+out=$(SLURM_ARRAY_TASK_ID=3 task 2>&1)
 rc=$?
 check "a water task whose scene pass has not said there is water renders nothing (exit $rc): $out" \
     bash -c "[ $rc = 0 ] && ! ls '$work'/frame_0002/pass_grey_water.exr 2>/dev/null && ! ls '$work'/progress/more_* 2>/dev/null"
+out=$(SLURM_ARRAY_TASK_ID=5 task 2>&1)
+rc=$?
+check "nor a fine grey task whose scene pass has not said its working space (exit $rc): $out" \
+    bash -c "[ $rc = 0 ] && ! ls '$work'/frame_0002/pass_grey_fine.exr 2>/dev/null && ! ls '$work'/progress/more_* 2>/dev/null"
 out=$(list=frames.txt first=1 SLURM_ARRAY_TASK_ID=5 task 2>&1)
 rc=$?
 check "a task that is not in its list: exit $rc, $out" bash -c "[ $rc = 2 ] && grep -q 'farm_task: no task 6 in $work/farm/frames.txt' <<<'$out'"

@@ -135,6 +135,7 @@ POV
 }
 # The passes iris renders, each as plain POV-Ray (the preview first).
 passes=("" "Declare=Iris__Pass_Kind=0" "Declare=Iris__Pass_Kind=1" "Declare=Iris__Pass_Kind=1 Declare=Iris__Pass_Phi=1"
+    "Declare=Iris__Pass_Kind=1 Declare=Iris__Pass_Fine=1"
     "Declare=Iris__Pass_Kind=2 Declare=Iris__Pass=0" "Declare=Iris__Pass_Kind=3" "Declare=Iris__Pass_Kind=4"
     "Declare=Iris__Pass_Kind=2 Declare=Iris__Pass=0 Declare=Iris__Light=1")
 variant() { # KIND: its checks, as TAP lines

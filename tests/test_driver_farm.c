@@ -118,9 +118,10 @@ int main(int argc, char **argv)
     char *c0 = call(0), *c1 = call(1), *c2 = call(2), *c3 = call(3);
     tap_ok(strstr(c0, "--job-name=iris-pass") && strstr(c0, "--array=0-14") && strstr(c0, "--parsable") && strstr(c0, "--requeue"),
            "first the passes: one array of the 15 stale passes (5 a frame), --requeue: %.90s", c0);
-    tap_ok(strstr(c1, "--job-name=iris-water") && strstr(c1, "--array=0-2") && strstr(c1, "--dependency=afterok:101") &&
+    tap_ok(strstr(c1, "--job-name=iris-water") && strstr(c1, "--array=0-8") && strstr(c1, "--dependency=afterok:101") &&
                strstr(c1, "--kill-on-invalid-dep=yes"),
-           "then the 3 water passes, after the passes (afterok:101)");
+           "then the 9 passes that wait for their scene pass (water, the grey pass's fine variants), after the "
+           "passes (afterok:101)");
     tap_ok(strstr(c2, "--job-name=iris-frame") && strstr(c2, "--array=0-2") && strstr(c2, "--dependency=afterok:101:102") &&
                strstr(c2, "--kill-on-invalid-dep=yes"),
            "then the 3 frames' compositing, after both (afterok:101:102), cancelled if one fails");

@@ -98,11 +98,17 @@ static void test_fast(void)
     plan_build(&p);
     tap_ok(p.nframes == 1 && p.frame[0].number == -1 && !strcmp(p.frame[0].rel, "."), "a still has one frame, in the band folder itself");
     const plan_frame *fr = &p.frame[0];
-    const char *names[] = {"pass_grey_water", "pass_grey", "pass_scene", "pass_base", "pass_light", "pass_light_base"};
+    const char *names[] = {"pass_grey_water", "pass_grey_fine_water", "pass_grey", "pass_grey_fine", "pass_scene",
+                           "pass_base", "pass_light", "pass_light_base"};
     int order = 1;
-    for (int k = 0; k < 6 && k < fr->npass; k++)
+    for (int k = 0; k < 8 && k < fr->npass; k++)
         order &= !strcmp(fr->pass[k].name, names[k]);
-    tap_ok(fr->npass == 6 && order, "fast: the water's grey pass (not known yet), grey, scene, base, light, light base, in that order (%d)", fr->npass);
+    tap_ok(fr->npass == 8 && order, "fast: the water's grey pass and its fine variant (not known yet), grey, its fine "
+           "variant (not known yet), scene, base, light, light base, in that order (%d)", fr->npass);
+    const plan_pass *fw = find(fr, "pass_grey_fine_water"), *fg = find(fr, "pass_grey_fine");
+    tap_ok(fw && fg && fw->if_scene == (IF_WATER | IF_NONLINEAR) && fg->if_scene == IF_NONLINEAR &&
+               has(&fg->opts, "Declare=Iris__Pass_Fine=1") >= 0 && has(&fw->opts, "Declare=Iris__Light=1") >= 0,
+           "the fine variants wait for the scene pass to find a working space other than linear (and water)");
     const plan_pass *w = find(fr, "pass_grey_water"), *g = find(fr, "pass_grey"), *s = find(fr, "pass_scene"),
                     *l = find(fr, "pass_light");
     tap_ok(w && w->if_scene && has(&w->opts, "Declare=Iris__Light=1") >= 0, "the water pass waits for the scene pass and lights the rain by the water");
@@ -248,7 +254,8 @@ static void test_decide(void)
     free(info);
     plan_build(&p);
     plan_decide(&p);
-    tap_ok(p.todo == 5 && p.maybe == 1, "nothing rendered: 5 passes to render and 1 if there is water (%d, %d)", p.todo, p.maybe);
+    tap_ok(p.todo == 5 && p.maybe == 3, "nothing rendered: 5 passes to render and 3 if there is water or a working "
+           "space other than linear (%d, %d)", p.todo, p.maybe);
     const plan_pass *g = find(&p.frame[0], "pass_grey");
     tap_ok(g->why && !strcmp(g->why, "not rendered yet") && g->after_scene, "... each 'not rendered yet', waiting for the scene pass (no cache known)");
     put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\n");
@@ -279,6 +286,19 @@ static void test_decide(void)
     plan_build(&p);
     plan_decide(&p);
     tap_ok(p.todo == 5, "where strace cannot trace, every pass renders (%d)", p.todo);
+    plan_free(&p);
+    base_plan(&p, 1);
+    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\ngamma 2.2\n");
+    plan_build(&p);
+    plan_decide(&p);
+    g = find(&p.frame[0], "pass_grey_fine");
+    tap_ok(g && !g->if_scene && !find(&p.frame[0], "pass_grey_fine_water"),
+           "a scene pass that recorded assumed_gamma 2.2 and no water: the grey pass's fine variant, unconditionally");
+    plan_free(&p);
+    base_plan(&p, 1);
+    put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\ngamma 1\n");
+    plan_build(&p);
+    tap_ok(!find(&p.frame[0], "pass_grey_fine"), "... and at assumed_gamma 1, none");
     plan_free(&p);
 }
 

@@ -228,7 +228,14 @@ static struct timespec now(void)
 }
 
 /* A start after every edit so far: no file counts as changed while the step ran. */
-static struct timespec after_edits(void) { return (struct timespec){now().tv_sec + 1, 0}; }
+/* A render's start a second after every edit so far (whole seconds from now could be
+ * within the file times' stamping lag, which counts as changed while it rendered). */
+static struct timespec after_edits(void)
+{
+    struct timespec t = now();
+    t.tv_sec += 1;
+    return t;
+}
 
 static const char *record_path(void) { return P("work/pass.rec"); }
 static const char *image_path(void) { return P("work/pass.exr"); }
@@ -333,8 +340,6 @@ static void test_sha256(void)
 /* The hash cache: a file changed a moment ago is hashed each time (a second edit could
  * leave its size and times as they were); an unchanged older one once. cache.bin is made
  * before the fixtures' pause, and hashed again after it. */
-static double cache_first;
-
 static double seconds(struct timespec a, struct timespec b)
 {
     return (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
@@ -351,28 +356,25 @@ static void test_cache_fresh(void)
     struct timespec old = {now().tv_sec - 3600, 0}, times[2] = {old, old};
     /* its content time set back an hour; its change time is now: not kept, hashed anew */
     utimensat(AT_FDCWD, P("cache.bin"), times, 0);
-    struct timespec t0 = now();
+    unsigned long long b0 = rec_bytes_hashed();
     int a = rec_sha256_file(P("cache.bin"), h1);
-    struct timespec t1 = now();
+    unsigned long long b1 = rec_bytes_hashed();
     int b = rec_sha256_file(P("cache.bin"), h2);
-    struct timespec t2 = now();
-    cache_first = seconds(t0, t1);
-    double second = seconds(t1, t2);
-    tap_ok(a == 0 && b == 0 && !strcmp(h1, h2) && second > cache_first / 20,
-           "a file changed a moment ago is not kept in the cache: hashed again (%.1f ms, then %.1f ms)",
-           1e3 * cache_first, 1e3 * second);
+    unsigned long long b2 = rec_bytes_hashed();
+    tap_ok(a == 0 && b == 0 && !strcmp(h1, h2) && b1 - b0 == n && b2 - b1 == n,
+           "a file changed a moment ago is not kept in the cache: hashed again (%llu bytes read, then %llu)", b1 - b0,
+           b2 - b1);
 }
 
 static void test_cache_old(void)
 {
     char h1[REC_HASH_HEX], h2[REC_HASH_HEX];
     int a = rec_sha256_file(P("cache.bin"), h1);
-    struct timespec t1 = now();
+    unsigned long long b1 = rec_bytes_hashed();
     int b = rec_sha256_file(P("cache.bin"), h2);
-    double second = seconds(t1, now());
-    tap_ok(a == 0 && b == 0 && !strcmp(h1, h2) && second < cache_first / 20,
-           "an unchanged file older than a second comes from the cache (32 MiB: %.3f ms against %.1f ms)",
-           1e3 * second, 1e3 * cache_first);
+    unsigned long long b2 = rec_bytes_hashed();
+    tap_ok(a == 0 && b == 0 && !strcmp(h1, h2) && b2 == b1,
+           "an unchanged file older than a second comes from the cache (32 MiB: %llu bytes read again)", b2 - b1);
     unlink(P("cache.bin"));
 }
 
@@ -737,29 +739,24 @@ static void test_speed(void)
     int rc = rec_write(rec, &k, P("many.log"), P("work"), links, 3, outs, 1, after_edits(), err, sizeof err);
     rec_cache_clear();
     struct timespec t0 = now();
+    unsigned long long b0 = rec_bytes_hashed();
     int stale = rec_why(rec, &k, outs, 1, NULL, why, sizeof why);
+    unsigned long long b1 = rec_bytes_hashed();
     struct timespec t1 = now();
     enum { RUNS = 200 };
     for (int i = 0; i < RUNS; i++)
         stale |= rec_why(rec, &k, outs, 1, NULL, why, sizeof why);
     struct timespec t2 = now();
+    unsigned long long b2 = rec_bytes_hashed();
     double cold = seconds(t0, t1), warm = seconds(t1, t2) / RUNS;
+    /* the times for the reader (the speed target is make bench's); what is checked is that
+     * the cache spares the hashing */
     printf("# rec_why on 60 read files (16 KiB each) and 180 absent paths: %.0f us with an empty cache, %.0f us "
            "cached\n",
            1e6 * cold, 1e6 * warm);
-    /* The speed target holds for the build make render runs; under ASan (several times
-     * slower, and sharing the machine with the other tests) what is checked is that the
-     * cache spares the hashing: twice as fast as without it at least. */
-#ifdef __SANITIZE_ADDRESS__
-    int fast = warm < cold / 2;
-    const char *what = "half";
-#else
-    int fast = warm < 0.005;
-    const char *what = "5 ms, against";
-#endif
-    tap_ok(rc == 0 && !stale && fast,
-           "rec_why on a record of 60 files read and 180 absent is fast once they are cached (%.0f us < %s the %.0f us "
-           "uncached)", 1e6 * warm, what, 1e6 * cold);
+    tap_ok(rc == 0 && !stale && b1 - b0 >= 60 * 16384 && b2 - b1 < 16384,
+           "rec_why on a record of 60 files read and 180 absent hashes them once: %llu bytes, then none of them in %d "
+           "more runs (%llu bytes: the output, written a moment ago)", b1 - b0, (int)RUNS, b2 - b1);
     rec_cache_clear();
     rec_key_free(&k);
 }

@@ -93,7 +93,7 @@ static void test_phase(const BandSet *b2)
     enum { W = 8 };
     double gain = 1024, ref = 46, scale[2] = { 3.14159, 3.14159 };
     double rain_gain[2] = { 1, 1 }, *basis[UPSAMPLE_BASES] = { 0 };
-    Compose cp = { 2, rain_gain, scale, { 0 }, gain, ref, 0.05, 1 };
+    Compose cp = { 2, rain_gain, scale, { 0 }, gain, ref, 0.05, 1, ref };
     (void)basis;
     float gp[W * 3], bp[W * 3];
     for (int x = 0; x < W; x++) {
@@ -531,7 +531,7 @@ static void test_stokes(const BandSet *b2)
         for (int x = 0; x < W; x++)
             g.at[y * W + x] = (RainSample){ 2.0f, (float)(38.0 + 0.5 * x), 0.5f * 0.5f / 12, 0, NAN };
     double cs[2] = { 1, 1 }, gs[2] = { 1, 1 }, rg[2] = { 1, 1 }, *bases[UPSAMPLE_BASES] = { 0 };
-    Compose cp = { 2, rg, gs, { 0 }, 1, 0, 0.05, 1 };
+    Compose cp = { 2, rg, gs, { 0 }, 1, 0, 0.05, 1, 0 };
     (void)cs;
     (void)bases;
     double xyz_w[2][3] = { { 0, 1, 0 }, { 0, 1, 0 } }, sun[2] = { 1, 1 }, xyz[W * H * 3] = { 0 },
@@ -610,7 +610,7 @@ static void test_phi(const BandSet *b2)
     }
     Image grey = { W, 1, 3, gp }, base = { W, 1, 3, bp }, ph = { W, 1, 3, pp };
     double rg[2] = { 1, 1 }, gs[2] = { 1, 1 };
-    Compose cp = { 2, rg, gs, { 0 }, gain, 0, 0.05, 1 };
+    Compose cp = { 2, rg, gs, { 0 }, gain, 0, 0.05, 1, 0 };
     RainGrey g;
     rc = rain_decode_grey(&grey, &base, &cp, &g) || rain_decode_phi(&ph, &base, &cp, &g);
     double e = 0;
@@ -619,6 +619,78 @@ static void test_phi(const BandSet *b2)
     tap_ok(rc == 0 && e < 0.2 && isnan(g.at[3].phi),
            "phi: the pass decodes to each sub-pixel's phi (within %.3f deg of 0, 45, 162), unknown where it spreads 40 deg", e);
     rain_grey_free(&g);
+}
+
+/* v as a half float stores it: 11 significant bits. */
+static float half_rounded(double v)
+{
+    int e;
+    double m = frexp(v, &e);
+    return (float)ldexp(nearbyint(m * 2048.0) / 2048.0, e);
+}
+
+/* The grey pass's fine variant, as iris.inc encodes it in a working space other than
+ * linear: the grey pass's angle from 0 deg (all >= 0), the fine pass's S u+, S u-, S u²
+ * about the reference 46 deg, every value rounded as a half float stores it over a base of
+ * 0.3. The fine pass places each pixel's angle to far better than the grey pass alone, on
+ * both sides of the reference, and still tells the pixel that mixes two angles. */
+static void test_fine(void)
+{
+    enum { W = 16 };
+    double gain = 64, ref = 46, scale[2] = { 1, 1 }, rain_gain[2] = { 1, 1 };
+    Compose cp = { 2, rain_gain, scale, { 0 }, gain, 0, 0.05, 1, ref };
+    float gp[W * 3], fp[W * 3], bp[W * 3];
+    double a[W];
+    for (int x = 0; x < W; x++) {
+        double s = 0.37 + 0.01 * x, u = 0, v = 0, v2 = 0;
+        a[x] = 38.123 + 0.977 * x; /* 38.1 .. 52.8 deg, the reference between */
+        double at[2] = { a[x], a[x] };
+        if (x == 5) { at[0] = a[x] - 5; at[1] = a[x] + 5; } /* two angles 10 deg apart */
+        double m0 = 0, m1 = 0, mp = 0, mn = 0, mq = 0;
+        for (int j = 0; j < 2; j++) {
+            u = at[j] / 180;
+            v = (at[j] - ref) / 180;
+            v2 = v * v;
+            m0 += 0.5 * u;
+            m1 += 0.5 * u * u;
+            mp += 0.5 * fmax(v, 0);
+            mn += 0.5 * fmax(-v, 0);
+            mq += 0.5 * v2;
+        }
+        double g[3] = { s, s * m0, s * m1 }, f[3] = { s * mp, s * mn, s * mq };
+        for (int c = 0; c < 3; c++) {
+            bp[3 * x + c] = 0.3f;
+            gp[3 * x + c] = half_rounded(0.3 + gain * g[c]);
+            fp[3 * x + c] = half_rounded(0.3 + gain * f[c]);
+        }
+    }
+    Image grey = { W, 1, 3, gp }, fine = { W, 1, 3, fp }, base = { W, 1, 3, bp };
+    RainGrey coarse, dec;
+    double worst_coarse = 0, worst = 0;
+    int ok = rain_decode_grey(&grey, &base, &cp, &coarse) == 0 && rain_decode_grey(&grey, &base, &cp, &dec) == 0 &&
+             rain_decode_fine(&fine, &base, &cp, &dec) == 0;
+    for (int x = 0; ok && x < W; x++)
+        if (x != 5) {
+            worst_coarse = fmax(worst_coarse, fabs(coarse.at[x].alpha - a[x]));
+            worst = fmax(worst, fabs(dec.at[x].alpha - a[x]));
+        }
+    tap_ok(ok && worst < 1e-2 && worst_coarse > 4 * worst,
+           "fine: the fine pass places each pixel's angle within %.1e deg on both sides of the reference (the grey "
+           "pass from 0 deg alone: %.1e)", worst, worst_coarse);
+    tap_ok(ok && fabs(dec.at[5].alpha - a[5]) < 1e-2 && fabs(dec.at[5].var - 25) <= dec.at[5].var_noise &&
+               dec.at[5].var_noise < 1,
+           "fine: the pixel seeing two angles 10 deg apart keeps its mean and its variance of 25 deg^2 (%.3f, "
+           "rounding %.3f)", ok ? dec.at[5].var : 0.0, ok ? dec.at[5].var_noise : 0.0);
+    int within = 1;
+    double spread = 0;
+    for (int x = 0; ok && x < W; x++)
+        if (x != 5) {
+            within &= fabs(dec.at[x].var) <= dec.at[x].var_noise;
+            spread = fmax(spread, fabs(dec.at[x].var));
+        }
+    tap_ok(ok && within, "fine: a pixel of one angle has no variance beyond its rounding (worst %.4f deg^2)", spread);
+    rain_grey_free(&coarse);
+    rain_grey_free(&dec);
 }
 
 int main(void)
@@ -630,6 +702,7 @@ int main(void)
     test_phase(&b2);
     test_stokes(&b2);
     test_phi(&b2);
+    test_fine();
     test_sun();
     test_tone();
     return tap_done();

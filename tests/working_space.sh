@@ -61,12 +61,7 @@ check_warnings() {
     done < <(grep '^render: POV-Ray warns' "$l")
     check "$1: no warning of Iris's ($(grep -v '^render: POV-Ray warns' "$l" | grep -ci 'warning') lines)" \
         bash -c "! grep -v '^render: POV-Ray warns' '$l' | grep -qi 'warning'"
-    if [ "$v $g" = "none srgb" ] && [ -n "$bad" ] && ! grep -qv "^This scene had other declarations" <<<"${bad//; /$'\n'}"; then
-        # With no #version, assumed_gamma srgb reads every probe as at #version 3.7 with it.
-        todo "$1: POV-Ray's $n warnings are the scene's own (not: $bad) # TODO iris.inc cannot tell a scene with no #version from a #version 3.7 one when assumed_gamma is srgb, and sets its #version"
-    else
-        check "$1: POV-Ray's $n warnings are the scene's own${known:+ and iris.inc's PNG probe's}${bad:+ (not: $bad)}" test -z "$bad"
-    fi
+    check "$1: POV-Ray's $n warnings are the scene's own${known:+ and iris.inc's PNG probe's}${bad:+ (not: $bad)}" test -z "$bad"
 }
 edge11() { "$BIN/bowcheck" --profile "$1/iris_view.txt" "$1/rain.exr:11" -180 180 | awk -F, 'NR > 1 { print $1, $2 }' | edge; }
 
@@ -114,16 +109,7 @@ for v in none 3.5 3.6 3.7; do
         [ "$v $g" = "3.7 1" ] && { check "$what: plain POV-Ray's colours outside the rain, CIEDE2000 mean $de_mean < 0.5" \
             awk -v m="$de_mean" 'BEGIN { exit !(m != "" && m < 0.5) }'; check_warnings "$what"; continue; }
         what1="$what: the rain's light in every band within 1 % of its peak at 3.7 / gamma 1 (worst: band $band, $worst)"
-        if awk -v d="$worst" 'BEGIN { exit !(d != "" && d < 0.01) }'; then
-            ok "$what1"
-        elif [ "$want" != 1 ] && awk -v d="$worst" 'BEGIN { exit !(d != "" && d < 0.02) }'; then
-            # Known, as in tests/gamma.sh: in a working space other than linear the grey
-            # pass cannot centre its angle on the bow, and its half floats move the bow's
-            # outer edge by 0.7-1.15 % of the peak in a bin.
-            todo "$what1 # TODO the fast path's angle is not centred in a non-linear working space (half floats at the bow's edge)"
-        else
-            not_ok "$what1"
-        fi
+        check "$what1" awk -v d="$worst" 'BEGIN { exit !(d != "" && d < 0.01) }'
         check "$what: band 11's outer edge at $e deg, within 0.25 deg of $ref_edge" \
             awk -v a="$e" -v b="$ref_edge" 'BEGIN { exit !(a != "" && a - b < 0.25 && b - a < 0.25) }'
         check "$what: plain POV-Ray's colours outside the rain, CIEDE2000 mean $de_mean < 0.5 (max $de_max)" \
