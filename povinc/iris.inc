@@ -506,7 +506,9 @@ Iris__Check_Names()
 //     takes each pixel back through Encode before it subtracts and decodes (iris_scene.txt
 //     records the curve), with gains scaled by Encode(Iris_Pass_Ceiling) / ceiling so the
 //     decoded pixels stay below what a half float holds, and the grey pass's angle
-//     channel kept >= 0 (measured from 0 or 180 deg, whichever is nearer the reference);
+//     channel kept >= 0 (measured from 0 or 180 deg, whichever is nearer the reference),
+//     and iris renders its fine variant (Declare=Iris__Pass_Fine=1), which places the
+//     angle about the reference in parts that are never negative;
 //   - Iris_Sun's Strength is linear, the irradiance the surfaces see in POV-Ray's output
 //     (its light_source gets Encode(Strength)); Iris_Scene_Sun's colour is the scene's own,
 //     which POV-Ray decodes, and the rain is lit by that decoded colour;
@@ -813,7 +815,8 @@ Iris__Check_Names()
 
 // The grey pass's angle channel stores S * Sign * (alpha / 180 deg - Ref): in a linear
 // space Ref is tablegen's reference and Sign 1; elsewhere POV-Ray would clip negative
-// values, so Ref is 0 or 1 (180 deg), whichever is nearer, and Sign keeps it >= 0.
+// values, so Ref is 0 or 1 (180 deg), whichever is nearer, and Sign keeps it >= 0 (the
+// fine variant, Iris__Pass_Fine, then gives the angle its precision back).
 #macro Iris__Grey_Ref() (Iris__Linear ? Iris_Alpha_Ref_Deg / 180 : (Iris_Alpha_Ref_Deg < 90 ? 0 : 1)) #end
 #macro Iris__Grey_Sign() (Iris__Linear | Iris_Alpha_Ref_Deg < 90 ? 1 : -1) #end
 
