@@ -143,13 +143,15 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
 #declare Corpus__Rain = Iris_Bow_Shell(Corpus__Loc, 0.2 * Corpus__Size, 0.7 * Corpus__Size)
 #ifndef (Calib)
   Iris_Rain(Corpus__Rain, Iris_Eye, 0.5 / Corpus__Size)
-#elseif (Calib = 1)
+#elseif (Calib = 1 | Calib = 6)
   // Every ray's angle from the antisolar point / 180 deg in red, on a sphere round the eye;
   // green 0.5 and blue 0.25 everywhere: what POV-Ray writes for them gives its working
   // space's curve, by which corpus.sh reads red back (iris.inc's guess of it not used).
+  // Calib=6: the same on the rain's shape, by each point's direction from the eye: where
+  // the rain is seen directly it is Calib=1's, where in a mirror or through glass not.
   #declare Corpus__Ax = -Iris_Sun_Dir.x; #declare Corpus__Ay = -Iris_Sun_Dir.y; #declare Corpus__Az = -Iris_Sun_Dir.z;
   #declare Corpus__Ex = Corpus__Loc.x; #declare Corpus__Ey = Corpus__Loc.y; #declare Corpus__Ez = Corpus__Loc.z;
-  sphere { Corpus__Loc, 1e-4 * Corpus__Size hollow no_shadow
+  object { #if (Calib = 1) sphere { Corpus__Loc, 1e-4 * Corpus__Size hollow } #else Corpus__Rain #end no_shadow
     pigment { function { acos(max(-1, min(1, ((x - Corpus__Ex) * Corpus__Ax + (y - Corpus__Ey) * Corpus__Ay + (z - Corpus__Ez) * Corpus__Az) /
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
@@ -218,6 +220,15 @@ run_one() {
             plainr "Declare=Calib=2" "$d/c2.exr" && rain_mask "$d/c2.exr" "$d/plain.exr" "$d/mask.exr"; then
             decode_alpha "$d/c1.exr" "$d/alpha.exr" >"$d/curve.txt"
             IFS='|' read -r curve offsph aim <"$d/curve.txt"
+            # The bow's edge measured on the rain seen directly, where the scene shows rain
+            # in mirrors, water or through glass (whose bows stand elsewhere, as they bend
+            # the rays), if a tenth of the rain or more is seen directly.
+            local alpha=$d/alpha.exr direct=""
+            if plainr "Declare=Calib=6" "$d/c6.exr" && direct=$(alpha_direct "$d/c6.exr" "$d/alpha.exr" "$d/curve.txt" "$d/mask.exr" "$d/alpha_direct.exr"); then
+                echo "$direct" >"$d/direct.txt"
+                read -r dn dall <<<"$direct"
+                if [ "$dn" -lt "$dall" ] && [ $((10 * dn)) -ge "$dall" ]; then alpha=$d/alpha_direct.exr; fi
+            fi
             # Rain seen in mirrors (where iris says some rain is seen at several angles): the
             # mask with the rain no_reflection falls short of it.
             if grep -q 'see the rain at several angles' "$d/iris.log" && plainr "Declare=Calib=4" "$d/c4.exr" &&
@@ -227,7 +238,7 @@ run_one() {
             fi
             read -r _ de _ _ _ px _ < <("$BIN/deltae" --mask "$d/mask.exr" "$d/out/iris.exr" "$d/plain.exr" 2>"$d/deltae.err")
             [ -n "$de" ] || { de=none; px=0; } # the rain fills the view (deltae: no pixel to compare)
-            edge=$("$BIN/bowcheck" --alpha-profile "$d/alpha.exr" "$w/rain.exr:$K" 2>/dev/null | awk -F, 'NR > 1 { print $1, $2 }' | edge 2>/dev/null)
+            edge=$("$BIN/bowcheck" --alpha-profile "$alpha" "$w/rain.exr:$K" 2>/dev/null | awk -F, 'NR > 1 { print $1, $2 }' | edge 2>/dev/null)
             if awk -v a="$edge" -v b="$TAB" 'BEGIN { d = a - b; exit !(a != "" && a != "nan" && a + 0 > 30 && d < 0.25 && d > -0.25) }'; then bow=within
             elif [ -n "$edge" ] && awk -v a="$edge" 'BEGIN { exit !(a + 0 > 30) }'; then bow=off
             else bow=none; edge=""; fi
@@ -287,6 +298,37 @@ decode_alpha() {
     echo "$curve (green $g, blue $b)|$off|$aim"
 }
 export -f decode_alpha
+
+# alpha_direct C6 ALPHA CURVE_TXT MASK OUT: ALPHA (Calib=1's angles) where the rain is seen
+# directly: MASK's rain pixels where C6 (the rain's shape in the same colours, by each
+# point's direction from the eye), read through CURVE_TXT's curve, shows its green and
+# blue and the same angle within 0.25 deg; -1 (no angle: left out) elsewhere, where the
+# rain is seen in mirrors, water or through glass (or behind fog). Prints how many pixels
+# of MASK's rain it keeps and how many there are.
+alpha_direct() {
+    local g b p curve
+    curve=$(sed 's/ (green.*//' "$3")
+    g=$(sed 's/.*(green \([^,]*\),.*/\1/' "$3")
+    b=$(sed 's/.*blue \([^)]*\)).*/\1/' "$3")
+    case $curve in
+    linear) oiiotool "$1" --ch R -o "$5.raw.exr" ;;
+    sRGB) oiiotool "$1" --ch R --colorconvert linear sRGB -o "$5.raw.exr" ;;
+    "power "*) p=$(awk -v q="${curve#power }" 'BEGIN { printf "%.6f", 1 / q }'); oiiotool "$1" --ch R --powc "$p" -o "$5.raw.exr" ;;
+    *) return 1 ;;
+    esac
+    # 1 where C6 shows the marker colours, the same angle as ALPHA, and MASK's rain
+    oiiotool "$1" --ch G --subc "$g" --abs --subc 2e-3 --mulc -1e9 --clamp:min=0:max=1 \
+        "$1" --ch B --subc "$b" --abs --subc 2e-3 --mulc -1e9 --clamp:min=0:max=1 --mul \
+        "$5.raw.exr" "$2" --absdiff --subc "$(awk 'BEGIN { printf "%.8f", 0.25 / 180 }')" --mulc -1e9 --clamp:min=0:max=1 --mul \
+        "$4" --ch 0 --mul -o "$5.ok.exr" >/dev/null 2>&1 &&
+        oiiotool "$2" "$5.ok.exr" --mul "$5.ok.exr" --addc -1 --add -o "$5" >/dev/null 2>&1
+    local rc=$?
+    [ $rc = 0 ] && paste <(oiiotool --dumpdata "$5.ok.exr" 2>/dev/null | awk '/Pixel/ { s += $NF } END { print s + 0 }') \
+        <(oiiotool --dumpdata "$4" 2>/dev/null | awk '/Pixel/ { s += ($NF > 0.5) } END { print s + 0 }') | tr '\t' ' '
+    rm -f "$5.raw.exr" "$5.ok.exr"
+    return $rc
+}
+export -f alpha_direct
 
 # lit_range DIR BANDDIR: "LO HI", the calibration's angles (deg) of the pixels where band K's
 # rain is lit (above 1 % of its brightest); nothing when none is.

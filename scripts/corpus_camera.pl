@@ -13,6 +13,10 @@
 # N;" just after its "{", written into the copy of the scene (or of its local include) in
 # place (nothing else of the scene changes), and the SDL is a #switch on Corpus__Cam. A
 # camera "camera { Name ... }" of a declared camera takes that one's items first.
+# A block's own items are evaluated where it stands: in the copy of a scene or local
+# include, each block starts with "#declare Corpus__E<N>_<I> = (its item's expression);"
+# and the SDL reads those, so names the scene declares with #local (gone once its
+# include ends) or changes after the camera still give the camera's values.
 use strict;
 use warnings;
 use File::Basename;
@@ -63,7 +67,8 @@ for my $tx (@texts) {
 # A lone declared camera never used by a camera block: POV-Ray's default camera.
 if (!@blocks) { print "camera ok\n"; exit 0; }
 
-# items BODY: the block's items [keyword, expression], its kind, after its declared camera's.
+# items BODY: the block's items [keyword, expression], its kind, after its declared camera's;
+# how many of them came from the declared camera.
 sub items {
     my ($body, $seen) = @_;
     $body =~ s/^\s+|\s+$//g;
@@ -74,7 +79,7 @@ sub items {
     if ($body =~ /^([A-Za-z_]\w*)/ && $declared{$1}) {
         my $n = $1;
         refuse("camera $n declared from itself") if $seen->{$n}++;
-        my ($it, $k) = items($declared{$n}{body}, $seen);
+        my ($it, $k) = (items($declared{$n}{body}, $seen))[0, 1];
         @pre = @$it; $kind = $k;
         $body = substr($body, length($n));
         $body =~ s/^\s+//;
@@ -104,7 +109,49 @@ sub items {
         $i++;
     }
     push @items, $cur if $cur;
-    return ([@pre, @items], $kind);
+    return ([@pre, @items], $kind, scalar @pre);
+}
+
+# capture BLOCK N ITEMS NPRE: the block's own items (after NPRE from a declared camera) read
+# from "#declare Corpus__E<N>_<I>" declarations made at the block's start (BLOCK's decl),
+# where the block is in a local file; matrix and transform, and the focal blur's items,
+# stay as written.
+sub capture {
+    my ($b, $n, $items, $npre) = @_;
+    my ($decl, @out) = ("");
+    for my $i (0 .. $#$items) {
+        my ($k, $e) = @{$items->[$i]};
+        my $v = $e =~ s/^\s+|\s+$//gr;
+        $v =~ s/\s*,.*// if $k eq "angle";   # a spherical camera's "angle H, V": its H
+        if ($i < $npre || !$b->{tx}{local} || $v eq "" ||
+            $k =~ /^(matrix|transform|focal_point|aperture|blur_samples|confidence|variance|normal)$/) {
+            push @out, $items->[$i];
+            next;
+        }
+        my $name = "Corpus__E${n}_" . ($i + 1);
+        $decl .= "#declare $name = ($v); ";
+        push @out, [$k, $name];
+    }
+    $b->{decl} = $decl;
+    return \@out;
+}
+
+# mark BLOCKS: each block's declarations (and with several, "#declare Corpus__Cam = N;")
+# written at its start into the scene's copy or its local include's.
+sub mark {
+    my ($several, @bl) = @_;
+    my %bytext;
+    push @{$bytext{$_->{tx}{path}}}, $_ for grep { $_->{tx}{local} } @bl;
+    for my $path (keys %bytext) {
+        my $t = $bytext{$path}[0]{tx}{text};
+        for my $b (sort { $b->{start} <=> $a->{start} } @{$bytext{$path}}) {
+            my $text = ($several ? " #declare Corpus__Cam = $b->{num};" : "") . " $b->{decl}";
+            substr($t, $b->{start}, 0) = $text if $text =~ /\S/;
+        }
+        open(my $h, '>', $path) or refuse("cannot mark the camera blocks in $path");
+        print $h $t;
+        close $h or refuse("cannot mark the camera blocks in $path");
+    }
 }
 
 # sdl ITEMS: the statements, as POV-Ray 3.7 applies them (a scene at #version 3.5 or later
@@ -141,32 +188,23 @@ sub sdl {
     return ((grep { defined } map { $last{$_} } qw(location direction up right sky angle look_at)), @trans);
 }
 
+$blocks[$_ - 1]{num} = $_ for 1 .. @blocks;
 if (@blocks == 1) {
-    my ($it, $kind) = items($blocks[0]{body}, {});
-    print "camera ok", ($kind ne "" ? " $kind" : ""), "\n", map { "$_\n" } sdl($it);
+    my ($it, $kind, $npre) = items($blocks[0]{body}, {});
+    my @s = sdl(capture($blocks[0], 1, $it, $npre));
+    mark(0, @blocks);
+    print "camera ok", ($kind ne "" ? " $kind" : ""), "\n", map { "$_\n" } @s;
     exit 0;
 }
 # Several: every block read first (nothing is marked if one cannot be), then the markers.
 my (@out, %kinds);
 for my $n (1 .. @blocks) {
-    my ($it, $kind) = items($blocks[$n - 1]{body}, {});
+    my ($it, $kind, $npre) = items($blocks[$n - 1]{body}, {});
     refuse("several camera blocks, one in POV-Ray's include folder ($blocks[$n - 1]{tx}{name})") if !$blocks[$n - 1]{tx}{local};
     $kinds{$kind eq "" ? "perspective" : $kind}++;
-    push @out, "#case ($n)", sdl($it), "#break";
+    push @out, "#case ($n)", sdl(capture($blocks[$n - 1], $n, $it, $npre)), "#break";
 }
-my %bytext;
-push @{$bytext{$_->{tx}{path}}}, $_ for @blocks;
-my $n = 0;
-my %num = map { ($_ => ++$n) } @blocks;
-for my $path (keys %bytext) {
-    my $t = $bytext{$path}[0]{tx}{text};
-    for my $b (sort { $b->{start} <=> $a->{start} } @{$bytext{$path}}) {
-        substr($t, $b->{start}, 0) = " #declare Corpus__Cam = $num{$b}; ";
-    }
-    open(my $h, '>', $path) or refuse("cannot mark the camera blocks in $path");
-    print $h $t;
-    close $h or refuse("cannot mark the camera blocks in $path");
-}
+mark(1, @blocks);
 my @k = sort keys %kinds;
 my $kind = (@k == 1 && $k[0] eq "perspective") ? "" : " " . join(",", @k);
 print "camera ok$kind\n", "#ifdef (Corpus__Cam) #switch (Corpus__Cam)\n", map({ "$_\n" } @out), "#end #end\n";
