@@ -394,7 +394,7 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
         }
     circle_arcs(pbin, &v->primary);
     circle_arcs(sbin, &v->secondary);
-    return v->seen == 0 ? -1 : 0;
+    return v->seen == 0 || (double)v->seen < BOWVIEW_FEW * g->w * g->h ? -1 : 0;
 }
 
 static void circle_text(const char *name, const BowCircle *c, FILE *f)

@@ -61,7 +61,9 @@ typedef struct {
 double bowview_peak_deg(const PhaseSet *ps, int k, double lo, double hi);
 
 /* Measures the view; g's sub-pixels are ss x ss per output pixel. Returns 0, or -1 when
- * no rain is in view (v->seen = 0). */
+ * no rain is in view, or next to none: v->seen sub-pixels with the rain's light, fewer
+ * than BOWVIEW_FEW of every sub-pixel (a few specks of it are no bow to report on). */
+#define BOWVIEW_FEW 1e-3
 int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
                     BowView *v);
 

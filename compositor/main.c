@@ -253,11 +253,15 @@ static int report_bows(const CompositorOptions *o, const PhaseSet *ps, const Rai
     int k = ps->nbands / 2;
     double primary = bowview_peak_deg(ps, k, 30, 46.5), secondary = bowview_peak_deg(ps, k, 46.5, 60);
     if (bowview_measure(g, az, c->ss, primary, secondary, &v) != 0) {
-        /* The grey pass sees no rain's light anywhere, mirrors and glass included. */
-        fprintf(stderr, "compositor: warning: no light of the rain reaches the image: the rain is out of view, "
+        /* The grey pass sees no rain's light anywhere, mirrors and glass included, or a
+         * few specks of it. */
+        char few[96] = "";
+        if (v.seen)
+            snprintf(few, sizeof few, " but on %d of its %zu sub-pixels", v.seen, (size_t)g->w * (size_t)g->h);
+        fprintf(stderr, "compositor: warning: no light of the rain reaches the image%s: the rain is out of view, "
                         "behind the scene's objects, or in their shadow wherever the camera sees it (a room's "
                         "walls, a dome, a roof); put the rain where the camera sees it, and light it with "
-                        "Iris_Scene_Sun(Location, Colour, Eye) from inside what encloses it\n");
+                        "Iris_Scene_Sun(Location, Colour, Eye) from inside what encloses it\n", few);
         return 0;
     }
     bowview_print(&v, c->w, c->h, stderr);

@@ -156,6 +156,16 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
     normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
+#elseif (Calib = 7)
+  // The rain's shape as a white surface lit by the rain's sun alone (its light_group),
+  // which the scene's objects shadow as they shadow the rain: where it is seen and dark,
+  // no sunlight reaches the rain's near side.
+  light_group {
+    object { Corpus__Rain no_shadow double_illuminate
+      pigment { rgb 1 } normal { bumps 0 } finish { ambient 0 diffuse 1 emission 0 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
+    light_source { Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1 parallel point_at Corpus__Loc }
+    global_lights off
+  }
 #else
   // The rain's shape itself in a colour no scene shows (Calib=2): where the render differs
   // from the scene's own, the rain; the same not seen in mirrors (4): where that differs
@@ -378,6 +388,20 @@ judge() {
                     v="true: the calibration gives the lit rain at ${got/ /-} deg"
                 elif [ -n "$got" ]; then v="false: the calibration gives the lit rain at ${got/ /-} deg"; fi
             fi ;;
+        *"no light of the rain reaches the image"*)
+            # Against the rain's shape lit by its sun alone (Calib=7): true when it is dark
+            # wherever it is seen (the rain mask), false when lit on a hundredth of it.
+            local sun
+            if [ -s "$d/mask.exr" ] && plainr "Declare=Calib=7" "$d/c7.exr" 2>/dev/null; then
+                sun=$(paste <(oiiotool --dumpdata "$d/c7.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 3e-3) }') \
+                    <(oiiotool --dumpdata "$d/mask.exr" 2>/dev/null | awk '/Pixel/ { print ($NF > 0.5) }') |
+                    awk '$2 { n++; l += $1 } END { printf "%d %d", l, n }')
+                read -r sl sn <<<"$sun"
+                if [ "${sn:-0}" -gt 0 ] && [ $((100 * sl)) -lt "$sn" ]; then
+                    v="true: the rain's shape, lit by its sun alone, is dark on $((sn - sl)) of the $sn pixels it is seen on"
+                elif [ "${sn:-0}" -gt 0 ]; then v="false: the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
+                else v="true: the rain's shape is seen on no pixel"; fi
+            fi ;;
         *"gives an angle no ray can have"*)
             # True where the scene (its folder's files) has media or fog of its own.
             if grep -qE '(^|[^A-Za-z_])(media|fog)[[:space:]]*\{' "$d"/src/*.pov "$d"/src/*.inc 2>/dev/null; then
@@ -439,9 +463,12 @@ if [ "${1:-}" = --recalib ]; then recalib "$2"; exit; fi
 # and calibration), its result's warnings field rewritten: for results made before a judge
 # was added.
 rejudge() {
-    local d=$OUTD/work/$1 w warns
+    local d=$OUTD/work/$1 w warns wrap
     [ -s "$d/band_dir" ] && [ -s "$d/result.tsv" ] || return 0
     w=$(cat "$d/band_dir")
+    wrap=$d/src/corpus_rain.pov # the judges' own renders (plainr) of the wrapper
+    export BANDS=$d/bands OUT=$d/out AA=0 TONEMAP=clip RAIN_OUT=1
+    plainr() { DECLARES="$1" timeout 120 nice -n 10 "$ROOT/tests/render_plain.sh" "$wrap" $W $H "$2" >/dev/null 2>&1; }
     warns=$(judge "$d" "$w")
     awk -F'\t' -v OFS='\t' -v x="$(field "$warns")" '{ $10 = x; print }' "$d/result.tsv" >"$d/result.new" &&
         mv "$d/result.new" "$d/result.tsv"

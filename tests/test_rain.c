@@ -339,6 +339,14 @@ static void test_bowview(void)
     tap_ok(v.primary.narcs == 1 && v.primary.arc_from[0] < 90 && v.primary.arc_to[0] > 90,
            "bowview: the primary's arc in view holds its top (azimuth %d-%d)", v.primary.arc_from[0],
            v.primary.arc_to[0]);
+    /* A few specks of rain light (4 of 6912 sub-pixels, as a scene's noise leaves): no bow
+     * to report on, but how many there are. */
+    for (size_t i = 0; i < (size_t)g.w * g.h; i++)
+        if (i % 2000 != 7)
+            g.at[i].s = 0;
+    rc = bowview_measure(&g, &az, 1, 42.0, 51.0, &v);
+    tap_ok(rc == -1 && v.seen == 4, "bowview: a few specks of rain light are no rain in view (rc %d, %d sub-pixels)", rc,
+           v.seen);
     rain_grey_free(&g);
     free(az.psi_deg);
     /* Behind the camera: the sun in front. */
