@@ -260,8 +260,11 @@ static int report_bows(const CompositorOptions *o, const PhaseSet *ps, const Rai
             snprintf(few, sizeof few, " but on %d of its %zu sub-pixels", v.seen, (size_t)g->w * (size_t)g->h);
         fprintf(stderr, "compositor: warning: no light of the rain reaches the image%s: the rain is out of view, "
                         "behind the scene's objects, or in their shadow wherever the camera sees it (a room's "
-                        "walls, a dome, a roof); put the rain where the camera sees it, and light it with "
-                        "Iris_Scene_Sun(Location, Colour, Eye) from inside what encloses it\n", few);
+                        "walls, a dome, a roof), or the camera is inside an object that is not hollow (a box "
+                        "round the room, an inverse plane, a sky made of a sphere), where POV-Ray renders no "
+                        "media at all; put the rain where the camera sees it, light it with "
+                        "Iris_Scene_Sun(Location, Colour, Eye) from inside what encloses it, and make what "
+                        "encloses the camera hollow\n", few);
         return 0;
     }
     bowview_print(&v, c->w, c->h, stderr);

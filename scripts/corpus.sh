@@ -156,6 +156,10 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
     normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
+#elseif (Calib = 8)
+  // Media round the eye, emitting 100 along every ray: none where the camera is inside
+  // an object that is not hollow (POV-Ray renders no media there).
+  sphere { Corpus__Loc, 1e-3 * Corpus__Size hollow pigment { rgbt 1 } interior { media { emission 100 / (1e-3 * Corpus__Size) } } }
 #elseif (Calib = 7)
   // The rain's shape as a white surface lit by the rain's sun alone (its light_group),
   // which the scene's objects shadow as they shadow the rain: where it is seen and dark,
@@ -390,9 +394,16 @@ judge() {
             fi ;;
         *"no light of the rain reaches the image"*)
             # Against the rain's shape lit by its sun alone (Calib=7): true when it is dark
-            # wherever it is seen (the rain mask), false when lit on a hundredth of it.
-            local sun
-            if [ -s "$d/mask.exr" ] && plainr "Declare=Calib=7" "$d/c7.exr" 2>/dev/null; then
+            # wherever it is seen (the rain mask), false when lit on a hundredth of it, but
+            # true where POV-Ray renders no media for the camera's rays (Calib=8: media
+            # round the eye emitting 100 show on no pixel).
+            local sun media
+            if [ -s "$d/plain.exr" ] && plainr "Declare=Calib=8" "$d/c8.exr" 2>/dev/null; then
+                media=$(oiiotool "$d/c8.exr" "$d/plain.exr" --sub --printstats 2>/dev/null | awk '/Stats Avg:/ { print ($3 > 50 ? "yes" : "no"); exit }')
+            fi
+            if [ "${media:-}" = no ]; then
+                v="true: POV-Ray renders no media for the camera's rays (media round the eye show on no pixel)"
+            elif [ -s "$d/mask.exr" ] && plainr "Declare=Calib=7" "$d/c7.exr" 2>/dev/null; then
                 sun=$(paste <(oiiotool --dumpdata "$d/c7.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 3e-3) }') \
                     <(oiiotool --dumpdata "$d/mask.exr" 2>/dev/null | awk '/Pixel/ { print ($NF > 0.5) }') |
                     awk '$2 { n++; l += $1 } END { printf "%d %d", l, n }')

@@ -122,6 +122,7 @@ sub capture {
     for my $i (0 .. $#$items) {
         my ($k, $e) = @{$items->[$i]};
         my $v = $e =~ s/^\s+|\s+$//gr;
+        $v =~ s/\s+/ /g;
         $v =~ s/\s*,.*// if $k eq "angle";   # a spherical camera's "angle H, V": its H
         if ($i < $npre || !$b->{tx}{local} || $v eq "" ||
             $k =~ /^(matrix|transform|focal_point|aperture|blur_samples|confidence|variance|normal)$/) {
