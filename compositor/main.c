@@ -529,35 +529,28 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
             rc = decode_grey(o->grey_water, &P->cp, &img, base, &P->water);
         image_free(&img);
     }
-    /* The grey passes' fine variants (a working space other than linear): each sample's
-     * angle about the tables' reference, in place of the grey pass's. */
-    const char *fine[2] = { o->grey_fine, o->grey_fine_water };
-    RainGrey *to[2] = { &P->grey, &P->water };
-    for (int i = 0; i < 2 && !rc; i++) {
-        Image img = { 0 };
-        if (fine[i] && !(rc = read_pass(o, "fine grey pass", fine[i], &img)) &&
-            !(rc = check_size(&img, fine[i], P->ws, P->hs, "the rain passes"))) {
-            if (img.channels < 3)
-                rc = bad("fine grey pass '%s' has %d channels, not 3", fine[i], img.channels);
-            else
-                rain_decode_fine(&img, base, &P->cp, to[i]);
-        }
-        image_free(&img);
-    }
-    /* The grey passes' φ variants, into the same samples. */
-    const char *phi[2] = { o->grey_phi, o->grey_phi_water };
+    /* The grey passes' variants, into the same samples: the fine ones (a working space
+     * other than linear: each sample's angle about the tables' reference, in place of the
+     * grey pass's), then the φ ones. */
+    typedef int (*variant_decode)(const Image *, const Image *, const Compose *, RainGrey *);
+    static const struct {
+        const char *what;
+        variant_decode decode;
+    } variant[2] = { { "fine grey pass", rain_decode_fine }, { "phi pass", rain_decode_phi } };
+    const char *vpath[2][2] = { { o->grey_fine, o->grey_fine_water }, { o->grey_phi, o->grey_phi_water } };
     RainGrey *of[2] = { &P->grey, &P->water };
-    for (int i = 0; i < 2 && !rc; i++) {
-        Image img = { 0 };
-        if (phi[i] && !(rc = read_pass(o, "phi pass", phi[i], &img)) &&
-            !(rc = check_size(&img, phi[i], P->ws, P->hs, "the rain passes"))) {
-            if (img.channels < 3)
-                rc = bad("phi pass '%s' has %d channels, not 3", phi[i], img.channels);
-            else if (rain_decode_phi(&img, base, &P->cp, of[i]) != 0)
-                rc = bad("out of memory");
+    for (int v = 0; v < 2 && !rc; v++)
+        for (int i = 0; i < 2 && !rc; i++) {
+            Image img = { 0 };
+            if (vpath[v][i] && !(rc = read_pass(o, variant[v].what, vpath[v][i], &img)) &&
+                !(rc = check_size(&img, vpath[v][i], P->ws, P->hs, "the rain passes"))) {
+                if (img.channels < 3)
+                    rc = bad("%s '%s' has %d channels, not 3", variant[v].what, vpath[v][i], img.channels);
+                else if (variant[v].decode(&img, base, &P->cp, of[i]) != 0)
+                    rc = bad("out of memory");
+            }
+            image_free(&img);
         }
-        image_free(&img);
-    }
     /* The band images' orientation: the grey passes, decoded the same way, the bow's
      * direction worked out once for every band image. */
     const char *orient[2] = { o->orientation, o->orientation_water };

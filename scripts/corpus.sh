@@ -161,13 +161,14 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
   // an object that is not hollow (POV-Ray renders no media there).
   sphere { Corpus__Loc, 1e-3 * Corpus__Size hollow pigment { rgbt 1 } interior { media { emission 100 / (1e-3 * Corpus__Size) } } }
 #elseif (Calib = 7)
-  // The rain's shape as a white surface lit by the rain's sun alone (its light_group),
-  // which the scene's objects shadow as they shadow the rain: where it is seen and dark,
-  // no sunlight reaches the rain's near side.
+  // The rain's shape as a white surface lit by the rain's sun alone (its light_group), 100
+  // times as strong, which the scene's objects shadow as they shadow the rain: where it is
+  // seen and below 1, no sunlight reaches the rain's near side (a scene's radiosity, which
+  // it does not pass on, gives it the scene's own levels).
   light_group {
-    object { Corpus__Rain no_shadow double_illuminate
+    object { Corpus__Rain no_shadow no_radiosity double_illuminate
       pigment { rgb 1 } normal { bumps 0 } finish { ambient 0 diffuse 1 emission 0 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
-    light_source { Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1 parallel point_at Corpus__Loc }
+    light_source { Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 100 parallel point_at Corpus__Loc }
     global_lights off
   }
 #else
@@ -404,7 +405,7 @@ judge() {
             if [ "${media:-}" = no ]; then
                 v="true: POV-Ray renders no media for the camera's rays (media round the eye show on no pixel)"
             elif [ -s "$d/mask.exr" ] && plainr "Declare=Calib=7" "$d/c7.exr" 2>/dev/null; then
-                sun=$(paste <(oiiotool --dumpdata "$d/c7.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 3e-3) }') \
+                sun=$(paste <(oiiotool --dumpdata "$d/c7.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 1) }') \
                     <(oiiotool --dumpdata "$d/mask.exr" 2>/dev/null | awk '/Pixel/ { print ($NF > 0.5) }') |
                     awk '$2 { n++; l += $1 } END { printf "%d %d", l, n }')
                 read -r sl sn <<<"$sun"
