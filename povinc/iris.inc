@@ -329,7 +329,6 @@ Iris__Check_Names()
 #ifdef (Iris__Lo_V) Iris__Name_Clash("Iris__Lo_V") #end
 #ifdef (Iris__Location) Iris__Name_Clash("Iris__Location") #end
 #ifdef (Iris__Look_At) Iris__Name_Clash("Iris__Look_At") #end
-#ifdef (Iris__Lu) Iris__Name_Clash("Iris__Lu") #end
 #ifdef (Iris__Lx) Iris__Name_Clash("Iris__Lx") #end
 #ifdef (Iris__Ly) Iris__Name_Clash("Iris__Ly") #end
 #ifdef (Iris__Lz) Iris__Name_Clash("Iris__Lz") #end
@@ -338,7 +337,6 @@ Iris__Check_Names()
 #ifdef (Iris__N) Iris__Name_Clash("Iris__N") #end
 #ifdef (Iris__Name) Iris__Name_Clash("Iris__Name") #end
 #ifdef (Iris__Near) Iris__Name_Clash("Iris__Near") #end
-#ifdef (Iris__Near_Pos) Iris__Name_Clash("Iris__Near_Pos") #end
 #ifdef (Iris__Nphi) Iris__Name_Clash("Iris__Nphi") #end
 #ifdef (Iris__Nu) Iris__Name_Clash("Iris__Nu") #end
 #ifdef (Iris__Nv) Iris__Name_Clash("Iris__Nv") #end
@@ -1093,16 +1091,14 @@ Iris__Check_Names()
     light_group {
       #if (Iris__Pass_Kind = Iris__Kind_Light)
         // The light probe (iris's pass_light): red, the sunlight as every rain pass
-        // lights the rain; green, the same light standing just beyond the rain's box, which
-        // nothing outside that box can shadow. Their ratio says how much of the sunlight
-        // the scene's objects (a sky dome, a cloud layer, a room) take from the rain.
-        #local Iris__Lo = min_extent(Iris__Shape); #local Iris__Hi = max_extent(Iris__Shape);
-        #local Iris__Lu = vnormalize(Iris__L);
-        #local Iris__Far = -1e30;
-        #for (Iris__I, 0, 7) #local Iris__Far = max(Iris__Far, vdot(Iris__Box_Corner(Iris__Lo, Iris__Hi, Iris__I), Iris__Lu)); #end
-        #local Iris__Near_Pos = (Iris__Far + 1 + 1e-3 * abs(Iris__Far)) * Iris__Lu;
-        light_source { Iris__Light_Pos color rgb <1, 0, 0> parallel point_at Iris__Light_Pos - Iris__Lu }
-        light_source { Iris__Near_Pos color rgb <0, 1, 1> parallel point_at Iris__Near_Pos - Iris__Lu }
+        // lights the rain; green, a light of the same strength at the rain's eye, which
+        // nothing can shadow where the probe sees the rain (it sees only what the eye
+        // sees directly: an object between them would hide that rain), walls that cut
+        // through the rain's box included. The rain scatters both alike (isotropically):
+        // their ratio says how much of the sunlight the scene's objects (a sky dome, a
+        // cloud layer, a room) take from the rain.
+        light_source { Iris__Light_Pos color rgb <1, 0, 0> parallel point_at Iris__Light_Pos - vnormalize(Iris__L) }
+        light_source { <Iris__Cx, Iris__Cy, Iris__Cz> color rgb <0, 1, 1> }
       #else
         light_source { Iris__Light_Pos color Iris__Colour parallel point_at Iris__Light_Pos - vnormalize(Iris__L) }
       #end

@@ -269,4 +269,18 @@ if AA=0 "$ROOT/tests/render.sh" "$TMP/room.pov" 80 60 >"$TMP/room.log" 2>&1; the
 else
     not_ok "rain in a closed room renders ($(tail -1 "$TMP/room.log"))"
 fi
+# The same room with a window in its ceiling, the rain's box reaching up through the
+# ceiling: the light probe's unshadowed light stands at the eye, so the walls and ceiling
+# cutting through the rain's box take their share too (before, it stood beyond the box,
+# above the ceiling, shadowed as the sun is: nothing was said).
+sed 's|Iris_Rain(box { <-4, 0.1, 1>, <4, 2.9, 4> }, Eye, 0.2)|Iris_Rain(box { <-4, 0.1, 1>, <4, 8, 4> }, Eye, 0.2)|
+     s|box { <-4.9, 0.05, -4.9>, <4.9, 2.95, 4.9> }|box { <-4.9, 0.05, -4.9>, <4.9, 2.95, 4.9> } box { <-3, 2.9, 1.5>, <3, 3.1, 2.5> }|' \
+    "$TMP/room.pov" >"$TMP/window.pov"
+if AA=0 "$ROOT/tests/render.sh" "$TMP/window.pov" 80 60 >"$TMP/window.log" 2>&1; then
+    pct=$(grep -o 'the rain in view gets [0-9.]* %' "$TMP/window.log" | grep -o '[0-9.]* %' | tr -d ' %')
+    check "a window in the ceiling, the rain's box through it: the rain gets ${pct:-no word of its} % of the sunlight (0 < N < 50)" \
+        awk -v p="$pct" 'BEGIN { exit !(p != "" && p > 0 && p < 50) }'
+else
+    not_ok "rain in a room with a window renders ($(tail -1 "$TMP/window.log"))"
+fi
 tap_status
