@@ -1034,7 +1034,7 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
 }
 
 /* The light probe: how much of the sunlight the rain in view gets, against what it would
- * get if nothing beyond the rain's box shadowed it. Says so when far less. */
+ * get if nothing shadowed it (the probe's light at the rain's eye). Says so when far less. */
 #define LIGHT_SHADOWED 0.5
 /* The probe's azimuth round the antisolar point (B / G, the rain's light alone), where the
  * rain's unshadowed light stands above the passes' rounding (half floats: 11 bits). */

@@ -18,7 +18,7 @@
 //   2 bands   the scene, plus the rain's light in bands Iris__Pass .. + Iris__Pass_Bands - 1
 //             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
 //   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
-//   4 light   the light probe: the rain lit as rendered (red) and from just beyond its box
+//   4 light   the light probe: the rain lit as rendered (red) and by a light at its eye
 //             (green), and the azimuth round the antisolar point (blue / green); the rain
 //             seen directly only (no_reflection), not in mirrors or water
 // With Declare=Iris__Radiosity_Cache=1 (iris, when the scene pass left radiosity's

@@ -358,6 +358,17 @@ lit_range() {
 }
 export -f lit_range
 
+# shape_lit DIR: "LIT SEEN", of the pixels where the rain's shape is seen (its mask), how
+# many its sun alone lights (Calib=7, rendered once into DIR/c7.exr); nothing if it cannot.
+shape_lit() {
+    [ -s "$1/mask.exr" ] || return 0
+    [ -s "$1/c7.exr" ] || plainr "Declare=Calib=7" "$1/c7.exr" 2>/dev/null || return 0
+    paste <(oiiotool --dumpdata "$1/c7.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 1) }') \
+        <(oiiotool --dumpdata "$1/mask.exr" 2>/dev/null | awk '/Pixel/ { print ($NF > 0.5) }') |
+        awk '$2 { n++; l += $1 } END { printf "%d %d", l, n }'
+}
+export -f shape_lit
+
 # judge DIR BANDDIR: each warning the render printed, with whether it is true, "; "-separated.
 judge() {
     local d=$1 w=$2 line v
@@ -367,15 +378,27 @@ judge() {
         *"other declarations preceding the first #version"*) v="true: declarations precede the scene's first #version (a scene without one)" ;;
         *"of the sunlight it would get unshadowed"*)
             # Against the light probe's passes (red: the rain lit as rendered, green: lit
-            # from just beyond its box, each minus its base), summed here again.
+            # by a light at its eye, each minus its base), summed here again.
             local said got
             said=$(grep -o 'gets [a-z: ]*[0-9.]* %' <<<"$line" | grep -o '[0-9.]* %' | tr -d ' %')
             if [ -f "$w/pass_light.exr" ] && [ -f "$w/pass_light_base.exr" ] &&
                 oiiotool "$w/pass_light.exr" "$w/pass_light_base.exr" --sub -o "$d/light_diff.exr" 2>/dev/null; then
                 got=$(oiiotool --stats "$d/light_diff.exr" 2>/dev/null | awk '/Stats Avg:/ { if ($4 > 0) printf "%.1f", 100 * ($3 > 0 ? $3 : 0) / $4; exit }')
-                if [ -n "$got" ] && awk -v a="$got" -v b="$said" 'BEGIN { exit !(a < 50 && (a - b < 1 && b - a < 1)) }'; then
-                    v="true: the light probe gives $got %"
-                elif [ -n "$got" ]; then v="false: the light probe gives $got %"; fi
+                # and against the rain's shape lit by its sun alone (Calib=7): lit on less
+                # than half the pixels it is seen on
+                local lit sl sn
+                lit=$(shape_lit "$d")
+                read -r sl sn <<<"${lit:-0 0}"
+                if [ -n "$got" ] && awk -v a="$got" -v b="$said" 'BEGIN { exit !(a < 50 && (a - b < 1 && b - a < 1)) }' &&
+                    [ "$sn" -gt 0 ] && [ $((2 * sl)) -lt "$sn" ]; then
+                    v="true: the light probe gives $got %; the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
+                elif [ -n "$got" ] && [ "$sn" -gt 0 ] && awk -v a="$got" -v b="$said" 'BEGIN { exit !(a < 50 && (a - b < 1 && b - a < 1)) }'; then
+                    # The shape is the rain's near side only: an object inside the rain's
+                    # volume shadows what lies beyond it, which that side does not show.
+                    v="unjudged: the light probe gives $got %, but the rain's near side, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
+                elif [ -n "$got" ] && [ "$sn" -gt 0 ]; then
+                    v="false: the light probe gives $got %; the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
+                elif [ -n "$got" ]; then v="unjudged: the light probe gives $got %; the rain's shape is seen on no pixel"; fi
             fi ;;
         *"POV-Ray warns"*)
             local what
@@ -399,15 +422,12 @@ judge() {
             # true where POV-Ray renders no media for the camera's rays (Calib=8: media
             # round the eye emitting 100 show on no pixel).
             local sun media
-            if [ -s "$d/plain.exr" ] && plainr "Declare=Calib=8" "$d/c8.exr" 2>/dev/null; then
+            if [ -s "$d/plain.exr" ] && { [ -s "$d/c8.exr" ] || plainr "Declare=Calib=8" "$d/c8.exr" 2>/dev/null; }; then
                 media=$(oiiotool "$d/c8.exr" "$d/plain.exr" --sub --printstats 2>/dev/null | awk '/Stats Avg:/ { print ($3 > 50 ? "yes" : "no"); exit }')
             fi
             if [ "${media:-}" = no ]; then
                 v="true: POV-Ray renders no media for the camera's rays (media round the eye show on no pixel)"
-            elif [ -s "$d/mask.exr" ] && plainr "Declare=Calib=7" "$d/c7.exr" 2>/dev/null; then
-                sun=$(paste <(oiiotool --dumpdata "$d/c7.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 1) }') \
-                    <(oiiotool --dumpdata "$d/mask.exr" 2>/dev/null | awk '/Pixel/ { print ($NF > 0.5) }') |
-                    awk '$2 { n++; l += $1 } END { printf "%d %d", l, n }')
+            elif sun=$(shape_lit "$d") && [ -n "$sun" ]; then
                 read -r sl sn <<<"$sun"
                 if [ "${sn:-0}" -gt 0 ] && [ $((100 * sl)) -lt "$sn" ]; then
                     v="true: the rain's shape, lit by its sun alone, is dark on $((sn - sl)) of the $sn pixels it is seen on"
