@@ -131,6 +131,14 @@ static int moments(const Image *g, const Image *b, const PassNoise *noise, doubl
     return v[0] > floor;
 }
 
+/* The error, over the gain G, of value v a pass stored over channel c of its base bp (NULL:
+ * none): each stored value is rounded to HALF_EPS of itself (the pass and the base), and
+ * the base carries the scene's noise. */
+static double stored_error(double v, const float *bp, int c, const PassNoise *noise, double G)
+{
+    return (HALF_EPS * (fabs(v) + (bp ? fabs(bp[c]) : 0.0)) + (bp ? noise_at(noise, bp[c]) : 0.0)) / G;
+}
+
 int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey *out)
 {
     size_t n = (size_t)g->width * (size_t)g->height;
@@ -155,11 +163,10 @@ int rain_decode_grey(const Image *g, const Image *b, const Compose *cp, RainGrey
         s->s = (float)v[0];
         s->alpha = (float)(ref + 180.0 * u);
         s->var = (float)(180.0 * 180.0 * (u2 - u * u));
-        /* Each stored value is rounded to HALF_EPS of itself (the pass and the base): the
-         * error that carries into u, u² and so into the variance. */
+        /* The stored values' error, which carries into u, u² and so into the variance. */
         double e[3];
         for (int c = 0; c < 3; c++)
-            e[c] = (HALF_EPS * (fabs(gp[c]) + (bp ? fabs(bp[c]) : 0.0)) + (bp ? noise_at(&noise, bp[c]) : 0.0)) / G;
+            e[c] = stored_error(gp[c], bp, c, &noise, G);
         double eu = (e[1] + fabs(u) * e[0]) / v[0], eu2 = (e[2] + u2 * e[0]) / v[0];
         s->var_noise = (float)(180.0 * 180.0 * (eu2 + 2.0 * fabs(u) * eu + eu * eu));
     }
@@ -179,13 +186,11 @@ int rain_decode_fine(const Image *f, const Image *b, const Compose *cp, RainGrey
         const float *bp = b ? b->pixels + i * (size_t)b->channels : NULL;
         double v[3], e[3], S = s->s;
         for (int c = 0; c < 3; c++) {
-            double bc = bp ? bp[c] : 0.0;
-            v[c] = (fp[c] - bc) / G;
-            e[c] = (HALF_EPS * (fabs(fp[c]) + fabs(bc)) + (bp ? noise_at(&noise, bc) : 0.0)) / G;
+            v[c] = (fp[c] - (bp ? bp[c] : 0.0)) / G;
+            e[c] = stored_error(fp[c], bp, c, &noise, G);
         }
-        /* S's own error, as the grey pass stored it over the same base */
-        double b0 = bp ? bp[0] : 0.0;
-        double eS = (HALF_EPS * (S * G + 2.0 * fabs(b0)) + (bp ? noise_at(&noise, b0) : 0.0)) / G;
+        /* S's own error, as the grey pass stored it (S G over the same base) */
+        double eS = stored_error(S * G + (bp ? fabs(bp[0]) : 0.0), bp, 0, &noise, G);
         double u = (v[0] - v[1]) / S, u2 = v[2] / S;
         s->alpha = (float)(ref + 180.0 * u);
         s->var = (float)(180.0 * 180.0 * (u2 - u * u));

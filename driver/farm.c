@@ -740,8 +740,8 @@ static int task_step(const char *farm, char *line, int status_fd)
         return 2;
     }
     if (!is_frame && fr->pass[k].if_scene) { /* its scene pass has said nothing: no water */
-        printf("%s is not needed: the scene pass of %s has not found what it is for (%s)\n", name, fr->rel,
-               "rain, water, a polarizer or a working space other than linear");
+        printf("%s is not needed: it %s, and the scene pass of %s has not recorded it\n", name,
+               plan_condition(fr->pass[k].if_scene), fr->rel);
         return 0;
     }
     char *label = is_frame ? (fr->number >= 0 ? xprintf("composite_frame_%04d", fr->number) : xstrdup("composite_still"))

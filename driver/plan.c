@@ -429,24 +429,42 @@ void plan_free(plan *p)
     list_free(&p->libs);
 }
 
+/* What a conditional pass waits for: each condition, what --explain says of it alone and
+ * among others, and whether a scene pass's record says it holds. */
+static int finds_rain(const sceneinfo *s) { return s->rain; }
+static int finds_water(const sceneinfo *s) { return s->water; }
+static int finds_polarizer(const sceneinfo *s) { return s->has_polarizer; }
+static const struct {
+    int flag;
+    const char *alone, *among;
+    int (*holds)(const sceneinfo *);
+} conditions[] = {
+    {IF_RAIN, "rain (a rain macro)", "rain", finds_rain},
+    {IF_WATER, "water", "water", finds_water},
+    {IF_POLARIZER, "a polarizer (Iris_Polarizer)", "a polarizer", finds_polarizer},
+    {IF_NONLINEAR, "a working space other than linear (assumed_gamma)", "a working space other than linear",
+     sceneinfo_nonlinear},
+};
+
+int plan_condition_holds(int if_scene, const sceneinfo *si)
+{
+    for (size_t i = 0; i < sizeof conditions / sizeof *conditions; i++)
+        if ((if_scene & conditions[i].flag) && !conditions[i].holds(si))
+            return 0;
+    return 1;
+}
+
 const char *plan_condition(int if_scene)
 {
-    /* each condition, alone and among others */
-    static const struct { int flag; const char *alone, *among; } c[] = {
-        {IF_RAIN, "rain (a rain macro)", "rain"},
-        {IF_WATER, "water", "water"},
-        {IF_POLARIZER, "a polarizer (Iris_Polarizer)", "a polarizer"},
-        {IF_NONLINEAR, "a working space other than linear (assumed_gamma)", "a working space other than linear"},
-    };
     static char buf[256];
     int n = 0, total = 0;
-    for (size_t i = 0; i < sizeof c / sizeof *c; i++)
-        total += !!(if_scene & c[i].flag);
+    for (size_t i = 0; i < sizeof conditions / sizeof *conditions; i++)
+        total += !!(if_scene & conditions[i].flag);
     size_t len = (size_t)snprintf(buf, sizeof buf, "renders if its scene pass finds");
-    for (size_t i = 0; i < sizeof c / sizeof *c && len < sizeof buf; i++)
-        if (if_scene & c[i].flag) {
+    for (size_t i = 0; i < sizeof conditions / sizeof *conditions && len < sizeof buf; i++)
+        if (if_scene & conditions[i].flag) {
             const char *sep = n == 0 ? " " : n == total - 1 ? " and " : ", ";
-            len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%s", sep, total == 1 ? c[i].alone : c[i].among);
+            len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%s", sep, total == 1 ? conditions[i].alone : conditions[i].among);
             n++;
         }
     return buf;

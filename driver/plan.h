@@ -14,6 +14,7 @@
 
 #include "args.h"
 #include "record.h"
+#include "sceneinfo.h"
 
 /* iris.inc's Iris__Pass_Kind */
 typedef enum { KIND_SCENE = 0, KIND_GREY = 1, KIND_BANDS = 2, KIND_BASE = 3, KIND_LIGHT = 4 } pass_kind;
@@ -109,5 +110,7 @@ void plan_frame_opts(const plan *p, int f, args_list *l);
 
 /* What a conditional pass (if_scene) waits to learn, as --explain says it. */
 const char *plan_condition(int if_scene);
+/* Whether a scene pass's record si says every condition of if_scene holds. */
+int plan_condition_holds(int if_scene, const sceneinfo *si);
 
 #endif

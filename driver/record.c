@@ -221,12 +221,12 @@ int rec_sha256_mem(const void *data, size_t n, char hex[REC_HASH_HEX])
     return 0;
 }
 
-/* The SHA-256 of what is left to read on fd. */
 /* Bytes this process has read to hash them (rec_bytes_hashed). */
 static _Atomic unsigned long long bytes_hashed;
 
 unsigned long long rec_bytes_hashed(void) { return bytes_hashed; }
 
+/* The SHA-256 of what is left to read on fd. */
 static int hash_fd(int fd, char hex[REC_HASH_HEX])
 {
     enum { CHUNK = 1 << 16 };

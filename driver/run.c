@@ -742,8 +742,7 @@ static int scene_needs(const task *t)
     char *info = xprintf("%s/iris_scene.txt", frame_of(t)->dir);
     int rc = sceneinfo_read(info, &si, why, sizeof why), c = pass_of(t)->if_scene;
     free(info);
-    return rc == 0 && (!(c & IF_WATER) || si.water) && (!(c & IF_POLARIZER) || si.has_polarizer) &&
-           (!(c & IF_RAIN) || si.rain) && (!(c & IF_NONLINEAR) || sceneinfo_nonlinear(&si));
+    return rc == 0 && plan_condition_holds(c, &si);
 }
 
 static int task_start(task *t)

@@ -284,22 +284,31 @@ export -f rain_mask
 # sRGB or a power; pixels whose green is not that (something nearer the eye than the
 # calibration's sphere, or a camera elsewhere) set to 0. Prints "curve|pixels off the
 # sphere|the view centre's angle from the antisolar point".
+# red_through CURVE G IN OUT: IN's red channel back through POV-Ray's working-space curve
+# CURVE (linear, sRGB, else the power whose decoding of 0.5 is G, its green) into OUT.
+red_through() {
+    local p
+    case $1 in
+    linear) oiiotool "$3" --ch R -o "$4" ;;
+    sRGB) oiiotool "$3" --ch R --colorconvert linear sRGB -o "$4" ;;
+    *) p=$(awk -v g="$2" 'BEGIN { printf "%.6f", (g > 0 && g < 1) ? log(0.5) / log(g) : 1 }')
+       oiiotool "$3" --ch R --powc "$p" -o "$4" ;;
+    esac
+}
+export -f red_through
+
 decode_alpha() {
-    local g b p curve off aim
+    local g b curve off aim
     # (a pixel black in all three: no ray there, outside a fisheye's disc, not counted off)
     read -r g b off < <(oiiotool --dumpdata "$1" 2>/dev/null | awk '/Pixel/ { n++; k = sprintf("%.4f %.4f", $(NF - 1), $NF); c[k]++; v[n] = $(NF - 1)
               z[n] = ($(NF - 2) == 0 && $(NF - 1) == 0 && $NF == 0) }
         END { for (k in c) if (c[k] > best) { best = c[k]; m = k }
               split(m, q, " "); for (i = 1; i <= n; i++) if (!z[i] && (v[i] - q[1] > 2e-3 || q[1] - v[i] > 2e-3)) o++
               print q[1], q[2], o + 0 }')
-    if awk -v g="$g" 'BEGIN { exit !(g > 0.49 && g < 0.51) }'; then
-        oiiotool "$1" --ch R -o "$2.raw.exr" && curve="linear"
-    elif awk -v g="$g" -v b="$b" 'BEGIN { exit !(g > 0.2130 && g < 0.2150 && b > 0.0503 && b < 0.0513) }'; then
-        oiiotool "$1" --ch R --colorconvert linear sRGB -o "$2.raw.exr" && curve="sRGB"
-    else
-        p=$(awk -v g="$g" 'BEGIN { printf "%.6f", (g > 0 && g < 1) ? log(0.5) / log(g) : 1 }')
-        oiiotool "$1" --ch R --powc "$p" -o "$2.raw.exr" && curve="power $(awk -v p="$p" 'BEGIN { printf "%.4f", 1 / p }')"
-    fi
+    if awk -v g="$g" 'BEGIN { exit !(g > 0.49 && g < 0.51) }'; then curve="linear"
+    elif awk -v g="$g" -v b="$b" 'BEGIN { exit !(g > 0.2130 && g < 0.2150 && b > 0.0503 && b < 0.0513) }'; then curve="sRGB"
+    else curve="power $(awk -v g="$g" 'BEGIN { printf "%.4f", (g > 0 && g < 1) ? log(g) / log(0.5) : 1 }')"; fi
+    red_through "$curve" "$g" "$1" "$2.raw.exr"
     # A power's blue is its green squared: else no curve of POV-Ray's gives them (fog or
     # media between the eye and the sphere, a camera elsewhere)
     if [ "${curve#power}" != "$curve" ] && ! awk -v g="$g" -v b="$b" 'BEGIN { d = b - g * g; exit !(d < 0.01 * g * g + 2e-4 && -d < 0.01 * g * g + 2e-4) }'; then
@@ -321,16 +330,11 @@ export -f decode_alpha
 # rain is seen in mirrors, water or through glass (or behind fog). Prints how many pixels
 # of MASK's rain it keeps and how many there are.
 alpha_direct() {
-    local g b p curve
+    local g b curve
     curve=$(sed 's/ (green.*//' "$3")
     g=$(sed 's/.*(green \([^,]*\),.*/\1/' "$3")
     b=$(sed 's/.*blue \([^)]*\)).*/\1/' "$3")
-    case $curve in
-    linear) oiiotool "$1" --ch R -o "$5.raw.exr" ;;
-    sRGB) oiiotool "$1" --ch R --colorconvert linear sRGB -o "$5.raw.exr" ;;
-    "power "*) p=$(awk -v q="${curve#power }" 'BEGIN { printf "%.6f", 1 / q }'); oiiotool "$1" --ch R --powc "$p" -o "$5.raw.exr" ;;
-    *) return 1 ;;
-    esac
+    [ "$curve" != "no curve" ] && red_through "$curve" "$g" "$1" "$5.raw.exr" || return 1
     # 1 where C6 shows the marker colours, the same angle as ALPHA, and MASK's rain
     oiiotool "$1" --ch G --subc "$g" --abs --subc 2e-3 --mulc -1e9 --clamp:min=0:max=1 \
         "$1" --ch B --subc "$b" --abs --subc 2e-3 --mulc -1e9 --clamp:min=0:max=1 --mul \
@@ -389,16 +393,17 @@ judge() {
                 local lit sl sn
                 lit=$(shape_lit "$d")
                 read -r sl sn <<<"${lit:-0 0}"
-                if [ -n "$got" ] && awk -v a="$got" -v b="$said" 'BEGIN { exit !(a < 50 && (a - b < 1 && b - a < 1)) }' &&
-                    [ "$sn" -gt 0 ] && [ $((2 * sl)) -lt "$sn" ]; then
-                    v="true: the light probe gives $got %; the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
-                elif [ -n "$got" ] && [ "$sn" -gt 0 ] && awk -v a="$got" -v b="$said" 'BEGIN { exit !(a < 50 && (a - b < 1 && b - a < 1)) }'; then
+                local shape="the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
+                if [ -z "$got" ]; then :
+                elif ! awk -v a="$got" -v b="$said" 'BEGIN { exit !(a < 50 && (a - b < 1 && b - a < 1)) }'; then
+                    v="false: the light probe gives $got %"
+                elif [ "$sn" = 0 ]; then v="unjudged: the light probe gives $got %; the rain's shape is seen on no pixel"
+                elif [ $((2 * sl)) -lt "$sn" ]; then v="true: the light probe gives $got %; $shape"
+                else
                     # The shape is the rain's near side only: an object inside the rain's
                     # volume shadows what lies beyond it, which that side does not show.
                     v="unjudged: the light probe gives $got %, but the rain's near side, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
-                elif [ -n "$got" ] && [ "$sn" -gt 0 ]; then
-                    v="false: the light probe gives $got %; the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
-                elif [ -n "$got" ]; then v="unjudged: the light probe gives $got %; the rain's shape is seen on no pixel"; fi
+                fi
             fi ;;
         *"POV-Ray warns"*)
             local what

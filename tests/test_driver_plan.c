@@ -300,6 +300,15 @@ static void test_decide(void)
     plan_build(&p);
     tap_ok(!find(&p.frame[0], "pass_grey_fine"), "... and at assumed_gamma 1, none");
     plan_free(&p);
+    sceneinfo si = {.gamma = 2.2};
+    int dry = plan_condition_holds(IF_NONLINEAR | IF_WATER, &si);
+    si.water = 1;
+    int wet = plan_condition_holds(IF_NONLINEAR | IF_WATER, &si);
+    si.gamma = 1;
+    int linear = plan_condition_holds(IF_NONLINEAR | IF_WATER, &si);
+    tap_ok(!dry && wet && !linear && plan_condition_holds(0, &si),
+           "a fine water pass renders only where the scene pass records water and a gamma other than 1 (%d %d %d)",
+           dry, wet, linear);
 }
 
 /* A scene without rain: one POV-Ray pass once its scene pass has said so; before, its
