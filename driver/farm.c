@@ -733,7 +733,7 @@ static int task_step(const char *farm, char *line, int status_fd)
     if (!is_frame && k < 0) {
         if (is_water) { /* the frame's scene pass recorded no water (or what else): nothing to render */
             printf("%s is not needed: the scene pass of %s found nothing it is for (%s)\n", name, fr->rel,
-                   "rain, water, a polarizer or a working space other than linear");
+                   PLAN_CONDITIONS);
             return 0;
         }
         fprintf(stderr, "render: farm task: frame '%s' has no pass %s in the plan\n", rel, name);

@@ -47,10 +47,10 @@ static void print_plan(const plan *p, const char *scene_name)
     for (int f = 0; f < p->nframes; f++)
         for (int k = 0; k < p->frame[f].npass; k++)
             npasses += !p->frame[f].pass[k].if_scene;
-    char also[128] = "";
+    char also[160] = "";
     if (p->maybe)
-        snprintf(also, sizeof also, " (and %d if the scene has rain, water or a polarizer: its scene pass will say)",
-                 p->maybe);
+        snprintf(also, sizeof also, " (and %d if the scene has %s: its scene pass will say)", p->maybe,
+                 PLAN_CONDITIONS);
     char farm[32] = "";
     if (!strcmp(p->farm, "slurm"))
         snprintf(farm, sizeof farm, ", FARM=slurm");

@@ -494,7 +494,7 @@ void plan_print_explain(const plan *p, FILE *f)
         }
         fprintf(f, "  compositing after its passes\n");
     }
-    fprintf(f, "%d to render, %d if the scene has rain, water or a polarizer\n", p->todo, p->maybe);
+    fprintf(f, "%d to render, %d if the scene has %s\n", p->todo, p->maybe, PLAN_CONDITIONS);
 }
 
 static cJSON *strings(const args_list *l)

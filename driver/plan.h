@@ -108,6 +108,8 @@ int plan_frame_digits(const plan *p);
 /* POV-Ray's animation options for frame f alone (+KFI +KFF +KI +KF [+KC] +SF +EF). */
 void plan_frame_opts(const plan *p, int f, args_list *l);
 
+/* What conditional passes wait for, all told (the plan's summary). */
+#define PLAN_CONDITIONS "rain, water, a polarizer or a working space other than linear"
 /* What a conditional pass (if_scene) waits to learn, as --explain says it. */
 const char *plan_condition(int if_scene);
 /* Whether a scene pass's record si says every condition of if_scene holds. */

@@ -690,7 +690,8 @@ static void dep_add(task *t, int d)
 
 /* The tasks: the frames' stale passes, then each frame's compositing. A frame's other
  * passes wait for its scene pass when that may leave radiosity's cache for them (unless
- * its last run left an empty one) and to learn whether the scene has rain, water or a polarizer (if_scene).
+ * its last run left an empty one) and to learn whether the scene has what the conditional
+ * passes wait for (if_scene: PLAN_CONDITIONS).
  * The passes of frame i wait for frame i - window's compositing, so frames come out in
  * order while JOBS stay busy. */
 static void tasks_build(void)

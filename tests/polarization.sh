@@ -241,7 +241,7 @@ for mode in fast bands; do
     fi
 done
 check "MODE=bands, first render: the passes of the polarized light waited for the scene pass to find Iris_Polarizer" \
-    grep -q "if its scene pass finds \(rain and \)\?a polarizer\|if the scene has rain, water or a polarizer" "$TMP/anim-bands.log"
+    grep -q "if its scene pass finds \(rain and \)\?a polarizer\|if the scene has rain, water, a polarizer or a working space other than linear" "$TMP/anim-bands.log"
 
 # The extinction ratio: a real filter passes E of the light across its axis.
 if [ -f "$TMP/up.exr" ] && render upe 160 4 POLARIZER=90 EXTINCTION=0.01; then
