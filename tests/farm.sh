@@ -72,10 +72,17 @@ check "a pass that fails twice fails the render (exit $rc) with POV-Ray's messag
 check "no job of the failed render is left in the queue" test -z "$(squeue -h)"
 
 # 5. The cluster stops, with every daemon it started.
-pids=$(cat "$cluster/slurmctld.pid" "$cluster/slurmd.pid" "$cluster/munge/munged.pid" 2>/dev/null)
+# Each daemon by its pid and the name it runs under: once it is gone, its pid may be any
+# other process's (the other tests start thousands), which is no daemon left.
+pids=$(for f in slurmctld slurmd munge/munged; do
+    p=$(cat "$cluster/$f.pid" 2>/dev/null) && echo "$p:$(cat "/proc/$p/comm" 2>/dev/null)"; done)
 "$ROOT/tests/slurm_cluster.sh" stop "$cluster"
 left=0
 # (a stopped daemon may show as a zombie until the container's init reaps it)
-for p in $pids; do kill -0 "$p" 2>/dev/null && [[ $(ps -o stat= -p "$p") != Z* ]] && left=$((left + 1)); done
+for pc in $pids; do
+    p=${pc%%:*}
+    kill -0 "$p" 2>/dev/null && [[ $(ps -o stat= -p "$p") != Z* ]] && [ "$(cat "/proc/$p/comm" 2>/dev/null)" = "${pc#*:}" ] &&
+        left=$((left + 1))
+done
 check "the cluster stops: none of its $(echo $pids | wc -w) daemons is left ($left)" test "$left" -eq 0 -a -n "$pids"
 tap_status
