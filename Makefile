@@ -44,7 +44,7 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/names.sh tests/re
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/working_space.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \
-               tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh tests/dropin.sh
+               tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh tests/dropin.sh tests/tint.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 # (longest first: tests/run.sh starts them in order, three at a time)
 CHECK_TESTS  = tests/faults.sh tests/tablegen_cli.sh tests/sunlight.sh tests/any_scene.sh tests/figures.sh tests/animation.sh \
@@ -212,7 +212,7 @@ $(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 $(BIN)/test_glory: tests/test_glory.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-COMPOSITOR_SRC = composite bandset csv compose phase phiset rain cli working bowview
+COMPOSITOR_SRC = composite bandset csv compose phase phiset rain cli working bowview tint
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
                  $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o sunlight.o)
 

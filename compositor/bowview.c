@@ -289,9 +289,19 @@ static int jumpy(const RainGrey *g, const BowAzimuth *az, int x, int y)
     return 0;
 }
 
+/* Whether the probe pixel under grey sub-pixel (x, y) has NaN values (repaired to 0): whether
+ * it saw rain is not known there. */
+static int probe_unknown(const BowAzimuth *az, const RainGrey *g, int x, int y)
+{
+    if (!az->unknown)
+        return 0;
+    int px = (int)((x + 0.5) * az->w / g->w), py = (int)((y + 0.5) * az->h / g->h);
+    return az->unknown[(size_t)(py < az->h ? py : az->h - 1) * az->w + (px < az->w ? px : az->w - 1)];
+}
+
 /* How grey sub-pixel (x, y), lit, is seen: 0 in a mirror (the probe sees no rain there), 1
  * otherwise than directly (its angles mixed or jumping: glass, rippled water), 2 directly,
- * its azimuth into *psi. */
+ * its azimuth into *psi; 3 at no angle a ray can have, 4 not known (the probe's NaN). */
 static int seen_how(const RainGrey *g, const BowAzimuth *az, int x, int y, double tail, float *psi)
 {
     /* An angle no ray can have: the grey pass's moments disagree there (the scene's own
@@ -301,10 +311,21 @@ static int seen_how(const RainGrey *g, const BowAzimuth *az, int x, int y, doubl
         *psi = NAN;
         return 3;
     }
+    if (probe_unknown(az, g, x, y)) {
+        *psi = NAN;
+        return 4;
+    }
     *psi = probe_sees(az, g, x, y) ? psi_at(az, g, x, y) : NAN;
     if (!isfinite(*psi))
         return 0;
     return rain_mixed(g, x, y, tail) || jumpy(g, az, x, y) ? 1 : 2;
+}
+
+/* The median of v[0..n-1], n > 0 (v is sorted). */
+static double median(double *v, size_t n)
+{
+    qsort(v, n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /* How far off the fitted camera a sub-pixel may lie and count as seen directly, besides
@@ -350,7 +371,10 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
         fit_point(pt, n, w, h, v, hfit, &keep);
     free(pt);
     /* Then every sub-pixel: with a perspective camera found, rain far off it is not seen
-     * directly either (through rippled water or glass that left its angles smooth). */
+     * directly either (through rippled water or glass that left its angles smooth). The
+     * variance beyond the footprint of the rain seen directly, for its median. */
+    double *extra = malloc(sizeof *extra * ((size_t)g->w * g->h + 1));
+    size_t nextra = 0;
     for (int y = 0; y < g->h; y++)
         for (int x = 0; x < g->w; x++) {
             const RainSample *s = &g->at[(size_t)y * g->w + x];
@@ -368,6 +392,10 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
                 v->unreadable++;
                 continue;
             }
+            if (how == 4) {
+                v->unknown++;
+                continue;
+            }
             if (how == 0) {
                 v->mirrored++;
                 continue;
@@ -377,6 +405,9 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
                 continue;
             }
             v->rain++;
+            double e = rain_extra_var(g, x, y);
+            if (extra && isfinite(e))
+                extra[nextra++] = e;
             v->farthest_deg = fmax(v->farthest_deg, s->alpha);
             if (s->alpha < v->nearest_deg) {
                 v->nearest_deg = s->alpha;
@@ -392,6 +423,8 @@ int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double prim
             if (fabs(s->alpha - secondary_deg) <= tol)
                 sbin[bin] = 1;
         }
+    v->unsettled_deg2 = nextra ? median(extra, nextra) : 0;
+    free(extra);
     circle_arcs(pbin, &v->primary);
     circle_arcs(sbin, &v->secondary);
     return v->seen == 0 || (double)v->seen < BOWVIEW_FEW * g->w * g->h ? -1 : 0;
@@ -421,14 +454,31 @@ static const char *indirect_where(const BowView *v)
     return "in mirrors, water or glass, or lit for an eye that is not the camera's";
 }
 
+/* The median variance beyond the footprint (deg²) above which the angles are unsettled:
+ * the corpus's scenes whose bows stand where they should read under 1.3 (advanced/abyss.pov's
+ * sea, 1.6 deg off, reads 21). */
+#define UNSETTLED_DEG2 4.0
+
 void bowview_warn(const BowView *v, FILE *f)
 {
-    if (2 * v->unreadable > v->seen)
+    /* From a twentieth of the rain on: the noise that gives those no angle shifts the others'
+     * angles too, where it is smaller (a scene's media round the rain: the bows drawn off). */
+    if (20 * v->unreadable > v->seen)
         fprintf(f, "compositor: warning: %.0f %% of what the grey pass sees as the rain's light gives an angle no "
                    "ray can have: the scene's own media or fog, sampled otherwise with the rain in it than "
-                   "without, unsettle the passes' difference there: the rain's light drawn there is that noise, "
-                   "not the rain's\n",
+                   "without, unsettle the passes' difference: the rain's light drawn there is that noise, not "
+                   "the rain's, and elsewhere the same noise, smaller, moves the bows off their angles; more "
+                   "media samples in the scene's own media (samples, intervals) settle it\n",
                 100.0 * v->unreadable / v->seen);
+    /* With a perspective camera found (else the rain seen directly is not known well
+     * enough): the variance beyond the footprint far from 0 where one angle is seen. */
+    if (v->fitted && fabs(v->unsettled_deg2) > UNSETTLED_DEG2)
+        fprintf(f, "compositor: warning: the grey pass reads the angles of the rain seen directly unsettled (their "
+                   "spread %+.1f deg^2 off what each pixel spans, the median): the scene's own media or fog "
+                   "round the rain, which POV-Ray lights otherwise with the rain in them, or glass mix into the "
+                   "passes' difference, and the bows may stand up to %.1f deg off their angles; MODE=bands, "
+                   "which decodes no angle, renders the rain's light as POV-Ray samples it\n",
+                v->unsettled_deg2, sqrt(fabs(v->unsettled_deg2)));
     if (v->rain == 0 || v->primary.in_view > 0 || v->secondary.in_view > 0)
         return;
     fprintf(f, "compositor: warning: no bow is in view: the lit rain seen directly lies %.1f to %.1f deg from the "
@@ -446,7 +496,12 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
         fprintf(f, "%.0f %% of the rain in view gives the grey pass no angle a ray can have (the scene's own "
                    "media or fog along the ray; those pixels are left out here); ",
                 100.0 * v->unreadable / v->seen);
-    if (v->rain == 0 && v->unreadable > v->mirrored + v->mixed) {
+    if (20 * v->unknown > v->seen)
+        fprintf(f, "%.0f %% of the rain in view lies where the light probe has NaN values (POV-Ray's own "
+                   "numerical fault, as its media can give): how it is seen is not known there, and it is left "
+                   "out here; ",
+                100.0 * v->unknown / v->seen);
+    if (v->rain == 0 && v->unreadable + v->unknown > v->mirrored + v->mixed) {
         fprintf(f, "the antisolar point is not located\n");
         return;
     }
@@ -517,11 +572,11 @@ int bowview_write(const BowView *v, int w, int h, const char *path)
         return -1;
     }
     fprintf(f, "width=%d\nheight=%d\nrain_subpixels=%d\nrain_seen_subpixels=%d\nrain_mirrored_subpixels=%d\n"
-               "rain_mixed_subpixels=%d\nrain_unreadable_subpixels=%d\nfitted=%d\n",
-            w, h, v->rain, v->seen, v->mirrored, v->mixed, v->unreadable, v->fitted);
+               "rain_mixed_subpixels=%d\nrain_unreadable_subpixels=%d\nrain_unknown_subpixels=%d\nfitted=%d\n",
+            w, h, v->rain, v->seen, v->mirrored, v->mixed, v->unreadable, v->unknown, v->fitted);
     if (v->fitted)
         fprintf(f, "antisolar_x=%.3f\nantisolar_y=%.3f\nantisolar_behind=%d\n", v->x_px, v->y_px, v->behind);
-    fprintf(f, "farthest_deg=%.4f\n", v->farthest_deg);
+    fprintf(f, "farthest_deg=%.4f\nunsettled_deg2=%.4f\n", v->farthest_deg, v->unsettled_deg2);
     fprintf(f, "fit_rms_px=%.4f\nnearest_deg=%.4f\nnearest_x=%.2f\nnearest_y=%.2f\n", v->fit_rms_px,
             v->nearest_deg, v->nearest_x, v->nearest_y);
     const BowCircle *c[2] = { &v->primary, &v->secondary };

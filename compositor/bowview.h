@@ -25,6 +25,7 @@
 typedef struct {
     int w, h;
     float *psi_deg; /* [h][w] azimuth around the antisolar point, deg; NaN where no rain */
+    unsigned char *unknown; /* [h][w] 1 where the probe has NaN (POV-Ray's fault): not known */
 } BowAzimuth;
 
 #define BOWVIEW_BINS 72 /* 5 deg each */
@@ -48,6 +49,10 @@ typedef struct {
                                  * ray (glass, or an eye not the camera's) */
     int unreadable;             /* of those, at an angle no ray has (outside 0-180 deg: the
                                  * grey pass's moments unsettled by the scene's own media) */
+    int unknown;                /* of those, where the probe has NaN values: not known how */
+    double unsettled_deg2;      /* the median, over the rain seen directly, of its α variance
+                                 * beyond its footprint's (rain_extra_var): 0 but for
+                                 * rounding, unless the scene's own media unsettle it */
     int fitted;                 /* the perspective fit held */
     double x_px, y_px;          /* the antisolar point, output pixels from the top left */
     int behind;                 /* it lies behind the camera */

@@ -55,6 +55,9 @@ void cli_usage(FILE *f)
           "                      with the grey pass, says where the bows fall (B: their azimuth)\n"
           "  --bows FILE         that report as name=value lines, for scripts\n"
           "  --light-base FILE   the scene sampled as --light-probe, subtracted from it (required)\n"
+          "  --light-tint FILE   the tint probe (the rain lit white at its eye, at the probe's size):\n"
+          "                      how the scene colours the rain's light on its way (a fog's filter,\n"
+          "                      coloured media): undone in the rain passes, applied to the rain\n"
           "  --footprint F       grey pass: 'pixel' (default) averages p over the angles each\n"
           "                      (sub-)pixel spans; 'point' takes p at its centre angle;\n"
           "                      'df3' as POV-Ray's band passes read it, through the df3's\n"
@@ -233,6 +236,8 @@ static int check_combination(const CompositorOptions *o, char *err, size_t errle
         return fail(err, errlen, "--gamma other than 1 needs --base (the scene pass is not taken back through it)");
     if (!o->light_probe != !o->light_base)
         return fail(err, errlen, "--light-probe and --light-base go together (the probe minus the scene at its size)");
+    if (o->light_tint && !o->light_probe)
+        return fail(err, errlen, "--light-tint needs --light-probe and --light-base (its base)");
     if (o->bows && !(o->light_probe && o->grey))
         return fail(err, errlen, "--bows needs --light-probe and --grey (the azimuth and the angle of the rain's pixels)");
     if (o->sp_bands && (o->grey || !o->orientation))
@@ -267,6 +272,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "grey-water", required_argument, NULL, 'H' }, { "water-cos", required_argument, NULL, 'W' },
         { "gamma", required_argument, NULL, 'y' }, { "pass-encoding", required_argument, NULL, 'E' },
         { "light-probe", required_argument, NULL, 'L' }, { "light-base", required_argument, NULL, 'K' },
+        { "light-tint", required_argument, NULL, 'k' },
         { "bows", required_argument, NULL, 'V' },
         { "polarizer", required_argument, NULL, 'P' }, { "extinction", required_argument, NULL, 'X' },
         { "stokes", no_argument, NULL, 'Q' },      { "sp-bands", no_argument, NULL, 'A' },
@@ -317,6 +323,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'o': o->rain_only = 1; break;
         case 'L': o->light_probe = optarg; break;
         case 'K': o->light_base = optarg; break;
+        case 'k': o->light_tint = optarg; break;
         case 'V': o->bows = optarg; break;
         case 'Q': o->stokes = 1; break;
         case 'A': o->sp_bands = 1; break;

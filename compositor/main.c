@@ -29,6 +29,7 @@
 #include "phase.h"
 #include "readlog.h"
 #include "rain.h"
+#include "tint.h"
 #include "working.h"
 #include "../common/fresnel.h"
 #include "../common/water.h"
@@ -171,20 +172,32 @@ static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour 
     return rc;
 }
 
-/* Reads an image whose pixels must all be finite (or are repaired, with --repair). */
-static int read_checked(const CompositorOptions *o, const char *what, const char *path, Image *img)
+/* Reads an image whose pixels must all be finite (or are repaired, with --repair); with
+ * marks, *marks gets one byte a pixel, 1 where a value was repaired (the caller frees it). */
+static int read_checked_marked(const CompositorOptions *o, const char *what, const char *path, Image *img,
+                               unsigned char **marks)
 {
     char err[1024];
     if (image_read(path, img, err, sizeof err) != 0)
         return bad("%s %s", what, err);
     size_t n = (size_t)img->width * img->height * img->channels, nonfinite = 0;
+    if (marks && !(*marks = calloc((size_t)img->width * img->height + 1, 1))) {
+        image_free(img);
+        return bad("out of memory");
+    }
     for (size_t p = 0; p < n; p++)
         if (!isfinite(img->pixels[p])) {
             nonfinite++;
             img->pixels[p] = 0.0f;
+            if (marks)
+                (*marks)[p / (size_t)img->channels] = 1;
         }
     if (nonfinite && !o->repair) {
         image_free(img);
+        if (marks) {
+            free(*marks);
+            *marks = NULL;
+        }
         return bad("'%s' has NaN or infinite pixels (use --repair to replace them by 0)", path);
     }
     if (nonfinite)
@@ -199,12 +212,23 @@ static int read_checked(const CompositorOptions *o, const char *what, const char
 }
 
 /* A rain pass or its base, taken back to the scene's working space (working.h). */
-static int read_pass(const CompositorOptions *o, const char *what, const char *path, Image *img)
+static int read_checked(const CompositorOptions *o, const char *what, const char *path, Image *img)
 {
-    int rc = read_checked(o, what, path, img);
+    return read_checked_marked(o, what, path, img, NULL);
+}
+
+static int read_pass_marked(const CompositorOptions *o, const char *what, const char *path, Image *img,
+                            unsigned char **marks)
+{
+    int rc = read_checked_marked(o, what, path, img, marks);
     if (!rc)
         working_image(img, o->working_gamma);
     return rc;
+}
+
+static int read_pass(const CompositorOptions *o, const char *what, const char *path, Image *img)
+{
+    return read_pass_marked(o, what, path, img, NULL);
 }
 
 static int check_size(const Image *img, const char *path, int w, int h, const char *what)
@@ -382,7 +406,8 @@ static int add_grey(const CompositorOptions *o, const Compose *cp, RainCanvas *c
 /* The band images, minus the base, onto the canvas. first is the first band's image,
  * already read (rain_first) at first_path; this takes it over. */
 static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *c, const Image *base,
-                     Image *first, const char *first_path, const RainGrey *orient, const RainGrey *orient_water)
+                     Image *first, const char *first_path, const RainGrey *orient, const RainGrey *orient_water,
+                     const Tint *tint)
 {
     char path[4096], loaded[4096];
     int rc = 0, ws = c->w * c->ss, hs = c->h * c->ss;
@@ -393,6 +418,7 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
     Image img = *first;
     memset(first, 0, sizeof *first);
     snprintf(loaded, sizeof loaded, "%s", first_path);
+    int undone = 0; /* the tint undone in img (its first band read) */
     for (int k = 0; k < o->ninputs && !rc; k++) {
         int set = k / c->nbands, p_set = set >= nsets, water = set % nsets == 1;
         int ch;
@@ -409,6 +435,7 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
             if ((rc = read_pass(o, what, path, &img)) != 0)
                 break;
             snprintf(loaded, sizeof loaded, "%s", path);
+            undone = 0;
         }
         if (img.width != ws || img.height != hs) {
             rc = bad("band image '%s' is %dx%d but the first band is %dx%d", path, img.width, img.height, ws, hs);
@@ -418,6 +445,10 @@ static int add_bands(const CompositorOptions *o, const Compose *cp, RainCanvas *
             rc = bad("'%s' has %d channels, no channel %d", ch >= img.channels ? path : o->base, ch >= img.channels
                      ? img.channels : base->channels, ch);
             break;
+        }
+        if (tint && base && !undone) {
+            tint_undo(&img, base, tint);
+            undone = 1;
         }
         /* A second set (the water's light, Iris_Water) adds to the same bands. */
         int band = k % c->nbands;
@@ -466,6 +497,7 @@ typedef struct {
     Compose cp;
     int have_cp, rain, ss, ws, hs; /* rain passes given; their size */
     double *sun;                   /* per band: the sun's spectrum */
+    const Tint *tint;              /* the scene's tint of the rain's light, or NULL: none */
 } Passes;
 
 /* compose.csv (its gains as the passes were encoded) and the sun's spectrum per band
@@ -518,15 +550,21 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
 {
     int rc = 0;
     const Image *base = P->base_path ? P->basep : NULL;
+    const Tint *t = base ? P->tint : NULL; /* undone in every pass that carries the rain */
     if (o->grey) {
+        if (t)
+            tint_undo(&P->first, base, t);
         rc = decode_grey(o->grey, &P->cp, &P->first, base, &P->grey);
         image_free(&P->first);
     }
     if (!rc && o->grey_water) {
         Image img = { 0 };
         if (!(rc = read_pass(o, "grey pass of the water's light", o->grey_water, &img)) &&
-            !(rc = check_size(&img, o->grey_water, P->ws, P->hs, "the rain passes")))
+            !(rc = check_size(&img, o->grey_water, P->ws, P->hs, "the rain passes"))) {
+            if (t)
+                tint_undo(&img, base, t);
             rc = decode_grey(o->grey_water, &P->cp, &img, base, &P->water);
+        }
         image_free(&img);
     }
     /* The grey passes' variants, into the same samples: the fine ones (a working space
@@ -544,6 +582,8 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
             Image img = { 0 };
             if (vpath[v][i] && !(rc = read_pass(o, variant[v].what, vpath[v][i], &img)) &&
                 !(rc = check_size(&img, vpath[v][i], P->ws, P->hs, "the rain passes"))) {
+                if (t)
+                    tint_undo(&img, base, t);
                 if (img.channels < 3)
                     rc = bad("%s '%s' has %d channels, not 3", variant[v].what, vpath[v][i], img.channels);
                 else if (variant[v].decode(&img, base, &P->cp, of[i]) != 0)
@@ -558,9 +598,12 @@ static int passes_decode(const CompositorOptions *o, Passes *P)
     for (int i = 0; i < 2 && !rc; i++) {
         Image img = { 0 };
         if (orient[i] && !(rc = read_pass(o, "orientation pass", orient[i], &img)) &&
-            !(rc = check_size(&img, orient[i], P->ws, P->hs, "the rain passes")) &&
-            !(rc = decode_grey(orient[i], &P->cp, &img, base, into[i])) && rain_orient_all(into[i]) != 0)
-            rc = bad("out of memory");
+            !(rc = check_size(&img, orient[i], P->ws, P->hs, "the rain passes"))) {
+            if (t)
+                tint_undo(&img, base, t);
+            if (!(rc = decode_grey(orient[i], &P->cp, &img, base, into[i])) && rain_orient_all(into[i]) != 0)
+                rc = bad("out of memory");
+        }
         image_free(&img);
     }
     if (o->grey)
@@ -577,7 +620,7 @@ static int passes_add_rain(const CompositorOptions *o, const BandSet *bands, con
                      r->stokes, r->rain_stokes };
     if (!o->grey)
         return add_bands(o, P->have_cp ? &P->cp : NULL, &c, P->base_path ? P->basep : NULL, &P->first,
-                         P->first_path, &P->grey, &P->water);
+                         P->first_path, &P->grey, &P->water, P->tint);
     Phases ph;
     int rc = phases_load(o, bands, c.stokes != NULL, &ph);
     if (!rc)
@@ -625,9 +668,9 @@ static void passes_free(Passes *P)
 /* The scene pass and the rain's light, as CIE XYZ: read, decoded, weighted per band and
  * added; az: the light probe's azimuth, or NULL. Returns 0 or an exit status. */
 static int composite(const CompositorOptions *o, const BandSet *bands, const Colour *col, const BowAzimuth *az,
-                     Result *r)
+                     const Tint *tint, Result *r)
 {
-    Passes P = { .rain = o->grey || o->ninputs, .ss = o->supersample };
+    Passes P = { .rain = o->grey || o->ninputs, .ss = o->supersample, .tint = tint && tint->present ? tint : NULL };
     memset(r, 0, sizeof *r);
     int rc = passes_compose(o, bands, col->sun_scale, &P);
     if (!rc)
@@ -647,6 +690,12 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     }
     if (!rc && P.rain)
         rc = passes_add_rain(o, bands, col, az, &P, r);
+    if (!rc && P.rain && P.tint) {
+        /* the rain's light seen through the scene's tint, as the scene pass shows its own */
+        double inv[3][3];
+        composite_invert(col->m, inv);
+        tint_apply(r->xyz, r->w, r->h, (const double (*)[3])col->m, (const double (*)[3])inv, P.tint);
+    }
     rain_grey_free(&P.grey);
     rain_grey_free(&P.water);
     if (!rc && o->scene && !o->rain_only)
@@ -1038,42 +1087,88 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
 #define LIGHT_SHADOWED 0.5
 /* The probe's azimuth round the antisolar point (B / G, the rain's light alone), where the
  * rain's unshadowed light stands above the passes' rounding (half floats: 11 bits). */
-static int probe_azimuth(const Image *img, const Image *base, BowAzimuth *az)
+static int probe_azimuth(const Image *img, const Image *base, const unsigned char *unknown, const Tint *tint,
+                         BowAzimuth *az)
 {
     size_t n = (size_t)img->width * img->height;
     double top = 0;
     az->w = img->width;
     az->h = img->height;
-    if (!(az->psi_deg = malloc(sizeof(float) * (n ? n : 1))))
+    if (!(az->psi_deg = malloc(sizeof(float) * (n ? n : 1))) || !(az->unknown = calloc(n + 1, 1)))
         return bad("out of memory");
     for (size_t i = 0; i < n; i++)
         top = fmax(top, img->pixels[i * img->channels + 1]);
     for (size_t i = 0; i < n; i++) {
         const float *p = img->pixels + i * (size_t)img->channels, *b = base->pixels + i * (size_t)base->channels;
+        if (unknown[i]) { /* NaN in the probe or its base: whether it sees rain is not known */
+            az->unknown[i] = 1;
+            az->psi_deg[i] = NAN;
+            continue;
+        }
         double g = p[1] - b[1], floor = 4e-3 * fabs(p[1]) + 1e-6 * top;
-        az->psi_deg[i] = g > floor ? (float)fmin(360.0, fmax(0.0, 360.0 * (p[2] - b[2]) / g)) : NAN;
+        /* B / G through the scene's tint: times (green / red) / (blue / red) */
+        double fx = (i % az->w + 0.5) / az->w, fy = (i / az->w + 0.5) / az->h;
+        double untint = tint ? tint_at(tint, 1, fx, fy) / tint_at(tint, 2, fx, fy) : 1;
+        az->psi_deg[i] = g > floor ? (float)fmin(360.0, fmax(0.0, 360.0 * untint * (p[2] - b[2]) / g)) : NAN;
     }
     return 0;
 }
 
-static int report_light(const CompositorOptions *o, BowAzimuth *az)
+/* The tint probe (--light-tint) against the probe's base: the scene's tint of the rain's
+ * light into *tint, said when there is one; nan marks the probe's and base's NaN pixels. */
+static int measure_tint(const CompositorOptions *o, const Image *base, unsigned char *nan, Tint *tint)
+{
+    Image img = { 0 };
+    unsigned char *nan_tint = NULL;
+    int rc = read_pass_marked(o, "tint probe", o->light_tint, &img, &nan_tint);
+    if (!rc)
+        rc = check_size(&img, o->light_tint, base->width, base->height, "the light probe");
+    if (!rc && img.channels < 3)
+        rc = bad("tint probe '%s' has %d channels, not 3", o->light_tint, img.channels);
+    for (size_t i = 0; !rc && i < (size_t)img.width * img.height; i++)
+        nan[i] |= nan_tint[i];
+    if (!rc && tint_measure(&img, base, nan, tint) != 0)
+        rc = bad("out of memory");
+    if (!rc && tint->present)
+        fprintf(stderr, "compositor: the scene colours the rain's light on its way to the camera (green / red %.3f, "
+                        "blue / red %.3f: a fog's filter, coloured media or glass): undone in the passes that carry "
+                        "the rain's angles and bands in colour, and the rain's light coloured as the scene's own\n",
+                tint->median[0], tint->median[1]);
+    image_free(&img);
+    free(nan_tint);
+    return rc;
+}
+
+static int report_light(const CompositorOptions *o, BowAzimuth *az, Tint *tint)
 {
     Image img = { 0 }, base = { 0 };
-    int rc = read_pass(o, "light probe", o->light_probe, &img);
-    if (!rc && !(rc = read_pass(o, "light probe's base", o->light_base, &base)))
+    unsigned char *nan_img = NULL, *nan_base = NULL;
+    int rc = read_pass_marked(o, "light probe", o->light_probe, &img, &nan_img);
+    if (!rc && !(rc = read_pass_marked(o, "light probe's base", o->light_base, &base, &nan_base)))
         rc = check_size(&base, o->light_base, img.width, img.height, "the light probe");
     if (!rc && (img.channels < 2 || base.channels < 2))
         rc = bad("light probe '%s' or its base has fewer than 2 channels", o->light_probe);
+    /* a pixel with NaN in either is left out: its repaired 0 would read as light taken */
+    for (size_t i = 0; !rc && i < (size_t)img.width * img.height; i++)
+        nan_img[i] |= nan_base[i];
+    if (!rc && o->light_tint)
+        rc = measure_tint(o, &base, nan_img, tint);
+    const Tint *t = tint->present ? tint : NULL;
     if (!rc && o->grey && img.channels >= 3 && base.channels >= 3)
-        rc = probe_azimuth(&img, &base, az);
+        rc = probe_azimuth(&img, &base, nan_img, t, az);
+    /* the sunlight (red) against the light at the eye (green), through the tint */
     double lit = 0, open = 0;
     for (size_t i = 0; !rc && i < (size_t)img.width * img.height; i++) {
         const float *p = img.pixels + i * (size_t)img.channels, *b = base.pixels + i * (size_t)base.channels;
-        lit += p[0] - b[0];
+        if (nan_img[i])
+            continue;
+        lit += (p[0] - b[0]) * (t ? tint_at(t, 1, (i % img.width + 0.5) / img.width, (i / img.width + 0.5) / img.height) : 1);
         open += p[1] - b[1];
     }
     image_free(&img);
     image_free(&base);
+    free(nan_img);
+    free(nan_base);
     if (rc)
         return rc;
     if (!(open > 0))
@@ -1136,11 +1231,14 @@ int main(int argc, char **argv)
     if (!rc && images)
         warn_spheroid(&o);
     BowAzimuth az = { 0 };
+    Tint tint = { 0 };
     if (!rc && images && o.light_probe)
-        rc = report_light(&o, &az);
+        rc = report_light(&o, &az, &tint);
     if (!rc && images)
-        rc = composite(&o, &bands, &col, az.psi_deg ? &az : NULL, &res);
+        rc = composite(&o, &bands, &col, az.psi_deg ? &az : NULL, &tint, &res);
     free(az.psi_deg);
+    free(az.unknown);
+    tint_free(&tint);
     if (!rc && images)
         rc = write_outputs(&o, &bands, &col, &res);
     if (!rc && o.reads && readlog_write(o.reads) != 0)

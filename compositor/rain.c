@@ -300,6 +300,14 @@ static int mixed_at(const RainSample *sub, size_t i, size_t x, size_t y, size_t 
     return known && *extra > MIXED_VAR_DEG2 && *extra > 4.0 * sub[i].var_noise && *extra > 4.0 * tail;
 }
 
+double rain_extra_var(const RainGrey *g, int x, int y)
+{
+    size_t i = (size_t)y * g->w + x, w = (size_t)g->w, h = (size_t)g->h;
+    double gx, gy, extra = extra_var(g->at, i, (size_t)x, (size_t)y, w, h, &gx, &gy);
+    int known = footprint_known(g->at, i, 1, x > 0, (size_t)x + 1 < w) && footprint_known(g->at, i, w, y > 0, (size_t)y + 1 < h);
+    return g->at[i].s > 0 && known ? extra : NAN;
+}
+
 int rain_mixed(const RainGrey *g, int x, int y, double tail)
 {
     double extra, gx, gy;

@@ -93,6 +93,11 @@ void rain_grey_free(RainGrey *g);
  * sub-pixel): along x into *gx, along y into *gy; 0 along an axis with none. */
 void rain_footprint(const RainGrey *g, int x, int y, double *gx, double *gy);
 
+/* Sub-pixel (x, y)'s measured α variance beyond what its footprint spans (deg²): about 0
+ * where one angle is seen, but for the passes' rounding; NAN where it is unlit or its
+ * footprint is not known (an edge of the rain). */
+double rain_extra_var(const RainGrey *g, int x, int y);
+
 /* Whether lit sub-pixel (x, y) of g sees α spread far wider than its footprint (angles
  * mixed along its ray or within it: a mirror or glass, or an eye not the camera's), as
  * rain_add_grey counts mixed_pixels; tail: rain_noise_tail(g), the scene's noise. */

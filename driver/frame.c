@@ -147,6 +147,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     list_pushf(a, "--gamma=%.9g", si.has_gamma ? si.gamma : 1.0);
     list_pushf(a, "--light-probe=%s/pass_light.exr", fr->dir);
     list_pushf(a, "--light-base=%s/pass_light_base.exr", fr->dir);
+    list_pushf(a, "--light-tint=%s/pass_light_tint.exr", fr->dir);
     /* Where the bows fall (the fast path's grey pass gives the angles): bows.txt. */
     if (p->fast)
         list_pushf(a, "--bows=%s/bows.txt", fr->dir);

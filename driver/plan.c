@@ -159,14 +159,21 @@ static void frame_passes(const plan *p, plan_frame *fr)
     free(l);
     ps->if_scene = rcond;
     push_list(&ps->opts, &fo);
-    /* The light probe (kind 4) at a quarter of the size, and its own base. */
+    /* The light probe (kind 4) at a quarter of the size, its tint variant (the rain lit
+     * white at its eye: how the scene colours the rain's light on its way), and their base. */
     ps = pass_add(fr, "pass_light", l = xprintf("%slight", fl), KIND_LIGHT, wq, hq, 0);
     free(l);
     ps->if_scene = rcond;
     push_list(&ps->opts, &fo);
+    ps = pass_add(fr, "pass_light_tint", l = xprintf("%slight_tint", fl), KIND_LIGHT, wq, hq, 0);
+    free(l);
+    ps->if_scene = rcond;
+    args_push(&ps->opts, "Declare=Iris__Pass_Tint=1");
+    push_list(&ps->opts, &fo);
     ps = pass_add(fr, "pass_light_base", l = xprintf("%slight_base", fl), KIND_BASE, wq, hq, 0);
     free(l);
     ps->if_scene = rcond;
+    args_push(&ps->opts, "Declare=Iris__Pass_Probe_Base=1");
     push_list(&ps->opts, &fo);
     for (int k = first_rain; k < fr->npass; k++)
         fr->pass[k].rain_pass = fr->pass[k].kind != KIND_SCENE;

@@ -18,9 +18,14 @@
 //   2 bands   the scene, plus the rain's light in bands Iris__Pass .. + Iris__Pass_Bands - 1
 //             (one per channel) times Iris_Band_Rain_Gain: the reference mode (MODE=bands)
 //   3 base    the scene as the rain passes render it, the rain unlit: subtracted from them
+//             (with Declare=Iris__Pass_Probe_Base=1 the light probe's, lit as it is)
 //   4 light   the light probe: the rain lit as rendered (red) and by a light at its eye
 //             (green), and the azimuth round the antisolar point (blue / green); the rain
-//             seen directly only (no_reflection), not in mirrors or water
+//             seen directly only (no_reflection), not in mirrors or water; with
+//             Declare=Iris__Pass_Tint=1 the tint probe: the same rain lit by a white light
+//             at its eye alone, alike in every channel, so what reaches the camera of it per
+//             channel is how the scene colours the rain's light on its way (a fog's filter,
+//             coloured media or glass)
 // With Declare=Iris__Radiosity_Cache=1 (iris, when the scene pass left radiosity's
 // cache for the pass to load) the pass does no radiosity pretrace of its own.
 // The compositor takes each rain pass minus a scene pass sampled the same way, so only
@@ -274,6 +279,7 @@ Iris__Check_Names()
 #ifdef (Iris__Extinction) Iris__Name_Clash("Iris__Extinction") #end
 #ifdef (Iris__Ey) Iris__Name_Clash("Iris__Ey") #end
 #ifdef (Iris__Eye) Iris__Name_Clash("Iris__Eye") #end
+#ifdef (Iris__Eye_Light) Iris__Name_Clash("Iris__Eye_Light") #end
 #ifdef (Iris__Ez) Iris__Name_Clash("Iris__Ez") #end
 #ifdef (Iris__F) Iris__Name_Clash("Iris__F") #end
 #ifdef (Iris__Far) Iris__Name_Clash("Iris__Far") #end
@@ -351,6 +357,7 @@ Iris__Check_Names()
 #ifdef (Iris__Plane) Iris__Name_Clash("Iris__Plane") #end
 #ifdef (Iris__Pos) Iris__Name_Clash("Iris__Pos") #end
 #ifdef (Iris__Probe) Iris__Name_Clash("Iris__Probe") #end
+#ifdef (Iris__Probe_Lights) Iris__Name_Clash("Iris__Probe_Lights") #end
 #ifdef (Iris__Psi) Iris__Name_Clash("Iris__Psi") #end
 #ifdef (Iris__Q) Iris__Name_Clash("Iris__Q") #end
 #ifdef (Iris__R) Iris__Name_Clash("Iris__R") #end
@@ -897,6 +904,10 @@ Iris__Check_Names()
 // Declare=Iris__Pass_Fine=1: the grey pass's fine variant, for a working space other
 // than linear (alpha about tablegen's reference, in parts that are never negative).
 #ifndef (Iris__Pass_Fine) #declare Iris__Pass_Fine = 0; #end
+// Declare=Iris__Pass_Tint=1: the light probe's tint variant (white light at the eye alone).
+#ifndef (Iris__Pass_Tint) #declare Iris__Pass_Tint = 0; #end
+// Declare=Iris__Pass_Probe_Base=1: a base pass (kind 3) that is the light probe's.
+#ifndef (Iris__Pass_Probe_Base) #declare Iris__Pass_Probe_Base = 0; #end
 #if (Iris__Pass_Pol != 0 & Iris__Pass_Pol != 1 & Iris__Pass_Pol != 2)
   #error "iris.inc: Iris__Pass_Pol must be 0 (all the light), 1 (along the bow) or 2 (across it)"
 #end
@@ -947,10 +958,15 @@ Iris__Check_Names()
       // Blue: the green light times the azimuth around the antisolar point / 360 deg
       // (0 right, 90 the bows' top, for a viewer facing away from the sun), from which
       // the compositor tells how much of each bow is in view and where the point lies.
+      // The tint probe (Iris__Pass_Tint): density 1 in every channel.
       scattering { 1, rgb Iris__Sigma * Iris_Grey_Gain * Iris__Gain_Factor extinction 0 }
       density {
-        gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <1, 1, 1>] }
-        warp { spherical } Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)
+        #if (Iris__Pass_Tint)
+          rgb 1
+        #else
+          gradient x color_map { [0 rgb <1, 1, 0>] [1 rgb <1, 1, 1>] }
+          warp { spherical } Iris__Light_Frame(Iris__L, Iris__Cx, Iris__Cy, Iris__Cz)
+        #end
       }
     #elseif (Iris__Pass_Kind = Iris__Kind_Grey & Iris__Pass_Phi)
       // The grey pass's phi variant (drops that are not spheres): channels S, S q, S q^2
@@ -1085,11 +1101,18 @@ Iris__Check_Names()
     // are not sampled by the many rays of each radiosity sample.
     no_radiosity
   }
-  #if (Iris__Lit)
+  // The base passes put the container in the same light group, lit as the passes they are
+  // the base of (no rain in it to scatter): a scene's own media inside the container are lit
+  // by the group's lights alone (POV-Ray lights a ray's media by the lights of the object it
+  // leaves), so they must be lit alike in a pass and its base, or their difference holds
+  // them too (advanced/abyss.pov's sea, media2.pov's air: the bows off, the air darkened).
+  // The light probe's base (Iris__Pass_Probe_Base) is lit as the probe is.
+  #local Iris__Probe_Lights = (Iris__Pass_Kind = Iris__Kind_Light | (Iris__Pass_Kind = Iris__Kind_Base & Iris__Pass_Probe_Base));
+  #if (Iris__Lit | Iris__Pass_Kind = Iris__Kind_Base)
     // The rain is lit by its own light, no other light of the scene; objects outside the
     // group still cast their shadows on it.
     light_group {
-      #if (Iris__Pass_Kind = Iris__Kind_Light)
+      #if (Iris__Probe_Lights)
         // The light probe (iris's pass_light): red, the sunlight as every rain pass
         // lights the rain; green, a light of the same strength at the rain's eye, which
         // nothing can shadow where the probe sees the rain (it sees only what the eye
@@ -1097,8 +1120,19 @@ Iris__Check_Names()
         // through the rain's box included. The rain scatters both alike (isotropically):
         // their ratio says how much of the sunlight the scene's objects (a sky dome, a
         // cloud layer, a room) take from the rain.
-        light_source { Iris__Light_Pos color rgb <1, 0, 0> parallel point_at Iris__Light_Pos - vnormalize(Iris__L) }
-        light_source { <Iris__Cx, Iris__Cy, Iris__Cz> color rgb <0, 1, 1> }
+        // (the tint probe: the light at the eye alone, white). The light stands a millionth
+        // of the rain's box off the eye, towards the sun: a scene's media round the camera
+        // have a sample at the eye itself, where a light there has no direction (POV-Ray
+        // gives NaN: advanced/abyss.pov).
+        #local Iris__Eye_Light = Iris__Eye + 1e-6 * vlength(max_extent(Iris__Shape) - min_extent(Iris__Shape)) * vnormalize(Iris__L);
+        #if (!Iris__Pass_Tint)
+          light_source { Iris__Light_Pos color rgb <1, 0, 0> parallel point_at Iris__Light_Pos - vnormalize(Iris__L) }
+        #end
+        #if (Iris__Pass_Tint)
+          light_source { Iris__Eye_Light color rgb 1 }
+        #else
+          light_source { Iris__Eye_Light color rgb <0, 1, 1> }
+        #end
       #else
         light_source { Iris__Light_Pos color Iris__Colour parallel point_at Iris__Light_Pos - vnormalize(Iris__L) }
       #end

@@ -156,6 +156,11 @@ Iris_Scene_Sun(Corpus__Loc + 4 * Corpus__Size * Corpus__Sun, rgb 1, Corpus__Loc)
       max(1e-30, sqrt((x - Corpus__Ex) * (x - Corpus__Ex) + (y - Corpus__Ey) * (y - Corpus__Ey) + (z - Corpus__Ez) * (z - Corpus__Ez)))))) / pi }
               color_map { [0 rgb <0, 0.5, 0.25>] [1 rgb <1, 0.5, 0.25>] } }
     normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
+#elseif (Calib = 9)
+  // Calib=1's sphere in <0.5, 1, 1>: against it, Calib=1's colours with what the scene
+  // does to every colour on the way (a fog's filter) taken out (corpus.sh's untint).
+  sphere { Corpus__Loc, 1e-4 * Corpus__Size hollow no_shadow
+    pigment { rgb <0.5, 1, 1> } normal { bumps 0 } finish { ambient 0 diffuse 0 emission 1 brilliance 1 crand 0 phong 0 specular 0 reflection 0 } }
 #elseif (Calib = 8)
   // Media round the eye, emitting 100 along every ray: none where the camera is inside
   // an object that is not hollow (POV-Ray renders no media there).
@@ -235,6 +240,18 @@ run_one() {
             plainr "Declare=Calib=2" "$d/c2.exr" && rain_mask "$d/c2.exr" "$d/plain.exr" "$d/mask.exr"; then
             decode_alpha "$d/c1.exr" "$d/alpha.exr" >"$d/curve.txt"
             IFS='|' read -r curve offsph aim <"$d/curve.txt"
+            # Its green and blue fit no curve: the scene tints every colour on the way (a
+            # fog's filter, as interior/fog_f.pov's): Calib=1 divided by Calib=9 (untint).
+            if [ "${curve#no curve}" != "$curve" ] && plainr "Declare=Calib=9" "$d/c9.exr" &&
+                untint "$d/c1.exr" "$d/c9.exr" "$d/c1_untinted.exr" &&
+                decode_alpha "$d/c1_untinted.exr" "$d/alpha_untinted.exr" >"$d/curve_untinted.txt" &&
+                IFS="|" read -r ucurve uoff uaim <"$d/curve_untinted.txt" && [ "${ucurve#no curve}" = "$ucurve" ] &&
+                # (its green a curve's c(0.5), not 1: the sphere seen in neither render)
+                awk -v c="$ucurve" 'BEGIN { sub(/.*green /, "", c); exit !(c + 0 > 0.05 && c + 0 < 0.95) }'; then
+                mv "$d/alpha_untinted.exr" "$d/alpha.exr"
+                curve="$ucurve, the scene's tint taken out (Calib=9)" offsph=$uoff aim=$uaim
+                printf '%s|%s|%s\n' "$curve" "$offsph" "$aim" >"$d/curve.txt"
+            fi
             # The bow's edge measured on the rain seen directly, where the scene shows rain
             # in mirrors, water or through glass (whose bows stand elsewhere, as they bend
             # the rays), if a tenth of the rain or more is seen directly.
@@ -284,6 +301,18 @@ export -f rain_mask
 # sRGB or a power; pixels whose green is not that (something nearer the eye than the
 # calibration's sphere, or a camera elsewhere) set to 0. Prints "curve|pixels off the
 # sphere|the view centre's angle from the antisolar point".
+# untint C1 C9 OUT: Calib=1's colours with the scene's tint taken out: C1 / C9 is (c(a) /
+# c(0.5), c(0.5), c(0.25)) for POV-Ray's working-space curve c and any tint, so OUT =
+# (C1 / C9) times (its green, 1, 1) is Calib=1 untinted, (c(a), c(0.5), c(0.25)).
+untint() {
+    oiiotool "$1" "$2" --div -o "$3.q.exr" >/dev/null 2>&1 &&
+        oiiotool "$3.q.exr" "$3.q.exr" --ch "R=G,G=1.0,B=1.0" --mul -o "$3" >/dev/null 2>&1
+    local rc=$?
+    rm -f "$3.q.exr"
+    return $rc
+}
+export -f untint
+
 # red_through CURVE G IN OUT: IN's red channel back through POV-Ray's working-space curve
 # CURVE (linear, sRGB, else the power whose decoding of 0.5 is G, its green) into OUT.
 red_through() {
@@ -373,6 +402,12 @@ shape_lit() {
 }
 export -f shape_lit
 
+# off_eye DIR: the scene's camera (DIR/camera_kind) sends its rays from points other than
+# one eye: orthographic, a cylinder whose viewpoint moves along its axis (3, 4), a mesh
+# camera, focal blur (across its aperture).
+off_eye() { grep -qE '^(orthographic|cylinder[34]|mesh)|focal blur' "$1/camera_kind" 2>/dev/null; }
+export -f off_eye
+
 # judge DIR BANDDIR: each warning the render printed, with whether it is true, "; "-separated.
 judge() {
     local d=$1 w=$2 line v
@@ -448,6 +483,7 @@ judge() {
             local refl
             refl=$(cat "$d/reflected.txt" 2>/dev/null)
             if [ -n "$refl" ] && [ "$refl" -gt 0 ]; then v="true: $refl pixels see the rain in a mirror (its mask with and without no_reflection)"
+            elif off_eye "$d"; then v="true: the scene's camera ($(cat "$d/camera_kind")) sends its rays from points other than the rain's eye, so each crosses the rain at angles from the eye that vary along it"
             elif [ -n "$refl" ]; then v="unjudged: no rain seen in a mirror; glass or the scene's noise not measured"; fi ;;
         esac
         printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
@@ -466,9 +502,9 @@ judge() {
         printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"
     fi
     # The bows line's word on a camera that is not perspective: true when the scene's is not.
-    line=$(grep -m1 "^compositor: bows: .*\\(another kind of camera\\|an eye that is not the camera's\\)" "$d/iris.log")
+    line=$(grep -m1 "^compositor: bows: .*\\(another kind of camera\\|an eye that is not the camera's\\|the rain's eye is not the camera's\\)" "$d/iris.log")
     if [ -n "$line" ]; then
-        if [ -s "$d/camera_kind" ]; then v="true: the scene's camera is $(cat "$d/camera_kind")"
+        if [ -s "$d/camera_kind" ]; then v="true: the scene's camera: $(cat "$d/camera_kind")"
         elif grep -q 'another kind of camera' <<<"$line"; then v="false: the scene's camera is perspective"
         else v="unjudged: a perspective camera (glass or an eye elsewhere not measured)"; fi
         printf '%s [%s] || ' "$(cut -c1-300 <<<"$line")" "$v"

@@ -6,8 +6,9 @@
 # where it is not perspective) and then the SDL, one statement a line, each one of the
 # block's items in the block's order, as POV-Ray applies them (location, direction, right,
 # up, sky, angle, look_at, rotate, translate, scale), onto POV-Ray's default camera; or
-# "camera no: WHY" for what it cannot read (a matrix or transform, a mesh camera, directives
-# inside the block, an item it does not know).
+# "camera no: WHY" for what it cannot read (directives that choose the camera's place or
+# direction, an item it does not know). A mesh camera is read as POV-Ray's default camera
+# (KIND "mesh"); a focal blur is noted in KIND ("focal blur (aperture A)").
 # Several blocks (chosen by the scene's #if or #switch, or declared and one used): only
 # POV-Ray can tell which it takes, so each used block gets a marker, "#declare Corpus__Cam =
 # N;" just after its "{", written into the copy of the scene (or of its local include) in
@@ -73,7 +74,10 @@ sub items {
     my ($body, $seen) = @_;
     $body =~ s/^\s+|\s+$//g;
     $body =~ s/#(?!\s*[A-Za-z_])//g;   # a stray '#' (image_size.pov) is no directive
-    refuse("directives (#if, #declare, ...) inside the camera block") if $body =~ /#/;
+    # A mesh camera: its rays leave from a mesh's faces, no point or direction of its own
+    # that a wrapper could read: POV-Ray's default camera stands for it (kind "mesh").
+    return ([], "mesh", 0) if $body =~ /\bmesh_camera\b/;
+    $body = undirect($body);
     my @pre;
     my $kind = "";
     if ($body =~ /^([A-Za-z_]\w*)/ && $declared{$1}) {
@@ -84,7 +88,6 @@ sub items {
         $body = substr($body, length($n));
         $body =~ s/^\s+//;
     }
-    refuse("a mesh camera") if $body =~ /\bmesh_camera\b/;
     if ($body =~ s/^(perspective|orthographic|fisheye|ultra_wide_angle|omnimax|panoramic|spherical|cylinder\s*[0-9]+)\b\s*//) {
         $kind = $1 eq "perspective" ? "" : ($1 =~ s/\s+//gr);
     }
@@ -109,7 +112,52 @@ sub items {
         $i++;
     }
     push @items, $cur if $cur;
+    # focal blur (an aperture that is not a literal 0): its rays leave from across the
+    # aperture, not from the camera's location
+    my @ap = grep { $_->[0] eq "aperture" && $_->[1] !~ /^\s*0*\.?0*\s*$/ } @items;
+    $kind = join(" ", grep { $_ ne "" } $kind, "focal blur (aperture " . ($ap[-1][1] =~ s/^\s+|\s+$//gr) . ")") if @ap;
     return ([@pre, @items], $kind, scalar @pre);
+}
+
+# undirect BODY: BODY without its directives where they choose only what the wrapper does
+# not read (focal blur's items, #debug): chess2.pov's "#if (...) aperture 2.25 #end" and
+# "#switch ... #case ... blur_samples 37 ... #break ... #end". Items inside a directive are
+# taken (a focal blur that may be off is noted as one); a camera item (location, look_at, a
+# transform...) inside one, or #declare, #while, #macro, refuses.
+sub undirect {
+    my ($body) = @_;
+    return $body unless $body =~ /#/;
+    my ($out, $depth) = ("", 0);
+    my $i = 0;
+    while ($i < length($body)) {
+        my $rest = substr($body, $i);
+        if ($rest =~ /^#\s*(if|ifdef|ifndef|switch|case|range|else|elseif|break|end|debug)\b/) {
+            my $d = $1;
+            my $len = length($&);
+            $depth++ if $d =~ /^(if|ifdef|ifndef|switch)$/;
+            $depth-- if $d eq "end";
+            # its parenthesised condition (or #debug's string, blanked by strip)
+            if ($d =~ /^(if|ifdef|ifndef|switch|case|range|elseif)$/ && substr($body, $i + $len) =~ /^\s*\(/) {
+                my $j = $i + $len + length($&);
+                my $p = 1;
+                while ($j < length($body) && $p > 0) { my $c = substr($body, $j++, 1); $p++ if $c eq '('; $p-- if $c eq ')'; }
+                $len = $j - $i;
+            } elsif ($d eq "debug" && substr($body, $i + $len) =~ /^\s*"[^"]*"/) {
+                $len += length($&);
+            }
+            $out .= " ";
+            $i += $len;
+            next;
+        }
+        refuse("directives (#declare, #while, ...) inside the camera block") if $rest =~ /^#/;
+        if ($depth > 0 && $rest =~ /^(location|direction|right|up|sky|angle|look_at|rotate|translate|scale|matrix|transform)\b/
+            && ($i == 0 || substr($body, $i - 1, 1) !~ /\w/)) {
+            refuse("a directive (#if, #switch) choosing the camera's '$1'");
+        }
+        $out .= substr($body, $i, 1);
+        $i++;
+    }
+    return $out;
 }
 
 # capture BLOCK N ITEMS NPRE: the block's own items (after NPRE from a declared camera) read

@@ -24,7 +24,7 @@ if AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/anim.log" 2>&1; then
     check "FRAMES=1-3 writes out/anim_sun1..3.png and .exr, POV-Ray's frame names ($n of 3, $others other files)" \
         test $n -eq 3 -a "$others" -eq 0
     check "the progress gives passes, frames done and an ETA" \
-        grep -q '^pass [0-9]* of 15 .*ETA [0-9.]* s  frames done [0-9] of 3$' "$TMP/anim.log"
+        grep -q '^pass [0-9]* of 18 .*ETA [0-9.]* s  frames done [0-9] of 3$' "$TMP/anim.log"
     # Each frame's scene pass recorded its sun: its elevation is POV-Ray's clock at work.
     elev() { awk '$1 == "sun" { printf "%.4f", atan2($6, sqrt($5 * $5 + $7 * $7)) * 45 / atan2(1, 1) }' "$(frame_dir "$1")/iris_scene.txt"; }
     e1=$(elev 1) e2=$(elev 2) e3=$(elev 3)
@@ -73,9 +73,9 @@ else
     not_ok "FRAMES=1-3 renders ($(tail -1 "$TMP/anim.log"))"
 fi
 
-# 2. An interrupted animation resumes with only the missing passes (3 frames of 5 passes:
-# scene, base, grey, light probe and its base).
-total=15
+# 2. An interrupted animation resumes with only the missing passes (3 frames of 6 passes:
+# scene, base, grey, light probe, its tint variant and their base).
+total=18
 b2="$TMP/int-bands"
 set -m
 env AA=0 FRAMES=1-3 BANDS="$b2" OUT="$TMP/int" "$RD" "$SCENE" 160 120 >"$TMP/int.log" 2>&1 &

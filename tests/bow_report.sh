@@ -31,6 +31,64 @@ if AA=0 DECLARES=Declare=Iris_Write_View=1 "$ROOT/tests/render.sh" "$ROOT/tests/
 else
     not_ok "the classic scene renders ($(tail -1 "$TMP/r.log"))"
 fi
+# The classic scene's compositor run again on its passes, changed: its command line from its
+# record (composite.rec), the outputs into $TMP. recompose NAME [FILE=REPLACEMENT...]: each
+# pass FILE of the band folder replaced; NAME.log, NAME.bows.
+recompose() {
+    local name=$1 a args=()
+    shift
+    while IFS= read -r a; do
+        case "$a" in --png=* | --exr=* | --rain-out=* | --bows=* | --reads=* | --quiet) continue ;; esac
+        for r in "$@"; do [[ $a == *"/${r%%=*}" ]] && a="${a%%=*}=${r#*=}"; done
+        args+=("$a")
+    done < <(sed -n 's/^key arg //p' "$w/composite.rec")
+    "${args[@]}" --exr="$TMP/$name.exr" --bows="$TMP/$name.bows" >"$TMP/$name.log" 2>&1
+}
+if [ -n "${w:-}" ] && [ -s "$w/composite.rec" ]; then
+    # NaN in the light probe's left half (POV-Ray's media can give them, advanced/abyss.pov's
+    # do): that rain's way of being seen is not known, not "in a mirror".
+    read -r pw ph < <(oiiotool --info "$w/pass_light.exr" | sed -n 's/.* \([0-9]*\) x *\([0-9]*\),.*/\1 \2/p')
+    oiiotool --pattern constant:color=nan,nan,nan $((pw / 2))x"$ph" 3 "$w/pass_light.exr" --paste +0+0 -o "$TMP/nan_light.exr"
+    if recompose nan "pass_light.exr=$TMP/nan_light.exr"; then
+        check "NaN in half the light probe: that rain counted as not known ($(val rain_unknown_subpixels "$TMP/nan.bows") of $(val rain_seen_subpixels "$TMP/nan.bows") sub-pixels, over a third), none more said seen in a mirror ($(val rain_mirrored_subpixels "$TMP/nan.bows"), as without: $(val rain_mirrored_subpixels "$b"))" \
+            awk -v u="$(val rain_unknown_subpixels "$TMP/nan.bows")" -v n="$(val rain_seen_subpixels "$TMP/nan.bows")" -v m="$(val rain_mirrored_subpixels "$TMP/nan.bows")" -v m0="$(val rain_mirrored_subpixels "$b")" \
+            'BEGIN { exit !(u != "" && u > n / 3 && m <= m0) }'
+        check "NaN in half the light probe: the report says so, and the antisolar point is still located from the other half ($(val antisolar_x "$TMP/nan.bows"), $(val antisolar_y "$TMP/nan.bows")), within 0.25 px of where it is without ($(val antisolar_x "$b"), $(val antisolar_y "$b"))" \
+            bash -c "$(declare -f near); grep -q '^compositor: bows: [0-9]* % of the rain in view lies where the light probe has NaN values' '$TMP/nan.log' && near '$(val antisolar_x "$TMP/nan.bows")' '$(val antisolar_x "$b")' 0.25 && near '$(val antisolar_y "$TMP/nan.bows")' '$(val antisolar_y "$b")' 0.25"
+    else
+        not_ok "the compositor runs on a light probe with NaN ($(tail -1 "$TMP/nan.log"))"
+    fi
+    # The scene's own media inside the rain's container, lit otherwise with the rain in them
+    # than without (advanced/abyss.pov's sea), add to the grey pass's moments: 1 % of S added
+    # to S u (green media) moves every angle by 1.8 deg and makes every variance read below
+    # its footprint's, and a warning says so; the classic scene has none.
+    oiiotool "$w/pass_grey.exr" "$w/pass_base.exr" --sub --ch "R=0.0,G=R,B=0.0" --mulc 0.01 "$w/pass_grey.exr" --add -o "$TMP/grey_media.exr"
+    if recompose media "pass_grey.exr=$TMP/grey_media.exr"; then
+        check "1 % of the rain's light added to the grey pass's S u: the angles said unsettled (median $(val unsettled_deg2 "$TMP/media.bows") deg^2 off the footprint's; the classic scene's $(val unsettled_deg2 "$b")), MODE=bands advised" \
+            bash -c "grep -q '^compositor: warning: the grey pass reads the angles of the rain seen directly unsettled .* MODE=bands' '$TMP/media.log' && ! grep -q 'unsettled' '$TMP/r.log'"
+    else
+        not_ok "the compositor runs on a grey pass with media in it ($(tail -1 "$TMP/media.log"))"
+    fi
+    # A grey pass whose angles are unsettled (the scene's own media: S u ten times S) over a
+    # band of columns: from a twentieth of the rain on, a warning; below, none.
+    read -r gw gh < <(oiiotool --info "$w/pass_grey.exr" | sed -n 's/.* \([0-9]*\) x *\([0-9]*\),.*/\1 \2/p')
+    for cols in $((gw / 4)) 2; do
+        oiiotool "$w/pass_grey.exr" "$w/pass_base.exr" --sub --ch "R=0.0,G=R,B=0.0" --mulc 10 "$w/pass_grey.exr" --add \
+            --cut "${cols}x$gh+$((gw / 2))+0" "$w/pass_grey.exr" --paste +$((gw / 2))+0 -o "$TMP/grey_$cols.exr"
+        if recompose "unsettled_$cols" "pass_grey.exr=$TMP/grey_$cols.exr"; then
+            u=$(val rain_unreadable_subpixels "$TMP/unsettled_$cols.bows") n=$(val rain_seen_subpixels "$TMP/unsettled_$cols.bows")
+            if [ "$cols" -gt 2 ]; then
+                check "a grey pass unsettled over $cols columns: $u of $n rain sub-pixels at no angle a ray has (a twentieth or more), and a warning says the bows may be off" \
+                    bash -c "awk -v u='$u' -v n='$n' 'BEGIN { exit !(u != \"\" && n > 0 && 20 * u > n && 2 * u < n) }' && grep -q '^compositor: warning: [0-9]* % of what the grey pass sees as the rain.s light gives an angle no ray can have: .* moves the bows off their angles' '$TMP/unsettled_$cols.log'"
+            else
+                check "a grey pass unsettled over $cols columns: $u of $n rain sub-pixels (under a twentieth), no warning" \
+                    bash -c "awk -v u='$u' -v n='$n' 'BEGIN { exit !(u != \"\" && u > 0 && 20 * u <= n) }' && ! grep -q 'gives an angle no ray can have' '$TMP/unsettled_$cols.log'"
+            fi
+        else
+            not_ok "the compositor runs on an unsettled grey pass ($(tail -1 "$TMP/unsettled_$cols.log"))"
+        fi
+    done
+fi
 # A 180 deg fisheye looking at the antisolar point: the rain all round it.
 cat >"$TMP/fisheye.pov" <<'POV'
 #version 3.7;

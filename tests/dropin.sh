@@ -150,5 +150,5 @@ sed -e 's|^Iris_Rain_Map(|My_Map(|' -e '0,/#include "iris.inc"/s||#include "iris
     "$IRIS" +Inamed.pov +W64 +H48 --bands-dir="$TMP/nb" >"$TMP/named.log" 2>&1)
 m=$("$BIN/deltae" "$TMP/hidden/hidden.exr" "$TMP/hidden/named.exr" 2>/dev/null | awk '{ print $2 }')
 check "rain the scene's text does not name: first the scene pass alone ($(grep -o '[0-9]* POV-Ray passes, [0-9]* to render' "$TMP/hidden.log")), then its rain passes ($(grep -c '^pass [0-9]* of' "$TMP/hidden.log") passes ran); the image is the named rain's (CIEDE2000 mean ${m:-none} < 0.01)" \
-    bash -c "grep -q '1 POV-Ray passes, 1 to render' '$TMP/hidden.log' && [ \$(grep -c '^pass [0-9]* of' '$TMP/hidden.log') = 5 ] && grep -q 'My_Map' '$TMP/hidden/hidden.pov' && ! grep -q 'Iris_Rain' '$TMP/hidden/hidden.pov' && awk -v m='${m:-99}' 'BEGIN { exit !(m < 0.01) }'"
+    bash -c "grep -q '1 POV-Ray passes, 1 to render' '$TMP/hidden.log' && [ \$(grep -c '^pass [0-9]* of' '$TMP/hidden.log') = 6 ] && grep -q 'My_Map' '$TMP/hidden/hidden.pov' && ! grep -q 'Iris_Rain' '$TMP/hidden/hidden.pov' && awk -v m='${m:-99}' 'BEGIN { exit !(m < 0.01) }'"
 tap_status

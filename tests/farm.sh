@@ -42,7 +42,7 @@ if farm farm.log; then
     check "the passes ran as one job array and the frames as jobs after it: $(grep -o 'submitted to Slurm: jobs [^;]*' "$TMP/farm.log")" \
         grep -q 'submitted to Slurm: jobs [0-9]*,[0-9]*,[0-9]* (15 + 9 passes, 3 frames)' "$TMP/farm.log"
     check "make render waits with progress: $(grep '^farm: ' "$TMP/farm.log" | tail -1)" \
-        grep -q '^farm: passes 15 of 15, frames 3 of 3 ' "$TMP/farm.log"
+        grep -q '^farm: passes 18 of 18, frames 3 of 3 ' "$TMP/farm.log"
 else
     not_ok "FARM=slurm renders the animation ($(tail -1 "$TMP/farm.log"))"
 fi

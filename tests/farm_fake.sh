@@ -53,9 +53,9 @@ check "the render ends (exit $rc) saying no frame was done: $(tail -1 "$TMP/farm
 check "three sbatch calls, in order: iris-pass, iris-water, iris-frame ($(grep -c '^sbatch ' "$log") calls)" \
     bash -c "[ \"\$(grep '^sbatch ' '$log' | grep -o -- '--job-name=[a-z-]*' | tr '\n' ' ')\" = '--job-name=iris-pass --job-name=iris-water --job-name=iris-frame ' ]"
 check "it says so: $(grep -o 'submitted to Slurm: .*' "$TMP/farm.log")" \
-    grep -q "^render: submitted to Slurm: jobs 101,102,103 (15 + 9 passes, 3 frames); logs in $work/farm/logs$" "$TMP/farm.log"
-check "the arrays' ranges: 15 passes, 9 that wait for their scene pass (water, the fine variants), 3 frames" \
-    bash -c "call() { grep \"^sbatch .*--job-name=\$1 \" '$log'; }; call iris-pass | grep -q -- ' --array=0-14 ' && call iris-water | grep -q -- ' --array=0-8 ' && call iris-frame | grep -q -- ' --array=0-2 '"
+    grep -q "^render: submitted to Slurm: jobs 101,102,103 (18 + 9 passes, 3 frames); logs in $work/farm/logs$" "$TMP/farm.log"
+check "the arrays' ranges: 18 passes, 9 that wait for their scene pass (water, the fine variants), 3 frames" \
+    bash -c "call() { grep \"^sbatch .*--job-name=\$1 \" '$log'; }; call iris-pass | grep -q -- ' --array=0-17 ' && call iris-water | grep -q -- ' --array=0-8 ' && call iris-frame | grep -q -- ' --array=0-2 '"
 check "the water passes wait for the passes, the frames for both: $(call iris-frame | grep -o -- '--dependency=[^ ]*')" \
     bash -c "grep -- '--job-name=iris-water ' '$log' | grep -q -- ' --dependency=afterok:101 --kill-on-invalid-dep=yes ' &&
              grep -- '--job-name=iris-frame ' '$log' | grep -q -- ' --dependency=afterok:101:102 --kill-on-invalid-dep=yes ' &&
@@ -68,7 +68,7 @@ for name in iris-pass:passes iris-water:water iris-frame:frames; do
 done
 check "each array: --parsable --requeue --export=ALL, its log and folder, FARM_OPTS's words, then task.sh LIST 0 ($n of 3)" test $n = 3
 check "the task lists name steps by frame folder and pass: $(head -1 "$work/farm/passes.txt"); $(head -1 "$work/farm/water.txt"); $(head -1 "$work/farm/frames.txt")" \
-    bash -c "[ \$(wc -l <'$work/farm/passes.txt') = 15 ] && [ \$(grep -c '^pass frame_000[123] pass_[a-z_0-9]*\$' '$work/farm/passes.txt') = 15 ] &&
+    bash -c "[ \$(wc -l <'$work/farm/passes.txt') = 18 ] && [ \$(grep -c '^pass frame_000[123] pass_[a-z_0-9]*\$' '$work/farm/passes.txt') = 18 ] &&
              [ \"\$(cat '$work/farm/water.txt')\" = \"\$(printf 'water frame_%04d pass_grey_water\nwater frame_%04d pass_grey_fine_water\nwater frame_%04d pass_grey_fine\n' 1 1 1 2 2 2 3 3 3)\" ] &&
              [ \"\$(cat '$work/farm/frames.txt')\" = \"\$(printf 'frame frame_%04d\n' 1 2 3)\" ]"
 check "task.sh runs iris --task on the farm's folder: $(tail -1 "$work/farm/task.sh")" \

@@ -72,8 +72,8 @@ printf '#declare User_Tint = rgb <1, 0.8, 0.6>;\n' >"$TMP/lib/tint.inc"
 "$IRIS" +Ilibscene.pov +W64 +H48 -A +L"$TMP/lib" --bands-dir="$TMP/b6" >"$TMP/lib1.log" 2>&1
 printf '#declare User_Tint = rgb <0.2, 0.8, 0.6>;\n' >"$TMP/lib/tint.inc"
 "$IRIS" +Ilibscene.pov +W64 +H48 -A +L"$TMP/lib" --bands-dir="$TMP/b6" >"$TMP/lib2.log" 2>&1
-check "+L: an include in the user's library folder is found, and its edit renders every pass again ($(grep -c 'tint.inc changed' "$TMP/lib2.log") of 5 say so)" \
-    bash -c "grep -q 'wrote' '$TMP/lib1.log' && [ \$(grep -c '^pass [a-z_]*: $TMP/lib/tint.inc changed' '$TMP/lib2.log') = 5 ]"
+check "+L: an include in the user's library folder is found, and its edit renders every pass again ($(grep -c 'tint.inc changed' "$TMP/lib2.log") of 6 say so)" \
+    bash -c "grep -q 'wrote' '$TMP/lib1.log' && [ \$(grep -c '^pass [a-z_]*: $TMP/lib/tint.inc changed' '$TMP/lib2.log') = 6 ]"
 # 4c. On a terminal the progress is one line, rewritten in place.
 if command -v script >/dev/null; then
     printf '// again\n' >>libscene.pov

@@ -24,7 +24,7 @@ Iris_Sun(<0, 0.3, -1>, 1)
 Iris_Rain(box { <-10, 0, 5>, <10, 8, 8> }, <0, 1, -6>, 0.01)
 plane { y, 0 pigment { rgb 0.3 } }
 POV
-passes="grey, scene, base, light, light_base"
+passes="grey, scene, base, light, light_tint, light_base"
 for run in first cached; do
     if AA=0 "$ROOT/tests/render.sh" "$scene" 48 36 >"$TMP/$run.log" 2>&1; then
         n=$(grep -c "a warning of the scene's own" "$TMP/$run.log")

@@ -36,11 +36,11 @@ if AA=0 "$ROOT/tests/render.sh" "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p.
     rm -f "$w"/pass_*.exr
     AA=0 "$ROOT/tests/render.sh" --plan-json "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p2.json" 2>&1
     check "a scene without radiosity: in its next render no pass waits for the scene pass ($(grep -c '"after_scene":.*true' "$TMP/p2.json") do, of $(grep -c '"stale":.*true' "$TMP/p2.json") to render)" \
-        bash -c "! grep -q '\"after_scene\":.*true' '$TMP/p2.json' && [ \$(grep -c '\"stale\":.*true' '$TMP/p2.json') = 5 ]"
+        bash -c "! grep -q '\"after_scene\":.*true' '$TMP/p2.json' && [ \$(grep -c '\"stale\":.*true' '$TMP/p2.json') = 6 ]"
     rm -f "$w/pass_scene.rca"
     AA=0 "$ROOT/tests/render.sh" --plan-json "$ROOT/tests/scenes/rainbow.pov" 64 48 >"$TMP/p3.json" 2>&1
-    check "... while with no cache recorded, the 4 other passes wait for it ($(grep -c '"after_scene":.*true' "$TMP/p3.json"))" \
-        test "$(grep -c '"after_scene":.*true' "$TMP/p3.json")" = 4
+    check "... while with no cache recorded, the 5 other passes wait for it ($(grep -c '"after_scene":.*true' "$TMP/p3.json"))" \
+        test "$(grep -c '"after_scene":.*true' "$TMP/p3.json")" = 5
 else
     not_ok "the classic scene renders ($(tail -1 "$TMP/p.log"))"
 fi

@@ -66,8 +66,9 @@ touch "$TMP/a/scene.pov" "$TMP/a/lib/"*.inc "$TMP/a/card.png" "$TMP/a/height.txt
 render touched "$S"
 check "touch without a change: 0 passes to render" test "$(to_render touched)" = 0
 
-# A render here has 5 passes: scene, base (the scene as the grey pass samples it), grey, the light probe and its base.
-npass=5
+# A render here has 6 passes: scene, base (the scene as the grey pass samples it), grey, the light probe, its
+# tint variant and their base.
+npass=6
 # edit FILE LOG DESCRIPTION: after the edit (already made) every pass renders again, each
 # naming FILE as the reason, and the image changes.
 edited() {

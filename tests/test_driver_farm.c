@@ -116,8 +116,8 @@ int main(int argc, char **argv)
     int rc = farm_run(&p);
     tap_ok(rc == 0, "3 frames: submitted, waited for, every frame done (exit %d)", rc);
     char *c0 = call(0), *c1 = call(1), *c2 = call(2), *c3 = call(3);
-    tap_ok(strstr(c0, "--job-name=iris-pass") && strstr(c0, "--array=0-14") && strstr(c0, "--parsable") && strstr(c0, "--requeue"),
-           "first the passes: one array of the 15 stale passes (5 a frame), --requeue: %.90s", c0);
+    tap_ok(strstr(c0, "--job-name=iris-pass") && strstr(c0, "--array=0-17") && strstr(c0, "--parsable") && strstr(c0, "--requeue"),
+           "first the passes: one array of the 18 stale passes (6 a frame), --requeue: %.90s", c0);
     tap_ok(strstr(c1, "--job-name=iris-water") && strstr(c1, "--array=0-8") && strstr(c1, "--dependency=afterok:101") &&
                strstr(c1, "--kill-on-invalid-dep=yes"),
            "then the 9 passes that wait for their scene pass (water, the grey pass's fine variants), after the "

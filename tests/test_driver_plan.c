@@ -99,12 +99,17 @@ static void test_fast(void)
     tap_ok(p.nframes == 1 && p.frame[0].number == -1 && !strcmp(p.frame[0].rel, "."), "a still has one frame, in the band folder itself");
     const plan_frame *fr = &p.frame[0];
     const char *names[] = {"pass_grey_water", "pass_grey_fine_water", "pass_grey", "pass_grey_fine", "pass_scene",
-                           "pass_base", "pass_light", "pass_light_base"};
+                           "pass_base", "pass_light", "pass_light_tint", "pass_light_base"};
     int order = 1;
-    for (int k = 0; k < 8 && k < fr->npass; k++)
+    for (int k = 0; k < 9 && k < fr->npass; k++)
         order &= !strcmp(fr->pass[k].name, names[k]);
-    tap_ok(fr->npass == 8 && order, "fast: the water's grey pass and its fine variant (not known yet), grey, its fine "
-           "variant (not known yet), scene, base, light, light base, in that order (%d)", fr->npass);
+    tap_ok(fr->npass == 9 && order, "fast: the water's grey pass and its fine variant (not known yet), grey, its fine "
+           "variant (not known yet), scene, base, light, light tint, light base, in that order (%d)", fr->npass);
+    const plan_pass *lt = find(fr, "pass_light_tint"), *lb = find(fr, "pass_light_base");
+    tap_ok(lt && lb && lt->kind == KIND_LIGHT && has(&lt->opts, "Declare=Iris__Pass_Tint=1") >= 0 && lb->kind == KIND_BASE &&
+               has(&lb->opts, "Declare=Iris__Pass_Probe_Base=1") >= 0 && lt->w == lb->w && lt->h == lb->h,
+           "the tint probe: a light pass with Declare=Iris__Pass_Tint=1, the size of the probe's base, which says it is "
+           "the probe's (Declare=Iris__Pass_Probe_Base=1)");
     const plan_pass *fw = find(fr, "pass_grey_fine_water"), *fg = find(fr, "pass_grey_fine");
     tap_ok(fw && fg && fw->if_scene == (IF_WATER | IF_NONLINEAR) && fg->if_scene == IF_NONLINEAR &&
                has(&fg->opts, "Declare=Iris__Pass_Fine=1") >= 0 && has(&fw->opts, "Declare=Iris__Light=1") >= 0,
@@ -254,7 +259,7 @@ static void test_decide(void)
     free(info);
     plan_build(&p);
     plan_decide(&p);
-    tap_ok(p.todo == 5 && p.maybe == 3, "nothing rendered: 5 passes to render and 3 if there is water or a working "
+    tap_ok(p.todo == 6 && p.maybe == 3, "nothing rendered: 6 passes to render and 3 if there is water or a working "
            "space other than linear (%d, %d)", p.todo, p.maybe);
     const plan_pass *g = find(&p.frame[0], "pass_grey");
     tap_ok(g->why && !strcmp(g->why, "not rendered yet") && g->after_scene, "... each 'not rendered yet', waiting for the scene pass (no cache known)");
@@ -279,13 +284,13 @@ static void test_decide(void)
     plan_build(&p);
     plan_decide(&p);
     g = find(&p.frame[0], "pass_grey");
-    tap_ok(p.todo == 5 && g->why && !strcmp(g->why, "options changed"), "a new POV-Ray option: every pass, 'options changed' (%s)", g->why ? g->why : "-");
+    tap_ok(p.todo == 6 && g->why && !strcmp(g->why, "options changed"), "a new POV-Ray option: every pass, 'options changed' (%s)", g->why ? g->why : "-");
     plan_free(&p);
     base_plan(&p, 1);
     p.trace = 0;
     plan_build(&p);
     plan_decide(&p);
-    tap_ok(p.todo == 5, "where strace cannot trace, every pass renders (%d)", p.todo);
+    tap_ok(p.todo == 6, "where strace cannot trace, every pass renders (%d)", p.todo);
     plan_free(&p);
     base_plan(&p, 1);
     put(xprintf("%s/iris_scene.txt", p.work), "sun 1 1 1 0 0.5 -1\nrain 1\ngamma 2.2\n");
@@ -341,7 +346,7 @@ static void test_rainless(void)
     base_plan(&p, 1);
     plan_build(&p);
     plan_decide(&p);
-    tap_ok(p.frame[0].npass == 5, "it recorded rain: every pass (%d)", p.frame[0].npass);
+    tap_ok(p.frame[0].npass == 6, "it recorded rain: every pass (%d)", p.frame[0].npass);
     plan_free(&p);
     free(info);
 }

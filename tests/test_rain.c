@@ -277,6 +277,7 @@ static void tc_passes(const TestCam *c, RainGrey *g, BowAzimuth *az, int (*keep)
     g->dir = NULL;
     az->w = (c->w + 3) / 4, az->h = (c->h + 3) / 4;
     az->psi_deg = malloc(sizeof(float) * (size_t)az->w * az->h);
+    az->unknown = NULL;
     double d[3], a, p;
     for (int y = 0; y < c->h; y++)
         for (int x = 0; x < c->w; x++) {
