@@ -474,6 +474,13 @@ judge() {
                 elif [ "${sn:-0}" -gt 0 ]; then v="false: the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
                 else v="true: the rain's shape is seen on no pixel"; fi
             fi ;;
+        *"reads the angles of the rain seen directly unsettled"*)
+            # True where the scene has media or fog of its own (or its camera's rays do not
+            # leave from the rain's eye); glass not measured.
+            if grep -qE '(^|[^A-Za-z_])(media|fog)[[:space:]]*\{' "$d"/src/*.pov "$d"/src/*.inc 2>/dev/null; then
+                v="true: the scene has media or fog of its own"
+            elif off_eye "$d"; then v="true: the scene's camera ($(cat "$d/camera_kind")) sends its rays from points other than the rain's eye"
+            else v="unjudged: no media or fog of the scene's own; glass not measured"; fi ;;
         *"gives an angle no ray can have"*)
             # True where the scene (its folder's files) has media or fog of its own.
             if grep -qE '(^|[^A-Za-z_])(media|fog)[[:space:]]*\{' "$d"/src/*.pov "$d"/src/*.inc 2>/dev/null; then

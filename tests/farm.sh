@@ -40,7 +40,7 @@ if farm farm.log; then
     done
     check "FARM=slurm renders the 3 frames; each equals the local render's (idiff, no difference): $same of 3" test $same -eq 3
     check "the passes ran as one job array and the frames as jobs after it: $(grep -o 'submitted to Slurm: jobs [^;]*' "$TMP/farm.log")" \
-        grep -q 'submitted to Slurm: jobs [0-9]*,[0-9]*,[0-9]* (15 + 9 passes, 3 frames)' "$TMP/farm.log"
+        grep -q 'submitted to Slurm: jobs [0-9]*,[0-9]*,[0-9]* (18 + 9 passes, 3 frames)' "$TMP/farm.log"
     check "make render waits with progress: $(grep '^farm: ' "$TMP/farm.log" | tail -1)" \
         grep -q '^farm: passes 18 of 18, frames 3 of 3 ' "$TMP/farm.log"
 else

@@ -178,8 +178,9 @@ expect render 2 "tables from an older tablegen (format 0)" -- env TABLES="$TMP/o
 expect render 2 "a tables folder without tables" -- env TABLES="$TMP/afile" $r "$ROOT/scenes/meadow.pov" 16 12
 
 # Interrupted renders leave no half-written band or image, and the next run resumes.
-# MODE=bands: the scene pass, its base, the light probe and its base, and 7 band passes.
-total=11
+# MODE=bands: the scene pass, its base, the light probe, its tint variant and their base,
+# and 7 band passes.
+total=12
 interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resume
     sig=$1
     out="$TMP/int-$sig" bands="$TMP/int-bands-$sig"
