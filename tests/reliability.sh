@@ -231,13 +231,14 @@ check "SIGTERM during tablegen (exit $rc): no output folder, no staging files le
 # POV-Ray's front end gives up when its render threads are slow to start (a busy machine:
 # "Timed out waiting for worker thread startup", nothing parsed): iris starts that pass
 # again, says so, and the picture is the one an undisturbed render makes. A povray that
-# does that on its first two starts.
+# does that on its first two starts (counted by mkdir, which one start alone wins: passes
+# started at once on a busy machine read a count file alike, and three failed).
 mkdir -p "$TMP/slowpov"
 cat >"$TMP/slowpov/povray" <<EOF
 #!/bin/sh
-n=\$(cat "$TMP/slowpov/count" 2>/dev/null || echo 0)
-echo \$((n + 1)) >"$TMP/slowpov/count"
-if [ "\$n" -lt 2 ]; then echo "Timed out waiting for worker thread startup" >&2; exit 1; fi
+if mkdir "$TMP/slowpov/start1" 2>/dev/null || mkdir "$TMP/slowpov/start2" 2>/dev/null; then
+    echo "Timed out waiting for worker thread startup" >&2; exit 1
+fi
 exec $(command -v povray) "\$@"
 EOF
 chmod +x "$TMP/slowpov/povray"
