@@ -392,11 +392,15 @@ lit_range() {
 export -f lit_range
 
 # shape_lit DIR: "LIT SEEN", of the pixels where the rain's shape is seen (its mask), how
-# many its sun alone lights (Calib=7, rendered once into DIR/c7.exr); nothing if it cannot.
+# many its sun alone lights (Calib=7, rendered once into DIR/c7.exr, against the plain
+# render: lit where it is brighter than the scene there by more than 1, of the sun's 100,
+# so that the scene's own light in front of the shape, its media's glow, does not count);
+# nothing if it cannot.
 shape_lit() {
-    [ -s "$1/mask.exr" ] || return 0
+    [ -s "$1/mask.exr" ] && [ -s "$1/plain.exr" ] || return 0
     [ -s "$1/c7.exr" ] || plainr "Declare=Calib=7" "$1/c7.exr" 2>/dev/null || return 0
-    paste <(oiiotool --dumpdata "$1/c7.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 1) }') \
+    oiiotool "$1/c7.exr" "$1/plain.exr" --sub -o "$1/c7_lit.exr" >/dev/null 2>&1 || return 0
+    paste <(oiiotool --dumpdata "$1/c7_lit.exr" 2>/dev/null | awk '/Pixel/ { print ($(NF - 2) + $(NF - 1) + $NF > 1) }') \
         <(oiiotool --dumpdata "$1/mask.exr" 2>/dev/null | awk '/Pixel/ { print ($NF > 0.5) }') |
         awk '$2 { n++; l += $1 } END { printf "%d %d", l, n }'
 }
