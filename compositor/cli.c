@@ -55,6 +55,8 @@ void cli_usage(FILE *f)
           "                      with the grey pass, says where the bows fall (B: their azimuth)\n"
           "  --bows FILE         that report as name=value lines, for scripts\n"
           "  --light-base FILE   the scene sampled as --light-probe, subtracted from it (required)\n"
+          "  --mesh-camera       the scene's camera is a mesh camera (POV-Ray said so): its rays do\n"
+          "                      not leave from the rain's eye, nor are they the light probe's; said\n"
           "  --light-tint FILE   the tint probe (the rain lit white at its eye, at the probe's size):\n"
           "                      how the scene colours the rain's light on its way (a fog's filter,\n"
           "                      coloured media): undone in the rain passes, applied to the rain\n"
@@ -272,7 +274,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "grey-water", required_argument, NULL, 'H' }, { "water-cos", required_argument, NULL, 'W' },
         { "gamma", required_argument, NULL, 'y' }, { "pass-encoding", required_argument, NULL, 'E' },
         { "light-probe", required_argument, NULL, 'L' }, { "light-base", required_argument, NULL, 'K' },
-        { "light-tint", required_argument, NULL, 'k' },
+        { "light-tint", required_argument, NULL, 'k' }, { "mesh-camera", no_argument, NULL, 'm' },
         { "bows", required_argument, NULL, 'V' },
         { "polarizer", required_argument, NULL, 'P' }, { "extinction", required_argument, NULL, 'X' },
         { "stokes", no_argument, NULL, 'Q' },      { "sp-bands", no_argument, NULL, 'A' },
@@ -324,6 +326,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'L': o->light_probe = optarg; break;
         case 'K': o->light_base = optarg; break;
         case 'k': o->light_tint = optarg; break;
+        case 'm': o->mesh_camera = 1; break;
         case 'V': o->bows = optarg; break;
         case 'Q': o->stokes = 1; break;
         case 'A': o->sp_bands = 1; break;

@@ -1151,6 +1151,20 @@ static int report_light(const CompositorOptions *o, BowAzimuth *az, Tint *tint)
     /* a pixel with NaN in either is left out: its repaired 0 would read as light taken */
     for (size_t i = 0; !rc && i < (size_t)img.width * img.height; i++)
         nan_img[i] |= nan_base[i];
+    /* A mesh camera (POV-Ray said so): its rays leave from its mesh's faces, and the probe,
+     * a quarter of the size, is sent other faces' rays than the passes it would measure. */
+    if (!rc && o->mesh_camera) {
+        fprintf(stderr, "compositor: warning: the scene's camera is a mesh camera (POV-Ray says so): its rays leave "
+                        "from its mesh's faces, not from the rain's eye, for which the rain is lit, so the rain's "
+                        "bows are drawn at that eye's angles, not at its rays'; and the light probe, a quarter of "
+                        "the size across, is sent other rays, so nothing is said of the rain's shadow, tint or "
+                        "bows; render the rain with a camera at one eye\n");
+        image_free(&img);
+        image_free(&base);
+        free(nan_img);
+        free(nan_base);
+        return 0;
+    }
     if (!rc && o->light_tint)
         rc = measure_tint(o, &base, nan_img, tint);
     const Tint *t = tint->present ? tint : NULL;

@@ -71,6 +71,29 @@ static void rain_args(const plan *p, const plan_frame *fr, const sceneinfo *si, 
 
 /* The compositor's options of every frame, rain or none: exposure, tone curve, the scene
  * pass, the outputs. */
+/* Whether the frame's scene pass was POV-Ray's render with a mesh camera: its log's "This
+ * rendering uses the following experimental feature(s): mesh camera" (POV-Ray wraps the
+ * line; the words are read with the whitespace between them taken as one space). */
+static int mesh_camera(const plan_frame *fr)
+{
+    char *path = xprintf("%s/pass_scene.log", fr->dir);
+    size_t n = 0;
+    char *t = read_file(path, &n);
+    free(path);
+    if (!t)
+        return 0;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) /* whitespace runs to one space, in place */
+        if (!strchr(" \t\r\n", t[i]) || (k > 0 && t[k - 1] != ' '))
+            t[k++] = strchr(" \t\r\n", t[i]) ? ' ' : t[i];
+    t[k] = '\0';
+    const char *f = strstr(t, "experimental feature(s):");
+    const char *m = f ? strstr(f, "mesh camera") : NULL;
+    int yes = m && m - f < 200;
+    free(t);
+    return yes;
+}
+
 static void output_args(const plan *p, const plan_frame *fr, args_list *a)
 {
     list_pushf(a, "--exposure=%.17g", p->ev);
@@ -151,6 +174,8 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     /* Where the bows fall (the fast path's grey pass gives the angles): bows.txt. */
     if (p->fast)
         list_pushf(a, "--bows=%s/bows.txt", fr->dir);
+    if (mesh_camera(fr))
+        args_push(a, "--mesh-camera");
     if (si.has_encoding)
         list_pushf(a, "--pass-encoding=%.12g,%.9g,%.9g", si.encoding[0], si.encoding[1], si.encoding[2]);
     return 0;

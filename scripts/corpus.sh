@@ -478,6 +478,9 @@ judge() {
                 elif [ "${sn:-0}" -gt 0 ]; then v="false: the rain's shape, lit by its sun alone, is lit on $sl of the $sn pixels it is seen on"
                 else v="true: the rain's shape is seen on no pixel"; fi
             fi ;;
+        *"the scene's camera is a mesh camera (POV-Ray says so)"*)
+            if grep -q '^mesh' "$d/camera_kind" 2>/dev/null; then v="true: the scene's camera: $(cat "$d/camera_kind")"
+            else v="false: the scene's camera is not a mesh camera"; fi ;;
         *"reads the angles of the rain seen directly unsettled"*)
             # True where the scene has media or fog of its own (or its camera's rays do not
             # leave from the rain's eye); glass not measured.

@@ -307,6 +307,40 @@ if AA=0 "$ROOT/tests/render.sh" "$TMP/narrow.pov" 80 60 >"$TMP/n.log" 2>&1; then
 else
     not_ok "a narrow lens renders ($(tail -1 "$TMP/n.log"))"
 fi
+# A mesh camera (each pixel's ray from a face of its mesh, here a plane of small triangles in
+# front of the eye): POV-Ray's own warning names it, and iris says that its rays do not
+# leave from the rain's eye and that the light probe is sent other rays, and reports no bows
+# (before, the probe's other rays read as all the rain seen in mirrors).
+cat >"$TMP/mesh.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "iris.inc"
+#declare Eye = <0, 1, 0>;
+camera {
+  mesh_camera { 1 0
+    mesh {
+      #for (J, 0, 17)
+        #for (I, 0, 23)
+          #local P = Eye + <(I - 11.5) / 12, (8.5 - J) / 12, 0>;
+          triangle { P, P + <0.01, 0, 0>, P + <0, 0.01, 0> }
+        #end
+      #end
+    }
+  }
+  location <0, 0, 0.001>
+  direction <0, 0, 1>
+}
+Iris_Sun(<0, 0.3, -1>, 1)
+plane { y, 0 pigment { rgb 0.3 } finish { ambient 0 diffuse 0.8 } }
+Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.004)
+POV
+if AA=0 "$ROOT/tests/render.sh" "$TMP/mesh.pov" 24 18 >"$TMP/mesh.log" 2>&1; then
+    check "a mesh camera: iris says its rays do not leave from the rain's eye and the probe is sent other rays, and reports no bows" \
+        bash -c "grep -q '^compositor: warning: the scene.s camera is a mesh camera (POV-Ray says so): .*not from the rain.s eye.* the light probe, a quarter of the size across, is sent other rays' '$TMP/mesh.log' && ! grep -q '^compositor: bows:' '$TMP/mesh.log'"
+    check "the classic scene's camera is not said to be a mesh camera" bash -c "! grep -q 'mesh camera' '$TMP/r.log'"
+else
+    not_ok "a mesh camera renders ($(tail -1 "$TMP/mesh.log"))"
+fi
 # Rain in a closed room, the sun outside: no light of the rain reaches the image, and a
 # warning says so (before, nothing was said).
 cat >"$TMP/room.pov" <<'POV'
