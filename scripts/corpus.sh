@@ -232,7 +232,21 @@ run_one() {
         if grep -q 'iris\.inc line [0-9]*: Parse Error: Parse halted by #error' <<<"$err"; then status="refused by iris.inc"
         elif grep -q 'iris\.inc' <<<"$err"; then status="failed in iris.inc"; fi
     fi
+    # Failed in the scene itself, which plain POV-Ray rendered: the scene may not be
+    # includable (a top-level #local loop: the recipe's note). The README's other way, the
+    # rain added to the scene itself: its text in place of the wrapper's #include.
+    local inlined=""
+    if [ "$status" = failed ] && grep -q "$(basename "$rel") line [0-9]*:" <<<"$err"; then
+        local inl=$d/src/corpus_rain_inline.pov
+        awk -v inc="#include \"$(basename "$rel")\"" -v f="$src" '$0 == inc { while ((getline l < f) > 0) print l; next } { print }' "$wrap" >"$inl"
+        if DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris timeout 600 nice -n 10 "$ROOT/tests/render.sh" "$inl" $W $H >"$d/iris_inline.log" 2>&1; then
+            inlined="the scene included fails ($(sed 's/.*: Parse Error: //' <<<"$err" | cut -c1-60)): its text in the wrapper"
+            status=rendered wrap=$inl err=""
+            mv "$d/iris_inline.log" "$d/iris.log"
+        fi
+    fi
     if [ "$status" = rendered ] && [ -n "$kind" ]; then err="the camera: $kind"; echo "$kind" >"$d/camera_kind"; fi
+    [ -z "$inlined" ] || err="${err:+$err; }$inlined"
     if [ "$status" = rendered ]; then
         w=$(DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris band_dir "$wrap" $W $H)
         echo "$w" >"$d/band_dir"
