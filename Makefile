@@ -28,10 +28,15 @@ BUILD   ?= build
 BIN      = $(CURDIR)/$(BUILD)/bin
 OBJ      = $(CURDIR)/$(BUILD)/obj
 DATA_DIR = $(CURDIR)/data
+# No binary holds this folder's path: the programs find Iris's files from their own
+# (common/home.h), a checkout's by the way up from BUILD/bin, compiled in relative.
+# Iris's version (VERSION): iris --version, the manual page, every image's metadata.
+IRIS_VERSION := $(shell cat VERSION)
+BIN_TO_ROOT = $(subst $(eval) ,/,$(patsubst %,..,$(subst /, ,$(BUILD)/bin)))
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN VALGRIND_BIN
 
-COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight
+COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid dropshape populations
 # tablegen takes the sunlight's colour into sRGB by the compositor's own rule (composite.c).
@@ -44,7 +49,8 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/names.sh tests/re
                tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/working_space.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \
-               tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh tests/dropin.sh tests/tint.sh
+               tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh tests/dropin.sh tests/tint.sh \
+               tests/install.sh tests/cache.sh tests/deb.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 # (longest first: tests/run.sh starts them in order, three at a time)
 CHECK_TESTS  = tests/faults.sh tests/tablegen_cli.sh tests/sunlight.sh tests/any_scene.sh tests/figures.sh tests/animation.sh \
@@ -78,6 +84,8 @@ FOOTPRINT ?= pixel
 TABLES ?=
 JOBS ?=
 BANDS ?=
+CACHE_DIR ?=
+CACHE_MAX ?= 4096
 FRAMES ?=
 CLOCK ?=
 SUBSET ?=
@@ -86,7 +94,7 @@ FARM ?= local
 FARM_OPTS ?=
 MOVIE ?= 0
 FPS ?= 24
-unexport SCENE W H AA OUT NAME DECLARES MODE STEP PACK EV TONEMAP ILLUMINANT SS POLARIZER EXTINCTION STOKES RAIN_ONLY RAIN_OUT FOOTPRINT TABLES JOBS BANDS FRAMES CLOCK SUBSET CYCLIC FARM FARM_OPTS MOVIE FPS
+unexport SCENE W H AA OUT NAME DECLARES MODE STEP PACK EV TONEMAP ILLUMINANT SS POLARIZER EXTINCTION STOKES RAIN_ONLY RAIN_OUT FOOTPRINT TABLES JOBS BANDS CACHE_DIR CACHE_MAX FRAMES CLOCK SUBSET CYCLIC FARM FARM_OPTS MOVIE FPS
 export IRIS_ARG_SCENE := $(value SCENE)
 export IRIS_ARG_W := $(value W)
 export IRIS_ARG_H := $(value H)
@@ -110,6 +118,8 @@ export IRIS_ARG_FOOTPRINT := $(value FOOTPRINT)
 export IRIS_ARG_TABLES := $(value TABLES)
 export IRIS_ARG_JOBS := $(value JOBS)
 export IRIS_ARG_BANDS := $(value BANDS)
+export IRIS_ARG_CACHE_DIR := $(value CACHE_DIR)
+export IRIS_ARG_CACHE_MAX := $(value CACHE_MAX)
 export IRIS_ARG_FRAMES := $(value FRAMES)
 export IRIS_ARG_CLOCK := $(value CLOCK)
 export IRIS_ARG_SUBSET := $(value SUBSET)
@@ -141,6 +151,8 @@ IRIS_ARGS = \
 	--tables="$$IRIS_ARG_TABLES" \
 	--jobs="$$IRIS_ARG_JOBS" \
 	--bands-dir="$$IRIS_ARG_BANDS" \
+	--cache-dir="$$IRIS_ARG_CACHE_DIR" \
+	--cache-max="$$IRIS_ARG_CACHE_MAX" \
 	--frames="$$IRIS_ARG_FRAMES" \
 	--clock="$$IRIS_ARG_CLOCK" \
 	--subset="$$IRIS_ARG_SUBSET" \
@@ -155,7 +167,7 @@ IRIS_ARGS = \
 # in scenes/, e.g. SCENE=fogbow) reaches iris through the environment, unexpanded and
 # unsplit: nothing in a setting runs (make's $(shell ...) and the shell's `...` alike).
 
-.PHONY: all tables test check bench corpus clean deps render movie figures fuzz fuzz-targets
+.PHONY: install uninstall deb man all tables test check bench corpus clean deps render movie figures fuzz fuzz-targets
 
 # libFuzzer targets (clang): every parser Iris owns. make fuzz runs each FUZZ_SECONDS.
 FUZZ_SECONDS ?= 60
@@ -163,8 +175,8 @@ FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase \
                driver_cmdline driver_ini sceneinfo record
-fuzz_options_SRC = tablegen/options.c tablegen/sizes.c tablegen/dropshape.c common/fail.c common/sunlight.c common/cie.c common/bands.c
-fuzz_compositor_cli_SRC = compositor/cli.c compositor/working.c common/fail.c
+fuzz_options_SRC = tablegen/options.c tablegen/sizes.c tablegen/dropshape.c common/fail.c common/sunlight.c common/cie.c common/bands.c common/home.c
+fuzz_compositor_cli_SRC = compositor/cli.c compositor/working.c common/fail.c common/home.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
 fuzz_bandset_SRC = compositor/bandset.c compositor/csv.c common/bands.c common/fail.c
 fuzz_cie_SRC     = common/cie.c common/bands.c common/fail.c
@@ -186,10 +198,10 @@ deps:
 	@scripts/deps.sh
 
 $(OBJ)/common/%.o: common/%.c common/*.h | $(OBJ)/common
-	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<
+	$(CC) $(CFLAGS) -DIRIS_BIN_TO_ROOT='"$(BIN_TO_ROOT)"' -c -o $@ $<
 
 $(OBJ)/tablegen/%.o: tablegen/%.c tablegen/*.h common/*.h | $(OBJ)/tablegen
-	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<
+	$(CC) $(CFLAGS) -c -o $@ $<
 
 $(BIN)/tablegen: $(TABLEGEN_OBJ) $(OBJ)/tablegen/main.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -214,10 +226,12 @@ $(BIN)/test_glory: tests/test_glory.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 
 COMPOSITOR_SRC = composite bandset csv compose phase phiset rain cli working bowview tint
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
-                 $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o sunlight.o)
+                 $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o sunlight.o home.o)
 
 $(OBJ)/compositor/%.o: compositor/%.c compositor/*.h common/*.h | $(OBJ)/compositor
-	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $@ $<
+	$(CC) $(CFLAGS) -c -o $@ $<
+$(OBJ)/compositor/main.o: compositor/main.c compositor/*.h common/*.h VERSION | $(OBJ)/compositor
+	$(CC) $(CFLAGS) -DIRIS_VERSION='"$(IRIS_VERSION)"' -c -o $@ $<
 
 $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
 	$(CXX) $(CXXFLAGS) -c -o $@ $<
@@ -272,12 +286,14 @@ $(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
 
 # driver/: iris, the render's driver (plan, cache, locks, passes, compositing). Its unit
 # tests link only the modules they test.
-DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup
+DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup place cache
 DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/compositor/image_dl.o $(OBJ)/compositor/image_native.o \
-              $(OBJ)/common/fail.o
+              $(OBJ)/common/fail.o $(OBJ)/common/home.o
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
 $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
-	$(CC) $(CFLAGS) -DIRIS_ROOT='"$(CURDIR)"' -c -o $@ $<
+	$(CC) $(CFLAGS) -c -o $@ $<
+$(OBJ)/driver/opt.o: driver/opt.c driver/*.h VERSION | $(OBJ)/driver
+	$(CC) $(CFLAGS) -DIRIS_VERSION='"$(IRIS_VERSION)"' -c -o $@ $<
 # strace's child, which becomes POV-Ray with the parent-death signal set (driver/exec_child.c).
 $(BIN)/iris_exec: driver/exec_child.c | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $<
@@ -349,6 +365,53 @@ fuzz-targets:
 
 fuzz: deps $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@FUZZ=$(FUZZ) FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh $(FUZZ_TARGETS)
+
+# ---- installing: GNU's directory variables, DESTDIR for staging (a package's tree) ----
+# bin/iris; libexec/iris/ the programs iris runs; share/iris/ iris.inc, data/, scenes/ and
+# the default table set (tables/); the manual page; share/doc/iris/. The installed iris finds
+# them from its own path (common/home.h): the tree can be moved whole.
+PREFIX      ?= /usr/local
+prefix      ?= $(PREFIX)
+bindir      ?= $(prefix)/bin
+libexecdir  ?= $(prefix)/libexec
+datarootdir ?= $(prefix)/share
+mandir      ?= $(datarootdir)/man
+docdir      ?= $(datarootdir)/doc/iris
+INSTALL     ?= install
+LIBEXEC_PROGS = tablegen raingen compositor iris_exec
+SHARE_DIR    = $(DESTDIR)$(datarootdir)/iris
+
+# iris(1), from the option table (driver/opt.c) as --help is.
+man: $(BUILD)/man/iris.1
+$(BUILD)/man/iris.1: $(BIN)/iris
+	@mkdir -p $(@D)
+	$(BIN)/iris --man > $@.tmp && mv $@.tmp $@
+
+# the default table set, made by the programs installed (their key: tables.c): BUILD/tables
+install: all man
+	@$(BIN)/iris --make-tables - 15 $(CURDIR)/$(BUILD) >/dev/null
+	$(INSTALL) -d $(DESTDIR)$(bindir) $(DESTDIR)$(libexecdir)/iris $(SHARE_DIR)/data $(SHARE_DIR)/scenes \
+	    $(SHARE_DIR)/tables $(DESTDIR)$(mandir)/man1 $(DESTDIR)$(docdir)
+	$(INSTALL) -m 755 $(BIN)/iris $(DESTDIR)$(bindir)/iris
+	$(INSTALL) -m 755 $(LIBEXEC_PROGS:%=$(BIN)/%) $(DESTDIR)$(libexecdir)/iris/
+	$(INSTALL) -m 644 $(BIN)/iris_image_io.so $(DESTDIR)$(libexecdir)/iris/
+	$(INSTALL) -m 755 scripts/movie.sh $(DESTDIR)$(libexecdir)/iris/
+	$(INSTALL) -m 644 povinc/iris.inc $(SHARE_DIR)/
+	$(INSTALL) -m 644 data/*.csv data/README.md $(SHARE_DIR)/data/
+	$(INSTALL) -m 644 scenes/*.pov scenes/*.tables $(SHARE_DIR)/scenes/
+	$(INSTALL) -m 644 $(BUILD)/tables/* $(BUILD)/tables/.tables-key $(SHARE_DIR)/tables/
+	gzip -9n < $(BUILD)/man/iris.1 > $(DESTDIR)$(mandir)/man1/iris.1.gz
+	$(INSTALL) -m 644 README.md $(DESTDIR)$(docdir)/
+
+uninstall:
+	rm -f $(DESTDIR)$(bindir)/iris $(DESTDIR)$(mandir)/man1/iris.1.gz
+	rm -rf $(DESTDIR)$(libexecdir)/iris $(SHARE_DIR) $(DESTDIR)$(docdir)
+
+# make deb: a Debian package of the installed tree (scripts/deb.sh: dpkg-deb, its
+# dependencies from dpkg-shlibdeps and the tools iris runs), build/iris_VERSION_ARCH.deb.
+deb:
+	@scripts/deps.sh deb
+	@BUILD=$(BUILD) VERSION=$(IRIS_VERSION) scripts/deb.sh
 
 clean:
 	rm -rf build out

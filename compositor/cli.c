@@ -3,6 +3,7 @@
 #include "composite.h"
 #include "working.h"
 #include "../common/fail.h"
+#include "../common/home.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -10,9 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef IRIS_DATA_DIR
-#define IRIS_DATA_DIR "data"
-#endif
 
 #define fail(err, errlen, ...) fail_with(CLI_BAD, err, errlen, __VA_ARGS__)
 
@@ -60,6 +58,7 @@ void cli_usage(FILE *f)
           "  --light-tint FILE   the tint probe (the rain lit white at its eye, at the probe's size):\n"
           "                      how the scene colours the rain's light on its way (a fog's filter,\n"
           "                      coloured media): undone in the rain passes, applied to the rain\n"
+          "  --povray-version V  POV-Ray's version, for the outputs' metadata (iris:povray)\n"
           "  --footprint F       grey pass: 'pixel' (default) averages p over the angles each\n"
           "                      (sub-)pixel spans; 'point' takes p at its centre angle;\n"
           "                      'df3' as POV-Ray's band passes read it, through the df3's\n"
@@ -95,8 +94,9 @@ void cli_usage(FILE *f)
           "  --gamut FILE        write the sRGB primaries and white as CIE xy (CSV)\n"
           "  --repair            replace NaN/infinite pixels by 0 (and say how many);\n"
           "                      without it such images are refused\n"
-          "  --cmf FILE          CIE 1931 table (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
-          "  --d65 FILE          D65 table, also the sRGB white (" IRIS_DATA_DIR "/cie_d65_1nm.csv)\n"
+          "  --cmf FILE          CIE 1931 table (DATA/cie1931_2deg_1nm.csv)\n"
+          "  --d65 FILE          D65 table, also the sRGB white (DATA/cie_d65_1nm.csv)\n"
+          "                      (DATA: Iris's data folder, `iris --library-path` names it)\n"
           "  --quiet, --help\n"
           "Out-of-gamut colours are desaturated towards the grey of equal luminance.\n"
           "Exit status: 0 done, 1 write failure, 2 bad input (nothing written).\n",
@@ -283,12 +283,13 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         { "droplet-phi", required_argument, NULL, 'J' },
         { "grey-fine", required_argument, NULL, 'N' }, { "grey-fine-water", required_argument, NULL, 'Y' },
         { "sun-elevation", required_argument, NULL, 'Z' }, { "atmosphere", required_argument, NULL, 'M' },
-        { "reads", required_argument, NULL, 'T' },
+        { "reads", required_argument, NULL, 'T' }, { "povray-version", required_argument, NULL, 'v' },
         { NULL, 0, NULL, 0 },
     };
     memset(o, 0, sizeof *o);
-    o->cmf_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
-    o->d65_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
+    static char cmf[HOME_PATH_MAX + 64], d65[HOME_PATH_MAX + 64];
+    o->cmf_path = home_data_file("cie1931_2deg_1nm.csv", cmf, sizeof cmf);
+    o->d65_path = home_data_file("cie_d65_1nm.csv", d65, sizeof d65);
     o->illuminant = "d65";
     o->sun[0] = o->sun[1] = o->sun[2] = 1.0;
     o->supersample = 1;
@@ -327,6 +328,7 @@ int cli_parse(CompositorOptions *o, int argc, char **argv, char *err, size_t err
         case 'K': o->light_base = optarg; break;
         case 'k': o->light_tint = optarg; break;
         case 'm': o->mesh_camera = 1; break;
+        case 'v': o->povray_version = optarg; break;
         case 'V': o->bows = optarg; break;
         case 'Q': o->stokes = 1; break;
         case 'A': o->sp_bands = 1; break;

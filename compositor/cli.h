@@ -24,6 +24,7 @@ typedef struct {
                                            * point (B / G); --light-base: the scene at its size */
     const char *light_tint; /* --light-tint: the rain lit white at its eye (tint.h) */
     int mesh_camera;        /* --mesh-camera: the scene's camera is a mesh camera */
+    const char *povray_version; /* --povray-version: POV-Ray's, for the outputs' metadata */
     const char *bows; /* --bows FILE: where the bows fall (bowview.h), as name=value lines */
     /* Polarization: a linear polarizer in front of the camera (--polarizer, its axis in deg
      * counter-clockwise from the image's horizontal; --extinction, the light across its axis

@@ -23,7 +23,8 @@ typedef int (*WriteFn)(const char *, const Image *, const ImageAttribute *, int,
 static ReadFn read_fn;
 static WriteFn write_fn;
 
-/* The plugin beside this executable (IRIS_IMAGE_IO overrides its path). */
+/* The plugin beside this executable, or (an installed bin/iris) in ../libexec/iris/
+ * (IRIS_IMAGE_IO overrides its path). */
 static int load(char *err, size_t errlen)
 {
     if (read_fn && write_fn)
@@ -39,8 +40,11 @@ static int load(char *err, size_t errlen)
             return -1;
         }
         path[n] = '\0';
-        char *slash = strrchr(path, '/');
-        snprintf(slash ? slash + 1 : path, sizeof path - (size_t)(slash ? slash + 1 - path : 0), "iris_image_io.so");
+        char *slash = strrchr(path, '/'), *name = slash ? slash + 1 : path;
+        size_t room = sizeof path - (size_t)(name - path);
+        snprintf(name, room, "iris_image_io.so");
+        if (access(path, R_OK))
+            snprintf(name, room, "../libexec/iris/iris_image_io.so");
     }
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!h) {

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "../common/cie.h"
+#include "../common/home.h"
 #include "../common/interrupt.h"
 #include "../common/sunlight.h"
 #include "bandset.h"
@@ -34,9 +35,6 @@
 #include "../common/fresnel.h"
 #include "../common/water.h"
 
-#ifndef IRIS_DATA_DIR
-#define IRIS_DATA_DIR "data"
-#endif
 #define EXIT_BAD 2
 #define EXIT_IO 1
 
@@ -101,7 +99,7 @@ static int direct_sun(const CompositorOptions *o, const CieTable *cmf, const Ban
         return snprintf(err, errlen, "out of memory"), -1;
     int rc = sunlight_read(o->atmosphere, &a, err, errlen);
     if (!rc)
-        rc = sunlight_load(d, IRIS_DATA_DIR, err, errlen);
+        rc = sunlight_load(d, home_data(), err, errlen);
     if (!rc && sunlight_table(d, &a, o->sun_elevation_deg, cmf, bands, illum, &col->sun_scale) != 0) {
         snprintf(err, errlen, "the bands reach outside the CIE or sunlight tables");
         rc = -1;
@@ -912,12 +910,48 @@ static void stokes_pixel(const CompositorOptions *o, const Colour *col, const Re
     v[0] = y0 > 0 ? (float)fmin(1.0, sqrt(y1 * y1 + y2 * y2) / y0) : 0.0f;
 }
 
-/* The outputs' attributes: what the bands, colours, exposure and polarizer were, and with
- * --stokes what the Stokes channels are. The texts live in static buffers. */
-#define OUT_ATTRS 11
+#ifndef IRIS_VERSION
+#define IRIS_VERSION "unknown"
+#endif
+
+/* How the image was made: the table set's key (.tables-key beside --bands: the hashes of
+ * tablegen, raingen and the data, then the options) into key and opts ("unknown" without). */
+static void tables_key(const CompositorOptions *o, char *key, size_t keylen, char *opts, size_t optslen)
+{
+    snprintf(key, keylen, "unknown");
+    snprintf(opts, optslen, "unknown");
+    char path[4200], line[2048];
+    const char *slash = o->bands_path ? strrchr(o->bands_path, '/') : NULL;
+    if (!o->bands_path ||
+        snprintf(path, sizeof path, "%.*s.tables-key", slash ? (int)(slash - o->bands_path + 1) : 0, o->bands_path) >=
+            (int)sizeof path)
+        return;
+    FILE *f = fopen(path, "r");
+    size_t kn = 0;
+    while (f && fgets(line, sizeof line, f)) {
+        line[strcspn(line, "\r\n")] = '\0';
+        for (char *c = line; *c; c++)
+            if ((unsigned char)*c < 0x20)
+                *c = ' ';
+        if (!strncmp(line, "options ", 8))
+            snprintf(opts, optslen, "%s", line + 8);
+        else if (kn + strlen(line) + 2 < keylen)
+            kn += (size_t)snprintf(key + kn, keylen - kn, "%s%s", kn ? ", " : "", line);
+    }
+    if (f)
+        fclose(f);
+}
+
+/* The outputs' attributes: what the bands, colours, exposure and polarizer were, how the
+ * image was made (iris's version, the table set's key and options, POV-Ray's version), and
+ * with --stokes what the Stokes channels are. The texts live in static buffers. The PNG
+ * gets attrs[2..7] (OUT_PNG_ATTRS), the rain's bands attrs[0..5]. */
+#define OUT_ATTRS 15
+#define OUT_PNG_ATTRS 6
 static int out_attrs(const CompositorOptions *o, const BandSet *bands, const Colour *col, ImageAttribute *attrs)
 {
-    static char lam[65536], edges[65536], weights[200000], expo[64], pol[256], names[256];
+    static char lam[65536], edges[65536], weights[200000], expo[64], pol[256], names[256], key[1024], opts[2048];
+    tables_key(o, key, sizeof key, opts, sizeof opts);
     attr_list(lam, sizeof lam, bands, bands->lambda_nm, 1, 1);
     edges[0] = '\0';
     double *ed = malloc(sizeof(double) * 2 * (size_t)bands->count);
@@ -941,6 +975,10 @@ static int out_attrs(const CompositorOptions *o, const BandSet *bands, const Col
     const ImageAttribute all[OUT_ATTRS] = {
         { "iris:bands_nm", lam },
         { "iris:band_edges_nm", edges },
+        { "iris:version", IRIS_VERSION },
+        { "iris:tables", key },
+        { "iris:tables_options", opts },
+        { "iris:povray", o->povray_version ? o->povray_version : "unknown" },
         { "iris:cmf", "CIE 1931 2-degree standard observer, integrated over each band" },
         { "iris:illuminant", col->illum_name },
         { "iris:band_weights_xyz", weights },
@@ -1014,7 +1052,7 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
     out.channels = 3;
     if (!rc && o->png) {
         png_pixels(o, col, res, gain, &out);
-        rc = write_atomic(o->png, &out, attrs + 2, 2, tmp_png, tmp_dirs[1], sizeof tmp_paths[1]);
+        rc = write_atomic(o->png, &out, attrs + 2, OUT_PNG_ATTRS, tmp_png, tmp_dirs[1], sizeof tmp_paths[1]);
     }
     if (!rc && o->rain_out) {
         /* Per band radiance of the rain alone, linear, band k in channel k: through the
@@ -1022,7 +1060,7 @@ static int write_outputs(const CompositorOptions *o, const BandSet *bands, const
         Image rain = { w, h, bands->count, res->rain };
         if (res->rain_stokes)
             filter_bands(o, res, bands->count);
-        rc = write_atomic(o->rain_out, &rain, attrs, 2, tmp_rain, tmp_dirs[2], sizeof tmp_paths[2]);
+        rc = write_atomic(o->rain_out, &rain, attrs, OUT_PNG_ATTRS, tmp_rain, tmp_dirs[2], sizeof tmp_paths[2]);
     }
     const char *finals[3] = { o->exr, o->png, o->rain_out };
     for (int k = 0; !rc && k < 3; k++) /* each checked first: all replaced, or none */

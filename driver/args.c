@@ -531,19 +531,8 @@ static int args_try_keyval(args *a, const char *w, const args_ctx *c, int *rc)
 
 static int *args_flag(args *a, const char *w)
 {
-    if (!strcmp(w, "--help") || !strcmp(w, "-h"))
-        return &a->help;
-    if (!strcmp(w, "--explain"))
-        return &a->explain;
-    if (!strcmp(w, "--plan-json"))
-        return &a->plan_json;
-    if (!strcmp(w, "--make-vars"))
-        return &a->make_vars;
-    if (!strcmp(w, "--make-args"))
-        return &a->make_args;
-    if (!strcmp(w, "--readme-table"))
-        return &a->readme_table;
-    return NULL;
+    int id = opt_find_flag(w);
+    return id < 0 ? NULL : &a->flag[id];
 }
 
 static int args_unknown(const char *opt, const args_ctx *c)

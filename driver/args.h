@@ -24,8 +24,8 @@
  * Arguments: a word ending in .pov is the scene; a word that is no option (neither +X/-X,
  * --name nor Key=Value) is an INI file. Long options take "--name=value" or "--name value";
  * a 0|1 setting alone ("--rain-only") means 1. The jobs are also "-j N" and "-jN" (lower
- * case only: "-J" / "+J" are POV-Ray's jitter, passed on). Flags: --help (-h), --explain,
- * --plan-json, --make-vars, --make-args, --readme-table. */
+ * case only: "-J" / "+J" are POV-Ray's jitter, passed on). Flags: opt_flags (--help, -h,
+ * --explain...). */
 #ifndef IRIS_ARGS_H
 #define IRIS_ARGS_H
 
@@ -55,7 +55,7 @@ typedef struct {
                              +A/Antialias= take POV-Ray's (method 1, depth 3) */
     char *povini;         /* the povray.ini read first (args_povray_ini), or NULL */
     /* What iris is asked to do besides rendering: */
-    int help, explain, plan_json, make_vars, make_args, readme_table;
+    int flag[FLAG_COUNT]; /* opt.h's flags given (--help, --explain...) */
 } args;
 
 void args_init(args *a);        /* opt_defaults too */

@@ -94,8 +94,30 @@ static int mesh_camera(const plan_frame *fr)
     return yes;
 }
 
+/* POV-Ray's version as the frame's scene pass says it ("Persistence of Vision(tm) Ray
+ * Tracer Version 3.7.0.10.unofficial ..."), or NULL. malloc'd. */
+static char *povray_version(const plan_frame *fr)
+{
+    char *path = xprintf("%s/pass_scene.log", fr->dir), *t = read_file(path, NULL), *v = NULL;
+    free(path);
+    const char *at = t ? strstr(t, "Ray Tracer Version ") : NULL;
+    if (at) {
+        at += 19;
+        size_t n = 0;
+        while (n < 64 && at[n] && strchr("0123456789.abcdefghijklmnopqrstuvwxyz-+~", at[n]))
+            n++;
+        v = n ? strndup(at, n) : NULL;
+    }
+    free(t);
+    return v;
+}
+
 static void output_args(const plan *p, const plan_frame *fr, args_list *a)
 {
+    char *pv = povray_version(fr);
+    if (pv)
+        list_pushf(a, "--povray-version=POV-Ray %s", pv);
+    free(pv);
     list_pushf(a, "--exposure=%.17g", p->ev);
     list_pushf(a, "--tonemap=%s", p->tonemap);
     list_pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
@@ -195,6 +217,7 @@ void frame_files(const plan *p, const plan_frame *fr, args_list *reads, args_lis
         free(img);
     }
     list_pushf(reads, "%s/iris_scene.txt", fr->dir);
+    list_pushf(reads, "%s/.tables-key", fr->tables);
     char *air = xprintf("%s/atmosphere.csv", fr->tables);
     if (access(air, F_OK) == 0)
         args_push(reads, air);

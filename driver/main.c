@@ -29,6 +29,8 @@
 
 #include "setup.h"
 #include "args.h"
+#include "cache.h"
+#include "place.h"
 #include "farm.h"
 #include "plan.h"
 #include "povlog.h"
@@ -36,10 +38,6 @@
 #include "run.h"
 #include "tables.h"
 #include "util.h"
-
-#ifndef IRIS_ROOT
-#define IRIS_ROOT "."
-#endif
 
 static void print_plan(const plan *p, const char *scene_name)
 {
@@ -88,7 +86,7 @@ static void pov_warnings(const plan *p)
             const plan_pass *ps = &p->frame[f].pass[k];
             char *log = xprintf("%s/%s.log", p->frame[f].dir, ps->name);
             povlog l = {0};
-            if (access(log, F_OK) == 0 && povlog_read(&l, log, p->scene, p->root) == 0) {
+            if (access(log, F_OK) == 0 && povlog_read(&l, log, p->scene, p->inc) == 0) {
                 povlog_summary_add(&s, ps->label, &l);
                 /* What iris.inc says (Iris_Bow_Where), once: from the scene pass, the image's size. */
                 if (ps->kind == KIND_SCENE)
@@ -104,7 +102,7 @@ static void pov_warnings(const plan *p)
 
 static int movie(const plan *p)
 {
-    char *sh = xprintf("%s/scripts/movie.sh", p->root), *dir = xstrdup(p->out_dir), *a = xprintf("%d", p->from),
+    char *sh = xprintf("%s/movie.sh", p->scripts), *dir = xstrdup(p->out_dir), *a = xprintf("%d", p->from),
          *b = xprintf("%d", p->to), *fps = xprintf("%g", p->fps), *dg = xprintf("%d", plan_frame_digits(p));
     char *const argv[] = {sh, dir, p->name, a, b, fps, dg, NULL};
     fflush(stdout);
@@ -133,7 +131,8 @@ static int plain_render(const args *a, const char *out)
 {
     plan p;
     setup_plan(&p, a, 1);
-    povray_conf(p.root);
+    cache_started(p.cache_lock);
+    povray_conf(p.cache);
     /* A folder of its own beside OUT (mkdtemp: no one can foresee it or plant in it) for
      * its link folder in/ and POV-Ray's image, renamed over OUT when whole. */
     char *dir = path_dir(out), *log = xprintf("%s.log", out), *stage = xprintf("%s/.plain.XXXXXX", dir);
@@ -168,7 +167,7 @@ static int plain_render(const args *a, const char *out)
                 _exit(127);
             dup2(fd, 1);
             dup2(fd, 2);
-            povray_child_env(p.root);
+            povray_child_env(p.cache);
             execvp("povray", exec_v);
             _exit(127);
         }
@@ -192,23 +191,78 @@ static int plain_render(const args *a, const char *out)
  * own povray.ini (POVINI, the system's) as povray does: no iris reads it for it here. */
 static int povray_as_iris(char **argv)
 {
-    povray_conf(IRIS_ROOT);
-    char *home = xprintf("%s/build/povhome", IRIS_ROOT);
+    char *cache = place_cache("");
+    povray_conf(cache);
+    char *home = xprintf("%s/povhome", cache);
     setenv("HOME", home, 1);
     argv[0] = "povray";
     execvp("povray", argv);
     die("cannot run povray: %s", strerror(errno));
 }
 
+/* iris --version: iris's, and POV-Ray's as it says it (povray --version). */
+static void print_version(void)
+{
+    printf("iris %s\n", opt_version);
+    char out[4096] = "", *const argv[] = {"povray", "--version", NULL};
+    char *pov = on_path("povray"), *line = NULL;
+    if (pov && run_quiet(argv, "capture", sizeof out, out) >= 0)
+        for (char *l = strtok(out, "\n"); l && !line; l = strtok(NULL, "\n"))
+            if (!strncmp(l, "POV-Ray ", 8))
+                line = l;
+    printf("%s\n", line ? line : pov ? "POV-Ray: its version unknown (povray --version said none)"
+                                       : "POV-Ray: not installed (povray not on PATH)");
+    free(pov);
+}
+
+/* iris --library-path: what plain povray needs to find iris.inc and the default tables. */
+static void print_library_path(const args *a)
+{
+    const home_dirs *h = place_home();
+    printf("Library_Path=%s\n", h->inc);
+    if (h->installed) {
+        printf("Library_Path=%s\n", h->tables);
+    } else {
+        char *cache = place_cache(a->opt.text[OPT_CACHE_DIR]);
+        printf("Library_Path=%s/tables\n", cache);
+        free(cache);
+    }
+}
+
+static void cache_flags(const args *a)
+{
+    const home_dirs *h = place_home();
+    char *cache = place_cache(a->opt.text[OPT_CACHE_DIR]);
+    double cap = a->opt.num[OPT_CACHE_MAX];
+    if (a->flag[FLAG_CACHE_CLEAN]) {
+        int n = cache_trim(cache, h->installed, cap, 1, stdout);
+        if (n < 0)
+            die("a render is starting in '%s' (it holds the cache's lock): clean it again in a moment", cache);
+        printf("cache: cleaned, %d removed\n", n);
+    }
+    if (a->flag[FLAG_CACHE])
+        cache_show(cache, h->installed, cap, stdout);
+    free(cache);
+}
+
 static void info_flags(const args *a)
 {
-    if (a->help)
+    const int *f = a->flag;
+    if (f[FLAG_HELP])
         opt_print_help(stdout);
-    else if (a->make_vars)
+    else if (f[FLAG_VERSION])
+        print_version();
+    else if (f[FLAG_MAN])
+        opt_print_man(stdout);
+    else if (f[FLAG_LIBRARY_PATH])
+        print_library_path(a);
+    else if (f[FLAG_CACHE] || f[FLAG_CACHE_CLEAN])
+        cache_flags(a);
+    else if (f[FLAG_MAKE_VARS])
         opt_print_make_vars(stdout);
-    else if (a->make_args)
+    else if (f[FLAG_MAKE_ARGS])
         opt_print_make_args(stdout);
-    else if (a->readme_table)
+    else if (f[FLAG_README_TABLE])
         opt_print_readme_table(stdout);
     else
         return;
@@ -216,16 +270,18 @@ static void info_flags(const args *a)
 }
 
 /* The locks of a render: its band folder's, then its output's (one render at a time of
- * each output, whatever band folder it renders in: build/locks/<hash of its path>.lock).
+ * each output, whatever band folder it renders in: CACHE/locks/<hash of its path>.lock).
  * Held until iris exits. */
 static void take_locks(const plan *p)
 {
     char *lf = xprintf("%s/.lock", p->work), *what = xprintf("'%s'", p->work);
-    if (lock_file(lf, what) < 0)
+    int fd = lock_file(lf, what);
+    if (fd < 0)
         die("cannot lock the band folder ('%s'): %s", lf, strerror(errno));
+    cache_touch(fd); /* its last use (cache.h) */
     free(lf);
     free(what);
-    char *ld = xprintf("%s/build/locks", p->root), *full = path_full(p->out_dir);
+    char *ld = xprintf("%s/locks", p->cache), *full = path_full(p->out_dir);
     char hex[REC_HASH_HEX];
     char *key = xprintf("%s/%s", full ? full : p->out_dir, p->name);
     rec_sha256_mem(key, strlen(key), hex);
@@ -295,28 +351,32 @@ static int render_plan(plan *p)
 static int render(const args *a)
 {
     plan p;
-    int dry = a->explain || a->plan_json;
+    int dry = a->flag[FLAG_EXPLAIN] || a->flag[FLAG_PLAN_JSON];
     /* the large files' hashes (the tables, POV-Ray's images) kept for the next render */
-    char *store = xprintf("%s/build/hashes", IRIS_ROOT);
+    char *cache = place_cache(a->opt.text[OPT_CACHE_DIR]), *store = xprintf("%s/hashes", cache);
     rec_hash_store(store);
     free(store);
+    free(cache);
     setup_plan(&p, a, dry);
     if (!dry) {
         take_locks(&p);
-        povray_conf(p.root);
+        povray_conf(p.cache);
         make_links(&p);
         remove_leftovers(&p);
     }
+    cache_started(p.cache_lock);
     plan_decide(&p);
     if (!p.trace)
         fprintf(stderr, "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render\n");
     int rc = 0;
-    if (a->plan_json)
+    if (a->flag[FLAG_PLAN_JSON])
         plan_print_json(&p, stdout);
-    else if (a->explain)
+    else if (a->flag[FLAG_EXPLAIN])
         plan_print_explain(&p, stdout);
     else
         rc = render_plan(&p);
+    if (!dry) /* the cache under its cap; this render's entries are still held */
+        cache_trim(p.cache, place_home()->installed, a->opt.num[OPT_CACHE_MAX], 0, stdout);
     plan_free(&p);
     return rc;
 }
@@ -327,14 +387,15 @@ int main(int argc, char **argv)
     if (argc > 1 && !strcmp(argv[1], "--exec"))
         return run_exec_child(argc - 2, argv + 2);
     if (argc > 1 && !strcmp(argv[1], "--make-tables")) { /* make tables; [SCENE|- [STEP [BUILD]]] */
-        char err[1024], *bin = exe_dir(), *build = argc > 4 ? xstrdup(argv[4]) : xprintf("%s/build", IRIS_ROOT);
+        const home_dirs *h = place_home();
+        char err[1024], *bin = xstrdup(h->libexec), *build = argc > 4 ? xstrdup(argv[4]) : place_cache("");
         char *scene = argc > 2 && strcmp(argv[2], "-") ? path_full(argv[2]) : NULL;
         if (argc > 2 && strcmp(argv[2], "-") && (!scene || !file_exists(scene)))
             die("scene '%s' does not exist", argv[2]);
         if (tables_need_sun(scene))
             die("the tables of '%s' follow its sun (drops that are not spheres): make render makes them, for the "
                 "sun's elevation in each frame", argv[2]);
-        char *dir = tables_for(IRIS_ROOT, bin, build, scene, argc > 3 ? argv[3] : "15", err, sizeof err);
+        char *dir = tables_for(h->data, h->tables, bin, build, scene, argc > 3 ? argv[3] : "15", err, sizeof err);
         if (!dir)
             die("%s", err);
         printf("%s\n", dir);

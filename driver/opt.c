@@ -71,12 +71,18 @@ const opt_spec opt_table[OPT_COUNT] = {
             "MODE=fast: pixel averages the phase function over the angles a pixel spans, point "
             "takes it at the pixel's centre, df3 reads the df3 tables as MODE=bands does"),
     OPT_ROW(OPT_TABLES, "tables", "TABLES", NULL, OPT_PATH, 0, 0, NULL, "", NULL, NULL,
-            "the table set (default: the scene's sidecar SCENE.tables, else build/tables or "
-            "build/tables-stepSTEP)"),
+            "the table set (default: the scene's sidecar SCENE.tables, else the default set, made in "
+            "the cache at another STEP)"),
     OPT_ROW(OPT_JOBS, "jobs", "JOBS", NULL, OPT_INT, 1, 256, NULL, "", NULL, "parallel renders",
             "POV-Ray passes run at once (default: the cores; also -j N)"),
     OPT_ROW(OPT_BANDS_DIR, "bands-dir", "BANDS", NULL, OPT_PATH, 0, 0, NULL, "", NULL, NULL,
-            "where the passes are kept (default: build/bands)"),
+            "where the passes are kept (default: CACHE_DIR's bands/)"),
+    OPT_ROW(OPT_CACHE_DIR, "cache-dir", "CACHE_DIR", NULL, OPT_PATH, 0, 0, NULL, "", NULL, NULL,
+            "where passes and table sets are kept (default: a checkout's build/; installed, "
+            "$XDG_CACHE_HOME/iris, else ~/.cache/iris)"),
+    OPT_ROW(OPT_CACHE_MAX, "cache-max", "CACHE_MAX", NULL, OPT_NUM, 0, 1e9, NULL, "4096", NULL, "MiB",
+            "the cache's cap, MiB: after a render the band folders and table sets used least recently go "
+            "until it fits, never one a running render holds; 0: no cap"),
     OPT_ROW(OPT_FRAMES, "frames", "FRAMES", NULL, OPT_TEXT, 0, 0, NULL, "", NULL, NULL,
             "an animation's frames: A-B, or N for 1-N (POV-Ray's +KFI/+KFF)"),
     OPT_ROW(OPT_CLOCK, "clock", "CLOCK", NULL, OPT_TEXT, 0, 0, NULL, "", NULL, NULL,
@@ -94,6 +100,47 @@ const opt_spec opt_table[OPT_COUNT] = {
     OPT_ROW(OPT_FPS, "fps", "FPS", NULL, OPT_NUM, 1, 240, NULL, "24", NULL, "frames per second",
             "the movie's frame rate, frames per second"),
 };
+
+#ifndef IRIS_VERSION
+#define IRIS_VERSION "unknown"
+#endif
+const char opt_version[] = IRIS_VERSION;
+
+const opt_flag_spec opt_flags[FLAG_COUNT] = {
+    [FLAG_HELP] = {"--help", "-h", "this help"},
+    [FLAG_VERSION] = {"--version", NULL, "iris's version, and POV-Ray's it runs"},
+    [FLAG_EXPLAIN] = {"--explain", NULL, "say which passes would render and why, and render nothing"},
+    [FLAG_PLAN_JSON] = {"--plan-json", NULL, "print the plan (passes, frames) as JSON, and render nothing"},
+    [FLAG_CACHE] = {"--cache", NULL, "show the cache: its folder, each band folder and table set, their sizes, the cap"},
+    [FLAG_CACHE_CLEAN] = {"--cache-clean", NULL, "empty the cache of everything no running render holds"},
+    [FLAG_LIBRARY_PATH] = {"--library-path", NULL,
+                           "print the Library_Path= lines plain povray needs to find iris.inc and its tables"},
+    [FLAG_MAN] = {"--man", NULL, "print this manual page (roff)"},
+    [FLAG_MAKE_VARS] = {"--make-vars", NULL, "the Makefile's block of settings"},
+    [FLAG_MAKE_ARGS] = {"--make-args", NULL, "the Makefile's arguments to iris"},
+    [FLAG_README_TABLE] = {"--readme-table", NULL, "the README's table of settings"},
+};
+
+int opt_find_flag(const char *w)
+{
+    for (int i = 0; i < FLAG_COUNT; i++)
+        if (!strcmp(w, opt_flags[i].name) || (opt_flags[i].alias && !strcmp(w, opt_flags[i].alias)))
+            return i;
+    return -1;
+}
+
+const opt_pov_spec opt_pov_table[] = {
+    {"read", "+I +W +H +A/-A +O", "the scene, the size, the scene pass's anti-aliasing and the output (the settings below)"},
+    {"read", "+L", "library folders: POV-Ray's includes are looked for there in every pass"},
+    {"read", "Declare=", "passed on to every pass, in order"},
+    {"read", "+KFI +KFF +KI +KF +SF +EF +KC", "an animation's frames, clock, subset and cycle"},
+    {"refused", "+SR +ER +SC +EC", "a part of the image cannot be composited"},
+    {"refused", "+F other than +FN, +FE", "iris writes OUT/NAME.png and .exr itself"},
+    {"refused", "+O-", "iris writes files, not standard output"},
+    {"dropped", "+D +P +V +G...", "display, pause, verbosity and the console streams are iris's own"},
+    {"passed on", "any other", "to each POV-Ray pass, in order, as given"},
+};
+const int opt_pov_count = sizeof opt_pov_table / sizeof *opt_pov_table;
 
 static char *opt_dup(const char *s)
 {
@@ -364,15 +411,18 @@ void opt_print_help(FILE *f)
           "       iris scene.pov [POV-Ray options] [file.ini[Section]] [--option=value]...\n"
           "Renders a POV-Ray scene with Iris's spectral rain and composites it: OUT/NAME.png and .exr.\n"
           "POV-Ray's options (+X/-X switches, Key=Value, INI files) are read as POV-Ray reads them, the\n"
-          "last one given winning; iris reads +I +W +H +A/-A +O +L Declare= and the animation's (+KFI\n"
-          "+KFF +KI +KF +SF +EF +KC), refuses +SR/+ER/+SC/+EC and +F other than +FN/+FE, drops\n"
-          "+D +P +V +G..., and passes every other one on to each POV-Ray pass.\n"
-          "\n"
-          "  --help, -h       this help\n"
-          "  --explain        say which passes would render and why, and render nothing\n"
-          "  --plan-json      print the plan (passes, frames) as JSON, and render nothing\n"
-          "  -j N, --jobs N   run N POV-Ray passes at once (also -jN)\n"
-          "  --make-vars, --make-args, --readme-table   the Makefile's and README's lists of settings\n"
+          "last one given winning:\n",
+          f);
+    for (int i = 0; i < opt_pov_count; i++)
+        fprintf(f, "  %-9s %-31s %s\n", opt_pov_table[i].what, opt_pov_table[i].opts, opt_pov_table[i].why);
+    fputs("\n", f);
+    for (int i = 0; i < FLAG_COUNT; i++) {
+        char names[64];
+        snprintf(names, sizeof names, "%s%s%s", opt_flags[i].name, opt_flags[i].alias ? ", " : "",
+                 opt_flags[i].alias ? opt_flags[i].alias : "");
+        fprintf(f, "  %-16s %s\n", names, opt_flags[i].help);
+    }
+    fputs("  -j N             as --jobs N (also -jN)\n"
           "\n"
           "Settings: --name=value or --name value (a 0|1 one alone means 1); in an INI file\n"
           "Iris_Name=value (any case, '-' written '_'); make render VAR=value.\n",
@@ -459,4 +509,121 @@ void opt_print_readme_table(FILE *f)
         opt_cell(f, s->help, 0);
         fputc('\n', f);
     }
+}
+
+/* ---- the manual page ---- */
+
+/* TEXT for roff: backslashes and hyphens escaped, a line never starting with '.' or '\''. */
+static void man_text(FILE *f, const char *text)
+{
+    if (*text == '.' || *text == '\'')
+        fputs("\\&", f);
+    for (const char *c = text; *c; c++)
+        if (*c == '\\')
+            fputs("\\e", f);
+        else if (*c == '-')
+            fputs("\\-", f);
+        else
+            fputc(*c, f);
+}
+
+static void man_para(FILE *f, const char *head, const char *body)
+{
+    fputs(".TP\n.B ", f);
+    man_text(f, head);
+    fputc('\n', f);
+    man_text(f, body);
+    fputc('\n', f);
+}
+
+static void man_settings(FILE *f)
+{
+    for (int i = 0; i < OPT_COUNT; i++) {
+        const opt_spec *s = &opt_table[i];
+        char type[64];
+        opt_type_text(i, type, sizeof type);
+        fputs(".TP\n.BR \"", f);
+        fprintf(f, "\\-\\-");
+        man_text(f, s->name);
+        fputs("=\" \"", f);
+        man_text(f, type);
+        fputs("\"\n", f);
+        man_text(f, s->help);
+        fputs(".\n.br\nDefault: ", f);
+        man_text(f, *s->def ? s->def : "none");
+        fputs("; INI key Iris_", f);
+        for (const char *c = s->name; *c; c++)
+            fputc(*c == '-' ? '_' : *c, f);
+        if (s->make_var) {
+            fputs("; make ", f);
+            man_text(f, s->make_var);
+        }
+        if (s->pov) {
+            fputs("; POV-Ray ", f);
+            man_text(f, s->pov);
+        }
+        fputs(".\n", f);
+    }
+}
+
+void opt_print_man(FILE *f)
+{
+    fprintf(f, ".TH IRIS 1 \"\" \"iris %s\" \"User Commands\"\n", opt_version);
+    fputs(".SH NAME\niris \\- render a POV-Ray scene with physically based, spectral rainbows\n"
+          ".SH SYNOPSIS\n.B iris\n+I\\fIscene.pov\\fR [\\fIPOV-Ray options\\fR] [\\fIfile.ini\\fR[\\fISection\\fR]] "
+          "[\\fB\\-\\-\\fIoption\\fB=\\fIvalue\\fR]...\n.br\n.B iris\n\\fIfile.ini\\fR\n"
+          ".SH DESCRIPTION\n"
+          "iris is called as povray is. It renders the scene as written, in RGB, and the light of Iris's rain "
+          "(the macros of iris.inc) apart, spectrally, from tables of the drops' phase functions; it weights "
+          "the bands by the CIE 1931 functions and writes OUT/NAME.png (sRGB) and OUT/NAME.exr (linear), "
+          "by default beside the scene, as POV-Ray does. Passes and table sets are kept in a cache: a second "
+          "render renders only what changed.\n"
+          ".PP\nA scene needs only\n.B #include \"iris.inc\"\n"
+          "(iris gives every pass its own library folder). For plain povray, the lines\n"
+          ".B iris \\-\\-library\\-path\nprints go in an INI file or povray.ini.\n"
+          ".SH OPTIONS\n",
+          f);
+    for (int i = 0; i < FLAG_COUNT; i++) {
+        char names[64];
+        snprintf(names, sizeof names, "%s%s%s", opt_flags[i].name, opt_flags[i].alias ? ", " : "",
+                 opt_flags[i].alias ? opt_flags[i].alias : "");
+        man_para(f, names, opt_flags[i].help);
+    }
+    man_para(f, "-j N", "as --jobs N (also -jN)");
+    fputs(".SH SETTINGS\nEach setting is a long option (\\fB\\-\\-name=value\\fR or \\fB\\-\\-name value\\fR; "
+          "a 0|1 one alone means 1), an INI key (Iris_Name=value, any case, '\\-' written '_') and most a "
+          "variable of make render in a checkout.\n",
+          f);
+    man_settings(f);
+    fputs(".SH POV-RAY OPTIONS\nPOV-Ray's switches (+X/\\-X), Key=Value lines and INI files "
+          "(file.ini[Section]) are read as POV-Ray reads them, the last one given winning.\n",
+          f);
+    for (int i = 0; i < opt_pov_count; i++) {
+        char head[128];
+        snprintf(head, sizeof head, "%s: %s", opt_pov_table[i].what, opt_pov_table[i].opts);
+        man_para(f, head, opt_pov_table[i].why);
+    }
+    fputs(".SH ENVIRONMENT\n", f);
+    man_para(f, "IRIS_HOME", "the folder of iris.inc, data/ and scenes/ (an installed PREFIX/share/iris, or a "
+                             "checkout), when they are not where iris finds them from its own path");
+    man_para(f, "XDG_CACHE_HOME", "the cache is XDG_CACHE_HOME/iris (a full path; else HOME/.cache/iris), "
+                                  "unless CACHE_DIR is given or iris runs from a checkout (its build/)");
+    man_para(f, "POVINI", "POV-Ray's povray.ini, read first, as povray reads it");
+    man_para(f, "PATH", "povray, strace (to know a pass up to date), ffmpeg (MOVIE=1), Slurm's sbatch (FARM=slurm)");
+    fputs(".SH FILES\n", f);
+    man_para(f, "PREFIX/share/iris/iris.inc", "the macros scenes call (Iris_Sun, Iris_Camera, Iris_Rain...)");
+    man_para(f, "PREFIX/share/iris/tables/", "the default table set (its includes: iris_bands.inc...)");
+    man_para(f, "PREFIX/share/iris/scenes/", "Iris's scenes: iris rainbow renders scenes/rainbow.pov");
+    man_para(f, "PREFIX/share/iris/data/", "the CIE 1931 functions, D65 and the sunlight's data");
+    man_para(f, "PREFIX/libexec/iris/", "tablegen, raingen and the compositor, which iris runs");
+    man_para(f, "CACHE/bands/", "the passes, a band folder per scene and settings");
+    man_para(f, "CACHE/tables-*/", "the table sets made for scenes (SCENE.tables) and band steps");
+    man_para(f, "SCENE.tables", "beside a scene: tablegen options for its own table set (wave optics, "
+                                "drop sizes, shapes)");
+    fputs(".SH EXIT STATUS\n", f);
+    man_para(f, "0", "rendered, or the outputs were up to date");
+    man_para(f, "2", "bad input or a failed step: one line on standard error says which, and the old "
+                     "outputs are kept");
+    man_para(f, "130", "interrupted: the passes that finished are kept, and the next render renders the rest");
+    fputs(".SH SEE ALSO\n.BR povray (1)\n", f);
 }

@@ -27,6 +27,7 @@ typedef enum {
     OPT_SCENE, OPT_WIDTH, OPT_HEIGHT, OPT_ANTIALIAS, OPT_OUT, OPT_NAME, OPT_DECLARES,
     OPT_MODE, OPT_STEP, OPT_PACK, OPT_EV, OPT_TONEMAP, OPT_ILLUMINANT, OPT_SS,
     OPT_POLARIZER, OPT_EXTINCTION, OPT_STOKES, OPT_RAIN_ONLY, OPT_RAIN_OUT, OPT_FOOTPRINT, OPT_TABLES, OPT_JOBS, OPT_BANDS_DIR,
+    OPT_CACHE_DIR, OPT_CACHE_MAX,
     OPT_FRAMES, OPT_CLOCK, OPT_SUBSET, OPT_CYCLIC, OPT_FARM, OPT_FARM_OPTS, OPT_MOVIE, OPT_FPS,
     OPT_COUNT
 } opt_id;
@@ -69,8 +70,41 @@ int opt_set(opt_values *v, int id, const char *text, char *err, size_t errlen);
  * -1 for anything else. */
 int opt_parse_bool(const char *text);
 
-/* iris --help's table of settings. */
+/* What iris is asked to do besides rendering: flags, each a row (--help, the manual page and
+ * the argument reader come from it). */
+typedef enum {
+    FLAG_HELP, FLAG_VERSION, FLAG_EXPLAIN, FLAG_PLAN_JSON, FLAG_CACHE, FLAG_CACHE_CLEAN, FLAG_LIBRARY_PATH,
+    FLAG_MAN, FLAG_MAKE_VARS, FLAG_MAKE_ARGS, FLAG_README_TABLE,
+    FLAG_COUNT
+} opt_flag_id;
+
+typedef struct {
+    const char *name;   /* "--help" */
+    const char *alias;  /* "-h", or NULL */
+    const char *help;   /* one line */
+} opt_flag_spec;
+
+extern const opt_flag_spec opt_flags[FLAG_COUNT];
+/* The flag spelled W ("--help", "-h"), or -1. */
+int opt_find_flag(const char *w);
+
+/* POV-Ray's options as iris takes them: read, refused (with why), dropped, passed on. */
+typedef struct {
+    const char *what;   /* "read", "refused", "dropped", "passed on" */
+    const char *opts;   /* "+I +W +H" */
+    const char *why;
+} opt_pov_spec;
+
+extern const opt_pov_spec opt_pov_table[];
+extern const int opt_pov_count;
+
+/* iris's version ("0.9.0"). */
+extern const char opt_version[];
+
+/* iris --help: the flags, POV-Ray's options and the table of settings. */
 void opt_print_help(FILE *f);
+/* iris --man: the manual page, iris(1), in man(7) roff, from the same tables. */
+void opt_print_man(FILE *f);
 /* The Makefile's block of variables: "VAR ?= default" a line (make's default; "VAR ?="
  * when empty), in table order. */
 void opt_print_make_vars(FILE *f);

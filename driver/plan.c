@@ -424,7 +424,7 @@ void plan_free(plan *p)
     free(p->frame);
     p->frame = NULL;
     p->nframes = 0;
-    char **text[] = {&p->root,       &p->bin,    &p->scene,     &p->scene_dir, &p->tables,  &p->work,
+    char **text[] = {&p->inc, &p->data, &p->scenes, &p->scripts, &p->shipped, &p->cache, &p->bin,    &p->scene,     &p->scene_dir, &p->tables,  &p->work,
                      &p->bands_root, &p->out_dir, &p->name,     &p->illuminant, &p->tonemap, &p->footprint,
                      &p->farm,       &p->farm_opts, &p->clock0, &p->clock1,    &p->pov_id,  &p->iris_id, &p->povini};
     for (size_t i = 0; i < sizeof text / sizeof *text; i++) {

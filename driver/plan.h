@@ -53,7 +53,11 @@ typedef struct {
 
 typedef struct {
     /* where */
-    char *root, *bin, *scene, *scene_dir, *tables, *work, *bands_root, *out_dir, *name;
+    char *bin, *scene, *scene_dir, *tables, *work, *bands_root, *out_dir, *name;
+    /* Iris's home (place.h): iris.inc's folder, data/, scenes/, scripts (movie.sh), the
+     * shipped default table set ("" in a checkout), and the cache folder */
+    char *inc, *data, *scenes, *scripts, *shipped, *cache;
+    int cache_lock;   /* the cache's lock (cache.h), held while the render starts */
     char **frame_tables; /* [nframes] each frame's set when its sun sets it (tables_for_sun),
                             else NULL: every frame has tables */
     /* how */

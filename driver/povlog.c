@@ -170,11 +170,11 @@ static povlog_kind kind_of(const char *line)
 typedef struct {
     const char *scene;   /* NULL: in/scene.pov and in/dir/ kept */
     size_t dirlen;       /* the scene's folder: its first dirlen bytes (with the '/') */
-    const char *root;    /* NULL: in/povinc/ kept */
-    size_t rootlen;      /* without trailing slashes */
+    const char *inc;     /* iris.inc's folder, in/povinc's target; NULL: in/povinc/ kept */
+    size_t inclen;       /* without trailing slashes */
 } naming;
 
-static naming naming_for(const char *scene, const char *root)
+static naming naming_for(const char *scene, const char *inc)
 {
     naming nm = {0};
     if (scene && *scene) {
@@ -182,13 +182,13 @@ static naming naming_for(const char *scene, const char *root)
         nm.scene = scene;
         nm.dirlen = slash ? (size_t)(slash + 1 - scene) : 0;
     }
-    if (root && *root) {
-        nm.root = root;
-        nm.rootlen = strlen(root);
-        while (nm.rootlen > 1 && root[nm.rootlen - 1] == '/')
-            nm.rootlen--;
-        if (nm.rootlen == 1 && root[0] == '/')
-            nm.rootlen = 0;   /* "/" + "/povinc/" */
+    if (inc && *inc) {
+        nm.inc = inc;
+        nm.inclen = strlen(inc);
+        while (nm.inclen > 1 && inc[nm.inclen - 1] == '/')
+            nm.inclen--;
+        if (nm.inclen == 1 && inc[0] == '/')
+            nm.inclen = 0;   /* "/" + "/iris.inc" */
     }
     return nm;
 }
@@ -211,8 +211,8 @@ static long named_link(const naming *nm, const char *s, buf *out)
         return buf_str(out, nm->scene) ? -1 : 12;
     if (nm->scene && starts(s, "in/dir/"))
         return buf_add(out, nm->scene, nm->dirlen) ? -1 : 7;
-    if (nm->root && starts(s, "in/povinc/"))
-        return buf_add(out, nm->root, nm->rootlen) || buf_str(out, "/povinc/") ? -1 : 10;
+    if (nm->inc && starts(s, "in/povinc/"))
+        return buf_add(out, nm->inc, nm->inclen) || buf_str(out, "/") ? -1 : 10;
     return 0;
 }
 
@@ -340,12 +340,12 @@ static int next_line(FILE *f, buf *line)
     return 1;
 }
 
-int povlog_read(povlog *l, const char *log, const char *scene, const char *root)
+int povlog_read(povlog *l, const char *log, const char *scene, const char *inc)
 {
     FILE *f = fopen(log, "r");
     if (!f)
         return -1;
-    reader r = {.l = l, .nm = naming_for(scene, root)};
+    reader r = {.l = l, .nm = naming_for(scene, inc)};
     int got, rc = 0;
     while (!rc && (got = next_line(f, &r.line)) != 0)
         rc = got < 0 ? -1 : read_line(&r, r.line.s);

@@ -7,7 +7,7 @@
  * becomes one message: its wrapped lines joined, runs of spaces made one, "FILE line N: "
  * in front when it names a place, and paths through the pass folder's links named as the
  * user knows them: "in/scene.pov" as the scene's path, "in/dir/" as the scene's folder,
- * "in/povinc/" as the project's povinc/ (root + "/povinc/"). */
+ * "in/povinc/" as iris.inc's folder (inc + "/"). */
 #ifndef IRIS_POVLOG_H
 #define IRIS_POVLOG_H
 
@@ -28,11 +28,11 @@ typedef struct {
 } povlog;
 
 /* Reads LOG's messages, appending them to l (start from povlog l = {0}). scene: the scene's
- * full path (NULL or "": in/scene.pov and in/dir/ kept); root: the project (NULL or "":
+ * full path (NULL or "": in/scene.pov and in/dir/ kept); inc: iris.inc's folder (NULL or "":
  * in/povinc/ kept). A link path is renamed only where a path can start (at the start, or
  * after a space, a quote...: "domain/scene.pov" is not in/scene.pov). Returns 0, or -1
  * (errno) when LOG cannot be read or memory runs out: the messages read so far stay in l. */
-int povlog_read(povlog *l, const char *log, const char *scene, const char *root);
+int povlog_read(povlog *l, const char *log, const char *scene, const char *inc);
 void povlog_free(povlog *l);
 /* The notes of l (POVLOG_NOTE), each on a line "render: TEXT" to f. */
 void povlog_notes_print(const povlog *l, FILE *f);

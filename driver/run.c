@@ -89,7 +89,7 @@ static pid_t spawn(const char *dir, const args_list *argv, const char *log, int 
     if (getppid() == 1)
         _exit(127);
     if (pov_home) {
-        povray_child_env(P->root);
+        povray_child_env(P->cache);
     }
     char **v = xmalloc((size_t)(argv->n + 1) * sizeof *v);
     memcpy(v, argv->v, (size_t)argv->n * sizeof *v);
@@ -130,13 +130,12 @@ static void file_unlink(const plan_frame *fr, const char *name, const char *ext)
     free(f);
 }
 
-/* strace's child: iris_exec beside iris (iris --exec where it is missing). */
+/* strace's child: iris_exec among iris's programs (iris --exec where it is missing). */
 static char *exec_helper(int *helper)
 {
     char *e = exe_path();
     if (e) {
-        char *slash = strrchr(e, '/');
-        char *h = xprintf("%.*siris_exec", slash ? (int)(slash - e + 1) : 0, e);
+        char *h = xprintf("%s/iris_exec", P->bin);
         if (access(h, X_OK) == 0) {
             free(e);
             *helper = 1;
@@ -239,7 +238,7 @@ static long long free_bytes(const char *dir)
 static void pov_failed(task *t)
 {
     povlog l = {0};
-    povlog_read(&l, t->log, P->scene, P->root);
+    povlog_read(&l, t->log, P->scene, P->inc);
     const char *why = povlog_first_error(&l);
     char *base = path_base(P->scene);
     plan_frame *fr = frame_of(t);
@@ -309,7 +308,7 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
         char *lib[64];
         int nl = 4 + P->libs.n;
         rec_link *links = xmalloc((size_t)nl * sizeof *links);
-        char *sd = path_dir(P->scene), *povinc = xprintf("%s/povinc", P->root);
+        char *sd = path_dir(P->scene), *povinc = xstrdup(P->inc);
         links[0] = (rec_link){"scene.pov", P->scene};
         links[1] = (rec_link){"dir", sd};
         links[2] = (rec_link){"povinc", povinc};

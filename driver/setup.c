@@ -17,6 +17,8 @@
 #include <unistd.h>
 
 #include "anim.h"
+#include "cache.h"
+#include "place.h"
 #include "setup.h"
 #include "args.h"
 #include "plan.h"
@@ -24,10 +26,6 @@
 #include "sunprobe.h"
 #include "tables.h"
 #include "util.h"
-
-#ifndef IRIS_ROOT
-#define IRIS_ROOT "."
-#endif
 
 /* One line on stderr, "render: " and the message, its control bytes (a binary INI
  * file's, a name's) shown escaped as \xNN: nothing in a bad input drives the terminal. */
@@ -84,14 +82,14 @@ char *on_path(const char *prog)
  * path, device, inode, size, content and change times (hashing povray's 3.4 MB took 35 ms
  * of every render). A change time no edit can set back, as the records' rule (record.h):
  * a file changed less than a second before it is hashed is not kept. */
-static char *id16(const char *root, const char *what, const char *path)
+static char *id16(const char *cache_dir, const char *what, const char *path)
 {
     char hex[REC_HASH_HEX];
     char *real = realpath(path, NULL);
     struct stat st;
     if (!real || stat(real, &st))
         die("cannot read %s ('%s')", what, path);
-    char *cache = xprintf("%s/build/ids", root);
+    char *cache = xprintf("%s/ids", cache_dir);
     char *me = xprintf("%llu %llu %lld %lld.%09ld %lld.%09ld ", (unsigned long long)st.st_dev,
                        (unsigned long long)st.st_ino, (long long)st.st_size, (long long)st.st_mtim.tv_sec,
                        st.st_mtim.tv_nsec, (long long)st.st_ctim.tv_sec, st.st_ctim.tv_nsec);
@@ -187,11 +185,11 @@ static int can_trace(void)
 }
 
 /* A name without folder and .pov is a scene of the project (SCENE=fogbow). */
-static char *scene_path(const char *root, const char *arg)
+static char *scene_path(const char *scenes, const char *arg)
 {
     if (!*arg)
         die("no scene: give +Iscene.pov (or a scene's name in scenes/, e.g. fogbow)");
-    char *in_scenes = xprintf("%s/scenes/%s.pov", root, arg);
+    char *in_scenes = xprintf("%s/%s.pov", scenes, arg);
     char *s = access(arg, F_OK) != 0 && file_exists(in_scenes) ? in_scenes : (free(in_scenes), xstrdup(arg));
     if (in_scenes != s)
         in_scenes = NULL;
@@ -223,7 +221,7 @@ static void check_key(const plan *p, char *const argv[], char key[REC_HASH_HEX])
     args_list t = {0};
     for (int i = 0; argv[i]; i++) {
         const char *eq = argv[i][0] == '-' ? strchr(argv[i], '=') : NULL, *f = eq ? eq + 1 : argv[i];
-        char *id = file_exists(f) ? id16(p->root, "a file the compositor reads", f) : NULL;
+        char *id = file_exists(f) ? id16(p->cache, "a file the compositor reads", f) : NULL;
         if (!id)
             list_pushf(&t, "%s", argv[i]);
         else if (eq)
@@ -232,11 +230,11 @@ static void check_key(const plan *p, char *const argv[], char key[REC_HASH_HEX])
             list_pushf(&t, "id:%s", id);
         free(id);
     }
-    char *data = xprintf("%s/data", p->root);
+    char *data = xstrdup(p->data);
     DIR *d = opendir(data);
     for (struct dirent *e; d && (e = readdir(d));) {
         char *f = xprintf("%s/%s", data, e->d_name);
-        char *id = e->d_name[0] != '.' && file_exists(f) ? id16(p->root, "a data file", f) : NULL;
+        char *id = e->d_name[0] != '.' && file_exists(f) ? id16(p->cache, "a data file", f) : NULL;
         if (id)
             list_pushf(&t, "%s id:%s", e->d_name, id);
         free(id);
@@ -305,7 +303,7 @@ static void check_compositor(const plan *p)
                           "/dev/null", sun ? "--sun-elevation=90" : NULL, air, NULL};
     char out[2048], key[REC_HASH_HEX];
     check_key(p, argv, key);
-    char *known = xprintf("%s/build/checked", p->root);
+    char *known = xprintf("%s/checked", p->cache);
     int rc = check_known(known, key) ? 0 : run_quiet(argv, "capture", sizeof out, out);
     if (rc == 0 && !check_known(known, key))
         check_keep(known, key);
@@ -366,12 +364,12 @@ static char *band_folder(const plan *p, const char *bands_root)
 }
 
 
-/* Debian's POV-Ray reads and writes only in permitted folders: a private HOME under
- * build/ holds a povray.conf that permits reading everywhere and writing below the folder
+/* Debian's POV-Ray reads and writes only in permitted folders: a private HOME in the
+ * cache (povhome/) holds a povray.conf that permits reading everywhere and writing below the folder
  * POV-Ray runs in; the user's own ~/.povray is neither read nor changed. */
-void povray_conf(const char *root)
+void povray_conf(const char *cache)
 {
-    char *dir = xprintf("%s/build/povhome/.povray/3.7", root), *conf = xprintf("%s/povray.conf", dir);
+    char *dir = xprintf("%s/povhome/.povray/3.7", cache), *conf = xprintf("%s/povray.conf", dir);
     /* iris.ini: the passes' POVINI, empty (povray_child_env) */
     char *ini = xprintf("%s/iris.ini", dir);
     static const char text[] = "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n"
@@ -379,12 +377,12 @@ void povray_conf(const char *root)
     int made = 0;
     if (!file_exists(conf)) {
         if (mkdir_p(dir) || write_file_atomic(conf, text, sizeof text - 1))
-            die("cannot write POV-Ray's settings under '%s/build/povhome'", root);
+            die("cannot write POV-Ray's settings under '%s/povhome'", cache);
         made = 1;
     }
     if (!file_exists(ini)) {
         if (mkdir_p(dir) || write_file_atomic(ini, "", 0))
-            die("cannot write POV-Ray's settings under '%s/build/povhome'", root);
+            die("cannot write POV-Ray's settings under '%s/povhome'", cache);
         made = 1;
     }
     if (made) {
@@ -398,9 +396,9 @@ void povray_conf(const char *root)
     free(conf);
 }
 
-void povray_child_env(const char *root)
+void povray_child_env(const char *cache)
 {
-    char *home = xprintf("%s/build/povhome", root), *ini = xprintf("%s/.povray/3.7/iris.ini", home);
+    char *home = xprintf("%s/povhome", cache), *ini = xprintf("%s/.povray/3.7/iris.ini", home);
     setenv("HOME", home, 1);
     setenv("POVINI", ini, 1);
     free(home);
@@ -423,7 +421,7 @@ static void link_one(const char *in, const char *name, const char *target)
 /* A link folder: the scene, its folder, povinc, TABLES and the libraries. */
 static void make_in(const plan *p, const char *in, const char *tables)
 {
-    char *povinc = xprintf("%s/povinc", p->root);
+    char *povinc = xstrdup(p->inc);
     if (mkdir_p(in))
         die("cannot make the link folder '%s'", in);
     link_one(in, "scene.pov", p->scene);
@@ -589,12 +587,12 @@ static char *rain_find(const rain_scan *r, const char *name)
 }
 
 /* 1 when FILE or a file it includes names a rain macro (Iris_Rain...), or includes a file
- * by a name it computes (it may); iris.inc and Iris's own includes (povinc/) do not count. */
+ * by a name it computes (it may); iris.inc itself does not count. */
 static int rain_in(rain_scan *r, const char *file, int depth)
 {
-    char *real = realpath(file, NULL), *povinc = xprintf("%s/povinc/", r->p->root), *pi = realpath(povinc, NULL);
-    int mine = real && pi && !strncmp(real, pi, strlen(pi)) && real[strlen(pi)] == '/';
-    free(povinc);
+    char *real = realpath(file, NULL), *inc = xprintf("%s/iris.inc", r->p->inc), *pi = realpath(inc, NULL);
+    int mine = real && pi && !strcmp(real, pi);
+    free(inc);
     free(pi);
     if (!real || mine || depth > 32 || r->nseen >= RAIN_SCAN_FILES) {
         int rc = real && !mine ? 1 : 0; /* too deep or too many: it may */
@@ -671,7 +669,7 @@ static void checks(const plan *p)
 static void sun_tables(plan *p, const char *build, const char *step)
 {
     char err[1024];
-    char *probe_set = tables_for(p->root, p->bin, build, NULL, step, err, sizeof err);
+    char *probe_set = tables_for(p->data, p->shipped, p->bin, build, NULL, step, err, sizeof err);
     if (!probe_set)
         die("%s", err);
     int n = p->anim ? p->to - p->from + 1 : 1;
@@ -681,7 +679,7 @@ static void sun_tables(plan *p, const char *build, const char *step)
         double e;
         if (sunprobe_elevation(p, probe_set, p->anim ? p->from + i : -1, &e, err, sizeof err))
             die("%s", err);
-        if (!(p->frame_tables[i] = tables_for_sun(p->root, p->bin, build, p->scene, step, e, err, sizeof err)))
+        if (!(p->frame_tables[i] = tables_for_sun(p->data, p->bin, build, p->scene, step, e, err, sizeof err)))
             die("%s", err);
         lo = e < lo ? e : lo;
         hi = e > hi ? e : hi;
@@ -697,7 +695,7 @@ static void sun_tables(plan *p, const char *build, const char *step)
 
 static void tables(plan *p, const args *a)
 {
-    char err[1024], *build = xprintf("%s/build", p->root);
+    char err[1024], *build = xstrdup(p->cache);
     const char *t = a->opt.text[OPT_TABLES];
     if (*t) {
         p->tables = realpath(t, NULL);
@@ -705,10 +703,13 @@ static void tables(plan *p, const args *a)
             p->tables = xstrdup(t);
     } else if (tables_need_sun(p->scene)) {
         sun_tables(p, build, a->opt.text[OPT_STEP]);
-    } else if (!(p->tables = tables_for(p->root, p->bin, build, p->scene, a->opt.text[OPT_STEP], err, sizeof err))) {
+    } else if (!(p->tables = tables_for(p->data, p->shipped, p->bin, build, p->scene, a->opt.text[OPT_STEP], err, sizeof err))) {
         die("%s", err);
     }
     free(build);
+    cache_hold_set(p->cache, p->tables);
+    for (int i = 0; p->frame_tables && i < (p->anim ? p->to - p->from + 1 : 1); i++)
+        cache_hold_set(p->cache, p->frame_tables[i]);
     const char *need[] = {"bands.csv", "iris_bands.inc", "compose.csv"};
     for (int i = 0; i < 3; i++) {
         char *f = xprintf("%s/%s", p->tables, need[i]);
@@ -733,9 +734,15 @@ void setup_plan(plan *p, const args *a, int dry)
 {
     char err[2048];
     memset(p, 0, sizeof *p);
-    p->root = xstrdup(IRIS_ROOT);
-    p->bin = exe_dir();
-    p->scene = scene_path(p->root, a->opt.text[OPT_SCENE]);
+    const home_dirs *h = place_home();
+    p->bin = xstrdup(h->libexec);
+    p->inc = xstrdup(h->inc);
+    p->data = xstrdup(h->data);
+    p->scenes = xstrdup(h->scenes);
+    p->scripts = xstrdup(h->scripts);
+    p->shipped = xstrdup(h->tables);
+    p->cache = place_cache(a->opt.text[OPT_CACHE_DIR]);
+    p->scene = scene_path(p->scenes, a->opt.text[OPT_SCENE]);
     p->scene_dir = path_dir(p->scene);
     p->name = *a->opt.text[OPT_NAME] ? xstrdup(a->opt.text[OPT_NAME]) : default_name(p->scene);
     if (!*p->name || strchr(p->name, '/') || !strcmp(p->name, ".") || !strcmp(p->name, ".."))
@@ -746,10 +753,11 @@ void setup_plan(plan *p, const args *a, int dry)
     if (anim_parse(a, p, err, sizeof err))
         die("%s", err);
     checks(p);
+    p->cache_lock = cache_start(p->cache); /* released once its locks are taken (cache.h) */
     tables(p, a);
     check_compositor(p);
     const char *bands_root = a->opt.text[OPT_BANDS_DIR];
-    p->bands_root = *bands_root ? xstrdup(bands_root) : xprintf("%s/build/bands", p->root);
+    p->bands_root = *bands_root ? xstrdup(bands_root) : xprintf("%s/bands", p->cache);
     if (p->bands_root[0] != '/') { /* the passes run in their own folders: a full path */
         char *cwd = getcwd(NULL, 0);
         if (!cwd)
@@ -764,9 +772,9 @@ void setup_plan(plan *p, const args *a, int dry)
         die("cannot create the band folder '%s'", p->work);
     output_folder_check(p->out_dir);
     char *povray = on_path("povray");
-    p->pov_id = id16(p->root, "POV-Ray", povray);
+    p->pov_id = id16(p->cache, "POV-Ray", povray);
     free(povray);
-    p->iris_id = id16(p->root, "iris itself", "/proc/self/exe");
+    p->iris_id = id16(p->cache, "iris itself", "/proc/self/exe");
     p->trace = can_trace();
     p->rain_hint = scene_names_rain(p);
     plan_build(p);

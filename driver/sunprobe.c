@@ -29,7 +29,7 @@ static int remove_one(const char *path, const struct stat *st, int flag, struct 
 /* The scratch folder's in/: the links a pass's POV-Ray options name (plan_pov_argv). */
 static int links(const plan *p, const char *dir, const char *tables)
 {
-    char *in = xprintf("%s/in", dir), *povinc = xprintf("%s/povinc", p->root);
+    char *in = xprintf("%s/in", dir), *povinc = xstrdup(p->inc);
     int rc = mkdir(in, 0777);
     const char *name[4] = {"scene.pov", "dir", "povinc", "tables"}, *to[4] = {p->scene, p->scene_dir, povinc, tables};
     for (int i = 0; i < 4 + p->libs.n && !rc; i++) {
@@ -59,14 +59,14 @@ static int run_pov(const plan *p, const char *dir, int f)
         args_push(&a, p->declares.v[i]);
     for (int i = 0; i < p->pov.n; i++)
         args_push(&a, p->pov.v[i]);
-    char *log = xprintf("%s/probe.log", dir), *home = xprintf("%s/build/povhome", p->root);
+    char *log = xprintf("%s/probe.log", dir), *home = xprintf("%s/povhome", p->cache);
     pid_t pid = fork();
     if (pid == 0) {
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666), null = open("/dev/null", O_RDONLY);
         if (fd < 0 || null < 0 || chdir(dir) || dup2(null, 0) < 0 || dup2(fd, 1) < 0 || dup2(fd, 2) < 0)
             _exit(127);
-        povray_child_env(p->root);
+        povray_child_env(p->cache);
         char **v = xmalloc((size_t)(a.n + 1) * sizeof *v);
         memcpy(v, a.v, (size_t)a.n * sizeof *v);
         v[a.n] = NULL;

@@ -46,10 +46,10 @@ static int hash16(const char *path, char out[17])
 
 static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
-/* 16 hex digits of the SHA-256 of the CSV files in data/, concatenated in name order. */
-static int data_hash(const char *root, char out[17])
+/* 16 hex digits of the SHA-256 of the CSV files in DATA, concatenated in name order. */
+static int data_hash(const char *data, char out[17])
 {
-    char *dir = xprintf("%s/data", root);
+    char *dir = xstrdup(data);
     DIR *d = opendir(dir);
     if (!d)
         return free(dir), -1;
@@ -154,11 +154,11 @@ static int run_tool(args_list *a, int quiet_stdout)
     return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : -1;
 }
 
-static char *key_text(const char *root, const char *bin, const char *opts, const char *step)
+static char *key_text(const char *data_dir, const char *bin, const char *opts, const char *step)
 {
     char tg[17], rg[17], data[17];
     char *t = xprintf("%s/tablegen", bin), *r = xprintf("%s/raingen", bin);
-    int ok = hash16(t, tg) == 0 && hash16(r, rg) == 0 && data_hash(root, data) == 0;
+    int ok = hash16(t, tg) == 0 && hash16(r, rg) == 0 && data_hash(data_dir, data) == 0;
     free(t);
     free(r);
     return ok ? xprintf("tablegen %s\nraingen %s\ndata %s\noptions %s --step %s\n", tg, rg, data, opts, step) : NULL;
@@ -252,24 +252,25 @@ int tables_need_sun(const char *scene)
     return shaped && !typed;
 }
 
-static char *tables_make(const char *root, const char *bin, const char *build, const char *scene, const char *step,
-                         double sun_deg, char *err, size_t errlen);
+static char *tables_make(const char *data, const char *shipped, const char *bin, const char *build,
+                         const char *scene, const char *step, double sun_deg, char *err, size_t errlen);
 
-char *tables_for(const char *root, const char *bin, const char *build, const char *scene, const char *step, char *err,
-                 size_t errlen)
+char *tables_for(const char *data, const char *shipped, const char *bin, const char *build, const char *scene,
+                 const char *step, char *err, size_t errlen)
 {
-    return tables_make(root, bin, build, scene, step, NAN, err, errlen);
+    return tables_make(data, shipped, bin, build, scene, step, NAN, err, errlen);
 }
 
-char *tables_for_sun(const char *root, const char *bin, const char *build, const char *scene, const char *step,
+char *tables_for_sun(const char *data, const char *bin, const char *build, const char *scene, const char *step,
                      double sun_elevation_deg, char *err, size_t errlen)
 {
-    return tables_make(root, bin, build, scene, step, sun_elevation_deg, err, errlen);
+    return tables_make(data, NULL, bin, build, scene, step, sun_elevation_deg, err, errlen);
 }
 
-static char *tables_make(const char *root, const char *bin, const char *build, const char *scene, const char *step,
-                         double sun_deg, char *err, size_t errlen)
+static char *tables_make(const char *data, const char *shipped, const char *bin, const char *build,
+                         const char *scene, const char *step, double sun_deg, char *err, size_t errlen)
 {
+    int is_default = 0;
     args_list words = {0};
     char *sidecar = sidecar_of(scene), *opts = NULL, *dir, *what;
     if (sidecar) {
@@ -294,6 +295,7 @@ static char *tables_make(const char *root, const char *bin, const char *build, c
         free(key);
         free(base);
     } else if (!strcmp(step, "15")) {
+        is_default = 1;
         dir = xprintf("%s/tables", build);
         what = xstrdup("default tables");
     } else {
@@ -306,8 +308,10 @@ static char *tables_make(const char *root, const char *bin, const char *build, c
     char *tg = xprintf("%s/tablegen", bin), *rg = xprintf("%s/raingen", bin);
     if (access(tg, X_OK) || access(rg, X_OK))
         fail_with(2, err, errlen, "no tablegen or raingen in '%s': run make", bin);
-    else if (!(key = key_text(root, bin, opts, step)))
+    else if (!(key = key_text(data, bin, opts, step)))
         fail_with(2, err, errlen, "cannot read tablegen, raingen or data/ to key the tables");
+    else if (is_default && shipped && *shipped && key_matches(shipped, key))
+        result = xstrdup(shipped); /* installed with iris, made by the same tablegen */
     else if (key_matches(dir, key))
         result = xstrdup(dir);
     else

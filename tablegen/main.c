@@ -14,6 +14,7 @@
 #include "../common/sunlight.h"
 #include "buckets.h"
 #include "../common/cie.h"
+#include "../common/home.h"
 #include "droplet.h"
 #include "options.h"
 #include "orders.h"
@@ -156,9 +157,6 @@ static int band_colour(const TablegenOptions *o, const BandSet *bands, Upsamplin
     return rc;
 }
 
-#ifndef IRIS_DATA_DIR
-#define IRIS_DATA_DIR "data"
-#endif
 
 /* The direct sun's colour at every elevation row (tables.h), as the compositor would show
  * that light: its XYZ over the bands, into linear sRGB with the band set's D65 white and
@@ -166,7 +164,7 @@ static int band_colour(const TablegenOptions *o, const BandSet *bands, Upsamplin
 static int sunlight_colours(const TablegenOptions *o, const BandSet *bands, double (*rgb)[3])
 {
     CieTable cmf, d65;
-    char msg[1024];
+    char msg[1024], d65_path[HOME_PATH_MAX + 64];
     SunData *d = malloc(sizeof *d);
     double (*w)[3] = malloc(sizeof *w * (size_t)bands->count);
     if (!d || !w) {
@@ -175,12 +173,12 @@ static int sunlight_colours(const TablegenOptions *o, const BandSet *bands, doub
         return bad_input("out of memory");
     }
     int rc = 0;
-    if (sunlight_load(d, IRIS_DATA_DIR, msg, sizeof msg) != 0) {
+    if (sunlight_load(d, home_data(), msg, sizeof msg) != 0) {
         rc = bad_input(msg);
     } else if (cie_load(&cmf, o->cie_path, 3, msg, sizeof msg) != 0) {
         rc = bad_input(msg);
     } else {
-        if (cie_load(&d65, IRIS_DATA_DIR "/cie_d65_1nm.csv", 1, msg, sizeof msg) != 0)
+        if (cie_load(&d65, home_data_file("cie_d65_1nm.csv", d65_path, sizeof d65_path), 1, msg, sizeof msg) != 0)
             rc = bad_input(msg);
         else if (cie_band_weights(&cmf, &d65, bands, w) != 0)
             rc = bad_input("the bands reach outside the CIE tables");
@@ -212,7 +210,7 @@ static int sunlight_spectra(const TablegenOptions *o)
     SunData *sd = malloc(sizeof *sd);
     if (!sd)
         return bad_input("out of memory");
-    if (sunlight_load(sd, IRIS_DATA_DIR, err, sizeof err) != 0) {
+    if (sunlight_load(sd, home_data(), err, sizeof err) != 0) {
         free(sd);
         return bad_input(err);
     }

@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include "options.h"
 #include "../common/fail.h"
+#include "../common/home.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -11,9 +12,6 @@
 #include <string.h>
 
 
-#ifndef IRIS_DATA_DIR
-#define IRIS_DATA_DIR "data"
-#endif
 
 void options_defaults(TablegenOptions *o)
 {
@@ -27,8 +25,9 @@ void options_defaults(TablegenOptions *o)
     o->max_k = 8;
     o->bucket_deg = 0.05;
     o->coarse_factor = 10;
-    o->cie_path = IRIS_DATA_DIR "/cie1931_2deg_1nm.csv";
-    o->illuminant_path = IRIS_DATA_DIR "/cie_d65_1nm.csv";
+    static char cie[HOME_PATH_MAX + 64], d65[HOME_PATH_MAX + 64];
+    o->cie_path = home_data_file("cie1931_2deg_1nm.csv", cie, sizeof cie);
+    o->illuminant_path = home_data_file("cie_d65_1nm.csv", d65, sizeof d65);
     o->model = WAVE_GEOMETRIC;
     o->sizes.kind = SIZES_SINGLE;
     o->sizes.nodes = 32;
@@ -59,8 +58,9 @@ void options_usage(FILE *f)
           "  --bucket-deg D      bin width across the bows 125-145 deg, degrees (0.05)\n"
           "  --coarse-factor C   bins elsewhere are C times wider (10)\n"
           "  --threads T         worker threads, 1..256 (one per core)\n"
-          "  --cie FILE          CIE CMF table bounding the bands (" IRIS_DATA_DIR "/cie1931_2deg_1nm.csv)\n"
-          "  --illuminant FILE   illuminant for the RGB -> spectrum bases (" IRIS_DATA_DIR "/cie_d65_1nm.csv)\n"
+          "  --cie FILE          CIE CMF table bounding the bands (DATA/cie1931_2deg_1nm.csv)\n"
+          "  --illuminant FILE   illuminant for the RGB -> spectrum bases (DATA/cie_d65_1nm.csv)\n"
+          "                      (DATA: Iris's data folder, `iris --library-path` names it)\n"
           "  --noise M           write nothing; estimate the primary-peak noise over M seeds\n"
           "  --ray-paths N       write nothing else; ray_paths.csv (N rays per order through\n"
           "                      the middle band's drop) and ray_angles.csv, for figures\n"

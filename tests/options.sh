@@ -36,7 +36,7 @@ assert '-pack2-aa0-ss2-' in d['work'] and f['out'] == sys.argv[2] + '/o u t/' + 
 # as it is written or refused, and nothing it names is created.
 mkdir -p "$TMP/pwn"
 n=0
-for v in SCENE NAME OUT ILLUMINANT TABLES BANDS FRAMES CLOCK SUBSET FARM_OPTS DECLARES; do
+for v in SCENE NAME OUT ILLUMINANT TABLES BANDS CACHE_DIR FRAMES CLOCK SUBSET FARM_OPTS DECLARES; do
     for how in bq dollar shell; do
         n=$((n + 1))
         case $how in
@@ -46,9 +46,10 @@ for v in SCENE NAME OUT ILLUMINANT TABLES BANDS FRAMES CLOCK SUBSET FARM_OPTS DE
         esac
         extra=DECLARES=--plan-json
         [ "$v" = DECLARES ] && val="--plan-json $val" extra=
+        [ "$v" = CACHE_DIR ] && val="$TMP/$val" # a folder it makes: in the scratch folder
         make -s -C "$ROOT" render "$v=$val" $extra >"$TMP/pwn.log" 2>&1
     done
 done
-check "make render with a command in each of 11 variables, 3 ways ($n renders): nothing ran ($(ls "$TMP/pwn" | tr '\n' ' '))" \
+check "make render with a command in each of 12 variables, 3 ways ($n renders): nothing ran ($(ls "$TMP/pwn" | tr '\n' ' '))" \
     test -z "$(ls -A "$TMP/pwn")"
 tap_status

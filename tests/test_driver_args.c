@@ -574,16 +574,32 @@ static void test_unknown_and_flags(void)
     tap_ok(refused("unknown Iris setting 'Iris_Colour'", "Iris_Colour=red", NULL), "Iris_Colour= is unknown");
     tap_ok(refused("cannot read the INI file 'Iris_Mode'", "Iris_Mode", NULL), "an Iris_ word without = is a file");
     args a;
-    int rc = parse(&a, "--help", "--explain", "--plan-json", "--make-vars", "--make-args", "--readme-table", NULL);
-    tap_ok(rc == 0 && a.help && a.explain && a.plan_json && a.make_vars && a.make_args && a.readme_table,
-           "every flag");
+    int rc = 0, all = 1;
+    for (int f = 0; f < FLAG_COUNT; f++) { /* each flag alone, by its name and its alias */
+        for (int k = 0; k < 2; k++) {
+            const char *w = k ? opt_flags[f].alias : opt_flags[f].name;
+            if (!w)
+                continue;
+            rc = parse(&a, w, NULL);
+            for (int g = 0; g < FLAG_COUNT; g++)
+                all &= rc == 0 && a.flag[g] == (g == f);
+            args_free(&a);
+        }
+    }
+    tap_ok(all, "every flag (%d), by its name and alias, sets itself alone", FLAG_COUNT);
+    rc = parse(&a, "--help", "--explain", "--plan-json", "--make-vars", "--make-args", "--readme-table", NULL);
+    tap_ok(rc == 0 && a.flag[FLAG_HELP] && a.flag[FLAG_EXPLAIN] && a.flag[FLAG_PLAN_JSON] && a.flag[FLAG_MAKE_VARS] &&
+               a.flag[FLAG_MAKE_ARGS] && a.flag[FLAG_README_TABLE] && !a.flag[FLAG_CACHE],
+           "several flags");
     args_free(&a);
     rc = parse(&a, "-h", NULL);
-    tap_ok(rc == 0 && a.help && !a.explain, "-h");
+    tap_ok(rc == 0 && a.flag[FLAG_HELP] && !a.flag[FLAG_EXPLAIN], "-h");
     args_free(&a);
     rc = parse(&a, "+W320", NULL);
-    tap_ok(rc == 0 && !a.help && !a.explain && !a.plan_json && !a.make_vars && !a.make_args && !a.readme_table,
-           "no flags by default");
+    all = rc == 0;
+    for (int g = 0; g < FLAG_COUNT; g++)
+        all &= !a.flag[g];
+    tap_ok(all, "no flags by default");
     args_free(&a);
 }
 

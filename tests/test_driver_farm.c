@@ -58,7 +58,8 @@ static void fakes(int refuse_water)
 static void animation(plan *p)
 {
     memset(p, 0, sizeof *p);
-    p->root = xstrdup("/root-of-iris");
+    p->inc = xstrdup("/root-of-iris/povinc");
+    p->cache = xstrdup("/root-of-iris/build");
     p->scene = xprintf("%s/s.pov", dir);
     p->scene_dir = xstrdup(dir);
     p->tables = xprintf("%s/tables", dir);

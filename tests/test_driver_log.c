@@ -15,7 +15,7 @@
 #include "tap.h"
 
 #define SCENE "/home/u/my scenes/warns.pov"
-#define ROOT "/opt/iris"
+#define INC "/opt/iris/povinc" /* iris.inc's folder */
 
 static char tmp[] = "/tmp/test_driver_log.XXXXXX";
 static char path[4096];
@@ -34,7 +34,7 @@ static const char *write_n(const char *name, const char *text, size_t n)
 
 static const char *write_file(const char *name, const char *text) { return write_n(name, text, strlen(text)); }
 
-/* LOG's messages (read with SCENE and ROOT); rc: povlog_read's. */
+/* LOG's messages (read with SCENE and INC); rc: povlog_read's. */
 static povlog read_log(const char *name, const char *log, const char *scene, const char *root, int *rc)
 {
     povlog l = {0};
@@ -70,7 +70,7 @@ static const char log_cliche[] =
 static void test_cliche(void)
 {
     int rc;
-    povlog l = read_log("cliche.log", log_cliche, SCENE, ROOT, &rc);
+    povlog l = read_log("cliche.log", log_cliche, SCENE, INC, &rc);
     tap_ok(rc == 0 && l.n == 3, "cliche: 3 messages (%d)", l.n);
     tap_ok(msg_is(&l, 0, POVLOG_WARNING, SCENE " line 105: Possible Parse Error: Cannot find file 'sign', "
                                          "even after trying to append file type extension."),
@@ -104,7 +104,7 @@ static const char log_rainbow[] =
 static void test_rainbow(void)
 {
     int rc;
-    povlog l = read_log("rainbow.log", log_rainbow, SCENE, ROOT, &rc);
+    povlog l = read_log("rainbow.log", log_rainbow, SCENE, INC, &rc);
     tap_ok(rc == 0 && l.n == 2, "rainbow: 2 messages (%d)", l.n);
     tap_ok(msg_is(&l, 0, POVLOG_WARNING, "/home/u/my scenes/rainbow.pov line 9: Parse Warning: New instance of assumed_gamma ignored"),
            "rainbow: in/dir/ named as the scene's folder");
@@ -149,9 +149,9 @@ static const char log_iso[] =
 static void test_iso(void)
 {
     int rc;
-    povlog l = read_log("iso.log", log_iso, SCENE, ROOT, &rc);
+    povlog l = read_log("iso.log", log_iso, SCENE, INC, &rc);
     tap_ok(rc == 0 && l.n == 3, "iso: 3 messages (%d)", l.n);
-    tap_ok(msg_is(&l, 0, POVLOG_WARNING, ROOT "/povinc/foo.inc line 2: Parse Warning: inc warns 3.25"),
+    tap_ok(msg_is(&l, 0, POVLOG_WARNING, INC "/foo.inc line 2: Parse Warning: inc warns 3.25"),
            "iso: in/povinc/ named as the project's povinc/");
     tap_ok(msg_is(&l, 1, POVLOG_WARNING, SCENE " line 6: Shutdown Warning: The maximum gradient found was 1531.531, " ISO_TAIL),
            "iso: a render-time warning at the place its \"File: X  Line: N\" line names");
@@ -165,8 +165,8 @@ static void test_iso(void)
     tap_ok(rc == 0 && msg_is(&l, 0, POVLOG_WARNING, "in/povinc/foo.inc line 2: Parse Warning: inc warns 3.25"),
            "iso: without a root, in/povinc/ kept");
     povlog_free(&l);
-    l = read_log("iso.log", log_iso, NULL, ROOT "//", &rc);
-    tap_ok(rc == 0 && l.n == 3 && msg_is(&l, 0, POVLOG_WARNING, ROOT "/povinc/foo.inc line 2: Parse Warning: inc warns 3.25") &&
+    l = read_log("iso.log", log_iso, NULL, INC "//", &rc);
+    tap_ok(rc == 0 && l.n == 3 && msg_is(&l, 0, POVLOG_WARNING, INC "/foo.inc line 2: Parse Warning: inc warns 3.25") &&
                msg_is(&l, 1, POVLOG_WARNING, "in/scene.pov line 6: Shutdown Warning: The maximum gradient found was 1531.531, " ISO_TAIL),
            "iso: without a scene, in/scene.pov kept; the root's trailing slashes dropped");
     povlog_free(&l);
@@ -189,14 +189,14 @@ static const char log_scene_error[] =
 static void test_parse_errors(void)
 {
     int rc;
-    povlog l = read_log("bad.log", log_parse_error, SCENE, ROOT, &rc);
-    const char *want = ROOT "/povinc/bad.inc line 2: Parse Error: Expected 'numeric expression', ; found instead";
+    povlog l = read_log("bad.log", log_parse_error, SCENE, INC, &rc);
+    const char *want = INC "/bad.inc line 2: Parse Error: Expected 'numeric expression', ; found instead";
     const char *e = povlog_first_error(&l);
     tap_ok(rc == 0 && l.n == 2 && msg_is(&l, 0, POVLOG_ERROR, want), "parse error: an error, wrapped, in the include");
     tap_ok(e && strcmp(e, want) == 0, "parse error: the first error is the parse error, not the fatal one");
     tap_ok(msg_is(&l, 1, POVLOG_ERROR, "Fatal error in parser: Cannot parse input."), "parse error: then the fatal error");
     /* a second log appends */
-    rc = povlog_read(&l, write_file("bad2.log", log_scene_error), SCENE, ROOT);
+    rc = povlog_read(&l, write_file("bad2.log", log_scene_error), SCENE, INC);
     tap_ok(rc == 0 && l.n == 4 && msg_is(&l, 2, POVLOG_ERROR, SCENE " line 4: Parse Error: No matching } in 'sphere', box found instead"),
            "parse error: a second log's messages appended");
     e = povlog_first_error(&l);
@@ -225,7 +225,7 @@ static void test_rules(void)
                         "a/in/dir/y nor main_in/povinc/z\n"
                         "File 'weird' name.inc' line 3: Parse Warning: no message (a quote in the name)\n"
                         "Error: no newline at the end",
-                        SCENE, ROOT, &rc);
+                        SCENE, INC, &rc);
     tap_ok(rc == 0 && l.n == 7, "rules: 7 messages (%d)", l.n);
     tap_ok(msg_is(&l, 0, POVLOG_WARNING, "Parse Warning: runs of spaces made one and in continuations"),
            "rules: runs of spaces made one, continuations joined");
@@ -245,18 +245,18 @@ static void test_rules(void)
     /* Not messages. */
     l = read_log("none.log",
                  "Render Options\n  Quality:  9\nFile: x.pov Line 5\nFile:  Line: 5x\n"
-                 "ParseWarning - no colon\nPOV-Ray finished\n ignored\n", SCENE, ROOT, &rc);
+                 "ParseWarning - no colon\nPOV-Ray finished\n ignored\n", SCENE, INC, &rc);
     tap_ok(rc == 0 && l.n == 0, "rules: statistics and look-alikes are no messages (%d)", l.n);
     povlog_free(&l);
-    l = read_log("loc.log", "File:  Line: 12\nParse Warning: w\n", SCENE, ROOT, &rc);
+    l = read_log("loc.log", "File:  Line: 12\nParse Warning: w\n", SCENE, INC, &rc);
     tap_ok(rc == 0 && msg_is(&l, 0, POVLOG_WARNING, " line 12: Parse Warning: w"),
            "rules: \"File:  Line: 12\" (an empty name) is a location, as awk's regex has it");
     povlog_free(&l);
 
-    l = read_log("empty.log", "", SCENE, ROOT, &rc);
+    l = read_log("empty.log", "", SCENE, INC, &rc);
     tap_ok(rc == 0 && l.n == 0 && povlog_first_error(&l) == NULL, "rules: an empty log: no messages");
     povlog_free(&l);
-    tap_ok(povlog_read(&l, "/nonexistent/pass_grey.log", SCENE, ROOT) == -1 && l.n == 0, "rules: a missing log: -1");
+    tap_ok(povlog_read(&l, "/nonexistent/pass_grey.log", SCENE, INC) == -1 && l.n == 0, "rules: a missing log: -1");
     povlog_free(&l);
 }
 
@@ -274,12 +274,12 @@ static void test_long(void)
         w += snprintf(want + w, cap - (size_t)w, " word%03d of a very long message that POV-Ray wrapped for us", i);
     }
     povlog l = {0};
-    int rc = povlog_read(&l, write_file("long.log", log), SCENE, ROOT);
+    int rc = povlog_read(&l, write_file("long.log", log), SCENE, INC);
     tap_ok(rc == 0 && l.n == 1 && strcmp(l.msg[0].text, want) == 0 && strlen(want) > 16384,
            "a message of %zu characters kept whole", strlen(want));
     povlog_free(&l);
     static const char nul[] = "Parse Warning: a\0b\n";
-    rc = povlog_read(&l, write_n("nul.log", nul, sizeof nul - 1), SCENE, ROOT);
+    rc = povlog_read(&l, write_n("nul.log", nul, sizeof nul - 1), SCENE, INC);
     tap_ok(rc == 0 && msg_is(&l, 0, POVLOG_WARNING, "Parse Warning: ab"), "a NUL byte in a log dropped");
     povlog_free(&l);
     free(log);
@@ -313,7 +313,7 @@ static const char log_fog[] = "Parse Warning: only the fog pass, 1.5.3 times\n";
 static void add_pass(povlog_summary *s, const char *label, const char *name, const char *log)
 {
     povlog l = {0};
-    if (povlog_read(&l, write_file(name, log), SCENE, ROOT) || povlog_summary_add(s, label, &l)) {
+    if (povlog_read(&l, write_file(name, log), SCENE, INC) || povlog_summary_add(s, label, &l)) {
         printf("# cannot read %s\n", name);
         exit(2);
     }
@@ -491,7 +491,7 @@ static const char log_note[] =
 static void test_note(void)
 {
     int rc;
-    povlog l = read_log("note.log", log_note, SCENE, ROOT, &rc);
+    povlog l = read_log("note.log", log_note, SCENE, INC, &rc);
     const char *want = "iris.inc: Iris_Bow_Where: the antisolar point is 27.4 deg below and 46.6 deg left of the "
                        "view's centre (52.4 deg from the view's direction, pixel (9.0, 110.6) in the view); primary "
                        "(41.9 deg) in view, 36 % of its circle; secondary (51.2 deg) in view, 35 % of its circle";

@@ -20,7 +20,8 @@ static char dir[] = "/tmp/iris-plan.XXXXXX";
 static void base_plan(plan *p, int fast)
 {
     memset(p, 0, sizeof *p);
-    p->root = xstrdup("/root-of-iris");
+    p->inc = xstrdup("/root-of-iris/povinc");
+    p->cache = xstrdup("/root-of-iris/build");
     p->scene = xprintf("%s/s.pov", dir);
     p->scene_dir = xstrdup(dir);
     p->tables = xprintf("%s/tables", dir);
