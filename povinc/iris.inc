@@ -31,9 +31,11 @@
 // The compositor takes each rain pass minus a scene pass sampled the same way, so only
 // the rain's light is left, and adds it, weighted by the CIE matching functions and the
 // sun's spectrum, to the scene pass. Without Iris__Pass_Kind (a plain povray run) the scene
-// renders as a preview: the rain's light in the three bands weighing most in sRGB.
+// renders as a preview: the rain's light in the three bands weighing most in sRGB; povray
+// finds this file and the default tables by the two Library_Path= lines `iris
+// --library-path` prints (installed: PREFIX/share/iris and its tables/).
 // Every number about bands, droplets and the passes' encoding comes from tablegen's
-// iris_bands.inc (in build/tables/), never from this file.
+// iris_bands.inc (in the table set: build/tables/, share/iris/tables/), never from this file.
 //
 // Usage — any scene; add the sun and the rain:
 //

@@ -14,7 +14,9 @@ run() { # SCENE [iris options...]: a small rainless render into its own output f
     local s=$1; shift
     "$IRIS" +I"$TMP/s/$s.pov" +W64 +H48 +O"$TMP/out/" --tables="$TABLES" --cache-dir="$C" "$@" >"$TMP/$s.log" 2>&1
 }
-entries() { "$IRIS" --cache-dir="$C" --cache | awk '$1 == "entry" { print $5 }' | sed 's|^bands/\([a-z]*\)-.*|\1|' | LC_ALL=C sort | tr '\n' ' '; }
+# the entries' scenes: a band folder as its scene's name, a table set as tables:NAME
+entries() { "$IRIS" --cache-dir="$C" --cache | awk '$1 == "entry" { print $5 }' |
+    sed 's|^bands/\([a-z]*\)-.*|\1|; s|^tables-\([a-z]*\)-.*|tables:\1|' | LC_ALL=C sort | tr '\n' ' '; }
 mkdir -p "$TMP/out"
 for s in a b c; do run "$s" --cache-max=0; sleep 1.1; done # their last uses a second apart
 check "three renders with no cap keep three band folders ($(entries))" test "$(entries)" = "a b c "
@@ -44,9 +46,10 @@ check "... and once it is free, removes it too ($(entries))" test -z "$(entries)
 check "--cache then counts nothing" bash -c "'$IRIS' --cache-dir='$C' --cache | grep -q '^total 0 bytes in 0 entries'"
 
 # A real render in progress while another renders under a cap of one byte: its band folder
-# stays, and it finishes with its image.
+# and its table set (its sidecar's: a quick one) stay, and it finishes with its image.
 cp "$(scene_path rainbow)" "$TMP/s/slow.pov"
-"$IRIS" +I"$TMP/s/slow.pov" +W320 +H240 +O"$TMP/out/" --tables="$TABLES" --cache-dir="$C" --cache-max=0 >"$TMP/slow.log" 2>&1 &
+echo "--rays 20000 --seed 7" >"$TMP/s/slow.tables"
+"$IRIS" +I"$TMP/s/slow.pov" +W320 +H240 +O"$TMP/out/" --cache-dir="$C" --cache-max=0 >"$TMP/slow.log" 2>&1 &
 slow=$!
 for i in $(seq 1 300); do # until it holds its band folder and runs its passes
     l=$(ls -d "$C"/bands/slow-*/*/.lock 2>/dev/null | head -1)
@@ -56,9 +59,12 @@ done
 run a --cache-max=0.000001
 running=0
 kill -0 "$slow" 2>/dev/null && running=1
-check "a render under a cap of one byte while another renders (still running: $running) keeps the running one's folder ($(entries))" test "$(entries)" = "a slow "
+check "a render under a cap of one byte while another renders (still running: $running) keeps the running one's folder and table set ($(entries))" test "$(entries)" = "a slow tables:slow "
 wait "$slow"
 rc=$?
 check_log "$TMP/slow.log" "... which finishes with its image (exit $rc)" bash -c "[ $rc -eq 0 ] && test -s '$TMP/out/slow.png'"
+run b --cache-max=0.000001
+check "once it has finished, the next render under that cap evicts its table set and band folder ($(entries))" test "$(entries)" = "b "
+check "... and the table set's lock file with it" test -z "$(ls "$C/locks" | grep tables-)"
 check "the cache's folder is where CACHE_DIR says" bash -c "'$IRIS' --cache-dir='$C' --cache | grep -qx 'folder $C'"
 tap_status
