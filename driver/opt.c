@@ -130,7 +130,7 @@ int opt_find_flag(const char *w)
 }
 
 const opt_pov_spec opt_pov_table[] = {
-    {"read", "+I +W +H +A/-A +O", "the scene, the size, the scene pass's anti-aliasing and the output (the settings below)"},
+    {"read", "+I +W +H +A/-A +O", "the scene, the size, the scene pass's anti-aliasing and the output (settings of their own)"},
     {"read", "+L", "library folders: POV-Ray's includes are looked for there in every pass"},
     {"read", "Declare=", "passed on to every pass, in order"},
     {"read", "+KFI +KFF +KI +KF +SF +EF +KC", "an animation's frames, clock, subset and cycle"},
@@ -552,8 +552,8 @@ static void man_settings(FILE *f)
         fputs(".\n.br\nDefault: ", f);
         man_text(f, *s->def ? s->def : "none");
         fputs("; INI key Iris_", f);
-        for (const char *c = s->name; *c; c++)
-            fputc(*c == '-' ? '_' : *c, f);
+        for (const char *c = s->name; *c; c++) /* Iris_Rain_Only */
+            fputc(*c == '-' ? '_' : c == s->name || c[-1] == '-' ? toupper((unsigned char)*c) : *c, f);
         if (s->make_var) {
             fputs("; make ", f);
             man_text(f, s->make_var);
@@ -568,7 +568,7 @@ static void man_settings(FILE *f)
 
 void opt_print_man(FILE *f)
 {
-    fprintf(f, ".TH IRIS 1 \"\" \"iris %s\" \"User Commands\"\n", opt_version);
+    fprintf(f, ".TH IRIS 1 \"\" \"iris %s\" \"User Commands\"\n.nh\n", opt_version);
     fputs(".SH NAME\niris \\- render a POV-Ray scene with physically based, spectral rainbows\n"
           ".SH SYNOPSIS\n.B iris\n+I\\fIscene.pov\\fR [\\fIPOV-Ray options\\fR] [\\fIfile.ini\\fR[\\fISection\\fR]] "
           "[\\fB\\-\\-\\fIoption\\fB=\\fIvalue\\fR]...\n.br\n.B iris\n\\fIfile.ini\\fR\n"
@@ -578,9 +578,11 @@ void opt_print_man(FILE *f)
           "the bands by the CIE 1931 functions and writes OUT/NAME.png (sRGB) and OUT/NAME.exr (linear), "
           "by default beside the scene, as POV-Ray does. Passes and table sets are kept in a cache: a second "
           "render renders only what changed.\n"
-          ".PP\nA scene needs only\n.B #include \"iris.inc\"\n"
+          ".PP\nA scene needs only\n.B #include \\(dqiris.inc\\(dq\n"
           "(iris gives every pass its own library folder). For plain povray, the lines\n"
-          ".B iris \\-\\-library\\-path\nprints go in an INI file or povray.ini.\n"
+          ".B iris \\-\\-library\\-path\nprints go in an INI file or povray.ini; installed, they are\n"
+          ".PP\n.nf\nLibrary_Path=PREFIX/share/iris\nLibrary_Path=PREFIX/share/iris/tables\n.fi\n"
+          ".PP\nand POV-Ray then renders the rain in R, G and B from the default tables.\n"
           ".SH OPTIONS\n",
           f);
     for (int i = 0; i < FLAG_COUNT; i++) {
@@ -613,7 +615,7 @@ void opt_print_man(FILE *f)
     fputs(".SH FILES\n", f);
     man_para(f, "PREFIX/share/iris/iris.inc", "the macros scenes call (Iris_Sun, Iris_Camera, Iris_Rain...)");
     man_para(f, "PREFIX/share/iris/tables/", "the default table set (its includes: iris_bands.inc...)");
-    man_para(f, "PREFIX/share/iris/scenes/", "Iris's scenes: iris rainbow renders scenes/rainbow.pov");
+    man_para(f, "PREFIX/share/iris/scenes/", "Iris's scenes: iris +Irainbow renders scenes/rainbow.pov");
     man_para(f, "PREFIX/share/iris/data/", "the CIE 1931 functions, D65 and the sunlight's data");
     man_para(f, "PREFIX/libexec/iris/", "tablegen, raingen and the compositor, which iris runs");
     man_para(f, "CACHE/bands/", "the passes, a band folder per scene and settings");

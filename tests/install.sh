@@ -56,6 +56,9 @@ XDG_CACHE_HOME="$TMP/xdg" "$TMP/moved/bin/iris" --cache >xdg.txt 2>&1
 povray +Iscene.pov +W80 +H60 -D +Oplain.png libpath.ini >plain.log 2>&1; echo "plain rc \$?"
 MANWIDTH=200 man -l "$TMP/moved/share/man/man1/iris.1.gz" >man.txt 2>man.err; echo "man rc \$?"
 "$TMP/moved/bin/iris" --help >help.txt 2>&1
+IRIS_HOME="$TMP/moved/share/iris" "$TMP/moved/bin/iris" +Iscene.pov +W80 +H60 +Ohome_ok.png >home_ok.log 2>&1; echo "home_ok rc \$?"
+IRIS_HOME=/nonexistent "$TMP/moved/bin/iris" +Iscene.pov +W80 +H60 +Ohome_bad.png >home_bad.log 2>&1; echo "home_bad rc \$?"
+mkdir lone && cp "$TMP/moved/bin/iris" lone/ && lone/iris +Iscene.pov +W80 +H60 +Olone.png >lone.log 2>&1; echo "lone rc \$?"
 INNER
 unshare -m bash "$TMP/inner.sh" >"$TMP/inner.log" 2>&1
 T=$TMP/third
@@ -84,6 +87,12 @@ for f in "$T/scene.exr" "$T/scene.png"; do
     check "$(basename "$f") says how it was made: iris's version, the tables' key and options, POV-Ray's version" \
         bash -c "grep -q 'iris:version: \"$(cat "$ROOT/VERSION")\"' <<<'$meta' && grep -q 'iris:tables: \"tablegen [0-9a-f]*, raingen [0-9a-f]*, data [0-9a-f]*\"' <<<'$meta' && grep -q 'iris:tables_options: \".*--step 15' <<<'$meta' && grep -q 'iris:povray: \"POV-Ray 3\.7' <<<'$meta'"
 done
+
+check_log "$T/home_ok.log" "IRIS_HOME naming the moved share/iris renders too" bash -c "grep -q '^home_ok rc 0' '$TMP/inner.log' && test -s '$T/home_ok.png'"
+check_log "$T/home_bad.log" "IRIS_HOME naming no share/iris: exit 2, one line that names it, no image" \
+    bash -c "grep -q '^home_bad rc 2' '$TMP/inner.log' && grep -q \"IRIS_HOME='/nonexistent' holds no iris.inc\" '$T/home_bad.log' && [ \$(wc -l <'$T/home_bad.log') -eq 1 ] && ! test -e '$T/home_bad.png'"
+check_log "$T/lone.log" "iris copied alone, without its tree: exit 2, saying to install it or set IRIS_HOME, no image" \
+    bash -c "grep -q '^lone rc 2' '$TMP/inner.log' && grep -q 'cannot find Iris.s files.*make install.*IRIS_HOME' '$T/lone.log' && ! test -e '$T/lone.png'"
 
 # The manual page: man -l shows it, and its options are iris --help's.
 check_log "$T/man.err" "man -l shows the manual page" bash -c "grep -q '^man rc 0' '$TMP/inner.log' && grep -q 'EXIT STATUS' '$T/man.txt'"
