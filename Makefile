@@ -36,11 +36,11 @@ BIN_TO_ROOT = $(subst $(eval) ,/,$(patsubst %,..,$(subst /, ,$(BUILD)/bin)))
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN VALGRIND_BIN
 
-COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home
+COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home colour
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid dropshape populations
-# tablegen takes the sunlight's colour into sRGB by the compositor's own rule (composite.c).
-TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ) $(OBJ)/compositor/composite.o
+# tablegen takes the sunlight's colour into sRGB by the compositor's own rule (common/colour.c).
+TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_spheroid $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
                $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
                $(BIN)/test_driver_plan $(BIN)/test_driver_farm $(BIN)/test_sunlight $(BIN)/test_image_native
@@ -50,12 +50,12 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/names.sh tests/re
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/working_space.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \
                tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh tests/dropin.sh tests/tint.sh \
-               tests/install.sh tests/cache.sh tests/deb.sh
+               tests/install.sh tests/cache.sh tests/deb.sh tests/layers.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 # (longest first: tests/run.sh starts them in order, three at a time)
 CHECK_TESTS  = tests/faults.sh tests/tablegen_cli.sh tests/sunlight.sh tests/any_scene.sh tests/figures.sh tests/animation.sh \
                tests/glory_render.sh tests/gamma.sh tests/bow_report.sh tests/radiosity.sh tests/pov_warnings.sh tests/sun_transmittance.sh \
-               tests/pov_tables.sh tests/options.sh
+               tests/pov_tables.sh tests/options.sh tests/layers.sh
 
 # make render runs build/bin/iris with these variables as its options (iris --help, the
 # README's table): the block below is printed by `build/bin/iris --make-vars` and
@@ -176,11 +176,11 @@ FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-saniti
 FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase \
                driver_cmdline driver_ini sceneinfo record
 fuzz_options_SRC = tablegen/options.c tablegen/sizes.c tablegen/dropshape.c common/fail.c common/sunlight.c common/cie.c common/bands.c common/home.c
-fuzz_compositor_cli_SRC = compositor/cli.c compositor/working.c common/fail.c common/home.c
+fuzz_compositor_cli_SRC = compositor/cli.c compositor/working.c common/fail.c common/home.c common/colour.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
 fuzz_bandset_SRC = compositor/bandset.c compositor/csv.c common/bands.c common/fail.c
 fuzz_cie_SRC     = common/cie.c common/bands.c common/fail.c
-fuzz_view_SRC    = tests/view.c
+fuzz_view_SRC    = common/view.c
 fuzz_compose_SRC = compositor/compose.c compositor/csv.c common/upsample.c common/fail.c
 fuzz_phase_SRC   = compositor/phase.c compositor/csv.c common/fail.c
 fuzz_driver_cmdline_SRC = driver/args.c driver/opt.c
@@ -225,15 +225,15 @@ $(BIN)/test_glory: tests/test_glory.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
 COMPOSITOR_SRC = composite bandset csv compose phase phiset rain cli working bowview tint
-COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/compositor/image_io.o \
-                 $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o sunlight.o home.o)
+COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/common/image_io.o \
+                 $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o sunlight.o home.o colour.o)
 
 $(OBJ)/compositor/%.o: compositor/%.c compositor/*.h common/*.h | $(OBJ)/compositor
 	$(CC) $(CFLAGS) -c -o $@ $<
 $(OBJ)/compositor/main.o: compositor/main.c compositor/*.h common/*.h VERSION | $(OBJ)/compositor
 	$(CC) $(CFLAGS) -DIRIS_VERSION='"$(IRIS_VERSION)"' -c -o $@ $<
 
-$(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
+$(OBJ)/common/image_io.o: common/image_io.cpp common/image_io.h | $(OBJ)/common
 	$(CXX) $(CXXFLAGS) -c -o $@ $<
 
 # The compositor opens OpenImageIO (the plugin iris_image_io.so beside it) only when it
@@ -242,52 +242,50 @@ $(OBJ)/compositor/image_io.o: compositor/image_io.cpp compositor/image_io.h | $(
 # library OpenEXRCore and libpng, a few libraries, not OpenImageIO's 260).
 NATIVE_CFLAGS = $(shell pkg-config --cflags-only-I OpenEXR libpng16 2>/dev/null || echo -I/usr/include/OpenEXR)
 NATIVE_LIBS   = -lOpenEXRCore-3_1 -lpng16 -lz
-$(OBJ)/compositor/image_native.o: compositor/image_native.c compositor/*.h | $(OBJ)/compositor
+$(OBJ)/common/image_native.o: common/image_native.c common/*.h | $(OBJ)/common
 	$(CC) $(CFLAGS) $(NATIVE_CFLAGS) -c -o $@ $<
-COMPOSITOR_CORE = $(filter-out $(OBJ)/compositor/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/compositor/image_dl.o \
-                  $(OBJ)/compositor/image_native.o
+COMPOSITOR_CORE = $(filter-out $(OBJ)/common/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/common/image_dl.o \
+                  $(OBJ)/common/image_native.o
 # The compositor's own fopen and open wrapped (readlog.c): it lists every file it read.
 $(BIN)/compositor: $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(OBJ)/compositor/readlog.o $(BIN)/iris_image_io.so | $(BIN)
 	$(CC) $(LDFLAGS) -Wl,--wrap=fopen,--wrap=open -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o \
 	    $(OBJ)/compositor/readlog.o $(LDLIBS) -ldl $(NATIVE_LIBS)
 
-$(OBJ)/compositor/image_io.pic.o: compositor/image_io.cpp compositor/image_io.h | $(OBJ)/compositor
+$(OBJ)/common/image_io.pic.o: common/image_io.cpp common/image_io.h | $(OBJ)/common
 	$(CXX) $(CXXFLAGS) -fPIC -c -o $@ $<
 
-$(BIN)/iris_image_io.so: $(OBJ)/compositor/image_io.pic.o | $(BIN)
+$(BIN)/iris_image_io.so: $(OBJ)/common/image_io.pic.o | $(BIN)
 	$(CXX) $(LDFLAGS) -shared -o $@ $< $(OIIO_LIBS)
 
-$(BIN)/radialcut: figures/radialcut.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
-	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/radialcut.o $<
-	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/radialcut.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
+$(BIN)/radialcut: figures/radialcut.c $(OBJ)/common/image_io.o $(OBJ)/common/view.o | $(BIN)
+	@mkdir -p $(OBJ)/figures
+	$(CC) $(CFLAGS) -c -o $(OBJ)/figures/radialcut.o $<
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/figures/radialcut.o $(OBJ)/common/image_io.o $(OBJ)/common/view.o $(OIIO_LIBS) $(LDLIBS)
 
 # image_native.c against OpenImageIO: the same pixels written and read, bit for bit.
-$(BIN)/test_image_native: tests/test_image_native.c tests/*.h $(OBJ)/compositor/image_native.o $(OBJ)/compositor/image_io.o | $(BIN)
+$(BIN)/test_image_native: tests/test_image_native.c tests/*.h $(OBJ)/common/image_native.o $(OBJ)/common/image_io.o | $(BIN)
 	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/test_image_native.o $<
-	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/test_image_native.o $(OBJ)/compositor/image_native.o $(OBJ)/compositor/image_io.o $(OIIO_LIBS) $(NATIVE_LIBS) $(LDLIBS)
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/test_image_native.o $(OBJ)/common/image_native.o $(OBJ)/common/image_io.o $(OIIO_LIBS) $(NATIVE_LIBS) $(LDLIBS)
 
 # The direct sun's spectrum (common/sunlight.c) against published values, and the table set's.
-$(BIN)/test_sunlight: tests/test_sunlight.c tests/*.h $(COMMON_OBJ) $(OBJ)/compositor/composite.o | $(BIN)
-	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(COMMON_OBJ) $(OBJ)/compositor/composite.o $(LDLIBS)
+$(BIN)/test_sunlight: tests/test_sunlight.c tests/*.h $(COMMON_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(COMMON_OBJ) $(LDLIBS)
 
 # The compositor's own code without OpenImageIO, so valgrind can run it on any CPU.
 RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o phiset.o compose.o csv.o rain.o bandset.o composite.o working.o bowview.o) \
-           $(addprefix $(OBJ)/common/,upsample.o cie.o bands.o fail.o)
+           $(addprefix $(OBJ)/common/,upsample.o cie.o bands.o fail.o colour.o)
 $(BIN)/test_rain: tests/test_rain.c tests/*.h $(RAIN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(RAIN_OBJ) $(LDLIBS)
 
-# Test tools that read images (and camera views: tests/view.c).
-$(OBJ)/tests/view.o: tests/view.c tests/view.h common/*.h | $(OBJ)/tests
-	$(CC) $(CFLAGS) -c -o $@ $<
-
-$(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o | $(BIN)
+# Test tools that read images (and camera views: common/view.c).
+$(BIN)/%: tests/%.c $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $(OBJ)/compositor/$*.o $<
-	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/$*.o $(COMPOSITOR_OBJ) $(OBJ)/tests/view.o $(OIIO_LIBS) $(LDLIBS)
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/$*.o $(COMPOSITOR_OBJ) $(OBJ)/common/view.o $(OIIO_LIBS) $(LDLIBS)
 
 # driver/: iris, the render's driver (plan, cache, locks, passes, compositing). Its unit
 # tests link only the modules they test.
 DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup place cache
-DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/compositor/image_dl.o $(OBJ)/compositor/image_native.o \
+DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/common/image_dl.o $(OBJ)/common/image_native.o \
               $(OBJ)/common/fail.o $(OBJ)/common/home.o
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
 $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver

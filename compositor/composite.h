@@ -1,4 +1,5 @@
-/* composite.h — band radiances → CIE XYZ → linear sRGB, gamut mapping and encoding.
+/* composite.h — band radiances → CIE XYZ → linear sRGB (common/colour.h: the gamut
+ * mapping and the sRGB curve), and the PNG's tone curves.
  *
  * Band k's pixel value v_k is radiance for a sun of 1 in every band. Its XYZ is
  * Σ v_k · W_k, with W_k = ∫_band CMF · illuminant (cie_band_weights), so a reflector of 1
@@ -13,17 +14,7 @@
 
 #include <stddef.h>
 
-void composite_add_band(double *xyz, size_t npix, const float *src, int stride, int channel,
-                        const double weight[3]);
-
-/* inv = m⁻¹ (linear sRGB → XYZ for the scene pass). Returns 0, or -1 if m is singular. */
-int composite_invert(const double m[3][3], double inv[3][3]);
-
-/* Linear sRGB after gamut mapping; Y of the colour is xyz[1]. */
-void composite_srgb(const double m[3][3], const double xyz[3], double rgb[3]);
-
-/* sRGB transfer function (IEC 61966-2-1) of a linear value clipped to [0, 1]. */
-double composite_srgb_encode(double linear);
+#include "../common/colour.h"
 
 /* Tone curves for the PNG; the EXR stays linear. COMPOSITE_CLIP leaves the colour as it
  * is (the encoding clips each channel at 1, which turns a bright red towards yellow and

@@ -26,7 +26,7 @@
 #include "compose.h"
 #include "composite.h"
 #include "csv.h"
-#include "image_io.h"
+#include "../common/image_io.h"
 #include "phase.h"
 #include "readlog.h"
 #include "rain.h"
@@ -642,7 +642,7 @@ static int passes_add_scene(const CompositorOptions *o, const Colour *col, const
     const Image *sc = &P->scene;
     if (sc->channels < 3)
         return bad("scene pass '%s' has %d channels, not 3", o->scene, sc->channels);
-    composite_invert(col->m, inv);
+    colour_invert(col->m, inv);
     for (size_t p = 0; p < (size_t)r->w * (size_t)r->h; p++) {
         const float *v = sc->pixels + p * (size_t)sc->channels;
         for (int i = 0; i < 3; i++)
@@ -691,7 +691,7 @@ static int composite(const CompositorOptions *o, const BandSet *bands, const Col
     if (!rc && P.rain && P.tint) {
         /* the rain's light seen through the scene's tint, as the scene pass shows its own */
         double inv[3][3];
-        composite_invert(col->m, inv);
+        colour_invert(col->m, inv);
         tint_apply(r->xyz, r->w, r->h, (const double (*)[3])col->m, (const double (*)[3])inv, P.tint);
     }
     rain_grey_free(&P.grey);
@@ -1007,7 +1007,7 @@ static void exr_pixels(const CompositorOptions *o, const Colour *col, const Resu
     for (size_t p = 0; p < (size_t)res->w * (size_t)res->h; p++) {
         double rgb[3], v[3];
         filtered_xyz(&f, res, p, v);
-        composite_srgb(col->m, v, rgb);
+        colour_xyz_to_srgb(col->m, v, rgb);
         for (int c = 0; c < 3; c++)
             out->pixels[n * p + c] = (float)(gain * (o->xyz_out ? v[c] : rgb[c]));
         if (o->stokes)
@@ -1022,11 +1022,11 @@ static void png_pixels(const CompositorOptions *o, const Colour *col, const Resu
     for (size_t p = 0; p < (size_t)res->w * (size_t)res->h; p++) {
         double rgb[3], v[3];
         filtered_xyz(&f, res, p, v);
-        composite_srgb(col->m, v, rgb);
+        colour_xyz_to_srgb(col->m, v, rgb);
         double toned[3] = { gain * rgb[0], gain * rgb[1], gain * rgb[2] };
         composite_tone(o->tonemap, toned);
         for (int c = 0; c < 3; c++)
-            out->pixels[3 * p + c] = (float)composite_srgb_encode(toned[c]);
+            out->pixels[3 * p + c] = (float)colour_srgb_encode_clipped(toned[c]);
     }
 }
 
@@ -1096,12 +1096,12 @@ static int write_tables_out(const CompositorOptions *o, const BandSet *bands, co
         fputs("index,lambda_nm,lo_nm,hi_nm,X,Y,Z,r,g,b\n", f);
         for (int k = 0; k < bands->count; k++) {
             double rgb[3];
-            composite_srgb(col->m, col->xyz_w[k], rgb);
+            colour_xyz_to_srgb(col->m, col->xyz_w[k], rgb);
             double top = fmax(rgb[0], fmax(rgb[1], rgb[2]));
             fprintf(f, "%d,%g,%g,%g,%.9g,%.9g,%.9g,%.6f,%.6f,%.6f\n", k, bands->lambda_nm[k], bands->lo_nm[k],
                     bands->hi_nm[k], col->xyz_w[k][0], col->xyz_w[k][1], col->xyz_w[k][2],
-                    top > 0 ? composite_srgb_encode(rgb[0] / top) : 0, top > 0 ? composite_srgb_encode(rgb[1] / top) : 0,
-                    top > 0 ? composite_srgb_encode(rgb[2] / top) : 0);
+                    top > 0 ? colour_srgb_encode_clipped(rgb[0] / top) : 0, top > 0 ? colour_srgb_encode_clipped(rgb[1] / top) : 0,
+                    top > 0 ? colour_srgb_encode_clipped(rgb[2] / top) : 0);
         }
         if (fclose(f) != 0)
             return io_fail("cannot write '%s': %s", o->weights);

@@ -140,16 +140,6 @@ int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, siz
     return phase_parse_column(text, b, "phase", ps, err, errlen);
 }
 
-int phase_load(const char *path, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)
-{
-    char *text = csv_read_text(path, "droplet table", err, errlen);
-    if (!text)
-        return -1;
-    int rc = phase_parse(text, b, ps, err, errlen);
-    free(text);
-    return rc;
-}
-
 /* The bin holding α (0 ≤ α ≤ 180). */
 static int find_bin(const PhaseSet *ps, double a)
 {

@@ -19,7 +19,6 @@ typedef struct {
     double *c2;     /* [nbands][nbins + 1]: ∫ C1 dα from 0 */
 } PhaseSet;
 
-int phase_load(const char *droplet_csv, const BandSet *b, PhaseSet *ps, char *err, size_t errlen);
 int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, size_t errlen);
 /* The same for another column of droplet.csv: "phase_s" is the light polarized along the
  * bow (perpendicular to the scattering plane), phase = (phase_s + phase_p) / 2. */

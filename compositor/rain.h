@@ -20,7 +20,7 @@
 #include <stddef.h>
 
 #include "compose.h"
-#include "image_io.h"
+#include "../common/image_io.h"
 #include "phase.h"
 #include "phiset.h"
 

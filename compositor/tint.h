@@ -8,7 +8,7 @@
 #ifndef IRIS_TINT_H
 #define IRIS_TINT_H
 
-#include "image_io.h"
+#include "../common/image_io.h"
 
 /* A tint under TINT_MIN (green/red and blue/red within 1 % of 1 at the median) is none:
  * the passes are taken as they are, as without a tint probe. */

@@ -2,6 +2,8 @@
 #include "working.h"
 
 #include <math.h>
+
+#include "../common/colour.h"
 #include <stddef.h>
 
 int working_gamma_valid(double gamma) { return isfinite(gamma) && (gamma == WORKING_SRGB || (gamma > 0.0 && gamma < 100.0)); }
@@ -9,19 +11,10 @@ int working_gamma_valid(double gamma) { return isfinite(gamma) && (gamma == WORK
 double working_encode(double x, double gamma)
 {
     if (gamma == WORKING_SRGB) /* POV-Ray's SRGBGammaCurve, its linear part for x < 0 too */
-        return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
+        return colour_srgb_encode(x);
     if (gamma == 1.0)
         return x;
     return pow(fmax(x, 0.0), 1.0 / gamma);
-}
-
-double working_decode(double w, double gamma)
-{
-    if (gamma == WORKING_SRGB)
-        return w < 0.04045 ? w / 12.92 : pow((w + 0.055) / 1.055, 2.4);
-    if (gamma == 1.0)
-        return w;
-    return pow(fmax(w, 0.0), gamma);
 }
 
 void working_image(Image *img, double gamma)

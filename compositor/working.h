@@ -9,14 +9,12 @@
 #ifndef IRIS_WORKING_H
 #define IRIS_WORKING_H
 
-#include "image_io.h"
+#include "../common/image_io.h"
 
 #define WORKING_SRGB 0.0 /* the gamma value that names the sRGB curve */
 
 /* A linear value (what POV-Ray wrote) as the working value it came from. */
 double working_encode(double linear, double gamma);
-/* The working value's linear value, as POV-Ray writes it. */
-double working_decode(double working, double gamma);
 /* Every value of img, in place, back to the working space (nothing for gamma 1). */
 void working_image(Image *img, double gamma);
 /* Whether gamma names a curve POV-Ray has: 0 (sRGB) or a finite power > 0. */

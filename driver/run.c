@@ -16,7 +16,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "../compositor/image_io.h"
+#include "../common/image_io.h"
 #include "frame.h"
 #include "povlog.h"
 #include "setup.h"

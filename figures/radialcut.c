@@ -7,8 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "../compositor/image_io.h"
-#include "../tests/view.h"
+#include "../common/image_io.h"
+#include "../common/view.h"
 
 int main(int argc, char **argv)
 {

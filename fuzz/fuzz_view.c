@@ -1,7 +1,7 @@
 /* fuzz_view.c — libFuzzer target: the iris_view.txt parser and the camera it builds. */
 #include <stdint.h>
 
-#include "../tests/view.h"
+#include "../common/view.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "../common/bands.h"
-#include "../compositor/composite.h"
+#include "../common/colour.h"
 #include "../common/sunlight.h"
 #include "buckets.h"
 #include "../common/cie.h"
@@ -160,7 +160,7 @@ static int band_colour(const TablegenOptions *o, const BandSet *bands, Upsamplin
 
 /* The direct sun's colour at every elevation row (tables.h), as the compositor would show
  * that light: its XYZ over the bands, into linear sRGB with the band set's D65 white and
- * the compositor's gamut rule (composite_srgb). Returns 0 or exit status 2. */
+ * the compositor's gamut rule (colour_xyz_to_srgb). Returns 0 or exit status 2. */
 static int sunlight_colours(const TablegenOptions *o, const BandSet *bands, double (*rgb)[3])
 {
     CieTable cmf, d65;
@@ -193,7 +193,7 @@ static int sunlight_colours(const TablegenOptions *o, const BandSet *bands, doub
             if (sunlight_xyz(d, &o->atmosphere, (double)j / SUNLIGHT_STEPS_PER_DEG, &cmf, bands, xyz) != 0)
                 rc = bad_input("the bands reach outside the sunlight's tables (300-1070 nm)");
             else
-                composite_srgb((const double (*)[3])m, xyz, rgb[j]);
+                colour_xyz_to_srgb((const double (*)[3])m, xyz, rgb[j]);
         }
         cie_free(&d65);
         cie_free(&cmf);

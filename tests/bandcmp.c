@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "../compositor/image_io.h"
+#include "../common/image_io.h"
 
 static int by_value(const void *a, const void *b)
 {

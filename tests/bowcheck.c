@@ -40,8 +40,8 @@
 #include <string.h>
 
 #include "../compositor/cli.h"
-#include "../compositor/image_io.h"
-#include "view.h"
+#include "../common/image_io.h"
+#include "../common/view.h"
 #include "tap.h"
 
 #include "../common/maths.h"

@@ -12,7 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../compositor/image_io.h"
+#include "../common/colour.h"
+#include "../common/image_io.h"
 
 #include "../common/maths.h"
 
@@ -76,10 +77,6 @@ static double de2000(const double l1[3], const double l2[3])
     return sqrt(pow(dl / sl, 2) + pow(dc / sc, 2) + pow(dH / sh, 2) + rt * (dc / sc) * (dH / sh));
 }
 
-static double srgb_decode(double v)
-{
-    return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
-}
 
 static int hue_report(const Image *a, const Image *b)
 {
@@ -90,7 +87,7 @@ static int hue_report(const Image *a, const Image *b)
         float lin[3];
         int clip = 0;
         for (int c = 0; c < 3; c++) {
-            lin[c] = (float)srgb_decode(e[c]);
+            lin[c] = (float)colour_srgb_decode(e[c]);
             clip |= e[c] >= 254.5f / 255.0f;
         }
         clipped += clip;

@@ -33,7 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../compositor/image_io.h"
+#include "../common/image_io.h"
 #include "../common/maths.h"
 
 enum { CH_DOP = 3, CH_S0 = 4, CH_S1 = 7, CH_S2 = 10, STOKES_CH = 13 };

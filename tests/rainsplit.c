@@ -15,8 +15,8 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "../compositor/image_io.h"
-#include "view.h"
+#include "../common/image_io.h"
+#include "../common/view.h"
 
 #define NIMG 6
 

@@ -18,7 +18,7 @@
 #include "../common/cie.h"
 #include "../common/sunlight.h"
 #include "../common/maths.h"
-#include "../compositor/image_io.h"
+#include "../common/image_io.h"
 
 #ifndef IRIS_DATA_DIR
 #define IRIS_DATA_DIR "data"

@@ -11,7 +11,7 @@
 
 #include "../compositor/bandset.h"
 #include "../compositor/composite.h"
-#include "../compositor/image_io.h"
+#include "../common/image_io.h"
 #include "../common/cie.h"
 #include "tap.h"
 
@@ -303,11 +303,11 @@ static void test_gamut(void)
     double lum_err = 0;
     for (int k = 0; k < bands.count; k++) {
         double rgb[3];
-        composite_srgb(m, w[k], rgb);
+        colour_xyz_to_srgb(m, w[k], rgb);
         nonneg &= rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0;
         /* luminance of the mapped colour through the inverse of m's Y row: white has Y 1 */
         double grey[3] = { w[k][1] * white[0], w[k][1] * white[1], w[k][1] * white[2] }, g[3];
-        composite_srgb(m, grey, g);
+        colour_xyz_to_srgb(m, grey, g);
         lum_err = fmax(lum_err, fabs(g[0] - w[k][1]));
     }
     tap_ok(nonneg, "gamut mapping leaves no negative channel for any single band");

@@ -5,8 +5,8 @@
  * it does not handle (a 16-bit PNG) is NATIVE_NO, a
  * damaged file NATIVE_ERR. */
 #define _POSIX_C_SOURCE 200809L
-#include "../compositor/image_io.h"
-#include "../compositor/image_native.h"
+#include "../common/image_io.h"
+#include "../common/image_native.h"
 #include "tap.h"
 
 #include <math.h>

@@ -165,12 +165,12 @@ static void test_sun(void)
         for (int k = 0; k < b.count; k++)
             for (int c = 0; c < 3; c++)
                 xyz[c] += w[k][c] * compose_sun(&cp, k, suns[s]);
-        composite_srgb(m, xyz, rgb);
+        colour_xyz_to_srgb(m, xyz, rgb);
         for (int c = 0; c < 3; c++)
             worst = fmax(worst, fabs(rgb[c] - suns[s][c]) / suns[s][c]);
     }
     tap_ok(worst < 0.01, "compose: a sun's spectrum (white, warm, bluish, 3x white) composites back to its RGB colour (worst %.1e)", worst);
-    tap_ok(composite_invert(m, inv) == 0, "composite: the sRGB matrix inverts");
+    tap_ok(colour_invert(m, inv) == 0, "composite: the sRGB matrix inverts");
     double id = 0;
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++) {

@@ -14,7 +14,7 @@
 #include "../common/bands.h"
 #include "../common/cie.h"
 #include "../common/sunlight.h"
-#include "../compositor/composite.h"
+#include "../common/colour.h"
 #include "tap.h"
 
 #ifndef IRIS_DATA_DIR
@@ -307,7 +307,7 @@ static void table_set(const SunData *d, const CieTable *cmf, const CieTable *d65
     for (size_t i = 0; i < sizeof at / sizeof *at; i++) {
         double xyz[3], rgb[3];
         sunlight_xyz(d, &a, at[i], cmf, &bands, xyz);
-        composite_srgb(m, xyz, rgb);
+        colour_xyz_to_srgb(m, xyz, rgb);
         const double *t = rgbs[(int)lround(at[i] * per)];
         for (int c = 0; c < 3; c++)
             worst = fmax(worst, fabs(t[c] - rgb[c]) / fmax(1e-6, fmax(rgb[0], fmax(rgb[1], rgb[2]))));
@@ -319,7 +319,7 @@ static void table_set(const SunData *d, const CieTable *cmf, const CieTable *d65
     for (int j = 0; j < 90 * per; j++) {
         double e = (j + 0.5) / per, xyz[3], rgb[3];
         sunlight_xyz(d, &a, e, cmf, &bands, xyz);
-        composite_srgb(m, xyz, rgb);
+        colour_xyz_to_srgb(m, xyz, rgb);
         double y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
         double yi = 0.5 * (0.2126 * (rgbs[j][0] + rgbs[j + 1][0]) + 0.7152 * (rgbs[j][1] + rgbs[j + 1][1]) +
                            0.0722 * (rgbs[j][2] + rgbs[j + 1][2]));
