@@ -200,8 +200,8 @@ deps:
 $(OBJ)/common/%.o: common/%.c common/*.h | $(OBJ)/common
 	$(CC) $(CFLAGS) -DIRIS_BIN_TO_ROOT='"$(BIN_TO_ROOT)"' -c -o $@ $<
 
-$(OBJ)/tablegen/%.o: tablegen/%.c tablegen/*.h common/*.h | $(OBJ)/tablegen
-	$(CC) $(CFLAGS) -c -o $@ $<
+$(OBJ)/tablegen/%.o: tablegen/%.c tablegen/*.h common/*.h VERSION | $(OBJ)/tablegen
+	$(CC) $(CFLAGS) -DIRIS_VERSION='"$(IRIS_VERSION)"' -c -o $@ $<
 
 $(BIN)/tablegen: $(TABLEGEN_OBJ) $(OBJ)/tablegen/main.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -387,7 +387,7 @@ $(BUILD)/man/iris.1: $(BIN)/iris
 
 # the default table set, made by the programs installed (their key: tables.c): BUILD/tables
 install: all man
-	@$(BIN)/iris --make-tables - 15 $(CURDIR)/$(BUILD) >/dev/null
+	@$(BIN)/iris --make-tables - - $(CURDIR)/$(BUILD) >/dev/null
 	$(INSTALL) -d $(DESTDIR)$(bindir) $(DESTDIR)$(libexecdir)/iris $(SHARE_DIR)/data $(SHARE_DIR)/scenes \
 	    $(SHARE_DIR)/tables $(DESTDIR)$(mandir)/man1 $(DESTDIR)$(docdir)
 	$(INSTALL) -m 755 $(BIN)/iris $(DESTDIR)$(bindir)/iris

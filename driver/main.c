@@ -30,6 +30,7 @@
 #include "setup.h"
 #include "args.h"
 #include "cache.h"
+#include "../common/defaults.h"
 #include "place.h"
 #include "farm.h"
 #include "plan.h"
@@ -386,7 +387,7 @@ int main(int argc, char **argv)
     farm_keep_argv(argc, argv);
     if (argc > 1 && !strcmp(argv[1], "--exec"))
         return run_exec_child(argc - 2, argv + 2);
-    if (argc > 1 && !strcmp(argv[1], "--make-tables")) { /* make tables; [SCENE|- [STEP [BUILD]]] */
+    if (argc > 1 && !strcmp(argv[1], "--make-tables")) { /* make tables; [SCENE|- [STEP|- [BUILD]]] */
         const home_dirs *h = place_home();
         char err[1024], *bin = xstrdup(h->libexec), *build = argc > 4 ? xstrdup(argv[4]) : place_cache("");
         char *scene = argc > 2 && strcmp(argv[2], "-") ? path_full(argv[2]) : NULL;
@@ -395,7 +396,7 @@ int main(int argc, char **argv)
         if (tables_need_sun(scene))
             die("the tables of '%s' follow its sun (drops that are not spheres): make render makes them, for the "
                 "sun's elevation in each frame", argv[2]);
-        char *dir = tables_for(h->data, h->tables, bin, build, scene, argc > 3 ? argv[3] : "15", err, sizeof err);
+        char *dir = tables_for(h->data, h->tables, bin, build, scene, argc > 3 && strcmp(argv[3], "-") ? argv[3] : IRIS_STEP_NM_TEXT, err, sizeof err);
         if (!dir)
             die("%s", err);
         printf("%s\n", dir);

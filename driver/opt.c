@@ -4,6 +4,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "opt.h"
 
+#include "../common/defaults.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -40,7 +42,7 @@ const opt_spec opt_table[OPT_COUNT] = {
     OPT_ROW(OPT_MODE, "mode", "MODE", NULL, OPT_ENUM, 0, 0, "fast|bands", "fast", NULL, NULL,
             "fast: one grey rain pass, each band's phase function applied by the compositor; "
             "bands: one POV-Ray pass per PACK bands (the reference)"),
-    OPT_ROW(OPT_STEP, "step", "STEP", NULL, OPT_NUM, 1, 60, NULL, "15", NULL, "nm",
+    OPT_ROW(OPT_STEP, "step", "STEP", NULL, OPT_NUM, 1, 60, NULL, IRIS_STEP_NM_TEXT, NULL, "nm",
             "the bands' spacing, nm"),
     OPT_ROW(OPT_PACK, "pack", "PACK", NULL, OPT_INT, 1, 3, NULL, "3", NULL, "bands per pass",
             "bands per POV-Ray pass in MODE=bands"),

@@ -22,7 +22,7 @@ static plan_pass *pass_add(plan_frame *fr, const char *name, const char *label, 
     ps->w = w;
     ps->h = h;
     ps->aa = aa;
-    char *k = xprintf("Declare=Iris__Pass_Kind=%d", (int)kind);
+    char *k = xprintf("Declare=%s=%d", IRIS_SDL_PASS_KIND, (int)kind);
     args_push(&ps->opts, k);
     free(k);
     return ps;

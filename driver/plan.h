@@ -12,12 +12,16 @@
 #ifndef IRIS_PLAN_H
 #define IRIS_PLAN_H
 
+#include "../common/passes.h"
 #include "args.h"
 #include "record.h"
 #include "sceneinfo.h"
 
 /* iris.inc's Iris__Pass_Kind */
-typedef enum { KIND_SCENE = 0, KIND_GREY = 1, KIND_BANDS = 2, KIND_BASE = 3, KIND_LIGHT = 4 } pass_kind;
+typedef enum {
+    KIND_SCENE = IRIS_KIND_SCENE, KIND_GREY = IRIS_KIND_GREY, KIND_BANDS = IRIS_KIND_BANDS, KIND_BASE = IRIS_KIND_BASE,
+    KIND_LIGHT = IRIS_KIND_LIGHT
+} pass_kind; /* common/passes.h */
 
 enum { IF_WATER = 1, IF_POLARIZER = 2, IF_RAIN = 4, IF_NONLINEAR = 8 };
 

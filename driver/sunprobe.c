@@ -51,7 +51,7 @@ static int run_pov(const plan *p, const char *dir, int f)
     ps.w = ps.h = 1;
     args_push(&a, "povray");
     plan_pov_argv(p, &ps, "in", "probe.exr", &a);
-    args_push(&a, "Declare=Iris__Pass_Kind=0");
+    list_pushf(&a, "Declare=%s=%d", IRIS_SDL_PASS_KIND, IRIS_KIND_SCENE);
     args_push(&a, "Declare=Iris__Write_Info=1");
     if (f >= 0)
         plan_frame_opts(p, f, &a);

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "../common/defaults.h"
 #include "../common/fail.h"
 #include "record.h"
 #include "util.h"
@@ -294,7 +295,7 @@ static char *tables_make(const char *data, const char *shipped, const char *bin,
         what = xprintf("tables for %s", base);
         free(key);
         free(base);
-    } else if (!strcmp(step, "15")) {
+    } else if (!strcmp(step, IRIS_STEP_NM_TEXT)) {
         is_default = 1;
         dir = xprintf("%s/tables", build);
         what = xstrdup("default tables");

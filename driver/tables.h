@@ -8,7 +8,7 @@
  * # are comments), e.g. scenes/fogbow.tables; its set is BUILD/tables-KEY-stepSTEP (KEY:
  * tables_scene_key). Any other scene gets the default set: BUILD/tables, or
  * BUILD/tables-stepSTEP for another band spacing. Every set includes the rain curtain
- * (raingen). make tables asks the same (iris --make-tables [SCENE|- [STEP [BUILD]]], which prints the set's folder). */
+ * (raingen). make tables asks the same (iris --make-tables [SCENE|- [STEP|- [BUILD]]], which prints the set's folder). */
 #ifndef IRIS_TABLES_H
 #define IRIS_TABLES_H
 

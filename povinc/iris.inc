@@ -435,7 +435,7 @@ Iris__Check_Names()
 
 // The table format this file reads (tablegen's IRIS_TABLE_FORMAT): tables written by an
 // older or newer tablegen are refused rather than misread.
-#declare Iris__Table_Format = 5;
+#declare Iris__Table_Format = 6;
 #ifndef (Iris_Table_Format)
   #error "iris.inc: iris_bands.inc has no Iris_Table_Format: tables from an old tablegen, run make tables"
 #end
@@ -608,12 +608,8 @@ Iris__Check_Names()
 #end
 
 // ---- which pass this render is ------------------------------------------------------
-#declare Iris__Kind_Preview = -1;
-#declare Iris__Kind_Scene = 0;
-#declare Iris__Kind_Grey = 1;
-#declare Iris__Kind_Bands = 2;
-#declare Iris__Kind_Base = 3;
-#declare Iris__Kind_Light = 4;
+// The kinds, Iris__Kind_Scene..., are iris_bands.inc's (tablegen writes them from the C
+// header iris reads them from: common/passes.h).
 #ifndef (Iris__Pass_Kind)
   #ifdef (Iris__Pass) #declare Iris__Pass_Kind = Iris__Kind_Bands;
   #else #declare Iris__Pass_Kind = Iris__Kind_Preview;
@@ -621,12 +617,16 @@ Iris__Check_Names()
 #end
 #if (Iris__Pass_Kind != Iris__Kind_Preview & Iris__Pass_Kind != Iris__Kind_Scene & Iris__Pass_Kind != Iris__Kind_Grey &
      Iris__Pass_Kind != Iris__Kind_Bands & Iris__Pass_Kind != Iris__Kind_Base & Iris__Pass_Kind != Iris__Kind_Light)
-  #error concat("iris.inc: Iris__Pass_Kind=", str(Iris__Pass_Kind, 0, -1),
-                " is not 0 (scene), 1 (grey), 2 (bands), 3 (base) or 4 (light)")
+  #error concat("iris.inc: Iris__Pass_Kind=", str(Iris__Pass_Kind, 0, -1), " is not ",
+                str(Iris__Kind_Scene, 0, 0), " (scene), ", str(Iris__Kind_Grey, 0, 0), " (grey), ",
+                str(Iris__Kind_Bands, 0, 0), " (bands), ", str(Iris__Kind_Base, 0, 0), " (base) or ",
+                str(Iris__Kind_Light, 0, 0), " (light)")
 #end
 #declare Iris_Channel_Band = array[3];
 #if (Iris__Pass_Kind = Iris__Kind_Bands)
-  #ifndef (Iris__Pass) #error "iris.inc: a bands pass (Iris__Pass_Kind=2) needs Declare=Iris__Pass=K" #end
+  #ifndef (Iris__Pass)
+    #error concat("iris.inc: a bands pass (Iris__Pass_Kind=", str(Iris__Kind_Bands, 0, 0), ") needs Declare=Iris__Pass=K")
+  #end
   #ifndef (Iris__Pass_Bands) #declare Iris__Pass_Bands = 3; #end
   #if (Iris__Pass < 0 | Iris__Pass >= Iris_Band_Count | Iris__Pass != int(Iris__Pass))
     #error concat("iris.inc: Iris__Pass=", str(Iris__Pass, 0, -1), " is not a band index 0..",

@@ -1,6 +1,7 @@
 /* options.c — getopt_long parsing and range checks for every tablegen option. */
 #define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include "options.h"
+#include "../common/defaults.h"
 #include "../common/fail.h"
 #include "../common/home.h"
 
@@ -18,7 +19,7 @@ void options_defaults(TablegenOptions *o)
     memset(o, 0, sizeof *o);
     o->lambda_min_nm = 400.0;
     o->lambda_max_nm = 700.0;
-    o->step_nm = 15.0;
+    o->step_nm = IRIS_STEP_NM;
     o->rays = 400000;
     o->seed = 1;
     o->out_dir = "build/tables";
@@ -48,7 +49,7 @@ void options_usage(FILE *f)
           "\n"
           "  --lambda-min NM     first band centre, nm (400)\n"
           "  --lambda-max NM     last band centre at most, nm (700)\n"
-          "  --step NM           band spacing and width, nm (15)\n"
+          "  --step NM           band spacing and width, nm (" IRIS_STEP_NM_TEXT ")\n"
           "  --band NM           one band only, centred at NM (width --step)\n"
           "  --rays N            rays per band, 1..1e10 (400000)\n"
           "  --seed S            jitter seed, unsigned integer (1)\n"

@@ -1,6 +1,7 @@
 /* tables.c — turns traced bands into droplet.csv, bands.csv, df3 maps and POV-Ray includes. */
 #include "tables.h"
 
+#include "../common/passes.h"
 #include "../common/fresnel.h"
 #include "../common/water.h"
 
@@ -665,6 +666,10 @@ static int write_master_inc(FILE *f, const TableSet *s)
     fprintf(f, "#declare Iris_Rays_Per_Band = %llu;\n", (unsigned long long)s->rays);
     fprintf(f, "#declare Iris_Seed = %llu;\n", (unsigned long long)s->seed);
     fprintf(f, "#declare Iris_Max_Internal_Reflections = %d;\n", s->max_k);
+    fputs("// The pass kinds iris gives (Declare=" IRIS_SDL_PASS_KIND "=K: common/passes.h).\n", f);
+#define IRIS_KIND_DECLARE_(name, k, sdl) fprintf(f, "#declare " IRIS_SDL_KIND_PREFIX sdl " = %d;\n", k);
+    IRIS_PASS_KINDS(IRIS_KIND_DECLARE_)
+#undef IRIS_KIND_DECLARE_
     if (write_model(f, s) != 0)
         return -1;
     write_array(f, "Iris_Band_Lambda", n, s->bands->lambda_nm);

@@ -26,8 +26,10 @@
 #include "../common/upsample.h"
 #include "wave.h"
 
-#define IRIS_VERSION "0.2.0"
-#define IRIS_TABLE_FORMAT 5 /* bump when an include's declarations change meaning */
+#ifndef IRIS_VERSION
+#define IRIS_VERSION "unknown" /* the Makefile gives VERSION's */
+#endif
+#define IRIS_TABLE_FORMAT 6 /* bump when an include's declarations change meaning */
 
 typedef struct {
     int bow1_bin, bow2_bin;   /* peaks of the k = 1 and k = 2 columns */

@@ -96,14 +96,15 @@ check "... and both images equal one made alone" bash -c "$(declare -f same); OU
 # going back to the old options makes their tables again instead of taking the new ones.
 mkdir -p "$TMP/bin8" "$TMP/t8"
 ln -s "$BIN/tablegen" "$TMP/bin8/tablegen"
-cp "$BIN/iris" "$TMP/bin8/iris" # iris takes tablegen and raingen from its own folder
+cp "$BIN/iris" "$TMP/bin8/iris" # iris takes tablegen and raingen from its own folder (IRIS_HOME: the rest)
 printf '#!/bin/sh\nexit 1\n' >"$TMP/bin8/raingen"
 chmod +x "$TMP/bin8/raingen"
 cp "$TMP/s/f.pov" "$TMP/t8/g.pov"
 echo "--rays 20000" >"$TMP/t8/g.tables"
 d8=$("$BIN/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" 2>/dev/null)
 echo "--rays 30000" >"$TMP/t8/g.tables"
-"$TMP/bin8/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
+IRIS_HOME="$ROOT" "$TMP/bin8/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" >"$TMP/t8/halfway.log" 2>&1
+check_log "$TMP/t8/halfway.log" "the rebuild with a raingen that fails stops after tablegen, saying so" grep -q 'raingen failed' "$TMP/t8/halfway.log"
 echo "--rays 20000" >"$TMP/t8/g.tables"
 "$BIN/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
 check "a table rebuild stopped halfway, the options put back: their own tables again ($(grep -o 'Iris_Rays_Per_Band = [0-9]*' "$d8/iris_bands.inc"))" \

@@ -282,7 +282,7 @@ exec "$BIN/compositor" "\$@"
 SH
 chmod +x "$TMP/fakebin/compositor"
 rm -rf "$TMP/nowrite"
-BIN="$TMP/fakebin" OUT="$TMP/nowrite" BANDS="$TMP/nowrite-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 32 24 >"$TMP/nowrite.log" 2>&1
+IRIS_HOME="$ROOT" BIN="$TMP/fakebin" OUT="$TMP/nowrite" BANDS="$TMP/nowrite-bands" AA=0 "$RD" "$ROOT/scenes/meadow.pov" 32 24 >"$TMP/nowrite.log" 2>&1
 rc=$?
 check "a compositor that writes nothing: iris fails (exit $rc), never says it wrote, its last line says why ($(tail -1 "$TMP/nowrite.log" | cut -c1-100))" \
     bash -c "test $rc -ne 0 && ! grep -q 'wrote' '$TMP/nowrite.log' && tail -1 '$TMP/nowrite.log' | grep -q 'is not a whole image'"
