@@ -11,7 +11,7 @@
 #   scripts/corpus.sh --report           the table again from what build/corpus/work/ holds
 #   scripts/corpus.sh --rejudge NAME     NAME's warnings judged again (then --report)
 # Environment: EXAMPLES (/usr/share/doc/povray/examples), CORPUS_JOBS (2: scenes at a time),
-# LIMIT (20 s), README=1 (write the table into README.md between its markers).
+# LIMIT (20 s), README=1 (write the table into docs/corpus.md between its markers).
 # Writes build/corpus/: povray_times.tsv (plain POV-Ray's time per scene, keyed by the
 # scene's content: reruns skip the measurement), corpus.tsv, corpus.md, and per scene its
 # wrapper, logs and images under work/.
@@ -684,6 +684,7 @@ echo "corpus: build/corpus/corpus.tsv, build/corpus/corpus.md"
 
 if [ "${README:-0}" = 1 ]; then
     awk -v f="$OUTD/corpus.md" '/<!-- BEGIN corpus -->/ { print; while ((getline l < f) > 0) print l; skip = 1; next }
-        /<!-- END corpus -->/ { skip = 0 } !skip' "$ROOT/README.md" >"$OUTD/README.new" && mv "$OUTD/README.new" "$ROOT/README.md"
-    echo "corpus: README.md's table written"
+        /<!-- END corpus -->/ { skip = 0 } !skip' "$ROOT/docs/corpus.md" >"$OUTD/corpus_doc.new" &&
+        mv "$OUTD/corpus_doc.new" "$ROOT/docs/corpus.md"
+    echo "corpus: docs/corpus.md's table written"
 fi
