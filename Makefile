@@ -399,7 +399,10 @@ install: all man
 	$(INSTALL) -m 644 scenes/*.pov scenes/*.tables $(SHARE_DIR)/scenes/
 	$(INSTALL) -m 644 $(BUILD)/tables/* $(BUILD)/tables/.tables-key $(SHARE_DIR)/tables/
 	gzip -9n < $(BUILD)/man/iris.1 > $(DESTDIR)$(mandir)/man1/iris.1.gz
+	$(INSTALL) -d $(DESTDIR)$(docdir)/docs/figures
 	$(INSTALL) -m 644 README.md $(DESTDIR)$(docdir)/
+	$(INSTALL) -m 644 docs/*.md docs/*.png $(DESTDIR)$(docdir)/docs/
+	$(INSTALL) -m 644 docs/figures/*.png $(DESTDIR)$(docdir)/docs/figures/
 
 uninstall:
 	rm -f $(DESTDIR)$(bindir)/iris $(DESTDIR)$(mandir)/man1/iris.1.gz

@@ -66,7 +66,7 @@ COPY
 date=$(git log -1 --format=%aD 2>/dev/null || date -R)
 printf 'iris (%s) unstable; urgency=medium\n\n  * Release %s.\n\n -- %s  %s\n' \
     "$version" "$version" "$maint" "$date" | gzip -9n > "$doc/changelog.gz"
-gzip -9n "$doc/README.md"
+gzip -9n "$doc/README.md" "$doc"/docs/*.md # Debian's documentation, compressed
 
 # the libraries the programs link (dpkg-shlibdeps reads a debian/control: a minimal one)
 sd=$work/shlibs
