@@ -129,7 +129,13 @@ static int load_colour(const CompositorOptions *o, const BandSet *bands, Colour 
         rc = direct_sun(o, &cmf, bands, &illum, col, err, sizeof err);
     } else if (strcmp(o->illuminant, "d65") == 0 || strcmp(o->illuminant, "D65") == 0) {
         rc = cie_load(&illum, o->d65_path, 1, err, sizeof err);
-        snprintf(col->illum_name, sizeof col->illum_name, "CIE D65 (%s)", o->d65_path);
+        /* Iris's own table by its name in the data folder: no image holds a folder's path */
+        const char *data = home_data(), *own = o->d65_path;
+        size_t dn = strlen(data);
+        if (!strncmp(own, data, dn) && own[dn] == '/')
+            snprintf(col->illum_name, sizeof col->illum_name, "CIE D65 (Iris's data/%s)", own + dn + 1);
+        else
+            snprintf(col->illum_name, sizeof col->illum_name, "CIE D65 (%s)", own);
     } else if (strcmp(o->illuminant, "e") == 0 || strcmp(o->illuminant, "E") == 0) {
         rc = cie_illuminant_e(&illum, &cmf);
         snprintf(err, sizeof err, "out of memory");

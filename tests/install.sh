@@ -83,9 +83,12 @@ check "iris --library-path names the moved tree's iris.inc and tables ($(tr '\n'
 check_log "$T/plain.log" "plain povray renders the scene with those lines (iris.inc's RGB rain)" \
     bash -c "grep -q '^plain rc 0' '$TMP/inner.log' && test -s '$T/plain.png'"
 for f in "$T/scene.exr" "$T/scene.png"; do
-    meta=$(oiiotool --info -v "$f" 2>/dev/null)
+    m=$TMP/$(basename "$f").meta
+    oiiotool --info -v "$f" >"$m" 2>&1
     check "$(basename "$f") says how it was made: iris's version, the tables' key and options, POV-Ray's version" \
-        bash -c "grep -q 'iris:version: \"$(cat "$ROOT/VERSION")\"' <<<'$meta' && grep -q 'iris:tables: \"tablegen [0-9a-f]*, raingen [0-9a-f]*, data [0-9a-f]*\"' <<<'$meta' && grep -q 'iris:tables_options: \".*--step 15' <<<'$meta' && grep -q 'iris:povray: \"POV-Ray 3\.7' <<<'$meta'"
+        bash -c "grep -q 'iris:version: \"$(cat "$ROOT/VERSION")\"' '$m' && grep -q 'iris:tables: \"tablegen [0-9a-f]*, raingen [0-9a-f]*, data [0-9a-f]*\"' '$m' && grep -q 'iris:tables_options: \".*--step 15' '$m' && grep -q 'iris:povray: \"POV-Ray 3\.7' '$m'"
+    check "... and names Iris's own D65 by its name, no folder ($(grep -o 'iris:illuminant: .*' "$m"))" \
+        grep -q "iris:illuminant: \"CIE D65 (Iris's data/cie_d65_1nm.csv)\"" "$m"
 done
 
 check_log "$T/home_ok.log" "IRIS_HOME naming the moved share/iris renders too" bash -c "grep -q '^home_ok rc 0' '$TMP/inner.log' && test -s '$T/home_ok.png'"
