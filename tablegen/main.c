@@ -541,6 +541,9 @@ int main(int argc, char **argv)
     case OPTIONS_VERSION:
         printf("tablegen (Iris) %s, table format %d\n", IRIS_VERSION, IRIS_TABLE_FORMAT);
         return 0;
+    case OPTIONS_DOC:
+        options_doc_table(stdout);
+        return 0;
     case OPTIONS_BAD:
         return bad_input(err);
     }

@@ -6,6 +6,7 @@
 #include "../common/home.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -13,6 +14,15 @@
 #include <string.h>
 
 
+
+/* Defaults that hang on other options (the model, the distribution), written once here and
+ * shown by --help and the doc table through IRIS_STR. */
+#define TG_WAVE_BUCKET_DEG 0.02
+#define TG_WAVE_COARSE 25
+#define TG_GAMMA_WIDTH 0.1
+#define TG_LOGNORMAL_WIDTH 0.3
+#define TG_MP_RMIN_UM 50
+#define TG_MP_RMAX_UM 2000
 
 void options_defaults(TablegenOptions *o)
 {
@@ -42,107 +52,6 @@ void options_defaults(TablegenOptions *o)
     sunlight_defaults(&o->atmosphere);
 }
 
-void options_usage(FILE *f)
-{
-    fputs("usage: tablegen [options]\n"
-          "Writes spectral droplet phase-function tables (CSV, POV-Ray includes, df3 maps).\n"
-          "\n"
-          "  --lambda-min NM     first band centre, nm (400)\n"
-          "  --lambda-max NM     last band centre at most, nm (700)\n"
-          "  --step NM           band spacing and width, nm (" IRIS_STEP_NM_TEXT ")\n"
-          "  --band NM           one band only, centred at NM (width --step)\n"
-          "  --rays N            rays per band, 1..1e10 (400000)\n"
-          "  --seed S            jitter seed, unsigned integer (1)\n"
-          "  --out DIR           output folder (build/tables)\n"
-          "  --orders K          internal reflections tabulated one by one, 2..64 (8);\n"
-          "                      higher orders are traced too and summed in 'tail'\n"
-          "  --bucket-deg D      bin width across the bows 125-145 deg, degrees (0.05)\n"
-          "  --coarse-factor C   bins elsewhere are C times wider (10)\n"
-          "  --threads T         worker threads, 1..256 (one per core)\n"
-          "  --cie FILE          CIE CMF table bounding the bands (DATA/cie1931_2deg_1nm.csv)\n"
-          "  --illuminant FILE   illuminant for the RGB -> spectrum bases (DATA/cie_d65_1nm.csv)\n"
-          "                      (DATA: Iris's data folder, `iris --library-path` names it)\n"
-          "  --noise M           write nothing; estimate the primary-peak noise over M seeds\n"
-          "  --ray-paths N       write nothing else; ray_paths.csv (N rays per order through\n"
-          "                      the middle band's drop) and ray_angles.csv, for figures\n"
-          "  --order-polarization  write nothing else; droplet_orders.csv (each order's phase\n"
-          "                      in s and p, every band and bin) and descartes.csv (each\n"
-          "                      order's Descartes ray and its Fresnel polarization), for figures\n"
-          "  --model M           geometric (default: ray optics, any drop size), mie (Lorenz-Mie,\n"
-          "                      exact for spheres) or airy (Airy's theory near the bows, ray\n"
-          "                      optics elsewhere, Fraunhofer diffraction; within 0.05 deg of Mie\n                      for r >= 0.25 mm, 0.15 deg at 0.1 mm)\n"
-          "  --radius UM         drop radius, um (mie, airy): the radius (single), effective\n"
-          "                      radius (gamma) or median radius (lognormal)\n"
-          "  --sizes D           single (default), gamma, lognormal or marshall-palmer\n"
-          "  --width W           gamma: effective variance (0.1); lognormal: sigma of ln r (0.3)\n"
-          "  --rain-rate R       marshall-palmer: rain rate, mm/h\n"
-          "  --radius-min UM, --radius-max UM   radii averaged over (from the distribution;\n"
-          "                      marshall-palmer: 50..2000)\n"
-          "  --radii N           radius quadrature points for distributions, 2..1000 (32; for\n"
-          "                      drops up to x = 2000, enough that neighbouring radii differ by\n"
-          "                      at most 1.5 in size parameter, up to 400)\n"
-          "  --mie-max-radius UM distributions, --model mie: larger drops use Airy + diffraction (500)\n"
-          "  --nodes-per-ripple Q  wave-optics angular quadrature density, 1..32 (3)\n"
-          "                      Wave models default to --bucket-deg 0.02 --coarse-factor 25 with\n"
-          "                      the fine region 115-165 deg.\n"
-          "  --fine LO:HI,...    more fine bins (--bucket-deg wide), in deg of scattering angle\n"
-          "                      (0 forward, 180 back), e.g. 0:8,172:180 for a corona and a glory;\n"
-          "                      the grey pass then measures angles from the first range's middle.\n"
-          "                      Without it, Mie drops of 15 um or less get 0:F and 180-F:180,\n"
-          "                      F = 80 deg / radius_um within 5..20 deg\n"
-          "  --lambda-samples N  wave models: each band's table is the mean over N wavelengths\n"
-          "                      spread evenly across the band (flat weight), 1..256, or auto\n"
-          "                      (default): where there are fine bins at 0 or 180 deg and the\n"
-          "                      drops are 50 um or less, enough to follow Mie's ripple (40 per\n"
-          "                      unit of size parameter across the band for one drop size, 8 for\n"
-          "                      a distribution; at most 256), else 1\n"
-          "  --sun-deg D         the sun's apparent diameter, deg: tables seen under its disc\n"
-          "                      (0 = a point sun, the default; the real sun is 0.53)\n"
-          "  --shape S           sphere (default), spheroid or beard-chuang: falling drops flattened by\n"
-          "                      the air, their axis vertical; geometric optics (a 3-D vector ray\n"
-          "                      trace). Their tables depend on where the light goes around the sun's\n"
-          "                      direction: droplet_phi.csv holds p(theta, phi), droplet.csv its mean\n"
-          "                      over phi; fine bins over 115-165 deg, as wave models have (the bows\n"
-          "                      move). beard-chuang: each drop size's equilibrium outline (Beard &\n"
-          "                      Chuang 1987; its cosine series, Chuang & Beard 1990 Table 1), up to\n"
-          "                      5.5 mm diameter; needs drop sizes (--radius, --sizes)\n"
-          "  --axis-ratio A      spheroid: vertical over horizontal semi-axis, 0.5..1; or\n"
-          "                      A1:F1,A2:F2,... a mixture of populations (A = 1: spheres), F each\n"
-          "                      one's share of the scattering cross-section, adding up to 1 (two\n"
-          "                      populations make a twinned bow); or beard-chuang: each drop size's\n"
-          "                      axis ratio from the fit to Beard & Chuang's shapes, 1.0048 +\n"
-          "                      5.7e-4 D - 2.628e-2 D^2 + 3.682e-3 D^3 - 1.677e-4 D^4 (D the\n"
-          "                      equal-volume diameter in mm, 1..7 mm; Brandes et al. 2002), 1 for\n"
-          "                      small drops; needs drop sizes\n"
-          "                      Drop sizes with spheroids (--radius, --sizes gamma, lognormal or\n"
-          "                      marshall-palmer, --radii, default 16): each radius is traced with\n"
-          "                      its own shape, weighted by number times shadow; small drops\n"
-          "                      (spheres) are one population; at most 64 radii. A table of P\n"
-          "                      populations is traced with min(P, 3) x --rays rays, shared out by\n"
-          "                      weight\n"
-          "  --sun-elevation-deg E  the sun above the horizon, -89..89 deg (0); a spheroid's tables\n"
-          "                      depend on it, a sphere's do not\n"
-          "  --cant-deg C        spheroid: drops wobble, each horizontal component of the axis's\n"
-          "                      tilt Gaussian with this standard deviation, 0..60 deg (0)\n"
-          "The direct sun's light at every elevation (iris.inc's Iris_Sunlight, iris's\n"
-          "ILLUMINANT=sun; Bird & Riordan's SPECTRL2 transmittance, Kasten & Young's air mass),\n"
-          "written into iris_bands.inc and atmosphere.csv; the defaults are ASTM G-173's air:\n"
-          "  --turbidity B       Angstrom's beta, the aerosol's optical depth at 1 um, 0..2\n"
-          "                      (0.0381: 0.084 at 500 nm; clean air 0.02, hazy 0.2)\n"
-          "  --angstrom A        Angstrom's exponent alpha, 0..4 (1.14: rural aerosol)\n"
-          "  --ozone CM          the ozone column, atm-cm, 0..1 (0.3438)\n"
-          "  --water-vapour CM   precipitable water, cm, 0..10 (1.4164)\n"
-          "  --altitude KM       the observer's height above sea level, 0..11 km (0)\n"
-          "  --sunlight-spectra E1,E2,...  write only sunlight_spectra.csv: the direct sun's\n"
-          "                      spectrum, W m-2 nm-1, for up to 8 elevations in 0..90 deg\n"
-          "  --quiet             no summary on stdout\n"
-          "  --stats             the summary as one line of name=value pairs (bands, rays, paths,\n"
-          "                      seconds, model, mie_drops, airy_drops), for scripts\n"
-          "  --help, --version\n"
-          "Exit status: 0 done, 1 write failure, 2 bad input.\n",
-          f);
-}
-
 #define fail(err, errlen, ...) fail_with(OPTIONS_BAD, err, errlen, __VA_ARGS__)
 
 /* A finite number filling the whole argument. */
@@ -164,54 +73,179 @@ enum { O_LMIN = 256, O_LMAX, O_STEP, O_BAND, O_RAYS, O_SEED, O_OUT, O_ORDERS,
        O_BUCKET, O_COARSE, O_THREADS, O_CIE, O_ILLUM, O_NOISE, O_PATHS, O_ORDERPOL, O_QUIET, O_STATS, O_HELP, O_VERSION,
        O_MODEL, O_RADIUS, O_SIZES, O_WIDTH, O_RATE, O_RMIN, O_RMAX, O_RADII, O_MIEMAX, O_NPR, O_SUN,
        O_FINE, O_LSAMPLES, O_SHAPE, O_AXIS, O_ELEV, O_CANT, O_TURB, O_ANGSTROM, O_OZONE, O_WATER, O_ALT,
-       O_SPECTRA };
+       O_SPECTRA, O_DOC };
 
-static const struct option long_opts[] = {
-    { "lambda-min", required_argument, NULL, O_LMIN },
-    { "lambda-max", required_argument, NULL, O_LMAX },
-    { "step", required_argument, NULL, O_STEP },
-    { "band", required_argument, NULL, O_BAND },
-    { "rays", required_argument, NULL, O_RAYS },
-    { "seed", required_argument, NULL, O_SEED },
-    { "out", required_argument, NULL, O_OUT },
-    { "orders", required_argument, NULL, O_ORDERS },
-    { "bucket-deg", required_argument, NULL, O_BUCKET },
-    { "coarse-factor", required_argument, NULL, O_COARSE },
-    { "threads", required_argument, NULL, O_THREADS },
-    { "cie", required_argument, NULL, O_CIE },
-    { "illuminant", required_argument, NULL, O_ILLUM },
-    { "noise", required_argument, NULL, O_NOISE },
-    { "ray-paths", required_argument, NULL, O_PATHS },
-    { "order-polarization", no_argument, NULL, O_ORDERPOL },
-    { "quiet", no_argument, NULL, O_QUIET },
-    { "stats", no_argument, NULL, O_STATS },
-    { "model", required_argument, NULL, O_MODEL },
-    { "radius", required_argument, NULL, O_RADIUS },
-    { "sizes", required_argument, NULL, O_SIZES },
-    { "width", required_argument, NULL, O_WIDTH },
-    { "rain-rate", required_argument, NULL, O_RATE },
-    { "radius-min", required_argument, NULL, O_RMIN },
-    { "radius-max", required_argument, NULL, O_RMAX },
-    { "radii", required_argument, NULL, O_RADII },
-    { "mie-max-radius", required_argument, NULL, O_MIEMAX },
-    { "nodes-per-ripple", required_argument, NULL, O_NPR },
-    { "sun-deg", required_argument, NULL, O_SUN },
-    { "fine", required_argument, NULL, O_FINE },
-    { "lambda-samples", required_argument, NULL, O_LSAMPLES },
-    { "shape", required_argument, NULL, O_SHAPE },
-    { "axis-ratio", required_argument, NULL, O_AXIS },
-    { "sun-elevation-deg", required_argument, NULL, O_ELEV },
-    { "cant-deg", required_argument, NULL, O_CANT },
-    { "turbidity", required_argument, NULL, O_TURB },
-    { "angstrom", required_argument, NULL, O_ANGSTROM },
-    { "ozone", required_argument, NULL, O_OZONE },
-    { "water-vapour", required_argument, NULL, O_WATER },
-    { "altitude", required_argument, NULL, O_ALT },
-    { "sunlight-spectra", required_argument, NULL, O_SPECTRA },
-    { "help", no_argument, NULL, O_HELP },
-    { "version", no_argument, NULL, O_VERSION },
-    { NULL, 0, NULL, 0 },
+/* ---- the option table: the parser's long options, --help and docs/tablegen.md's table ---- */
+
+typedef enum { T_NONE, T_REAL, T_INT, T_U64, T_STR, T_ENUM } opt_kind;
+
+#define AT(field) offsetof(TablegenOptions, field)
+typedef struct {
+    int code;
+    const char *name, *arg;  /* "--rays N": "rays", "N"; arg NULL: a flag */
+    opt_kind kind;           /* how its default is read from options_defaults' values */
+    size_t at;               /* where (T_ENUM: an int indexing names) */
+    const char *const *names;
+    const char *note;        /* after the default read (or alone, T_NONE), or NULL */
+    const char *help;        /* one paragraph; --help wraps it */
+    const char *head;        /* a paragraph before this row, or NULL */
+} tg_opt;
+
+static const tg_opt tg_opts[] = {
+    { O_LMIN, "lambda-min", "NM", T_REAL, AT(lambda_min_nm), NULL, NULL, "the first band's centre, nm", NULL },
+    { O_LMAX, "lambda-max", "NM", T_REAL, AT(lambda_max_nm), NULL, NULL, "the last band's centre at most, nm", NULL },
+    { O_STEP, "step", "NM", T_REAL, AT(step_nm), NULL, NULL, "the bands' spacing and width, nm: each band spans its centre +- step/2", NULL },
+    { O_BAND, "band", "NM", T_NONE, 0, NULL, NULL, "one band only, centred at NM, width --step (the same bytes as that band in a full set)", NULL },
+    { O_RAYS, "rays", "N", T_U64, AT(rays), NULL, NULL, "rays per band, 1..1e10, stratified in area over the drop's cross-section", NULL },
+    { O_SEED, "seed", "S", T_U64, AT(seed), NULL, NULL, "the jitter's seed, an unsigned integer: the same options and seed give byte-identical files", NULL },
+    { O_OUT, "out", "DIR", T_STR, AT(out_dir), NULL, NULL, "the output folder (made if missing; written whole or not at all)", NULL },
+    { O_ORDERS, "orders", "K", T_INT, AT(max_k), NULL, NULL, "internal reflections tabulated one by one, 2..64; higher orders are traced too and summed in 'tail'", NULL },
+    { O_BUCKET, "bucket-deg", "D", T_REAL, AT(bucket_deg), NULL, "; " IRIS_STR(TG_WAVE_BUCKET_DEG) " for wave models", "the bins' width across the bows (125-145 deg of scattering angle; 115-165 for wave models and shapes), deg", NULL },
+    { O_COARSE, "coarse-factor", "C", T_INT, AT(coarse_factor), NULL, "; " IRIS_STR(TG_WAVE_COARSE) " for wave models", "bins elsewhere are C times wider, 1..100", NULL },
+    { O_THREADS, "threads", "T", T_NONE, 0, NULL, "one per core", "worker threads, 1..256 (the bands are traced in parallel)", NULL },
+    { O_CIE, "cie", "FILE", T_NONE, 0, NULL, "DATA/cie1931_2deg_1nm.csv", "the CIE 1931 table; the bands lie inside its wavelengths (DATA: Iris's data folder, which iris --library-path's first line holds)", NULL },
+    { O_ILLUM, "illuminant", "FILE", T_NONE, 0, NULL, "DATA/cie_d65_1nm.csv", "the illuminant the RGB -> spectrum bases are fitted under", NULL },
+    { O_NOISE, "noise", "M", T_NONE, 0, NULL, NULL, "write nothing; print the primary peak's noise over M seeds, 2..1000", NULL },
+    { O_PATHS, "ray-paths", "N", T_NONE, 0, NULL, NULL, "write only ray_paths.csv (N rays per order through the middle band's drop) and ray_angles.csv, for figures 1 and 2", NULL },
+    { O_ORDERPOL, "order-polarization", NULL, T_NONE, 0, NULL, NULL, "write only droplet_orders.csv (each order's phase in s and p, every band and bin) and descartes.csv (each order's Descartes ray and its Fresnel polarization), for figure 9", NULL },
+    { O_MODEL, "model", "M", T_ENUM, AT(model), wave_model_names, NULL, "geometric (ray optics, any drop size), mie (Lorenz-Mie, exact for spheres) or airy (Airy's theory near the bows, ray optics elsewhere, Fraunhofer diffraction; within 0.05 deg of Mie for r >= 0.25 mm, 0.15 deg at 0.1 mm)", "Wave optics and drop sizes:" },
+    { O_RADIUS, "radius", "UM", T_NONE, 0, NULL, NULL, "the drop radius, um (0.01..5000): the radius (single), effective radius (gamma) or median radius (lognormal); mie and airy need it", NULL },
+    { O_SIZES, "sizes", "D", T_ENUM, AT(sizes.kind), sizes_names, NULL, "single, gamma, lognormal or marshall-palmer", NULL },
+    { O_WIDTH, "width", "W", T_NONE, 0, NULL, IRIS_STR(TG_GAMMA_WIDTH) " (gamma), " IRIS_STR(TG_LOGNORMAL_WIDTH) " (lognormal)", "gamma: the effective variance; lognormal: the sigma of ln r", NULL },
+    { O_RATE, "rain-rate", "R", T_NONE, 0, NULL, NULL, "marshall-palmer: the rain rate, mm/h (0.01..500)", NULL },
+    { O_RMIN, "radius-min", "UM", T_NONE, 0, NULL, "the distribution's (marshall-palmer: " IRIS_STR(TG_MP_RMIN_UM) ")", "the smallest radius averaged over, um", NULL },
+    { O_RMAX, "radius-max", "UM", T_NONE, 0, NULL, "the distribution's (marshall-palmer: " IRIS_STR(TG_MP_RMAX_UM) ")", "the largest radius averaged over, um", NULL },
+    { O_RADII, "radii", "N", T_NONE, 0, NULL, "from the ripple (at most 400); " IRIS_STR(SPHEROID_DEFAULT_RADII) " with a shape", "radius quadrature points for distributions, 2..1000: by default enough that neighbouring radii differ by at most 1.5 in size parameter; with a shape each radius is traced with its own (at most 64)", NULL },
+    { O_MIEMAX, "mie-max-radius", "UM", T_REAL, AT(mie_max_radius_um), NULL, NULL, "distributions, --model mie: larger drops by Airy's theory and diffraction", NULL },
+    { O_NPR, "nodes-per-ripple", "Q", T_REAL, AT(nodes_per_ripple), NULL, NULL, "the wave optics' angular quadrature density, 1..32", NULL },
+    { O_FINE, "fine", "LO:HI,...", T_NONE, 0, NULL, "none (Mie drops of 15 um or less: 0:F and 180-F:180, F = 80 deg / radius_um within 5..20 deg)", "more fine bins (--bucket-deg wide), deg of scattering angle (0 forward, 180 back), e.g. 0:8,172:180 for a corona and a glory; the grey pass then measures angles from the first range's middle", NULL },
+    { O_LSAMPLES, "lambda-samples", "N", T_NONE, 0, NULL, "auto", "wave models: each band's table is the mean over N wavelengths spread evenly across the band, 1..256, or auto: where there are fine bins at 0 or 180 deg and the drops are 50 um or less, enough to follow Mie's ripple (40 per unit of size parameter across the band for one drop size, 8 for a distribution; at most 256), else 1", NULL },
+    { O_SUN, "sun-deg", "D", T_REAL, AT(sun_deg), NULL, NULL, "the sun's apparent diameter, deg, 0..5: the tables seen under its disc (0: a point sun; the real sun's is 0.53)", NULL },
+    { O_SHAPE, "shape", "S", T_ENUM, AT(drop.shape), spheroid_shape_names, NULL, "sphere, spheroid or beard-chuang: falling drops flattened by the air, their axis vertical, traced in 3-D in geometric optics; their tables depend on where the light goes around the sun's direction: droplet_phi.csv holds p(theta, phi), droplet.csv its mean over phi. beard-chuang: each drop size's equilibrium outline (Beard & Chuang 1987; its cosine series, Chuang & Beard 1990 Table 1), up to 5.5 mm diameter; needs drop sizes", "Drops that are not spheres:" },
+    { O_AXIS, "axis-ratio", "A", T_NONE, 0, NULL, NULL, "spheroid: the vertical over the horizontal semi-axis, 0.5..1; or A1:F1,A2:F2,... a mixture of populations (A = 1: spheres), F each one's share of the scattering cross-section, adding up to 1 (two populations make a twinned bow); or beard-chuang: each drop size's axis ratio from the fit 1.0048 + 5.7e-4 D - 2.628e-2 D^2 + 3.682e-3 D^3 - 1.677e-4 D^4 (D the equal-volume diameter, mm, 1..7; Brandes et al. 2002), 1 for small drops; needs drop sizes. With drop sizes each radius is traced with its own shape, weighted by number times shadow; a table of P populations is traced with min(P, 3) x --rays rays, shared out by weight", NULL },
+    { O_ELEV, "sun-elevation-deg", "E", T_REAL, AT(drop.sun_elevation_deg), NULL, NULL, "the sun above the horizon, -89..89 deg: a spheroid's tables depend on it, a sphere's do not", NULL },
+    { O_CANT, "cant-deg", "C", T_REAL, AT(drop.cant_deg), NULL, NULL, "spheroid: the drops wobble, each horizontal component of the axis's tilt Gaussian with this standard deviation, 0..60 deg", NULL },
+    { O_TURB, "turbidity", "B", T_REAL, AT(atmosphere.turbidity), NULL, NULL, "Angstrom's beta, the aerosol's optical depth at 1 um, 0..2 (the default 0.084 at 500 nm; clean air 0.02, hazy 0.2)", "The direct sun's light at every elevation (iris.inc's Iris_Sunlight, iris's ILLUMINANT=sun; Bird & Riordan's SPECTRL2 transmittance, Kasten & Young's air mass), written into iris_bands.inc and atmosphere.csv; the defaults are ASTM G-173's air:" },
+    { O_ANGSTROM, "angstrom", "A", T_REAL, AT(atmosphere.angstrom), NULL, NULL, "Angstrom's exponent alpha, 0..4 (the default: rural aerosol)", NULL },
+    { O_OZONE, "ozone", "CM", T_REAL, AT(atmosphere.ozone_cm), NULL, NULL, "the ozone column, atm-cm, 0..1", NULL },
+    { O_WATER, "water-vapour", "CM", T_REAL, AT(atmosphere.water_cm), NULL, NULL, "precipitable water, cm, 0..10", NULL },
+    { O_ALT, "altitude", "KM", T_REAL, AT(atmosphere.altitude_km), NULL, NULL, "the observer's height above sea level, 0..11 km", NULL },
+    { O_SPECTRA, "sunlight-spectra", "E1,E2,...", T_NONE, 0, NULL, NULL, "write only sunlight_spectra.csv: the direct sun's spectrum, W m-2 nm-1, 300-1070 nm, at up to 8 elevations in 0..90 deg and above the air (figure 11)", NULL },
+    { O_QUIET, "quiet", NULL, T_NONE, 0, NULL, NULL, "no summary on stdout", "Output:" },
+    { O_STATS, "stats", NULL, T_NONE, 0, NULL, NULL, "the summary as one line of name=value pairs (bands, rays, paths, seconds, model, mie_drops, airy_drops), for scripts", NULL },
+    { O_HELP, "help", NULL, T_NONE, 0, NULL, NULL, "this help", NULL },
+    { O_DOC, "doc-table", NULL, T_NONE, 0, NULL, NULL, "docs/tablegen.md's table of these options (Markdown)", NULL },
+    { O_VERSION, "version", NULL, T_NONE, 0, NULL, NULL, "tablegen's version", NULL },
 };
+#define TG_NOPTS ((int)(sizeof tg_opts / sizeof *tg_opts))
+
+/* getopt_long's table, from tg_opts. */
+static const struct option *long_opts(void)
+{
+    static struct option v[TG_NOPTS + 1];
+    for (int i = 0; i < TG_NOPTS && !v[0].name; i++) /* once */
+        for (int k = 0; k < TG_NOPTS; k++)
+            v[k] = (struct option){ tg_opts[k].name, tg_opts[k].arg ? required_argument : no_argument, NULL,
+                                    tg_opts[k].code };
+    return v;
+}
+
+/* Row r's default as text, read from options_defaults' values (or its def). */
+static void default_text(const tg_opt *r, const TablegenOptions *d, char *buf, size_t n)
+{
+    const char *at = (const char *)d + r->at;
+    buf[0] = '\0';
+    switch (r->kind) {
+    case T_REAL: snprintf(buf, n, "%.10g", *(const double *)(const void *)at); break;
+    case T_INT: snprintf(buf, n, "%d", *(const int *)(const void *)at); break;
+    case T_U64: snprintf(buf, n, "%llu", (unsigned long long)*(const uint64_t *)(const void *)at); break;
+    case T_STR: snprintf(buf, n, "%s", *(const char *const *)(const void *)at); break;
+    case T_ENUM: snprintf(buf, n, "%s", r->names[*(const int *)(const void *)at]); break;
+    default: break;
+    }
+    size_t l = strlen(buf);
+    if (r->note)
+        snprintf(buf + l, n - l, "%s", r->note);
+}
+
+/* TEXT wrapped at 80 columns from column COL, its next lines indented by IN. */
+static void wrap(FILE *f, const char *text, int col, int in)
+{
+    int start = col;
+    const char *w = text;
+    while (*w) {
+        const char *e = w;
+        while (*e && *e != ' ')
+            e++;
+        int len = (int)(e - w);
+        if (col > start && col + 1 + len > 80) {
+            fprintf(f, "\n%*s", in, "");
+            col = start = in;
+        } else if (col > start) {
+            fputc(' ', f);
+            col++;
+        }
+        fwrite(w, 1, (size_t)len, f);
+        col += len;
+        w = *e ? e + 1 : e;
+    }
+    fputc('\n', f);
+}
+
+void options_usage(FILE *f)
+{
+    TablegenOptions d;
+    options_defaults(&d);
+    fputs("usage: tablegen [options]\n"
+          "Writes spectral droplet phase-function tables (CSV, POV-Ray includes, df3 maps).\n\n",
+          f);
+    for (int i = 0; i < TG_NOPTS; i++) {
+        const tg_opt *r = &tg_opts[i];
+        char head[64], def[256], text[2048];
+        if (r->head)
+            wrap(f, r->head, 0, 0);
+        int n = snprintf(head, sizeof head, "  --%s%s%s", r->name, r->arg ? " " : "", r->arg ? r->arg : "");
+        default_text(r, &d, def, sizeof def);
+        snprintf(text, sizeof text, "%s%s%s%s", r->help, *def ? " (default: " : "", def, *def ? ")" : "");
+        fputs(head, f);
+        if (n >= 21) {
+            fputs("\n                      ", f);
+            n = 22;
+        } else {
+            fprintf(f, "%*s", 22 - n, "");
+            n = 22;
+        }
+        wrap(f, text, n, 22);
+    }
+    fputs("Exit status: 0 done, 1 write failure, 2 bad input.\n", f);
+}
+
+/* TEXT in a Markdown cell: '|' escaped. */
+static void cell(FILE *f, const char *text)
+{
+    for (const char *c = text; *c; c++) {
+        if (*c == '|')
+            fputc('\\', f);
+        fputc(*c, f);
+    }
+}
+
+void options_doc_table(FILE *f)
+{
+    TablegenOptions d;
+    options_defaults(&d);
+    fputs("| option | default | what |\n|---|---|---|\n", f);
+    for (int i = 0; i < TG_NOPTS; i++) {
+        const tg_opt *r = &tg_opts[i];
+        char def[256];
+        default_text(r, &d, def, sizeof def);
+        fprintf(f, "| `--%s%s%s` | ", r->name, r->arg ? " " : "", r->arg ? r->arg : "");
+        cell(f, *def ? def : "-");
+        fputs(" | ", f);
+        cell(f, r->help);
+        fputs(" |\n", f);
+    }
+}
 
 static int parse_seed(const char *s, uint64_t *seed)
 {
@@ -475,14 +509,14 @@ static int sizes_defaults(TablegenOptions *o, const Given *given, char *err, siz
 {
     SizesSpec *s = &o->sizes;
     if (!given->width)
-        s->width = s->kind == SIZES_LOGNORMAL ? 0.3 : 0.1;
+        s->width = s->kind == SIZES_LOGNORMAL ? TG_LOGNORMAL_WIDTH : TG_GAMMA_WIDTH;
     if (s->kind == SIZES_MARSHALL_PALMER) {
         if (!(s->rain_rate_mm_h > 0))
             return fail(err, errlen, "--sizes marshall-palmer needs --rain-rate (mm/h)");
         if (s->r_min_um == 0)
-            s->r_min_um = 50;
+            s->r_min_um = TG_MP_RMIN_UM;
         if (s->r_max_um == 0)
-            s->r_max_um = 2000;
+            s->r_max_um = TG_MP_RMAX_UM;
     } else if (!given->radius) {
         return fail(err, errlen, "--sizes %s needs the drop radius (--radius, um)", sizes_names[s->kind]);
     }
@@ -571,9 +605,9 @@ static int finish_wave(TablegenOptions *o, const Given *given, char *err, size_t
         return finish_shape_sizes(o, given, err, errlen);
     }
     if (!given->bucket)
-        o->bucket_deg = 0.02;
+        o->bucket_deg = TG_WAVE_BUCKET_DEG;
     if (!given->coarse)
-        o->coarse_factor = 25;
+        o->coarse_factor = TG_WAVE_COARSE;
     if (!given->radius && s->kind != SIZES_MARSHALL_PALMER)
         return fail(err, errlen, "--model %s needs the drop radius (--radius, um)", wave_model_names[o->model]);
     if (sizes_defaults(o, given, err, errlen) != OPTIONS_RUN)
@@ -705,7 +739,7 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
     optind = 0; /* GNU getopt: 0 re-initializes fully, so the parser can run again */
     int c;
     Given given = { 0 };
-    while ((c = getopt_long(argc, argv, ":", long_opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":", long_opts(), NULL)) != -1) {
         given.bucket |= c == O_BUCKET;
         given.coarse |= c == O_COARSE;
         given.width |= c == O_WIDTH;
@@ -718,6 +752,8 @@ int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t e
             return OPTIONS_HELP;
         if (c == O_VERSION)
             return OPTIONS_VERSION;
+        if (c == O_DOC)
+            return OPTIONS_DOC;
         if (c == ':')
             return fail(err, errlen, "option '%s' needs a value", argv[optind - 1]);
         if (c == '?')

@@ -1,4 +1,6 @@
-/* options.h — tablegen's command line, parsed without side effects (no output, no files). */
+/* options.h — tablegen's command line, parsed without side effects (no output, no files):
+ * one table of options (options.c) gives the parser its options, --help its text and
+ * docs/tablegen.md its table (tests/tablegen_options.sh holds them together). */
 #ifndef IRIS_OPTIONS_H
 #define IRIS_OPTIONS_H
 
@@ -50,12 +52,15 @@ typedef struct {
     double spectra_deg[IRIS_SPECTRA_MAX];
 } TablegenOptions;
 
-enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2 };
+enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2, OPTIONS_DOC = 4 };
 
 void options_defaults(TablegenOptions *o);
 /* Fills *o from argv. Returns OPTIONS_RUN, OPTIONS_HELP, OPTIONS_VERSION or OPTIONS_BAD
  * (with a one-line reason in err). */
 int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t errlen);
+/* --help, and docs/tablegen.md's Markdown table (--doc-table): both from the one option
+ * table, its defaults read from options_defaults' values. */
 void options_usage(FILE *f);
+void options_doc_table(FILE *f);
 
 #endif
