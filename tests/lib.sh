@@ -40,7 +40,9 @@ runtime_refuses() {
 check() { d=$1; shift; if "$@"; then ok "$d"; else not_ok "$d"; fi; }
 # check_log LOG DESC CMD...: check, and on failure the log's lines as TAP comments (why).
 check_log() { l=$1; shift; if check "$@"; then :; else sed 's/^/# /' "$l"; fi; }
-tap_status() { [ "$TAP_FAILED" -eq 0 ]; }
+# tap_status: the plan line "1..N" (TAP's, at the end: tests/run.sh fails a test that
+# stops before it), and the status: 0 when no check failed.
+tap_status() { echo "1..$TAP_N"; [ "$TAP_FAILED" -eq 0 ]; }
 # adopt PREFIX FILE: a sub-test's TAP lines (saved in FILE) become this script's own
 # checks, their descriptions prefixed; other lines pass through. It reads a file, not a
 # pipe, so the counters stay in this shell.
@@ -50,6 +52,7 @@ adopt() {
         "ok "*) ok "$1${line#ok * - }" ;;
         "not ok "*" # TODO "*) todo "$1${line#not ok * - }" ;; # known to fail: its reason kept
         "not ok "*) not_ok "$1${line#not ok * - }" ;;
+        1..[0-9]*) ;; # the sub-test's plan: its checks are counted here
         *) echo "$line" ;;
         esac
     done <"$2"

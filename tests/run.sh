@@ -3,7 +3,9 @@
 # with the one summary line CI reads: "N passed, N failed". A check this machine cannot
 # run ("ok ... # SKIP reason") is neither: it is listed, with its reason, before that
 # line; so is a check known to fail ("not ok ... # TODO why": its bound not yet met), listed
-# with its reason. Exit status 1 on any failure.
+# with its reason. Each test ends with TAP's plan line "1..N" (lib.sh's tap_status, tap.h's
+# tap_done): a test without it stopped before its end, and one whose N is not the number of
+# checks it printed lost some; both count as failed. Exit status 1 on any failure.
 # The tests are independent (each works in its own scratch folder), so TEST_JOBS of them
 # (3) run at once, each one's output shown whole when it ends; a test that changes what
 # others read (build/povhome: tests/faults.sh) runs alone, after the rest, and so does
@@ -45,6 +47,17 @@ report() { # INDEX TEST
     if [ $((p + f + s)) -eq 0 ]; then
         echo "not ok - $2 ran no test"
         f=1
+    fi
+    # TAP's plan, "1..N" after the checks: without it the test stopped before its end
+    local plan lines
+    plan=$(grep -E '^1\.\.[0-9]+$' "$log" | tail -1)
+    lines=$(grep -cE '^(not )?ok ' "$log")
+    if [ -z "$plan" ]; then
+        echo "not ok - $2 stopped before its end (no plan line '1..N' after $lines checks)"
+        f=$((f + 1))
+    elif [ "${plan#1..}" -ne "$lines" ]; then
+        echo "not ok - $2 planned ${plan#1..} checks but ran $lines"
+        f=$((f + 1))
     fi
     passed=$((passed + p))
     failed=$((failed + f))

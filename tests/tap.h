@@ -21,8 +21,11 @@ static inline int tap_ok(int cond, const char *fmt, ...)
     return cond;
 }
 
+/* The plan line "1..N" (TAP's, at the end: tests/run.sh fails a program that stops before
+ * it) and the exit status: 1 when a check failed. */
 static inline int tap_done(void)
 {
+    printf("1..%d\n", tap_count);
     fflush(stdout);
     return tap_failed ? 1 : 0;
 }
