@@ -252,7 +252,8 @@ double sunlight_air_mass(double elevation_deg)
     return 1.0 / (sin(elevation_deg * DEG) + 0.50572 * pow(elevation_deg + 6.07995, -1.6364));
 }
 
-double sunlight_ozone_mass(double elevation_deg)
+/* The ozone layer's air mass (Bird & Riordan eq. 2-10). */
+static double sunlight_ozone_mass(double elevation_deg)
 {
     double h = OZONE_HEIGHT_KM / EARTH_RADIUS_KM, s = sin(elevation_deg * DEG);
     return (1.0 + h) / sqrt(s * s + 2.0 * h);
@@ -275,7 +276,9 @@ double sunlight_o2_pair_column(double altitude_km)
     return (nh * nh * troposphere_km + nt * nt * 0.5 * scale_km) * 1e5;
 }
 
-double sunlight_transmittance(const SunData *d, const SunAtmosphere *a, double elevation_deg, int lambda_nm)
+/* The transmittance along the sun's path at grid wavelength lambda_nm (an integer in the
+ * grid), for a sun elevation_deg high; 0 below the horizon. */
+static double sunlight_transmittance(const SunData *d, const SunAtmosphere *a, double elevation_deg, int lambda_nm)
 {
     if (!(elevation_deg >= 0) || lambda_nm < SUNLIGHT_LO_NM || lambda_nm > SUNLIGHT_HI_NM)
         return 0.0;

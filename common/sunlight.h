@@ -79,8 +79,6 @@ int sunlight_load(SunData *d, const char *data_dir, char *err, size_t errlen);
 /* Kasten & Young's relative air mass for a sun e deg high (e > −6.07995; below the
  * horizon the direct sun is gone anyway). */
 double sunlight_air_mass(double elevation_deg);
-/* The ozone layer's air mass (Bird & Riordan eq. 2-10). */
-double sunlight_ozone_mass(double elevation_deg);
 /* P / P0 at altitude_km in the US Standard Atmosphere 1976. */
 double sunlight_pressure_ratio(double altitude_km);
 /* The O2 pair column above altitude_km, ∫ n_O2² dz in molecules² cm⁻⁵, in the same
@@ -90,9 +88,6 @@ double sunlight_pressure_ratio(double altitude_km);
  * H = R T11 / (M g) = 6.34 km; n_O2 = 0.2095 n. 1.32e43 at sea level. */
 double sunlight_o2_pair_column(double altitude_km);
 
-/* The transmittance along the sun's path at grid wavelength lambda_nm (an integer in the
- * grid), for a sun elevation_deg high; 0 below the horizon. */
-double sunlight_transmittance(const SunData *d, const SunAtmosphere *a, double elevation_deg, int lambda_nm);
 /* The direct normal irradiance E0 · T, W m⁻² nm⁻¹, at grid wavelength lambda_nm. */
 double sunlight_direct(const SunData *d, const SunAtmosphere *a, double elevation_deg, int lambda_nm);
 

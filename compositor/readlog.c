@@ -65,8 +65,6 @@ int __wrap_open(const char *path, int flags, ...)
     return __real_open(path, flags, m);
 }
 
-void readlog_note(const char *path) { note(path); }
-
 void readlog_forget(const char *path)
 {
     char *full = realpath(path, NULL);

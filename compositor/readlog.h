@@ -2,8 +2,6 @@
 #ifndef IRIS_READLOG_H
 #define IRIS_READLOG_H
 
-/* A file read another way (a library's own open: the image plugin's). */
-void readlog_note(const char *path);
 
 /* A file it wrote itself and read back (an output checked): no input. */
 void readlog_forget(const char *path);

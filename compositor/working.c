@@ -8,7 +8,8 @@
 
 int working_gamma_valid(double gamma) { return isfinite(gamma) && (gamma == WORKING_SRGB || (gamma > 0.0 && gamma < 100.0)); }
 
-double working_encode(double x, double gamma)
+/* A linear value (what POV-Ray wrote) as the working value it came from. */
+static double working_encode(double x, double gamma)
 {
     if (gamma == WORKING_SRGB) /* POV-Ray's SRGBGammaCurve, its linear part for x < 0 too */
         return colour_srgb_encode(x);

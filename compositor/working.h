@@ -13,8 +13,6 @@
 
 #define WORKING_SRGB 0.0 /* the gamma value that names the sRGB curve */
 
-/* A linear value (what POV-Ray wrote) as the working value it came from. */
-double working_encode(double linear, double gamma);
 /* Every value of img, in place, back to the working space (nothing for gamma 1). */
 void working_image(Image *img, double gamma);
 /* Whether gamma names a curve POV-Ray has: 0 (sRGB) or a finite power > 0. */

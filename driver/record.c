@@ -1,5 +1,5 @@
 /* record.c — a step's record of what it read, by content, and why it must run again
- * (record.h): the C form of scripts/passdeps.sh.
+ * (record.h).
  *
  * Writing: the strace log's opens (read, absent, written), paths through the working
  * folder's links mapped to their targets, the folder's own files and the system's

@@ -833,7 +833,8 @@ static void temp_cleanup(void)
     }
 }
 
-void run_stop_all(void)
+/* Stops every running child (TERM, then KILL after 10 s) and removes temporary files. */
+static void run_stop_all(void)
 {
     if (!T)
         return;

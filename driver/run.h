@@ -29,7 +29,5 @@ int run_composited(void);
 /* The farm's failure, to be the render's last line. */
 void run_set_failure(const char *why);
 
-/* Stops every running child (TERM, then KILL after 10 s) and removes temporary files. */
-void run_stop_all(void);
 
 #endif

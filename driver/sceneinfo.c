@@ -1,5 +1,4 @@
-/* sceneinfo.c — reading and checking a scene pass's iris_scene.txt (a port of
- * scripts/scene_info.sh): every line known, with its count of numbers, each number as
+/* sceneinfo.c — reading and checking a scene pass's iris_scene.txt: every line known, with its count of numbers, each number as
  * iris.inc writes one (no "nan", "inf" or hex), the sun's colour >= 0 and its direction
  * not 0. The first sun, gamma and encoding line count; water counts when any water line's
  * flag is 1. Fields are split at spaces and tabs, as awk does. */

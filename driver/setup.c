@@ -52,14 +52,6 @@ int die(const char *fmt, ...)
     exit(2);
 }
 
-char *exe_dir(void)
-{
-    char *e = exe_path();
-    char *d = e ? path_dir(e) : xstrdup(".");
-    free(e);
-    return d;
-}
-
 /* A program on PATH, its full path (NULL: none). */
 char *on_path(const char *prog)
 {

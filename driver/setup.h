@@ -25,7 +25,6 @@ void remove_leftovers(const plan *p);
 
 /* "render: WHY" on stderr, exit 2. */
 int die(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
-char *exe_dir(void);
 char *on_path(const char *prog);
 char *default_name(const char *scene);
 /* Runs argv; with capture, its output (n bytes at most) in out. Its exit status, or -1. */

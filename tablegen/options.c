@@ -24,7 +24,7 @@
 #define TG_MP_RMIN_UM 50
 #define TG_MP_RMAX_UM 2000
 
-void options_defaults(TablegenOptions *o)
+static void options_defaults(TablegenOptions *o)
 {
     memset(o, 0, sizeof *o);
     o->lambda_min_nm = 400.0;

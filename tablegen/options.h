@@ -54,7 +54,6 @@ typedef struct {
 
 enum { OPTIONS_RUN = 0, OPTIONS_HELP = 1, OPTIONS_VERSION = 3, OPTIONS_BAD = 2, OPTIONS_DOC = 4 };
 
-void options_defaults(TablegenOptions *o);
 /* Fills *o from argv. Returns OPTIONS_RUN, OPTIONS_HELP, OPTIONS_VERSION or OPTIONS_BAD
  * (with a one-line reason in err). */
 int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t errlen);

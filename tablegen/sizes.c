@@ -11,7 +11,8 @@
 
 const char *const sizes_names[4] = { "single", "gamma", "lognormal", "marshall-palmer" };
 
-double sizes_density(const SizesSpec *s, double r)
+/* n(r), unnormalized, r in µm. */
+static double sizes_density(const SizesSpec *s, double r)
 {
     if (!(r > 0))
         return 0.0;

@@ -32,8 +32,6 @@ typedef struct {
 
 extern const char *const sizes_names[4];
 
-/* n(r), unnormalized, r in µm. */
-double sizes_density(const SizesSpec *s, double r_um);
 /* Places the quadrature radii: log-spaced over the range where n(r) r² (the drops' share
  * of cross-section) is above 1e-5 of its peak, clipped to r_min..r_max, trapezoid weights
  * in ln r. Returns NULL, or a static message on bad parameters or no memory. */

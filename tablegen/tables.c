@@ -23,7 +23,8 @@ double tables_bin_bow_deg(const BucketLayout *b, int bin)
     return 180.0 - 0.5 * (buckets_theta_lo_deg(b, bin) + buckets_theta_hi_deg(b, bin));
 }
 
-double tables_descartes_bow_deg(double n, int k)
+/* Descartes' minimum-deviation bow radius for k internal reflections, degrees. */
+static double tables_descartes_bow_deg(double n, int k)
 {
     double dev = fmod(droplet_descartes(n, k).deviation, 2.0 * PI);
     double theta = dev > PI ? 2.0 * PI - dev : dev;
@@ -38,7 +39,9 @@ double tables_descartes_bow_deg(double n, int k)
 #define RAIN_CEILING 8192.0
 #define RAIN_GAIN_MAX 1024.0
 
-double tables_rain_gain(const DropletTable *t, const BandSummary *m)
+/* The rain passes' encoding: band k's gain, the grey pass's gain, and the reference angle
+ * (deg from the antisolar point) the grey pass measures alpha from. */
+static double tables_rain_gain(const DropletTable *t, const BandSummary *m)
 {
     /* In-scattered radiance for a sun of 1 is at most pi p_max Qsca / Qext (optically thick). */
     double top = PI * m->phase_max * t->qsca / t->qext, g = RAIN_GAIN_MAX;
@@ -50,7 +53,7 @@ double tables_rain_gain(const DropletTable *t, const BandSummary *m)
 /* The grey pass stores S * (alpha - alpha_ref): its rounding error grows with the distance
  * from alpha_ref, so alpha_ref sits between the two bows, where the phase function is
  * steepest. Mean over bands of the two bows' midpoints, deg from the antisolar point. */
-double tables_alpha_ref_deg(const TableSet *s)
+static double tables_alpha_ref_deg(const TableSet *s)
 {
     /* Half floats keep angles best near the reference: a corona's or a glory's table
      * measures them from its own fine region (--fine), a rainbow's from its bows. */

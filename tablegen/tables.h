@@ -75,14 +75,8 @@ typedef struct {
 
 /* Radius of a bin's centre from the antisolar point, degrees (180° − θ). */
 double tables_bin_bow_deg(const BucketLayout *b, int bin);
-/* Descartes' minimum-deviation bow radius for k internal reflections, degrees. */
-double tables_descartes_bow_deg(double n, int k);
 
 void tables_summarize(TableSet *s);
-/* The rain passes' encoding: band k's gain, the grey pass's gain, and the reference angle
- * (deg from the antisolar point) the grey pass measures alpha from. */
-double tables_rain_gain(const DropletTable *t, const BandSummary *m);
-double tables_alpha_ref_deg(const TableSet *s);
 /* Writes every file into the staging folder. Returns 0, or -1 with err set. */
 int tables_write_all(const TableSet *s, OutDir *d, char *err, size_t errlen);
 

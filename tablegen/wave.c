@@ -154,7 +154,9 @@ static void mie_block(int nterms, const double *coef, const double *nu, double a
 
 static double sq(double re, double im) { return re * re + im * im; }
 
-int wave_mie_drop(const MieSphere *s, double lambda_nm, const BucketLayout *b,
+/* Mie bin integrals for one sphere of size parameter s->x at wavelength lambda_nm.
+ * d->cs, d->cp must hold layout->nbins. Returns 0 or -1 (memory). */
+static int wave_mie_drop(const MieSphere *s, double lambda_nm, const BucketLayout *b,
                   double nodes_per_ripple, WaveDrop *d)
 {
     Nodes nd;
@@ -343,7 +345,11 @@ static int uses_mie(const WaveParams *p, double r_um)
     return p->model == WAVE_MIE && (p->sizes->count == 1 || r_um <= p->mie_max_radius_um);
 }
 
-int wave_lambda_samples(const WaveParams *p, const BucketLayout *b)
+/* The wavelengths a band's table averages: p->lambda_samples if given; else, for Mie
+ * drops of 50 um or less in a layout with fine bins at 0 or 180 deg (coronas and glories),
+ * the rate above times the band's span in size parameter (at most WAVE_SAMPLES_MAX);
+ * else 1 (a bow of larger drops, or of a distribution, does not resolve the ripple). */
+static int wave_lambda_samples(const WaveParams *p, const BucketLayout *b)
 {
     if (p->lambda_samples > 0)
         return p->lambda_samples;

@@ -49,11 +49,6 @@ typedef struct {
 #define WAVE_SAMPLES_PER_X_SINGLE 40.0
 #define WAVE_SAMPLES_PER_X_SIZES 8.0
 #define WAVE_SAMPLES_MAX 256
-/* The wavelengths a band's table averages: p->lambda_samples if given; else, for Mie
- * drops of 50 um or less in a layout with fine bins at 0 or 180 deg (coronas and glories),
- * the rate above times the band's span in size parameter (at most WAVE_SAMPLES_MAX);
- * else 1 (a bow of larger drops, or of a distribution, does not resolve the ripple). */
-int wave_lambda_samples(const WaveParams *p, const BucketLayout *b);
 
 /* Per-bin scattering cross-sections of one drop, µm², s and p (unpolarized = mean). */
 typedef struct {
@@ -63,10 +58,6 @@ typedef struct {
     long nodes;        /* angles evaluated */
 } WaveDrop;
 
-/* Mie bin integrals for one sphere of size parameter s->x at wavelength lambda_nm.
- * d->cs, d->cp must hold layout->nbins. Returns 0 or -1 (memory). */
-int wave_mie_drop(const MieSphere *s, double lambda_nm, const BucketLayout *b,
-                  double nodes_per_ripple, WaveDrop *d);
 
 /* The band's table: t->energy holds one column, the total; qsca/qext/area are set. With
  * several wavelengths (wave_lambda_samples) it is their mean, each weighted alike: every

@@ -1,7 +1,7 @@
 #!/bin/bash
 # bow_report.sh — each render says where the bows fall (compositor/bowview.c, from the grey
 # pass's angles and the light probe's azimuths), checked against the camera model of
-# tests/view.c (bowcheck --bows): in the classic scene the antisolar point within 0.25
+# common/view.c (bowcheck --bows): in the classic scene the antisolar point within 0.25
 # pixel of where the camera puts it, and the primary's and secondary's shares of their
 # circles in view within 0.03 of the circles' crossings with the rain's pixels; a camera
 # that is not a perspective one (a fisheye) gets no made-up point, only the rain pixel

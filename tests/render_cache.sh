@@ -1,5 +1,5 @@
 #!/bin/bash
-# render_cache.sh — the render cache knows everything a scene reads (scripts/passdeps.sh):
+# render_cache.sh — the render cache knows everything a scene reads (driver/record.c):
 # an include two levels down (its name computed in a macro), an image map and a #read
 # data file each re-render every pass when edited and the image changes; touch alone
 # re-renders nothing and leaves every cached file as it was; an include appearing ahead

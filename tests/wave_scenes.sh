@@ -1,6 +1,6 @@
 #!/bin/bash
 # wave_scenes.sh — the wave-optics scenes through the normal pipeline: each scene's own
-# table set from its sidecar (scripts/tables.sh), a rain-only render, and the bow in
+# table set from its sidecar (driver/tables.c), a rain-only render, and the bow in
 # the image measured against the table it was rendered from (bowcheck --profile).
 . "$(dirname "$0")/lib.sh"
 scratch
