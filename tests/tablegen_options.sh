@@ -44,4 +44,25 @@ check "--lambda-min's default shown ($(def lambda-min)) is the set's first band 
     awk -v a="$(def lambda-min)" -v b="$lo" 'BEGIN { exit !(a + 0 == b + 0) }'
 check "--rays's default shown ($(def rays)) is what the default set was made with" \
     grep -q "^#declare Iris_Rays_Per_Band = $(def rays);" "$TABLES/iris_bands.inc"
+
+# Options no other test exercises, each against what it must do.
+# --angstrom: the aerosol's optical depth beta (lambda/1 um)^-alpha along the air mass
+# (Kasten & Young, computed here): the direct sun at 500 nm, 30 deg high, by exp(-dtau m).
+"$TG" --sunlight-spectra 30 --out "$TMP/a1" --quiet && "$TG" --sunlight-spectra 30 --angstrom 2 --out "$TMP/a2" --quiet
+"$TG" --sunlight-spectra 30 --water-vapour 5 --out "$TMP/w5" --quiet
+at() { awk -F, -v l="$2" '$1 == l { print $3 }' "$1/sunlight_spectra.csv"; }
+beta=$(awk 'BEGIN { printf "%.17g", 0.084 * 0.5 ^ 1.14 }') # --turbidity's default: 0.084 at 500 nm
+check "--angstrom 2: the direct sun at 500 nm, 30 deg high, is exp(-beta m (0.5^-2 - 0.5^-1.14)) of the default's ($(at "$TMP/a2" 500) against $(at "$TMP/a1" 500); Kasten & Young's m)" \
+    awk -v a="$(at "$TMP/a1" 500)" -v b="$(at "$TMP/a2" 500)" -v beta="$beta" 'BEGIN { pi = atan2(0, -1); h = 30
+        m = 1 / (sin(h * pi / 180) + 0.50572 * (h + 6.07995) ^ -1.6364)
+        want = exp(-beta * m * (0.5 ^ -2 - 0.5 ^ -1.14)); r = b / a; exit !(r / want - 1 < 2e-5 && want / r - 1 < 2e-5) }'
+check "--water-vapour 5: the direct sun in the 940 nm water band is dimmer ($(at "$TMP/w5" 940) against $(at "$TMP/a1" 940)), at 500 nm as it was" \
+    awk -v a="$(at "$TMP/a1" 940)" -v b="$(at "$TMP/w5" 940)" -v c="$(at "$TMP/a1" 500)" -v d="$(at "$TMP/w5" 500)" \
+        'BEGIN { exit !(b < 0.8 * a && c == d) }'
+# --mie-max-radius: drops of a distribution above it are Airy's, not Mie's (tablegen --stats counts them).
+stats() { "$TG" --model mie --sizes gamma --radius 40 --step 60 --rays 2000 --stats --out "$TMP/mm" "$@" 2>/dev/null | tail -1; }
+s1=$(stats) s2=$(stats --mie-max-radius 50)
+n() { sed -n "s/.*\b$1=\([0-9]*\).*/\1/p" <<<"$2"; }
+check "--mie-max-radius 50: the drops above 50 um by Airy's theory ($(n airy_drops "$s2") of $(($(n mie_drops "$s2") + $(n airy_drops "$s2")))), none by default ($(n airy_drops "$s1") of $(($(n mie_drops "$s1") + $(n airy_drops "$s1"))))" \
+    bash -c "[ '$(n airy_drops "$s1")' = 0 ] && [ '$(n airy_drops "$s2")' -gt 0 ] && [ '$(n mie_drops "$s2")' -gt 0 ]"
 tap_status
