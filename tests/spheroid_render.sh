@@ -57,6 +57,17 @@ if env -u TABLES AA=0 RAIN_ONLY=1 RAIN_OUT=1 OUT="$TMP/out" DECLARES="Declare=Ca
         bash -c "[ -s '$dir/pass_grey_phi.exr' ] && grep -q -- '--grey-phi=$dir/pass_grey_phi.exr' '$dir/composite.rec'"
     check_log "$TMP/fast.log" "no warning: the rain's phi is known everywhere it matters" \
         bash -c "! grep -q 'warn' '$TMP/fast.log'"
+    # The compositor again, as the record has it, its outputs elsewhere: --droplet-phi naming
+    # the tables' droplet_phi.csv (its default, beside --bands) gives the same rain; naming
+    # no file, it stops and names it.
+    mapfile -t argv < <(sed -n 's/^key arg //p' "$dir/composite.rec" | grep -v '^--\(reads\|png\|exr\|rain-out\)=')
+    "${argv[@]}" --exr="$TMP/dphi.exr" --rain-out="$TMP/dphi_rain.exr" --droplet-phi="$T/droplet_phi.csv" >"$TMP/dphi.log" 2>&1
+    check_log "$TMP/dphi.log" "the compositor with --droplet-phi naming the tables' own: the same rain, bit for bit" \
+        bash -c "idiff -fail 0 -failpercent 0 '$TMP/dphi_rain.exr' '$dir/rain.exr' >/dev/null"
+    "${argv[@]}" --exr="$TMP/dphi2.exr" --droplet-phi="$TMP/nothing.csv" >"$TMP/dphi2.log" 2>&1
+    rc=$?
+    check_log "$TMP/dphi2.log" "... and naming no file: exit 2 ($rc), the file named, no image" \
+        bash -c "[ $rc -eq 2 ] && grep -q 'nothing.csv' '$TMP/dphi2.log' && ! test -e '$TMP/dphi2.exr'"
     for k in 0 $((nb / 2)) $((nb - 1)); do
         top=$(profile "$dir/rain.exr" $k -5 5 | peak)
         left=$(profile "$dir/rain.exr" $k 85 95 | peak) right=$(profile "$dir/rain.exr" $k -95 -85 | peak)
