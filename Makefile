@@ -36,7 +36,7 @@ BIN_TO_ROOT = $(subst $(eval) ,/,$(patsubst %,..,$(subst /, ,$(BUILD)/bin)))
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN VALGRIND_BIN
 
-COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home colour
+COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home colour files
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid dropshape populations
 # tablegen takes the sunlight's colour into sRGB by the compositor's own rule (common/colour.c).
@@ -186,7 +186,7 @@ fuzz_phase_SRC   = compositor/phase.c compositor/csv.c common/fail.c
 fuzz_driver_cmdline_SRC = driver/args.c driver/opt.c
 fuzz_driver_ini_SRC = driver/args.c driver/opt.c
 fuzz_sceneinfo_SRC = driver/sceneinfo.c
-fuzz_record_SRC  = driver/record.c
+fuzz_record_SRC  = driver/record.c common/files.c
 fuzz_record_LIBS = -lcrypto -lcjson -pthread
 .SECONDEXPANSION:
 $(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h common/*.h tablegen/*.h compositor/*.h driver/*.h
@@ -286,7 +286,7 @@ $(BIN)/%: tests/%.c tests/*.h $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
 # tests link only the modules they test.
 DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup place cache
 DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/common/image_dl.o $(OBJ)/common/image_native.o \
-              $(OBJ)/common/fail.o $(OBJ)/common/home.o
+              $(OBJ)/common/fail.o $(OBJ)/common/home.o $(OBJ)/common/files.o
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
 $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
 	$(CC) $(CFLAGS) -c -o $@ $<
@@ -299,10 +299,10 @@ $(BIN)/iris: $(DRIVER_OBJ) $(OBJ)/driver/main.o $(BIN)/iris_image_io.so | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
 $(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/opt.o $(OBJ)/driver/args.o $(LDLIBS)
-$(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o | $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/record.o $(DRIVER_LIBS) $(LDLIBS)
-$(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) | $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(DRIVER_LIBS) $(LDLIBS)
+$(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o $(OBJ)/common/files.o | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/record.o $(OBJ)/common/files.o $(DRIVER_LIBS) $(LDLIBS)
+$(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o $(DRIVER_LIBS) $(LDLIBS)
 $(BIN)/test_driver_farm: tests/test_driver_farm.c tests/*.h $(DRIVER_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(DRIVER_OBJ) $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
 $(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o | $(BIN)

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "util.h"
+#include "../common/files.h"
 
 typedef struct {
     char *path;  /* the entry's folder */
@@ -44,15 +45,6 @@ static long long du(const char *dir)
     nftw(dir, du_one, 16, FTW_PHYS);
     return du_bytes;
 }
-
-static int rm_one(const char *path, const struct stat *st, int type, struct FTW *f)
-{
-    (void)st, (void)f;
-    return (type == FTW_DP ? rmdir(path) : unlink(path)) && errno != ENOENT ? -1 : 0;
-}
-
-/* A folder and all in it, links removed and never followed. */
-static int rm_tree(const char *dir) { return nftw(dir, rm_one, 16, FTW_DEPTH | FTW_PHYS); }
 
 static double mtime_of(const char *path)
 {
@@ -223,7 +215,7 @@ int cache_trim(const char *cache, int installed, double cap_mib, int clean, FILE
         int fd = try_alone(&e.v[i]);
         if (fd == -1)
             continue; /* a render holds it */
-        if (rm_tree(e.v[i].path) == 0) {
+        if (files_remove_tree(e.v[i].path) == 0) {
             if (fd >= 0)
                 unlink(e.v[i].lock); /* a table set's, in locks/ (a band folder's went with it) */
             total -= e.v[i].bytes;

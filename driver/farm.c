@@ -20,6 +20,7 @@
  * message. The progress folder counts the rest: done_LABEL (run.c), frame_NNNN (run.c),
  * more_LABEL (a water pass its scene pass asked for). */
 #define _GNU_SOURCE
+#include "../common/files.h"
 #include "farm.h"
 
 #include <dirent.h>
@@ -457,8 +458,7 @@ static void after_jobs(args_list *extra, const char *after, int kill)
 static int farm_write(farm_ctx *c, int *np, int *nw, int *nf)
 {
     char *logs = xprintf("%s/logs", c->farm);
-    char *const rm[] = {"rm", "-rf", c->farm, NULL};
-    run_quiet(rm, NULL, 0, NULL);
+    files_remove_tree(c->farm);
     int bad = mkdir_p(logs);
     free(logs);
     if (bad)

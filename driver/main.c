@@ -30,6 +30,7 @@
 #include "setup.h"
 #include "args.h"
 #include "cache.h"
+#include "../common/files.h"
 #include "../common/defaults.h"
 #include "place.h"
 #include "farm.h"
@@ -179,8 +180,7 @@ static int plain_render(const args *a, const char *out)
     struct stat ost;
     int ours = lstat(out, &ost) != 0 || (S_ISREG(ost.st_mode) && ost.st_uid == geteuid());
     int ok = WIFEXITED(st) && WEXITSTATUS(st) == 0 && ours && rename(full_tmp, out) == 0;
-    char *rm[] = {"rm", "-rf", stage, NULL};
-    run_quiet(rm, NULL, 0, NULL);
+    files_remove_tree(stage);
     if (!ours)
         die("'%s' is not replaced: it is not a regular file of yours (a symlink?)", out);
     if (!ok)
@@ -312,10 +312,8 @@ static int render_plan(plan *p)
     for (struct dirent *e; d && (e = readdir(d));)
         if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
             char *f = xprintf("%s/%s", prog, e->d_name);
-            if (unlink(f) && errno == EISDIR) {
-                char *rm[] = {"rm", "-rf", f, NULL};
-                run_quiet(rm, NULL, 0, NULL);
-            }
+            if (unlink(f) && errno == EISDIR)
+                files_remove_tree(f);
             free(f);
         }
     if (d)

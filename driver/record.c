@@ -11,6 +11,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "record.h"
 
+#include "../common/files.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <pthread.h>
@@ -397,13 +399,10 @@ int rec_hash_store_save(void)
 {
     if (!store_path || !store_dirty)
         return 0;
-    char *tmp = malloc(strlen(store_path) + 32);
-    if (!tmp)
-        return -1;
-    sprintf(tmp, "%s.tmp%ld", store_path, (long)getpid());
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
-    int rc = f ? 0 : -1, kept = 0;
+    char *text = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&text, &n);
+    int kept = 0;
     pthread_mutex_lock(&cache_lock);
     for (size_t i = 0; f && i < cache.cap && kept < STORE_MAX; i++) {
         const cache_entry *e = &cache.e[i];
@@ -415,17 +414,11 @@ int rec_hash_store_save(void)
         kept++;
     }
     pthread_mutex_unlock(&cache_lock);
-    if (f && (fflush(f) || ferror(f)))
-        rc = -1;
+    int ok = f && !ferror(f);
     if (f && fclose(f))
-        rc = -1;
-    if (fd >= 0 && !f)
-        close(fd);
-    if (rc == 0 && rename(tmp, store_path))
-        rc = -1;
-    if (rc)
-        unlink(tmp);
-    free(tmp);
+        ok = 0;
+    int rc = ok && files_write_atomic(store_path, text, n) == 0 ? 0 : -1;
+    free(text);
     store_dirty = 0;
     return rc;
 }
@@ -993,48 +986,23 @@ static void put_record(FILE *f, const rec_key *key, const char *const *outputs, 
     fputs("end\n", f);
 }
 
-/* A new temporary file beside RECORD (its name into *tmp, malloc'd): a descriptor, or -1. */
-static int open_temp(const char *record, char **tmp)
-{
-    static atomic_uint serial;
-    size_t n = strlen(record) + 64;
-    if (!(*tmp = malloc(n)))
-        return errno = ENOMEM, -1;
-    for (int tries = 0; tries < 100; tries++) {
-        snprintf(*tmp, n, "%s.tmp.%ld.%u", record, (long)getpid(), atomic_fetch_add(&serial, 1));
-        int fd = open(*tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0 || errno != EEXIST)
-            return fd;
-    }
-    return -1;
-}
-
 /* Writes the lines to RECORD whole. 0, or -1 with the reason in err. */
 static int save(const char *record, const rec_key *key, const char *const *outputs, char (*out_hash)[REC_HASH_HEX],
                 int noutputs, const plist *reads, char (*rhash)[REC_HASH_HEX], const plist *absent, char *err,
                 size_t errlen)
 {
-    char *tmp;
-    int fd = open_temp(record, &tmp), saved;
-    if (fd < 0) {
-        saved = errno;
-        free(tmp);
-        return fail(err, errlen, "cannot write %s: %s", record, strerror(saved));
-    }
-    FILE *f = fdopen(fd, "w");
-    if (!f)
-        close(fd);
-    else
+    char *text = NULL;
+    size_t n = 0;
+    FILE *f = open_memstream(&text, &n);
+    int ok = f != NULL;
+    if (f) {
         put_record(f, key, outputs, out_hash, noutputs, reads, rhash, absent);
-    int ok = f && !ferror(f) && fflush(f) == 0 && fsync(fileno(f)) == 0;
-    saved = errno;
-    if (f && fclose(f) && ok)
-        ok = 0, saved = errno;
-    if (ok && rename(tmp, record))
-        ok = 0, saved = errno;
-    if (!ok)
-        unlink(tmp);
-    free(tmp);
+        ok = !ferror(f);
+        ok = fclose(f) == 0 && ok;
+    }
+    ok = ok && files_write_atomic(record, text, n) == 0;
+    int saved = errno;
+    free(text);
     return ok ? 0 : fail(err, errlen, "cannot write %s: %s", record, strerror(saved ? saved : EIO));
 }
 

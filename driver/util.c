@@ -2,6 +2,8 @@
 #define _GNU_SOURCE
 #include "util.h"
 
+#include "../common/files.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -122,41 +124,7 @@ int dir_exists(const char *path)
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-int write_file_atomic(const char *path, const char *text, size_t n)
-{
-    /* A name no one can foresee, created here (mkstemp: O_EXCL, never through a symlink) */
-    char *tmp = xprintf("%s.tmp%ld.XXXXXX", path, (long)getpid());
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        free(tmp);
-        return -1;
-    }
-    mode_t um = umask(0);
-    umask(um);
-    if (fchmod(fd, 0666 & ~um)) { /* as open(..., 0666) would have it */
-    }
-    size_t done = 0;
-    while (done < n) {
-        ssize_t w = write(fd, text + done, n - done);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w <= 0)
-            break;
-        done += (size_t)w;
-    }
-    int err = done < n ? (errno ? errno : ENOSPC) : 0;
-    if (!err && fsync(fd))
-        err = errno;
-    if (close(fd) && !err)
-        err = errno;
-    if (!err && rename(tmp, path))
-        err = errno;
-    if (err)
-        unlink(tmp);
-    free(tmp);
-    errno = err;
-    return err ? -1 : 0;
-}
+int write_file_atomic(const char *path, const char *text, size_t n) { return files_write_atomic(path, text, n); }
 
 char *read_file(const char *path, size_t *n)
 {
