@@ -50,7 +50,7 @@ SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/names.sh tests/re
                tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
                tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/working_space.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \
                tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh tests/dropin.sh tests/tint.sh \
-               tests/install.sh tests/cache.sh tests/deb.sh tests/layers.sh tests/tablegen_options.sh tests/run_plan.sh tests/compositor_options.sh
+               tests/install.sh tests/cache.sh tests/deb.sh tests/layers.sh tests/tablegen_options.sh tests/run_plan.sh tests/compositor_options.sh tests/fuzz_plant.sh
 # make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
 # (longest first: tests/run.sh starts them in order, three at a time)
 CHECK_TESTS  = tests/faults.sh tests/tablegen_cli.sh tests/sunlight.sh tests/any_scene.sh tests/figures.sh tests/animation.sh \
