@@ -39,9 +39,17 @@ int colour_invert(const double m[3][3], double inv[3][3])
     return 0;
 }
 
-double colour_srgb_encode(double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055; }
+double colour_srgb_encode(double x)
+{
+    return x <= COLOUR_SRGB_LINEAR_KNEE ? COLOUR_SRGB_SLOPE * x
+                                        : COLOUR_SRGB_SCALE * pow(x, 1.0 / COLOUR_SRGB_POWER) - COLOUR_SRGB_OFFSET;
+}
 
-double colour_srgb_decode(double w) { return w < 0.04045 ? w / 12.92 : pow((w + 0.055) / 1.055, 2.4); }
+double colour_srgb_decode(double w)
+{
+    return w < COLOUR_SRGB_ENCODED_KNEE ? w / COLOUR_SRGB_SLOPE
+                                        : pow((w + COLOUR_SRGB_OFFSET) / COLOUR_SRGB_SCALE, COLOUR_SRGB_POWER);
+}
 
 double colour_srgb_encode_clipped(double v)
 {

@@ -206,7 +206,8 @@ int cache_trim(const char *cache, int installed, double cap_mib, int clean, FILE
     }
     entries e = {0};
     collect(cache, installed, &e);
-    qsort(e.v, (size_t)e.n, sizeof *e.v, by_use);
+    if (e.n > 1)
+        qsort(e.v, (size_t)e.n, sizeof *e.v, by_use);
     long long total = 0, cap = (long long)(cap_mib * 1048576.0);
     for (int i = 0; i < e.n; i++)
         total += e.v[i].bytes;
@@ -243,7 +244,8 @@ void cache_show(const char *cache, int installed, double cap_mib, FILE *f)
 {
     entries e = {0};
     collect(cache, installed, &e);
-    qsort(e.v, (size_t)e.n, sizeof *e.v, by_use);
+    if (e.n > 1)
+        qsort(e.v, (size_t)e.n, sizeof *e.v, by_use);
     long long total = 0;
     fprintf(f, "folder %s\n", cache);
     for (int i = 0; i < e.n; i++) {

@@ -161,7 +161,8 @@
   #declare Iris__Versionless = (abs(Iris__Ws_Tga(0.25, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[0]) < 1e-4
                                 & abs(Iris__Ws_Tga(0.75, 0.5, 0).red - Iris_Gamma_Probe_Tga_Values[1]) < 1e-4
                                 & abs(Iris__Ws_Pgm(0.25, 0.5, 0).red
-                                      - (1.055 * pow(Iris_Gamma_Probe_Values[0], 1 / 2.4) - 0.055)) > 1e-4);
+                                      - (Iris__Srgb_Scale * pow(Iris_Gamma_Probe_Values[0], 1 / Iris__Srgb_Power)
+                                         - Iris__Srgb_Offset)) > 1e-4);
   #undef Iris__Ws_Tga
   #undef Iris__Ws_Pgm
 #end
@@ -587,8 +588,15 @@ Iris__Check_Names()
   #declare Iris__Ext_Gamma = (Iris_Working_Gamma = 0 ? 2.2 : Iris_Working_Gamma);
   #declare Iris__Gain_Factor = min(1, Iris__Encode(Iris_Pass_Ceiling) / Iris_Pass_Ceiling);
 #end
-#macro Iris__Srgb_Encode(Iris__X) (Iris__X <= 0.0031308 ? 12.92 * Iris__X : 1.055 * pow(Iris__X, 1 / 2.4) - 0.055) #end
-#macro Iris__Srgb_Decode(Iris__X) (Iris__X < 0.04045 ? Iris__X / 12.92 : pow((Iris__X + 0.055) / 1.055, 2.4)) #end
+// The sRGB curve, its constants iris_gamma.inc's (common/colour.h).
+#macro Iris__Srgb_Encode(Iris__X)
+  (Iris__X <= Iris__Srgb_Linear_Knee ? Iris__Srgb_Slope * Iris__X
+                                     : Iris__Srgb_Scale * pow(Iris__X, 1 / Iris__Srgb_Power) - Iris__Srgb_Offset)
+#end
+#macro Iris__Srgb_Decode(Iris__X)
+  (Iris__X < Iris__Srgb_Encoded_Knee ? Iris__X / Iris__Srgb_Slope
+                                     : pow((Iris__X + Iris__Srgb_Offset) / Iris__Srgb_Scale, Iris__Srgb_Power))
+#end
 // Encode: a linear value as the working value POV-Ray writes back as it; Decode: back.
 #macro Iris__Encode(Iris__X)
   #local Iris__Xc = max(0, Iris__X);

@@ -1,6 +1,8 @@
 /* tables.c — turns traced bands into droplet.csv, bands.csv, df3 maps and POV-Ray includes. */
 #include "tables.h"
 
+#include "../common/defaults.h"
+#include "../common/colour.h"
 #include "../common/passes.h"
 #include "../common/fresnel.h"
 #include "../common/water.h"
@@ -631,6 +633,14 @@ static void write_gamma_probe_names(FILE *f)
     fprintf(f, "#declare Iris_Gamma_Probe_Tga = \"%s\";\n", IRIS_GAMMA_PROBE_TGA);
     fprintf(f, "#declare Iris_Gamma_Probe_Tga_Values = array[2] {%d / 255, %d / 255};\n", gamma_probe_tga_levels[0],
             gamma_probe_tga_levels[1]);
+    fputs("// The sRGB curve's constants (common/colour.h).\n"
+          "#declare Iris__Srgb_Linear_Knee = " IRIS_STR(COLOUR_SRGB_LINEAR_KNEE) ";\n"
+          "#declare Iris__Srgb_Encoded_Knee = " IRIS_STR(COLOUR_SRGB_ENCODED_KNEE) ";\n"
+          "#declare Iris__Srgb_Slope = " IRIS_STR(COLOUR_SRGB_SLOPE) ";\n"
+          "#declare Iris__Srgb_Scale = " IRIS_STR(COLOUR_SRGB_SCALE) ";\n"
+          "#declare Iris__Srgb_Offset = " IRIS_STR(COLOUR_SRGB_OFFSET) ";\n"
+          "#declare Iris__Srgb_Power = " IRIS_STR(COLOUR_SRGB_POWER) ";\n",
+          f);
 }
 
 /* The direct sun's colour for iris.inc's Iris_Sunlight: linear sRGB by elevation, relative

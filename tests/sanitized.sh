@@ -51,6 +51,9 @@ else
     not_ok "[asan+ubsan] tablegen writes a Mie table set: $(head -5 "$TMP/mie.err")"
 fi
 BIN="$SAN/bin" sanitized bash "$ROOT/tests/tablegen_cli.sh"
+# the cache's cap, eviction and locks, and tablegen's option table, through the sanitized iris
+BIN="$SAN/bin" sanitized bash "$ROOT/tests/cache.sh"
+BIN="$SAN/bin" sanitized bash "$ROOT/tests/tablegen_options.sh"
 sanitized "$SAN/bin/test_driver_args"
 sanitized "$SAN/bin/test_driver_record"
 sanitized "$SAN/bin/test_driver_log"
