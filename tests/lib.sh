@@ -65,6 +65,15 @@ band_dir() { "$ROOT/tests/render.sh" --explain "$@" 2>/dev/null | sed -n 's/^ban
 # tests/render.sh takes them), its output in LOG; prints its band folder (band_dir)
 render_dir() { "$ROOT/tests/render.sh" "$2" "$3" "$4" >"$1" 2>&1 && band_dir "$2" "$3" "$4"; }
 
+# block FILE BEGIN END: FILE's lines between the line starting BEGIN and the one starting END.
+block() { sed -n "/^$2/,/^$3/p" "$1" | sed '1d;$d'; }
+# check_block DESC FILE BEGIN END WANT: FILE's block is WANT's text (a generated list: the
+# option tables' Makefile block, README and docs tables), saying how many lines differ.
+check_block() {
+    block "$2" "$3" "$4" >"$TMP/block.have"
+    check "$1 ($(diff "$5" "$TMP/block.have" | grep -c '^[<>]') lines differ; fix: paste its output)" cmp -s "$5" "$TMP/block.have"
+}
+
 # to_render LOG: how many POV-Ray passes a render's log says it had to render.
 to_render() { sed -n 's/.*, \([0-9]*\) to render.*/\1/p' "$1" | head -1; }
 

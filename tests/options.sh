@@ -6,15 +6,12 @@
 . "$(dirname "$0")/lib.sh"
 scratch
 IRIS=$BIN/iris
-block() { sed -n "/^$2/,/^$3/p" "$1" | sed '1d;$d'; } # FILE BEGIN END: the lines between
 { "$IRIS" --make-vars && "$IRIS" --make-args; } >"$TMP/make.want"
-block "$ROOT/Makefile" '# BEGIN iris options' '# END iris options' >"$TMP/make.have"
-check "the Makefile's variables and make render's arguments are iris --make-vars and --make-args ($(diff "$TMP/make.want" "$TMP/make.have" | grep -c '^[<>]') lines differ; fix: paste their output)" \
-    cmp -s "$TMP/make.want" "$TMP/make.have"
+check_block "the Makefile's variables and make render's arguments are iris --make-vars and --make-args" \
+    "$ROOT/Makefile" '# BEGIN iris options' '# END iris options' "$TMP/make.want"
 "$IRIS" --readme-table >"$TMP/readme.want"
-block "$ROOT/README.md" '<!-- BEGIN iris options' '<!-- END iris options' >"$TMP/readme.have"
-check "the README's option table is iris --readme-table ($(diff "$TMP/readme.want" "$TMP/readme.have" | grep -c '^[<>]') lines differ)" \
-    cmp -s "$TMP/readme.want" "$TMP/readme.have"
+check_block "the README's option table is iris --readme-table" \
+    "$ROOT/README.md" '<!-- BEGIN iris options' '<!-- END iris options' "$TMP/readme.want"
 # The comparison can fail: a Makefile whose default differs is caught.
 sed 's/^STEP ?= 15$/STEP ?= 10/' "$ROOT/Makefile" >"$TMP/Makefile.changed"
 block "$TMP/Makefile.changed" '# BEGIN iris options' '# END iris options' >"$TMP/make.changed"

@@ -6,11 +6,9 @@
 . "$(dirname "$0")/lib.sh"
 scratch
 TG=$BIN/tablegen
-block() { sed -n "/^$2/,/^$3/p" "$1" | sed '1d;$d'; }
 "$TG" --doc-table >"$TMP/want.md"
-block "$ROOT/docs/tablegen.md" '<!-- BEGIN tablegen options' '<!-- END tablegen options' >"$TMP/have.md"
-check "docs/tablegen.md's option table is tablegen --doc-table ($(diff "$TMP/want.md" "$TMP/have.md" | grep -c '^[<>]') lines differ; fix: paste its output)" \
-    cmp -s "$TMP/want.md" "$TMP/have.md"
+check_block "docs/tablegen.md's option table is tablegen --doc-table" \
+    "$ROOT/docs/tablegen.md" '<!-- BEGIN tablegen options' '<!-- END tablegen options' "$TMP/want.md"
 sed 's/^| `--rays N` | 400000 |/| `--rays N` | 500000 |/' "$ROOT/docs/tablegen.md" >"$TMP/changed.md"
 block "$TMP/changed.md" '<!-- BEGIN tablegen options' '<!-- END tablegen options' >"$TMP/changed_block.md"
 check "... and a document with another default (--rays 500000) is told apart" bash -c "! cmp -s '$TMP/want.md' '$TMP/changed_block.md'"
