@@ -36,7 +36,7 @@ BIN_TO_ROOT = $(subst $(eval) ,/,$(patsubst %,..,$(subst /, ,$(BUILD)/bin)))
 VALGRIND_BIN = $(CURDIR)/build/bin
 export BIN VALGRIND_BIN
 
-COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home colour files
+COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home colour files spawn
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid dropshape populations
 # tablegen takes the sunlight's colour into sRGB by the compositor's own rule (common/colour.c).
@@ -286,7 +286,7 @@ $(BIN)/%: tests/%.c tests/*.h $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
 # tests link only the modules they test.
 DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup place cache
 DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/common/image_dl.o $(OBJ)/common/image_native.o \
-              $(OBJ)/common/fail.o $(OBJ)/common/home.o $(OBJ)/common/files.o
+              $(OBJ)/common/fail.o $(OBJ)/common/home.o $(OBJ)/common/files.o $(OBJ)/common/spawn.o
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
 $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
 	$(CC) $(CFLAGS) -c -o $@ $<

@@ -30,6 +30,7 @@
 #include "setup.h"
 #include "args.h"
 #include "cache.h"
+#include "../common/spawn.h"
 #include "../common/files.h"
 #include "../common/defaults.h"
 #include "place.h"
@@ -108,22 +109,19 @@ static int movie(const plan *p)
          *b = xprintf("%d", p->to), *fps = xprintf("%g", p->fps), *dg = xprintf("%d", plan_frame_digits(p));
     char *const argv[] = {sh, dir, p->name, a, b, fps, dg, NULL};
     fflush(stdout);
-    pid_t pid = fork();
-    if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        execv(sh, argv);
-        _exit(127);
-    }
-    int st = 0;
-    waitpid(pid, &st, 0);
+    spawn_opts o = {.death_signal = SIGKILL};
+    int rc = spawn_run(argv, &o);
     free(sh);
     free(dir);
     free(a);
     free(b);
     free(fps);
     free(dg);
-    return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : 2;
+    return rc == 0 ? 0 : 2;
 }
+
+/* In the child: POV-Ray's private home (povray_child_env). */
+static void child_env(void *cache) { povray_child_env(cache); }
 
 /* iris --plain=OUT.exr ...: one ordinary RGB POV-Ray render of the scene (no rain passes:
  * iris.inc then renders the rain in R, G and B from the three bands weighing most in sRGB),
@@ -155,31 +153,18 @@ static int plain_render(const args *a, const char *out)
         args_push(&v, p.declares.v[i]);
     for (int i = 0; i < p.pov.n; i++)
         args_push(&v, p.pov.v[i]);
-    char **exec_v = xmalloc((size_t)(v.n + 1) * sizeof *exec_v);
-    memcpy(exec_v, v.v, (size_t)v.n * sizeof *exec_v);
-    exec_v[v.n] = NULL;
-    int st = 0;
+    char **exec_v = list_argv(&v);
+    spawn_opts o = {.dir = dir, .log = log, .death_signal = SIGKILL, .search = 1, .before_exec = child_env,
+                    .arg = p.cache};
+    int rc = -1;
     for (int tries = 0; tries < 4; tries++) {
         fflush(stdout);
-        pid_t pid = fork();
-        if (pid == 0) {
-            prctl(PR_SET_PDEATHSIG, SIGKILL);
-            int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0666);
-            if (chdir(dir) || fd < 0)
-                _exit(127);
-            dup2(fd, 1);
-            dup2(fd, 2);
-            povray_child_env(p.cache);
-            execvp("povray", exec_v);
-            _exit(127);
-        }
-        waitpid(pid, &st, 0);
-        if ((WIFEXITED(st) && WEXITSTATUS(st) == 0) || !povlog_start_timed_out(log))
+        if ((rc = spawn_run(exec_v, &o)) == 0 || !povlog_start_timed_out(log))
             break; /* else POV-Ray gave up starting its threads (a busy machine): again */
     }
     struct stat ost;
     int ours = lstat(out, &ost) != 0 || (S_ISREG(ost.st_mode) && ost.st_uid == geteuid());
-    int ok = WIFEXITED(st) && WEXITSTATUS(st) == 0 && ours && rename(full_tmp, out) == 0;
+    int ok = rc == 0 && ours && rename(full_tmp, out) == 0;
     files_remove_tree(stage);
     if (!ours)
         die("'%s' is not replaced: it is not a regular file of yours (a symlink?)", out);

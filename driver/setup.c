@@ -16,6 +16,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "../common/spawn.h"
 #include "anim.h"
 #include "cache.h"
 #include "place.h"
@@ -139,19 +140,12 @@ static char *id16(const char *cache_dir, const char *what, const char *path)
 int run_quiet(char *const argv[], const char *capture, size_t n, char *out)
 {
     int fd[2];
-    if (pipe(fd))
+    if (pipe2(fd, O_CLOEXEC))
         return -1;
-    pid_t pid = fork();
-    if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL); /* it dies with iris */
-        close(fd[0]);
-        int null = open("/dev/null", O_RDWR);
-        dup2(null, 0);
-        dup2(capture ? fd[1] : null, 1);
-        dup2(capture ? fd[1] : null, 2);
-        execvp(argv[0], argv);
-        _exit(127);
-    }
+    /* its output into the pipe (or nowhere); it dies with iris */
+    spawn_opts o = {.in_null = 1, .out = capture ? fd[1] : SPAWN_NULL, .err = capture ? fd[1] : SPAWN_NULL,
+                    .death_signal = SIGKILL, .search = 1};
+    pid_t pid = spawn_start(argv, &o);
     close(fd[1]);
     size_t got = 0;
     ssize_t r;
@@ -160,10 +154,7 @@ int run_quiet(char *const argv[], const char *capture, size_t n, char *out)
     if (out)
         out[got] = '\0';
     close(fd[0]);
-    int st;
-    if (pid < 0 || waitpid(pid, &st, 0) < 0)
-        return -1;
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return pid < 0 ? -1 : spawn_wait(pid);
 }
 
 /* Recording what POV-Ray reads needs strace, and ptrace permitted: strace on the PATH is

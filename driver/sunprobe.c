@@ -1,5 +1,6 @@
 /* sunprobe.c — the scene's sun, from POV-Ray, before the render (sunprobe.h). */
 #define _GNU_SOURCE
+#include "../common/spawn.h"
 #include "sunprobe.h"
 
 #include <errno.h>
@@ -42,6 +43,9 @@ static int links(const plan *p, const char *dir, const char *tables)
     return rc;
 }
 
+/* In the child: POV-Ray's private home (povray_child_env). */
+static void child_env(void *cache) { povray_child_env(cache); }
+
 /* POV-Ray on the scene in dir, its output in dir/probe.log. Its exit status, or -1. */
 static int run_pov(const plan *p, const char *dir, int f)
 {
@@ -59,27 +63,14 @@ static int run_pov(const plan *p, const char *dir, int f)
         args_push(&a, p->declares.v[i]);
     for (int i = 0; i < p->pov.n; i++)
         args_push(&a, p->pov.v[i]);
-    char *log = xprintf("%s/probe.log", dir), *home = xprintf("%s/povhome", p->cache);
-    pid_t pid = fork();
-    if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666), null = open("/dev/null", O_RDONLY);
-        if (fd < 0 || null < 0 || chdir(dir) || dup2(null, 0) < 0 || dup2(fd, 1) < 0 || dup2(fd, 2) < 0)
-            _exit(127);
-        povray_child_env(p->cache);
-        char **v = xmalloc((size_t)(a.n + 1) * sizeof *v);
-        memcpy(v, a.v, (size_t)a.n * sizeof *v);
-        v[a.n] = NULL;
-        execvp(v[0], v);
-        _exit(127);
-    }
+    char *log = xprintf("%s/probe.log", dir), **v = list_argv(&a);
+    spawn_opts o = {.dir = dir, .log = log, .in_null = 1, .death_signal = SIGKILL, .search = 1,
+                    .before_exec = child_env, .arg = p->cache};
+    int rc = spawn_run(v, &o);
+    free(v);
     list_free(&a);
     free(log);
-    free(home);
-    int st;
-    if (pid < 0 || waitpid(pid, &st, 0) < 0)
-        return -1;
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return rc;
 }
 
 /* POV-Ray's own words when it failed: the log's last "Parse Error" line, or its last line. */

@@ -1,5 +1,6 @@
 /* tables.c — the table set a scene renders with (tables.h). */
 #define _GNU_SOURCE
+#include "../common/spawn.h"
 #include "tables.h"
 
 #include <dirent.h>
@@ -136,23 +137,13 @@ static char *sidecar_args(const char *path, args_list *words)
 
 static int run_tool(args_list *a, int quiet_stdout)
 {
-    char **v = xmalloc((size_t)(a->n + 1) * sizeof *v);
-    memcpy(v, a->v, (size_t)a->n * sizeof *v);
-    v[a->n] = NULL;
-    pid_t pid = fork();
-    if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL); /* tablegen dies with iris (it keeps the old set whole) */
-        /* tablegen's report goes to stderr, raingen's nowhere: stdout is the render's. */
-        if (quiet_stdout ? freopen("/dev/null", "w", stdout) == NULL : dup2(2, 1) < 0)
-            _exit(127);
-        execv(v[0], v);
-        _exit(127);
-    }
+    char **v = list_argv(a);
+    /* tablegen's report goes to stderr, raingen's nowhere: stdout is the render's; tablegen
+     * dies with iris (it keeps the old set whole) */
+    spawn_opts o = {.out = quiet_stdout ? SPAWN_NULL : 2, .death_signal = SIGKILL};
+    int rc = spawn_run(v, &o);
     free(v);
-    int st;
-    if (pid < 0 || waitpid(pid, &st, 0) < 0)
-        return -1;
-    return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : -1;
+    return rc == 0 ? 0 : -1;
 }
 
 static char *key_text(const char *data_dir, const char *bin, const char *opts, const char *step)

@@ -159,6 +159,14 @@ double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+char **list_argv(const args_list *l)
+{
+    char **v = xmalloc((size_t)(l->n + 1) * sizeof *v);
+    memcpy(v, l->v, (size_t)l->n * sizeof *v);
+    v[l->n] = NULL;
+    return v;
+}
+
 void list_free(args_list *l)
 {
     for (int i = 0; i < l->n; i++)

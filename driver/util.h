@@ -35,6 +35,8 @@ char *read_file(const char *path, size_t *n);
  * (errno). */
 int lock_file(const char *file, const char *what);
 
+/* l's strings as a NULL-terminated argv (the array malloc'd, the strings l's). */
+char **list_argv(const args_list *l);
 /* Frees an args_list's strings and array and empties it. */
 void list_free(args_list *l);
 
