@@ -61,11 +61,14 @@ sanitized "$SAN/bin/test_driver_plan"
 sanitized "$SAN/bin/test_driver_farm"
 # iris itself: a render, then the same again from its records (the cache's decisions), a
 # refusal, --explain and --plan-json, every one with leak checks.
+# With the tests' table set: the default set's key names the plain tablegen, and the
+# sanitized iris would make the set again with its own, under every test reading it (the
+# cause of tests/farm.sh's "iris_gamma.inc changed while it rendered").
 iris_san() { # LOG ARGS...: the sanitized iris on the test scene at 32x24
     log=$1
     shift
-    "$SAN/bin/iris" +I"$ROOT/tests/scenes/rainbow.pov" +W32 +H24 -A --bands-dir="$TMP/bands" --out="$TMP/out" "$@" \
-        >"$TMP/$log" 2>&1
+    "$SAN/bin/iris" +I"$ROOT/tests/scenes/rainbow.pov" +W32 +H24 -A --bands-dir="$TMP/bands" --out="$TMP/out" \
+        --tables="${TABLES:-$ROOT/build/tables}" "$@" >"$TMP/$log" 2>&1
 }
 for run in first cached; do
     if iris_san "iris_$run.log" && ! grep -q 'Sanitizer' "$TMP/iris_$run.log"; then
