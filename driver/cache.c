@@ -66,7 +66,7 @@ static void add(entries *e, char *path, char *rel, char *lock)
     e->v[e->n++] = (entry){path, rel, lock, du(path), t > 0 ? t : mtime_of(path)};
 }
 
-/* The folders in DIR, sorted (no dot names, no links). */
+/* The folders in DIR (no dot names, no links). */
 static int subdirs(const char *dir, char ***out)
 {
     DIR *d = opendir(dir);
@@ -142,6 +142,14 @@ static int by_use(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
+/* The cache's entries, least recently used first. */
+static void collect_by_use(const char *cache, int installed, entries *e)
+{
+    collect(cache, installed, e);
+    if (e->n > 1)
+        qsort(e->v, (size_t)e->n, sizeof *e->v, by_use);
+}
+
 static int cache_lock_open(const char *cache)
 {
     char *dir = xprintf("%s/locks", cache), *f = xprintf("%s/cache.lock", dir);
@@ -205,9 +213,7 @@ int cache_trim(const char *cache, int installed, double cap_mib, int clean, FILE
         return -1;
     }
     entries e = {0};
-    collect(cache, installed, &e);
-    if (e.n > 1)
-        qsort(e.v, (size_t)e.n, sizeof *e.v, by_use);
+    collect_by_use(cache, installed, &e);
     long long total = 0, cap = (long long)(cap_mib * 1048576.0);
     for (int i = 0; i < e.n; i++)
         total += e.v[i].bytes;
@@ -243,9 +249,7 @@ int cache_trim(const char *cache, int installed, double cap_mib, int clean, FILE
 void cache_show(const char *cache, int installed, double cap_mib, FILE *f)
 {
     entries e = {0};
-    collect(cache, installed, &e);
-    if (e.n > 1)
-        qsort(e.v, (size_t)e.n, sizeof *e.v, by_use);
+    collect_by_use(cache, installed, &e);
     long long total = 0;
     fprintf(f, "folder %s\n", cache);
     for (int i = 0; i < e.n; i++) {

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "povlog.h"
 #include "sceneinfo.h"
 #include "util.h"
 
@@ -69,55 +70,12 @@ static void rain_args(const plan *p, const plan_frame *fr, const sceneinfo *si, 
         args_push(a, "--stokes");
 }
 
-/* The compositor's options of every frame, rain or none: exposure, tone curve, the scene
- * pass, the outputs. */
-/* Whether the frame's scene pass was POV-Ray's render with a mesh camera: its log's "This
- * rendering uses the following experimental feature(s): mesh camera" (POV-Ray wraps the
- * line; the words are read with the whitespace between them taken as one space). */
-static int mesh_camera(const plan_frame *fr)
+/* The compositor's options of every frame, rain or none: POV-Ray's version (for the
+ * outputs' metadata), exposure, tone curve, the scene pass, the outputs. */
+static void output_args(const plan *p, const plan_frame *fr, const povlog_facts *log, args_list *a)
 {
-    char *path = xprintf("%s/pass_scene.log", fr->dir);
-    size_t n = 0;
-    char *t = read_file(path, &n);
-    free(path);
-    if (!t)
-        return 0;
-    size_t k = 0;
-    for (size_t i = 0; i < n; i++) /* whitespace runs to one space, in place */
-        if (!strchr(" \t\r\n", t[i]) || (k > 0 && t[k - 1] != ' '))
-            t[k++] = strchr(" \t\r\n", t[i]) ? ' ' : t[i];
-    t[k] = '\0';
-    const char *f = strstr(t, "experimental feature(s):");
-    const char *m = f ? strstr(f, "mesh camera") : NULL;
-    int yes = m && m - f < 200;
-    free(t);
-    return yes;
-}
-
-/* POV-Ray's version as the frame's scene pass says it ("Persistence of Vision(tm) Ray
- * Tracer Version 3.7.0.10.unofficial ..."), or NULL. malloc'd. */
-static char *povray_version(const plan_frame *fr)
-{
-    char *path = xprintf("%s/pass_scene.log", fr->dir), *t = read_file(path, NULL), *v = NULL;
-    free(path);
-    const char *at = t ? strstr(t, "Ray Tracer Version ") : NULL;
-    if (at) {
-        at += 19;
-        size_t n = 0;
-        while (n < 64 && at[n] && strchr("0123456789.abcdefghijklmnopqrstuvwxyz-+~", at[n]))
-            n++;
-        v = n ? strndup(at, n) : NULL;
-    }
-    free(t);
-    return v;
-}
-
-static void output_args(const plan *p, const plan_frame *fr, args_list *a)
-{
-    char *pv = povray_version(fr);
-    if (pv)
-        list_pushf(a, "--povray-version=POV-Ray %s", pv);
-    free(pv);
+    if (*log->version)
+        list_pushf(a, "--povray-version=POV-Ray %s", log->version);
     list_pushf(a, "--exposure=%.17g", p->ev);
     list_pushf(a, "--tonemap=%s", p->tonemap);
     list_pushf(a, "--scene=%s/pass_scene.exr", fr->dir);
@@ -141,6 +99,11 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     free(info);
     if (rc == 1)
         memset(&si, 0, sizeof si), si.gamma = 1;
+    /* what POV-Ray's own log of the scene pass says: its version, a mesh camera */
+    povlog_facts log;
+    char *lp = xprintf("%s/pass_scene.log", fr->dir);
+    povlog_facts_read(lp, &log);
+    free(lp);
     list_pushf(a, "%s/compositor", p->bin);
     args_push(a, "--quiet");
     list_pushf(a, "--reads=%s/composite.reads", fr->dir); /* what it read, for its record */
@@ -157,7 +120,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
                      "Iris_Rain_Map ran in its scene pass); drop it, or add the rain");
             return -1;
         }
-        output_args(p, fr, a);
+        output_args(p, fr, &log, a);
         if (p->has_polarizer || si.has_polarizer) {
             list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si.polarizer_deg);
             list_pushf(a, "--extinction=%.17g", p->extinction);
@@ -182,7 +145,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     } else {
         list_pushf(a, "--illuminant=%s", p->illuminant);
     }
-    output_args(p, fr, a);
+    output_args(p, fr, &log, a);
     list_pushf(a, "--base=%s/pass_base.exr", fr->dir);
     list_pushf(a, "--supersample=%d", p->ss);
     rain_args(p, fr, &si, a);
@@ -196,7 +159,7 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     /* Where the bows fall (the fast path's grey pass gives the angles): bows.txt. */
     if (p->fast)
         list_pushf(a, "--bows=%s/bows.txt", fr->dir);
-    if (mesh_camera(fr))
+    if (log.mesh_camera) /* its rays leave from no one eye, nor are they the probe's */
         args_push(a, "--mesh-camera");
     if (si.has_encoding)
         list_pushf(a, "--pass-encoding=%.12g,%.9g,%.9g", si.encoding[0], si.encoding[1], si.encoding[2]);

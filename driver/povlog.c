@@ -550,3 +550,34 @@ int povlog_start_timed_out(const char *log)
         fclose(f);
     return hit && !parsed;
 }
+
+int povlog_facts_read(const char *log, povlog_facts *f)
+{
+    memset(f, 0, sizeof *f);
+    FILE *in = fopen(log, "r");
+    if (!in)
+        return -1;
+    buf t = {0};
+    int rc = 0, c, space = 0;
+    while (!rc && (c = getc(in)) != EOF) { /* whitespace runs as one space */
+        int ws = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+        char ch = ws ? ' ' : (char)c;
+        if (!ws || !space)
+            rc = buf_add(&t, &ch, 1);
+        space = ws;
+    }
+    fclose(in);
+    if (rc || !t.s) {
+        buf_clear(&t);
+        return rc ? -1 : 0;
+    }
+    const char *feat = strstr(t.s, "experimental feature(s):"), *mesh = feat ? strstr(feat, "mesh camera") : NULL;
+    f->mesh_camera = mesh && mesh - feat < 200;
+    const char *at = strstr(t.s, "Ray Tracer Version ");
+    for (size_t n = 0; at && n < sizeof f->version - 1 && at[19 + n] &&
+                       strchr("0123456789.abcdefghijklmnopqrstuvwxyz-+~", at[19 + n]);
+         n++)
+        f->version[n] = at[19 + n];
+    buf_clear(&t);
+    return 0;
+}

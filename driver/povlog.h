@@ -44,6 +44,17 @@ const char *povlog_first_error(const povlog *l);
  * again is all it needs. */
 int povlog_start_timed_out(const char *log);
 
+/* What a scene pass's log says of the render itself, read once: whether it used a mesh
+ * camera ("This rendering uses the following experimental feature(s): mesh camera", the
+ * lines POV-Ray wraps read with their whitespace as one space) and POV-Ray's version ("Ray
+ * Tracer Version 3.7.0.10.unofficial": "3.7.0.10.unofficial"; "" when it says none). */
+typedef struct {
+    int mesh_camera;
+    char version[65];
+} povlog_facts;
+/* 0, or -1 (errno) when LOG cannot be read: f then says nothing. */
+int povlog_facts_read(const char *log, povlog_facts *f);
+
 /* The warnings of a render, each once, with the passes that raised it. */
 typedef struct {
     char *key;        /* "FILE line N: " and the words, numbers replaced by '#' */

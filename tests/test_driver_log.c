@@ -516,6 +516,25 @@ static void test_note(void)
     povlog_free(&l);
 }
 
+/* A scene pass's log, read once for its facts: the version, a mesh camera across a wrap. */
+static void test_facts(void)
+{
+    povlog_facts f;
+    int rc = povlog_facts_read(write_file("facts.log",
+                                          "Persistence of Vision(tm) Ray Tracer Version 3.7.0.10.unofficial (g++ @\n"
+                                          " x86_64-pc-linux-gnu)\n"
+                                          "This rendering uses the following experimental\n"
+                                          "  feature(s): mesh   camera.\n"),
+                               &f);
+    tap_ok(rc == 0 && !strcmp(f.version, "3.7.0.10.unofficial") && f.mesh_camera,
+           "facts: POV-Ray's version (%s) and a mesh camera named across a wrapped line", f.version);
+    rc = povlog_facts_read(write_file("facts2.log", "POV-Ray finished\nfeature(s): mesh camera\n"), &f);
+    tap_ok(rc == 0 && !*f.version && !f.mesh_camera, "facts: no version said, and 'mesh camera' without the "
+           "experimental features' line is none");
+    tap_ok(povlog_facts_read("/nonexistent/pass_scene.log", &f) == -1 && !*f.version && !f.mesh_camera,
+           "facts: a missing log says nothing (-1)");
+}
+
 int main(void)
 {
     if (!mkdtemp(tmp)) {
@@ -529,6 +548,7 @@ int main(void)
     test_rules();
     test_long();
     test_summary();
+    test_facts();
     test_note();
     test_scene_good();
     test_scene_damaged();
