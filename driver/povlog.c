@@ -568,7 +568,7 @@ int povlog_facts_read(const char *log, povlog_facts *f)
     }
     fclose(in);
     if (rc || !t.s) {
-        buf_clear(&t);
+        free(t.s);
         return rc ? -1 : 0;
     }
     const char *feat = strstr(t.s, "experimental feature(s):"), *mesh = feat ? strstr(feat, "mesh camera") : NULL;
@@ -578,6 +578,6 @@ int povlog_facts_read(const char *log, povlog_facts *f)
                        strchr("0123456789.abcdefghijklmnopqrstuvwxyz-+~", at[19 + n]);
          n++)
         f->version[n] = at[19 + n];
-    buf_clear(&t);
+    free(t.s);
     return 0;
 }
