@@ -284,9 +284,9 @@ $(BIN)/%: tests/%.c tests/*.h $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
 
 # driver/: iris, the render's driver (plan, cache, locks, passes, compositing). Its unit
 # tests link only the modules they test.
-DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup place cache
+DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm_submit farm_task farm_cmd setup place cache
 DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/common/image_dl.o $(OBJ)/common/image_native.o \
-              $(OBJ)/common/fail.o $(OBJ)/common/home.o $(OBJ)/common/files.o $(OBJ)/common/spawn.o
+              $(OBJ)/common/fail.o $(OBJ)/common/home.o $(OBJ)/common/files.o $(OBJ)/common/spawn.o $(OBJ)/common/buf.o
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
 $(OBJ)/driver/%.o: driver/%.c driver/*.h common/*.h | $(OBJ)/driver
 	$(CC) $(CFLAGS) -c -o $@ $<
@@ -305,8 +305,8 @@ $(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/d
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o $(DRIVER_LIBS) $(LDLIBS)
 $(BIN)/test_driver_farm: tests/test_driver_farm.c tests/*.h $(DRIVER_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(DRIVER_OBJ) $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
-$(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o | $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(LDLIBS)
+$(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(OBJ)/common/buf.o | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(OBJ)/common/buf.o $(LDLIBS)
 
 $(OBJ)/driver $(OBJ)/common $(OBJ)/tablegen $(OBJ)/compositor $(OBJ)/tests $(BIN):
 	mkdir -p $@

@@ -5,6 +5,8 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <stddef.h>
+#include <stdio.h>
+#include <string.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,6 +37,8 @@ static void child(char *const argv[], const spawn_opts *o)
         execvp(argv[0], argv);
     else
         execv(argv[0], argv);
+    if (o->say_exec_error)
+        dprintf(2, "cannot run %s: %s\n", argv[0], strerror(errno));
     _exit(127);
 }
 

@@ -7,7 +7,7 @@
  * rain's in-scattered light is rendered apart and made spectral (the fast path's grey pass,
  * or the bands mode's passes through the df3 tables) and composited (compositor/) into
  * OUT/NAME.png (sRGB) and .exr (linear). The steps and why each runs: plan.c; the passes'
- * records: record.c; running them: run.c (or farm.c on Slurm); a frame's compositing:
+ * records: record.c; running them: run.c (or farm_submit.c on Slurm); a frame's compositing:
  * frame.c. Passes are kept in band folders, BANDS/<scene key>/<options>, one render at a
  * time in each (a lock), one render at a time of each output.
  * Exit status: 0 done, 2 bad input or a failed step (one line on stderr), 130 interrupted

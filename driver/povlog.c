@@ -9,51 +9,11 @@
 #define _POSIX_C_SOURCE 200809L
 #include "povlog.h"
 
+#include "../common/buf.h"
+
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* ---- growing strings ------------------------------------------------------------------ */
-
-typedef struct {
-    char *s;
-    size_t n, cap;
-} buf;
-
-static int buf_add(buf *b, const char *s, size_t n)
-{
-    if (b->n + n + 1 > b->cap) {
-        size_t cap = b->cap ? b->cap : 64;
-        while (cap < b->n + n + 1)
-            cap *= 2;
-        char *p = realloc(b->s, cap);
-        if (!p)
-            return -1;
-        b->s = p;
-        b->cap = cap;
-    }
-    memcpy(b->s + b->n, s, n);
-    b->n += n;
-    b->s[b->n] = '\0';
-    return 0;
-}
-
-static int buf_str(buf *b, const char *s) { return buf_add(b, s, strlen(s)); }
-
-static void buf_clear(buf *b)
-{
-    b->n = 0;
-    if (b->s)
-        b->s[0] = '\0';
-}
-
-/* b's text as a malloc'd string of its own (b emptied), or NULL when out of memory. */
-static char *buf_take(buf *b)
-{
-    char *s = b->s ? b->s : strdup("");
-    *b = (buf){0};
-    return s;
-}
 
 static int starts(const char *s, const char *prefix) { return strncmp(s, prefix, strlen(prefix)) == 0; }
 static int is_digit(char c) { return c >= '0' && c <= '9'; }

@@ -17,7 +17,7 @@ int run_local(plan *p);
 /* iris --exec PROGRAM ARGS...: under strace, sets the parent-death signal and execs. */
 int run_exec_child(int argc, char **argv);
 
-/* One pass and one frame, as a farm's task runs them (farm.c): 0 done, 1 failed (the
+/* One pass and one frame, as a farm's task runs them (farm_task.c): 0 done, 1 failed (the
  * reason printed, and kept: run_failure), 130 interrupted. A water pass whose scene has
  * no water is done without rendering. */
 int run_one_pass(plan *p, int frame, int pass);

@@ -28,8 +28,33 @@
 #include "tables.h"
 #include "util.h"
 
-/* One line on stderr, "render: " and the message, its control bytes (a binary INI
- * file's, a name's) shown escaped as \xNN: nothing in a bad input drives the terminal. */
+static void (*die_fn)(const char *why, void *arg);
+static void *die_arg;
+
+void die_tell(void (*fn)(const char *why, void *arg), void *arg)
+{
+    die_fn = fn;
+    die_arg = arg;
+}
+
+/* m with its control bytes (a binary INI file's, a name's) shown escaped as \xNN, malloc'd
+ * (NULL: out of memory). */
+static char *die_escaped(const char *m)
+{
+    buf b = {0};
+    for (const unsigned char *c = (const unsigned char *)m; *c; c++)
+        if (*c < 0x20 || *c == 0x7f)
+            buf_printf(&b, "\\x%02x", *c);
+        else
+            buf_add(&b, (const char *)c, 1);
+    if (!b.failed)
+        return buf_take(&b);
+    free(b.s);
+    return NULL;
+}
+
+/* One line on stderr, "render: " and the message, its control bytes shown escaped: nothing
+ * in a bad input drives the terminal. */
 int die(const char *fmt, ...)
 {
     va_list ap;
@@ -41,14 +66,12 @@ int die(const char *fmt, ...)
     if (n >= 0 && (m = malloc((size_t)n + 1)))
         vsnprintf(m, (size_t)n + 1, fmt, ap);
     va_end(ap);
+    char *why = die_escaped(m ? m : fmt);
     fflush(stdout);
-    fputs("render: ", stderr);
-    for (const unsigned char *c = (const unsigned char *)(m ? m : fmt); *c; c++)
-        if (*c < 0x20 || *c == 0x7f)
-            fprintf(stderr, "\\x%02x", *c);
-        else
-            fputc(*c, stderr);
-    fputc('\n', stderr);
+    fprintf(stderr, "render: %s\n", why ? why : fmt);
+    if (die_fn && why)
+        die_fn(why, die_arg);
+    free(why);
     free(m);
     exit(2);
 }

@@ -25,6 +25,9 @@ void remove_leftovers(const plan *p);
 
 /* "render: WHY" on stderr, exit 2. */
 int die(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
+/* die also hands WHY (as printed, without "render: ") to fn(WHY, arg) before it exits (a
+ * farm task's status pipe); fn NULL: no more. */
+void die_tell(void (*fn)(const char *why, void *arg), void *arg);
 char *on_path(const char *prog);
 char *default_name(const char *scene);
 /* Runs argv; with capture, its output (n bytes at most) in out. Its exit status, or -1. */

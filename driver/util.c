@@ -44,6 +44,14 @@ char *xstrdup(const char *s)
     return memcpy(xmalloc(n), s, n);
 }
 
+char *xbuf_take(buf *b)
+{
+    char *s = b->failed ? NULL : buf_take(b);
+    if (!s)
+        out_of_memory();
+    return s;
+}
+
 static char *vxprintf(const char *fmt, va_list ap)
 {
     char *s = NULL;

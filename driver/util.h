@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "../common/buf.h"
 #include "args.h"
 
 void *xmalloc(size_t n);
@@ -13,6 +14,9 @@ void *xrealloc(void *p, size_t n);
 char *xstrdup(const char *s);
 /* A malloc'd string, as printf would print it. */
 char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* b's text as a malloc'd string (b emptied), as buf_take; when b ran out of memory, iris
+ * exits as xmalloc does. */
+char *xbuf_take(buf *b);
 
 /* The folder part of a path ("." when none) and the file part, malloc'd. */
 char *path_dir(const char *path);

@@ -6,7 +6,7 @@
 # fake squeue says the jobs are gone at once, so the render ends saying no frame was
 # done; an sbatch that refuses the jobs fails the render (exit 2) with its message and
 # cancels what was submitted; a task (iris --task) finds its step by its line, and one
-# that fails leaves its message and is requeued once.
+# that fails leaves its message (one that names no step too) and is requeued once.
 . "$(dirname "$0")/lib.sh"
 scratch
 SCENE="$ROOT/tests/scenes/anim_sun.pov"
@@ -105,6 +105,15 @@ list=frames.txt SLURM_ARRAY_TASK_ID=1 SLURM_RESTART_COUNT=1 task >"$TMP/task2.lo
 rc2=$?
 check "its second attempt fails for good (exit $rc2), not requeued, its message kept" \
     bash -c "[ $rc2 != 0 ] && ! grep -q scontrol '$log' 2>/dev/null && cmp -s '$work/progress/failed_composite_frame_0002' '$TMP/first_failure'"
+# a line that names no step of the plan: the task fails before it knows its label, and its
+# message (on its status pipe) is left in progress/failed_task_JOB_TASK
+printf 'pass frame_0009 pass_grey\n' >"$work/farm/bogus.txt"
+printf "farm task 'pass frame_0009': no such step in the plan\n" >"$TMP/bogus.want"
+list=bogus.txt SLURM_ARRAY_TASK_ID=0 SLURM_RESTART_COUNT=1 task >"$TMP/bogus.log" 2>&1
+rc=$?
+check "a task whose line names no step fails (exit $rc), its message in progress/failed_task_101_0: $(cat "$work/progress/failed_task_101_0" 2>/dev/null)" \
+    bash -c "[ $rc = 2 ] && cmp -s '$work/progress/failed_task_101_0' '$TMP/bogus.want' && grep -qxF \"render: \$(cat '$TMP/bogus.want')\" '$TMP/bogus.log'"
+rm -f "$work/progress/failed_task_101_0" "$work/farm/bogus.txt"
 
 # 3. sbatch refuses: the render fails at once with sbatch's message.
 render refused.log FAKE_SBATCH_FAIL=1

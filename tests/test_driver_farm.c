@@ -1,4 +1,4 @@
-/* test_driver_farm.c — Slurm submission (driver/farm.c) against fake sbatch, squeue,
+/* test_driver_farm.c — Slurm submission (driver/farm_submit.c) against fake sbatch, squeue,
  * scancel and scontrol written here, which log their arguments: an animation's stale
  * passes as one job array, the passes waiting for the water after it, the frames'
  * compositing after both; every array --requeue, the frames --kill-on-invalid-dep, the
