@@ -365,7 +365,7 @@ fuzz: deps $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
 	@FUZZ=$(FUZZ) FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz.sh $(FUZZ_TARGETS)
 
 # ---- installing: GNU's directory variables, DESTDIR for staging (a package's tree) ----
-# bin/iris; libexec/iris/ the programs iris runs; share/iris/ iris.inc, data/, scenes/ and
+# bin/iris; libexec/iris/ the programs iris runs; share/iris/ iris.inc (and its iris_internal.inc), data/, scenes/ and
 # the default table set (tables/); the manual page; share/doc/iris/. The installed iris finds
 # them from its own path (common/home.h): the tree can be moved whole.
 PREFIX      ?= /usr/local
@@ -394,7 +394,7 @@ install: all man
 	$(INSTALL) -m 755 $(LIBEXEC_PROGS:%=$(BIN)/%) $(DESTDIR)$(libexecdir)/iris/
 	$(INSTALL) -m 644 $(BIN)/iris_image_io.so $(DESTDIR)$(libexecdir)/iris/
 	$(INSTALL) -m 755 scripts/movie.sh $(DESTDIR)$(libexecdir)/iris/
-	$(INSTALL) -m 644 povinc/iris.inc $(SHARE_DIR)/
+	$(INSTALL) -m 644 povinc/iris.inc povinc/iris_internal.inc $(SHARE_DIR)/
 	$(INSTALL) -m 644 data/*.csv data/README.md $(SHARE_DIR)/data/
 	$(INSTALL) -m 644 scenes/*.pov scenes/*.tables $(SHARE_DIR)/scenes/
 	$(INSTALL) -m 644 $(BUILD)/tables/* $(BUILD)/tables/.tables-key $(SHARE_DIR)/tables/

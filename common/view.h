@@ -1,6 +1,6 @@
 /* view.h — the camera of an Iris scene, read back from iris_view.txt (written by
- * Iris_Camera with Iris_Write_View), so tools can map each pixel to its viewing ray and
- * to its angle from the antisolar point, exactly as POV-Ray shot it. */
+ * Iris_Camera in the pass iris records the scene from), so tools can map each pixel to
+ * its viewing ray and to its angle from the antisolar point, exactly as POV-Ray shot it. */
 #ifndef IRIS_VIEW_H
 #define IRIS_VIEW_H
 

@@ -681,67 +681,92 @@ static int args_ini_iris(args *a, const char *p, const args_ctx *c)
 }
 
 /* One line of an INI file (its section's, trimmed, not empty). */
+/* A +X / -X switch at *PP, its value quoted or not. */
+static int args_ini_switch(args *a, const char **pp, const args_ctx *c)
+{
+    const char *s = (*pp)++;
+    free(args_ini_token(pp, "[]="));
+    char *sw = args_dupn(s, (size_t)(*pp - s)), *q = NULL;
+    if ((**pp == '"' || **pp == '\'') && !(q = args_ini_quoted(pp))) {
+        int rc = args_fail(c, "the switch '%s' opens a quote that does not close on its line", sw);
+        free(sw);
+        return rc;
+    }
+    char *w = args_oom(malloc(strlen(sw) + (q ? strlen(q) : 0) + 1));
+    sprintf(w, "%s%s", sw, q ? q : "");
+    free(sw);
+    free(q);
+    int rc = strlen(w) < 2 ? args_fail(c, "'%s' alone is no switch: write +X or -X with X an option's letter", w)
+                           : args_word(a, w, c);
+    free(w);
+    return rc;
+}
+
+/* A word at *PP that starts with a letter: Key=Value (the line's one option: *DONE), or a
+ * scene or INI file's name. */
+static int args_ini_name(args *a, const char **pp, const args_ctx *c, int *done)
+{
+    const char *s = *pp;
+    char *key = args_ini_token(pp, "[]=");
+    const char *q = *pp;
+    args_ini_space(&q);
+    if (*q == '=') {
+        int rc = args_ini_keyval(a, key, &q, c);
+        free(key);
+        *done = 1; /* one option a line, as POV-Ray */
+        return rc;
+    }
+    free(key);
+    *pp = s;
+    char *w = args_ini_token(pp, "");
+    int rc = args_word(a, w, c);
+    free(w);
+    return rc;
+}
+
+/* Any other word at *PP: a quoted one, or one POV-Ray reads on a command line. */
+static int args_ini_other(args *a, const char **pp, const args_ctx *c, int *done)
+{
+    if (**pp == '"' || **pp == '\'') {
+        char *q = args_ini_quoted(pp);
+        if (!q) {
+            *done = 1;
+            return args_fail(c, "a quote (%c) that does not close on its line", **pp);
+        }
+        char *w = args_unquote(q);
+        free(q);
+        int rc = args_word(a, w, c);
+        free(w);
+        return rc;
+    }
+    char *w = args_ini_token(pp, "");
+    int rc;
+    if (!*w)
+        rc = args_fail(c, "'%s' is no option POV-Ray reads in an INI file", *pp);
+    else
+        rc = strchr(w, '=') ? args_fail(c, "'%s' is no Key=Value POV-Ray reads", w) : args_word(a, w, c);
+    free(w);
+    return rc;
+}
+
 static int args_ini_line(args *a, const char *line, const args_ctx *c)
 {
     if (!strncmp(line, "//", 2))
         return args_fail(c, "'//' starts no comment in POV-Ray's INI files (povray refuses the file too): "
                             "start the line with ';'");
     const char *p = line;
-    int rc = 0;
-    while (!rc && *p && *p != ';' && *p != '#') {
-        char *w = NULL;
+    int rc = 0, done = 0;
+    while (!rc && !done && *p && *p != ';' && *p != '#') {
         /* iris's long options and -j N, to the line's end (words POV-Ray has not) */
         if (!strncmp(p, "--", 2) || (!strncmp(p, "-j", 2) && (!p[2] || isspace((unsigned char)p[2]) ||
                                                              isdigit((unsigned char)p[2]))))
             return args_ini_iris(a, p, c);
-        if (*p == '+' || *p == '-') {
-            const char *s = p++;
-            free(args_ini_token(&p, "[]="));
-            char *sw = args_dupn(s, (size_t)(p - s)), *q = NULL;
-            if ((*p == '"' || *p == '\'') && !(q = args_ini_quoted(&p))) {
-                rc = args_fail(c, "the switch '%s' opens a quote that does not close on its line", sw);
-                free(sw);
-                break;
-            }
-            w = args_oom(malloc(strlen(sw) + (q ? strlen(q) : 0) + 1));
-            sprintf(w, "%s%s", sw, q ? q : "");
-            free(sw);
-            free(q);
-            if (strlen(w) < 2)
-                rc = args_fail(c, "'%s' alone is no switch: write +X or -X with X an option's letter", w);
-            else
-                rc = args_word(a, w, c);
-        } else if (*p == '"' || *p == '\'') {
-            char *q = args_ini_quoted(&p);
-            if (!q)
-                return args_fail(c, "a quote (%c) that does not close on its line", *p);
-            w = args_unquote(q);
-            free(q);
-            rc = args_word(a, w, c);
-        } else if (isalnum((unsigned char)*p) || *p == '_') {
-            const char *s = p;
-            char *key = args_ini_token(&p, "[]=");
-            const char *q = p;
-            args_ini_space(&q);
-            if (*q == '=') {
-                rc = args_ini_keyval(a, key, &q, c);
-                free(key);
-                return rc; /* one option a line, as POV-Ray */
-            }
-            free(key);
-            p = s;
-            w = args_ini_token(&p, "");
-            rc = args_word(a, w, c);
-        } else {
-            w = args_ini_token(&p, "");
-            if (!*w) {
-                rc = args_fail(c, "'%s' is no option POV-Ray reads in an INI file", p);
-                free(w);
-                break;
-            }
-            rc = strchr(w, '=') ? args_fail(c, "'%s' is no Key=Value POV-Ray reads", w) : args_word(a, w, c);
-        }
-        free(w);
+        if (*p == '+' || *p == '-')
+            rc = args_ini_switch(a, &p, c);
+        else if (isalnum((unsigned char)*p) || *p == '_')
+            rc = args_ini_name(a, &p, c, &done);
+        else
+            rc = args_ini_other(a, &p, c, &done);
         args_ini_space(&p);
     }
     return rc;

@@ -207,7 +207,7 @@ static double tables_sun_deg(const char *tables)
     char *inc = xprintf("%s/iris_bands.inc", tables);
     char *s = read_file(inc, NULL);
     free(inc);
-    const char *key = "#declare Iris_Tables_Sun_Elevation_Deg = ";
+    const char *key = "#declare Iris__Tables_Sun_Elevation_Deg = ";
     char *at = s ? strstr(s, key) : NULL;
     double e = at ? strtod(at + strlen(key), NULL) : NAN;
     free(s);

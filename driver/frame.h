@@ -17,7 +17,7 @@ void frame_files(const plan *p, const plan_frame *fr, args_list *reads, args_lis
 /* Its key: the command line, one argument a line. */
 void frame_key(const args_list *argv, rec_key *key);
 /* Tables of drops that are not spheres hold one sun elevation (iris_bands.inc's
- * Iris_Tables_Sun_Elevation_Deg): when the frame's scene pass recorded a sun more than
+ * Iris__Tables_Sun_Elevation_Deg): when the frame's scene pass recorded a sun more than
  * FRAME_SUN_TOLERANCE_DEG from it (TABLES given by hand), one warning line on stderr says
  * so and how to mend it. Returns 1 when it warned. */
 #define FRAME_SUN_TOLERANCE_DEG 0.25

@@ -332,6 +332,21 @@ static int render_plan(plan *p)
     return p->movie ? movie(p) : 0;
 }
 
+/* --report=FILE: the plan as --plan-json prints it, written whole or not at all. */
+static void write_report(const plan *p, const char *file)
+{
+    char *json = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&json, &len);
+    if (!m)
+        die("cannot write the report: %s", strerror(errno));
+    plan_print_json(p, m);
+    fclose(m);
+    if (files_write_atomic(file, json, len) != 0)
+        die("cannot write the report '%s': %s (REPORT names a file in a folder that exists)", file, strerror(errno));
+    free(json);
+}
+
 static int render(const args *a)
 {
     plan p;
@@ -353,6 +368,8 @@ static int render(const args *a)
     if (!p.trace)
         fprintf(stderr, "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render\n");
     int rc = 0;
+    if (!dry && *a->opt.text[OPT_REPORT])
+        write_report(&p, a->opt.text[OPT_REPORT]);
     if (a->flag[FLAG_PLAN_JSON])
         plan_print_json(&p, stdout);
     else if (a->flag[FLAG_EXPLAIN])

@@ -85,6 +85,9 @@ const opt_spec opt_table[OPT_COUNT] = {
     OPT_ROW(OPT_CACHE_MAX, "cache-max", "CACHE_MAX", NULL, OPT_NUM, 0, 1e9, NULL, "4096", NULL, "MiB",
             "the cache's cap, MiB: after a render the band folders and table sets used least recently go "
             "until it fits, never one a running render holds; 0: no cap"),
+    OPT_ROW(OPT_REPORT, "report", "REPORT", NULL, OPT_PATH, 0, 0, NULL, "", NULL, NULL,
+            "a file for the render's plan as JSON, as --plan-json prints it (every pass, whether it "
+            "renders and why, to_render: how many do), written as the render starts: for scripts"),
     OPT_ROW(OPT_FRAMES, "frames", "FRAMES", NULL, OPT_TEXT, 0, 0, NULL, "", NULL, NULL,
             "an animation's frames: A-B, or N for 1-N (POV-Ray's +KFI/+KFF)"),
     OPT_ROW(OPT_CLOCK, "clock", "CLOCK", NULL, OPT_TEXT, 0, 0, NULL, "", NULL, NULL,
@@ -568,6 +571,34 @@ static void man_settings(FILE *f)
     }
 }
 
+/* The manual page's ENVIRONMENT, FILES and EXIT STATUS. */
+static void man_environment_files(FILE *f)
+{
+    fputs(".SH ENVIRONMENT\n", f);
+    man_para(f, "IRIS_HOME", "the folder of iris.inc, data/ and scenes/ (an installed PREFIX/share/iris, or a "
+                             "checkout), when they are not where iris finds them from its own path");
+    man_para(f, "XDG_CACHE_HOME", "the cache is XDG_CACHE_HOME/iris (a full path; else HOME/.cache/iris), "
+                                  "unless CACHE_DIR is given or iris runs from a checkout (its build/)");
+    man_para(f, "POVINI", "POV-Ray's povray.ini, read first, as povray reads it");
+    man_para(f, "PATH", "povray, strace (to know a pass up to date), ffmpeg (MOVIE=1), Slurm's sbatch (FARM=slurm)");
+    fputs(".SH FILES\n", f);
+    man_para(f, "PREFIX/share/iris/iris.inc", "the macros scenes call (Iris_Sun, Iris_Camera, Iris_Rain...); "
+                                              "its internals in iris_internal.inc beside it");
+    man_para(f, "PREFIX/share/iris/tables/", "the default table set (its includes: iris_bands.inc...)");
+    man_para(f, "PREFIX/share/iris/scenes/", "Iris's scenes: iris +Irainbow renders scenes/rainbow.pov");
+    man_para(f, "PREFIX/share/iris/data/", "the CIE 1931 functions, D65 and the sunlight's data");
+    man_para(f, "PREFIX/libexec/iris/", "tablegen, raingen and the compositor, which iris runs");
+    man_para(f, "CACHE/bands/", "the passes, a band folder per scene and settings");
+    man_para(f, "CACHE/tables-*/", "the table sets made for scenes (SCENE.tables) and band steps");
+    man_para(f, "SCENE.tables", "beside a scene: tablegen options for its own table set (wave optics, "
+                                "drop sizes, shapes)");
+    fputs(".SH EXIT STATUS\n", f);
+    man_para(f, "0", "rendered, or the outputs were up to date");
+    man_para(f, "2", "bad input or a failed step: one line on standard error says which, and the old "
+                     "outputs are kept");
+    man_para(f, "130", "interrupted: the passes that finished are kept, and the next render renders the rest");
+}
+
 void opt_print_man(FILE *f)
 {
     fprintf(f, ".TH IRIS 1 \"\" \"iris %s\" \"User Commands\"\n.nh\n", opt_version);
@@ -607,27 +638,6 @@ void opt_print_man(FILE *f)
         snprintf(head, sizeof head, "%s: %s", opt_pov_table[i].what, opt_pov_table[i].opts);
         man_para(f, head, opt_pov_table[i].why);
     }
-    fputs(".SH ENVIRONMENT\n", f);
-    man_para(f, "IRIS_HOME", "the folder of iris.inc, data/ and scenes/ (an installed PREFIX/share/iris, or a "
-                             "checkout), when they are not where iris finds them from its own path");
-    man_para(f, "XDG_CACHE_HOME", "the cache is XDG_CACHE_HOME/iris (a full path; else HOME/.cache/iris), "
-                                  "unless CACHE_DIR is given or iris runs from a checkout (its build/)");
-    man_para(f, "POVINI", "POV-Ray's povray.ini, read first, as povray reads it");
-    man_para(f, "PATH", "povray, strace (to know a pass up to date), ffmpeg (MOVIE=1), Slurm's sbatch (FARM=slurm)");
-    fputs(".SH FILES\n", f);
-    man_para(f, "PREFIX/share/iris/iris.inc", "the macros scenes call (Iris_Sun, Iris_Camera, Iris_Rain...)");
-    man_para(f, "PREFIX/share/iris/tables/", "the default table set (its includes: iris_bands.inc...)");
-    man_para(f, "PREFIX/share/iris/scenes/", "Iris's scenes: iris +Irainbow renders scenes/rainbow.pov");
-    man_para(f, "PREFIX/share/iris/data/", "the CIE 1931 functions, D65 and the sunlight's data");
-    man_para(f, "PREFIX/libexec/iris/", "tablegen, raingen and the compositor, which iris runs");
-    man_para(f, "CACHE/bands/", "the passes, a band folder per scene and settings");
-    man_para(f, "CACHE/tables-*/", "the table sets made for scenes (SCENE.tables) and band steps");
-    man_para(f, "SCENE.tables", "beside a scene: tablegen options for its own table set (wave optics, "
-                                "drop sizes, shapes)");
-    fputs(".SH EXIT STATUS\n", f);
-    man_para(f, "0", "rendered, or the outputs were up to date");
-    man_para(f, "2", "bad input or a failed step: one line on standard error says which, and the old "
-                     "outputs are kept");
-    man_para(f, "130", "interrupted: the passes that finished are kept, and the next render renders the rest");
+    man_environment_files(f);
     fputs(".SH SEE ALSO\n.BR povray (1)\n", f);
 }

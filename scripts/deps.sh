@@ -7,14 +7,15 @@
 #        deps.sh deb        that and dpkg-dev, fakeroot, lintian (make deb)
 #        deps.sh test       that, ffmpeg, and Slurm, munge, ss and ps for the one-node cluster
 #                           tests/farm.sh starts, POV-Ray's sample scenes (povray-examples,
-#                           tests/sample_scenes.sh), make deb's and man (tests/install.sh);
+#                           tests/sample_scenes.sh), make deb's and man (tests/install.sh),
+#                           jq (the tests read iris's JSON: --report, --plan-json);
 #                           one apt-get update for all
 PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time strace libssl-dev libcjson-dev libopenexr-dev libpng-dev"
 case "${1:-}" in
 "") ;;
 movie) PACKAGES="$PACKAGES ffmpeg" ;;
 deb) PACKAGES="$PACKAGES dpkg-dev fakeroot lintian" ;;
-test) PACKAGES="$PACKAGES ffmpeg slurm-wlm munge iproute2 procps povray-examples dpkg-dev fakeroot lintian man-db util-linux" ;;
+test) PACKAGES="$PACKAGES ffmpeg slurm-wlm munge iproute2 procps povray-examples dpkg-dev fakeroot lintian man-db util-linux jq" ;;
 *) echo "deps.sh: unknown group '$1' (movie, deb, test)" >&2; exit 2 ;;
 esac
 

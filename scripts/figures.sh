@@ -37,7 +37,7 @@ awk -F, 'NR > 1 && $4 > 0 { key = $3 " " $1; if (key != last && last != "") prin
     NR > 1 && $3 == -1 && $4 <= 1 { beam[$1] = beam[$1] sprintf("%s %s 6\n", $5, $6) }
     END { for (r in beam) printf "\n%s", beam[r] }' "$data/ray_paths.csv" >"$data/rays.dat"
 # Figure 6: a spectral render of the default scene, its XYZ, and a radial cut on the lit side.
-BANDS="$data/bands" OUT="$data" DECLARES="Declare=Iris_Write_View=1" TABLES="$TABLES" \
+BANDS="$data/bands" OUT="$data" DECLARES="" TABLES="$TABLES" \
     RAIN_OUT=1 "$root/tests/render.sh" "$root/tests/scenes/rainbow.pov" "$W" "$H" >"$data/render.log"
 work=$(ls -d "$data"/bands/rainbow-*/"${W}x${H}"-*)
 mapfile -t inputs <"$work/bands.txt"
@@ -104,23 +104,30 @@ csv_select "$data/sphere/droplet.csv" theta_lo_deg theta_hi_deg phase | awk -F, 
     sort -n >"$data/sphere-phi.dat"
 # Figure 11: the direct sun's spectrum at 60, 10, 2 and 0.5 deg elevation in ASTM G-173's air
 # (tablegen's default atmosphere), and above the atmosphere; one block per elevation, each
-# coloured by the sun's own sRGB there (iris_bands.inc's Iris_Sunlight_Rgb, its brightest
+# coloured by the sun's own sRGB there (iris_bands.inc's Iris__Sunlight_Rgb, its brightest
 # channel at 0.7), its spectrum also divided by its largest value over 380-780 nm. Columns:
 # lambda, W m-2 nm-1, relative, colour, the spectrum above the atmosphere.
 "$BIN/tablegen" --sunlight-spectra 60,10,2,0.5 --out "$data/sunlight"
-awk -F, 'FILENAME ~ /iris_bands/ { if ($0 ~ /Iris_Sunlight_Rgb = array/) f = FNR
-        else if (f && FNR > f && $0 ~ /</) { gsub(/[<> ]/, ""); rgb[FNR - f - 1] = $1 " " $2 " " $3 }; next }
+# the sun's linear sRGB at each elevation, its brightest channel 1: "elevation r g b"
+awk '/Iris__Sunlight_Rgb = array/ { f = NR; next }
+    f && NR > f && /</ { gsub(/[<> ]/, ""); split($0, q, ","); j = NR - f - 1
+        m = q[1]; if (q[2] > m) m = q[2]; if (q[3] > m) m = q[3]
+        for (k = 1; k <= 4; k++) if (j == int(e[k] * 10 + 0.5)) print e[k], q[1] / m, q[2] / m, q[3] / m }
+    BEGIN { split("60 10 2 0.5", e, " ") }' "$TABLES/iris_bands.inc" >"$data/sunlight/linear.txt"
+# ... through the sRGB curve (OpenImageIO's) at 0.7: gnuplot's 0xRRGGBB, "elevation colour"
+while read -r el r g b; do
+    oiiotool --pattern "constant:color=$r,$g,$b" 1x1 3 --colorconvert linear sRGB --printstats 2>/dev/null |
+        awk -v el="$el" '/Stats Avg/ { printf "%s %d\n", el, (int(0.7 * $3 * 255) * 256 + int(0.7 * $4 * 255)) * 256 + int(0.7 * $5 * 255) }'
+done <"$data/sunlight/linear.txt" >"$data/sunlight/colours.txt"
+awk -F, 'FILENAME ~ /colours/ { split($0, w, " "); col[w[1]] = w[2]; next }
     FNR == 1 { next }
     { for (c = 3; c <= 6; c++) { v[c, $1] = $c; if ($1 >= 380 && $1 <= 780 && $c > top[c]) top[c] = $c }; lam[++n] = $1
       etr[$1] = $2 }
     END { split("60 10 2 0.5", e, " ")
         for (c = 3; c <= 6; c++) {
-            split(rgb[int(e[c - 2] * 10 + 0.5)], q, " "); m = q[1]; if (q[2] > m) m = q[2]; if (q[3] > m) m = q[3]
-            col = 0; for (i = 1; i <= 3; i++) { x = q[i] / m; x = x <= 0.0031308 ? 12.92 * x : 1.055 * x ^ (1 / 2.4) - 0.055
-                col = col * 256 + int(0.7 * x * 255) }
             if (c > 3) printf "\n\n"
-            for (i = 1; i <= n; i++) printf "%s %.6g %.6g %d %.6g\n", lam[i], v[c, lam[i]], v[c, lam[i]] / top[c], col, etr[lam[i]] } }' \
-    FS=',' "$TABLES/iris_bands.inc" "$data/sunlight/sunlight_spectra.csv" >"$data/sunlight.dat"
+            for (i = 1; i <= n; i++) printf "%s %.6g %.6g %d %.6g\n", lam[i], v[c, lam[i]], v[c, lam[i]] / top[c], col[e[c - 2]], etr[lam[i]] } }' \
+    FS=',' "$data/sunlight/colours.txt" "$data/sunlight/sunlight_spectra.csv" >"$data/sunlight.dat"
 # The spectral locus, closed by the line of purples.
 awk -F, 'NR > 1 { s = $2 + $3 + $4; if (s > 0) { printf "%.6f,%.6f\n", $2 / s, $3 / s
     if (!first) first = sprintf("%.6f,%.6f", $2 / s, $3 / s) } } END { print first }' "$root/data/cie1931_2deg_1nm.csv" \

@@ -41,25 +41,14 @@ static int in_fine(const long (*fine)[2], int n, long v)
     return 0;
 }
 
-const char *buckets_init_regions(BucketLayout *b, double voxel_deg, int coarse_factor,
-                                 const double (*fine_deg)[2], int nfine)
+/* The fine ranges FINE_DEG in voxels, sorted, overlapping or touching ones merged: VOX[0..N);
+ * NULL, or why they cannot be (each coarse stretch between them must hold whole coarse bins). */
+static const char *fine_voxels(double voxel_deg, long nvox, int coarse_factor, const double (*fine_deg)[2],
+                               int nfine, long (*vox)[2], int *nout)
 {
-    memset(b, 0, sizeof *b);
-    if (!(voxel_deg > 0.0) || voxel_deg > 1.0)
-        return "--bucket-deg must be in (0, 1] degrees";
-    if (coarse_factor < 1 || coarse_factor > 100)
-        return "--coarse-factor must be a whole number in 1..100";
-    if (nfine < 1 || nfine > IRIS_FINE_MAX)
-        return "at most 8 fine regions (--fine)";
-    long nvox = whole(180.0 / voxel_deg);
-    if (nvox < 0)
-        return "--bucket-deg must divide 180 degrees into whole voxels";
-    if (nvox > 65535)
-        return "--bucket-deg too small: a df3 map holds at most 65535 voxels";
     double sorted[IRIS_FINE_MAX][2];
     memcpy(sorted, fine_deg, sizeof sorted[0] * (size_t)nfine);
     qsort(sorted, (size_t)nfine, sizeof sorted[0], by_start);
-    long vox[IRIS_FINE_MAX][2];
     int n = 0;
     for (int i = 0; i < nfine; i++) {
         long lo = whole(sorted[i][0] / voxel_deg), hi = whole(sorted[i][1] / voxel_deg);
@@ -77,6 +66,7 @@ const char *buckets_init_regions(BucketLayout *b, double voxel_deg, int coarse_f
         vox[n][1] = hi;
         n++;
     }
+    *nout = n;
     /* Every coarse stretch, between fine regions and the ends, in whole coarse bins. */
     for (int i = 0; i <= n; i++) {
         long from = i == 0 ? 0 : vox[i - 1][1], to = i == n ? nvox : vox[i][0];
@@ -84,6 +74,43 @@ const char *buckets_init_regions(BucketLayout *b, double voxel_deg, int coarse_f
             return "--coarse-factor must divide the voxels between the fine ranges (125-145 deg; "
                    "115-165 deg for wave models; --fine) and the ends evenly";
     }
+    return NULL;
+}
+
+/* Each voxel's bin and each bin's voxels: one voxel a bin in the fine regions VOX[0..N),
+ * coarse_factor elsewhere. */
+static void map_bins(BucketLayout *b, const long (*vox)[2], int n)
+{
+    int bin = 0;
+    for (int v = 0; v < b->nvox; bin++) {
+        int width = in_fine(vox, n, v) ? 1 : b->coarse_factor;
+        b->bin_vox_lo[bin] = v;
+        for (int k = 0; k < width; k++)
+            b->vox_bin[v++] = bin;
+        b->bin_vox_hi[bin] = v;
+    }
+}
+
+const char *buckets_init_regions(BucketLayout *b, double voxel_deg, int coarse_factor,
+                                 const double (*fine_deg)[2], int nfine)
+{
+    memset(b, 0, sizeof *b);
+    if (!(voxel_deg > 0.0) || voxel_deg > 1.0)
+        return "--bucket-deg must be in (0, 1] degrees";
+    if (coarse_factor < 1 || coarse_factor > 100)
+        return "--coarse-factor must be a whole number in 1..100";
+    if (nfine < 1 || nfine > IRIS_FINE_MAX)
+        return "at most 8 fine regions (--fine)";
+    long nvox = whole(180.0 / voxel_deg);
+    if (nvox < 0)
+        return "--bucket-deg must divide 180 degrees into whole voxels";
+    if (nvox > 65535)
+        return "--bucket-deg too small: a df3 map holds at most 65535 voxels";
+    long vox[IRIS_FINE_MAX][2];
+    int n;
+    const char *why = fine_voxels(voxel_deg, nvox, coarse_factor, fine_deg, nfine, vox, &n);
+    if (why)
+        return why;
     b->voxel_deg = voxel_deg;
     b->nfine = n;
     for (int i = 0; i < n; i++) {
@@ -103,14 +130,7 @@ const char *buckets_init_regions(BucketLayout *b, double voxel_deg, int coarse_f
         buckets_free(b);
         return "out of memory";
     }
-    int bin = 0;
-    for (int v = 0; v < nvox; bin++) {
-        int width = in_fine((const long (*)[2])vox, n, v) ? 1 : coarse_factor;
-        b->bin_vox_lo[bin] = v;
-        for (int k = 0; k < width; k++)
-            b->vox_bin[v++] = bin;
-        b->bin_vox_hi[bin] = v;
-    }
+    map_bins(b, (const long (*)[2])vox, n);
     return NULL;
 }
 

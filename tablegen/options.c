@@ -621,7 +621,8 @@ static int finish_wave(TablegenOptions *o, const Given *given, char *err, size_t
     return OPTIONS_RUN;
 }
 
-static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
+/* The bands: their wavelengths and width. */
+static int take_bands(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
 {
     double v;
     switch (c) {
@@ -642,6 +643,25 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
             return fail(err, errlen, "--band: '%s' is not a positive number of nm", arg);
         o->single_band = 1;
         break;
+    case O_LSAMPLES:
+        if (strcmp(arg, "auto") == 0)
+            o->lambda_samples = 0;
+        else if (parse_whole(arg, 1, 256, &v))
+            o->lambda_samples = (int)v;
+        else
+            return fail(err, errlen, "--lambda-samples: '%s' is not auto or a whole number in 1..256", arg);
+        break;
+    default:
+        break;
+    }
+    return OPTIONS_RUN;
+}
+
+/* How the drops are traced and binned: rays, seed, orders, bins, threads, the sun's disc. */
+static int take_tracing(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
+{
+    double v;
+    switch (c) {
     case O_RAYS:
         if (!parse_whole(arg, 1, 1e10, &v))
             return fail(err, errlen, "--rays: '%s' is not a whole number in 1..1e10", arg);
@@ -650,11 +670,6 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
     case O_SEED:
         if (!parse_seed(arg, &o->seed))
             return fail(err, errlen, "--seed: '%s' is not an unsigned 64-bit integer", arg);
-        break;
-    case O_OUT:
-        if (!*arg)
-            return fail(err, errlen, "--out: empty folder name");
-        o->out_dir = arg;
         break;
     case O_ORDERS:
         if (!parse_whole(arg, 2, 64, &v))
@@ -675,37 +690,33 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
             return fail(err, errlen, "--threads: '%s' is not a whole number in 1..256", arg);
         o->threads = (int)v;
         break;
+    case O_SUN:
+        if (!parse_real(arg, &o->sun_deg) || o->sun_deg < 0 || o->sun_deg > 5)
+            return fail(err, errlen, "--sun-deg: '%s' is not a solar diameter in 0..5 deg", arg);
+        break;
+    case O_FINE:
+        return parse_fine(o, arg, err, errlen);
+    default:
+        break;
+    }
+    return OPTIONS_RUN;
+}
+
+/* The files read and written, and what tablegen does instead of writing tables. */
+static int take_io(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
+{
+    double v;
+    switch (c) {
+    case O_OUT:
+        if (!*arg)
+            return fail(err, errlen, "--out: empty folder name");
+        o->out_dir = arg;
+        break;
     case O_CIE:
         o->cie_path = arg;
         break;
     case O_ILLUM:
         o->illuminant_path = arg;
-        break;
-    case O_FINE:
-        return parse_fine(o, arg, err, errlen);
-    case O_SHAPE:
-    case O_AXIS:
-    case O_ELEV:
-    case O_CANT:
-        return take_shape(o, c, arg, err, errlen);
-    case O_LSAMPLES:
-        if (strcmp(arg, "auto") == 0)
-            o->lambda_samples = 0;
-        else if (parse_whole(arg, 1, 256, &v))
-            o->lambda_samples = (int)v;
-        else
-            return fail(err, errlen, "--lambda-samples: '%s' is not auto or a whole number in 1..256", arg);
-        break;
-    case O_TURB:
-    case O_ANGSTROM:
-    case O_OZONE:
-    case O_WATER:
-    case O_ALT:
-    case O_SPECTRA:
-        return take_atmosphere(o, c, arg, err, errlen);
-    case O_SUN:
-        if (!parse_real(arg, &o->sun_deg) || o->sun_deg < 0 || o->sun_deg > 5)
-            return fail(err, errlen, "--sun-deg: '%s' is not a solar diameter in 0..5 deg", arg);
         break;
     case O_NOISE:
         if (!parse_whole(arg, 2, 1000, &v))
@@ -727,9 +738,28 @@ static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t er
         o->stats = 1;
         break;
     default:
-        return take_wave(o, c, arg, err, errlen);
+        break;
     }
     return OPTIONS_RUN;
+}
+
+/* One option's value, by its group. */
+static int take(TablegenOptions *o, int c, const char *arg, char *err, size_t errlen)
+{
+    switch (c) {
+    case O_LMIN: case O_LMAX: case O_STEP: case O_BAND: case O_LSAMPLES:
+        return take_bands(o, c, arg, err, errlen);
+    case O_RAYS: case O_SEED: case O_ORDERS: case O_BUCKET: case O_COARSE: case O_THREADS: case O_SUN: case O_FINE:
+        return take_tracing(o, c, arg, err, errlen);
+    case O_OUT: case O_CIE: case O_ILLUM: case O_NOISE: case O_PATHS: case O_ORDERPOL: case O_QUIET: case O_STATS:
+        return take_io(o, c, arg, err, errlen);
+    case O_SHAPE: case O_AXIS: case O_ELEV: case O_CANT:
+        return take_shape(o, c, arg, err, errlen);
+    case O_TURB: case O_ANGSTROM: case O_OZONE: case O_WATER: case O_ALT: case O_SPECTRA:
+        return take_atmosphere(o, c, arg, err, errlen);
+    default:
+        return take_wave(o, c, arg, err, errlen);
+    }
 }
 
 int options_parse(TablegenOptions *o, int argc, char **argv, char *err, size_t errlen)

@@ -336,38 +336,38 @@ static void write_band_inc(FILE *f, const TableSet *s, int band)
     fprintf(f, "// droplet_%03d.inc — Iris droplet phase function, band %d of %d.\n"
                "// Written by tablegen %s; do not edit. Included through povinc/iris.inc.\n",
             band, band + 1, s->bands->count, IRIS_VERSION);
-    guard_open(f, "Iris_Droplet");
-    fprintf(f, "#declare Iris_Droplet_Format = %d;\n", IRIS_TABLE_FORMAT);
-    fprintf(f, "#declare Iris_Band_Index = %d;\n", band);
-    fprintf(f, "#declare Iris_Lambda_nm = %.10g;\n", t->lambda_nm);
-    fprintf(f, "#declare Iris_Band_Lo_nm = %.10g;\n", s->bands->lo_nm[band]);
-    fprintf(f, "#declare Iris_Band_Hi_nm = %.10g;\n", s->bands->hi_nm[band]);
-    fprintf(f, "#declare Iris_Water_n = %.10f;\n", t->n);
-    fprintf(f, "#declare Iris_Model = \"%s\";\n", wave_model_names[s->model]);
-    fputs("// Efficiencies: cross-section over the drops' mean geometric area Iris_Drop_Area_um2\n"
+    guard_open(f, "Iris__Droplet");
+    fprintf(f, "#declare Iris__Droplet_Format = %d;\n", IRIS_TABLE_FORMAT);
+    fprintf(f, "#declare Iris__Band_Index = %d;\n", band);
+    fprintf(f, "#declare Iris__Lambda_nm = %.10g;\n", t->lambda_nm);
+    fprintf(f, "#declare Iris__Band_Lo_nm = %.10g;\n", s->bands->lo_nm[band]);
+    fprintf(f, "#declare Iris__Band_Hi_nm = %.10g;\n", s->bands->hi_nm[band]);
+    fprintf(f, "#declare Iris__Water_n = %.10f;\n", t->n);
+    fprintf(f, "#declare Iris__Model = \"%s\";\n", wave_model_names[s->model]);
+    fputs("// Efficiencies: cross-section over the drops' mean geometric area Iris__Drop_Area_um2\n"
           "// (0 for geometric optics, which holds for any size); C = Q * area, um^2.\n", f);
-    fprintf(f, "#declare Iris_Qsca = %.10g;\n", t->qsca);
-    fprintf(f, "#declare Iris_Qext = %.10g;\n", t->qext);
-    fprintf(f, "#declare Iris_Drop_Area_um2 = %.10g;\n", t->area_um2);
+    fprintf(f, "#declare Iris__Qsca = %.10g;\n", t->qsca);
+    fprintf(f, "#declare Iris__Qext = %.10g;\n", t->qext);
+    fprintf(f, "#declare Iris__Drop_Area_um2 = %.10g;\n", t->area_um2);
     fputs("// Phase function p(θ) in 1/sr, θ = scattering angle (0 forward, 180 back), on the\n"
           "// df3's x axis: x = θ / 180 deg, voxel v holds θ in [v, v+1) * Deg_Per_Voxel.\n"
-          "// p = (df3 value in 0..1) * Iris_Phase_Scale; values are exact to Iris_Phase_Quantum.\n",
+          "// p = (df3 value in 0..1) * Iris__Phase_Scale; values are exact to Iris__Phase_Quantum.\n",
           f);
-    fprintf(f, "#declare Iris_Phase_Df3 = \"%s\";\n", df3);
-    fprintf(f, "#declare Iris_Phase_Df3_Voxels = %d;\n", b->nvox);
-    fprintf(f, "#declare Iris_Phase_Deg_Per_Voxel = %.10g;\n", b->voxel_deg);
-    fprintf(f, "#declare Iris_Phase_Scale = %.10e;\n", m->phase_max);
-    fprintf(f, "#declare Iris_Phase_Quantum = %.10e;\n", m->phase_max / DF3_MAX);
+    fprintf(f, "#declare Iris__Phase_Df3 = \"%s\";\n", df3);
+    fprintf(f, "#declare Iris__Phase_Df3_Voxels = %d;\n", b->nvox);
+    fprintf(f, "#declare Iris__Phase_Deg_Per_Voxel = %.10g;\n", b->voxel_deg);
+    fprintf(f, "#declare Iris__Phase_Scale = %.10e;\n", m->phase_max);
+    fprintf(f, "#declare Iris__Phase_Quantum = %.10e;\n", m->phase_max / DF3_MAX);
     fputs("// POV-Ray lights a white diffuse surface to radiance = light colour, so its light\n"
           "// colour is irradiance / pi; in-scattered radiance sigma_s p E ds is then\n"
           "// sigma_s (pi p) C ds for isotropic media. Scale for POV-Ray media density:\n", f);
-    fprintf(f, "#declare Iris_Phase_Scale_Pov = %.10e;\n", PI * m->phase_max);
+    fprintf(f, "#declare Iris__Phase_Scale_Pov = %.10e;\n", PI * m->phase_max);
     fputs("// Bow radii found in the table: angle from the antisolar point, deg.\n", f);
-    fprintf(f, "#declare Iris_Bow1_Deg = %.6f;\n",
+    fprintf(f, "#declare Iris__Bow1_Deg = %.6f;\n",
             tables_bin_bow_deg(b, m->bow1_bin));
-    fprintf(f, "#declare Iris_Bow2_Deg = %.6f;\n",
+    fprintf(f, "#declare Iris__Bow2_Deg = %.6f;\n",
             tables_bin_bow_deg(b, m->bow2_bin));
-    guard_close(f, "Iris_Droplet");
+    guard_close(f, "Iris__Droplet");
 }
 
 static void write_array(FILE *f, const char *name, int n, const double *v)
@@ -399,20 +399,20 @@ static int write_shape(FILE *f, const TableSet *s)
     fputs("// The drops are not spheres: their shape (spheroid, or beard-chuang: Beard & Chuang's equilibrium\n"
           "// outline of each size), where the axis ratio (vertical over horizontal) comes from (fixed, a mixture\n"
           "// of populations, or beard-chuang: each size's), the axis's canting spread and the sun's elevation the\n"
-          "// tables hold, deg; droplet_phi.csv has p(theta, phi) in Iris_Phi_Bins slices of phi over 0..180 deg,\n"
-          "// these includes' tables its mean. Iris_Drop_Axis_Ratio: the fixed one, else the populations' mean\n"
+          "// tables hold, deg; droplet_phi.csv has p(theta, phi) in Iris__Phi_Bins slices of phi over 0..180 deg,\n"
+          "// these includes' tables its mean. Iris__Drop_Axis_Ratio: the fixed one, else the populations' mean\n"
           "// weighted by their shares.\n", f);
-    fprintf(f, "#declare Iris_Drop_Shape = \"%s\";\n", spheroid_shape_names[d->shape]);
-    fprintf(f, "#declare Iris_Drop_Axis_Rule = \"%s\";\n", spheroid_axis_rule_names[rule]);
-    fprintf(f, "#declare Iris_Drop_Axis_Ratio = %.10g;\n", rule == SPHEROID_AXIS_FIXED ? d->axis_ratio : mean);
-    fprintf(f, "#declare Iris_Drop_Cant_Deg = %.10g;\n", d->cant_deg);
-    fprintf(f, "#declare Iris_Tables_Sun_Elevation_Deg = %.10g;\n", d->sun_elevation_deg);
-    fprintf(f, "#declare Iris_Phi_Bins = %d;\n", s->phi[0].nphi);
+    fprintf(f, "#declare Iris__Drop_Shape = \"%s\";\n", spheroid_shape_names[d->shape]);
+    fprintf(f, "#declare Iris__Drop_Axis_Rule = \"%s\";\n", spheroid_axis_rule_names[rule]);
+    fprintf(f, "#declare Iris__Drop_Axis_Ratio = %.10g;\n", rule == SPHEROID_AXIS_FIXED ? d->axis_ratio : mean);
+    fprintf(f, "#declare Iris__Drop_Cant_Deg = %.10g;\n", d->cant_deg);
+    fprintf(f, "#declare Iris__Tables_Sun_Elevation_Deg = %.10g;\n", d->sun_elevation_deg);
+    fprintf(f, "#declare Iris__Phi_Bins = %d;\n", s->phi[0].nphi);
     fputs("// The populations mixed: each one's shape (\"spheroid\": a spheroid, axis ratio 1 a sphere; \"beard-chuang\":\n"
           "// an outline, its axis ratio its height over width), axis ratio, the equal-volume radius it stands for (um,\n"
           "// 0: any size), its share of the rain's scattering cross-section (they add up to 1) and its rays per band.\n", f);
-    fprintf(f, "#declare Iris_Drop_Populations = %d;\n", p->count);
-    fprintf(f, "#declare Iris_Drop_Population_Shape = array[%d] {", p->count);
+    fprintf(f, "#declare Iris__Drop_Populations = %d;\n", p->count);
+    fprintf(f, "#declare Iris__Drop_Population_Shape = array[%d] {", p->count);
     for (int c = 0; c < p->count; c++)
         fprintf(f, "%s\"%s\"", c ? ", " : "", spheroid_shape_names[p->pop[c].shape]);
     fputs("};\n", f);
@@ -425,10 +425,10 @@ static int write_shape(FILE *f, const TableSet *s)
         v[2 * p->count + c] = p->pop[c].weight;
         v[3 * p->count + c] = (double)p->pop[c].rays;
     }
-    write_array(f, "Iris_Drop_Population_Axis_Ratio", p->count, v);
-    write_array(f, "Iris_Drop_Population_Radius_um", p->count, v + p->count);
-    write_array(f, "Iris_Drop_Population_Share", p->count, v + 2 * p->count);
-    write_array(f, "Iris_Drop_Population_Rays", p->count, v + 3 * p->count);
+    write_array(f, "Iris__Drop_Population_Axis_Ratio", p->count, v);
+    write_array(f, "Iris__Drop_Population_Radius_um", p->count, v + p->count);
+    write_array(f, "Iris__Drop_Population_Share", p->count, v + 2 * p->count);
+    write_array(f, "Iris__Drop_Population_Rays", p->count, v + 3 * p->count);
     free(v);
     return 0;
 }
@@ -439,18 +439,18 @@ static int write_model(FILE *f, const TableSet *s)
     fputs("// Scattering model and drop sizes. Radius (um): the single radius, the effective radius\n"
           "// (gamma) or the median radius (lognormal); 0 for geometric optics (any size) and\n"
           "// Marshall-Palmer (by rain rate). Radii averaged over: Lo..Hi.\n", f);
-    fprintf(f, "#declare Iris_Model = \"%s\";\n", wave_model_names[s->model]);
-    fprintf(f, "#declare Iris_Drop_Sizes = \"%s\";\n", recorded_sizes(s));
-    fprintf(f, "#declare Iris_Drop_Radius_um = %.10g;\n", recorded_radius(s));
+    fprintf(f, "#declare Iris__Model = \"%s\";\n", wave_model_names[s->model]);
+    fprintf(f, "#declare Iris__Drop_Sizes = \"%s\";\n", recorded_sizes(s));
+    fprintf(f, "#declare Iris__Drop_Radius_um = %.10g;\n", recorded_radius(s));
     int wave = s->sized;
-    fprintf(f, "#declare Iris_Drop_Width = %.10g;\n", wave && z->kind != SIZES_SINGLE ? z->width : 0.0);
-    fprintf(f, "#declare Iris_Rain_Rate_mm_h = %.10g;\n",
+    fprintf(f, "#declare Iris__Drop_Width = %.10g;\n", wave && z->kind != SIZES_SINGLE ? z->width : 0.0);
+    fprintf(f, "#declare Iris__Rain_Rate_mm_h = %.10g;\n",
             wave && z->kind == SIZES_MARSHALL_PALMER ? z->rain_rate_mm_h : 0.0);
-    fprintf(f, "#declare Iris_Drop_Radius_Lo_um = %.10g;\n", wave ? s->radii->lo_um : 0.0);
-    fprintf(f, "#declare Iris_Drop_Radius_Hi_um = %.10g;\n", wave ? s->radii->hi_um : 0.0);
-    fprintf(f, "#declare Iris_Drop_Area_um2 = %.10g;\n", s->tables[0].area_um2);
+    fprintf(f, "#declare Iris__Drop_Radius_Lo_um = %.10g;\n", wave ? s->radii->lo_um : 0.0);
+    fprintf(f, "#declare Iris__Drop_Radius_Hi_um = %.10g;\n", wave ? s->radii->hi_um : 0.0);
+    fprintf(f, "#declare Iris__Drop_Area_um2 = %.10g;\n", s->tables[0].area_um2);
     fputs("// The sun's apparent diameter the tables are seen under, deg (0: a point sun).\n", f);
-    fprintf(f, "#declare Iris_Sun_Diameter_Deg = %.10g;\n", s->sun_deg);
+    fprintf(f, "#declare Iris__Sun_Diameter_Deg = %.10g;\n", s->sun_deg);
     if (s->drop->shape == SPHEROID_SHAPE_SPHERE)
         return 0;
     return write_shape(f, s);
@@ -474,10 +474,10 @@ static int write_efficiencies(FILE *f, const TableSet *s)
           "// cross-sections per drop, um^2 (0 in geometric optics: any size). Iris_Rain's Sigma\n"
           "// is the drops' geometric cross-section per unit volume; it scatters Sigma * Qsca and\n"
           "// extinguishes Sigma * Qext.\n", f);
-    write_array(f, "Iris_Band_Qsca", n, v);
-    write_array(f, "Iris_Band_Qext", n, v + n);
-    write_array(f, "Iris_Band_Csca_um2", n, v + 2 * n);
-    write_array(f, "Iris_Band_Cext_um2", n, v + 3 * n);
+    write_array(f, "Iris__Band_Qsca", n, v);
+    write_array(f, "Iris__Band_Qext", n, v + n);
+    write_array(f, "Iris__Band_Csca_um2", n, v + 2 * n);
+    write_array(f, "Iris__Band_Cext_um2", n, v + 3 * n);
     free(v);
     return 0;
 }
@@ -491,17 +491,17 @@ static int write_pass_encoding(FILE *f, const TableSet *s)
         return -1;
     for (int k = 0; k < n; k++)
         g[k] = tables_rain_gain(&s->tables[k], &s->summary[k]);
-    fputs("// Rain passes: band k's in-scattered light is stored times Iris_Band_Rain_Gain[k]; the\n"
-          "// grey pass stores Iris_Grey_Gain * S, S * u and S * u^2, u = (alpha - Iris_Alpha_Ref_Deg)\n"
-          "// / 180 deg. The RGB scene pass dims by the band-mean extinction Iris_Qext_Mean.\n", f);
-    write_array(f, "Iris_Band_Rain_Gain", n, g);
-    fprintf(f, "#declare Iris_Grey_Gain = %.10g;\n", GREY_GAIN);
-    fprintf(f, "#declare Iris_Alpha_Ref_Deg = %.10g;\n", tables_alpha_ref_deg(s));
-    fprintf(f, "#declare Iris_Qext_Mean = %.10g;\n", qext_mean(s));
+    fputs("// Rain passes: band k's in-scattered light is stored times Iris__Band_Rain_Gain[k]; the\n"
+          "// grey pass stores Iris__Grey_Gain * S, S * u and S * u^2, u = (alpha - Iris__Alpha_Ref_Deg)\n"
+          "// / 180 deg. The RGB scene pass dims by the band-mean extinction Iris__Qext_Mean.\n", f);
+    write_array(f, "Iris__Band_Rain_Gain", n, g);
+    fprintf(f, "#declare Iris__Grey_Gain = %.10g;\n", GREY_GAIN);
+    fprintf(f, "#declare Iris__Alpha_Ref_Deg = %.10g;\n", tables_alpha_ref_deg(s));
+    fprintf(f, "#declare Iris__Qext_Mean = %.10g;\n", qext_mean(s));
     fputs("// The brightest value a rain pass may store (a half float holds up to 65504): with a\n"
           "// scene's assumed_gamma other than 1 POV-Ray writes its working values through that\n"
           "// gamma, so iris.inc scales the gains by Encode(ceiling) / ceiling.\n", f);
-    fprintf(f, "#declare Iris_Pass_Ceiling = %.10g;\n", RAIN_CEILING);
+    fprintf(f, "#declare Iris__Pass_Ceiling = %.10g;\n", RAIN_CEILING);
     free(g);
     return 0;
 }
@@ -515,10 +515,10 @@ static void write_water(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
     fputs("// Still water (Iris_Water): index at 550 nm; per band, unpolarized reflectance at\n"
-          "// incidence j * 90 / Iris_Water_R_Steps deg.\n", f);
-    fprintf(f, "#declare Iris_Water_Ior = %.10g;\n", water_index(550.0));
-    fprintf(f, "#declare Iris_Water_R_Steps = %d;\n", WATER_R_STEPS);
-    fprintf(f, "#declare Iris_Band_Water_R = array[%d][%d] {\n", n, WATER_R_STEPS + 1);
+          "// incidence j * 90 / Iris__Water_R_Steps deg.\n", f);
+    fprintf(f, "#declare Iris__Water_Ior = %.10g;\n", water_index(550.0));
+    fprintf(f, "#declare Iris__Water_R_Steps = %d;\n", WATER_R_STEPS);
+    fprintf(f, "#declare Iris__Band_Water_R = array[%d][%d] {\n", n, WATER_R_STEPS + 1);
     for (int k = 0; k < n; k++) {
         double eta = water_index(s->bands->lambda_nm[k]);
         fputs("  {", f);
@@ -625,13 +625,13 @@ static void write_gamma_probe_names(FILE *f)
     fputs("// The gamma probes (2x1 images: a linear PGM, a PNG of decoding gamma 2, a TGA), their\n"
           "// two pixels' values as written (iris_gamma.inc, with no #version of its own, iris.inc\n"
           "// reads first, to tell whether the scene has one).\n", f);
-    fprintf(f, "#declare Iris_Gamma_Probe_File = \"%s\";\n", IRIS_GAMMA_PROBE);
-    fprintf(f, "#declare Iris_Gamma_Probe_Values = array[2] {%d / 65535, %d / 65535};\n", gamma_probe_levels[0],
+    fprintf(f, "#declare Iris__Gamma_Probe_File = \"%s\";\n", IRIS_GAMMA_PROBE);
+    fprintf(f, "#declare Iris__Gamma_Probe_Values = array[2] {%d / 65535, %d / 65535};\n", gamma_probe_levels[0],
             gamma_probe_levels[1]);
-    fprintf(f, "#declare Iris_Gamma_Probe_Png = \"%s\";\n", IRIS_GAMMA_PROBE_PNG);
-    fprintf(f, "#declare Iris_Gamma_Probe_Png_Gamma = 2;\n");
-    fprintf(f, "#declare Iris_Gamma_Probe_Tga = \"%s\";\n", IRIS_GAMMA_PROBE_TGA);
-    fprintf(f, "#declare Iris_Gamma_Probe_Tga_Values = array[2] {%d / 255, %d / 255};\n", gamma_probe_tga_levels[0],
+    fprintf(f, "#declare Iris__Gamma_Probe_Png = \"%s\";\n", IRIS_GAMMA_PROBE_PNG);
+    fprintf(f, "#declare Iris__Gamma_Probe_Png_Gamma = 2;\n");
+    fprintf(f, "#declare Iris__Gamma_Probe_Tga = \"%s\";\n", IRIS_GAMMA_PROBE_TGA);
+    fprintf(f, "#declare Iris__Gamma_Probe_Tga_Values = array[2] {%d / 255, %d / 255};\n", gamma_probe_tga_levels[0],
             gamma_probe_tga_levels[1]);
     fputs("// The sRGB curve's constants (common/colour.h).\n"
           "#declare Iris__Srgb_Linear_Knee = " IRIS_STR(COLOUR_SRGB_LINEAR_KNEE) ";\n"
@@ -648,46 +648,26 @@ static void write_gamma_probe_names(FILE *f)
 static void write_sunlight(FILE *f, const TableSet *s)
 {
     const SunAtmosphere *a = s->atmosphere;
-    fputs("// The direct sun (Iris_Sunlight): its linear sRGB at elevation j / Iris_Sunlight_Steps_Per_Deg\n"
+    fputs("// The direct sun (Iris_Sunlight): its linear sRGB at elevation j / Iris__Sunlight_Steps_Per_Deg\n"
           "// deg, relative to the sun above the atmosphere (luminance 1), through this air\n"
           "// (Bird & Riordan's SPECTRL2 with Kasten & Young's air mass; atmosphere.csv).\n", f);
-    fprintf(f, "#declare Iris_Sunlight_Turbidity = %.10g;\n", a->turbidity);
-    fprintf(f, "#declare Iris_Sunlight_Angstrom = %.10g;\n", a->angstrom);
-    fprintf(f, "#declare Iris_Sunlight_Ozone_cm = %.10g;\n", a->ozone_cm);
-    fprintf(f, "#declare Iris_Sunlight_Water_cm = %.10g;\n", a->water_cm);
-    fprintf(f, "#declare Iris_Sunlight_Altitude_km = %.10g;\n", a->altitude_km);
-    fprintf(f, "#declare Iris_Sunlight_Steps_Per_Deg = %d;\n", SUNLIGHT_STEPS_PER_DEG);
-    fprintf(f, "#declare Iris_Sunlight_Rgb = array[%d] {\n", SUNLIGHT_ROWS);
+    fprintf(f, "#declare Iris__Sunlight_Turbidity = %.10g;\n", a->turbidity);
+    fprintf(f, "#declare Iris__Sunlight_Angstrom = %.10g;\n", a->angstrom);
+    fprintf(f, "#declare Iris__Sunlight_Ozone_cm = %.10g;\n", a->ozone_cm);
+    fprintf(f, "#declare Iris__Sunlight_Water_cm = %.10g;\n", a->water_cm);
+    fprintf(f, "#declare Iris__Sunlight_Altitude_km = %.10g;\n", a->altitude_km);
+    fprintf(f, "#declare Iris__Sunlight_Steps_Per_Deg = %d;\n", SUNLIGHT_STEPS_PER_DEG);
+    fprintf(f, "#declare Iris__Sunlight_Rgb = array[%d] {\n", SUNLIGHT_ROWS);
     for (int j = 0; j < SUNLIGHT_ROWS; j++)
         fprintf(f, "  <%.9g, %.9g, %.9g>%s\n", s->sunlight_rgb[j][0], s->sunlight_rgb[j][1], s->sunlight_rgb[j][2],
                 j + 1 < SUNLIGHT_ROWS ? "," : "");
     fputs("};\n", f);
 }
 
-static int write_master_inc(FILE *f, const TableSet *s)
+/* Per band, as in droplet_NNN.inc: POV-Ray's media scale and the bows found (deg). */
+static int write_band_bows(FILE *f, const TableSet *s)
 {
     int n = s->bands->count;
-    fprintf(f, "// iris_bands.inc — the wavelength bands of this Iris table set.\n"
-               "// Written by tablegen %s; do not edit. Scenes and scripts read the band list\n"
-               "// from here (band k: centre Iris_Band_Lambda[k], edges Lo/Hi, nm).\n",
-            IRIS_VERSION);
-    guard_open(f, "Iris_Bands");
-    fprintf(f, "#declare Iris_Table_Format = %d;\n", IRIS_TABLE_FORMAT);
-    fprintf(f, "#declare Iris_Tablegen_Version = \"%s\";\n", IRIS_VERSION);
-    fprintf(f, "#declare Iris_Band_Count = %d;\n", n);
-    fprintf(f, "#declare Iris_Band_Step_nm = %.10g;\n", s->bands->step_nm);
-    fprintf(f, "#declare Iris_Rays_Per_Band = %llu;\n", (unsigned long long)s->rays);
-    fprintf(f, "#declare Iris_Seed = %llu;\n", (unsigned long long)s->seed);
-    fprintf(f, "#declare Iris_Max_Internal_Reflections = %d;\n", s->max_k);
-    fputs("// The pass kinds iris gives (Declare=" IRIS_SDL_PASS_KIND "=K: common/passes.h).\n", f);
-#define IRIS_KIND_DECLARE_(name, k, sdl) fprintf(f, "#declare " IRIS_SDL_KIND_PREFIX sdl " = %d;\n", k);
-    IRIS_PASS_KINDS(IRIS_KIND_DECLARE_)
-#undef IRIS_KIND_DECLARE_
-    if (write_model(f, s) != 0)
-        return -1;
-    write_array(f, "Iris_Band_Lambda", n, s->bands->lambda_nm);
-    write_array(f, "Iris_Band_Lo", n, s->bands->lo_nm);
-    write_array(f, "Iris_Band_Hi", n, s->bands->hi_nm);
     double *scale = malloc(sizeof(double) * (size_t)n), *bow1 = malloc(sizeof(double) * (size_t)n),
            *bow2 = malloc(sizeof(double) * (size_t)n);
     int rc = scale && bow1 && bow2 ? 0 : -1;
@@ -698,32 +678,59 @@ static int write_master_inc(FILE *f, const TableSet *s)
     }
     if (!rc) {
         fputs("// Per band, as in droplet_NNN.inc: POV-Ray media scale and the bows found (deg).\n", f);
-        write_array(f, "Iris_Band_Phase_Scale_Pov", n, scale);
-        write_array(f, "Iris_Band_Bow1_Deg", n, bow1);
-        write_array(f, "Iris_Band_Bow2_Deg", n, bow2);
+        write_array(f, "Iris__Band_Phase_Scale_Pov", n, scale);
+        write_array(f, "Iris__Band_Bow1_Deg", n, bow1);
+        write_array(f, "Iris__Band_Bow2_Deg", n, bow2);
     }
     free(scale);
     free(bow1);
     free(bow2);
-    if (rc)
-        return rc;
-    fprintf(f, "#declare Iris_Phase_Df3_Voxels = %d;\n", s->layout->nvox);
-    fprintf(f, "#declare Iris_Phase_Deg_Per_Voxel = %.10g;\n", s->layout->voxel_deg);
+    return rc;
+}
+
+static int write_master_inc(FILE *f, const TableSet *s)
+{
+    int n = s->bands->count;
+    fprintf(f, "// iris_bands.inc — the wavelength bands of this Iris table set.\n"
+               "// Written by tablegen %s; do not edit. iris.inc reads the band list from\n"
+               "// here (band k: centre Iris__Band_Lambda[k], edges Lo/Hi, nm).\n",
+            IRIS_VERSION);
+    guard_open(f, "Iris__Bands");
+    fprintf(f, "#declare Iris__Table_Format = %d;\n", IRIS_TABLE_FORMAT);
+    fprintf(f, "#declare Iris__Tablegen_Version = \"%s\";\n", IRIS_VERSION);
+    fprintf(f, "#declare Iris__Band_Count = %d;\n", n);
+    fprintf(f, "#declare Iris__Band_Step_nm = %.10g;\n", s->bands->step_nm);
+    fprintf(f, "#declare Iris__Rays_Per_Band = %llu;\n", (unsigned long long)s->rays);
+    fprintf(f, "#declare Iris__Seed = %llu;\n", (unsigned long long)s->seed);
+    fprintf(f, "#declare Iris__Max_Internal_Reflections = %d;\n", s->max_k);
+    fputs("// The pass kinds iris gives (Declare=" IRIS_SDL_PASS_KIND "=K: common/passes.h).\n", f);
+#define IRIS_KIND_DECLARE_(name, k, sdl) fprintf(f, "#declare " IRIS_SDL_KIND_PREFIX sdl " = %d;\n", k);
+    IRIS_PASS_KINDS(IRIS_KIND_DECLARE_)
+#undef IRIS_KIND_DECLARE_
+    if (write_model(f, s) != 0)
+        return -1;
+    write_array(f, "Iris__Band_Lambda", n, s->bands->lambda_nm);
+    write_array(f, "Iris__Band_Lo", n, s->bands->lo_nm);
+    write_array(f, "Iris__Band_Hi", n, s->bands->hi_nm);
+    if (write_band_bows(f, s) != 0)
+        return -1;
+    fprintf(f, "#declare Iris__Phase_Df3_Voxels = %d;\n", s->layout->nvox);
+    fprintf(f, "#declare Iris__Phase_Deg_Per_Voxel = %.10g;\n", s->layout->voxel_deg);
     fprintf(f, "// Bands weighing most in sRGB R, G and B: a plain RGB render uses these three.\n");
-    fprintf(f, "#declare Iris_Preview_Band = array[3] {%d, %d, %d};\n", s->up->preview[0],
+    fprintf(f, "#declare Iris__Preview_Band = array[3] {%d, %d, %d};\n", s->up->preview[0],
             s->up->preview[1], s->up->preview[2]);
     if (write_efficiencies(f, s) || write_pass_encoding(f, s))
         return -1;
     write_water(f, s);
     write_sunlight(f, s);
     write_gamma_probe_names(f); /* also here, for an iris.inc that does not read iris_gamma.inc */
-    write_names(f, "Iris_Band_Include", n, ".inc");
-    write_names(f, "Iris_Band_Df3", n, ".df3");
+    write_names(f, "Iris__Band_Include", n, ".inc");
+    write_names(f, "Iris__Band_Df3", n, ".df3");
     fprintf(f, "// The same of the light polarized along the bow (phase_s / 2) and across it (phase_p / 2),\n"
                "// on the same scale: they add up to the light.\n");
-    write_names(f, "Iris_Band_Df3_S", n, "_s.df3");
-    write_names(f, "Iris_Band_Df3_P", n, "_p.df3");
-    guard_close(f, "Iris_Bands");
+    write_names(f, "Iris__Band_Df3_S", n, "_s.df3");
+    write_names(f, "Iris__Band_Df3_P", n, "_p.df3");
+    guard_close(f, "Iris__Bands");
     return 0;
 }
 

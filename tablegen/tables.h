@@ -29,7 +29,7 @@
 #ifndef IRIS_VERSION
 #define IRIS_VERSION "unknown" /* the Makefile gives VERSION's */
 #endif
-#define IRIS_TABLE_FORMAT 6 /* bump when an include's declarations change meaning */
+#define IRIS_TABLE_FORMAT 7 /* bump when an include's declarations change meaning */
 
 typedef struct {
     int bow1_bin, bow2_bin;   /* peaks of the k = 1 and k = 2 columns */

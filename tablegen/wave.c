@@ -368,6 +368,54 @@ static int wave_lambda_samples(const WaveParams *p, const BucketLayout *b)
     return n < 1 ? 1 : n > WAVE_SAMPLES_MAX ? WAVE_SAMPLES_MAX : n;
 }
 
+/* One drop of radius R at LAMBDA by Lorenz-Mie (index N) into D; T counts it and keeps
+ * its cross-section's worst normalization error. */
+static int wave_mie_one(DropletTable *t, const BucketLayout *b, const WaveParams *p, double lambda, double r,
+                        double n, WaveDrop *d)
+{
+    MieSphere s;
+    int rc = mie_sphere(&s, n, 2.0 * PI * r / (lambda * 1e-3));
+    if (rc == 0)
+        rc = wave_mie_drop(&s, lambda, b, p->nodes_per_ripple, d);
+    if (rc == 0) {
+        double err = fabs(d->csca / (s.qsca * PI * r * r) - 1.0);
+        t->norm_error = fmax(t->norm_error, err);
+        t->mie_drops++;
+    }
+    mie_free(&s);
+    return rc;
+}
+
+/* One drop of radius R by Airy's theory from the band centre's ray trace GEO into D
+ * (WORK: a scratch of the layout's bins). */
+static int wave_airy_one(DropletTable *t, const BucketLayout *b, const WaveParams *p, const DropletTable *geo,
+                         double r, double *work, WaveDrop *d)
+{
+    airy_drop(geo, b, r, p->nodes_per_ripple, work, d);
+    t->airy_drops++;
+    return 0;
+}
+
+/* SUM (s and p interleaved, NB bins) += WN times drop D's cross-sections. */
+static void wave_add(double *sum, size_t nb, double wn, const WaveDrop *d)
+{
+    for (size_t k = 0; k < nb; k++) {
+        sum[2 * k] += wn * d->cs[k];
+        sum[2 * k + 1] += wn * d->cp[k];
+    }
+}
+
+/* T's energy per bin from the summed cross-sections SUM[0..N) (s and p) over the
+ * distribution's scattering cross-section CSCA; its efficiencies over the drops' AREA. */
+static void wave_normalize(DropletTable *t, const double *sum, size_t n, double csca, double cext, double area)
+{
+    for (size_t k = 0; k < n; k++)
+        t->energy[k] = sum[k] / csca;
+    t->qsca = csca / area;
+    t->qext = cext / area;
+    t->area_um2 = area;
+}
+
 int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
 {
     memset(t, 0, sizeof *t);
@@ -396,43 +444,26 @@ int wave_table(DropletTable *t, const BucketLayout *b, const WaveParams *p)
         /* the wavelength sample's centre in the band (the band's centre when nl = 1) */
         double lambda = nl == 1 ? p->lambda_nm
                                 : p->band_lo_nm + (p->band_hi_nm - p->band_lo_nm) * ((j / sz->count) + 0.5) / nl;
-        double r = sz->radius_um[i], x = 2.0 * PI * r / (lambda * 1e-3);
+        double r = sz->radius_um[i];
         int mie = uses_mie(p, r);
         /* Airy's drops come from the band centre's trace: the same at every wavelength
          * sample, so computed once and weighted for all of them. */
         if (!mie && j >= sz->count)
             continue;
-        if (mie) {
-            MieSphere s;
-            rc = mie_sphere(&s, nl == 1 ? t->n : water_index(lambda), x);
-            if (rc == 0)
-                rc = wave_mie_drop(&s, lambda, b, p->nodes_per_ripple, &d);
-            if (rc == 0) {
-                double err = fabs(d.csca / (s.qsca * PI * r * r) - 1.0);
-                t->norm_error = fmax(t->norm_error, err);
-                t->mie_drops++;
-            }
-            mie_free(&s);
-        } else {
-            airy_drop(&geo, b, r, p->nodes_per_ripple, cs + 2 * nb, &d);
-            t->airy_drops++;
-        }
+        if (mie)
+            rc = wave_mie_one(t, b, p, lambda, r, nl == 1 ? t->n : water_index(lambda), &d);
+        else
+            rc = wave_airy_one(t, b, p, &geo, r, cs + 2 * nb, &d);
         t->paths += (uint64_t)d.nodes;
         double wn = sz->number[i] * (mie ? 1 : nl);
-        for (size_t k = 0; k < nb && rc == 0; k++) {
-            sum[2 * k] += wn * d.cs[k];
-            sum[2 * k + 1] += wn * d.cp[k];
-        }
+        if (rc == 0)
+            wave_add(sum, nb, wn, &d);
         csca += wn * d.csca;
         cext += wn * d.cext;
         area += wn * PI * r * r;
     }
     if (rc == 0) {
-        for (size_t k = 0; k < 2 * nb; k++)
-            t->energy[k] = sum[k] / csca;
-        t->qsca = csca / area;
-        t->qext = cext / area;
-        t->area_um2 = area;
+        wave_normalize(t, sum, 2 * nb, csca, cext, area);
         t->rays = geo.rays;
     }
     droplet_free(&geo);

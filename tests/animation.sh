@@ -55,16 +55,16 @@ if AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/anim.log" 2>&1; then
         not_ok "the calibration render of anim_sun.pov"
     fi
     # The same animation again: nothing to render, no frame composited again.
-    AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/again.log" 2>&1
+    AA=0 FRAMES=1-3 REPORT="$TMP/again.json" "$RD" "$SCENE" $W $H >"$TMP/again.log" 2>&1
     check_log "$TMP/again.log" "the same animation again: 0 passes to render, the 3 frames up to date ($(grep -c 'is up to date' "$TMP/again.log"))" \
-        bash -c "[ '$(to_render "$TMP/again.log")' = 0 ] && [ \$(grep -c 'is up to date' '$TMP/again.log') = 3 ]"
+        bash -c "[ '$(to_render "$TMP/again.json")' = 0 ] && [ \$(grep -c 'is up to date' '$TMP/again.log') = 3 ]"
     # POV-Ray's own options, as a POV-Ray user gives them, are the same animation.
-    AA=0 DECLARES="+KFI1 +KFF3" "$RD" "$SCENE" $W $H >"$TMP/kfi.log" 2>&1
-    check "DECLARES='+KFI1 +KFF3' is FRAMES=1-3: exit 0, its passes cached ($(to_render "$TMP/kfi.log") to render)" \
-        bash -c "[ '$(to_render "$TMP/kfi.log")' = 0 ] && grep -q 'wrote 3 frames' '$TMP/kfi.log'"
-    AA=0 FRAMES=1-3 SUBSET=2-2 "$RD" "$SCENE" $W $H >"$TMP/subset.log" 2>&1
-    check "SUBSET=2-2 renders frame 2 alone with its clock of the whole animation: cached ($(to_render "$TMP/subset.log") to render)" \
-        bash -c "[ '$(to_render "$TMP/subset.log")' = 0 ] && grep -q 'wrote 1 frames' '$TMP/subset.log'"
+    AA=0 DECLARES="+KFI1 +KFF3" REPORT="$TMP/kfi.json" "$RD" "$SCENE" $W $H >"$TMP/kfi.log" 2>&1
+    check "DECLARES='+KFI1 +KFF3' is FRAMES=1-3: exit 0, its passes cached ($(to_render "$TMP/kfi.json") to render)" \
+        bash -c "[ '$(to_render "$TMP/kfi.json")' = 0 ] && grep -q 'wrote 3 frames' '$TMP/kfi.log'"
+    AA=0 FRAMES=1-3 SUBSET=2-2 REPORT="$TMP/subset.json" "$RD" "$SCENE" $W $H >"$TMP/subset.log" 2>&1
+    check "SUBSET=2-2 renders frame 2 alone with its clock of the whole animation: cached ($(to_render "$TMP/subset.json") to render)" \
+        bash -c "[ '$(to_render "$TMP/subset.json")' = 0 ] && grep -q 'wrote 1 frames' '$TMP/subset.log'"
     rm -f "$(frame_dir 2)/pass_scene.exr"
     AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/one.log" 2>&1
     check_log "$TMP/one.log" "one frame's pass deleted: only it renders again and only that frame is composited again" \

@@ -32,7 +32,7 @@ fi
 # on a pixel is not one grey factor there): these renders leave both out, to compare
 # pixels one for one.
 plain="Declare=Stock_No_Radiosity=1 Declare=Stock_No_Fog=1"
-d_rain="Declare=Iris_Write_View=1 $plain" d_dry="Declare=Stock_No_Rain=1 $plain"
+d_rain="$plain" d_dry="Declare=Stock_No_Rain=1 $plain"
 # Anti-aliasing is off (AA=0): it decides from colour, so it would sample edges near the
 # rain differently in the two renders.
 if AA=0 DECLARES="$d_rain" "$ROOT/tests/render.sh" "$scene" 160 120 >"$TMP/r2.log" 2>&1 &&
@@ -60,10 +60,10 @@ fi
 # is printed, and why the rain is compared with the tinted white-sun rain.) Colours are
 # scaled to the same luminance before CIEDE2000, so only chromaticity is compared.
 warm() { # DECLARE OUT: a rain-only render of warm_sun.pov
-    DECLARES="Declare=Iris_Write_View=1 $1" RAIN_ONLY=1 OUT="$2" "$ROOT/tests/render.sh" "$ROOT/tests/scenes/warm_sun.pov" 160 120
+    DECLARES="$1" RAIN_ONLY=1 OUT="$2" "$ROOT/tests/render.sh" "$ROOT/tests/scenes/warm_sun.pov" 160 120
 }
 if warm "" "$TMP/warm" >"$TMP/w.log" 2>&1 && warm "Declare=White_Sun=1" "$TMP/white" >>"$TMP/w.log" 2>&1; then
-    w=$(DECLARES="Declare=Iris_Write_View=1" band_dir "$ROOT/tests/scenes/warm_sun.pov" 160 120)
+    w=$(DECLARES="" band_dir "$ROOT/tests/scenes/warm_sun.pov" 160 120)
     read -r rr rg rb < <(rain_rgb "$w/iris_view.txt" "$TMP/warm/warm_sun.exr")
     read -r wr wg wb < <(rain_rgb "$w/iris_view.txt" "$TMP/white/warm_sun.exr")
     # The card: the brightest pixels of the warm render's scene pass (nothing else is lit).

@@ -15,7 +15,7 @@ export BIN BANDS="$TMP/bands" OUT="$TMP/out"
 TABLES=${TABLES:-$ROOT/build/tables}
 val() { awk -F= -v k="$1" '$1 == k { print $2 }' "$2"; }
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d <= t && d >= -t) }'; }
-if AA=0 DECLARES=Declare=Iris_Write_View=1 "$ROOT/tests/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
+if AA=0 DECLARES="$ROOT/tests/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
     w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
     b=$w/bows.txt
     check "the render says where the bows fall" grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/r.log"
@@ -113,7 +113,7 @@ fi
 sed -i 's/^Iris_Rain(.*/Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.002)/' "$TMP/fisheye.pov"
 if AA=0 "$ROOT/tests/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/s.log" 2>&1; then
     b=$(ls -td "$BANDS"/fisheye-*/96x96-fast-* | head -1)/bows.txt
-    lo=$(awk '/Iris_Band_Bow1_Deg/ { gsub(/.*\{|\}.*/, ""); n = split($0, a, ","); m = a[1]; for (i = 2; i <= n; i++) if (a[i] + 0 < m + 0) m = a[i]; print m }' "$TABLES/iris_bands.inc")
+    lo=$(awk '/Iris__Band_Bow1_Deg/ { gsub(/.*\{|\}.*/, ""); n = split($0, a, ","); m = a[1]; for (i = 2; i <= n; i++) if (a[i] + 0 < m + 0) m = a[i]; print m }' "$TABLES/iris_bands.inc")
     check "Iris_Bow_Shell: no rain nearer the antisolar point than 8 deg inside the primary, where its fade ends ($(val nearest_deg "$b") deg, primary $lo deg at the shortest band)" \
         awk -v n="$(val nearest_deg "$b")" -v lo="$lo" 'BEGIN { exit !(n != "" && n > lo - 8 - 1.5 && n < lo - 8 + 1.5) }'
     check "Iris_Bow_Shell: both bows whole in view ($(val primary_in_view "$b"), $(val secondary_in_view "$b"))" \
@@ -205,8 +205,8 @@ Iris_Camera(Eye, <0, 0, 1>, 130)
 Iris_Rain(Iris_Bow_Shell(Eye, 50, 100), Eye, 0.004)
 POV
 if w=$(AA=0 RAIN_OUT=1 render_dir "$TMP/fade.log" "$TMP/fade.pov" 480 12); then
-    b1=$(sed -n 's/.*Iris_Band_Bow1_Deg = array\[[0-9]*\] {\(.*\)};/\1/p' "$TABLES/iris_bands.inc" | tr -d ' ')
-    b2=$(sed -n 's/.*Iris_Band_Bow2_Deg = array\[[0-9]*\] {\(.*\)};/\1/p' "$TABLES/iris_bands.inc" | tr -d ' ')
+    b1=$(sed -n 's/.*Iris__Band_Bow1_Deg = array\[[0-9]*\] {\(.*\)};/\1/p' "$TABLES/iris_bands.inc" | tr -d ' ')
+    b2=$(sed -n 's/.*Iris__Band_Bow2_Deg = array\[[0-9]*\] {\(.*\)};/\1/p' "$TABLES/iris_bands.inc" | tr -d ' ')
     read -r ri ki ro ko < <(oiiotool --dumpdata "$w/rain.exr" | awk -v W=480 -v H=12 -v F=130 -v B1="$b1" -v B2="$b2" -f "$ROOT/tests/shell_jumps.awk")
     check "Iris_Bow_Shell's inner edge fades: its largest jump $ri of the primary's (band $ki) < 0.15" \
         awk -v r="$ri" 'BEGIN { exit !(r != "" && r < 0.15) }'

@@ -1,7 +1,7 @@
 /* bowcheck.c — measures the bows in rendered band images (test tool).
  *
  * usage: bowcheck VIEW BLUE[:CH] GREEN[:CH] RED[:CH]
- * VIEW is iris_view.txt (written by Iris_Camera with Iris_Write_View); the three images
+ * VIEW is iris_view.txt (written by Iris_Camera in the band folder); the three images
  * are the shortest, middle and longest band of a rain-only render (Iris_Rain_Only).
  * For every pixel it recomputes the camera ray as POV-Ray does, and so the angle alpha from
  * the antisolar point and the azimuth around it (0 = up, + = right). It prints TAP lines

@@ -16,7 +16,7 @@ for d in povray strace libopenimageio libopenexr libpng16 libcjson1 libssl3 libc
 done
 dpkg-deb -c "$deb" | awk '{ print $6 }' >"$TMP/files.txt"
 missing=""
-for f in ./usr/bin/iris ./usr/libexec/iris/tablegen ./usr/libexec/iris/compositor ./usr/share/iris/iris.inc \
+for f in ./usr/bin/iris ./usr/libexec/iris/tablegen ./usr/libexec/iris/compositor ./usr/share/iris/iris.inc ./usr/share/iris/iris_internal.inc \
     ./usr/share/iris/tables/iris_bands.inc ./usr/share/man/man1/iris.1.gz ./usr/share/doc/iris/copyright; do
     grep -qx "$f" "$TMP/files.txt" || missing+=" $f"
 done

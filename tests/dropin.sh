@@ -146,9 +146,9 @@ sed -e 's|^Iris_Rain_Map(|My_Map(|' -e '0,/#include "iris.inc"/s||#include "iris
   Iris__Rain(S, E, G, density { density_file df3 F interpolate 1 scale Size translate Lo },\
     function { pattern { density_file df3 F interpolate 1 scale Size translate Lo } }) #end|' \
     "$ROOT/tests/scenes/rainbow.pov" >"$TMP/hidden/hidden.pov"
-(cd "$TMP/hidden" && "$IRIS" +Ihidden.pov +W64 +H48 --bands-dir="$TMP/hb" >"$TMP/hidden.log" 2>&1 &&
+(cd "$TMP/hidden" && "$IRIS" +Ihidden.pov +W64 +H48 --bands-dir="$TMP/hb" --report="$TMP/hidden.json" >"$TMP/hidden.log" 2>&1 &&
     "$IRIS" +Inamed.pov +W64 +H48 --bands-dir="$TMP/nb" >"$TMP/named.log" 2>&1)
 m=$("$BIN/deltae" "$TMP/hidden/hidden.exr" "$TMP/hidden/named.exr" 2>/dev/null | awk '{ print $2 }')
-check "rain the scene's text does not name: first the scene pass alone ($(grep -o '[0-9]* POV-Ray passes, [0-9]* to render' "$TMP/hidden.log")), then its rain passes ($(grep -c '^pass [0-9]* of' "$TMP/hidden.log") passes ran); the image is the named rain's (CIEDE2000 mean ${m:-none} < 0.01)" \
-    bash -c "grep -q '1 POV-Ray passes, 1 to render' '$TMP/hidden.log' && [ \$(grep -c '^pass [0-9]* of' '$TMP/hidden.log') = 6 ] && grep -q 'My_Map' '$TMP/hidden/hidden.pov' && ! grep -q 'Iris_Rain' '$TMP/hidden/hidden.pov' && awk -v m='${m:-99}' 'BEGIN { exit !(m < 0.01) }'"
+check "rain the scene's text does not name: first the scene pass alone ($(to_render "$TMP/hidden.json") to render, $(jq -r .if_scene "$TMP/hidden.json" 2>/dev/null) if the scene has rain), then its rain passes ($(grep -c '^pass [0-9]* of' "$TMP/hidden.log") passes ran); the image is the named rain's (CIEDE2000 mean ${m:-none} < 0.01)" \
+    bash -c "[ '$(to_render "$TMP/hidden.json")' = 1 ] && [ '$(jq -r .if_scene "$TMP/hidden.json" 2>/dev/null)' = 5 ] && [ \$(grep -c '^pass [0-9]* of' '$TMP/hidden.log') = 6 ] && grep -q 'My_Map' '$TMP/hidden/hidden.pov' && ! grep -q 'Iris_Rain' '$TMP/hidden/hidden.pov' && awk -v m='${m:-99}' 'BEGIN { exit !(m < 0.01) }'"
 tap_status

@@ -27,7 +27,7 @@ ok "a one-node Slurm cluster starts (munged, slurmctld, slurmd; $(sinfo -h -o '%
 farm() { # LOG [VAR=value...]: a FARM=slurm render of the 3 frames at 160x120
     log=$1
     shift
-    env AA=0 FRAMES=1-3 FARM=slurm BANDS="$TMP/farm" OUT="$TMP/farm-out" "$@" "$RD" "$SCENE" 160 120 >"$TMP/$log" 2>&1
+    env AA=0 FRAMES=1-3 FARM=slurm BANDS="$TMP/farm" OUT="$TMP/farm-out" REPORT="$TMP/${log%.log}.json" "$@" "$RD" "$SCENE" 160 120 >"$TMP/$log" 2>&1
 }
 
 # 1. The animation through the farm, against the same frames rendered here.
@@ -50,8 +50,8 @@ fi
 # 2. A second render submits only what is missing.
 rm -f "$TMP/farm"/anim_sun-*/*/frame_0002/pass_grey.exr
 farm again.log
-check "one pass deleted: a second render submits that pass alone ($(to_render "$TMP/again.log") to render; $(grep -o '([0-9]* + [0-9]* passes, [0-9]* frames)' "$TMP/again.log"); $(grep '^pass ' "$TMP/again.log" | tr '\n' ';')) and finishes" \
-    bash -c "[ '$(to_render "$TMP/again.log")' = 1 ] && grep -q '(1 + 0 passes, 3 frames)' '$TMP/again.log' && grep -q 'wrote 3 frames' '$TMP/again.log'"
+check "one pass deleted: a second render submits that pass alone ($(to_render "$TMP/again.json") to render; $(grep -o '([0-9]* + [0-9]* passes, [0-9]* frames)' "$TMP/again.log"); $(grep '^pass ' "$TMP/again.log" | tr '\n' ';')) and finishes" \
+    bash -c "[ '$(to_render "$TMP/again.json")' = 1 ] && grep -q '(1 + 0 passes, 3 frames)' '$TMP/again.log' && grep -q 'wrote 3 frames' '$TMP/again.log'"
 check "and only frame 2 is composited again: the others are up to date" \
     bash -c "[ \$(grep -h 'is up to date' '$TMP'/farm/anim_sun-*/*/farm/logs/iris-frame_* | wc -l) = 2 ]"
 

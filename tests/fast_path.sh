@@ -43,7 +43,7 @@ images_check() {
 compare() { # LABEL SCENE TABLES AZ_LO AZ_HI SS
     label=$1 name=$2 t=$3 ss=$6 slug=$(echo "$1" | tr -c 'a-z0-9\n' _)
     for mode in fast bands; do
-        if ! TABLES=$t MODE=$mode FOOTPRINT=df3 SS=$ss DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" \
+        if ! TABLES=$t MODE=$mode FOOTPRINT=df3 SS=$ss DECLARES="" OUT="$TMP/out-$mode" \
             BANDS="$TMP/bands-$slug" "$ROOT/tests/render.sh" "$(scene_path "$name")" 96 72 >"$TMP/$name-$mode.log" 2>&1; then
             not_ok "$label renders in MODE=$mode ($(tail -1 "$TMP/$name-$mode.log"))"
             return

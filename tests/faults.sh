@@ -19,7 +19,7 @@ cp "$ROOT"/tests/scenes/*.df3 "$TMP/s/" 2>/dev/null
 render() { # NAME [ENV...]: a render of the copy (RW x RH, 64x48) into band folder B (TMP/bNAME), its log TMP/NAME.log
     local n=$1
     shift
-    env "$@" BANDS="${B:-$TMP/b$n}" NAME="$n" "$ROOT/tests/render.sh" "$TMP/s/f.pov" "${RW:-64}" "${RH:-48}" >"$TMP/$n.log" 2>&1
+    env "$@" BANDS="${B:-$TMP/b$n}" NAME="$n" REPORT="$TMP/$n.json" "$ROOT/tests/render.sh" "$TMP/s/f.pov" "${RW:-64}" "${RH:-48}" >"$TMP/$n.log" 2>&1
 }
 same() { idiff -q -fail 0 -failpercent 0 "$OUT/$1.exr" "$OUT/$2.exr" >/dev/null 2>&1; }
 pass_dir() { ls -d "${B:-$TMP/b$1}"/f-*/64x48-*; }
@@ -28,16 +28,16 @@ render ref || { not_ok "the scene renders ($(tail -1 "$TMP/ref.log"))"; tap_stat
 # 1. A lost record: emptied, the pass is not taken for up to date.
 B=$TMP/b1 render one && : >"$(B=$TMP/b1 pass_dir)/pass_grey.rec" && B=$TMP/b1 render one2
 check "an emptied record: the pass renders again ($(grep -o 'pass grey: .*' "$TMP/one2.log" | head -1))" \
-    bash -c "grep -q 'pass grey: its record of the files it read is empty' '$TMP/one2.log' && grep -q ', 1 to render' '$TMP/one2.log'"
+    bash -c "grep -q 'pass grey: its record of the files it read is empty' '$TMP/one2.log' && [ '$(stale_passes "$TMP/one2.json")' = grey ]"
 
 # ... deleted, and garbled (a line no record has): the same.
 : >"$TMP/one3.log"
 rm "$(B=$TMP/b1 pass_dir)/pass_base.rec" && B=$TMP/b1 render one3
 check "a deleted record: the pass renders again ($(grep -o 'pass base: .*' "$TMP/one3.log" | head -1))" \
-    bash -c "grep -q 'pass base: no record of the files it read' '$TMP/one3.log' && grep -q ', 1 to render' '$TMP/one3.log'"
+    bash -c "grep -q 'pass base: no record of the files it read' '$TMP/one3.log' && [ '$(stale_passes "$TMP/one3.json")' = base ]"
 sed -i 's/^read \([0-9a-f]*\) /read \1garbage /' "$(B=$TMP/b1 pass_dir)/pass_light.rec" && B=$TMP/b1 render one4
 check "a garbled record: the pass renders again ($(grep -o 'pass light: .*' "$TMP/one4.log" | head -1))" \
-    bash -c "grep -q 'pass light: its record of the files it read is damaged' '$TMP/one4.log' && grep -q ', 1 to render' '$TMP/one4.log'"
+    bash -c "grep -q 'pass light: its record of the files it read is damaged' '$TMP/one4.log' && [ '$(stale_passes "$TMP/one4.json")' = light ]"
 check "... and the image is the scene's" same one4 ref
 
 # 2. Rendered without strace, an edit reverted, rendered with it: the reverted edit must
@@ -50,8 +50,8 @@ printf '#declare Fault_Tint = rgb <1, 0, 0>;\n' >"$TMP/s/tint.inc"
 B=$TMP/b2 render two_untraced PATH="$TMP/nostrace:$PATH"
 printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
 B=$TMP/b2 render two_back
-check "an untraced render leaves no record: after the edit is reverted the passes render again ($(to_render "$TMP/two_back.log") to render)" \
-    test "$(to_render "$TMP/two_back.log")" -gt 0
+check "an untraced render leaves no record: after the edit is reverted the passes render again ($(to_render "$TMP/two_back.json") to render)" \
+    test "$(to_render "$TMP/two_back.json")" -gt 0
 check "... and the image is the scene as it is again" same two_back ref
 
 # 3. A cached pass image truncated: rendered again, not a failure every time after.
@@ -107,8 +107,8 @@ IRIS_HOME="$ROOT" "$TMP/bin8/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/bui
 check_log "$TMP/t8/halfway.log" "the rebuild with a raingen that fails stops after tablegen, saying so" grep -q 'raingen failed' "$TMP/t8/halfway.log"
 echo "--rays 20000" >"$TMP/t8/g.tables"
 "$BIN/iris" --make-tables "$TMP/t8/g.pov" 15 "$TMP/t8/build" >/dev/null 2>&1
-check "a table rebuild stopped halfway, the options put back: their own tables again ($(grep -o 'Iris_Rays_Per_Band = [0-9]*' "$d8/iris_bands.inc"))" \
-    grep -q 'Iris_Rays_Per_Band = 20000;' "$d8/iris_bands.inc"
+check "a table rebuild stopped halfway, the options put back: their own tables again ($(grep -o 'Iris__Rays_Per_Band = [0-9]*' "$d8/iris_bands.inc"))" \
+    grep -q 'Iris__Rays_Per_Band = 20000;' "$d8/iris_bands.inc"
 
 # 10. A compositor killed outright leaves its temporary image: the next one removes it
 # (its process is gone), not another's that still runs.
@@ -143,14 +143,14 @@ printf '#declare Fault_Tint = rgb 1;\n' >"$TMP/s/tint.inc"
 # (its scene pass, recording no sun, was taken for one whose record is missing).
 printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\ncamera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3>, rgb 1 }\nsphere { 0, 1 pigment { rgb <0.8, 0.5, 0.2> } }\n' >"$TMP/plain.pov"
 BANDS=$TMP/b12 NAME=twelve "$ROOT/tests/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve.log" 2>&1
-BANDS=$TMP/b12 NAME=twelve "$ROOT/tests/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve2.log" 2>&1
-check "a scene without Iris_Sun: its second render renders nothing ($(to_render "$TMP/twelve2.log") to render: $(grep -o 'pass [a-z_]*: .*' "$TMP/twelve2.log" | head -1))" \
-    test "$(to_render "$TMP/twelve2.log")" = 0
+BANDS=$TMP/b12 NAME=twelve REPORT="$TMP/twelve2.json" "$ROOT/tests/render.sh" "$TMP/plain.pov" 48 36 >"$TMP/twelve2.log" 2>&1
+check "a scene without Iris_Sun: its second render renders nothing ($(to_render "$TMP/twelve2.json") to render: $(grep -o 'pass [a-z_]*: .*' "$TMP/twelve2.log" | head -1))" \
+    test "$(to_render "$TMP/twelve2.json")" = 0
 
 # 7. POV-Ray's settings file (build/povhome) missing: made before the passes, so the
 # first render's records hold and the next render renders nothing.
 rm -rf "$ROOT/build/povhome"
 B=$TMP/b7 render seven && B=$TMP/b7 render seven2
-check "with POV-Ray's settings made by the first render, the next renders nothing ($(to_render "$TMP/seven2.log") to render: $(grep -o 'pass [a-z_]*: .*' "$TMP/seven2.log" | head -1))" \
-    test "$(to_render "$TMP/seven2.log")" = 0
+check "with POV-Ray's settings made by the first render, the next renders nothing ($(to_render "$TMP/seven2.json") to render: $(grep -o 'pass [a-z_]*: .*' "$TMP/seven2.log" | head -1))" \
+    test "$(to_render "$TMP/seven2.json")" = 0
 tap_status

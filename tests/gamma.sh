@@ -9,7 +9,7 @@ export BIN BANDS="$TMP/bands" OUT="$TMP/out"
 TABLES=${TABLES:-$ROOT/build/tables}
 SCENE="$ROOT/tests/scenes/gamma.pov"
 render() { # GAMMA: the fast render; prints its pass folder
-    local d="Declare=Scene_Gamma=$1 Declare=Iris_Write_View=1"
+    local d="Declare=Scene_Gamma=$1"
     AA=0 DECLARES="$d" render_dir "$TMP/g$1.log" "$SCENE" 160 120
 }
 if ref=$(render 1); then

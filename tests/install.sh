@@ -15,7 +15,7 @@ check_log "$TMP/install.log" "make install DESTDIR PREFIX=/usr/local" test -x "$
 P=$D/usr/local
 missing=""
 for f in bin/iris libexec/iris/tablegen libexec/iris/raingen libexec/iris/compositor libexec/iris/iris_exec \
-    libexec/iris/iris_image_io.so libexec/iris/movie.sh share/iris/iris.inc share/iris/data/cie1931_2deg_1nm.csv \
+    libexec/iris/iris_image_io.so libexec/iris/movie.sh share/iris/iris.inc share/iris/iris_internal.inc share/iris/data/cie1931_2deg_1nm.csv \
     share/iris/scenes/rainbow.pov share/iris/scenes/rainbow.tables share/iris/tables/iris_bands.inc \
     share/iris/tables/.tables-key share/man/man1/iris.1.gz share/doc/iris/README.md; do
     [ -e "$P/$f" ] || missing+=" $f"

@@ -74,8 +74,11 @@ check_block() {
     check "$1 ($(diff "$5" "$TMP/block.have" | grep -c '^[<>]') lines differ; fix: paste its output)" cmp -s "$5" "$TMP/block.have"
 }
 
-# to_render LOG: how many POV-Ray passes a render's log says it had to render.
-to_render() { sed -n 's/.*, \([0-9]*\) to render.*/\1/p' "$1" | head -1; }
+# to_render REPORT: how many POV-Ray passes a render had to render, from the plan it
+# wrote (REPORT=FILE: iris --report); nothing when it wrote none.
+to_render() { jq -er '.to_render' "$1" 2>/dev/null; }
+# stale_passes REPORT: the labels of the passes it had to render, sorted, space-separated.
+stale_passes() { jq -er '[.frames[].passes[] | select(.stale and (.if_scene | not)) | .label] | sort | join(" ")' "$1" 2>/dev/null; }
 
 # scene_path NAME: a scene of the tests (tests/scenes/, e.g. rainbow, the classic default
 # scene the image checks were written for) or else of the project (scenes/).

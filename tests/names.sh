@@ -19,6 +19,9 @@ scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
 TABLES=${TABLES:-$ROOT/build/tables}
 INC=${IRIS_INC:-$ROOT/povinc/iris.inc}
+# iris.inc's part, iris_internal.inc (none for another, older iris.inc)
+PARTS=() PART_FILES=()
+[ -n "${IRIS_INC:-}" ] || { PARTS=(--part "$ROOT/povinc/iris_internal.inc"); PART_FILES=("$ROOT/povinc/iris_internal.inc"); }
 mkdir -p "$TMP/scene"
 [ -z "${IRIS_INC:-}" ] || cp "$IRIS_INC" "$TMP/scene/iris.inc"
 pov() { # SCENE W H [OPTIONS...]: plain POV-Ray, iris.inc and the tables found as iris finds them
@@ -31,9 +34,24 @@ pov() { # SCENE W H [OPTIONS...]: plain POV-Ray, iris.inc and the tables found a
 # 1. The names: checked by the tool that keeps them, and independently: every explicit
 # function parameter list of iris.inc and the generated includes (x, y, z aside) holds
 # Iris__Arg_* names only, each refused in Iris__Check_Names.
-check_log "$TMP/sdl.log" "sdlnames: every macro parameter, #local, loop variable and function parameter of iris.inc and the tables' includes private, iris.inc's names block complete" \
-    bash -c "'$BIN/sdlnames' check '$INC' '$TABLES'/*.inc 2>'$TMP/sdl.log'"
-params=$(grep -ho 'function *([^)]*)' "$INC" "$TABLES"/*.inc | sed 's/function *(//; s/)//' | tr ',' '\n' | tr -d ' ' |
+sdl_check() { "$BIN/sdlnames" check "$@" 2>"$TMP/sdl.log"; }
+check_log "$TMP/sdl.log" "sdlnames: every macro parameter, #local, loop variable and function parameter of iris.inc, its part and the tables' includes private, iris.inc's names block complete" \
+    sdl_check "$INC" "${PARTS[@]}" "$TABLES"/*.inc
+if [ ${#PART_FILES[@]} -gt 0 ]; then
+    # the check fails on a part with a public macro, and on one with a #local not private
+    # or not in the front's names block
+    mkdir -p "$TMP/planted"
+    { cat "${PART_FILES[0]}"; printf '#macro Iris_Planted() 1 #end\n'; } >"$TMP/planted/public.inc"
+    { cat "${PART_FILES[0]}"; printf '#macro Iris__Planted() #local Planted_Local = 1; 1 #end\n'; } >"$TMP/planted/local.inc"
+    { cat "${PART_FILES[0]}"; printf '#macro Iris__Planted() #local Iris__Planted_Local = 1; 1 #end\n'; } >"$TMP/planted/block.inc"
+    for k in public local block; do
+        "$BIN/sdlnames" check "$INC" --part "$TMP/planted/$k.inc" "$TABLES"/*.inc 2>"$TMP/planted/$k.log"
+        echo "$k $?" >>"$TMP/planted/rc"
+    done
+    check "sdlnames check fails on a part with a public macro, a #local not private, and a private #local missing from iris.inc's names block ($(tr '\n' ' ' <"$TMP/planted/rc"))" \
+        test "$(tr '\n' ' ' <"$TMP/planted/rc")" = "public 1 local 1 block 1 "
+fi
+params=$(grep -ho 'function *([^)]*)' "$INC" "${PART_FILES[@]}" "$TABLES"/*.inc | sed 's/function *(//; s/)//' | tr ',' '\n' | tr -d ' ' |
     grep -v '^[xyz]$' | sort -u)
 guarded=$(sed -n '/^#macro Iris__Check_Names()/,/^#end/p' "$INC" | sed -n 's/^ *#ifdef (\([A-Za-z_0-9]*\)) Iris__Name_Clash("\1") #end$/\1/p' | sort -u)
 bad=$(echo "$params" | grep -v '^Iris__Arg_' | tr '\n' ' ')
@@ -47,10 +65,10 @@ letters=$(echo {A..Z} {a..z} | tr ' ' '\n')
 {
     echo "$letters"
     for a in $letters; do for b in $letters; do echo "$a$b"; done; done
-    "$BIN/sdlnames" plain "$INC"
+    "$BIN/sdlnames" plain "$INC" "${PARTS[@]}"
     # (POV-Ray's keywords are lower case: sdlnames check finds a name of iris.inc's own
     # that is not private whatever its case)
-    "$BIN/sdlnames" idents "$INC" "$TABLES"/*.inc | grep '[A-Z]'
+    "$BIN/sdlnames" idents "$INC" "${PART_FILES[@]}" "$TABLES"/*.inc | grep '[A-Z]'
 } | LC_ALL=C sort -u >"$TMP/candidates"
 # POV-Ray's reserved words cannot be declared, nor its own identifiers (image_width) as
 # anything but floats: each name is tried as a macro, which needs a name nothing has. A

@@ -148,7 +148,7 @@ fi
 for psi in 0 45 90; do
     for mode in fast bands; do
         if ! TABLES="$TMP/disc" MODE=$mode FOOTPRINT=df3 SS=3 POLARIZER=$psi RAIN_OUT=1 \
-            DECLARES="Declare=Iris_Write_View=1" OUT="$TMP/out-$mode" BANDS="$TMP/bands-fb" \
+            DECLARES="" OUT="$TMP/out-$mode" BANDS="$TMP/bands-fb" \
             "$ROOT/tests/render.sh" "$(scene_path rainbow)" 96 72 >"$TMP/fb-$mode.log" 2>&1; then
             not_ok "the default scene renders in MODE=$mode through the filter ($(tail -1 "$TMP/fb-$mode.log"))"
             continue 2

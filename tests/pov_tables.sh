@@ -12,18 +12,18 @@ sample() {
 #version 3.7;
 global_settings { assumed_gamma 1 }
 #include "iris_bands.inc"
-#include Iris_Band_Include[$1]
-#declare Phase = function { pattern { density_file df3 Iris_Phase_Df3 interpolate 0 } }
-#declare Span = Iris_Phase_Df3_Voxels * Iris_Phase_Deg_Per_Voxel;
-#declare Half = Iris_Phase_Deg_Per_Voxel / 2;
+#include Iris__Band_Include[$1]
+#declare Phase = function { pattern { density_file df3 Iris__Phase_Df3 interpolate 0 } }
+#declare Span = Iris__Phase_Df3_Voxels * Iris__Phase_Deg_Per_Voxel;
+#declare Half = Iris__Phase_Deg_Per_Voxel / 2;
 // Voxel centres across the table, plus the bows the include says it found.
 #declare Thetas = array[10] { Half, 10 + Half, 45 + Half, 90 + Half, 125 + Half,
-    180 - Iris_Bow2_Deg, 180 - Iris_Bow1_Deg, 141 + Half, 160 + Half, 180 - Half }
+    180 - Iris__Bow2_Deg, 180 - Iris__Bow1_Deg, 141 + Half, 160 + Half, 180 - Half }
 #fopen Out "samples.txt" write
-#write (Out, "count,", Iris_Band_Count, "\n", "lambda,", str(Iris_Lambda_nm, 0, 6), "\n")
+#write (Out, "count,", Iris__Band_Count, "\n", "lambda,", str(Iris__Lambda_nm, 0, 6), "\n")
 #for (K, 0, 9)
-  #write (Out, str(Thetas[K], 0, 6), ",", str(Phase(Thetas[K] / Span, 0.5, 0.5) * Iris_Phase_Scale, 0, 16),
-         ",", str(Iris_Phase_Quantum * 1e12, 0, 6), "\n")
+  #write (Out, str(Thetas[K], 0, 6), ",", str(Phase(Thetas[K] / Span, 0.5, 0.5) * Iris__Phase_Scale, 0, 16),
+         ",", str(Iris__Phase_Quantum * 1e12, 0, 6), "\n")
 #end
 #fclose Out
 POV
@@ -37,7 +37,7 @@ for band in 0 $((count / 2)) $((count - 1)); do
     fi
     lambda=$(sed -n 's/^lambda,//p' "$TMP/samples.txt")
     n=$(sed -n 's/^count,//p' "$TMP/samples.txt")
-    check "band $band: POV-Ray reads Iris_Band_Count = $n from iris_bands.inc (bands.csv has $count)" \
+    check "band $band: POV-Ray reads Iris__Band_Count = $n from iris_bands.inc (bands.csv has $count)" \
         test "$n" = "$count"
     # Each sampled theta falls in exactly one CSV bin of this band.
     report=$(awk -F, -v lambda="$lambda" '

@@ -26,7 +26,7 @@ plane { y, 0 pigment { rgb 0.3 } }
 POV
 passes="grey, scene, base, light, light_tint, light_base"
 for run in first cached; do
-    if AA=0 "$ROOT/tests/render.sh" "$scene" 48 36 >"$TMP/$run.log" 2>&1; then
+    if AA=0 REPORT="$TMP/$run.json" "$ROOT/tests/render.sh" "$scene" 48 36 >"$TMP/$run.log" 2>&1; then
         n=$(grep -c "a warning of the scene's own" "$TMP/$run.log")
         check "$run render: the scene's #warning once ($n lines), from every pass, at its line in the scene" \
             grep -qxF "render: POV-Ray warns (passes $passes): $scene line 6: Parse Warning: a warning of the scene's own" "$TMP/$run.log"
@@ -38,7 +38,7 @@ for run in first cached; do
         not_ok "$run render of a scene POV-Ray warns of ($(tail -1 "$TMP/$run.log"))"
     fi
 done
-check "the second render's passes were all cached" grep -q ', 0 to render' "$TMP/cached.log"
+check "the second render's passes were all cached ($(to_render "$TMP/cached.json") to render)" test "$(to_render "$TMP/cached.json")" = 0
 # A failed pass: POV-Ray's error, at its line in the scene.
 sed -i 's/^plane/plane_oops/' "$scene"
 AA=0 "$ROOT/tests/render.sh" "$scene" 48 36 >"$TMP/fail.log" 2>&1

@@ -152,21 +152,21 @@ a=$(cat "$TMP/p2-10.ratio") b=$(cat "$TMP/p2-10-fixed6.ratio")
 check "the layered slab at optical depth 10 needs its samples: with Iris_Rain_Samples=6 it comes out $b of the closed form, off by more than 2 %, and by more than with iris.inc's choice ($a)" \
     awk -v a="$a" -v b="$b" 'BEGIN { da = a - 1; if (da < 0) da = -da; db = b - 1; if (db < 0) db = -db; exit !(db > da && db > 0.02) }'
 # ---- the look, where 6 samples were fine already ---------------------------------------
-# Against the method before (6 midpoints: Iris_Rain_Samples=6 and iris.inc's private
-# Iris__Rain_Midpoint) and a converged render (128 midpoints): the classic scene
+# Against the method before (6 midpoints: Iris_Rain_Samples=6 and the test scene's
+# Test_Midpoint) and a converged render (128 midpoints): the classic scene
 # (tests/scenes/rainbow.pov: thin rain, 6 samples still, the interval's integral alone)
 # within 0.5 % of the converged rain light in the mean and nearer it bin by bin than
 # before; the default scene (scenes/rainbow.pov, its own tables; 9 samples now) as a whole
 # as it was, CIEDE2000 mean under 0.5 and 99th percentile under 2, as a plain POV-Ray
 # render is held to.
-OLD="Declare=Iris_Rain_Samples=6 Declare=Iris__Rain_Midpoint=1"
+OLD="Declare=Iris_Rain_Samples=6 Declare=Test_Midpoint=1"
 classic() { # NAME DECLARES: the pass folder of a 160x120 fast render of the classic scene
-    local d="Declare=Iris_Write_View=1 $2"
+    local d="$2"
     TABLES=$TABLES MODE=fast AA=0 BANDS="$TMP/b-classic" OUT="$TMP/o-classic-$1" DECLARES="$d" \
         render_dir "$TMP/classic-$1.log" "$ROOT/tests/scenes/rainbow.pov" 160 120
 }
 mean_light() { oiiotool "$1" --printstats 2>/dev/null | awk '/Stats Avg/ { for (i = 3; i <= NF; i++) if ($i + 0 == $i) { s += $i; n++ } } END { if (n) printf "%.7g", s / n }'; }
-if new=$(classic new "") && old=$(classic old "$OLD") && ref=$(classic ref "Declare=Iris_Rain_Samples=128 Declare=Iris__Rain_Midpoint=1"); then
+if new=$(classic new "") && old=$(classic old "$OLD") && ref=$(classic ref "Declare=Iris_Rain_Samples=128 Declare=Test_Midpoint=1"); then
     read -r _ wn < <("$BIN/bowcheck" --worst-band --profile "$new/iris_view.txt" -180 180 "$new/rain.exr" "$ref/rain.exr")
     read -r _ wo < <("$BIN/bowcheck" --worst-band --profile "$new/iris_view.txt" -180 180 "$old/rain.exr" "$ref/rain.exr")
     mn=$(mean_light "$new/rain.exr") mo=$(mean_light "$old/rain.exr") mr=$(mean_light "$ref/rain.exr")

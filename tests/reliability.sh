@@ -21,7 +21,7 @@ printf 'P3\n' >"$TMP/imgs/text.exr"
 bands21() { for k in $(seq 0 20); do echo "$TMP/imgs/b$k.exr"; done; }
 with_band5() { bands21 | sed "6s|.*|$1|"; }
 cp -r "$TABLES" "$TMP/oldtables"
-sed -i 's/^#declare Iris_Table_Format = .*/#declare Iris_Table_Format = 0;/' "$TMP/oldtables/iris_bands.inc"
+sed -i 's/^#declare Iris__Table_Format = .*/#declare Iris__Table_Format = 0;/' "$TMP/oldtables/iris_bands.inc"
 mkdir -p "$TMP/nopov"
 for f in /usr/bin/* /bin/*; do
     n=$(basename "$f")
@@ -211,9 +211,9 @@ interrupt() { # SIGNAL: start a render, stop it once a pass is done, check, resu
         case "$(readlink "/proc/$p/cwd")" in "$work"*) left=$((left + 1)) ;; esac
     done
     check "no POV-Ray of that render is left running after SIG$sig ($left)" test "$left" -eq 0
-    MODE=bands OUT="$out" BANDS="$bands" "$RD" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/int2.log" 2>&1
+    MODE=bands OUT="$out" BANDS="$bands" REPORT="$TMP/int2.json" "$RD" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/int2.log" 2>&1
     check "after SIG$sig the next render does only the $((total - kept)) missing passes and finishes" \
-        bash -c "grep -q ', $((total - kept)) to render' '$TMP/int2.log' && test -s '$out/rainbow.png'"
+        bash -c "[ '$(to_render "$TMP/int2.json")' = $((total - kept)) ] && test -s '$out/rainbow.png'"
 }
 interrupt TERM
 interrupt INT

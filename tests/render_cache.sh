@@ -40,15 +40,15 @@ POV
     oiiotool --pattern checker:width=4:height=4:color1=0.9,0.2,0.1:color2=0.1,0.3,0.8 16x16 3 -d uint8 -o "$1/card.png"
 }
 # render LOG SCENE [W]: render.sh at 32x24 (or W x 24)
-render() { log=$1; shift; "$ROOT/tests/render.sh" "$1" "${2:-32}" 24 >"$TMP/$log.log" 2>&1; }
-to_render() { sed -n 's/.*passes, \([0-9]*\) to render.*/\1/p' "$TMP/$1.log"; }
+render() { log=$1; shift; REPORT="$TMP/$log.json" "$ROOT/tests/render.sh" "$1" "${2:-32}" 24 >"$TMP/$log.log" 2>&1; }
+passes() { to_render "$TMP/$1.json"; } # passes NAME: how many render NAME had to render
 digest() { sha256sum <"$1" | cut -c1-16; }
 cached() { find "$BANDS" -name 'pass_*' -type f -print0 | LC_ALL=C sort -z | xargs -0 stat -c '%n %s %Y' | sha256sum; }
 
 S=$TMP/a/scene.pov
 scene_in "$TMP/a" "<0.2, 0.5, 0.1>"
 if render first "$S"; then
-    ok "a scene with includes, an image map and a #read file renders ($(to_render first) passes)"
+    ok "a scene with includes, an image map and a #read file renders ($(passes first) passes)"
 else
     not_ok "a scene with includes, an image map and a #read file renders: $(tail -1 "$TMP/first.log")"
 fi
@@ -57,14 +57,14 @@ img0=$(digest "$OUT/scene.png")
 # Nothing changed: nothing renders, and no cached file is touched.
 before=$(cached)
 render again "$S"
-check "nothing changed: 0 passes to render" test "$(to_render again)" = 0
+check "nothing changed: 0 passes to render" test "$(passes again)" = 0
 check "nothing changed: every cached pass file (image, record, key, log) as it was" test "$(cached)" = "$before"
 check "nothing changed: the same image" test "$(digest "$OUT/scene.png")" = "$img0"
 
 # touch alone changes no content.
 touch "$TMP/a/scene.pov" "$TMP/a/lib/"*.inc "$TMP/a/card.png" "$TMP/a/height.txt" "$TABLES/iris_bands.inc"
 render touched "$S"
-check "touch without a change: 0 passes to render" test "$(to_render touched)" = 0
+check "touch without a change: 0 passes to render" test "$(passes touched)" = 0
 
 # A render here has 6 passes: scene, base (the scene as the grey pass samples it), grey, the light probe, its
 # tint variant and their base.
@@ -76,8 +76,8 @@ edited() {
     prev=$(digest "$OUT/scene.png")
     render "$log" "$S"
     n=$(grep -c "^pass [a-z_0-9-]*: $file changed$" "$TMP/$log.log")
-    check "$what: every pass renders again ($(to_render "$log") of $npass), each saying '$file changed' ($n)" \
-        test "$(to_render "$log")" = $npass -a "$n" = $npass
+    check "$what: every pass renders again ($(passes "$log") of $npass), each saying '$file changed' ($n)" \
+        test "$(passes "$log")" = $npass -a "$n" = $npass
     check "$what: the image changes" test "$(digest "$OUT/scene.png")" != "$prev"
 }
 printf '#declare Ground = rgb <0.6, 0.2, 0.1>;\n' >"$TMP/a/lib/colours.inc"
@@ -99,11 +99,11 @@ check "and its removal re-renders: $(grep -m1 '^pass' "$TMP/unshadow.log")" grep
 
 # New options render anew.
 render width "$S" 40
-check "a new W renders every pass" test "$(to_render width)" = $npass
+check "a new W renders every pass" test "$(passes width)" = $npass
 DECLARES="Declare=Iris_Test_Unused=1" render declares "$S"
-check "new DECLARES render every pass" test "$(to_render declares)" = $npass
+check "new DECLARES render every pass" test "$(passes declares)" = $npass
 render back "$S"
-check "back to the first options: cached (0 to render)" test "$(to_render back)" = 0
+check "back to the first options: cached (0 to render)" test "$(passes back)" = 0
 img_a=$(digest "$OUT/scene.png")
 
 # Two scenes named alike in two folders keep their own passes; out/scene.png is the last.
@@ -111,10 +111,10 @@ scene_in "$TMP/b" "<0.1, 0.1, 0.7>"
 touch -d '2020-01-01' "$TMP/b/scene.pov" # older than a's: time stamps must not decide
 render b "$TMP/b/scene.pov"
 img_b=$(digest "$OUT/scene.png")
-check "a same-name scene in another folder renders its own passes ($(to_render b) of $npass)" test "$(to_render b)" = $npass
+check "a same-name scene in another folder renders its own passes ($(passes b) of $npass)" test "$(passes b)" = $npass
 render a "$S"
 check "and the first one is still cached (0 to render), its image back" \
-    test "$(to_render a)" = 0 -a "$(digest "$OUT/scene.png")" = "$img_a" -a "$img_a" != "$img_b"
+    test "$(passes a)" = 0 -a "$(digest "$OUT/scene.png")" = "$img_a" -a "$img_a" != "$img_b"
 check "NAME= names the output" bash -c "NAME=blue '$ROOT/tests/render.sh' '$TMP/b/scene.pov' 32 24 >/dev/null 2>&1 && test \"\$(sha256sum <'$OUT/blue.png' | cut -c1-16)\" = $img_b"
 check "NAME= with a '?' names the output (before, every render failed)" bash -c "NAME='blue?' '$ROOT/tests/render.sh' '$TMP/b/scene.pov' 32 24 >/dev/null 2>&1 && test \"\$(sha256sum <'$OUT/blue?.png' | cut -c1-16)\" = $img_b"
 
@@ -164,7 +164,7 @@ touch -r "$TMP/big/lib/colours.inc" "$TMP/big/stamp"
 sed -i 's/0\.2, 0\.5, 0\.1/0.9, 0.5, 0.1/' "$TMP/big/lib/colours.inc"
 touch -r "$TMP/big/stamp" "$TMP/big/lib/colours.inc"
 render big2 "$TMP/big/scene.pov"
-check "a large include edited to its size and time: every pass renders again ($(to_render big2) of $npass)" test "$(to_render big2)" = $npass
+check "a large include edited to its size and time: every pass renders again ($(passes big2) of $npass)" test "$(passes big2)" = $npass
 check "a large include edited to its size and time: the image changes" test "$(digest "$OUT/scene.png")" != "$prev"
 # The scene pass's record of the scene (iris_scene.txt), which the later steps read, is one
 # of its outputs by content: emptied, cut to its sun line, or one digit of the sun edited,
@@ -192,8 +192,8 @@ render so0 "$TMP/proj.so.1/scene.pov"
 before=$(digest "$OUT/scene.png")
 printf '#declare Ground = rgb %s;\n' "<0.7, 0.2, 0.1>" >"$TMP/proj.so.1/lib/colours.inc"
 render so1 "$TMP/proj.so.1/scene.pov"
-check "a scene in a folder named proj.so.1: an edit of its include renders again ($(to_render so1) passes) and changes the image" \
-    bash -c "[ '$(to_render so1)' -gt 0 ] && test \"\$(sha256sum <'$OUT/scene.png' | cut -c1-16)\" != '$before'"
+check "a scene in a folder named proj.so.1: an edit of its include renders again ($(passes so1) passes) and changes the image" \
+    bash -c "[ '$(passes so1)' -gt 0 ] && test \"\$(sha256sum <'$OUT/scene.png' | cut -c1-16)\" != '$before'"
 # The compositing's record holds every file the compositor read, as it listed them
 # (compositor/readlog.c), by content: the CIE tables and illuminant of data/ among them
 # (before, a list kept by hand missed them: an edited data/cie_d65_1nm.csv gave the old
@@ -210,5 +210,5 @@ scene_in "$TMP/future" "<0.2, 0.5, 0.1>"
 touch -d '+2 days' "$TMP/future/lib/colours.inc"
 render fut0 "$TMP/future/scene.pov"
 render fut1 "$TMP/future/scene.pov"
-check "an include dated two days ahead: the next render has nothing to render ($(to_render fut1))" test "$(to_render fut1)" = 0
+check "an include dated two days ahead: the next render has nothing to render ($(passes fut1))" test "$(passes fut1)" = 0
 tap_status

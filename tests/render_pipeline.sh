@@ -26,7 +26,7 @@ fi
 check "CIEDE2000 tool reproduces Sharma et al.'s pair 1 (2.0425)" test "$("$BIN/deltae" -)" = "2.0425"
 
 # Physics in the image: the rain's light (rain.exr) of the default scene, bands 0, middle, last.
-if AA=0 DECLARES="Declare=Iris_Write_View=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120; then
+if AA=0 DECLARES="" render "$ROOT/tests/scenes/rainbow.pov" 160 120; then
     w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
     "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
         >"$TMP/bow.txt"
@@ -39,8 +39,8 @@ fi
 # rain under the sun's disc) passes the same bow checks, and with TONEMAP=filmic at EV=0
 # no channel of its PNG is clipped on more than 0.1 % of the pixels.
 if own=$("$BIN/iris" --make-tables "$ROOT/scenes/rainbow.pov" 15 "$ROOT/build" 2>"$TMP/own.log") &&
-    TABLES=$own AA=0 TONEMAP=filmic OUT="$TMP/default" DECLARES="Declare=Iris_Write_View=1" render "$ROOT/scenes/rainbow.pov" 160 120; then
-    w=$(TABLES=$own AA=0 DECLARES="Declare=Iris_Write_View=1" band_dir "$ROOT/scenes/rainbow.pov" 160 120)
+    TABLES=$own AA=0 TONEMAP=filmic OUT="$TMP/default" DECLARES="" render "$ROOT/scenes/rainbow.pov" 160 120; then
+    w=$(TABLES=$own AA=0 DECLARES="" band_dir "$ROOT/scenes/rainbow.pov" 160 120)
     "$BIN/bowcheck" "$w/iris_view.txt" "$(pass_of "$w" 0)" "$(pass_of "$w" $((nb / 2)))" "$(pass_of "$w" $((nb - 1)))" \
         >"$TMP/bow_default.txt"
     adopt "default scene, $(csv_value "$own/bands.csv" 0 sizes) rain: " "$TMP/bow_default.txt"
@@ -56,7 +56,7 @@ fi
 # yellow), filmic keeps each colourful pixel's CIELAB hue angle within 2 deg of the linear
 # EXR's and clips no channel on more than 0.1 % of the pixels (deltae --hue).
 for t in clip filmic; do
-    AA=0 EV=3 TONEMAP=$t OUT="$TMP/tone-$t" DECLARES="Declare=Iris_Write_View=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120
+    AA=0 EV=3 TONEMAP=$t OUT="$TMP/tone-$t" DECLARES="" render "$ROOT/tests/scenes/rainbow.pov" 160 120
     read -r _ _ mean _ max _ _ n _ _ clip _ < <("$BIN/deltae" --hue "$TMP/tone-$t/rainbow.exr" "$TMP/tone-$t/rainbow.png")
     eval "h_$t=\$max c_$t=\$clip n_$t=\$n m_$t=\$mean"
 done
@@ -69,9 +69,9 @@ check "TONEMAP=clip at EV=+3 does shift them (max $h_clip deg, $c_clip % clipped
 # the rain rendered alone, as the pipeline did before scenes rendered in RGB: the same
 # scene with every Iris_Colour black (Iris_Rain_Only), whose base is black. Per band,
 # within 1 % of that band's brightest rain; Alexander's dark band keeps its contrast.
-if AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120 &&
+if AA=0 MODE=bands DECLARES="" render "$ROOT/tests/scenes/rainbow.pov" 160 120 &&
     AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" render "$ROOT/tests/scenes/rainbow.pov" 160 120; then
-    rec=$(AA=0 MODE=bands DECLARES="Declare=Iris_Write_View=1" band_dir "$ROOT/tests/scenes/rainbow.pov" 160 120)
+    rec=$(AA=0 MODE=bands DECLARES="" band_dir "$ROOT/tests/scenes/rainbow.pov" 160 120)
     dir=$(AA=0 MODE=bands DECLARES="Declare=Iris_Rain_Only=1" band_dir "$ROOT/tests/scenes/rainbow.pov" 160 120)
     worst=$("$BIN/bandcmp" "$rec/rain.exr" "$dir/rain.exr" | awk '$1 == "worst" { print $3 }')
     check "rain recovered from the scene = rain rendered alone: worst band off by $worst of its peak (< 1 %)" \
@@ -118,11 +118,11 @@ else
 fi
 
 # Only what changed is rendered again.
-AA=0 MODE=bands PACK=3 render "$ROOT/tests/scenes/rainbow.pov" 80 60
-check "nothing changed: no pass rendered again" grep -q ', 0 to render' "$TMP/render.log"
+AA=0 MODE=bands PACK=3 REPORT="$TMP/again.json" render "$ROOT/tests/scenes/rainbow.pov" 80 60
+check "nothing changed: no pass rendered again ($(to_render "$TMP/again.json") to render)" test "$(to_render "$TMP/again.json")" = 0
 rm "$p3/pass_002.exr"
-AA=0 MODE=bands PACK=3 render "$ROOT/tests/scenes/rainbow.pov" 80 60
-check "one pass removed: only it is rendered again" grep -q ', 1 to render' "$TMP/render.log"
+AA=0 MODE=bands PACK=3 REPORT="$TMP/removed.json" render "$ROOT/tests/scenes/rainbow.pov" 80 60
+check "one pass removed: only it is rendered again ($(stale_passes "$TMP/removed.json"))" test "$(stale_passes "$TMP/removed.json")" = bands_7-9
 
 # Reference images (tests/ref, made by tests/update_refs.sh): the composite (linear EXR)
 # must be within 0.01 of the reference on all but 0.5 % of the pixels, and within 0.002

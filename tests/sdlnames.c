@@ -6,17 +6,22 @@
  * Iris__Arg_Name (never the name of anything else, since a function parameter cannot be
  * declared where its function is parsed), and iris.inc refuses, by name, a scene that
  * declares one of them (its "names" block, which this tool writes).
- * usage: sdlnames rename IRIS.INC   renames every name that is not private yet (Name ->
- *                                   Iris__Name, a function parameter -> Iris__Arg_Name),
- *                                   writes the names block, and puts Iris__Check_Names()
- *                                   first in every public macro (Iris_*); in place
- *        sdlnames check IRIS.INC [INC...]   exit 1, each fault on stderr, unless every such
- *                                   name in all the files is private, every function
- *                                   parameter of them is in IRIS.INC's names block, the
- *                                   block is as rename writes it, and every public macro
- *                                   of IRIS.INC checks the names first
- *        sdlnames names IRIS.INC    the private names, one a line (the block's list)
- *        sdlnames plain IRIS.INC    the same names without Iris__ / Iris__Arg_ (what they
+ * iris.inc is a front (the public macros, the names block) and its parts (--part FILE:
+ * iris_internal.inc), whose names the front's block lists too; a part has no public macro.
+ * usage: sdlnames rename IRIS.INC [--part PART...]   renames every name that is not
+ *                                   private yet (Name -> Iris__Name, a function parameter
+ *                                   -> Iris__Arg_Name) in each file, writes the names block
+ *                                   into IRIS.INC, and puts Iris__Check_Names() first in
+ *                                   every public macro (Iris_*); in place
+ *        sdlnames check IRIS.INC [--part PART...] [INC...]   exit 1, each fault on stderr,
+ *                                   unless every such name in all the files is private,
+ *                                   every function parameter of them is in IRIS.INC's names
+ *                                   block, the block is as rename writes it, every public
+ *                                   macro of IRIS.INC checks the names first, and no part
+ *                                   defines a public macro
+ *        sdlnames names IRIS.INC [--part PART...]   the private names, one a line (the
+ *                                   block's list)
+ *        sdlnames plain IRIS.INC [--part PART...]   the same names without Iris__ / Iris__Arg_ (what they
  *                                   were called before they were private)
  *        sdlnames idents INC...     every identifier of the files not named Iris_*, one a
  *                                   line: POV-Ray's keywords, and any name of their own
@@ -224,7 +229,7 @@ static void write_block(FILE *f, Names *loc, Names *arg)
 {
     names_sort(loc);
     names_sort(arg);
-    fputs(BLOCK_BEGIN " (tests/sdlnames.c writes this block: build/bin/sdlnames rename povinc/iris.inc) ----\n"
+    fputs(BLOCK_BEGIN " (tests/sdlnames.c writes this block: build/bin/sdlnames rename povinc/iris.inc --part povinc/iris_internal.inc) ----\n"
           "// Every macro parameter, #local, loop variable and function parameter in this file is\n"
           "// private (Iris__*; a function's parameters Iris__Arg_*, nothing else's name), so a scene's\n"
           "// names never meet them: POV-Ray refuses a function parameter the scene has declared, and\n"
@@ -253,18 +258,20 @@ static void block_span(size_t *b, size_t *e)
         *e = (size_t)(t - text) + strlen(BLOCK_END) + 1;
         return;
     }
-    s = strstr(text, "#declare Iris_Inc_Temp = version;\n#version 3.7;\n");
+    s = strstr(text, "#declare Iris__Inc_Temp = version;\n#version 3.7;\n");
     if (!s) { fprintf(stderr, "sdlnames: no include guard to put the names block after\n"); exit(2); }
-    *b = *e = (size_t)(s - text) + strlen("#declare Iris_Inc_Temp = version;\n#version 3.7;\n");
+    *b = *e = (size_t)(s - text) + strlen("#declare Iris__Inc_Temp = version;\n#version 3.7;\n");
 }
 
 static int block_start_tok(size_t i, size_t b, size_t e) { return toks[i].at >= b && toks[i].at < e; }
 
 /* The text with the names block and every public macro's check as rename writes them. */
+static int part_mode; /* the text is a part of iris.inc: no names block of its own */
+
 static char *renamed(size_t *out_len)
 {
-    size_t b, e;
-    block_span(&b, &e);
+    size_t b = text_len + 1, e = text_len + 1;
+    if (!part_mode) block_span(&b, &e);
     /* the file's other names (not locals, not function parameters), to refuse a rename
      * onto one: a local may share a name with other macros' locals, never with a global
      * or a macro */
@@ -334,10 +341,62 @@ static void load(const char *path, int record_public)
     analyse(record_public);
 }
 
+/* The command line: IRIS.INC, its parts (--part FILE) and other includes, in order. */
+typedef struct {
+    const char *front;
+    char **parts, **incs;
+    int nparts, nincs;
+} Args;
+
+static Args args_read(int argc, char **argv)
+{
+    Args a = {argv[2], calloc((size_t)argc, sizeof(char *)), calloc((size_t)argc, sizeof(char *)), 0, 0};
+    if (!a.parts || !a.incs) exit(2);
+    for (int i = 3; i < argc; i++) {
+        if (!strcmp(argv[i], "--part") && i + 1 < argc) a.parts[a.nparts++] = argv[++i];
+        else a.incs[a.nincs++] = argv[i];
+    }
+    return a;
+}
+
+/* Each part as rename leaves it: written in place (WRITE), else a fault where it is not;
+ * its private locals and function parameters added to LOC and ARG for the front's block. */
+static void parts_pass(const Args *a, int write, Names *loc, Names *arg)
+{
+    for (int k = 0; k < a->nparts; k++) {
+        const char *path = a->parts[k];
+        locals.n = fparams.n = macros_public.n = 0;
+        load(path, 1);
+        if (macros_public.n) fault(path, "a public macro (Iris_*) belongs in iris.inc's front, not in a part", macros_public.v[0]);
+        part_mode = 1;
+        size_t n;
+        char *out = renamed(&n);
+        part_mode = 0;
+        for (size_t i = 0; i < locals.n; i++) names_add(loc, private_local(locals.v[i]));
+        for (size_t i = 0; i < fparams.n; i++) names_add(arg, private_arg(fparams.v[i]));
+        if (write) {
+            FILE *f = fopen(path, "wb");
+            if (!f || fwrite(out, 1, n, f) != n || fclose(f)) { perror(path); exit(2); }
+        } else if (n != text_len || memcmp(out, text, n)) {
+            fault(path, "not as `sdlnames rename` leaves it (a name not private)", NULL);
+        }
+        free(out);
+    }
+    locals.n = fparams.n = macros_public.n = 0;
+}
+
+/* The front loaded, with its parts' names for its block. */
+static void front_load(const Args *a, const Names *loc, const Names *arg)
+{
+    load(a->front, 1);
+    for (size_t i = 0; i < loc->n; i++) names_add(&locals, loc->v[i]);
+    for (size_t i = 0; i < arg->n; i++) names_add(&fparams, arg->v[i]);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: sdlnames rename|check|names|plain|idents IRIS.INC [INC...]\n");
+        fprintf(stderr, "usage: sdlnames rename|check|names|plain IRIS.INC [--part PART...] [INC...]; sdlnames idents INC...\n");
         return 2;
     }
     const char *mode = argv[1], *inc = argv[2];
@@ -353,8 +412,12 @@ int main(int argc, char **argv)
         for (size_t i = 0; i < all.n; i++) puts(all.v[i]);
         return 0;
     }
+    Args av = args_read(argc, argv);
+    Names part_loc = {0}, part_arg = {0};
     if (!strcmp(mode, "names") || !strcmp(mode, "plain")) {
-        load(inc, 0);
+        parts_pass(&av, 0, &part_loc, &part_arg);
+        faults = 0; /* listing, not checking */
+        front_load(&av, &part_loc, &part_arg);
         Names all = {0};
         for (size_t i = 0; i < locals.n; i++) names_add(&all, locals.v[i]);
         for (size_t i = 0; i < fparams.n; i++) names_add(&all, fparams.v[i]);
@@ -372,7 +435,8 @@ int main(int argc, char **argv)
         return 0;
     }
     if (!strcmp(mode, "rename")) {
-        load(inc, 1);
+        parts_pass(&av, 1, &part_loc, &part_arg);
+        front_load(&av, &part_loc, &part_arg);
         size_t n;
         char *out = renamed(&n);
         if (faults) return 1;
@@ -381,28 +445,33 @@ int main(int argc, char **argv)
         return 0;
     }
     if (strcmp(mode, "check")) { fprintf(stderr, "sdlnames: unknown mode %s\n", mode); return 2; }
+    parts_pass(&av, 0, &part_loc, &part_arg);
     /* every file's names private; function parameters Iris__Arg_ and in iris.inc's block */
     Names args_all = {0};
-    for (int a = argc - 1; a >= 2; a--) {
+    int nfiles = 1 + av.nparts + av.nincs;
+    for (int a = nfiles - 1; a >= 0; a--) {
+        const char *path = a == 0 ? av.front : a <= av.nparts ? av.parts[a - 1] : av.incs[a - 1 - av.nparts];
         locals.n = fparams.n = 0;
-        load(argv[a], a == 2);
+        load(path, a == 0);
         for (size_t i = 0; i < locals.n; i++)
-            if (strncmp(locals.v[i], PRIV, 6)) fault(argv[a], "a macro parameter, #local or loop variable not named Iris__*", locals.v[i]);
-            else if (!strncmp(locals.v[i], ARG, strlen(ARG))) fault(argv[a], "Iris__Arg_* is for function parameters alone, here a macro's name", locals.v[i]);
+            if (strncmp(locals.v[i], PRIV, 6)) fault(path, "a macro parameter, #local or loop variable not named Iris__*", locals.v[i]);
+            else if (!strncmp(locals.v[i], ARG, strlen(ARG))) fault(path, "Iris__Arg_* is for function parameters alone, here a macro's name", locals.v[i]);
         for (size_t i = 0; i < fparams.n; i++) {
-            if (strncmp(fparams.v[i], ARG, strlen(ARG))) fault(argv[a], "a function parameter not named Iris__Arg_*", fparams.v[i]);
+            if (strncmp(fparams.v[i], ARG, strlen(ARG))) fault(path, "a function parameter not named Iris__Arg_*", fparams.v[i]);
             names_add(&args_all, fparams.v[i]);
         }
         /* a function parameter's name anywhere else breaks its function's parse */
         for (size_t i = 0; i < ntok; i++)
             if (toks[i].ident && !toks[i].fparam && !strncmp(text + toks[i].at, ARG, strlen(ARG))) {
                 size_t b, e;
-                if (a == 2) { block_span(&b, &e); if (toks[i].at >= b && toks[i].at < e) continue; }
-                fault(argv[a], "a function parameter's name used outside its function", tok_str(i));
+                if (a == 0) { block_span(&b, &e); if (toks[i].at >= b && toks[i].at < e) continue; }
+                fault(path, "a function parameter's name used outside its function", tok_str(i));
             }
     }
-    /* iris.inc (loaded last): its block as rename would write it, with every file's parameters */
+    /* iris.inc (loaded last): its block as rename would write it, with every file's
+     * parameters and its parts' locals */
     for (size_t i = 0; i < args_all.n; i++) names_add(&fparams, args_all.v[i]);
+    for (size_t i = 0; i < part_loc.n; i++) names_add(&locals, part_loc.v[i]);
     size_t n;
     char *out = renamed(&n);
     if (n != text_len || memcmp(out, text, n)) {

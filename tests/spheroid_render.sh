@@ -23,7 +23,7 @@ CAM="Declare=Cam=4 Declare=Sun_Elev=2"
 # TABLES, so that iris makes the scene's own set (in build/, kept as make render keeps it).
 T=$(env -u TABLES AA=0 DECLARES="Declare=Cam=4" "$ROOT/tests/render.sh" --explain "$OB" 480 480 2>"$TMP/explain.log" | sed -n 's/^tables //p')
 check "the scene's own sun sets its tables of spheroids: $(basename "${T:-none}") ($(grep -o 'tables for the scene.*' "$TMP/explain.log"))" \
-    bash -c "[ -s '$T/droplet_phi.csv' ] && grep -q 'Iris_Tables_Sun_Elevation_Deg = 2;' '$T/iris_bands.inc' && grep -q \"tables for the scene's sun 2.0 deg high\" '$TMP/explain.log'"
+    bash -c "[ -s '$T/droplet_phi.csv' ] && grep -q 'Iris__Tables_Sun_Elevation_Deg = 2;' '$T/iris_bands.inc' && grep -q \"tables for the scene's sun 2.0 deg high\" '$TMP/explain.log'"
 [ -s "$T/bands.csv" ] || { tap_status; exit; }
 nb=$(csv_rows "$T/bands.csv")
 
@@ -167,7 +167,7 @@ END {
 }
 '
 }
-if env -u TABLES AA=0 RAIN_ONLY=1 OUT="$TMP/twin" DECLARES="Declare=Iris_Write_View=1" \
+if env -u TABLES AA=0 RAIN_ONLY=1 OUT="$TMP/twin" DECLARES="" \
     "$ROOT/tests/render.sh" "$ROOT/scenes/twinned.pov" 640 480 >"$TMP/twin.log" 2>&1; then
     view=$(ls "$BANDS"/twinned-*/640x480-fast-*/iris_view.txt)
     top=$("$BIN/bowcheck" --profile "$view" "$TMP/twin/twinned.exr:1" -4 4 | tail -n +2 | peaks 35 44)

@@ -70,11 +70,11 @@ fi
 
 # 3. The ground and the bow alike, the sun 2 deg high.
 warm() { # DECLARES OUT: a rain-only render of warm_sun.pov
-    DECLARES="Declare=Iris_Write_View=1 Declare=Sun_Elev=2 $1" RAIN_ONLY=1 OUT="$2" "$ROOT/tests/render.sh" \
+    DECLARES="Declare=Sun_Elev=2 $1" RAIN_ONLY=1 OUT="$2" "$ROOT/tests/render.sh" \
         "$ROOT/tests/scenes/warm_sun.pov" 160 120
 }
 if warm "Declare=Sunlight=1" "$TMP/sunset" >"$TMP/w.log" 2>&1 && warm "Declare=White_Sun=1" "$TMP/white" >>"$TMP/w.log" 2>&1; then
-    w=$(DECLARES="Declare=Iris_Write_View=1 Declare=Sun_Elev=2 Declare=Sunlight=1" RAIN_ONLY=1 band_dir "$ROOT/tests/scenes/warm_sun.pov" 160 120)
+    w=$(DECLARES="Declare=Sun_Elev=2 Declare=Sunlight=1" RAIN_ONLY=1 band_dir "$ROOT/tests/scenes/warm_sun.pov" 160 120)
     read -r rr rg rb < <(rain_rgb "$w/iris_view.txt" "$TMP/sunset/warm_sun.exr")
     read -r wr wg wb < <(rain_rgb "$w/iris_view.txt" "$TMP/white/warm_sun.exr")
     read -r cr cg cb < <(oiiotool "$w/pass_scene.exr" --printstats 2>/dev/null | awk '/Stats Max/ { print $3, $4, $5 }')

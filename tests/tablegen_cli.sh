@@ -53,7 +53,7 @@ ozone=$(csv_value "$TMP/good/atmosphere.csv" 0 ozone_cm)
 check "the set records ASTM G-173's air in atmosphere.csv (turbidity $turb at 1 um, ozone $ozone cm)" \
     test "$turb,$ozone" = "0.038115804523320758,0.34379999999999999"
 "$TG" $fast --turbidity 0.2 --altitude 2 --out "$TMP/hazy" --quiet
-green() { awk -v j="$2" '/Iris_Sunlight_Rgb = array/ { f = NR } f && NR == f + 1 + j { gsub(/[<>,]/, " "); print $2 }' "$1/iris_bands.inc"; }
+green() { awk -v j="$2" '/Iris__Sunlight_Rgb = array/ { f = NR } f && NR == f + 1 + j { gsub(/[<>,]/, " "); print $2 }' "$1/iris_bands.inc"; }
 hazy=$(green "$TMP/hazy" 50)
 clear=$(green "$TMP/good" 50)
 check "a hazier sky at 2 km: the sun 5 deg high dimmer (green $hazy against $clear)" \
@@ -95,10 +95,10 @@ wave="--model mie --sizes gamma --radius 15 --width 0.05 --radii 8 --step 60 --l
 "$TG" $wave --out "$TMP/mie2" --quiet
 check "Mie tables: the same options give byte-identical files on 1 and on all threads" diff -r "$TMP/mie1" "$TMP/mie2"
 check "Mie tables record model and sizes in iris_bands.inc, the band includes and both CSVs" bash -c "
-    grep -q '^#declare Iris_Model = \"mie\";' '$TMP/mie1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Sizes = \"gamma\";' '$TMP/mie1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Radius_um = 15;' '$TMP/mie1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Model = \"mie\";' '$TMP/mie1/droplet_000.inc' &&
+    grep -q '^#declare Iris__Model = \"mie\";' '$TMP/mie1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Sizes = \"gamma\";' '$TMP/mie1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Radius_um = 15;' '$TMP/mie1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Model = \"mie\";' '$TMP/mie1/droplet_000.inc' &&
     ! csv_select '$TMP/mie1/droplet.csv' radius_um model sizes | grep -vqx '15,mie,gamma' &&
     csv_select '$TMP/mie1/bands.csv' model qsca csca_um2 | awk -F, '!(\$1 == \"mie\" && \$2 > 1.9 && \$2 < 2.2 && \$3 > 0) { bad = 1 } END { exit bad }'"
 check "Mie tables have no order columns: k1 is nan" \
@@ -106,10 +106,10 @@ check "Mie tables have no order columns: k1 is nan" \
 "$TG" $fast --band 550 --sun-deg 0.53 --out "$TMP/sun" --quiet
 b_point=$(csv_value "$TMP/one/bands.csv" 0 bow1_deg) b_disc=$(csv_value "$TMP/sun/bands.csv" 0 bow1_deg)
 check "--sun-deg 0.53 is recorded and moves the primary inwards (point sun $b_point, disc $b_disc deg)" bash -c "
-    grep -q '^#declare Iris_Sun_Diameter_Deg = 0.53;' '$TMP/sun/iris_bands.inc' &&
+    grep -q '^#declare Iris__Sun_Diameter_Deg = 0.53;' '$TMP/sun/iris_bands.inc' &&
     awk -v a='$b_point' -v b='$b_disc' 'BEGIN { exit !(b < a && b > a - 0.27) }'"
 check "geometric tables record model geometric, efficiencies 1" bash -c "
-    grep -q '^#declare Iris_Model = \"geometric\";' '$TMP/good/iris_bands.inc' &&
+    grep -q '^#declare Iris__Model = \"geometric\";' '$TMP/good/iris_bands.inc' &&
     ! csv_select '$TMP/good/bands.csv' qsca qext model | grep -vqx '1,1,geometric'"
 
 # --order-polarization: the same trace as the tables, split by order and polarization.
@@ -154,11 +154,11 @@ sph="--shape spheroid --axis-ratio 0.9 --sun-elevation-deg 10 --cant-deg 5 --ray
 "$TG" $sph --out "$TMP/sph2" --threads 1 --quiet
 check "spheroid tables: the same options give byte-identical files on 1 and on all threads" diff -r "$TMP/sph1" "$TMP/sph2"
 check "spheroid tables record their shape and sun in iris_bands.inc" bash -c "
-    grep -q '^#declare Iris_Drop_Shape = \"spheroid\";' '$TMP/sph1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Axis_Ratio = 0.9;' '$TMP/sph1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Cant_Deg = 5;' '$TMP/sph1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Tables_Sun_Elevation_Deg = 10;' '$TMP/sph1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Phi_Bins = 36;' '$TMP/sph1/iris_bands.inc'"
+    grep -q '^#declare Iris__Drop_Shape = \"spheroid\";' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Axis_Ratio = 0.9;' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Cant_Deg = 5;' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Tables_Sun_Elevation_Deg = 10;' '$TMP/sph1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Phi_Bins = 36;' '$TMP/sph1/iris_bands.inc'"
 check "droplet_phi.csv: 36 slices of 5 deg over 0-180 deg, droplet.csv's bins in each, for every band" \
     awk -F, 'NR == FNR { if (FNR > 1) { bins[$1]++; th[$1, bins[$1]] = $6 "," $7 } next }
         FNR == 1 { ok = $0 == "lambda_nm,phi_lo_deg,phi_hi_deg,theta_lo_deg,theta_hi_deg,phase,phase_s,phase_p"; next }
@@ -217,16 +217,16 @@ check "a mixture of one population (0.95:1) is that spheroid's tables, byte for 
     bash -c "cmp '$TMP/a95/droplet.csv' '$TMP/m95/droplet.csv' && cmp '$TMP/a95/droplet_phi.csv' '$TMP/m95/droplet_phi.csv'"
 "$TG" $mix --axis-ratio 1:0.5,0.95:0.5 --out "$TMP/twin" --quiet
 check "a mixture records its populations in iris_bands.inc: rule, axis ratios, shares, rays" bash -c "
-    grep -q '^#declare Iris_Drop_Shape = \"spheroid\";' '$TMP/twin/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Axis_Rule = \"mixture\";' '$TMP/twin/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Axis_Ratio = 0.975;' '$TMP/twin/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Populations = 2;' '$TMP/twin/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Population_Axis_Ratio = array\[2\] {1, 0.95};' '$TMP/twin/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Population_Share = array\[2\] {0.5, 0.5};' '$TMP/twin/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Population_Rays = array\[2\] {20000, 20000};' '$TMP/twin/iris_bands.inc'"
+    grep -q '^#declare Iris__Drop_Shape = \"spheroid\";' '$TMP/twin/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Axis_Rule = \"mixture\";' '$TMP/twin/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Axis_Ratio = 0.975;' '$TMP/twin/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Populations = 2;' '$TMP/twin/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Population_Axis_Ratio = array\[2\] {1, 0.95};' '$TMP/twin/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Population_Share = array\[2\] {0.5, 0.5};' '$TMP/twin/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Population_Rays = array\[2\] {20000, 20000};' '$TMP/twin/iris_bands.inc'"
 check "a fixed axis ratio records rule fixed and one population of all the rays" bash -c "
-    grep -q '^#declare Iris_Drop_Axis_Rule = \"fixed\";' '$TMP/a95/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Population_Rays = array\[1\] {20000};' '$TMP/a95/iris_bands.inc'"
+    grep -q '^#declare Iris__Drop_Axis_Rule = \"fixed\";' '$TMP/a95/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Population_Rays = array\[1\] {20000};' '$TMP/a95/iris_bands.inc'"
 
 bc="--lambda-min 450 --lambda-max 650 --step 100 --rays 20000 --shape spheroid --axis-ratio beard-chuang --sizes marshall-palmer --rain-rate 5"
 "$TG" $bc --out "$TMP/bc1" --threads 1 --quiet
@@ -235,13 +235,13 @@ check "Beard-Chuang spheroids of Marshall-Palmer sizes: byte-identical files on 
 check "they record the sizes in bands.csv and droplet.csv (sizes marshall-palmer, model geometric), the rule and rain rate in iris_bands.inc" bash -c "
     ! csv_select '$TMP/bc1/bands.csv' model sizes | grep -vqx 'geometric,marshall-palmer' &&
     ! csv_select '$TMP/bc1/droplet.csv' model sizes | grep -vqx 'geometric,marshall-palmer' &&
-    grep -q '^#declare Iris_Drop_Axis_Rule = \"beard-chuang\";' '$TMP/bc1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Sizes = \"marshall-palmer\";' '$TMP/bc1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Rain_Rate_mm_h = 5;' '$TMP/bc1/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Radius_Hi_um = 2000;' '$TMP/bc1/iris_bands.inc'"
+    grep -q '^#declare Iris__Drop_Axis_Rule = \"beard-chuang\";' '$TMP/bc1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Sizes = \"marshall-palmer\";' '$TMP/bc1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Rain_Rate_mm_h = 5;' '$TMP/bc1/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Radius_Hi_um = 2000;' '$TMP/bc1/iris_bands.inc'"
 check "its populations' shares add up to 1, the first the spheres (axis ratio 1), the others flatter as they grow" \
-    awk -F'[{}]' '/^#declare Iris_Drop_Population_Share/ { n = split($2, s, ", "); for (i = 1; i <= n; i++) t += s[i] }
-        /^#declare Iris_Drop_Population_Axis_Ratio/ { m = split($2, a, ", "); ok = a[1] == 1
+    awk -F'[{}]' '/^#declare Iris__Drop_Population_Share/ { n = split($2, s, ", "); for (i = 1; i <= n; i++) t += s[i] }
+        /^#declare Iris__Drop_Population_Axis_Ratio/ { m = split($2, a, ", "); ok = a[1] == 1
             for (i = 2; i <= m; i++) ok = ok && a[i] < a[i - 1] }
         END { exit !(ok && m > 3 && (t - 1) ^ 2 < 1e-18) }' "$TMP/bc1/iris_bands.inc"
 check "droplet.csv stays a phase function: p integrates to 1 over the sphere in every band" \
@@ -249,8 +249,8 @@ check "droplet.csv stays a phase function: p integrates to 1 over the sphere in 
     "$TMP/bc1/droplet.csv"
 "$TG" --band 550 --rays 20000 --shape beard-chuang --radius 1500 --out "$TMP/bco" --stats >"$TMP/bco.stats"
 check "a Beard-Chuang outline of 1.5 mm radius: one population, its own axis ratio recorded, no crossing unconverged" bash -c "
-    grep -q '^#declare Iris_Drop_Shape = \"beard-chuang\";' '$TMP/bco/iris_bands.inc' &&
-    grep -q '^#declare Iris_Drop_Population_Shape = array\[1\] {\"beard-chuang\"};' '$TMP/bco/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Shape = \"beard-chuang\";' '$TMP/bco/iris_bands.inc' &&
+    grep -q '^#declare Iris__Drop_Population_Shape = array\[1\] {\"beard-chuang\"};' '$TMP/bco/iris_bands.inc' &&
     grep -q 'shape=beard-chuang axis_rule=beard-chuang axis_ratio_lo=0.8' '$TMP/bco.stats' &&
     grep -q ' unconverged=0$' '$TMP/bco.stats'"
 

@@ -32,16 +32,16 @@ check "... and an option not in it is unknown to the parser" grep -q "unknown op
 "$TG" --rays 2000 --quiet --out "$TMP/set" >"$TMP/set.log" 2>&1
 inc=$TMP/set/iris_bands.inc
 def() { sed -n "s/^| \`--$1[^|]*| \([^|]*\) |.*/\1/p" "$TMP/want.md"; }
-for pair in "step:Iris_Band_Step_nm" "seed:Iris_Seed" "orders:Iris_Max_Internal_Reflections"; do
+for pair in "step:Iris__Band_Step_nm" "seed:Iris__Seed" "orders:Iris__Max_Internal_Reflections"; do
     o=${pair%%:*} v=${pair#*:}
     got=$(sed -n "s/^#declare $v = \([^;]*\);/\1/p" "$inc")
     check "--$o's default shown ($(def "$o")) is the set's $v ($got)" test "$(def "$o")" = "$got"
 done
-lo=$(sed -n 's/^#declare Iris_Band_Lambda = array\[[0-9]*\] {\([0-9.]*\),.*/\1/p' "$inc")
+lo=$(sed -n 's/^#declare Iris__Band_Lambda = array\[[0-9]*\] {\([0-9.]*\),.*/\1/p' "$inc")
 check "--lambda-min's default shown ($(def lambda-min)) is the set's first band ($lo nm)" \
     awk -v a="$(def lambda-min)" -v b="$lo" 'BEGIN { exit !(a + 0 == b + 0) }'
 check "--rays's default shown ($(def rays)) is what the default set was made with" \
-    grep -q "^#declare Iris_Rays_Per_Band = $(def rays);" "$TABLES/iris_bands.inc"
+    grep -q "^#declare Iris__Rays_Per_Band = $(def rays);" "$TABLES/iris_bands.inc"
 
 # Options no other test exercises, each against what it must do.
 # --angstrom: the aerosol's optical depth beta (lambda/1 um)^-alpha along the air mass

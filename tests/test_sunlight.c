@@ -243,7 +243,7 @@ static void settings(void)
     remove(path);
 }
 
-/* tablegen's Iris_Sunlight_Rgb (iris_bands.inc) at a few elevations against this model. */
+/* tablegen's Iris__Sunlight_Rgb (iris_bands.inc) at a few elevations against this model. */
 static void table_set(const SunData *d, const CieTable *cmf, const CieTable *d65)
 {
     const char *dir = getenv("TABLES");
@@ -279,9 +279,9 @@ static void table_set(const SunData *d, const CieTable *cmf, const CieTable *d65
     double worst = 0;
     double rgbs[1000][3];
     while (f && fgets(line, sizeof line, f)) {
-        if (sscanf(line, "#declare Iris_Sunlight_Steps_Per_Deg = %d;", &per) == 1)
+        if (sscanf(line, "#declare Iris__Sunlight_Steps_Per_Deg = %d;", &per) == 1)
             continue;
-        if (strstr(line, "#declare Iris_Sunlight_Rgb = array[")) {
+        if (strstr(line, "#declare Iris__Sunlight_Rgb = array[")) {
             found = 1;
             continue;
         }
@@ -290,7 +290,7 @@ static void table_set(const SunData *d, const CieTable *cmf, const CieTable *d65
     }
     if (f)
         fclose(f);
-    if (!tap_ok(per > 0 && n == 90 * per + 1, "iris_bands.inc holds Iris_Sunlight_Rgb, %d rows at %d a degree", n,
+    if (!tap_ok(per > 0 && n == 90 * per + 1, "iris_bands.inc holds Iris__Sunlight_Rgb, %d rows at %d a degree", n,
                 per)) {
         bands_free(&bands);
         return;

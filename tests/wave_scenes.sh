@@ -45,9 +45,9 @@ render_scene() { # NAME: its tables, then a rain-only render at 160x120 with the
         not_ok "$name: scene tables ($(tail -1 "$TMP/$name.tables.log"))"
         return 1
     fi
-    check "$name: its tables come from scenes/$name.tables ($(grep -h '^#declare Iris_Model\|^#declare Iris_Drop_Sizes\|^#declare Iris_Drop_Radius_um' "$tables/iris_bands.inc" | sed 's/#declare //; s/;//' | tr '\n' ' '))" \
-        grep -q '^#declare Iris_Model = "mie";' "$tables/iris_bands.inc"
-    if ! TABLES=$tables AA=0 DECLARES="Declare=Iris_Write_View=1" \
+    check "$name: its tables come from scenes/$name.tables ($(grep -h '^#declare Iris__Model\|^#declare Iris__Drop_Sizes\|^#declare Iris__Drop_Radius_um' "$tables/iris_bands.inc" | sed 's/#declare //; s/;//' | tr '\n' ' '))" \
+        grep -q '^#declare Iris__Model = "mie";' "$tables/iris_bands.inc"
+    if ! TABLES=$tables AA=0 DECLARES="" \
         "$ROOT/tests/render.sh" "$(scene_path "$name")" 160 120 >"$TMP/$name.log" 2>&1; then
         not_ok "$name renders ($(tail -1 "$TMP/$name.log"))"
         return 1
@@ -143,7 +143,7 @@ mkdir -p "$TMP/own"
 cp "$ROOT/scenes/fogbow.pov" "$TMP/own/fog.pov"
 printf -- '--model mie --radius 10 --lambda-samples 2\n' >"$TMP/own/fog.tables"
 d1=$("$BIN/iris" --make-tables "$TMP/own/fog.pov" 60 "$TMP/build" 2>/dev/null)
-check "a user's sidecar (single 10 um drops) makes its own table set" grep -q '^#declare Iris_Drop_Radius_um = 10;' "$d1/iris_bands.inc"
+check "a user's sidecar (single 10 um drops) makes its own table set" grep -q '^#declare Iris__Drop_Radius_um = 10;' "$d1/iris_bands.inc"
 digest=$(tree_digest "$d1")
 printf -- '--model mie --radius -3\n' >"$TMP/own/fog.tables"
 if "$BIN/iris" --make-tables "$TMP/own/fog.pov" 60 "$TMP/build" >/dev/null 2>"$TMP/bad.err"; then

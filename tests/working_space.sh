@@ -39,7 +39,7 @@ decode() {
         else y = x ^ g; printf "%.6f", y }'
 }
 render() { # V G: the fast render; prints its band folder
-    local d="Declare=Iris_Write_View=1"
+    local d=""
     AA=0 TONEMAP=clip DECLARES="$d" render_dir "$TMP/r_$1_$2.log" "$(scene "$1" "$2")" 160 120
 }
 # plain SCENE OUT.exr: plain POV-Ray, as a user would run it (the scene's folder current)

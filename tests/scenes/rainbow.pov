@@ -8,6 +8,11 @@
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 5 }
 #include "iris.inc"
+// Declare=Test_Midpoint=1 (tests/rain_samples.sh): the midpoint rule in every container,
+// as before each interval's integral: iris_internal.inc's container kind taken as "other".
+#ifdef (Test_Midpoint) #if (Test_Midpoint)
+  #macro Iris__Container_Kind(Iris__E, Iris__In, Iris__Lo, Iris__Hi) Iris__Container_Other #end
+#end #end
 
 #declare Eye = <0, 2, 0>;
 Iris_Sun(<0, 0.3, -1>, 1)                    // elevation 16.7 deg, straight behind the camera
