@@ -66,9 +66,9 @@ if AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/anim.log" 2>&1; then
     check "SUBSET=2-2 renders frame 2 alone with its clock of the whole animation: cached ($(to_render "$TMP/subset.json") to render)" \
         bash -c "[ '$(to_render "$TMP/subset.json")' = 0 ] && grep -q 'wrote 1 frames' '$TMP/subset.log'"
     rm -f "$(frame_dir 2)/pass_scene.exr"
-    AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/one.log" 2>&1
+    AA=0 FRAMES=1-3 REPORT="$TMP/one.json" "$RD" "$SCENE" $W $H >"$TMP/one.log" 2>&1
     check_log "$TMP/one.log" "one frame's pass deleted: only it renders again and only that frame is composited again" \
-        bash -c "[ '$(to_render "$TMP/one.log")' = 1 ] && [ \$(grep -c 'is up to date' '$TMP/one.log') = 2 ] && grep -q '^frame 0002 wrote' '$TMP/one.log'"
+        bash -c "[ '$(to_render "$TMP/one.json")' = 1 ] && [ \$(grep -c 'is up to date' '$TMP/one.log') = 2 ] && grep -q '^frame 0002 wrote' '$TMP/one.log'"
 else
     not_ok "FRAMES=1-3 renders ($(tail -1 "$TMP/anim.log"))"
 fi
@@ -91,12 +91,12 @@ rc=$?
 kept=$(find "$b2" -name 'pass_*.exr' | wc -l)
 junk=$(find "$b2" "$TMP/int" -name '*.tmp*' 2>/dev/null | wc -l)
 before=$(find "$b2" -name 'pass_*.exr' -printf '%p %T@\n' | sort)
-env AA=0 FRAMES=1-3 BANDS="$b2" OUT="$TMP/int" "$RD" "$SCENE" 160 120 >"$TMP/int2.log" 2>&1
+env AA=0 FRAMES=1-3 BANDS="$b2" OUT="$TMP/int" REPORT="$TMP/int2.json" "$RD" "$SCENE" 160 120 >"$TMP/int2.log" 2>&1
 after=$(find "$b2" -name 'pass_*.exr' -printf '%p %T@\n' | sort | grep -Fxf <(echo "$before") | wc -l)
 check "SIGINT stops the animation (exit $rc) with $kept of $total passes kept and no temporary files ($junk)" \
     test "$rc" -eq 130 -a "$kept" -ge 1 -a "$kept" -lt $total -a "$junk" -eq 0
-check "the next render does only the $((total - kept)) missing passes ($(to_render "$TMP/int2.log")), the $kept kept untouched ($after), and writes every frame" \
-    bash -c "[ '$(to_render "$TMP/int2.log")' = $((total - kept)) ] && [ $after = $kept ] && grep -q 'wrote 3 frames' '$TMP/int2.log'"
+check "the next render does only the $((total - kept)) missing passes ($(to_render "$TMP/int2.json")), the $kept kept untouched ($after), and writes every frame" \
+    bash -c "[ '$(to_render "$TMP/int2.json")' = $((total - kept)) ] && [ $after = $kept ] && grep -q 'wrote 3 frames' '$TMP/int2.log'"
 
 # 3. Bad animation options: exit 2, one line, nothing rendered or written.
 refuse() { # DESCRIPTION ENV...: render.sh refuses with one line, before any pass

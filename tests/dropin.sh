@@ -107,17 +107,17 @@ same povini "POVINI=my.ini (Width=48, Height=36)"
 # the same settings in another file, then that file edited (a comment): the pass's key
 # holds the povray.ini read, so each renders the scene pass again, saying why
 cp "$TMP/my.ini" "$TMP/other.ini"
-(cd "$TMP/iris/povini" && POVINI="$TMP/other.ini" "$IRIS" +Iscene/plain.pov --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povini2.log" 2>&1)
+(cd "$TMP/iris/povini" && POVINI="$TMP/other.ini" "$IRIS" +Iscene/plain.pov --tonemap=clip --bands-dir="$TMP/bands" --report="$TMP/povini2.json" >"$TMP/povini2.log" 2>&1)
 printf '; edited\n' >>"$TMP/other.ini"
-(cd "$TMP/iris/povini" && POVINI="$TMP/other.ini" "$IRIS" +Iscene/plain.pov --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povini3.log" 2>&1)
-(cd "$TMP/iris/povini" && POVINI="$TMP/other.ini" "$IRIS" +Iscene/plain.pov --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povini4.log" 2>&1)
-check "POVINI names another file, then that file is edited: the scene pass renders again each time ($(to_render "$TMP/povini2.log"), $(to_render "$TMP/povini3.log"): $(grep -o '^pass scene: .*' "$TMP/povini3.log")), then not ($(to_render "$TMP/povini4.log"))" \
-    bash -c "[ '$(to_render "$TMP/povini2.log")' = 1 ] && [ '$(to_render "$TMP/povini3.log")' = 1 ] && grep -q '^pass scene: povray.ini changed' '$TMP/povini3.log' && [ '$(to_render "$TMP/povini4.log")' = 0 ]"
+(cd "$TMP/iris/povini" && POVINI="$TMP/other.ini" "$IRIS" +Iscene/plain.pov --tonemap=clip --bands-dir="$TMP/bands" --report="$TMP/povini3.json" >"$TMP/povini3.log" 2>&1)
+(cd "$TMP/iris/povini" && POVINI="$TMP/other.ini" "$IRIS" +Iscene/plain.pov --tonemap=clip --bands-dir="$TMP/bands" --report="$TMP/povini4.json" >"$TMP/povini4.log" 2>&1)
+check "POVINI names another file, then that file is edited: the scene pass renders again each time ($(to_render "$TMP/povini2.json"), $(to_render "$TMP/povini3.json"): $(grep -o '^pass scene: .*' "$TMP/povini3.log")), then not ($(to_render "$TMP/povini4.json"))" \
+    bash -c "[ '$(to_render "$TMP/povini2.json")' = 1 ] && [ '$(to_render "$TMP/povini3.json")' = 1 ] && grep -q '^pass scene: povray.ini changed' '$TMP/povini3.log' && [ '$(to_render "$TMP/povini4.json")' = 0 ]"
 # POVINI unset again: POV-Ray reads another povray.ini (or none): the scene pass renders
 # again (in the folder of its other options, or as "povray.ini changed"), never "up to date".
-(cd "$TMP/iris/povini" && env -u POVINI "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povini5.log" 2>&1)
-check "POVINI unset after it was set: the scene pass renders again ($(to_render "$TMP/povini5.log"): $(grep -o '^pass scene: .*' "$TMP/povini5.log"))" \
-    bash -c "[ '$(to_render "$TMP/povini5.log")' = 1 ] && grep -q '^pass scene: \(povray.ini changed\|not rendered yet\)' '$TMP/povini5.log'"
+(cd "$TMP/iris/povini" && env -u POVINI "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" --report="$TMP/povini5.json" >"$TMP/povini5.log" 2>&1)
+check "POVINI unset after it was set: the scene pass renders again ($(to_render "$TMP/povini5.json"): $(grep -o '^pass scene: .*' "$TMP/povini5.log"))" \
+    bash -c "[ '$(to_render "$TMP/povini5.json")' = 1 ] && grep -q '^pass scene: \(povray.ini changed\|not rendered yet\)' '$TMP/povini5.log'"
 # POVINC (POV-Ray's own include path from the environment) set: the scene pass renders again.
 (cd "$TMP/iris/povini" && env -u POVINI "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" >/dev/null 2>&1)
 (cd "$TMP/iris/povini" && env -u POVINI POVINC="$TMP" "$IRIS" +Iscene/plain.pov +W48 +H36 --tonemap=clip --bands-dir="$TMP/bands" >"$TMP/povinc.log" 2>&1)
@@ -149,6 +149,6 @@ sed -e 's|^Iris_Rain_Map(|My_Map(|' -e '0,/#include "iris.inc"/s||#include "iris
 (cd "$TMP/hidden" && "$IRIS" +Ihidden.pov +W64 +H48 --bands-dir="$TMP/hb" --report="$TMP/hidden.json" >"$TMP/hidden.log" 2>&1 &&
     "$IRIS" +Inamed.pov +W64 +H48 --bands-dir="$TMP/nb" >"$TMP/named.log" 2>&1)
 m=$("$BIN/deltae" "$TMP/hidden/hidden.exr" "$TMP/hidden/named.exr" 2>/dev/null | awk '{ print $2 }')
-check "rain the scene's text does not name: first the scene pass alone ($(to_render "$TMP/hidden.json") to render, $(jq -r .if_scene "$TMP/hidden.json" 2>/dev/null) if the scene has rain), then its rain passes ($(grep -c '^pass [0-9]* of' "$TMP/hidden.log") passes ran); the image is the named rain's (CIEDE2000 mean ${m:-none} < 0.01)" \
-    bash -c "[ '$(to_render "$TMP/hidden.json")' = 1 ] && [ '$(jq -r .if_scene "$TMP/hidden.json" 2>/dev/null)' = 5 ] && [ \$(grep -c '^pass [0-9]* of' '$TMP/hidden.log') = 6 ] && grep -q 'My_Map' '$TMP/hidden/hidden.pov' && ! grep -q 'Iris_Rain' '$TMP/hidden/hidden.pov' && awk -v m='${m:-99}' 'BEGIN { exit !(m < 0.01) }'"
+check "rain the scene's text does not name: first the scene pass alone ($(jq -r '[.frames[].passes[] | select(.if_scene | not) | .label] | join(" ")' "$TMP/hidden.json" 2>/dev/null) of its passes planned, $(to_render "$TMP/hidden.json") to render), then its rain passes ($(grep -c '^pass [0-9]* of' "$TMP/hidden.log") passes ran); the image is the named rain's (CIEDE2000 mean ${m:-none} < 0.01)" \
+    bash -c "[ '$(to_render "$TMP/hidden.json")' = 1 ] && [ '$(jq -r '[.frames[].passes[] | select(.if_scene | not) | .label] | join(" ")' "$TMP/hidden.json" 2>/dev/null)' = scene ] && [ \$(grep -c '^pass [0-9]* of' '$TMP/hidden.log') = 6 ] && grep -q 'My_Map' '$TMP/hidden/hidden.pov' && ! grep -q 'Iris_Rain' '$TMP/hidden/hidden.pov' && awk -v m='${m:-99}' 'BEGIN { exit !(m < 0.01) }'"
 tap_status
