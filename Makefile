@@ -41,25 +41,16 @@ COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
 TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid dropshape populations
 # tablegen takes the sunlight's colour into sRGB by the compositor's own rule (common/colour.c).
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
-UNIT_TESTS   = $(BIN)/test_tablegen $(BIN)/test_spheroid $(BIN)/test_compositor $(BIN)/test_mie $(BIN)/test_wave $(BIN)/test_rain \
-               $(BIN)/test_glory $(BIN)/test_driver_args $(BIN)/test_driver_record $(BIN)/test_driver_log \
-               $(BIN)/test_driver_plan $(BIN)/test_driver_farm $(BIN)/test_sunlight $(BIN)/test_image_native
+# The tests and their suites are tests/manifest's (tests/manifest.sh reads it; tests/run.sh
+# runs a suite from it): the C tests built here, and those built with ASan + UBSan too.
+UNIT_TESTS   = $(addprefix $(BIN)/,$(shell tests/manifest.sh test unit))
+SAN_TESTS    = $(addprefix $(CURDIR)/build/san/bin/,$(shell tests/manifest.sh san unit))
 TEST_TOOLS   = $(BIN)/deltae $(BIN)/bowcheck $(BIN)/bandcmp $(BIN)/rainsplit $(BIN)/polcheck $(BIN)/sunbow $(BIN)/sdlnames
-SHELL_TESTS  = tests/tablegen_cli.sh tests/pov_tables.sh tests/names.sh tests/render_pipeline.sh tests/figures.sh tests/lake.sh \
-               tests/reliability.sh tests/sanitized.sh tests/wave_scenes.sh tests/any_scene.sh \
-               tests/fast_path.sh tests/render_cache.sh tests/animation.sh tests/farm.sh tests/glory_render.sh \
-               tests/sun_transmittance.sh tests/gamma.sh tests/sample_scenes.sh tests/working_space.sh tests/pov_warnings.sh tests/radiosity.sh tests/bow_report.sh tests/faults.sh tests/options.sh tests/kill.sh tests/iris_cli.sh tests/farm_fake.sh \
-               tests/polarization.sh tests/spheroid_render.sh tests/sunlight.sh tests/rain_samples.sh tests/dropin.sh tests/tint.sh \
-               tests/install.sh tests/cache.sh tests/deb.sh tests/layers.sh tests/tablegen_options.sh tests/run_plan.sh tests/compositor_options.sh tests/fuzz_plant.sh
-# make check: the inner loop's tests, under 3 minutes (no sanitizer builds, no long renders).
-# (longest first: tests/run.sh starts them in order, three at a time)
-CHECK_TESTS  = tests/faults.sh tests/tablegen_cli.sh tests/sunlight.sh tests/any_scene.sh tests/figures.sh tests/animation.sh \
-               tests/glory_render.sh tests/gamma.sh tests/bow_report.sh tests/radiosity.sh tests/pov_warnings.sh tests/sun_transmittance.sh \
-               tests/pov_tables.sh tests/options.sh tests/layers.sh tests/tablegen_options.sh tests/run_plan.sh tests/compositor_options.sh
+
 
 # make render runs build/bin/iris with these variables as its options (iris --help, the
 # README's table): the block below is printed by `build/bin/iris --make-vars` and
-# `--make-args`, and tests/options.sh fails when it differs.
+# `--make-args`, and tests/cli/options.sh fails when it differs.
 # BEGIN iris options
 SCENE ?= scenes/rainbow.pov
 W ?= 640
@@ -212,19 +203,19 @@ $(BIN)/tablegen: $(TABLEGEN_OBJ) $(OBJ)/tablegen/main.o | $(BIN)
 $(BIN)/raingen: $(OBJ)/tablegen/raingen.o $(OBJ)/tablegen/rain_options.o $(OBJ)/common/outdir.o $(OBJ)/common/interrupt.o | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 
-$(BIN)/test_tablegen: tests/test_tablegen.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+$(BIN)/test_tablegen: tests/unit/test_tablegen.c tests/lib/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-$(BIN)/test_spheroid: tests/test_spheroid.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+$(BIN)/test_spheroid: tests/unit/test_spheroid.c tests/lib/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-$(BIN)/test_mie: tests/test_mie.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+$(BIN)/test_mie: tests/unit/test_mie.c tests/lib/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-$(BIN)/test_wave: tests/test_wave.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+$(BIN)/test_wave: tests/unit/test_wave.c tests/lib/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
-$(BIN)/test_glory: tests/test_glory.c tests/*.h $(TABLEGEN_OBJ) | $(BIN)
+$(BIN)/test_glory: tests/unit/test_glory.c tests/lib/*.h $(TABLEGEN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(TABLEGEN_OBJ) $(LDLIBS)
 
 COMPOSITOR_SRC = composite bandset csv compose phase phiset rain cli working bowview tint
@@ -266,24 +257,28 @@ $(BIN)/radialcut: figures/radialcut.c $(OBJ)/common/image_io.o $(OBJ)/common/vie
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/figures/radialcut.o $(OBJ)/common/image_io.o $(OBJ)/common/view.o $(OIIO_LIBS) $(LDLIBS)
 
 # image_native.c against OpenImageIO: the same pixels written and read, bit for bit.
-$(BIN)/test_image_native: tests/test_image_native.c tests/*.h $(OBJ)/common/image_native.o $(OBJ)/common/image_io.o | $(BIN)
+$(BIN)/test_image_native: tests/unit/test_image_native.c tests/lib/*.h $(OBJ)/common/image_native.o $(OBJ)/common/image_io.o | $(BIN)
 	$(CC) $(CFLAGS) -c -o $(OBJ)/compositor/test_image_native.o $<
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/test_image_native.o $(OBJ)/common/image_native.o $(OBJ)/common/image_io.o $(OIIO_LIBS) $(NATIVE_LIBS) $(LDLIBS)
 
 # The direct sun's spectrum (common/sunlight.c) against published values, and the table set's.
-$(BIN)/test_sunlight: tests/test_sunlight.c tests/*.h $(COMMON_OBJ) | $(BIN)
+$(BIN)/test_sunlight: tests/unit/test_sunlight.c tests/lib/*.h $(COMMON_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(COMMON_OBJ) $(LDLIBS)
 
 # The compositor's own code without OpenImageIO, so valgrind can run it on any CPU.
 RAIN_OBJ = $(addprefix $(OBJ)/compositor/,phase.o phiset.o compose.o csv.o rain.o bandset.o composite.o working.o bowview.o) \
            $(addprefix $(OBJ)/common/,upsample.o cie.o bands.o fail.o colour.o)
-$(BIN)/test_rain: tests/test_rain.c tests/*.h $(RAIN_OBJ) | $(BIN)
+$(BIN)/test_rain: tests/unit/test_rain.c tests/lib/*.h $(RAIN_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' $(LDFLAGS) -o $@ $< $(RAIN_OBJ) $(LDLIBS)
 
 # Test tools that read images (and camera views: common/view.c).
-$(BIN)/%: tests/%.c tests/*.h $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
+$(BIN)/%: tests/tools/%.c tests/lib/*.h $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
 	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $(OBJ)/compositor/$*.o $<
 	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/$*.o $(COMPOSITOR_OBJ) $(OBJ)/common/view.o $(OIIO_LIBS) $(LDLIBS)
+# The compositor's unit test, with the compositor's code and OpenImageIO.
+$(BIN)/test_compositor: tests/unit/test_compositor.c tests/lib/*.h $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
+	$(CC) $(CFLAGS) -DIRIS_DATA_DIR='"$(DATA_DIR)"' -c -o $(OBJ)/compositor/test_compositor.o $<
+	$(CXX) $(LDFLAGS) -o $@ $(OBJ)/compositor/test_compositor.o $(COMPOSITOR_OBJ) $(OBJ)/common/view.o $(OIIO_LIBS) $(LDLIBS)
 
 # driver/: iris, the render's driver (plan, cache, locks, passes, compositing). Its unit
 # tests link only the modules they test.
@@ -300,15 +295,15 @@ $(BIN)/iris_exec: driver/exec_child.c | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $<
 $(BIN)/iris: $(DRIVER_OBJ) $(OBJ)/driver/main.o $(BIN)/iris_image_io.so | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
-$(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)
+$(BIN)/test_driver_args: tests/unit/test_driver_args.c tests/lib/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/opt.o $(OBJ)/driver/args.o $(LDLIBS)
-$(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o $(OBJ)/common/files.o | $(BIN)
+$(BIN)/test_driver_record: tests/unit/test_driver_record.c tests/lib/*.h $(OBJ)/driver/record.o $(OBJ)/common/files.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/record.o $(OBJ)/common/files.o $(DRIVER_LIBS) $(LDLIBS)
-$(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o | $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o $(DRIVER_LIBS) $(LDLIBS)
-$(BIN)/test_driver_farm: tests/test_driver_farm.c tests/*.h $(DRIVER_OBJ) | $(BIN)
+$(BIN)/test_driver_plan: tests/unit/test_driver_plan.c tests/lib/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o $(OBJ)/common/buf.o | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o $(OBJ)/common/buf.o $(DRIVER_LIBS) $(LDLIBS)
+$(BIN)/test_driver_farm: tests/unit/test_driver_farm.c tests/lib/*.h $(DRIVER_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(DRIVER_OBJ) $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
-$(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(OBJ)/common/buf.o | $(BIN)
+$(BIN)/test_driver_log: tests/unit/test_driver_log.c tests/lib/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(OBJ)/common/buf.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o $(OBJ)/common/buf.o $(LDLIBS)
 
 $(OBJ)/driver $(OBJ)/common $(OBJ)/tablegen $(OBJ)/compositor $(OBJ)/tests $(BIN):
@@ -337,20 +332,14 @@ figures: deps
 test:
 	@scripts/deps.sh test
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS) $(FUZZ_TARGETS:%=$(FUZZ)/fuzz_%)
-	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all \
-	    $(CURDIR)/build/san/bin/test_tablegen $(CURDIR)/build/san/bin/test_spheroid $(CURDIR)/build/san/bin/test_compositor \
-	    $(CURDIR)/build/san/bin/test_mie $(CURDIR)/build/san/bin/test_wave $(CURDIR)/build/san/bin/test_rain \
-	    $(CURDIR)/build/san/bin/test_glory $(CURDIR)/build/san/bin/test_driver_args \
-	    $(CURDIR)/build/san/bin/test_driver_record $(CURDIR)/build/san/bin/test_driver_log \
-	    $(CURDIR)/build/san/bin/test_driver_plan $(CURDIR)/build/san/bin/test_driver_farm \
-	    $(CURDIR)/build/san/bin/test_sunlight
+	@$(MAKE) --no-print-directory SANITIZE=1 BUILD=build/san all $(SAN_TESTS)
 	@$(MAKE) --no-print-directory SANITIZE=0 BUILD=build all   # valgrind needs plain builds
-	@tests/run.sh $(UNIT_TESTS) $(SHELL_TESTS)
+	@tests/run.sh test
 
 check:
 	@scripts/deps.sh test
 	@$(MAKE) --no-print-directory all tables $(UNIT_TESTS) $(TEST_TOOLS)
-	@tests/run.sh $(UNIT_TESTS) $(CHECK_TESTS)
+	@tests/run.sh check
 
 bench: all corpus
 	@scripts/bench.sh
@@ -360,7 +349,7 @@ bench: all corpus
 corpus: all tables $(BIN)/deltae $(BIN)/bowcheck
 	@scripts/corpus.sh
 
-# the targets' names (tests/reliability.sh runs each briefly)
+# the targets' names (tests/render/reliability.sh runs each briefly)
 fuzz-targets:
 	@echo $(FUZZ_TARGETS)
 

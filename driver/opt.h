@@ -1,6 +1,6 @@
 /* opt.h — Iris's settings, written once: one table (name, type, range, default, help) from
  * which `iris --help`, the Makefile's variables (`iris --make-vars`) and the README's option
- * table (`iris --readme-table`) all come; tests/options.sh fails when they differ.
+ * table (`iris --readme-table`) all come; tests/cli/options.sh fails when they differ.
  *
  * Every setting has a long option (--mode=bands or --mode bands) and an INI key
  * (Iris_Mode=bands, case-insensitive, '-' written '_'); most have a make variable

@@ -66,12 +66,12 @@
 // sampled at N points, N chosen from the optical depth the camera's rays see, and each
 // sample's light is its interval's integral, not its midpoint's value: a uniform slab
 // comes out within 0.1 % of its closed form at optical depths 0.1 to 10
-// (tests/rain_samples.sh).
+// (tests/render/rain_samples.sh).
 
 #ifndef (Iris__Inc_Temp)
 #declare Iris__Inc_Temp = version;
 
-// ---- names: iris.inc's own (tests/sdlnames.c writes this block: build/bin/sdlnames rename povinc/iris.inc --part povinc/iris_internal.inc) ----
+// ---- names: iris.inc's own (tests/tools/sdlnames.c writes this block: build/bin/sdlnames rename povinc/iris.inc --part povinc/iris_internal.inc) ----
 // Every macro parameter, #local, loop variable and function parameter in this file is
 // private (Iris__*; a function's parameters Iris__Arg_*, nothing else's name), so a scene's
 // names never meet them: POV-Ray refuses a function parameter the scene has declared, and

@@ -132,7 +132,7 @@
 // as the working values are and its EXR through its display gamma, sRGB unless
 // Display_Gamma says otherwise (frontend/renderfrontend.h): Iris then takes the working
 // space as sRGB, which is what POV-Ray's own PNG shows (POV-Ray's own EXR of an rgb 0.5
-// card: 0.2140 then and with srgb, 0.5 at gamma 1, 0.2177 at 2.2; tests/working_space.sh).
+// card: 0.2140 then and with srgb, 0.5 at gamma 1, 0.2177 at 2.2; tests/render/working_space.sh).
 // (Display_Gamma, or +MV3.7 on the command line, which turns gamma handling on for the
 // output alone, change that EXR in a way no probe sees: declare Iris_Working_Gamma then.)
 // Taken as they come, the rain passes' encoded light would come out bent (a bow 7 deg off
@@ -661,7 +661,7 @@
 // Iris_Sun_Samples points from the sample to where the ray leaves the box Lo..Hi. At 8
 // points the default scene's rain light is within 0.06 % of 64 points' (median; 0.2 % at
 // the 99th percentile), and the transmittance within 2 % at any point of its curtain
-// (tests/sun_transmittance.sh); a hollow or curved rain's edges cost up to half a step's
+// (tests/render/sun_transmittance.sh); a hollow or curved rain's edges cost up to half a step's
 // depth each. Rain_F: the density in 0..1, zero outside the rain; L: unit vector towards
 // the light; K: extinction per unit length at density 1. Returns a function of x, y, z.
 // The way from a point towards L (a unit vector) to where it leaves the box Lo..Hi, as a

@@ -120,12 +120,12 @@ render_with() { # LABEL W H [ENV...]: one render from scratch (of $S, default th
     if [ -z "${AGAIN:-}" ]; then rm -rf "$tmp/bands"; else rm -f "$tmp"/bands/*/*/pass_*.exr; fi
     rm -rf "$tmp/out"
     t0=$(now)
-    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/tests/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log" 2>&1
+    env "$@" BANDS="$tmp/bands" OUT="$tmp/out" TABLES="${T:-$TABLES}" "$root/tests/lib/render.sh" "${S:-$scene}" "$w" "$h" >"$tmp/render.log" 2>&1
     since "$t0"
 }
 plain_with() { # W H [DECLARES]: one plain render's wall time
     t0=$(now)
-    TABLES=$TABLES DECLARES=${3:-} "$root/tests/render_plain.sh" "$scene" "$1" "$2" "$tmp/plain.exr"
+    TABLES=$TABLES DECLARES=${3:-} "$root/tests/lib/render_plain.sh" "$scene" "$1" "$2" "$tmp/plain.exr"
     since "$t0"
 }
 min() { awk -v a="$1" -v b="$2" 'BEGIN { print (a < b ? a : b) }'; }
@@ -208,7 +208,7 @@ done
 cached=1e9
 for _ in 1 2 3; do
     t0=$(now)
-    BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/tests/render.sh" "$scene" 640 480 >"$tmp/cached.log"
+    BANDS="$tmp/bands" OUT="$tmp/out" TABLES=$TABLES "$root/tests/lib/render.sh" "$scene" 640 480 >"$tmp/cached.log"
     cached=$(min "$cached" "$(since "$t0")")
 done
 grep -q ', 0 to render' "$tmp/cached.log" || echo "bench: the cached render rendered passes again" >&2
@@ -232,7 +232,7 @@ awk -v a="${traced[0]}" -v b="${traced[1]}" -v c="${untraced[0]}" -v d="${untrac
     printf "render cache: the same render with every pass and its compositing up to date %.3f s, best of 3 (iris alone: plan, records, locks; target <= 0.3 s plus the compositor)\n", k }'
 awk -v c="$ccomp" 'BEGIN { if (c > 0) printf "render cache: the compositor, when the compositing must run again, %.2f s more\n", c }'
 # From make render to POV-Ray: the processes between them (make, iris, strace).
-chain=$("$root/tests/process_chain.sh" "$tmp/chain-bands" SCENE="$scene" W=64 H=48 OUT="$tmp/chain")
+chain=$("$root/tests/lib/process_chain.sh" "$tmp/chain-bands" SCENE="$scene" W=64 H=48 OUT="$tmp/chain")
 echo "processes: from make render to POV-Ray: $chain ($(wc -w <<<"$chain") processes above POV-Ray; target 3: make, iris, strace)"
 
 # The compositor on the 640x480 fast path: its time against the whole render, and its
@@ -268,7 +268,7 @@ best_comp() { # [OPTIONS]: the compositor's best time of 3 on the 640x480 fast p
     echo "$b"
 }
 c0=$(best_comp) cp30=$(best_comp --polarizer 30) cst=$(best_comp --polarizer 30 --stokes)
-np=$("$root/tests/render.sh" --plan-json "$scene" 640 480 | grep -c '"kind"') npol=$(POLARIZER=30 "$root/tests/render.sh" --plan-json "$scene" 640 480 | grep -c '"kind"')
+np=$("$root/tests/lib/render.sh" --plan-json "$scene" 640 480 | grep -c '"kind"') npol=$(POLARIZER=30 "$root/tests/lib/render.sh" --plan-json "$scene" 640 480 | grep -c '"kind"')
 awk -v a="$c0" -v b="$cp30" -v c="$cst" -v r="$fast" -v np="$np" -v nq="$npol" 'BEGIN {
     printf "polarizer 640x480: %d POV-Ray passes with it, %d without; the compositor %.2f s with the filter, %.2f s with the Stokes images too, %.2f s without: +%.1f %% and +%.1f %% of the render (target < 5 %%)\n", nq, np, b, c, a, 100 * (b - a) / r, 100 * (c - a) / r }'
 
@@ -304,12 +304,12 @@ awk -v d="$dry" -v w="$wet" -v f="$wet1" 'BEGIN {
     printf "lake 640x480: MODE=fast with Iris_Water %.2f s (%.2f s in its first render), the same scene with a meadow for the lake %.2f s: x%.2f\n", w, f, d, w / d }'
 
 # A radiosity scene with rain against its plain render: POV-Ray's Cornell box
-# (povray-examples), rain lit by its own lamp (tests/sample_wrapper.sh, as
-# tests/sample_scenes.sh renders it), at 320x240 and 640x480, best of two each; before
+# (povray-examples), rain lit by its own lamp (tests/lib/sample_wrapper.sh, as
+# tests/render/sample_scenes.sh renders it), at 320x240 and 640x480, best of two each; before
 # radiosity was computed once a render (the scene pass's cache), 75 s against 8 s.
 ex=/usr/share/doc/povray/examples/radiosity
 if [ -f "$ex/cornell.pov" ]; then
-    . "$root/tests/sample_wrapper.sh"
+    . "$root/tests/lib/sample_wrapper.sh"
     cp -r "$ex" "$tmp/cornell"
     wrapper cornell radiosity/cornell.pov "<27.8, 27.3, -80>" "<27.8, 27.3, 0>" "<27.8, 54.88, 27.95>" "LightColor * 7" 80 \
         >"$tmp/cornell/rain_cornell.pov"
@@ -318,7 +318,7 @@ if [ -f "$ex/cornell.pov" ]; then
         w=${size%x*} h=${size#*x} plain=1e9 rain=1e9
         for _ in 1 2; do
             t0=$(now)
-            TABLES=$TABLES DECLARES=Declare=No_Rain=1 "$root/tests/render_plain.sh" "$tmp/cornell/rain_cornell.pov" "$w" "$h" "$tmp/plain.exr"
+            TABLES=$TABLES DECLARES=Declare=No_Rain=1 "$root/tests/lib/render_plain.sh" "$tmp/cornell/rain_cornell.pov" "$w" "$h" "$tmp/plain.exr"
             plain=$(min "$plain" "$(since "$t0")")
             t=$(S=$tmp/cornell/rain_cornell.pov T=$CT render_with cornell "$w" "$h" MODE=fast)
             if awk -v t="$t" -v r="$rain" 'BEGIN { exit !(t < r) }'; then
@@ -367,15 +367,15 @@ done
 
 # Animations: frames per hour at 320x240, the default scene's sun setting over 6 frames,
 # every pass from scratch (the tables made already), locally and on a one-node Slurm
-# cluster started here (tests/slurm_cluster.sh) with 1 and then 2 CPU slots: one POV-Ray
+# cluster started here (tests/lib/slurm_cluster.sh) with 1 and then 2 CPU slots: one POV-Ray
 # thread per task, so 2 slots run two passes at once.
 anim=$(render_with anim 320 240 MODE=fast FRAMES=1-6)
 awk -v t="$anim" 'BEGIN { printf "animation 320x240: 6 frames in %.2f s here (2 passes at a time, 2 threads each): %.0f frames per hour\n", t, 6 * 3600 / t }'
 if [ "$(id -u)" = 0 ] && command -v slurmctld >/dev/null && command -v munged >/dev/null; then
     for slots in 1 2; do
-        if eval "$("$root/tests/slurm_cluster.sh" start "$tmp/cluster$slots" $slots 2>"$tmp/cluster.err")"; then
+        if eval "$("$root/tests/lib/slurm_cluster.sh" start "$tmp/cluster$slots" $slots 2>"$tmp/cluster.err")"; then
             farm[$slots]=$(render_with farm 320 240 MODE=fast FRAMES=1-6 FARM=slurm SLURM_CONF="$SLURM_CONF")
-            "$root/tests/slurm_cluster.sh" stop "$tmp/cluster$slots"
+            "$root/tests/lib/slurm_cluster.sh" stop "$tmp/cluster$slots"
         else
             echo "bench: the Slurm cluster did not start: $(tail -1 "$tmp/cluster.err")" >&2
         fi

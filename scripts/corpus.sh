@@ -58,7 +58,7 @@ export -f measure
 if [ "${1:-}" = --measure-one ]; then measure "$2"; exit; fi
 
 # 2. The rain, per scene that POV-Ray rendered in time.
-. "$ROOT/tests/lib.sh" # edge, table_profile, band_dir; TABLES, RAIN_OUT=1
+. "$ROOT/tests/lib/lib.sh" # edge, table_profile, band_dir; TABLES, RAIN_OUT=1
 export JOBS=1          # iris's passes one at a time: with JOBS scenes at a time, at most JOBS POV-Rays
 nb=$(csv_rows "$TABLES/bands.csv")
 K=$((nb > 10 ? 10 : nb / 2)) # band 11: 550 nm with the default 15 nm step
@@ -69,9 +69,9 @@ export K TAB
 if grep -q '#macro Iris_Bow_Sun' "$ROOT/povinc/iris.inc"; then SUNMACRO=1; else SUNMACRO=0; fi
 export SUNMACRO
 
-# scene_version FILE: the scene's own #version line (tests/sample_wrapper.sh, the README's
+# scene_version FILE: the scene's own #version line (tests/lib/sample_wrapper.sh, the README's
 # recipe: the wrapper's first line, so POV-Ray sees no declarations before it).
-eval "$(grep '^scene_version()' "$ROOT/tests/sample_wrapper.sh")"
+eval "$(grep '^scene_version()' "$ROOT/tests/lib/sample_wrapper.sh")"
 export -f scene_version
 # wrapper REL CAMERA_SDL: the wrapper, the README's recipe, for the scene REL.
 wrapper() {
@@ -214,8 +214,8 @@ run_one() {
     wrapper "$rel" "$(tail -n +2 <<<"$cam")" >"$d/src/corpus_rain.pov"
     local wrap=$d/src/corpus_rain.pov
     export BANDS=$d/bands OUT=$d/out AA=0 TONEMAP=clip RAIN_OUT=1
-    plainr() { DECLARES="$1" timeout 120 nice -n 10 "$ROOT/tests/render_plain.sh" "$wrap" $W $H "$2" >/dev/null 2>&1; }
-    if DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris timeout 600 nice -n 10 "$ROOT/tests/render.sh" "$wrap" $W $H >"$d/iris.log" 2>&1; then
+    plainr() { DECLARES="$1" timeout 120 nice -n 10 "$ROOT/tests/lib/render_plain.sh" "$wrap" $W $H "$2" >/dev/null 2>&1; }
+    if DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris timeout 600 nice -n 10 "$ROOT/tests/lib/render.sh" "$wrap" $W $H >"$d/iris.log" 2>&1; then
         status=rendered
     else
         status=failed
@@ -239,7 +239,7 @@ run_one() {
     if [ "$status" = failed ] && grep -q "$(basename "$rel") line [0-9]*:" <<<"$err"; then
         local inl=$d/src/corpus_rain_inline.pov
         awk -v inc="#include \"$(basename "$rel")\"" -v f="$src" '$0 == inc { while ((getline l < f) > 0) print l; next } { print }' "$wrap" >"$inl"
-        if DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris timeout 600 nice -n 10 "$ROOT/tests/render.sh" "$inl" $W $H >"$d/iris_inline.log" 2>&1; then
+        if DECLARES="Declare=Iris_Rain_Shadows=0" NAME=iris timeout 600 nice -n 10 "$ROOT/tests/lib/render.sh" "$inl" $W $H >"$d/iris_inline.log" 2>&1; then
             inlined="the scene included fails ($(sed 's/.*: Parse Error: //' <<<"$err" | cut -c1-60)): its text in the wrapper"
             status=rendered wrap=$inl err=""
             mv "$d/iris_inline.log" "$d/iris.log"
@@ -569,7 +569,7 @@ rejudge() {
     w=$(cat "$d/band_dir")
     wrap=$d/src/corpus_rain.pov # the judges' own renders (plainr) of the wrapper
     export BANDS=$d/bands OUT=$d/out AA=0 TONEMAP=clip RAIN_OUT=1
-    plainr() { DECLARES="$1" timeout 120 nice -n 10 "$ROOT/tests/render_plain.sh" "$wrap" $W $H "$2" >/dev/null 2>&1; }
+    plainr() { DECLARES="$1" timeout 120 nice -n 10 "$ROOT/tests/lib/render_plain.sh" "$wrap" $W $H "$2" >/dev/null 2>&1; }
     warns=$(judge "$d" "$w")
     awk -F'\t' -v OFS='\t' -v x="$(field "$warns")" '{ $10 = x; print }' "$d/result.tsv" >"$d/result.new" &&
         mv "$d/result.new" "$d/result.tsv"

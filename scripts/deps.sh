@@ -6,8 +6,8 @@
 #        deps.sh movie      that and ffmpeg (make movie)
 #        deps.sh deb        that and dpkg-dev, fakeroot, lintian (make deb)
 #        deps.sh test       that, ffmpeg, and Slurm, munge, ss and ps for the one-node cluster
-#                           tests/farm.sh starts, POV-Ray's sample scenes (povray-examples,
-#                           tests/sample_scenes.sh), make deb's and man (tests/install.sh),
+#                           tests/render/farm.sh starts, POV-Ray's sample scenes (povray-examples,
+#                           tests/render/sample_scenes.sh), make deb's and man (tests/cli/install.sh),
 #                           jq (the tests read iris's JSON: --report, --plan-json);
 #                           one apt-get update for all
 PACKAGES="gcc g++ make pkg-config povray povray-includes openimageio-tools libopenimageio-dev gnuplot-nox clang valgrind time strace libssl-dev libcjson-dev libopenexr-dev libpng-dev"

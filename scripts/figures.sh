@@ -5,7 +5,7 @@
 #   W, H (render of the default scene for figure 6; 320x240), TABLES, BIN
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-. "$root/tests/csv.sh"
+. "$root/tests/lib/csv.sh"
 FIGURES=${FIGURES:-$root/out/figures}
 SIZE=${SIZE:-800,600}
 W=${W:-320}
@@ -38,7 +38,7 @@ awk -F, 'NR > 1 && $4 > 0 { key = $3 " " $1; if (key != last && last != "") prin
     END { for (r in beam) printf "\n%s", beam[r] }' "$data/ray_paths.csv" >"$data/rays.dat"
 # Figure 6: a spectral render of the default scene, its XYZ, and a radial cut on the lit side.
 BANDS="$data/bands" OUT="$data" DECLARES="" TABLES="$TABLES" \
-    RAIN_OUT=1 "$root/tests/render.sh" "$root/tests/scenes/rainbow.pov" "$W" "$H" >"$data/render.log"
+    RAIN_OUT=1 "$root/tests/lib/render.sh" "$root/tests/scenes/rainbow.pov" "$W" "$H" >"$data/render.log"
 work=$(ls -d "$data"/bands/rainbow-*/"${W}x${H}"-*)
 mapfile -t inputs <"$work/bands.txt"
 "$BIN/compositor" --quiet --bands "$TABLES/bands.csv" --xyz --exr "$data/xyz.exr" "${inputs[@]}"

@@ -3,7 +3,7 @@
 # (tablegen/, compositor/, driver/, figures/) includes its own headers and common/'s, never
 # another program's folder nor tests/. Prints each include that crosses, and exits 1 if any
 # does. Only the test and fuzz harnesses (tests/, fuzz/) include the programs' headers.
-# usage: scripts/layers.sh [ROOT]        (make check runs it through tests/layers.sh)
+# usage: scripts/layers.sh [ROOT]        (make check runs it through tests/cli/layers.sh)
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 for dir in common tablegen compositor driver figures; do
     for f in "$root/$dir"/*.c "$root/$dir"/*.h "$root/$dir"/*.cpp; do

@@ -24,12 +24,12 @@
  * of one amplitude within 0.3 % of its peak. For p (a1 / a0 = 19.4) the inner ray meets the
  * back of the drop below Brewster's angle from z = 1.5 on at 0.25 mm (3.9 at 1 mm), and p's
  * supernumeraries fall on s's minima, as in Mie's theory; with one amplitude, the rainbow
- * ray's, they were s's (tests/test_wave.c measures both against Mie at 0.25, 0.5 and 1 mm).
+ * ray's, they were s's (tests/unit/test_wave.c measures both against Mie at 0.25, 0.5 and 1 mm).
  *
  * Valid where the deviation is quadratic in b, i.e. within a few degrees of the bow, and for
  * large drops: the theory neglects the curvature of the drop surface and the higher orders
  * in u of the amplitude and of the wavefront, so it places the bows of drops below ~50 µm
- * wrongly (tests/test_wave.c measures it against Mie). */
+ * wrongly (tests/unit/test_wave.c measures it against Mie). */
 #ifndef IRIS_AIRY_H
 #define IRIS_AIRY_H
 

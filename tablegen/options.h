@@ -1,6 +1,6 @@
 /* options.h — tablegen's command line, parsed without side effects (no output, no files):
  * one table of options (options.c) gives the parser its options, --help its text and
- * docs/tablegen.md its table (tests/tablegen_options.sh holds them together). */
+ * docs/tablegen.md its table (tests/cli/tablegen_options.sh holds them together). */
 #ifndef IRIS_OPTIONS_H
 #define IRIS_OPTIONS_H
 

@@ -42,7 +42,7 @@ typedef struct {
 
 /* In-band wavelength sampling: Mie's ripple is a comb of resonances far narrower than its
  * quasi-period in size parameter (0.82 for water; Chylek, JOSA 66, 285, 1976), and a
- * glory's rings follow it. Measured on 10 um drops in the red band (tests/test_glory.c),
+ * glory's rings follow it. Measured on 10 um drops in the red band (tests/unit/test_glory.c),
  * the glory's first-ring contrast settles to 1 % with 40 wavelengths per unit of x across
  * the band for one drop size, and with 8 for a gamma distribution (v = 0.01), whose
  * radius quadrature samples the ripple too. */

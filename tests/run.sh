@@ -7,16 +7,39 @@
 # tap_done): a test without it stopped before its end, and one whose N is not the number of
 # checks it printed lost some; both count as failed. Exit status 1 on any failure.
 # The tests are independent (each works in its own scratch folder), so TEST_JOBS of them
-# (3) run at once, each one's output shown whole when it ends; a test that changes what
-# others read (build/povhome: tests/faults.sh) runs alone, after the rest, and so does
-# tests/radiosity.sh: it checks that two multi-threaded POV-Ray passes loading one
-# radiosity cache agree exactly, and under the load of other tests POV-Ray's threads once
-# gathered a few samples of their own in another order (max 0.005 in one CI run).
-# Usage: tests/run.sh TEST...   (each an executable printing TAP-style lines)
+# (3) run at once, each one's output shown whole when it ends; those tests/manifest tags
+# "alone" run by themselves after the rest: one that changes what others read
+# (build/povhome: tests/render/faults.sh), and tests/render/radiosity.sh, which checks
+# that two multi-threaded POV-Ray passes loading one radiosity cache agree exactly (under
+# the load of other tests POV-Ray's threads once gathered a few samples of their own in
+# another order: max 0.005 in one CI run).
+# Usage: tests/run.sh SUITE     a suite of tests/manifest (test: make test's, check: make
+#                               check's), longest first; its C tests from BIN (build/bin)
+#        tests/run.sh TEST...   these (each an executable printing TAP-style lines)
 jobs=${TEST_JOBS:-3}
+here=$(cd "$(dirname "$0")" && pwd)
+rel=${here#"$PWD"/} # tests/ as the caller names it (from the checkout: tests)
 # The tests' table set unless the caller names one (the C tests read TABLES too).
-export TABLES=${TABLES:-$(cd "$(dirname "$0")/.." && pwd)/build/tables}
-serial=" tests/faults.sh tests/radiosity.sh "
+export TABLES=${TABLES:-$(cd "$here/.." && pwd)/build/tables}
+# manifest_tests TAG: the manifest's tests tagged TAG as paths to run
+manifest_tests() {
+    local list p
+    list=$("$here/manifest.sh" "$1") || exit 2
+    for p in $list; do
+        case $p in
+        unit/*) p=${p#unit/} && echo "${BIN:-$here/../build/bin}/${p%.c}" ;;
+        *) echo "$rel/$p" ;;
+        esac
+    done
+}
+if [ $# -eq 1 ] && [[ $1 != */* ]] && [ ! -e "$1" ]; then
+    suite=$1
+    mapfile -t tests < <(manifest_tests "$suite")
+    [ ${#tests[@]} -gt 0 ] || { echo "tests/run.sh: no test in tests/manifest is tagged '$suite' (test, check)" >&2; exit 2; }
+    set -- "${tests[@]}"
+fi
+# run alone, after the rest (tests/manifest's "alone")
+serial=" $(manifest_tests alone | tr '\n' ' ') "
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT
 passed=0

@@ -2,7 +2,7 @@
 // clock, due south (-z), over rain all around the eye; the camera looks north, level with
 // the horizon. Declare=Calib=1 renders instead a sky whose colour codes each ray's angle
 // from the zenith (red, degrees / 180) and its azimuth from north (green, (deg + 180) /
-// 360), so a test reads every pixel's direction from POV-Ray itself (tests/animation.sh).
+// 360), so a test reads every pixel's direction from POV-Ray itself (tests/render/animation.sh).
 // Declare=Fail_Frame=N makes frame N's scene fail to parse; Declare=Fail_Once=1 makes
 // each frame's scene pass fail the first time only (it leaves fail_once.txt behind).
 #version 3.7;

@@ -6,7 +6,7 @@
 // camera on the bows' top (Cam_Angle 24 deg wide, its centre Cam_Centre 46.5 deg above the
 // antisolar point). Declare=Calib=1 renders, instead of the rain, a sky whose
 // colour is each ray's angle from the antisolar point (degrees / 180), so a test can read
-// every pixel's angle from POV-Ray itself (tests/fast_path.sh); Calib=2 adds its azimuth
+// every pixel's angle from POV-Ray itself (tests/render/fast_path.sh); Calib=2 adds its azimuth
 // round the antisolar point in G (angle_sky.inc: 0 the bows' top). Declare=Pol_Clock=1
 // declares Iris_Polarizer = clock * 90. Declare=Sun_Elev=E puts the sun E deg high;
 // Declare=Sunlight=K makes it K times natural sunlight (Iris_Sunlight).

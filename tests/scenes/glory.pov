@@ -2,7 +2,7 @@
 // drops, fine bins 168-180 deg), seen through a narrow camera on the antisolar point: the
 // glory's rings. Declare=Calib=1 renders, instead of the cloud, a sky whose colour is each
 // ray's angle from the antisolar point (degrees / 180), so a test reads every pixel's
-// angle from POV-Ray itself (tests/glory_render.sh).
+// angle from POV-Ray itself (tests/render/glory_render.sh).
 #version 3.7;
 global_settings { assumed_gamma 1 }
 #include "iris.inc"

@@ -1,7 +1,7 @@
 // mirror.pov — a thick rain curtain and a large vertical mirror beside the camera: the
 // rain seen in the mirror is lit for the straight line from each drop to the camera, not
 // for the reflected ray (a limit of Iris' rain, both modes), and one pixel's media samples
-// then see many scattering angles. The compositor must say so (tests/fast_path.sh).
+// then see many scattering angles. The compositor must say so (tests/render/fast_path.sh).
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 5 }
 #include "iris.inc"

@@ -1,5 +1,5 @@
 // radiosity.pov — a small radiosity scene with rain on the view's left only, for
-// tests/radiosity.sh: the right third of the view sees no rain.
+// tests/render/radiosity.sh: the right third of the view sees no rain.
 #version 3.7;
 global_settings {
   assumed_gamma 1

@@ -1,5 +1,5 @@
 // rainbow.pov — the classic test scene (Iris' first default scene, the geometry the image
-// checks are written for: tests/bowcheck.c): a low sun behind the camera, a rain curtain
+// checks are written for: tests/tools/bowcheck.c): a low sun behind the camera, a rain curtain
 // over a meadow, primary and secondary bows with Alexander's dark band between them, and
 // a mountain behind the camera's right shoulder whose shadow keeps the sun off the right
 // part of the rain (no bow there). Rendered with the default geometric tables.
@@ -8,7 +8,7 @@
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 5 }
 #include "iris.inc"
-// Declare=Test_Midpoint=1 (tests/rain_samples.sh): the midpoint rule in every container,
+// Declare=Test_Midpoint=1 (tests/render/rain_samples.sh): the midpoint rule in every container,
 // as before each interval's integral: iris_internal.inc's container kind taken as "other".
 #ifdef (Test_Midpoint) #if (Test_Midpoint)
   #macro Iris__Container_Kind(Iris__E, Iris__In, Iris__Lo, Iris__Hi) Iris__Container_Other #end

@@ -5,7 +5,7 @@
 // scattering media, ground fog, radiosity, colors.inc names, a warm Iris_Sun and a bluish
 // fill light. The sun, camera, rain curtain and ridge are the default scene's, so its bow
 // checks apply. Declare=Stock_No_Rain=1 leaves the rain out, Stock_No_Radiosity=1 the
-// radiosity, Stock_No_Fog=1 the ground fog (tests/any_scene.sh).
+// radiosity, Stock_No_Fog=1 the ground fog (tests/render/any_scene.sh).
 #version 3.7;
 global_settings { assumed_gamma 1 max_trace_level 6
   #ifndef (Stock_No_Radiosity)

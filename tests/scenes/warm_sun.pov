@@ -1,7 +1,7 @@
 // warm_sun.pov — a coloured sun lights a white card and a rain curtain: away from the
-// bows the rain's light must have the card's colour (tests/any_scene.sh). Declare=Sun_Elev=E
+// bows the rain's light must have the card's colour (tests/render/any_scene.sh). Declare=Sun_Elev=E
 // puts the sun E deg high; Declare=Sunlight=K makes it K times natural sunlight
-// (Iris_Sunlight: tests/sunlight.sh).
+// (Iris_Sunlight: tests/render/sunlight.sh).
 #version 3.7;
 global_settings { assumed_gamma 1 }
 #include "transforms.inc"
