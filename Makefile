@@ -174,7 +174,7 @@ FUZZ_SECONDS ?= 60
 FUZZ     = $(CURDIR)/build/fuzz
 FUZZ_CC  = clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 FUZZ_TARGETS = options compositor_cli rain_options bandset cie view compose phase \
-               driver_cmdline driver_ini sceneinfo record
+               driver_cmdline driver_ini sceneinfo record strace
 fuzz_options_SRC = tablegen/options.c tablegen/sizes.c tablegen/dropshape.c common/fail.c common/sunlight.c common/cie.c common/bands.c common/home.c
 fuzz_compositor_cli_SRC = compositor/cli.c compositor/working.c common/fail.c common/home.c common/colour.c
 fuzz_rain_options_SRC = tablegen/rain_options.c
@@ -186,8 +186,10 @@ fuzz_phase_SRC   = compositor/phase.c compositor/csv.c common/fail.c
 fuzz_driver_cmdline_SRC = driver/args.c driver/opt.c
 fuzz_driver_ini_SRC = driver/args.c driver/opt.c
 fuzz_sceneinfo_SRC = driver/sceneinfo.c
-fuzz_record_SRC  = driver/record.c common/files.c
-fuzz_record_LIBS = -lcrypto -lcjson -pthread
+fuzz_record_SRC  = driver/record.c driver/strace.c driver/hash.c common/files.c
+fuzz_record_LIBS = -lcrypto -pthread
+fuzz_strace_SRC  = driver/strace.c driver/hash.c common/files.c
+fuzz_strace_LIBS = -lcrypto -pthread
 .SECONDEXPANSION:
 $(FUZZ)/fuzz_%: fuzz/fuzz_%.c $$(fuzz_%_SRC) fuzz/*.h common/*.h tablegen/*.h compositor/*.h driver/*.h
 	@mkdir -p $(@D)
@@ -284,7 +286,7 @@ $(BIN)/%: tests/%.c tests/*.h $(COMPOSITOR_OBJ) $(OBJ)/common/view.o | $(BIN)
 
 # driver/: iris, the render's driver (plan, cache, locks, passes, compositing). Its unit
 # tests link only the modules they test.
-DRIVER_SRC  = opt args record povlog sceneinfo util plan frame run anim tables sunprobe farm setup place cache
+DRIVER_SRC  = opt args hash strace record povlog sceneinfo util plan frame run anim tables sunprobe farm setup place cache
 DRIVER_OBJ  = $(DRIVER_SRC:%=$(OBJ)/driver/%.o) $(OBJ)/common/image_dl.o $(OBJ)/common/image_native.o \
               $(OBJ)/common/fail.o $(OBJ)/common/home.o $(OBJ)/common/files.o $(OBJ)/common/spawn.o
 DRIVER_LIBS = $(shell pkg-config --libs libcrypto libcjson 2>/dev/null || echo -lcrypto -lcjson)
@@ -299,10 +301,11 @@ $(BIN)/iris: $(DRIVER_OBJ) $(OBJ)/driver/main.o $(BIN)/iris_image_io.so | $(BIN)
 	$(CC) $(LDFLAGS) -o $@ $(DRIVER_OBJ) $(OBJ)/driver/main.o $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
 $(BIN)/test_driver_args: tests/test_driver_args.c tests/*.h $(OBJ)/driver/opt.o $(OBJ)/driver/args.o | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/opt.o $(OBJ)/driver/args.o $(LDLIBS)
-$(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(OBJ)/driver/record.o $(OBJ)/common/files.o | $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(OBJ)/driver/record.o $(OBJ)/common/files.o $(DRIVER_LIBS) $(LDLIBS)
-$(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o | $(BIN)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o record.o sceneinfo.o util.o args.o opt.o) $(OBJ)/common/files.o $(DRIVER_LIBS) $(LDLIBS)
+RECORD_OBJ  = $(addprefix $(OBJ)/driver/,record.o strace.o hash.o) $(OBJ)/common/files.o
+$(BIN)/test_driver_record: tests/test_driver_record.c tests/*.h $(RECORD_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(RECORD_OBJ) $(DRIVER_LIBS) $(LDLIBS)
+$(BIN)/test_driver_plan: tests/test_driver_plan.c tests/*.h $(addprefix $(OBJ)/driver/,plan.o sceneinfo.o util.o args.o opt.o) $(RECORD_OBJ) | $(BIN)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(addprefix $(OBJ)/driver/,plan.o sceneinfo.o util.o args.o opt.o) $(RECORD_OBJ) $(DRIVER_LIBS) $(LDLIBS)
 $(BIN)/test_driver_farm: tests/test_driver_farm.c tests/*.h $(DRIVER_OBJ) | $(BIN)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< $(DRIVER_OBJ) $(DRIVER_LIBS) $(LDLIBS) -ldl $(NATIVE_LIBS)
 $(BIN)/test_driver_log: tests/test_driver_log.c tests/*.h $(OBJ)/driver/povlog.o $(OBJ)/driver/sceneinfo.o | $(BIN)

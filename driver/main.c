@@ -37,7 +37,7 @@
 #include "farm.h"
 #include "plan.h"
 #include "povlog.h"
-#include "record.h"
+#include "hash.h"
 #include "run.h"
 #include "tables.h"
 #include "util.h"
@@ -268,9 +268,9 @@ static void take_locks(const plan *p)
     free(lf);
     free(what);
     char *ld = xprintf("%s/locks", p->cache), *full = path_full(p->out_dir);
-    char hex[REC_HASH_HEX];
+    char hex[HASH_HEX];
     char *key = xprintf("%s/%s", full ? full : p->out_dir, p->name);
-    rec_sha256_mem(key, strlen(key), hex);
+    hash_mem(key, strlen(key), hex);
     hex[16] = '\0';
     if (mkdir_p(ld))
         die("cannot create '%s'", ld);
@@ -309,7 +309,7 @@ static int render_plan(plan *p)
     free(prog);
     double t0 = now_s();
     int rc = !strcmp(p->farm, "slurm") ? farm_run(p) : run_local(p);
-    rec_hash_store_save(); /* not kept: hashed again next time */
+    hash_store_save(); /* not kept: hashed again next time */
     pov_warnings(p);
     if (rc == 130)
         return 130;
@@ -338,7 +338,7 @@ static int render(const args *a)
     int dry = a->flag[FLAG_EXPLAIN] || a->flag[FLAG_PLAN_JSON];
     /* the large files' hashes (the tables, POV-Ray's images) kept for the next render */
     char *cache = place_cache(a->opt.text[OPT_CACHE_DIR]), *store = xprintf("%s/hashes", cache);
-    rec_hash_store(store);
+    hash_store(store);
     free(store);
     free(cache);
     setup_plan(&p, a, dry);

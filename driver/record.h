@@ -2,10 +2,8 @@
  * the one staleness rule of every step iris runs (POV-Ray passes, compositing).
  *
  * A pass runs under strace (run.c), which logs every file POV-Ray opened or tried to open
- * (`strace -f -xx -e trace=open,openat,creat -o LOG`: "PID openat(AT_FDCWD, "\x2f...",
- * O_RDONLY) = 3", paths in hex, a call another thread interrupted as "<unfinished ...>"
- * and "<... openat resumed>"). As gcc -MD does for make, that log becomes the step's
- * record, by content (SHA-256, OpenSSL's libcrypto):
+ * (strace.h reads that log). As gcc -MD does for make, what it opened becomes the step's
+ * record, by content (SHA-256: hash.h):
  *
  *   iris record 1
  *   key <what> <value>          the step's key lines, in order (POV-Ray's and iris's
@@ -26,14 +24,14 @@
  * (RECORD.tmp.PID.N), flushed, fsynced and renamed, after the outputs are complete and
  * verified.
  *
- * All functions may be called from several threads (the hash cache has a lock). */
+ * All functions may be called from several threads (hash.h's cache has a lock). */
 #ifndef IRIS_RECORD_H
 #define IRIS_RECORD_H
 
 #include <stddef.h>
 #include <time.h>
 
-#define REC_HASH_HEX 65   /* 64 hex digits and a NUL */
+#include "strace.h"
 
 /* A step's key: "what value" lines (what: one word). Start from rec_key k = {0}. */
 typedef struct {
@@ -47,47 +45,13 @@ typedef struct {
 int rec_key_add(rec_key *k, const char *what, const char *value);
 void rec_key_free(rec_key *k);
 
-/* A folder POV-Ray reads through a link in its working folder (run.c's link folder "in/"):
- * paths starting "in/NAME/" (or equal to "in/NAME") are recorded as TARGET's. */
-typedef struct {
-    const char *name;     /* "scene.pov", "dir", "povinc", "tables", "lib1", ... */
-    const char *target;   /* its full path */
-} rec_link;
-
-/* The SHA-256 of a file's content, as 64 lowercase hex digits. Returns 0, or -1 (errno;
- * EISDIR or EINVAL for what is not a regular file). rec_sha256_file goes through the
- * process's hash cache: a file is hashed again only when its path, device, inode, size,
- * content time or change time differ from when it was hashed. A file changed less than
- * a second before it was hashed is not kept (file times can be that coarse: a second
- * edit could leave all of them as they were). */
-int rec_sha256_file(const char *path, char hex[REC_HASH_HEX]);
-/* How many bytes of files this process has read to hash them: what the cache spared. */
-unsigned long long rec_bytes_hashed(void);
-int rec_sha256_mem(const void *data, size_t n, char hex[REC_HASH_HEX]);
-/* Forgets every cached hash (tests; a long-running process giving the memory back). */
-void rec_cache_clear(void);
-
-/* Keeps the hashes of large files (64 KB and more) between runs in the file PATH, by
- * their path, device, inode, size, content and change times, under the cache's rule (a
- * file changed within a second of its hashing is not kept): rec_sha256_file reads them
- * back, and rec_hash_store_save writes what this run added (atomically; 0 or -1). */
-void rec_hash_store(const char *path);
-int rec_hash_store_save(void);
-
 /* Writes RECORD (a path) for a step that ran in WORKDIR (POV-Ray's working folder: relative
  * paths in the log are relative to it) from the strace log TRACE, started at START.
- * Of the log's opens (a call with O_DIRECTORY is not one):
- *   - written: creat, or O_WRONLY, O_RDWR or O_CREAT (whatever the result): a file the
- *     step also wrote is not a dependency;
- *   - absent: failed with ENOENT; read: succeeded (other failures are ignored);
- *   - paths "in/NAME..." (relative, "./in/NAME...", or WORKDIR/in/NAME...) are the
- *     links' targets' (TARGET + the rest as given: "in/dir/../x" is TARGET/../x); other
- *     paths below WORKDIR (relative ones not climbing out of it with "..") are not
- *     recorded, nor is a relative path of an openat on another folder than AT_FDCWD (POV-Ray opens
- *     none), nor the system's (/proc, /sys, /dev, /etc/ld.so.*, /etc/localtime, locales,
- *     gconv, shared libraries *.so and *.so.N), nor what is not a regular file now
- *     (a folder opened without O_DIRECTORY);
- *   - each path once, in the log's order.
+ * Of the log's opens, as strace_read (strace.h) finds them, through LINKS:
+ *   - read, each path once in the log's order, except a file the step also wrote (not a
+ *     dependency) and what is not a regular file now (a folder opened without
+ *     O_DIRECTORY);
+ *   - absent, each path once in the log's order.
  * A read file modified (content or inode change time) at START or later, or gone, gets the
  * zero hash; "at START" is up to 10 ms before it (the kernel stamps files with a clock a
  * tick behind), or START's second and the one before it for a time of whole seconds (a
@@ -96,7 +60,7 @@ int rec_hash_store_save(void);
  * outputs: the step's outputs (full paths), hashed as they are now.
  * Returns 0, or -1 with a one-line reason in err (RECORD is then left as it was). */
 int rec_write(const char *record, const rec_key *key, const char *trace, const char *workdir,
-              const rec_link *links, int nlinks, const char *const *outputs, int noutputs,
+              const strace_link *links, int nlinks, const char *const *outputs, int noutputs,
               struct timespec start, char *err, size_t errlen);
 
 /* The same for a step that was not traced but knows what it reads (a frame's compositing):
@@ -109,7 +73,7 @@ int rec_write_files(const char *record, const rec_key *key, const char *const *r
 /* Why the step whose record is RECORD must run again, one line into why (paths below
  * SHOW_BELOW, if not NULL, shown relative to it; escaped as key lines are, so the reason
  * stays one line), returning 1; or 0 when it is up to date. No process is started; each
- * file is hashed at most once per process (rec_sha256_file's cache).
+ * file is hashed at most once per process (hash_file's cache).
  * outputs: what the step must have left (full paths). In this order:
  *   "not rendered yet"                       an output is missing
  *   "no record of the files it read"          RECORD cannot be opened

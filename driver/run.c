@@ -307,15 +307,15 @@ static int pass_record(task *t, const char *image, char *err, size_t errlen)
     if (t->traced) {
         char *lib[64];
         int nl = 4 + P->libs.n;
-        rec_link *links = xmalloc((size_t)nl * sizeof *links);
+        strace_link *links = xmalloc((size_t)nl * sizeof *links);
         char *sd = path_dir(P->scene), *povinc = xstrdup(P->inc);
-        links[0] = (rec_link){"scene.pov", P->scene};
-        links[1] = (rec_link){"dir", sd};
-        links[2] = (rec_link){"povinc", povinc};
-        links[3] = (rec_link){"tables", fr->tables};
+        links[0] = (strace_link){"scene.pov", P->scene};
+        links[1] = (strace_link){"dir", sd};
+        links[2] = (strace_link){"povinc", povinc};
+        links[3] = (strace_link){"tables", fr->tables};
         for (int i = 0; i < P->libs.n && i < 64; i++) {
             lib[i] = xprintf("lib%d", i + 1);
-            links[4 + i] = (rec_link){lib[i], P->libs.v[i]};
+            links[4 + i] = (strace_link){lib[i], P->libs.v[i]};
         }
         /* the scene pass's record of the scene too: the later steps read it, so an edit
          * of it (emptied, cut short, a digit changed) renders the scene pass again */

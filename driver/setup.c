@@ -23,7 +23,7 @@
 #include "setup.h"
 #include "args.h"
 #include "plan.h"
-#include "record.h"
+#include "hash.h"
 #include "sunprobe.h"
 #include "tables.h"
 #include "util.h"
@@ -77,7 +77,7 @@ char *on_path(const char *prog)
  * a file changed less than a second before it is hashed is not kept. */
 static char *id16(const char *cache_dir, const char *what, const char *path)
 {
-    char hex[REC_HASH_HEX];
+    char hex[HASH_HEX];
     char *real = realpath(path, NULL);
     struct stat st;
     if (!real || stat(real, &st))
@@ -105,7 +105,7 @@ static char *id16(const char *cache_dir, const char *what, const char *path)
         free(real);
         return found;
     }
-    if (rec_sha256_file(real, hex))
+    if (hash_file(real, hex))
         die("cannot read %s ('%s')", what, path);
     hex[16] = '\0';
     struct timespec now;
@@ -199,7 +199,7 @@ char *default_name(const char *scene)
 /* The key of a compositor check: its arguments, each file among them (also as
  * --opt=FILE) by its content's identity, the compositor's own, and every file of data/
  * (the CIE tables and illuminants it reads). 64 hex digits and a NUL into key. */
-static void check_key(const plan *p, char *const argv[], char key[REC_HASH_HEX])
+static void check_key(const plan *p, char *const argv[], char key[HASH_HEX])
 {
     args_list t = {0};
     for (int i = 0; argv[i]; i++) {
@@ -232,7 +232,7 @@ static void check_key(const plan *p, char *const argv[], char key[REC_HASH_HEX])
     char *all = xmalloc(n + 1), *c = all;
     for (int i = 0; i < t.n; i++)
         c += sprintf(c, "%s\n", t.v[i]);
-    rec_sha256_mem(all, (size_t)(c - all), key);
+    hash_mem(all, (size_t)(c - all), key);
     free(all);
     list_free(&t);
 }
@@ -284,7 +284,7 @@ static void check_compositor(const plan *p)
     char *const argv[] = {co,         "--bands",    bands,      "--compose", comp,     "--illuminant",
                           p->illuminant, "--exposure", ev,         "--tonemap", p->tonemap, "--weights",
                           "/dev/null", sun ? "--sun-elevation=90" : NULL, air, NULL};
-    char out[2048], key[REC_HASH_HEX];
+    char out[2048], key[HASH_HEX];
     check_key(p, argv, key);
     char *known = xprintf("%s/checked", p->cache);
     int rc = check_known(known, key) ? 0 : run_quiet(argv, "capture", sizeof out, out);
@@ -333,8 +333,8 @@ static char *band_folder(const plan *p, const char *bands_root)
             memcpy(all + len, lists[l]->v[i], m);
             len += m;
         }
-    char hex[REC_HASH_HEX];
-    rec_sha256_mem(all, len, hex);
+    char hex[HASH_HEX];
+    hash_mem(all, len, hex);
     free(all);
     hex[12] = '\0';
     char *key = tables_scene_key(p->scene);
@@ -493,9 +493,9 @@ static void settings(plan *p, const args *a)
     p->aa_iris = a->aa_iris;
     /* POV-Ray's povray.ini that iris read (its options are the passes'): in every key */
     if (a->povini) {
-        char hex[REC_HASH_HEX];
+        char hex[HASH_HEX];
         char *real = realpath(a->povini, NULL);
-        if (!real || rec_sha256_file(real, hex))
+        if (!real || hash_file(real, hex))
             die("cannot read POV-Ray's povray.ini ('%s')", a->povini);
         hex[16] = '\0';
         p->povini = xprintf("%s %s", real, hex);

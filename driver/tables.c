@@ -15,7 +15,7 @@
 
 #include "../common/defaults.h"
 #include "../common/fail.h"
-#include "record.h"
+#include "hash.h"
 #include "util.h"
 
 char *tables_scene_key(const char *full)
@@ -28,8 +28,8 @@ char *tables_scene_key(const char *full)
         if (!((*c >= 'A' && *c <= 'Z') || (*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') || *c == '.' ||
               *c == '_' || *c == '-'))
             *c = '_';
-    char hex[REC_HASH_HEX];
-    rec_sha256_mem(full, strlen(full), hex);
+    char hex[HASH_HEX];
+    hash_mem(full, strlen(full), hex);
     hex[12] = '\0';
     char *key = xprintf("%s%s-%s", (base[0] == '-' || base[0] == '.') ? "_" : "", base, hex);
     free(base);
@@ -38,8 +38,8 @@ char *tables_scene_key(const char *full)
 
 static int hash16(const char *path, char out[17])
 {
-    char hex[REC_HASH_HEX];
-    if (rec_sha256_file(path, hex))
+    char hex[HASH_HEX];
+    if (hash_file(path, hex))
         return -1;
     memcpy(out, hex, 16);
     out[16] = '\0';
@@ -88,8 +88,8 @@ static int data_hash(const char *data, char out[17])
     }
     free(names);
     free(dir);
-    char hex[REC_HASH_HEX];
-    rec_sha256_mem(all, len, hex);
+    char hex[HASH_HEX];
+    hash_mem(all, len, hex);
     free(all);
     memcpy(out, hex, 16);
     out[16] = '\0';

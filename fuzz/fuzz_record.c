@@ -1,6 +1,7 @@
 /* fuzz_record.c — libFuzzer target: a step's record as rec_why loads it, and a strace log
- * as rec_write turns it into one (driver/record.c). The input is split at its first NUL:
- * the record's text, then the log's. */
+ * as rec_write turns it into one (driver/record.c, reading the log with driver/strace.c:
+ * fuzz_strace.c fuzzes that reader alone). The input is split at its first NUL: the
+ * record's text, then the log's. */
 #include <stdint.h>
 #include <string.h>
 

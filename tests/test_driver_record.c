@@ -1,8 +1,8 @@
-/* test_driver_record.c — driver/record.c: a step's record from an strace log (reads,
- * absent paths, writes, O_DIRECTORY, interrupted calls, the system's files, paths through
- * the working folder's links), why a step must run again in record.h's order, escaping,
- * SHA-256 against published vectors, the hash cache, a real strace run, and rec_why's
- * speed on a pass's worth of files. Fixtures live in a mkdtemp folder:
+/* test_driver_record.c — driver/record.c with strace.c and hash.c: a step's record from an
+ * strace log (reads, absent paths, writes, O_DIRECTORY, interrupted calls, the system's
+ * files, paths through the working folder's links), why a step must run again in
+ * record.h's order, escaping, SHA-256 against published vectors, the hash cache, a real
+ * strace run, and rec_why's speed on a pass's worth of files. Fixtures live in a mkdtemp folder:
  *
  *   ROOT/src/   scene.pov inc.inc "sp ace\n\\é.inc"   (in/scene.pov, in/dir)
  *   ROOT/tables/ t.inc many/f00.inc..f59.inc          (in/tables)
@@ -22,6 +22,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "../driver/hash.h"
 #include "../driver/record.h"
 #include "tap.h"
 
@@ -83,11 +84,11 @@ static char *slurp(const char *path, size_t *n)
 /* The SHA-256 of a text, as the record should have it (by the in-memory hash). */
 static const char *hash_of(const char *text)
 {
-    static char ring[8][REC_HASH_HEX];
+    static char ring[8][HASH_HEX];
     static int next;
     char *h = ring[next++ % 8];
-    if (rec_sha256_mem(text, strlen(text), h))
-        bail("rec_sha256_mem");
+    if (hash_mem(text, strlen(text), h))
+        bail("hash_mem");
     return h;
 }
 
@@ -207,7 +208,7 @@ static void make_key(rec_key *k, const char *size, const char *extra)
         rec_key_add(k, extra, "1");
 }
 
-static rec_link links[3];
+static strace_link links[3];
 
 static void make_links(void)
 {
@@ -215,9 +216,9 @@ static void make_links(void)
     snprintf(a, sizeof a, "%s", P("src/scene.pov"));
     snprintf(b, sizeof b, "%s", P("src"));
     snprintf(c, sizeof c, "%s/", P("tables"));    /* a trailing slash is not doubled */
-    links[0] = (rec_link){"scene.pov", a};
-    links[1] = (rec_link){"dir", b};
-    links[2] = (rec_link){"tables", c};
+    links[0] = (strace_link){"scene.pov", a};
+    links[1] = (strace_link){"dir", b};
+    links[2] = (strace_link){"tables", c};
 }
 
 static struct timespec now(void)
@@ -305,36 +306,36 @@ static void test_escape(void)
 
 static void test_sha256(void)
 {
-    char h[REC_HASH_HEX];
-    rec_sha256_mem("abc", 3, h);
+    char h[HASH_HEX];
+    hash_mem("abc", 3, h);
     tap_ok(!strcmp(h, "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"),
            "SHA-256(\"abc\") is the published ba7816bf...f20015ad");
-    rec_sha256_mem("", 0, h);
+    hash_mem("", 0, h);
     tap_ok(!strcmp(h, "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"),
            "SHA-256 of nothing is the published e3b0c442...7852b855");
     const char *two = "abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq";
-    rec_sha256_mem(two, strlen(two), h);
+    hash_mem(two, strlen(two), h);
     tap_ok(!strcmp(h, "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1"),
            "SHA-256 of the published two-block message is 248d6a61...19db06c1");
     puts_file(P("abc.txt"), "abc");
-    tap_ok(rec_sha256_file(P("abc.txt"), h) == 0 &&
+    tap_ok(hash_file(P("abc.txt"), h) == 0 &&
                !strcmp(h, "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"),
-           "rec_sha256_file of a file holding \"abc\" gives the same");
+           "hash_file of a file holding \"abc\" gives the same");
     size_t n = 200001;
-    char *big = malloc(n), hm[REC_HASH_HEX];
+    char *big = malloc(n), hm[HASH_HEX];
     if (!big)
         bail("malloc");
     for (size_t i = 0; i < n; i++)
         big[i] = (char)(i * 7 + i / 251);
     put(P("big.bin"), big, n);
-    rec_sha256_mem(big, n, hm);
+    hash_mem(big, n, hm);
     free(big);
-    tap_ok(rec_sha256_file(P("big.bin"), h) == 0 && !strcmp(h, hm),
-           "rec_sha256_file over several read chunks equals the in-memory hash (200001 bytes)");
+    tap_ok(hash_file(P("big.bin"), h) == 0 && !strcmp(h, hm),
+           "hash_file over several read chunks equals the in-memory hash (200001 bytes)");
     errno = 0;
-    tap_ok(rec_sha256_file(P("src"), h) == -1 && errno == EISDIR && rec_sha256_file(P("nothing"), h) == -1 &&
+    tap_ok(hash_file(P("src"), h) == -1 && errno == EISDIR && hash_file(P("nothing"), h) == -1 &&
                errno == ENOENT,
-           "rec_sha256_file refuses a folder (EISDIR) and a missing file (ENOENT)");
+           "hash_file refuses a folder (EISDIR) and a missing file (ENOENT)");
 }
 
 /* The hash cache: a file changed a moment ago is hashed each time (a second edit could
@@ -348,7 +349,7 @@ static double seconds(struct timespec a, struct timespec b)
 static void test_cache_fresh(void)
 {
     size_t n = 32 << 20;
-    char *big = calloc(n, 1), h1[REC_HASH_HEX], h2[REC_HASH_HEX];
+    char *big = calloc(n, 1), h1[HASH_HEX], h2[HASH_HEX];
     if (!big)
         bail("calloc");
     put(P("cache.bin"), big, n);
@@ -356,11 +357,11 @@ static void test_cache_fresh(void)
     struct timespec old = {now().tv_sec - 3600, 0}, times[2] = {old, old};
     /* its content time set back an hour; its change time is now: not kept, hashed anew */
     utimensat(AT_FDCWD, P("cache.bin"), times, 0);
-    unsigned long long b0 = rec_bytes_hashed();
-    int a = rec_sha256_file(P("cache.bin"), h1);
-    unsigned long long b1 = rec_bytes_hashed();
-    int b = rec_sha256_file(P("cache.bin"), h2);
-    unsigned long long b2 = rec_bytes_hashed();
+    unsigned long long b0 = hash_bytes_read();
+    int a = hash_file(P("cache.bin"), h1);
+    unsigned long long b1 = hash_bytes_read();
+    int b = hash_file(P("cache.bin"), h2);
+    unsigned long long b2 = hash_bytes_read();
     tap_ok(a == 0 && b == 0 && !strcmp(h1, h2) && b1 - b0 == n && b2 - b1 == n,
            "a file changed a moment ago is not kept in the cache: hashed again (%llu bytes read, then %llu)", b1 - b0,
            b2 - b1);
@@ -368,11 +369,11 @@ static void test_cache_fresh(void)
 
 static void test_cache_old(void)
 {
-    char h1[REC_HASH_HEX], h2[REC_HASH_HEX];
-    int a = rec_sha256_file(P("cache.bin"), h1);
-    unsigned long long b1 = rec_bytes_hashed();
-    int b = rec_sha256_file(P("cache.bin"), h2);
-    unsigned long long b2 = rec_bytes_hashed();
+    char h1[HASH_HEX], h2[HASH_HEX];
+    int a = hash_file(P("cache.bin"), h1);
+    unsigned long long b1 = hash_bytes_read();
+    int b = hash_file(P("cache.bin"), h2);
+    unsigned long long b2 = hash_bytes_read();
     tap_ok(a == 0 && b == 0 && !strcmp(h1, h2) && b2 == b1,
            "an unchanged file older than a second comes from the cache (32 MiB: %llu bytes read again)", b2 - b1);
     unlink(P("cache.bin"));
@@ -657,8 +658,8 @@ static void test_reads(void)
     /* an edit that keeps the size and sets the content time back: the change time gives it away */
     struct stat st;
     stat(P("src/scene.pov"), &st);
-    char h[REC_HASH_HEX];
-    rec_sha256_file(P("src/scene.pov"), h);    /* in the cache */
+    char h[HASH_HEX];
+    hash_file(P("src/scene.pov"), h);    /* in the cache */
     puts_file(P("src/scene.pov"), "#include \"inc.inc\"\nsphere { 0, 2 }\n");
     struct timespec back[2] = {st.st_atim, st.st_mtim};
     utimensat(AT_FDCWD, P("src/scene.pov"), back, 0);
@@ -737,17 +738,17 @@ static void test_speed(void)
     char err[512] = "", why[512] = "";
     const char *outs[] = {image_path()}, *rec = P("work/many.rec");
     int rc = rec_write(rec, &k, P("many.log"), P("work"), links, 3, outs, 1, after_edits(), err, sizeof err);
-    rec_cache_clear();
+    hash_cache_clear();
     struct timespec t0 = now();
-    unsigned long long b0 = rec_bytes_hashed();
+    unsigned long long b0 = hash_bytes_read();
     int stale = rec_why(rec, &k, outs, 1, NULL, why, sizeof why);
-    unsigned long long b1 = rec_bytes_hashed();
+    unsigned long long b1 = hash_bytes_read();
     struct timespec t1 = now();
     enum { RUNS = 200 };
     for (int i = 0; i < RUNS; i++)
         stale |= rec_why(rec, &k, outs, 1, NULL, why, sizeof why);
     struct timespec t2 = now();
-    unsigned long long b2 = rec_bytes_hashed();
+    unsigned long long b2 = hash_bytes_read();
     double cold = seconds(t0, t1), warm = seconds(t1, t2) / RUNS;
     /* the times for the reader (the speed target is make bench's); what is checked is that
      * the cache spares the hashing */
@@ -757,7 +758,7 @@ static void test_speed(void)
     tap_ok(rc == 0 && !stale && b1 - b0 >= 60 * 16384 && b2 - b1 < 16384,
            "rec_why on a record of 60 files read and 180 absent hashes them once: %llu bytes, then none of them in %d "
            "more runs (%llu bytes: the output, written a moment ago)", b1 - b0, (int)RUNS, b2 - b1);
-    rec_cache_clear();
+    hash_cache_clear();
     rec_key_free(&k);
 }
 
@@ -804,7 +805,7 @@ int main(void)
     test_reads();
     test_strace();
     test_speed();
-    rec_cache_clear();
+    hash_cache_clear();
     remove_tree(root);
     return tap_done();
 }
