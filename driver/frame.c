@@ -21,6 +21,15 @@ static void band_images(const plan *p, const plan_frame *fr, const char *prefix,
         list_pushf(a, "%s/%s%03d.exr:%d", fr->dir, prefix, k / p->pack, k % p->pack);
 }
 
+/* The polarizer: the command line's, else the scene's (Iris_Polarizer), if either has one. */
+static void polarizer_args(const plan *p, const sceneinfo *si, args_list *a)
+{
+    if (p->has_polarizer || si->has_polarizer) {
+        list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si->polarizer_deg);
+        list_pushf(a, "--extinction=%.17g", p->extinction);
+    }
+}
+
 /* The compositor's rain inputs: the grey passes (fast), or the band images (of all the
  * light, or along the bow and across it with the grey passes for its direction), and the
  * polarizer: the command line's, else the scene's (Iris_Polarizer). */
@@ -62,10 +71,7 @@ static void rain_args(const plan *p, const plan_frame *fr, const sceneinfo *si, 
         if (si->water)
             list_pushf(a, "--orientation-water=%s/pass_grey_water.exr", fr->dir);
     }
-    if (p->has_polarizer || si->has_polarizer) {
-        list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si->polarizer_deg);
-        list_pushf(a, "--extinction=%.17g", p->extinction);
-    }
+    polarizer_args(p, si, a);
     if (p->stokes)
         args_push(a, "--stokes");
 }
@@ -85,20 +91,72 @@ static void output_args(const plan *p, const plan_frame *fr, const povlog_facts 
         list_pushf(a, "--rain-out=%s/rain.exr", fr->dir);
 }
 
+/* What the frame's scene pass recorded (iris_scene.txt; a scene without Iris_Sun recorded
+ * nothing: all zeros, gamma 1) into si. 0, or -1 with the reason in err (damaged). */
+static int scene_facts(const plan_frame *fr, sceneinfo *si, char *err, size_t errlen)
+{
+    char why[512];
+    char *info = xprintf("%s/iris_scene.txt", fr->dir);
+    int rc = sceneinfo_read(info, si, why, sizeof why);
+    if (rc < 0)
+        snprintf(err, errlen, "%s is damaged (%s): render again to renew it", info, why);
+    free(info);
+    if (rc == 1)
+        memset(si, 0, sizeof *si), si->gamma = 1;
+    return rc < 0 ? -1 : 0;
+}
+
+/* ILLUMINANT=sun, where the scene has no sun to compute the sunlight for. */
+static const char no_sun[] = "ILLUMINANT=sun needs the scene's sun: it has no Iris_Sun (Iris_Sun(Direction, "
+                             "Strength) gives the elevation the sunlight is computed for)";
+
+/* The compositor's arguments for a scene without rain (no rain macro ran: the scene pass
+ * is the picture, as POV-Ray renders it). 0, or -1 with the reason in err. */
+static int plain_args(const plan *p, const plan_frame *fr, const sceneinfo *si, const povlog_facts *log,
+                      args_list *a, char *err, size_t errlen)
+{
+    if (!si->has_sunlight && !strcmp(p->illuminant, "sun")) {
+        snprintf(err, errlen, "%s", no_sun);
+        return -1;
+    }
+    if (p->rain_only) {
+        snprintf(err, errlen, "RAIN_ONLY=1 (--rain-only): the scene has no rain (no Iris_Rain, Iris_Rain_Fn or "
+                 "Iris_Rain_Map ran in its scene pass); drop it, or add the rain");
+        return -1;
+    }
+    output_args(p, fr, log, a);
+    polarizer_args(p, si, a);
+    return 0;
+}
+
+/* The rain's light: the sun's colour, and its spectrum. Natural sunlight (the scene's
+ * Iris_Sunlight, or ILLUMINANT=sun): the rain gets the direct sun's spectrum at the
+ * elevation the scene pass computed its colour for. 0, or -1 with the reason in err. */
+static int light_args(const plan *p, const plan_frame *fr, const sceneinfo *si, args_list *a, char *err,
+                      size_t errlen)
+{
+    if (si->has_sun)
+        list_pushf(a, "--sun=%.9g,%.9g,%.9g", si->sun_rgb[0], si->sun_rgb[1], si->sun_rgb[2]);
+    else
+        args_push(a, "--sun=1,1,1");
+    if (si->has_sunlight) {
+        args_push(a, "--illuminant=sun");
+        list_pushf(a, "--sun-elevation=%.9g", si->sunlight_deg);
+        list_pushf(a, "--atmosphere=%s/atmosphere.csv", fr->tables);
+    } else if (!strcmp(p->illuminant, "sun")) {
+        snprintf(err, errlen, "%s", no_sun);
+        return -1;
+    } else {
+        list_pushf(a, "--illuminant=%s", p->illuminant);
+    }
+    return 0;
+}
+
 int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, size_t errlen)
 {
     sceneinfo si;
-    char why[512];
-    char *info = xprintf("%s/iris_scene.txt", fr->dir);
-    int rc = sceneinfo_read(info, &si, why, sizeof why);
-    if (rc < 0) {
-        snprintf(err, errlen, "%s is damaged (%s): render again to renew it", info, why);
-        free(info);
+    if (scene_facts(fr, &si, err, errlen))
         return -1;
-    }
-    free(info);
-    if (rc == 1)
-        memset(&si, 0, sizeof si), si.gamma = 1;
     /* what POV-Ray's own log of the scene pass says: its version, a mesh camera */
     povlog_facts log;
     char *lp = xprintf("%s/pass_scene.log", fr->dir);
@@ -109,42 +167,11 @@ int frame_argv(const plan *p, const plan_frame *fr, args_list *a, char *err, siz
     list_pushf(a, "--reads=%s/composite.reads", fr->dir); /* what it read, for its record */
     args_push(a, "--repair"); /* a pass's NaN pixels (POV-Ray's): taken as 0, with a warning */
     list_pushf(a, "--bands=%s/bands.csv", fr->tables);
-    if (!si.rain) { /* no rain macro ran: the scene pass is the picture, as POV-Ray renders it */
-        if (!si.has_sunlight && !strcmp(p->illuminant, "sun")) {
-            snprintf(err, errlen, "ILLUMINANT=sun needs the scene's sun: it has no Iris_Sun (Iris_Sun(Direction, "
-                     "Strength) gives the elevation the sunlight is computed for)");
-            return -1;
-        }
-        if (p->rain_only) {
-            snprintf(err, errlen, "RAIN_ONLY=1 (--rain-only): the scene has no rain (no Iris_Rain, Iris_Rain_Fn or "
-                     "Iris_Rain_Map ran in its scene pass); drop it, or add the rain");
-            return -1;
-        }
-        output_args(p, fr, &log, a);
-        if (p->has_polarizer || si.has_polarizer) {
-            list_pushf(a, "--polarizer=%.17g", p->has_polarizer ? p->polarizer_deg : si.polarizer_deg);
-            list_pushf(a, "--extinction=%.17g", p->extinction);
-        }
-        return 0;
-    }
+    if (!si.rain)
+        return plain_args(p, fr, &si, &log, a, err, errlen);
     list_pushf(a, "--compose=%s/compose.csv", fr->tables);
-    if (si.has_sun)
-        list_pushf(a, "--sun=%.9g,%.9g,%.9g", si.sun_rgb[0], si.sun_rgb[1], si.sun_rgb[2]);
-    else
-        args_push(a, "--sun=1,1,1");
-    /* Natural sunlight (the scene's Iris_Sunlight, or ILLUMINANT=sun): the rain gets the
-     * direct sun's spectrum at the elevation the scene pass computed its colour for. */
-    if (si.has_sunlight) {
-        args_push(a, "--illuminant=sun");
-        list_pushf(a, "--sun-elevation=%.9g", si.sunlight_deg);
-        list_pushf(a, "--atmosphere=%s/atmosphere.csv", fr->tables);
-    } else if (!strcmp(p->illuminant, "sun")) {
-        snprintf(err, errlen, "ILLUMINANT=sun needs the scene's sun: it has no Iris_Sun (Iris_Sun(Direction, "
-                 "Strength) gives the elevation the sunlight is computed for)");
+    if (light_args(p, fr, &si, a, err, errlen))
         return -1;
-    } else {
-        list_pushf(a, "--illuminant=%s", p->illuminant);
-    }
     output_args(p, fr, &log, a);
     list_pushf(a, "--base=%s/pass_base.exr", fr->dir);
     list_pushf(a, "--supersample=%d", p->ss);

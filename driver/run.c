@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -228,6 +229,18 @@ static void task_fail(const char *msg)
         fail_msg = xstrdup(msg);
 }
 
+/* task_fail with a message as printf would print it. */
+static void task_failf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void task_failf(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    char *m = vxprintf(fmt, ap);
+    va_end(ap);
+    task_fail(m);
+    free(m);
+}
+
 /* The free bytes on the disk of folder dir (-1: not known). */
 static long long free_bytes(const char *dir)
 {
@@ -373,18 +386,17 @@ static int pass_restart(task *t)
     return -1;
 }
 
-static void pass_finish(task *t, int status)
+/* A pass whose POV-Ray gave up starting its threads, or that strace could not run, is
+ * started again (untraced from then on, for strace): 1; else 0. */
+static int pass_retried(task *t, int status)
 {
-    plan_frame *fr = frame_of(t);
-    plan_pass *ps = pass_of(t);
-    char err[1024];
     if (t->restarts < 3 && start_timed_out(t, status)) {
         fflush(stdout);
         fprintf(stderr, "render: pass %s: POV-Ray timed out starting its threads (a busy machine): started again\n",
-                ps->label);
+                pass_of(t)->label);
         t->restarts++;
         pass_restart(t);
-        return;
+        return 1;
     }
     if (strace_failed(t, status)) {
         /* From now on every pass renders untraced, keeping no record (the plan knew no
@@ -395,63 +407,81 @@ static void pass_finish(task *t, int status)
         }
         P->trace = 0;
         pass_restart(t);
-        return;
+        return 1;
     }
+    return 0;
+}
+
+/* The scene pass's iris_scene.txt readable (an empty one written for a scene without
+ * Iris_Sun) and on its disk: 1, or 0 with the failure told. */
+static int scene_info_kept(const task *t)
+{
+    char *info = xprintf("%s/iris_scene.txt", frame_of(t)->dir);
+    sceneinfo si;
+    char why[512];
+    int rc = sceneinfo_read(info, &si, why, sizeof why);
+    /* A scene without Iris_Sun records nothing: an empty record says so. */
+    if (rc == 1 && write_file_atomic(info, "", 0))
+        rc = -1, snprintf(why, sizeof why, "cannot be written: %s", strerror(errno));
+    /* on its disk before the pass's record vouches for it (POV-Ray does not fsync) */
+    int fd = rc == 0 ? open(info, O_RDONLY | O_CLOEXEC) : -1;
+    if (rc == 0 && (fd < 0 || fsync(fd)))
+        rc = -1, snprintf(why, sizeof why, "cannot be flushed to its disk: %s", strerror(errno));
+    if (fd >= 0)
+        close(fd);
+    if (rc < 0)
+        task_failf("the scene pass wrote a damaged %s (%s)", info, why);
+    free(info);
+    return rc >= 0;
+}
+
+/* What a pass that ran to its end left, checked and kept: its image read back whole, the
+ * scene pass's iris_scene.txt and radiosity cache, the image under its name, its record.
+ * 1, or 0 with the failure told. */
+static int pass_kept(task *t, const char *image)
+{
+    plan_pass *ps = pass_of(t);
+    char err[1024];
+    if (image_ok(t->tmp, err, sizeof err)) {
+        task_failf("pass %s: POV-Ray's image '%s' does not read back (%s): is the disk full?", ps->label, t->tmp,
+                   err);
+        return 0;
+    }
+    if (ps->kind == KIND_SCENE && !scene_info_kept(t))
+        return 0;
+    if (t->radiosity == 1 && file_size(t->rca_tmp) >= 0) {
+        char *rca = xprintf("%s/pass_scene.rca", frame_of(t)->dir);
+        int kept = rename(t->rca_tmp, rca) == 0;
+        free(rca);
+        if (!kept) {
+            task_fail("cannot keep the scene pass's radiosity cache");
+            return 0;
+        }
+    }
+    if (rename(t->tmp, image)) {
+        task_failf("cannot rename '%s' to '%s': %s", t->tmp, image, strerror(errno));
+        return 0;
+    }
+    if (pass_record(t, image, err, sizeof err)) {
+        task_failf("pass %s: its record cannot be written: %s", ps->label, err);
+        unlink(image);
+        return 0;
+    }
+    return 1;
+}
+
+static void pass_finish(task *t, int status)
+{
+    plan_pass *ps = pass_of(t);
+    if (pass_retried(t, status))
+        return;
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || numbered_output(t)) {
         pov_failed(t);
         t->st = ST_FAIL;
         return;
     }
-    char *image = plan_pass_image(fr, ps);
-    int ok = 1;
-    if (image_ok(t->tmp, err, sizeof err)) {
-        char *m = xprintf("pass %s: POV-Ray's image '%s' does not read back (%s): is the disk full?", ps->label,
-                          t->tmp, err);
-        task_fail(m);
-        free(m);
-        ok = 0;
-    }
-    if (ok && ps->kind == KIND_SCENE) {
-        char *info = xprintf("%s/iris_scene.txt", fr->dir);
-        sceneinfo si;
-        char why[512];
-        int rc = sceneinfo_read(info, &si, why, sizeof why);
-        /* A scene without Iris_Sun records nothing: an empty record says so. */
-        if (rc == 1 && write_file_atomic(info, "", 0))
-            rc = -1, snprintf(why, sizeof why, "cannot be written: %s", strerror(errno));
-        /* on its disk before the pass's record vouches for it (POV-Ray does not fsync) */
-        int fd = rc == 0 ? open(info, O_RDONLY | O_CLOEXEC) : -1;
-        if (rc == 0 && (fd < 0 || fsync(fd)))
-            rc = -1, snprintf(why, sizeof why, "cannot be flushed to its disk: %s", strerror(errno));
-        if (fd >= 0)
-            close(fd);
-        if (rc < 0) {
-            char *m = xprintf("the scene pass wrote a damaged %s (%s)", info, why);
-            task_fail(m);
-            free(m);
-            ok = 0;
-        }
-        free(info);
-    }
-    if (ok && t->radiosity == 1 && file_size(t->rca_tmp) >= 0) {
-        char *rca = xprintf("%s/pass_scene.rca", fr->dir);
-        if (rename(t->rca_tmp, rca))
-            ok = 0, task_fail("cannot keep the scene pass's radiosity cache");
-        free(rca);
-    }
-    if (ok && rename(t->tmp, image)) {
-        char *m = xprintf("cannot rename '%s' to '%s': %s", t->tmp, image, strerror(errno));
-        task_fail(m);
-        free(m);
-        ok = 0;
-    }
-    if (ok && pass_record(t, image, err, sizeof err)) {
-        char *m = xprintf("pass %s: its record cannot be written: %s", ps->label, err);
-        task_fail(m);
-        free(m);
-        unlink(image);
-        ok = 0;
-    }
+    char *image = plan_pass_image(frame_of(t), ps);
+    int ok = pass_kept(t, image);
     free(image);
     unlink(t->trace);
     if (!ok) {
@@ -500,9 +530,7 @@ static int frame_start(task *t)
     plan_frame *fr = frame_of(t);
     char *dir = path_dir(fr->out);
     if (mkdir_p(dir)) {
-        char *m = xprintf("cannot create the output folder '%s': %s", dir, strerror(errno));
-        task_fail(m);
-        free(m);
+        task_failf("cannot create the output folder '%s': %s", dir, strerror(errno));
         free(dir);
         return -1;
     }
@@ -560,60 +588,66 @@ static int path_is_image(const char *p)
     return (n > 4 && !strcmp(p + n - 4, ".png")) || (n > 4 && !strcmp(p + n - 4, ".exr"));
 }
 
-static void frame_finish(task *t, int status)
+/* The compositor failed: the last line of its messages, the error that stopped it (its
+ * report and warnings come first), told. */
+static void compositor_failed(const task *t)
 {
-    plan_frame *fr = frame_of(t);
+    const plan_frame *fr = frame_of(t);
+    size_t n;
+    char *s = read_file(t->log, &n), *last = s;
+    while (s && n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r'))
+        s[--n] = '\0';
+    for (char *c = s; c && *c; c++)
+        if (*c == '\n' && c[1])
+            last = c + 1;
+    if (last && *last)
+        task_fail(last);
+    else
+        task_failf("the compositor failed on %s", fr->number < 0 ? "still" : fr->rel);
+    free(s);
+}
+
+/* Each image the compositor was to write there and whole (a compositor exiting 0 is not
+ * proof it wrote them): 1, or 0 with the failure told. */
+static int frame_images_whole(const task *t)
+{
     char err[1024];
-    show_file(t->log); /* the compositor's warnings */
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        /* Its last line: the error that stopped it (the report and warnings come first) */
-        size_t n;
-        char *s = read_file(t->log, &n), *last = s;
-        while (s && n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r'))
-            s[--n] = '\0';
-        for (char *c = s; c && *c; c++)
-            if (*c == '\n' && c[1])
-                last = c + 1;
-        char *m = last && *last ? xstrdup(last)
-                                : xprintf("the compositor failed on %s", fr->number < 0 ? "still" : fr->rel);
-        task_fail(m);
-        free(m);
-        free(s);
-        t->st = ST_FAIL;
-        return;
-    }
-    /* Each output there and whole (a compositor exiting 0 is not proof it wrote them) */
     for (int i = 0; i < t->outs.n; i++)
         if (path_is_image(t->outs.v[i]) && image_ok(t->outs.v[i], err, sizeof err)) {
-            char *m = xprintf("the compositor exited as if done but '%s' is not a whole image (%s): the "
-                              "render is not done",
-                              t->outs.v[i], err);
-            task_fail(m);
-            free(m);
-            t->st = ST_FAIL;
-            return;
+            task_failf("the compositor exited as if done but '%s' is not a whole image (%s): the "
+                       "render is not done",
+                       t->outs.v[i], err);
+            return 0;
         }
-    if (P->rain_out) {
-        size_t cap = 64, len = 0;
-        char *txt = xmalloc(cap);
-        for (int k = 0; k < P->nbands; k++) {
-            char *line = xprintf("%s/rain.exr:%d\n", fr->dir, k);
-            size_t l = strlen(line);
-            if (len + l + 1 > cap)
-                txt = xrealloc(txt, cap = 2 * (len + l + 1));
-            memcpy(txt + len, line, l);
-            len += l;
-            free(line);
-        }
-        char *bt = xprintf("%s/bands.txt", fr->dir);
-        if (write_file_atomic(bt, txt, len))
-            task_fail("cannot write bands.txt");
-        free(bt);
-        free(txt);
+    return 1;
+}
+
+/* bands.txt (RAIN_OUT): the rain image's channel of each band, a line each. */
+static void write_bands_txt(const plan_frame *fr)
+{
+    size_t cap = 64, len = 0;
+    char *txt = xmalloc(cap);
+    for (int k = 0; k < P->nbands; k++) {
+        char *line = xprintf("%s/rain.exr:%d\n", fr->dir, k);
+        size_t l = strlen(line);
+        if (len + l + 1 > cap)
+            txt = xrealloc(txt, cap = 2 * (len + l + 1));
+        memcpy(txt + len, line, l);
+        len += l;
+        free(line);
     }
-    /* Every file the compositor read, as it listed them (compositor/readlog.c), besides
-     * those the plan knows it reads */
-    char *rl = xprintf("%s/composite.reads", fr->dir), *lines = read_file(rl, NULL);
+    char *bt = xprintf("%s/bands.txt", fr->dir);
+    if (write_file_atomic(bt, txt, len))
+        task_fail("cannot write bands.txt");
+    free(bt);
+    free(txt);
+}
+
+/* Every file the compositor read, as it listed them (compositor/readlog.c), added to
+ * those the plan knows it reads. 1, or 0 (said) when it left no list. */
+static int compositor_reads(task *t)
+{
+    char *rl = xprintf("%s/composite.reads", frame_of(t)->dir), *lines = read_file(rl, NULL);
     for (char *l = lines, *nl; l && *l; l = nl ? nl + 1 : l + strlen(l)) {
         nl = strchr(l, '\n');
         if (nl)
@@ -623,20 +657,42 @@ static void frame_finish(task *t, int status)
     }
     int listed = lines != NULL;
     free(lines);
-    if (!listed) {
-        char *m = xprintf("the compositor left no list of what it read (%s): its step is not recorded", rl);
-        fprintf(stderr, "render: %s\n", m);
-        free(m);
-    }
+    if (!listed)
+        fprintf(stderr, "render: the compositor left no list of what it read (%s): its step is not recorded\n", rl);
     unlink(rl);
     free(rl);
-    char *rec = frame_record(fr);
+    return listed;
+}
+
+/* The compositing's record, of what it read (LISTED: it said), or none. */
+static void frame_record_write(const task *t, int listed)
+{
+    char err[1024];
+    char *rec = frame_record(frame_of(t));
     if (!listed)
         unlink(rec);
     else if (rec_write_files(rec, &t->key, (const char *const *)t->reads.v, t->reads.n, (const char *const *)t->outs.v,
-                        t->outs.n, t->start, err, sizeof err))
+                             t->outs.n, t->start, err, sizeof err))
         fprintf(stderr, "render: the compositing's record is not kept (%s): it runs again next time\n", err);
     free(rec);
+}
+
+static void frame_finish(task *t, int status)
+{
+    plan_frame *fr = frame_of(t);
+    show_file(t->log); /* the compositor's warnings */
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        compositor_failed(t);
+        t->st = ST_FAIL;
+        return;
+    }
+    if (!frame_images_whole(t)) {
+        t->st = ST_FAIL;
+        return;
+    }
+    if (P->rain_out)
+        write_bands_txt(fr);
+    frame_record_write(t, compositor_reads(t));
     done_frames++;
     frame_progress(fr);
     t->st = ST_DONE;

@@ -3,6 +3,7 @@
 #ifndef IRIS_UTIL_H
 #define IRIS_UTIL_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -13,6 +14,7 @@ void *xrealloc(void *p, size_t n);
 char *xstrdup(const char *s);
 /* A malloc'd string, as printf would print it. */
 char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+char *vxprintf(const char *fmt, va_list ap);
 
 /* The folder part of a path ("." when none) and the file part, malloc'd. */
 char *path_dir(const char *path);
