@@ -432,6 +432,51 @@ static void test_write(void)
     rec_key_free(&k);
 }
 
+/* Whether paths holds exactly want[0..n-1], in order (else both lists, as comments). */
+static int paths_are(const strace_paths *paths, const char *const *want, int n)
+{
+    int same = paths->n == n;
+    for (int i = 0; same && i < n; i++)
+        same = !strcmp(paths->v[i], want[i]);
+    if (!same) {
+        for (int i = 0; i < n; i++)
+            printf("# expected %s\n", want[i]);
+        for (int i = 0; i < paths->n; i++)
+            printf("# got %s\n", paths->v[i]);
+    }
+    return same;
+}
+
+/* strace.c alone: the opens as the log has them, before the record's own rules (a file
+ * also written, a folder opened without O_DIRECTORY) leave some out. */
+static void test_opens(void)
+{
+    static char w[PATH_MAX];
+    snprintf(w, sizeof w, "%s", P("src/%s", weird));
+    const char *read[] = {P("src/scene.pov"), P("lib/plugin.so"), P("lib/abs.inc"), P("src/inc.inc"), P("lib"),
+                          P("lib/written.txt"), P("lib/creat.txt"), P("tables/t.inc"), w, P("work/../outside.inc")};
+    const char *absent[] = {P("tables/gone.inc"), P("lib/nothere.inc")};
+    strace_opens o;
+    int rc = strace_read(P("trace.log"), P("work"), links, 3, &o);
+    tap_ok(rc == 0 && paths_are(&o.read, read, 10) && paths_are(&o.absent, absent, 2),
+           "strace_read: each file opened and found once, in the log's order, links mapped, the folder's own and "
+           "the system's left out; each path tried and not found");
+    tap_ok(rc == 0 && strace_wrote(&o, P("lib/written.txt")) && strace_wrote(&o, P("lib/creat.txt")) &&
+               !strace_wrote(&o, P("src/scene.pov")) && !strace_wrote(&o, P("lib")),
+           "strace_wrote: the files opened to write (O_WRONLY|O_CREAT, creat), and no other");
+    strace_free(&o);
+    errno = 0;
+    rc = strace_read(P("no-trace.log"), P("work"), links, 3, &o);
+    tap_ok(rc == -1 && errno == ENOENT && o.read.n == 0 && o.absent.n == 0,
+           "strace_read of a missing log: -1, errno ENOENT, nothing opened");
+    strace_free(&o);
+    const char *given[] = {"/a", "/b", "/a", "/c", "/b"}, *once[] = {"/a", "/b", "/c"};
+    rc = strace_known(given, 5, &o);
+    tap_ok(rc == 0 && paths_are(&o.read, once, 3) && o.absent.n == 0 && !strace_wrote(&o, "/a"),
+           "strace_known: the paths given, each once, in order; nothing absent or written");
+    strace_free(&o);
+}
+
 static void test_write_errors(void)
 {
     rec_key k = {0};
@@ -799,6 +844,7 @@ int main(void)
     test_escape();
     test_sha256();
     test_write();
+    test_opens();
     test_write_errors();
     test_write_files();
     test_order();
