@@ -52,7 +52,7 @@ char *xbuf_take(buf *b)
     return s;
 }
 
-static char *vxprintf(const char *fmt, va_list ap)
+char *vxprintf(const char *fmt, va_list ap)
 {
     char *s = NULL;
     if (vasprintf(&s, fmt, ap) < 0)

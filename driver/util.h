@@ -3,6 +3,7 @@
 #ifndef IRIS_UTIL_H
 #define IRIS_UTIL_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -17,6 +18,7 @@ char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* b's text as a malloc'd string (b emptied), as buf_take; when b ran out of memory, iris
  * exits as xmalloc does. */
 char *xbuf_take(buf *b);
+char *vxprintf(const char *fmt, va_list ap);
 
 /* The folder part of a path ("." when none) and the file part, malloc'd. */
 char *path_dir(const char *path);
