@@ -15,7 +15,7 @@ export BIN BANDS="$TMP/bands" OUT="$TMP/out"
 TABLES=${TABLES:-$ROOT/build/tables}
 val() { awk -F= -v k="$1" '$1 == k { print $2 }' "$2"; }
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d <= t && d >= -t) }'; }
-if AA=0 DECLARES="$ROOT/tests/lib/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
+if AA=0 "$ROOT/tests/lib/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
     w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
     b=$w/bows.txt
     check "the render says where the bows fall" grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/r.log"
