@@ -228,9 +228,14 @@ COMPOSITOR_SRC = composite bandset csv compose phase phiset rain cli working bow
 COMPOSITOR_OBJ = $(COMPOSITOR_SRC:%=$(OBJ)/compositor/%.o) $(OBJ)/common/image_io.o \
                  $(addprefix $(OBJ)/common/,cie.o bands.o upsample.o interrupt.o fail.o water.o fresnel.o sunlight.o home.o colour.o)
 
+# The compositor program's own steps (main.c names them), linked into it alone: stage.c
+# tells readlog.c which files it wrote, and readlog.c needs fopen and open wrapped.
+COMPOSITOR_STEPS = $(addprefix $(OBJ)/compositor/,status.o illum.o load.o probe.o mix.o polar.o stage.o output.o \
+                     main.o readlog.o)
+
 $(OBJ)/compositor/%.o: compositor/%.c compositor/*.h common/*.h | $(OBJ)/compositor
 	$(CC) $(CFLAGS) -c -o $@ $<
-$(OBJ)/compositor/main.o: compositor/main.c compositor/*.h common/*.h VERSION | $(OBJ)/compositor
+$(OBJ)/compositor/output.o: compositor/output.c compositor/*.h common/*.h VERSION | $(OBJ)/compositor
 	$(CC) $(CFLAGS) -DIRIS_VERSION='"$(IRIS_VERSION)"' -c -o $@ $<
 
 $(OBJ)/common/image_io.o: common/image_io.cpp common/image_io.h | $(OBJ)/common
@@ -247,9 +252,9 @@ $(OBJ)/common/image_native.o: common/image_native.c common/*.h | $(OBJ)/common
 COMPOSITOR_CORE = $(filter-out $(OBJ)/common/image_io.o,$(COMPOSITOR_OBJ)) $(OBJ)/common/image_dl.o \
                   $(OBJ)/common/image_native.o
 # The compositor's own fopen and open wrapped (readlog.c): it lists every file it read.
-$(BIN)/compositor: $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o $(OBJ)/compositor/readlog.o $(BIN)/iris_image_io.so | $(BIN)
-	$(CC) $(LDFLAGS) -Wl,--wrap=fopen,--wrap=open -o $@ $(COMPOSITOR_CORE) $(OBJ)/compositor/main.o \
-	    $(OBJ)/compositor/readlog.o $(LDLIBS) -ldl $(NATIVE_LIBS)
+$(BIN)/compositor: $(COMPOSITOR_CORE) $(COMPOSITOR_STEPS) $(BIN)/iris_image_io.so | $(BIN)
+	$(CC) $(LDFLAGS) -Wl,--wrap=fopen,--wrap=open -o $@ $(COMPOSITOR_CORE) $(COMPOSITOR_STEPS) $(LDLIBS) -ldl \
+	    $(NATIVE_LIBS)
 
 $(OBJ)/common/image_io.pic.o: common/image_io.cpp common/image_io.h | $(OBJ)/common
 	$(CXX) $(CXXFLAGS) -fPIC -c -o $@ $<
