@@ -255,6 +255,147 @@ static int png_read_native(const char *path, Image *img, char *err, size_t errle
     return rc;
 }
 
+/* How reading an EXR ends: its pixels, or OpenImageIO's file (NATIVE_NO), or damaged or
+ * truncated, or out of memory. */
+enum { EXR_READ_OK, EXR_READ_THEIRS, EXR_READ_DAMAGED, EXR_READ_NOMEM };
+
+/* What the pixels' decoding needs of an EXR's header. */
+typedef struct {
+    exr_attr_box2i_t dw;          /* the data window */
+    const exr_attr_chlist_t *cl;  /* the channels */
+    int nch, lpc;                 /* how many; scanlines per chunk */
+} ExrLayout;
+
+/* The header: one scanline part, HALF or FLOAT channels sampled at every pixel, a
+ * compression up to ZIP; else OpenImageIO's. */
+static int exr_layout(exr_context_t ctx, ExrLayout *L)
+{
+    int parts = 0;
+    exr_storage_t storage;
+    exr_compression_t comp;
+    if (exr_get_count(ctx, &parts) || parts != 1 || exr_get_storage(ctx, 0, &storage) ||
+        storage != EXR_STORAGE_SCANLINE)
+        return EXR_READ_THEIRS;
+    if (exr_get_compression(ctx, 0, &comp) || exr_get_data_window(ctx, 0, &L->dw) ||
+        exr_get_channels(ctx, 0, &L->cl) || exr_get_scanlines_per_chunk(ctx, 0, &L->lpc))
+        return EXR_READ_DAMAGED;
+    L->nch = L->cl->num_channels;
+    if (L->nch < 1 || comp > EXR_COMPRESSION_ZIP || L->dw.max.x < L->dw.min.x || L->dw.max.y < L->dw.min.y ||
+        L->lpc < 1)
+        return EXR_READ_THEIRS;
+    for (int c = 0; c < L->nch; c++)
+        if (L->cl->entries[c].x_sampling != 1 || L->cl->entries[c].y_sampling != 1 ||
+            (L->cl->entries[c].pixel_type != EXR_PIXEL_HALF && L->cl->entries[c].pixel_type != EXR_PIXEL_FLOAT))
+            return EXR_READ_THEIRS; /* UINT: OpenImageIO scales it to [0, 1] its own way */
+    return EXR_READ_OK;
+}
+
+/* The order OpenImageIO gives: R, G, B, A first when the file has them; others then. The
+ * file's channel c goes to output channel where[c]; a mixture is OpenImageIO's. */
+static int exr_channel_order(const ExrLayout *L, int *where)
+{
+    static const char *const rgba[4] = {"R", "G", "B", "A"};
+    int nch = L->nch, named = 0;
+    for (int c = 0; c < nch; c++) {
+        where[c] = c;
+        for (int r = 0; r < 4; r++)
+            if (!strcmp(L->cl->entries[c].name.str, rgba[r]))
+                named++, where[c] = r;
+    }
+    if (named && (named != nch || (nch != 3 && nch != 4)))
+        return EXR_READ_THEIRS; /* a mixture (layers, Y, DoP...): OpenImageIO's own order */
+    if (named)
+        for (int c = 0; c < nch; c++)
+            for (int d = 0; d < c; d++)
+                if (where[c] == where[d] || where[c] >= nch)
+                    return EXR_READ_THEIRS;
+    return EXR_READ_OK;
+}
+
+/* Each chunk decoded a channel a plane (tmp: w x lpc x nch), then interleaved into px in
+ * OpenImageIO's order: OpenEXRCore 3.1's four-channel interleaving unpacker ignores where
+ * each channel goes. */
+static int exr_decode_chunks(exr_context_t ctx, const ExrLayout *L, const int *where, float *tmp, float *px)
+{
+    exr_decode_pipeline_t dec = EXR_DECODE_PIPELINE_INITIALIZER;
+    int have_dec = 0, rc = EXR_READ_OK, nch = L->nch;
+    long w = (long)L->dw.max.x - L->dw.min.x + 1;
+    for (long y = L->dw.min.y; y <= L->dw.max.y && rc == EXR_READ_OK; y += L->lpc) {
+        exr_chunk_info_t ci;
+        rc = EXR_READ_DAMAGED;
+        if (exr_read_scanline_chunk_info(ctx, 0, (int)y, &ci))
+            break;
+        if (have_dec ? exr_decoding_update(ctx, 0, &ci, &dec) : exr_decoding_initialize(ctx, 0, &ci, &dec))
+            break;
+        have_dec = 1;
+        if (dec.channel_count != nch || ci.start_y < L->dw.min.y || ci.height < 1 || ci.height > L->lpc ||
+            ci.start_y + ci.height - 1 > L->dw.max.y)
+            break;
+        size_t plane = (size_t)w * (size_t)ci.height;
+        for (int c = 0; c < nch; c++) {
+            exr_coding_channel_info_t *ch = &dec.channels[c];
+            ch->decode_to_ptr = (uint8_t *)(tmp + plane * (size_t)c);
+            ch->user_pixel_stride = (int32_t)sizeof(float);
+            ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)w);
+            ch->user_data_type = EXR_PIXEL_FLOAT;
+            ch->user_bytes_per_element = sizeof(float);
+        }
+        if (exr_decoding_choose_default_routines(ctx, 0, &dec) || exr_decoding_run(ctx, 0, &dec))
+            break;
+        float *out = px + (size_t)(ci.start_y - L->dw.min.y) * (size_t)w * (size_t)nch;
+        for (int c = 0; c < nch; c++) {
+            const float *in = tmp + plane * (size_t)c;
+            for (size_t i = 0; i < plane; i++)
+                out[i * (size_t)nch + (size_t)where[c]] = in[i];
+        }
+        rc = EXR_READ_OK;
+    }
+    if (have_dec)
+        exr_decoding_destroy(ctx, &dec);
+    return rc;
+}
+
+/* An EXR's pixels into *img, from the file's n bytes f (a single-part scanline EXR by its
+ * magic and version). */
+static int exr_read_native(const char *path, const unsigned char *f, size_t n, Image *img, char *err,
+                           size_t errlen)
+{
+    Stream s = {.in = f, .n = n};
+    exr_context_initializer_t init = exr_init(&s);
+    exr_context_t ctx = NULL;
+    ExrLayout L;
+    float *px = NULL, *tmp = NULL;
+    int *where = NULL;
+    int rc = exr_start_read(&ctx, path, &init) != EXR_ERR_SUCCESS ? EXR_READ_DAMAGED : exr_layout(ctx, &L);
+    if (rc == EXR_READ_OK && !(where = malloc(sizeof(int) * (size_t)L.nch)))
+        rc = EXR_READ_NOMEM;
+    if (rc == EXR_READ_OK)
+        rc = exr_channel_order(&L, where);
+    long w = rc == EXR_READ_OK ? (long)L.dw.max.x - L.dw.min.x + 1 : 0;
+    long h = rc == EXR_READ_OK ? (long)L.dw.max.y - L.dw.min.y + 1 : 0;
+    if (rc == EXR_READ_OK && (w > 1 << 20 || h > 1 << 20 || (double)w * (double)h * L.nch > 1e9))
+        rc = EXR_READ_THEIRS;
+    if (rc == EXR_READ_OK) {
+        px = malloc(sizeof(float) * (size_t)w * (size_t)h * (size_t)L.nch);
+        tmp = malloc(sizeof(float) * (size_t)w * (size_t)L.lpc * (size_t)L.nch);
+        if (!px || !tmp)
+            rc = EXR_READ_NOMEM;
+    }
+    if (rc == EXR_READ_OK && (rc = exr_decode_chunks(ctx, &L, where, tmp, px)) == EXR_READ_OK) {
+        *img = (Image){(int)w, (int)h, L.nch, px};
+        px = NULL;
+    }
+    int ret = rc == EXR_READ_OK ? 0 : rc == EXR_READ_THEIRS ? NATIVE_NO
+              : rc == EXR_READ_NOMEM ? failf(err, errlen, "out of memory reading '%s'%s", path, "")
+              : failf(err, errlen, "cannot read the pixels of '%s' (truncated?): %s", path,
+                      s.msg[0] ? s.msg : "damaged or incomplete EXR");
+    exr_finish(&ctx);
+    free(where);
+    free(tmp);
+    free(px);
+    return ret;
+}
+
 int native_read(const char *path, Image *img, char *err, size_t errlen)
 {
     memset(img, 0, sizeof *img);
@@ -267,115 +408,8 @@ int native_read(const char *path, Image *img, char *err, size_t errlen)
     if (!f)
         return NATIVE_ERR;
     /* not a single-part scanline EXR (tiled, deep, multi-part, not an EXR): OpenImageIO */
-    if (n < 8 || le32(f) != 20000630u || f[4] != 2 || (le32(f + 4) & 0x1a00u)) {
-        free(f);
-        return NATIVE_NO;
-    }
-    Stream s = {.in = f, .n = n};
-    exr_context_initializer_t init = exr_init(&s);
-    exr_context_t ctx = NULL;
-    int rc = NATIVE_NO;
-    float *px = NULL, *tmp = NULL;
-    int *where = NULL;
-    exr_decode_pipeline_t dec = EXR_DECODE_PIPELINE_INITIALIZER;
-    int have_dec = 0;
-    if (exr_start_read(&ctx, path, &init) != EXR_ERR_SUCCESS)
-        goto trunc;
-    int parts = 0, lpc = 0;
-    exr_storage_t storage;
-    exr_compression_t comp;
-    exr_attr_box2i_t dw;
-    const exr_attr_chlist_t *cl = NULL;
-    if (exr_get_count(ctx, &parts) || parts != 1 || exr_get_storage(ctx, 0, &storage) ||
-        storage != EXR_STORAGE_SCANLINE)
-        goto done;
-    if (exr_get_compression(ctx, 0, &comp) || exr_get_data_window(ctx, 0, &dw) || exr_get_channels(ctx, 0, &cl) ||
-        exr_get_scanlines_per_chunk(ctx, 0, &lpc))
-        goto trunc;
-    int nch = cl->num_channels;
-    if (nch < 1 || comp > EXR_COMPRESSION_ZIP || dw.max.x < dw.min.x || dw.max.y < dw.min.y || lpc < 1)
-        goto done;
-    for (int c = 0; c < nch; c++)
-        if (cl->entries[c].x_sampling != 1 || cl->entries[c].y_sampling != 1 ||
-            (cl->entries[c].pixel_type != EXR_PIXEL_HALF && cl->entries[c].pixel_type != EXR_PIXEL_FLOAT))
-            goto done; /* UINT: OpenImageIO scales it to [0, 1] its own way */
-    /* The order OpenImageIO gives: R, G, B, A first when the file has them; others then. */
-    static const char *const rgba[4] = {"R", "G", "B", "A"};
-    where = malloc(sizeof(int) * (size_t)nch); /* the file's channel c goes to output channel where[c] */
-    if (!where) {
-        rc = failf(err, errlen, "out of memory reading '%s'%s", path, "");
-        goto done;
-    }
-    int named = 0;
-    for (int c = 0; c < nch; c++) {
-        where[c] = c;
-        for (int r = 0; r < 4; r++)
-            if (!strcmp(cl->entries[c].name.str, rgba[r]))
-                named++, where[c] = r;
-    }
-    if (named && (named != nch || (nch != 3 && nch != 4)))
-        goto done; /* a mixture (layers, Y, DoP...): OpenImageIO's own order */
-    if (named)
-        for (int c = 0; c < nch; c++)
-            for (int d = 0; d < c; d++)
-                if (where[c] == where[d] || where[c] >= nch)
-                    goto done;
-    long w = (long)dw.max.x - dw.min.x + 1, h = (long)dw.max.y - dw.min.y + 1;
-    if (w > 1 << 20 || h > 1 << 20 || (double)w * (double)h * nch > 1e9)
-        goto done;
-    /* Each chunk decoded a channel a plane (tmp), then interleaved in OpenImageIO's order:
-     * OpenEXRCore 3.1's four-channel interleaving unpacker ignores where each channel goes. */
-    px = malloc(sizeof(float) * (size_t)w * (size_t)h * (size_t)nch);
-    tmp = malloc(sizeof(float) * (size_t)w * (size_t)lpc * (size_t)nch);
-    if (!px || !tmp) {
-        rc = failf(err, errlen, "out of memory reading '%s'%s", path, "");
-        goto done;
-    }
-    for (long y = dw.min.y; y <= dw.max.y; y += lpc) {
-        exr_chunk_info_t ci;
-        if (exr_read_scanline_chunk_info(ctx, 0, (int)y, &ci))
-            goto trunc;
-        if (have_dec ? exr_decoding_update(ctx, 0, &ci, &dec) : exr_decoding_initialize(ctx, 0, &ci, &dec))
-            goto trunc;
-        have_dec = 1;
-        if (dec.channel_count != nch || ci.start_y < dw.min.y || ci.height < 1 || ci.height > lpc ||
-            ci.start_y + ci.height - 1 > dw.max.y)
-            goto trunc;
-        size_t plane = (size_t)w * (size_t)ci.height;
-        for (int c = 0; c < nch; c++) {
-            exr_coding_channel_info_t *ch = &dec.channels[c];
-            ch->decode_to_ptr = (uint8_t *)(tmp + plane * (size_t)c);
-            ch->user_pixel_stride = (int32_t)sizeof(float);
-            ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)w);
-            ch->user_data_type = EXR_PIXEL_FLOAT;
-            ch->user_bytes_per_element = sizeof(float);
-        }
-        if (exr_decoding_choose_default_routines(ctx, 0, &dec) || exr_decoding_run(ctx, 0, &dec))
-            goto trunc;
-        float *out = px + (size_t)(ci.start_y - dw.min.y) * (size_t)w * (size_t)nch;
-        for (int c = 0; c < nch; c++) {
-            const float *in = tmp + plane * (size_t)c;
-            for (size_t i = 0; i < plane; i++)
-                out[i * (size_t)nch + (size_t)where[c]] = in[i];
-        }
-    }
-    img->width = (int)w;
-    img->height = (int)h;
-    img->channels = nch;
-    img->pixels = px;
-    px = NULL;
-    rc = 0;
-    goto done;
-trunc:
-    rc = failf(err, errlen, "cannot read the pixels of '%s' (truncated?): %s", path,
-               s.msg[0] ? s.msg : "damaged or incomplete EXR");
-done:
-    if (have_dec)
-        exr_decoding_destroy(ctx, &dec);
-    exr_finish(&ctx);
-    free(where);
-    free(tmp);
-    free(px);
+    int rc = n < 8 || le32(f) != 20000630u || f[4] != 2 || (le32(f + 4) & 0x1a00u) ? NATIVE_NO
+             : exr_read_native(path, f, n, img, err, errlen);
     free(f);
     return rc;
 }
@@ -414,50 +448,50 @@ static int names_of(const Image *img, const ImageAttribute *attrs, int nattrs, c
 }
 
 
-static int exr_encode(const Image *img, const ImageAttribute *attrs, int nattrs, Stream *s, const char *path)
+/* The part's header: its size, ZIP, the channels as HALF by name, every attribute (and
+ * iris:channel_names, as OpenImageIO writes it); src[c], the image's channel of the file's
+ * channel c (OpenEXR keeps the channels by name). 0, or -1. */
+static int exr_header(exr_context_t ctx, int part, const Image *img, char (*names)[256], const ImageAttribute *attrs,
+                      int nattrs, int *src)
 {
-    int nch = img->channels, w = img->width, h = img->height;
-    if (nch < 1 || nch > 1024 || w < 1 || h < 1)
-        return -1;
-    char (*names)[256] = malloc(256 * (size_t)nch);
-    if (!names)
-        return -1;
-    names_of(img, attrs, nattrs, names);
-    exr_context_initializer_t init = exr_init(s);
-    init.zip_level = 4; /* as the hand-written codec had it: zlib's 6 took twice the time for 7 % less */
-    exr_context_t ctx = NULL;
-    exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
-    int have_enc = 0, part = 0, rc = -1, lpc = 0, *src = NULL;
+    int nch = img->channels;
     const exr_attr_chlist_t *cl = NULL;
-    if (exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init) ||
-        exr_add_part(ctx, NULL, EXR_STORAGE_SCANLINE, &part) ||
-        exr_initialize_required_attr_simple(ctx, part, w, h, EXR_COMPRESSION_ZIP))
-        goto done;
+    if (exr_initialize_required_attr_simple(ctx, part, img->width, img->height, EXR_COMPRESSION_ZIP))
+        return -1;
     for (int c = 0; c < nch; c++)
         if (exr_add_channel(ctx, part, names[c], EXR_PIXEL_HALF, EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1))
-            goto done;
+            return -1;
     for (int k = 0; k < nattrs; k++) /* all of them, iris:channel_names too, as OpenImageIO */
         if (exr_attr_set_string(ctx, part, attrs[k].name, attrs[k].value))
-            goto done;
-    /* OpenEXR keeps the channels by name: the image's channel of each */
-    if (exr_get_channels(ctx, part, &cl) || cl->num_channels != nch || !(src = malloc(sizeof(int) * (size_t)nch)))
-        goto done;
+            return -1;
+    if (exr_get_channels(ctx, part, &cl) || cl->num_channels != nch)
+        return -1;
     for (int c = 0; c < nch; c++) {
         src[c] = -1;
         for (int k = 0; k < nch && src[c] < 0; k++)
             if (!strcmp(cl->entries[c].name.str, names[k]))
                 src[c] = k;
         if (src[c] < 0)
-            goto done;
+            return -1;
     }
+    return 0;
+}
+
+/* The pixels, a chunk of scanlines at a time, the file's channel c from the image's src[c]. */
+static int exr_encode_chunks(exr_context_t ctx, int part, const Image *img, const int *src)
+{
+    int nch = img->channels, w = img->width, lpc = 0, rc = 0;
+    exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
+    int have_enc = 0;
     if (exr_write_header(ctx) || exr_get_scanlines_per_chunk(ctx, part, &lpc) || lpc < 1)
-        goto done;
-    for (int y = 0; y < h; y += lpc) {
+        return -1;
+    for (int y = 0; y < img->height && !rc; y += lpc) {
         exr_chunk_info_t ci;
+        rc = -1;
         if (exr_write_scanline_chunk_info(ctx, part, y, &ci))
-            goto done;
+            break;
         if (have_enc ? exr_encoding_update(ctx, part, &ci, &enc) : exr_encoding_initialize(ctx, part, &ci, &enc))
-            goto done;
+            break;
         have_enc = 1;
         const float *row = img->pixels + (size_t)y * (size_t)w * (size_t)nch;
         for (int c = 0; c < nch; c++) {
@@ -469,12 +503,34 @@ static int exr_encode(const Image *img, const ImageAttribute *attrs, int nattrs,
             ch->user_bytes_per_element = sizeof(float);
         }
         if (exr_encoding_choose_default_routines(ctx, part, &enc) || exr_encoding_run(ctx, part, &enc))
-            goto done;
+            break;
+        rc = 0;
     }
-    rc = 0;
-done:
     if (have_enc)
         exr_encoding_destroy(ctx, &enc);
+    return rc;
+}
+
+static int exr_encode(const Image *img, const ImageAttribute *attrs, int nattrs, Stream *s, const char *path)
+{
+    int nch = img->channels, w = img->width, h = img->height;
+    if (nch < 1 || nch > 1024 || w < 1 || h < 1)
+        return -1;
+    char (*names)[256] = malloc(256 * (size_t)nch);
+    int *src = malloc(sizeof(int) * (size_t)nch);
+    if (!names || !src) {
+        free(names);
+        free(src);
+        return -1;
+    }
+    names_of(img, attrs, nattrs, names);
+    exr_context_initializer_t init = exr_init(s);
+    init.zip_level = 4; /* as the hand-written codec had it: zlib's 6 took twice the time for 7 % less */
+    exr_context_t ctx = NULL;
+    int part = 0, rc = -1;
+    if (!exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init) &&
+        !exr_add_part(ctx, NULL, EXR_STORAGE_SCANLINE, &part) && !exr_header(ctx, part, img, names, attrs, nattrs, src))
+        rc = exr_encode_chunks(ctx, part, img, src);
     if (exr_finish(&ctx))
         rc = -1;
     free(src);

@@ -342,91 +342,117 @@ static void direction(double alpha_deg, double psi_deg, double d[3])
     d[2] = cos(a);
 }
 
-int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
-                    BowView *v)
+/* What bowview_measure works with: the grey pass and the probe, the output's size, the
+ * fitted camera, and what the rain seen directly shows so far. */
+typedef struct {
+    const RainGrey *g;
+    const BowAzimuth *az;
+    int ss, w, h;
+    double tail;        /* rain_noise_tail(g) */
+    double hfit[9];     /* the fitted camera (with v->fitted) .. */
+    double keep;        /* .. and its bound on a point's error, px² */
+    unsigned char pbin[BOWVIEW_BINS], sbin[BOWVIEW_BINS]; /* azimuths where each bow is seen */
+    double *extra;      /* the variance beyond the footprint of the rain seen directly */
+    size_t nextra;
+} Measure;
+
+/* The fit first: one point per probe pixel with rain seen directly, at the grey sub-pixel
+ * under its centre (its α, and ψ interpolated there). */
+static void measure_fit(Measure *m, BowView *v)
 {
-    unsigned char pbin[BOWVIEW_BINS] = { 0 }, sbin[BOWVIEW_BINS] = { 0 };
-    memset(v, 0, sizeof *v);
-    v->primary.deg = primary_deg;
-    v->secondary.deg = secondary_deg;
-    v->nearest_deg = INFINITY;
-    int w = g->w / ss, h = g->h / ss;
-    double tail = rain_noise_tail(g), hfit[9] = { 0 }, keep = 0;
+    const RainGrey *g = m->g;
+    const BowAzimuth *az = m->az;
     float psi;
-    /* The fit first: one point per probe pixel with rain seen directly, at the grey
-     * sub-pixel under its centre (its α, and ψ interpolated there). */
     FitPoint *pt = malloc(sizeof *pt * (size_t)az->w * az->h);
     int n = 0;
     for (int py = 0; pt && py < az->h; py++)
         for (int px = 0; px < az->w; px++) {
             int gx = (int)((px + 0.5) * g->w / az->w), gy = (int)((py + 0.5) * g->h / az->h);
             const RainSample *s = &g->at[(size_t)gy * g->w + gx];
-            if (!(s->s > 0) || seen_how(g, az, gx, gy, tail, &psi) != 2)
+            if (!(s->s > 0) || seen_how(g, az, gx, gy, m->tail, &psi) != 2)
                 continue;
             pt[n] = (FitPoint){ 2 * (gx + 0.5) / g->w - 1, 2 * (gy + 0.5) / g->h - 1, { 0, 0, 0 }, 1 };
             direction(s->alpha, psi, pt[n].d);
             n++;
         }
     if (pt && n >= FIT_MIN_POINTS)
-        fit_point(pt, n, w, h, v, hfit, &keep);
+        fit_point(pt, n, m->w, m->h, v, m->hfit, &m->keep);
     free(pt);
-    /* Then every sub-pixel: with a perspective camera found, rain far off it is not seen
-     * directly either (through rippled water or glass that left its angles smooth). The
-     * variance beyond the footprint of the rain seen directly, for its median. */
-    double *extra = malloc(sizeof *extra * ((size_t)g->w * g->h + 1));
-    size_t nextra = 0;
+}
+
+/* How lit sub-pixel (x, y) is seen (seen_how), its azimuth into *psi: with a perspective
+ * camera found, rain far off it is not seen directly either (through rippled water or
+ * glass that left its angles smooth). */
+static int measure_how(const Measure *m, const BowView *v, int x, int y, float *psi)
+{
+    const RainGrey *g = m->g;
+    const RainSample *s = &g->at[(size_t)y * g->w + x];
+    int how = seen_how(g, m->az, x, y, m->tail, psi);
+    if (how == 2 && v->fitted) {
+        FitPoint q = { 2 * (x + 0.5) / g->w - 1, 2 * (y + 0.5) / g->h - 1, { 0, 0, 0 }, 1 };
+        direction(s->alpha, *psi, q.d);
+        if (fit_err2(m->hfit, &q, m->w, m->h) > fmax(m->keep, SUB_OFF_PX * SUB_OFF_PX))
+            how = 1;
+    }
+    return how;
+}
+
+/* Sub-pixel (x, y), its rain seen directly at azimuth psi: its extra variance, the farthest
+ * and nearest α, and the bows' bins its footprint in α reaches. */
+static void measure_direct(Measure *m, BowView *v, int x, int y, float psi)
+{
+    const RainGrey *g = m->g;
+    const RainSample *s = &g->at[(size_t)y * g->w + x];
+    v->rain++;
+    double e = rain_extra_var(g, x, y);
+    if (m->extra && isfinite(e))
+        m->extra[m->nextra++] = e;
+    v->farthest_deg = fmax(v->farthest_deg, s->alpha);
+    if (s->alpha < v->nearest_deg) {
+        v->nearest_deg = s->alpha;
+        v->nearest_x = (x + 0.5) / m->ss;
+        v->nearest_y = (y + 0.5) / m->ss;
+    }
+    double gx, gy; /* the sub-pixel's footprint in α (rain.c) */
+    rain_footprint(g, x, y, &gx, &gy);
+    double tol = fmax(0.5, fmax(fabs(gx), fabs(gy)));
+    int bin = (int)(fmod(psi + 360.0, 360.0) / (360.0 / BOWVIEW_BINS)) % BOWVIEW_BINS;
+    if (fabs(s->alpha - v->primary.deg) <= tol)
+        m->pbin[bin] = 1;
+    if (fabs(s->alpha - v->secondary.deg) <= tol)
+        m->sbin[bin] = 1;
+}
+
+int bowview_measure(const RainGrey *g, const BowAzimuth *az, int ss, double primary_deg, double secondary_deg,
+                    BowView *v)
+{
+    Measure m = { .g = g, .az = az, .ss = ss, .w = g->w / ss, .h = g->h / ss, .tail = rain_noise_tail(g) };
+    memset(v, 0, sizeof *v);
+    v->primary.deg = primary_deg;
+    v->secondary.deg = secondary_deg;
+    v->nearest_deg = INFINITY;
+    measure_fit(&m, v);
+    /* Then every sub-pixel, counted by how it is seen; the variance beyond the footprint
+     * of the rain seen directly, for its median. */
+    m.extra = malloc(sizeof *m.extra * ((size_t)g->w * g->h + 1));
     for (int y = 0; y < g->h; y++)
         for (int x = 0; x < g->w; x++) {
-            const RainSample *s = &g->at[(size_t)y * g->w + x];
-            if (!(s->s > 0))
+            if (!(g->at[(size_t)y * g->w + x].s > 0))
                 continue;
             v->seen++;
-            int how = seen_how(g, az, x, y, tail, &psi);
-            if (how == 2 && v->fitted) {
-                FitPoint q = { 2 * (x + 0.5) / g->w - 1, 2 * (y + 0.5) / g->h - 1, { 0, 0, 0 }, 1 };
-                direction(s->alpha, psi, q.d);
-                if (fit_err2(hfit, &q, w, h) > fmax(keep, SUB_OFF_PX * SUB_OFF_PX))
-                    how = 1;
+            float psi;
+            switch (measure_how(&m, v, x, y, &psi)) {
+            case 3: v->unreadable++; break;
+            case 4: v->unknown++; break;
+            case 0: v->mirrored++; break;
+            case 1: v->mixed++; break;
+            default: measure_direct(&m, v, x, y, psi);
             }
-            if (how == 3) {
-                v->unreadable++;
-                continue;
-            }
-            if (how == 4) {
-                v->unknown++;
-                continue;
-            }
-            if (how == 0) {
-                v->mirrored++;
-                continue;
-            }
-            if (how == 1) {
-                v->mixed++;
-                continue;
-            }
-            v->rain++;
-            double e = rain_extra_var(g, x, y);
-            if (extra && isfinite(e))
-                extra[nextra++] = e;
-            v->farthest_deg = fmax(v->farthest_deg, s->alpha);
-            if (s->alpha < v->nearest_deg) {
-                v->nearest_deg = s->alpha;
-                v->nearest_x = (x + 0.5) / ss;
-                v->nearest_y = (y + 0.5) / ss;
-            }
-            double gx, gy; /* the sub-pixel's footprint in α (rain.c) */
-            rain_footprint(g, x, y, &gx, &gy);
-            double tol = fmax(0.5, fmax(fabs(gx), fabs(gy)));
-            int bin = (int)(fmod(psi + 360.0, 360.0) / (360.0 / BOWVIEW_BINS)) % BOWVIEW_BINS;
-            if (fabs(s->alpha - primary_deg) <= tol)
-                pbin[bin] = 1;
-            if (fabs(s->alpha - secondary_deg) <= tol)
-                sbin[bin] = 1;
         }
-    v->unsettled_deg2 = nextra ? median(extra, nextra) : 0;
-    free(extra);
-    circle_arcs(pbin, &v->primary);
-    circle_arcs(sbin, &v->secondary);
+    v->unsettled_deg2 = m.nextra ? median(m.extra, m.nextra) : 0;
+    free(m.extra);
+    circle_arcs(m.pbin, &v->primary);
+    circle_arcs(m.sbin, &v->secondary);
     return v->seen == 0 || (double)v->seen < BOWVIEW_FEW * g->w * g->h ? -1 : 0;
 }
 
@@ -488,29 +514,10 @@ void bowview_warn(const BowView *v, FILE *f)
             v->nearest_deg, v->farthest_deg, v->primary.deg, v->secondary.deg);
 }
 
-void bowview_print(const BowView *v, int w, int h, FILE *f)
+/* Where the antisolar point is, or why it is not located (most_indirect: most of the rain
+ * in view is not seen directly). */
+static void print_antisolar(const BowView *v, int w, int h, int most_indirect, FILE *f)
 {
-    fprintf(f, "compositor: bows: ");
-    int most_indirect = 2 * (v->mirrored + v->mixed) > v->seen;
-    if (20 * v->unreadable > v->seen)
-        fprintf(f, "%.0f %% of the rain in view gives the grey pass no angle a ray can have (the scene's own "
-                   "media or fog along the ray; those pixels are left out here); ",
-                100.0 * v->unreadable / v->seen);
-    if (20 * v->unknown > v->seen)
-        fprintf(f, "%.0f %% of the rain in view lies where the light probe has NaN values (POV-Ray's own "
-                   "numerical fault, as its media can give): how it is seen is not known there, and it is left "
-                   "out here; ",
-                100.0 * v->unknown / v->seen);
-    if (v->rain == 0 && v->unreadable + v->unknown > v->mirrored + v->mixed) {
-        fprintf(f, "the antisolar point is not located\n");
-        return;
-    }
-    if (v->rain == 0) {
-        fprintf(f, "no rain is seen directly: all the rain in view is seen %s (its bows stand where they show "
-                   "them); the antisolar point is not located%s\n",
-                indirect_where(v), v->mixed > v->mirrored ? ", or the rain is lit for an eye that is not the camera's" : "");
-        return;
-    }
     if (v->fitted) {
         const char *where = v->x_px >= 0 && v->x_px <= w && v->y_px >= 0 && v->y_px <= h ? "in the view"
                             : v->y_px > h ? "below the view" : v->y_px < 0 ? "above the view"
@@ -545,7 +552,11 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
                    "to 0.2 deg)",
                 v->nearest_deg, v->nearest_x, v->nearest_y, v->fit_rms_px);
     }
-    fprintf(f, "; ");
+}
+
+/* How much of each bow's circle is in view, and of which rain. */
+static void print_circles(const BowView *v, int most_indirect, FILE *f)
+{
     if (most_indirect && !v->fitted)
         fprintf(f, "of the rain seen directly: ");
     else if (!v->fitted && 20 * v->mixed > v->seen)
@@ -556,6 +567,34 @@ void bowview_print(const BowView *v, int w, int h, FILE *f)
     circle_text("primary", &v->primary, f);
     fprintf(f, ", ");
     circle_text("secondary", &v->secondary, f);
+}
+
+void bowview_print(const BowView *v, int w, int h, FILE *f)
+{
+    fprintf(f, "compositor: bows: ");
+    int most_indirect = 2 * (v->mirrored + v->mixed) > v->seen;
+    if (20 * v->unreadable > v->seen)
+        fprintf(f, "%.0f %% of the rain in view gives the grey pass no angle a ray can have (the scene's own "
+                   "media or fog along the ray; those pixels are left out here); ",
+                100.0 * v->unreadable / v->seen);
+    if (20 * v->unknown > v->seen)
+        fprintf(f, "%.0f %% of the rain in view lies where the light probe has NaN values (POV-Ray's own "
+                   "numerical fault, as its media can give): how it is seen is not known there, and it is left "
+                   "out here; ",
+                100.0 * v->unknown / v->seen);
+    if (v->rain == 0 && v->unreadable + v->unknown > v->mirrored + v->mixed) {
+        fprintf(f, "the antisolar point is not located\n");
+        return;
+    }
+    if (v->rain == 0) {
+        fprintf(f, "no rain is seen directly: all the rain in view is seen %s (its bows stand where they show "
+                   "them); the antisolar point is not located%s\n",
+                indirect_where(v), v->mixed > v->mirrored ? ", or the rain is lit for an eye that is not the camera's" : "");
+        return;
+    }
+    print_antisolar(v, w, h, most_indirect, f);
+    fprintf(f, "; ");
+    print_circles(v, most_indirect, f);
     fprintf(f, " (azimuth counter-clockwise from the right, 90 the top, facing away from the sun)\n");
 }
 

@@ -67,6 +67,56 @@ int phase_integrate(PhaseSet *ps)
     return 0;
 }
 
+/* Where droplet.csv's rows are while its rows are read: band k, bin bin of it. */
+typedef struct {
+    PhaseSet *ps;
+    const BandSet *b;
+    int k, bin, cap;
+} PhaseRows;
+
+/* One row: λ, p and its θ bin (deg). NULL, or why the row cannot be taken. */
+static const char *phase_row(PhaseRows *r, double lam, double p, double th_lo, double th_hi)
+{
+    PhaseSet *ps = r->ps;
+    const BandSet *b = r->b;
+    if (r->k < b->count && fabs(lam - b->lambda_nm[r->k]) > 1e-6 && r->bin > 0) {
+        if (r->k == 0 && !(ps->p = realloc(ps->p, sizeof(double) * (size_t)ps->nbins * b->count)))
+            return "out of memory";
+        if (r->k > 0 && r->bin != ps->nbins)
+            return "a band has fewer bins than the first";
+        r->k++;
+        r->bin = 0;
+    }
+    double a_lo = 180.0 - th_hi, a_hi = 180.0 - th_lo;
+    if (r->k >= b->count || fabs(lam - b->lambda_nm[r->k]) > 1e-6)
+        return "its bands are not those of bands.csv, in order";
+    if (!(p >= 0) || !(a_hi > a_lo) || (r->bin == 0 && fabs(a_lo) > 1e-9) ||
+        (r->bin > 0 && r->k == 0 && fabs(a_lo - ps->edge[r->bin]) > 1e-9))
+        return "bins do not run from 180 to 0 deg without gaps, or p < 0";
+    int rc = add_row(ps, r->k, r->bin, a_lo, a_hi, p, &r->cap);
+    r->bin++;
+    if (rc == -1)
+        return "out of memory";
+    if (rc == -2)
+        return "bands have different bins (the compositor needs one layout)";
+    return NULL;
+}
+
+/* After the last row: every band there, with every bin; then the running integrals. NULL,
+ * or why not. */
+static const char *phase_rows_end(PhaseRows *r)
+{
+    PhaseSet *ps = r->ps;
+    const BandSet *b = r->b;
+    if (r->k != b->count - 1 || r->bin != ps->nbins || ps->nbins == 0 || fabs(ps->edge[ps->nbins] - 180.0) > 1e-9)
+        return "fewer bands or bins than bands.csv needs (0..180 deg in every band)";
+    if (b->count == 1 && !(ps->p = realloc(ps->p, sizeof(double) * (size_t)ps->nbins)))
+        return "out of memory";
+    if (phase_integrate(ps) != 0)
+        return "out of memory";
+    return NULL;
+}
+
 int phase_parse_column(const char *text, const BandSet *b, const char *column, PhaseSet *ps, char *err,
                        size_t errlen)
 {
@@ -80,9 +130,10 @@ int phase_parse_column(const char *text, const BandSet *b, const char *column, P
         return fail_at_line(err, errlen, "droplet.csv", 1, why);
     }
     ps->nbands = b->count;
-    int k = 0, bin = 0, cap = 0, lineno = 1, rc = 0;
-    const char *line = text + len;
-    for (; *line && !rc; line += len) {
+    PhaseRows rows = { ps, b, 0, 0, 0 };
+    int lineno = 1;
+    const char *why = NULL;
+    for (const char *line = text + len; *line && !why; line += len) {
         line += strspn(line, "\r\n");
         lineno++;
         len = strcspn(line, "\r\n");
@@ -90,49 +141,17 @@ int phase_parse_column(const char *text, const BandSet *b, const char *column, P
             continue;
         double lam, p, th_lo, th_hi;
         if (csv_field_value(line, len, cl, &lam) || csv_field_value(line, len, cp, &p) ||
-            csv_field_value(line, len, clo, &th_lo) || csv_field_value(line, len, chi, &th_hi)) {
-            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "a field is missing or not a number");
-            break;
-        }
-        if (k < b->count && fabs(lam - b->lambda_nm[k]) > 1e-6 && bin > 0) {
-            if (k == 0 && !(ps->p = realloc(ps->p, sizeof(double) * (size_t)ps->nbins * b->count))) {
-                rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
-                break;
-            }
-            if (k > 0 && bin != ps->nbins) {
-                rc = fail_at_line(err, errlen, "droplet.csv", lineno, "a band has fewer bins than the first");
-                break;
-            }
-            k++;
-            bin = 0;
-        }
-        double a_lo = 180.0 - th_hi, a_hi = 180.0 - th_lo;
-        if (k >= b->count || fabs(lam - b->lambda_nm[k]) > 1e-6) {
-            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "its bands are not those of bands.csv, in order");
-            break;
-        }
-        if (!(p >= 0) || !(a_hi > a_lo) || (bin == 0 && fabs(a_lo) > 1e-9) ||
-            (bin > 0 && k == 0 && fabs(a_lo - ps->edge[bin]) > 1e-9)) {
-            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "bins do not run from 180 to 0 deg without gaps, or p < 0");
-            break;
-        }
-        int r = add_row(ps, k, bin, a_lo, a_hi, p, &cap);
-        if (r == -1)
-            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
-        else if (r == -2)
-            rc = fail_at_line(err, errlen, "droplet.csv", lineno, "bands have different bins (the compositor needs one layout)");
-        bin++;
+            csv_field_value(line, len, clo, &th_lo) || csv_field_value(line, len, chi, &th_hi))
+            why = "a field is missing or not a number";
+        else
+            why = phase_row(&rows, lam, p, th_lo, th_hi);
     }
-    if (!rc && (k != b->count - 1 || bin != ps->nbins || ps->nbins == 0 ||
-                fabs(ps->edge[ps->nbins] - 180.0) > 1e-9))
-        rc = fail_at_line(err, errlen, "droplet.csv", lineno, "fewer bands or bins than bands.csv needs (0..180 deg in every band)");
-    if (!rc && b->count == 1 && !(ps->p = realloc(ps->p, sizeof(double) * (size_t)ps->nbins)))
-        rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
-    if (!rc && phase_integrate(ps) != 0)
-        rc = fail_at_line(err, errlen, "droplet.csv", lineno, "out of memory");
-    if (rc)
-        phase_free(ps);
-    return rc;
+    if (!why)
+        why = phase_rows_end(&rows);
+    if (!why)
+        return 0;
+    phase_free(ps);
+    return fail_at_line(err, errlen, "droplet.csv", lineno, why);
 }
 
 int phase_parse(const char *text, const BandSet *b, PhaseSet *ps, char *err, size_t errlen)

@@ -407,6 +407,58 @@ static int sample_phase(const RainPhase *ph, const RainSample *s, int pol, doubl
     return at_phi;
 }
 
+/* The box of α sub-pixel i (at x, y of a w x h pass) averages p over, from wa to wb
+ * about its mean: its footprint (rain_footprint), a point, or a df3 voxel; where it mixes
+ * angles (returns 1), as wide as the measured spread. */
+static int grey_box(const RainSample *sub, size_t i, size_t x, size_t y, size_t w, size_t h, double tail,
+                    const Compose *cp, int footprint, RainStats *st, double *wa, double *wb)
+{
+    double gx, gy, extra;
+    int mixed = mixed_at(sub, i, x, y, w, h, tail, &extra, &gx, &gy);
+    *wa = gx, *wb = gy;
+    if (mixed) {
+        /* Several angles in one pixel (rain seen directly and reflected, say): a box
+         * as wide as the measured spread, instead of the footprint's. */
+        st->mixed_pixels++;
+        *wa = fmin(sqrt(12.0 * sub[i].var), 180.0);
+        *wb = 0.0;
+        st->max_spread_deg = fmax(st->max_spread_deg, *wa);
+    } else if (footprint == RAIN_POINT) {
+        *wa = *wb = 0.0;
+    } else if (footprint == RAIN_DF3) {
+        *wa = cp->voxel_deg;
+        *wb = 0.0;
+    }
+    return mixed;
+}
+
+/* Sub-pixel (x, y)'s light in every band, s its decoded sample and p the phase function
+ * there per band. Returns its luminance (Y). */
+static double grey_bands(RainCanvas *c, const Compose *cp, const RainSample *s, size_t x, size_t y, const double *p)
+{
+    double lum = 0.0;
+    for (int k = 0; k < c->nbands; k++) {
+        double v = cp->grey_scale[k] * p[k] * s->s;
+        add(c, x, y, k, v);
+        lum += fabs(v * c->sun[k] * c->xyz_w[k][1]);
+    }
+    return lum;
+}
+
+/* Its polarization onto the Stokes canvas: p_s the phase function of the light polarized
+ * along the bow, dir the bow's direction there (cos 2t, sin 2t), or NULL: not known, the
+ * light counted as unpolarized. */
+static void grey_stokes(RainCanvas *c, const Compose *cp, RainStats *st, const RainSample *s, size_t x, size_t y,
+                        const double *p, const double *p_s, const double *dir)
+{
+    for (int k = 0; k < c->nbands; k++) {
+        double l = cp->grey_scale[k] * s->s;
+        unoriented(st, c, k, l * p[k], dir != NULL, k == 0);
+        if (dir) /* I_s − I_p = (2 p_s/2 − p) of the light */
+            add_stokes(c, x, y, k, l * (p_s[k] - p[k]), dir[0], dir[1]);
+    }
+}
+
 int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const RainPhase *ph, int footprint,
                   RainStats *st)
 {
@@ -425,45 +477,20 @@ int rain_add_grey(RainCanvas *c, const RainGrey *g, const Compose *cp, const Rai
             if (!(sub[i].s > 0))
                 continue;
             st->rain_pixels++;
-            double gx, gy, extra;
-            int mixed = mixed_at(sub, i, x, y, w, h, tail, &extra, &gx, &gy);
-            double wa = gx, wb = gy;
-            if (mixed) {
-                /* Several angles in one pixel (rain seen directly and reflected, say): a box
-                 * as wide as the measured spread, instead of the footprint's. */
-                st->mixed_pixels++;
-                wa = fmin(sqrt(12.0 * sub[i].var), 180.0);
-                wb = 0.0;
-                st->max_spread_deg = fmax(st->max_spread_deg, wa);
-            } else if (footprint == RAIN_POINT) {
-                wa = wb = 0.0;
-            } else if (footprint == RAIN_DF3) {
-                wa = cp->voxel_deg;
-                wb = 0.0;
-            }
+            double wa, wb;
+            int mixed = grey_box(sub, i, x, y, w, h, tail, cp, footprint, st, &wa, &wb);
             /* A pixel mixing angles mixes directions too: its polarization is not known. */
-            double c2, s2;
-            int oriented = pol && !mixed && rain_orientation(g, (int)x, (int)y, &c2, &s2) == 0;
+            double dir[2];
+            int oriented = pol && !mixed && rain_orientation(g, (int)x, (int)y, &dir[0], &dir[1]) == 0;
             int at_phi = sample_phase(ph, &sub[i], oriented, wa, wb, tmp, p, p_s);
-            double lum = 0.0;
-            for (int k = 0; k < c->nbands; k++) {
-                double v = cp->grey_scale[k] * p[k] * sub[i].s;
-                add(c, x, y, k, v);
-                lum += fabs(v * c->sun[k] * c->xyz_w[k][1]);
-            }
+            double lum = grey_bands(c, cp, &sub[i], x, y, p);
             if (ph->phi) {
                 st->phi_light += lum;
                 st->phi_unknown_light += at_phi ? 0.0 : lum;
                 st->phi_unknown_pixels += !at_phi;
             }
-            if (!pol)
-                continue;
-            for (int k = 0; k < c->nbands; k++) {
-                double l = cp->grey_scale[k] * sub[i].s;
-                unoriented(st, c, k, l * p[k], oriented, k == 0);
-                if (oriented) /* I_s − I_p = (2 p_s/2 − p) of the light */
-                    add_stokes(c, x, y, k, l * (p_s[k] - p[k]), c2, s2);
-            }
+            if (pol)
+                grey_stokes(c, cp, st, &sub[i], x, y, p, p_s, oriented ? dir : NULL);
         }
     free(p);
     return 0;
