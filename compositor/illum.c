@@ -30,7 +30,7 @@ static int illuminant_check(const CieTable *t, const BandSet *bands)
 }
 
 /* --illuminant sun: the direct sun's spectrum at --sun-elevation through --atmosphere's
- * air (common/sunlight.c, the model tablegen's Iris_Sunlight_Rgb comes from), and its
+ * air (common/sunlight.c, the model tablegen's Iris__Sunlight_Rgb comes from), and its
  * luminance relative to the sun above the air, which scales --sun. */
 static int direct_sun(const CompositorOptions *o, const CieTable *cmf, const BandSet *bands, CieTable *illum,
                       Colour *col, char *err, size_t errlen)

@@ -74,6 +74,13 @@ check_block() {
     check "$1 ($(diff "$5" "$TMP/block.have" | grep -c '^[<>]') lines differ; fix: paste its output)" cmp -s "$5" "$TMP/block.have"
 }
 
+# within A B TOL: A and B are numbers and |A - B| <= TOL; within_rel: |A - B| <= TOL |B|
+within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d <= t && d >= -t) }'; }
+within_rel() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (b < 0) b = -b; exit !(a != "" && b != "" && d <= t * b && d >= -t * b) }'; }
+export -f within within_rel # for checks run in bash -c
+# images_within A B [IDIFF OPTIONS]: idiff finds images A and B alike within the options'
+# tolerances (a warning is within them; only a failure is not)
+images_within() { local a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2>&1; [ $? -le 1 ]; }
 # to_render REPORT: how many POV-Ray passes a render had to render, from the plan it
 # wrote (REPORT=FILE: iris --report); nothing when it wrote none.
 to_render() { jq -er '.to_render' "$1" 2>/dev/null; }

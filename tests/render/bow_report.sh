@@ -14,18 +14,17 @@ scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out"
 TABLES=${TABLES:-$ROOT/build/tables}
 val() { awk -F= -v k="$1" '$1 == k { print $2 }' "$2"; }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d <= t && d >= -t) }'; }
 if AA=0 "$ROOT/tests/lib/render.sh" "$ROOT/tests/scenes/rainbow.pov" 160 120 >"$TMP/r.log" 2>&1; then
     w=$(ls -d "$BANDS"/rainbow-*/160x120-fast-*)
     b=$w/bows.txt
     check "the render says where the bows fall" grep -q '^compositor: bows: the antisolar point is at pixel ([0-9]*, [0-9]*), in the view; primary' "$TMP/r.log"
     read -r x y p s < <("$BIN/bowcheck" --bows "$w/iris_view.txt" "$w/rain.exr:10" "$(val primary_deg "$b")" "$(val secondary_deg "$b")")
     check "the antisolar point at ($(val antisolar_x "$b"), $(val antisolar_y "$b")), the camera's at ($x, $y), within 0.25 px (fit error $(val fit_rms_px "$b") px)" \
-        bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.25 && near '$(val antisolar_y "$b")' '$y' 0.25"
+        bash -c "within '$(val antisolar_x "$b")' '$x' 0.25 && within '$(val antisolar_y "$b")' '$y' 0.25"
     check "the primary ($(val primary_deg "$b") deg): $(val primary_in_view "$b") of its circle in view, the camera model's $p (within 0.03)" \
-        near "$(val primary_in_view "$b")" "$p" 0.03
+        within "$(val primary_in_view "$b")" "$p" 0.03
     check "the secondary ($(val secondary_deg "$b") deg): $(val secondary_in_view "$b") of its circle in view, the camera model's $s (within 0.03)" \
-        near "$(val secondary_in_view "$b")" "$s" 0.03
+        within "$(val secondary_in_view "$b")" "$s" 0.03
     check "the bows are partly in view (shares between 0.1 and 0.9)" \
         awk -v p="$p" -v s="$s" 'BEGIN { exit !(p > 0.1 && p < 0.9 && s > 0.1 && s < 0.9) }'
 else
@@ -54,7 +53,7 @@ if [ -n "${w:-}" ] && [ -s "$w/composite.rec" ]; then
             awk -v u="$(val rain_unknown_subpixels "$TMP/nan.bows")" -v n="$(val rain_seen_subpixels "$TMP/nan.bows")" -v m="$(val rain_mirrored_subpixels "$TMP/nan.bows")" -v m0="$(val rain_mirrored_subpixels "$b")" \
             'BEGIN { exit !(u != "" && u > n / 3 && m <= m0) }'
         check "NaN in half the light probe: the report says so, and the antisolar point is still located from the other half ($(val antisolar_x "$TMP/nan.bows"), $(val antisolar_y "$TMP/nan.bows")), within 0.25 px of where it is without ($(val antisolar_x "$b"), $(val antisolar_y "$b"))" \
-            bash -c "$(declare -f near); grep -q '^compositor: bows: [0-9]* % of the rain in view lies where the light probe has NaN values' '$TMP/nan.log' && near '$(val antisolar_x "$TMP/nan.bows")' '$(val antisolar_x "$b")' 0.25 && near '$(val antisolar_y "$TMP/nan.bows")' '$(val antisolar_y "$b")' 0.25"
+            bash -c "grep -q '^compositor: bows: [0-9]* % of the rain in view lies where the light probe has NaN values' '$TMP/nan.log' && within '$(val antisolar_x "$TMP/nan.bows")' '$(val antisolar_x "$b")' 0.25 && within '$(val antisolar_y "$TMP/nan.bows")' '$(val antisolar_y "$b")' 0.25"
     else
         not_ok "the compositor runs on a light probe with NaN ($(tail -1 "$TMP/nan.log"))"
     fi
@@ -103,8 +102,8 @@ if AA=0 "$ROOT/tests/lib/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/f.log" 2>&1;
     b=$(ls -d "$BANDS"/fisheye-*/96x96-fast-*)/bows.txt
     check "a fisheye: no antisolar point made up (fitted=$(val fitted "$b"), fit error $(val fit_rms_px "$b") px)" test "$(val fitted "$b")" = 0
     check "a fisheye: the rain pixel nearest the antisolar point sees it $(val nearest_deg "$b") deg away (< 2), at ($(val nearest_x "$b"), $(val nearest_y "$b")), the image's centre" \
-        bash -c "$(declare -f near); near '$(val nearest_deg "$b")' 1 1 && near '$(val nearest_x "$b")' 48 2 && near '$(val nearest_y "$b")' 48 2"
-    check "a fisheye: the whole primary in view ($(val primary_in_view "$b"))" near "$(val primary_in_view "$b")" 1 0.001
+        bash -c "within '$(val nearest_deg "$b")' 1 1 && within '$(val nearest_x "$b")' 48 2 && within '$(val nearest_y "$b")' 48 2"
+    check "a fisheye: the whole primary in view ($(val primary_in_view "$b"))" within "$(val primary_in_view "$b")" 1 0.001
     check "a fisheye: the report says it" grep -q '^compositor: bows: the antisolar point is [0-9.]* deg from the rain pixel .* (not located: the rain.s angles fit no perspective camera' "$TMP/f.log"
 else
     not_ok "a fisheye renders ($(tail -1 "$TMP/f.log"))"
@@ -117,7 +116,7 @@ if AA=0 "$ROOT/tests/lib/render.sh" "$TMP/fisheye.pov" 96 96 >"$TMP/s.log" 2>&1;
     check "Iris_Bow_Shell: no rain nearer the antisolar point than 8 deg inside the primary, where its fade ends ($(val nearest_deg "$b") deg, primary $lo deg at the shortest band)" \
         awk -v n="$(val nearest_deg "$b")" -v lo="$lo" 'BEGIN { exit !(n != "" && n > lo - 8 - 1.5 && n < lo - 8 + 1.5) }'
     check "Iris_Bow_Shell: both bows whole in view ($(val primary_in_view "$b"), $(val secondary_in_view "$b"))" \
-        bash -c "$(declare -f near); near '$(val primary_in_view "$b")' 1 0.001 && near '$(val secondary_in_view "$b")' 1 0.001"
+        bash -c "within '$(val primary_in_view "$b")' 1 0.001 && within '$(val secondary_in_view "$b")' 1 0.001"
 else
     not_ok "a fisheye with Iris_Bow_Shell renders ($(tail -1 "$TMP/s.log"))"
 fi
@@ -162,11 +161,11 @@ for cam in 0 1 2 3 5; do
                 test -n "$line" -a "$said" = "render: $line"
         fi
         check "camera $cam: Iris_Bow_Where's antisolar point ($x, $y) where the render locates it ($(val antisolar_x "$b"), $(val antisolar_y "$b")), within 0.5 px" \
-            bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.5 && near '$(val antisolar_y "$b")' '$y' 0.5"
+            bash -c "within '$(val antisolar_x "$b")' '$x' 0.5 && within '$(val antisolar_y "$b")' '$y' 0.5"
         check "camera $cam: Iris_Bow_Where's primary $pp % of its circle in view, the render's $(val primary_in_view "$b") (within 0.03)" \
-            near "$(val primary_in_view "$b")" "$(awk -v p="$pp" 'BEGIN { if (p != "") print p / 100 }')" 0.03
+            within "$(val primary_in_view "$b")" "$(awk -v p="$pp" 'BEGIN { if (p != "") print p / 100 }')" 0.03
         check "camera $cam: Iris_Bow_Where's secondary $ps % of its circle in view, the render's $(val secondary_in_view "$b") (within 0.03)" \
-            near "$(val secondary_in_view "$b")" "$(awk -v p="$ps" 'BEGIN { if (p != "") print p / 100 }')" 0.03
+            within "$(val secondary_in_view "$b")" "$(awk -v p="$ps" 'BEGIN { if (p != "") print p / 100 }')" 0.03
         if [ "$cam" = 5 ]; then
             # Looking straight down no bow's top can be in view: the primary passes through
             # the view's centre, the antisolar point its radius below it (towards the
@@ -174,7 +173,7 @@ for cam in 0 1 2 3 5; do
             sy=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*where-test: sun [-0-9.]* \([-0-9.]*\) .*/\1/p' | head -1)
             want=$(awk -v p="$(val primary_deg "$b")" 'BEGIN { printf "%.2f", 60 + 80 * sin(p * atan2(0, -1) / 180) / cos(p * atan2(0, -1) / 180) }')
             check "camera 5 (straight down): Iris_Bow_Sun's sun above the horizon (y $sy), the primary through the view's centre (antisolar point at y $(val antisolar_y "$b"), $want wanted, within 1 px)" \
-                bash -c "$(declare -f near); near '$(val antisolar_y "$b")' '$want' 1 && near '$(val antisolar_x "$b")' 80 1 && awk -v sy='$sy' 'BEGIN { exit !(sy > 0) }'"
+                bash -c "within '$(val antisolar_y "$b")' '$want' 1 && within '$(val antisolar_x "$b")' 80 1 && awk -v sy='$sy' 'BEGIN { exit !(sy > 0) }'"
         fi
         if [ "$cam" = 0 ] || [ "$cam" = 3 ]; then
             sy=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*where-test: sun [-0-9.]* \([-0-9.]*\) .*/\1/p' | head -1)
@@ -254,7 +253,7 @@ if w=$(AA=0 render_dir "$TMP/m1.log" "$TMP/mirror.pov" 160 120); then
     px=$(tr -d '\n' <"$w/pass_scene.log" | sed -n 's/.*Iris_Bow_Where: .*pixel (\([-0-9.]*\), \([-0-9.]*\)).*/\1 \2/p' | head -1)
     read -r x y <<<"$px"
     check "a mirror across 85 % of the view: the antisolar point located from the rain seen directly ($(val antisolar_x "$b"), $(val antisolar_y "$b")) where Iris_Bow_Where puts it ($x, $y), within 0.5 px" \
-        bash -c "$(declare -f near); near '$(val antisolar_x "$b")' '$x' 0.5 && near '$(val antisolar_y "$b")' '$y' 0.5"
+        bash -c "within '$(val antisolar_x "$b")' '$x' 0.5 && within '$(val antisolar_y "$b")' '$y' 0.5"
 else
     not_ok "a mirror across 85 % of the view renders ($(tail -1 "$TMP/m1.log"))"
 fi
@@ -302,7 +301,7 @@ if AA=0 "$ROOT/tests/lib/render.sh" "$TMP/narrow.pov" 80 60 >"$TMP/n.log" 2>&1; 
     check "a lens too narrow for the bows: a warning that no bow is in view" \
         grep -q '^compositor: warning: no bow is in view: the lit rain seen directly lies [0-9.]* to [0-9.]* deg' "$TMP/n.log"
     check "its lit rain from $(val nearest_deg "$b") deg (the view's centre: < 1) to $(val farthest_deg "$b") deg (its corner: $corner, within 0.5)" \
-        bash -c "$(declare -f near); near '$(val nearest_deg "$b")' 0 1 && near '$(val farthest_deg "$b")' '$corner' 0.5"
+        bash -c "within '$(val nearest_deg "$b")' 0 1 && within '$(val farthest_deg "$b")' '$corner' 0.5"
     check "the classic scene, its bows in view, has no such warning" bash -c "! grep -q 'no bow is in view' '$TMP/r.log'"
 else
     not_ok "a narrow lens renders ($(tail -1 "$TMP/n.log"))"

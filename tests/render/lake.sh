@@ -21,7 +21,6 @@ calib() { # HEIGHT C OUT
     AA=0 DECLARES="Declare=Eye_Height=$1 Declare=Calib=$2" "$ROOT/tests/lib/render_plain.sh" "$SCENE" $S $S "$3" >/dev/null 2>&1
 }
 profile() { "$BIN/bowcheck" --alpha-profile "$@" | awk -F, 'NR > 1 { print $1, $2 }'; }
-within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a > 30 && d < t && d > -t) }'; }
 
 # The bow in the water: its outer edge, against the angle of the ray the water reflects,
 # where the table has it.

@@ -40,7 +40,6 @@ render() {
 }
 # field TEXT KEY: the number after KEY in polcheck's output
 field() { echo "$1" | awk -v k="$2" '{ for (i = 1; i < NF; i++) if ($i == k) print $(i + 1) }'; }
-within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = (a - b) / b; exit !(d < t && d > -t) }'; }
 
 # 1. The upright camera.
 ok=1
@@ -60,7 +59,7 @@ if [ $ok = 1 ]; then
             { [ "$1" = top ] && [ $psi = 0 ]; } || { [ "$1" != top ] && [ $psi = 90 ]; } && sign=+
             want=$(awk -v d="$dop" -v s="$sign" 'BEGIN { printf "%.5f", s == "+" ? (1 + d) / 2 : (1 - d) / 2 }')
             check "upright camera, primary's $1 through the filter at $psi deg: x $ratio of its light, (1 $sign DoP) / 2 = $want (DoP $dop; within 3 %)" \
-                within "$ratio" "$want" 0.03
+                within_rel "$ratio" "$want" 0.03
         done
         check "upright camera, primary's $1: every pixel's angle of polarization along the bow (worst $chi deg < 2)" \
             awk -v c="$chi" 'BEGIN { exit !(c < 2) }'

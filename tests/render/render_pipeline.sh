@@ -7,8 +7,6 @@
 scratch
 export TABLES=${TABLES:-$ROOT/build/tables} BIN BANDS="$TMP/bands" OUT="$TMP/out"
 render() { "$ROOT/tests/lib/render.sh" "$@" >"$TMP/render.log" 2>&1; }
-# within A B IDIFF-OPTIONS: idiff passes (exit 0) or only warns (exit 1) at these thresholds.
-within() { a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2>&1; [ $? -le 1 ]; }
 # pass_of WORK K: "image:channel" of band K, from the render's own bands.txt.
 pass_of() { sed -n "$(($2 + 1))p" "$1/bands.txt"; }
 nb=$(csv_rows "$TABLES/bands.csv")
@@ -108,7 +106,7 @@ if AA=0 MODE=bands PACK=3 render "$ROOT/tests/scenes/rainbow.pov" 80 60 && AA=0 
     }
     if gather "$p3" "$TMP/p3.exr" && gather "$p1" "$TMP/p1.exr"; then
         n=$(oiiotool "$TMP/p3.exr" --printinfo 2>/dev/null | grep -o '[0-9]* channel' | cut -d' ' -f1)
-        agree() { [ "$n" = "$nb" ] && within "$TMP/p3.exr" "$TMP/p1.exr" -fail 4.9e-4; }
+        agree() { [ "$n" = "$nb" ] && images_within "$TMP/p3.exr" "$TMP/p1.exr" -fail 4.9e-4; }
         check "packed and unpacked renders agree in all $nb bands (idiff of $n-channel images, -fail 4.9e-4)" agree
     else
         not_ok "packed and unpacked bands gathered into one image each"
@@ -133,8 +131,8 @@ for ref in "$ROOT"/tests/ref/*.exr; do
     size=${name##*_}
     own=$("$BIN/iris" --make-tables "$(scene_path "$scene")" 15 "$ROOT/build" 2>/dev/null) # sidecar scenes
     if TABLES=${own:-$TABLES} AA=0 render "$(scene_path "$scene")" "${size%x*}" "${size#*x}"; then
-        if within "$ref" "$OUT/$scene.exr" -fail 0.01 -failpercent 0.5 &&
-            within "$ref" "$OUT/$scene.exr" -fail 0.002 -failpercent 5; then
+        if images_within "$ref" "$OUT/$scene.exr" -fail 0.01 -failpercent 0.5 &&
+            images_within "$ref" "$OUT/$scene.exr" -fail 0.002 -failpercent 5; then
             ok "$scene at $size matches tests/ref/$name.exr (idiff)"
         else
             not_ok "$scene at $size matches tests/ref/$name.exr: $(idiff "$ref" "$OUT/$scene.exr" | grep -E 'Max error|over' | tr '\n' ' ')"

@@ -61,7 +61,6 @@ render() { # NAME DECLARES OUT_NAME: make render's pipeline on the wrapper; its 
     AA=0 DECLARES="$2" NAME=$3 "$ROOT/tests/lib/render.sh" "$TMP/$1/rain_$1.pov" $W $H >"$TMP/$3.log" 2>&1
 }
 pass_dir() { AA=0 DECLARES="$2" band_dir "$TMP/$1/rain_$1.pov" $W $H; }
-within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && d < t && d > -t) }'; }
 
 for entry in "${scenes[@]}"; do
     IFS='|' read -r name file eye look sun colour size wh above <<<"$entry"

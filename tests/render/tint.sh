@@ -13,7 +13,6 @@
 scratch
 export BIN BANDS="$TMP/bands" OUT="$TMP/out" AA=0 TONEMAP=clip
 val() { awk -F= -v k="$1" '$1 == k { print $2 }' "$2"; }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d <= t && d >= -t) }'; }
 cat >"$TMP/tint.pov" <<'POV'
 #version 3.7;
 global_settings { assumed_gamma 1 }
@@ -65,11 +64,11 @@ if render clear "" && render fog "Declare=Fog=1" && plain p0 "Declare=Probe=2" &
     bc=$(RAIN_ONLY=1 DECLARES="Declare=No_Rain=0" band_dir "$TMP/tint.pov" 96 72)/bows.txt
     bf=$(RAIN_ONLY=1 DECLARES="Declare=No_Rain=0 Declare=Fog=1" band_dir "$TMP/tint.pov" 96 72)/bows.txt
     check "through the fog the rain's angle at the view's centre, nearest the antisolar point, $(val nearest_deg "$bf") deg: the clear scene's $(val nearest_deg "$bc"), within 0.05 deg" \
-        near "$(val nearest_deg "$bf")" "$(val nearest_deg "$bc")" 0.05
+        within "$(val nearest_deg "$bf")" "$(val nearest_deg "$bc")" 0.05
     check "through the fog the antisolar point, 40 px below the view, where the clear scene has it: ($(val antisolar_x "$bf"), $(val antisolar_y "$bf")) against ($(val antisolar_x "$bc"), $(val antisolar_y "$bc")), within 1 px" \
-        bash -c "$(declare -f near); near '$(val antisolar_x "$bf")' '$(val antisolar_x "$bc")' 1 && near '$(val antisolar_y "$bf")' '$(val antisolar_y "$bc")' 1"
+        bash -c "within '$(val antisolar_x "$bf")' '$(val antisolar_x "$bc")' 1 && within '$(val antisolar_y "$bf")' '$(val antisolar_y "$bc")' 1"
     check "through the fog the primary's and secondary's shares of their circles in view ($(val primary_in_view "$bf"), $(val secondary_in_view "$bf")) the clear scene's ($(val primary_in_view "$bc"), $(val secondary_in_view "$bc")), within 0.03" \
-        bash -c "$(declare -f near); near '$(val primary_in_view "$bf")' '$(val primary_in_view "$bc")' 0.03 && near '$(val secondary_in_view "$bf")' '$(val secondary_in_view "$bc")' 0.03"
+        bash -c "within '$(val primary_in_view "$bf")' '$(val primary_in_view "$bc")' 0.03 && within '$(val secondary_in_view "$bf")' '$(val secondary_in_view "$bc")' 0.03"
     c=$(chan_sums "$OUT/clear.exr") g=$(chan_sums "$OUT/fog.exr")
     check "MODE=fast: the rain's light through the fog per channel ($g) the clear scene's ($c) times the media's tint ($f), within 2 %" times "$g" "$c" "$f"
     # MODE=bands: each band's light (--rain-out, before the tint colours it in RGB, where
