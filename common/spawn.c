@@ -38,7 +38,7 @@ static void child(char *const argv[], const spawn_opts *o)
     else
         execv(argv[0], argv);
     if (o->say_exec_error)
-        dprintf(2, "cannot run %s: %s\n", argv[0], strerror(errno));
+        dprintf(2, "%s%scannot run %s: %s\n", o->who ? o->who : "", o->who ? ": " : "", argv[0], strerror(errno));
     _exit(127);
 }
 

@@ -17,7 +17,8 @@ typedef struct {
     int in_null;          /* stdin from /dev/null */
     int death_signal;     /* sent to the child when the parent dies (0: none) */
     int search;           /* find argv[0] on PATH (execvp), else argv[0] is a path */
-    int say_exec_error;   /* when exec fails, "cannot run ARGV0: REASON" on the child's stderr */
+    int say_exec_error;   /* when exec fails, "cannot run ARGV0: REASON" on the child's stderr, */
+    const char *who;      /* after "WHO: " when this is not NULL */
     void (*before_exec)(void *arg); /* run in the child just before exec, or NULL */
     void *arg;
 } spawn_opts;

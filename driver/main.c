@@ -27,6 +27,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cjson/cJSON.h>
+
 #include "setup.h"
 #include "args.h"
 #include "cache.h"
@@ -332,19 +334,30 @@ static int render_plan(plan *p)
     return p->movie ? movie(p) : 0;
 }
 
-/* --report=FILE: the plan as --plan-json prints it, written whole or not at all. */
-static void write_report(const plan *p, const char *file)
+/* --report=FILE: the plan as --plan-json prints it, written whole or not at all as the
+ * render starts (FINISHED 0), and again with its "result" when it has finished: its exit
+ * status and how many frames it composited (the rest were up to date; null for a farm,
+ * whose nodes composite). A render that stops on an error leaves the first. */
+static void write_report(const plan *p, const char *file, int finished, int rc)
 {
-    char *json = NULL;
-    size_t len = 0;
-    FILE *m = open_memstream(&json, &len);
-    if (!m)
-        die("cannot write the report: %s", strerror(errno));
-    plan_print_json(p, m);
-    fclose(m);
-    if (files_write_atomic(file, json, len) != 0)
+    cJSON *root = plan_json(p);
+    if (finished) {
+        cJSON *r = cJSON_AddObjectToObject(root, "result");
+        cJSON_AddNumberToObject(r, "exit", rc);
+        if (strcmp(p->farm, "slurm"))
+            cJSON_AddNumberToObject(r, "composited", run_composited());
+        else
+            cJSON_AddNullToObject(r, "composited");
+    }
+    char *json = cJSON_Print(root);
+    cJSON_Delete(root);
+    if (!json)
+        die("cannot write the report: out of memory");
+    size_t len = strlen(json);
+    json[len] = '\n'; /* cJSON_Print's text ends without one; its buffer has room for the NUL */
+    if (files_write_atomic(file, json, len + 1) != 0)
         die("cannot write the report '%s': %s (REPORT names a file in a folder that exists)", file, strerror(errno));
-    free(json);
+    cJSON_free(json);
 }
 
 static int render(const args *a)
@@ -368,14 +381,17 @@ static int render(const args *a)
     if (!p.trace)
         fprintf(stderr, "render: strace cannot trace POV-Ray here, so no pass can be known up to date: all render\n");
     int rc = 0;
-    if (!dry && *a->opt.text[OPT_REPORT])
-        write_report(&p, a->opt.text[OPT_REPORT]);
+    const char *report = dry ? "" : a->opt.text[OPT_REPORT];
+    if (*report)
+        write_report(&p, report, 0, 0);
     if (a->flag[FLAG_PLAN_JSON])
         plan_print_json(&p, stdout);
     else if (a->flag[FLAG_EXPLAIN])
         plan_print_explain(&p, stdout);
     else
         rc = render_plan(&p);
+    if (*report)
+        write_report(&p, report, 1, rc);
     if (!dry) /* the cache under its cap; this render's entries are still held */
         cache_trim(p.cache, place_home()->installed, a->opt.num[OPT_CACHE_MAX], 0, stdout);
     plan_free(&p);

@@ -536,7 +536,7 @@ static cJSON *pass_json(const plan *p, const plan_pass *ps)
     return o;
 }
 
-void plan_print_json(const plan *p, FILE *f)
+cJSON *plan_json(const plan *p)
 {
     cJSON *root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "scene", p->scene);
@@ -565,6 +565,12 @@ void plan_print_json(const plan *p, FILE *f)
             cJSON_AddItemToArray(passes, pass_json(p, &fr->pass[k]));
         cJSON_AddItemToArray(frames, o);
     }
+    return root;
+}
+
+void plan_print_json(const plan *p, FILE *f)
+{
+    cJSON *root = plan_json(p);
     char *s = cJSON_Print(root);
     if (s)
         fprintf(f, "%s\n", s);

@@ -105,6 +105,8 @@ void plan_pass_argv(const plan *p, const plan_pass *ps, const char *tmp_image, i
 void plan_pov_argv(const plan *p, const plan_pass *ps, const char *in, const char *tmp_image, args_list *argv);
 /* iris --explain: the plan and why each pass renders; --plan-json: the same as JSON. */
 void plan_print_explain(const plan *p, FILE *f);
+/* The plan as JSON (a cJSON tree, the caller's to delete), as plan_print_json prints it. */
+struct cJSON *plan_json(const plan *p);
 void plan_print_json(const plan *p, FILE *f);
 /* The pass's outputs' full paths (its image), for records. */
 char *plan_pass_image(const plan_frame *fr, const plan_pass *ps);

@@ -1,6 +1,7 @@
 /* run.c — a plan rendered on this machine (run.h). */
 #define _GNU_SOURCE
 #include "run.h"
+#include "../common/spawn.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -57,8 +58,9 @@ static sigset_t old_mask;
 
 /* ---- processes ---- */
 
-/* In a child: signals as iris found them, the parent-death signal, the output. */
-static void child_setup(const char *dir, const char *log, int death_sig)
+/* In a pass's child, before exec: signals as iris found them; nothing if iris is gone
+ * already (its parent-death signal came too late to be set); POV-Ray's private home. */
+static void child_setup(void *pov_home)
 {
     struct sigaction dfl = {.sa_handler = SIG_DFL};
     sigaction(SIGINT, &dfl, NULL);
@@ -66,38 +68,22 @@ static void child_setup(const char *dir, const char *log, int death_sig)
     sigaction(SIGHUP, &dfl, NULL);
     sigaction(SIGPIPE, &dfl, NULL);
     sigprocmask(SIG_SETMASK, &old_mask, NULL);
-    prctl(PR_SET_PDEATHSIG, death_sig);
-    if (dir && chdir(dir))
-        _exit(127);
-    int in = open("/dev/null", O_RDONLY);
-    if (in >= 0)
-        dup2(in, 0);
-    if (log) {
-        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0666);
-        if (fd < 0)
-            _exit(127);
-        dup2(fd, 1);
-        dup2(fd, 2);
-    }
-}
-
-static pid_t spawn(const char *dir, const args_list *argv, const char *log, int pov_home)
-{
-    pid_t pid = fork();
-    if (pid != 0)
-        return pid;
-    child_setup(dir, log, SIGKILL);
     if (getppid() == 1)
         _exit(127);
-    if (pov_home) {
+    if (pov_home)
         povray_child_env(P->cache);
-    }
-    char **v = xmalloc((size_t)(argv->n + 1) * sizeof *v);
-    memcpy(v, argv->v, (size_t)argv->n * sizeof *v);
-    v[argv->n] = NULL;
-    execvp(v[0], v);
-    fprintf(stderr, "iris: cannot run %s: %s\n", v[0], strerror(errno));
-    _exit(127);
+}
+
+/* A pass's program in DIR, its output into LOG, killed with iris (common/spawn.c). */
+static pid_t spawn(const char *dir, const args_list *argv, const char *log, int pov_home)
+{
+    char **v = list_argv(argv);
+    spawn_opts o = {.dir = dir, .log = log, .in_null = 1, .death_signal = SIGKILL, .search = 1,
+                    .say_exec_error = 1, .who = "iris", .before_exec = child_setup,
+                    .arg = pov_home ? (void *)1 : NULL};
+    pid_t pid = spawn_start(v, &o);
+    free(v);
+    return pid;
 }
 
 int run_exec_child(int argc, char **argv)

@@ -84,6 +84,9 @@ images_within() { local a=$1 b=$2; shift 2; idiff -q "$@" "$a" "$b" >/dev/null 2
 # to_render REPORT: how many POV-Ray passes a render had to render, from the plan it
 # wrote (REPORT=FILE: iris --report); nothing when it wrote none.
 to_render() { jq -er '.to_render' "$1" 2>/dev/null; }
+# outcome REPORT: "EXIT COMPOSITED FRAMES" of a render that finished: its exit status, the
+# frames it composited (the rest were up to date) and all its frames; nothing otherwise.
+outcome() { jq -er '"\(.result.exit) \(.result.composited) \(.frames | length)"' "$1" 2>/dev/null; }
 # stale_passes REPORT: the labels of the passes it had to render, sorted, space-separated.
 stale_passes() { jq -er '[.frames[].passes[] | select(.stale and (.if_scene | not)) | .label] | sort | join(" ")' "$1" 2>/dev/null; }
 

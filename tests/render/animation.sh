@@ -56,19 +56,19 @@ if AA=0 FRAMES=1-3 "$RD" "$SCENE" $W $H >"$TMP/anim.log" 2>&1; then
     fi
     # The same animation again: nothing to render, no frame composited again.
     AA=0 FRAMES=1-3 REPORT="$TMP/again.json" "$RD" "$SCENE" $W $H >"$TMP/again.log" 2>&1
-    check_log "$TMP/again.log" "the same animation again: 0 passes to render, the 3 frames up to date ($(grep -c 'is up to date' "$TMP/again.log"))" \
-        bash -c "[ '$(to_render "$TMP/again.json")' = 0 ] && [ \$(grep -c 'is up to date' '$TMP/again.log') = 3 ]"
+    check_log "$TMP/again.log" "the same animation again: 0 passes to render, the 3 frames up to date (exit, composited, frames: $(outcome "$TMP/again.json"))" \
+        bash -c "[ '$(to_render "$TMP/again.json")' = 0 ] && [ '$(outcome "$TMP/again.json")' = '0 0 3' ]"
     # POV-Ray's own options, as a POV-Ray user gives them, are the same animation.
     AA=0 DECLARES="+KFI1 +KFF3" REPORT="$TMP/kfi.json" "$RD" "$SCENE" $W $H >"$TMP/kfi.log" 2>&1
     check "DECLARES='+KFI1 +KFF3' is FRAMES=1-3: exit 0, its passes cached ($(to_render "$TMP/kfi.json") to render)" \
-        bash -c "[ '$(to_render "$TMP/kfi.json")' = 0 ] && grep -q 'wrote 3 frames' '$TMP/kfi.log'"
+        bash -c "[ '$(to_render "$TMP/kfi.json")' = 0 ] && [ '$(outcome "$TMP/kfi.json" | cut -d' ' -f1,3)' = '0 3' ]"
     AA=0 FRAMES=1-3 SUBSET=2-2 REPORT="$TMP/subset.json" "$RD" "$SCENE" $W $H >"$TMP/subset.log" 2>&1
     check "SUBSET=2-2 renders frame 2 alone with its clock of the whole animation: cached ($(to_render "$TMP/subset.json") to render)" \
-        bash -c "[ '$(to_render "$TMP/subset.json")' = 0 ] && grep -q 'wrote 1 frames' '$TMP/subset.log'"
+        bash -c "[ '$(to_render "$TMP/subset.json")' = 0 ] && [ '$(outcome "$TMP/subset.json" | cut -d' ' -f1,3)' = '0 1' ] && [ '$(jq -r '.frames[0].number' "$TMP/subset.json")' = 2 ]"
     rm -f "$(frame_dir 2)/pass_scene.exr"
     AA=0 FRAMES=1-3 REPORT="$TMP/one.json" "$RD" "$SCENE" $W $H >"$TMP/one.log" 2>&1
     check_log "$TMP/one.log" "one frame's pass deleted: only it renders again and only that frame is composited again" \
-        bash -c "[ '$(to_render "$TMP/one.json")' = 1 ] && [ \$(grep -c 'is up to date' '$TMP/one.log') = 2 ] && grep -q '^frame 0002 wrote' '$TMP/one.log'"
+        bash -c "[ '$(to_render "$TMP/one.json")' = 1 ] && [ '$(jq -r '[.frames[] | select(any(.passes[]; .stale)) | .number] | join(" ")' "$TMP/one.json")' = 2 ] && [ '$(outcome "$TMP/one.json")' = '0 1 3' ]"
 else
     not_ok "FRAMES=1-3 renders ($(tail -1 "$TMP/anim.log"))"
 fi
@@ -96,7 +96,7 @@ after=$(find "$b2" -name 'pass_*.exr' -printf '%p %T@\n' | sort | grep -Fxf <(ec
 check "SIGINT stops the animation (exit $rc) with $kept of $total passes kept and no temporary files ($junk)" \
     test "$rc" -eq 130 -a "$kept" -ge 1 -a "$kept" -lt $total -a "$junk" -eq 0
 check "the next render does only the $((total - kept)) missing passes ($(to_render "$TMP/int2.json")), the $kept kept untouched ($after), and writes every frame" \
-    bash -c "[ '$(to_render "$TMP/int2.json")' = $((total - kept)) ] && [ $after = $kept ] && grep -q 'wrote 3 frames' '$TMP/int2.log'"
+    bash -c "[ '$(to_render "$TMP/int2.json")' = $((total - kept)) ] && [ $after = $kept ] && [ '$(outcome "$TMP/int2.json" | cut -d' ' -f1,3)' = '0 3' ]"
 
 # 3. Bad animation options: exit 2, one line, nothing rendered or written.
 refuse() { # DESCRIPTION ENV...: render.sh refuses with one line, before any pass
