@@ -12,7 +12,7 @@ mkdir -p "$TMP/s"
 for s in a b c d e f; do cp "$ROOT/scenes/meadow.pov" "$TMP/s/$s.pov"; done
 run() { # SCENE [iris options...]: a small rainless render into its own output folder
     local s=$1; shift
-    "$IRIS" +I"$TMP/s/$s.pov" +W64 +H48 +O"$TMP/out/" --tables="$TABLES" --cache-dir="$C" "$@" >"$TMP/$s.log" 2>&1
+    "$IRIS" +I"$TMP/s/$s.pov" +W64 +H48 +O"$TMP/out/" --tables="$TABLES" --cache-dir="$C" --report="$TMP/$s.json" "$@" >"$TMP/$s.log" 2>&1
 }
 # the entries' scenes: a band folder as its scene's name, a table set as tables:NAME
 entries() { "$IRIS" --cache-dir="$C" --cache | awk '$1 == "entry" { print $5 }' |
@@ -23,7 +23,7 @@ check "three renders with no cap keep three band folders ($(entries))" test "$(e
 bytes=$("$IRIS" --cache-dir="$C" --cache | awk '$1 == "entry" { print $2; exit }')
 cap=$(awk -v b="$bytes" 'BEGIN { printf "%.6f", 2.5 * b / 1048576 }') # room for two and a half
 run d --cache-max="$cap"
-check_log "$TMP/d.log" "a fourth under a cap of 2.5 band folders ($cap MiB) renders" grep -q 'render: wrote' "$TMP/d.log"
+check_log "$TMP/d.log" "a fourth under a cap of 2.5 band folders ($cap MiB) renders (exit, composited, frames: $(outcome "$TMP/d.json"))" test "$(outcome "$TMP/d.json")" = "0 1 1"
 check "... and evicts the two used least recently, keeping the newest two ($(entries))" test "$(entries)" = "c d "
 check "... saying which it evicted" bash -c "grep -q 'cache: evicted bands/a-' '$TMP/d.log' && grep -q 'cache: evicted bands/b-' '$TMP/d.log'"
 run c --cache-max="$cap" # c used again: now d is the older
