@@ -248,3 +248,64 @@ double section_maximum(const SectionDrop *d, const SectionBow *w, double z, doub
     }
     return 0.5 * (lo + hi);
 }
+
+/* ---- the section of a spheroid for a direction of the bow ---------------------------- */
+
+typedef struct { double x, y, z; } vec3;
+
+static double dot3(vec3 a, vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static vec3 comb3(double p, vec3 a, double q, vec3 b) { return (vec3){p * a.x + q * b.x, p * a.y + q * b.y, p * a.z + q * b.z}; }
+
+/* u^T Q v for the spheroid's quadratic form Q = diag(1/a², 1/a², 1/c²). */
+static double form(vec3 u, vec3 v, double a, double c)
+{
+    return (u.x * v.x + u.y * v.y) / (a * a) + u.z * v.z / (c * c);
+}
+
+SectionDrop section_of_spheroid(double a_um, double c_um, double elev_deg, double phi_deg, double theta_deg,
+                                double n, int k, int *turn)
+{
+    double h = elev_deg * PI / 180.0, f = phi_deg * PI / 180.0;
+    vec3 d = {-cos(h), 0.0, -sin(h)};         /* the light's direction, from the sun at +x */
+    vec3 up = {-sin(h), 0.0, cos(h)};         /* across it, in the vertical plane, upwards */
+    vec3 across = {0.0, 1.0, 0.0};            /* across it, horizontal */
+    vec3 b2 = comb3(cos(f), up, sin(f), across);
+    /* the section's form in the basis (d, b2), and its principal axes */
+    double m11 = form(d, d, a_um, c_um), m12 = form(d, b2, a_um, c_um), m22 = form(b2, b2, a_um, c_um);
+    double mean = 0.5 * (m11 + m22), rad = sqrt(0.25 * (m11 - m22) * (m11 - m22) + m12 * m12);
+    double l1 = mean - rad, l2 = mean + rad; /* l1: the major axis */
+    double vx = m12, vy = l1 - m11;          /* the major axis in (d, b2) */
+    if (m12 == 0.0)                          /* d and b2 are the axes themselves */
+        vx = m11 <= m22 ? 1.0 : 0.0, vy = m11 <= m22 ? 0.0 : 1.0;
+    double vn = hypot(vx, vy);
+    vx /= vn, vy /= vn;
+    /* the section's axes in space: x the major, the light coming from its +x side; y the
+     * minor, upwards where the plane is not level (so the top's section is the vertical
+     * one with the sun at its own elevation) */
+    vec3 px = comb3(vx, d, vy, b2), py = comb3(-vy, d, vx, b2);
+    if (dot3(d, px) > 0.0)
+        px = comb3(-1.0, px, 0.0, px);
+    if (py.z < 0.0)
+        py = comb3(-1.0, py, 0.0, py);
+    double dx = dot3(d, px), dy = dot3(d, py);
+    SectionDrop s = {1.0 / sqrt(l1), 1.0 / sqrt(l2), atan2(-dy, -dx) * 180.0 / PI, n, k};
+    /* the scattered direction o = cos(theta) d − sin(theta) b2 (the bow at phi, seen from
+     * the eye, lies along −o): its turn from d in the section's coordinates */
+    double th = theta_deg * PI / 180.0;
+    vec3 o = comb3(cos(th), d, -sin(th), b2);
+    double ox = dot3(o, px), oy = dot3(o, py);
+    *turn = dx * oy - dy * ox >= 0.0 ? 1 : -1; /* SectionRay's turn for that way */
+    return s;
+}
+
+int section_bow_turning(const SectionDrop *d, int turn, SectionBow *out)
+{
+    for (int side = 1; side >= -1; side -= 2) {
+        SectionBow b;
+        if (section_bow(d, side, &b) == 0 && section_ray(d, b.s_um).turn == turn) {
+            *out = b;
+            return 0;
+        }
+    }
+    return -1;
+}

@@ -41,6 +41,18 @@ typedef struct {
     double amp[2];     /* the product of Fresnel's amplitude coefficients, s and p */
 } SectionRay;
 
+/* The plane section of a spheroid (semi-axes a_um across its vertical axis, c_um along it)
+ * in which the sunlight (the sun elev_deg high) is scattered by theta_deg towards the bow at
+ * azimuth phi_deg round the antisolar point (0: the bow's top, 90: its side, as the
+ * observer sees it): the plane of the incident and the scattered direction through the
+ * drop's centre, an ellipse, with its semi-axes and the light's elevation in it, and in
+ * *turn the way (SectionRay's turn) the rays bound for that azimuth turn. Exact where the
+ * plane is one of the spheroid's planes of symmetry (the top's and the bottom's vertical
+ * section; the side's equator under a sun at the horizon): there the rays stay in it. */
+SectionDrop section_of_spheroid(double a_um, double c_um, double elev_deg, double phi_deg, double theta_deg,
+                                double n, int k, int *turn);
+
+
 /* The ray entering at impact parameter s (um from the centre, across the incident light;
  * positive on the side counter-clockwise of it). */
 SectionRay section_ray(const SectionDrop *d, double s_um);
@@ -55,6 +67,10 @@ typedef struct {
 /* The rainbow ray of d on the half of impact parameters of sign SIDE (+1, −1): 0, or −1
  * when there is none (no stationary angle). */
 int section_bow(const SectionDrop *d, int side, SectionBow *out);
+
+/* section_bow on the half of d's impact parameters whose rainbow ray turns as TURN says
+ * (section_of_spheroid's): 0, or −1 when neither half's does. */
+int section_bow_turning(const SectionDrop *d, int turn, SectionBow *out);
 
 /* Airy's gamma for the bow at wavelength lambda_um: (2 pi / lambda)^(2/3) (2 / d2)^(1/3),
  * 1/rad (airy.h, with D'' per unit length). */

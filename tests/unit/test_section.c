@@ -228,6 +228,45 @@ static void against_wave(double r_um, double q, double lambda_um)
     free(y);
 }
 
+/* The section for a direction of the bow: a sphere's is its great circle; a spheroid's at
+ * the top (and bottom) is its vertical section through the axis, the light at the sun's
+ * elevation in it, its top and bottom the two halves of its impact parameters; at the side
+ * under a sun at the horizon its equator, a circle of radius a. */
+static void sections_of_spheroid(void)
+{
+    double n = water_index(550);
+    int turn, ok = 1;
+    for (int h = 0; h <= 40; h += 20)
+        for (int phi = 0; phi < 360; phi += 45) {
+            SectionDrop s = section_of_spheroid(250, 250, h, phi, 138, n, 1, &turn);
+            SectionBow b;
+            ok &= fabs(s.a_um - 250) < 1e-9 && fabs(s.c_um - 250) < 1e-9 && section_bow_turning(&s, turn, &b) == 0 &&
+                  fabs(b.theta_deg - airy_bow(n, 1).theta_deg) < 1e-6;
+        }
+    tap_ok(ok, "a sphere's section for every 45 deg round the bow, under suns 0, 20 and 40 deg high, is its great "
+           "circle, and its rainbow ray Descartes'");
+    SectionDrop top = section_of_spheroid(260, 240, 20, 0, 138, n, 1, &turn), bottom, side;
+    SectionBow bt, bb, bs, v1, v2;
+    int tt = turn, tb;
+    bottom = section_of_spheroid(260, 240, 20, 180, 138, n, 1, &tb);
+    SectionDrop vert = {260, 240, 20, n, 1};
+    int rc = section_bow_turning(&top, tt, &bt) | section_bow_turning(&bottom, tb, &bb) |
+             section_bow(&vert, 1, &v1) | section_bow(&vert, -1, &v2);
+    double lo = fmin(v1.theta_deg, v2.theta_deg), hi = fmax(v1.theta_deg, v2.theta_deg);
+    tap_ok(rc == 0 && fabs(top.a_um - 260) < 1e-9 && fabs(top.c_um - 240) < 1e-9 && fabs(top.elev_deg - 20) < 1e-9 &&
+               tt == -tb && fabs(fmin(bt.theta_deg, bb.theta_deg) - lo) < 1e-9 && fabs(fmax(bt.theta_deg, bb.theta_deg) - hi) < 1e-9 &&
+               hi - lo > 0.1,
+           "a 260 x 240 um spheroid under a 20 deg sun: its top's and bottom's section is the vertical one, the light "
+           "20 deg up in it, top and bottom its two halves (%.3f and %.3f deg, the halves' %.3f and %.3f)",
+           bt.theta_deg, bb.theta_deg, lo, hi);
+    side = section_of_spheroid(260, 240, 0, 90, 138, n, 1, &turn);
+    rc = section_bow_turning(&side, turn, &bs);
+    tap_ok(fabs(side.a_um - 260) < 1e-9 && fabs(side.c_um - 260) < 1e-9 && rc == 0 &&
+               fabs(bs.theta_deg - airy_bow(n, 1).theta_deg) < 1e-6,
+           "... under a sun at the horizon its side's section is its equator, a circle of 260 um (%.3f x %.3f), the "
+           "sphere's bow (%.4f deg)", side.a_um, side.c_um, bs.theta_deg);
+}
+
 /* Fraser's effect in the sections: drops of Beard & Chuang's shapes, 0.1 to 0.6 mm in
  * radius, 550 nm, the sun at the horizon. At the bow's top (the vertical section) the first
  * supernumerary's angle from the antisolar point is stationary near 0.25 mm, flattening
@@ -271,6 +310,7 @@ int main(void)
     against_wave(250, 1.00, 0.55);
     against_wave(250, 0.98, 0.55);
     against_wave(250, 0.95, 0.55);
+    sections_of_spheroid();
     fraser();
     return tap_done();
 }
