@@ -9,7 +9,10 @@
 #include "status.h"
 #include "working.h"
 
-int load_image(const CompositorOptions *o, const char *what, const char *path, Image *img, unsigned char **marks)
+/* Reads the image at path; what names it in messages ("scene pass", "band 3:"). With
+ * marks, *marks gets one byte a pixel, 1 where a value was repaired (the caller frees
+ * it). Returns 0 or an exit status (status.h), said. */
+static int load_image(const CompositorOptions *o, const char *what, const char *path, Image *img, unsigned char **marks)
 {
     char err[1024];
     if (image_read(path, img, err, sizeof err) != 0)

@@ -20,11 +20,8 @@
 #include "rain.h"
 #include "tint.h"
 
-/* Reads the image at path; what names it in messages ("scene pass", "band 3:"). With
- * marks, *marks gets one byte a pixel, 1 where a value was repaired (the caller frees
- * it). Returns 0 or an exit status (status.h), said. */
-int load_image(const CompositorOptions *o, const char *what, const char *path, Image *img, unsigned char **marks);
-/* The same, for a rain pass or its base: then taken back to the scene's working space. */
+/* Reads the image at path (load.c's load_image: what names it in messages, "band 3:"),
+ * for a rain pass or its base: then taken back to the scene's working space. */
 int load_pass(const CompositorOptions *o, const char *what, const char *path, Image *img, unsigned char **marks);
 /* 0 when img is w x h; else STATUS_BAD, said ("'path' is .. but what is .."). */
 int load_check_size(const Image *img, const char *path, int w, int h, const char *what);

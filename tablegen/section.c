@@ -218,7 +218,8 @@ static double reach(const SectionDrop *d, const SectionBow *w, int dir)
     return s;
 }
 
-double section_phase_gap(const SectionDrop *d, const SectionBow *w, double theta_deg, double lambda_um)
+/* The phase difference at theta_deg of the two rays on the lit side of W (section.h). */
+static double section_phase_gap(const SectionDrop *d, const SectionBow *w, double theta_deg, double lambda_um)
 {
     double th = theta_deg * PI / 180.0, k = 2.0 * PI / lambda_um, phase[2];
     for (int side = 0; side < 2; side++) {

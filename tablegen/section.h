@@ -76,17 +76,12 @@ int section_bow_turning(const SectionDrop *d, int turn, SectionBow *out);
  * 1/rad (airy.h, with D'' per unit length). */
 double section_gamma(const SectionBow *w, double lambda_um);
 
-/* The phase difference (rad) at wavelength lambda_um of the two rays that leave at the
- * scattering angle theta_deg on the lit side of W (one each side of the rainbow ray), as
- * their far field has it: k (L − x . o) of one minus the other's; −1 where there are not
- * two. Airy's theory takes it as (4/3) z^(3/2) with z = gamma * (theta − theta_R), which
- * holds near the rainbow ray; the uniform approximation (Chester, Friedman & Ursell 1957)
- * puts the bow's maxima where it is (4/3) z^(3/2), z the maxima of Ai²(−z), at any angle. */
-double section_phase_gap(const SectionDrop *d, const SectionBow *w, double theta_deg, double lambda_um);
-
 /* The scattering angle (deg) of the bow's maximum at Ai²'s maximum z (1.0188: the bow;
- * 3.2482: its first supernumerary...) by the uniform approximation; NAN where there is none
- * within 6 deg of the rainbow angle. */
+ * 3.2482: its first supernumerary...) by the uniform approximation (Chester, Friedman &
+ * Ursell 1957): where the phase difference of the two rays that leave at that angle, one
+ * each side of the rainbow ray, k (L − x . o) of one minus the other's, is (4/3) z^(3/2).
+ * Airy's theory takes that difference as (4/3) (gamma (theta − theta_R))^(3/2), which holds
+ * near the rainbow ray only. NAN where there is no such angle within 6 deg of it. */
 double section_maximum(const SectionDrop *d, const SectionBow *w, double z, double lambda_um);
 
 #endif
