@@ -51,7 +51,7 @@ fi
 rm -f "$TMP/farm"/anim_sun-*/*/frame_0002/pass_grey.exr
 farm again.log
 check "one pass deleted: a second render submits that pass alone ($(to_render "$TMP/again.json") to render; $(grep -o '([0-9]* + [0-9]* passes, [0-9]* frames)' "$TMP/again.log"); $(grep '^pass ' "$TMP/again.log" | tr '\n' ';')) and finishes" \
-    bash -c "[ '$(stale_passes "$TMP/again.json")' = grey ] && [ '$(jq -r '[.frames[] | select(any(.passes[]; .stale)) | .number] | join(" ")' "$TMP/again.json")' = 2 ] && [ '$(outcome "$TMP/again.json" | cut -d' ' -f1,3)' = '0 3' ]"
+    bash -c "[ '$(stale_passes "$TMP/again.json")' = f0002-grey ] && [ '$(jq -r '[.frames[] | select(any(.passes[]; .stale)) | .number] | join(" ")' "$TMP/again.json")' = 2 ] && [ '$(outcome "$TMP/again.json" | cut -d' ' -f1,3)' = '0 3' ]"
 check "and only frame 2 is composited again: the others are up to date" \
     bash -c "[ \$(grep -h 'is up to date' '$TMP'/farm/anim_sun-*/*/farm/logs/iris-frame_* | wc -l) = 2 ]"
 
