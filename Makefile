@@ -38,7 +38,7 @@ export BIN VALGRIND_BIN
 
 COMMON_SRC   = cie bands upsample outdir interrupt fail water fresnel sunlight home colour files spawn
 COMMON_OBJ   = $(COMMON_SRC:%=$(OBJ)/common/%.o)
-TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid dropshape populations section
+TABLEGEN_SRC = buckets droplet options tables raypath mie quad airy sizes wave sun orders spheroid dropshape populations section spheroid_wave
 # tablegen takes the sunlight's colour into sRGB by the compositor's own rule (common/colour.c).
 TABLEGEN_OBJ = $(TABLEGEN_SRC:%=$(OBJ)/tablegen/%.o) $(COMMON_OBJ)
 # The tests and their suites are tests/manifest's (tests/manifest.sh reads it; tests/run.sh

@@ -58,7 +58,8 @@ static double now_s(void)
 /* A spheroid's band: p(theta, phi) in w->phi[k], its mean over phi in w->tables[k]. */
 static int spheroid_band(Work *w, int k, const DropletParams *p)
 {
-    SpheroidParams sp = { *p, w->opt->drop, SPHEROID_PHI_BINS, w->pops->pop, w->pops->count };
+    SpheroidParams sp = { *p, w->opt->drop, SPHEROID_PHI_BINS, w->pops->pop, w->pops->count,
+                          w->opt->model == WAVE_AIRY };
     if (spheroid_trace(&w->tables[k], &w->phi[k], w->layout, &sp) != 0)
         return -1;
     w->tables[k].sun_error = spheroid_sun_blur(&w->tables[k], &w->phi[k], w->layout, w->opt->sun_deg);
@@ -466,7 +467,8 @@ static int drops(const TablegenOptions *o, SizesNodes *sizes, Populations *pops)
     memset(pops, 0, sizeof *pops);
     const char *why = uses_sizes(o) ? sizes_nodes(&o->sizes, sizes) : NULL;
     if (!why && o->drop.shape != SPHEROID_SHAPE_SPHERE)
-        why = populations_build(&o->drop, uses_sizes(o) ? sizes : NULL, o->rays, pops);
+        why = o->model == WAVE_AIRY ? populations_build_sized(&o->drop, sizes, o->rays, pops)
+                                    : populations_build(&o->drop, uses_sizes(o) ? sizes : NULL, o->rays, pops);
     if (why) {
         sizes_free(sizes);
         return bad_input(why);

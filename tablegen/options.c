@@ -121,7 +121,7 @@ static const tg_opt tg_opts[] = {
     { O_FINE, "fine", "LO:HI,...", T_NONE, 0, NULL, "none (Mie drops of 15 um or less: 0:F and 180-F:180, F = 80 deg / radius_um within 5..20 deg)", "more fine bins (--bucket-deg wide), deg of scattering angle (0 forward, 180 back), e.g. 0:8,172:180 for a corona and a glory; the grey pass then measures angles from the first range's middle", NULL },
     { O_LSAMPLES, "lambda-samples", "N", T_NONE, 0, NULL, "auto", "wave models: each band's table is the mean over N wavelengths spread evenly across the band, 1..256, or auto: where there are fine bins at 0 or 180 deg and the drops are 50 um or less, enough to follow Mie's ripple (40 per unit of size parameter across the band for one drop size, 8 for a distribution; at most 256), else 1", NULL },
     { O_SUN, "sun-deg", "D", T_REAL, AT(sun_deg), NULL, NULL, "the sun's apparent diameter, deg, 0..5: the tables seen under its disc (0: a point sun; the real sun's is 0.53)", NULL },
-    { O_SHAPE, "shape", "S", T_ENUM, AT(drop.shape), spheroid_shape_names, NULL, "sphere, spheroid or beard-chuang: falling drops flattened by the air, their axis vertical, traced in 3-D in geometric optics; their tables depend on where the light goes around the sun's direction: droplet_phi.csv holds p(theta, phi), droplet.csv its mean over phi. beard-chuang: each drop size's equilibrium outline (Beard & Chuang 1987; its cosine series, Chuang & Beard 1990 Table 1), up to 5.5 mm diameter; needs drop sizes", "Drops that are not spheres:" },
+    { O_SHAPE, "shape", "S", T_ENUM, AT(drop.shape), spheroid_shape_names, NULL, "sphere, spheroid or beard-chuang: falling drops flattened by the air, their axis vertical, traced in 3-D in geometric optics (with --model airy and drop sizes, each size's bows get their interference from the drop's plane sections: docs/drops.md); their tables depend on where the light goes around the sun's direction: droplet_phi.csv holds p(theta, phi), droplet.csv its mean over phi. beard-chuang: each drop size's equilibrium outline (Beard & Chuang 1987; its cosine series, Chuang & Beard 1990 Table 1), up to 5.5 mm diameter; needs drop sizes", "Drops that are not spheres:" },
     { O_AXIS, "axis-ratio", "A", T_NONE, 0, NULL, NULL, "spheroid: the vertical over the horizontal semi-axis, 0.5..1; or A1:F1,A2:F2,... a mixture of populations (A = 1: spheres), F each one's share of the scattering cross-section, adding up to 1 (two populations make a twinned bow); or beard-chuang: each drop size's axis ratio from the fit 1.0048 + 5.7e-4 D - 2.628e-2 D^2 + 3.682e-3 D^3 - 1.677e-4 D^4 (D the equal-volume diameter, mm, 1..7; Brandes et al. 2002), 1 for small drops; needs drop sizes. With drop sizes each radius is traced with its own shape, weighted by number times shadow; a table of P populations is traced with min(P, 3) x --rays rays, shared out by weight", NULL },
     { O_ELEV, "sun-elevation-deg", "E", T_REAL, AT(drop.sun_elevation_deg), NULL, NULL, "the sun above the horizon, -89..89 deg: a spheroid's tables depend on it, a sphere's do not", NULL },
     { O_CANT, "cant-deg", "C", T_REAL, AT(drop.cant_deg), NULL, NULL, "spheroid: the drops wobble, each horizontal component of the axis's tilt Gaussian with this standard deviation, 0..60 deg", NULL },
@@ -477,9 +477,17 @@ static int finish_shape(const TablegenOptions *o, const Given *given, char *err,
             return fail(err, errlen, "--axis-ratio and --cant-deg describe a spheroid: give --shape spheroid");
         return OPTIONS_RUN;
     }
-    if (o->model != WAVE_GEOMETRIC)
-        return fail(err, errlen, "--shape %s is traced in geometric optics: --model %s is for spheres",
-                    spheroid_shape_names[d->shape], wave_model_names[o->model]);
+    if (o->model == WAVE_MIE)
+        return fail(err, errlen, "--shape %s has no Mie series: --model airy gives its bows' interference "
+                    "(each size's plane sections), --model geometric none", spheroid_shape_names[d->shape]);
+    if (o->model == WAVE_AIRY && !sizes)
+        return fail(err, errlen, "--model airy with --shape %s needs drop sizes: --radius UM, or --sizes gamma, "
+                    "lognormal or marshall-palmer", spheroid_shape_names[d->shape]);
+    if (o->model == WAVE_AIRY && d->axis_rule == SPHEROID_AXIS_MIXTURE)
+        return fail(err, errlen, "--model airy takes one axis ratio (or beard-chuang) for every drop size: a mixture "
+                    "of populations has no size of its own");
+    if (o->model == WAVE_AIRY && given->cant)
+        return fail(err, errlen, "--model airy with --shape spheroid takes the drops' axes vertical: drop --cant-deg");
     if (d->shape == SPHEROID_SHAPE_BEARD_CHUANG) {
         if (given->axis)
             return fail(err, errlen, "--shape beard-chuang takes each drop's outline from its size: drop --axis-ratio");
@@ -494,9 +502,11 @@ static int finish_shape(const TablegenOptions *o, const Given *given, char *err,
     } else if (d->axis_rule == SPHEROID_AXIS_BEARD_CHUANG && !sizes) {
         return fail(err, errlen, "--axis-ratio beard-chuang sets each drop's axis ratio by its size: give drop sizes "
                     "(--radius UM, or --sizes gamma, lognormal or marshall-palmer)");
-    } else if (d->axis_rule != SPHEROID_AXIS_BEARD_CHUANG && sizes) {
-        return fail(err, errlen, "drop sizes change a spheroid's tables only through its shape, which a fixed axis "
-                    "ratio or a mixture does not tie to size: give --axis-ratio beard-chuang, or no sizes");
+    } else if (d->axis_rule != SPHEROID_AXIS_BEARD_CHUANG && sizes && o->model == WAVE_GEOMETRIC) {
+        return fail(err, errlen, "drop sizes change a spheroid's geometric tables only through its shape, which a "
+                    "%s does not tie to size: give --axis-ratio beard-chuang%s, or no sizes",
+                    d->axis_rule == SPHEROID_AXIS_MIXTURE ? "mixture" : "fixed axis ratio",
+                    d->axis_rule == SPHEROID_AXIS_MIXTURE ? "" : ", --model airy (their interference)");
     }
     if (o->noise_seeds || o->ray_paths || o->order_polarization)
         return fail(err, errlen, "--noise, --ray-paths and --order-polarization are for spheres");

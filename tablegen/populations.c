@@ -123,6 +123,31 @@ const char *populations_build(const SpheroidSpec *spec, const SizesNodes *sizes,
     return NULL;
 }
 
+const char *populations_build_sized(const SpheroidSpec *spec, const SizesNodes *sizes, uint64_t rays, Populations *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!sizes || sizes->count < 1)
+        return "the drops' interference needs drop sizes";
+    const char *why = NULL;
+    int bc = spec->shape == SPHEROID_SHAPE_BEARD_CHUANG || spec->axis_rule == SPHEROID_AXIS_BEARD_CHUANG;
+    for (int k = 0; !why && k < sizes->count; k++) {
+        double r = sizes->radius_um[k];
+        if (bc) {
+            int sphere = -1; /* never merged: a sphere's bow depends on its size */
+            why = add_node(out, spec, r, sizes->number[k], &sphere);
+        } else {
+            double w = sizes->number[k] * r * r * populations_spheroid_shadow(spec->axis_ratio, spec->sun_elevation_deg);
+            why = add_spheroid(out, spec->axis_ratio, w, r);
+        }
+    }
+    if (why) {
+        populations_free(out);
+        return why;
+    }
+    share(out, rays);
+    return NULL;
+}
+
 void populations_free(Populations *p)
 {
     free(p->pop);

@@ -45,6 +45,9 @@ double populations_spheroid_shadow(double axis_ratio, double sun_elevation_deg);
 /* Builds the populations: sizes NULL without drop sizes. Returns NULL, or a static
  * message (no memory, drops past the shapes' range, a concave outline). */
 const char *populations_build(const SpheroidSpec *spec, const SizesNodes *sizes, uint64_t rays, Populations *out);
+/* The same for wave optics (--model airy): every size node its own population, with its
+ * radius, spheres too (their bows' interference depends on their size). */
+const char *populations_build_sized(const SpheroidSpec *spec, const SizesNodes *sizes, uint64_t rays, Populations *out);
 void populations_free(Populations *p);
 
 #endif

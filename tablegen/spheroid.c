@@ -1,6 +1,7 @@
 /* spheroid.c — the 3-D vector ray tracer through a spheroidal drop: Snell, reflection,
  * Fresnel's complex amplitudes per interface, binned by θ and φ. */
 #include "spheroid.h"
+#include "spheroid_wave.h"
 
 #include <complex.h>
 #include <math.h>
@@ -553,8 +554,8 @@ static uint64_t population_stream(uint64_t band, int c)
 }
 
 /* One population into the scratch slices (cleared first), then weight times them into *s. */
-static void trace_population(Tracer *t, SpheroidSlices *scratch, SpheroidSlices *s, const SpheroidParams *p,
-                             const SpheroidPopulation *pop, int c)
+static int trace_population(Tracer *t, SpheroidSlices *scratch, SpheroidSlices *s, const SpheroidParams *p,
+                            const SpheroidPopulation *pop, int c)
 {
     size_t len = 2 * (size_t)s->slice[0].ncols * (size_t)s->slice[0].nbins;
     for (int j = 0; j < scratch->nphi; j++)
@@ -565,11 +566,14 @@ static void trace_population(Tracer *t, SpheroidSlices *scratch, SpheroidSlices 
     uint64_t tilt = jitter ^ TILT_STREAM;
     t->hit_weight = 0;
     trace_strata(t, &st, jitter, rng_next(&tilt));
+    if (p->wave && pop->radius_um > 0 && spheroid_wave_population(scratch, t->b, p, pop, t->n) != 0)
+        return -1;
     double f = pop->shape != SPHEROID_SHAPE_BEARD_CHUANG ? pop->weight
                : t->hit_weight > 0 ? pop->weight / t->hit_weight : 0.0;
     for (int j = 0; j < s->nphi; j++)
         for (size_t k = 0; k < len; k++)
             s->slice[j].energy[k] += f * scratch->slice[j].energy[k];
+    return 0;
 }
 
 /* The spec's one spheroid as a population of all the rays. */
@@ -604,14 +608,20 @@ int spheroid_trace(DropletTable *mean, SpheroidSlices *s, const BucketLayout *b,
     }
     Tracer t;
     tracer_init(&t, p, b, mean->n, &scratch);
-    for (int c = 0; c < npop; c++)
-        trace_population(&t, &scratch, s, p, &pop[c], c);
+    int rc = 0;
+    for (int c = 0; c < npop && rc == 0; c++)
+        rc = trace_population(&t, &scratch, s, p, &pop[c], c);
     s->worst_ray_error = scratch.worst_ray_error;
     s->total_reflections = scratch.total_reflections;
     s->trapped = scratch.trapped;
     s->missed = scratch.missed;
     s->unconverged = scratch.unconverged;
     spheroid_free(&scratch);
+    if (rc != 0) {
+        droplet_free(mean);
+        spheroid_free(s);
+        return -1;
+    }
     size_t len = 2 * (size_t)mean->ncols * (size_t)mean->nbins;
     for (int j = 0; j < s->nphi; j++)
         for (size_t k = 0; k < len; k++)

@@ -84,6 +84,7 @@ typedef struct {
     int nphi;           /* φ bins over 0..180 deg, 1..SPHEROID_PHI_MAX */
     const SpheroidPopulation *pop; /* [npop] the mixture traced; NULL: spec's one spheroid */
     int npop;
+    int wave;           /* 1: each population of a size gets its bows' interference (spheroid_wave.h) */
 } SpheroidParams;
 
 /* The table split by φ: slice j holds φ in [j, j + 1) · 180 / nphi deg, its energies

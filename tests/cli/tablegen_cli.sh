@@ -144,7 +144,10 @@ refuse "an axis ratio for a sphere" $fast --axis-ratio 0.9 --out "$TMP/new"
 refuse "canting for a sphere" $fast --cant-deg 5 --out "$TMP/new"
 refuse "negative canting" $fast --shape spheroid --axis-ratio 0.9 --cant-deg -2 --out "$TMP/new"
 refuse "the sun at the zenith" $fast --shape spheroid --axis-ratio 0.9 --sun-elevation-deg 90 --out "$TMP/new"
-refuse "a spheroid in wave optics" --shape spheroid --axis-ratio 0.9 --model mie --radius 100 --out "$TMP/new"
+refuse "a spheroid in Mie's theory" --shape spheroid --axis-ratio 0.9 --model mie --radius 100 --out "$TMP/new"
+refuse "a spheroid's interference without drop sizes" --shape spheroid --axis-ratio 0.9 --model airy --out "$TMP/new"
+refuse "a mixture of axis ratios with interference" --shape spheroid --axis-ratio 1:0.5,0.95:0.5 --model airy --radius 250 --out "$TMP/new"
+refuse "canted drops with interference" --shape spheroid --axis-ratio 0.95 --cant-deg 5 --model airy --radius 250 --out "$TMP/new"
 refuse "--noise for a spheroid" --shape spheroid --axis-ratio 0.9 --noise 4 --out "$TMP/new"
 "$TG" $fast --sun-elevation-deg 30 --out "$TMP/sphere30" --quiet
 check "a sphere's tables do not depend on the sun's elevation (the same bytes) and have no droplet_phi.csv" \

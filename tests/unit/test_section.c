@@ -11,7 +11,11 @@
 #include "../../common/fresnel.h"
 #include "../../common/water.h"
 #include "../../tablegen/airy.h"
+#include "../../tablegen/buckets.h"
 #include "../../tablegen/dropshape.h"
+#include "../../tablegen/droplet.h"
+#include "../../tablegen/spheroid.h"
+#include "../../tablegen/wave.h"
 #include "../../tablegen/section.h"
 #include "../lib/tap.h"
 
@@ -196,6 +200,8 @@ static void same_trace(void)
 
 /* A drop of equal-volume radius R_UM and axis ratio Q, seen in its vertical section with
  * the sun at the horizon: Airy's maxima of the section's bow against the wave's. */
+static double hf_095[2]; /* the wave's maxima at axis ratio 0.95, for the tables' check */
+
 static void against_wave(double r_um, double q, double lambda_um)
 {
     double a = r_um * pow(q, -1.0 / 3.0), c = r_um * pow(q, 2.0 / 3.0), n = water_index(lambda_um * 1000);
@@ -217,6 +223,8 @@ static void against_wave(double r_um, double q, double lambda_um)
     huygens(&e, b.s_um - 70, fmin(b.s_um + 70, a * 0.9999), NS, lambda_um, theta, NT, y, probe.turn);
     double m[2] = {0, 0};
     int found = two_maxima(theta, y, NT, m);
+    if (q == 0.95)
+        hf_095[0] = m[0], hf_095[1] = m[1];
     double u1 = section_maximum(&d, &b, AI2_MAX1, lambda_um), u2 = section_maximum(&d, &b, AI2_MAX2, lambda_um);
     tap_ok(found == 2 && fabs(m[0] - u1) < 0.1 && fabs(m[1] - u2) < 0.1,
            "%.2f mm, axis ratio %.2f, %.0f nm, the top's section (Descartes %.3f deg): the primary's peak at %.3f "
@@ -303,6 +311,90 @@ static void fraser(void)
            best_r, best, top_hi - top_lo, side_hi - side_lo);
 }
 
+/* ---- the tables: spheroid_wave.c on the traced slices -------------------------------- */
+
+/* The traced slices of a spheroid of equal-volume radius R_UM and axis ratio Q, one band at
+ * 550 nm, the sun at the horizon, with the bows' interference (--model airy): 0 or −1. */
+static int wave_slices(double r_um, double q, uint64_t rays, BucketLayout *b, DropletTable *mean, SpheroidSlices *s)
+{
+    const double fine[1][2] = {{115, 165}};
+    if (buckets_init_regions(b, 0.02, 25, fine, 1))
+        return -1;
+    SpheroidPopulation pop = {.shape = SPHEROID_SHAPE_SPHEROID, .axis_ratio = q, .radius_um = r_um, .weight = 1, .rays = rays};
+    SpheroidParams p = {{550, 8, rays, 1}, {.shape = SPHEROID_SHAPE_SPHEROID, .axis_ratio = q}, SPHEROID_PHI_BINS, &pop, 1, 1};
+    return spheroid_trace(mean, s, b, &p);
+}
+
+/* The first N maxima of slice J's s light on lo..hi deg (the bins' centres, a parabola). */
+static int slice_maxima(const DropletTable *sl, const BucketLayout *b, double lo, double hi, double *m, int n)
+{
+    int found = 0;
+    double prev2 = -1, prev = -1, th_prev = 0, step = 0;
+    for (int bin = 0; bin < b->nbins && found < n; bin++) {
+        double th = 0.5 * (buckets_theta_lo_deg(b, bin) + buckets_theta_hi_deg(b, bin));
+        if (th < lo || th > hi)
+            continue;
+        double y = droplet_phase(sl, b, -1, bin, 0);
+        if (prev2 >= 0 && prev > prev2 && prev >= y) {
+            double den = prev2 - 2 * prev + y, off = den != 0 ? 0.5 * (prev2 - y) / den : 0;
+            m[found++] = th_prev + off * step;
+        }
+        step = th - th_prev;
+        prev2 = prev, prev = y, th_prev = th;
+    }
+    return found;
+}
+
+/* In the table: at axis ratio 1 the slices' bow is Airy's for the sphere (airy.c's table
+ * at 0.25 mm: test_wave.c holds that within 0.05 deg of Mie's); at 0.95 the top's is the
+ * Huygens-Fresnel integral's of its vertical section (against_wave's), its side the
+ * sphere of its equator's. */
+static void tables(void)
+{
+    BucketLayout b;
+    DropletTable mean;
+    SpheroidSlices s;
+    double n = water_index(550);
+    if (wave_slices(250, 1.0, 400000, &b, &mean, &s)) {
+        tap_ok(0, "the wave slices of a 0.25 mm sphere are traced");
+        return;
+    }
+    SectionDrop sphere = {250, 250, 0, n, 1};
+    SectionBow w;
+    section_bow(&sphere, 1, &w);
+    double want[3], got[3] = {0, 0, 0};
+    const double z[3] = {AI2_MAX1, AI2_MAX2, 4.82009921};
+    for (int i = 0; i < 3; i++)
+        want[i] = w.theta_deg + z[i] / section_gamma(&w, 0.55) * 180 / PI_;
+    int f = slice_maxima(&s.slice[0], &b, w.theta_deg, w.theta_deg + 3.5, got, 3);
+    tap_ok(f == 3 && fabs(got[0] - want[0]) < 0.05 && fabs(got[1] - want[1]) < 0.05 && fabs(got[2] - want[2]) < 0.05,
+           "--model airy, axis ratio 1, 0.25 mm, 550 nm: the top slice's peak and first two supernumeraries at %.3f, "
+           "%.3f, %.3f deg, Airy's for the sphere at %.3f, %.3f, %.3f (within 0.05 deg)",
+           got[0], got[1], got[2], want[0], want[1], want[2]);
+    spheroid_free(&s);
+    droplet_free(&mean);
+    buckets_free(&b);
+    if (wave_slices(250, 0.95, 2000000, &b, &mean, &s)) {
+        tap_ok(0, "the wave slices of a 0.25 mm spheroid are traced");
+        return;
+    }
+    double top[2] = {0, 0}, side[2] = {0, 0}, a = 250 * pow(0.95, -1.0 / 3.0);
+    int ft = slice_maxima(&s.slice[0], &b, 143.8, 147, top, 2), fs = slice_maxima(&s.slice[SPHEROID_PHI_BINS / 2], &b, 138, 141, side, 2);
+    SectionDrop eq = {a, a, 0, n, 1};
+    SectionBow we;
+    section_bow(&eq, 1, &we);
+    double s1 = section_maximum(&eq, &we, AI2_MAX1, 0.55), s2 = section_maximum(&eq, &we, AI2_MAX2, 0.55);
+    tap_ok(ft == 2 && fabs(top[0] - hf_095[0]) < 0.1 && fabs(top[1] - hf_095[1]) < 0.1 && fs == 2 &&
+               fabs(side[0] - s1) < 0.05 && fabs(side[1] - s2) < 0.05,
+           "--model airy, axis ratio 0.95, 0.25 mm: the top slice's peak and first supernumerary at %.3f and %.3f deg "
+           "(the vertical section's Huygens-Fresnel integral, above: %.3f and %.3f, within 0.1 deg), the side's "
+           "at %.3f and %.3f (its equator's, a %.1f um sphere: %.3f and %.3f, within 0.05 deg)",
+           top[0], top[1], hf_095[0], hf_095[1], side[0], side[1], a, s1, s2);
+    spheroid_free(&s);
+    droplet_free(&mean);
+    buckets_free(&b);
+}
+
 int main(void)
 {
     sphere_limit();
@@ -312,5 +404,6 @@ int main(void)
     against_wave(250, 0.95, 0.55);
     sections_of_spheroid();
     fraser();
+    tables();
     return tap_done();
 }
