@@ -353,11 +353,11 @@ static void write_report(const plan *p, const char *file, int finished, int rc)
     cJSON_Delete(root);
     if (!json)
         die("cannot write the report: out of memory");
-    size_t len = strlen(json);
-    json[len] = '\n'; /* cJSON_Print's text ends without one; its buffer has room for the NUL */
-    if (files_write_atomic(file, json, len + 1) != 0)
-        die("cannot write the report '%s': %s (REPORT names a file in a folder that exists)", file, strerror(errno));
+    char *text = xprintf("%s\n", json); /* as --plan-json prints it */
     cJSON_free(json);
+    if (files_write_atomic(file, text, strlen(text)) != 0)
+        die("cannot write the report '%s': %s (REPORT names a file in a folder that exists)", file, strerror(errno));
+    free(text);
 }
 
 static int render(const args *a)

@@ -124,6 +124,11 @@ SectionRay section_ray(const SectionDrop *d, double s_um)
     return r;
 }
 
+double section_far_phase(const SectionRay *r, double k_um)
+{
+    return k_um * (r->path_um - (r->x[0] * r->o[0] + r->x[1] * r->o[1]));
+}
+
 /* The half-width of the section across the incident light, um. */
 static double half_width(const SectionDrop *d)
 {
@@ -228,7 +233,7 @@ static double section_phase_gap(const SectionDrop *d, const SectionBow *w, doubl
         if (isnan(s))
             return -1;
         SectionRay r = section_ray(d, s);
-        phase[side] = k * (r.path_um - (r.x[0] * r.o[0] + r.x[1] * r.o[1]));
+        phase[side] = section_far_phase(&r, k);
     }
     return fabs(phase[1] - phase[0]);
 }

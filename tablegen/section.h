@@ -53,6 +53,10 @@ SectionDrop section_of_spheroid(double a_um, double c_um, double elev_deg, doubl
                                 double n, int k, int *turn);
 
 
+/* A ray's phase in the far field, k (L − x . o) at wavenumber k_um (rad/um): two rays that
+ * leave in the same direction interfere with the difference of theirs. */
+double section_far_phase(const SectionRay *r, double k_um);
+
 /* The ray entering at impact parameter s (um from the centre, across the incident light;
  * positive on the side counter-clockwise of it). */
 SectionRay section_ray(const SectionDrop *d, double s_um);

@@ -47,7 +47,7 @@ static void sample_branch(const SectionDrop *d, Bow *w, int dir, double k_um, Br
         int m = br->n++;
         br->s[m] = s;
         br->th[m] = r.theta;
-        br->ph[m] = k_um * (r.path_um - (r.x[0] * r.o[0] + r.x[1] * r.o[1]));
+        br->ph[m] = section_far_phase(&r, k_um);
         for (int pol = 0; pol < 2; pol++) {
             br->amp[pol][m] = r.amp[pol];
             br->cum[pol][m] = m ? br->cum[pol][m - 1] + 0.5 * ds * (r.amp[pol] * r.amp[pol] +
